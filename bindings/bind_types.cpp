@@ -1,0 +1,48 @@
+// Python bindings of the small structs that cross level boundaries (types.hpp).
+#include <pybind11/stl.h>
+
+#include <sstream>
+
+#include "bindings.hpp"
+#include "gtsom_nav/types.hpp"
+
+namespace py = pybind11;
+
+namespace gtsom_nav::bindings {
+
+void bind_types(py::module_& m) {
+  py::class_<Pose2D>(m, "Pose2D", "A pose in the plane: x, y in metres, theta in radians.")
+      .def(py::init([](double x, double y, double theta) { return Pose2D{x, y, theta}; }),
+           py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("theta") = 0.0)
+      .def_readwrite("x", &Pose2D::x, "metres")
+      .def_readwrite("y", &Pose2D::y, "metres")
+      .def_readwrite("theta", &Pose2D::theta, "radians, counter-clockwise from +x")
+      .def("__iter__", [](const Pose2D& p) { return py::iter(py::make_tuple(p.x, p.y, p.theta)); })
+      .def("__eq__", [](const Pose2D& a, const Pose2D& b) {
+        return a.x == b.x && a.y == b.y && a.theta == b.theta;
+      })
+      .def("__repr__", [](const Pose2D& p) {
+        std::ostringstream s;
+        s.precision(6);
+        s << "Pose2D(x=" << p.x << ", y=" << p.y << ", theta=" << p.theta << ")";
+        return s.str();
+      });
+
+  py::class_<Odometry>(m, "Odometry",
+                       "An odometry increment in the robot frame of the previous pose.")
+      .def(py::init([](double dx, double dy, double dtheta) { return Odometry{dx, dy, dtheta}; }),
+           py::arg("dx") = 0.0, py::arg("dy") = 0.0, py::arg("dtheta") = 0.0)
+      .def_readwrite("dx", &Odometry::dx, "forward displacement, metres")
+      .def_readwrite("dy", &Odometry::dy, "leftward displacement, metres")
+      .def_readwrite("dtheta", &Odometry::dtheta, "heading change, radians")
+      .def("__iter__",
+           [](const Odometry& o) { return py::iter(py::make_tuple(o.dx, o.dy, o.dtheta)); })
+      .def("__repr__", [](const Odometry& o) {
+        std::ostringstream s;
+        s.precision(6);
+        s << "Odometry(dx=" << o.dx << ", dy=" << o.dy << ", dtheta=" << o.dtheta << ")";
+        return s.str();
+      });
+}
+
+}  // namespace gtsom_nav::bindings

@@ -1,0 +1,10 @@
+#pragma once
+// One bind_<topic>(m) per concept; module.cpp calls them in dependency order.
+#include <pybind11/pybind11.h>
+
+namespace gtsom_nav::bindings {
+
+void bind_types(pybind11::module_& m);
+void bind_gtsom(pybind11::module_& m);
+
+}  // namespace gtsom_nav::bindings

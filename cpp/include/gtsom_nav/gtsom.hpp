@@ -1,0 +1,181 @@
+#pragma once
+/// \file gtsom.hpp
+/// The growing temporal self-organizing map (GTSOM, Bastos 2007) as read in DESIGN.md §2.
+///
+/// Each step takes one raw input vector x(t) (for the robot: ranges normalised to [0, 1]),
+/// passes it through the differentiator-integrator memory (eq. 1), and lets the units compete
+/// for z(t) = [x(t), y(t)]. The network grows where the input is new (eq. 6), adapts the winner
+/// and its graph neighbours (eq. 4, 5), habituates (eq. 2, 3), and prunes old edges and unused
+/// units. Unit ids are stable: a removal is reported so that callers can drop per-unit tables.
+///
+/// Nothing here is random: the first two units are the first two inputs.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gtsom_nav/types.hpp"
+
+namespace gtsom_nav {
+
+/// Which units receive a stimulus S_i in the habituation update (eq. 2).
+enum class StimulusMode : std::uint8_t {
+  /// Every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading).
+  AllUnits = 0,
+  /// As in GWR: the winner and its graph neighbours get S_i = exp(-||z - w_i||), others 0.
+  WinnerAndNeighbours = 1,
+};
+
+/// Parameters of the network. Defaults are the paper's values (DESIGN.md §3).
+struct GtsomParams {
+  /// Integrator constant alpha of the temporal memory (eq. 1), in [0, 1).
+  double alpha = 0.70;
+  /// Differentiator constant beta of the temporal memory (eq. 1), in [0, 1).
+  double beta = 0.30;
+  /// Habituation rate tau (eq. 2), per step, in (0, 1].
+  double tau = 0.002;
+  /// Habituation recovery constant kappa (eq. 2), >= 0.
+  double kappa = 1.0;
+  /// Habituation decay constant gamma (eq. 2), >= 0.
+  double gamma = 1.0;
+  /// Activity threshold a_T (eq. 6): insert when exp(-||z - w_v||) < a_T. In (0, 1]; sets the
+  /// granularity (higher: more units).
+  double activity_threshold = 0.9;
+  /// Habituation threshold h_T (eq. 6): insert only when the winner's h_v < h_T. In (0, 1]; sets
+  /// the growing speed (higher: faster growth).
+  double habituation_threshold = 0.7;
+  /// I_max: an edge whose age exceeds this many steps is removed. >= 1.
+  int max_edge_age = 100;
+  /// Neighbour learning rate e_n = e_v / neighbour_rate_divisor (eq. 5). >= 1.
+  double neighbour_rate_divisor = 10.0;
+  /// Upper bound on the winner's learning rate e_v (eq. 5 gives e_v = 1 whenever the
+  /// quantisation error is the largest seen so far). In (0, 1]; 1 = no cap (the paper).
+  double max_winner_rate = 1.0;
+  /// Which units are stimulated in the habituation update.
+  StimulusMode stimulus = StimulusMode::AllUnits;
+  /// A unit is "unused", and removed, when its habituation exceeds this value ("very close to
+  /// 1"). In (0, 1].
+  double removal_habituation = 0.99;
+  /// Guard against removing a fresh unit (h = 1 at insertion): removal by habituation applies
+  /// only to a unit whose habituation has once fallen below habituation_threshold.
+  bool guard_removal = true;
+  /// Feed z = [x, y] (true) or z = x alone (false: a plain growing network, no temporal memory).
+  bool temporal_memory = true;
+  /// Hard cap on the number of units (0: no cap). Insertion stops at the cap.
+  int max_units = 0;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+};
+
+/// What one call of Gtsom::step did.
+struct GtsomStep {
+  UnitId winner = -1;          ///< best-matching unit v (the unit that won the competition)
+  UnitId second = -1;          ///< second-best unit s (-1 while the network has one unit)
+  double distance = 0.0;       ///< quantisation error ||z - w_v|| (before adaptation)
+  UnitId inserted = -1;        ///< unit created in this step, or -1
+  std::vector<UnitId> removed; ///< units removed in this step (never the winner)
+};
+
+/// A growing temporal self-organizing map.
+class Gtsom {
+ public:
+  /// \param input_dim number of raw input components (>= 1).
+  explicit Gtsom(int input_dim, GtsomParams params = {});
+
+  /// One step on raw input x (size input_dim, finite values). Throws std::invalid_argument on
+  /// a wrong size or a non-finite value, and then changes nothing.
+  GtsomStep step(const Eigen::Ref<const Eigen::VectorXd>& x);
+  /// Pointer form of step for callers that own plain buffers (no validation of the size).
+  GtsomStep step(const double* x);
+
+  /// Clear the temporal memory (x̄ = y = 0), e.g. at an episode start. Units and edges stay.
+  void reset_memory();
+
+  int input_dim() const { return input_dim_; }
+  /// Dimension of z: 2 * input_dim with temporal memory, input_dim without.
+  int weight_dim() const { return weight_dim_; }
+  int n_units() const { return static_cast<int>(ids_.size()); }
+  int n_edges() const;
+  const GtsomParams& params() const { return params_; }
+  /// Total steps taken.
+  std::int64_t steps() const { return steps_; }
+  /// The running maximum p(t) of eq. 5.
+  double max_distance_seen() const { return p_; }
+
+  /// Unit ids in storage order (the order of the rows of weights()).
+  const std::vector<UnitId>& ids() const { return ids_; }
+  /// Weights, one row per unit in ids() order (n_units x weight_dim); a copy.
+  Eigen::MatrixXd weights() const;
+  /// Habituation of each unit in ids() order; a copy.
+  Eigen::VectorXd habituation() const;
+  /// The current z(t) = [x(t), y(t)] (or x(t) without temporal memory).
+  const Eigen::VectorXd& last_input() const { return z_; }
+  /// The integrator state x̄(t) of eq. 1.
+  const Eigen::VectorXd& memory_integrator() const { return xbar_; }
+  /// The differentiator output y(t) of eq. 1.
+  const Eigen::VectorXd& memory_output() const { return y_; }
+
+  /// Edges as (id_a, id_b) with id_a < id_b, sorted; ages in the same order.
+  struct EdgeList {
+    std::vector<std::pair<UnitId, UnitId>> endpoints;
+    std::vector<int> ages;
+  };
+  EdgeList edges() const;
+
+  bool has_unit(UnitId id) const;
+  /// Storage row of a unit; throws std::out_of_range for an unknown id.
+  int index_of(UnitId id) const;
+  /// Weight vector of one unit (a copy); throws std::out_of_range for an unknown id.
+  Eigen::VectorXd weight(UnitId id) const;
+  /// Graph neighbours of one unit, sorted; throws std::out_of_range for an unknown id.
+  std::vector<UnitId> neighbours(UnitId id) const;
+
+  /// Connected components of the unit graph ("groups", the paper's figure 4): each sorted by
+  /// id, the list sorted by smallest id.
+  std::vector<std::vector<UnitId>> groups() const;
+  /// Group index (into groups()) of every unit, in ids() order.
+  std::vector<int> group_labels() const;
+
+ private:
+  struct Edge {
+    int to;   // storage index of the other end
+    int age;  // steps since v and s last were this pair
+  };
+
+  GtsomStep step_impl(const double* x);
+  void update_memory(const double* x);
+  int add_unit(const Eigen::Ref<const Eigen::VectorXd>& w);
+  void remove_unit(int index);
+  void connect(int a, int b);
+  void disconnect(int a, int b);
+  Edge* find_edge(int a, int b);
+
+  int input_dim_;
+  int weight_dim_;
+  GtsomParams params_;
+
+  // Temporal memory (eq. 1) and the current input z.
+  Eigen::VectorXd xbar_, y_, z_;
+
+  // Units in storage order. weights_ is weight_dim x capacity, column i = unit i, so that the
+  // winner search streams through contiguous memory.
+  Eigen::MatrixXd weights_;
+  Eigen::VectorXd hab_;
+  std::vector<std::uint8_t> habituated_;  // h has once fallen below h_T (removal guard)
+  std::vector<UnitId> ids_;
+  std::vector<std::vector<Edge>> adj_;
+  std::vector<int> index_of_id_;  // id -> storage index, -1 once removed
+  UnitId next_id_ = 0;
+
+  double p_ = 0.0;  // running max of the quantisation error (eq. 5)
+  std::int64_t steps_ = 0;
+
+  // Scratch buffers reused every step (no allocation in the hot path).
+  Eigen::ArrayXd dist_, stim_;
+  Eigen::VectorXd x_scratch_;
+};
+
+}  // namespace gtsom_nav

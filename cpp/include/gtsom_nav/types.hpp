@@ -1,0 +1,40 @@
+#pragma once
+/// \file types.hpp
+/// The small structs through which the levels of gtsom-nav talk to each other:
+/// World -> (Gtsom, GridMapper) -> StateSpace -> QLearner -> action.
+/// Units are SI throughout: metres, radians, seconds.
+
+#include <cstdint>
+#include <vector>
+
+namespace gtsom_nav {
+
+/// A pose in the plane, in the world (map) frame.
+struct Pose2D {
+  double x = 0.0;      ///< position, metres
+  double y = 0.0;      ///< position, metres
+  double theta = 0.0;  ///< heading, radians, counter-clockwise from +x, in (-pi, pi]
+};
+
+/// An odometry increment as the wheels report it: the motion since the previous
+/// reading, expressed in the robot frame of the previous pose (x forward, y left).
+struct Odometry {
+  double dx = 0.0;      ///< forward displacement, metres
+  double dy = 0.0;      ///< leftward displacement, metres
+  double dtheta = 0.0;  ///< heading change, radians (counter-clockwise positive)
+};
+
+/// One sweep of the range sensors, in the ROS LaserScan convention: ray i points at
+/// angle_min + i * angle_increment relative to the robot's heading (counter-clockwise).
+/// A ray that hits nothing within range_max reads exactly range_max ("no echo").
+struct RangeScan {
+  std::vector<double> ranges;    ///< one distance per ray, metres, in [0, range_max]
+  double angle_min = 0.0;        ///< angle of ray 0 relative to the heading, radians
+  double angle_increment = 0.0;  ///< angle between consecutive rays, radians
+  double range_max = 4.0;        ///< sensor range, metres
+};
+
+/// Stable identifier of a GTSOM unit. Ids are never reused within one network.
+using UnitId = std::int64_t;
+
+}  // namespace gtsom_nav
