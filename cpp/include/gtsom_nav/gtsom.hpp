@@ -11,6 +11,7 @@
 /// Nothing here is random: the first two units are the first two inputs.
 
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -138,6 +139,12 @@ class Gtsom {
   std::vector<std::vector<UnitId>> groups() const;
   /// Group index (into groups()) of every unit, in ids() order.
   std::vector<int> group_labels() const;
+
+  /// Write the whole network (parameters, memory, units, edges, counters) exactly, so that a
+  /// loaded copy continues bit for bit like the original. Versioned binary format.
+  void save(std::ostream& os) const;
+  /// Read a network written by save(); throws std::runtime_error on a wrong or corrupt stream.
+  static Gtsom load(std::istream& is);
 
  private:
   struct Edge {

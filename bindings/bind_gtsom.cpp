@@ -1,0 +1,234 @@
+// Python bindings of the GTSOM network (gtsom.hpp).
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <sstream>
+
+#include "bindings.hpp"
+#include "gtsom_nav/gtsom.hpp"
+#include "numpy_util.hpp"
+#include "params_util.hpp"
+
+namespace py = pybind11;
+
+namespace gtsom_nav::bindings {
+
+namespace {
+
+py::array_t<std::int64_t> to_array(const std::vector<UnitId>& v) {
+  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+py::bytes save_bytes(const Gtsom& g) {
+  std::ostringstream os(std::ios::binary);
+  g.save(os);
+  return py::bytes(os.str());
+}
+
+Gtsom load_bytes(const py::bytes& data) {
+  std::istringstream is(std::string(data), std::ios::binary);
+  return Gtsom::load(is);
+}
+
+}  // namespace
+
+void bind_gtsom(py::module_& m) {
+  py::enum_<StimulusMode>(m, "StimulusMode",
+                          "Which units receive a stimulus in the habituation update (eq. 2).")
+      .value("ALL_UNITS", StimulusMode::AllUnits,
+             "every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading)")
+      .value("WINNER_AND_NEIGHBOURS", StimulusMode::WinnerAndNeighbours,
+             "as in GWR: the winner and its graph neighbours only; the rest get S = 0");
+
+  py::class_<GtsomParams> params(m, "GtsomParams",
+                                 "Parameters of the GTSOM network; defaults are the paper's "
+                                 "values (DESIGN.md §3). Keyword-constructible and validated.");
+  params.def(py::init<>())
+      .def_readwrite("alpha", &GtsomParams::alpha, "integrator constant of eq. 1, in [0, 1)")
+      .def_readwrite("beta", &GtsomParams::beta, "differentiator constant of eq. 1, in [0, 1)")
+      .def_readwrite("tau", &GtsomParams::tau, "habituation rate of eq. 2, per step, in (0, 1]")
+      .def_readwrite("kappa", &GtsomParams::kappa, "habituation recovery constant of eq. 2, >= 0")
+      .def_readwrite("gamma", &GtsomParams::gamma, "habituation decay constant of eq. 2, >= 0")
+      .def_readwrite("activity_threshold", &GtsomParams::activity_threshold,
+                     "a_T of eq. 6: insert when exp(-||z - w_v||) < a_T; in (0, 1]")
+      .def_readwrite("habituation_threshold", &GtsomParams::habituation_threshold,
+                     "h_T of eq. 6: insert only when the winner's h_v < h_T; in (0, 1]")
+      .def_readwrite("max_edge_age", &GtsomParams::max_edge_age,
+                     "I_max: an edge older than this many steps is removed; >= 1")
+      .def_readwrite("neighbour_rate_divisor", &GtsomParams::neighbour_rate_divisor,
+                     "e_n = e_v / neighbour_rate_divisor (eq. 5); >= 1")
+      .def_readwrite("max_winner_rate", &GtsomParams::max_winner_rate,
+                     "cap on the winner's rate e_v, in (0, 1]; 1 = no cap (the paper)")
+      .def_readwrite("stimulus", &GtsomParams::stimulus,
+                     "which units are stimulated in the habituation update")
+      .def_readwrite("removal_habituation", &GtsomParams::removal_habituation,
+                     "a unit whose habituation exceeds this is unused and removed; in (0, 1]")
+      .def_readwrite("guard_removal", &GtsomParams::guard_removal,
+                     "remove by habituation only units whose h once fell below h_T")
+      .def_readwrite("temporal_memory", &GtsomParams::temporal_memory,
+                     "z = [x, y] (True) or z = x (False: a plain growing network)")
+      .def_readwrite("max_units", &GtsomParams::max_units,
+                     "hard cap on the number of units; 0 = no cap");
+  add_params_protocol(params);
+
+  py::class_<GtsomStep>(m, "GtsomStep", "What one call of Gtsom.step did.")
+      .def_readonly("winner", &GtsomStep::winner, "id of the best-matching unit v")
+      .def_readonly("second", &GtsomStep::second, "id of the second-best unit s, or -1")
+      .def_readonly("distance", &GtsomStep::distance,
+                    "quantisation error ||z - w_v|| before adaptation")
+      .def_readonly("inserted", &GtsomStep::inserted, "id of the unit created now, or -1")
+      .def_readonly("removed", &GtsomStep::removed, "ids of the units removed now (a list)")
+      .def("__repr__", [](const GtsomStep& s) {
+        std::ostringstream os;
+        os << "GtsomStep(winner=" << s.winner << ", second=" << s.second
+           << ", distance=" << s.distance << ", inserted=" << s.inserted << ", removed=[";
+        for (std::size_t i = 0; i < s.removed.size(); ++i) os << (i ? ", " : "") << s.removed[i];
+        os << "])";
+        return os.str();
+      });
+
+  py::class_<Gtsom>(m, "Gtsom", R"doc(
+A growing temporal self-organizing map (GTSOM).
+
+Each step takes one raw input vector x (length ``input_dim``), passes it through the
+differentiator-integrator memory, and lets the units compete for z = [x, y]. The network
+inserts units where the input is new, adapts the winner and its neighbours, habituates, and
+removes old edges and unused units. Unit ids are stable and never reused.
+
+Every array property returns a new array (a copy): it does not change as the network learns.
+)doc")
+      .def(py::init<int, GtsomParams>(), py::arg("input_dim"), py::arg("params") = GtsomParams{},
+           "Create an empty network for inputs of ``input_dim`` components.")
+      .def(
+          "step",
+          [](Gtsom& g, const py::handle& x) {
+            auto arr = as_real_array(x, "x", 1);
+            if (arr.shape(0) != g.input_dim()) {
+              throw py::value_error("x: expected " + std::to_string(g.input_dim()) +
+                                    " components (input_dim), got " +
+                                    std::to_string(arr.shape(0)));
+            }
+            require_finite(arr.data(), arr.shape(0), "x");
+            return g.step(arr.data());
+          },
+          py::arg("x"),
+          "One step on a 1-D input of any real dtype (contiguous or not). Returns a GtsomStep. "
+          "Raises (and changes nothing) on a wrong length, NaN/inf or a non-numeric array.")
+      .def(
+          "step_many",
+          [](Gtsom& g, const py::handle& xs) {
+            auto arr = as_real_array(xs, "X", 2);
+            if (arr.shape(1) != g.input_dim()) {
+              throw py::value_error("X: expected shape (T, " + std::to_string(g.input_dim()) +
+                                    "), got (" + std::to_string(arr.shape(0)) + ", " +
+                                    std::to_string(arr.shape(1)) + ")");
+            }
+            require_finite(arr.data(), arr.size(), "X");
+            const py::ssize_t t_max = arr.shape(0);
+            py::array_t<std::int64_t> winners(t_max);
+            std::int64_t* out = winners.mutable_data();
+            const double* data = arr.data();
+            {
+              py::gil_scoped_release release;
+              for (py::ssize_t t = 0; t < t_max; ++t) {
+                out[t] = g.step(data + t * g.input_dim()).winner;
+              }
+            }
+            return winners;
+          },
+          py::arg("X"),
+          "Run one step per row of a (T, input_dim) array in C++ (the GIL released); returns "
+          "the T winner ids. The whole array is checked before the first step.")
+      .def("reset_memory", &Gtsom::reset_memory,
+           "Clear the temporal memory (e.g. at an episode start); units and edges stay.")
+      .def_property_readonly("input_dim", &Gtsom::input_dim)
+      .def_property_readonly("weight_dim", &Gtsom::weight_dim,
+                             "dimension of z: 2*input_dim with temporal memory, else input_dim")
+      .def_property_readonly("n_units", &Gtsom::n_units)
+      .def_property_readonly("n_edges", &Gtsom::n_edges)
+      .def_property_readonly("steps", &Gtsom::steps, "steps taken so far")
+      .def_property_readonly("params", &Gtsom::params, "the parameters (a copy)")
+      .def_property_readonly("max_distance_seen", &Gtsom::max_distance_seen,
+                             "the running maximum p(t) of eq. 5")
+      .def_property_readonly(
+          "ids", [](const Gtsom& g) { return to_array(g.ids()); },
+          "unit ids in storage order (the row order of weights and habituation); a copy")
+      .def_property_readonly("weights", &Gtsom::weights,
+                             "weights, (n_units, weight_dim), rows in ids order; a copy")
+      .def_property_readonly("habituation", &Gtsom::habituation,
+                             "habituation of each unit, in ids order; a copy")
+      .def_property_readonly(
+          "edges",
+          [](const Gtsom& g) {
+            const auto el = g.edges();
+            py::array_t<std::int64_t> out({static_cast<py::ssize_t>(el.endpoints.size()),
+                                           static_cast<py::ssize_t>(2)});
+            auto w = out.mutable_unchecked<2>();
+            for (std::size_t k = 0; k < el.endpoints.size(); ++k) {
+              w(k, 0) = el.endpoints[k].first;
+              w(k, 1) = el.endpoints[k].second;
+            }
+            return out;
+          },
+          "edges as (n_edges, 2) unit ids, each row (a, b) with a < b, rows sorted; a copy")
+      .def_property_readonly(
+          "edge_ages",
+          [](const Gtsom& g) {
+            const auto el = g.edges();
+            py::array_t<std::int64_t> out(static_cast<py::ssize_t>(el.ages.size()));
+            std::copy(el.ages.begin(), el.ages.end(), out.mutable_data());
+            return out;
+          },
+          "age of each edge, in the row order of edges; a copy")
+      .def_property_readonly(
+          "memory",
+          [](const Gtsom& g) {
+            return py::make_tuple(Eigen::VectorXd(g.memory_integrator()),
+                                  Eigen::VectorXd(g.memory_output()));
+          },
+          "the temporal memory (x_bar, y) of eq. 1; copies")
+      .def_property_readonly(
+          "last_input", [](const Gtsom& g) { return Eigen::VectorXd(g.last_input()); },
+          "the latest z = [x, y] the units saw; a copy")
+      .def("weight", &Gtsom::weight, py::arg("unit_id"),
+           "weight vector of one unit (a copy); IndexError for an unknown id")
+      .def(
+          "neighbours", [](const Gtsom& g, UnitId id) { return to_array(g.neighbours(id)); },
+          py::arg("unit_id"), "graph neighbours of one unit, sorted; IndexError for an unknown id")
+      .def("__contains__", &Gtsom::has_unit, py::arg("unit_id"))
+      .def("__len__", &Gtsom::n_units)
+      .def(
+          "groups",
+          [](const Gtsom& g) {
+            py::list out;
+            for (const auto& grp : g.groups()) out.append(to_array(grp));
+            return out;
+          },
+          "connected components of the unit graph (the paper's groups): a list of id arrays, "
+          "each sorted, ordered by smallest id")
+      .def(
+          "group_labels",
+          [](const Gtsom& g) {
+            const auto labels = g.group_labels();
+            py::array_t<std::int64_t> out(static_cast<py::ssize_t>(labels.size()));
+            std::copy(labels.begin(), labels.end(), out.mutable_data());
+            return out;
+          },
+          "index into groups() of every unit, in ids order")
+      .def("to_bytes", &save_bytes, "the whole network in the versioned binary format")
+      .def_static("from_bytes", &load_bytes, py::arg("data"),
+                  "a network from to_bytes(); RuntimeError on a wrong or corrupt buffer")
+      .def(py::pickle(&save_bytes, &load_bytes))
+      .def("__repr__", [](const Gtsom& g) {
+        std::ostringstream os;
+        os << "Gtsom(input_dim=" << g.input_dim() << ", n_units=" << g.n_units()
+           << ", n_edges=" << g.n_edges() << ", n_groups=" << g.groups().size()
+           << ", steps=" << g.steps() << ")";
+        return os.str();
+      });
+}
+
+}  // namespace gtsom_nav::bindings

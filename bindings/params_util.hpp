@@ -1,0 +1,93 @@
+#pragma once
+// Shared binding helpers for the plain parameter structs (GtsomParams, WorldParams, ...).
+// Fields are bound once with def_readwrite, so defaults live in the C++ struct alone; these
+// helpers add a keyword constructor that refuses unknown keys and validates, a __repr__ and
+// __eq__ that list every field, to_dict(), and pickling, all derived from those properties.
+#include <pybind11/pybind11.h>
+
+#include <string>
+
+namespace gtsom_nav::bindings {
+
+namespace py = pybind11;
+
+/// Names of the data fields of a bound params class: its properties, in definition order.
+inline py::list param_fields(const py::handle& cls) {
+  py::list names;
+  py::object property = py::module_::import("builtins").attr("property");
+  for (auto item : cls.attr("__dict__").attr("items")()) {
+    auto kv = item.cast<py::tuple>();
+    if (py::isinstance(kv[1], property)) names.append(kv[0]);
+  }
+  return names;
+}
+
+inline py::dict params_to_dict(const py::object& self) {
+  py::dict out;
+  for (auto name : param_fields(py::type::handle_of(self))) out[name] = self.attr(name);
+  return out;
+}
+
+/// Adds __init__(**kwargs), __repr__, __eq__, to_dict, copy and pickle support to a params
+/// class whose fields are already bound. T must have `void validate() const`.
+template <class T, class... Extra>
+void add_params_protocol(py::class_<T, Extra...>& cls) {
+  cls.def(py::init([](const py::kwargs& kwargs) {
+            py::object cls = py::type::of<T>();
+            py::object obj = cls();  // default-constructed instance (py::init<>() bound first)
+            py::list fields = param_fields(cls);
+            for (auto item : kwargs) {
+              if (!fields.contains(item.first)) {
+                throw py::type_error(std::string(py::str(cls.attr("__name__"))) +
+                                     ": unknown parameter '" +
+                                     std::string(py::str(item.first)) + "'; known: " +
+                                     std::string(py::str(py::str(", ").attr("join")(fields))));
+              }
+              try {
+                obj.attr(item.first) = item.second;
+              } catch (py::error_already_set& e) {
+                throw py::type_error(std::string(py::str(cls.attr("__name__"))) + "." +
+                                     std::string(py::str(item.first)) + ": cannot take " +
+                                     std::string(py::repr(item.second)) + " (" +
+                                     std::string(py::str(py::type::handle_of(obj.attr(item.first))
+                                                         .attr("__name__"))) +
+                                     " expected)");
+              }
+            }
+            T value = obj.cast<T>();
+            value.validate();
+            return value;
+          }),
+          "Keyword constructor: every field has a default; unknown keys and bad values raise.")
+      .def("validate", &T::validate, "Raise ValueError naming the first bad field.")
+      .def("to_dict", [](const py::object& self) { return params_to_dict(self); },
+           "The fields as a dict (name -> value).")
+      .def("copy", [](const T& self) { return T(self); })
+      .def("__copy__", [](const T& self) { return T(self); })
+      .def("__deepcopy__", [](const T& self, const py::dict&) { return T(self); })
+      .def("__eq__",
+           [](const py::object& self, const py::object& other) {
+             if (!py::isinstance(other, py::type::handle_of(self))) return false;
+             return params_to_dict(self).equal(params_to_dict(other));
+           })
+      .def("__repr__",
+           [](const py::object& self) {
+             std::string s = std::string(py::str(py::type::handle_of(self).attr("__name__"))) + "(";
+             bool first = true;
+             for (auto item : params_to_dict(self)) {
+               if (!first) s += ", ";
+               first = false;
+               s += std::string(py::str(item.first)) + "=" + std::string(py::repr(item.second));
+             }
+             return s + ")";
+           })
+      .def(py::pickle([](const py::object& self) { return params_to_dict(self); },
+                      [](const py::dict& state) {
+                        py::object obj = py::type::of<T>()();
+                        for (auto item : state) obj.attr(item.first) = item.second;
+                        return obj.cast<T>();
+                      }));
+  cls.attr("__hash__") = py::none();
+}
+
+}  // namespace gtsom_nav::bindings

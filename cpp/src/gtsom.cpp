@@ -1,0 +1,497 @@
+#include "gtsom_nav/gtsom.hpp"
+
+#include <istream>
+#include <ostream>
+
+#include "gtsom_nav/binary_io.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+namespace gtsom_nav {
+
+namespace {
+
+void require(bool ok, const std::string& field, const std::string& why) {
+  if (!ok) throw std::invalid_argument("GtsomParams." + field + " " + why);
+}
+
+bool in_unit_interval_open_left(double v) { return v > 0.0 && v <= 1.0; }
+
+}  // namespace
+
+void GtsomParams::validate() const {
+  // Written so that NaN fails every check.
+  require(alpha >= 0.0 && alpha < 1.0, "alpha", "must be in [0, 1), got " + std::to_string(alpha));
+  require(beta >= 0.0 && beta < 1.0, "beta", "must be in [0, 1), got " + std::to_string(beta));
+  require(in_unit_interval_open_left(tau), "tau", "must be in (0, 1], got " + std::to_string(tau));
+  require(kappa >= 0.0 && std::isfinite(kappa), "kappa",
+          "must be finite and >= 0, got " + std::to_string(kappa));
+  require(gamma >= 0.0 && std::isfinite(gamma), "gamma",
+          "must be finite and >= 0, got " + std::to_string(gamma));
+  require(in_unit_interval_open_left(activity_threshold), "activity_threshold",
+          "must be in (0, 1], got " + std::to_string(activity_threshold));
+  require(in_unit_interval_open_left(habituation_threshold), "habituation_threshold",
+          "must be in (0, 1], got " + std::to_string(habituation_threshold));
+  require(max_edge_age >= 1, "max_edge_age", "must be >= 1, got " + std::to_string(max_edge_age));
+  require(neighbour_rate_divisor >= 1.0 && std::isfinite(neighbour_rate_divisor),
+          "neighbour_rate_divisor",
+          "must be finite and >= 1, got " + std::to_string(neighbour_rate_divisor));
+  require(in_unit_interval_open_left(max_winner_rate), "max_winner_rate",
+          "must be in (0, 1], got " + std::to_string(max_winner_rate));
+  require(stimulus == StimulusMode::AllUnits || stimulus == StimulusMode::WinnerAndNeighbours,
+          "stimulus", "is not a StimulusMode");
+  require(in_unit_interval_open_left(removal_habituation), "removal_habituation",
+          "must be in (0, 1], got " + std::to_string(removal_habituation));
+  require(max_units == 0 || max_units >= 2, "max_units",
+          "must be 0 (no cap) or >= 2, got " + std::to_string(max_units));
+}
+
+Gtsom::Gtsom(int input_dim, GtsomParams params) : input_dim_(input_dim), params_(params) {
+  if (input_dim < 1) {
+    throw std::invalid_argument("Gtsom: input_dim must be >= 1, got " + std::to_string(input_dim));
+  }
+  params_.validate();
+  weight_dim_ = params_.temporal_memory ? 2 * input_dim : input_dim;
+  xbar_ = Eigen::VectorXd::Zero(input_dim);
+  y_ = Eigen::VectorXd::Zero(input_dim);
+  z_ = Eigen::VectorXd::Zero(weight_dim_);
+  x_scratch_.resize(input_dim);
+  constexpr int kInitialCapacity = 16;
+  weights_.resize(weight_dim_, kInitialCapacity);
+  hab_.resize(kInitialCapacity);
+}
+
+GtsomStep Gtsom::step(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (x.size() != input_dim_) {
+    throw std::invalid_argument("Gtsom.step: input has " + std::to_string(x.size()) +
+                                " components, the network expects input_dim = " +
+                                std::to_string(input_dim_));
+  }
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i])) {
+      throw std::invalid_argument("Gtsom.step: input component " + std::to_string(i) + " is " +
+                                  (std::isnan(x[i]) ? "NaN" : "infinite"));
+    }
+  }
+  // Ref may be strided; the implementation reads a contiguous buffer.
+  x_scratch_ = x;
+  return step_impl(x_scratch_.data());
+}
+
+GtsomStep Gtsom::step(const double* x) { return step_impl(x); }
+
+void Gtsom::reset_memory() {
+  xbar_.setZero();
+  y_.setZero();
+  z_.setZero();
+}
+
+void Gtsom::update_memory(const double* x) {
+  const double a = params_.alpha, b = params_.beta;
+  for (int i = 0; i < input_dim_; ++i) {
+    const double xbar_new = (1.0 - a) * x[i] + a * xbar_[i];  // integrator, eq. 1
+    y_[i] = (1.0 - b) * (xbar_new - xbar_[i]) + b * y_[i];     // differentiator, eq. 1
+    xbar_[i] = xbar_new;
+    z_[i] = x[i];
+  }
+  if (params_.temporal_memory) z_.tail(input_dim_) = y_;
+}
+
+GtsomStep Gtsom::step_impl(const double* x) {
+  ++steps_;
+  update_memory(x);
+  GtsomStep out;
+  const int n = n_units();
+
+  // Seeding: the network starts from its first two inputs, linked by an edge.
+  if (n < 2) {
+    if (n == 1) out.distance = (weights_.col(0) - z_).norm();
+    const int r = add_unit(z_);
+    if (n == 1) {
+      connect(0, r);
+      out.second = ids_[0];
+    }
+    out.winner = out.inserted = ids_[r];
+    return out;
+  }
+
+  // Winner v and second best s (ties go to the lower storage index: deterministic).
+  dist_.resize(n);
+  dist_ = (weights_.leftCols(n).colwise() - z_).colwise().squaredNorm().transpose().array();
+  int v = 0, s = -1;
+  double best = std::numeric_limits<double>::infinity(), second = best;
+  for (int i = 0; i < n; ++i) {
+    const double d = dist_[i];
+    if (d < best) {
+      second = best;
+      s = v;
+      best = d;
+      v = i;
+    } else if (d < second) {
+      second = d;
+      s = i;
+    }
+  }
+  if (s == v || s < 0) s = (v == 0) ? 1 : 0;  // all distances equal
+  dist_ = dist_.sqrt();
+  const double dv = dist_[v];
+  out.winner = ids_[v];
+  out.second = ids_[s];
+  out.distance = dv;
+  const UnitId winner_id = ids_[v];
+
+  // Edges: age v's edges, then (re)connect v-s with age 0.
+  for (Edge& e : adj_[v]) {
+    ++e.age;
+    find_edge(e.to, v)->age = e.age;
+  }
+  if (Edge* vs = find_edge(v, s)) {
+    vs->age = 0;
+    find_edge(s, v)->age = 0;
+  } else {
+    connect(v, s);
+  }
+
+  // Stimuli for habituation (eq. 3), from the distances before adaptation.
+  stim_.resize(n);
+  if (params_.stimulus == StimulusMode::AllUnits) {
+    stim_ = (-dist_).exp();
+  } else {
+    stim_.setZero();
+    stim_[v] = std::exp(-dv);
+    for (const Edge& e : adj_[v]) stim_[e.to] = std::exp(-dist_[e.to]);
+  }
+
+  p_ = std::max(dv, p_);  // eq. 5
+  const double activity = std::exp(-dv);
+  const bool room = params_.max_units == 0 || n < params_.max_units;
+  if (activity < params_.activity_threshold && hab_[v] < params_.habituation_threshold && room) {
+    // Insertion (eq. 6). As in GWR, a step either inserts or adapts, never both.
+    Eigen::VectorXd w_new = 0.5 * (weights_.col(v) + z_);
+    const int r = add_unit(w_new);
+    connect(r, v);
+    connect(r, s);
+    disconnect(v, s);
+    out.inserted = ids_[r];
+  } else {
+    // Adaptation (eq. 4) with the adaptive rates of eq. 5, each scaled by the unit's habituation.
+    const double e_v = std::min(p_ > 0.0 ? dv / p_ : 0.0, params_.max_winner_rate);
+    const double e_n = e_v / params_.neighbour_rate_divisor;
+    weights_.col(v) += (e_v * hab_[v]) * (z_ - weights_.col(v));
+    for (const Edge& e : adj_[v]) {
+      weights_.col(e.to) += (e_n * hab_[e.to]) * (z_ - weights_.col(e.to));
+    }
+  }
+
+  // Habituation (eq. 2) of the n units that competed (a unit inserted now starts fresh at 1).
+  const double tau = params_.tau, kappa = params_.kappa, gamma = params_.gamma;
+  auto h = hab_.head(n).array();
+  h += tau * (kappa * (1.0 - h) - gamma * h * stim_);
+
+  // Edges of v older than I_max go; their other ends may be left isolated.
+  std::vector<int> maybe_isolated;
+  for (std::size_t k = 0; k < adj_[v].size();) {
+    if (adj_[v][k].age > params_.max_edge_age) {
+      const int other = adj_[v][k].to;
+      disconnect(v, other);  // swap-removes adj_[v][k]
+      maybe_isolated.push_back(other);
+    } else {
+      ++k;
+    }
+  }
+
+  // Unused units (habituation recovered close to 1), guarded, and isolated units. The winner
+  // stays: it has just been matched to the input.
+  std::vector<UnitId> doomed;
+  const double h_T = params_.habituation_threshold;
+  for (int i = 0; i < n; ++i) {
+    if (hab_[i] < h_T) habituated_[i] = 1;
+    const bool unused = hab_[i] > params_.removal_habituation &&
+                        (habituated_[i] || !params_.guard_removal);
+    if (unused && i != v) doomed.push_back(ids_[i]);
+  }
+  for (int i : maybe_isolated) {
+    if (adj_[i].empty()) doomed.push_back(ids_[i]);
+  }
+  // Removing a unit may isolate its neighbours: follow the cascade within this step.
+  for (std::size_t k = 0; k < doomed.size(); ++k) {
+    const UnitId id = doomed[k];
+    if (id == winner_id || !has_unit(id)) continue;
+    const int idx = index_of_id_[id];
+    std::vector<int> neighbours;
+    for (const Edge& e : adj_[idx]) neighbours.push_back(ids_[e.to]);
+    remove_unit(idx);
+    out.removed.push_back(id);
+    for (UnitId nb : neighbours) {
+      if (adj_[index_of_id_[nb]].empty()) doomed.push_back(nb);
+    }
+  }
+  return out;
+}
+
+int Gtsom::add_unit(const Eigen::Ref<const Eigen::VectorXd>& w) {
+  const int n = n_units();
+  if (n == weights_.cols()) {
+    const Eigen::Index cap = std::max<Eigen::Index>(16, 2 * weights_.cols());
+    weights_.conservativeResize(Eigen::NoChange, cap);
+    hab_.conservativeResize(cap);
+  }
+  weights_.col(n) = w;
+  hab_[n] = 1.0;
+  habituated_.push_back(0);
+  ids_.push_back(next_id_);
+  adj_.emplace_back();
+  index_of_id_.push_back(n);
+  ++next_id_;
+  return n;
+}
+
+void Gtsom::remove_unit(int index) {
+  while (!adj_[index].empty()) disconnect(index, adj_[index].back().to);
+  index_of_id_[ids_[index]] = -1;
+  const int last = n_units() - 1;
+  if (index != last) {
+    // Swap-remove: the last unit moves into the freed slot; fix the references to it.
+    weights_.col(index) = weights_.col(last);
+    hab_[index] = hab_[last];
+    habituated_[index] = habituated_[last];
+    ids_[index] = ids_[last];
+    adj_[index] = std::move(adj_[last]);
+    index_of_id_[ids_[index]] = index;
+    for (const Edge& e : adj_[index]) {
+      for (Edge& back : adj_[e.to]) {
+        if (back.to == last) back.to = index;
+      }
+    }
+  }
+  habituated_.pop_back();
+  ids_.pop_back();
+  adj_.pop_back();
+}
+
+void Gtsom::connect(int a, int b) {
+  adj_[a].push_back({b, 0});
+  adj_[b].push_back({a, 0});
+}
+
+void Gtsom::disconnect(int a, int b) {
+  auto drop = [](std::vector<Edge>& list, int to) {
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (list[k].to == to) {
+        list[k] = list.back();
+        list.pop_back();
+        return;
+      }
+    }
+  };
+  drop(adj_[a], b);
+  drop(adj_[b], a);
+}
+
+Gtsom::Edge* Gtsom::find_edge(int a, int b) {
+  for (Edge& e : adj_[a]) {
+    if (e.to == b) return &e;
+  }
+  return nullptr;
+}
+
+int Gtsom::n_edges() const {
+  std::size_t total = 0;
+  for (const auto& list : adj_) total += list.size();
+  return static_cast<int>(total / 2);
+}
+
+Eigen::MatrixXd Gtsom::weights() const { return weights_.leftCols(n_units()).transpose(); }
+
+Eigen::VectorXd Gtsom::habituation() const { return hab_.head(n_units()); }
+
+Gtsom::EdgeList Gtsom::edges() const {
+  std::vector<std::pair<std::pair<UnitId, UnitId>, int>> all;
+  for (int i = 0; i < n_units(); ++i) {
+    for (const Edge& e : adj_[i]) {
+      if (ids_[i] < ids_[e.to]) all.push_back({{ids_[i], ids_[e.to]}, e.age});
+    }
+  }
+  std::sort(all.begin(), all.end());
+  EdgeList out;
+  out.endpoints.reserve(all.size());
+  out.ages.reserve(all.size());
+  for (const auto& [ends, age] : all) {
+    out.endpoints.push_back(ends);
+    out.ages.push_back(age);
+  }
+  return out;
+}
+
+bool Gtsom::has_unit(UnitId id) const {
+  return id >= 0 && id < static_cast<UnitId>(index_of_id_.size()) && index_of_id_[id] >= 0;
+}
+
+int Gtsom::index_of(UnitId id) const {
+  if (!has_unit(id)) throw std::out_of_range("Gtsom: no unit with id " + std::to_string(id));
+  return index_of_id_[id];
+}
+
+Eigen::VectorXd Gtsom::weight(UnitId id) const { return weights_.col(index_of(id)); }
+
+std::vector<UnitId> Gtsom::neighbours(UnitId id) const {
+  std::vector<UnitId> out;
+  for (const Edge& e : adj_[index_of(id)]) out.push_back(ids_[e.to]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::vector<UnitId>> Gtsom::groups() const {
+  const int n = n_units();
+  std::vector<char> seen(n, 0);
+  std::vector<std::vector<UnitId>> out;
+  std::vector<int> stack;
+  for (int start = 0; start < n; ++start) {
+    if (seen[start]) continue;
+    std::vector<UnitId> group;
+    stack.push_back(start);
+    seen[start] = 1;
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      group.push_back(ids_[i]);
+      for (const Edge& e : adj_[i]) {
+        if (!seen[e.to]) {
+          seen[e.to] = 1;
+          stack.push_back(e.to);
+        }
+      }
+    }
+    std::sort(group.begin(), group.end());
+    out.push_back(std::move(group));
+  }
+  std::sort(out.begin(), out.end(),
+            [](const auto& a, const auto& b) { return a.front() < b.front(); });
+  return out;
+}
+
+std::vector<int> Gtsom::group_labels() const {
+  const auto gs = groups();
+  std::vector<int> labels(n_units(), -1);
+  for (std::size_t g = 0; g < gs.size(); ++g) {
+    for (UnitId id : gs[g]) labels[index_of_id_[id]] = static_cast<int>(g);
+  }
+  return labels;
+}
+
+namespace {
+constexpr const char* kTag = "GTSOM";
+constexpr std::uint32_t kVersion = 1;
+
+void write_vec(std::ostream& os, const Eigen::VectorXd& v) {
+  io::write_vector(os, std::vector<double>(v.data(), v.data() + v.size()));
+}
+
+Eigen::VectorXd read_vec(std::istream& is, const char* what, Eigen::Index expected) {
+  const auto v = io::read_vector<double>(is, what);
+  if (static_cast<Eigen::Index>(v.size()) != expected) {
+    throw std::runtime_error(std::string("GTSOM checkpoint corrupt: size of ") + what);
+  }
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), expected);
+}
+// Field by field: no padding bytes in the file, so equal networks give equal files.
+void write_params(std::ostream& os, const GtsomParams& p) {
+  for (double v : {p.alpha, p.beta, p.tau, p.kappa, p.gamma, p.activity_threshold,
+                   p.habituation_threshold, p.neighbour_rate_divisor, p.max_winner_rate,
+                   p.removal_habituation}) {
+    io::write_pod(os, v);
+  }
+  io::write_pod<std::int32_t>(os, p.max_edge_age);
+  io::write_pod<std::int32_t>(os, p.max_units);
+  io::write_pod<std::uint8_t>(os, static_cast<std::uint8_t>(p.stimulus));
+  io::write_pod<std::uint8_t>(os, p.guard_removal);
+  io::write_pod<std::uint8_t>(os, p.temporal_memory);
+}
+
+GtsomParams read_params(std::istream& is) {
+  GtsomParams p;
+  for (double* v : {&p.alpha, &p.beta, &p.tau, &p.kappa, &p.gamma, &p.activity_threshold,
+                    &p.habituation_threshold, &p.neighbour_rate_divisor, &p.max_winner_rate,
+                    &p.removal_habituation}) {
+    *v = io::read_pod<double>(is, "params");
+  }
+  p.max_edge_age = io::read_pod<std::int32_t>(is, "params");
+  p.max_units = io::read_pod<std::int32_t>(is, "params");
+  p.stimulus = static_cast<StimulusMode>(io::read_pod<std::uint8_t>(is, "params"));
+  p.guard_removal = io::read_pod<std::uint8_t>(is, "params") != 0;
+  p.temporal_memory = io::read_pod<std::uint8_t>(is, "params") != 0;
+  return p;
+}
+}  // namespace
+
+void Gtsom::save(std::ostream& os) const {
+  io::write_header(os, kTag, kVersion);
+  io::write_pod(os, input_dim_);
+  write_params(os, params_);
+  write_vec(os, xbar_);
+  write_vec(os, y_);
+  write_vec(os, z_);
+  const int n = n_units();
+  io::write_pod(os, n);
+  for (int i = 0; i < n; ++i) {
+    write_vec(os, weights_.col(i));
+    io::write_pod(os, hab_[i]);
+    io::write_pod(os, habituated_[i]);
+    io::write_pod(os, ids_[i]);
+    io::write_vector(os, adj_[i]);
+  }
+  io::write_pod(os, next_id_);
+  io::write_pod(os, p_);
+  io::write_pod(os, steps_);
+  if (!os) throw std::runtime_error("Gtsom.save: write failed");
+}
+
+Gtsom Gtsom::load(std::istream& is) {
+  io::read_header(is, kTag, kVersion);
+  const int input_dim = io::read_pod<int>(is, "input_dim");
+  const GtsomParams params = read_params(is);
+  Gtsom g(input_dim, params);  // validates both
+  g.xbar_ = read_vec(is, "memory integrator", input_dim);
+  g.y_ = read_vec(is, "memory output", input_dim);
+  g.z_ = read_vec(is, "input", g.weight_dim_);
+  const int n = io::read_pod<int>(is, "n_units");
+  if (n < 0 || n > (1 << 24)) throw std::runtime_error("GTSOM checkpoint corrupt: n_units");
+  std::vector<std::vector<Edge>> adj;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::VectorXd w = read_vec(is, "weights", g.weight_dim_);
+    g.add_unit(w);
+    g.hab_[i] = io::read_pod<double>(is, "habituation");
+    g.habituated_[i] = io::read_pod<std::uint8_t>(is, "habituated");
+    g.ids_[i] = io::read_pod<UnitId>(is, "id");
+    adj.push_back(io::read_vector<Edge>(is, "edges", static_cast<std::uint64_t>(n)));
+  }
+  g.next_id_ = io::read_pod<UnitId>(is, "next_id");
+  g.p_ = io::read_pod<double>(is, "p");
+  g.steps_ = io::read_pod<std::int64_t>(is, "steps");
+  if (g.next_id_ < 0 || g.next_id_ > (std::int64_t{1} << 40)) {
+    throw std::runtime_error("GTSOM checkpoint corrupt: next_id");
+  }
+  g.index_of_id_.assign(static_cast<std::size_t>(g.next_id_), -1);
+  for (int i = 0; i < n; ++i) {
+    const UnitId id = g.ids_[i];
+    if (id < 0 || id >= g.next_id_ || g.index_of_id_[id] != -1) {
+      throw std::runtime_error("GTSOM checkpoint corrupt: unit ids");
+    }
+    g.index_of_id_[id] = i;
+    for (const Edge& e : adj[i]) {
+      if (e.to < 0 || e.to >= n || e.to == i) {
+        throw std::runtime_error("GTSOM checkpoint corrupt: edges");
+      }
+    }
+  }
+  g.adj_ = std::move(adj);
+  return g;
+}
+
+}  // namespace gtsom_nav
