@@ -43,6 +43,14 @@ void bind_gtsom(py::module_& m) {
       .value("WINNER_AND_NEIGHBOURS", StimulusMode::WinnerAndNeighbours,
              "as in GWR: the winner and its graph neighbours only; the rest get S = 0");
 
+  py::enum_<RemovalGuard>(m, "RemovalGuard",
+                          "What keeps a fresh unit (h = 1) from being removed as unused at once.")
+      .value("NONE", RemovalGuard::None, "no guard")
+      .value("ONCE_HABITUATED", RemovalGuard::OnceHabituated,
+             "only units whose habituation once fell below habituation_threshold")
+      .value("MIN_AGE", RemovalGuard::MinAge,
+             "only units that have lived at least removal_min_age steps");
+
   py::class_<GtsomParams> params(m, "GtsomParams",
                                  "Parameters of the GTSOM network; defaults are the paper's "
                                  "values (DESIGN.md §3). Keyword-constructible and validated.");
@@ -66,8 +74,10 @@ void bind_gtsom(py::module_& m) {
                      "which units are stimulated in the habituation update")
       .def_readwrite("removal_habituation", &GtsomParams::removal_habituation,
                      "a unit whose habituation exceeds this is unused and removed; in (0, 1]")
-      .def_readwrite("guard_removal", &GtsomParams::guard_removal,
-                     "remove by habituation only units whose h once fell below h_T")
+      .def_readwrite("removal_guard", &GtsomParams::removal_guard,
+                     "what keeps a fresh unit from being removed as unused at once")
+      .def_readwrite("removal_min_age", &GtsomParams::removal_min_age,
+                     "with RemovalGuard.MIN_AGE: steps a unit lives before it may be removed")
       .def_readwrite("temporal_memory", &GtsomParams::temporal_memory,
                      "z = [x, y] (True) or z = x (False: a plain growing network)")
       .def_readwrite("max_units", &GtsomParams::max_units,

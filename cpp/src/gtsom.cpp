@@ -48,6 +48,11 @@ void GtsomParams::validate() const {
           "stimulus", "is not a StimulusMode");
   require(in_unit_interval_open_left(removal_habituation), "removal_habituation",
           "must be in (0, 1], got " + std::to_string(removal_habituation));
+  require(removal_guard == RemovalGuard::None || removal_guard == RemovalGuard::OnceHabituated ||
+              removal_guard == RemovalGuard::MinAge,
+          "removal_guard", "is not a RemovalGuard");
+  require(removal_min_age >= 1, "removal_min_age",
+          "must be >= 1, got " + std::to_string(removal_min_age));
   require(max_units == 0 || max_units >= 2, "max_units",
           "must be 0 (no cap) or >= 2, got " + std::to_string(max_units));
 }
@@ -212,8 +217,13 @@ GtsomStep Gtsom::step_impl(const double* x) {
   const double h_T = params_.habituation_threshold;
   for (int i = 0; i < n; ++i) {
     if (hab_[i] < h_T) habituated_[i] = 1;
-    const bool unused = hab_[i] > params_.removal_habituation &&
-                        (habituated_[i] || !params_.guard_removal);
+    bool guarded = false;
+    switch (params_.removal_guard) {
+      case RemovalGuard::None: break;
+      case RemovalGuard::OnceHabituated: guarded = !habituated_[i]; break;
+      case RemovalGuard::MinAge: guarded = steps_ - born_[i] < params_.removal_min_age; break;
+    }
+    const bool unused = hab_[i] > params_.removal_habituation && !guarded;
     if (unused && i != v) doomed.push_back(ids_[i]);
   }
   for (int i : maybe_isolated) {
@@ -245,6 +255,7 @@ int Gtsom::add_unit(const Eigen::Ref<const Eigen::VectorXd>& w) {
   weights_.col(n) = w;
   hab_[n] = 1.0;
   habituated_.push_back(0);
+  born_.push_back(steps_);
   ids_.push_back(next_id_);
   adj_.emplace_back();
   index_of_id_.push_back(n);
@@ -261,6 +272,7 @@ void Gtsom::remove_unit(int index) {
     weights_.col(index) = weights_.col(last);
     hab_[index] = hab_[last];
     habituated_[index] = habituated_[last];
+    born_[index] = born_[last];
     ids_[index] = ids_[last];
     adj_[index] = std::move(adj_[last]);
     index_of_id_[ids_[index]] = index;
@@ -271,6 +283,7 @@ void Gtsom::remove_unit(int index) {
     }
   }
   habituated_.pop_back();
+  born_.pop_back();
   ids_.pop_back();
   adj_.pop_back();
 }
@@ -409,8 +422,9 @@ void write_params(std::ostream& os, const GtsomParams& p) {
   }
   io::write_pod<std::int32_t>(os, p.max_edge_age);
   io::write_pod<std::int32_t>(os, p.max_units);
+  io::write_pod<std::int32_t>(os, p.removal_min_age);
   io::write_pod<std::uint8_t>(os, static_cast<std::uint8_t>(p.stimulus));
-  io::write_pod<std::uint8_t>(os, p.guard_removal);
+  io::write_pod<std::uint8_t>(os, static_cast<std::uint8_t>(p.removal_guard));
   io::write_pod<std::uint8_t>(os, p.temporal_memory);
 }
 
@@ -423,8 +437,9 @@ GtsomParams read_params(std::istream& is) {
   }
   p.max_edge_age = io::read_pod<std::int32_t>(is, "params");
   p.max_units = io::read_pod<std::int32_t>(is, "params");
+  p.removal_min_age = io::read_pod<std::int32_t>(is, "params");
   p.stimulus = static_cast<StimulusMode>(io::read_pod<std::uint8_t>(is, "params"));
-  p.guard_removal = io::read_pod<std::uint8_t>(is, "params") != 0;
+  p.removal_guard = static_cast<RemovalGuard>(io::read_pod<std::uint8_t>(is, "params"));
   p.temporal_memory = io::read_pod<std::uint8_t>(is, "params") != 0;
   return p;
 }
@@ -443,6 +458,7 @@ void Gtsom::save(std::ostream& os) const {
     write_vec(os, weights_.col(i));
     io::write_pod(os, hab_[i]);
     io::write_pod(os, habituated_[i]);
+    io::write_pod(os, born_[i]);
     io::write_pod(os, ids_[i]);
     io::write_vector(os, adj_[i]);
   }
@@ -468,6 +484,7 @@ Gtsom Gtsom::load(std::istream& is) {
     g.add_unit(w);
     g.hab_[i] = io::read_pod<double>(is, "habituation");
     g.habituated_[i] = io::read_pod<std::uint8_t>(is, "habituated");
+    g.born_[i] = io::read_pod<std::int64_t>(is, "birth step");
     g.ids_[i] = io::read_pod<UnitId>(is, "id");
     adj.push_back(io::read_vector<Edge>(is, "edges", static_cast<std::uint64_t>(n)));
   }

@@ -29,6 +29,17 @@ enum class StimulusMode : std::uint8_t {
   WinnerAndNeighbours = 1,
 };
 
+/// What keeps a fresh unit (h = 1 at insertion) from being removed as "unused" at once.
+enum class RemovalGuard : std::uint8_t {
+  /// No guard: any unit above removal_habituation goes (removes most new units at once).
+  None = 0,
+  /// Only a unit whose habituation has once fallen below habituation_threshold (DESIGN.md §2).
+  /// A unit that is never used enough to habituate is never removed by this rule.
+  OnceHabituated = 1,
+  /// Only a unit that has been in the network for at least removal_min_age steps.
+  MinAge = 2,
+};
+
 /// Parameters of the network. Defaults are the paper's values (DESIGN.md §3).
 struct GtsomParams {
   /// Integrator constant alpha of the temporal memory (eq. 1), in [0, 1).
@@ -59,9 +70,11 @@ struct GtsomParams {
   /// A unit is "unused", and removed, when its habituation exceeds this value ("very close to
   /// 1"). In (0, 1].
   double removal_habituation = 0.99;
-  /// Guard against removing a fresh unit (h = 1 at insertion): removal by habituation applies
-  /// only to a unit whose habituation has once fallen below habituation_threshold.
-  bool guard_removal = true;
+  /// Guard against removing a fresh unit (h = 1 at insertion) by habituation.
+  RemovalGuard removal_guard = RemovalGuard::OnceHabituated;
+  /// With RemovalGuard::MinAge: steps a unit must have lived before it can be removed as
+  /// unused. >= 1.
+  int removal_min_age = 1000;
   /// Feed z = [x, y] (true) or z = x alone (false: a plain growing network, no temporal memory).
   bool temporal_memory = true;
   /// Hard cap on the number of units (0: no cap). Insertion stops at the cap.
@@ -172,6 +185,7 @@ class Gtsom {
   Eigen::MatrixXd weights_;
   Eigen::VectorXd hab_;
   std::vector<std::uint8_t> habituated_;  // h has once fallen below h_T (removal guard)
+  std::vector<std::int64_t> born_;        // step at which each unit was inserted
   std::vector<UnitId> ids_;
   std::vector<std::vector<Edge>> adj_;
   std::vector<int> index_of_id_;  // id -> storage index, -1 once removed

@@ -1,0 +1,487 @@
+// Tests of the GTSOM network: each equation against values computed by hand, then the
+// properties the network must have (growth to the data, removal, memory, determinism).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+
+#include "gtsom_nav/gtsom.hpp"
+
+using gtsom_nav::Gtsom;
+using gtsom_nav::GtsomParams;
+using gtsom_nav::GtsomStep;
+using gtsom_nav::StimulusMode;
+using gtsom_nav::UnitId;
+
+namespace {
+
+Eigen::VectorXd vec(std::initializer_list<double> v) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+  Eigen::Index i = 0;
+  for (double x : v) out[i++] = x;
+  return out;
+}
+
+GtsomParams no_memory() {
+  GtsomParams p;
+  p.temporal_memory = false;
+  return p;
+}
+
+}  // namespace
+
+// Eq. 1: x̄(t) = 0.3 x + 0.7 x̄(t-1); y(t) = 0.7 (x̄(t) - x̄(t-1)) + 0.3 y(t-1), from zero.
+TEST(GtsomMemory, StepResponseMatchesHandValues) {
+  Gtsom g(1);
+  const double xbar[] = {0.3, 0.51, 0.657};
+  const double y[] = {0.21, 0.21, 0.1659};  // 0.7*0.3; 0.7*0.21 + 0.3*0.21; 0.7*0.147 + 0.063
+  for (int t = 0; t < 3; ++t) {
+    g.step(vec({1.0}));
+    EXPECT_NEAR(g.memory_integrator()[0], xbar[t], 1e-12) << "t=" << t + 1;
+    EXPECT_NEAR(g.memory_output()[0], y[t], 1e-12) << "t=" << t + 1;
+    EXPECT_DOUBLE_EQ(g.last_input()[0], 1.0);  // z = [x, y]
+    EXPECT_DOUBLE_EQ(g.last_input()[1], g.memory_output()[0]);
+  }
+  // The integrator converges to the input and the differentiator decays to zero.
+  for (int t = 0; t < 200; ++t) g.step(vec({1.0}));
+  EXPECT_NEAR(g.memory_integrator()[0], 1.0, 1e-12);
+  EXPECT_NEAR(g.memory_output()[0], 0.0, 1e-12);
+  g.reset_memory();
+  EXPECT_EQ(g.memory_integrator()[0], 0.0);
+  EXPECT_EQ(g.memory_output()[0], 0.0);
+  EXPECT_EQ(g.n_units(), 2);  // units survive a memory reset
+}
+
+TEST(GtsomMemory, WithoutTemporalMemoryZIsTheInput) {
+  Gtsom g(3, no_memory());
+  EXPECT_EQ(g.weight_dim(), 3);
+  g.step(vec({0.1, 0.2, 0.3}));
+  EXPECT_TRUE(g.last_input().isApprox(vec({0.1, 0.2, 0.3})));
+  EXPECT_EQ(Gtsom(3).weight_dim(), 6);
+}
+
+// The first two inputs seed two linked units; step 3 adapts with e_v = d/p (eq. 5) and
+// habituates every unit with S = exp(-d) (eqs. 2, 3); step 4 uses the running max p.
+TEST(GtsomEquations, AdaptationAndHabituationByHand) {
+  Gtsom g(1, no_memory());
+  GtsomStep s1 = g.step(vec({0.0}));
+  EXPECT_EQ(s1.winner, 0);
+  EXPECT_EQ(s1.inserted, 0);
+  GtsomStep s2 = g.step(vec({1.0}));
+  EXPECT_EQ(s2.inserted, 1);
+  ASSERT_EQ(g.n_units(), 2);
+  ASSERT_EQ(g.n_edges(), 1);
+
+  GtsomStep s3 = g.step(vec({0.2}));
+  EXPECT_EQ(s3.winner, 0);
+  EXPECT_EQ(s3.second, 1);
+  EXPECT_NEAR(s3.distance, 0.2, 1e-15);
+  EXPECT_EQ(s3.inserted, -1);  // activity 0.82 < 0.9, but h_v = 1 is not < 0.7
+  EXPECT_NEAR(g.max_distance_seen(), 0.2, 1e-15);
+  // e_v = 0.2/0.2 = 1, h_v = 1: the winner lands on the input; e_n = 0.1.
+  EXPECT_NEAR(g.weight(0)[0], 0.2, 1e-15);
+  EXPECT_NEAR(g.weight(1)[0], 1.0 + 0.1 * (0.2 - 1.0), 1e-15);
+  const Eigen::VectorXd h = g.habituation();
+  EXPECT_NEAR(h[0], 1.0 - 0.002 * std::exp(-0.2), 1e-15);
+  EXPECT_NEAR(h[1], 1.0 - 0.002 * std::exp(-0.8), 1e-15);
+
+  // p stays 0.2, d = 0.1, so e_v = 0.5, scaled by h_v.
+  const double h0 = h[0];
+  g.step(vec({0.3}));
+  EXPECT_NEAR(g.weight(0)[0], 0.2 + 0.5 * h0 * 0.1, 1e-15);
+}
+
+TEST(GtsomEquations, WinnerRateCapLimitsTheJump) {
+  GtsomParams p = no_memory();
+  p.max_winner_rate = 0.1;
+  Gtsom g(1, p);
+  g.step(vec({0.0}));
+  g.step(vec({1.0}));
+  g.step(vec({0.2}));  // uncapped e_v would be 1
+  EXPECT_NEAR(g.weight(0)[0], 0.1 * 0.2, 1e-15);
+  EXPECT_NEAR(g.weight(1)[0], 1.0 + 0.01 * (0.2 - 1.0), 1e-15);
+}
+
+// Habituation fixed point of eq. 2 under a constant stimulus S: h* = kappa / (kappa + gamma S).
+TEST(GtsomEquations, HabituationFixedPoint) {
+  for (double gamma : {1.0, 3.0}) {
+    GtsomParams p = no_memory();
+    p.tau = 0.05;
+    p.gamma = gamma;
+    p.kappa = 1.0;
+    Gtsom g(1, p);
+    g.step(vec({0.0}));
+    g.step(vec({2.0}));
+    for (int t = 0; t < 3000; ++t) g.step(vec({0.0}));
+    ASSERT_EQ(g.n_units(), 2);
+    const Eigen::VectorXd h = g.habituation();
+    for (int i = 0; i < 2; ++i) {
+      const double d = std::abs(g.weights()(i, 0) - 0.0);
+      const double s = std::exp(-d);
+      EXPECT_NEAR(h[i], 1.0 / (1.0 + gamma * s), 1e-9) << "unit " << i << " gamma " << gamma;
+    }
+    EXPECT_NEAR(h[g.index_of(0)], 1.0 / (1.0 + gamma), 1e-9);  // the winner sits on the input
+  }
+}
+
+TEST(GtsomEquations, WinnerAndNeighboursStimulusLeavesOthersRecovering) {
+  GtsomParams p = no_memory();
+  p.stimulus = StimulusMode::WinnerAndNeighbours;
+  Gtsom g(1, p);
+  g.step(vec({0.0}));
+  g.step(vec({1.0}));
+  g.step(vec({0.2}));
+  // Both units are linked, so both are stimulated, exactly as with AllUnits here.
+  EXPECT_NEAR(g.habituation()[1], 1.0 - 0.002 * std::exp(-0.8), 1e-15);
+}
+
+// Eq. 6: a unit is inserted only when the activity is below a_T and the winner's habituation
+// is below h_T; the new unit sits halfway between the winner and the input, linked to v and s,
+// and the edge v-s goes.
+TEST(GtsomEquations, InsertionNeedsBothThresholds) {
+  GtsomParams p = no_memory();
+  p.habituation_threshold = 1.0;  // any stimulated unit qualifies
+  p.removal_habituation = 1.0;    // (and would count as habituated: no removal here)
+  Gtsom g(1, p);
+  g.step(vec({0.0}));
+  g.step(vec({1.0}));
+  EXPECT_EQ(g.step(vec({0.2})).inserted, -1);  // h_v = 1 (fresh): not below h_T
+  EXPECT_EQ(g.step(vec({0.21})).inserted, -1);  // activity exp(-0.01) > 0.9
+  const double w0 = g.weight(0)[0];
+  const GtsomStep s = g.step(vec({0.5}));  // d_0 = 0.29 < d_1 = 0.42; activity 0.75 < 0.9, h_v < 1
+  ASSERT_EQ(s.inserted, 2);
+  EXPECT_EQ(s.winner, 0);
+  EXPECT_NEAR(g.weight(2)[0], 0.5 * (w0 + 0.5), 1e-15);
+  EXPECT_DOUBLE_EQ(g.weight(0)[0], w0);  // a step inserts or adapts, not both
+  EXPECT_EQ(g.habituation()[g.index_of(2)], 1.0);
+  const auto edges = g.edges();
+  ASSERT_EQ(edges.endpoints.size(), 2u);
+  EXPECT_EQ(edges.endpoints[0], std::make_pair(UnitId{0}, UnitId{2}));
+  EXPECT_EQ(edges.endpoints[1], std::make_pair(UnitId{1}, UnitId{2}));
+
+  // With the paper's h_T = 0.7 the same inputs insert nothing: h_v is still ~0.998.
+  Gtsom paper(1, no_memory());
+  paper.step(vec({0.0}));
+  paper.step(vec({1.0}));
+  for (double x : {0.2, 0.21, 0.6}) EXPECT_EQ(paper.step(vec({x})).inserted, -1) << x;
+  EXPECT_EQ(paper.n_units(), 2);
+}
+
+// Units u0 = 0, u1 = 10 and u2 = 2.5 inserted between them. Presenting x = 4 makes u2 the
+// winner and u0 the second, so the edge u2-u1 ages by one per step; it goes once its age
+// passes I_max, and u1, left without edges, goes with it.
+TEST(GtsomEquations, EdgeRemovedOncePastMaxAgeAndIsolatedUnitRemoved) {
+  GtsomParams p = no_memory();
+  p.habituation_threshold = 1.0;
+  p.activity_threshold = 0.1;   // insert only for d > 2.3
+  p.max_winner_rate = 1e-12;    // keep the units where they are
+  p.removal_habituation = 1.0;  // no removal by habituation in this test
+  p.max_edge_age = 3;
+  Gtsom g(1, p);
+  g.step(vec({0.0}));
+  g.step(vec({10.0}));
+  g.step(vec({0.0}));  // habituate u0
+  ASSERT_EQ(g.step(vec({5.0})).inserted, 2);  // tie 5 = 5: the lower index wins
+  EXPECT_NEAR(g.weight(2)[0], 2.5, 1e-9);
+  for (int k = 1; k <= 3; ++k) {
+    const GtsomStep s = g.step(vec({4.0}));
+    EXPECT_EQ(s.winner, 2);
+    EXPECT_EQ(s.second, 0);
+    EXPECT_TRUE(s.removed.empty());
+    const auto edges = g.edges();
+    ASSERT_EQ(edges.endpoints.size(), 2u);
+    EXPECT_EQ(edges.endpoints[1], std::make_pair(UnitId{1}, UnitId{2}));
+    EXPECT_EQ(edges.ages[1], k);
+    EXPECT_EQ(edges.ages[0], 0);  // u0-u2 is reset every step
+  }
+  const GtsomStep s = g.step(vec({4.0}));  // age 4 > I_max = 3
+  ASSERT_EQ(s.removed.size(), 1u);
+  EXPECT_EQ(s.removed[0], 1);
+  EXPECT_FALSE(g.has_unit(1));
+  EXPECT_EQ(g.n_units(), 2);
+  EXPECT_THROW(g.index_of(1), std::out_of_range);
+  // Ids are stable: the survivors keep theirs and their weights.
+  EXPECT_NEAR(g.weight(0)[0], 0.0, 1e-9);
+  EXPECT_NEAR(g.weight(2)[0], 2.5, 1e-9);
+}
+
+// A fresh unit (h = 1) is never removed by habituation until it has once been habituated.
+TEST(GtsomRemoval, GuardKeepsFreshUnits) {
+  GtsomParams guarded = no_memory();
+  guarded.habituation_threshold = 1.0;
+  guarded.activity_threshold = 0.1;
+  GtsomParams unguarded = guarded;
+  unguarded.removal_guard = gtsom_nav::RemovalGuard::None;
+  unguarded.habituation_threshold = 0.5;  // fresh units stay above h_T...
+  guarded.habituation_threshold = 0.5;    // ...in both networks
+  for (bool guard : {true, false}) {
+    Gtsom g(1, guard ? guarded : unguarded);
+    g.step(vec({0.0}));
+    g.step(vec({10.0}));
+    const GtsomStep s = g.step(vec({0.0}));  // u1 far away: h1 = 1 - 0.002 e^-10 > 0.99
+    if (guard) {
+      EXPECT_TRUE(s.removed.empty());
+      EXPECT_EQ(g.n_units(), 2);
+    } else {
+      ASSERT_EQ(s.removed.size(), 1u);  // the obvious rule removes it at once
+      EXPECT_EQ(s.removed[0], 1);
+    }
+  }
+}
+
+namespace {
+
+// Samples around k = 3 prototypes far apart (pairwise distance >= 6), noise sigma = 0.1, in
+// blocks of 100 steps at one prototype (as a robot stays a while in one place).
+struct PrototypeStream {
+  explicit PrototypeStream(unsigned seed) : rng(seed) {}
+  Eigen::VectorXd sample(int k) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(4);
+    if (k > 0) x[k - 1] = 6.0;
+    for (int i = 0; i < 4; ++i) x[i] += noise(rng);
+    return x;
+  }
+  int nearest_prototype(const Eigen::VectorXd& w) const {
+    int nearest = 0;
+    double best = w.norm();
+    for (int k = 1; k <= 2; ++k) {
+      Eigen::VectorXd c = Eigen::VectorXd::Zero(4);
+      c[k - 1] = 6.0;
+      if ((w - c).norm() < best) best = (w - c).norm(), nearest = k;
+    }
+    return nearest;
+  }
+  std::mt19937 rng;
+  std::normal_distribution<double> noise{0.0, 0.1};
+};
+
+// The seed of the growth test; GTSOM_GROWTH_SEED overrides it (to check other seeds by hand).
+unsigned growth_seed() {
+  const char* env = std::getenv("GTSOM_GROWTH_SEED");
+  return env ? static_cast<unsigned>(std::atoi(env)) : 1u;
+}
+
+}  // namespace
+
+// With the GWR reading of the stimulus and the min-age removal guard, the network grows to
+// the data, one group per prototype, holds its size, and forgets a prototype it stops seeing.
+// (Under the literal reading, every unit stimulated, it keeps inserting units at this noise
+// level: see the docs.)
+TEST(GtsomGrowth, GrowsToThePrototypesThenHoldsAndForgetsAnUnvisitedOne) {
+  GtsomParams p = no_memory();
+  p.stimulus = StimulusMode::WinnerAndNeighbours;
+  p.removal_guard = gtsom_nav::RemovalGuard::MinAge;
+  Gtsom g(4, p);
+  PrototypeStream stream(growth_seed());
+  std::uniform_int_distribution<int> pick3(0, 2), pick2(0, 1);
+  int k = 0;
+  std::vector<int> sizes;
+  for (int t = 0; t < 40000; ++t) {
+    if (t % 100 == 0) k = pick3(stream.rng);
+    g.step(stream.sample(k));
+    if (t % 1000 == 999) sizes.push_back(g.n_units());
+  }
+  const int at_20k = sizes[19];
+  EXPECT_GT(at_20k, 10);
+  // Holds its size: no steady growth over the second 20,000 steps.
+  for (int i = 20; i < 40; ++i) EXPECT_LE(sizes[i], at_20k * 3 / 2) << "at step " << (i + 1) * 1000;
+  // One group per prototype: every group lies around a single prototype, every prototype has one.
+  const auto groups = g.groups();
+  std::vector<int> groups_at(3, 0);
+  for (const auto& group : groups) {
+    const int proto = stream.nearest_prototype(g.weight(group.front()));
+    ++groups_at[proto];
+    for (UnitId id : group) {
+      EXPECT_EQ(stream.nearest_prototype(g.weight(id)), proto) << "a group spans two prototypes";
+    }
+  }
+  EXPECT_EQ(groups_at, (std::vector<int>{1, 1, 1}));
+
+  // Stop visiting prototype 2: its units' habituation recovers past 0.99 and they go.
+  std::vector<UnitId> removed;
+  for (int t = 0; t < 20000; ++t) {
+    if (t % 100 == 0) k = pick2(stream.rng);
+    const GtsomStep s = g.step(stream.sample(k));
+    removed.insert(removed.end(), s.removed.begin(), s.removed.end());
+  }
+  EXPECT_FALSE(removed.empty());
+  for (UnitId id : g.ids()) {
+    EXPECT_NE(stream.nearest_prototype(g.weight(id)), 2) << "a unit of prototype 2 survived";
+  }
+  EXPECT_EQ(g.groups().size(), 2u);
+}
+
+// Under the literal reading every unit is stimulated; far units (distance 6) still settle
+// at h* = 1 / (1 + e^-6) > 0.99, so an unvisited prototype is forgotten there too, with the
+// min-age guard. (With the once-habituated guard, units of a dense blob that never fell below
+// h_T = 0.7 are never removed.)
+TEST(GtsomRemoval, LiteralReadingForgetsAFarPrototype) {
+  GtsomParams p = no_memory();
+  p.removal_guard = gtsom_nav::RemovalGuard::MinAge;
+  Gtsom g(4, p);
+  PrototypeStream stream(3);
+  std::uniform_int_distribution<int> pick3(0, 2), pick2(0, 1);
+  int k = 0;
+  for (int t = 0; t < 20000; ++t) {
+    if (t % 100 == 0) k = pick3(stream.rng);
+    g.step(stream.sample(k));
+  }
+  int near2 = 0;
+  for (UnitId id : g.ids()) near2 += stream.nearest_prototype(g.weight(id)) == 2;
+  ASSERT_GT(near2, 0);
+  for (int t = 0; t < 20000; ++t) {
+    if (t % 100 == 0) k = pick2(stream.rng);
+    g.step(stream.sample(k));
+  }
+  for (UnitId id : g.ids()) EXPECT_NE(stream.nearest_prototype(g.weight(id)), 2);
+}
+
+// The same input now, reached rising (0 -> 1) or falling (2 -> 1), gives z = (1, +0.21) or
+// (1, -0.21): a network trained on both histories tells them apart; without memory it cannot.
+TEST(GtsomMemory, HistoryDecidesTheWinner) {
+  for (bool memory : {true, false}) {
+    GtsomParams p;
+    p.temporal_memory = memory;
+    Gtsom g(1, p);
+    for (int rep = 0; rep < 300; ++rep) {
+      for (double level : {0.0, 1.0, 2.0, 1.0}) {
+        for (int k = 0; k < 20; ++k) g.step(vec({level}));
+      }
+    }
+    auto winner_after = [&](double from) {
+      g.reset_memory();
+      for (int k = 0; k < 40; ++k) g.step(vec({from}));
+      return g.step(vec({1.0})).winner;
+    };
+    const UnitId rising = winner_after(0.0);
+    const UnitId falling = winner_after(2.0);
+    if (memory) {
+      EXPECT_NE(rising, falling);
+    } else {
+      EXPECT_EQ(rising, falling);
+    }
+  }
+}
+
+namespace {
+void expect_identical(const Gtsom& a, const Gtsom& b) {
+  EXPECT_EQ(a.ids(), b.ids());
+  EXPECT_TRUE(a.weights() == b.weights());
+  EXPECT_TRUE(a.habituation() == b.habituation());
+  EXPECT_EQ(a.edges().endpoints, b.edges().endpoints);
+  EXPECT_EQ(a.edges().ages, b.edges().ages);
+  EXPECT_TRUE(a.last_input() == b.last_input());
+  EXPECT_EQ(a.max_distance_seen(), b.max_distance_seen());
+}
+
+Eigen::MatrixXd random_walk(int steps, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> step(0.0, 0.05);
+  Eigen::MatrixXd x(16, steps);
+  Eigen::VectorXd cur = Eigen::VectorXd::Constant(16, 0.5);
+  for (int t = 0; t < steps; ++t) {
+    for (int i = 0; i < 16; ++i) cur[i] = std::clamp(cur[i] + step(rng), 0.0, 1.0);
+    x.col(t) = cur;
+  }
+  return x;
+}
+}  // namespace
+
+TEST(GtsomDeterminism, SameStreamTwiceGivesIdenticalNetworks) {
+  const Eigen::MatrixXd xs = random_walk(5000, 3);
+  Gtsom a(16), b(16);
+  for (int t = 0; t < xs.cols(); ++t) {
+    EXPECT_EQ(a.step(xs.col(t)).winner, b.step(xs.col(t)).winner);
+  }
+  EXPECT_GT(a.n_units(), 2);
+  expect_identical(a, b);
+}
+
+TEST(GtsomCheckpoint, SavedAndLoadedNetworkContinuesBitForBit) {
+  const Eigen::MatrixXd xs = random_walk(4000, 11);
+  Gtsom a(16);
+  for (int t = 0; t < 2000; ++t) a.step(xs.col(t));
+  std::stringstream buf;
+  a.save(buf);
+  Gtsom b = Gtsom::load(buf);
+  expect_identical(a, b);
+  for (int t = 2000; t < 4000; ++t) EXPECT_EQ(a.step(xs.col(t)).winner, b.step(xs.col(t)).winner);
+  expect_identical(a, b);
+  // Equal networks write equal bytes.
+  std::stringstream sa, sb;
+  a.save(sa);
+  b.save(sb);
+  EXPECT_EQ(sa.str(), sb.str());
+}
+
+TEST(GtsomCheckpoint, CorruptOrForeignStreamIsRefused) {
+  Gtsom a(4);
+  for (int t = 0; t < 50; ++t) a.step(vec({0.1 * t, 0.0, 1.0, 0.5}));
+  std::stringstream buf;
+  a.save(buf);
+  const std::string bytes = buf.str();
+  std::istringstream truncated(bytes.substr(0, bytes.size() / 2));
+  EXPECT_THROW(Gtsom::load(truncated), std::runtime_error);
+  std::istringstream foreign("definitely not a network");
+  EXPECT_THROW(Gtsom::load(foreign), std::runtime_error);
+  std::string bumped = bytes;
+  bumped[4 + 5] = 99;  // the version field after the tag
+  std::istringstream future(bumped);
+  EXPECT_THROW(Gtsom::load(future), std::runtime_error);
+}
+
+TEST(GtsomInput, BadInputIsRefusedAndChangesNothing) {
+  Gtsom g(3);
+  g.step(vec({0.1, 0.2, 0.3}));
+  g.step(vec({0.3, 0.2, 0.1}));
+  const auto before = g.weights();
+  const auto memory = g.memory_integrator();
+  EXPECT_THROW(g.step(vec({0.1, 0.2})), std::invalid_argument);
+  EXPECT_THROW(g.step(vec({0.1, NAN, 0.3})), std::invalid_argument);
+  EXPECT_THROW(g.step(vec({0.1, INFINITY, 0.3})), std::invalid_argument);
+  EXPECT_EQ(g.steps(), 2);
+  EXPECT_TRUE(g.weights() == before);
+  EXPECT_TRUE(g.memory_integrator() == memory);
+}
+
+TEST(GtsomParamsTest, BadParametersAreRefusedAtConstruction) {
+  EXPECT_THROW(Gtsom(0), std::invalid_argument);
+  auto refuses = [](auto mutate) {
+    GtsomParams p;
+    mutate(p);
+    EXPECT_THROW(Gtsom(2, p), std::invalid_argument);
+  };
+  refuses([](GtsomParams& p) { p.activity_threshold = 0.0; });
+  refuses([](GtsomParams& p) { p.activity_threshold = 1.5; });
+  refuses([](GtsomParams& p) { p.habituation_threshold = -0.1; });
+  refuses([](GtsomParams& p) { p.habituation_threshold = NAN; });
+  refuses([](GtsomParams& p) { p.tau = -0.002; });
+  refuses([](GtsomParams& p) { p.kappa = -1.0; });
+  refuses([](GtsomParams& p) { p.gamma = -1.0; });
+  refuses([](GtsomParams& p) { p.alpha = 1.0; });
+  refuses([](GtsomParams& p) { p.beta = -0.3; });
+  refuses([](GtsomParams& p) { p.max_edge_age = 0; });
+  refuses([](GtsomParams& p) { p.max_winner_rate = 0.0; });
+  refuses([](GtsomParams& p) { p.neighbour_rate_divisor = 0.5; });
+  refuses([](GtsomParams& p) { p.max_units = 1; });
+  try {
+    GtsomParams p;
+    p.max_edge_age = 0;
+    p.validate();
+    FAIL() << "validate() accepted max_edge_age = 0";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("max_edge_age"), std::string::npos);
+  }
+}
+
+TEST(GtsomCap, MaxUnitsStopsInsertion) {
+  GtsomParams p = no_memory();
+  p.max_units = 3;
+  p.habituation_threshold = 1.0;
+  Gtsom g(4, p);
+  PrototypeStream stream(5);
+  for (int t = 0; t < 5000; ++t) g.step(stream.sample((t / 100) % 3));
+  EXPECT_LE(g.n_units(), 3);
+}

@@ -1,0 +1,57 @@
+// Steps per second of the GTSOM network on a seeded 16-sensor random walk (z has 32
+// components), at about 20, 100 and 500 units. The network is grown to size with a cap
+// (max_units) and then timed on fresh inputs, so the size holds during the measurement.
+// Usage: bench_gtsom [steps]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include "gtsom_nav/gtsom.hpp"
+
+namespace {
+
+std::vector<double> random_walk(int steps, int dim, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> step(0.0, 0.05);
+  std::vector<double> xs(static_cast<std::size_t>(steps) * dim);
+  std::vector<double> cur(dim, 0.5);
+  for (int t = 0; t < steps; ++t) {
+    for (int i = 0; i < dim; ++i) {
+      cur[i] = std::clamp(cur[i] + step(rng), 0.0, 1.0);
+      xs[static_cast<std::size_t>(t) * dim + i] = cur[i];
+    }
+  }
+  return xs;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int steps = argc > 1 ? std::atoi(argv[1]) : 1000000;
+  constexpr int kDim = 16;
+  const std::vector<double> grow = random_walk(200000, kDim, 1);
+  const std::vector<double> run = random_walk(steps, kDim, 2);
+  std::printf("GTSOM C++ step, 16 inputs (z: 32), %d timed steps per size\n", steps);
+  std::printf("%10s %10s %16s %12s\n", "target", "units", "steps/s", "ns/step");
+  for (int target : {20, 100, 500}) {
+    gtsom_nav::GtsomParams p;
+    p.max_units = target;
+    p.habituation_threshold = 1.0;  // grow quickly to the target size
+    p.activity_threshold = 0.999;
+    p.max_edge_age = 1000000;  // keep units: the size must hold while timing
+    p.removal_habituation = 1.0;
+    gtsom_nav::Gtsom g(kDim, p);
+    for (int t = 0; g.n_units() < target && t < 200000; ++t) g.step(&grow[t * kDim]);
+    const int units = g.n_units();
+    long long checksum = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int t = 0; t < steps; ++t) checksum += g.step(&run[static_cast<std::size_t>(t) * kDim]).winner;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%10d %10d %16.0f %12.1f   (units after: %d, checksum %lld)\n", target, units,
+                steps / s, 1e9 * s / steps, g.n_units(), checksum);
+  }
+  return 0;
+}
