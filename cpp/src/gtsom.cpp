@@ -68,7 +68,7 @@ Gtsom::Gtsom(int input_dim, GtsomParams params) : input_dim_(input_dim), params_
   z_ = Eigen::VectorXd::Zero(weight_dim_);
   x_scratch_.resize(input_dim);
   constexpr int kInitialCapacity = 16;
-  weights_.resize(weight_dim_, kInitialCapacity);
+  weights_ = Eigen::MatrixXd::Zero(kInitialCapacity, weight_dim_);
   hab_.resize(kInitialCapacity);
 }
 
@@ -116,7 +116,7 @@ GtsomStep Gtsom::step_impl(const double* x) {
 
   // Seeding: the network starts from its first two inputs, linked by an edge.
   if (n < 2) {
-    if (n == 1) out.distance = (weights_.col(0) - z_).norm();
+    if (n == 1) out.distance = (weights_.row(0).transpose() - z_).norm();
     const int r = add_unit(z_);
     if (n == 1) {
       connect(0, r);
@@ -128,7 +128,8 @@ GtsomStep Gtsom::step_impl(const double* x) {
 
   // Winner v and second best s (ties go to the lower storage index: deterministic).
   dist_.resize(n);
-  dist_ = (weights_.leftCols(n).colwise() - z_).colwise().squaredNorm().transpose().array();
+  dist_.resize(n);
+  squared_distances(n, dist_.data());
   int v = 0, s = -1;
   double best = std::numeric_limits<double>::infinity(), second = best;
   for (int i = 0; i < n; ++i) {
@@ -144,7 +145,14 @@ GtsomStep Gtsom::step_impl(const double* x) {
     }
   }
   if (s == v || s < 0) s = (v == 0) ? 1 : 0;  // all distances equal
-  dist_ = dist_.sqrt();
+  const bool all_units = params_.stimulus == StimulusMode::AllUnits;
+  // Only the literal reading needs every unit's distance; GWR's needs v and its neighbours.
+  if (all_units) {
+    dist_ = dist_.sqrt();
+  } else {
+    dist_[v] = std::sqrt(dist_[v]);
+    for (const Edge& e : adj_[v]) dist_[e.to] = std::sqrt(dist_[e.to]);
+  }
   const double dv = dist_[v];
   out.winner = ids_[v];
   out.second = ids_[s];
@@ -165,7 +173,7 @@ GtsomStep Gtsom::step_impl(const double* x) {
 
   // Stimuli for habituation (eq. 3), from the distances before adaptation.
   stim_.resize(n);
-  if (params_.stimulus == StimulusMode::AllUnits) {
+  if (all_units) {
     stim_ = (-dist_).exp();
   } else {
     stim_.setZero();
@@ -178,7 +186,7 @@ GtsomStep Gtsom::step_impl(const double* x) {
   const bool room = params_.max_units == 0 || n < params_.max_units;
   if (activity < params_.activity_threshold && hab_[v] < params_.habituation_threshold && room) {
     // Insertion (eq. 6). As in GWR, a step either inserts or adapts, never both.
-    Eigen::VectorXd w_new = 0.5 * (weights_.col(v) + z_);
+    Eigen::VectorXd w_new = 0.5 * (weights_.row(v).transpose() + z_);
     const int r = add_unit(w_new);
     connect(r, v);
     connect(r, s);
@@ -188,9 +196,9 @@ GtsomStep Gtsom::step_impl(const double* x) {
     // Adaptation (eq. 4) with the adaptive rates of eq. 5, each scaled by the unit's habituation.
     const double e_v = std::min(p_ > 0.0 ? dv / p_ : 0.0, params_.max_winner_rate);
     const double e_n = e_v / params_.neighbour_rate_divisor;
-    weights_.col(v) += (e_v * hab_[v]) * (z_ - weights_.col(v));
+    weights_.row(v) += (e_v * hab_[v]) * (z_.transpose() - weights_.row(v));
     for (const Edge& e : adj_[v]) {
-      weights_.col(e.to) += (e_n * hab_[e.to]) * (z_ - weights_.col(e.to));
+      weights_.row(e.to) += (e_n * hab_[e.to]) * (z_.transpose() - weights_.row(e.to));
     }
   }
 
@@ -245,14 +253,70 @@ GtsomStep Gtsom::step_impl(const double* x) {
   return out;
 }
 
+// Squared distances ||z - w_i||^2 of the first n units. Weights are stored unit-major
+// (column j holds component j of every unit), so the loop runs across units: a block of
+// kLanes = 8 units is 4 SSE2 registers of 2 doubles, with no horizontal sums. Components are
+// taken two at a time into two sets of accumulators (even j, odd j) so that 8 independent
+// add chains hide the adder's latency. The summation order is fixed by this code alone, so
+// the result is bit-identical on every x86-64 (SSE2 is the baseline; no -march needed).
+using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+static_assert(Gtsom::kLanes == 8, "the kernel below keeps 4 pairs of accumulators");
+
+inline Pair load_pair(const double* p) {
+  Pair v;
+  std::memcpy(&v, p, sizeof(Pair));  // unaligned-safe load
+  return v;
+}
+
+void squared_distances_kernel(const double* w, Eigen::Index stride, int dim, const double* z,
+                              int n, double* out) {
+  for (int i0 = 0; i0 < n; i0 += Gtsom::kLanes) {
+    Pair a0 = {}, a1 = {}, a2 = {}, a3 = {};  // even components
+    Pair b0 = {}, b1 = {}, b2 = {}, b3 = {};  // odd components
+    const double* col = w + i0;
+    int j = 0;
+    for (; j + 1 < dim; j += 2, col += 2 * stride) {
+      const Pair za = {z[j], z[j]}, zb = {z[j + 1], z[j + 1]};
+      const double* next = col + stride;
+      Pair c0 = load_pair(col) - za, c1 = load_pair(col + 2) - za;
+      Pair c2 = load_pair(col + 4) - za, c3 = load_pair(col + 6) - za;
+      a0 += c0 * c0, a1 += c1 * c1, a2 += c2 * c2, a3 += c3 * c3;
+      Pair d0 = load_pair(next) - zb, d1 = load_pair(next + 2) - zb;
+      Pair d2 = load_pair(next + 4) - zb, d3 = load_pair(next + 6) - zb;
+      b0 += d0 * d0, b1 += d1 * d1, b2 += d2 * d2, b3 += d3 * d3;
+    }
+    if (j < dim) {  // odd dimension: the last component
+      const Pair za = {z[j], z[j]};
+      Pair c0 = load_pair(col) - za, c1 = load_pair(col + 2) - za;
+      Pair c2 = load_pair(col + 4) - za, c3 = load_pair(col + 6) - za;
+      a0 += c0 * c0, a1 += c1 * c1, a2 += c2 * c2, a3 += c3 * c3;
+    }
+    double block[Gtsom::kLanes];
+    a0 += b0, a1 += b1, a2 += b2, a3 += b3;
+    std::memcpy(block, &a0, sizeof(Pair));
+    std::memcpy(block + 2, &a1, sizeof(Pair));
+    std::memcpy(block + 4, &a2, sizeof(Pair));
+    std::memcpy(block + 6, &a3, sizeof(Pair));
+    const int m = std::min(Gtsom::kLanes, n - i0);
+    for (int k = 0; k < m; ++k) out[i0 + k] = block[k];
+  }
+}
+
+void Gtsom::squared_distances(int n, double* out) const {
+  squared_distances_kernel(weights_.data(), weights_.rows(), weight_dim_, z_.data(), n, out);
+}
+
 int Gtsom::add_unit(const Eigen::Ref<const Eigen::VectorXd>& w) {
   const int n = n_units();
-  if (n == weights_.cols()) {
-    const Eigen::Index cap = std::max<Eigen::Index>(16, 2 * weights_.cols());
-    weights_.conservativeResize(Eigen::NoChange, cap);
+  if (n == weights_.rows()) {
+    // Capacity stays a multiple of kLanes; rows past n_units are kept at zero.
+    const Eigen::Index cap = 2 * weights_.rows();
+    Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(cap, weight_dim_);
+    grown.topRows(n) = weights_.topRows(n);
+    weights_.swap(grown);
     hab_.conservativeResize(cap);
   }
-  weights_.col(n) = w;
+  weights_.row(n) = w.transpose();
   hab_[n] = 1.0;
   habituated_.push_back(0);
   born_.push_back(steps_);
@@ -269,7 +333,7 @@ void Gtsom::remove_unit(int index) {
   const int last = n_units() - 1;
   if (index != last) {
     // Swap-remove: the last unit moves into the freed slot; fix the references to it.
-    weights_.col(index) = weights_.col(last);
+    weights_.row(index) = weights_.row(last);
     hab_[index] = hab_[last];
     habituated_[index] = habituated_[last];
     born_[index] = born_[last];
@@ -282,6 +346,7 @@ void Gtsom::remove_unit(int index) {
       }
     }
   }
+  weights_.row(last).setZero();
   habituated_.pop_back();
   born_.pop_back();
   ids_.pop_back();
@@ -320,7 +385,7 @@ int Gtsom::n_edges() const {
   return static_cast<int>(total / 2);
 }
 
-Eigen::MatrixXd Gtsom::weights() const { return weights_.leftCols(n_units()).transpose(); }
+Eigen::MatrixXd Gtsom::weights() const { return weights_.topRows(n_units()); }
 
 Eigen::VectorXd Gtsom::habituation() const { return hab_.head(n_units()); }
 
@@ -351,7 +416,7 @@ int Gtsom::index_of(UnitId id) const {
   return index_of_id_[id];
 }
 
-Eigen::VectorXd Gtsom::weight(UnitId id) const { return weights_.col(index_of(id)); }
+Eigen::VectorXd Gtsom::weight(UnitId id) const { return weights_.row(index_of(id)).transpose(); }
 
 std::vector<UnitId> Gtsom::neighbours(UnitId id) const {
   std::vector<UnitId> out;
@@ -455,7 +520,7 @@ void Gtsom::save(std::ostream& os) const {
   const int n = n_units();
   io::write_pod(os, n);
   for (int i = 0; i < n; ++i) {
-    write_vec(os, weights_.col(i));
+    write_vec(os, weights_.row(i).transpose());
     io::write_pod(os, hab_[i]);
     io::write_pod(os, habituated_[i]);
     io::write_pod(os, born_[i]);

@@ -159,6 +159,10 @@ class Gtsom {
   /// Read a network written by save(); throws std::runtime_error on a wrong or corrupt stream.
   static Gtsom load(std::istream& is);
 
+ public:
+  /// Units per block of the distance kernel (the storage capacity is a multiple of it).
+  static constexpr int kLanes = 8;
+
  private:
   struct Edge {
     int to;   // storage index of the other end
@@ -166,6 +170,7 @@ class Gtsom {
   };
 
   GtsomStep step_impl(const double* x);
+  void squared_distances(int n, double* out) const;
   void update_memory(const double* x);
   int add_unit(const Eigen::Ref<const Eigen::VectorXd>& w);
   void remove_unit(int index);
@@ -180,8 +185,9 @@ class Gtsom {
   // Temporal memory (eq. 1) and the current input z.
   Eigen::VectorXd xbar_, y_, z_;
 
-  // Units in storage order. weights_ is weight_dim x capacity, column i = unit i, so that the
-  // winner search streams through contiguous memory.
+  // Units in storage order. weights_ is capacity x weight_dim, row i = unit i, column-major:
+  // component j of every unit is contiguous, so the winner search runs across units in SIMD
+  // lanes. The capacity is a multiple of kLanes; rows past n_units() are zero.
   Eigen::MatrixXd weights_;
   Eigen::VectorXd hab_;
   std::vector<std::uint8_t> habituated_;  // h has once fallen below h_T (removal guard)
