@@ -4,7 +4,12 @@ project(gtsom_nav VERSION 0.1.0 LANGUAGES CXX)
 # ---- options ---------------------------------------------------------------
 option(GTSOM_NAV_BUILD_TESTS "Build the C++ tests (ctest)" ${PROJECT_IS_TOP_LEVEL})
 option(GTSOM_NAV_BUILD_BENCH "Build the C++ benchmarks in tools/bench" ${PROJECT_IS_TOP_LEVEL})
-option(GTSOM_NAV_BUILD_PYTHON "Build the pybind11 module gtsom_nav._core" ${SKBUILD})
+if(DEFINED SKBUILD)
+  set(_gtsom_nav_python_default ON)
+else()
+  set(_gtsom_nav_python_default OFF)
+endif()
+option(GTSOM_NAV_BUILD_PYTHON "Build the pybind11 module gtsom_nav._core" ${_gtsom_nav_python_default})
 option(GTSOM_NAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(GTSOM_NAV_NATIVE "Compile for this CPU (-march=native): faster, less portable" OFF)
 

@@ -1,7 +1,13 @@
 # The C++ core: one .cpp per public header.
 add_library(gtsom_nav_core STATIC
   src/gtsom.cpp
+  src/distance_kernel_sse2.cpp
+  src/distance_kernel_avx2.cpp
 )
+# The AVX2 build of the winner-search kernel; chosen at run time only where the CPU has it.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set_source_files_properties(src/distance_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+endif()
 add_library(gtsom_nav::core ALIAS gtsom_nav_core)
 target_include_directories(gtsom_nav_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -3,6 +3,7 @@
 #include <istream>
 #include <ostream>
 
+#include "distance_kernel.hpp"
 #include "gtsom_nav/binary_io.hpp"
 
 #include <algorithm>
@@ -253,63 +254,16 @@ GtsomStep Gtsom::step_impl(const double* x) {
   return out;
 }
 
-// Squared distances ||z - w_i||^2 of the first n units. Weights are stored unit-major
-// (column j holds component j of every unit), so the loop runs across units: a block of
-// kLanes = 8 units is 4 SSE2 registers of 2 doubles, with no horizontal sums. Components are
-// taken two at a time into two sets of accumulators (even j, odd j) so that 8 independent
-// add chains hide the adder's latency. The summation order is fixed by this code alone, so
-// the result is bit-identical on every x86-64 (SSE2 is the baseline; no -march needed).
-using Pair = double __attribute__((vector_size(2 * sizeof(double))));
-static_assert(Gtsom::kLanes == 8, "the kernel below keeps 4 pairs of accumulators");
-
-inline Pair load_pair(const double* p) {
-  Pair v;
-  std::memcpy(&v, p, sizeof(Pair));  // unaligned-safe load
-  return v;
-}
-
-void squared_distances_kernel(const double* w, Eigen::Index stride, int dim, const double* z,
-                              int n, double* out) {
-  for (int i0 = 0; i0 < n; i0 += Gtsom::kLanes) {
-    Pair a0 = {}, a1 = {}, a2 = {}, a3 = {};  // even components
-    Pair b0 = {}, b1 = {}, b2 = {}, b3 = {};  // odd components
-    const double* col = w + i0;
-    int j = 0;
-    for (; j + 1 < dim; j += 2, col += 2 * stride) {
-      const Pair za = {z[j], z[j]}, zb = {z[j + 1], z[j + 1]};
-      const double* next = col + stride;
-      Pair c0 = load_pair(col) - za, c1 = load_pair(col + 2) - za;
-      Pair c2 = load_pair(col + 4) - za, c3 = load_pair(col + 6) - za;
-      a0 += c0 * c0, a1 += c1 * c1, a2 += c2 * c2, a3 += c3 * c3;
-      Pair d0 = load_pair(next) - zb, d1 = load_pair(next + 2) - zb;
-      Pair d2 = load_pair(next + 4) - zb, d3 = load_pair(next + 6) - zb;
-      b0 += d0 * d0, b1 += d1 * d1, b2 += d2 * d2, b3 += d3 * d3;
-    }
-    if (j < dim) {  // odd dimension: the last component
-      const Pair za = {z[j], z[j]};
-      Pair c0 = load_pair(col) - za, c1 = load_pair(col + 2) - za;
-      Pair c2 = load_pair(col + 4) - za, c3 = load_pair(col + 6) - za;
-      a0 += c0 * c0, a1 += c1 * c1, a2 += c2 * c2, a3 += c3 * c3;
-    }
-    double block[Gtsom::kLanes];
-    a0 += b0, a1 += b1, a2 += b2, a3 += b3;
-    std::memcpy(block, &a0, sizeof(Pair));
-    std::memcpy(block + 2, &a1, sizeof(Pair));
-    std::memcpy(block + 4, &a2, sizeof(Pair));
-    std::memcpy(block + 6, &a3, sizeof(Pair));
-    const int m = std::min(Gtsom::kLanes, n - i0);
-    for (int k = 0; k < m; ++k) out[i0 + k] = block[k];
-  }
-}
-
 void Gtsom::squared_distances(int n, double* out) const {
-  squared_distances_kernel(weights_.data(), weights_.rows(), weight_dim_, z_.data(), n, out);
+  // Chosen once per process: AVX2 where the CPU has it; bit-identical to the SSE2 build.
+  static const kernels::SquaredDistancesFn kernel = kernels::best_squared_distances();
+  kernel(weights_.data(), static_cast<long>(weights_.rows()), weight_dim_, z_.data(), n, out);
 }
 
 int Gtsom::add_unit(const Eigen::Ref<const Eigen::VectorXd>& w) {
   const int n = n_units();
   if (n == weights_.rows()) {
-    // Capacity stays a multiple of kLanes; rows past n_units are kept at zero.
+    // Capacity stays a multiple of the kernel's 8-unit block; rows past n_units stay zero.
     const Eigen::Index cap = 2 * weights_.rows();
     Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(cap, weight_dim_);
     grown.topRows(n) = weights_.topRows(n);

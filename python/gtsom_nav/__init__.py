@@ -11,6 +11,7 @@ from gtsom_nav._core import (
     GtsomStep,
     Odometry,
     Pose2D,
+    RemovalGuard,
     StimulusMode,
     __version__,
 )
@@ -21,6 +22,7 @@ __all__ = [
     "GtsomStep",
     "Odometry",
     "Pose2D",
+    "RemovalGuard",
     "StimulusMode",
     "__version__",
 ]

@@ -485,3 +485,36 @@ TEST(GtsomCap, MaxUnitsStopsInsertion) {
   for (int t = 0; t < 5000; ++t) g.step(stream.sample((t / 100) % 3));
   EXPECT_LE(g.n_units(), 3);
 }
+
+// The two builds of the winner-search kernel agree bit for bit (so results do not depend on
+// the CPU), and both equal a plain scalar sum in the same order.
+#include "../../cpp/src/distance_kernel.hpp"
+
+TEST(GtsomKernel, Sse2AndAvx2BuildsAgreeBitForBit) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int dim : {1, 2, 7, 32}) {
+    for (int n : {1, 8, 13, 100}) {
+      const long stride = ((n + 7) / 8) * 8;
+      std::vector<double> w(static_cast<std::size_t>(stride * dim), 0.0), z(dim);
+      for (int j = 0; j < dim; ++j) {
+        z[j] = u(rng);
+        for (int i = 0; i < n; ++i) w[j * stride + i] = u(rng);
+      }
+      std::vector<double> a(n), b(n);
+      gtsom_nav::kernels::sse2::squared_distances(w.data(), stride, dim, z.data(), n, a.data());
+      if (__builtin_cpu_supports("avx2")) {
+        gtsom_nav::kernels::avx2::squared_distances(w.data(), stride, dim, z.data(), n, b.data());
+        EXPECT_EQ(a, b) << "dim " << dim << " n " << n;
+      }
+      for (int i = 0; i < n; ++i) {
+        double even = 0.0, odd = 0.0;
+        for (int j = 0; j < dim; ++j) {
+          const double d = w[j * stride + i] - z[j];
+          (j % 2 == 0 ? even : odd) += d * d;
+        }
+        EXPECT_EQ(a[i], even + odd);
+      }
+    }
+  }
+}

@@ -159,10 +159,6 @@ class Gtsom {
   /// Read a network written by save(); throws std::runtime_error on a wrong or corrupt stream.
   static Gtsom load(std::istream& is);
 
- public:
-  /// Units per block of the distance kernel (the storage capacity is a multiple of it).
-  static constexpr int kLanes = 8;
-
  private:
   struct Edge {
     int to;   // storage index of the other end
@@ -187,7 +183,8 @@ class Gtsom {
 
   // Units in storage order. weights_ is capacity x weight_dim, row i = unit i, column-major:
   // component j of every unit is contiguous, so the winner search runs across units in SIMD
-  // lanes. The capacity is a multiple of kLanes; rows past n_units() are zero.
+  // lanes. The capacity is a multiple of the kernel's block of 8 units (16, then doubling);
+  // rows past n_units() are zero.
   Eigen::MatrixXd weights_;
   Eigen::VectorXd hab_;
   std::vector<std::uint8_t> habituated_;  // h has once fallen below h_T (removal guard)

@@ -1,0 +1,8 @@
+// Compiled with -mavx2 (cpp/CMakeLists.txt); called only where the CPU has AVX2.
+#include "distance_kernel.hpp"
+
+namespace gtsom_nav::kernels::avx2 {
+using V = double __attribute__((vector_size(4 * sizeof(double))));
+constexpr int kWidth = 4;
+#include "distance_kernel.inc"
+}  // namespace gtsom_nav::kernels::avx2
