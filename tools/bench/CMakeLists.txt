@@ -1,3 +1,5 @@
 # Benchmarks print figures; they assert nothing. Run them with `make bench`.
 add_executable(bench_gtsom bench_gtsom.cpp)
 target_link_libraries(bench_gtsom PRIVATE gtsom_nav::core gtsom_nav_warnings)
+add_executable(bench_world bench_world.cpp)
+target_link_libraries(bench_world PRIVATE gtsom_nav::core gtsom_nav_warnings)

@@ -1,0 +1,193 @@
+#pragma once
+/// \file world.hpp
+/// The execution level (DESIGN.md §1, §6): a circular robot among the walls of a Maze,
+/// simulated with Box2D 2.4, with range sensors, noisy odometry and the task's rewards.
+///
+/// Physics. The walls are two-sided b2EdgeShape fixtures on one static body; the robot is a
+/// dynamic circle of radius robot_radius and mass robot_mass, with fixed rotation, no
+/// friction, no restitution and no gravity.
+/// - Forward: the robot is driven at forward_speed along its heading for `substeps` Box2D steps
+///   of dt = forward_step / (forward_speed * substeps) seconds each (the velocity is set before
+///   every step, as a velocity-controlled base would), then stopped. Box2D's continuous
+///   collision keeps it from tunnelling through a wall.
+/// - Turn: a circle turning in place sweeps no new area, so it cannot begin a contact; a turn
+///   changes the heading by exactly ±turn_angle without stepping Box2D. The heading is kept in
+///   double precision outside Box2D (a circle's contacts do not depend on it).
+/// - Collision: a contact between the robot and a wall reported by Box2D
+///   (b2ContactListener::BeginContact) during a forward move. Box2D reports it once the robot
+///   comes within its 1 cm edge skin (kContactSkin) of a wall. The move stops there.
+/// - Goal: the robot's centre within the goal radius of the goal, tested after every Box2D
+///   sub-step of a forward move (the move stops there). A collision in the same sub-step wins.
+///
+/// Sensors. n_rays rays from the robot's centre, by b2World::RayCast keeping the closest hit and
+/// skipping the robot's own fixture. Ray i points at angle_min + i * angle_increment from the
+/// heading: over a full circle (fov = 2 pi) angle_min = -pi and angle_increment = 2 pi / n, so
+/// with 16 rays ray 8 looks straight ahead, ray 0 straight back, ray 12 left; over a smaller
+/// fov, angle_min = -fov / 2 and angle_increment = fov / (n - 1) (both ends included). An echo
+/// reads the true distance plus N(0, range_noise_sigma²), clamped to [0, range_max]; a ray that
+/// hits nothing reads exactly range_max.
+///
+/// Odometry. The standard odometry motion model (Thrun, Burgard & Fox, Probabilistic Robotics,
+/// table 5.6): the true motion is split into rot1, trans, rot2, each gets zero-mean Gaussian
+/// noise of variance  a1 rot1² + a2 trans²,  a3 trans² + a4 (rot1² + rot2²),  a1 rot2² + a2 trans²
+/// (rotations folded into [0, pi/2] as in ROS amcl, so that moving backwards is not "large
+/// rotation"), and the noisy motion is reported as an increment in the previous robot frame.
+/// A motion shorter than 1e-9 m has rot1 = 0 (a pure turn).
+///
+/// Randomness. Every random draw (start choice, range noise, odometry noise) comes from the
+/// world's std::mt19937_64, seeded by the caller. reset(seed) rebuilds the Box2D world and
+/// reseeds, so it returns the world to the state of a freshly built World(maze, params, seed):
+/// the same seed and the same actions give the same observations, bit for bit (same build).
+
+#include <cstdint>
+#include <memory>
+
+#include "gtsom_nav/maze.hpp"
+#include "gtsom_nav/types.hpp"
+
+namespace gtsom_nav {
+
+/// The three actions of the paper (section 4).
+enum class Action : int {
+  TurnLeft = 0,   ///< turn turn_angle counter-clockwise in place
+  TurnRight = 1,  ///< turn turn_angle clockwise in place
+  Forward = 2,    ///< drive forward_step along the heading
+};
+
+/// How a step left the episode.
+enum class Outcome : int {
+  Running = 0,    ///< the episode goes on
+  Goal = 1,       ///< the robot reached the goal: episode over
+  Collision = 2,  ///< the robot touched a wall: episode over
+  Timeout = 3,    ///< max_steps reached without goal or collision: episode over (truncated)
+};
+
+/// Every parameter of the world, with the defaults of DESIGN.md §6. Units in each comment.
+struct WorldParams {
+  // ---- robot and motion
+  /// Robot radius, metres (> 0).
+  double robot_radius = kDefaultRobotRadius;
+  /// Robot mass, kg (> 0). Only matters in contacts: the base is velocity-controlled.
+  double robot_mass = 10.0;
+  /// Distance of one Forward action, metres (> 0). A macro-action: see DESIGN.md §8.
+  double forward_step = 0.50;
+  /// Heading change of one turn, radians, in (0, pi]. The paper: 90 degrees.
+  double turn_angle = 1.57079632679489661923;
+  /// Speed of a forward move, metres per second (> 0); sets Box2D's time step.
+  double forward_speed = 0.5;
+  /// Box2D steps per forward move (>= 1). forward_step / substeps must not exceed 2 m (Box2D's
+  /// b2_maxTranslation per step). The default 2 moves 0.25 m per Box2D step: more than the
+  /// robot's radius, which Box2D's continuous collision (time of impact against static walls)
+  /// handles; each extra sub-step costs ~0.7 us, and the goal test runs after each one.
+  int substeps = 2;
+  /// Box2D velocity-constraint iterations per step (>= 1).
+  int velocity_iterations = 8;
+  /// Box2D position-constraint iterations per step (>= 1).
+  int position_iterations = 3;
+
+  // ---- range sensors
+  /// Number of rays (>= 1, <= 4096).
+  int n_rays = 16;
+  /// Field of view of the rays, radians, in (0, 2 pi]; centred on the heading.
+  double fov = 6.28318530717958647692;
+  /// Sensor range, metres (> 0). A ray with no echo reads exactly this.
+  double range_max = 4.0;
+  /// Standard deviation of the Gaussian range noise, metres (>= 0).
+  double range_noise_sigma = 0.01;
+
+  // ---- odometry noise (standard odometry motion model; variances, see the file comment)
+  /// Rotation noise from rotation, rad² per rad² (>= 0).
+  double odom_alpha1 = 0.0004;
+  /// Rotation noise from translation, rad² per m² (>= 0).
+  double odom_alpha2 = 0.0004;
+  /// Translation noise from translation, m² per m² (>= 0): 0.0004 is 2% (1 sigma).
+  double odom_alpha3 = 0.0004;
+  /// Translation noise from rotation, m² per rad² (>= 0).
+  double odom_alpha4 = 0.0001;
+
+  // ---- task (DESIGN.md §6). Terminal rewards replace the step's move or turn reward.
+  /// Reward of a Forward action that neither collides nor reaches the goal (finite).
+  double move_reward = -1.0;
+  /// Reward of a turn (finite). DESIGN.md §8: free turns made the agent spin in place.
+  double turn_reward = -1.0;
+  /// Reward of the step that collides (finite).
+  double collision_reward = -100.0;
+  /// Reward of the step that reaches the goal (finite).
+  double goal_reward = 100.0;
+  /// Goal recognition radius, metres (>= 0); 0 uses the maze's goal radius (0.3 m for every
+  /// built-in).
+  double goal_radius = 0.0;
+  /// Steps per episode (>= 1); the step that reaches it ends the episode as Timeout.
+  int max_steps = 500;
+
+  /// Throws std::invalid_argument naming the first bad field and its value.
+  void validate() const;
+};
+
+/// What one reset or step observed.
+struct WorldStep {
+  RangeScan scan;                     ///< ranges at the pose after the step, metres
+  Odometry odometry;                  ///< noisy increment since the previous step (0 at reset)
+  double reward = 0.0;                ///< reward of this step (0 at reset)
+  Outcome outcome = Outcome::Running; ///< Running, or how the episode ended
+  Pose2D true_pose;                   ///< ground truth after the step, for evaluation only
+  int episode_step = 0;               ///< steps since the reset (0 at reset, 1 after one step)
+};
+
+/// Where the rays of a sensor point, relative to the heading.
+struct RayLayout {
+  double angle_min = 0.0;        ///< radians, relative to the heading
+  double angle_increment = 0.0;  ///< radians
+};
+/// The ray layout of WorldParams (see the file comment).
+RayLayout ray_layout(int n_rays, double fov);
+
+/// The maze world. Not copyable (it owns a b2World); movable. Not thread-safe: use one World
+/// per thread.
+class World {
+ public:
+  /// Builds the Box2D world and leaves it as reset(seed) does: the robot at a start drawn
+  /// from the generator, ready to step. Throws std::invalid_argument when the params are bad,
+  /// or when the maze is not navigable for params.robot_radius (a start too close to a wall,
+  /// a start already within the goal radius, a goal unreachable from some start).
+  World(Maze maze, WorldParams params = {}, std::uint64_t seed = 0);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Start a new episode at a start chosen uniformly at random by the world's generator.
+  /// Returns the scan at the start, a zero odometry, reward 0 and Outcome::Running.
+  /// The returned reference is last_step(): valid, and overwritten, until the next reset or
+  /// step (copy it to keep it; returning a reference spares an allocation per step).
+  const WorldStep& reset();
+  /// Reseed the generator with seed, rebuild the Box2D world, then reset().
+  const WorldStep& reset(std::uint64_t seed);
+  /// Apply one action; returns last_step() (see reset()). Throws std::logic_error when the
+  /// episode is over (call reset()), and std::invalid_argument for an action outside the enum.
+  const WorldStep& step(Action action);
+
+  /// Ground-truth pose of the robot (metres, radians in (-pi, pi]); for evaluation only.
+  Pose2D true_pose() const;
+  /// The latest observation (of the last reset or step).
+  const WorldStep& last_step() const;
+  /// True once the episode has ended (Goal, Collision, Timeout) until the next reset.
+  bool episode_over() const;
+  /// Noise-free scan from an arbitrary pose (no random draw, nothing moves): for tests and for
+  /// building reference maps.
+  RangeScan cast_rays(const Pose2D& pose) const;
+  /// The goal radius in force, metres: params().goal_radius, or the maze's when that is 0.
+  double goal_radius() const;
+  /// Episodes begun (resets) since construction or the last reset(seed), counting that one.
+  std::int64_t episodes() const;
+
+  const Maze& maze() const;
+  const WorldParams& params() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gtsom_nav

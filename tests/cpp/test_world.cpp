@@ -1,0 +1,370 @@
+// World: Box2D physics, sensors, odometry, task semantics, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gtsom_nav/world.hpp"
+
+using namespace gtsom_nav;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+WorldParams noiseless() {
+  WorldParams p;
+  p.range_noise_sigma = 0.0;
+  p.odom_alpha1 = p.odom_alpha2 = p.odom_alpha3 = p.odom_alpha4 = 0.0;
+  return p;
+}
+
+// The cross with a single start, so that tests know where the robot begins.
+Maze cross_from(const Pose2D& start) {
+  const Maze c = Maze::builtin("cross");
+  return Maze(c.walls(), {start}, c.goal(), "cross1");
+}
+
+// A corridor 1 m wide along +x from x = 0 to x = length, start at x = 0.5 facing east; a tiny
+// goal off the robot's path (0.3 m to its left), so that only walls end a move.
+Maze corridor(double length) {
+  std::vector<Segment> w = {{{0, -0.5}, {length, -0.5}},
+                            {{length, -0.5}, {length, 0.5}},
+                            {{length, 0.5}, {0, 0.5}},
+                            {{0, 0.5}, {0, -0.5}}};
+  return Maze(w, {{0.5, 0.0, 0.0}}, Goal{0.5, 0.3, 0.05}, "corridor", 0.0);
+}
+
+void expect_same(const WorldStep& a, const WorldStep& b) {
+  ASSERT_EQ(a.scan.ranges.size(), b.scan.ranges.size());
+  for (std::size_t i = 0; i < a.scan.ranges.size(); ++i)
+    EXPECT_EQ(a.scan.ranges[i], b.scan.ranges[i]) << "ray " << i;
+  EXPECT_EQ(a.odometry.dx, b.odometry.dx);
+  EXPECT_EQ(a.odometry.dy, b.odometry.dy);
+  EXPECT_EQ(a.odometry.dtheta, b.odometry.dtheta);
+  EXPECT_EQ(a.reward, b.reward);
+  EXPECT_EQ(a.outcome, b.outcome);
+  EXPECT_EQ(a.true_pose.x, b.true_pose.x);
+  EXPECT_EQ(a.true_pose.y, b.true_pose.y);
+  EXPECT_EQ(a.true_pose.theta, b.true_pose.theta);
+  EXPECT_EQ(a.episode_step, b.episode_step);
+}
+
+}  // namespace
+
+TEST(WorldParams, DefaultsAreTheDesignValues) {
+  const WorldParams p;
+  EXPECT_NO_THROW(p.validate());
+  EXPECT_DOUBLE_EQ(p.robot_radius, 0.15);
+  EXPECT_DOUBLE_EQ(p.forward_step, 0.5);
+  EXPECT_DOUBLE_EQ(p.turn_angle, kPi / 2);
+  EXPECT_EQ(p.n_rays, 16);
+  EXPECT_DOUBLE_EQ(p.fov, 2 * kPi);
+  EXPECT_DOUBLE_EQ(p.range_max, 4.0);
+  EXPECT_DOUBLE_EQ(p.move_reward, -1.0);
+  EXPECT_DOUBLE_EQ(p.turn_reward, -1.0);
+  EXPECT_DOUBLE_EQ(p.collision_reward, -100.0);
+  EXPECT_DOUBLE_EQ(p.goal_reward, 100.0);
+}
+
+TEST(WorldParams, ValidateNamesTheField) {
+  auto check = [](auto mutate, const std::string& field) {
+    WorldParams p;
+    mutate(p);
+    try {
+      p.validate();
+      ADD_FAILURE() << field << ": no exception";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("WorldParams." + field), std::string::npos)
+          << e.what();
+    }
+  };
+  check([](WorldParams& p) { p.robot_radius = 0; }, "robot_radius");
+  check([](WorldParams& p) { p.robot_mass = -1; }, "robot_mass");
+  check([](WorldParams& p) { p.forward_step = std::nan(""); }, "forward_step");
+  check([](WorldParams& p) { p.turn_angle = 4; }, "turn_angle");
+  check([](WorldParams& p) { p.forward_speed = 0; }, "forward_speed");
+  check([](WorldParams& p) { p.substeps = 0; }, "substeps");
+  check([](WorldParams& p) { p.forward_step = 10; p.substeps = 2; }, "substeps");
+  check([](WorldParams& p) { p.velocity_iterations = 0; }, "velocity_iterations");
+  check([](WorldParams& p) { p.position_iterations = 0; }, "position_iterations");
+  check([](WorldParams& p) { p.n_rays = 0; }, "n_rays");
+  check([](WorldParams& p) { p.fov = 7; }, "fov");
+  check([](WorldParams& p) { p.range_max = 0; }, "range_max");
+  check([](WorldParams& p) { p.range_noise_sigma = -0.1; }, "range_noise_sigma");
+  check([](WorldParams& p) { p.odom_alpha1 = -1; }, "odom_alpha1");
+  check([](WorldParams& p) { p.odom_alpha4 = INFINITY; }, "odom_alpha4");
+  check([](WorldParams& p) { p.collision_reward = INFINITY; }, "collision_reward");
+  check([](WorldParams& p) { p.goal_radius = -1; }, "goal_radius");
+  check([](WorldParams& p) { p.max_steps = 0; }, "max_steps");
+}
+
+TEST(World, RejectsBadParamsAndUnfitMazes) {
+  WorldParams p;
+  p.n_rays = -3;
+  EXPECT_THROW(World(Maze::builtin("cross"), p), std::invalid_argument);
+  p = WorldParams{};
+  p.robot_radius = 0.6;  // wider than the 1 m corridors
+  EXPECT_THROW(World(Maze::builtin("cross"), p), std::invalid_argument);
+  p = WorldParams{};
+  p.goal_radius = 5.0;  // the east and west starts (4.95 m away) would begin inside it
+  try {
+    World w(Maze::builtin("cross"), p);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("within the goal radius"), std::string::npos);
+  }
+}
+
+TEST(World, RayLayout) {
+  const RayLayout full = ray_layout(16, 2 * kPi);
+  EXPECT_DOUBLE_EQ(full.angle_min, -kPi);
+  EXPECT_DOUBLE_EQ(full.angle_increment, kPi / 8);
+  const RayLayout half = ray_layout(5, kPi);
+  EXPECT_DOUBLE_EQ(half.angle_min, -kPi / 2);
+  EXPECT_DOUBLE_EQ(half.angle_increment, kPi / 4);
+  const RayLayout one = ray_layout(1, kPi);
+  EXPECT_DOUBLE_EQ(one.angle_min, 0.0);
+}
+
+TEST(World, RangesComputedByHand) {
+  // East arm end (3.5, 0) facing west: the corridor is 1 m wide, the end wall 0.5 m behind.
+  World w(cross_from({3.5, 0.0, kPi}), noiseless(), 1);
+  const RangeScan& s = w.last_step().scan;
+  ASSERT_EQ(s.ranges.size(), 16u);
+  EXPECT_DOUBLE_EQ(s.angle_min, -kPi);
+  EXPECT_DOUBLE_EQ(s.angle_increment, kPi / 8);
+  EXPECT_DOUBLE_EQ(s.range_max, 4.0);
+  const double tol = 1e-5;  // Box2D computes in float
+  EXPECT_NEAR(s.ranges[0], 0.5, tol);   // straight back: the end wall at x = 4
+  EXPECT_NEAR(s.ranges[4], 0.5, tol);   // right of west is north: the wall y = 0.5
+  EXPECT_NEAR(s.ranges[12], 0.5, tol);  // left of west is south
+  EXPECT_EQ(s.ranges[8], 4.0);          // ahead: 7.5 m of corridor, no echo, exactly range_max
+  EXPECT_NEAR(s.ranges[6], 0.5 * std::sqrt(2.0), tol);      // 45 deg to the right
+  EXPECT_NEAR(s.ranges[7], 0.5 / std::sin(kPi / 8), tol);   // 22.5 deg: wall y = 0.5 at 1.31 m
+  EXPECT_NEAR(s.ranges[1], 0.5 / std::cos(kPi / 8), tol);   // 22.5 deg off straight back
+  // Noise-free casting from any pose agrees, without moving the robot.
+  const RangeScan c = w.cast_rays({0.0, 0.0, 0.0});
+  EXPECT_NEAR(c.ranges[8], 4.0, tol);                   // east, wall at x = 4
+  EXPECT_NEAR(c.ranges[10], std::sqrt(0.5), tol);       // 45 deg: the inner corner (0.5, 0.5)
+  EXPECT_NEAR(c.ranges[4], 4.0, tol);                   // south: wall at y = -4
+  EXPECT_DOUBLE_EQ(w.true_pose().x, 3.5);
+}
+
+TEST(World, ResetObservation) {
+  World w(Maze::builtin("cross"), WorldParams{}, 3);
+  const WorldStep& r = w.reset();
+  EXPECT_EQ(r.outcome, Outcome::Running);
+  EXPECT_EQ(r.episode_step, 0);
+  EXPECT_EQ(r.reward, 0.0);
+  EXPECT_EQ(r.odometry.dx, 0.0);
+  EXPECT_EQ(r.odometry.dy, 0.0);
+  EXPECT_EQ(r.odometry.dtheta, 0.0);
+  bool at_a_start = false;
+  for (const Pose2D& s : w.maze().starts())
+    at_a_start |= s.x == r.true_pose.x && s.y == r.true_pose.y && s.theta == r.true_pose.theta;
+  EXPECT_TRUE(at_a_start);
+  EXPECT_FALSE(w.episode_over());
+}
+
+TEST(World, ResetsVisitEveryStart) {
+  World w(Maze::builtin("cross"), WorldParams{}, 11);
+  std::set<std::pair<double, double>> seen;
+  for (int i = 0; i < 100; ++i) {
+    const WorldStep& r = w.reset();
+    seen.insert({r.true_pose.x, r.true_pose.y});
+  }
+  EXPECT_EQ(seen.size(), 3u);
+  EXPECT_EQ(w.episodes(), 101);
+}
+
+TEST(World, ForwardMovesHalfAMetreThroughBox2D) {
+  World w(cross_from({-3.5, 0.0, 0.0}), noiseless(), 1);
+  const WorldStep s = w.step(Action::Forward);
+  EXPECT_EQ(s.outcome, Outcome::Running);
+  EXPECT_EQ(s.reward, -1.0);
+  EXPECT_EQ(s.episode_step, 1);
+  EXPECT_NEAR(s.true_pose.x, -3.0, 1e-6);
+  EXPECT_NEAR(s.true_pose.y, 0.0, 1e-6);
+  EXPECT_NEAR(s.odometry.dx, 0.5, 1e-6);
+  EXPECT_NEAR(s.odometry.dy, 0.0, 1e-6);
+  EXPECT_NEAR(s.odometry.dtheta, 0.0, 1e-9);
+  EXPECT_NEAR(s.scan.ranges[0], 1.0, 1e-5);  // the end wall behind is now 1 m away
+}
+
+TEST(World, TurnsAreExactQuarterTurnsInPlace) {
+  World w(cross_from({-3.5, 0.0, 0.0}), noiseless(), 1);
+  const WorldStep l = w.step(Action::TurnLeft);
+  EXPECT_EQ(l.reward, -1.0);
+  EXPECT_DOUBLE_EQ(l.true_pose.theta, kPi / 2);
+  EXPECT_EQ(l.true_pose.x, -3.5);
+  EXPECT_EQ(l.true_pose.y, 0.0);
+  EXPECT_DOUBLE_EQ(l.odometry.dtheta, kPi / 2);
+  EXPECT_EQ(l.odometry.dx, 0.0);
+  EXPECT_NEAR(l.scan.ranges[8], 0.5, 1e-5);  // now facing the north side wall
+  const WorldStep r = w.step(Action::TurnRight);
+  EXPECT_DOUBLE_EQ(r.true_pose.theta, 0.0);
+  EXPECT_DOUBLE_EQ(r.odometry.dtheta, -kPi / 2);
+  w.step(Action::TurnRight);
+  const WorldStep b = w.step(Action::TurnRight);
+  EXPECT_NEAR(std::abs(b.true_pose.theta), kPi, 1e-12);  // wrapped into (-pi, pi]
+  EXPECT_GT(b.true_pose.theta, 0.0);
+}
+
+TEST(World, CollisionIsBox2DContactAndEndsTheEpisode) {
+  // Facing the end wall 0.5 m away: a 0.5 m move must touch it.
+  World w(cross_from({3.5, 0.0, 0.0}), noiseless(), 1);
+  const WorldStep s = w.step(Action::Forward);
+  EXPECT_EQ(s.outcome, Outcome::Collision);
+  EXPECT_EQ(s.reward, -100.0);
+  EXPECT_TRUE(w.episode_over());
+  // Stopped at the wall: the circle touches x = 4 (within Box2D's skin and slop).
+  EXPECT_NEAR(s.true_pose.x, 4.0 - 0.15, 0.02);
+  EXPECT_LE(s.true_pose.x, 4.0 - 0.15 + 0.006);
+  EXPECT_THROW(w.step(Action::TurnLeft), std::logic_error);
+  const WorldStep r = w.reset();
+  EXPECT_EQ(r.outcome, Outcome::Running);
+  EXPECT_NO_THROW(w.step(Action::TurnLeft));
+}
+
+TEST(World, ContactStartsAtBox2DsSkin) {
+  // The move ends 2 cm short of the wall: no contact. 0.5 cm short: inside the 1 cm skin that
+  // Box2D gives every edge, so Box2D reports a contact.
+  const double r = 0.15;
+  World clear(corridor(0.5 + 0.5 + r + 0.02), noiseless(), 1);
+  EXPECT_EQ(clear.step(Action::Forward).outcome, Outcome::Running);
+  World skin(corridor(0.5 + 0.5 + r + 0.005), noiseless(), 1);
+  EXPECT_EQ(skin.step(Action::Forward).outcome, Outcome::Collision);
+}
+
+TEST(World, NoTunnellingAtOneSubstep) {
+  // One Box2D step of 0.5 m against a wall 0.3 m ahead: continuous collision still stops it.
+  WorldParams p = noiseless();
+  p.substeps = 1;
+  World w(corridor(0.5 + 0.3), p, 1);
+  const WorldStep s = w.step(Action::Forward);
+  EXPECT_EQ(s.outcome, Outcome::Collision);
+  EXPECT_LT(s.true_pose.x, 0.8 - 0.15 + 0.006);
+  EXPECT_GT(s.true_pose.x, 0.6);
+}
+
+TEST(World, ReachingTheGoal) {
+  // From the south arm end facing north: 13 moves reach y = 3.0; the 14th reaches the goal
+  // radius (0.3 m around (0, 3.5)) at its first sub-step, y = 3.25, and stops there.
+  World w(cross_from({0.0, -3.5, kPi / 2}), noiseless(), 1);
+  for (int i = 0; i < 13; ++i) {
+    const WorldStep& s = w.step(Action::Forward);
+    ASSERT_EQ(s.outcome, Outcome::Running) << "move " << i;
+    ASSERT_EQ(s.reward, -1.0);
+  }
+  const WorldStep s = w.step(Action::Forward);
+  EXPECT_EQ(s.outcome, Outcome::Goal);
+  EXPECT_EQ(s.reward, 100.0);
+  EXPECT_NEAR(s.true_pose.y, 3.25, 1e-5);
+  EXPECT_TRUE(w.episode_over());
+  // A goal radius from the params overrides the maze's.
+  WorldParams p = noiseless();
+  p.goal_radius = 1.1;
+  World near(cross_from({0.0, -3.5, kPi / 2}), p, 1);
+  EXPECT_DOUBLE_EQ(near.goal_radius(), 1.1);
+  for (int i = 0; i < 11; ++i) ASSERT_EQ(near.step(Action::Forward).outcome, Outcome::Running);
+  EXPECT_EQ(near.step(Action::Forward).outcome, Outcome::Goal);  // y = 2.5 at 1.0 m
+}
+
+TEST(World, TimeoutAtTheStepCap) {
+  WorldParams p = noiseless();
+  p.max_steps = 5;
+  World w(Maze::builtin("cross"), p, 1);
+  for (int i = 0; i < 4; ++i) ASSERT_EQ(w.step(Action::TurnLeft).outcome, Outcome::Running);
+  const WorldStep s = w.step(Action::TurnLeft);
+  EXPECT_EQ(s.outcome, Outcome::Timeout);
+  EXPECT_EQ(s.reward, -1.0);
+  EXPECT_EQ(s.episode_step, 5);
+  EXPECT_THROW(w.step(Action::Forward), std::logic_error);
+}
+
+TEST(World, BadActionIsRejected) {
+  World w(Maze::builtin("cross"));
+  EXPECT_THROW(w.step(static_cast<Action>(3)), std::invalid_argument);
+  EXPECT_THROW(w.step(static_cast<Action>(-1)), std::invalid_argument);
+  EXPECT_EQ(w.last_step().episode_step, 0);  // nothing changed
+}
+
+TEST(World, SameSeedSameActionsSameObservations) {
+  std::mt19937 pick(5);
+  std::vector<Action> actions;
+  for (int i = 0; i < 3000; ++i) actions.push_back(static_cast<Action>(pick() % 3));
+  World a(Maze::builtin("labyrinth"), WorldParams{}, 42);
+  World b(Maze::builtin("labyrinth"), WorldParams{}, 42);
+  // b first runs another history, then is reseeded: it must match a fresh world.
+  for (int i = 0; i < 50; ++i)
+    if (b.step(Action::Forward).outcome != Outcome::Running) b.reset();
+  b.reset(42);
+  a.reset(42);
+  int episodes = 0;
+  for (Action act : actions) {
+    const WorldStep sa = a.step(act);
+    const WorldStep sb = b.step(act);
+    expect_same(sa, sb);
+    if (::testing::Test::HasFailure()) return;
+    if (sa.outcome != Outcome::Running) {
+      expect_same(a.reset(), b.reset());
+      ++episodes;
+    }
+  }
+  EXPECT_GT(episodes, 10);  // the rollout crossed many resets and collisions
+}
+
+TEST(World, DifferentSeedsDrawDifferentNoise) {
+  World a(cross_from({3.5, 0.0, kPi}), WorldParams{}, 1);
+  World b(cross_from({3.5, 0.0, kPi}), WorldParams{}, 2);
+  EXPECT_NE(a.last_step().scan.ranges[0], b.last_step().scan.ranges[0]);
+  EXPECT_NE(a.step(Action::Forward).odometry.dx, b.step(Action::Forward).odometry.dx);
+}
+
+TEST(World, RangeNoiseHasTheSetSigmaAndSparesNoEchoRays) {
+  WorldParams p = noiseless();
+  p.range_noise_sigma = 0.05;
+  World w(cross_from({3.5, 0.0, kPi}), p, 9);
+  const int n = 4000;
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const WorldStep& s = w.reset();
+    sum += s.scan.ranges[0];
+    sum2 += s.scan.ranges[0] * s.scan.ranges[0];
+    ASSERT_EQ(s.scan.ranges[8], 4.0);  // no echo stays exactly range_max
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.5, 4 * 0.05 / std::sqrt(double(n)));
+  EXPECT_NEAR(sd, 0.05, 0.005);
+}
+
+TEST(World, OdometryNoiseFollowsTheMotionModel) {
+  // A forward move of 0.5 m: the translation noise has variance a3 * 0.25 (+ a4 * 0, straight);
+  // a quarter turn: the rotation noise has variance a1 * (pi/2)^2.
+  WorldParams p = noiseless();
+  p.odom_alpha1 = 0.01;
+  p.odom_alpha3 = 0.0016;  // 4% of the distance, 1 sigma
+  World w(cross_from({-3.5, 0.0, 0.0}), p, 4);
+  const int n = 4000;
+  double s = 0, s2 = 0, t = 0, t2 = 0;
+  for (int i = 0; i < n; ++i) {
+    w.reset();
+    const double dx = w.step(Action::Forward).odometry.dx;
+    s += dx;
+    s2 += dx * dx;
+    const double dth = w.step(Action::TurnLeft).odometry.dtheta;
+    t += dth;
+    t2 += dth * dth;
+  }
+  const double m = s / n, sd = std::sqrt(s2 / n - m * m);
+  EXPECT_NEAR(m, 0.5, 0.002);
+  EXPECT_NEAR(sd, 0.04 * 0.5, 0.002);
+  const double mt = t / n, sdt = std::sqrt(t2 / n - mt * mt);
+  EXPECT_NEAR(mt, kPi / 2, 0.005);
+  EXPECT_NEAR(sdt, 0.1 * kPi / 2, 0.01);
+}
