@@ -3,6 +3,8 @@ add_library(gtsom_nav_core STATIC
   src/gtsom.cpp
   src/distance_kernel_sse2.cpp
   src/distance_kernel_avx2.cpp
+  src/maze.cpp
+  src/world.cpp
 )
 # The AVX2 build of the winner-search kernel; chosen at run time only where the CPU has it.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
