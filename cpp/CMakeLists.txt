@@ -1,6 +1,7 @@
 # The C++ core: one .cpp per public header.
 add_library(gtsom_nav_core STATIC
   src/gtsom.cpp
+  src/grid_mapper.cpp
 )
 add_library(gtsom_nav::core ALIAS gtsom_nav_core)
 target_include_directories(gtsom_nav_core PUBLIC

@@ -1,0 +1,281 @@
+#pragma once
+/// \file grid_mapper.hpp
+/// The grid-map level of DESIGN.md §1 and §4: an occupancy grid built online from range
+/// scans, and the robot's self-localization that the state identifier trusts.
+///
+/// The implementation runs on MRPT 2.5 (COccupancyGridMap2D, CMetricMapBuilderICP, CICP,
+/// CMonteCarloLocalization2D). No MRPT header is included here: the mapper is a pimpl, so
+/// only grid_mapper.cpp pays their compile cost and users need no MRPT include paths.
+///
+/// Frames and units: SI (metres, radians); every pose is in the world (map) frame, the frame
+/// of the maze's walls and start poses.
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gtsom_nav/types.hpp"
+
+namespace gtsom_nav {
+
+/// How the mapper estimates the robot's pose, i.e. at which pose each scan enters the grid.
+enum class LocalizationMode {
+  /// MRPT's ICP-SLAM (CMetricMapBuilderICP): each scan is matched by ICP against the points
+  /// map the builder keeps, made of the raw scan points. With 16 rays that map is too sparse:
+  /// in the cross maze it did no better than odometry (tools/mapping_report.py), hence not
+  /// the default.
+  IcpSlam,
+  /// Scan-to-map ICP (MRPT's CICP): each scan is matched, from the odometry prediction,
+  /// against a dense points map made of the occupied cells of this mapper's own grid. Dense
+  /// wall points make point-to-point ICP behave like point-to-line matching, which sparse
+  /// 16-ray scans (what CMetricMapBuilderICP matches against) cannot. The default.
+  ScanToMap,
+  /// Dead reckoning: odometry increments composed, nothing corrects the drift. The honest
+  /// baseline every other mode must beat.
+  Odometry,
+  /// The simulator's true pose, given to update(). For ablations and for building reference
+  /// maps only: a real robot has no such input.
+  GroundTruth,
+  /// MRPT's particle filter (CMonteCarloLocalization2D) on a map saved by an earlier run
+  /// (GridMapper's prior_map). The prior map is kept as is: no scan is inserted.
+  Mcl,
+};
+
+/// The snake_case name of a mode: "icp_slam", "scan_to_map", "odometry", "ground_truth",
+/// "mcl".
+std::string to_string(LocalizationMode mode);
+
+/// Parses a mode name (as written by to_string). Throws std::invalid_argument naming the
+/// unknown value and the accepted ones.
+LocalizationMode localization_mode_from_string(const std::string& name);
+
+/// A wall as plain data: the segment from (x0, y0) to (x1, y1), metres, world frame.
+struct WallSegment {
+  double x0 = 0.0;  ///< first end, x, metres
+  double y0 = 0.0;  ///< first end, y, metres
+  double x1 = 0.0;  ///< second end, x, metres
+  double y1 = 0.0;  ///< second end, y, metres
+};
+
+/// Settings of the ICP matcher and of when ICP-SLAM localizes and inserts.
+/// Defaults are the values measured to work with 16 rays in 1 m corridors (FIELD_NOTES).
+struct IcpParams {
+  /// A match is accepted when at least this fraction of the scan's points found a
+  /// correspondence (MRPT's default 0.40 accepted bad matches with 16 rays). In [0, 1].
+  double min_goodness = 0.5;
+  /// Maximum ICP iterations per match.
+  unsigned int max_iterations = 40;
+  /// Initial correspondence distance, metres; shrunk by `alpha` down to
+  /// `smallest_threshold_dist` as ICP converges. MRPT's default 0.75 m let scan points in
+  /// unmapped parts of a corridor pair with the mapped end of it and drag the pose along.
+  double threshold_dist = 0.2;
+  /// Initial correspondence angular distance, radians.
+  double threshold_ang = 0.15 * 3.141592653589793 / 180.0;
+  /// Factor in (0, 1) by which the thresholds shrink when ICP has converged at one level.
+  double alpha = 0.5;
+  /// Smallest correspondence distance, metres: the final match precision.
+  double smallest_threshold_dist = 0.05;
+  /// Scan-to-map ICP runs once the robot has moved this far since the last ICP, metres.
+  double localization_lin_distance = 0.05;
+  /// ... or turned this much, radians.
+  double localization_ang_distance = 0.1;
+  /// A scan enters the ICP points map once the robot has moved this far since the last
+  /// insertion, metres.
+  double insertion_lin_distance = 0.5;
+  /// ... or turned this much, radians.
+  double insertion_ang_distance = 0.5;
+  /// New map points closer than this to an existing point are fused with it, metres. Keeps
+  /// the points map (and ICP's cost) bounded when the robot revisits a place.
+  double points_fuse_distance = 0.05;
+  /// ScanToMap: a match is refused when it moves the pose further from the odometry
+  /// prediction than gate_sigmas standard deviations of the predicted uncertainty plus the
+  /// floors below. Guards against ICP sliding into a similar-looking place (the cross maze
+  /// is 4-way symmetric) and lets the gate widen while matches fail.
+  double gate_sigmas = 3.0;
+  /// ... plus this, metres.
+  double gate_floor_xy = 0.1;
+  /// ... plus this, radians.
+  double gate_floor_theta = 0.1;
+  /// ScanToMap: the points map of occupied cells grows as cells become occupied, and is
+  /// rebuilt from the whole grid every this many steps (dropping cells that turned free).
+  unsigned int reference_rebuild_interval = 100;
+};
+
+/// Odometry noise model: the standard odometry motion model (Thrun, Burgard & Fox,
+/// "Probabilistic Robotics", table 5.6), the World's own. An increment is split into a
+/// rotation rot1, a translation trans and a rotation rot2, with variances
+///   a1 rot1² + a2 trans²,   a3 trans² + a4 (rot1² + rot2²),   a1 rot2² + a2 trans².
+/// Defaults are the World's (WorldParams::odom_alpha1..4). Used to propagate the covariance
+/// between scan matches and as MCL's motion model.
+struct OdometryNoise {
+  double alpha1 = 0.0004;  ///< rotation variance per squared rotation, rad² per rad²
+  double alpha2 = 0.0004;  ///< rotation variance per squared translation, rad² per m²
+  double alpha3 = 0.0004;  ///< translation variance per squared translation, m² per m²
+  double alpha4 = 0.0001;  ///< translation variance per squared rotation, m² per rad²
+  double min_std_xy = 0.002;     ///< noise floor on x and y per step, metres (> 0)
+  double min_std_theta = 0.002;  ///< noise floor on the heading per step, radians (> 0)
+};
+
+/// Settings of the Monte Carlo localization mode.
+struct MclParams {
+  std::size_t particles = 300;  ///< particles per filter (fixed sample size)
+  /// Initial spread of the particles around a start pose (the start is known), metres.
+  double init_std_xy = 0.02;
+  /// ... and radians.
+  double init_std_theta = 0.02;
+  /// Likelihood-field sensor model: standard deviation of a hit around a wall, metres.
+  double sigma_hit = 0.1;
+};
+
+/// Parameters of a GridMapper. Plain data with defaults; validate() checks them all.
+struct GridMapperParams {
+  LocalizationMode mode = LocalizationMode::ScanToMap;  ///< how poses are estimated
+  double resolution = 0.05;  ///< grid cell size, metres (> 0)
+  /// Half-size of the grid allocated at construction, metres, centred on the first start
+  /// pose. The grid grows by itself when scans reach beyond it.
+  double initial_half_extent = 5.0;
+  /// Probability written into a cell by one hit (MRPT's maxOccupancyUpdateCertainty), in
+  /// (0.5, 1). A free pass moves the cell by the same log-odds amount toward 0.
+  double hit_probability = 0.65;
+  IcpParams icp;             ///< ICP-SLAM settings (mode IcpSlam)
+  OdometryNoise odometry_noise;  ///< motion model (covariance in Odometry mode, MCL)
+  MclParams mcl;             ///< particle filter settings (mode Mcl)
+
+  /// Throws std::invalid_argument naming the first field out of range.
+  void validate() const;
+};
+
+/// What update() returns: the pose estimate after this step.
+struct MapperUpdate {
+  Pose2D pose;  ///< estimated pose after the step, world frame (theta in (-pi, pi])
+  /// Covariance of (x, y, theta) in metres² / m·rad / rad²; meaningful when has_covariance.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  /// False in GroundTruth mode (no estimate, hence no uncertainty); true otherwise.
+  bool has_covariance = false;
+  /// True when a scan match corrected the pose this step: an accepted ICP match (IcpSlam),
+  /// every filter update (Mcl). False for Odometry and GroundTruth.
+  bool corrected = false;
+  /// Distance from the estimated to the true position, metres, or NaN without a true pose.
+  double position_error = 0.0;
+};
+
+/// Trajectory error of one episode (since the last reset_episode()).
+struct EpisodeStats {
+  std::size_t steps = 0;            ///< update() calls in the episode
+  std::size_t evaluated_steps = 0;  ///< of which had a true pose
+  /// Absolute trajectory error: RMSE of position against the true pose over the evaluated
+  /// steps, metres; NaN when none was evaluated.
+  double ate = 0.0;
+  /// Position error at the episode's last evaluated step, metres; NaN when none.
+  double final_position_error = 0.0;
+};
+
+/// Map accuracy against the true walls (see GridMapper::map_accuracy for the rule).
+struct MapAccuracy {
+  std::size_t observed_cells = 0;   ///< cells whose probability is not 0.5
+  std::size_t correct_cells = 0;    ///< of which classified correctly
+  std::size_t occupied_cells = 0;   ///< observed cells classified occupied (p > 0.5)
+  std::size_t occupied_correct = 0; ///< of which lie on a wall
+  std::size_t free_cells = 0;       ///< observed cells classified free (p < 0.5)
+  std::size_t free_correct = 0;     ///< of which no wall crosses
+  double accuracy = 0.0;  ///< correct_cells / observed_cells, in [0, 1]; NaN if none observed
+};
+
+/// An occupancy grid as plain data. Cell (row r, column c) covers
+/// x in [origin_x + c*resolution, origin_x + (c+1)*resolution), likewise y with r:
+/// row 0 is the lowest y (the ROS nav_msgs/OccupancyGrid convention, not an image's).
+struct OccupancyGrid {
+  double resolution = 0.05;  ///< cell size, metres
+  double origin_x = 0.0;     ///< x of the lower-left corner of cell (0, 0), metres
+  double origin_y = 0.0;     ///< y of the lower-left corner of cell (0, 0), metres
+  std::size_t width = 0;     ///< columns (along x)
+  std::size_t height = 0;    ///< rows (along y)
+  /// Occupancy probability per cell, row-major, height*width values in [0, 1];
+  /// exactly 0.5 means never observed.
+  std::vector<float> probability;
+
+  /// Throws std::invalid_argument when sizes disagree or a value is outside [0, 1].
+  void validate() const;
+};
+
+/// Distance from the point (x, y) to the segment, metres.
+double distance_to_segment(double x, double y, const WallSegment& wall);
+
+/// Builds an occupancy grid online and localizes the robot in it, one scan at a time.
+///
+/// Episodes: the robot is put back at a known start pose at each episode (the robot knows
+/// where it is placed, as a person carrying it would tell it); reset_episode() tells the
+/// mapper, which keeps its map. The first reset_episode() is required before update().
+///
+/// Each mapper owns all its MRPT objects and its random generator: two mappers share no
+/// state. One mapper must not be used from two threads at once.
+class GridMapper {
+ public:
+  /// A mapper with an empty map. `seed` seeds its randomness (used by the Mcl mode only; the
+  /// others are deterministic). `prior_map` is required by the Mcl mode and refused by the
+  /// others (so that it is never silently ignored).
+  /// Throws std::invalid_argument on bad params or a missing/bad prior map.
+  GridMapper(GridMapperParams params, std::uint64_t seed,
+             std::optional<OccupancyGrid> prior_map = std::nullopt);
+  ~GridMapper();
+  GridMapper(GridMapper&&) noexcept;
+  GridMapper& operator=(GridMapper&&) noexcept;
+  GridMapper(const GridMapper&) = delete;
+  GridMapper& operator=(const GridMapper&) = delete;
+
+  /// Starts an episode at the known pose `start` (world frame): the estimate becomes `start`
+  /// with zero uncertainty, the map is kept, and the episode's error statistics restart.
+  /// `scan`, when given, is the scan taken at `start` (the World's reset() gives one): it
+  /// enters the map at the exact start pose, which anchors the map in the world frame (the
+  /// first episode's) and re-anchors the robot (later ones). Mcl ignores it (its map is fixed).
+  /// Throws std::invalid_argument on a non-finite pose or a bad scan (see update()).
+  void reset_episode(const Pose2D& start, const RangeScan* scan = nullptr);
+
+  /// One step: the robot moved by `odometry` (robot frame of the previous pose) and then took
+  /// `scan`. Returns the new pose estimate, and inserts the scan into the grid at it.
+  /// `true_pose`, when given, is the simulator's pose after the move: the GroundTruth mode
+  /// uses it as the estimate; every mode uses it for the error statistics only.
+  /// Throws std::invalid_argument on a bad scan (wrong ray count or geometry against the
+  /// first scan, NaN, negative or beyond-range readings), non-finite odometry, a missing
+  /// true pose in GroundTruth mode, and std::logic_error before the first reset_episode().
+  MapperUpdate update(const RangeScan& scan, const Odometry& odometry,
+                      const Pose2D* true_pose = nullptr);
+
+  /// The current pose estimate, world frame.
+  Pose2D pose() const;
+  /// The covariance of the current estimate (see MapperUpdate::covariance).
+  Eigen::Matrix3d covariance() const;
+
+  /// Error statistics of every episode so far, the current one last.
+  const std::vector<EpisodeStats>& episode_stats() const;
+
+  /// The grid as plain data (a copy).
+  OccupancyGrid occupancy_grid() const;
+
+  /// Map accuracy against `walls`. Each observed cell is classified occupied (p > 0.5) or
+  /// free (p < 0.5). An occupied cell is correct when a wall passes within `tolerance`
+  /// metres of its centre (0 means one cell, `resolution`: a wall that runs along a cell
+  /// boundary belongs to either neighbour); a free cell is correct when no wall passes
+  /// within half a cell of its centre (the wall does not cross its interior).
+  MapAccuracy map_accuracy(const std::vector<WallSegment>& walls, double tolerance = 0.0) const;
+
+  /// Writes the grid as a ROS map_server map: `yaml_path` and, beside it, an 8-bit binary
+  /// PGM with the same stem. Trinary: occupied (p > 0.5) 0, free (p < 0.5) 254, unknown
+  /// 205; YAML negate 0, occupied_thresh 0.65, free_thresh 0.196, origin at the grid's
+  /// lower-left corner. Throws std::runtime_error when a file cannot be written.
+  void save_ros_map(const std::string& yaml_path) const;
+
+  const GridMapperParams& params() const;  ///< the parameters, as validated
+  std::size_t steps() const;               ///< update() calls since construction
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gtsom_nav

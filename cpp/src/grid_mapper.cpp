@@ -1,0 +1,865 @@
+// GridMapper on MRPT 2.5. The only translation unit that includes MRPT headers.
+//
+// Two MRPT behaviours, measured on this platform (shared FIELD_NOTES), shape this file:
+//  - COccupancyGridMap2D spaces a scan's rays aperture/n apart while every other MRPT class
+//    uses aperture/(n-1): the grid gets its own copy of each scan with a widened aperture and
+//    a shifted sensor yaw, so that its rays land where the sensor's did.
+//  - The grid's default maxDistanceInsertion (15 m) lets a no-echo ray clear cells through
+//    walls: it is set to the sensor's range.
+#include "gtsom_nav/grid_mapper.hpp"
+
+#include <mrpt/bayes/CParticleFilter.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPose3D.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
+#include <mrpt/poses/CPosePDFGaussian.h>
+#include <mrpt/random/RandomGenerators.h>
+#include <mrpt/slam/CMetricMapBuilderICP.h>
+#include <mrpt/slam/CMonteCarloLocalization2D.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <random>
+#include <sstream>
+#include <unordered_map>
+#include <stdexcept>
+#include <utility>
+
+namespace gtsom_nav {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double wrap_angle(double a) {
+  a = std::remainder(a, 2.0 * kPi);  // in [-pi, pi]
+  return a <= -kPi ? a + 2.0 * kPi : a;
+}
+
+Pose2D compose(const Pose2D& p, const Odometry& d) {
+  const double c = std::cos(p.theta), s = std::sin(p.theta);
+  return {p.x + c * d.dx - s * d.dy, p.y + s * d.dx + c * d.dy, wrap_angle(p.theta + d.dtheta)};
+}
+
+mrpt::poses::CPose2D to_mrpt(const Pose2D& p) { return {p.x, p.y, p.theta}; }
+Pose2D from_mrpt(const mrpt::poses::CPose2D& p) { return {p.x(), p.y(), wrap_angle(p.phi())}; }
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
+bool finite_pose(const Pose2D& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
+}
+
+// The covariance of one odometry increment, in the frame of the previous pose, from the
+// rot1-trans-rot2 decomposition of the standard odometry motion model.
+Eigen::Matrix3d increment_covariance(const Odometry& d, const OdometryNoise& n) {
+  double trans = std::hypot(d.dx, d.dy);
+  double rot1 = trans > 1e-9 ? std::atan2(d.dy, d.dx) : 0.0;  // a pure turn has rot1 = 0
+  if (d.dx < 0.0 && trans > 1e-9) {  // driving backwards: a small rot1, a negative trans
+    rot1 = std::atan2(-d.dy, -d.dx);
+    trans = -trans;
+  }
+  const double rot2 = wrap_angle(d.dtheta - rot1);
+  const double t2 = trans * trans, r1 = rot1 * rot1, r2 = rot2 * rot2;
+  const Eigen::Vector3d var(n.alpha1 * r1 + n.alpha2 * t2, n.alpha3 * t2 + n.alpha4 * (r1 + r2),
+                            n.alpha1 * r2 + n.alpha2 * t2);
+  // x = trans cos(rot1), y = trans sin(rot1), theta = rot1 + rot2.
+  Eigen::Matrix3d v;
+  v << -trans * std::sin(rot1), std::cos(rot1), 0.0,  //
+      trans * std::cos(rot1), std::sin(rot1), 0.0,    //
+      1.0, 0.0, 1.0;
+  Eigen::Matrix3d cov = v * var.asDiagonal() * v.transpose();
+  cov(0, 0) += n.min_std_xy * n.min_std_xy;
+  cov(1, 1) += n.min_std_xy * n.min_std_xy;
+  cov(2, 2) += n.min_std_theta * n.min_std_theta;
+  return cov;
+}
+
+// Covariance of p (+) d given cov(p) (world frame) and cov(d) (frame of p).
+Eigen::Matrix3d propagate(const Pose2D& p, const Odometry& d, const Eigen::Matrix3d& cov_p,
+                          const Eigen::Matrix3d& cov_d) {
+  const double c = std::cos(p.theta), s = std::sin(p.theta);
+  Eigen::Matrix3d jp;
+  jp << 1.0, 0.0, -s * d.dx - c * d.dy,  //
+      0.0, 1.0, c * d.dx - s * d.dy,      //
+      0.0, 0.0, 1.0;
+  Eigen::Matrix3d jd;
+  jd << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  return jp * cov_p * jp.transpose() + jd * cov_d * jd.transpose();
+}
+
+// MRPT's particle filter draws from the process-wide generator. Each mapper reseeds it from
+// its own generator before every filter call, under this lock, so two mappers never see
+// each other's draws (the results depend only on each mapper's own seed and inputs).
+std::mutex& mrpt_global_random_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+}  // namespace
+
+std::string to_string(LocalizationMode mode) {
+  switch (mode) {
+    case LocalizationMode::IcpSlam: return "icp_slam";
+    case LocalizationMode::ScanToMap: return "scan_to_map";
+    case LocalizationMode::Odometry: return "odometry";
+    case LocalizationMode::GroundTruth: return "ground_truth";
+    case LocalizationMode::Mcl: return "mcl";
+  }
+  throw std::invalid_argument("LocalizationMode: invalid value " +
+                              std::to_string(static_cast<int>(mode)));
+}
+
+LocalizationMode localization_mode_from_string(const std::string& name) {
+  for (auto m : {LocalizationMode::IcpSlam, LocalizationMode::ScanToMap, LocalizationMode::Odometry,
+                 LocalizationMode::GroundTruth, LocalizationMode::Mcl}) {
+    if (to_string(m) == name) return m;
+  }
+  throw std::invalid_argument("localization mode: unknown value '" + name +
+                              "'; expected one of icp_slam, scan_to_map, odometry, ground_truth, mcl");
+}
+
+void GridMapperParams::validate() const {
+  auto positive = [](double v, const char* name) {
+    require(std::isfinite(v) && v > 0.0,
+            std::string("GridMapperParams.") + name + " must be a finite value > 0, got " +
+                std::to_string(v));
+  };
+  auto non_negative = [](double v, const char* name) {
+    require(std::isfinite(v) && v >= 0.0,
+            std::string("GridMapperParams.") + name + " must be a finite value >= 0, got " +
+                std::to_string(v));
+  };
+  (void)to_string(mode);  // throws on a value outside the enum
+  positive(resolution, "resolution");
+  require(resolution <= 1.0, "GridMapperParams.resolution must be <= 1 m, got " +
+                                 std::to_string(resolution));
+  positive(initial_half_extent, "initial_half_extent");
+  require(initial_half_extent / resolution <= 20000.0,
+          "GridMapperParams.initial_half_extent is more than 20000 cells of resolution");
+  require(std::isfinite(hit_probability) && hit_probability > 0.5 && hit_probability < 1.0,
+          "GridMapperParams.hit_probability must be in (0.5, 1), got " +
+              std::to_string(hit_probability));
+  require(std::isfinite(icp.min_goodness) && icp.min_goodness >= 0.0 && icp.min_goodness <= 1.0,
+          "GridMapperParams.icp.min_goodness must be in [0, 1], got " +
+              std::to_string(icp.min_goodness));
+  require(icp.max_iterations >= 1, "GridMapperParams.icp.max_iterations must be >= 1");
+  positive(icp.threshold_dist, "icp.threshold_dist");
+  positive(icp.threshold_ang, "icp.threshold_ang");
+  require(std::isfinite(icp.alpha) && icp.alpha > 0.0 && icp.alpha < 1.0,
+          "GridMapperParams.icp.alpha must be in (0, 1), got " + std::to_string(icp.alpha));
+  positive(icp.smallest_threshold_dist, "icp.smallest_threshold_dist");
+  non_negative(icp.gate_sigmas, "icp.gate_sigmas");
+  non_negative(icp.gate_floor_xy, "icp.gate_floor_xy");
+  non_negative(icp.gate_floor_theta, "icp.gate_floor_theta");
+  non_negative(icp.localization_lin_distance, "icp.localization_lin_distance");
+  non_negative(icp.localization_ang_distance, "icp.localization_ang_distance");
+  non_negative(icp.insertion_lin_distance, "icp.insertion_lin_distance");
+  non_negative(icp.insertion_ang_distance, "icp.insertion_ang_distance");
+  non_negative(icp.points_fuse_distance, "icp.points_fuse_distance");
+  require(icp.reference_rebuild_interval >= 1,
+          "GridMapperParams.icp.reference_rebuild_interval must be >= 1");
+  non_negative(odometry_noise.alpha1, "odometry_noise.alpha1");
+  non_negative(odometry_noise.alpha2, "odometry_noise.alpha2");
+  non_negative(odometry_noise.alpha3, "odometry_noise.alpha3");
+  non_negative(odometry_noise.alpha4, "odometry_noise.alpha4");
+  positive(odometry_noise.min_std_xy, "odometry_noise.min_std_xy");
+  positive(odometry_noise.min_std_theta, "odometry_noise.min_std_theta");
+  require(mcl.particles >= 1 && mcl.particles <= 1000000,
+          "GridMapperParams.mcl.particles must be in [1, 1000000], got " +
+              std::to_string(mcl.particles));
+  non_negative(mcl.init_std_xy, "mcl.init_std_xy");
+  non_negative(mcl.init_std_theta, "mcl.init_std_theta");
+  positive(mcl.sigma_hit, "mcl.sigma_hit");
+}
+
+void OccupancyGrid::validate() const {
+  require(std::isfinite(resolution) && resolution > 0.0,
+          "OccupancyGrid.resolution must be > 0, got " + std::to_string(resolution));
+  require(std::isfinite(origin_x) && std::isfinite(origin_y),
+          "OccupancyGrid.origin must be finite");
+  require(width >= 1 && height >= 1, "OccupancyGrid must have at least one cell");
+  require(probability.size() == width * height,
+          "OccupancyGrid.probability has " + std::to_string(probability.size()) +
+              " values, expected height*width = " + std::to_string(width * height));
+  for (std::size_t i = 0; i < probability.size(); ++i) {
+    const float p = probability[i];
+    require(p >= 0.0f && p <= 1.0f,  // also false for NaN
+            "OccupancyGrid.probability[" + std::to_string(i) + "] = " + std::to_string(p) +
+                " is outside [0, 1]");
+  }
+}
+
+double distance_to_segment(double x, double y, const WallSegment& w) {
+  const double dx = w.x1 - w.x0, dy = w.y1 - w.y0;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0.0 ? ((x - w.x0) * dx + (y - w.y0) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(x - (w.x0 + t * dx), y - (w.y0 + t * dy));
+}
+
+// ---------------------------------------------------------------------------------------
+
+struct GridMapper::Impl {
+  GridMapperParams params;
+  std::mt19937_64 rng;  // this mapper's own randomness (MCL)
+
+  mrpt::maps::COccupancyGridMap2D grid;
+
+  // Scan geometry, fixed by the first scan.
+  bool have_geometry = false;
+  std::size_t n_rays = 0;
+  double angle_min = 0.0, angle_increment = 0.0, range_max = 0.0;
+  bool reversed = false;  // angle_increment < 0: rays are stored in increasing angle order
+  mrpt::obs::CObservation2DRangeScan grid_scan;  // reused: the grid copies what it needs
+
+  bool started = false;
+  Pose2D estimate;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  std::size_t total_steps = 0;
+
+  // Episode statistics.
+  std::vector<EpisodeStats> episodes;
+  double sum_sq_error = 0.0;
+
+  // IcpSlam.
+  std::unique_ptr<mrpt::slam::CMetricMapBuilderICP> icp;
+  mrpt::poses::CPose2D icp_odometry;  // absolute odometry as fed to the builder
+  std::int64_t tick = 0;              // synthetic clock, strictly increasing per observation
+
+  // ScanToMap: the occupied cells of `grid` as points, keyed by global cell coordinates.
+  mrpt::maps::CSimplePointsMap reference;
+  struct CellHits {
+    double sx = 0.0, sy = 0.0;  // sum of echo positions in the cell, metres
+    std::size_t n = 0;
+    bool in_reference = false;
+  };
+  std::unordered_map<std::int64_t, CellHits> cell_hits;
+  mrpt::maps::CSimplePointsMap scan_points;
+  mrpt::slam::CICP matcher;
+  std::size_t steps_since_rebuild = 0;
+
+  // Mcl.
+  std::shared_ptr<mrpt::maps::COccupancyGridMap2D> prior;
+  std::unique_ptr<mrpt::slam::CMonteCarloLocalization2D> mcl;
+  mrpt::bayes::CParticleFilter pf;
+
+  Impl(GridMapperParams p, std::uint64_t seed) : params(std::move(p)), rng(seed) {}
+
+  mrpt::Clock::time_point next_time() {
+    // A fixed epoch, not the wall clock: runs are reproducible. 10 ms per observation.
+    ++tick;
+    return mrpt::Clock::time_point(std::chrono::milliseconds(1'000'000 + 10 * tick));
+  }
+
+  void configure_grid(const Pose2D& centre) {
+    const float h = static_cast<float>(params.initial_half_extent);
+    const float cx = static_cast<float>(centre.x), cy = static_cast<float>(centre.y);
+    grid.setSize(cx - h, cx + h, cy - h, cy + h, static_cast<float>(params.resolution), 0.5f);
+    auto& io = grid.insertionOptions;
+    io.maxOccupancyUpdateCertainty = static_cast<float>(params.hit_probability);
+    io.maxFreenessUpdateCertainty = 0.0f;  // same as occupancy
+    io.considerInvalidRangesAsFreeSpace = true;  // no echo within range: free up to range
+    io.wideningBeamsWithDistance = false;
+    io.decimation = 1;
+  }
+
+  void configure_icp() {
+    icp = std::make_unique<mrpt::slam::CMetricMapBuilderICP>();
+    icp->setMinLoggingLevel(mrpt::system::LVL_ERROR);
+    icp->logging_enable_console_output = false;
+    auto& o = icp->ICP_options;
+    o.matchAgainstTheGrid = false;  // measured: matching against MRPT's grid never accepted
+    o.minICPgoodnessToAccept = params.icp.min_goodness;
+    o.localizationLinDistance = params.icp.localization_lin_distance;
+    o.localizationAngDistance = params.icp.localization_ang_distance;
+    o.insertionLinDistance = params.icp.insertion_lin_distance;
+    o.insertionAngDistance = params.icp.insertion_ang_distance;
+    mrpt::maps::CSimplePointsMap::TMapDefinition def;
+    def.insertionOpts.minDistBetweenLaserPoints = static_cast<float>(params.icp.points_fuse_distance);
+    def.insertionOpts.fuseWithExisting = params.icp.points_fuse_distance > 0.0;
+    def.insertionOpts.isPlanarMap = true;
+    o.mapInitializers.clear();
+    o.mapInitializers.push_back(mrpt::maps::TMetricMapInitializer::Ptr(
+        new mrpt::maps::CSimplePointsMap::TMapDefinition(def)));
+    auto& c = icp->ICP_params;
+    c.maxIterations = params.icp.max_iterations;
+    c.thresholdDist = params.icp.threshold_dist;
+    c.thresholdAng = params.icp.threshold_ang;
+    c.ALFA = params.icp.alpha;
+    c.smallestThresholdDist = params.icp.smallest_threshold_dist;
+    c.corresponding_points_decimation = 1;  // 16 rays: every point counts
+    icp->options.enableMapUpdating = true;
+    icp->initialize();  // again, now that mapInitializers is set
+  }
+
+  void configure_scan_to_map() {
+    auto& c = matcher.options;
+    c.maxIterations = params.icp.max_iterations;
+    c.thresholdDist = params.icp.threshold_dist;
+    c.thresholdAng = params.icp.threshold_ang;
+    c.ALFA = params.icp.alpha;
+    c.smallestThresholdDist = params.icp.smallest_threshold_dist;
+    c.corresponding_points_decimation = 1;
+    matcher.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+    matcher.logging_enable_console_output = false;
+    reference.insertionOptions.isPlanarMap = true;
+  }
+
+  std::int64_t cell_key(int cx, int cy) const {
+    // Global integer cell coordinates: stable when the grid grows.
+    const double res = grid.getResolution();
+    const auto gx = static_cast<std::int64_t>(std::floor(grid.idx2x(cx) / res));
+    const auto gy = static_cast<std::int64_t>(std::floor(grid.idx2y(cy) / res));
+    return (gx << 32) ^ (gy & 0xffffffffLL);
+  }
+
+  bool cell_occupied(int cx, int cy) const {
+    if (cx < 0 || cy < 0 || cx >= static_cast<int>(grid.getSizeX()) ||
+        cy >= static_cast<int>(grid.getSizeY()))
+      return false;
+    return grid.getRawMap()[static_cast<std::size_t>(cx) +
+                            static_cast<std::size_t>(cy) * grid.getSizeX()] < 0;  // p(free) < .5
+  }
+
+  // The reference holds one point per occupied cell: the mean of the echoes that fell in it
+  // (not the cell centre, which would put every wall up to half a cell off).
+  void update_reference(const RangeScan& s, const Pose2D& at) {
+    bool added = false;
+    for (std::size_t i = 0; i < n_rays; ++i) {
+      const double r = s.ranges[i];
+      if (!(r > 0.0 && r < range_max)) continue;
+      const double a = at.theta + angle_min + static_cast<double>(i) * angle_increment;
+      const double hx = at.x + r * std::cos(a), hy = at.y + r * std::sin(a);
+      const int cx = grid.x2idx(hx), cy = grid.y2idx(hy);
+      CellHits& h = cell_hits[cell_key(cx, cy)];
+      h.sx += hx;
+      h.sy += hy;
+      ++h.n;
+      if (!h.in_reference && cell_occupied(cx, cy)) {
+        h.in_reference = true;
+        reference.insertPointFast(static_cast<float>(h.sx / h.n), static_cast<float>(h.sy / h.n),
+                                  0.0f);
+        added = true;
+      }
+    }
+    // Every so often, rebuild: means move as echoes accumulate, and cells may turn free.
+    if (++steps_since_rebuild >= params.icp.reference_rebuild_interval) {
+      steps_since_rebuild = 0;
+      reference.clear();
+      for (auto& [key, h] : cell_hits) {
+        const double mx = h.sx / h.n, my = h.sy / h.n;
+        h.in_reference = cell_occupied(grid.x2idx(mx), grid.y2idx(my));
+        if (h.in_reference)
+          reference.insertPointFast(static_cast<float>(mx), static_cast<float>(my), 0.0f);
+      }
+      added = true;
+    }
+    if (added) reference.mark_as_modified();
+  }
+
+  // Returns the pose after matching `s` from the prediction, and whether a match was accepted.
+  bool scan_to_map_step(const RangeScan& s, Pose2D& pose, const Eigen::Matrix3d& predicted_cov,
+                        Eigen::Matrix3d& match_cov) {
+    if (reference.size() < 3) return false;
+    scan_points.clear();
+    for (std::size_t i = 0; i < n_rays; ++i) {
+      const double r = s.ranges[i];
+      if (!(r > 0.0 && r < range_max)) continue;
+      const double a = angle_min + static_cast<double>(i) * angle_increment;
+      scan_points.insertPointFast(static_cast<float>(r * std::cos(a)),
+                                  static_cast<float>(r * std::sin(a)), 0.0f);
+    }
+    scan_points.mark_as_modified();
+    if (scan_points.size() < 3) return false;
+    mrpt::slam::CICP::TReturnInfo info;
+    const auto result = matcher.Align(&reference, &scan_points, to_mrpt(pose), info);
+    if (!(info.goodness > params.icp.min_goodness)) return false;
+    mrpt::poses::CPosePDFGaussian g;
+    g.copyFrom(*result);
+    const Pose2D matched = from_mrpt(g.mean);
+    const auto& ip = params.icp;
+    const double gate_xy =
+        ip.gate_sigmas * std::sqrt(predicted_cov(0, 0) + predicted_cov(1, 1)) + ip.gate_floor_xy;
+    const double gate_theta = ip.gate_sigmas * std::sqrt(predicted_cov(2, 2)) + ip.gate_floor_theta;
+    if (std::hypot(matched.x - pose.x, matched.y - pose.y) > gate_xy ||
+        std::abs(wrap_angle(matched.theta - pose.theta)) > gate_theta)
+      return false;
+    pose = matched;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) match_cov(i, j) = g.cov(i, j);
+    return true;
+  }
+
+  void configure_mcl(const OccupancyGrid& map) {
+    map.validate();
+    prior = std::make_shared<mrpt::maps::COccupancyGridMap2D>();
+    const float x0 = static_cast<float>(map.origin_x), y0 = static_cast<float>(map.origin_y);
+    const float r = static_cast<float>(map.resolution);
+    prior->setSize(x0, x0 + r * static_cast<float>(map.width), y0,
+                   y0 + r * static_cast<float>(map.height), r, 0.5f);
+    // setSize may round the size; copy the cells that exist in both.
+    const std::size_t w = std::min<std::size_t>(map.width, prior->getSizeX());
+    const std::size_t h = std::min<std::size_t>(map.height, prior->getSizeY());
+    for (std::size_t row = 0; row < h; ++row)
+      for (std::size_t col = 0; col < w; ++col)
+        prior->setCell(static_cast<int>(col), static_cast<int>(row),
+                       1.0f - map.probability[row * map.width + col]);  // MRPT: p(free)
+    auto& lo = prior->likelihoodOptions;
+    lo.likelihoodMethod = mrpt::maps::COccupancyGridMap2D::lmLikelihoodField_Thrun;
+    lo.LF_decimation = 1;  // 16 rays: use them all (the default 5 keeps 3)
+    lo.LF_stdHit = static_cast<float>(params.mcl.sigma_hit);
+    lo.LF_maxCorrsDistance = 0.5f;
+    lo.LF_zHit = 0.95f;
+    lo.LF_zRandom = 0.05f;
+    lo.enableLikelihoodCache = true;
+
+    mcl = std::make_unique<mrpt::slam::CMonteCarloLocalization2D>(params.mcl.particles);
+    mcl->options.metricMap = prior;
+    mcl->setMinLoggingLevel(mrpt::system::LVL_ERROR);
+    mcl->logging_enable_console_output = false;
+    pf.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+    pf.logging_enable_console_output = false;
+    pf.m_options.PF_algorithm = mrpt::bayes::CParticleFilter::pfStandardProposal;
+    pf.m_options.resamplingMethod = mrpt::bayes::CParticleFilter::prSystematic;
+    pf.m_options.adaptiveSampleSize = false;
+    pf.m_options.BETA = 0.5;
+  }
+
+  // Reseeds MRPT's process-wide generator from this mapper's own one (caller holds the lock).
+  void reseed_mrpt_random() {
+    mrpt::random::getRandomGenerator().randomize(static_cast<std::uint32_t>(rng() >> 32));
+  }
+
+  void check_scan(const RangeScan& s) {
+    const std::size_t n = s.ranges.size();
+    require(n >= 2, "RangeScan.ranges must have at least 2 rays, got " + std::to_string(n));
+    require(std::isfinite(s.range_max) && s.range_max > 0.0,
+            "RangeScan.range_max must be a finite value > 0, got " + std::to_string(s.range_max));
+    require(std::isfinite(s.angle_min), "RangeScan.angle_min must be finite");
+    require(std::isfinite(s.angle_increment) && s.angle_increment != 0.0,
+            "RangeScan.angle_increment must be finite and non-zero");
+    require(std::abs(s.angle_increment) * static_cast<double>(n - 1) < 2.0 * kPi,
+            "RangeScan: the rays span more than 360 degrees");
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = s.ranges[i];
+      require(std::isfinite(r) && r >= 0.0 && r <= s.range_max,
+              "RangeScan.ranges[" + std::to_string(i) + "] = " + std::to_string(r) +
+                  " must be finite and in [0, range_max = " + std::to_string(s.range_max) + "]");
+    }
+    if (!have_geometry) {
+      have_geometry = true;
+      n_rays = n;
+      angle_min = s.angle_min;
+      angle_increment = s.angle_increment;
+      range_max = s.range_max;
+      reversed = s.angle_increment < 0.0;
+      grid.insertionOptions.maxDistanceInsertion = static_cast<float>(range_max);
+      return;
+    }
+    require(n == n_rays, "RangeScan.ranges has " + std::to_string(n) + " rays; this mapper's "
+                         "first scan had " + std::to_string(n_rays));
+    require(s.angle_min == angle_min && s.angle_increment == angle_increment &&
+                s.range_max == range_max,
+            "RangeScan: angle_min, angle_increment and range_max must stay those of the first "
+            "scan");
+  }
+
+  // Fills `o` with the scan in MRPT's convention: ray i at -aperture/2 + i*aperture/(n-1)
+  // from the sensor's yaw. `grid_fix` applies the grid's aperture/n spacing work-around.
+  void fill_scan(const RangeScan& s, mrpt::obs::CObservation2DRangeScan& o, bool grid_fix) const {
+    const std::size_t n = n_rays;
+    const double inc = std::abs(angle_increment);
+    const double first = reversed ? angle_min + angle_increment * static_cast<double>(n - 1)
+                                  : angle_min;
+    double aperture = inc * static_cast<double>(n - 1);
+    double yaw = first + aperture / 2.0;
+    if (grid_fix) {
+      yaw += inc / 2.0;
+      aperture = inc * static_cast<double>(n);
+    }
+    o.resizeScan(n);
+    o.aperture = static_cast<float>(aperture);
+    o.rightToLeft = true;
+    o.maxRange = static_cast<float>(range_max);
+    o.sensorPose = mrpt::poses::CPose3D(0, 0, 0, yaw, 0, 0);
+    o.sensorLabel = "RANGES";
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = s.ranges[reversed ? n - 1 - i : i];
+      o.setScanRange(i, static_cast<float>(r));
+      o.setScanRangeValidity(i, r < range_max && r > 0.0);  // range_max means no echo
+    }
+  }
+
+  void insert_into_grid(const RangeScan& s, const Pose2D& at) {
+    fill_scan(s, grid_scan, true);
+    const mrpt::poses::CPose3D robot(at.x, at.y, 0.0, at.theta, 0.0, 0.0);
+    grid.insertObservation(grid_scan, robot);
+  }
+
+  std::pair<Pose2D, bool> icp_step(const RangeScan& s, const Odometry& d) {
+    // Odometry as an absolute reading (the builder differentiates it itself).
+    icp_odometry = icp_odometry + mrpt::poses::CPose2D(d.dx, d.dy, d.dtheta);
+    feed_odometry();
+    mrpt::poses::CPose2D before;
+    latest_icp_pose(before);
+    auto obs = mrpt::obs::CObservation2DRangeScan::Create();
+    fill_scan(s, *obs, false);
+    obs->timestamp = mrpt::Clock::time_point(std::chrono::milliseconds(1'000'000 + 10 * tick));
+    icp->processObservation(obs);
+    mrpt::poses::CPose2D after;
+    latest_icp_pose(after);
+    // The estimate changes under a scan only when an ICP match was accepted.
+    const bool corrected = after.x() != before.x() || after.y() != before.y() ||
+                           after.phi() != before.phi();
+    return {from_mrpt(after), corrected};
+  }
+
+  // The builder takes the start scan like any other; its pose filter was just set to the
+  // start, so an ICP match there only refines an exact pose (the estimate stays the start).
+  void icp_scan_at_known_pose(const RangeScan& s) {
+    auto obs = mrpt::obs::CObservation2DRangeScan::Create();
+    fill_scan(s, *obs, false);
+    obs->timestamp = mrpt::Clock::time_point(std::chrono::milliseconds(1'000'000 + 10 * tick));
+    icp->processObservation(obs);
+  }
+
+  void feed_odometry() {
+    auto odo = mrpt::obs::CObservationOdometry::Create();
+    odo->odometry = icp_odometry;
+    odo->timestamp = next_time();
+    odo->hasVelocities = false;
+    icp->processObservation(odo);
+  }
+
+  void latest_icp_pose(mrpt::poses::CPose2D& p) const {
+    const auto pdf = icp->getCurrentPoseEstimation();
+    mrpt::poses::CPose3D mean;
+    pdf->getMean(mean);
+    p = mrpt::poses::CPose2D(mean);
+  }
+
+  Eigen::Matrix3d icp_covariance() const {
+    mrpt::poses::CPose3DPDFGaussian g;
+    g.copyFrom(*icp->getCurrentPoseEstimation());
+    // CPose3D order: x y z yaw pitch roll.
+    Eigen::Matrix3d c;
+    const int idx[3] = {0, 1, 3};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) c(i, j) = g.cov(idx[i], idx[j]);
+    return c;
+  }
+
+  // Tells ICP-SLAM that the robot now is at `target`: an odometry reading whose increment
+  // takes the builder's current estimate to `target` (its pose filter has no setter).
+  void icp_teleport(const Pose2D& target) {
+    mrpt::poses::CPose2D current;
+    latest_icp_pose(current);
+    const mrpt::poses::CPose2D jump = to_mrpt(target) - current;  // current^-1 (+) target
+    icp_odometry = icp_odometry + jump;
+    feed_odometry();
+  }
+
+  Pose2D mcl_step(const RangeScan& s, const Odometry& d, Eigen::Matrix3d& out_cov) {
+    mrpt::obs::CActionRobotMovement2D act;
+    const Eigen::Matrix3d c = increment_covariance(d, params.odometry_noise);
+    mrpt::math::CMatrixDouble33 mc;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) mc(i, j) = c(i, j);
+    act.poseChange = std::make_shared<mrpt::poses::CPosePDFGaussian>(
+        mrpt::poses::CPose2D(d.dx, d.dy, d.dtheta), mc);
+    act.rawOdometryIncrementReading = mrpt::poses::CPose2D(d.dx, d.dy, d.dtheta);
+    act.estimationMethod = mrpt::obs::CActionRobotMovement2D::emOdometry;
+    act.timestamp = next_time();
+    mrpt::obs::CActionCollection actions;
+    actions.insert(act);
+    mrpt::obs::CSensoryFrame sf;
+    auto obs = mrpt::obs::CObservation2DRangeScan::Create();
+    fill_scan(s, *obs, false);
+    obs->timestamp = act.timestamp;
+    sf.insert(obs);
+    {
+      std::lock_guard<std::mutex> lock(mrpt_global_random_mutex());
+      reseed_mrpt_random();
+      pf.executeOn(*mcl, &actions, &sf);
+    }
+    const auto [cov6, mean] = mcl->getCovarianceAndMean();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out_cov(i, j) = cov6(i, j);
+    return from_mrpt(mean);
+  }
+
+  void finish_step(const Pose2D* true_pose, MapperUpdate& u) {
+    EpisodeStats& e = episodes.back();
+    ++e.steps;
+    u.position_error = kNaN;
+    if (true_pose != nullptr) {
+      const double err = std::hypot(u.pose.x - true_pose->x, u.pose.y - true_pose->y);
+      u.position_error = err;
+      ++e.evaluated_steps;
+      sum_sq_error += err * err;
+      e.ate = std::sqrt(sum_sq_error / static_cast<double>(e.evaluated_steps));
+      e.final_position_error = err;
+    }
+  }
+};
+
+// ---------------------------------------------------------------------------------------
+
+GridMapper::GridMapper(GridMapperParams params, std::uint64_t seed,
+                       std::optional<OccupancyGrid> prior_map) {
+  params.validate();
+  auto impl = std::make_unique<Impl>(std::move(params), seed);
+  impl->configure_grid(Pose2D{});
+  const LocalizationMode mode = impl->params.mode;
+  if (mode == LocalizationMode::Mcl) {
+    require(prior_map.has_value(),
+            "GridMapper: mode mcl localizes on a map saved earlier; pass prior_map");
+    impl->configure_mcl(*prior_map);
+  } else {
+    require(!prior_map.has_value(),
+            "GridMapper: prior_map is used by mode mcl only, not by " + to_string(mode));
+  }
+  if (mode == LocalizationMode::IcpSlam) impl->configure_icp();
+  if (mode == LocalizationMode::ScanToMap) impl->configure_scan_to_map();
+  impl_ = std::move(impl);
+}
+
+GridMapper::~GridMapper() = default;
+GridMapper::GridMapper(GridMapper&&) noexcept = default;
+GridMapper& GridMapper::operator=(GridMapper&&) noexcept = default;
+
+void GridMapper::reset_episode(const Pose2D& start, const RangeScan* scan) {
+  require(finite_pose(start), "GridMapper.reset_episode: start pose must be finite");
+  Impl& m = *impl_;
+  if (scan != nullptr) m.check_scan(*scan);
+  const Pose2D s{start.x, start.y, wrap_angle(start.theta)};
+  if (!m.started && m.total_steps == 0) {
+    m.configure_grid(s);  // centre the first allocation on where the robot is
+  }
+  switch (m.params.mode) {
+    case LocalizationMode::IcpSlam: m.icp_teleport(s); break;
+    case LocalizationMode::Mcl: {
+      std::lock_guard<std::mutex> lock(mrpt_global_random_mutex());
+      m.reseed_mrpt_random();
+      const double sx = m.params.mcl.init_std_xy, st = m.params.mcl.init_std_theta;
+      if (sx == 0.0 && st == 0.0) {
+        m.mcl->resetDeterministic(mrpt::math::TPose2D(s.x, s.y, s.theta),
+                                  m.params.mcl.particles);
+      } else {
+        // Uniform box of the same standard deviation: half-width sqrt(3)*sd.
+        const double hx = std::sqrt(3.0) * sx, ht = std::sqrt(3.0) * st;
+        m.mcl->resetUniform(s.x - hx, s.x + hx, s.y - hx, s.y + hx, s.theta - ht, s.theta + ht,
+                            static_cast<int>(m.params.mcl.particles));
+      }
+      break;
+    }
+    default: break;
+  }
+  m.estimate = s;
+  m.cov.setZero();
+  m.started = true;
+  if (scan != nullptr) {
+    switch (m.params.mode) {
+      case LocalizationMode::IcpSlam: m.icp_scan_at_known_pose(*scan); [[fallthrough]];
+      case LocalizationMode::Odometry:
+      case LocalizationMode::GroundTruth: m.insert_into_grid(*scan, s); break;
+      case LocalizationMode::ScanToMap:
+        m.insert_into_grid(*scan, s);
+        m.update_reference(*scan, s);
+        break;
+      case LocalizationMode::Mcl: break;
+    }
+  }
+  m.episodes.push_back(EpisodeStats{0, 0, kNaN, kNaN});
+  m.sum_sq_error = 0.0;
+}
+
+MapperUpdate GridMapper::update(const RangeScan& scan, const Odometry& odometry,
+                                const Pose2D* true_pose) {
+  Impl& m = *impl_;
+  if (!m.started) {
+    throw std::logic_error("GridMapper.update: call reset_episode(start) first");
+  }
+  require(std::isfinite(odometry.dx) && std::isfinite(odometry.dy) &&
+              std::isfinite(odometry.dtheta),
+          "GridMapper.update: odometry must be finite");
+  if (true_pose != nullptr) {
+    require(finite_pose(*true_pose), "GridMapper.update: true_pose must be finite");
+  }
+  require(m.params.mode != LocalizationMode::GroundTruth || true_pose != nullptr,
+          "GridMapper.update: mode ground_truth needs the true pose");
+  m.check_scan(scan);  // before any state changes
+
+  MapperUpdate u;
+  const Eigen::Matrix3d step_cov = increment_covariance(odometry, m.params.odometry_noise);
+  switch (m.params.mode) {
+    case LocalizationMode::GroundTruth:
+      u.pose = {true_pose->x, true_pose->y, wrap_angle(true_pose->theta)};
+      m.cov.setZero();
+      u.has_covariance = false;
+      m.insert_into_grid(scan, u.pose);
+      break;
+    case LocalizationMode::Odometry:
+      m.cov = propagate(m.estimate, odometry, m.cov, step_cov);
+      u.pose = compose(m.estimate, odometry);
+      u.has_covariance = true;
+      m.insert_into_grid(scan, u.pose);
+      break;
+    case LocalizationMode::IcpSlam: {
+      const auto [pose, corrected] = m.icp_step(scan, odometry);
+      u.pose = pose;
+      // An accepted match brings ICP's own covariance; otherwise the odometry grows it.
+      m.cov = corrected ? m.icp_covariance() : propagate(m.estimate, odometry, m.cov, step_cov);
+      u.corrected = corrected;
+      u.has_covariance = true;
+      m.insert_into_grid(scan, u.pose);
+      break;
+    }
+    case LocalizationMode::ScanToMap: {
+      Pose2D pose = compose(m.estimate, odometry);
+      const Eigen::Matrix3d predicted = propagate(m.estimate, odometry, m.cov, step_cov);
+      Eigen::Matrix3d match_cov;
+      const bool corrected = m.scan_to_map_step(scan, pose, predicted, match_cov);
+      m.cov = corrected ? match_cov : predicted;
+      u.pose = pose;
+      u.corrected = corrected;
+      u.has_covariance = true;
+      m.insert_into_grid(scan, u.pose);
+      m.update_reference(scan, u.pose);
+      break;
+    }
+    case LocalizationMode::Mcl:
+      u.pose = m.mcl_step(scan, odometry, m.cov);
+      u.has_covariance = true;
+      u.corrected = true;
+      break;  // the prior map stays as it was saved
+  }
+  u.covariance = m.cov;
+  m.estimate = u.pose;
+  ++m.total_steps;
+  m.finish_step(true_pose, u);
+  return u;
+}
+
+Pose2D GridMapper::pose() const { return impl_->estimate; }
+Eigen::Matrix3d GridMapper::covariance() const { return impl_->cov; }
+const std::vector<EpisodeStats>& GridMapper::episode_stats() const { return impl_->episodes; }
+const GridMapperParams& GridMapper::params() const { return impl_->params; }
+std::size_t GridMapper::steps() const { return impl_->total_steps; }
+
+OccupancyGrid GridMapper::occupancy_grid() const {
+  const mrpt::maps::COccupancyGridMap2D& g =
+      impl_->params.mode == LocalizationMode::Mcl ? *impl_->prior : impl_->grid;
+  OccupancyGrid out;
+  out.resolution = g.getResolution();
+  out.origin_x = g.getXMin();
+  out.origin_y = g.getYMin();
+  out.width = g.getSizeX();
+  out.height = g.getSizeY();
+  out.probability.resize(out.width * out.height);
+  // Row-major, row 0 at y_min: the same layout. MRPT stores the probability of being free
+  // (1 = free, as in an image), hence 1 - value.
+  const auto& raw = g.getRawMap();
+  for (std::size_t i = 0; i < raw.size() && i < out.probability.size(); ++i)
+    out.probability[i] = 1.0f - mrpt::maps::COccupancyGridMap2D::l2p(raw[i]);
+  return out;
+}
+
+MapAccuracy GridMapper::map_accuracy(const std::vector<WallSegment>& walls,
+                                     double tolerance) const {
+  require(std::isfinite(tolerance) && tolerance >= 0.0,
+          "GridMapper.map_accuracy: tolerance must be finite and >= 0");
+  for (const auto& w : walls) {
+    require(std::isfinite(w.x0) && std::isfinite(w.y0) && std::isfinite(w.x1) &&
+                std::isfinite(w.y1),
+            "GridMapper.map_accuracy: wall coordinates must be finite");
+  }
+  const mrpt::maps::COccupancyGridMap2D& g =
+      impl_->params.mode == LocalizationMode::Mcl ? *impl_->prior : impl_->grid;
+  const double res = g.getResolution();
+  const double occ_tol = tolerance > 0.0 ? tolerance : res;
+  const double free_tol = 0.5 * res * (1.0 - 1e-6);  // a wall on the boundary leaves it free
+  const auto& raw = g.getRawMap();
+  MapAccuracy a;
+  const int nx = static_cast<int>(g.getSizeX()), ny = static_cast<int>(g.getSizeY());
+  for (int cy = 0; cy < ny; ++cy) {
+    for (int cx = 0; cx < nx; ++cx) {
+      const auto l = raw[static_cast<std::size_t>(cx) + static_cast<std::size_t>(cy) * nx];
+      if (l == 0) continue;  // log-odds 0: never observed (p = 0.5)
+      // MRPT's log-odds are of being free: l < 0 is occupied.
+      const double x = g.idx2x(cx), y = g.idx2y(cy);
+      double d = std::numeric_limits<double>::infinity();
+      for (const auto& w : walls) d = std::min(d, distance_to_segment(x, y, w));
+      ++a.observed_cells;
+      if (l < 0) {
+        ++a.occupied_cells;
+        if (d <= occ_tol) ++a.occupied_correct;
+      } else {
+        ++a.free_cells;
+        if (d >= free_tol) ++a.free_correct;
+      }
+    }
+  }
+  a.correct_cells = a.occupied_correct + a.free_correct;
+  a.accuracy = a.observed_cells > 0
+                   ? static_cast<double>(a.correct_cells) / static_cast<double>(a.observed_cells)
+                   : kNaN;
+  return a;
+}
+
+void GridMapper::save_ros_map(const std::string& yaml_path) const {
+  require(!yaml_path.empty(), "GridMapper.save_ros_map: empty path");
+  const OccupancyGrid g = occupancy_grid();
+  // The image sits beside the YAML, with the same stem.
+  std::string stem = yaml_path;
+  const auto slash = stem.find_last_of('/');
+  const auto dot = stem.find_last_of('.');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) stem.resize(dot);
+  const std::string pgm_path = stem + ".pgm";
+  const std::string pgm_name = slash == std::string::npos ? pgm_path : pgm_path.substr(slash + 1);
+
+  std::ofstream pgm(pgm_path, std::ios::binary);
+  if (!pgm) throw std::runtime_error("GridMapper.save_ros_map: cannot write " + pgm_path);
+  pgm << "P5\n# gtsom-nav GridMapper\n" << g.width << ' ' << g.height << "\n255\n";
+  std::vector<unsigned char> row(g.width);
+  for (std::size_t r = g.height; r-- > 0;) {  // an image's first row is the top (max y)
+    for (std::size_t c = 0; c < g.width; ++c) {
+      const float p = g.probability[r * g.width + c];
+      row[c] = p > 0.5f ? 0 : (p < 0.5f ? 254 : 205);
+    }
+    pgm.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size()));
+  }
+  pgm.close();
+  if (!pgm) throw std::runtime_error("GridMapper.save_ros_map: error writing " + pgm_path);
+
+  std::ofstream yaml(yaml_path);
+  if (!yaml) throw std::runtime_error("GridMapper.save_ros_map: cannot write " + yaml_path);
+  yaml.precision(17);
+  yaml << "image: " << pgm_name << "\n"
+       << "mode: trinary\n"
+       << "resolution: " << g.resolution << "\n"
+       << "origin: [" << g.origin_x << ", " << g.origin_y << ", 0.0]\n"
+       << "negate: 0\n"
+       << "occupied_thresh: 0.65\n"
+       << "free_thresh: 0.196\n";
+  yaml.close();
+  if (!yaml) throw std::runtime_error("GridMapper.save_ros_map: error writing " + yaml_path);
+}
+
+}  // namespace gtsom_nav

@@ -1,0 +1,484 @@
+// Tests of the GridMapper: values by hand (dead reckoning, ATE, the ROS files), properties
+// (a map built at true poses lies on the walls, scan matching beats odometry, the map
+// survives an episode reset), determinism, and every bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "cross_maze_fixture.hpp"
+#include "gtsom_nav/grid_mapper.hpp"
+
+using gtsom_nav::EpisodeStats;
+using gtsom_nav::GridMapper;
+using gtsom_nav::GridMapperParams;
+using gtsom_nav::LocalizationMode;
+using gtsom_nav::MapperUpdate;
+using gtsom_nav::Odometry;
+using gtsom_nav::OccupancyGrid;
+using gtsom_nav::Pose2D;
+using gtsom_nav::RangeScan;
+using gtsom_nav::WallSegment;
+using gtsom_nav::testing::CrossMazeSim;
+using gtsom_nav::testing::kPi;
+
+namespace {
+
+GridMapperParams params_for(LocalizationMode mode) {
+  GridMapperParams p;
+  p.mode = mode;
+  return p;
+}
+
+RangeScan flat_scan(double r = 1.0, int n = 16) {
+  RangeScan s;
+  s.angle_min = -kPi;
+  s.angle_increment = 2.0 * kPi / n;
+  s.range_max = 4.0;
+  s.ranges.assign(static_cast<std::size_t>(n), r);
+  return s;
+}
+
+struct RunResult {
+  double ate = 0.0;  // over the whole run
+  std::vector<Pose2D> poses;
+  OccupancyGrid grid;
+};
+
+// Drives the simulated robot with a collision-free random walk, `episode_len` steps per
+// episode from the four arm ends in turn, and feeds the mapper.
+RunResult run(GridMapper& m, std::uint64_t sim_seed, int steps, int episode_len = 100,
+              CrossMazeSim::Config cfg = {}) {
+  CrossMazeSim sim(cfg, sim_seed);
+  const auto starts = gtsom_nav::testing::cross_maze_starts();
+  RunResult out;
+  double sq = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    if (k % episode_len == 0) {
+      const Pose2D s = starts[static_cast<std::size_t>(k / episode_len) % starts.size()];
+      sim.place(s);
+      const RangeScan first = sim.scan();
+      m.reset_episode(s, &first);
+    }
+    const auto st = sim.step(sim.random_action());
+    const MapperUpdate u = m.update(st.scan, st.odometry, &st.true_pose);
+    sq += u.position_error * u.position_error;
+    out.poses.push_back(u.pose);
+  }
+  out.ate = std::sqrt(sq / steps);
+  out.grid = m.occupancy_grid();
+  return out;
+}
+
+void expect_same(const RunResult& a, const RunResult& b) {
+  ASSERT_EQ(a.poses.size(), b.poses.size());
+  for (std::size_t i = 0; i < a.poses.size(); ++i) {
+    ASSERT_EQ(a.poses[i].x, b.poses[i].x) << "step " << i;
+    ASSERT_EQ(a.poses[i].y, b.poses[i].y) << "step " << i;
+    ASSERT_EQ(a.poses[i].theta, b.poses[i].theta) << "step " << i;
+  }
+  EXPECT_EQ(a.grid.width, b.grid.width);
+  EXPECT_EQ(a.grid.height, b.grid.height);
+  EXPECT_EQ(a.grid.origin_x, b.grid.origin_x);
+  EXPECT_EQ(a.grid.origin_y, b.grid.origin_y);
+  EXPECT_EQ(a.grid.probability, b.grid.probability);
+}
+
+template <class F>
+std::string invalid_argument_message(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "<no std::invalid_argument thrown>";
+}
+
+}  // namespace
+
+// ---- parameters and modes ------------------------------------------------------------
+
+TEST(GridMapperParams, DefaultsAreValidAndScanToMap) {
+  GridMapperParams p;
+  EXPECT_NO_THROW(p.validate());
+  EXPECT_EQ(p.mode, LocalizationMode::ScanToMap);
+  EXPECT_DOUBLE_EQ(p.resolution, 0.05);
+}
+
+TEST(GridMapperParams, BadValuesNameTheField) {
+  GridMapperParams p;
+  p.resolution = 0.0;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("resolution"), std::string::npos);
+  p.resolution = -0.05;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.resolution = std::nan("");
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = GridMapperParams{};
+  p.hit_probability = 0.5;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("hit_probability"),
+            std::string::npos);
+  p = GridMapperParams{};
+  p.icp.min_goodness = 1.5;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("icp.min_goodness"),
+            std::string::npos);
+  p = GridMapperParams{};
+  p.mcl.particles = 0;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("mcl.particles"),
+            std::string::npos);
+  p = GridMapperParams{};
+  p.odometry_noise.alpha3 = -1.0;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("odometry_noise.alpha3"),
+            std::string::npos);
+  p = GridMapperParams{};
+  p.mode = static_cast<LocalizationMode>(42);
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = GridMapperParams{};
+  p.resolution = 0.0;
+  EXPECT_THROW(GridMapper(p, 1), std::invalid_argument);
+}
+
+TEST(LocalizationMode, NamesRoundTripAndUnknownNamesRaise) {
+  for (auto m : {LocalizationMode::IcpSlam, LocalizationMode::ScanToMap,
+                 LocalizationMode::Odometry, LocalizationMode::GroundTruth,
+                 LocalizationMode::Mcl}) {
+    EXPECT_EQ(gtsom_nav::localization_mode_from_string(gtsom_nav::to_string(m)), m);
+  }
+  EXPECT_EQ(gtsom_nav::to_string(LocalizationMode::IcpSlam), "icp_slam");
+  const std::string msg =
+      invalid_argument_message([] { gtsom_nav::localization_mode_from_string("slam"); });
+  EXPECT_NE(msg.find("'slam'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("scan_to_map"), std::string::npos) << msg;
+}
+
+// ---- bad input -------------------------------------------------------------------------
+
+TEST(GridMapper, UpdateBeforeResetIsALogicError) {
+  GridMapper m(params_for(LocalizationMode::Odometry), 1);
+  EXPECT_THROW(m.update(flat_scan(), Odometry{}), std::logic_error);
+}
+
+TEST(GridMapper, BadScansRaiseAndChangeNothing) {
+  GridMapper m(params_for(LocalizationMode::ScanToMap), 1);
+  m.reset_episode({0.0, 0.0, 0.0});
+  m.update(flat_scan(), Odometry{0.1, 0.0, 0.0});
+  const Pose2D before = m.pose();
+  const OccupancyGrid grid_before = m.occupancy_grid();
+
+  RangeScan s = flat_scan(1.0, 15);  // another ray count than the first scan's
+  EXPECT_NE(invalid_argument_message([&] { m.update(s, Odometry{}); }).find("16"),
+            std::string::npos);
+  s = flat_scan();
+  s.ranges[3] = std::nan("");
+  EXPECT_NE(invalid_argument_message([&] { m.update(s, Odometry{}); }).find("ranges[3]"),
+            std::string::npos);
+  s = flat_scan();
+  s.ranges[0] = -0.1;
+  EXPECT_THROW(m.update(s, Odometry{}), std::invalid_argument);
+  s = flat_scan();
+  s.ranges[0] = 4.5;  // beyond range_max
+  EXPECT_THROW(m.update(s, Odometry{}), std::invalid_argument);
+  s = flat_scan();
+  s.angle_increment *= 0.5;  // geometry differs from the first scan
+  EXPECT_THROW(m.update(s, Odometry{}), std::invalid_argument);
+  s = flat_scan();
+  s.ranges.clear();
+  EXPECT_THROW(m.update(s, Odometry{}), std::invalid_argument);
+  EXPECT_THROW(m.update(flat_scan(), Odometry{std::nan(""), 0.0, 0.0}), std::invalid_argument);
+  const Pose2D bad_truth{0.0, std::nan(""), 0.0};
+  EXPECT_THROW(m.update(flat_scan(), Odometry{}, &bad_truth), std::invalid_argument);
+  EXPECT_THROW(m.reset_episode({std::nan(""), 0.0, 0.0}), std::invalid_argument);
+
+  EXPECT_EQ(m.steps(), 1u);
+  EXPECT_EQ(m.pose().x, before.x);
+  EXPECT_EQ(m.occupancy_grid().probability, grid_before.probability);
+}
+
+TEST(GridMapper, GroundTruthModeNeedsTheTruePose) {
+  GridMapper m(params_for(LocalizationMode::GroundTruth), 1);
+  m.reset_episode({});
+  EXPECT_THROW(m.update(flat_scan(), Odometry{}), std::invalid_argument);
+}
+
+TEST(GridMapper, PriorMapIsRequiredByMclAndRefusedByTheOthers) {
+  EXPECT_THROW(GridMapper(params_for(LocalizationMode::Mcl), 1), std::invalid_argument);
+  OccupancyGrid g;
+  g.width = 2;
+  g.height = 2;
+  g.probability = {0.5f, 0.5f, 0.5f, 0.5f};
+  EXPECT_THROW(GridMapper(params_for(LocalizationMode::Odometry), 1, g), std::invalid_argument);
+  g.probability = {0.5f, 0.5f, 0.5f};  // not height*width
+  EXPECT_THROW(GridMapper(params_for(LocalizationMode::Mcl), 1, g), std::invalid_argument);
+  g.probability = {0.5f, 0.5f, 0.5f, 1.5f};
+  EXPECT_THROW(GridMapper(params_for(LocalizationMode::Mcl), 1, g), std::invalid_argument);
+}
+
+// ---- values by hand --------------------------------------------------------------------
+
+TEST(GridMapper, OdometryModeComposesIncrementsInTheRobotFrame) {
+  GridMapper m(params_for(LocalizationMode::Odometry), 1);
+  m.reset_episode({1.0, 2.0, kPi / 2});  // facing +y
+  m.update(flat_scan(), Odometry{1.0, 0.0, 0.0});      // to (1, 3)
+  m.update(flat_scan(), Odometry{0.0, 0.0, -kPi / 2});  // now facing +x
+  const MapperUpdate u = m.update(flat_scan(), Odometry{0.5, 0.25, 0.0});  // 0.25 m to the left
+  EXPECT_NEAR(u.pose.x, 1.5, 1e-12);
+  EXPECT_NEAR(u.pose.y, 3.25, 1e-12);
+  EXPECT_NEAR(u.pose.theta, 0.0, 1e-12);
+  EXPECT_FALSE(u.corrected);
+  ASSERT_TRUE(u.has_covariance);
+  // Dead reckoning only ever grows the uncertainty.
+  EXPECT_GT(u.covariance.trace(), 0.0);
+  const double t1 = u.covariance.trace();
+  const MapperUpdate u2 = m.update(flat_scan(), Odometry{0.5, 0.0, 0.0});
+  EXPECT_GT(u2.covariance.trace(), t1);
+  EXPECT_TRUE(u2.covariance.isApprox(u2.covariance.transpose()));
+}
+
+TEST(GridMapper, HeadingIsWrappedToMinusPiPi) {
+  GridMapper m(params_for(LocalizationMode::Odometry), 1);
+  m.reset_episode({0.0, 0.0, 3.0});
+  const MapperUpdate u = m.update(flat_scan(), Odometry{0.0, 0.0, 1.0});
+  EXPECT_NEAR(u.pose.theta, 4.0 - 2.0 * kPi, 1e-12);
+}
+
+TEST(GridMapper, AtePerEpisodeIsTheRmsPositionError) {
+  GridMapper m(params_for(LocalizationMode::Odometry), 1);
+  m.reset_episode({0.0, 0.0, 0.0});
+  const Pose2D t1{0.3, 0.4, 0.0};  // the estimate stays at the origin: error 0.5
+  m.update(flat_scan(), Odometry{}, &t1);
+  m.update(flat_scan(), Odometry{}, &t1);
+  m.update(flat_scan(), Odometry{});  // no truth: not evaluated
+  m.reset_episode({0.0, 0.0, 0.0});
+  const Pose2D t2{0.0, 0.0, 1.0}, t3{1.0, 0.0, 0.0};  // errors 0 and 1
+  m.update(flat_scan(), Odometry{}, &t2);
+  const MapperUpdate u = m.update(flat_scan(), Odometry{}, &t3);
+  EXPECT_DOUBLE_EQ(u.position_error, 1.0);
+  const auto& e = m.episode_stats();
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0].steps, 3u);
+  EXPECT_EQ(e[0].evaluated_steps, 2u);
+  EXPECT_DOUBLE_EQ(e[0].ate, 0.5);
+  EXPECT_DOUBLE_EQ(e[0].final_position_error, 0.5);
+  EXPECT_DOUBLE_EQ(e[1].ate, std::sqrt(0.5));
+  EXPECT_DOUBLE_EQ(e[1].final_position_error, 1.0);
+}
+
+TEST(GridMapper, DistanceToSegment) {
+  const WallSegment w{0.0, 0.0, 2.0, 0.0};
+  EXPECT_DOUBLE_EQ(gtsom_nav::distance_to_segment(1.0, 0.5, w), 0.5);
+  EXPECT_DOUBLE_EQ(gtsom_nav::distance_to_segment(3.0, 0.0, w), 1.0);  // past the end
+  EXPECT_DOUBLE_EQ(gtsom_nav::distance_to_segment(-3.0, 4.0, w), 5.0);
+}
+
+// ---- the map ---------------------------------------------------------------------------
+
+// A map built at the true poses has its occupied cells on the walls. This is what fails
+// without the work-around for MRPT's aperture/n ray spacing (FIELD_NOTES: 45% near a wall).
+TEST(GridMapper, MapAtTruePosesLiesOnTheWalls) {
+  GridMapper m(params_for(LocalizationMode::GroundTruth), 1);
+  run(m, 7, 1200);  // 1 cm range noise spreads the echoes over the wall's cells
+  const auto acc = m.map_accuracy(gtsom_nav::testing::cross_maze_walls());
+  ASSERT_GT(acc.occupied_cells, 400u);  // the walls are 32 m long: 640 cells of 5 cm
+  EXPECT_EQ(acc.occupied_correct, acc.occupied_cells);
+  EXPECT_GE(acc.accuracy, 0.98);
+  EXPECT_EQ(acc.observed_cells, acc.occupied_cells + acc.free_cells);
+  EXPECT_EQ(acc.correct_cells, acc.occupied_correct + acc.free_correct);
+  // Against walls moved 0.25 m diagonally (off every wall's line) the same map is wrong.
+  std::vector<WallSegment> shifted = gtsom_nav::testing::cross_maze_walls();
+  for (auto& w : shifted) {
+    w.x0 += 0.25;
+    w.x1 += 0.25;
+    w.y0 += 0.25;
+    w.y1 += 0.25;
+  }
+  EXPECT_LT(m.map_accuracy(shifted).occupied_correct, acc.occupied_cells / 10);
+}
+
+TEST(GridMapper, ReversedRayOrderGivesTheSameMap) {
+  GridMapper a(params_for(LocalizationMode::GroundTruth), 1);
+  GridMapper b(params_for(LocalizationMode::GroundTruth), 1);
+  CrossMazeSim sim({}, 3);
+  sim.place({2.0, 0.0, 0.3});
+  RangeScan s = sim.scan();
+  RangeScan r = s;  // the same rays listed clockwise
+  std::reverse(r.ranges.begin(), r.ranges.end());
+  r.angle_min = s.angle_min + s.angle_increment * static_cast<double>(s.ranges.size() - 1);
+  r.angle_increment = -s.angle_increment;
+  const Pose2D p = sim.pose();
+  a.reset_episode(p);
+  b.reset_episode(p);
+  a.update(s, Odometry{}, &p);
+  b.update(r, Odometry{}, &p);
+  EXPECT_EQ(a.occupancy_grid().probability, b.occupancy_grid().probability);
+}
+
+TEST(GridMapper, EpisodeResetKeepsTheMapAndSetsThePose) {
+  GridMapper m(params_for(LocalizationMode::ScanToMap), 1);
+  run(m, 5, 150, 1000);
+  const OccupancyGrid before = m.occupancy_grid();
+  const auto acc_before = m.map_accuracy(gtsom_nav::testing::cross_maze_walls());
+  const Pose2D start{0.0, -3.5, kPi / 2};
+  m.reset_episode(start);
+  EXPECT_EQ(m.pose().x, start.x);
+  EXPECT_EQ(m.pose().y, start.y);
+  EXPECT_EQ(m.pose().theta, start.theta);
+  EXPECT_TRUE(m.covariance().isZero());
+  EXPECT_EQ(m.occupancy_grid().probability, before.probability);
+  EXPECT_EQ(m.map_accuracy(gtsom_nav::testing::cross_maze_walls()).observed_cells,
+            acc_before.observed_cells);
+  EXPECT_EQ(m.episode_stats().size(), 2u);
+  EXPECT_EQ(m.episode_stats().back().steps, 0u);
+  EXPECT_TRUE(std::isnan(m.episode_stats().back().ate));
+}
+
+// ---- localization ----------------------------------------------------------------------
+
+TEST(GridMapper, ScanToMapBeatsOdometryOnASeededNoisyRun) {
+  GridMapper odo(params_for(LocalizationMode::Odometry), 1);
+  GridMapper s2m(params_for(LocalizationMode::ScanToMap), 1);
+  const double ate_odo = run(odo, 11, 800).ate;
+  const double ate_s2m = run(s2m, 11, 800).ate;
+  EXPECT_LE(ate_s2m, 0.10);
+  EXPECT_LE(3.0 * ate_s2m, ate_odo) << "scan_to_map " << ate_s2m << " odometry " << ate_odo;
+  const auto acc = s2m.map_accuracy(gtsom_nav::testing::cross_maze_walls());
+  EXPECT_GE(acc.accuracy, 0.95);
+  EXPECT_GT(acc.accuracy, odo.map_accuracy(gtsom_nav::testing::cross_maze_walls()).accuracy);
+}
+
+TEST(GridMapper, IcpSlamStartsAtTheResetPoseAndTracksAStillRobot) {
+  GridMapper m(params_for(LocalizationMode::IcpSlam), 1);
+  CrossMazeSim sim({}, 2);
+  const Pose2D start{3.5, 0.0, kPi};
+  sim.place(start);
+  const RangeScan first = sim.scan();
+  m.reset_episode(start, &first);
+  EXPECT_EQ(m.pose().x, start.x);
+  // Standing still with odometry that claims 5 cm of motion: ICP pulls the pose back.
+  MapperUpdate u;
+  for (int i = 0; i < 3; ++i) u = m.update(sim.scan(), Odometry{0.05, 0.0, 0.0}, &start);
+  EXPECT_TRUE(u.corrected);
+  EXPECT_LT(u.position_error, 0.05);
+  // A second episode elsewhere: the builder is told the new start.
+  const Pose2D start2{-3.5, 0.0, 0.0};
+  m.reset_episode(start2);
+  EXPECT_NEAR(m.pose().x, start2.x, 1e-9);
+  EXPECT_NEAR(m.pose().y, start2.y, 1e-9);
+  EXPECT_NEAR(m.pose().theta, start2.theta, 1e-9);
+  sim.place(start2);
+  u = m.update(sim.scan(), Odometry{}, &start2);
+  EXPECT_LT(u.position_error, 0.05);
+}
+
+TEST(GridMapper, MclLocalizesOnAMapBuiltEarlier) {
+  GridMapper builder(params_for(LocalizationMode::GroundTruth), 1);
+  run(builder, 21, 400);
+  GridMapper mcl(params_for(LocalizationMode::Mcl), 3, builder.occupancy_grid());
+  GridMapper odo(params_for(LocalizationMode::Odometry), 3);
+  const double ate_mcl = run(mcl, 22, 300).ate;
+  const double ate_odo = run(odo, 22, 300).ate;
+  EXPECT_LE(ate_mcl, 0.10);
+  EXPECT_LT(ate_mcl, ate_odo);
+  // The prior map is kept as it was.
+  EXPECT_EQ(mcl.occupancy_grid().probability.size(),
+            builder.occupancy_grid().probability.size());
+}
+
+// ---- determinism, independence -----------------------------------------------------------
+
+TEST(GridMapper, TwoSeededRunsGiveIdenticalMapsAndPoses) {
+  for (auto mode : {LocalizationMode::ScanToMap, LocalizationMode::IcpSlam,
+                    LocalizationMode::Odometry}) {
+    GridMapper a(params_for(mode), 9), b(params_for(mode), 9);
+    expect_same(run(a, 4, 300), run(b, 4, 300));
+  }
+}
+
+TEST(GridMapper, MclRunsDependOnlyOnTheirOwnSeed) {
+  GridMapper builder(params_for(LocalizationMode::GroundTruth), 1);
+  run(builder, 21, 300);
+  const OccupancyGrid prior = builder.occupancy_grid();
+  GridMapperParams p = params_for(LocalizationMode::Mcl);
+  p.mcl.particles = 100;
+  GridMapper alone(p, 5, prior);
+  const RunResult ref = run(alone, 8, 120);
+  // The same mapper interleaved step by step with another one (other seed) that also draws
+  // from MRPT's process-wide generator: its results must not change.
+  GridMapper a(p, 5, prior), other(p, 6, prior);
+  CrossMazeSim sim_a({}, 8), sim_o({}, 99);
+  const auto starts = gtsom_nav::testing::cross_maze_starts();
+  RunResult got;
+  for (int k = 0; k < 120; ++k) {
+    if (k % 100 == 0) {
+      const Pose2D s = starts[static_cast<std::size_t>(k / 100) % starts.size()];
+      sim_a.place(s);
+      sim_o.place(s);
+      const RangeScan fa = sim_a.scan(), fo = sim_o.scan();
+      a.reset_episode(s, &fa);
+      other.reset_episode(s, &fo);
+    }
+    const auto sa = sim_a.step(sim_a.random_action());
+    const auto so = sim_o.step(sim_o.random_action());
+    got.poses.push_back(a.update(sa.scan, sa.odometry, &sa.true_pose).pose);
+    other.update(so.scan, so.odometry, &so.true_pose);
+  }
+  got.grid = a.occupancy_grid();
+  expect_same(ref, got);
+  GridMapper c(p, 6, prior);
+  EXPECT_NE(run(c, 8, 120).poses.back().x, ref.poses.back().x);  // the seed matters
+}
+
+// ---- ROS map files -------------------------------------------------------------------------
+
+TEST(GridMapper, SaveRosMapWritesYamlAndATrinaryPgm) {
+  GridMapper m(params_for(LocalizationMode::GroundTruth), 1);
+  run(m, 7, 200);
+  const auto dir = std::filesystem::temp_directory_path() / "gtsom_nav_test_ros_map";
+  std::filesystem::create_directories(dir);
+  const std::string yaml = (dir / "map.yaml").string();
+  m.save_ros_map(yaml);
+
+  std::ifstream y(yaml);
+  std::stringstream ys;
+  ys << y.rdbuf();
+  const std::string text = ys.str();
+  EXPECT_NE(text.find("image: map.pgm\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("resolution: 0.05"), std::string::npos) << text;
+  EXPECT_NE(text.find("negate: 0\n"), std::string::npos);
+  EXPECT_NE(text.find("occupied_thresh: 0.65\n"), std::string::npos);
+  EXPECT_NE(text.find("free_thresh: 0.196\n"), std::string::npos);
+
+  const OccupancyGrid g = m.occupancy_grid();
+  std::ifstream p(dir / "map.pgm", std::ios::binary);
+  std::string magic, comment_hash;
+  p >> magic;
+  EXPECT_EQ(magic, "P5");
+  p >> std::ws;
+  std::string comment;
+  std::getline(p, comment);
+  EXPECT_EQ(comment[0], '#');
+  std::size_t w = 0, h = 0, maxval = 0;
+  p >> w >> h >> maxval;
+  p.get();  // the single whitespace before the pixels
+  ASSERT_EQ(w, g.width);
+  ASSERT_EQ(h, g.height);
+  EXPECT_EQ(maxval, 255u);
+  std::vector<unsigned char> px(w * h);
+  p.read(reinterpret_cast<char*>(px.data()), static_cast<std::streamsize>(px.size()));
+  ASSERT_TRUE(p.good());
+  std::size_t occupied = 0;
+  for (std::size_t r = 0; r < h; ++r) {
+    for (std::size_t c = 0; c < w; ++c) {
+      const float prob = g.probability[r * w + c];
+      const unsigned char v = px[(h - 1 - r) * w + c];  // image rows run top (max y) down
+      const unsigned char expected = prob > 0.5f ? 0 : (prob < 0.5f ? 254 : 205);
+      ASSERT_EQ(v, expected) << "cell " << r << "," << c;
+      occupied += v == 0;
+    }
+  }
+  EXPECT_GT(occupied, 300u);
+  std::filesystem::remove_all(dir);
+  EXPECT_THROW(m.save_ros_map("/nonexistent-dir/x/map.yaml"), std::runtime_error);
+}
