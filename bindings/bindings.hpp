@@ -6,5 +6,6 @@ namespace gtsom_nav::bindings {
 
 void bind_types(pybind11::module_& m);
 void bind_gtsom(pybind11::module_& m);
+void bind_grid_mapper(pybind11::module_& m);
 
 }  // namespace gtsom_nav::bindings

@@ -7,4 +7,5 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = GTSOM_NAV_VERSION;
   gtsom_nav::bindings::bind_types(m);
   gtsom_nav::bindings::bind_gtsom(m);
+  gtsom_nav::bindings::bind_grid_mapper(m);
 }

@@ -33,8 +33,8 @@
 #include <mutex>
 #include <random>
 #include <sstream>
-#include <unordered_map>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 namespace gtsom_nav {
@@ -96,7 +96,7 @@ Eigen::Matrix3d propagate(const Pose2D& p, const Odometry& d, const Eigen::Matri
   const double c = std::cos(p.theta), s = std::sin(p.theta);
   Eigen::Matrix3d jp;
   jp << 1.0, 0.0, -s * d.dx - c * d.dy,  //
-      0.0, 1.0, c * d.dx - s * d.dy,      //
+      0.0, 1.0, c * d.dx - s * d.dy,     //
       0.0, 0.0, 1.0;
   Eigen::Matrix3d jd;
   jd << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
@@ -115,13 +115,18 @@ std::mutex& mrpt_global_random_mutex() {
 
 std::string to_string(LocalizationMode mode) {
   switch (mode) {
-    case LocalizationMode::IcpSlam: return "icp_slam";
-    case LocalizationMode::ScanToMap: return "scan_to_map";
-    case LocalizationMode::Odometry: return "odometry";
-    case LocalizationMode::GroundTruth: return "ground_truth";
-    case LocalizationMode::Mcl: return "mcl";
+    case LocalizationMode::IcpSlam:
+      return "icp_slam";
+    case LocalizationMode::ScanToMap:
+      return "scan_to_map";
+    case LocalizationMode::Odometry:
+      return "odometry";
+    case LocalizationMode::GroundTruth:
+      return "ground_truth";
+    case LocalizationMode::Mcl:
+      return "mcl";
   }
-  throw std::invalid_argument("LocalizationMode: invalid value " +
+  throw std::invalid_argument("mode: invalid LocalizationMode value " +
                               std::to_string(static_cast<int>(mode)));
 }
 
@@ -130,62 +135,77 @@ LocalizationMode localization_mode_from_string(const std::string& name) {
                  LocalizationMode::GroundTruth, LocalizationMode::Mcl}) {
     if (to_string(m) == name) return m;
   }
-  throw std::invalid_argument("localization mode: unknown value '" + name +
-                              "'; expected one of icp_slam, scan_to_map, odometry, ground_truth, mcl");
+  throw std::invalid_argument(
+      "localization mode: unknown value '" + name +
+      "'; expected one of icp_slam, scan_to_map, odometry, ground_truth, mcl");
+}
+
+namespace {
+
+void positive(double v, const std::string& name) {
+  require(std::isfinite(v) && v > 0.0,
+          name + " must be a finite value > 0, got " + std::to_string(v));
+}
+void non_negative(double v, const std::string& name) {
+  require(std::isfinite(v) && v >= 0.0,
+          name + " must be a finite value >= 0, got " + std::to_string(v));
+}
+
+}  // namespace
+
+void IcpParams::validate() const {
+  require(std::isfinite(min_goodness) && min_goodness >= 0.0 && min_goodness <= 1.0,
+          "icp.min_goodness must be in [0, 1], got " + std::to_string(min_goodness));
+  require(max_iterations >= 1, "icp.max_iterations must be >= 1");
+  positive(threshold_dist, "icp.threshold_dist");
+  positive(threshold_ang, "icp.threshold_ang");
+  require(std::isfinite(alpha) && alpha > 0.0 && alpha < 1.0,
+          "icp.alpha must be in (0, 1), got " + std::to_string(alpha));
+  positive(smallest_threshold_dist, "icp.smallest_threshold_dist");
+  non_negative(gate_sigmas, "icp.gate_sigmas");
+  non_negative(gate_floor_xy, "icp.gate_floor_xy");
+  non_negative(gate_floor_theta, "icp.gate_floor_theta");
+  non_negative(localization_lin_distance, "icp.localization_lin_distance");
+  non_negative(localization_ang_distance, "icp.localization_ang_distance");
+  non_negative(insertion_lin_distance, "icp.insertion_lin_distance");
+  non_negative(insertion_ang_distance, "icp.insertion_ang_distance");
+  non_negative(points_fuse_distance, "icp.points_fuse_distance");
+  require(reference_rebuild_interval >= 1, "icp.reference_rebuild_interval must be >= 1");
+}
+
+void OdometryNoise::validate() const {
+  non_negative(alpha1, "odometry_noise.alpha1");
+  non_negative(alpha2, "odometry_noise.alpha2");
+  non_negative(alpha3, "odometry_noise.alpha3");
+  non_negative(alpha4, "odometry_noise.alpha4");
+  positive(min_std_xy, "odometry_noise.min_std_xy");
+  positive(min_std_theta, "odometry_noise.min_std_theta");
+}
+
+void MclParams::validate() const {
+  require(particles >= 1 && particles <= 1000000,
+          "mcl.particles must be in [1, 1000000], got " + std::to_string(particles));
+  non_negative(init_std_xy, "mcl.init_std_xy");
+  non_negative(init_std_theta, "mcl.init_std_theta");
+  positive(sigma_hit, "mcl.sigma_hit");
 }
 
 void GridMapperParams::validate() const {
-  auto positive = [](double v, const char* name) {
-    require(std::isfinite(v) && v > 0.0,
-            std::string("GridMapperParams.") + name + " must be a finite value > 0, got " +
-                std::to_string(v));
-  };
-  auto non_negative = [](double v, const char* name) {
-    require(std::isfinite(v) && v >= 0.0,
-            std::string("GridMapperParams.") + name + " must be a finite value >= 0, got " +
-                std::to_string(v));
-  };
-  (void)to_string(mode);  // throws on a value outside the enum
-  positive(resolution, "resolution");
-  require(resolution <= 1.0, "GridMapperParams.resolution must be <= 1 m, got " +
-                                 std::to_string(resolution));
-  positive(initial_half_extent, "initial_half_extent");
-  require(initial_half_extent / resolution <= 20000.0,
-          "GridMapperParams.initial_half_extent is more than 20000 cells of resolution");
-  require(std::isfinite(hit_probability) && hit_probability > 0.5 && hit_probability < 1.0,
-          "GridMapperParams.hit_probability must be in (0.5, 1), got " +
-              std::to_string(hit_probability));
-  require(std::isfinite(icp.min_goodness) && icp.min_goodness >= 0.0 && icp.min_goodness <= 1.0,
-          "GridMapperParams.icp.min_goodness must be in [0, 1], got " +
-              std::to_string(icp.min_goodness));
-  require(icp.max_iterations >= 1, "GridMapperParams.icp.max_iterations must be >= 1");
-  positive(icp.threshold_dist, "icp.threshold_dist");
-  positive(icp.threshold_ang, "icp.threshold_ang");
-  require(std::isfinite(icp.alpha) && icp.alpha > 0.0 && icp.alpha < 1.0,
-          "GridMapperParams.icp.alpha must be in (0, 1), got " + std::to_string(icp.alpha));
-  positive(icp.smallest_threshold_dist, "icp.smallest_threshold_dist");
-  non_negative(icp.gate_sigmas, "icp.gate_sigmas");
-  non_negative(icp.gate_floor_xy, "icp.gate_floor_xy");
-  non_negative(icp.gate_floor_theta, "icp.gate_floor_theta");
-  non_negative(icp.localization_lin_distance, "icp.localization_lin_distance");
-  non_negative(icp.localization_ang_distance, "icp.localization_ang_distance");
-  non_negative(icp.insertion_lin_distance, "icp.insertion_lin_distance");
-  non_negative(icp.insertion_ang_distance, "icp.insertion_ang_distance");
-  non_negative(icp.points_fuse_distance, "icp.points_fuse_distance");
-  require(icp.reference_rebuild_interval >= 1,
-          "GridMapperParams.icp.reference_rebuild_interval must be >= 1");
-  non_negative(odometry_noise.alpha1, "odometry_noise.alpha1");
-  non_negative(odometry_noise.alpha2, "odometry_noise.alpha2");
-  non_negative(odometry_noise.alpha3, "odometry_noise.alpha3");
-  non_negative(odometry_noise.alpha4, "odometry_noise.alpha4");
-  positive(odometry_noise.min_std_xy, "odometry_noise.min_std_xy");
-  positive(odometry_noise.min_std_theta, "odometry_noise.min_std_theta");
-  require(mcl.particles >= 1 && mcl.particles <= 1000000,
-          "GridMapperParams.mcl.particles must be in [1, 1000000], got " +
-              std::to_string(mcl.particles));
-  non_negative(mcl.init_std_xy, "mcl.init_std_xy");
-  non_negative(mcl.init_std_theta, "mcl.init_std_theta");
-  positive(mcl.sigma_hit, "mcl.sigma_hit");
+  try {
+    (void)to_string(mode);  // throws on a value outside the enum
+    positive(resolution, "resolution");
+    require(resolution <= 1.0, "resolution must be <= 1 m, got " + std::to_string(resolution));
+    positive(initial_half_extent, "initial_half_extent");
+    require(initial_half_extent / resolution <= 20000.0,
+            "initial_half_extent is more than 20000 cells of resolution");
+    require(std::isfinite(hit_probability) && hit_probability > 0.5 && hit_probability < 1.0,
+            "hit_probability must be in (0.5, 1), got " + std::to_string(hit_probability));
+    icp.validate();
+    odometry_noise.validate();
+    mcl.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("GridMapperParams.") + e.what());
+  }
 }
 
 void OccupancyGrid::validate() const {
@@ -273,7 +293,7 @@ struct GridMapper::Impl {
     grid.setSize(cx - h, cx + h, cy - h, cy + h, static_cast<float>(params.resolution), 0.5f);
     auto& io = grid.insertionOptions;
     io.maxOccupancyUpdateCertainty = static_cast<float>(params.hit_probability);
-    io.maxFreenessUpdateCertainty = 0.0f;  // same as occupancy
+    io.maxFreenessUpdateCertainty = 0.0f;        // same as occupancy
     io.considerInvalidRangesAsFreeSpace = true;  // no echo within range: free up to range
     io.wideningBeamsWithDistance = false;
     io.decimation = 1;
@@ -291,7 +311,8 @@ struct GridMapper::Impl {
     o.insertionLinDistance = params.icp.insertion_lin_distance;
     o.insertionAngDistance = params.icp.insertion_ang_distance;
     mrpt::maps::CSimplePointsMap::TMapDefinition def;
-    def.insertionOpts.minDistBetweenLaserPoints = static_cast<float>(params.icp.points_fuse_distance);
+    def.insertionOpts.minDistBetweenLaserPoints =
+        static_cast<float>(params.icp.points_fuse_distance);
     def.insertionOpts.fuseWithExisting = params.icp.points_fuse_distance > 0.0;
     def.insertionOpts.isPlanarMap = true;
     o.mapInitializers.clear();
@@ -472,8 +493,10 @@ struct GridMapper::Impl {
       grid.insertionOptions.maxDistanceInsertion = static_cast<float>(range_max);
       return;
     }
-    require(n == n_rays, "RangeScan.ranges has " + std::to_string(n) + " rays; this mapper's "
-                         "first scan had " + std::to_string(n_rays));
+    require(n == n_rays, "RangeScan.ranges has " + std::to_string(n) +
+                             " rays; this mapper's "
+                             "first scan had " +
+                             std::to_string(n_rays));
     require(s.angle_min == angle_min && s.angle_increment == angle_increment &&
                 s.range_max == range_max,
             "RangeScan: angle_min, angle_increment and range_max must stay those of the first "
@@ -485,8 +508,8 @@ struct GridMapper::Impl {
   void fill_scan(const RangeScan& s, mrpt::obs::CObservation2DRangeScan& o, bool grid_fix) const {
     const std::size_t n = n_rays;
     const double inc = std::abs(angle_increment);
-    const double first = reversed ? angle_min + angle_increment * static_cast<double>(n - 1)
-                                  : angle_min;
+    const double first =
+        reversed ? angle_min + angle_increment * static_cast<double>(n - 1) : angle_min;
     double aperture = inc * static_cast<double>(n - 1);
     double yaw = first + aperture / 2.0;
     if (grid_fix) {
@@ -525,8 +548,8 @@ struct GridMapper::Impl {
     mrpt::poses::CPose2D after;
     latest_icp_pose(after);
     // The estimate changes under a scan only when an ICP match was accepted.
-    const bool corrected = after.x() != before.x() || after.y() != before.y() ||
-                           after.phi() != before.phi();
+    const bool corrected =
+        after.x() != before.x() || after.y() != before.y() || after.phi() != before.phi();
     return {from_mrpt(after), corrected};
   }
 
@@ -653,14 +676,15 @@ void GridMapper::reset_episode(const Pose2D& start, const RangeScan* scan) {
     m.configure_grid(s);  // centre the first allocation on where the robot is
   }
   switch (m.params.mode) {
-    case LocalizationMode::IcpSlam: m.icp_teleport(s); break;
+    case LocalizationMode::IcpSlam:
+      m.icp_teleport(s);
+      break;
     case LocalizationMode::Mcl: {
       std::lock_guard<std::mutex> lock(mrpt_global_random_mutex());
       m.reseed_mrpt_random();
       const double sx = m.params.mcl.init_std_xy, st = m.params.mcl.init_std_theta;
       if (sx == 0.0 && st == 0.0) {
-        m.mcl->resetDeterministic(mrpt::math::TPose2D(s.x, s.y, s.theta),
-                                  m.params.mcl.particles);
+        m.mcl->resetDeterministic(mrpt::math::TPose2D(s.x, s.y, s.theta), m.params.mcl.particles);
       } else {
         // Uniform box of the same standard deviation: half-width sqrt(3)*sd.
         const double hx = std::sqrt(3.0) * sx, ht = std::sqrt(3.0) * st;
@@ -669,21 +693,27 @@ void GridMapper::reset_episode(const Pose2D& start, const RangeScan* scan) {
       }
       break;
     }
-    default: break;
+    default:
+      break;
   }
   m.estimate = s;
   m.cov.setZero();
   m.started = true;
   if (scan != nullptr) {
     switch (m.params.mode) {
-      case LocalizationMode::IcpSlam: m.icp_scan_at_known_pose(*scan); [[fallthrough]];
+      case LocalizationMode::IcpSlam:
+        m.icp_scan_at_known_pose(*scan);
+        [[fallthrough]];
       case LocalizationMode::Odometry:
-      case LocalizationMode::GroundTruth: m.insert_into_grid(*scan, s); break;
+      case LocalizationMode::GroundTruth:
+        m.insert_into_grid(*scan, s);
+        break;
       case LocalizationMode::ScanToMap:
         m.insert_into_grid(*scan, s);
         m.update_reference(*scan, s);
         break;
-      case LocalizationMode::Mcl: break;
+      case LocalizationMode::Mcl:
+        break;
     }
   }
   m.episodes.push_back(EpisodeStats{0, 0, kNaN, kNaN});
@@ -696,9 +726,9 @@ MapperUpdate GridMapper::update(const RangeScan& scan, const Odometry& odometry,
   if (!m.started) {
     throw std::logic_error("GridMapper.update: call reset_episode(start) first");
   }
-  require(std::isfinite(odometry.dx) && std::isfinite(odometry.dy) &&
-              std::isfinite(odometry.dtheta),
-          "GridMapper.update: odometry must be finite");
+  require(
+      std::isfinite(odometry.dx) && std::isfinite(odometry.dy) && std::isfinite(odometry.dtheta),
+      "GridMapper.update: odometry must be finite");
   if (true_pose != nullptr) {
     require(finite_pose(*true_pose), "GridMapper.update: true_pose must be finite");
   }
@@ -786,9 +816,9 @@ MapAccuracy GridMapper::map_accuracy(const std::vector<WallSegment>& walls,
   require(std::isfinite(tolerance) && tolerance >= 0.0,
           "GridMapper.map_accuracy: tolerance must be finite and >= 0");
   for (const auto& w : walls) {
-    require(std::isfinite(w.x0) && std::isfinite(w.y0) && std::isfinite(w.x1) &&
-                std::isfinite(w.y1),
-            "GridMapper.map_accuracy: wall coordinates must be finite");
+    require(
+        std::isfinite(w.x0) && std::isfinite(w.y0) && std::isfinite(w.x1) && std::isfinite(w.y1),
+        "GridMapper.map_accuracy: wall coordinates must be finite");
   }
   const mrpt::maps::COccupancyGridMap2D& g =
       impl_->params.mode == LocalizationMode::Mcl ? *impl_->prior : impl_->grid;

@@ -6,21 +6,43 @@ facade. Data flows World -> (Gtsom, GridMapper) -> StateSpace -> QLearner -> act
 """
 
 from gtsom_nav._core import (
+    EpisodeStats,
+    GridMapper,
+    GridMapperParams,
     Gtsom,
     GtsomParams,
     GtsomStep,
+    IcpParams,
+    LocalizationMode,
+    MapAccuracy,
+    MapperUpdate,
+    MclParams,
+    OccupancyGrid,
     Odometry,
+    OdometryNoise,
     Pose2D,
     StimulusMode,
     __version__,
 )
+from gtsom_nav.ros_map import read_ros_map
 
 __all__ = [
+    "EpisodeStats",
+    "GridMapper",
+    "GridMapperParams",
     "Gtsom",
     "GtsomParams",
     "GtsomStep",
+    "IcpParams",
+    "LocalizationMode",
+    "MapAccuracy",
+    "MapperUpdate",
+    "MclParams",
+    "OccupancyGrid",
     "Odometry",
+    "OdometryNoise",
     "Pose2D",
     "StimulusMode",
     "__version__",
+    "read_ros_map",
 ]

@@ -21,10 +21,10 @@ constexpr double kPi = 3.14159265358979323846;
 inline std::vector<WallSegment> cross_maze_walls(double half_width = 0.5, double arm = 4.0) {
   const double w = half_width, a = arm;
   return {
-      {w, w, a, w},    {w, -w, a, -w},   {a, -w, a, w},     // east arm
-      {-w, w, -a, w},  {-w, -w, -a, -w}, {-a, -w, -a, w},   // west arm
-      {w, w, w, a},    {-w, w, -w, a},   {-w, a, w, a},     // north arm
-      {w, -w, w, -a},  {-w, -w, -w, -a}, {-w, -a, w, -a},   // south arm
+      {w, w, a, w},   {w, -w, a, -w},   {a, -w, a, w},    // east arm
+      {-w, w, -a, w}, {-w, -w, -a, -w}, {-a, -w, -a, w},  // west arm
+      {w, w, w, a},   {-w, w, -w, a},   {-w, a, w, a},    // north arm
+      {w, -w, w, -a}, {-w, -w, -w, -a}, {-w, -a, w, -a},  // south arm
   };
 }
 
@@ -99,7 +99,9 @@ class CrossMazeSim {
   const std::vector<WallSegment>& walls() const { return walls_; }
   const Pose2D& pose() const { return pose_; }
   void place(const Pose2D& p) { pose_ = p; }
-  RangeScan scan() { return cast_scan(pose_, walls_, cfg_.rays, cfg_.range_max, cfg_.range_sigma, &rng_); }
+  RangeScan scan() {
+    return cast_scan(pose_, walls_, cfg_.rays, cfg_.range_max, cfg_.range_sigma, &rng_);
+  }
 
   /// Free distance ahead of the robot's centre before its body touches a wall, metres.
   double clearance_ahead() const {

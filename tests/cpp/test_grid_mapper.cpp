@@ -18,8 +18,8 @@ using gtsom_nav::GridMapper;
 using gtsom_nav::GridMapperParams;
 using gtsom_nav::LocalizationMode;
 using gtsom_nav::MapperUpdate;
-using gtsom_nav::Odometry;
 using gtsom_nav::OccupancyGrid;
+using gtsom_nav::Odometry;
 using gtsom_nav::Pose2D;
 using gtsom_nav::RangeScan;
 using gtsom_nav::WallSegment;
@@ -142,9 +142,8 @@ TEST(GridMapperParams, BadValuesNameTheField) {
 }
 
 TEST(LocalizationMode, NamesRoundTripAndUnknownNamesRaise) {
-  for (auto m : {LocalizationMode::IcpSlam, LocalizationMode::ScanToMap,
-                 LocalizationMode::Odometry, LocalizationMode::GroundTruth,
-                 LocalizationMode::Mcl}) {
+  for (auto m : {LocalizationMode::IcpSlam, LocalizationMode::ScanToMap, LocalizationMode::Odometry,
+                 LocalizationMode::GroundTruth, LocalizationMode::Mcl}) {
     EXPECT_EQ(gtsom_nav::localization_mode_from_string(gtsom_nav::to_string(m)), m);
   }
   EXPECT_EQ(gtsom_nav::to_string(LocalizationMode::IcpSlam), "icp_slam");
@@ -220,9 +219,9 @@ TEST(GridMapper, PriorMapIsRequiredByMclAndRefusedByTheOthers) {
 
 TEST(GridMapper, OdometryModeComposesIncrementsInTheRobotFrame) {
   GridMapper m(params_for(LocalizationMode::Odometry), 1);
-  m.reset_episode({1.0, 2.0, kPi / 2});  // facing +y
-  m.update(flat_scan(), Odometry{1.0, 0.0, 0.0});      // to (1, 3)
-  m.update(flat_scan(), Odometry{0.0, 0.0, -kPi / 2});  // now facing +x
+  m.reset_episode({1.0, 2.0, kPi / 2});                                    // facing +y
+  m.update(flat_scan(), Odometry{1.0, 0.0, 0.0});                          // to (1, 3)
+  m.update(flat_scan(), Odometry{0.0, 0.0, -kPi / 2});                     // now facing +x
   const MapperUpdate u = m.update(flat_scan(), Odometry{0.5, 0.25, 0.0});  // 0.25 m to the left
   EXPECT_NEAR(u.pose.x, 1.5, 1e-12);
   EXPECT_NEAR(u.pose.y, 3.25, 1e-12);
@@ -382,15 +381,14 @@ TEST(GridMapper, MclLocalizesOnAMapBuiltEarlier) {
   EXPECT_LE(ate_mcl, 0.10);
   EXPECT_LT(ate_mcl, ate_odo);
   // The prior map is kept as it was.
-  EXPECT_EQ(mcl.occupancy_grid().probability.size(),
-            builder.occupancy_grid().probability.size());
+  EXPECT_EQ(mcl.occupancy_grid().probability.size(), builder.occupancy_grid().probability.size());
 }
 
 // ---- determinism, independence -----------------------------------------------------------
 
 TEST(GridMapper, TwoSeededRunsGiveIdenticalMapsAndPoses) {
-  for (auto mode : {LocalizationMode::ScanToMap, LocalizationMode::IcpSlam,
-                    LocalizationMode::Odometry}) {
+  for (auto mode :
+       {LocalizationMode::ScanToMap, LocalizationMode::IcpSlam, LocalizationMode::Odometry}) {
     GridMapper a(params_for(mode), 9), b(params_for(mode), 9);
     expect_same(run(a, 4, 300), run(b, 4, 300));
   }

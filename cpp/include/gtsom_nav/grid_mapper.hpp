@@ -11,7 +11,6 @@
 /// of the maze's walls and start poses.
 
 #include <Eigen/Core>
-
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -104,6 +103,9 @@ struct IcpParams {
   /// ScanToMap: the points map of occupied cells grows as cells become occupied, and is
   /// rebuilt from the whole grid every this many steps (dropping cells that turned free).
   unsigned int reference_rebuild_interval = 100;
+
+  /// Throws std::invalid_argument naming the first field out of range.
+  void validate() const;
 };
 
 /// Odometry noise model: the standard odometry motion model (Thrun, Burgard & Fox,
@@ -113,12 +115,15 @@ struct IcpParams {
 /// Defaults are the World's (WorldParams::odom_alpha1..4). Used to propagate the covariance
 /// between scan matches and as MCL's motion model.
 struct OdometryNoise {
-  double alpha1 = 0.0004;  ///< rotation variance per squared rotation, rad² per rad²
-  double alpha2 = 0.0004;  ///< rotation variance per squared translation, rad² per m²
-  double alpha3 = 0.0004;  ///< translation variance per squared translation, m² per m²
-  double alpha4 = 0.0001;  ///< translation variance per squared rotation, m² per rad²
+  double alpha1 = 0.0004;        ///< rotation variance per squared rotation, rad² per rad²
+  double alpha2 = 0.0004;        ///< rotation variance per squared translation, rad² per m²
+  double alpha3 = 0.0004;        ///< translation variance per squared translation, m² per m²
+  double alpha4 = 0.0001;        ///< translation variance per squared rotation, m² per rad²
   double min_std_xy = 0.002;     ///< noise floor on x and y per step, metres (> 0)
   double min_std_theta = 0.002;  ///< noise floor on the heading per step, radians (> 0)
+
+  /// Throws std::invalid_argument naming the first field out of range.
+  void validate() const;
 };
 
 /// Settings of the Monte Carlo localization mode.
@@ -130,21 +135,24 @@ struct MclParams {
   double init_std_theta = 0.02;
   /// Likelihood-field sensor model: standard deviation of a hit around a wall, metres.
   double sigma_hit = 0.1;
+
+  /// Throws std::invalid_argument naming the first field out of range.
+  void validate() const;
 };
 
 /// Parameters of a GridMapper. Plain data with defaults; validate() checks them all.
 struct GridMapperParams {
   LocalizationMode mode = LocalizationMode::ScanToMap;  ///< how poses are estimated
-  double resolution = 0.05;  ///< grid cell size, metres (> 0)
+  double resolution = 0.05;                             ///< grid cell size, metres (> 0)
   /// Half-size of the grid allocated at construction, metres, centred on the first start
   /// pose. The grid grows by itself when scans reach beyond it.
   double initial_half_extent = 5.0;
   /// Probability written into a cell by one hit (MRPT's maxOccupancyUpdateCertainty), in
   /// (0.5, 1). A free pass moves the cell by the same log-odds amount toward 0.
   double hit_probability = 0.65;
-  IcpParams icp;             ///< ICP-SLAM settings (mode IcpSlam)
+  IcpParams icp;                 ///< ICP-SLAM settings (mode IcpSlam)
   OdometryNoise odometry_noise;  ///< motion model (covariance in Odometry mode, MCL)
-  MclParams mcl;             ///< particle filter settings (mode Mcl)
+  MclParams mcl;                 ///< particle filter settings (mode Mcl)
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;
@@ -177,12 +185,12 @@ struct EpisodeStats {
 
 /// Map accuracy against the true walls (see GridMapper::map_accuracy for the rule).
 struct MapAccuracy {
-  std::size_t observed_cells = 0;   ///< cells whose probability is not 0.5
-  std::size_t correct_cells = 0;    ///< of which classified correctly
-  std::size_t occupied_cells = 0;   ///< observed cells classified occupied (p > 0.5)
-  std::size_t occupied_correct = 0; ///< of which lie on a wall
-  std::size_t free_cells = 0;       ///< observed cells classified free (p < 0.5)
-  std::size_t free_correct = 0;     ///< of which no wall crosses
+  std::size_t observed_cells = 0;    ///< cells whose probability is not 0.5
+  std::size_t correct_cells = 0;     ///< of which classified correctly
+  std::size_t occupied_cells = 0;    ///< observed cells classified occupied (p > 0.5)
+  std::size_t occupied_correct = 0;  ///< of which lie on a wall
+  std::size_t free_cells = 0;        ///< observed cells classified free (p < 0.5)
+  std::size_t free_correct = 0;      ///< of which no wall crosses
   double accuracy = 0.0;  ///< correct_cells / observed_cells, in [0, 1]; NaN if none observed
 };
 

@@ -1,0 +1,399 @@
+// Python bindings of the GridMapper (grid_mapper.hpp). The occupancy map crosses to numpy as
+// a copy; scans, poses and walls are accepted as plain Python/numpy data and checked here
+// before any C++ state changes.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "bindings.hpp"
+#include "gtsom_nav/grid_mapper.hpp"
+#include "numpy_util.hpp"
+#include "params_util.hpp"
+
+namespace py = pybind11;
+
+namespace gtsom_nav::bindings {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A Pose2D, or any sequence of three numbers (x, y, theta).
+Pose2D to_pose(const py::handle& obj, const char* name) {
+  if (py::isinstance<Pose2D>(obj)) return obj.cast<Pose2D>();
+  auto a = as_real_array(obj, name, 1);
+  if (a.size() != 3) {
+    throw py::value_error(std::string(name) + ": expected a Pose2D or (x, y, theta), got " +
+                          std::to_string(a.size()) + " values");
+  }
+  require_finite(a.data(), 3, name);
+  return {a.data()[0], a.data()[1], a.data()[2]};
+}
+
+Odometry to_odometry(const py::handle& obj) {
+  if (py::isinstance<Odometry>(obj)) return obj.cast<Odometry>();
+  auto a = as_real_array(obj, "odometry", 1);
+  if (a.size() != 3) {
+    throw py::value_error("odometry: expected an Odometry or (dx, dy, dtheta), got " +
+                          std::to_string(a.size()) + " values");
+  }
+  return {a.data()[0], a.data()[1], a.data()[2]};
+}
+
+// A scan: an object with ranges, angle_min, angle_increment, range_max (a RangeScan, a
+// World step's scan), or a 1-D array of ranges with the geometry given by keywords, whose
+// defaults are the World's: n rays over 360 degrees from -pi, 4 m range.
+RangeScan to_scan(const py::handle& obj, const py::object& angle_min,
+                  const py::object& angle_increment, const py::object& range_max) {
+  RangeScan s;
+  py::object ranges = py::reinterpret_borrow<py::object>(obj);
+  const bool structured = py::hasattr(obj, "ranges");
+  if (structured) ranges = obj.attr("ranges");
+  auto a = as_real_array(ranges, "scan.ranges", 1);
+  s.ranges.assign(a.data(), a.data() + a.size());
+  const double n = static_cast<double>(a.size());
+  auto pick = [&](const py::object& kw, const char* attr, double fallback) {
+    if (!kw.is_none()) return kw.cast<double>();
+    if (structured) return obj.attr(attr).cast<double>();
+    return fallback;
+  };
+  s.angle_min = pick(angle_min, "angle_min", -kPi);
+  s.angle_increment = pick(angle_increment, "angle_increment", n > 0 ? 2.0 * kPi / n : 0.0);
+  s.range_max = pick(range_max, "range_max", 4.0);
+  return s;  // the C++ side validates values (NaN, range, ray count) with named errors
+}
+
+std::vector<WallSegment> to_walls(const py::handle& obj) {
+  auto a = as_real_array(obj, "walls", 2);
+  if (a.shape(1) != 4) {
+    throw py::value_error("walls: expected an (N, 4) array of segments x0, y0, x1, y1; got " +
+                          std::to_string(a.shape(1)) + " columns");
+  }
+  require_finite(a.data(), a.size(), "walls");
+  std::vector<WallSegment> out(static_cast<std::size_t>(a.shape(0)));
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double* r = a.data() + 4 * i;
+    out[i] = {r[0], r[1], r[2], r[3]};
+  }
+  return out;
+}
+
+py::array_t<float> grid_array(const OccupancyGrid& g) {
+  py::array_t<float> out({static_cast<py::ssize_t>(g.height), static_cast<py::ssize_t>(g.width)});
+  std::copy(g.probability.begin(), g.probability.end(), out.mutable_data());
+  return out;
+}
+
+OccupancyGrid make_grid(const py::handle& probability, double resolution,
+                        const py::handle& origin) {
+  auto a = as_real_array(probability, "probability", 2);
+  OccupancyGrid g;
+  g.resolution = resolution;
+  auto o = as_real_array(origin, "origin", 1);
+  if (o.size() < 2) throw py::value_error("origin: expected (x, y) in metres");
+  g.origin_x = o.data()[0];
+  g.origin_y = o.data()[1];
+  g.height = static_cast<std::size_t>(a.shape(0));
+  g.width = static_cast<std::size_t>(a.shape(1));
+  g.probability.resize(g.width * g.height);
+  for (std::size_t i = 0; i < g.probability.size(); ++i)
+    g.probability[i] = static_cast<float>(a.data()[i]);
+  g.validate();
+  return g;
+}
+
+std::string repr_pose(const Pose2D& p) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "Pose2D(x=" << p.x << ", y=" << p.y << ", theta=" << p.theta << ")";
+  return s.str();
+}
+
+// Adds __init__(**kwargs) etc. to a nested params struct (IcpParams, OdometryNoise, MclParams).
+template <class T>
+void bind_sub_params(py::class_<T>& cls) {
+  add_params_protocol(cls);
+}
+
+}  // namespace
+
+void bind_grid_mapper(py::module_& m) {
+  py::enum_<LocalizationMode>(m, "LocalizationMode",
+                              "How the GridMapper estimates the robot's pose.")
+      .value("ICP_SLAM", LocalizationMode::IcpSlam,
+             "MRPT's CMetricMapBuilderICP (ICP against its map of raw scan points)")
+      .value("SCAN_TO_MAP", LocalizationMode::ScanToMap,
+             "MRPT's CICP against the occupied cells of the mapper's own grid (the default)")
+      .value("ODOMETRY", LocalizationMode::Odometry, "dead reckoning: the honest baseline")
+      .value("GROUND_TRUTH", LocalizationMode::GroundTruth,
+             "the simulator's true pose: for ablations and reference maps only")
+      .value("MCL", LocalizationMode::Mcl,
+             "MRPT's particle filter on a map saved earlier (prior_map)");
+
+  py::class_<IcpParams> icp(m, "IcpParams", "ICP settings of the icp_slam and scan_to_map modes.");
+  icp.def(py::init<>())
+      .def_readwrite("min_goodness", &IcpParams::min_goodness,
+                     "fraction of scan points that must match to accept, in [0, 1]")
+      .def_readwrite("max_iterations", &IcpParams::max_iterations, "ICP iterations per match")
+      .def_readwrite("threshold_dist", &IcpParams::threshold_dist,
+                     "initial correspondence distance, metres")
+      .def_readwrite("threshold_ang", &IcpParams::threshold_ang,
+                     "initial correspondence angular distance, radians")
+      .def_readwrite("alpha", &IcpParams::alpha, "threshold shrink factor, in (0, 1)")
+      .def_readwrite("smallest_threshold_dist", &IcpParams::smallest_threshold_dist,
+                     "final correspondence distance, metres")
+      .def_readwrite("gate_sigmas", &IcpParams::gate_sigmas,
+                     "scan_to_map: refuse matches beyond this many predicted std devs")
+      .def_readwrite("gate_floor_xy", &IcpParams::gate_floor_xy, "... plus this, metres")
+      .def_readwrite("gate_floor_theta", &IcpParams::gate_floor_theta, "... plus this, radians")
+      .def_readwrite("localization_lin_distance", &IcpParams::localization_lin_distance,
+                     "icp_slam: ICP after moving this far, metres")
+      .def_readwrite("localization_ang_distance", &IcpParams::localization_ang_distance,
+                     "icp_slam: ... or turning this much, radians")
+      .def_readwrite("insertion_lin_distance", &IcpParams::insertion_lin_distance,
+                     "icp_slam: insert a scan after moving this far, metres")
+      .def_readwrite("insertion_ang_distance", &IcpParams::insertion_ang_distance,
+                     "icp_slam: ... or turning this much, radians")
+      .def_readwrite("points_fuse_distance", &IcpParams::points_fuse_distance,
+                     "icp_slam: fuse new map points closer than this, metres")
+      .def_readwrite("reference_rebuild_interval", &IcpParams::reference_rebuild_interval,
+                     "scan_to_map: rebuild the points map from the grid every this many steps");
+  bind_sub_params(icp);
+
+  py::class_<OdometryNoise> noise(
+      m, "OdometryNoise",
+      "Odometry motion model (variance form, the World's): var(rot) = a1 rot^2 + a2 trans^2, "
+      "var(trans) = a3 trans^2 + a4 (rot1^2 + rot2^2).");
+  noise.def(py::init<>())
+      .def_readwrite("alpha1", &OdometryNoise::alpha1, "rad^2 per rad^2")
+      .def_readwrite("alpha2", &OdometryNoise::alpha2, "rad^2 per m^2")
+      .def_readwrite("alpha3", &OdometryNoise::alpha3, "m^2 per m^2")
+      .def_readwrite("alpha4", &OdometryNoise::alpha4, "m^2 per rad^2")
+      .def_readwrite("min_std_xy", &OdometryNoise::min_std_xy, "noise floor per step, metres")
+      .def_readwrite("min_std_theta", &OdometryNoise::min_std_theta,
+                     "noise floor per step, radians");
+  bind_sub_params(noise);
+
+  py::class_<MclParams> mcl(m, "MclParams", "Settings of the mcl mode.");
+  mcl.def(py::init<>())
+      .def_readwrite("particles", &MclParams::particles, "particles (fixed sample size)")
+      .def_readwrite("init_std_xy", &MclParams::init_std_xy,
+                     "initial spread around a start pose, metres")
+      .def_readwrite("init_std_theta", &MclParams::init_std_theta,
+                     "initial spread around a start pose, radians")
+      .def_readwrite("sigma_hit", &MclParams::sigma_hit,
+                     "likelihood field: std dev of a hit around a wall, metres");
+  bind_sub_params(mcl);
+
+  py::class_<GridMapperParams> params(
+      m, "GridMapperParams",
+      "Parameters of a GridMapper; keyword-constructible and validated. `mode` takes a "
+      "LocalizationMode or its name ('scan_to_map', 'icp_slam', 'odometry', 'ground_truth', "
+      "'mcl').");
+  params.def(py::init<>())
+      .def_property(
+          "mode", [](const GridMapperParams& p) { return p.mode; },
+          [](GridMapperParams& p, const py::object& v) {
+            if (py::isinstance<py::str>(v)) {
+              p.mode = localization_mode_from_string(v.cast<std::string>());
+            } else {
+              p.mode = v.cast<LocalizationMode>();
+            }
+          },
+          "how poses are estimated (LocalizationMode or its name)")
+      .def_readwrite("resolution", &GridMapperParams::resolution, "cell size, metres (> 0)")
+      .def_readwrite("initial_half_extent", &GridMapperParams::initial_half_extent,
+                     "half-size of the first allocation, metres (the grid grows)")
+      .def_readwrite("hit_probability", &GridMapperParams::hit_probability,
+                     "occupancy written by one hit, in (0.5, 1)")
+      .def_readwrite("icp", &GridMapperParams::icp, "IcpParams")
+      .def_readwrite("odometry_noise", &GridMapperParams::odometry_noise, "OdometryNoise")
+      .def_readwrite("mcl", &GridMapperParams::mcl, "MclParams");
+  add_params_protocol(params);
+
+  py::class_<MapperUpdate>(m, "MapperUpdate", "What one GridMapper.update estimated.")
+      .def_readonly("pose", &MapperUpdate::pose, "estimated pose after the step, world frame")
+      .def_readonly("covariance", &MapperUpdate::covariance,
+                    "3x3 covariance of (x, y, theta), m^2 / m rad / rad^2 (a copy)")
+      .def_readonly("has_covariance", &MapperUpdate::has_covariance, "False in ground_truth mode")
+      .def_readonly("corrected", &MapperUpdate::corrected,
+                    "a scan match corrected the pose this step")
+      .def_readonly("position_error", &MapperUpdate::position_error,
+                    "distance to the true position, metres; NaN without a true pose")
+      .def("__repr__", [](const MapperUpdate& u) {
+        std::ostringstream s;
+        s.precision(6);
+        s << "MapperUpdate(pose=" << repr_pose(u.pose) << ", corrected=" << u.corrected
+          << ", position_error=" << u.position_error << ")";
+        return s.str();
+      });
+
+  py::class_<EpisodeStats>(m, "EpisodeStats", "Trajectory error of one episode.")
+      .def_readonly("steps", &EpisodeStats::steps, "update() calls in the episode")
+      .def_readonly("evaluated_steps", &EpisodeStats::evaluated_steps, "of which had a true pose")
+      .def_readonly("ate", &EpisodeStats::ate,
+                    "absolute trajectory error: RMSE of position, metres (NaN if none)")
+      .def_readonly("final_position_error", &EpisodeStats::final_position_error,
+                    "error at the last evaluated step, metres (NaN if none)")
+      .def("__repr__", [](const EpisodeStats& e) {
+        std::ostringstream s;
+        s.precision(6);
+        s << "EpisodeStats(steps=" << e.steps << ", evaluated_steps=" << e.evaluated_steps
+          << ", ate=" << e.ate << ", final_position_error=" << e.final_position_error << ")";
+        return s.str();
+      });
+
+  py::class_<MapAccuracy>(m, "MapAccuracy", "Map accuracy against the true walls.")
+      .def_readonly("observed_cells", &MapAccuracy::observed_cells, "cells with p != 0.5")
+      .def_readonly("correct_cells", &MapAccuracy::correct_cells, "of which correct")
+      .def_readonly("occupied_cells", &MapAccuracy::occupied_cells, "classified occupied")
+      .def_readonly("occupied_correct", &MapAccuracy::occupied_correct, "... on a wall")
+      .def_readonly("free_cells", &MapAccuracy::free_cells, "classified free")
+      .def_readonly("free_correct", &MapAccuracy::free_correct, "... crossed by no wall")
+      .def_readonly("accuracy", &MapAccuracy::accuracy, "correct / observed, in [0, 1]")
+      .def("__repr__", [](const MapAccuracy& a) {
+        std::ostringstream s;
+        s.precision(6);
+        s << "MapAccuracy(accuracy=" << a.accuracy << ", observed_cells=" << a.observed_cells
+          << ", occupied=" << a.occupied_correct << "/" << a.occupied_cells
+          << ", free=" << a.free_correct << "/" << a.free_cells << ")";
+        return s.str();
+      });
+
+  py::class_<OccupancyGrid>(
+      m, "OccupancyGrid",
+      "An occupancy grid as plain data: probability[row, col] covers x from origin_x + "
+      "col*resolution, y from origin_y + row*resolution (row 0 is the lowest y, as in ROS "
+      "nav_msgs/OccupancyGrid). 0.5 means never observed.")
+      .def(py::init(&make_grid), py::arg("probability"), py::arg("resolution"),
+           py::arg("origin") = py::make_tuple(0.0, 0.0),
+           "From a (height, width) array of probabilities in [0, 1], a cell size in metres and "
+           "the (x, y) of the lower-left corner of cell [0, 0].")
+      .def_readonly("resolution", &OccupancyGrid::resolution, "cell size, metres")
+      .def_readonly("origin_x", &OccupancyGrid::origin_x, "metres")
+      .def_readonly("origin_y", &OccupancyGrid::origin_y, "metres")
+      .def_readonly("width", &OccupancyGrid::width, "columns (along x)")
+      .def_readonly("height", &OccupancyGrid::height, "rows (along y)")
+      .def_property_readonly(
+          "origin", [](const OccupancyGrid& g) { return py::make_tuple(g.origin_x, g.origin_y); },
+          "(origin_x, origin_y), metres")
+      .def_property_readonly("probability", &grid_array, "(height, width) float32 array, a copy")
+      .def("__repr__", [](const OccupancyGrid& g) {
+        std::ostringstream s;
+        s.precision(6);
+        s << "OccupancyGrid(width=" << g.width << ", height=" << g.height
+          << ", resolution=" << g.resolution << ", origin=(" << g.origin_x << ", " << g.origin_y
+          << "))";
+        return s.str();
+      });
+
+  py::class_<GridMapper>(m, "GridMapper", R"doc(
+An occupancy grid built online from range scans, and the robot's pose in it (MRPT 2.5).
+
+Call reset_episode(start, scan) at every episode start (the robot knows where it is put;
+the map is kept), then update(scan, odometry, true_pose) after every step. The mcl mode
+localizes on a map saved earlier (prior_map, e.g. another mapper's occupancy_grid()); the
+others build their own. Not thread-safe: one mapper per thread.
+)doc")
+      .def(py::init([](const py::object& params, std::uint64_t seed,
+                       std::optional<OccupancyGrid> prior_map) {
+             GridMapperParams p =
+                 params.is_none() ? GridMapperParams{} : params.cast<GridMapperParams>();
+             return GridMapper(p, seed, std::move(prior_map));
+           }),
+           py::arg("params") = py::none(), py::arg("seed") = 0, py::arg("prior_map") = py::none())
+      .def(
+          "reset_episode",
+          [](GridMapper& g, const py::object& start, const py::object& scan,
+             const py::object& angle_min, const py::object& angle_increment,
+             const py::object& range_max) {
+            const Pose2D s = to_pose(start, "start");
+            if (scan.is_none()) {
+              g.reset_episode(s);
+            } else {
+              const RangeScan rs = to_scan(scan, angle_min, angle_increment, range_max);
+              g.reset_episode(s, &rs);
+            }
+          },
+          py::arg("start"), py::arg("scan") = py::none(), py::kw_only(),
+          py::arg("angle_min") = py::none(), py::arg("angle_increment") = py::none(),
+          py::arg("range_max") = py::none(),
+          "Start an episode at the known pose `start` (Pose2D or (x, y, theta)); the map is "
+          "kept. `scan`, the scan taken there, anchors the map (see update for its forms).")
+      .def(
+          "update",
+          [](GridMapper& g, const py::object& scan, const py::object& odometry,
+             const py::object& true_pose, const py::object& angle_min,
+             const py::object& angle_increment, const py::object& range_max) {
+            const RangeScan rs = to_scan(scan, angle_min, angle_increment, range_max);
+            const Odometry o = to_odometry(odometry);
+            std::optional<Pose2D> truth;
+            if (!true_pose.is_none()) truth = to_pose(true_pose, "true_pose");
+            py::gil_scoped_release release;
+            return g.update(rs, o, truth ? &*truth : nullptr);
+          },
+          py::arg("scan"), py::arg("odometry"), py::arg("true_pose") = py::none(), py::kw_only(),
+          py::arg("angle_min") = py::none(), py::arg("angle_increment") = py::none(),
+          py::arg("range_max") = py::none(),
+          "One step: the robot moved by `odometry` (Odometry or (dx, dy, dtheta), robot frame "
+          "of the previous pose), then took `scan`: an object with ranges, angle_min, "
+          "angle_increment and range_max, or an array of ranges (metres) whose geometry "
+          "defaults to the World's (n rays over 360 degrees from -pi, range_max 4 m). "
+          "`true_pose` is used by ground_truth mode and for the error statistics only.")
+      .def_property_readonly("pose", &GridMapper::pose, "current estimate, world frame")
+      .def_property_readonly("covariance", &GridMapper::covariance,
+                             "3x3 covariance of the estimate (a copy)")
+      .def_property_readonly(
+          "episode_stats",
+          [](const GridMapper& g) { return std::vector<EpisodeStats>(g.episode_stats()); },
+          "EpisodeStats of every episode so far, the current one last")
+      .def_property_readonly(
+          "ate",
+          [](const GridMapper& g) {
+            const auto& e = g.episode_stats();
+            return e.empty() ? std::nan("") : e.back().ate;
+          },
+          "the current episode's absolute trajectory error, metres")
+      .def("occupancy_grid", &GridMapper::occupancy_grid, "the grid as an OccupancyGrid (a copy)")
+      .def_property_readonly(
+          "map", [](const GridMapper& g) { return grid_array(g.occupancy_grid()); },
+          "occupancy probabilities, (height, width) float32, row 0 at the lowest y (a copy)")
+      .def_property_readonly(
+          "origin",
+          [](const GridMapper& g) {
+            const auto o = g.occupancy_grid();
+            return py::make_tuple(o.origin_x, o.origin_y);
+          },
+          "(x, y) of the lower-left corner of map[0, 0], metres")
+      .def_property_readonly(
+          "resolution", [](const GridMapper& g) { return g.occupancy_grid().resolution; },
+          "cell size, metres")
+      .def(
+          "map_accuracy",
+          [](const GridMapper& g, const py::object& walls, double tolerance) {
+            return g.map_accuracy(to_walls(walls), tolerance);
+          },
+          py::arg("walls"), py::arg("tolerance") = 0.0,
+          "Accuracy against walls given as an (N, 4) array of segments x0, y0, x1, y1 "
+          "(metres): the fraction of observed cells classified correctly. An occupied cell "
+          "is correct within `tolerance` metres of a wall (0: one cell), a free cell when no "
+          "wall crosses it.")
+      .def("save_ros_map", &GridMapper::save_ros_map, py::arg("yaml_path"),
+           "Write a ROS map_server map: the YAML and, beside it, a trinary PGM of the same stem.")
+      .def_property_readonly(
+          "params", [](const GridMapper& g) { return GridMapperParams(g.params()); },
+          "the parameters (a copy)")
+      .def_property_readonly("steps", &GridMapper::steps, "update() calls since construction")
+      .def("__repr__", [](const GridMapper& g) {
+        std::ostringstream s;
+        s << "GridMapper(mode=" << to_string(g.params().mode) << ", steps=" << g.steps()
+          << ", episodes=" << g.episode_stats().size() << ", pose=" << repr_pose(g.pose()) << ")";
+        return s.str();
+      });
+}
+
+}  // namespace gtsom_nav::bindings

@@ -1,0 +1,304 @@
+"""GridMapper from Python: the map as numpy, the ROS round trip, localization against
+odometry, determinism, and clear errors for bad input. Scans come from a small exact
+simulator of the cross maze (corridors 1 m wide, arms 4 m from the centre)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import gtsom_nav
+from gtsom_nav import GridMapper, GridMapperParams, LocalizationMode, Odometry, Pose2D
+
+# ---- a cross maze simulator (exact walls, the World's odometry noise model) ----------------
+
+W, A = 0.5, 4.0
+CROSS_WALLS = np.array(
+    [
+        [W, W, A, W], [W, -W, A, -W], [A, -W, A, W],
+        [-W, W, -A, W], [-W, -W, -A, -W], [-A, -W, -A, W],
+        [W, W, W, A], [-W, W, -W, A], [-W, A, W, A],
+        [W, -W, W, -A], [-W, -W, -W, -A], [-W, -A, W, -A],
+    ]
+)  # fmt: skip
+STARTS = [(3.5, 0.0, math.pi), (0.0, 3.5, -math.pi / 2), (-3.5, 0.0, 0.0), (0.0, -3.5, math.pi / 2)]
+N_RAYS, RANGE_MAX = 16, 4.0
+
+
+def ray_distance(x: float, y: float, a: float) -> float:
+    d = np.array([math.cos(a), math.sin(a)])
+    p0, e = CROSS_WALLS[:, :2], CROSS_WALLS[:, 2:] - CROSS_WALLS[:, :2]
+    den = d[0] * e[:, 1] - d[1] * e[:, 0]
+    ok = np.abs(den) > 1e-12
+    q = p0 - np.array([x, y])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (q[:, 0] * e[:, 1] - q[:, 1] * e[:, 0]) / den
+        u = (q[:, 0] * d[1] - q[:, 1] * d[0]) / den
+    hit = ok & (t > 1e-12) & (u >= 0) & (u <= 1)
+    return float(t[hit].min()) if hit.any() else math.inf
+
+
+class CrossSim:
+    """Turn 90 degrees or drive 0.5 m; odometry with variance-form alphas (0.0004 = 2%)."""
+
+    def __init__(self, seed: int, alpha: float = 0.0004, range_sigma: float = 0.01):
+        self.rng = np.random.default_rng(seed)
+        self.alpha, self.sigma = alpha, range_sigma
+        self.pose = np.array(STARTS[0])
+
+    def scan(self) -> np.ndarray:
+        x, y, th = self.pose
+        r = np.array(
+            [ray_distance(x, y, th - math.pi + i * 2 * math.pi / N_RAYS) for i in range(N_RAYS)]
+        )
+        echo = r < RANGE_MAX
+        r[echo] = np.clip(
+            r[echo] + self.sigma * self.rng.standard_normal(echo.sum()), 0, RANGE_MAX - 1e-6
+        )
+        r[~echo] = RANGE_MAX
+        return r
+
+    def step(self):
+        x, y, th = self.pose
+        ahead = min(
+            ray_distance(x - math.sin(th) * o, y + math.cos(th) * o, th) for o in (-0.15, 0, 0.15)
+        )
+        if ahead - 0.15 >= 0.52 and self.rng.random() < 0.7:
+            rot, trans = 0.0, 0.5
+        else:
+            rot, trans = (math.pi / 2 if self.rng.random() < 0.5 else -math.pi / 2), 0.0
+        self.pose = np.array(
+            [
+                x + trans * math.cos(th),
+                y + trans * math.sin(th),
+                math.remainder(th + rot, 2 * math.pi),
+            ]
+        )
+        a = self.alpha
+        r1 = math.sqrt(a * trans**2) * self.rng.standard_normal()
+        t = trans + math.sqrt(a * trans**2 + a / 4 * rot**2) * self.rng.standard_normal()
+        r2 = rot + math.sqrt(a * rot**2 + a * trans**2) * self.rng.standard_normal()
+        return (
+            self.scan(),
+            Odometry(t * math.cos(r1), t * math.sin(r1), r1 + r2),
+            Pose2D(*self.pose),
+        )
+
+
+def drive(mapper: GridMapper, seed: int, steps: int, episode_len: int = 100, **sim_kw) -> float:
+    """Random walk with an episode reset every episode_len steps; returns the run's ATE."""
+    sim = CrossSim(seed, **sim_kw)
+    sq = 0.0
+    for k in range(steps):
+        if k % episode_len == 0:
+            sim.pose = np.array(STARTS[(k // episode_len) % 4])
+            mapper.reset_episode(tuple(sim.pose), sim.scan())
+        ranges, odo, truth = sim.step()
+        u = mapper.update(ranges, odo, truth)
+        sq += u.position_error**2
+    return math.sqrt(sq / steps)
+
+
+# ---- parameters -----------------------------------------------------------------------------
+
+
+def test_params_defaults_modes_and_names():
+    p = GridMapperParams()
+    assert p.mode == LocalizationMode.SCAN_TO_MAP
+    assert p.resolution == 0.05
+    assert GridMapperParams(mode="icp_slam").mode == LocalizationMode.ICP_SLAM
+    assert GridMapperParams(mode=LocalizationMode.MCL).mode == LocalizationMode.MCL
+    p.icp.min_goodness = 0.6  # nested params are edited in place
+    assert p.icp.min_goodness == 0.6
+    assert "GridMapperParams(" in repr(p)
+
+
+@pytest.mark.parametrize("resolution", [0.0, -0.05, float("nan")])
+def test_bad_resolution_raises_naming_the_field(resolution):
+    with pytest.raises(ValueError, match="resolution"):
+        GridMapperParams(resolution=resolution)
+
+
+def test_unknown_mode_string_raises():
+    p = GridMapperParams()
+    with pytest.raises(ValueError, match=r"'slam'.*icp_slam"):
+        p.mode = "slam"
+    with pytest.raises((TypeError, ValueError), match="slam"):
+        GridMapperParams(mode="slam")
+    with pytest.raises(TypeError, match="unknown parameter 'resolutoin'"):
+        GridMapperParams(resolutoin=0.1)
+
+
+def test_bad_nested_params_raise_when_the_mapper_is_built():
+    p = GridMapperParams()
+    p.icp.min_goodness = 2.0
+    with pytest.raises(ValueError, match=r"icp\.min_goodness"):
+        GridMapper(p)
+
+
+# ---- bad input never crashes ------------------------------------------------------------------
+
+
+def test_bad_scans_and_poses_raise_clear_errors():
+    m = GridMapper(GridMapperParams(mode="odometry"))
+    with pytest.raises(RuntimeError, match="reset_episode"):
+        m.update(np.ones(16), (0.0, 0.0, 0.0))
+    m.reset_episode((0.0, 0.0, 0.0))
+    m.update(np.ones(16), (0.1, 0.0, 0.0))
+    with pytest.raises(ValueError, match="16"):
+        m.update(np.ones(15), (0.0, 0.0, 0.0))  # another ray count than the first scan's
+    bad = np.ones(16)
+    bad[2] = np.nan
+    with pytest.raises(ValueError, match=r"ranges\[2\]"):
+        m.update(bad, (0.0, 0.0, 0.0))
+    with pytest.raises(ValueError, match="range_max"):
+        m.update(np.full(16, 9.0), (0.0, 0.0, 0.0))
+    with pytest.raises(ValueError, match="1-D"):
+        m.update(np.ones((4, 4)), (0.0, 0.0, 0.0))
+    with pytest.raises(TypeError, match="dtype"):
+        m.update(np.array(["a"] * 16), (0.0, 0.0, 0.0))
+    with pytest.raises(ValueError, match="odometry"):
+        m.update(np.ones(16), (0.0, 0.0))
+    with pytest.raises(ValueError, match="true_pose"):
+        m.update(np.ones(16), (0.0, 0.0, 0.0), (0.0, float("nan"), 0.0))
+    with pytest.raises(ValueError, match="start"):
+        m.reset_episode((0.0, 0.0))
+    assert m.steps == 1
+
+
+def test_ground_truth_mode_needs_the_true_pose():
+    m = GridMapper(GridMapperParams(mode="ground_truth"))
+    m.reset_episode(Pose2D())
+    with pytest.raises(ValueError, match="true pose"):
+        m.update(np.ones(16), Odometry())
+
+
+def test_bad_walls_raise():
+    m = GridMapper()
+    with pytest.raises(ValueError, match=r"\(N, 4\)"):
+        m.map_accuracy(np.zeros((3, 3)))
+
+
+# ---- the map --------------------------------------------------------------------------------
+
+
+def test_map_at_true_poses_lies_on_the_walls():
+    m = GridMapper(GridMapperParams(mode="ground_truth"))
+    drive(m, seed=3, steps=600)
+    grid = m.map
+    assert grid.dtype == np.float32
+    assert grid.ndim == 2
+    ox, oy = m.origin
+    res = m.resolution
+    rows, cols = np.nonzero(grid > 0.5)
+    assert len(rows) > 300
+    # Every occupied cell centre is within one cell of a wall.
+    cx, cy = ox + (cols + 0.5) * res, oy + (rows + 0.5) * res
+    p, e = CROSS_WALLS[:, :2], CROSS_WALLS[:, 2:] - CROSS_WALLS[:, :2]
+    pts = np.stack([cx, cy], axis=1)[:, None, :]
+    t = np.clip(((pts - p) * e).sum(-1) / (e * e).sum(-1), 0, 1)
+    d = np.linalg.norm(pts - (p + t[..., None] * e), axis=-1).min(axis=1)
+    assert (d <= res + 1e-9).all()
+    acc = m.map_accuracy(CROSS_WALLS)
+    assert acc.occupied_correct == acc.occupied_cells == len(rows)
+    assert acc.accuracy >= 0.98
+
+
+def test_map_is_a_copy_and_stays_valid():
+    m = GridMapper(GridMapperParams(mode="ground_truth"))
+    drive(m, seed=3, steps=20)
+    a = m.map
+    a[:] = 1.0
+    assert not np.array_equal(m.map, a)
+    g = m.occupancy_grid()
+    del m
+    assert g.probability.shape == (g.height, g.width)
+
+
+def test_scan_to_map_beats_odometry_on_a_seeded_noisy_run():
+    odo = GridMapper(GridMapperParams(mode="odometry"))
+    s2m = GridMapper(GridMapperParams(mode="scan_to_map"))
+    ate_odo = drive(odo, seed=5, steps=500)
+    ate_s2m = drive(s2m, seed=5, steps=500)
+    assert ate_s2m <= 0.10
+    assert 3 * ate_s2m <= ate_odo
+    assert s2m.map_accuracy(CROSS_WALLS).accuracy >= 0.95
+    stats = s2m.episode_stats
+    assert len(stats) == 5
+    assert all(s.steps == 100 for s in stats)
+
+
+def test_two_seeded_runs_give_identical_maps():
+    maps, poses = [], []
+    for _ in range(2):
+        m = GridMapper(GridMapperParams(), seed=4)
+        drive(m, seed=9, steps=200)
+        maps.append(m.map)
+        poses.append(tuple(m.pose))
+    np.testing.assert_array_equal(maps[0], maps[1])
+    assert poses[0] == poses[1]
+
+
+def test_reset_keeps_the_map_and_sets_the_pose():
+    m = GridMapper()
+    drive(m, seed=2, steps=120, episode_len=1000)
+    before = m.map
+    m.reset_episode(Pose2D(0.0, -3.5, math.pi / 2))
+    assert tuple(m.pose) == (0.0, -3.5, math.pi / 2)
+    np.testing.assert_array_equal(m.map, before)
+    assert np.all(m.covariance == 0.0)
+    assert math.isnan(m.ate)
+
+
+# ---- ROS map round trip, and MCL on the saved map ----------------------------------------------
+
+
+def test_ros_map_round_trip(tmp_path):
+    m = GridMapper(GridMapperParams(mode="ground_truth"))
+    drive(m, seed=3, steps=300)
+    m.save_ros_map(str(tmp_path / "cross.yaml"))
+    assert (tmp_path / "cross.pgm").is_file()
+    back = gtsom_nav.read_ros_map(tmp_path / "cross.yaml")
+    assert back.resolution == pytest.approx(m.resolution)
+    assert back.origin == pytest.approx(m.origin)
+    grid = m.map
+    expected = np.where(grid > 0.5, 1.0, np.where(grid < 0.5, 0.0, 0.5))
+    np.testing.assert_array_equal(back.probability, expected.astype(np.float32))
+
+
+def test_mcl_localizes_on_a_saved_map(tmp_path):
+    builder = GridMapper(GridMapperParams(mode="ground_truth"))
+    drive(builder, seed=3, steps=500)
+    builder.save_ros_map(str(tmp_path / "map.yaml"))
+    prior = gtsom_nav.read_ros_map(tmp_path / "map.yaml")
+    mcl = GridMapper(GridMapperParams(mode="mcl"), seed=1, prior_map=prior)
+    odo = GridMapper(GridMapperParams(mode="odometry"))
+    ate_mcl = drive(mcl, seed=8, steps=200)
+    ate_odo = drive(odo, seed=8, steps=200)
+    assert ate_mcl <= 0.10
+    assert ate_mcl < ate_odo
+    with pytest.raises(ValueError, match="prior_map"):
+        GridMapper(GridMapperParams(mode="mcl"))
+
+
+def test_read_ros_map_errors(tmp_path):
+    (tmp_path / "bad.yaml").write_text("image: missing.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")
+    with pytest.raises(FileNotFoundError, match=r"missing\.pgm"):
+        gtsom_nav.read_ros_map(tmp_path / "bad.yaml")
+    (tmp_path / "neg.yaml").write_text("image: x.pgm\nresolution: -1\norigin: [0, 0, 0]\n")
+    with pytest.raises(ValueError, match="resolution"):
+        gtsom_nav.read_ros_map(tmp_path / "neg.yaml")
+    (tmp_path / "junk.yaml").write_text("image x.pgm\n")
+    with pytest.raises(ValueError, match=r"junk\.yaml:1"):
+        gtsom_nav.read_ros_map(tmp_path / "junk.yaml")
+
+
+def test_occupancy_grid_validates():
+    with pytest.raises(ValueError, match=r"outside \[0, 1\]"):
+        gtsom_nav.OccupancyGrid(np.full((2, 2), 2.0), 0.05)
+    with pytest.raises(ValueError, match="resolution"):
+        gtsom_nav.OccupancyGrid(np.full((2, 2), 0.5), 0.0)
+    g = gtsom_nav.OccupancyGrid(np.full((2, 3), 0.5), 0.1, (1.0, 2.0))
+    assert (g.width, g.height, g.origin) == (3, 2, (1.0, 2.0))
