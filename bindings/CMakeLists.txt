@@ -5,6 +5,8 @@ pybind11_add_module(_core
   module.cpp
   bind_types.cpp
   bind_gtsom.cpp
+  bind_state_space.cpp
+  bind_q_learner.cpp
 )
 target_link_libraries(_core PRIVATE gtsom_nav::core gtsom_nav_warnings)
 target_compile_definitions(_core PRIVATE GTSOM_NAV_VERSION="${PROJECT_VERSION}")

@@ -6,5 +6,7 @@ namespace gtsom_nav::bindings {
 
 void bind_types(pybind11::module_& m);
 void bind_gtsom(pybind11::module_& m);
+void bind_state_space(pybind11::module_& m);
+void bind_q_learner(pybind11::module_& m);
 
 }  // namespace gtsom_nav::bindings

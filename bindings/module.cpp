@@ -7,4 +7,6 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = GTSOM_NAV_VERSION;
   gtsom_nav::bindings::bind_types(m);
   gtsom_nav::bindings::bind_gtsom(m);
+  gtsom_nav::bindings::bind_state_space(m);
+  gtsom_nav::bindings::bind_q_learner(m);
 }

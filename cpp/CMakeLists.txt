@@ -1,6 +1,8 @@
 # The C++ core: one .cpp per public header.
 add_library(gtsom_nav_core STATIC
   src/gtsom.cpp
+  src/state_space.cpp
+  src/q_learner.cpp
 )
 add_library(gtsom_nav::core ALIAS gtsom_nav_core)
 target_include_directories(gtsom_nav_core PUBLIC

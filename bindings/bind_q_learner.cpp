@@ -1,0 +1,176 @@
+// Python bindings of the Q-learner (q_learner.hpp).
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <sstream>
+
+#include "bindings.hpp"
+#include "gtsom_nav/q_learner.hpp"
+#include "numpy_util.hpp"
+#include "params_util.hpp"
+
+namespace py = pybind11;
+
+namespace gtsom_nav::bindings {
+
+namespace {
+
+py::bytes save_bytes(const QLearner& q) {
+  std::ostringstream os(std::ios::binary);
+  q.save(os);
+  return py::bytes(os.str());
+}
+
+QLearner load_bytes(const py::bytes& data) {
+  std::istringstream is(std::string(data), std::ios::binary);
+  return QLearner::load(is);
+}
+
+py::array_t<double> to_array(const std::vector<double>& v) {
+  py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+}  // namespace
+
+void bind_q_learner(py::module_& m) {
+  py::enum_<RewardMode>(m, "RewardMode", "Which return a held decision is updated with.")
+      .value("SUM", RewardMode::Sum,
+             "G = sum of the rewards since the last update, bootstrap discount^1 (DESIGN.md §5 "
+             "as written)")
+      .value("SEMI_MARKOV", RewardMode::SemiMarkov,
+             "G = sum_i discount^i r_i over the k steps held, bootstrap discount^k (SMDP)");
+
+  py::class_<QLearnerParams> params(m, "QLearnerParams",
+                                    "Parameters of the Q-learner; defaults are the paper's "
+                                    "values (DESIGN.md §3). Keyword-constructible and validated.");
+  params.def(py::init<>())
+      .def_readwrite("n_actions", &QLearnerParams::n_actions, "number of actions; >= 1")
+      .def_readwrite("learning_rate", &QLearnerParams::learning_rate,
+                     "step size of the update, in (0, 1]; the paper: 0.9")
+      .def_readwrite("discount", &QLearnerParams::discount,
+                     "gamma_Q per primitive step, in [0, 1]; the paper: 0.95")
+      .def_readwrite("epsilon", &QLearnerParams::epsilon,
+                     "probability of a uniformly random action at a decision, in [0, 1]; the "
+                     "paper: 0.05")
+      .def_readwrite("reward_mode", &QLearnerParams::reward_mode,
+                     "SUM (DESIGN.md §5 as written) or SEMI_MARKOV (discounted over the k steps "
+                     "a decision was held)")
+      .def_readwrite("initial_value", &QLearnerParams::initial_value,
+                     "Q-value of every action of a new state that inherits nothing; finite")
+      .def_readwrite("max_hold_steps", &QLearnerParams::max_hold_steps,
+                     "a decision held this many primitive steps in one state ends as if the "
+                     "state changed; >= 0, 0 = never (the paper)");
+  add_params_protocol(params);
+
+  py::class_<QLearner>(m, "QLearner", R"doc(
+Epsilon-greedy tabular Q-learning with held decisions over a state set that grows and shrinks.
+
+Drive it once per primitive step: ``a = q.act(observation)`` (adds a new state, keeps the held
+action while the state stays the same, else updates the state the decision was made in and
+decides anew), then ``q.observe_reward(r)``; at a goal or collision ``q.end_episode(True)``
+(bootstrap 0), at a time-out ``q.end_episode(False, state)``. ``q.remove_states(ids)`` when the
+state identifier drops states. Random draws come from the learner's own seeded generator.
+
+Every array returned is a copy.
+)doc")
+      .def(py::init<QLearnerParams, std::uint64_t>(), py::arg("params") = QLearnerParams{},
+           py::arg("seed") = 0)
+      .def("add_state", &QLearner::add_state, py::arg("state"), py::arg("inherit_from") = kNoState,
+           "Create a state's Q-values: a copy of inherit_from's, or initial_value. ValueError "
+           "for a negative or existing id, IndexError for an unknown inherit_from.")
+      .def("remove_state", &QLearner::remove_state, py::arg("state"),
+           "Drop a state and its per-state data; False if unknown. A decision held in it is "
+           "dropped without an update.")
+      .def("remove_states", &QLearner::remove_states, py::arg("states"),
+           "Drop several states (e.g. StateIdentifier.remove_unit's result); returns how many "
+           "were present.")
+      .def("has_state", &QLearner::has_state, py::arg("state"))
+      .def("__contains__", &QLearner::has_state, py::arg("state"))
+      .def("__len__", &QLearner::n_states)
+      .def_property_readonly("n_states", &QLearner::n_states)
+      .def(
+          "states",
+          [](const QLearner& q) {
+            const auto ids = q.states();
+            py::array_t<std::int64_t> out(static_cast<py::ssize_t>(ids.size()));
+            std::copy(ids.begin(), ids.end(), out.mutable_data());
+            return out;
+          },
+          "ids of every state with Q-values, sorted; a copy")
+      .def("act", py::overload_cast<const StateObservation&>(&QLearner::act),
+           py::arg("observation"),
+           "add_state(obs.state, obs.inherit_from) if obs.is_new, then act(obs.state)")
+      .def("act", py::overload_cast<StateId>(&QLearner::act), py::arg("state"),
+           "The action for the current state (held while the state stays the same; on a "
+           "change the held decision is updated first). IndexError for an unknown state.")
+      .def("observe_reward", &QLearner::observe_reward, py::arg("reward"),
+           "The reward of the primitive step just taken (finite). RuntimeError before the "
+           "first act() of an episode.")
+      .def("end_episode", &QLearner::end_episode, py::arg("terminal"),
+           py::arg("next_state") = kNoState,
+           "terminal=True (goal, collision): update the held decision with bootstrap 0. "
+           "terminal=False (time-out): bootstrap from next_state, or drop it if next_state is "
+           "-1. Then clear the held decision.")
+      .def("reset_episode", &QLearner::reset_episode,
+           "Forget the held decision without an update; Q-values stay.")
+      .def(
+          "q_values", [](const QLearner& q, StateId s) { return to_array(q.q_values(s)); },
+          py::arg("state"), "Q-values of one state (a copy); IndexError for an unknown state")
+      .def(
+          "set_q_values",
+          [](QLearner& q, StateId s, const py::handle& values) {
+            auto arr = as_real_array(values, "values", 1);
+            require_finite(arr.data(), arr.shape(0), "values");
+            q.set_q_values(s, std::vector<double>(arr.data(), arr.data() + arr.shape(0)));
+          },
+          py::arg("state"), py::arg("values"),
+          "Overwrite one state's Q-values (n_actions finite values).")
+      .def("value", &QLearner::value, py::arg("state"), "max_a Q(state, a)")
+      .def("greedy_action", &QLearner::greedy_action, py::arg("state"),
+           "argmax_a Q(state, a), the lowest index on ties (no random draw)")
+      .def(
+          "q_table",
+          [](const QLearner& q) {
+            const auto ids = q.states();
+            const auto n = static_cast<py::ssize_t>(ids.size());
+            const auto k = static_cast<py::ssize_t>(q.params().n_actions);
+            py::array_t<std::int64_t> id(n);
+            py::array_t<double> values({n, k});
+            auto w = values.mutable_unchecked<2>();
+            for (py::ssize_t r = 0; r < n; ++r) {
+              id.mutable_at(r) = ids[static_cast<std::size_t>(r)];
+              const auto row = q.q_values(ids[static_cast<std::size_t>(r)]);
+              for (py::ssize_t a = 0; a < k; ++a) w(r, a) = row[static_cast<std::size_t>(a)];
+            }
+            return py::make_tuple(id, values);
+          },
+          "(ids, values): the sorted state ids and their (n_states, n_actions) Q-values; copies")
+      .def_property_readonly("params", &QLearner::params, "the parameters (a copy)")
+      .def_property_readonly("seed", &QLearner::seed, "the generator's seed")
+      .def_property_readonly("current_state", &QLearner::current_state,
+                             "state of the held decision, or -1")
+      .def_property_readonly("current_action", &QLearner::current_action,
+                             "the held action, or -1")
+      .def_property_readonly("pending_steps", &QLearner::pending_steps,
+                             "primitive steps since the held decision was made")
+      .def_property_readonly("pending_return", &QLearner::pending_return,
+                             "return accumulated so far for the held decision")
+      .def_property_readonly("n_updates", &QLearner::n_updates, "Q-updates made so far")
+      .def_property_readonly("n_decisions", &QLearner::n_decisions, "decisions made so far")
+      .def_property_readonly("n_explorations", &QLearner::n_explorations,
+                             "decisions that took the random branch")
+      .def("to_bytes", &save_bytes, "the whole learner (generator state included), versioned")
+      .def_static("from_bytes", &load_bytes, py::arg("data"),
+                  "a learner from to_bytes(); RuntimeError on a wrong or corrupt buffer")
+      .def(py::pickle(&save_bytes, &load_bytes))
+      .def("__repr__", [](const QLearner& q) {
+        std::ostringstream os;
+        os << "QLearner(n_states=" << q.n_states() << ", n_actions=" << q.params().n_actions
+           << ", n_updates=" << q.n_updates() << ", seed=" << q.seed() << ")";
+        return os.str();
+      });
+}
+
+}  // namespace gtsom_nav::bindings

@@ -1,0 +1,245 @@
+// Python bindings of state identification (state_space.hpp).
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <sstream>
+
+#include "bindings.hpp"
+#include "gtsom_nav/state_space.hpp"
+#include "params_util.hpp"
+
+namespace py = pybind11;
+
+namespace gtsom_nav::bindings {
+
+namespace {
+
+py::bytes save_bytes(const StateIdentifier& s) {
+  std::ostringstream os(std::ios::binary);
+  s.save(os);
+  return py::bytes(os.str());
+}
+
+std::unique_ptr<StateIdentifier> load_bytes(const py::bytes& data) {
+  std::istringstream is(std::string(data), std::ios::binary);
+  return load_state_identifier(is);
+}
+
+/// Loads and checks that the checkpoint holds the expected kind (for pickling one class).
+template <class T>
+std::unique_ptr<T> load_as(const py::bytes& data, const char* name) {
+  std::unique_ptr<StateIdentifier> any = load_bytes(data);
+  if (dynamic_cast<T*>(any.get()) == nullptr) {
+    throw std::runtime_error(std::string("checkpoint does not hold a ") + name);
+  }
+  return std::unique_ptr<T>(static_cast<T*>(any.release()));
+}
+
+py::array_t<std::int64_t> to_array(const std::vector<StateId>& v) {
+  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+std::string repr_pose(const Pose2D& p) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "Pose2D(x=" << p.x << ", y=" << p.y << ", theta=" << p.theta << ")";
+  return s.str();
+}
+
+}  // namespace
+
+void bind_state_space(py::module_& m) {
+  py::enum_<StateSpaceKind>(m, "StateSpaceKind", "Which state identifier to build.")
+      .value("GTSOM", StateSpaceKind::Gtsom, "GTSOM unit x anchored location (DESIGN.md §4)")
+      .value("GRID", StateSpaceKind::Grid,
+             "fixed (x, y, heading) grid cells from the pose estimate alone (the baseline)");
+
+  py::enum_<AnchorMode>(m, "AnchorMode", "What a GTSOM state's anchor holds.")
+      .value("POSITION", AnchorMode::Position, "(x, y) only: the paper's reading")
+      .value("POSITION_HEADING", AnchorMode::PositionHeading,
+             "(x, y, theta): within R and within heading_tolerance (DESIGN.md §8)");
+
+  py::class_<StateSpaceParams> params(
+      m, "StateSpaceParams",
+      "Parameters of state identification, for both kinds (each reads its own fields). "
+      "Defaults are the paper's reading. Keyword-constructible and validated.");
+  params.def(py::init<>())
+      .def_readwrite("kind", &StateSpaceParams::kind, "which identifier make_state_identifier builds")
+      .def_readwrite("radius", &StateSpaceParams::radius,
+                     "R: a state of the winner within this distance is the state; metres, > 0")
+      .def_readwrite("anchor", &StateSpaceParams::anchor,
+                     "what an anchor holds: POSITION (the paper) or POSITION_HEADING")
+      .def_readwrite("heading_tolerance", &StateSpaceParams::heading_tolerance,
+                     "with POSITION_HEADING: largest heading difference that still matches; "
+                     "radians, in (0, pi]")
+      .def_readwrite("inherit_values", &StateSpaceParams::inherit_values,
+                     "a new state inherits the Q-values of the nearest state within "
+                     "inherit_radius (DESIGN.md §8); off in the paper")
+      .def_readwrite("inherit_radius", &StateSpaceParams::inherit_radius,
+                     "how far the state inherited from may be; metres, >= 0")
+      .def_readwrite("cell_size", &StateSpaceParams::cell_size,
+                     "grid: side of a square cell; metres, > 0")
+      .def_readwrite("heading_bins", &StateSpaceParams::heading_bins,
+                     "grid: number of heading bins, bin 0 centred on heading 0; >= 1")
+      .def_readwrite("origin_x", &StateSpaceParams::origin_x,
+                     "grid: cell boundaries at origin_x + i * cell_size; metres")
+      .def_readwrite("origin_y", &StateSpaceParams::origin_y,
+                     "grid: cell boundaries at origin_y + j * cell_size; metres");
+  add_params_protocol(params);
+
+  py::class_<StateQuery>(m, "StateQuery", "What the identifier is asked: winner unit and pose.")
+      .def(py::init([](UnitId winner, const Pose2D& pose) { return StateQuery{winner, pose}; }),
+           py::arg("winner") = -1, py::arg("pose") = Pose2D{})
+      .def_readwrite("winner", &StateQuery::winner, "winning GTSOM unit id (grid: ignored)")
+      .def_readwrite("pose", &StateQuery::pose, "estimated pose (metres, radians)")
+      .def("__repr__", [](const StateQuery& q) {
+        return "StateQuery(winner=" + std::to_string(q.winner) + ", pose=" + repr_pose(q.pose) +
+               ")";
+      });
+
+  py::class_<StateObservation>(m, "StateObservation",
+                               "Which state, whether it is new, and what it inherits (or -1).")
+      .def(py::init([](StateId state, bool is_new, StateId inherit_from) {
+             return StateObservation{state, is_new, inherit_from};
+           }),
+           py::arg("state") = kNoState, py::arg("is_new") = false,
+           py::arg("inherit_from") = kNoState)
+      .def_readwrite("state", &StateObservation::state, "the current state id")
+      .def_readwrite("is_new", &StateObservation::is_new, "True when this call created it")
+      .def_readwrite("inherit_from", &StateObservation::inherit_from,
+                     "for a new state: the state whose Q-values it should copy, or -1")
+      .def("__eq__",
+           [](const StateObservation& a, const StateObservation& b) {
+             return a.state == b.state && a.is_new == b.is_new && a.inherit_from == b.inherit_from;
+           })
+      .def("__repr__", [](const StateObservation& o) {
+        return "StateObservation(state=" + std::to_string(o.state) +
+               ", is_new=" + (o.is_new ? "True" : "False") +
+               ", inherit_from=" + std::to_string(o.inherit_from) + ")";
+      });
+  m.attr("NO_STATE") = kNoState;
+
+  py::class_<StateInfo>(m, "StateInfo", "A stored state: id, owning unit (-1: grid), anchor.")
+      .def_readonly("id", &StateInfo::id, "state id")
+      .def_readonly("unit", &StateInfo::unit, "owning GTSOM unit, or -1 for a grid state")
+      .def_readonly("anchor", &StateInfo::anchor,
+                    "the pose that created it (GTSOM) or the cell and heading-bin centre (grid)")
+      .def("__repr__", [](const StateInfo& s) {
+        return "StateInfo(id=" + std::to_string(s.id) + ", unit=" + std::to_string(s.unit) +
+               ", anchor=" + repr_pose(s.anchor) + ")";
+      });
+
+  py::class_<StateIdentifier>(m, "StateIdentifier", R"doc(
+Turns (winner unit, estimated pose) into a discrete state id. Build one with
+``make_state_identifier(params)`` or as GtsomStateSpace / GridStateSpace.
+
+State ids are stable and never reused. Every list or array returned is a copy.
+)doc")
+      .def("identify", &StateIdentifier::identify, py::arg("query"),
+           "The state for a StateQuery; creates one when none matches. ValueError (nothing "
+           "changed) on a non-finite pose or, for GTSOM states, a winner < 0.")
+      .def(
+          "identify",
+          [](StateIdentifier& s, UnitId winner, const Pose2D& pose) {
+            return s.identify(StateQuery{winner, pose});
+          },
+          py::arg("winner"), py::arg("pose"), "identify(StateQuery(winner, pose))")
+      .def("remove_unit", &StateIdentifier::remove_unit, py::arg("unit"),
+           "Drop the states a removed GTSOM unit owned; returns their ids (a list), to drop "
+           "their Q-values too. Empty for a unit that owns none, and always for the grid.")
+      .def_property_readonly("n_states", &StateIdentifier::n_states, "live states")
+      .def_property_readonly("n_created", &StateIdentifier::n_created,
+                             "states ever created (ids are never reused)")
+      .def("has_state", &StateIdentifier::has_state, py::arg("state"))
+      .def("__contains__", &StateIdentifier::has_state, py::arg("state"))
+      .def("__len__", &StateIdentifier::n_states)
+      .def("state_info", &StateIdentifier::state_info, py::arg("state"),
+           "one live state; IndexError for an unknown id")
+      .def("states", &StateIdentifier::states, "every live state, sorted by id (a list)")
+      .def(
+          "state_table",
+          [](const StateIdentifier& s) {
+            const auto all = s.states();
+            const auto n = static_cast<py::ssize_t>(all.size());
+            py::array_t<std::int64_t> id(n), unit(n);
+            py::array_t<double> x(n), y(n), theta(n);
+            for (py::ssize_t k = 0; k < n; ++k) {
+              const auto& st = all[static_cast<std::size_t>(k)];
+              id.mutable_at(k) = st.id;
+              unit.mutable_at(k) = st.unit;
+              x.mutable_at(k) = st.anchor.x;
+              y.mutable_at(k) = st.anchor.y;
+              theta.mutable_at(k) = st.anchor.theta;
+            }
+            py::dict out;
+            out["id"] = id;
+            out["unit"] = unit;
+            out["x"] = x;
+            out["y"] = y;
+            out["theta"] = theta;
+            return out;
+          },
+          "every live state as columns of numpy arrays (id, unit, x, y, theta), sorted by id; "
+          "copies, for figures")
+      .def_property_readonly("params", &StateIdentifier::params, "the parameters (a copy)")
+      .def("to_bytes", &save_bytes, "the whole identifier in the versioned binary format")
+      .def_static("from_bytes", &load_bytes, py::arg("data"),
+                  "an identifier (of either kind) from to_bytes(); RuntimeError on a wrong or "
+                  "corrupt buffer");
+
+  py::class_<GtsomStateSpace, StateIdentifier>(m, "GtsomStateSpace", R"doc(
+GTSOM unit x anchored location (DESIGN.md §4). The winner's nearest state within R (and, with
+AnchorMode.POSITION_HEADING, within heading_tolerance) is the state, else a new one is
+anchored at the pose. Different units never share a state.
+)doc")
+      .def(py::init<StateSpaceParams>(), py::arg("params") = StateSpaceParams{})
+      .def_property_readonly("n_units", &GtsomStateSpace::n_units, "units that own a state")
+      .def(
+          "states_of_unit",
+          [](const GtsomStateSpace& s, UnitId unit) { return to_array(s.states_of_unit(unit)); },
+          py::arg("unit"), "ids of a unit's states in creation order (empty if none); a copy")
+      .def(py::pickle(&save_bytes,
+                      [](const py::bytes& d) {
+                        return load_as<GtsomStateSpace>(d, "GtsomStateSpace");
+                      }))
+      .def("__repr__", [](const GtsomStateSpace& s) {
+        const auto& p = s.params();
+        std::ostringstream os;
+        os << "GtsomStateSpace(n_states=" << s.n_states() << ", n_units=" << s.n_units()
+           << ", radius=" << p.radius << ", anchor="
+           << (p.anchor == AnchorMode::Position ? "POSITION" : "POSITION_HEADING")
+           << ", inherit_values=" << (p.inherit_values ? "True" : "False") << ")";
+        return os.str();
+      });
+
+  py::class_<GridStateSpace, StateIdentifier>(m, "GridStateSpace", R"doc(
+Fixed (x, y, heading) grid cells from the pose estimate alone; the winner is ignored. Cells are
+numbered in the order first visited. The baseline that tests the planning level alone.
+)doc")
+      .def(py::init<StateSpaceParams>(), py::arg("params") = StateSpaceParams{})
+      .def(
+          "cell_of",
+          [](const GridStateSpace& s, const Pose2D& pose) {
+            const auto c = s.cell_of(pose);
+            return py::make_tuple(c.i, c.j, c.heading);
+          },
+          py::arg("pose"), "the cell (i, j, heading_bin) of a pose")
+      .def(py::pickle(&save_bytes,
+                      [](const py::bytes& d) {
+                        return load_as<GridStateSpace>(d, "GridStateSpace");
+                      }))
+      .def("__repr__", [](const GridStateSpace& s) {
+        const auto& p = s.params();
+        std::ostringstream os;
+        os << "GridStateSpace(n_states=" << s.n_states() << ", cell_size=" << p.cell_size
+           << ", heading_bins=" << p.heading_bins << ")";
+        return os.str();
+      });
+
+  m.def("make_state_identifier", &make_state_identifier, py::arg("params"),
+        "Build the identifier params.kind names (GtsomStateSpace or GridStateSpace).");
+}
+
+}  // namespace gtsom_nav::bindings

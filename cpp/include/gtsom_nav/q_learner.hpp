@@ -1,0 +1,195 @@
+#pragma once
+/// \file q_learner.hpp
+/// Tabular Q-learning over a state set that grows and shrinks while it learns (DESIGN.md §5).
+///
+/// The learner is driven once per primitive step:
+///
+///     obs = space.identify({winner, pose});    // StateIdentifier
+///     a = q.act(obs);                          // adds a new state, decides or keeps the action
+///     r = world.step(a);
+///     q.observe_reward(r);
+///     ... on goal or collision: q.end_episode(/*terminal=*/true);
+///
+/// A decision is held while the state stays the same (act returns the same action and no
+/// update happens). When act sees a different state s', the state s the decision was made in is
+/// updated once, over the k primitive steps it lasted:
+///
+///     Q(s, a) += learning_rate * (G + discount^m * max_a' Q(s', a') - Q(s, a))
+///
+/// where, by RewardMode, G is the plain sum of the k rewards and m = 1 (DESIGN.md §5 as
+/// written), or G = sum_i discount^i r_i and m = k (semi-Markov / SMDP Q-learning, Bradtke &
+/// Duff 1995: a held action is an option that lasted k steps). A terminal transition (goal,
+/// collision) bootstraps with 0.
+///
+/// Randomness comes from the learner's own std::mt19937_64 with an explicit seed. Draws are
+/// turned into numbers by code here, not by <random>'s distributions (whose output differs
+/// between standard libraries), so a seed gives the same actions on every platform.
+///
+/// Per-state data lives in dense rows (a slot map: state id -> row); removing a state moves the
+/// last row into its place, O(1). Every per-state array (today the Q-values; Q(lambda) will add
+/// eligibility traces) lives in that storage and leaves with its state in remove_state.
+
+#include <cstdint>
+#include <iosfwd>
+#include <random>
+#include <unordered_map>
+#include <vector>
+
+#include "gtsom_nav/state_space.hpp"
+
+namespace gtsom_nav {
+
+/// Which return a held decision is updated with (DESIGN.md §5 leaves it open).
+enum class RewardMode : std::uint8_t {
+  /// G = r_0 + ... + r_{k-1}, bootstrap discount^1: the rewards gathered since the last update
+  /// count as one reward. The literal reading of DESIGN.md §5 (the paper's formula).
+  Sum = 0,
+  /// G = sum_{i<k} discount^i r_i, bootstrap discount^k: the discounted semi-Markov return of an
+  /// option that lasted k steps. Consistent with the per-step discount.
+  SemiMarkov = 1,
+};
+
+/// Parameters of the learner. Defaults are the paper's values (DESIGN.md §3).
+struct QLearnerParams {
+  /// Number of actions (the robot: 0 turn left, 1 turn right, 2 forward, per the World). >= 1.
+  int n_actions = 3;
+  /// Step size of the update, in (0, 1]. The paper: 0.9.
+  double learning_rate = 0.9;
+  /// Discount gamma_Q per primitive step, in [0, 1]. The paper: 0.95.
+  double discount = 0.95;
+  /// Probability of a uniformly random action at a decision, in [0, 1]. The paper: 0.05.
+  double epsilon = 0.05;
+  /// How the rewards of a held decision are turned into its return.
+  RewardMode reward_mode = RewardMode::Sum;
+  /// Q-value of every action of a new state that inherits nothing. Finite. DESIGN.md §5: 0.
+  double initial_value = 0.0;
+  /// A decision held this many steps in one state ends as if the state had changed (updated,
+  /// bootstrapping from that same state, and decided anew), so a state that an action cannot
+  /// leave (a turn in a heading-blind state) does not trap the robot until the time-out.
+  /// Primitive steps, >= 0; 0 = never (the paper).
+  int max_hold_steps = 0;
+
+  /// Throws std::invalid_argument naming the first bad field ("QLearnerParams.<field> ...").
+  void validate() const;
+};
+
+/// Epsilon-greedy tabular Q-learning with held decisions over a changing state set.
+class QLearner {
+ public:
+  /// Validates params. seed: the generator's seed (every random draw of the learner).
+  explicit QLearner(QLearnerParams params = {}, std::uint64_t seed = 0);
+
+  // ---- the state set ---------------------------------------------------------------------
+  /// Create the Q-values of a new state: a copy of inherit_from's (when it is not kNoState),
+  /// else initial_value. Throws std::invalid_argument if state < 0 or already present, and
+  /// std::out_of_range if inherit_from is not a known state.
+  void add_state(StateId state, StateId inherit_from = kNoState);
+  /// Drop a state and all its per-state data; returns false for an unknown state. If the held
+  /// decision was made in it, that decision is dropped without an update (there is nothing
+  /// left to update) and the next act() decides afresh.
+  bool remove_state(StateId state);
+  /// Drop several states (e.g. what StateIdentifier::remove_unit returned); returns how many
+  /// were present.
+  int remove_states(const std::vector<StateId>& states);
+  /// Whether a state has Q-values here.
+  bool has_state(StateId state) const { return row_of_.count(state) > 0; }
+  /// Number of states with Q-values.
+  int n_states() const { return static_cast<int>(state_of_row_.size()); }
+  /// Every state with Q-values, sorted by id.
+  std::vector<StateId> states() const;
+
+  // ---- acting and learning ---------------------------------------------------------------
+  /// The action for the current state. At an episode start (or after the held decision was
+  /// dropped) decides epsilon-greedily. In the same state as the held decision: returns the
+  /// held action, no update (unless max_hold_steps ended it). In a new state, after at least
+  /// one observe_reward: updates the held decision (see the file comment), then decides.
+  /// Throws std::out_of_range for a state without Q-values (add it first).
+  int act(StateId state);
+  /// add_state(obs.state, obs.inherit_from) when obs.is_new, then act(obs.state).
+  int act(const StateObservation& obs);
+  /// The reward of the primitive step just taken with the held action (finite). Throws
+  /// std::logic_error when no decision has been made this episode. Rewards that arrive after
+  /// the held decision was dropped (its state removed) are discarded until the next act().
+  void observe_reward(double reward);
+  /// The episode ends. terminal (goal, collision): the held decision is updated with
+  /// bootstrap 0. Not terminal (a time-out): updated bootstrapping from next_state, the state
+  /// the robot is in (it may equal the held state), or dropped if next_state is kNoState.
+  /// Nothing is updated when no reward was observed since the last decision. Then the held
+  /// decision is cleared. Throws std::out_of_range for an unknown next_state.
+  void end_episode(bool terminal, StateId next_state = kNoState);
+  /// Forget the held decision without an update (e.g. before the first episode of a resumed
+  /// run). Q-values stay.
+  void reset_episode();
+
+  // ---- inspection ------------------------------------------------------------------------
+  /// Q-values of one state (n_actions values, a copy); throws std::out_of_range.
+  std::vector<double> q_values(StateId state) const;
+  /// Overwrite the Q-values of one state (n_actions finite values); throws std::out_of_range
+  /// for an unknown state, std::invalid_argument for a wrong size or a non-finite value.
+  void set_q_values(StateId state, const std::vector<double>& values);
+  /// max_a Q(state, a); throws std::out_of_range.
+  double value(StateId state) const;
+  /// argmax_a Q(state, a), the lowest index on ties (no random draw); throws std::out_of_range.
+  int greedy_action(StateId state) const;
+
+  const QLearnerParams& params() const { return params_; }
+  /// The seed the generator was created with.
+  std::uint64_t seed() const { return seed_; }
+  /// State of the held decision, or kNoState.
+  StateId current_state() const { return current_state_; }
+  /// The held action, or -1.
+  int current_action() const { return current_action_; }
+  /// Primitive steps (observe_reward calls) since the held decision was made.
+  int pending_steps() const { return pending_steps_; }
+  /// G accumulated so far for the held decision (per reward_mode).
+  double pending_return() const { return pending_return_; }
+  /// Q-updates made so far.
+  std::int64_t n_updates() const { return n_updates_; }
+  /// Decisions made so far (epsilon-greedy draws).
+  std::int64_t n_decisions() const { return n_decisions_; }
+  /// Decisions that took the random (exploring) branch.
+  std::int64_t n_explorations() const { return n_explorations_; }
+
+  /// Write everything (parameters, seed, generator state, Q-table, held decision, counters)
+  /// exactly, so that a loaded copy continues bit for bit. Versioned binary format.
+  void save(std::ostream& os) const;
+  /// Read a learner written by save(); throws std::runtime_error on a wrong or corrupt stream.
+  static QLearner load(std::istream& is);
+
+ private:
+  int row(StateId state, const char* who) const;
+  double* row_values(int r) { return values_.data() + static_cast<std::size_t>(r) * n_actions_; }
+  const double* row_values(int r) const {
+    return values_.data() + static_cast<std::size_t>(r) * n_actions_;
+  }
+  void update_held(StateId next_state);  // kNoState: terminal (bootstrap 0)
+  void decide(StateId state);
+  void clear_held();
+  double uniform01();      // [0, 1), 53 random bits
+  int uniform_index(int n);  // [0, n), unbiased
+
+  QLearnerParams params_;
+  std::size_t n_actions_;
+  std::uint64_t seed_;
+  std::mt19937_64 rng_;
+
+  // Dense per-state storage: row r holds state_of_row_[r]; values_ is n_rows x n_actions.
+  std::unordered_map<StateId, int> row_of_;
+  std::vector<StateId> state_of_row_;
+  std::vector<double> values_;
+
+  // The held decision.
+  StateId current_state_ = kNoState;
+  int current_action_ = -1;
+  int pending_steps_ = 0;
+  double pending_return_ = 0.0;
+  double pending_discount_ = 1.0;  // discount^pending_steps_
+  bool in_episode_ = false;        // a decision was made since the last episode end
+
+  std::int64_t n_updates_ = 0;
+  std::int64_t n_decisions_ = 0;
+  std::int64_t n_explorations_ = 0;
+  std::vector<int> ties_;  // scratch
+};
+
+}  // namespace gtsom_nav

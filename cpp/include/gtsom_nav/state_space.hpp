@@ -1,0 +1,245 @@
+#pragma once
+/// \file state_space.hpp
+/// State identification (DESIGN.md §4): turns what the clustering level knows (the GTSOM
+/// winner and the estimated pose) into a discrete Markov state id for the planning level.
+///
+/// Two identifiers behind one interface:
+/// - GtsomStateSpace: every GTSOM unit owns a list of states anchored at locations; the
+///   nearest state of the winner within a radius R is the state, else a new one is created at
+///   the pose. Anchors are (x, y) (the paper) or (x, y, theta) with a heading tolerance (the
+///   working reading, DESIGN.md §8). When the network removes a unit its states go too.
+/// - GridStateSpace: a fixed grid of (x, y, heading) cells from the same pose estimate; no
+///   GTSOM involved. The baseline that tests the planning level alone.
+///
+/// State ids are stable int64 values, never reused within one identifier, so that per-state
+/// tables elsewhere (Q-values, traces) can be keyed by them. Nothing here is random.
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include "gtsom_nav/types.hpp"
+
+namespace gtsom_nav {
+
+/// Stable identifier of a Markov state. Ids are never reused within one identifier.
+using StateId = std::int64_t;
+
+/// "No state": returned as StateObservation::inherit_from when there is nothing to inherit.
+inline constexpr StateId kNoState = -1;
+
+/// Which state identifier to build (make_state_identifier).
+enum class StateSpaceKind : std::uint8_t {
+  /// GTSOM unit x anchored location (DESIGN.md §4; the paper).
+  Gtsom = 0,
+  /// Fixed (x, y, heading) grid cells from the pose estimate alone (the baseline).
+  Grid = 1,
+};
+
+/// What a GTSOM state's anchor holds, and so what "within R" means.
+enum class AnchorMode : std::uint8_t {
+  /// Position (x, y) only: the paper's reading.
+  Position = 0,
+  /// Position and heading: a state matches when its anchor is within R and its heading within
+  /// heading_tolerance. The working reading of DESIGN.md §8 (the same readings facing either
+  /// way across a corridor need opposite turns).
+  PositionHeading = 1,
+};
+
+/// Parameters of state identification, for both kinds (each kind reads its own fields).
+/// Defaults are the paper's reading (DESIGN.md §3, §4).
+struct StateSpaceParams {
+  /// Which identifier make_state_identifier builds.
+  StateSpaceKind kind = StateSpaceKind::Gtsom;
+
+  // ---- GtsomStateSpace -------------------------------------------------------------------
+  /// R: a state of the winner whose anchor lies within this distance of the pose is the
+  /// state (inclusive). Metres, > 0. The paper's "40", read as centimetres.
+  double radius = 0.40;
+  /// What an anchor holds: (x, y) (the paper) or (x, y, theta).
+  AnchorMode anchor = AnchorMode::Position;
+  /// With AnchorMode::PositionHeading: largest heading difference at which a state still
+  /// matches (inclusive). Radians, in (0, pi]. Default pi/4: half of a 90-degree turn, so the
+  /// four headings of the cross maze never share a state.
+  double heading_tolerance = 0.7853981633974483;
+  /// A new state inherits the Q-values of the nearest existing state (of any unit) within
+  /// inherit_radius (and, with a heading anchor, within heading_tolerance). DESIGN.md §8:
+  /// makes up for the network's instability. Off in the paper.
+  bool inherit_values = false;
+  /// With inherit_values: how far an existing state may be from the new state's anchor to be
+  /// inherited from (inclusive). Metres, >= 0. §8 measured R and 0.6 m.
+  double inherit_radius = 0.40;
+
+  // ---- GridStateSpace --------------------------------------------------------------------
+  /// Side of a square grid cell. Metres, > 0.
+  double cell_size = 0.40;
+  /// Number of heading bins (1 = position only). Bin 0 is centred on heading 0, bin k on
+  /// k * 2 pi / heading_bins. >= 1.
+  int heading_bins = 4;
+  /// The grid's cell boundaries lie at origin_x + i * cell_size. Metres, finite.
+  double origin_x = 0.0;
+  /// The grid's cell boundaries lie at origin_y + j * cell_size. Metres, finite.
+  double origin_y = 0.0;
+
+  /// Throws std::invalid_argument naming the first bad field ("StateSpaceParams.<field> ...").
+  void validate() const;
+};
+
+/// What the identifier is asked each step: the clustering level's output.
+struct StateQuery {
+  /// Winning GTSOM unit (GtsomStateSpace requires >= 0; GridStateSpace ignores it).
+  UnitId winner = -1;
+  /// Estimated pose from the mapper's localization (metres, radians).
+  Pose2D pose;
+};
+
+/// The answer: which state, whether it was just created, and what it should inherit.
+struct StateObservation {
+  /// The current Markov state.
+  StateId state = kNoState;
+  /// True when this call created the state (its Q-values must be created too).
+  bool is_new = false;
+  /// For a new state: an existing state whose Q-values the new one should copy, or kNoState
+  /// (start from the learner's initial value). Always kNoState when is_new is false.
+  StateId inherit_from = kNoState;
+};
+
+/// A state as the identifier stores it, for inspection and figures.
+struct StateInfo {
+  /// The state's id.
+  StateId id = kNoState;
+  /// The GTSOM unit that owns it (-1 for grid states).
+  UnitId unit = -1;
+  /// Where it is anchored: the pose that created it (GTSOM; theta is kept but matched only in
+  /// AnchorMode::PositionHeading), or the cell centre and heading-bin centre (grid).
+  Pose2D anchor;
+};
+
+/// The interface through which the Agent turns (winner, pose) into a state id.
+class StateIdentifier {
+ public:
+  virtual ~StateIdentifier() = default;
+
+  /// The state for this query; creates one when no existing state matches. Throws
+  /// std::invalid_argument (and changes nothing) on a non-finite pose or a missing winner.
+  virtual StateObservation identify(const StateQuery& query) = 0;
+  /// The network removed a unit: drop every state it owns and return their ids (in creation
+  /// order) so that per-state tables elsewhere can drop them too. An unknown unit (one that
+  /// never won) owns nothing: returns an empty list. Grid states belong to no unit.
+  virtual std::vector<StateId> remove_unit(UnitId unit) = 0;
+
+  /// Number of live states.
+  virtual int n_states() const = 0;
+  /// Total states ever created (the next id); ids are never reused.
+  virtual std::int64_t n_created() const = 0;
+  /// Whether a state id is live.
+  virtual bool has_state(StateId state) const = 0;
+  /// One live state; throws std::out_of_range for an unknown id.
+  virtual StateInfo state_info(StateId state) const = 0;
+  /// Every live state, sorted by id (a copy).
+  virtual std::vector<StateInfo> states() const = 0;
+  /// The parameters it was built with.
+  virtual const StateSpaceParams& params() const = 0;
+
+  /// Write the whole identifier (kind, parameters, states, counters) exactly, so that a loaded
+  /// copy continues identically. Versioned binary format (binary_io.hpp).
+  virtual void save(std::ostream& os) const = 0;
+};
+
+/// Build the identifier params.kind names (validates params).
+std::unique_ptr<StateIdentifier> make_state_identifier(const StateSpaceParams& params);
+/// Read an identifier written by StateIdentifier::save (either kind); throws
+/// std::runtime_error on a wrong or corrupt stream.
+std::unique_ptr<StateIdentifier> load_state_identifier(std::istream& is);
+
+/// GTSOM unit x anchored location (DESIGN.md §4). Different units never share a state.
+class GtsomStateSpace final : public StateIdentifier {
+ public:
+  /// Validates params (its kind field is not read).
+  explicit GtsomStateSpace(StateSpaceParams params = {});
+
+  /// Among the winner's states whose anchor is within R of the pose (and, with a heading
+  /// anchor, within heading_tolerance of its heading), the nearest by position is the state
+  /// (ties: the older state). If none, a new state of the winner is anchored at the pose;
+  /// with inherit_values, inherit_from names the nearest other state (any unit) within
+  /// inherit_radius (and heading_tolerance), ties to the older one.
+  StateObservation identify(const StateQuery& query) override;
+  std::vector<StateId> remove_unit(UnitId unit) override;
+
+  int n_states() const override { return static_cast<int>(unit_of_state_.size()); }
+  std::int64_t n_created() const override { return next_id_; }
+  bool has_state(StateId state) const override;
+  StateInfo state_info(StateId state) const override;
+  std::vector<StateInfo> states() const override;
+  const StateSpaceParams& params() const override { return params_; }
+  void save(std::ostream& os) const override;
+  /// Read the body written by save() after the kind tag (load_state_identifier calls this).
+  static std::unique_ptr<GtsomStateSpace> load_body(std::istream& is);
+
+  /// Number of units that own at least one state.
+  int n_units() const { return static_cast<int>(states_of_unit_.size()); }
+  /// Ids of the states a unit owns, in creation order (empty for an unknown unit).
+  std::vector<StateId> states_of_unit(UnitId unit) const;
+
+ private:
+  struct Anchor {
+    StateId id;
+    Pose2D pose;
+  };
+  bool matches(const Anchor& a, const Pose2D& p, double radius) const;
+
+  StateSpaceParams params_;
+  // Per unit, its states in creation order (a unit owns a handful: a linear scan is cheapest).
+  std::unordered_map<UnitId, std::vector<Anchor>> states_of_unit_;
+  std::unordered_map<StateId, UnitId> unit_of_state_;
+  StateId next_id_ = 0;
+};
+
+/// Fixed (x, y, heading) grid cells from the pose estimate alone; the winner is ignored.
+/// Cells are numbered lazily in the order first visited, so the grid needs no bounds.
+class GridStateSpace final : public StateIdentifier {
+ public:
+  /// Validates params (its kind field is not read).
+  explicit GridStateSpace(StateSpaceParams params = {});
+
+  /// The state of the cell (floor((x - origin_x) / cell_size), floor((y - origin_y) /
+  /// cell_size), heading bin); is_new on the first visit of that cell. inherit_from is always
+  /// kNoState.
+  StateObservation identify(const StateQuery& query) override;
+  /// Grid states belong to no unit: always empty.
+  std::vector<StateId> remove_unit(UnitId unit) override;
+
+  int n_states() const override { return static_cast<int>(cells_.size()); }
+  std::int64_t n_created() const override { return static_cast<std::int64_t>(cells_.size()); }
+  bool has_state(StateId state) const override;
+  StateInfo state_info(StateId state) const override;
+  std::vector<StateInfo> states() const override;
+  const StateSpaceParams& params() const override { return params_; }
+  void save(std::ostream& os) const override;
+  /// Read the body written by save() after the kind tag (load_state_identifier calls this).
+  static std::unique_ptr<GridStateSpace> load_body(std::istream& is);
+
+  /// Integer cell (i, j, heading bin) of a pose. Throws std::invalid_argument on a
+  /// non-finite pose or one too far from the origin for 32-bit cell indices.
+  struct Cell {
+    std::int32_t i = 0;        ///< column: floor((x - origin_x) / cell_size)
+    std::int32_t j = 0;        ///< row: floor((y - origin_y) / cell_size)
+    std::int32_t heading = 0;  ///< heading bin in [0, heading_bins)
+    bool operator==(const Cell& o) const { return i == o.i && j == o.j && heading == o.heading; }
+  };
+  Cell cell_of(const Pose2D& pose) const;
+
+ private:
+  struct CellHash {
+    std::size_t operator()(const Cell& c) const;
+  };
+  StateInfo info_of(StateId id) const;
+
+  StateSpaceParams params_;
+  std::unordered_map<Cell, StateId, CellHash> state_of_cell_;
+  std::vector<Cell> cells_;  // cells_[id]: ids are dense, grid states are never removed
+};
+
+}  // namespace gtsom_nav

@@ -1,0 +1,351 @@
+#include "gtsom_nav/q_learner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "gtsom_nav/binary_io.hpp"
+
+namespace gtsom_nav {
+
+namespace {
+
+constexpr const char* kTag = "QLEARNER";
+constexpr std::uint32_t kVersion = 1;
+
+void require(bool ok, const std::string& field, const std::string& why) {
+  if (!ok) throw std::invalid_argument("QLearnerParams." + field + " " + why);
+}
+
+void write_params(std::ostream& os, const QLearnerParams& p) {
+  io::write_pod(os, p.n_actions);
+  io::write_pod(os, p.learning_rate);
+  io::write_pod(os, p.discount);
+  io::write_pod(os, p.epsilon);
+  io::write_pod(os, static_cast<std::uint8_t>(p.reward_mode));
+  io::write_pod(os, p.initial_value);
+  io::write_pod(os, p.max_hold_steps);
+}
+
+QLearnerParams read_params(std::istream& is) {
+  QLearnerParams p;
+  p.n_actions = io::read_pod<int>(is, "n_actions");
+  p.learning_rate = io::read_pod<double>(is, "learning_rate");
+  p.discount = io::read_pod<double>(is, "discount");
+  p.epsilon = io::read_pod<double>(is, "epsilon");
+  p.reward_mode = static_cast<RewardMode>(io::read_pod<std::uint8_t>(is, "reward_mode"));
+  p.initial_value = io::read_pod<double>(is, "initial_value");
+  p.max_hold_steps = io::read_pod<int>(is, "max_hold_steps");
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("QLEARNER checkpoint corrupt: ") + e.what());
+  }
+  return p;
+}
+
+}  // namespace
+
+void QLearnerParams::validate() const {
+  // Written so that NaN fails every check.
+  require(n_actions >= 1, "n_actions", "must be >= 1, got " + std::to_string(n_actions));
+  require(learning_rate > 0.0 && learning_rate <= 1.0, "learning_rate",
+          "must be in (0, 1], got " + std::to_string(learning_rate));
+  require(discount >= 0.0 && discount <= 1.0, "discount",
+          "must be in [0, 1], got " + std::to_string(discount));
+  require(epsilon >= 0.0 && epsilon <= 1.0, "epsilon",
+          "must be in [0, 1], got " + std::to_string(epsilon));
+  require(reward_mode == RewardMode::Sum || reward_mode == RewardMode::SemiMarkov, "reward_mode",
+          "is not a RewardMode");
+  require(std::isfinite(initial_value), "initial_value",
+          "must be finite, got " + std::to_string(initial_value));
+  require(max_hold_steps >= 0, "max_hold_steps",
+          "must be >= 0 (0: never), got " + std::to_string(max_hold_steps));
+}
+
+QLearner::QLearner(QLearnerParams params, std::uint64_t seed)
+    : params_(params), seed_(seed), rng_(seed) {
+  params_.validate();
+  n_actions_ = static_cast<std::size_t>(params_.n_actions);
+  ties_.reserve(n_actions_);
+}
+
+// ---- the state set --------------------------------------------------------------------------
+
+void QLearner::add_state(StateId state, StateId inherit_from) {
+  if (state < 0) {
+    throw std::invalid_argument("QLearner.add_state: state id must be >= 0, got " +
+                                std::to_string(state));
+  }
+  if (has_state(state)) {
+    throw std::invalid_argument("QLearner.add_state: state " + std::to_string(state) +
+                                " already has Q-values");
+  }
+  const int source = inherit_from == kNoState ? -1 : row(inherit_from, "QLearner.add_state");
+  const int r = static_cast<int>(state_of_row_.size());
+  values_.resize(values_.size() + n_actions_, params_.initial_value);
+  if (source >= 0) std::copy_n(row_values(source), n_actions_, row_values(r));
+  state_of_row_.push_back(state);
+  row_of_.emplace(state, r);
+}
+
+bool QLearner::remove_state(StateId state) {
+  auto it = row_of_.find(state);
+  if (it == row_of_.end()) return false;
+  const int r = it->second;
+  const int last = static_cast<int>(state_of_row_.size()) - 1;
+  if (r != last) {  // move the last row into the hole: every per-state array moves together
+    std::copy_n(row_values(last), n_actions_, row_values(r));
+    state_of_row_[r] = state_of_row_[last];
+    row_of_[state_of_row_[r]] = r;
+  }
+  state_of_row_.pop_back();
+  values_.resize(values_.size() - n_actions_);
+  row_of_.erase(state);
+  if (state == current_state_) clear_held();  // in_episode_ stays: later rewards are dropped
+  return true;
+}
+
+int QLearner::remove_states(const std::vector<StateId>& states) {
+  int n = 0;
+  for (StateId s : states) n += remove_state(s) ? 1 : 0;
+  return n;
+}
+
+std::vector<StateId> QLearner::states() const {
+  std::vector<StateId> out(state_of_row_);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+int QLearner::row(StateId state, const char* who) const {
+  auto it = row_of_.find(state);
+  if (it == row_of_.end()) {
+    throw std::out_of_range(std::string(who) + ": no state " + std::to_string(state));
+  }
+  return it->second;
+}
+
+// ---- acting and learning ----------------------------------------------------------------
+
+int QLearner::act(StateId state) {
+  row(state, "QLearner.act");  // throws before anything changes
+  if (current_state_ == kNoState) {
+    decide(state);
+  } else if (state != current_state_) {
+    // No step taken since the decision: nothing to learn from, decide for the new state.
+    if (pending_steps_ > 0) update_held(state);
+    decide(state);
+  } else if (params_.max_hold_steps > 0 && pending_steps_ >= params_.max_hold_steps) {
+    update_held(state);
+    decide(state);
+  }
+  in_episode_ = true;
+  return current_action_;
+}
+
+int QLearner::act(const StateObservation& obs) {
+  if (obs.is_new) add_state(obs.state, obs.inherit_from);
+  return act(obs.state);
+}
+
+void QLearner::observe_reward(double reward) {
+  if (!std::isfinite(reward)) {
+    throw std::invalid_argument("QLearner.observe_reward: reward must be finite, got " +
+                                std::to_string(reward));
+  }
+  if (!in_episode_) {
+    throw std::logic_error("QLearner.observe_reward: no decision this episode (call act first)");
+  }
+  if (current_state_ == kNoState) return;  // the held decision's state was removed
+  if (params_.reward_mode == RewardMode::Sum) {
+    pending_return_ += reward;
+  } else {
+    pending_return_ += pending_discount_ * reward;
+  }
+  pending_discount_ *= params_.discount;
+  ++pending_steps_;
+}
+
+void QLearner::end_episode(bool terminal, StateId next_state) {
+  if (next_state != kNoState) row(next_state, "QLearner.end_episode");
+  if (current_state_ != kNoState && pending_steps_ > 0) {
+    if (terminal) {
+      update_held(kNoState);
+    } else if (next_state != kNoState) {
+      update_held(next_state);
+    }
+  }
+  reset_episode();
+}
+
+void QLearner::reset_episode() {
+  clear_held();
+  in_episode_ = false;
+}
+
+void QLearner::update_held(StateId next_state) {
+  double target = pending_return_;
+  if (next_state != kNoState) {
+    const double bootstrap =
+        params_.reward_mode == RewardMode::Sum ? params_.discount : pending_discount_;
+    target += bootstrap * value(next_state);
+  }
+  double& q = row_values(row(current_state_, "QLearner.update"))[current_action_];
+  q += params_.learning_rate * (target - q);
+  ++n_updates_;
+}
+
+void QLearner::decide(StateId state) {
+  const double* q = row_values(row(state, "QLearner.act"));
+  int action;
+  // One uniform draw per decision, then one index draw on either branch (never skipped), so
+  // the number of draws does not depend on the Q-values.
+  if (uniform01() < params_.epsilon) {
+    action = uniform_index(params_.n_actions);
+    ++n_explorations_;
+  } else {
+    const double best = *std::max_element(q, q + n_actions_);
+    ties_.clear();
+    for (std::size_t a = 0; a < n_actions_; ++a) {
+      if (q[a] == best) ties_.push_back(static_cast<int>(a));
+    }
+    action = ties_[static_cast<std::size_t>(uniform_index(static_cast<int>(ties_.size())))];
+  }
+  ++n_decisions_;
+  current_state_ = state;
+  current_action_ = action;
+  pending_steps_ = 0;
+  pending_return_ = 0.0;
+  pending_discount_ = 1.0;
+}
+
+void QLearner::clear_held() {
+  current_state_ = kNoState;
+  current_action_ = -1;
+  pending_steps_ = 0;
+  pending_return_ = 0.0;
+  pending_discount_ = 1.0;
+}
+
+double QLearner::uniform01() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
+
+int QLearner::uniform_index(int n) {
+  // Rejection sampling: x is accepted when it lies in the largest multiple of n below 2^64.
+  const auto un = static_cast<std::uint64_t>(n);
+  const std::uint64_t threshold = (0 - un) % un;  // 2^64 mod n
+  std::uint64_t x;
+  do {
+    x = rng_();
+  } while (x < threshold);
+  return static_cast<int>(x % un);
+}
+
+// ---- inspection -------------------------------------------------------------------------
+
+std::vector<double> QLearner::q_values(StateId state) const {
+  const double* q = row_values(row(state, "QLearner.q_values"));
+  return std::vector<double>(q, q + n_actions_);
+}
+
+void QLearner::set_q_values(StateId state, const std::vector<double>& values) {
+  const int r = row(state, "QLearner.set_q_values");
+  if (values.size() != n_actions_) {
+    throw std::invalid_argument("QLearner.set_q_values: expected " + std::to_string(n_actions_) +
+                                " values (n_actions), got " + std::to_string(values.size()));
+  }
+  for (std::size_t a = 0; a < values.size(); ++a) {
+    if (!std::isfinite(values[a])) {
+      throw std::invalid_argument("QLearner.set_q_values: value " + std::to_string(a) +
+                                  " is not finite");
+    }
+  }
+  std::copy(values.begin(), values.end(), row_values(r));
+}
+
+double QLearner::value(StateId state) const {
+  const double* q = row_values(row(state, "QLearner.value"));
+  return *std::max_element(q, q + n_actions_);
+}
+
+int QLearner::greedy_action(StateId state) const {
+  const double* q = row_values(row(state, "QLearner.greedy_action"));
+  return static_cast<int>(std::max_element(q, q + n_actions_) - q);  // first maximum
+}
+
+// ---- save / load --------------------------------------------------------------------------
+
+void QLearner::save(std::ostream& os) const {
+  io::write_header(os, kTag, kVersion);
+  write_params(os, params_);
+  io::write_pod(os, seed_);
+  std::ostringstream rng_text;  // the standard's textual form of the engine state: exact
+  rng_text << rng_;
+  const std::string rng_state = rng_text.str();
+  io::write_vector(os, std::vector<char>(rng_state.begin(), rng_state.end()));
+  // Rows in state-id order, so the file does not depend on the history of removals.
+  const auto ids = states();
+  io::write_pod<std::uint64_t>(os, ids.size());
+  for (StateId s : ids) {
+    io::write_pod(os, s);
+    os.write(reinterpret_cast<const char*>(row_values(row_of_.at(s))),
+             static_cast<std::streamsize>(sizeof(double) * n_actions_));
+  }
+  io::write_pod(os, current_state_);
+  io::write_pod(os, current_action_);
+  io::write_pod(os, pending_steps_);
+  io::write_pod(os, pending_return_);
+  io::write_pod(os, pending_discount_);
+  io::write_pod(os, static_cast<std::uint8_t>(in_episode_));
+  io::write_pod(os, n_updates_);
+  io::write_pod(os, n_decisions_);
+  io::write_pod(os, n_explorations_);
+  if (!os) throw std::runtime_error("QLearner.save: write failed");
+}
+
+QLearner QLearner::load(std::istream& is) {
+  io::read_header(is, kTag, kVersion);
+  const QLearnerParams params = read_params(is);
+  const auto seed = io::read_pod<std::uint64_t>(is, "seed");
+  QLearner q(params, seed);
+  const auto rng_chars = io::read_vector<char>(is, "generator state", 1u << 16);
+  std::istringstream rng_text(std::string(rng_chars.begin(), rng_chars.end()));
+  rng_text >> q.rng_;
+  if (!rng_text) throw std::runtime_error("QLEARNER checkpoint corrupt: generator state");
+  const auto n = io::read_pod<std::uint64_t>(is, "number of states");
+  if (n > (std::uint64_t{1} << 32)) throw std::runtime_error("QLEARNER checkpoint corrupt");
+  std::vector<double> values(q.n_actions_);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const auto s = io::read_pod<StateId>(is, "state id");
+    for (double& v : values) v = io::read_pod<double>(is, "Q-value");
+    if (s < 0 || q.has_state(s)) {
+      throw std::runtime_error("QLEARNER checkpoint corrupt: state " + std::to_string(s));
+    }
+    q.add_state(s);
+    std::copy(values.begin(), values.end(), q.row_values(q.row_of_.at(s)));
+  }
+  q.current_state_ = io::read_pod<StateId>(is, "held state");
+  q.current_action_ = io::read_pod<int>(is, "held action");
+  q.pending_steps_ = io::read_pod<int>(is, "pending steps");
+  q.pending_return_ = io::read_pod<double>(is, "pending return");
+  q.pending_discount_ = io::read_pod<double>(is, "pending discount");
+  q.in_episode_ = io::read_pod<std::uint8_t>(is, "in episode") != 0;
+  q.n_updates_ = io::read_pod<std::int64_t>(is, "update count");
+  q.n_decisions_ = io::read_pod<std::int64_t>(is, "decision count");
+  q.n_explorations_ = io::read_pod<std::int64_t>(is, "exploration count");
+  const bool held_ok = q.current_state_ == kNoState
+                           ? q.current_action_ == -1
+                           : q.has_state(q.current_state_) && q.current_action_ >= 0 &&
+                                 q.current_action_ < params.n_actions;
+  if (!held_ok || q.pending_steps_ < 0) {
+    throw std::runtime_error("QLEARNER checkpoint corrupt: held decision");
+  }
+  return q;
+}
+
+}  // namespace gtsom_nav

@@ -1,0 +1,395 @@
+#include "gtsom_nav/state_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+#include "gtsom_nav/binary_io.hpp"
+
+namespace gtsom_nav {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr const char* kTag = "STATE_SPACE";
+constexpr std::uint32_t kVersion = 1;
+
+void require(bool ok, const std::string& field, const std::string& why) {
+  if (!ok) throw std::invalid_argument("StateSpaceParams." + field + " " + why);
+}
+
+std::string num(double v) {
+  std::string s = std::to_string(v);
+  return s;
+}
+
+/// Smallest absolute difference between two headings, in [0, pi].
+double heading_difference(double a, double b) {
+  double d = std::fmod(std::fabs(a - b), 2.0 * kPi);
+  return d > kPi ? 2.0 * kPi - d : d;
+}
+
+void require_finite_pose(const Pose2D& p, const char* who) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
+    throw std::invalid_argument(std::string(who) + ": pose must be finite, got (" + num(p.x) +
+                                ", " + num(p.y) + ", " + num(p.theta) + ")");
+  }
+}
+
+void write_params(std::ostream& os, const StateSpaceParams& p) {
+  io::write_pod(os, static_cast<std::uint8_t>(p.kind));
+  io::write_pod(os, p.radius);
+  io::write_pod(os, static_cast<std::uint8_t>(p.anchor));
+  io::write_pod(os, p.heading_tolerance);
+  io::write_pod(os, static_cast<std::uint8_t>(p.inherit_values));
+  io::write_pod(os, p.inherit_radius);
+  io::write_pod(os, p.cell_size);
+  io::write_pod(os, p.heading_bins);
+  io::write_pod(os, p.origin_x);
+  io::write_pod(os, p.origin_y);
+}
+
+StateSpaceParams read_params(std::istream& is) {
+  StateSpaceParams p;
+  p.kind = static_cast<StateSpaceKind>(io::read_pod<std::uint8_t>(is, "kind"));
+  p.radius = io::read_pod<double>(is, "radius");
+  p.anchor = static_cast<AnchorMode>(io::read_pod<std::uint8_t>(is, "anchor"));
+  p.heading_tolerance = io::read_pod<double>(is, "heading_tolerance");
+  p.inherit_values = io::read_pod<std::uint8_t>(is, "inherit_values") != 0;
+  p.inherit_radius = io::read_pod<double>(is, "inherit_radius");
+  p.cell_size = io::read_pod<double>(is, "cell_size");
+  p.heading_bins = io::read_pod<int>(is, "heading_bins");
+  p.origin_x = io::read_pod<double>(is, "origin_x");
+  p.origin_y = io::read_pod<double>(is, "origin_y");
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("state space checkpoint corrupt: ") + e.what());
+  }
+  return p;
+}
+
+void write_pose(std::ostream& os, const Pose2D& p) {
+  io::write_pod(os, p.x);
+  io::write_pod(os, p.y);
+  io::write_pod(os, p.theta);
+}
+
+Pose2D read_pose(std::istream& is) {
+  Pose2D p;
+  p.x = io::read_pod<double>(is, "anchor x");
+  p.y = io::read_pod<double>(is, "anchor y");
+  p.theta = io::read_pod<double>(is, "anchor theta");
+  return p;
+}
+
+}  // namespace
+
+void StateSpaceParams::validate() const {
+  // Written so that NaN fails every check.
+  require(kind == StateSpaceKind::Gtsom || kind == StateSpaceKind::Grid, "kind",
+          "is not a StateSpaceKind");
+  require(radius > 0.0 && std::isfinite(radius), "radius",
+          "must be finite and > 0 (metres), got " + num(radius));
+  require(anchor == AnchorMode::Position || anchor == AnchorMode::PositionHeading, "anchor",
+          "is not an AnchorMode");
+  require(heading_tolerance > 0.0 && heading_tolerance <= kPi, "heading_tolerance",
+          "must be in (0, pi] (radians), got " + num(heading_tolerance));
+  require(inherit_radius >= 0.0 && std::isfinite(inherit_radius), "inherit_radius",
+          "must be finite and >= 0 (metres), got " + num(inherit_radius));
+  require(cell_size > 0.0 && std::isfinite(cell_size), "cell_size",
+          "must be finite and > 0 (metres), got " + num(cell_size));
+  require(heading_bins >= 1, "heading_bins", "must be >= 1, got " + std::to_string(heading_bins));
+  require(std::isfinite(origin_x), "origin_x", "must be finite, got " + num(origin_x));
+  require(std::isfinite(origin_y), "origin_y", "must be finite, got " + num(origin_y));
+}
+
+// ---- factory and loading ----------------------------------------------------------------
+
+std::unique_ptr<StateIdentifier> make_state_identifier(const StateSpaceParams& params) {
+  params.validate();
+  switch (params.kind) {
+    case StateSpaceKind::Gtsom:
+      return std::make_unique<GtsomStateSpace>(params);
+    case StateSpaceKind::Grid:
+      return std::make_unique<GridStateSpace>(params);
+  }
+  throw std::invalid_argument("StateSpaceParams.kind is not a StateSpaceKind");
+}
+
+std::unique_ptr<StateIdentifier> load_state_identifier(std::istream& is) {
+  io::read_header(is, kTag, kVersion);
+  const auto kind = static_cast<StateSpaceKind>(io::read_pod<std::uint8_t>(is, "identifier kind"));
+  switch (kind) {
+    case StateSpaceKind::Gtsom:
+      return GtsomStateSpace::load_body(is);
+    case StateSpaceKind::Grid:
+      return GridStateSpace::load_body(is);
+  }
+  throw std::runtime_error("state space checkpoint corrupt: unknown identifier kind " +
+                           std::to_string(static_cast<int>(kind)));
+}
+
+// ---- GtsomStateSpace ----------------------------------------------------------------------
+
+GtsomStateSpace::GtsomStateSpace(StateSpaceParams params) : params_(params) {
+  params_.validate();
+  params_.kind = StateSpaceKind::Gtsom;
+}
+
+bool GtsomStateSpace::matches(const Anchor& a, const Pose2D& p, double radius) const {
+  const double dx = a.pose.x - p.x, dy = a.pose.y - p.y;
+  if (dx * dx + dy * dy > radius * radius) return false;
+  return params_.anchor == AnchorMode::Position ||
+         heading_difference(a.pose.theta, p.theta) <= params_.heading_tolerance;
+}
+
+StateObservation GtsomStateSpace::identify(const StateQuery& query) {
+  if (query.winner < 0) {
+    throw std::invalid_argument("GtsomStateSpace.identify: winner must be a unit id (>= 0), got " +
+                                std::to_string(query.winner));
+  }
+  require_finite_pose(query.pose, "GtsomStateSpace.identify");
+  const Pose2D& p = query.pose;
+  auto squared_distance = [&p](const Anchor& a) {
+    const double dx = a.pose.x - p.x, dy = a.pose.y - p.y;
+    return dx * dx + dy * dy;
+  };
+
+  // The nearest matching state of the winner; strict < keeps the older one on ties (each
+  // unit's list is in creation order).
+  auto own = states_of_unit_.find(query.winner);
+  if (own != states_of_unit_.end()) {
+    const Anchor* best = nullptr;
+    double best_d2 = 0.0;
+    for (const Anchor& a : own->second) {
+      if (!matches(a, p, params_.radius)) continue;
+      const double d2 = squared_distance(a);
+      if (best == nullptr || d2 < best_d2) {
+        best = &a;
+        best_d2 = d2;
+      }
+    }
+    if (best != nullptr) return {best->id, false, kNoState};
+  }
+
+  // A new state: first find what it inherits from (before it exists, so never itself). Every
+  // unit's states are candidates; ties go to the smaller (older) id, whatever the map order.
+  StateObservation obs{next_id_, true, kNoState};
+  if (params_.inherit_values) {
+    double best_d2 = 0.0;
+    for (const auto& [unit, anchors] : states_of_unit_) {
+      for (const Anchor& a : anchors) {
+        if (!matches(a, p, params_.inherit_radius)) continue;
+        const double d2 = squared_distance(a);
+        if (obs.inherit_from == kNoState || d2 < best_d2 ||
+            (d2 == best_d2 && a.id < obs.inherit_from)) {
+          obs.inherit_from = a.id;
+          best_d2 = d2;
+        }
+      }
+    }
+  }
+  states_of_unit_[query.winner].push_back({next_id_, p});
+  unit_of_state_.emplace(next_id_, query.winner);
+  ++next_id_;
+  return obs;
+}
+
+std::vector<StateId> GtsomStateSpace::remove_unit(UnitId unit) {
+  std::vector<StateId> removed;
+  auto it = states_of_unit_.find(unit);
+  if (it == states_of_unit_.end()) return removed;
+  removed.reserve(it->second.size());
+  for (const Anchor& a : it->second) {
+    removed.push_back(a.id);
+    unit_of_state_.erase(a.id);
+  }
+  states_of_unit_.erase(it);
+  return removed;
+}
+
+bool GtsomStateSpace::has_state(StateId state) const { return unit_of_state_.count(state) > 0; }
+
+StateInfo GtsomStateSpace::state_info(StateId state) const {
+  auto it = unit_of_state_.find(state);
+  if (it == unit_of_state_.end()) {
+    throw std::out_of_range("GtsomStateSpace: no state " + std::to_string(state));
+  }
+  for (const Anchor& a : states_of_unit_.at(it->second)) {
+    if (a.id == state) return {a.id, it->second, a.pose};
+  }
+  throw std::logic_error("GtsomStateSpace: state table inconsistent");  // unreachable
+}
+
+std::vector<StateInfo> GtsomStateSpace::states() const {
+  std::vector<StateInfo> out;
+  out.reserve(unit_of_state_.size());
+  for (const auto& [unit, anchors] : states_of_unit_) {
+    for (const Anchor& a : anchors) out.push_back({a.id, unit, a.pose});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const StateInfo& a, const StateInfo& b) { return a.id < b.id; });
+  return out;
+}
+
+std::vector<StateId> GtsomStateSpace::states_of_unit(UnitId unit) const {
+  std::vector<StateId> out;
+  auto it = states_of_unit_.find(unit);
+  if (it != states_of_unit_.end()) {
+    for (const Anchor& a : it->second) out.push_back(a.id);
+  }
+  return out;
+}
+
+void GtsomStateSpace::save(std::ostream& os) const {
+  io::write_header(os, kTag, kVersion);
+  io::write_pod(os, static_cast<std::uint8_t>(StateSpaceKind::Gtsom));
+  write_params(os, params_);
+  io::write_pod(os, next_id_);
+  // Written in id order, so the file does not depend on the hash map's iteration order.
+  const auto all = states();
+  io::write_pod<std::uint64_t>(os, all.size());
+  for (const StateInfo& s : all) {
+    io::write_pod(os, s.id);
+    io::write_pod(os, s.unit);
+    write_pose(os, s.anchor);
+  }
+  if (!os) throw std::runtime_error("GtsomStateSpace.save: write failed");
+}
+
+std::unique_ptr<GtsomStateSpace> GtsomStateSpace::load_body(std::istream& is) {
+  auto space = std::make_unique<GtsomStateSpace>(read_params(is));
+  space->next_id_ = io::read_pod<StateId>(is, "next state id");
+  const auto n = io::read_pod<std::uint64_t>(is, "number of states");
+  if (space->next_id_ < 0 || n > static_cast<std::uint64_t>(space->next_id_)) {
+    throw std::runtime_error("state space checkpoint corrupt: state count");
+  }
+  StateId previous = kNoState;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const auto id = io::read_pod<StateId>(is, "state id");
+    const auto unit = io::read_pod<UnitId>(is, "state unit");
+    const Pose2D anchor = read_pose(is);
+    // Ids ascend, so each unit's list comes back in creation order.
+    if (id <= previous || id >= space->next_id_ || unit < 0) {
+      throw std::runtime_error("state space checkpoint corrupt: state " + std::to_string(id));
+    }
+    previous = id;
+    space->states_of_unit_[unit].push_back({id, anchor});
+    space->unit_of_state_.emplace(id, unit);
+  }
+  return space;
+}
+
+// ---- GridStateSpace -----------------------------------------------------------------------
+
+GridStateSpace::GridStateSpace(StateSpaceParams params) : params_(params) {
+  params_.validate();
+  params_.kind = StateSpaceKind::Grid;
+}
+
+std::size_t GridStateSpace::CellHash::operator()(const Cell& c) const {
+  // Mix the three indices into one 64-bit value (splitmix64 finaliser).
+  std::uint64_t h = static_cast<std::uint32_t>(c.i);
+  h = (h << 32) ^ static_cast<std::uint32_t>(c.j);
+  h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.heading)) * 0x9E3779B97F4A7C15ull;
+  h ^= h >> 30;
+  h *= 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 27;
+  h *= 0x94D049BB133111EBull;
+  h ^= h >> 31;
+  return static_cast<std::size_t>(h);
+}
+
+GridStateSpace::Cell GridStateSpace::cell_of(const Pose2D& pose) const {
+  require_finite_pose(pose, "GridStateSpace");
+  const double fi = std::floor((pose.x - params_.origin_x) / params_.cell_size);
+  const double fj = std::floor((pose.y - params_.origin_y) / params_.cell_size);
+  constexpr double lo = std::numeric_limits<std::int32_t>::min();
+  constexpr double hi = std::numeric_limits<std::int32_t>::max();
+  if (!(fi >= lo && fi <= hi && fj >= lo && fj <= hi)) {
+    throw std::invalid_argument("GridStateSpace: pose (" + num(pose.x) + ", " + num(pose.y) +
+                                ") is too far from the origin for the grid");
+  }
+  // Bin k covers headings within half a bin of k * width: heading 0 is the middle of bin 0.
+  const double width = 2.0 * kPi / params_.heading_bins;
+  const double k = std::floor(pose.theta / width + 0.5);
+  std::int64_t bin = static_cast<std::int64_t>(std::fmod(k, params_.heading_bins));
+  if (bin < 0) bin += params_.heading_bins;
+  return {static_cast<std::int32_t>(fi), static_cast<std::int32_t>(fj),
+          static_cast<std::int32_t>(bin)};
+}
+
+StateObservation GridStateSpace::identify(const StateQuery& query) {
+  const Cell c = cell_of(query.pose);
+  auto [it, inserted] = state_of_cell_.emplace(c, static_cast<StateId>(cells_.size()));
+  if (inserted) cells_.push_back(c);
+  return {it->second, inserted, kNoState};
+}
+
+std::vector<StateId> GridStateSpace::remove_unit(UnitId /*unit*/) { return {}; }
+
+bool GridStateSpace::has_state(StateId state) const {
+  return state >= 0 && state < static_cast<StateId>(cells_.size());
+}
+
+StateInfo GridStateSpace::info_of(StateId id) const {
+  const Cell& c = cells_[static_cast<std::size_t>(id)];
+  const double width = 2.0 * kPi / params_.heading_bins;
+  double theta = c.heading * width;
+  if (theta > kPi) theta -= 2.0 * kPi;  // keep (-pi, pi]
+  return {id, -1,
+          Pose2D{params_.origin_x + (c.i + 0.5) * params_.cell_size,
+                 params_.origin_y + (c.j + 0.5) * params_.cell_size, theta}};
+}
+
+StateInfo GridStateSpace::state_info(StateId state) const {
+  if (!has_state(state)) {
+    throw std::out_of_range("GridStateSpace: no state " + std::to_string(state));
+  }
+  return info_of(state);
+}
+
+std::vector<StateInfo> GridStateSpace::states() const {
+  std::vector<StateInfo> out;
+  out.reserve(cells_.size());
+  for (std::size_t id = 0; id < cells_.size(); ++id) out.push_back(info_of(static_cast<StateId>(id)));
+  return out;
+}
+
+void GridStateSpace::save(std::ostream& os) const {
+  io::write_header(os, kTag, kVersion);
+  io::write_pod(os, static_cast<std::uint8_t>(StateSpaceKind::Grid));
+  write_params(os, params_);
+  io::write_pod<std::uint64_t>(os, cells_.size());
+  for (const Cell& c : cells_) {
+    io::write_pod(os, c.i);
+    io::write_pod(os, c.j);
+    io::write_pod(os, c.heading);
+  }
+  if (!os) throw std::runtime_error("GridStateSpace.save: write failed");
+}
+
+std::unique_ptr<GridStateSpace> GridStateSpace::load_body(std::istream& is) {
+  auto space = std::make_unique<GridStateSpace>(read_params(is));
+  const auto n = io::read_pod<std::uint64_t>(is, "number of cells");
+  if (n > (std::uint64_t{1} << 40)) throw std::runtime_error("state space checkpoint corrupt");
+  for (std::uint64_t k = 0; k < n; ++k) {
+    Cell c;
+    c.i = io::read_pod<std::int32_t>(is, "cell i");
+    c.j = io::read_pod<std::int32_t>(is, "cell j");
+    c.heading = io::read_pod<std::int32_t>(is, "cell heading");
+    if (c.heading < 0 || c.heading >= space->params_.heading_bins ||
+        !space->state_of_cell_.emplace(c, static_cast<StateId>(k)).second) {
+      throw std::runtime_error("state space checkpoint corrupt: cell " + std::to_string(k));
+    }
+    space->cells_.push_back(c);
+  }
+  return space;
+}
+
+}  // namespace gtsom_nav

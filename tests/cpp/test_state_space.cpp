@@ -1,0 +1,275 @@
+// State identification (state_space.hpp): GTSOM unit x anchor, and the fixed grid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "gtsom_nav/state_space.hpp"
+
+namespace gtsom_nav {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+StateQuery at(UnitId unit, double x, double y, double theta = 0.0) {
+  return StateQuery{unit, Pose2D{x, y, theta}};
+}
+
+TEST(StateSpaceParams, DefaultsAreThePapersReading) {
+  const StateSpaceParams p;
+  EXPECT_EQ(p.kind, StateSpaceKind::Gtsom);
+  EXPECT_DOUBLE_EQ(p.radius, 0.40);
+  EXPECT_EQ(p.anchor, AnchorMode::Position);
+  EXPECT_FALSE(p.inherit_values);
+  EXPECT_NO_THROW(p.validate());
+}
+
+TEST(StateSpaceParams, ValidateNamesTheField) {
+  auto message_of = [](StateSpaceParams p) {
+    try {
+      p.validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  StateSpaceParams p;
+  p.radius = 0.0;
+  EXPECT_NE(message_of(p).find("StateSpaceParams.radius"), std::string::npos);
+  p = {};
+  p.radius = std::nan("");
+  EXPECT_NE(message_of(p).find("radius"), std::string::npos);
+  p = {};
+  p.heading_tolerance = 4.0;
+  EXPECT_NE(message_of(p).find("heading_tolerance"), std::string::npos);
+  p = {};
+  p.heading_bins = 0;
+  EXPECT_NE(message_of(p).find("heading_bins"), std::string::npos);
+  p = {};
+  p.inherit_radius = -0.1;
+  EXPECT_NE(message_of(p).find("inherit_radius"), std::string::npos);
+  p = {};
+  p.cell_size = -1.0;
+  EXPECT_THROW(GridStateSpace{p}, std::invalid_argument);
+  EXPECT_THROW(make_state_identifier(p), std::invalid_argument);
+}
+
+TEST(GtsomStateSpace, SameUnitWithinRadiusIsTheSameState) {
+  GtsomStateSpace space;  // R = 0.40 m
+  const auto first = space.identify(at(3, 1.0, 2.0));
+  EXPECT_TRUE(first.is_new);
+  EXPECT_EQ(first.state, 0);
+  EXPECT_EQ(first.inherit_from, kNoState);
+  const auto again = space.identify(at(3, 1.0 + 0.39, 2.0));
+  EXPECT_FALSE(again.is_new);
+  EXPECT_EQ(again.state, first.state);
+  EXPECT_EQ(again.inherit_from, kNoState);
+  // Anchors do not move: a pose 0.39 m the other way is within R of the anchor too.
+  EXPECT_EQ(space.identify(at(3, 1.0, 2.0 - 0.39)).state, first.state);
+  EXPECT_EQ(space.n_states(), 1);
+}
+
+TEST(GtsomStateSpace, BeyondRadiusIsANewStateAnchoredThere) {
+  GtsomStateSpace space;
+  const auto a = space.identify(at(0, 0.0, 0.0));
+  const auto b = space.identify(at(0, 0.41, 0.0));
+  EXPECT_TRUE(b.is_new);
+  EXPECT_NE(b.state, a.state);
+  EXPECT_EQ(space.n_states(), 2);
+  const StateInfo info = space.state_info(b.state);
+  EXPECT_EQ(info.unit, 0);
+  EXPECT_DOUBLE_EQ(info.anchor.x, 0.41);
+  // Between the two anchors, the nearer one wins.
+  EXPECT_EQ(space.identify(at(0, 0.30, 0.0)).state, b.state);
+  EXPECT_EQ(space.identify(at(0, 0.10, 0.0)).state, a.state);
+}
+
+TEST(GtsomStateSpace, DifferentUnitsNeverShareAState) {
+  GtsomStateSpace space;
+  const auto a = space.identify(at(1, 0.0, 0.0));
+  const auto b = space.identify(at(2, 0.0, 0.0));
+  EXPECT_TRUE(b.is_new);
+  EXPECT_NE(a.state, b.state);
+  EXPECT_EQ(space.state_info(b.state).unit, 2);
+  EXPECT_EQ(space.n_units(), 2);
+}
+
+TEST(GtsomStateSpace, PositionAnchorIgnoresHeading) {
+  GtsomStateSpace space;
+  const auto a = space.identify(at(0, 0.0, 0.0, 0.0));
+  EXPECT_EQ(space.identify(at(0, 0.0, 0.0, kPi)).state, a.state);
+}
+
+TEST(GtsomStateSpace, HeadingAnchorSeparatesHeadingsBeyondTheTolerance) {
+  StateSpaceParams p;
+  p.anchor = AnchorMode::PositionHeading;  // tolerance pi/4
+  GtsomStateSpace space(p);
+  const auto east = space.identify(at(0, 0.0, 0.0, 0.0));
+  const auto west = space.identify(at(0, 0.0, 0.0, kPi));
+  EXPECT_TRUE(west.is_new);
+  EXPECT_NE(east.state, west.state);
+  // Within the tolerance, across the +-pi seam too.
+  EXPECT_EQ(space.identify(at(0, 0.1, 0.0, 0.7)).state, east.state);
+  EXPECT_EQ(space.identify(at(0, 0.0, 0.1, -kPi + 0.2)).state, west.state);
+  EXPECT_EQ(space.identify(at(0, 0.0, 0.0, 3.0 * kPi)).state, west.state);  // unwrapped input
+  // North is a third state.
+  EXPECT_TRUE(space.identify(at(0, 0.0, 0.0, kPi / 2)).is_new);
+  EXPECT_EQ(space.n_states(), 3);
+}
+
+TEST(GtsomStateSpace, RemoveUnitDropsItsStatesOnly) {
+  GtsomStateSpace space;
+  const auto a0 = space.identify(at(5, 0.0, 0.0));
+  const auto a1 = space.identify(at(5, 2.0, 0.0));
+  const auto b0 = space.identify(at(6, 0.0, 0.0));
+  const std::vector<StateId> removed = space.remove_unit(5);
+  EXPECT_EQ(removed, (std::vector<StateId>{a0.state, a1.state}));
+  EXPECT_FALSE(space.has_state(a0.state));
+  EXPECT_FALSE(space.has_state(a1.state));
+  EXPECT_TRUE(space.has_state(b0.state));
+  EXPECT_EQ(space.n_states(), 1);
+  EXPECT_THROW(space.state_info(a0.state), std::out_of_range);
+  EXPECT_TRUE(space.remove_unit(5).empty());   // already gone
+  EXPECT_TRUE(space.remove_unit(42).empty());  // never won
+  // Ids are never reused: the unit's next state (if its id came back) gets a fresh one.
+  const auto again = space.identify(at(5, 0.0, 0.0));
+  EXPECT_TRUE(again.is_new);
+  EXPECT_EQ(again.state, 3);
+  EXPECT_EQ(space.n_created(), 4);
+}
+
+TEST(GtsomStateSpace, InheritanceNamesTheNearestStateOfAnyUnitWithinTheRadius) {
+  StateSpaceParams p;
+  p.inherit_values = true;
+  p.inherit_radius = 0.40;
+  GtsomStateSpace space(p);
+  const auto far = space.identify(at(1, 0.35, 0.0));
+  const auto near = space.identify(at(2, -0.20, 0.0));
+  const auto fresh = space.identify(at(3, 0.0, 0.0));
+  EXPECT_TRUE(fresh.is_new);
+  EXPECT_EQ(fresh.inherit_from, near.state);
+  (void)far;
+  // Nothing within the radius: nothing to inherit.
+  EXPECT_EQ(space.identify(at(3, 5.0, 5.0)).inherit_from, kNoState);
+  // An existing state never reports inheritance.
+  EXPECT_EQ(space.identify(at(3, 0.0, 0.0)).inherit_from, kNoState);
+}
+
+TEST(GtsomStateSpace, InheritanceRespectsTheHeadingAnchorAndIsOffByDefault) {
+  StateSpaceParams p;
+  p.anchor = AnchorMode::PositionHeading;
+  p.inherit_values = true;
+  GtsomStateSpace space(p);
+  space.identify(at(1, 0.0, 0.0, kPi));           // facing west
+  const auto east = space.identify(at(1, 0.3, 0.0, 0.0));
+  EXPECT_EQ(east.inherit_from, kNoState);          // only the west-facing state is near
+  EXPECT_EQ(space.identify(at(2, 0.0, 0.0, 0.1)).inherit_from, east.state);
+
+  GtsomStateSpace plain;  // inherit_values = false
+  plain.identify(at(1, 0.0, 0.0));
+  EXPECT_EQ(plain.identify(at(2, 0.0, 0.0)).inherit_from, kNoState);
+}
+
+TEST(GtsomStateSpace, RefusesBadQueriesWithoutChangingAnything) {
+  GtsomStateSpace space;
+  EXPECT_THROW(space.identify(at(-1, 0.0, 0.0)), std::invalid_argument);
+  EXPECT_THROW(space.identify(at(0, std::nan(""), 0.0)), std::invalid_argument);
+  EXPECT_THROW(space.identify(at(0, 0.0, 0.0, INFINITY)), std::invalid_argument);
+  EXPECT_EQ(space.n_states(), 0);
+  EXPECT_EQ(space.n_created(), 0);
+}
+
+TEST(GtsomStateSpace, SaveLoadContinuesIdentically) {
+  StateSpaceParams p;
+  p.anchor = AnchorMode::PositionHeading;
+  p.inherit_values = true;
+  GtsomStateSpace space(p);
+  for (int k = 0; k < 40; ++k) space.identify(at(k % 4, 0.13 * k, -0.07 * k, 0.3 * k));
+  space.remove_unit(2);
+  std::stringstream buf;
+  space.save(buf);
+  auto loaded = load_state_identifier(buf);
+  ASSERT_NE(dynamic_cast<GtsomStateSpace*>(loaded.get()), nullptr);
+  EXPECT_EQ(loaded->n_states(), space.n_states());
+  EXPECT_EQ(loaded->n_created(), space.n_created());
+  EXPECT_EQ(loaded->params().anchor, AnchorMode::PositionHeading);
+  for (int k = 0; k < 40; ++k) {
+    const auto q = at(k % 5, 0.11 * k, -0.05 * k, -0.2 * k);
+    const auto a = space.identify(q);
+    const auto b = loaded->identify(q);
+    EXPECT_EQ(a.state, b.state);
+    EXPECT_EQ(a.is_new, b.is_new);
+    EXPECT_EQ(a.inherit_from, b.inherit_from);
+  }
+  std::stringstream garbage("not a checkpoint at all");
+  EXPECT_THROW(load_state_identifier(garbage), std::runtime_error);
+  std::string bytes;
+  {
+    std::stringstream again;
+    space.save(again);
+    bytes = again.str();
+  }
+  std::stringstream truncated(bytes.substr(0, bytes.size() / 2));
+  EXPECT_THROW(load_state_identifier(truncated), std::runtime_error);
+}
+
+TEST(GridStateSpace, CellsAreFixedAndIgnoreTheWinner) {
+  GridStateSpace grid;  // 0.40 m cells, 4 heading bins
+  const auto a = grid.identify(at(-1, 0.05, 0.05, 0.0));
+  EXPECT_TRUE(a.is_new);
+  EXPECT_EQ(a.inherit_from, kNoState);
+  EXPECT_EQ(grid.identify(at(7, 0.35, 0.39, 0.7)).state, a.state);  // same cell, same bin
+  EXPECT_FALSE(grid.identify(at(7, 0.35, 0.39, 0.7)).is_new);
+  EXPECT_NE(grid.identify(at(-1, 0.41, 0.05, 0.0)).state, a.state);  // next cell
+  EXPECT_NE(grid.identify(at(-1, -0.01, 0.05, 0.0)).state, a.state);  // floor, not truncation
+  EXPECT_NE(grid.identify(at(-1, 0.05, 0.05, kPi / 2)).state, a.state);  // next heading bin
+  EXPECT_TRUE(grid.remove_unit(7).empty());
+  EXPECT_EQ(grid.n_states(), 4);
+}
+
+TEST(GridStateSpace, HeadingBinsAreCentredOnTheAxes) {
+  GridStateSpace grid;
+  const Pose2D origin{0.1, 0.1, 0.0};
+  auto bin = [&](double theta) {
+    Pose2D p = origin;
+    p.theta = theta;
+    return grid.cell_of(p).heading;
+  };
+  EXPECT_EQ(bin(0.0), 0);
+  EXPECT_EQ(bin(0.7), 0);
+  EXPECT_EQ(bin(-0.7), 0);
+  EXPECT_EQ(bin(kPi / 2), 1);
+  EXPECT_EQ(bin(kPi), 2);
+  EXPECT_EQ(bin(-kPi), 2);
+  EXPECT_EQ(bin(-kPi / 2), 3);
+  EXPECT_EQ(bin(2 * kPi + 0.1), 0);
+  const StateInfo info = grid.state_info(grid.identify(at(-1, 0.9, -0.1, -kPi / 2)).state);
+  EXPECT_DOUBLE_EQ(info.anchor.x, 1.0);  // centre of cell i = 2
+  EXPECT_DOUBLE_EQ(info.anchor.y, -0.2);
+  EXPECT_NEAR(info.anchor.theta, -kPi / 2, 1e-12);
+}
+
+TEST(GridStateSpace, SaveLoadAndFactory) {
+  StateSpaceParams p;
+  p.kind = StateSpaceKind::Grid;
+  p.cell_size = 0.5;
+  p.heading_bins = 8;
+  auto grid = make_state_identifier(p);
+  ASSERT_NE(dynamic_cast<GridStateSpace*>(grid.get()), nullptr);
+  for (int k = 0; k < 30; ++k) grid->identify(at(-1, 0.2 * k, 0.1 * k, 0.4 * k));
+  std::stringstream buf;
+  grid->save(buf);
+  auto loaded = load_state_identifier(buf);
+  ASSERT_NE(dynamic_cast<GridStateSpace*>(loaded.get()), nullptr);
+  EXPECT_EQ(loaded->n_states(), grid->n_states());
+  EXPECT_EQ(loaded->params().heading_bins, 8);
+  for (int k = 0; k < 30; ++k) {
+    const auto q = at(-1, -0.15 * k, 0.1 * k, 0.4 * k);
+    EXPECT_EQ(grid->identify(q).state, loaded->identify(q).state);
+  }
+  EXPECT_THROW(grid->identify(at(-1, 1e12, 0.0)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gtsom_nav
