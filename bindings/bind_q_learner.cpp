@@ -151,8 +151,7 @@ Every array returned is a copy.
       .def_property_readonly("seed", &QLearner::seed, "the generator's seed")
       .def_property_readonly("current_state", &QLearner::current_state,
                              "state of the held decision, or -1")
-      .def_property_readonly("current_action", &QLearner::current_action,
-                             "the held action, or -1")
+      .def_property_readonly("current_action", &QLearner::current_action, "the held action, or -1")
       .def_property_readonly("pending_steps", &QLearner::pending_steps,
                              "primitive steps since the held decision was made")
       .def_property_readonly("pending_return", &QLearner::pending_return,

@@ -66,7 +66,8 @@ void bind_state_space(py::module_& m) {
       "Parameters of state identification, for both kinds (each reads its own fields). "
       "Defaults are the paper's reading. Keyword-constructible and validated.");
   params.def(py::init<>())
-      .def_readwrite("kind", &StateSpaceParams::kind, "which identifier make_state_identifier builds")
+      .def_readwrite("kind", &StateSpaceParams::kind,
+                     "which identifier make_state_identifier builds")
       .def_readwrite("radius", &StateSpaceParams::radius,
                      "R: a state of the winner within this distance is the state; metres, > 0")
       .def_readwrite("anchor", &StateSpaceParams::anchor,
@@ -90,7 +91,9 @@ void bind_state_space(py::module_& m) {
   add_params_protocol(params);
 
   py::class_<StateQuery>(m, "StateQuery", "What the identifier is asked: winner unit and pose.")
-      .def(py::init([](UnitId winner, const Pose2D& pose) { return StateQuery{winner, pose}; }),
+      .def(py::init([](UnitId winner, const Pose2D& pose) {
+             return StateQuery{winner, pose};
+           }),
            py::arg("winner") = -1, py::arg("pose") = Pose2D{})
       .def_readwrite("winner", &StateQuery::winner, "winning GTSOM unit id (grid: ignored)")
       .def_readwrite("pose", &StateQuery::pose, "estimated pose (metres, radians)")
@@ -200,16 +203,15 @@ anchored at the pose. Different units never share a state.
           "states_of_unit",
           [](const GtsomStateSpace& s, UnitId unit) { return to_array(s.states_of_unit(unit)); },
           py::arg("unit"), "ids of a unit's states in creation order (empty if none); a copy")
-      .def(py::pickle(&save_bytes,
-                      [](const py::bytes& d) {
-                        return load_as<GtsomStateSpace>(d, "GtsomStateSpace");
-                      }))
+      .def(py::pickle(
+          &save_bytes,
+          [](const py::bytes& d) { return load_as<GtsomStateSpace>(d, "GtsomStateSpace"); }))
       .def("__repr__", [](const GtsomStateSpace& s) {
         const auto& p = s.params();
         std::ostringstream os;
         os << "GtsomStateSpace(n_states=" << s.n_states() << ", n_units=" << s.n_units()
-           << ", radius=" << p.radius << ", anchor="
-           << (p.anchor == AnchorMode::Position ? "POSITION" : "POSITION_HEADING")
+           << ", radius=" << p.radius
+           << ", anchor=" << (p.anchor == AnchorMode::Position ? "POSITION" : "POSITION_HEADING")
            << ", inherit_values=" << (p.inherit_values ? "True" : "False") << ")";
         return os.str();
       });
@@ -226,10 +228,9 @@ numbered in the order first visited. The baseline that tests the planning level 
             return py::make_tuple(c.i, c.j, c.heading);
           },
           py::arg("pose"), "the cell (i, j, heading_bin) of a pose")
-      .def(py::pickle(&save_bytes,
-                      [](const py::bytes& d) {
-                        return load_as<GridStateSpace>(d, "GridStateSpace");
-                      }))
+      .def(py::pickle(
+          &save_bytes,
+          [](const py::bytes& d) { return load_as<GridStateSpace>(d, "GridStateSpace"); }))
       .def("__repr__", [](const GridStateSpace& s) {
         const auto& p = s.params();
         std::ostringstream os;

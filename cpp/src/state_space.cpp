@@ -357,7 +357,8 @@ StateInfo GridStateSpace::state_info(StateId state) const {
 std::vector<StateInfo> GridStateSpace::states() const {
   std::vector<StateInfo> out;
   out.reserve(cells_.size());
-  for (std::size_t id = 0; id < cells_.size(); ++id) out.push_back(info_of(static_cast<StateId>(id)));
+  for (std::size_t id = 0; id < cells_.size(); ++id)
+    out.push_back(info_of(static_cast<StateId>(id)));
   return out;
 }
 

@@ -6,18 +6,18 @@ facade. Data flows World -> (Gtsom, GridMapper) -> StateSpace -> QLearner -> act
 """
 
 from gtsom_nav._core import (
+    NO_STATE,
     AnchorMode,
     GridStateSpace,
     Gtsom,
     GtsomParams,
     GtsomStateSpace,
     GtsomStep,
-    make_state_identifier,
-    NO_STATE,
     Odometry,
     Pose2D,
     QLearner,
     QLearnerParams,
+    RemovalGuard,
     RewardMode,
     StateIdentifier,
     StateInfo,
@@ -27,22 +27,25 @@ from gtsom_nav._core import (
     StateSpaceParams,
     StimulusMode,
     __version__,
+    make_state_identifier,
 )
 from gtsom_nav.config import Config, ConfigError
 
 __all__ = [
+    "NO_STATE",
     "AnchorMode",
+    "Config",
+    "ConfigError",
     "GridStateSpace",
     "Gtsom",
     "GtsomParams",
     "GtsomStateSpace",
     "GtsomStep",
-    "make_state_identifier",
-    "NO_STATE",
     "Odometry",
     "Pose2D",
     "QLearner",
     "QLearnerParams",
+    "RemovalGuard",
     "RewardMode",
     "StateIdentifier",
     "StateInfo",
@@ -52,6 +55,5 @@ __all__ = [
     "StateSpaceParams",
     "StimulusMode",
     "__version__",
-    "Config",
-    "ConfigError",
+    "make_state_identifier",
 ]

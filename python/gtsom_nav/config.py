@@ -213,7 +213,9 @@ def _fields_of(section: str, params_type: type) -> tuple[_Field, ...]:
                 "config fields are bool, int, float, str or enum"
             )
         fields.append(
-            _Field(name, kind, value, " ".join(doc.split()), type(value) if kind == "enum" else None)
+            _Field(
+                name, kind, value, " ".join(doc.split()), type(value) if kind == "enum" else None
+            )
         )
     result = tuple(fields)
     _FIELDS_CACHE[params_type] = result
@@ -510,9 +512,7 @@ class Config:
     def to_dict(self) -> dict[str, dict[str, Any]]:
         """``{section: {field: value}}`` with enums as their names (what TOML holds)."""
         return {
-            name: {
-                f.name: _plain(getattr(params, f.name)) for f in _fields_of(name, type(params))
-            }
+            name: {f.name: _plain(getattr(params, f.name)) for f in _fields_of(name, type(params))}
             for name, params in self._sections.items()
         }
 
@@ -551,7 +551,9 @@ class Config:
                         note += f" [alias {aliases[f.name]}]"
                     if value != f.default:
                         note += f" [built-in default: {_to_toml_value(f.default)}]"
-                    lines += textwrap.wrap(note, width=98, initial_indent="# ", subsequent_indent="#   ")
+                    lines += textwrap.wrap(
+                        note, width=98, initial_indent="# ", subsequent_indent="#   "
+                    )
                 lines.append(f"{f.name} = {_to_toml_value(value)}")
         return "\n".join(lines) + "\n"
 
@@ -653,7 +655,9 @@ class Config:
         base = data.get("preset", default_base)
         if base is not None:
             if not isinstance(base, str):
-                raise ConfigError(f"expected a preset name, got {base!r}", key="preset", path=source)
+                raise ConfigError(
+                    f"expected a preset name, got {base!r}", key="preset", path=source
+                )
             try:
                 self._apply_preset(base, chain=chain)
             except ConfigError as e:

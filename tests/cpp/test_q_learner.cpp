@@ -11,8 +11,7 @@
 namespace gtsom_nav {
 namespace {
 
-QLearnerParams greedy(double lr = 0.5, double discount = 0.9,
-                      RewardMode mode = RewardMode::Sum) {
+QLearnerParams greedy(double lr = 0.5, double discount = 0.9, RewardMode mode = RewardMode::Sum) {
   QLearnerParams p;
   p.learning_rate = lr;
   p.discount = discount;

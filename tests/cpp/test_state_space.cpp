@@ -161,9 +161,9 @@ TEST(GtsomStateSpace, InheritanceRespectsTheHeadingAnchorAndIsOffByDefault) {
   p.anchor = AnchorMode::PositionHeading;
   p.inherit_values = true;
   GtsomStateSpace space(p);
-  space.identify(at(1, 0.0, 0.0, kPi));           // facing west
+  space.identify(at(1, 0.0, 0.0, kPi));  // facing west
   const auto east = space.identify(at(1, 0.3, 0.0, 0.0));
-  EXPECT_EQ(east.inherit_from, kNoState);          // only the west-facing state is near
+  EXPECT_EQ(east.inherit_from, kNoState);  // only the west-facing state is near
   EXPECT_EQ(space.identify(at(2, 0.0, 0.0, 0.1)).inherit_from, east.state);
 
   GtsomStateSpace plain;  // inherit_values = false
@@ -221,8 +221,8 @@ TEST(GridStateSpace, CellsAreFixedAndIgnoreTheWinner) {
   EXPECT_EQ(a.inherit_from, kNoState);
   EXPECT_EQ(grid.identify(at(7, 0.35, 0.39, 0.7)).state, a.state);  // same cell, same bin
   EXPECT_FALSE(grid.identify(at(7, 0.35, 0.39, 0.7)).is_new);
-  EXPECT_NE(grid.identify(at(-1, 0.41, 0.05, 0.0)).state, a.state);  // next cell
-  EXPECT_NE(grid.identify(at(-1, -0.01, 0.05, 0.0)).state, a.state);  // floor, not truncation
+  EXPECT_NE(grid.identify(at(-1, 0.41, 0.05, 0.0)).state, a.state);      // next cell
+  EXPECT_NE(grid.identify(at(-1, -0.01, 0.05, 0.0)).state, a.state);     // floor, not truncation
   EXPECT_NE(grid.identify(at(-1, 0.05, 0.05, kPi / 2)).state, a.state);  // next heading bin
   EXPECT_TRUE(grid.remove_unit(7).empty());
   EXPECT_EQ(grid.n_states(), 4);

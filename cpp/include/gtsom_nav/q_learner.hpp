@@ -165,7 +165,7 @@ class QLearner {
   void update_held(StateId next_state);  // kNoState: terminal (bootstrap 0)
   void decide(StateId state);
   void clear_held();
-  double uniform01();      // [0, 1), 53 random bits
+  double uniform01();        // [0, 1), 53 random bits
   int uniform_index(int n);  // [0, n), unbiased
 
   QLearnerParams params_;

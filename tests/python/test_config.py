@@ -1,0 +1,288 @@
+"""gtsom_nav.Config: TOML files, presets, overrides, and errors that name the key."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import re
+from pathlib import Path
+
+import pytest
+
+import gtsom_nav as gn
+from gtsom_nav import config as config_module
+from gtsom_nav.config import Config, ConfigError
+
+tomllib = config_module.tomllib  # tomllib, or tomli before Python 3.11
+
+# ---- defaults and presets -----------------------------------------------------------------
+
+
+def test_defaults_come_from_the_structs():
+    builtin = Config.builtin()
+    assert builtin.gtsom == gn.GtsomParams()
+    assert builtin.state_space == gn.StateSpaceParams()
+    assert builtin.q_learning == gn.QLearnerParams()
+    assert builtin.run == config_module.RunParams()
+    # Every field of every bound struct is a key, nothing else.
+    for section in builtin.sections():
+        struct = type(builtin[section])
+        if dataclasses.is_dataclass(struct):
+            names = {f.name for f in dataclasses.fields(struct)}
+        else:
+            names = set(struct().to_dict())
+        assert {k.split(".", 1)[1] for k in builtin.keys() if k.startswith(section + ".")} == names
+        for name in names:
+            assert builtin.get(f"{section}.{name}") == getattr(struct(), name)
+
+
+def test_presets_paper_default_grid():
+    assert {"paper", "default", "grid"} <= set(Config.presets())
+    paper = Config.preset("paper")
+    # DESIGN.md §3, literally.
+    g = paper.gtsom
+    assert (g.alpha, g.beta, g.tau, g.activity_threshold, g.habituation_threshold) == (
+        0.70,
+        0.30,
+        0.002,
+        0.9,
+        0.7,
+    )
+    assert (g.max_edge_age, g.kappa, g.gamma) == (100, 1.0, 1.0)
+    assert paper.state_space.radius == 0.40
+    assert paper.state_space.anchor == gn.AnchorMode.POSITION
+    assert paper.state_space.inherit_values is False
+    q = paper.q_learning
+    assert (q.learning_rate, q.discount, q.epsilon) == (0.9, 0.95, 0.05)
+    assert paper.run.episodes == 150
+
+    default = Config()
+    assert default == Config.preset("default")
+    assert default.preset_name == "default"
+    assert default.state_space.anchor == gn.AnchorMode.POSITION_HEADING
+    assert default.state_space.inherit_values is True
+    assert default.gtsom == paper.gtsom and default.q_learning == paper.q_learning
+
+    grid = Config.preset("grid")
+    assert grid.state_space.kind == gn.StateSpaceKind.GRID
+    assert isinstance(gn.make_state_identifier(grid.state_space), gn.GridStateSpace)
+
+
+def test_unknown_preset_is_refused_with_a_hint():
+    with pytest.raises(ConfigError, match=r"unknown preset 'papr' \(did you mean 'paper'\?\)"):
+        Config.preset("papr")
+
+
+# ---- files --------------------------------------------------------------------------------
+
+
+def write(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "run.toml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_a_file_overrides_its_preset_and_aliases_work(tmp_path):
+    path = write(tmp_path, 'preset = "paper"\n[gtsom]\na_T = 0.85\n[q_learning]\nepsilon = 0\n')
+    cfg = Config.load(path)
+    assert cfg.gtsom.activity_threshold == 0.85
+    assert cfg.q_learning.epsilon == 0.0 and isinstance(cfg.q_learning.epsilon, float)
+    assert cfg.state_space.anchor == gn.AnchorMode.POSITION  # from "paper"
+    # Without a preset key a file starts from "default".
+    assert Config.load(write(tmp_path, "[run]\nseed = 4\n")).state_space.inherit_values is True
+
+
+def test_every_preset_round_trips_through_toml_and_save(tmp_path):
+    for name in Config.presets():
+        cfg = Config.preset(name).set("run.seed", 12)
+        text = cfg.to_toml()
+        assert str(cfg) == text
+        assert Config.from_toml(text) == cfg
+        assert Config.from_toml(cfg.to_toml(comments=False)) == cfg
+        path = tmp_path / f"{name}.toml"
+        cfg.save(path)
+        assert Config.load(path) == cfg
+        assert not list(tmp_path.glob(".*.tmp"))  # the temporary file was renamed away
+
+
+def test_printed_config_documents_every_key():
+    text = Config().to_toml()
+    data = tomllib.loads(text)
+    assert data["preset"] == "default"
+    assert set(data) == {"preset", *Config().sections()}
+    assert "# a_T of eq. 6" in text and "[alias a_T]" in text
+    assert "[built-in default: false]" in text  # inherit_values differs from the struct
+    assert 'anchor = "POSITION_HEADING"' in text
+    assert "one of SUM, SEMI_MARKOV" in text
+
+
+def test_file_errors_name_the_file(tmp_path):
+    missing = tmp_path / "nope.toml"
+    with pytest.raises(ConfigError, match=r"nope\.toml: no such file") as e:
+        Config.load(missing)
+    assert e.value.path == str(missing)
+    with pytest.raises(ConfigError, match=r"run\.toml: invalid TOML"):
+        Config.load(write(tmp_path, "[gtsom\nalpha = 1\n"))
+    with pytest.raises(ConfigError, match=r"run\.toml: gtsom\.a_T \(activity_threshold\): must be"):
+        Config.load(write(tmp_path, "[gtsom]\na_T = 1.5\n"))
+
+
+@pytest.mark.parametrize(
+    ("text", "key", "why"),
+    [
+        ("[gtsom]\na_T = 1.5\n", "gtsom.a_T (activity_threshold)", r"must be in \(0, 1\]"),
+        ("[gtsom]\nactivity_threshold = 0\n", "gtsom.activity_threshold", "must be in"),
+        ("[gtsom]\nmax_edge_age = 0\n", "gtsom.max_edge_age", "must be >= 1"),
+        ("[gtsom]\nmax_edge_age = 2.5\n", "gtsom.max_edge_age", "expected an integer"),
+        ('[gtsom]\nalpha = "high"\n', "gtsom.alpha", "expected a number"),
+        ("[gtsom]\ntemporal_memory = 1\n", "gtsom.temporal_memory", "expected true or false"),
+        ('[gtsom]\nstimulus = "some"\n', "gtsom.stimulus", "expected one of ALL_UNITS"),
+        ("[gtsom]\na_t = 0.8\n", "gtsom.a_t", r"unknown key \(did you mean 'a_T'\?\)"),
+        (
+            "[gtsom]\na_T = 0.8\nactivity_threshold = 0.8\n",
+            "gtsom.activity_threshold",
+            "given twice",
+        ),
+        ("[gtsom]\nalpha = { x = 1 }\n", "gtsom.alpha", "expected a value"),
+        ("[gtsmo]\nalpha = 0.5\n", "gtsmo", r"unknown section \[gtsmo\] \(did you mean 'gtsom'"),
+        ("gtsom = 3\n", "gtsom", r"expected a \[section\] table"),
+        ("seed = 3\n", "seed", "unknown top-level key"),
+        ('preset = "nope"\n', "preset", "unknown preset 'nope'"),
+        ("[state_space]\nR = -1.0\n", "state_space.R (radius)", "must be finite and > 0"),
+        (
+            '[state_space]\nanchor = "sideways"\n',
+            "state_space.anchor",
+            "expected one of POSITION, POSITION_HEADING",
+        ),
+        ('[q_learning]\nreward_mode = "mean"\n', "q_learning.reward_mode", "SEMI_MARKOV"),
+        ("[q_learning]\nlr = 2.0\n", "q_learning.lr (learning_rate)", "must be in"),
+        ("[run]\nepisodes = 0\n", "run.episodes", "must be >= 1"),
+        ("[run]\nseed = -1\n", "run.seed", "must be in"),
+    ],
+)
+def test_config_errors_name_the_key_and_why(tmp_path, text, key, why):
+    path = write(tmp_path, text)
+    with pytest.raises(ConfigError) as e:
+        Config.load(path)
+    assert e.value.key == key
+    assert e.value.path == str(path)
+    assert str(e.value).startswith(f"{path}: {key}: ")
+    assert isinstance(e.value, ValueError)
+    assert re.search(why, e.value.reason), e.value.reason
+
+
+# ---- overrides ----------------------------------------------------------------------------
+
+
+def test_overrides_are_parsed_by_the_fields_type():
+    cfg = Config().apply(
+        [
+            "gtsom.activity_threshold=0.85",
+            "gtsom.I_max = 50",
+            "gtsom.temporal_memory=false",
+            "gtsom.stimulus=winner_and_neighbours",
+            "state_space.anchor=Position",
+            "q_learning.reward_mode=SEMI_MARKOV",
+            "q_learning.gamma_Q=0.99",
+            "run.episodes=10",
+        ]
+    )
+    assert cfg.gtsom.activity_threshold == 0.85
+    assert cfg.get("gtsom.a_T") == 0.85
+    assert cfg.gtsom.max_edge_age == 50
+    assert cfg.gtsom.temporal_memory is False
+    assert cfg.gtsom.stimulus == gn.StimulusMode.WINNER_AND_NEIGHBOURS
+    assert cfg.state_space.anchor == gn.AnchorMode.POSITION
+    assert cfg.q_learning.reward_mode == gn.RewardMode.SEMI_MARKOV
+    assert cfg.q_learning.discount == 0.99
+    assert cfg.run.episodes == 10
+
+
+def test_load_applies_overrides_after_the_file(tmp_path):
+    path = write(tmp_path, "[gtsom]\na_T = 0.85\n")
+    assert Config.load(path, ["gtsom.a_T=0.8"]).gtsom.activity_threshold == 0.8
+
+
+@pytest.mark.parametrize(
+    ("override", "key", "why"),
+    [
+        ("gtsom.a_T=1.5", "gtsom.a_T (activity_threshold)", "must be in"),
+        ("gtsom.a_T=abc", "gtsom.a_T", "expected a number"),
+        ("run.episodes=1.5", "run.episodes", "expected an integer"),
+        ("gtsom.temporal_memory=maybe", "gtsom.temporal_memory", "expected true or false"),
+        ("gtsom.nothing=1", "gtsom.nothing", "unknown key"),
+        ("nothing.alpha=1", "nothing.alpha", "unknown section"),
+        ("gtsom=1", "gtsom", "a key is section.field"),
+        ("gtsom.alpha=", "gtsom.alpha", "empty value"),
+        ("q_learning.n_actions=99999999999", "q_learning.n_actions", "cannot take"),
+    ],
+)
+def test_override_errors_name_the_key(override, key, why):
+    with pytest.raises(ConfigError, match=why) as e:
+        Config().override(override)
+    assert e.value.key == key
+
+
+def test_a_refused_override_says_so_without_an_equals_sign():
+    with pytest.raises(ConfigError, match=r"section\.key=value"):
+        Config().override("gtsom.alpha")
+
+
+def test_set_takes_python_values_and_checks_them():
+    cfg = Config()
+    cfg.set("state_space.anchor", gn.AnchorMode.POSITION).set("state_space.R", 1)
+    assert cfg.state_space.radius == 1.0 and isinstance(cfg.state_space.radius, float)
+    with pytest.raises(ConfigError, match="expected true or false"):
+        cfg.set("state_space.inherit_values", 1)
+    # Direct edits of the structs are checked by validate().
+    cfg.q_learning.epsilon = 2.0
+    with pytest.raises(ConfigError, match=r"q_learning\.epsilon: must be in"):
+        cfg.validate()
+
+
+def test_copies_are_independent():
+    a = Config()
+    b = a.copy()
+    b.set("gtsom.alpha", 0.5)
+    assert a.gtsom.alpha == 0.70 and b.gtsom.alpha == 0.5
+    assert a != b and b.preset_name == "default"
+
+
+def test_nan_is_refused_by_the_structs():
+    with pytest.raises(ConfigError, match=r"gtsom\.tau"):
+        Config().set("gtsom.tau", math.nan)
+
+
+# ---- the registration mechanism for the sections still to come ----------------------------
+
+
+def test_a_section_appears_when_its_struct_exists(monkeypatch):
+    @dataclasses.dataclass
+    class WorldParams:
+        forward_step: float = dataclasses.field(default=0.5, metadata={"doc": "metres"})
+
+        def validate(self):
+            if not self.forward_step > 0:
+                raise ValueError(f"WorldParams.forward_step must be > 0, got {self.forward_step}")
+
+    sections = tuple(
+        config_module.Section("world", WorldParams, s.doc) if s.name == "world" else s
+        for s in config_module.SECTIONS
+    )
+    monkeypatch.setattr(config_module, "SECTIONS", sections)
+    cfg = Config().apply(["world.forward_step=0.25"])
+    assert cfg.sections()[0] == "world"
+    assert cfg.world.forward_step == 0.25
+    assert "[world]\n# metres [built-in default: 0.5]\nforward_step = 0.25" in cfg.to_toml()
+    assert Config.from_toml(cfg.to_toml()) == cfg
+    with pytest.raises(ConfigError, match=r"world\.forward_step: must be > 0"):
+        cfg.set("world.forward_step", -1.0)
+
+
+def test_a_section_whose_struct_is_missing_is_refused_by_name(monkeypatch):
+    sections = (*config_module.SECTIONS, config_module.Section("radar", "NoSuchParams", "x"))
+    monkeypatch.setattr(config_module, "SECTIONS", sections)
+    with pytest.raises(ConfigError, match=r"\[radar\] is not available in this build yet"):
+        Config.from_toml("[radar]\nrange = 1\n")
+    assert "radar" not in Config().sections()
+    assert "# [radar]: x (not in this build yet)" in Config().to_toml()
