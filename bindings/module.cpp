@@ -8,4 +8,6 @@ PYBIND11_MODULE(_core, m) {
   gtsom_nav::bindings::bind_types(m);
   gtsom_nav::bindings::bind_gtsom(m);
   gtsom_nav::bindings::bind_grid_mapper(m);
+  gtsom_nav::bindings::bind_state_space(m);
+  gtsom_nav::bindings::bind_q_learner(m);
 }
