@@ -18,7 +18,6 @@ from gtsom_nav._core import (
     GtsomStep,
     IcpParams,
     LocalizationMode,
-    make_state_identifier,
     MapAccuracy,
     MapperUpdate,
     MclParams,
@@ -38,6 +37,7 @@ from gtsom_nav._core import (
     StateSpaceParams,
     StimulusMode,
     __version__,
+    make_state_identifier,
 )
 from gtsom_nav.config import Config, ConfigError
 from gtsom_nav.ros_map import read_ros_map

@@ -1,0 +1,121 @@
+#pragma once
+/// \file agent.hpp
+/// The whole system of the paper, one step at a time (DESIGN.md §1):
+///
+///     World --(RangeScan, Odometry)--> Gtsom (winner) + GridMapper (pose)
+///           --(StateQuery)--> StateIdentifier --(StateObservation)--> QLearner --> Action
+///
+/// Each level sees the one below only through those small structs. Per primitive step the
+/// Agent: normalises the ranges by range_max and steps the GTSOM (the removed units take
+/// their states and Q-values with them); updates the mapper with the scan and odometry;
+/// identifies the state from (winner, estimated pose); lets the learner act; steps the world;
+/// hands the reward to the learner. An episode starts with a reset of the world (a random
+/// start), of the network's temporal memory, and of the mapper at the start pose (the robot
+/// knows where it is put down; the map is kept). Goal and collision end an episode as
+/// terminal transitions, the step cap as a time-out (bootstrapped from the state reached).
+///
+/// Randomness: one run seed; each component's generator is seeded from it by a fixed mix
+/// (component_seed), so the same seed gives the same run, bit for bit.
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <vector>
+
+#include "gtsom_nav/grid_mapper.hpp"
+#include "gtsom_nav/gtsom.hpp"
+#include "gtsom_nav/maze.hpp"
+#include "gtsom_nav/q_learner.hpp"
+#include "gtsom_nav/state_space.hpp"
+#include "gtsom_nav/world.hpp"
+
+namespace gtsom_nav {
+
+/// Every parameter of every level, and the run's seed.
+struct AgentParams {
+  WorldParams world;              ///< execution level: robot, sensors, odometry noise, task
+  GtsomParams gtsom;              ///< clustering: the network
+  GridMapperParams mapper;        ///< clustering: map and localization
+  StateSpaceParams state_space;   ///< clustering: state identification
+  QLearnerParams q_learning;      ///< planning
+  std::uint64_t seed = 0;         ///< the run's seed; every generator is derived from it
+
+  /// Throws std::invalid_argument naming the first bad field ("AgentParams.world.n_rays...").
+  void validate() const;
+};
+
+/// The seed of one component's generator, from the run seed (SplitMix64 of seed and a
+/// component tag), so that components draw independent streams.
+std::uint64_t component_seed(std::uint64_t run_seed, std::uint64_t component);
+
+/// One row of episodes.csv: what one episode did.
+struct EpisodeRecord {
+  std::int64_t episode = 0;          ///< 0-based index since the agent was built
+  double total_reward = 0.0;         ///< sum of the step rewards
+  int steps = 0;                     ///< primitive steps (actions) taken
+  Outcome outcome = Outcome::Running;  ///< Goal, Collision or Timeout
+  int n_units = 0;                   ///< GTSOM units at the episode's end
+  int n_groups = 0;                  ///< GTSOM groups (connected components) at the end
+  int n_states = 0;                  ///< Markov states at the end
+  double ate = 0.0;                  ///< mapper's absolute trajectory error, metres (RMSE)
+  double final_position_error = 0.0; ///< mapper's position error at the last step, metres
+};
+
+/// What one Agent::step did.
+struct AgentStep {
+  int action = -1;                    ///< action taken (Action as int)
+  double reward = 0.0;                ///< reward of the step
+  Outcome outcome = Outcome::Running; ///< Running, or how the episode ended
+  UnitId winner = -1;                 ///< GTSOM winner for the observation after the step
+  StateId state = kNoState;           ///< Markov state after the step
+  bool new_state = false;             ///< whether that state was created now
+  Pose2D true_pose;                   ///< simulator's pose after the step (evaluation only)
+  Pose2D estimated_pose;              ///< mapper's estimate after the step
+  int episode_step = 0;               ///< steps since the episode began
+};
+
+/// The agent of the paper: owns the world and every level.
+class Agent {
+ public:
+  /// Validates params and the maze (for the robot's radius); builds every component with
+  /// its derived seed. Throws std::invalid_argument naming what is wrong.
+  Agent(Maze maze, AgentParams params);
+  ~Agent();
+  Agent(Agent&&) noexcept;
+  Agent& operator=(Agent&&) noexcept;
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+
+  /// Start an episode: world reset at a random start, network memory cleared, the mapper
+  /// told the start pose, the first observation identified. Throws std::logic_error while an
+  /// episode is running.
+  void begin_episode();
+  /// One primitive step of the running episode. Throws std::logic_error outside an episode.
+  AgentStep step();
+  /// Whether an episode is running.
+  bool in_episode() const;
+  /// A whole episode (begin_episode, then step until it ends); its record is appended to
+  /// history().
+  EpisodeRecord run_episode();
+  /// n_episodes episodes; returns their records.
+  std::vector<EpisodeRecord> run(int n_episodes);
+
+  /// Records of every finished episode, oldest first.
+  const std::vector<EpisodeRecord>& history() const;
+  /// Primitive steps taken since construction.
+  std::int64_t total_steps() const;
+
+  const Maze& maze() const;
+  const AgentParams& params() const;
+  const World& world() const;
+  const Gtsom& gtsom() const;
+  const GridMapper& mapper() const;
+  const StateIdentifier& state_space() const;
+  const QLearner& learner() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gtsom_nav

@@ -1,0 +1,189 @@
+#include "gtsom_nav/agent.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace gtsom_nav {
+
+namespace {
+
+// Component tags for component_seed: fixed forever, so that old seeds stay reproducible.
+constexpr std::uint64_t kWorldSeedTag = 1;
+constexpr std::uint64_t kMapperSeedTag = 2;
+constexpr std::uint64_t kLearnerSeedTag = 3;
+
+template <class Params>
+void validate_section(const Params& p, const char* section) {
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("AgentParams.") + section + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+std::uint64_t component_seed(std::uint64_t run_seed, std::uint64_t component) {
+  // SplitMix64 (Steele, Lea & Flood 2014) of the seed offset by the tag: well mixed, so that
+  // consecutive run seeds give unrelated component streams.
+  std::uint64_t z = run_seed + component * 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+void AgentParams::validate() const {
+  validate_section(world, "world");
+  validate_section(gtsom, "gtsom");
+  validate_section(mapper, "mapper");
+  validate_section(state_space, "state_space");
+  validate_section(q_learning, "q_learning");
+  if (q_learning.n_actions != 3) {
+    throw std::invalid_argument(
+        "AgentParams.q_learning.n_actions must be 3 (turn left, turn right, forward), got " +
+        std::to_string(q_learning.n_actions));
+  }
+}
+
+struct Agent::Impl {
+  Impl(Maze maze_in, const AgentParams& p)
+      : params(p),
+        world(std::move(maze_in), p.world, component_seed(p.seed, kWorldSeedTag)),
+        gtsom(p.world.n_rays, p.gtsom),
+        mapper(p.mapper, component_seed(p.seed, kMapperSeedTag)),
+        space(make_state_identifier(p.state_space)),
+        learner(p.q_learning, component_seed(p.seed, kLearnerSeedTag)),
+        inputs(static_cast<std::size_t>(p.world.n_rays)) {}
+
+  // Clustering level on one observation: winner, pose, state (created and given Q-values
+  // when new). At an episode start the mapper is told the start pose instead of an update.
+  void observe(const WorldStep& ws, bool episode_start) {
+    const double inv_range = 1.0 / ws.scan.range_max;
+    for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i] = ws.scan.ranges[i] * inv_range;
+    const GtsomStep g = gtsom.step(inputs.data());
+    for (UnitId unit : g.removed) learner.remove_states(space->remove_unit(unit));
+    if (episode_start) {
+      mapper.reset_episode(ws.true_pose, &ws.scan);
+    } else {
+      mapper.update(ws.scan, ws.odometry, &ws.true_pose);
+    }
+    winner = g.winner;
+    pose = mapper.pose();
+    obs = space->identify(StateQuery{g.winner, pose});
+    if (obs.is_new) learner.add_state(obs.state, obs.inherit_from);
+  }
+
+  void finish_episode(Outcome outcome) {
+    EpisodeRecord rec;
+    rec.episode = static_cast<std::int64_t>(history.size());
+    rec.total_reward = episode_reward;
+    rec.steps = episode_steps;
+    rec.outcome = outcome;
+    rec.n_units = gtsom.n_units();
+    rec.n_groups = static_cast<int>(gtsom.groups().size());
+    rec.n_states = space->n_states();
+    const auto& stats = mapper.episode_stats();
+    rec.ate = stats.empty() ? 0.0 : stats.back().ate;
+    rec.final_position_error = stats.empty() ? 0.0 : stats.back().final_position_error;
+    history.push_back(rec);
+    in_episode = false;
+  }
+
+  AgentParams params;
+  World world;
+  Gtsom gtsom;
+  GridMapper mapper;
+  std::unique_ptr<StateIdentifier> space;
+  QLearner learner;
+
+  std::vector<double> inputs;  // normalised ranges, reused every step
+  StateObservation obs;
+  UnitId winner = -1;
+  Pose2D pose;
+  bool in_episode = false;
+  double episode_reward = 0.0;
+  int episode_steps = 0;
+  std::int64_t total_steps = 0;
+  std::vector<EpisodeRecord> history;
+};
+
+Agent::Agent(Maze maze, AgentParams params) {
+  params.validate();
+  impl_ = std::make_unique<Impl>(std::move(maze), params);
+}
+
+Agent::~Agent() = default;
+Agent::Agent(Agent&&) noexcept = default;
+Agent& Agent::operator=(Agent&&) noexcept = default;
+
+void Agent::begin_episode() {
+  Impl& m = *impl_;
+  if (m.in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
+  const WorldStep& ws = m.world.reset();
+  m.gtsom.reset_memory();
+  m.learner.reset_episode();
+  m.observe(ws, /*episode_start=*/true);
+  m.in_episode = true;
+  m.episode_reward = 0.0;
+  m.episode_steps = 0;
+}
+
+AgentStep Agent::step() {
+  Impl& m = *impl_;
+  if (!m.in_episode) throw std::logic_error("Agent.step: no episode is running (begin_episode)");
+  AgentStep out;
+  out.action = m.learner.act(m.obs.state);
+  const WorldStep& ws = m.world.step(static_cast<Action>(out.action));
+  m.learner.observe_reward(ws.reward);
+  m.episode_reward += ws.reward;
+  ++m.episode_steps;
+  ++m.total_steps;
+  m.observe(ws, /*episode_start=*/false);
+  if (ws.outcome == Outcome::Goal || ws.outcome == Outcome::Collision) {
+    m.learner.end_episode(/*terminal=*/true);
+  } else if (ws.outcome == Outcome::Timeout) {
+    // The step cap is not part of the state: bootstrap from where the robot is.
+    m.learner.end_episode(/*terminal=*/false, m.obs.state);
+  }
+  out.reward = ws.reward;
+  out.outcome = ws.outcome;
+  out.winner = m.winner;
+  out.state = m.obs.state;
+  out.new_state = m.obs.is_new;
+  out.true_pose = ws.true_pose;
+  out.estimated_pose = m.pose;
+  out.episode_step = ws.episode_step;
+  if (ws.outcome != Outcome::Running) m.finish_episode(ws.outcome);
+  return out;
+}
+
+bool Agent::in_episode() const { return impl_->in_episode; }
+
+EpisodeRecord Agent::run_episode() {
+  begin_episode();
+  while (impl_->in_episode) step();
+  return impl_->history.back();
+}
+
+std::vector<EpisodeRecord> Agent::run(int n_episodes) {
+  if (n_episodes < 0) {
+    throw std::invalid_argument("Agent.run: n_episodes must be >= 0, got " +
+                                std::to_string(n_episodes));
+  }
+  std::vector<EpisodeRecord> out;
+  out.reserve(static_cast<std::size_t>(n_episodes));
+  for (int e = 0; e < n_episodes; ++e) out.push_back(run_episode());
+  return out;
+}
+
+const std::vector<EpisodeRecord>& Agent::history() const { return impl_->history; }
+std::int64_t Agent::total_steps() const { return impl_->total_steps; }
+const Maze& Agent::maze() const { return impl_->world.maze(); }
+const AgentParams& Agent::params() const { return impl_->params; }
+const World& Agent::world() const { return impl_->world; }
+const Gtsom& Agent::gtsom() const { return impl_->gtsom; }
+const GridMapper& Agent::mapper() const { return impl_->mapper; }
+const StateIdentifier& Agent::state_space() const { return *impl_->space; }
+const QLearner& Agent::learner() const { return impl_->learner; }
+
+}  // namespace gtsom_nav

@@ -1,0 +1,101 @@
+// The agent end to end: determinism, and the planning level learning the cross maze on grid
+// states with ground-truth poses (the baseline the prototype of DESIGN.md §8 learnt with).
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "gtsom_nav/agent.hpp"
+
+using namespace gtsom_nav;
+
+namespace {
+
+AgentParams grid_params(std::uint64_t seed) {
+  AgentParams p;
+  p.seed = seed;
+  p.mapper.mode = LocalizationMode::GroundTruth;
+  p.state_space.kind = StateSpaceKind::Grid;
+  p.state_space.cell_size = 0.5;
+  p.state_space.origin_x = -0.25;  // corridor centres at cell centres
+  p.state_space.origin_y = -0.25;
+  p.world.max_steps = 300;
+  return p;
+}
+
+double success(const std::vector<EpisodeRecord>& h, std::size_t from, std::size_t to) {
+  int goals = 0;
+  for (std::size_t e = from; e < to; ++e) goals += h[e].outcome == Outcome::Goal;
+  return static_cast<double>(goals) / static_cast<double>(to - from);
+}
+
+}  // namespace
+
+TEST(Agent, SameSeedGivesTheSameRunBitForBit) {
+  AgentParams p;  // the default mapper and GTSOM states
+  p.seed = 7;
+  Agent a(Maze::builtin("cross"), p), b(Maze::builtin("cross"), p);
+  const auto ra = a.run(5), rb = b.run(5);
+  ASSERT_EQ(ra.size(), 5u);
+  for (std::size_t e = 0; e < ra.size(); ++e) {
+    EXPECT_EQ(ra[e].total_reward, rb[e].total_reward);
+    EXPECT_EQ(ra[e].steps, rb[e].steps);
+    EXPECT_EQ(ra[e].outcome, rb[e].outcome);
+    EXPECT_EQ(ra[e].n_units, rb[e].n_units);
+    EXPECT_EQ(ra[e].n_states, rb[e].n_states);
+    EXPECT_EQ(ra[e].ate, rb[e].ate);
+  }
+  EXPECT_TRUE(a.gtsom().weights() == b.gtsom().weights());
+  Agent c(Maze::builtin("cross"), [&] { auto q = p; q.seed = 8; return q; }());
+  const auto rc = c.run(5);
+  bool differs = false;
+  for (std::size_t e = 0; e < rc.size(); ++e) differs |= rc[e].total_reward != ra[e].total_reward;
+  EXPECT_TRUE(differs) << "another seed gave the same five episodes";
+}
+
+TEST(Agent, EpisodeRecordsAddUp) {
+  Agent a(Maze::builtin("cross"), grid_params(1));
+  std::int64_t steps = 0;
+  for (const EpisodeRecord& r : a.run(10)) {
+    EXPECT_NE(r.outcome, Outcome::Running);
+    EXPECT_GE(r.steps, 1);
+    steps += r.steps;
+    // -1 per step but the last, whose reward is the outcome's (DESIGN.md §6).
+    const double last = r.outcome == Outcome::Goal ? 100.0 : r.outcome == Outcome::Collision ? -100.0 : -1.0;
+    EXPECT_DOUBLE_EQ(r.total_reward, -(r.steps - 1) + last);
+    EXPECT_EQ(r.ate, 0.0);  // ground-truth localization
+  }
+  EXPECT_EQ(a.total_steps(), steps);
+  EXPECT_EQ(a.history().size(), 10u);
+}
+
+TEST(Agent, StepOutsideAnEpisodeIsRefused) {
+  Agent a(Maze::builtin("cross"), grid_params(2));
+  EXPECT_THROW(a.step(), std::logic_error);
+  a.begin_episode();
+  EXPECT_THROW(a.begin_episode(), std::logic_error);
+}
+
+TEST(Agent, BadParamsNameTheSection) {
+  AgentParams p;
+  p.gtsom.activity_threshold = 2.0;
+  try {
+    Agent a(Maze::builtin("cross"), p);
+    FAIL() << "accepted a_T = 2";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("AgentParams.gtsom"), std::string::npos) << e.what();
+  }
+}
+
+// The grid-state agent learns the cross maze: over 3 seeds, the success rate of the last 30
+// of 150 episodes is well above that of the first 30.
+TEST(Agent, GridStateAgentLearnsTheCrossMaze) {
+  double first = 0.0, last = 0.0;
+  for (std::uint64_t seed : {0, 1, 2}) {
+    Agent a(Maze::builtin("cross"), grid_params(seed));
+    const auto h = a.run(150);
+    first += success(h, 0, 30) / 3.0;
+    last += success(h, 120, 150) / 3.0;
+  }
+  EXPECT_GT(last, 0.8);
+  EXPECT_GT(last, first + 0.4);
+}
