@@ -105,6 +105,8 @@ struct Agent::Impl {
   int episode_steps = 0;
   std::int64_t total_steps = 0;
   std::vector<EpisodeRecord> history;
+  bool recording = false;
+  std::vector<AgentStep> trace;
 };
 
 Agent::Agent(Maze maze, AgentParams params) {
@@ -126,12 +128,23 @@ void Agent::begin_episode() {
   m.in_episode = true;
   m.episode_reward = 0.0;
   m.episode_steps = 0;
+  if (m.recording) {
+    AgentStep start;
+    start.episode = static_cast<std::int64_t>(m.history.size());
+    start.winner = m.winner;
+    start.state = m.obs.state;
+    start.new_state = m.obs.is_new;
+    start.true_pose = ws.true_pose;
+    start.estimated_pose = m.pose;
+    m.trace.push_back(start);
+  }
 }
 
 AgentStep Agent::step() {
   Impl& m = *impl_;
   if (!m.in_episode) throw std::logic_error("Agent.step: no episode is running (begin_episode)");
   AgentStep out;
+  out.episode = static_cast<std::int64_t>(m.history.size());
   out.action = m.learner.act(m.obs.state);
   const WorldStep& ws = m.world.step(static_cast<Action>(out.action));
   m.learner.observe_reward(ws.reward);
@@ -153,6 +166,7 @@ AgentStep Agent::step() {
   out.true_pose = ws.true_pose;
   out.estimated_pose = m.pose;
   out.episode_step = ws.episode_step;
+  if (m.recording) m.trace.push_back(out);
   if (ws.outcome != Outcome::Running) m.finish_episode(ws.outcome);
   return out;
 }
@@ -178,6 +192,10 @@ std::vector<EpisodeRecord> Agent::run(int n_episodes) {
 
 const std::vector<EpisodeRecord>& Agent::history() const { return impl_->history; }
 std::int64_t Agent::total_steps() const { return impl_->total_steps; }
+void Agent::set_recording(bool on) { impl_->recording = on; }
+bool Agent::recording() const { return impl_->recording; }
+const std::vector<AgentStep>& Agent::trace() const { return impl_->trace; }
+void Agent::clear_trace() { impl_->trace.clear(); }
 const Maze& Agent::maze() const { return impl_->world.maze(); }
 const AgentParams& Agent::params() const { return impl_->params; }
 const World& Agent::world() const { return impl_->world; }

@@ -61,9 +61,10 @@ struct EpisodeRecord {
   double final_position_error = 0.0; ///< mapper's position error at the last step, metres
 };
 
-/// What one Agent::step did.
+/// What one Agent::step did (and, with action -1, what begin_episode observed).
 struct AgentStep {
-  int action = -1;                    ///< action taken (Action as int)
+  std::int64_t episode = 0;           ///< 0-based episode index
+  int action = -1;                    ///< action taken (Action as int); -1 at an episode start
   double reward = 0.0;                ///< reward of the step
   Outcome outcome = Outcome::Running; ///< Running, or how the episode ended
   UnitId winner = -1;                 ///< GTSOM winner for the observation after the step
@@ -104,6 +105,16 @@ class Agent {
   const std::vector<EpisodeRecord>& history() const;
   /// Primitive steps taken since construction.
   std::int64_t total_steps() const;
+
+  /// Keep a trace of every observation (an AgentStep per step, and one with action -1 per
+  /// episode start) from now on, or stop keeping it (the trace kept so far stays). Off by
+  /// default; ~100 bytes per step.
+  void set_recording(bool on);
+  bool recording() const;
+  /// The trace kept so far, oldest first.
+  const std::vector<AgentStep>& trace() const;
+  /// Drop the trace kept so far.
+  void clear_trace();
 
   const Maze& maze() const;
   const AgentParams& params() const;

@@ -1,0 +1,174 @@
+// Python bindings of the Agent (agent.hpp): the whole system, one step or many episodes.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <sstream>
+
+#include "bindings.hpp"
+#include "gtsom_nav/agent.hpp"
+#include "params_util.hpp"
+
+namespace py = pybind11;
+
+namespace gtsom_nav::bindings {
+
+namespace {
+
+py::dict record_to_dict(const EpisodeRecord& r) {
+  py::dict d;
+  d["episode"] = r.episode;
+  d["total_reward"] = r.total_reward;
+  d["steps"] = r.steps;
+  d["outcome"] = r.outcome;
+  d["n_units"] = r.n_units;
+  d["n_groups"] = r.n_groups;
+  d["n_states"] = r.n_states;
+  d["ate"] = r.ate;
+  d["final_position_error"] = r.final_position_error;
+  return d;
+}
+
+}  // namespace
+
+void bind_agent(py::module_& m) {
+  py::class_<AgentParams> params(m, "AgentParams",
+                                 "Every parameter of every level, and the run's seed. Each "
+                                 "section is the bound params struct of its level.");
+  params.def(py::init<>())
+      .def_readwrite("world", &AgentParams::world, "WorldParams: robot, sensors, noise, task")
+      .def_readwrite("gtsom", &AgentParams::gtsom, "GtsomParams: the network")
+      .def_readwrite("mapper", &AgentParams::mapper, "GridMapperParams: map and localization")
+      .def_readwrite("state_space", &AgentParams::state_space,
+                     "StateSpaceParams: state identification")
+      .def_readwrite("q_learning", &AgentParams::q_learning, "QLearnerParams: planning")
+      .def_readwrite("seed", &AgentParams::seed,
+                     "the run's seed (every component's generator is derived from it)");
+  add_params_protocol(params);
+
+  m.def("component_seed", &component_seed, py::arg("run_seed"), py::arg("component"),
+        "The seed of one component's generator, derived from the run seed (SplitMix64).");
+
+  py::class_<EpisodeRecord>(m, "EpisodeRecord", "What one episode did (a row of episodes.csv).")
+      .def_readonly("episode", &EpisodeRecord::episode, "0-based index")
+      .def_readonly("total_reward", &EpisodeRecord::total_reward, "sum of the step rewards")
+      .def_readonly("steps", &EpisodeRecord::steps, "primitive steps taken")
+      .def_readonly("outcome", &EpisodeRecord::outcome, "Outcome.GOAL, COLLISION or TIMEOUT")
+      .def_readonly("n_units", &EpisodeRecord::n_units, "GTSOM units at the end")
+      .def_readonly("n_groups", &EpisodeRecord::n_groups, "GTSOM groups at the end")
+      .def_readonly("n_states", &EpisodeRecord::n_states, "Markov states at the end")
+      .def_readonly("ate", &EpisodeRecord::ate, "absolute trajectory error, metres (RMSE)")
+      .def_readonly("final_position_error", &EpisodeRecord::final_position_error,
+                    "position error at the last step, metres")
+      .def("to_dict", &record_to_dict)
+      .def("__repr__", [](const EpisodeRecord& r) {
+        std::ostringstream os;
+        os << "EpisodeRecord(episode=" << r.episode << ", total_reward=" << r.total_reward
+           << ", steps=" << r.steps << ", outcome=" << static_cast<int>(r.outcome)
+           << ", n_units=" << r.n_units << ", n_states=" << r.n_states << ", ate=" << r.ate
+           << ")";
+        return os.str();
+      });
+
+  py::class_<AgentStep>(m, "AgentStep", "What one Agent.step did.")
+      .def_readonly("episode", &AgentStep::episode, "0-based episode index")
+      .def_readonly("action", &AgentStep::action,
+                    "action taken (0 left, 1 right, 2 forward); -1 at an episode start")
+      .def_readonly("reward", &AgentStep::reward)
+      .def_readonly("outcome", &AgentStep::outcome)
+      .def_readonly("winner", &AgentStep::winner, "GTSOM winner after the step")
+      .def_readonly("state", &AgentStep::state, "Markov state after the step")
+      .def_readonly("new_state", &AgentStep::new_state, "whether that state was created now")
+      .def_readonly("true_pose", &AgentStep::true_pose, "simulator's pose (evaluation only)")
+      .def_readonly("estimated_pose", &AgentStep::estimated_pose, "mapper's estimate")
+      .def_readonly("episode_step", &AgentStep::episode_step)
+      .def("__repr__", [](const AgentStep& s) {
+        std::ostringstream os;
+        os << "AgentStep(action=" << s.action << ", reward=" << s.reward
+           << ", outcome=" << static_cast<int>(s.outcome) << ", winner=" << s.winner
+           << ", state=" << s.state << ", episode_step=" << s.episode_step << ")";
+        return os.str();
+      });
+
+  py::class_<Agent>(m, "Agent", R"doc(
+The agent of the paper: a World, a Gtsom and a GridMapper, a state identifier and a QLearner,
+stepped together (World -> Gtsom + GridMapper -> StateIdentifier -> QLearner -> action).
+
+``run(n)`` and ``run_episode()`` run in C++ with the GIL released. The component properties
+(``world``, ``gtsom``, ``mapper``, ``state_space``, ``learner``) are read-only views that keep
+the agent alive.
+)doc")
+      .def(py::init<Maze, AgentParams>(), py::arg("maze"), py::arg("params") = AgentParams{})
+      .def("begin_episode", &Agent::begin_episode, "start an episode at a random start")
+      .def("step", &Agent::step, "one primitive step of the running episode")
+      .def_property_readonly("in_episode", &Agent::in_episode)
+      .def("run_episode", &Agent::run_episode, py::call_guard<py::gil_scoped_release>(),
+           "a whole episode; returns its EpisodeRecord")
+      .def("run", &Agent::run, py::arg("n_episodes"), py::call_guard<py::gil_scoped_release>(),
+           "n episodes; returns their EpisodeRecords")
+      .def_property_readonly("history", &Agent::history, "records of every finished episode")
+      .def_property_readonly("total_steps", &Agent::total_steps)
+      .def_property("recording", &Agent::recording, &Agent::set_recording,
+                    "keep a trace of every observation from now on (off by default)")
+      .def("clear_trace", &Agent::clear_trace)
+      .def(
+          "trace",
+          [](const Agent& a) {
+            const auto& t = a.trace();
+            const auto n = static_cast<py::ssize_t>(t.size());
+            py::array_t<std::int64_t> episode(n), step(n), action(n), outcome(n), winner(n),
+                state(n);
+            py::array_t<double> reward(n), tx(n), ty(n), tt(n), ex(n), ey(n), et(n);
+            for (py::ssize_t i = 0; i < n; ++i) {
+              const AgentStep& s = t[static_cast<std::size_t>(i)];
+              episode.mutable_at(i) = s.episode;
+              step.mutable_at(i) = s.episode_step;
+              action.mutable_at(i) = s.action;
+              outcome.mutable_at(i) = static_cast<std::int64_t>(s.outcome);
+              winner.mutable_at(i) = s.winner;
+              state.mutable_at(i) = s.state;
+              reward.mutable_at(i) = s.reward;
+              tx.mutable_at(i) = s.true_pose.x;
+              ty.mutable_at(i) = s.true_pose.y;
+              tt.mutable_at(i) = s.true_pose.theta;
+              ex.mutable_at(i) = s.estimated_pose.x;
+              ey.mutable_at(i) = s.estimated_pose.y;
+              et.mutable_at(i) = s.estimated_pose.theta;
+            }
+            py::dict d;
+            d["episode"] = episode;
+            d["episode_step"] = step;
+            d["action"] = action;
+            d["reward"] = reward;
+            d["outcome"] = outcome;
+            d["winner"] = winner;
+            d["state"] = state;
+            d["true_x"] = tx;
+            d["true_y"] = ty;
+            d["true_theta"] = tt;
+            d["est_x"] = ex;
+            d["est_y"] = ey;
+            d["est_theta"] = et;
+            return d;
+          },
+          "the trace kept so far as columns: a dict of numpy arrays (copies), one row per "
+          "observation (action -1 marks an episode start)")
+      .def_property_readonly("params", &Agent::params, "the parameters (a copy)")
+      .def_property_readonly("maze", &Agent::maze, py::return_value_policy::reference_internal)
+      .def_property_readonly("world", &Agent::world, py::return_value_policy::reference_internal)
+      .def_property_readonly("gtsom", &Agent::gtsom, py::return_value_policy::reference_internal)
+      .def_property_readonly("mapper", &Agent::mapper,
+                             py::return_value_policy::reference_internal)
+      .def_property_readonly("state_space", &Agent::state_space,
+                             py::return_value_policy::reference_internal)
+      .def_property_readonly("learner", &Agent::learner,
+                             py::return_value_policy::reference_internal)
+      .def("__repr__", [](const Agent& a) {
+        std::ostringstream os;
+        os << "Agent(maze=" << a.maze().name() << ", episodes=" << a.history().size()
+           << ", steps=" << a.total_steps() << ", units=" << a.gtsom().n_units()
+           << ", states=" << a.state_space().n_states() << ")";
+        return os.str();
+      });
+}
+
+}  // namespace gtsom_nav::bindings
