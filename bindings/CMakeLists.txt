@@ -8,6 +8,8 @@ pybind11_add_module(_core
   bind_grid_mapper.cpp
   bind_state_space.cpp
   bind_q_learner.cpp
+  bind_maze.cpp
+  bind_world.cpp
 )
 target_link_libraries(_core PRIVATE gtsom_nav::core gtsom_nav_warnings)
 target_compile_definitions(_core PRIVATE GTSOM_NAV_VERSION="${PROJECT_VERSION}")

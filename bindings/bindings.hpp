@@ -9,5 +9,7 @@ void bind_gtsom(pybind11::module_& m);
 void bind_grid_mapper(pybind11::module_& m);
 void bind_state_space(pybind11::module_& m);
 void bind_q_learner(pybind11::module_& m);
+void bind_maze(pybind11::module_& m);
+void bind_world(pybind11::module_& m);
 
 }  // namespace gtsom_nav::bindings

@@ -10,4 +10,6 @@ PYBIND11_MODULE(_core, m) {
   gtsom_nav::bindings::bind_grid_mapper(m);
   gtsom_nav::bindings::bind_state_space(m);
   gtsom_nav::bindings::bind_q_learner(m);
+  gtsom_nav::bindings::bind_maze(m);
+  gtsom_nav::bindings::bind_world(m);
 }

@@ -400,7 +400,7 @@ Maze Maze::from_ascii(const std::string& text, double cell_size, const std::stri
         case 'G':
           if (goal_row >= 0)
             throw std::invalid_argument(where(r, c) + ": a second goal 'G' (the first is at " +
-                                        where(goal_row, goal_col) + "); exactly one is allowed");
+                                        linecol(goal_row, goal_col) + "); exactly one is allowed");
           goal_row = r;
           goal_col = c;
           break;

@@ -6,9 +6,11 @@ facade. Data flows World -> (Gtsom, GridMapper) -> StateSpace -> QLearner -> act
 """
 
 from gtsom_nav._core import (
-    NO_STATE,
+    Action,
     AnchorMode,
+    Bounds,
     EpisodeStats,
+    Goal,
     GridMapper,
     GridMapperParams,
     GridStateSpace,
@@ -21,15 +23,20 @@ from gtsom_nav._core import (
     make_state_identifier,
     MapAccuracy,
     MapperUpdate,
+    Maze,
     MclParams,
+    NO_STATE,
     OccupancyGrid,
     Odometry,
     OdometryNoise,
+    Outcome,
     Pose2D,
     QLearner,
     QLearnerParams,
+    RangeScan,
     RemovalGuard,
     RewardMode,
+    Segment,
     StateIdentifier,
     StateInfo,
     StateObservation,
@@ -37,16 +44,37 @@ from gtsom_nav._core import (
     StateSpaceKind,
     StateSpaceParams,
     StimulusMode,
+    World,
+    WorldParams,
+    WorldStep,
     __version__,
 )
 from gtsom_nav.config import Config, ConfigError
+from gtsom_nav.maze_io import from_ros_map as _maze_from_ros_map
 from gtsom_nav.ros_map import read_ros_map
 
+# Maze.from_ros_map is written in Python (PyYAML + Pillow); attach it where users look for it.
+Maze.from_ros_map = staticmethod(_maze_from_ros_map)
+
+
+def _register_envs() -> None:
+    # Gymnasium >= 1.0 does not auto-load plugins: importing gtsom_nav registers the env.
+    import gymnasium
+
+    if "gtsom_nav/Maze-v0" not in gymnasium.registry:
+        gymnasium.register(id="gtsom_nav/Maze-v0", entry_point="gtsom_nav.env:MazeEnv")
+
+
+_register_envs()
+
 __all__ = [
+    "Action",
     "AnchorMode",
+    "Bounds",
     "Config",
     "ConfigError",
     "EpisodeStats",
+    "Goal",
     "GridMapper",
     "GridMapperParams",
     "GridStateSpace",
@@ -58,16 +86,20 @@ __all__ = [
     "LocalizationMode",
     "MapAccuracy",
     "MapperUpdate",
+    "Maze",
     "MclParams",
     "NO_STATE",
     "OccupancyGrid",
     "Odometry",
     "OdometryNoise",
+    "Outcome",
     "Pose2D",
     "QLearner",
     "QLearnerParams",
+    "RangeScan",
     "RemovalGuard",
     "RewardMode",
+    "Segment",
     "StateIdentifier",
     "StateInfo",
     "StateObservation",
@@ -75,6 +107,9 @@ __all__ = [
     "StateSpaceKind",
     "StateSpaceParams",
     "StimulusMode",
+    "World",
+    "WorldParams",
+    "WorldStep",
     "__version__",
     "make_state_identifier",
     "read_ros_map",

@@ -190,7 +190,7 @@ TEST(Maze, AsciiErrorsNameTheLineAndColumn) {
   expect_error([] { Maze::from_ascii("#####\n#S..#\n#####\n", 1.0, "m.txt"); },
                {"m.txt", "no goal"});
   expect_error([] { Maze::from_ascii("#####\n#SG.#\n#.G.#\n#####\n", 1.0, "m.txt"); },
-               {"m.txt:3:3", "second goal", "m.txt:2:3"});
+               {"m.txt:3:3", "second goal", "first is at line 2, column 3"});
   expect_error([] { Maze::from_ascii("   \n\n", 1.0, "m.txt"); }, {"m.txt", "empty"});
   expect_error([] { Maze::from_ascii("S..G", 1.0, "m.txt"); }, {"m.txt", "no wall"});
   // The goal is walled off from the start.

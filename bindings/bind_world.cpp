@@ -1,0 +1,311 @@
+// Python bindings of the maze world (world.hpp): WorldParams, Action, Outcome, WorldStep,
+// RangeScan, World.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <sstream>
+
+#include "bindings.hpp"
+#include "gtsom_nav/world.hpp"
+#include "numpy_util.hpp"
+#include "params_util.hpp"
+
+namespace py = pybind11;
+
+namespace gtsom_nav::bindings {
+
+namespace {
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::Running: return "RUNNING";
+    case Outcome::Goal: return "GOAL";
+    case Outcome::Collision: return "COLLISION";
+    case Outcome::Timeout: return "TIMEOUT";
+  }
+  return "?";
+}
+
+py::array_t<double> ranges_array(const std::vector<double>& r) {
+  py::array_t<double> out(static_cast<py::ssize_t>(r.size()));
+  std::copy(r.begin(), r.end(), out.mutable_data());
+  return out;
+}
+
+Action to_action(const py::handle& a) {
+  if (py::isinstance<Action>(a)) return a.cast<Action>();
+  if (py::isinstance<py::bool_>(a) || py::isinstance<py::float_>(a))
+    throw py::type_error("action: expected an Action or an int in {0, 1, 2}, got " +
+                         std::string(py::repr(a)));
+  int v;
+  try {
+    v = py::int_(py::reinterpret_borrow<py::object>(a).attr("__index__")()).cast<int>();
+  } catch (const py::error_already_set&) {
+    throw py::type_error("action: expected an Action or an int in {0, 1, 2}, got " +
+                         std::string(py::repr(a)));
+  } catch (const py::cast_error&) {
+    throw py::value_error("action: must be 0 (TURN_LEFT), 1 (TURN_RIGHT) or 2 (FORWARD)");
+  }
+  if (v < 0 || v > 2)
+    throw py::value_error("action: must be 0 (TURN_LEFT), 1 (TURN_RIGHT) or 2 (FORWARD), got " +
+                          std::to_string(v));
+  return static_cast<Action>(v);
+}
+
+}  // namespace
+
+void bind_world(py::module_& m) {
+  // RangeScan is a shared type (types.hpp): register it once, whichever binding comes first.
+  if (!py::detail::get_type_info(typeid(RangeScan))) {
+    py::class_<RangeScan>(m, "RangeScan",
+                          "One sweep of range sensors (ROS LaserScan convention): ray i points "
+                          "at angle_min + i * angle_increment from the heading; a ray with no "
+                          "echo reads exactly range_max.")
+        .def(py::init([](const py::handle& ranges, double angle_min, double angle_increment,
+                         double range_max) {
+               auto a = as_real_array(ranges, "ranges", 1);
+               return RangeScan{std::vector<double>(a.data(), a.data() + a.size()), angle_min,
+                                angle_increment, range_max};
+             }),
+             py::arg("ranges"), py::arg("angle_min") = 0.0, py::arg("angle_increment") = 0.0,
+             py::arg("range_max") = 4.0)
+        .def_property(
+            "ranges", [](const RangeScan& s) { return ranges_array(s.ranges); },
+            [](RangeScan& s, const py::handle& v) {
+              auto a = as_real_array(v, "ranges", 1);
+              s.ranges.assign(a.data(), a.data() + a.size());
+            },
+            "distances, metres (a float64 copy)")
+        .def_readwrite("angle_min", &RangeScan::angle_min, "radians, relative to the heading")
+        .def_readwrite("angle_increment", &RangeScan::angle_increment, "radians")
+        .def_readwrite("range_max", &RangeScan::range_max, "metres")
+        .def("angles", [](const RangeScan& s) {
+               py::array_t<double> out(static_cast<py::ssize_t>(s.ranges.size()));
+               for (std::size_t i = 0; i < s.ranges.size(); ++i)
+                 out.mutable_data()[i] = s.angle_min + double(i) * s.angle_increment;
+               return out;
+             }, "the angle of every ray relative to the heading, radians")
+        .def("__len__", [](const RangeScan& s) { return s.ranges.size(); })
+        .def("__repr__", [](const RangeScan& s) {
+          std::ostringstream os;
+          os.precision(6);
+          os << "RangeScan(n=" << s.ranges.size() << ", angle_min=" << s.angle_min
+             << ", angle_increment=" << s.angle_increment << ", range_max=" << s.range_max << ")";
+          return os.str();
+        });
+  }
+
+  py::enum_<Action>(m, "Action", "The paper's three actions.")
+      .value("TURN_LEFT", Action::TurnLeft, "turn turn_angle counter-clockwise in place")
+      .value("TURN_RIGHT", Action::TurnRight, "turn turn_angle clockwise in place")
+      .value("FORWARD", Action::Forward, "drive forward_step along the heading");
+
+  py::enum_<Outcome>(m, "Outcome", "How a step left the episode.")
+      .value("RUNNING", Outcome::Running, "the episode goes on")
+      .value("GOAL", Outcome::Goal, "the robot reached the goal (terminated)")
+      .value("COLLISION", Outcome::Collision, "the robot touched a wall (terminated)")
+      .value("TIMEOUT", Outcome::Timeout, "the step cap was reached (truncated)");
+
+  py::class_<WorldParams> params(m, "WorldParams",
+                                 "Every parameter of the maze world; defaults from DESIGN.md §6. "
+                                 "Keyword-constructible, validated (ValueError names the field).");
+  params.def(py::init<>())
+      .def_readwrite("robot_radius", &WorldParams::robot_radius, "metres, > 0")
+      .def_readwrite("robot_mass", &WorldParams::robot_mass, "kg, > 0")
+      .def_readwrite("forward_step", &WorldParams::forward_step,
+                     "distance of one FORWARD, metres, > 0")
+      .def_readwrite("turn_angle", &WorldParams::turn_angle, "radians, in (0, pi]")
+      .def_readwrite("forward_speed", &WorldParams::forward_speed,
+                     "m/s, > 0; sets Box2D's time step")
+      .def_readwrite("substeps", &WorldParams::substeps, "Box2D steps per forward move, >= 1")
+      .def_readwrite("velocity_iterations", &WorldParams::velocity_iterations, "Box2D, >= 1")
+      .def_readwrite("position_iterations", &WorldParams::position_iterations, "Box2D, >= 1")
+      .def_readwrite("n_rays", &WorldParams::n_rays, "number of range rays, in [1, 4096]")
+      .def_readwrite("fov", &WorldParams::fov, "field of view, radians, in (0, 2 pi]")
+      .def_readwrite("range_max", &WorldParams::range_max, "sensor range, metres, > 0")
+      .def_readwrite("range_noise_sigma", &WorldParams::range_noise_sigma,
+                     "std of the Gaussian range noise, metres, >= 0")
+      .def_readwrite("odom_alpha1", &WorldParams::odom_alpha1,
+                     "odometry: rotation noise from rotation, rad^2/rad^2")
+      .def_readwrite("odom_alpha2", &WorldParams::odom_alpha2,
+                     "odometry: rotation noise from translation, rad^2/m^2")
+      .def_readwrite("odom_alpha3", &WorldParams::odom_alpha3,
+                     "odometry: translation noise from translation, m^2/m^2")
+      .def_readwrite("odom_alpha4", &WorldParams::odom_alpha4,
+                     "odometry: translation noise from rotation, m^2/rad^2")
+      .def_readwrite("move_reward", &WorldParams::move_reward, "reward of a FORWARD")
+      .def_readwrite("turn_reward", &WorldParams::turn_reward, "reward of a turn")
+      .def_readwrite("collision_reward", &WorldParams::collision_reward,
+                     "reward of the colliding step (replaces the move reward)")
+      .def_readwrite("goal_reward", &WorldParams::goal_reward,
+                     "reward of the step reaching the goal (replaces the move reward)")
+      .def_readwrite("goal_radius", &WorldParams::goal_radius,
+                     "goal recognition radius, metres; 0 = the maze's")
+      .def_readwrite("max_steps", &WorldParams::max_steps,
+                     "steps per episode, >= 1; reaching it is a TIMEOUT");
+  add_params_protocol(params);
+
+  py::class_<WorldStep>(m, "WorldStep", "What one reset or step observed (a copy).")
+      .def_property_readonly(
+          "ranges", [](const WorldStep& s) { return ranges_array(s.scan.ranges); },
+          "range readings, metres (a float64 copy)")
+      .def_readonly("scan", &WorldStep::scan, "the full RangeScan")
+      .def_readonly("odometry", &WorldStep::odometry,
+                    "noisy increment since the previous step, robot frame (0 at reset)")
+      .def_readonly("reward", &WorldStep::reward)
+      .def_readonly("outcome", &WorldStep::outcome)
+      .def_readonly("true_pose", &WorldStep::true_pose, "ground truth, for evaluation only")
+      .def_readonly("episode_step", &WorldStep::episode_step, "steps since the reset")
+      .def_property_readonly(
+          "terminated",
+          [](const WorldStep& s) {
+            return s.outcome == Outcome::Goal || s.outcome == Outcome::Collision;
+          },
+          "goal or collision")
+      .def_property_readonly(
+          "truncated", [](const WorldStep& s) { return s.outcome == Outcome::Timeout; },
+          "the step cap ended the episode")
+      .def("__repr__", [](const WorldStep& s) {
+        std::ostringstream os;
+        os.precision(6);
+        os << "WorldStep(outcome=" << outcome_name(s.outcome) << ", reward=" << s.reward
+           << ", episode_step=" << s.episode_step << ", true_pose=(" << s.true_pose.x << ", "
+           << s.true_pose.y << ", " << s.true_pose.theta << "), n_rays=" << s.scan.ranges.size()
+           << ")";
+        return os.str();
+      });
+
+  py::class_<World>(m, "World", R"doc(
+The maze world: a circular robot among the walls of a Maze, simulated with Box2D 2.4.
+
+``World(maze, params=WorldParams(), seed=0)`` builds it and leaves it as ``reset(seed)``
+does (ready to step). ``reset()`` begins an episode at a start drawn from the world's own
+generator; ``reset(seed)`` reseeds and rebuilds, giving the state of a fresh World with that
+seed. ``step(action)`` drives the robot and returns a WorldStep (ranges, odometry, reward,
+outcome, true pose). After a GOAL, COLLISION or TIMEOUT, ``step`` raises RuntimeError until
+the next ``reset``. Same seed and same actions: the same observations, bit for bit.
+Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL released.
+)doc")
+      .def(py::init<Maze, WorldParams, std::uint64_t>(), py::arg("maze"),
+           py::arg("params") = WorldParams{}, py::arg("seed") = 0)
+      .def(
+          "reset",
+          [](World& w, std::optional<std::uint64_t> seed) {
+            return seed ? WorldStep(w.reset(*seed)) : WorldStep(w.reset());
+          },
+          py::arg("seed") = py::none(),
+          "Begin an episode; with a seed, reseed and rebuild first. Returns the WorldStep at "
+          "the start (zero odometry, reward 0, RUNNING).")
+      .def(
+          "step", [](World& w, const py::handle& a) { return WorldStep(w.step(to_action(a))); },
+          py::arg("action"),
+          "Apply an Action (or 0, 1, 2). RuntimeError once the episode is over.")
+      .def(
+          "rollout",
+          [](World& w, const py::handle& actions_obj, bool auto_reset) {
+            py::array arr = py::array::ensure(actions_obj);
+            if (!arr || arr.ndim() != 1 || (arr.dtype().kind() != 'i' && arr.dtype().kind() != 'u'))
+              throw py::type_error("actions: expected a 1-D integer array");
+            auto acts = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(arr);
+            const py::ssize_t T = acts.size();
+            const std::int64_t* a = acts.data();
+            for (py::ssize_t t = 0; t < T; ++t)
+              if (a[t] < 0 || a[t] > 2)
+                throw py::value_error("actions[" + std::to_string(t) + "]: must be 0, 1 or 2, got " +
+                                      std::to_string(a[t]));
+            const int n = w.params().n_rays;
+            py::array_t<double> ranges({T, py::ssize_t(n)}), odom({T, py::ssize_t(3)}),
+                pose({T, py::ssize_t(3)});
+            py::array_t<double> reward(T);
+            py::array_t<std::int32_t> outcome(T);
+            double* pr = ranges.mutable_data();
+            double* po = odom.mutable_data();
+            double* pp = pose.mutable_data();
+            double* pw = reward.mutable_data();
+            std::int32_t* pc = outcome.mutable_data();
+            py::ssize_t done = 0;
+            {
+              py::gil_scoped_release release;
+              for (; done < T; ++done) {
+                if (w.episode_over()) {
+                  if (!auto_reset) break;
+                  w.reset();
+                }
+                const WorldStep& s = w.step(static_cast<Action>(a[done]));
+                std::copy(s.scan.ranges.begin(), s.scan.ranges.end(), pr + done * n);
+                po[3 * done] = s.odometry.dx;
+                po[3 * done + 1] = s.odometry.dy;
+                po[3 * done + 2] = s.odometry.dtheta;
+                pp[3 * done] = s.true_pose.x;
+                pp[3 * done + 1] = s.true_pose.y;
+                pp[3 * done + 2] = s.true_pose.theta;
+                pw[done] = s.reward;
+                pc[done] = static_cast<std::int32_t>(s.outcome);
+              }
+            }
+            py::dict out;
+            py::slice k(0, done, 1);
+            out["ranges"] = ranges[k];
+            out["odometry"] = odom[k];
+            out["true_pose"] = pose[k];
+            out["reward"] = reward[k];
+            out["outcome"] = outcome[k];
+            return out;
+          },
+          py::arg("actions"), py::arg("auto_reset") = false,
+          "Run a 1-D array of actions in C++ with the GIL released. Returns a dict of arrays "
+          "with one row per step taken: ranges (T, n_rays), odometry (T, 3), true_pose (T, 3), "
+          "reward (T,), outcome (T,) as Outcome values. Stops early when an episode ends, "
+          "unless auto_reset (then the next action follows a reset, not recorded).")
+      .def_property_readonly("pose", &World::true_pose,
+                             "ground-truth pose (Pose2D), for evaluation only")
+      .def_property_readonly("true_pose", &World::true_pose, "same as pose")
+      .def_property_readonly(
+          "last_step", [](const World& w) { return WorldStep(w.last_step()); },
+          "the latest WorldStep (a copy)")
+      .def_property_readonly("episode_over", &World::episode_over)
+      .def_property_readonly("episodes", &World::episodes,
+                             "episodes begun since construction or the last reset(seed)")
+      .def_property_readonly("goal_radius", &World::goal_radius,
+                             "the goal radius in force, metres")
+      .def_property_readonly("maze", &World::maze, "the Maze (a copy)")
+      .def_property_readonly("params", &World::params, "the WorldParams (a copy)")
+      .def(
+          "cast_rays",
+          [](const World& w, const py::handle& pose) {
+            Pose2D p;
+            if (py::isinstance<Pose2D>(pose)) {
+              p = pose.cast<Pose2D>();
+            } else {
+              auto a = as_real_array(pose, "pose", 1);
+              if (a.size() != 3) throw py::value_error("pose: expected (x, y, theta)");
+              p = {a.data()[0], a.data()[1], a.data()[2]};
+            }
+            if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta)))
+              throw py::value_error("pose: every value must be finite");
+            return w.cast_rays(p);
+          },
+          py::arg("pose"),
+          "Noise-free RangeScan from any pose (nothing moves, no random draw).")
+      .def("__repr__", [](const World& w) {
+        std::ostringstream os;
+        os.precision(6);
+        const Pose2D p = w.true_pose();
+        os << "World(maze='" << w.maze().name() << "', n_rays=" << w.params().n_rays
+           << ", episode_step=" << w.last_step().episode_step
+           << ", outcome=" << outcome_name(w.last_step().outcome) << ", pose=(" << p.x << ", "
+           << p.y << ", " << p.theta << "))";
+        return os.str();
+      });
+
+  m.def("ray_layout",
+        [](int n_rays, double fov) {
+          const RayLayout l = ray_layout(n_rays, fov);
+          return py::make_tuple(l.angle_min, l.angle_increment);
+        },
+        py::arg("n_rays"), py::arg("fov"),
+        "(angle_min, angle_increment) of the rays of a sensor, radians.");
+}
+
+}  // namespace gtsom_nav::bindings

@@ -1,0 +1,185 @@
+"""The maze task as a Gymnasium environment, ``gtsom_nav/Maze-v0``."""
+
+from __future__ import annotations
+
+import os
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from gtsom_nav._core import Maze, Outcome, World, WorldParams
+
+__all__ = ["MazeEnv", "make_maze"]
+
+
+def make_maze(maze: str | os.PathLike | Maze) -> Maze:
+    """A Maze from a Maze, a built-in name, a ROS map YAML path, or an ASCII maze file/text."""
+    if isinstance(maze, Maze):
+        return maze
+    if isinstance(maze, str) and maze in Maze.builtin_names():
+        return Maze.builtin(maze)
+    if isinstance(maze, (str, os.PathLike)):
+        text = os.fspath(maze)
+        if "\n" not in text and text.lower().endswith((".yaml", ".yml")):
+            return Maze.from_ros_map(text)
+        if "\n" in text or os.path.isfile(text):
+            return Maze.from_ascii(text)
+        raise ValueError(
+            f"maze: {text!r} is neither a built-in ({', '.join(Maze.builtin_names())}) nor a file"
+        )
+    raise TypeError(f"maze: expected a Maze, a built-in name or a path, got {type(maze).__name__}")
+
+
+class MazeEnv(gym.Env):
+    """
+    ## Description
+
+    The maze task of Menegaz & Engel (section 4): a circular robot with range sensors must
+    find a goal object in a maze, starting at one of several start poses, with no prior
+    knowledge, learning to avoid walls as part of the task. The default maze is the paper's
+    cross: four 1 m corridors, the goal at the end of the north arm, the episode starting at
+    the end of one of the other three, chosen at random. Physics (Box2D), sensors and
+    odometry are those of :class:`gtsom_nav.World`.
+
+    ## Action Space
+
+    ``Discrete(3)``:
+
+    | Num | Action                                 |
+    |-----|----------------------------------------|
+    | 0   | turn 90° left in place (``turn_angle``) |
+    | 1   | turn 90° right in place                |
+    | 2   | move forward 0.5 m (``forward_step``)  |
+
+    ## Observation Space
+
+    ``Box(0, 1, (n_rays,), float32)``: the range readings divided by ``range_max``. Ray i points
+    at ``angle_min + i * angle_increment`` from the heading; with the default 16 rays over 360°
+    ray 0 looks straight back, ray 4 right, ray 8 ahead, ray 12 left. A ray with no echo reads
+    exactly 1. Readings carry Gaussian noise (``range_noise_sigma``).
+
+    ## Rewards
+
+    -1 for a move (``move_reward``) and for a turn (``turn_reward``); the step that collides
+    gets -100 (``collision_reward``) and the step that reaches the goal +100 (``goal_reward``)
+    instead of the move's -1.
+
+    ## Starting State
+
+    The robot at one of the maze's start poses, chosen uniformly at random by the world's
+    generator (seeded through ``reset(seed=...)``).
+
+    ## Episode End
+
+    - Termination: the robot's centre comes within the goal radius (0.3 m) of the goal, or
+      the robot touches a wall (a Box2D contact).
+    - Truncation: ``max_steps`` steps (default 500) without either.
+
+    ## Info
+
+    ``outcome`` (:class:`gtsom_nav.Outcome`), ``is_success`` (goal reached), ``true_pose``
+    (x, y, theta: ground truth, for evaluation only), ``odometry`` (the noisy increment dx, dy,
+    dtheta in the previous robot frame), ``ranges`` (metres), ``episode_step``.
+
+    ## Arguments
+
+    ```python
+    import gymnasium
+    import gtsom_nav  # registers the environment
+    env = gymnasium.make("gtsom_nav/Maze-v0", maze="cross", render_mode="rgb_array",
+                         n_rays=16, max_steps=500)
+    ```
+
+    - ``maze``: a built-in name (``cross``, ``t_maze``, ``corridor``, ``labyrinth``), a
+      :class:`gtsom_nav.Maze`, a ROS map YAML path, or an ASCII maze file.
+    - ``params``: a :class:`gtsom_nav.WorldParams` or a dict of its fields.
+    - any further keyword: a field of WorldParams (e.g. ``n_rays=32``, ``forward_step=0.25``).
+    - ``render_mode``: ``None`` or ``"rgb_array"``; ``render_width``: image width in pixels.
+
+    ## Version History
+
+    - v0: initial version.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
+
+    def __init__(
+        self,
+        maze: str | os.PathLike | Maze = "cross",
+        params: WorldParams | dict | None = None,
+        render_mode: str | None = None,
+        render_width: int = 480,
+        **overrides: Any,
+    ):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(
+                f"render_mode must be None or one of {self.metadata['render_modes']}, "
+                f"got {render_mode!r}"
+            )
+        if params is None:
+            fields: dict = {}
+        elif isinstance(params, WorldParams):
+            fields = params.to_dict()
+        elif isinstance(params, dict):
+            fields = dict(params)
+        else:
+            raise TypeError(f"params: expected WorldParams or dict, got {type(params).__name__}")
+        fields.update(overrides)
+        self.world_params = WorldParams(**fields)
+        self.maze = make_maze(maze)
+        self.render_mode = render_mode
+        self.render_width = int(render_width)
+        # Seeded for real on the first reset: from reset(seed=) or from self.np_random.
+        self.world = World(self.maze, self.world_params, 0)
+        self._seeded = False
+        n = self.world_params.n_rays
+        self._range_max = self.world_params.range_max
+        self.observation_space = spaces.Box(0.0, 1.0, shape=(n,), dtype=np.float32)
+        self.action_space = spaces.Discrete(3)
+
+    def _observe(self, s) -> tuple[np.ndarray, dict]:
+        ranges = s.ranges
+        obs = np.clip(ranges / self._range_max, 0.0, 1.0).astype(np.float32)
+        p, o = s.true_pose, s.odometry
+        info = {
+            "outcome": s.outcome,
+            "is_success": s.outcome == Outcome.GOAL,
+            "true_pose": np.array([p.x, p.y, p.theta]),
+            "odometry": np.array([o.dx, o.dy, o.dtheta]),
+            "ranges": ranges,
+            "episode_step": s.episode_step,
+        }
+        return obs, info
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        if options:
+            raise ValueError(f"options: this environment takes none, got {sorted(options)}")
+        if seed is not None:
+            s = self.world.reset(int(seed) % 2**64)
+        elif not self._seeded:
+            s = self.world.reset(int(self.np_random.integers(0, 2**63)))
+        else:
+            s = self.world.reset()
+        self._seeded = True
+        return self._observe(s)
+
+    def step(self, action):
+        if not self.action_space.contains(action):
+            raise ValueError(f"action must be 0, 1 or 2, got {action!r}")
+        if not self._seeded:
+            raise RuntimeError("call reset() before step()")
+        s = self.world.step(int(action))
+        obs, info = self._observe(s)
+        terminated = s.outcome in (Outcome.GOAL, Outcome.COLLISION)
+        truncated = s.outcome == Outcome.TIMEOUT
+        return obs, float(s.reward), terminated, truncated, info
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        from gtsom_nav.render import render_rgb
+
+        return render_rgb(self.world, width=self.render_width)

@@ -1,0 +1,239 @@
+"""Reading mazes from ROS map_server maps (a YAML file naming a PGM or PNG image).
+
+The YAML keys follow map_server:
+
+``image``
+    the image file, absolute or relative to the YAML file (required).
+``resolution``
+    metres per pixel, > 0 (required).
+``origin``
+    ``[x, y, yaw]``: the pose of the lower-left pixel's corner in the world frame (required).
+``negate``
+    0 (default) or 1: swap the white-free / black-occupied reading.
+``occupied_thresh``, ``free_thresh``
+    in [0, 1], free_thresh < occupied_thresh (defaults 0.65 and 0.196, map_saver's).
+``mode``
+    ``trinary`` (default), ``scale`` or ``raw``.
+
+Each pixel's value v (0..255, the mean of its colour channels) gives an occupancy
+p = (255 - v) / 255, or v / 255 with negate. p > occupied_thresh is a wall, p < free_thresh is
+free, anything between is unknown. In ``scale`` mode a pixel with alpha < 255 is unknown too.
+In ``raw`` mode v itself is the occupancy in percent (0..100, > 100 is unknown, ROS's -1 is
+stored as 255): v > 100 * occupied_thresh is a wall, v < 100 * free_thresh is free.
+Unknown pixels are free unless ``unknown_is_wall=True``.
+
+Starts and goal, in the world frame (metres, radians), come from the arguments or, when these
+are None, from two extra YAML keys that map_server ignores::
+
+    starts: [[x, y, theta], ...]     # one or more
+    goal: [x, y]                     # or [x, y, radius]
+
+Walls are the outline of the wall pixels, merged into maximal straight segments (see
+``Maze.from_occupancy``). Every problem raises before anything is built: ``FileNotFoundError``
+for a missing YAML or image file, ``ValueError`` naming the file and the key (or the YAML line)
+for everything else.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["from_ros_map", "read_ros_map_walls"]
+
+_DEFAULT_OCCUPIED = 0.65
+_DEFAULT_FREE = 0.196
+_MODES = ("trinary", "scale", "raw")
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _number(doc: dict, key: str, src: str, default: float | None = None) -> float:
+    if key not in doc:
+        if default is None:
+            raise ValueError(f"{src}: missing required key '{key}'")
+        return default
+    v = doc[key]
+    if not _is_number(v):
+        raise ValueError(f"{src}: key '{key}' must be a finite number, got {v!r}")
+    return float(v)
+
+
+def _numbers(v: Any, lengths: Sequence[int], what: str, src: str) -> list[float]:
+    if (
+        not isinstance(v, (list, tuple))
+        or len(v) not in lengths
+        or not all(_is_number(x) for x in v)
+    ):
+        want = " or ".join(str(n) for n in lengths)
+        raise ValueError(f"{src}: {what} must be a list of {want} finite numbers, got {v!r}")
+    return [float(x) for x in v]
+
+
+def read_ros_map_walls(yaml_path: str | os.PathLike, unknown_is_wall: bool = False) -> dict:
+    """Read and check a map_server YAML and its image.
+
+    Returns a dict with ``walls`` (a bool array, rows top to bottom, True = wall),
+    ``resolution``, ``origin`` (x, y, yaw), ``starts`` and ``goal`` (from the YAML, or None),
+    and ``source`` (the YAML path as given).
+    """
+    import yaml
+    from PIL import Image, UnidentifiedImageError
+
+    src = os.fspath(yaml_path)
+    path = Path(src)
+    if not path.is_file():
+        raise FileNotFoundError(2, "map YAML file not found", src)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise ValueError(f"{src}: cannot read the map YAML: {e}") from None
+    try:
+        doc = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"{src}:{mark.line + 1}:{mark.column + 1}" if mark is not None else src
+        problem = getattr(e, "problem", None) or str(e)
+        raise ValueError(f"{where}: malformed YAML: {problem}") from None
+    if not isinstance(doc, dict):
+        raise ValueError(f"{src}: expected a YAML mapping of map_server keys, got {doc!r}")
+
+    if "image" not in doc:
+        raise ValueError(f"{src}: missing required key 'image'")
+    if not isinstance(doc["image"], str) or not doc["image"]:
+        raise ValueError(f"{src}: key 'image' must be a file name, got {doc['image']!r}")
+    resolution = _number(doc, "resolution", src)
+    if resolution <= 0:
+        raise ValueError(f"{src}: key 'resolution' must be > 0 (metres per pixel), got {resolution}")
+    if "origin" not in doc:
+        raise ValueError(f"{src}: missing required key 'origin'")
+    origin = _numbers(doc["origin"], (3,), "key 'origin' ([x, y, yaw])", src)
+    negate = doc.get("negate", 0)
+    if negate not in (0, 1) or isinstance(negate, float):
+        raise ValueError(f"{src}: key 'negate' must be 0 or 1, got {negate!r}")
+    occ_th = _number(doc, "occupied_thresh", src, _DEFAULT_OCCUPIED)
+    free_th = _number(doc, "free_thresh", src, _DEFAULT_FREE)
+    for key, v in (("occupied_thresh", occ_th), ("free_thresh", free_th)):
+        if not 0.0 <= v <= 1.0:
+            raise ValueError(f"{src}: key '{key}' must be in [0, 1], got {v}")
+    if free_th >= occ_th:
+        raise ValueError(
+            f"{src}: key 'free_thresh' ({free_th}) must be below 'occupied_thresh' ({occ_th})"
+        )
+    mode = doc.get("mode", "trinary")
+    if mode not in _MODES:
+        raise ValueError(f"{src}: key 'mode' must be one of {', '.join(_MODES)}, got {mode!r}")
+
+    image_path = Path(doc["image"])
+    if not image_path.is_absolute():
+        image_path = path.parent / image_path
+    if not image_path.is_file():
+        raise FileNotFoundError(2, f"{src}: key 'image': image file not found", str(image_path))
+    try:
+        with Image.open(image_path) as img:
+            img.load()
+            value, alpha = _pixel_values(img)
+    except (UnidentifiedImageError, OSError, ValueError) as e:
+        raise ValueError(f"{src}: key 'image': cannot read {str(image_path)!r}: {e}") from None
+    if value.size == 0:
+        raise ValueError(f"{src}: key 'image': {str(image_path)!r} has no pixel")
+
+    if mode == "raw":
+        occupied = (value > 100.0 * occ_th) & (value <= 100.0)
+        free = value < 100.0 * free_th
+    else:
+        p = value / 255.0 if negate else (255.0 - value) / 255.0
+        occupied = p > occ_th
+        free = p < free_th
+        if mode == "scale" and alpha is not None:
+            unknown_alpha = alpha < 255
+            occupied &= ~unknown_alpha
+            free &= ~unknown_alpha
+    unknown = ~(occupied | free)
+    walls = occupied | unknown if unknown_is_wall else occupied
+
+    starts = doc.get("starts")
+    if starts is not None:
+        if not isinstance(starts, list) or not starts:
+            raise ValueError(f"{src}: key 'starts' must be a non-empty list of [x, y, theta]")
+        starts = [
+            _numbers(s, (3,), f"key 'starts' item {i} ([x, y, theta])", src)
+            for i, s in enumerate(starts)
+        ]
+    goal = doc.get("goal")
+    if goal is not None:
+        goal = _numbers(goal, (2, 3), "key 'goal' ([x, y] or [x, y, radius])", src)
+    return {
+        "walls": walls,
+        "resolution": resolution,
+        "origin": origin,
+        "starts": starts,
+        "goal": goal,
+        "source": src,
+    }
+
+
+def _pixel_values(img) -> tuple[np.ndarray, np.ndarray | None]:
+    """The mean colour value (0..255, float) of every pixel, and its alpha (or None)."""
+    mode = img.mode
+    if mode in ("I;16", "I;16B", "I;16L", "I"):
+        a = np.asarray(img, dtype=np.float64)
+        scale = 65535.0 if a.max(initial=0) > 255 else 255.0
+        return a * (255.0 / scale), None
+    has_alpha = mode in ("LA", "RGBA", "PA") or (mode == "P" and "transparency" in img.info)
+    rgba = np.asarray(img.convert("RGBA" if has_alpha else "RGB"), dtype=np.float64)
+    value = rgba[..., :3].mean(axis=2)
+    return value, (rgba[..., 3] if has_alpha else None)
+
+
+def from_ros_map(
+    yaml_path: str | os.PathLike,
+    starts: Sequence[Sequence[float]] | None = None,
+    goal: Sequence[float] | None = None,
+    robot_radius: float | None = None,
+    goal_radius: float | None = None,
+    unknown_is_wall: bool = False,
+    name: str | None = None,
+):
+    """A Maze from a ROS map_server map (YAML + PGM/PNG); see this module's docstring.
+
+    ``starts``: ``[(x, y, theta), ...]`` in metres and radians, world frame; ``goal``:
+    ``(x, y)`` or ``(x, y, radius)``. When None they come from the YAML keys ``starts`` and
+    ``goal``. ``goal_radius`` (metres) applies to a goal given without a radius (default
+    0.3 m). ``robot_radius`` (default 0.15 m) is the robot the navigability check uses.
+    """
+    from gtsom_nav._core import DEFAULT_GOAL_RADIUS, DEFAULT_ROBOT_RADIUS, Maze
+
+    m = read_ros_map_walls(yaml_path, unknown_is_wall=unknown_is_wall)
+    src = m["source"]
+    if starts is None:
+        starts = m["starts"]
+        if starts is None:
+            raise ValueError(
+                f"{src}: no starts: pass starts=[(x, y, theta), ...] or add the key "
+                "'starts: [[x, y, theta], ...]'"
+            )
+    if goal is None:
+        goal = m["goal"]
+        if goal is None:
+            raise ValueError(f"{src}: no goal: pass goal=(x, y) or add the key 'goal: [x, y]'")
+    goal = list(goal)
+    if len(goal) == 2:
+        goal.append(DEFAULT_GOAL_RADIUS if goal_radius is None else float(goal_radius))
+    return Maze.from_occupancy(
+        m["walls"],
+        m["resolution"],
+        m["origin"],
+        [list(s) for s in starts],
+        goal,
+        source=src,
+        robot_radius=DEFAULT_ROBOT_RADIUS if robot_radius is None else float(robot_radius),
+        name=name if name is not None else Path(src).stem,
+    )
