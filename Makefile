@@ -54,6 +54,8 @@ run: install
 bench: build install
 	$(BUILD)/tools/bench/bench_gtsom
 	$(PY) tools/bench/bench_gtsom.py
+	$(BUILD)/tools/bench/bench_world
+	$(PY) tools/bench/bench_world.py
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

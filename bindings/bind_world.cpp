@@ -111,21 +111,21 @@ void bind_world(py::module_& m) {
                                  "Every parameter of the maze world; defaults from DESIGN.md §6. "
                                  "Keyword-constructible, validated (ValueError names the field).");
   params.def(py::init<>())
-      .def_readwrite("robot_radius", &WorldParams::robot_radius, "metres, > 0")
-      .def_readwrite("robot_mass", &WorldParams::robot_mass, "kg, > 0")
+      .def_readwrite("robot_radius", &WorldParams::robot_radius, "metres, in [0.001, 100]")
+      .def_readwrite("robot_mass", &WorldParams::robot_mass, "kg, in [1e-6, 1e6]")
       .def_readwrite("forward_step", &WorldParams::forward_step,
-                     "distance of one FORWARD, metres, > 0")
+                     "distance of one FORWARD, metres, in [0.0001, 100]")
       .def_readwrite("turn_angle", &WorldParams::turn_angle, "radians, in (0, pi]")
       .def_readwrite("forward_speed", &WorldParams::forward_speed,
-                     "m/s, > 0; sets Box2D's time step")
-      .def_readwrite("substeps", &WorldParams::substeps, "Box2D steps per forward move, >= 1")
-      .def_readwrite("velocity_iterations", &WorldParams::velocity_iterations, "Box2D, >= 1")
-      .def_readwrite("position_iterations", &WorldParams::position_iterations, "Box2D, >= 1")
+                     "m/s, in [0.001, 1000]; sets Box2D's time step")
+      .def_readwrite("substeps", &WorldParams::substeps, "Box2D steps per forward move, in [1, 10000]; step / substeps <= 2 m")
+      .def_readwrite("velocity_iterations", &WorldParams::velocity_iterations, "Box2D, in [1, 1000]")
+      .def_readwrite("position_iterations", &WorldParams::position_iterations, "Box2D, in [1, 1000]")
       .def_readwrite("n_rays", &WorldParams::n_rays, "number of range rays, in [1, 4096]")
       .def_readwrite("fov", &WorldParams::fov, "field of view, radians, in (0, 2 pi]")
-      .def_readwrite("range_max", &WorldParams::range_max, "sensor range, metres, > 0")
+      .def_readwrite("range_max", &WorldParams::range_max, "sensor range, metres, in [0.001, 10000]; no echo reads exactly this")
       .def_readwrite("range_noise_sigma", &WorldParams::range_noise_sigma,
-                     "std of the Gaussian range noise, metres, >= 0")
+                     "std of the Gaussian range noise, metres, in [0, 10000]")
       .def_readwrite("odom_alpha1", &WorldParams::odom_alpha1,
                      "odometry: rotation noise from rotation, rad^2/rad^2")
       .def_readwrite("odom_alpha2", &WorldParams::odom_alpha2,

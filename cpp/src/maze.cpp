@@ -194,6 +194,11 @@ void Maze::check_geometry(const std::string& source) const {
     const Segment& s = walls_[i];
     if (!(finite(s.a.x()) && finite(s.a.y()) && finite(s.b.x()) && finite(s.b.y())))
       throw std::invalid_argument(p + "wall " + std::to_string(i) + " has a non-finite end");
+    if (std::max({std::abs(s.a.x()), std::abs(s.a.y()), std::abs(s.b.x()), std::abs(s.b.y())}) >
+        kMaxCoordinate)
+      throw std::invalid_argument(p + "wall " + std::to_string(i) + " lies beyond " +
+                                  fmt(kMaxCoordinate) + " m of the origin (Box2D is single "
+                                  "precision)");
     if ((s.b - s.a).norm() < 1e-9)
       throw std::invalid_argument(p + "wall " + std::to_string(i) + " has zero length");
   }
@@ -558,6 +563,11 @@ Maze Maze::from_occupancy(const std::vector<std::uint8_t>& occupied, int width, 
     w.a = to_world(w.a);
     w.b = to_world(w.b);
   }
+  for (const Segment& w : walls)
+    if (std::max({std::abs(w.a.x()), std::abs(w.a.y()), std::abs(w.b.x()), std::abs(w.b.y())}) >
+        kMaxCoordinate)
+      throw std::invalid_argument(src + ": the map reaches beyond " + fmt(kMaxCoordinate) +
+                                  " m of the origin (Box2D is single precision)");
   Maze m = make_unchecked(std::move(walls), std::move(starts), goal, name.empty() ? src : name);
   // Starts and goal were checked against the image; the walls' bounds may be smaller than the
   // image (an open border), so the bounds check is not repeated here.

@@ -44,37 +44,42 @@ void require(bool ok, const char* field, const std::string& rule, double value) 
 }  // namespace
 
 void WorldParams::validate() const {
-  auto fin = [](double v) { return std::isfinite(v); };
-  require(fin(robot_radius) && robot_radius > 0, "robot_radius", "finite and > 0 (metres)",
+  // The upper bounds keep every derived Box2D quantity (single precision: time step, density,
+  // ray end points) finite and meaningful; none limits a sensible robot.
+  auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  require(in(robot_radius, 1e-3, 100.0) , "robot_radius", "in [0.001, 100] (metres)",
           robot_radius);
-  require(fin(robot_mass) && robot_mass > 0, "robot_mass", "finite and > 0 (kg)", robot_mass);
-  require(fin(forward_step) && forward_step > 0, "forward_step", "finite and > 0 (metres)",
+  require(in(robot_mass, 1e-6, 1e6), "robot_mass", "in [1e-6, 1e6] (kg)", robot_mass);
+  require(in(forward_step, 1e-4, 100.0), "forward_step", "in [0.0001, 100] (metres)",
           forward_step);
-  require(fin(turn_angle) && turn_angle > 0 && turn_angle <= kPi, "turn_angle",
+  require(std::isfinite(turn_angle) && turn_angle > 0 && turn_angle <= kPi, "turn_angle",
           "in (0, pi] (radians)", turn_angle);
-  require(fin(forward_speed) && forward_speed > 0, "forward_speed", "finite and > 0 (m/s)",
+  require(in(forward_speed, 1e-3, 1e3), "forward_speed", "in [0.001, 1000] (m/s)",
           forward_speed);
-  require(substeps >= 1, "substeps", ">= 1", substeps);
+  require(substeps >= 1 && substeps <= 10000, "substeps", "in [1, 10000]", substeps);
   require(forward_step / substeps <= 2.0, "substeps",
           "large enough that forward_step / substeps <= 2 m (Box2D's b2_maxTranslation)",
           substeps);
-  require(velocity_iterations >= 1, "velocity_iterations", ">= 1", velocity_iterations);
-  require(position_iterations >= 1, "position_iterations", ">= 1", position_iterations);
+  require(velocity_iterations >= 1 && velocity_iterations <= 1000, "velocity_iterations",
+          "in [1, 1000]", velocity_iterations);
+  require(position_iterations >= 1 && position_iterations <= 1000, "position_iterations",
+          "in [1, 1000]", position_iterations);
   require(n_rays >= 1 && n_rays <= 4096, "n_rays", "in [1, 4096]", n_rays);
-  require(fin(fov) && fov > 0 && fov <= kTwoPi + 1e-9, "fov", "in (0, 2 pi] (radians)", fov);
-  require(fin(range_max) && range_max > 0, "range_max", "finite and > 0 (metres)", range_max);
-  require(fin(range_noise_sigma) && range_noise_sigma >= 0, "range_noise_sigma",
-          "finite and >= 0 (metres)", range_noise_sigma);
-  require(fin(odom_alpha1) && odom_alpha1 >= 0, "odom_alpha1", "finite and >= 0", odom_alpha1);
-  require(fin(odom_alpha2) && odom_alpha2 >= 0, "odom_alpha2", "finite and >= 0", odom_alpha2);
-  require(fin(odom_alpha3) && odom_alpha3 >= 0, "odom_alpha3", "finite and >= 0", odom_alpha3);
-  require(fin(odom_alpha4) && odom_alpha4 >= 0, "odom_alpha4", "finite and >= 0", odom_alpha4);
-  require(fin(move_reward), "move_reward", "finite", move_reward);
-  require(fin(turn_reward), "turn_reward", "finite", turn_reward);
-  require(fin(collision_reward), "collision_reward", "finite", collision_reward);
-  require(fin(goal_reward), "goal_reward", "finite", goal_reward);
-  require(fin(goal_radius) && goal_radius >= 0, "goal_radius",
-          "finite and >= 0 (metres; 0 = the maze's)", goal_radius);
+  require(std::isfinite(fov) && fov > 0 && fov <= kTwoPi + 1e-9, "fov", "in (0, 2 pi] (radians)",
+          fov);
+  require(in(range_max, 1e-3, 1e4), "range_max", "in [0.001, 10000] (metres)", range_max);
+  require(in(range_noise_sigma, 0.0, 1e4), "range_noise_sigma", "in [0, 10000] (metres)",
+          range_noise_sigma);
+  require(in(odom_alpha1, 0.0, 1e6), "odom_alpha1", "finite and >= 0", odom_alpha1);
+  require(in(odom_alpha2, 0.0, 1e6), "odom_alpha2", "finite and >= 0", odom_alpha2);
+  require(in(odom_alpha3, 0.0, 1e6), "odom_alpha3", "finite and >= 0", odom_alpha3);
+  require(in(odom_alpha4, 0.0, 1e6), "odom_alpha4", "finite and >= 0", odom_alpha4);
+  require(std::isfinite(move_reward), "move_reward", "finite", move_reward);
+  require(std::isfinite(turn_reward), "turn_reward", "finite", turn_reward);
+  require(std::isfinite(collision_reward), "collision_reward", "finite", collision_reward);
+  require(std::isfinite(goal_reward), "goal_reward", "finite", goal_reward);
+  require(in(goal_radius, 0.0, 1e4), "goal_radius",
+          "in [0, 10000] (metres; 0 = the maze's)", goal_radius);
   require(max_steps >= 1, "max_steps", ">= 1", max_steps);
 }
 
@@ -179,7 +184,11 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
     hit = false;
     hit_fraction = 1.0f;
     const float r = float(params.range_max);
-    world->RayCast(this, from, b2Vec2(from.x + r * float(dx), from.y + r * float(dy)));
+    const b2Vec2 to(from.x + r * float(dx), from.y + r * float(dy));
+    // Box2D asserts on a ray of zero float length; only far outside kMaxCoordinate can it be.
+    const float len2 = (to - from).LengthSquared();
+    if (!(len2 > 0.0f) || !std::isfinite(len2)) return params.range_max;
+    world->RayCast(this, from, to);
     return hit ? double(hit_fraction) * params.range_max : params.range_max;
   }
 
@@ -348,6 +357,10 @@ const Maze& World::maze() const { return impl_->maze; }
 const WorldParams& World::params() const { return impl_->params; }
 
 RangeScan World::cast_rays(const Pose2D& pose) const {
+  if (!(std::isfinite(pose.theta) && std::abs(pose.x) <= kMaxCoordinate &&
+        std::abs(pose.y) <= kMaxCoordinate))
+    throw std::invalid_argument("World.cast_rays: the pose must be finite, within " + fmt(kMaxCoordinate) +
+                                " m of the origin");
   RangeScan out;
   impl_->scan_into(b2Vec2(float(pose.x), float(pose.y)), pose.theta, out, false);
   return out;

@@ -141,7 +141,8 @@ class MazeEnv(gym.Env):
 
     def _observe(self, s) -> tuple[np.ndarray, dict]:
         ranges = s.ranges
-        obs = np.clip(ranges / self._range_max, 0.0, 1.0).astype(np.float32)
+        # The world clamps readings to [0, range_max], so the quotient is in [0, 1] exactly.
+        obs = (ranges / self._range_max).astype(np.float32)
         p, o = s.true_pose, s.odometry
         info = {
             "outcome": s.outcome,
@@ -167,7 +168,11 @@ class MazeEnv(gym.Env):
         return self._observe(s)
 
     def step(self, action):
-        if not self.action_space.contains(action):
+        # Discrete.contains, without its per-call overhead (a third of a step).
+        if isinstance(action, np.ndarray) and action.shape == () and action.dtype.kind in "iu":
+            action = action.item()
+        if not isinstance(action, (int, np.integer)) or isinstance(action, bool) \
+                or not 0 <= action < 3:
             raise ValueError(f"action must be 0, 1 or 2, got {action!r}")
         if not self._seeded:
             raise RuntimeError("call reset() before step()")

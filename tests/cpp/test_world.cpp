@@ -88,6 +88,8 @@ TEST(WorldParams, ValidateNamesTheField) {
   check([](WorldParams& p) { p.forward_step = std::nan(""); }, "forward_step");
   check([](WorldParams& p) { p.turn_angle = 4; }, "turn_angle");
   check([](WorldParams& p) { p.forward_speed = 0; }, "forward_speed");
+  check([](WorldParams& p) { p.forward_speed = 1e-300; }, "forward_speed");  // dt would be inf
+  check([](WorldParams& p) { p.robot_mass = 1e300; }, "robot_mass");
   check([](WorldParams& p) { p.substeps = 0; }, "substeps");
   check([](WorldParams& p) { p.forward_step = 10; p.substeps = 2; }, "substeps");
   check([](WorldParams& p) { p.velocity_iterations = 0; }, "velocity_iterations");

@@ -73,6 +73,9 @@ def test_constructor_errors():
         Maze(w, c.starts, (0.0, 9.0))
     with pytest.raises(ValueError, match=r"start 0 .*\(0\.1 m away"):
         Maze(w, [(2.0, 0.4, 0.0)], c.goal)
+    far = np.vstack([w, [[0.0, 0.0, 1e39, 0.0]]])
+    with pytest.raises(ValueError, match="wall 12 lies beyond 100000 m"):
+        Maze(far, c.starts, c.goal)
     cut = np.vstack([w, [[-0.5, 2.0, 0.5, 2.0]]])
     with pytest.raises(ValueError, match="unreachable from start 0"):
         Maze(cut, c.starts, c.goal)

@@ -32,7 +32,7 @@ def test_params_defaults_kwargs_and_validation():
     assert pickle.loads(pickle.dumps(q)) == q
     with pytest.raises(TypeError, match="unknown parameter 'n_ray'"):
         WorldParams(n_ray=3)
-    with pytest.raises(ValueError, match=r"WorldParams\.range_max must be finite and > 0"):
+    with pytest.raises(ValueError, match=r"WorldParams\.range_max must be in \[0\.001, 10000\]"):
         WorldParams(range_max=-1.0)
     with pytest.raises(ValueError, match=r"WorldParams\.odom_alpha2"):
         WorldParams(odom_alpha2=float("nan"))
@@ -122,6 +122,9 @@ def test_cast_rays():
     assert np.array_equal(w.cast_rays((0.0, 0.0, 0.0)).ranges, s.ranges)
     with pytest.raises(ValueError, match="finite"):
         w.cast_rays((0.0, float("nan"), 0.0))
+    # Box2D is single precision: far away poses are refused, not an assertion failure.
+    with pytest.raises(ValueError, match="within 100000 m"):
+        w.cast_rays((1e30, 0.0, 0.0))
 
 
 def random_actions(n, seed):

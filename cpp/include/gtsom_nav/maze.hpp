@@ -26,6 +26,9 @@ inline constexpr double kDefaultGoalRadius = 0.3;
 /// edges carry a skin of b2_polygonRadius (2 x linear slop = 1 cm) and report a contact as soon
 /// as the robot's circle enters it.
 inline constexpr double kContactSkin = 0.01;
+/// Largest coordinate, metres, that a maze may use (|x|, |y| <= this). Box2D computes in single
+/// precision: at 1e5 m a float still resolves 8 mm.
+inline constexpr double kMaxCoordinate = 1.0e5;
 
 /// A wall: the segment from a to b, metres. Walls are two-sided (either side blocks).
 struct Segment {

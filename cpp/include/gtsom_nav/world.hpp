@@ -14,10 +14,15 @@
 ///   changes the heading by exactly ±turn_angle without stepping Box2D. The heading is kept in
 ///   double precision outside Box2D (a circle's contacts do not depend on it).
 /// - Collision: a contact between the robot and a wall reported by Box2D
-///   (b2ContactListener::BeginContact) during a forward move. Box2D reports it once the robot
-///   comes within its 1 cm edge skin (kContactSkin) of a wall. The move stops there.
+///   (b2ContactListener::BeginContact) during a forward move: a hit on the way (Box2D's time of
+///   impact stops the robot at the wall), or a move that ends within the 1 cm skin Box2D gives
+///   every edge (kContactSkin). Box2D evaluates contacts at the start of each step, so after the
+///   last sub-step the contact manager's narrow phase is run once more where the move ended.
+///   The move stops at the first contact.
 /// - Goal: the robot's centre within the goal radius of the goal, tested after every Box2D
-///   sub-step of a forward move (the move stops there). A collision in the same sub-step wins.
+///   sub-step of a forward move (the move stops there). A contact reported during that
+///   sub-step wins over the goal; ending within the skin of a wall inside the goal radius is a
+///   goal. Turns never reach the goal (a start within the goal radius is refused).
 ///
 /// Sensors. n_rays rays from the robot's centre, by b2World::RayCast keeping the closest hit and
 /// skipping the robot's own fixture. Ray i points at angle_min + i * angle_increment from the
@@ -65,24 +70,24 @@ enum class Outcome : int {
 /// Every parameter of the world, with the defaults of DESIGN.md §6. Units in each comment.
 struct WorldParams {
   // ---- robot and motion
-  /// Robot radius, metres (> 0).
+  /// Robot radius, metres, in [0.001, 100].
   double robot_radius = kDefaultRobotRadius;
-  /// Robot mass, kg (> 0). Only matters in contacts: the base is velocity-controlled.
+  /// Robot mass, kg, in [1e-6, 1e6]. Only matters in contacts: the base is velocity-controlled.
   double robot_mass = 10.0;
-  /// Distance of one Forward action, metres (> 0). A macro-action: see DESIGN.md §8.
+  /// Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: DESIGN.md §8.
   double forward_step = 0.50;
   /// Heading change of one turn, radians, in (0, pi]. The paper: 90 degrees.
   double turn_angle = 1.57079632679489661923;
-  /// Speed of a forward move, metres per second (> 0); sets Box2D's time step.
+  /// Speed of a forward move, metres per second, in [0.001, 1000]; sets Box2D's time step.
   double forward_speed = 0.5;
-  /// Box2D steps per forward move (>= 1). forward_step / substeps must not exceed 2 m (Box2D's
+  /// Box2D steps per forward move, in [1, 10000]. forward_step / substeps must not exceed 2 m (Box2D's
   /// b2_maxTranslation per step). The default 2 moves 0.25 m per Box2D step: more than the
   /// robot's radius, which Box2D's continuous collision (time of impact against static walls)
   /// handles; each extra sub-step costs ~0.7 us, and the goal test runs after each one.
   int substeps = 2;
-  /// Box2D velocity-constraint iterations per step (>= 1).
+  /// Box2D velocity-constraint iterations per step, in [1, 1000].
   int velocity_iterations = 8;
-  /// Box2D position-constraint iterations per step (>= 1).
+  /// Box2D position-constraint iterations per step, in [1, 1000].
   int position_iterations = 3;
 
   // ---- range sensors
@@ -90,9 +95,9 @@ struct WorldParams {
   int n_rays = 16;
   /// Field of view of the rays, radians, in (0, 2 pi]; centred on the heading.
   double fov = 6.28318530717958647692;
-  /// Sensor range, metres (> 0). A ray with no echo reads exactly this.
+  /// Sensor range, metres, in [0.001, 10000]. A ray with no echo reads exactly this.
   double range_max = 4.0;
-  /// Standard deviation of the Gaussian range noise, metres (>= 0).
+  /// Standard deviation of the Gaussian range noise, metres, in [0, 10000].
   double range_noise_sigma = 0.01;
 
   // ---- odometry noise (standard odometry motion model; variances, see the file comment)
@@ -114,8 +119,8 @@ struct WorldParams {
   double collision_reward = -100.0;
   /// Reward of the step that reaches the goal (finite).
   double goal_reward = 100.0;
-  /// Goal recognition radius, metres (>= 0); 0 uses the maze's goal radius (0.3 m for every
-  /// built-in).
+  /// Goal recognition radius, metres, in [0, 10000]; 0 uses the maze's goal radius (0.3 m for
+  /// every built-in).
   double goal_radius = 0.0;
   /// Steps per episode (>= 1); the step that reaches it ends the episode as Timeout.
   int max_steps = 500;
@@ -142,8 +147,8 @@ struct RayLayout {
 /// The ray layout of WorldParams (see the file comment).
 RayLayout ray_layout(int n_rays, double fov);
 
-/// The maze world. Not copyable (it owns a b2World); movable. Not thread-safe: use one World
-/// per thread.
+/// The maze world. Not copyable (it owns a b2World); movable (a moved-from World may only be
+/// destroyed or assigned to). Not thread-safe, cast_rays included: use one World per thread.
 class World {
  public:
   /// Builds the Box2D world and leaves it as reset(seed) does: the robot at a start drawn
@@ -175,14 +180,17 @@ class World {
   /// True once the episode has ended (Goal, Collision, Timeout) until the next reset.
   bool episode_over() const;
   /// Noise-free scan from an arbitrary pose (no random draw, nothing moves): for tests and for
-  /// building reference maps.
+  /// building reference maps. Throws std::invalid_argument for a non-finite pose or one beyond
+  /// kMaxCoordinate.
   RangeScan cast_rays(const Pose2D& pose) const;
   /// The goal radius in force, metres: params().goal_radius, or the maze's when that is 0.
   double goal_radius() const;
   /// Episodes begun (resets) since construction or the last reset(seed), counting that one.
   std::int64_t episodes() const;
 
+  /// The maze the world was built from.
   const Maze& maze() const;
+  /// The (validated) parameters in force.
   const WorldParams& params() const;
 
  private:

@@ -1,0 +1,57 @@
+"""World steps per second through Python, cross maze, 16 rays, uniform random actions:
+`World.step` one call at a time, `World.rollout` over a batch (C++ loop, GIL released), and
+the Gymnasium env `gtsom_nav/Maze-v0`. The C++ figure is tools/bench/bench_world.cpp.
+Usage: python tools/bench/bench_world.py [steps]"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import gymnasium
+import numpy as np
+
+import gtsom_nav  # noqa: F401  (registers the env)
+from gtsom_nav import Maze, World, WorldParams
+
+
+def best_of(fn, rounds: int = 3) -> float:
+    """Best wall time of `rounds` calls, seconds."""
+    best = float("inf")
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def main(steps: int = 100_000) -> None:
+    actions = np.random.default_rng(7).integers(0, 3, size=steps)
+    world = World(Maze.builtin("cross"), WorldParams(), seed=1)
+
+    def by_step():
+        for a in actions.tolist():
+            if world.step(a).outcome != gtsom_nav.Outcome.RUNNING:
+                world.reset()
+
+    def by_rollout():
+        world.rollout(actions, auto_reset=True)
+
+    env = gymnasium.make("gtsom_nav/Maze-v0", maze="cross")
+    env.reset(seed=1)
+
+    def by_env():
+        for a in actions.tolist():
+            _, _, term, trunc, _ = env.step(a)
+            if term or trunc:
+                env.reset()
+
+    print(f"World from Python, cross maze, 16 rays, uniform random actions, {steps} steps")
+    for name, fn in (("World.step", by_step), ("World.rollout", by_rollout),
+                     ("env.step (gymnasium.make)", by_env)):
+        t = best_of(fn)
+        print(f"  {name:<28} {steps / t:>10.0f} steps/s  {1e6 * t / steps:7.2f} us/step")
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 100_000)
