@@ -20,7 +20,6 @@ from gtsom_nav._core import (
     GtsomStep,
     IcpParams,
     LocalizationMode,
-    make_state_identifier,
     MapAccuracy,
     MapperUpdate,
     Maze,
@@ -48,6 +47,7 @@ from gtsom_nav._core import (
     WorldParams,
     WorldStep,
     __version__,
+    make_state_identifier,
 )
 from gtsom_nav.config import Config, ConfigError
 from gtsom_nav.maze_io import from_ros_map as _maze_from_ros_map
