@@ -87,8 +87,7 @@ std::vector<Segment> to_walls(const py::handle& obj) {
   const int nd = static_cast<int>(arr.ndim());
   auto a = as_real_array(obj, "walls", nd == 3 ? 3 : 2);
   const bool ok = (nd == 2 && a.shape(1) == 4) || (nd == 3 && a.shape(1) == 2 && a.shape(2) == 2);
-  if (!ok && a.size() != 0)
-    throw py::value_error("walls: expected shape (N, 4) or (N, 2, 2)");
+  if (!ok && a.size() != 0) throw py::value_error("walls: expected shape (N, 4) or (N, 2, 2)");
   const double* d = a.data();
   std::vector<Segment> out;
   for (py::ssize_t i = 0; i < (a.size() / 4); ++i)
@@ -120,8 +119,11 @@ Maze from_ascii_any(const py::object& text_or_path, double cell_size, double goa
   if (pathlike || s.find('\n') == std::string::npos) {
     if (!py::bool_(os.attr("path").attr("isfile")(s))) {
       py::object err = py::module_::import("builtins").attr("FileNotFoundError");
-      PyErr_SetObject(err.ptr(), py::make_tuple(2, "maze file not found (a text without a "
-                                                   "newline is read as a path)", s).ptr());
+      PyErr_SetObject(err.ptr(), py::make_tuple(2,
+                                                "maze file not found (a text without a "
+                                                "newline is read as a path)",
+                                                s)
+                                     .ptr());
       throw py::error_already_set();
     }
     Maze m = Maze::from_ascii_file(s, cell_size, goal_radius, robot_radius);
@@ -129,7 +131,7 @@ Maze from_ascii_any(const py::object& text_or_path, double cell_size, double goa
     return m;
   }
   return Maze::from_ascii(s, cell_size, "<text>", goal_radius, robot_radius,
-                         name ? *name : std::string("ascii"));
+                          name ? *name : std::string("ascii"));
 }
 
 }  // namespace
@@ -141,29 +143,31 @@ void bind_maze(py::module_& m) {
              return Segment{{pa[0], pa[1]}, {pb[0], pb[1]}};
            }),
            py::arg("a"), py::arg("b"))
-      .def_property_readonly("a", [](const Segment& s) { return py::make_tuple(s.a.x(), s.a.y()); },
-                             "one end (x, y), metres")
-      .def_property_readonly("b", [](const Segment& s) { return py::make_tuple(s.b.x(), s.b.y()); },
-                             "the other end (x, y), metres")
-      .def_property_readonly("length", [](const Segment& s) { return (s.b - s.a).norm(); },
-                             "metres")
+      .def_property_readonly(
+          "a", [](const Segment& s) { return py::make_tuple(s.a.x(), s.a.y()); },
+          "one end (x, y), metres")
+      .def_property_readonly(
+          "b", [](const Segment& s) { return py::make_tuple(s.b.x(), s.b.y()); },
+          "the other end (x, y), metres")
+      .def_property_readonly(
+          "length", [](const Segment& s) { return (s.b - s.a).norm(); }, "metres")
       .def("__eq__", [](const Segment& x, const Segment& y) { return x.a == y.a && x.b == y.b; })
       .def("__repr__", [](const Segment& s) {
-        return "Segment(a=(" + num(s.a.x()) + ", " + num(s.a.y()) + "), b=(" + num(s.b.x()) +
-               ", " + num(s.b.y()) + "))";
+        return "Segment(a=(" + num(s.a.x()) + ", " + num(s.a.y()) + "), b=(" + num(s.b.x()) + ", " +
+               num(s.b.y()) + "))";
       });
 
   py::class_<Goal>(m, "Goal", "The goal: reached when the robot's centre is within radius.")
-      .def(py::init([](double x, double y, double radius) { return Goal{x, y, radius}; }),
+      .def(py::init([](double x, double y, double radius) {
+             return Goal{x, y, radius};
+           }),
            py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("radius") = kDefaultGoalRadius)
       .def_readwrite("x", &Goal::x, "metres")
       .def_readwrite("y", &Goal::y, "metres")
       .def_readwrite("radius", &Goal::radius, "recognition radius, metres")
-      .def("__iter__",
-           [](const Goal& g) { return py::iter(py::make_tuple(g.x, g.y, g.radius)); })
-      .def("__eq__", [](const Goal& a, const Goal& b) {
-        return a.x == b.x && a.y == b.y && a.radius == b.radius;
-      })
+      .def("__iter__", [](const Goal& g) { return py::iter(py::make_tuple(g.x, g.y, g.radius)); })
+      .def("__eq__", [](const Goal& a,
+                        const Goal& b) { return a.x == b.x && a.y == b.y && a.radius == b.radius; })
       .def("__repr__", [](const Goal& g) {
         return "Goal(x=" + num(g.x) + ", y=" + num(g.y) + ", radius=" + num(g.radius) + ")";
       });
@@ -173,9 +177,10 @@ void bind_maze(py::module_& m) {
       .def_readonly("min_y", &Bounds::min_y)
       .def_readonly("max_x", &Bounds::max_x)
       .def_readonly("max_y", &Bounds::max_y)
-      .def("__iter__", [](const Bounds& b) {
-        return py::iter(py::make_tuple(b.min_x, b.min_y, b.max_x, b.max_y));
-      })
+      .def("__iter__",
+           [](const Bounds& b) {
+             return py::iter(py::make_tuple(b.min_x, b.min_y, b.max_x, b.max_y));
+           })
       .def("__repr__", [](const Bounds& b) {
         return "Bounds(min_x=" + num(b.min_x) + ", min_y=" + num(b.min_y) +
                ", max_x=" + num(b.max_x) + ", max_y=" + num(b.max_y) + ")";
@@ -238,10 +243,9 @@ name ``<file>:<line>:<column>``.
                 py::array(arr.attr("astype")("bool")));
             const int h = static_cast<int>(b.shape(0)), w = static_cast<int>(b.shape(1));
             std::vector<std::uint8_t> occ(b.data(), b.data() + b.size());
-            return Maze::from_occupancy(occ, w, h, resolution, to_pose(origin, "origin"),
-                                        to_poses(starts, "starts"),
-                                        to_goal(goal, kDefaultGoalRadius), source, robot_radius,
-                                        name ? *name : source);
+            return Maze::from_occupancy(
+                occ, w, h, resolution, to_pose(origin, "origin"), to_poses(starts, "starts"),
+                to_goal(goal, kDefaultGoalRadius), source, robot_radius, name ? *name : source);
           },
           py::arg("grid"), py::arg("resolution"), py::arg("origin") = py::make_tuple(0, 0, 0),
           py::arg("starts"), py::arg("goal"), py::arg("source") = "<map>",
@@ -285,9 +289,9 @@ name ``<file>:<line>:<column>``.
       .def("__repr__", [](const Maze& mz) {
         const Bounds& b = mz.bounds();
         return "Maze(name='" + mz.name() + "', walls=" + std::to_string(mz.walls().size()) +
-               ", starts=" + std::to_string(mz.starts().size()) + ", goal=(" +
-               num(mz.goal().x) + ", " + num(mz.goal().y) + "), bounds=(" + num(b.min_x) + ", " +
-               num(b.min_y) + ", " + num(b.max_x) + ", " + num(b.max_y) + "))";
+               ", starts=" + std::to_string(mz.starts().size()) + ", goal=(" + num(mz.goal().x) +
+               ", " + num(mz.goal().y) + "), bounds=(" + num(b.min_x) + ", " + num(b.min_y) + ", " +
+               num(b.max_x) + ", " + num(b.max_y) + "))";
       });
 }
 

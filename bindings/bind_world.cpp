@@ -19,10 +19,14 @@ namespace {
 
 const char* outcome_name(Outcome o) {
   switch (o) {
-    case Outcome::Running: return "RUNNING";
-    case Outcome::Goal: return "GOAL";
-    case Outcome::Collision: return "COLLISION";
-    case Outcome::Timeout: return "TIMEOUT";
+    case Outcome::Running:
+      return "RUNNING";
+    case Outcome::Goal:
+      return "GOAL";
+    case Outcome::Collision:
+      return "COLLISION";
+    case Outcome::Timeout:
+      return "TIMEOUT";
   }
   return "?";
 }
@@ -80,12 +84,15 @@ void bind_world(py::module_& m) {
         .def_readwrite("angle_min", &RangeScan::angle_min, "radians, relative to the heading")
         .def_readwrite("angle_increment", &RangeScan::angle_increment, "radians")
         .def_readwrite("range_max", &RangeScan::range_max, "metres")
-        .def("angles", [](const RangeScan& s) {
-               py::array_t<double> out(static_cast<py::ssize_t>(s.ranges.size()));
-               for (std::size_t i = 0; i < s.ranges.size(); ++i)
-                 out.mutable_data()[i] = s.angle_min + double(i) * s.angle_increment;
-               return out;
-             }, "the angle of every ray relative to the heading, radians")
+        .def(
+            "angles",
+            [](const RangeScan& s) {
+              py::array_t<double> out(static_cast<py::ssize_t>(s.ranges.size()));
+              for (std::size_t i = 0; i < s.ranges.size(); ++i)
+                out.mutable_data()[i] = s.angle_min + double(i) * s.angle_increment;
+              return out;
+            },
+            "the angle of every ray relative to the heading, radians")
         .def("__len__", [](const RangeScan& s) { return s.ranges.size(); })
         .def("__repr__", [](const RangeScan& s) {
           std::ostringstream os;
@@ -118,12 +125,16 @@ void bind_world(py::module_& m) {
       .def_readwrite("turn_angle", &WorldParams::turn_angle, "radians, in (0, pi]")
       .def_readwrite("forward_speed", &WorldParams::forward_speed,
                      "m/s, in [0.001, 1000]; sets Box2D's time step")
-      .def_readwrite("substeps", &WorldParams::substeps, "Box2D steps per forward move, in [1, 10000]; step / substeps <= 2 m")
-      .def_readwrite("velocity_iterations", &WorldParams::velocity_iterations, "Box2D, in [1, 1000]")
-      .def_readwrite("position_iterations", &WorldParams::position_iterations, "Box2D, in [1, 1000]")
+      .def_readwrite("substeps", &WorldParams::substeps,
+                     "Box2D steps per forward move, in [1, 10000]; step / substeps <= 2 m")
+      .def_readwrite("velocity_iterations", &WorldParams::velocity_iterations,
+                     "Box2D, in [1, 1000]")
+      .def_readwrite("position_iterations", &WorldParams::position_iterations,
+                     "Box2D, in [1, 1000]")
       .def_readwrite("n_rays", &WorldParams::n_rays, "number of range rays, in [1, 4096]")
       .def_readwrite("fov", &WorldParams::fov, "field of view, radians, in (0, 2 pi]")
-      .def_readwrite("range_max", &WorldParams::range_max, "sensor range, metres, in [0.001, 10000]; no echo reads exactly this")
+      .def_readwrite("range_max", &WorldParams::range_max,
+                     "sensor range, metres, in [0.001, 10000]; no echo reads exactly this")
       .def_readwrite("range_noise_sigma", &WorldParams::range_noise_sigma,
                      "std of the Gaussian range noise, metres, in [0, 10000]")
       .def_readwrite("odom_alpha1", &WorldParams::odom_alpha1,
@@ -199,21 +210,21 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
           "the start (zero odometry, reward 0, RUNNING).")
       .def(
           "step", [](World& w, const py::handle& a) { return WorldStep(w.step(to_action(a))); },
-          py::arg("action"),
-          "Apply an Action (or 0, 1, 2). RuntimeError once the episode is over.")
+          py::arg("action"), "Apply an Action (or 0, 1, 2). RuntimeError once the episode is over.")
       .def(
           "rollout",
           [](World& w, const py::handle& actions_obj, bool auto_reset) {
             py::array arr = py::array::ensure(actions_obj);
             if (!arr || arr.ndim() != 1 || (arr.dtype().kind() != 'i' && arr.dtype().kind() != 'u'))
               throw py::type_error("actions: expected a 1-D integer array");
-            auto acts = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(arr);
+            auto acts =
+                py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(arr);
             const py::ssize_t T = acts.size();
             const std::int64_t* a = acts.data();
             for (py::ssize_t t = 0; t < T; ++t)
               if (a[t] < 0 || a[t] > 2)
-                throw py::value_error("actions[" + std::to_string(t) + "]: must be 0, 1 or 2, got " +
-                                      std::to_string(a[t]));
+                throw py::value_error("actions[" + std::to_string(t) +
+                                      "]: must be 0, 1 or 2, got " + std::to_string(a[t]));
             const int n = w.params().n_rays;
             py::array_t<double> ranges({T, py::ssize_t(n)}), odom({T, py::ssize_t(3)}),
                 pose({T, py::ssize_t(3)});
@@ -267,8 +278,7 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
       .def_property_readonly("episode_over", &World::episode_over)
       .def_property_readonly("episodes", &World::episodes,
                              "episodes begun since construction or the last reset(seed)")
-      .def_property_readonly("goal_radius", &World::goal_radius,
-                             "the goal radius in force, metres")
+      .def_property_readonly("goal_radius", &World::goal_radius, "the goal radius in force, metres")
       .def_property_readonly("maze", &World::maze, "the Maze (a copy)")
       .def_property_readonly("params", &World::params, "the WorldParams (a copy)")
       .def(
@@ -286,8 +296,7 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
               throw py::value_error("pose: every value must be finite");
             return w.cast_rays(p);
           },
-          py::arg("pose"),
-          "Noise-free RangeScan from any pose (nothing moves, no random draw).")
+          py::arg("pose"), "Noise-free RangeScan from any pose (nothing moves, no random draw).")
       .def("__repr__", [](const World& w) {
         std::ostringstream os;
         os.precision(6);
@@ -299,13 +308,14 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
         return os.str();
       });
 
-  m.def("ray_layout",
-        [](int n_rays, double fov) {
-          const RayLayout l = ray_layout(n_rays, fov);
-          return py::make_tuple(l.angle_min, l.angle_increment);
-        },
-        py::arg("n_rays"), py::arg("fov"),
-        "(angle_min, angle_increment) of the rays of a sensor, radians.");
+  m.def(
+      "ray_layout",
+      [](int n_rays, double fov) {
+        const RayLayout l = ray_layout(n_rays, fov);
+        return py::make_tuple(l.angle_min, l.angle_increment);
+      },
+      py::arg("n_rays"), py::arg("fov"),
+      "(angle_min, angle_increment) of the rays of a sensor, radians.");
 }
 
 }  // namespace gtsom_nav::bindings

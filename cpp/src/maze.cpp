@@ -116,9 +116,11 @@ NavResult check_nav(const Maze& m, double radius, double goal_radius) {
   auto cy = [&](int j) { return y0 + (j + 0.5) * cell; };
   for (const Segment& s : m.walls()) {
     const int i0 = std::max(0, int(std::floor((std::min(s.a.x(), s.b.x()) - need - x0) / cell)));
-    const int i1 = std::min(nx - 1, int(std::ceil((std::max(s.a.x(), s.b.x()) + need - x0) / cell)));
+    const int i1 =
+        std::min(nx - 1, int(std::ceil((std::max(s.a.x(), s.b.x()) + need - x0) / cell)));
     const int j0 = std::max(0, int(std::floor((std::min(s.a.y(), s.b.y()) - need - y0) / cell)));
-    const int j1 = std::min(ny - 1, int(std::ceil((std::max(s.a.y(), s.b.y()) + need - y0) / cell)));
+    const int j1 =
+        std::min(ny - 1, int(std::ceil((std::max(s.a.y(), s.b.y()) + need - y0) / cell)));
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i)
         if (!blocked[idx(i, j)] && segment_distance(s, cx(i), cy(j)) < need) blocked[idx(i, j)] = 1;
@@ -158,7 +160,9 @@ NavResult check_nav(const Maze& m, double radius, double goal_radius) {
   return res;
 }
 
-double heading_of(int dir) { return dir == 0 ? 0.0 : dir == 1 ? kPi / 2 : dir == 2 ? kPi : -kPi / 2; }
+double heading_of(int dir) {
+  return dir == 0 ? 0.0 : dir == 1 ? kPi / 2 : dir == 2 ? kPi : -kPi / 2;
+}
 
 }  // namespace
 
@@ -197,7 +201,8 @@ void Maze::check_geometry(const std::string& source) const {
     if (std::max({std::abs(s.a.x()), std::abs(s.a.y()), std::abs(s.b.x()), std::abs(s.b.y())}) >
         kMaxCoordinate)
       throw std::invalid_argument(p + "wall " + std::to_string(i) + " lies beyond " +
-                                  fmt(kMaxCoordinate) + " m of the origin (Box2D is single "
+                                  fmt(kMaxCoordinate) +
+                                  " m of the origin (Box2D is single "
                                   "precision)");
     if ((s.b - s.a).norm() < 1e-9)
       throw std::invalid_argument(p + "wall " + std::to_string(i) + " has zero length");
@@ -212,8 +217,8 @@ void Maze::check_geometry(const std::string& source) const {
     if (!(finite(s.x) && finite(s.y) && finite(s.theta)))
       throw std::invalid_argument(p + "start " + std::to_string(i) + " is not finite");
     if (!inside(s.x, s.y))
-      throw std::invalid_argument(p + "start " + std::to_string(i) + " at " +
-                                  point_str(s.x, s.y) + " is outside the walls' bounds");
+      throw std::invalid_argument(p + "start " + std::to_string(i) + " at " + point_str(s.x, s.y) +
+                                  " is outside the walls' bounds");
   }
   if (!(finite(goal_.x) && finite(goal_.y) && finite(goal_.radius)))
     throw std::invalid_argument(p + "the goal is not finite");
@@ -268,8 +273,8 @@ void Maze::check_navigable(double robot_radius, double goal_radius) const {
     case NavResult::Unreachable: {
       const Pose2D& s = starts_[r.start];
       throw std::invalid_argument(p + "goal at " + point_str(goal_.x, goal_.y) +
-                                  " is unreachable from start " + std::to_string(r.start) +
-                                  " at " + point_str(s.x, s.y) + " for " + who);
+                                  " is unreachable from start " + std::to_string(r.start) + " at " +
+                                  point_str(s.x, s.y) + " for " + who);
     }
   }
 }
@@ -305,15 +310,17 @@ Maze Maze::cross(double corridor_width, double arm_length, double end_offset) {
   if (!(end_offset > 0.0 && end_offset < L))
     throw std::invalid_argument("cross: end_offset must be in (0, arm_length), got " +
                                 fmt(end_offset));
-  std::vector<Eigen::Vector2d> v = {{-L, h}, {-h, h},  {-h, L},  {h, L},   {h, h},   {L, h},
-                                    {L, -h}, {h, -h},  {h, -L},  {-h, -L}, {-h, -h}, {-L, -h}};
+  std::vector<Eigen::Vector2d> v = {{-L, h}, {-h, h}, {-h, L}, {h, L},   {h, h},   {L, h},
+                                    {L, -h}, {h, -h}, {h, -L}, {-h, -L}, {-h, -h}, {-L, -h}};
   const double d = end_offset;
   // Starts at the east, west and south arm ends, facing the centre; goal in the north arm.
   std::vector<Pose2D> starts = {{d, 0.0, kPi}, {-d, 0.0, 0.0}, {0.0, -d, kPi / 2}};
   return Maze(polygon_walls(v), std::move(starts), Goal{0.0, d, kDefaultGoalRadius}, "cross");
 }
 
-std::vector<std::string> Maze::builtin_names() { return {"corridor", "cross", "labyrinth", "t_maze"}; }
+std::vector<std::string> Maze::builtin_names() {
+  return {"corridor", "cross", "labyrinth", "t_maze"};
+}
 
 Maze Maze::builtin(const std::string& name) {
   if (name == "cross") return cross();
@@ -332,8 +339,8 @@ Maze Maze::builtin(const std::string& name) {
                 "corridor");
   }
   if (name == "labyrinth")
-    return from_ascii(kLabyrinth, 1.0, "builtin:labyrinth", kDefaultGoalRadius,
-                      kDefaultRobotRadius, "labyrinth");
+    return from_ascii(kLabyrinth, 1.0, "builtin:labyrinth", kDefaultGoalRadius, kDefaultRobotRadius,
+                      "labyrinth");
   std::string known;
   for (const std::string& n : builtin_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown built-in maze '" + name + "'; known: " + known);
@@ -368,9 +375,7 @@ Maze Maze::from_ascii(const std::string& text, double cell_size, const std::stri
     if (!cur.empty() && cur.back() == '\r') cur.pop_back();
     if (!cur.empty()) lines.push_back(cur);
   }
-  auto blank = [](const std::string& l) {
-    return l.find_first_not_of(' ') == std::string::npos;
-  };
+  auto blank = [](const std::string& l) { return l.find_first_not_of(' ') == std::string::npos; };
   std::size_t first = 0, last = lines.size();
   while (first < last && blank(lines[first])) ++first;
   while (last > first && blank(lines[last - 1])) --last;
@@ -386,7 +391,9 @@ Maze Maze::from_ascii(const std::string& text, double cell_size, const std::stri
     return "line " + std::to_string(first + row + 1) + ", column " + std::to_string(col + 1);
   };
   std::vector<std::uint8_t> wall(static_cast<std::size_t>(width) * height, 0);
-  struct Cell { int row, col, dir; };  // dir: 0 E, 1 N, 2 W, 3 S, -1 automatic
+  struct Cell {
+    int row, col, dir;
+  };  // dir: 0 E, 1 N, 2 W, 3 S, -1 automatic
   std::vector<Cell> start_cells;
   int goal_row = -1, goal_col = -1;
   bool any_wall = false;
@@ -395,13 +402,28 @@ Maze Maze::from_ascii(const std::string& text, double cell_size, const std::stri
     for (int c = 0; c < int(l.size()); ++c) {
       const char ch = l[c];
       switch (ch) {
-        case '#': wall[std::size_t(r) * width + c] = 1; any_wall = true; break;
-        case '.': case ' ': break;
-        case 'S': start_cells.push_back({r, c, -1}); break;
-        case '>': start_cells.push_back({r, c, 0}); break;
-        case '^': start_cells.push_back({r, c, 1}); break;
-        case '<': start_cells.push_back({r, c, 2}); break;
-        case 'v': start_cells.push_back({r, c, 3}); break;
+        case '#':
+          wall[std::size_t(r) * width + c] = 1;
+          any_wall = true;
+          break;
+        case '.':
+        case ' ':
+          break;
+        case 'S':
+          start_cells.push_back({r, c, -1});
+          break;
+        case '>':
+          start_cells.push_back({r, c, 0});
+          break;
+        case '^':
+          start_cells.push_back({r, c, 1});
+          break;
+        case '<':
+          start_cells.push_back({r, c, 2});
+          break;
+        case 'v':
+          start_cells.push_back({r, c, 3});
+          break;
         case 'G':
           if (goal_row >= 0)
             throw std::invalid_argument(where(r, c) + ": a second goal 'G' (the first is at " +
@@ -475,7 +497,8 @@ Maze Maze::from_ascii(const std::string& text, double cell_size, const std::stri
                                   " within " + fmt(goal_radius) + " m");
     if (r.kind == NavResult::Unreachable) {
       const Cell& sc = start_cells[r.start];
-      throw std::invalid_argument(where(goal_row, goal_col) + ": goal is unreachable from the start at " +
+      throw std::invalid_argument(where(goal_row, goal_col) +
+                                  ": goal is unreachable from the start at " +
                                   linecol(sc.row, sc.col) + " for " + who);
     }
   }

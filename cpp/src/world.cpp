@@ -47,19 +47,15 @@ void WorldParams::validate() const {
   // The upper bounds keep every derived Box2D quantity (single precision: time step, density,
   // ray end points) finite and meaningful; none limits a sensible robot.
   auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-  require(in(robot_radius, 1e-3, 100.0) , "robot_radius", "in [0.001, 100] (metres)",
-          robot_radius);
+  require(in(robot_radius, 1e-3, 100.0), "robot_radius", "in [0.001, 100] (metres)", robot_radius);
   require(in(robot_mass, 1e-6, 1e6), "robot_mass", "in [1e-6, 1e6] (kg)", robot_mass);
-  require(in(forward_step, 1e-4, 100.0), "forward_step", "in [0.0001, 100] (metres)",
-          forward_step);
+  require(in(forward_step, 1e-4, 100.0), "forward_step", "in [0.0001, 100] (metres)", forward_step);
   require(std::isfinite(turn_angle) && turn_angle > 0 && turn_angle <= kPi, "turn_angle",
           "in (0, pi] (radians)", turn_angle);
-  require(in(forward_speed, 1e-3, 1e3), "forward_speed", "in [0.001, 1000] (m/s)",
-          forward_speed);
+  require(in(forward_speed, 1e-3, 1e3), "forward_speed", "in [0.001, 1000] (m/s)", forward_speed);
   require(substeps >= 1 && substeps <= 10000, "substeps", "in [1, 10000]", substeps);
   require(forward_step / substeps <= 2.0, "substeps",
-          "large enough that forward_step / substeps <= 2 m (Box2D's b2_maxTranslation)",
-          substeps);
+          "large enough that forward_step / substeps <= 2 m (Box2D's b2_maxTranslation)", substeps);
   require(velocity_iterations >= 1 && velocity_iterations <= 1000, "velocity_iterations",
           "in [1, 1000]", velocity_iterations);
   require(position_iterations >= 1 && position_iterations <= 1000, "position_iterations",
@@ -78,8 +74,8 @@ void WorldParams::validate() const {
   require(std::isfinite(turn_reward), "turn_reward", "finite", turn_reward);
   require(std::isfinite(collision_reward), "collision_reward", "finite", collision_reward);
   require(std::isfinite(goal_reward), "goal_reward", "finite", goal_reward);
-  require(in(goal_radius, 0.0, 1e4), "goal_radius",
-          "in [0, 10000] (metres; 0 = the maze's)", goal_radius);
+  require(in(goal_radius, 0.0, 1e4), "goal_radius", "in [0, 10000] (metres; 0 = the maze's)",
+          goal_radius);
   require(max_steps >= 1, "max_steps", ">= 1", max_steps);
 }
 
@@ -138,7 +134,8 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
     b2Body* walls = world->CreateBody(&wall_def);
     for (const Segment& s : maze.walls()) {
       b2EdgeShape edge;
-      edge.SetTwoSided(b2Vec2(float(s.a.x()), float(s.a.y())), b2Vec2(float(s.b.x()), float(s.b.y())));
+      edge.SetTwoSided(b2Vec2(float(s.a.x()), float(s.a.y())),
+                       b2Vec2(float(s.b.x()), float(s.b.y())));
       b2FixtureDef fd;
       fd.shape = &edge;
       fd.friction = 0.0f;
@@ -260,8 +257,10 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
                              "); call reset() first");
     const int a = static_cast<int>(action);
     if (a < 0 || a > 2)
-      throw std::invalid_argument("World.step: action must be 0 (TurnLeft), 1 (TurnRight) or 2 "
-                                  "(Forward), got " + std::to_string(a));
+      throw std::invalid_argument(
+          "World.step: action must be 0 (TurnLeft), 1 (TurnRight) or 2 "
+          "(Forward), got " +
+          std::to_string(a));
     const Pose2D before = pose();
     Outcome outcome = Outcome::Running;
     double reward;
@@ -324,9 +323,9 @@ World::World(Maze maze, WorldParams params, std::uint64_t seed) {
   for (std::size_t i = 0; i < maze.starts().size(); ++i) {
     const Pose2D& s = maze.starts()[i];
     if (std::hypot(s.x - maze.goal().x, s.y - maze.goal().y) <= gr)
-      throw std::invalid_argument("World: start " + std::to_string(i) + " at (" + fmt(s.x) +
-                                  ", " + fmt(s.y) + ") is already within the goal radius (" +
-                                  fmt(gr) + " m)");
+      throw std::invalid_argument("World: start " + std::to_string(i) + " at (" + fmt(s.x) + ", " +
+                                  fmt(s.y) + ") is already within the goal radius (" + fmt(gr) +
+                                  " m)");
   }
   impl_ = std::make_unique<Impl>(std::move(maze), params, seed);
   impl_->begin_episode();
@@ -359,8 +358,8 @@ const WorldParams& World::params() const { return impl_->params; }
 RangeScan World::cast_rays(const Pose2D& pose) const {
   if (!(std::isfinite(pose.theta) && std::abs(pose.x) <= kMaxCoordinate &&
         std::abs(pose.y) <= kMaxCoordinate))
-    throw std::invalid_argument("World.cast_rays: the pose must be finite, within " + fmt(kMaxCoordinate) +
-                                " m of the origin");
+    throw std::invalid_argument("World.cast_rays: the pose must be finite, within " +
+                                fmt(kMaxCoordinate) + " m of the origin");
   RangeScan out;
   impl_->scan_into(b2Vec2(float(pose.x), float(pose.y)), pose.theta, out, false);
   return out;

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
@@ -103,7 +103,7 @@ class MazeEnv(gym.Env):
     - v0: initial version.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
+    metadata: ClassVar[dict] = {"render_modes": ["rgb_array"], "render_fps": 4}
 
     def __init__(
         self,
@@ -171,8 +171,11 @@ class MazeEnv(gym.Env):
         # Discrete.contains, without its per-call overhead (a third of a step).
         if isinstance(action, np.ndarray) and action.shape == () and action.dtype.kind in "iu":
             action = action.item()
-        if not isinstance(action, (int, np.integer)) or isinstance(action, bool) \
-                or not 0 <= action < 3:
+        if (
+            not isinstance(action, (int, np.integer))
+            or isinstance(action, bool)
+            or not 0 <= action < 3
+        ):
             raise ValueError(f"action must be 0, 1 or 2, got {action!r}")
         if not self._seeded:
             raise RuntimeError("call reset() before step()")

@@ -111,7 +111,9 @@ def read_ros_map_walls(yaml_path: str | os.PathLike, unknown_is_wall: bool = Fal
         raise ValueError(f"{src}: key 'image' must be a file name, got {doc['image']!r}")
     resolution = _number(doc, "resolution", src)
     if resolution <= 0:
-        raise ValueError(f"{src}: key 'resolution' must be > 0 (metres per pixel), got {resolution}")
+        raise ValueError(
+            f"{src}: key 'resolution' must be > 0 (metres per pixel), got {resolution}"
+        )
     if "origin" not in doc:
         raise ValueError(f"{src}: missing required key 'origin'")
     origin = _numbers(doc["origin"], (3,), "key 'origin' ([x, y, yaw])", src)

@@ -207,8 +207,7 @@ TEST(Maze, AsciiErrorsNameTheLineAndColumn) {
   expect_error([] { Maze::from_ascii("#####\n#S.G#\n#####\n", 1.0, "m.txt", 0.3, 0.5); },
                {"m.txt:2:2", "does not fit", "radius 0.5"});
   expect_error([] { Maze::from_ascii("#####\n#S.G#\n#####\n", 0.0); }, {"cell_size"});
-  expect_error([] { Maze::from_ascii("#####\n#S.G#\n#####\n", 1.0, "m", -1.0); },
-               {"goal_radius"});
+  expect_error([] { Maze::from_ascii("#####\n#S.G#\n#####\n", 1.0, "m", -1.0); }, {"goal_radius"});
 }
 
 TEST(Maze, AsciiFile) {

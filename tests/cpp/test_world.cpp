@@ -79,8 +79,7 @@ TEST(WorldParams, ValidateNamesTheField) {
       p.validate();
       ADD_FAILURE() << field << ": no exception";
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("WorldParams." + field), std::string::npos)
-          << e.what();
+      EXPECT_NE(std::string(e.what()).find("WorldParams." + field), std::string::npos) << e.what();
     }
   };
   check([](WorldParams& p) { p.robot_radius = 0; }, "robot_radius");
@@ -91,7 +90,12 @@ TEST(WorldParams, ValidateNamesTheField) {
   check([](WorldParams& p) { p.forward_speed = 1e-300; }, "forward_speed");  // dt would be inf
   check([](WorldParams& p) { p.robot_mass = 1e300; }, "robot_mass");
   check([](WorldParams& p) { p.substeps = 0; }, "substeps");
-  check([](WorldParams& p) { p.forward_step = 10; p.substeps = 2; }, "substeps");
+  check(
+      [](WorldParams& p) {
+        p.forward_step = 10;
+        p.substeps = 2;
+      },
+      "substeps");
   check([](WorldParams& p) { p.velocity_iterations = 0; }, "velocity_iterations");
   check([](WorldParams& p) { p.position_iterations = 0; }, "position_iterations");
   check([](WorldParams& p) { p.n_rays = 0; }, "n_rays");
@@ -141,19 +145,19 @@ TEST(World, RangesComputedByHand) {
   EXPECT_DOUBLE_EQ(s.angle_min, -kPi);
   EXPECT_DOUBLE_EQ(s.angle_increment, kPi / 8);
   EXPECT_DOUBLE_EQ(s.range_max, 4.0);
-  const double tol = 1e-5;  // Box2D computes in float
+  const double tol = 1e-5;              // Box2D computes in float
   EXPECT_NEAR(s.ranges[0], 0.5, tol);   // straight back: the end wall at x = 4
   EXPECT_NEAR(s.ranges[4], 0.5, tol);   // right of west is north: the wall y = 0.5
   EXPECT_NEAR(s.ranges[12], 0.5, tol);  // left of west is south
   EXPECT_EQ(s.ranges[8], 4.0);          // ahead: 7.5 m of corridor, no echo, exactly range_max
-  EXPECT_NEAR(s.ranges[6], 0.5 * std::sqrt(2.0), tol);      // 45 deg to the right
-  EXPECT_NEAR(s.ranges[7], 0.5 / std::sin(kPi / 8), tol);   // 22.5 deg: wall y = 0.5 at 1.31 m
-  EXPECT_NEAR(s.ranges[1], 0.5 / std::cos(kPi / 8), tol);   // 22.5 deg off straight back
+  EXPECT_NEAR(s.ranges[6], 0.5 * std::sqrt(2.0), tol);     // 45 deg to the right
+  EXPECT_NEAR(s.ranges[7], 0.5 / std::sin(kPi / 8), tol);  // 22.5 deg: wall y = 0.5 at 1.31 m
+  EXPECT_NEAR(s.ranges[1], 0.5 / std::cos(kPi / 8), tol);  // 22.5 deg off straight back
   // Noise-free casting from any pose agrees, without moving the robot.
   const RangeScan c = w.cast_rays({0.0, 0.0, 0.0});
-  EXPECT_NEAR(c.ranges[8], 4.0, tol);                   // east, wall at x = 4
-  EXPECT_NEAR(c.ranges[10], std::sqrt(0.5), tol);       // 45 deg: the inner corner (0.5, 0.5)
-  EXPECT_NEAR(c.ranges[4], 4.0, tol);                   // south: wall at y = -4
+  EXPECT_NEAR(c.ranges[8], 4.0, tol);              // east, wall at x = 4
+  EXPECT_NEAR(c.ranges[10], std::sqrt(0.5), tol);  // 45 deg: the inner corner (0.5, 0.5)
+  EXPECT_NEAR(c.ranges[4], 4.0, tol);              // south: wall at y = -4
   EXPECT_DOUBLE_EQ(w.true_pose().x, 3.5);
 }
 

@@ -148,8 +148,9 @@ def test_render_rgb_array_without_display(monkeypatch):
         return tuple(int(v) for v in img[row, col])
 
     pose = u.world.pose
-    assert pixel(pose.x + 0.1 * math.cos(pose.theta + 2), pose.y + 0.1 * math.sin(pose.theta + 2)) \
-        == (40, 90, 200)
+    assert pixel(
+        pose.x + 0.1 * math.cos(pose.theta + 2), pose.y + 0.1 * math.sin(pose.theta + 2)
+    ) == (40, 90, 200)
     assert pixel(0.0, 3.5) == (40, 170, 70)
     assert pixel(2.5, 2.5) == (250, 250, 247)  # outside the corridors: background
     before = img.copy()

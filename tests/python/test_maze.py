@@ -20,7 +20,7 @@ def test_builtins():
         m = Maze.builtin(n)
         assert m.name == n
         assert len(m.walls) > 0 and len(m.starts) > 0
-    with pytest.raises(ValueError, match="unknown built-in maze 'maze9'.*cross"):
+    with pytest.raises(ValueError, match=r"unknown built-in maze 'maze9'.*cross"):
         Maze.builtin("maze9")
 
 
@@ -69,7 +69,7 @@ def test_constructor_errors():
         Maze(w, "abc", c.goal)
     with pytest.raises(ValueError, match=r"starts\[0\]"):
         Maze(w, [(1.0,)], c.goal)
-    with pytest.raises(ValueError, match="goal at .* outside"):
+    with pytest.raises(ValueError, match=r"goal at .* outside"):
         Maze(w, c.starts, (0.0, 9.0))
     with pytest.raises(ValueError, match=r"start 0 .*\(0\.1 m away"):
         Maze(w, [(2.0, 0.4, 0.0)], c.goal)
@@ -154,8 +154,14 @@ def write_map(tmp_path, pixels, name="map", fmt="pgm", **yaml_keys):
     """A map_server map: `pixels` is a uint8 image (rows top to bottom)."""
     image = f"{name}.{fmt}"
     Image.fromarray(np.asarray(pixels, dtype=np.uint8)).save(tmp_path / image)
-    doc = {"image": image, "resolution": 0.1, "origin": [-1.0, 2.0, 0.0], "negate": 0,
-           "occupied_thresh": 0.65, "free_thresh": 0.196}
+    doc = {
+        "image": image,
+        "resolution": 0.1,
+        "origin": [-1.0, 2.0, 0.0],
+        "negate": 0,
+        "occupied_thresh": 0.65,
+        "free_thresh": 0.196,
+    }
     doc.update(yaml_keys)
     doc = {k: v for k, v in doc.items() if v is not None}
     path = tmp_path / f"{name}.yaml"
@@ -186,8 +192,9 @@ def test_ros_map_walls_origin_and_keys(tmp_path):
 
 def test_ros_map_png_negate_and_modes(tmp_path):
     inverted = 255 - room_pixels()
-    path = write_map(tmp_path, inverted, fmt="png", negate=1, starts=[[-0.5, 2.5, 0.0]],
-                     goal=[1.5, 2.5])
+    path = write_map(
+        tmp_path, inverted, fmt="png", negate=1, starts=[[-0.5, 2.5, 0.0]], goal=[1.5, 2.5]
+    )
     assert len(Maze.from_ros_map(path).walls) == 8
     # Grey (unknown) pixels across the room: free by default, a wall on request.
     px = room_pixels()
@@ -198,8 +205,9 @@ def test_ros_map_png_negate_and_modes(tmp_path):
         Maze.from_ros_map(path, unknown_is_wall=True)
     # raw: the pixel value is the occupancy in percent.
     raw = np.where(room_pixels() == 0, 100, 0)
-    path = write_map(tmp_path, raw, name="raw", mode="raw", starts=[[-0.5, 2.5, 0.0]],
-                     goal=[1.5, 2.5])
+    path = write_map(
+        tmp_path, raw, name="raw", mode="raw", starts=[[-0.5, 2.5, 0.0]], goal=[1.5, 2.5]
+    )
     assert len(Maze.from_ros_map(path).walls) == 8
 
 

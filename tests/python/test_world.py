@@ -11,8 +11,14 @@ from gtsom_nav import Action, Maze, Outcome, Pose2D, World, WorldParams
 
 
 def noiseless(**kw):
-    return WorldParams(range_noise_sigma=0.0, odom_alpha1=0.0, odom_alpha2=0.0, odom_alpha3=0.0,
-                       odom_alpha4=0.0, **kw)
+    return WorldParams(
+        range_noise_sigma=0.0,
+        odom_alpha1=0.0,
+        odom_alpha2=0.0,
+        odom_alpha3=0.0,
+        odom_alpha4=0.0,
+        **kw,
+    )
 
 
 def cross_from(x, y, theta):
@@ -45,7 +51,7 @@ def test_params_defaults_kwargs_and_validation():
 
 
 def test_world_rejects_a_maze_the_robot_does_not_fit():
-    with pytest.raises(ValueError, match="radius 0.6"):
+    with pytest.raises(ValueError, match=r"radius 0\.6"):
         World(Maze.builtin("cross"), WorldParams(robot_radius=0.6))
 
 
@@ -73,7 +79,7 @@ def test_ranges_by_hand_and_step_semantics():
     assert s.outcome == Outcome.COLLISION and s.terminated and not s.truncated
     assert s.reward == -100.0
     assert w.episode_over
-    with pytest.raises(RuntimeError, match="episode is over .*collision.*reset"):
+    with pytest.raises(RuntimeError, match=r"episode is over .*collision.*reset"):
         w.step(Action.FORWARD)
     assert w.reset().outcome == Outcome.RUNNING
 
@@ -169,8 +175,9 @@ def test_rollout_equals_stepping():
 def test_rollouts_in_threads_match_sequential():
     # rollout releases the GIL; separate worlds in separate threads must not interfere.
     acts = random_actions(3000, 2)
-    expected = [World(Maze.builtin("cross"), WorldParams(), seed=s).rollout(acts, True)
-                for s in (1, 2)]
+    expected = [
+        World(Maze.builtin("cross"), WorldParams(), seed=s).rollout(acts, True) for s in (1, 2)
+    ]
     got = [None, None]
 
     def run(i, seed):

@@ -35,8 +35,7 @@ double thread_cpu_seconds() {
 }
 
 double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 struct Round {
@@ -70,10 +69,11 @@ void bench(const char* name, World& world, long steps, int rounds,
   std::sort(cpu.begin(), cpu.end());
   std::sort(wall.begin(), wall.end());
   const double best = cpu.front(), median = cpu[cpu.size() / 2];
-  std::printf("  %-8s cpu best %9.0f steps/s (%5.3f us/step)  median %9.0f steps/s   "
-              "wall best %9.0f steps/s   %5.1f steps/episode  [%g]\n",
-              name, steps / best, 1e6 * best / steps, steps / median, steps / wall.front(),
-              double(steps) / std::max(1L, r.front().episodes), checksum);
+  std::printf(
+      "  %-8s cpu best %9.0f steps/s (%5.3f us/step)  median %9.0f steps/s   "
+      "wall best %9.0f steps/s   %5.1f steps/episode  [%g]\n",
+      name, steps / best, 1e6 * best / steps, steps / median, steps / wall.front(),
+      double(steps) / std::max(1L, r.front().episodes), checksum);
 }
 
 }  // namespace
@@ -88,9 +88,10 @@ int main(int argc, char** argv) {
   }
   const WorldParams params;  // the defaults: 16 rays over 360 deg, 4 m, noise on
   World world(Maze::builtin(maze_name), params, 1);
-  std::printf("bench_world: maze %s, %d rays, %d Box2D sub-steps per forward move, noise on, "
-              "%d rounds x %ld steps\n",
-              maze_name.c_str(), params.n_rays, params.substeps, rounds, steps);
+  std::printf(
+      "bench_world: maze %s, %d rays, %d Box2D sub-steps per forward move, noise on, "
+      "%d rounds x %ld steps\n",
+      maze_name.c_str(), params.n_rays, params.substeps, rounds, steps);
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> pick(0, 2);
   bench("uniform", world, steps, rounds, [&] { return static_cast<Action>(pick(rng)); });

@@ -11,7 +11,7 @@ import time
 import gymnasium
 import numpy as np
 
-import gtsom_nav  # noqa: F401  (registers the env)
+import gtsom_nav
 from gtsom_nav import Maze, World, WorldParams
 
 
@@ -47,8 +47,11 @@ def main(steps: int = 100_000) -> None:
                 env.reset()
 
     print(f"World from Python, cross maze, 16 rays, uniform random actions, {steps} steps")
-    for name, fn in (("World.step", by_step), ("World.rollout", by_rollout),
-                     ("env.step (gymnasium.make)", by_env)):
+    for name, fn in (
+        ("World.step", by_step),
+        ("World.rollout", by_rollout),
+        ("env.step (gymnasium.make)", by_env),
+    ):
         t = best_of(fn)
         print(f"  {name:<28} {steps / t:>10.0f} steps/s  {1e6 * t / steps:7.2f} us/step")
 

@@ -8,11 +8,10 @@
 /// text) before anything is returned. Navigability (every start can reach the goal) depends on
 /// the robot's size, so factories take a robot radius; World checks again with its own.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "gtsom_nav/types.hpp"
 
@@ -111,8 +110,7 @@ class Maze {
   /// the north arm (+y), and the east, west and south arm ends hold the starts, each facing the
   /// centre. The built-in "cross" is cross(1.0, 4.0, 3.5).
   /// \param corridor_width metres. \param arm_length metres. \param end_offset metres.
-  static Maze cross(double corridor_width = 1.0, double arm_length = 4.0,
-                    double end_offset = 3.5);
+  static Maze cross(double corridor_width = 1.0, double arm_length = 4.0, double end_offset = 3.5);
 
   /// Every wall segment, metres.
   const std::vector<Segment>& walls() const { return walls_; }

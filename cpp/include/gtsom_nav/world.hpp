@@ -80,8 +80,8 @@ struct WorldParams {
   double turn_angle = 1.57079632679489661923;
   /// Speed of a forward move, metres per second, in [0.001, 1000]; sets Box2D's time step.
   double forward_speed = 0.5;
-  /// Box2D steps per forward move, in [1, 10000]. forward_step / substeps must not exceed 2 m (Box2D's
-  /// b2_maxTranslation per step). The default 2 moves 0.25 m per Box2D step: more than the
+  /// Box2D steps per forward move, in [1, 10000]. forward_step / substeps must not exceed 2 m
+  /// (Box2D's b2_maxTranslation per step). The default 2 moves 0.25 m per Box2D step: more than the
   /// robot's radius, which Box2D's continuous collision (time of impact against static walls)
   /// handles; each extra sub-step costs ~0.7 us, and the goal test runs after each one.
   int substeps = 2;
@@ -131,12 +131,12 @@ struct WorldParams {
 
 /// What one reset or step observed.
 struct WorldStep {
-  RangeScan scan;                     ///< ranges at the pose after the step, metres
-  Odometry odometry;                  ///< noisy increment since the previous step (0 at reset)
-  double reward = 0.0;                ///< reward of this step (0 at reset)
-  Outcome outcome = Outcome::Running; ///< Running, or how the episode ended
-  Pose2D true_pose;                   ///< ground truth after the step, for evaluation only
-  int episode_step = 0;               ///< steps since the reset (0 at reset, 1 after one step)
+  RangeScan scan;                      ///< ranges at the pose after the step, metres
+  Odometry odometry;                   ///< noisy increment since the previous step (0 at reset)
+  double reward = 0.0;                 ///< reward of this step (0 at reset)
+  Outcome outcome = Outcome::Running;  ///< Running, or how the episode ended
+  Pose2D true_pose;                    ///< ground truth after the step, for evaluation only
+  int episode_step = 0;                ///< steps since the reset (0 at reset, 1 after one step)
 };
 
 /// Where the rays of a sensor point, relative to the heading.
