@@ -264,8 +264,12 @@ name ``<file>:<line>:<column>``.
       .def_property_readonly(
           "starts", [](const Maze& mz) { return mz.starts(); },
           "start poses, a list of Pose2D (a copy)")
-      .def_property_readonly("goal", &Maze::goal, "the Goal (a copy)")
-      .def_property_readonly("bounds", &Maze::bounds, "bounding box of the walls (a copy)")
+      // Copies: a reference would let Python move the goal of a validated, immutable maze.
+      .def_property_readonly(
+          "goal", [](const Maze& mz) { return mz.goal(); }, "the Goal (a copy)")
+      .def_property_readonly(
+          "bounds", [](const Maze& mz) { return mz.bounds(); },
+          "bounding box of the walls (a copy)")
       .def_property_readonly("name", &Maze::name)
       .def("clearance", &Maze::clearance, py::arg("x"), py::arg("y"),
            "distance (metres) from a point to the nearest wall")

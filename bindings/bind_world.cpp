@@ -3,8 +3,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <mutex>
 #include <optional>
 #include <sstream>
+#include <unordered_set>
 
 #include "bindings.hpp"
 #include "gtsom_nav/world.hpp"
@@ -36,6 +38,40 @@ py::array_t<double> ranges_array(const std::vector<double>& r) {
   std::copy(r.begin(), r.end(), out.mutable_data());
   return out;
 }
+
+// Worlds inside a GIL-free rollout. Any other call on such a world (from another Python
+// thread) raises instead of racing with the C++ loop.
+std::mutex busy_mutex;
+std::unordered_set<const World*> busy_worlds;
+
+const World& idle(const World& w) {
+  std::lock_guard<std::mutex> lock(busy_mutex);
+  if (busy_worlds.count(&w)) throw std::runtime_error("World: busy in rollout() on another thread");
+  return w;
+}
+World& idle(World& w) {
+  idle(static_cast<const World&>(w));
+  return w;
+}
+
+// Marks a world busy for its lifetime (the rollout), or raises when it already is.
+class BusyGuard {
+ public:
+  explicit BusyGuard(const World& w) : w_(&w) {
+    std::lock_guard<std::mutex> lock(busy_mutex);
+    if (!busy_worlds.insert(w_).second)
+      throw std::runtime_error("World: busy in rollout() on another thread");
+  }
+  ~BusyGuard() {
+    std::lock_guard<std::mutex> lock(busy_mutex);
+    busy_worlds.erase(w_);
+  }
+  BusyGuard(const BusyGuard&) = delete;
+  BusyGuard& operator=(const BusyGuard&) = delete;
+
+ private:
+  const World* w_;
+};
 
 Action to_action(const py::handle& a) {
   if (py::isinstance<Action>(a)) return a.cast<Action>();
@@ -203,13 +239,15 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
       .def(
           "reset",
           [](World& w, std::optional<std::uint64_t> seed) {
+            idle(w);
             return seed ? WorldStep(w.reset(*seed)) : WorldStep(w.reset());
           },
           py::arg("seed") = py::none(),
           "Begin an episode; with a seed, reseed and rebuild first. Returns the WorldStep at "
           "the start (zero odometry, reward 0, RUNNING).")
       .def(
-          "step", [](World& w, const py::handle& a) { return WorldStep(w.step(to_action(a))); },
+          "step",
+          [](World& w, const py::handle& a) { return WorldStep(idle(w).step(to_action(a))); },
           py::arg("action"), "Apply an Action (or 0, 1, 2). RuntimeError once the episode is over.")
       .def(
           "rollout",
@@ -237,6 +275,7 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
             std::int32_t* pc = outcome.mutable_data();
             py::ssize_t done = 0;
             {
+              BusyGuard busy(w);
               py::gil_scoped_release release;
               for (; done < T; ++done) {
                 if (w.episode_over()) {
@@ -269,18 +308,24 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
           "with one row per step taken: ranges (T, n_rays), odometry (T, 3), true_pose (T, 3), "
           "reward (T,), outcome (T,) as Outcome values. Stops early when an episode ends, "
           "unless auto_reset (then the next action follows a reset, not recorded).")
-      .def_property_readonly("pose", &World::true_pose,
-                             "ground-truth pose (Pose2D), for evaluation only")
-      .def_property_readonly("true_pose", &World::true_pose, "same as pose")
       .def_property_readonly(
-          "last_step", [](const World& w) { return WorldStep(w.last_step()); },
+          "pose", [](const World& w) { return idle(w).true_pose(); },
+          "ground-truth pose (Pose2D), for evaluation only")
+      .def_property_readonly(
+          "true_pose", [](const World& w) { return idle(w).true_pose(); }, "same as pose")
+      .def_property_readonly(
+          "last_step", [](const World& w) { return WorldStep(idle(w).last_step()); },
           "the latest WorldStep (a copy)")
       .def_property_readonly("episode_over", &World::episode_over)
       .def_property_readonly("episodes", &World::episodes,
                              "episodes begun since construction or the last reset(seed)")
       .def_property_readonly("goal_radius", &World::goal_radius, "the goal radius in force, metres")
-      .def_property_readonly("maze", &World::maze, "the Maze (a copy)")
-      .def_property_readonly("params", &World::params, "the WorldParams (a copy)")
+      // Copies: through a reference Python could change n_rays under the world's feet.
+      .def_property_readonly(
+          "maze", [](const World& w) { return idle(w).maze(); }, "the Maze (a copy)")
+      .def_property_readonly(
+          "params", [](const World& w) { return idle(w).params(); },
+          "the WorldParams (a copy; changing it changes nothing in the world)")
       .def(
           "cast_rays",
           [](const World& w, const py::handle& pose) {
@@ -294,13 +339,13 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
             }
             if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta)))
               throw py::value_error("pose: every value must be finite");
-            return w.cast_rays(p);
+            return idle(w).cast_rays(p);
           },
           py::arg("pose"), "Noise-free RangeScan from any pose (nothing moves, no random draw).")
       .def("__repr__", [](const World& w) {
         std::ostringstream os;
         os.precision(6);
-        const Pose2D p = w.true_pose();
+        const Pose2D p = idle(w).true_pose();
         os << "World(maze='" << w.maze().name() << "', n_rays=" << w.params().n_rays
            << ", episode_step=" << w.last_step().episode_step
            << ", outcome=" << outcome_name(w.last_step().outcome) << ", pose=(" << p.x << ", "

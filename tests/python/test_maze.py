@@ -44,6 +44,9 @@ def test_walls_array_is_a_copy():
     w = m.walls_array()
     w[:] = 0
     assert m.walls_array()[0, 0] == -4.0
+    m.goal.radius = 5.0  # a copy: the validated maze cannot be changed
+    m.starts[0].x = 0.0
+    assert m.goal.radius == 0.3 and m.starts[0].x == 3.5
 
 
 def test_constructor_accepts_arrays_tuples_and_objects():

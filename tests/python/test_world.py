@@ -121,6 +121,18 @@ def test_steps_and_arrays_are_copies():
     assert first.episode_step == 1  # not overwritten by the next step
 
 
+def test_params_maze_and_goal_properties_are_copies():
+    # Through a reference, Python could change n_rays under the world's feet (a crash).
+    w = World(Maze.builtin("cross"), WorldParams(), seed=1)
+    w.params.n_rays = 1000
+    w.params.max_steps = 1
+    assert (w.params.n_rays, w.params.max_steps) == (16, 500)
+    assert w.step(Action.TURN_LEFT).ranges.shape == (16,)
+    m = w.maze
+    m.goal.x = 9.0
+    assert w.maze.goal.x == 0.0 and m.goal.x == 0.0
+
+
 def test_cast_rays():
     w = World(Maze.builtin("cross"), noiseless(), seed=1)
     s = w.cast_rays(Pose2D(0.0, 0.0, 0.0))
