@@ -347,7 +347,9 @@ struct GridMapper::Impl {
     const double res = grid.getResolution();
     const auto gx = static_cast<std::int64_t>(std::floor(grid.idx2x(cx) / res));
     const auto gy = static_cast<std::int64_t>(std::floor(grid.idx2y(cy) / res));
-    return (gx << 32) ^ (gy & 0xffffffffLL);
+    // Unsigned arithmetic: shifting a negative coordinate would be undefined.
+    return static_cast<std::int64_t>((static_cast<std::uint64_t>(gx) << 32) ^
+                                     (static_cast<std::uint64_t>(gy) & 0xffffffffULL));
   }
 
   bool cell_occupied(int cx, int cy) const {
