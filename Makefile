@@ -53,6 +53,7 @@ run: install
 
 bench: build install
 	$(BUILD)/tools/bench/bench_gtsom
+	$(BUILD)/tools/bench/bench_mapper
 	$(PY) tools/bench/bench_gtsom.py
 
 format:

@@ -7,11 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
 #include "cross_maze_fixture.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
+#include "gtsom_nav/maze.hpp"
+#include "gtsom_nav/world.hpp"
 
 using gtsom_nav::EpisodeStats;
 using gtsom_nav::GridMapper;
@@ -479,4 +482,105 @@ TEST(GridMapper, SaveRosMapWritesYamlAndATrinaryPgm) {
   EXPECT_GT(occupied, 300u);
   std::filesystem::remove_all(dir);
   EXPECT_THROW(m.save_ros_map("/nonexistent-dir/x/map.yaml"), std::runtime_error);
+}
+
+// ---- with the Box2D World ------------------------------------------------------------------
+
+namespace {
+
+std::vector<WallSegment> maze_walls(const gtsom_nav::Maze& maze) {
+  std::vector<WallSegment> out;
+  for (const auto& w : maze.walls()) out.push_back({w.a.x(), w.a.y(), w.b.x(), w.b.y()});
+  return out;
+}
+
+// A collision-avoiding random walk in the World; episodes end as the World ends them.
+double drive_world(GridMapper& m, gtsom_nav::World& w, int steps, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double sq = 0.0;
+  bool need_reset = true;
+  for (int k = 0; k < steps; ++k) {
+    if (need_reset) {
+      const gtsom_nav::WorldStep& r = w.reset();
+      m.reset_episode(r.true_pose, &r.scan);
+    }
+    const RangeScan& s = w.last_step().scan;
+    const bool room = s.ranges[8] > 0.5 + 0.15 + 0.1;  // ray 8 looks straight ahead
+    const int a = room && u(rng) < 0.7 ? 2 : (u(rng) < 0.5 ? 0 : 1);
+    const gtsom_nav::WorldStep& st = w.step(static_cast<gtsom_nav::Action>(a));
+    need_reset = st.outcome != gtsom_nav::Outcome::Running;
+    sq += std::pow(m.update(st.scan, st.odometry, &st.true_pose).position_error, 2);
+  }
+  return std::sqrt(sq / steps);
+}
+
+}  // namespace
+
+TEST(GridMapperWithWorld, ScanToMapBeatsOdometryInTheCrossMaze) {
+  const auto maze = gtsom_nav::Maze::builtin("cross");
+  gtsom_nav::World w1(maze, {}, 1002), w2(maze, {}, 1002);
+  GridMapper s2m(params_for(LocalizationMode::ScanToMap), 1);
+  GridMapper odo(params_for(LocalizationMode::Odometry), 1);
+  const double ate_s2m = drive_world(s2m, w1, 1000, 5);
+  const double ate_odo = drive_world(odo, w2, 1000, 5);
+  EXPECT_LE(ate_s2m, 0.10);
+  EXPECT_LE(3.0 * ate_s2m, ate_odo) << "scan_to_map " << ate_s2m << " odometry " << ate_odo;
+  EXPECT_GE(s2m.map_accuracy(maze_walls(maze)).accuracy, 0.95);
+}
+
+// The ROS round trip: a map saved as map_server YAML + PGM, read back as a Maze
+// (Maze::from_occupancy, the map_server convention), has its walls where the maze's are.
+TEST(GridMapperWithWorld, SavedMapReadsBackAsAMazeWithTheSameWalls) {
+  const auto maze = gtsom_nav::Maze::builtin("cross");
+  gtsom_nav::World w(maze, {}, 3);
+  GridMapper m(params_for(LocalizationMode::GroundTruth), 1);
+  drive_world(m, w, 1500, 4);
+  const auto dir = std::filesystem::temp_directory_path() / "gtsom_nav_test_round_trip";
+  std::filesystem::create_directories(dir);
+  m.save_ros_map((dir / "cross.yaml").string());
+
+  // Read back what map_server would: origin from the YAML, pixels from the PGM.
+  std::ifstream y(dir / "cross.yaml");
+  std::string line, image;
+  double res = 0.0, ox = 0.0, oy = 0.0;
+  while (std::getline(y, line)) {
+    if (line.rfind("image: ", 0) == 0) image = line.substr(7);
+    if (line.rfind("resolution: ", 0) == 0) res = std::stod(line.substr(12));
+    if (line.rfind("origin: [", 0) == 0) std::sscanf(line.c_str(), "origin: [%lf, %lf", &ox, &oy);
+  }
+  ASSERT_EQ(image, "cross.pgm");
+  std::ifstream p(dir / image, std::ios::binary);
+  std::string magic, comment;
+  std::size_t width = 0, height = 0, maxval = 0;
+  p >> magic >> std::ws;
+  std::getline(p, comment);
+  p >> width >> height >> maxval;
+  p.get();
+  std::vector<unsigned char> px(width * height);
+  p.read(reinterpret_cast<char*>(px.data()), static_cast<std::streamsize>(px.size()));
+  ASSERT_TRUE(p.good());
+  std::vector<std::uint8_t> occupied(px.size());
+  for (std::size_t i = 0; i < px.size(); ++i) occupied[i] = px[i] == 0 ? 1 : 0;  // p > 0.65
+  const auto back =
+      gtsom_nav::Maze::from_occupancy(occupied, static_cast<int>(width), static_cast<int>(height),
+                                      res, {ox, oy, 0.0}, maze.starts(), maze.goal());
+  std::filesystem::remove_all(dir);
+
+  // Every wall read back lies within a cell and a half of a true wall (a cell's outline is
+  // half a cell from its centre, the centre within a cell of the wall) ...
+  const auto truth = maze_walls(maze);
+  double worst = 0.0;
+  for (const auto& s : back.walls()) {
+    for (double t = 0.0; t <= 1.0; t += 0.1) {
+      const double x = s.a.x() + t * (s.b.x() - s.a.x()), y = s.a.y() + t * (s.b.y() - s.a.y());
+      double d = 1e9;
+      for (const auto& w : truth) d = std::min(d, gtsom_nav::distance_to_segment(x, y, w));
+      worst = std::max(worst, d);
+    }
+  }
+  EXPECT_LE(worst, 1.5 * res + 1e-9);
+  // ... and the mapper's occupied cells lie on the walls read back.
+  const auto acc = m.map_accuracy(maze_walls(back));
+  EXPECT_EQ(acc.occupied_correct, acc.occupied_cells);
 }
