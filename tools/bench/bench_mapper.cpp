@@ -4,7 +4,7 @@
 // Figures only: it asserts nothing (exit status 0).
 //
 //   bench_mapper [--steps 2000] [--seeds 5] [--episode 0] [--alpha-scale 1] [--synthetic]
-//                [--per-seed]
+//                [--per-seed] [--rays 16]
 //
 // Driver: the Box2D World (gtsom_nav::World) in Maze::builtin("cross") with its default
 // parameters (16 rays over 360 degrees, 4 m, 1 cm range noise, odometry alphas 4e-4 4e-4 4e-4
@@ -51,6 +51,7 @@ struct Options {
   double alpha_scale = 1.0;
   bool synthetic = false;
   bool per_seed = false;
+  int rays = 16;  // World driver only
 };
 
 struct RunFigures {
@@ -96,6 +97,7 @@ class WorldDriver final : public Driver {
       : world_(Maze::builtin("cross"), params(o), seed), rng_(seed ^ 0x9e3779b97f4a7c15ULL) {}
   static WorldParams params(const Options& o) {
     WorldParams p;
+    p.n_rays = o.rays;
     p.odom_alpha1 *= o.alpha_scale;
     p.odom_alpha2 *= o.alpha_scale;
     p.odom_alpha3 *= o.alpha_scale;
@@ -251,15 +253,18 @@ bool parse(int argc, char** argv, Options& o) {
       o.synthetic = true;
     else if (a == "--per-seed")
       o.per_seed = true;
+    else if (a == "--rays" && next(v))
+      o.rays = static_cast<int>(v);
     else {
       std::fprintf(stderr,
                    "usage: %s [--steps N] [--seeds N] [--episode N] [--alpha-scale X] "
-                   "[--synthetic] [--per-seed]\n",
+                   "[--synthetic] [--per-seed] [--rays N]\n",
                    argv[0]);
       return false;
     }
   }
-  return o.steps > 0 && o.seeds > 0 && o.episode >= 0 && o.alpha_scale >= 0.0;
+  return o.steps > 0 && o.seeds > 0 && o.episode >= 0 && o.alpha_scale >= 0.0 && o.rays >= 2 &&
+         (o.rays == 16 || !o.synthetic);
 }
 
 }  // namespace
@@ -268,14 +273,14 @@ int main(int argc, char** argv) {
   Options o;
   if (!parse(argc, argv, o)) return 2;
   std::printf(
-      "GridMapper report: cross maze, %s, %d steps per run, %s, 16 rays, odometry noise %.2f x "
+      "GridMapper report: cross maze, %s, %d steps per run, %s, %d rays, odometry noise %.2f x "
       "the World's defaults (alphas 4e-4 4e-4 4e-4 1e-4), %d seeds\n\n",
       o.synthetic ? "synthetic exact ray caster (tests/cpp/cross_maze_fixture.hpp)"
                   : "Box2D World with default WorldParams",
       o.steps,
       o.episode > 0 ? ("a new episode every " + std::to_string(o.episode) + " steps").c_str()
                     : "episodes ending at goal, collision or timeout",
-      o.alpha_scale, o.seeds);
+      o.rays, o.alpha_scale, o.seeds);
 
   const LocalizationMode modes[] = {LocalizationMode::ScanToMap, LocalizationMode::IcpSlam,
                                     LocalizationMode::Odometry, LocalizationMode::GroundTruth,
