@@ -3,6 +3,7 @@
 #include <istream>
 #include <ostream>
 
+#include "distance_kernel.hpp"
 #include "gtsom_nav/binary_io.hpp"
 
 #include <algorithm>
@@ -68,7 +69,7 @@ Gtsom::Gtsom(int input_dim, GtsomParams params) : input_dim_(input_dim), params_
   z_ = Eigen::VectorXd::Zero(weight_dim_);
   x_scratch_.resize(input_dim);
   constexpr int kInitialCapacity = 16;
-  weights_.resize(weight_dim_, kInitialCapacity);
+  weights_ = Eigen::MatrixXd::Zero(kInitialCapacity, weight_dim_);
   hab_.resize(kInitialCapacity);
 }
 
@@ -116,7 +117,7 @@ GtsomStep Gtsom::step_impl(const double* x) {
 
   // Seeding: the network starts from its first two inputs, linked by an edge.
   if (n < 2) {
-    if (n == 1) out.distance = (weights_.col(0) - z_).norm();
+    if (n == 1) out.distance = (weights_.row(0).transpose() - z_).norm();
     const int r = add_unit(z_);
     if (n == 1) {
       connect(0, r);
@@ -128,7 +129,8 @@ GtsomStep Gtsom::step_impl(const double* x) {
 
   // Winner v and second best s (ties go to the lower storage index: deterministic).
   dist_.resize(n);
-  dist_ = (weights_.leftCols(n).colwise() - z_).colwise().squaredNorm().transpose().array();
+  dist_.resize(n);
+  squared_distances(n, dist_.data());
   int v = 0, s = -1;
   double best = std::numeric_limits<double>::infinity(), second = best;
   for (int i = 0; i < n; ++i) {
@@ -144,7 +146,14 @@ GtsomStep Gtsom::step_impl(const double* x) {
     }
   }
   if (s == v || s < 0) s = (v == 0) ? 1 : 0;  // all distances equal
-  dist_ = dist_.sqrt();
+  const bool all_units = params_.stimulus == StimulusMode::AllUnits;
+  // Only the literal reading needs every unit's distance; GWR's needs v and its neighbours.
+  if (all_units) {
+    dist_ = dist_.sqrt();
+  } else {
+    dist_[v] = std::sqrt(dist_[v]);
+    for (const Edge& e : adj_[v]) dist_[e.to] = std::sqrt(dist_[e.to]);
+  }
   const double dv = dist_[v];
   out.winner = ids_[v];
   out.second = ids_[s];
@@ -165,7 +174,7 @@ GtsomStep Gtsom::step_impl(const double* x) {
 
   // Stimuli for habituation (eq. 3), from the distances before adaptation.
   stim_.resize(n);
-  if (params_.stimulus == StimulusMode::AllUnits) {
+  if (all_units) {
     stim_ = (-dist_).exp();
   } else {
     stim_.setZero();
@@ -178,7 +187,7 @@ GtsomStep Gtsom::step_impl(const double* x) {
   const bool room = params_.max_units == 0 || n < params_.max_units;
   if (activity < params_.activity_threshold && hab_[v] < params_.habituation_threshold && room) {
     // Insertion (eq. 6). As in GWR, a step either inserts or adapts, never both.
-    Eigen::VectorXd w_new = 0.5 * (weights_.col(v) + z_);
+    Eigen::VectorXd w_new = 0.5 * (weights_.row(v).transpose() + z_);
     const int r = add_unit(w_new);
     connect(r, v);
     connect(r, s);
@@ -188,9 +197,9 @@ GtsomStep Gtsom::step_impl(const double* x) {
     // Adaptation (eq. 4) with the adaptive rates of eq. 5, each scaled by the unit's habituation.
     const double e_v = std::min(p_ > 0.0 ? dv / p_ : 0.0, params_.max_winner_rate);
     const double e_n = e_v / params_.neighbour_rate_divisor;
-    weights_.col(v) += (e_v * hab_[v]) * (z_ - weights_.col(v));
+    weights_.row(v) += (e_v * hab_[v]) * (z_.transpose() - weights_.row(v));
     for (const Edge& e : adj_[v]) {
-      weights_.col(e.to) += (e_n * hab_[e.to]) * (z_ - weights_.col(e.to));
+      weights_.row(e.to) += (e_n * hab_[e.to]) * (z_.transpose() - weights_.row(e.to));
     }
   }
 
@@ -245,14 +254,23 @@ GtsomStep Gtsom::step_impl(const double* x) {
   return out;
 }
 
+void Gtsom::squared_distances(int n, double* out) const {
+  // Chosen once per process: AVX2 where the CPU has it; bit-identical to the SSE2 build.
+  static const kernels::SquaredDistancesFn kernel = kernels::best_squared_distances();
+  kernel(weights_.data(), static_cast<long>(weights_.rows()), weight_dim_, z_.data(), n, out);
+}
+
 int Gtsom::add_unit(const Eigen::Ref<const Eigen::VectorXd>& w) {
   const int n = n_units();
-  if (n == weights_.cols()) {
-    const Eigen::Index cap = std::max<Eigen::Index>(16, 2 * weights_.cols());
-    weights_.conservativeResize(Eigen::NoChange, cap);
+  if (n == weights_.rows()) {
+    // Capacity stays a multiple of the kernel's 8-unit block; rows past n_units stay zero.
+    const Eigen::Index cap = 2 * weights_.rows();
+    Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(cap, weight_dim_);
+    grown.topRows(n) = weights_.topRows(n);
+    weights_.swap(grown);
     hab_.conservativeResize(cap);
   }
-  weights_.col(n) = w;
+  weights_.row(n) = w.transpose();
   hab_[n] = 1.0;
   habituated_.push_back(0);
   born_.push_back(steps_);
@@ -269,7 +287,7 @@ void Gtsom::remove_unit(int index) {
   const int last = n_units() - 1;
   if (index != last) {
     // Swap-remove: the last unit moves into the freed slot; fix the references to it.
-    weights_.col(index) = weights_.col(last);
+    weights_.row(index) = weights_.row(last);
     hab_[index] = hab_[last];
     habituated_[index] = habituated_[last];
     born_[index] = born_[last];
@@ -282,6 +300,7 @@ void Gtsom::remove_unit(int index) {
       }
     }
   }
+  weights_.row(last).setZero();
   habituated_.pop_back();
   born_.pop_back();
   ids_.pop_back();
@@ -320,7 +339,7 @@ int Gtsom::n_edges() const {
   return static_cast<int>(total / 2);
 }
 
-Eigen::MatrixXd Gtsom::weights() const { return weights_.leftCols(n_units()).transpose(); }
+Eigen::MatrixXd Gtsom::weights() const { return weights_.topRows(n_units()); }
 
 Eigen::VectorXd Gtsom::habituation() const { return hab_.head(n_units()); }
 
@@ -351,7 +370,7 @@ int Gtsom::index_of(UnitId id) const {
   return index_of_id_[id];
 }
 
-Eigen::VectorXd Gtsom::weight(UnitId id) const { return weights_.col(index_of(id)); }
+Eigen::VectorXd Gtsom::weight(UnitId id) const { return weights_.row(index_of(id)).transpose(); }
 
 std::vector<UnitId> Gtsom::neighbours(UnitId id) const {
   std::vector<UnitId> out;
@@ -455,7 +474,7 @@ void Gtsom::save(std::ostream& os) const {
   const int n = n_units();
   io::write_pod(os, n);
   for (int i = 0; i < n; ++i) {
-    write_vec(os, weights_.col(i));
+    write_vec(os, weights_.row(i).transpose());
     io::write_pod(os, hab_[i]);
     io::write_pod(os, habituated_[i]);
     io::write_pod(os, born_[i]);
