@@ -113,12 +113,6 @@ std::string repr_pose(const Pose2D& p) {
   return s.str();
 }
 
-// Adds __init__(**kwargs) etc. to a nested params struct (IcpParams, OdometryNoise, MclParams).
-template <class T>
-void bind_sub_params(py::class_<T>& cls) {
-  add_params_protocol(cls);
-}
-
 }  // namespace
 
 void bind_grid_mapper(py::module_& m) {
@@ -133,61 +127,6 @@ void bind_grid_mapper(py::module_& m) {
              "the simulator's true pose: for ablations and reference maps only")
       .value("MCL", LocalizationMode::Mcl,
              "MRPT's particle filter on a map saved earlier (prior_map)");
-
-  py::class_<IcpParams> icp(m, "IcpParams", "ICP settings of the icp_slam and scan_to_map modes.");
-  icp.def(py::init<>())
-      .def_readwrite("min_goodness", &IcpParams::min_goodness,
-                     "fraction of scan points that must match to accept, in [0, 1]")
-      .def_readwrite("max_iterations", &IcpParams::max_iterations, "ICP iterations per match")
-      .def_readwrite("threshold_dist", &IcpParams::threshold_dist,
-                     "initial correspondence distance, metres")
-      .def_readwrite("threshold_ang", &IcpParams::threshold_ang,
-                     "initial correspondence angular distance, radians")
-      .def_readwrite("alpha", &IcpParams::alpha, "threshold shrink factor, in (0, 1)")
-      .def_readwrite("smallest_threshold_dist", &IcpParams::smallest_threshold_dist,
-                     "final correspondence distance, metres")
-      .def_readwrite("gate_sigmas", &IcpParams::gate_sigmas,
-                     "scan_to_map: refuse matches beyond this many predicted std devs")
-      .def_readwrite("gate_floor_xy", &IcpParams::gate_floor_xy, "... plus this, metres")
-      .def_readwrite("gate_floor_theta", &IcpParams::gate_floor_theta, "... plus this, radians")
-      .def_readwrite("localization_lin_distance", &IcpParams::localization_lin_distance,
-                     "icp_slam: ICP after moving this far, metres")
-      .def_readwrite("localization_ang_distance", &IcpParams::localization_ang_distance,
-                     "icp_slam: ... or turning this much, radians")
-      .def_readwrite("insertion_lin_distance", &IcpParams::insertion_lin_distance,
-                     "icp_slam: insert a scan after moving this far, metres")
-      .def_readwrite("insertion_ang_distance", &IcpParams::insertion_ang_distance,
-                     "icp_slam: ... or turning this much, radians")
-      .def_readwrite("points_fuse_distance", &IcpParams::points_fuse_distance,
-                     "icp_slam: fuse new map points closer than this, metres")
-      .def_readwrite("reference_rebuild_interval", &IcpParams::reference_rebuild_interval,
-                     "scan_to_map: rebuild the points map from the grid every this many steps");
-  bind_sub_params(icp);
-
-  py::class_<OdometryNoise> noise(
-      m, "OdometryNoise",
-      "Odometry motion model (variance form, the World's): var(rot) = a1 rot^2 + a2 trans^2, "
-      "var(trans) = a3 trans^2 + a4 (rot1^2 + rot2^2).");
-  noise.def(py::init<>())
-      .def_readwrite("alpha1", &OdometryNoise::alpha1, "rad^2 per rad^2")
-      .def_readwrite("alpha2", &OdometryNoise::alpha2, "rad^2 per m^2")
-      .def_readwrite("alpha3", &OdometryNoise::alpha3, "m^2 per m^2")
-      .def_readwrite("alpha4", &OdometryNoise::alpha4, "m^2 per rad^2")
-      .def_readwrite("min_std_xy", &OdometryNoise::min_std_xy, "noise floor per step, metres")
-      .def_readwrite("min_std_theta", &OdometryNoise::min_std_theta,
-                     "noise floor per step, radians");
-  bind_sub_params(noise);
-
-  py::class_<MclParams> mcl(m, "MclParams", "Settings of the mcl mode.");
-  mcl.def(py::init<>())
-      .def_readwrite("particles", &MclParams::particles, "particles (fixed sample size)")
-      .def_readwrite("init_std_xy", &MclParams::init_std_xy,
-                     "initial spread around a start pose, metres")
-      .def_readwrite("init_std_theta", &MclParams::init_std_theta,
-                     "initial spread around a start pose, radians")
-      .def_readwrite("sigma_hit", &MclParams::sigma_hit,
-                     "likelihood field: std dev of a hit around a wall, metres");
-  bind_sub_params(mcl);
 
   py::class_<GridMapperParams> params(
       m, "GridMapperParams",
@@ -210,9 +149,59 @@ void bind_grid_mapper(py::module_& m) {
                      "half-size of the first allocation, metres (the grid grows)")
       .def_readwrite("hit_probability", &GridMapperParams::hit_probability,
                      "occupancy written by one hit, in (0.5, 1)")
-      .def_readwrite("icp", &GridMapperParams::icp, "IcpParams")
-      .def_readwrite("odometry_noise", &GridMapperParams::odometry_noise, "OdometryNoise")
-      .def_readwrite("mcl", &GridMapperParams::mcl, "MclParams");
+      .def_readwrite("icp_min_goodness", &GridMapperParams::icp_min_goodness,
+                     "fraction of scan points that must match to accept, in [0, 1]")
+      .def_readwrite("icp_max_iterations", &GridMapperParams::icp_max_iterations,
+                     "ICP iterations per match, >= 1")
+      .def_readwrite("icp_threshold_dist", &GridMapperParams::icp_threshold_dist,
+                     "initial correspondence distance, metres")
+      .def_readwrite("icp_threshold_ang", &GridMapperParams::icp_threshold_ang,
+                     "initial correspondence angular distance, radians")
+      .def_readwrite("icp_alpha", &GridMapperParams::icp_alpha,
+                     "threshold shrink factor, in (0, 1)")
+      .def_readwrite("icp_smallest_threshold_dist", &GridMapperParams::icp_smallest_threshold_dist,
+                     "final correspondence distance, metres")
+      .def_readwrite("icp_gate_sigmas", &GridMapperParams::icp_gate_sigmas,
+                     "scan_to_map: refuse matches beyond this many predicted std devs ...")
+      .def_readwrite("icp_gate_floor_xy", &GridMapperParams::icp_gate_floor_xy,
+                     "... plus this, metres")
+      .def_readwrite("icp_gate_floor_theta", &GridMapperParams::icp_gate_floor_theta,
+                     "... plus this, radians")
+      .def_readwrite("icp_localization_lin_distance",
+                     &GridMapperParams::icp_localization_lin_distance,
+                     "icp_slam: ICP after moving this far, metres")
+      .def_readwrite("icp_localization_ang_distance",
+                     &GridMapperParams::icp_localization_ang_distance,
+                     "icp_slam: ... or turning this much, radians")
+      .def_readwrite("icp_insertion_lin_distance", &GridMapperParams::icp_insertion_lin_distance,
+                     "icp_slam: insert a scan after moving this far, metres")
+      .def_readwrite("icp_insertion_ang_distance", &GridMapperParams::icp_insertion_ang_distance,
+                     "icp_slam: ... or turning this much, radians")
+      .def_readwrite("icp_points_fuse_distance", &GridMapperParams::icp_points_fuse_distance,
+                     "icp_slam: fuse new map points closer than this, metres")
+      .def_readwrite("icp_reference_rebuild_interval",
+                     &GridMapperParams::icp_reference_rebuild_interval,
+                     "scan_to_map: rebuild the points map every this many steps, >= 1")
+      .def_readwrite("odom_alpha1", &GridMapperParams::odom_alpha1,
+                     "odometry rotation variance per squared rotation, rad^2 per rad^2")
+      .def_readwrite("odom_alpha2", &GridMapperParams::odom_alpha2,
+                     "odometry rotation variance per squared translation, rad^2 per m^2")
+      .def_readwrite("odom_alpha3", &GridMapperParams::odom_alpha3,
+                     "odometry translation variance per squared translation, m^2 per m^2")
+      .def_readwrite("odom_alpha4", &GridMapperParams::odom_alpha4,
+                     "odometry translation variance per squared rotation, m^2 per rad^2")
+      .def_readwrite("odom_min_std_xy", &GridMapperParams::odom_min_std_xy,
+                     "odometry noise floor per step, metres")
+      .def_readwrite("odom_min_std_theta", &GridMapperParams::odom_min_std_theta,
+                     "odometry noise floor per step, radians")
+      .def_readwrite("mcl_particles", &GridMapperParams::mcl_particles,
+                     "mcl: particles (fixed sample size), >= 1")
+      .def_readwrite("mcl_init_std_xy", &GridMapperParams::mcl_init_std_xy,
+                     "mcl: initial spread around a start pose, metres")
+      .def_readwrite("mcl_init_std_theta", &GridMapperParams::mcl_init_std_theta,
+                     "mcl: initial spread around a start pose, radians")
+      .def_readwrite("mcl_sigma_hit", &GridMapperParams::mcl_sigma_hit,
+                     "mcl: likelihood-field std dev of a hit around a wall, metres");
   add_params_protocol(params);
 
   py::class_<MapperUpdate>(m, "MapperUpdate", "What one GridMapper.update estimated.")

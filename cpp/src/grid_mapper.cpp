@@ -67,7 +67,7 @@ bool finite_pose(const Pose2D& p) {
 
 // The covariance of one odometry increment, in the frame of the previous pose, from the
 // rot1-trans-rot2 decomposition of the standard odometry motion model.
-Eigen::Matrix3d increment_covariance(const Odometry& d, const OdometryNoise& n) {
+Eigen::Matrix3d increment_covariance(const Odometry& d, const GridMapperParams& n) {
   double trans = std::hypot(d.dx, d.dy);
   double rot1 = trans > 1e-9 ? std::atan2(d.dy, d.dx) : 0.0;  // a pure turn has rot1 = 0
   if (d.dx < 0.0 && trans > 1e-9) {  // driving backwards: a small rot1, a negative trans
@@ -76,17 +76,18 @@ Eigen::Matrix3d increment_covariance(const Odometry& d, const OdometryNoise& n) 
   }
   const double rot2 = wrap_angle(d.dtheta - rot1);
   const double t2 = trans * trans, r1 = rot1 * rot1, r2 = rot2 * rot2;
-  const Eigen::Vector3d var(n.alpha1 * r1 + n.alpha2 * t2, n.alpha3 * t2 + n.alpha4 * (r1 + r2),
-                            n.alpha1 * r2 + n.alpha2 * t2);
+  const Eigen::Vector3d var(n.odom_alpha1 * r1 + n.odom_alpha2 * t2,
+                            n.odom_alpha3 * t2 + n.odom_alpha4 * (r1 + r2),
+                            n.odom_alpha1 * r2 + n.odom_alpha2 * t2);
   // x = trans cos(rot1), y = trans sin(rot1), theta = rot1 + rot2.
   Eigen::Matrix3d v;
   v << -trans * std::sin(rot1), std::cos(rot1), 0.0,  //
       trans * std::cos(rot1), std::sin(rot1), 0.0,    //
       1.0, 0.0, 1.0;
   Eigen::Matrix3d cov = v * var.asDiagonal() * v.transpose();
-  cov(0, 0) += n.min_std_xy * n.min_std_xy;
-  cov(1, 1) += n.min_std_xy * n.min_std_xy;
-  cov(2, 2) += n.min_std_theta * n.min_std_theta;
+  cov(0, 0) += n.odom_min_std_xy * n.odom_min_std_xy;
+  cov(1, 1) += n.odom_min_std_xy * n.odom_min_std_xy;
+  cov(2, 2) += n.odom_min_std_theta * n.odom_min_std_theta;
   return cov;
 }
 
@@ -153,59 +154,48 @@ void non_negative(double v, const std::string& name) {
 
 }  // namespace
 
-void IcpParams::validate() const {
-  require(std::isfinite(min_goodness) && min_goodness >= 0.0 && min_goodness <= 1.0,
-          "icp.min_goodness must be in [0, 1], got " + std::to_string(min_goodness));
-  require(max_iterations >= 1, "icp.max_iterations must be >= 1");
-  positive(threshold_dist, "icp.threshold_dist");
-  positive(threshold_ang, "icp.threshold_ang");
-  require(std::isfinite(alpha) && alpha > 0.0 && alpha < 1.0,
-          "icp.alpha must be in (0, 1), got " + std::to_string(alpha));
-  positive(smallest_threshold_dist, "icp.smallest_threshold_dist");
-  non_negative(gate_sigmas, "icp.gate_sigmas");
-  non_negative(gate_floor_xy, "icp.gate_floor_xy");
-  non_negative(gate_floor_theta, "icp.gate_floor_theta");
-  non_negative(localization_lin_distance, "icp.localization_lin_distance");
-  non_negative(localization_ang_distance, "icp.localization_ang_distance");
-  non_negative(insertion_lin_distance, "icp.insertion_lin_distance");
-  non_negative(insertion_ang_distance, "icp.insertion_ang_distance");
-  non_negative(points_fuse_distance, "icp.points_fuse_distance");
-  require(reference_rebuild_interval >= 1, "icp.reference_rebuild_interval must be >= 1");
-}
-
-void OdometryNoise::validate() const {
-  non_negative(alpha1, "odometry_noise.alpha1");
-  non_negative(alpha2, "odometry_noise.alpha2");
-  non_negative(alpha3, "odometry_noise.alpha3");
-  non_negative(alpha4, "odometry_noise.alpha4");
-  positive(min_std_xy, "odometry_noise.min_std_xy");
-  positive(min_std_theta, "odometry_noise.min_std_theta");
-}
-
-void MclParams::validate() const {
-  require(particles >= 1 && particles <= 1000000,
-          "mcl.particles must be in [1, 1000000], got " + std::to_string(particles));
-  non_negative(init_std_xy, "mcl.init_std_xy");
-  non_negative(init_std_theta, "mcl.init_std_theta");
-  positive(sigma_hit, "mcl.sigma_hit");
-}
-
 void GridMapperParams::validate() const {
   try {
     (void)to_string(mode);  // throws on a value outside the enum
-    positive(resolution, "resolution");
-    require(resolution <= 1.0, "resolution must be <= 1 m, got " + std::to_string(resolution));
-    positive(initial_half_extent, "initial_half_extent");
-    require(initial_half_extent / resolution <= 20000.0,
-            "initial_half_extent is more than 20000 cells of resolution");
-    require(std::isfinite(hit_probability) && hit_probability > 0.5 && hit_probability < 1.0,
-            "hit_probability must be in (0.5, 1), got " + std::to_string(hit_probability));
-    icp.validate();
-    odometry_noise.validate();
-    mcl.validate();
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("GridMapperParams.") + e.what());
   }
+  const std::string p = "GridMapperParams.";
+  positive(resolution, p + "resolution");
+  require(resolution <= 1.0, p + "resolution must be <= 1 m, got " + std::to_string(resolution));
+  positive(initial_half_extent, p + "initial_half_extent");
+  require(initial_half_extent / resolution <= 20000.0,
+          p + "initial_half_extent is more than 20000 cells of resolution");
+  require(std::isfinite(hit_probability) && hit_probability > 0.5 && hit_probability < 1.0,
+          p + "hit_probability must be in (0.5, 1), got " + std::to_string(hit_probability));
+  require(std::isfinite(icp_min_goodness) && icp_min_goodness >= 0.0 && icp_min_goodness <= 1.0,
+          p + "icp_min_goodness must be in [0, 1], got " + std::to_string(icp_min_goodness));
+  require(icp_max_iterations >= 1, p + "icp_max_iterations must be >= 1");
+  positive(icp_threshold_dist, p + "icp_threshold_dist");
+  positive(icp_threshold_ang, p + "icp_threshold_ang");
+  require(std::isfinite(icp_alpha) && icp_alpha > 0.0 && icp_alpha < 1.0,
+          p + "icp_alpha must be in (0, 1), got " + std::to_string(icp_alpha));
+  positive(icp_smallest_threshold_dist, p + "icp_smallest_threshold_dist");
+  non_negative(icp_gate_sigmas, p + "icp_gate_sigmas");
+  non_negative(icp_gate_floor_xy, p + "icp_gate_floor_xy");
+  non_negative(icp_gate_floor_theta, p + "icp_gate_floor_theta");
+  non_negative(icp_localization_lin_distance, p + "icp_localization_lin_distance");
+  non_negative(icp_localization_ang_distance, p + "icp_localization_ang_distance");
+  non_negative(icp_insertion_lin_distance, p + "icp_insertion_lin_distance");
+  non_negative(icp_insertion_ang_distance, p + "icp_insertion_ang_distance");
+  non_negative(icp_points_fuse_distance, p + "icp_points_fuse_distance");
+  require(icp_reference_rebuild_interval >= 1, p + "icp_reference_rebuild_interval must be >= 1");
+  non_negative(odom_alpha1, p + "odom_alpha1");
+  non_negative(odom_alpha2, p + "odom_alpha2");
+  non_negative(odom_alpha3, p + "odom_alpha3");
+  non_negative(odom_alpha4, p + "odom_alpha4");
+  positive(odom_min_std_xy, p + "odom_min_std_xy");
+  positive(odom_min_std_theta, p + "odom_min_std_theta");
+  require(mcl_particles >= 1 && mcl_particles <= 1000000,
+          p + "mcl_particles must be in [1, 1000000], got " + std::to_string(mcl_particles));
+  non_negative(mcl_init_std_xy, p + "mcl_init_std_xy");
+  non_negative(mcl_init_std_theta, p + "mcl_init_std_theta");
+  positive(mcl_sigma_hit, p + "mcl_sigma_hit");
 }
 
 void OccupancyGrid::validate() const {
@@ -305,25 +295,25 @@ struct GridMapper::Impl {
     icp->logging_enable_console_output = false;
     auto& o = icp->ICP_options;
     o.matchAgainstTheGrid = false;  // measured: matching against MRPT's grid never accepted
-    o.minICPgoodnessToAccept = params.icp.min_goodness;
-    o.localizationLinDistance = params.icp.localization_lin_distance;
-    o.localizationAngDistance = params.icp.localization_ang_distance;
-    o.insertionLinDistance = params.icp.insertion_lin_distance;
-    o.insertionAngDistance = params.icp.insertion_ang_distance;
+    o.minICPgoodnessToAccept = params.icp_min_goodness;
+    o.localizationLinDistance = params.icp_localization_lin_distance;
+    o.localizationAngDistance = params.icp_localization_ang_distance;
+    o.insertionLinDistance = params.icp_insertion_lin_distance;
+    o.insertionAngDistance = params.icp_insertion_ang_distance;
     mrpt::maps::CSimplePointsMap::TMapDefinition def;
     def.insertionOpts.minDistBetweenLaserPoints =
-        static_cast<float>(params.icp.points_fuse_distance);
-    def.insertionOpts.fuseWithExisting = params.icp.points_fuse_distance > 0.0;
+        static_cast<float>(params.icp_points_fuse_distance);
+    def.insertionOpts.fuseWithExisting = params.icp_points_fuse_distance > 0.0;
     def.insertionOpts.isPlanarMap = true;
     o.mapInitializers.clear();
     o.mapInitializers.push_back(mrpt::maps::TMetricMapInitializer::Ptr(
         new mrpt::maps::CSimplePointsMap::TMapDefinition(def)));
     auto& c = icp->ICP_params;
-    c.maxIterations = params.icp.max_iterations;
-    c.thresholdDist = params.icp.threshold_dist;
-    c.thresholdAng = params.icp.threshold_ang;
-    c.ALFA = params.icp.alpha;
-    c.smallestThresholdDist = params.icp.smallest_threshold_dist;
+    c.maxIterations = params.icp_max_iterations;
+    c.thresholdDist = params.icp_threshold_dist;
+    c.thresholdAng = params.icp_threshold_ang;
+    c.ALFA = params.icp_alpha;
+    c.smallestThresholdDist = params.icp_smallest_threshold_dist;
     c.corresponding_points_decimation = 1;  // 16 rays: every point counts
     icp->options.enableMapUpdating = true;
     icp->initialize();  // again, now that mapInitializers is set
@@ -331,11 +321,11 @@ struct GridMapper::Impl {
 
   void configure_scan_to_map() {
     auto& c = matcher.options;
-    c.maxIterations = params.icp.max_iterations;
-    c.thresholdDist = params.icp.threshold_dist;
-    c.thresholdAng = params.icp.threshold_ang;
-    c.ALFA = params.icp.alpha;
-    c.smallestThresholdDist = params.icp.smallest_threshold_dist;
+    c.maxIterations = params.icp_max_iterations;
+    c.thresholdDist = params.icp_threshold_dist;
+    c.thresholdAng = params.icp_threshold_ang;
+    c.ALFA = params.icp_alpha;
+    c.smallestThresholdDist = params.icp_smallest_threshold_dist;
     c.corresponding_points_decimation = 1;
     matcher.setMinLoggingLevel(mrpt::system::LVL_ERROR);
     matcher.logging_enable_console_output = false;
@@ -382,7 +372,7 @@ struct GridMapper::Impl {
       }
     }
     // Every so often, rebuild: means move as echoes accumulate, and cells may turn free.
-    if (++steps_since_rebuild >= params.icp.reference_rebuild_interval) {
+    if (++steps_since_rebuild >= params.icp_reference_rebuild_interval) {
       steps_since_rebuild = 0;
       reference.clear();
       for (auto& [key, h] : cell_hits) {
@@ -412,14 +402,16 @@ struct GridMapper::Impl {
     if (scan_points.size() < 3) return false;
     mrpt::slam::CICP::TReturnInfo info;
     const auto result = matcher.Align(&reference, &scan_points, to_mrpt(pose), info);
-    if (!(info.goodness > params.icp.min_goodness)) return false;
+    if (!(info.goodness > params.icp_min_goodness)) return false;
     mrpt::poses::CPosePDFGaussian g;
     g.copyFrom(*result);
     const Pose2D matched = from_mrpt(g.mean);
-    const auto& ip = params.icp;
+    const auto& ip = params;
     const double gate_xy =
-        ip.gate_sigmas * std::sqrt(predicted_cov(0, 0) + predicted_cov(1, 1)) + ip.gate_floor_xy;
-    const double gate_theta = ip.gate_sigmas * std::sqrt(predicted_cov(2, 2)) + ip.gate_floor_theta;
+        ip.icp_gate_sigmas * std::sqrt(predicted_cov(0, 0) + predicted_cov(1, 1)) +
+        ip.icp_gate_floor_xy;
+    const double gate_theta =
+        ip.icp_gate_sigmas * std::sqrt(predicted_cov(2, 2)) + ip.icp_gate_floor_theta;
     if (std::hypot(matched.x - pose.x, matched.y - pose.y) > gate_xy ||
         std::abs(wrap_angle(matched.theta - pose.theta)) > gate_theta)
       return false;
@@ -446,13 +438,13 @@ struct GridMapper::Impl {
     auto& lo = prior->likelihoodOptions;
     lo.likelihoodMethod = mrpt::maps::COccupancyGridMap2D::lmLikelihoodField_Thrun;
     lo.LF_decimation = 1;  // 16 rays: use them all (the default 5 keeps 3)
-    lo.LF_stdHit = static_cast<float>(params.mcl.sigma_hit);
+    lo.LF_stdHit = static_cast<float>(params.mcl_sigma_hit);
     lo.LF_maxCorrsDistance = 0.5f;
     lo.LF_zHit = 0.95f;
     lo.LF_zRandom = 0.05f;
     lo.enableLikelihoodCache = true;
 
-    mcl = std::make_unique<mrpt::slam::CMonteCarloLocalization2D>(params.mcl.particles);
+    mcl = std::make_unique<mrpt::slam::CMonteCarloLocalization2D>(params.mcl_particles);
     mcl->options.metricMap = prior;
     mcl->setMinLoggingLevel(mrpt::system::LVL_ERROR);
     mcl->logging_enable_console_output = false;
@@ -602,7 +594,7 @@ struct GridMapper::Impl {
 
   Pose2D mcl_step(const RangeScan& s, const Odometry& d, Eigen::Matrix3d& out_cov) {
     mrpt::obs::CActionRobotMovement2D act;
-    const Eigen::Matrix3d c = increment_covariance(d, params.odometry_noise);
+    const Eigen::Matrix3d c = increment_covariance(d, params);
     mrpt::math::CMatrixDouble33 mc;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) mc(i, j) = c(i, j);
@@ -684,14 +676,14 @@ void GridMapper::reset_episode(const Pose2D& start, const RangeScan* scan) {
     case LocalizationMode::Mcl: {
       std::lock_guard<std::mutex> lock(mrpt_global_random_mutex());
       m.reseed_mrpt_random();
-      const double sx = m.params.mcl.init_std_xy, st = m.params.mcl.init_std_theta;
+      const double sx = m.params.mcl_init_std_xy, st = m.params.mcl_init_std_theta;
       if (sx == 0.0 && st == 0.0) {
-        m.mcl->resetDeterministic(mrpt::math::TPose2D(s.x, s.y, s.theta), m.params.mcl.particles);
+        m.mcl->resetDeterministic(mrpt::math::TPose2D(s.x, s.y, s.theta), m.params.mcl_particles);
       } else {
         // Uniform box of the same standard deviation: half-width sqrt(3)*sd.
         const double hx = std::sqrt(3.0) * sx, ht = std::sqrt(3.0) * st;
         m.mcl->resetUniform(s.x - hx, s.x + hx, s.y - hx, s.y + hx, s.theta - ht, s.theta + ht,
-                            static_cast<int>(m.params.mcl.particles));
+                            static_cast<int>(m.params.mcl_particles));
       }
       break;
     }
@@ -739,7 +731,7 @@ MapperUpdate GridMapper::update(const RangeScan& scan, const Odometry& odometry,
   m.check_scan(scan);  // before any state changes
 
   MapperUpdate u;
-  const Eigen::Matrix3d step_cov = increment_covariance(odometry, m.params.odometry_noise);
+  const Eigen::Matrix3d step_cov = increment_covariance(odometry, m.params);
   switch (m.params.mode) {
     case LocalizationMode::GroundTruth:
       u.pose = {true_pose->x, true_pose->y, wrap_angle(true_pose->theta)};

@@ -125,17 +125,16 @@ TEST(GridMapperParams, BadValuesNameTheField) {
   EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("hit_probability"),
             std::string::npos);
   p = GridMapperParams{};
-  p.icp.min_goodness = 1.5;
-  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("icp.min_goodness"),
+  p.icp_min_goodness = 1.5;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("icp_min_goodness"),
             std::string::npos);
   p = GridMapperParams{};
-  p.mcl.particles = 0;
-  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("mcl.particles"),
+  p.mcl_particles = 0;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("mcl_particles"),
             std::string::npos);
   p = GridMapperParams{};
-  p.odometry_noise.alpha3 = -1.0;
-  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("odometry_noise.alpha3"),
-            std::string::npos);
+  p.odom_alpha3 = -1.0;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("odom_alpha3"), std::string::npos);
   p = GridMapperParams{};
   p.mode = static_cast<LocalizationMode>(42);
   EXPECT_THROW(p.validate(), std::invalid_argument);
@@ -402,7 +401,7 @@ TEST(GridMapper, MclRunsDependOnlyOnTheirOwnSeed) {
   run(builder, 21, 300);
   const OccupancyGrid prior = builder.occupancy_grid();
   GridMapperParams p = params_for(LocalizationMode::Mcl);
-  p.mcl.particles = 100;
+  p.mcl_particles = 100;
   GridMapper alone(p, 5, prior);
   const RunResult ref = run(alone, 8, 120);
   // The same mapper interleaved step by step with another one (other seed) that also draws

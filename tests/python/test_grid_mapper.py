@@ -110,8 +110,9 @@ def test_params_defaults_modes_and_names():
     assert p.resolution == 0.05
     assert GridMapperParams(mode="icp_slam").mode == LocalizationMode.ICP_SLAM
     assert GridMapperParams(mode=LocalizationMode.MCL).mode == LocalizationMode.MCL
-    p.icp.min_goodness = 0.6  # nested params are edited in place
-    assert p.icp.min_goodness == 0.6
+    p.icp_min_goodness = 0.6
+    assert p.icp_min_goodness == 0.6
+    assert GridMapperParams(odom_alpha1=0.001).odom_alpha1 == 0.001
     assert "GridMapperParams(" in repr(p)
 
 
@@ -131,11 +132,13 @@ def test_unknown_mode_string_raises():
         GridMapperParams(resolutoin=0.1)
 
 
-def test_bad_nested_params_raise_when_the_mapper_is_built():
+def test_bad_params_set_after_construction_raise_when_the_mapper_is_built():
     p = GridMapperParams()
-    p.icp.min_goodness = 2.0
-    with pytest.raises(ValueError, match=r"icp\.min_goodness"):
+    p.icp_min_goodness = 2.0
+    with pytest.raises(ValueError, match="icp_min_goodness"):
         GridMapper(p)
+    with pytest.raises(ValueError, match="mcl_particles"):
+        GridMapperParams(mcl_particles=0)
 
 
 # ---- bad input never crashes ------------------------------------------------------------------

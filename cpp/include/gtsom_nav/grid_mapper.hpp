@@ -61,86 +61,9 @@ struct WallSegment {
   double y1 = 0.0;  ///< second end, y, metres
 };
 
-/// Settings of the ICP matcher and of when ICP-SLAM localizes and inserts.
-/// Defaults are the values measured to work with 16 rays in 1 m corridors (FIELD_NOTES).
-struct IcpParams {
-  /// A match is accepted when at least this fraction of the scan's points found a
-  /// correspondence (MRPT's default 0.40 accepted bad matches with 16 rays). In [0, 1].
-  double min_goodness = 0.5;
-  /// Maximum ICP iterations per match.
-  unsigned int max_iterations = 40;
-  /// Initial correspondence distance, metres; shrunk by `alpha` down to
-  /// `smallest_threshold_dist` as ICP converges. MRPT's default 0.75 m let scan points in
-  /// unmapped parts of a corridor pair with the mapped end of it and drag the pose along.
-  double threshold_dist = 0.2;
-  /// Initial correspondence angular distance, radians.
-  double threshold_ang = 0.15 * 3.141592653589793 / 180.0;
-  /// Factor in (0, 1) by which the thresholds shrink when ICP has converged at one level.
-  double alpha = 0.5;
-  /// Smallest correspondence distance, metres: the final match precision.
-  double smallest_threshold_dist = 0.05;
-  /// Scan-to-map ICP runs once the robot has moved this far since the last ICP, metres.
-  double localization_lin_distance = 0.05;
-  /// ... or turned this much, radians.
-  double localization_ang_distance = 0.1;
-  /// A scan enters the ICP points map once the robot has moved this far since the last
-  /// insertion, metres.
-  double insertion_lin_distance = 0.5;
-  /// ... or turned this much, radians.
-  double insertion_ang_distance = 0.5;
-  /// New map points closer than this to an existing point are fused with it, metres. Keeps
-  /// the points map (and ICP's cost) bounded when the robot revisits a place.
-  double points_fuse_distance = 0.05;
-  /// ScanToMap: a match is refused when it moves the pose further from the odometry
-  /// prediction than gate_sigmas standard deviations of the predicted uncertainty plus the
-  /// floors below. Guards against ICP sliding into a similar-looking place (the cross maze
-  /// is 4-way symmetric) and lets the gate widen while matches fail.
-  double gate_sigmas = 3.0;
-  /// ... plus this, metres.
-  double gate_floor_xy = 0.1;
-  /// ... plus this, radians.
-  double gate_floor_theta = 0.1;
-  /// ScanToMap: the points map of occupied cells grows as cells become occupied, and is
-  /// rebuilt from the whole grid every this many steps (dropping cells that turned free).
-  unsigned int reference_rebuild_interval = 100;
-
-  /// Throws std::invalid_argument naming the first field out of range.
-  void validate() const;
-};
-
-/// Odometry noise model: the standard odometry motion model (Thrun, Burgard & Fox,
-/// "Probabilistic Robotics", table 5.6), the World's own. An increment is split into a
-/// rotation rot1, a translation trans and a rotation rot2, with variances
-///   a1 rot1² + a2 trans²,   a3 trans² + a4 (rot1² + rot2²),   a1 rot2² + a2 trans².
-/// Defaults are the World's (WorldParams::odom_alpha1..4). Used to propagate the covariance
-/// between scan matches and as MCL's motion model.
-struct OdometryNoise {
-  double alpha1 = 0.0004;        ///< rotation variance per squared rotation, rad² per rad²
-  double alpha2 = 0.0004;        ///< rotation variance per squared translation, rad² per m²
-  double alpha3 = 0.0004;        ///< translation variance per squared translation, m² per m²
-  double alpha4 = 0.0001;        ///< translation variance per squared rotation, m² per rad²
-  double min_std_xy = 0.002;     ///< noise floor on x and y per step, metres (> 0)
-  double min_std_theta = 0.002;  ///< noise floor on the heading per step, radians (> 0)
-
-  /// Throws std::invalid_argument naming the first field out of range.
-  void validate() const;
-};
-
-/// Settings of the Monte Carlo localization mode.
-struct MclParams {
-  std::size_t particles = 300;  ///< particles per filter (fixed sample size)
-  /// Initial spread of the particles around a start pose (the start is known), metres.
-  double init_std_xy = 0.02;
-  /// ... and radians.
-  double init_std_theta = 0.02;
-  /// Likelihood-field sensor model: standard deviation of a hit around a wall, metres.
-  double sigma_hit = 0.1;
-
-  /// Throws std::invalid_argument naming the first field out of range.
-  void validate() const;
-};
-
-/// Parameters of a GridMapper. Plain data with defaults; validate() checks them all.
+/// Parameters of a GridMapper: one flat struct of plain values with defaults (so that every
+/// field can be set from a config file), validated by validate(). Field prefixes group them:
+/// icp_ (the icp_slam and scan_to_map matchers), odom_ (the odometry noise model), mcl_.
 struct GridMapperParams {
   LocalizationMode mode = LocalizationMode::ScanToMap;  ///< how poses are estimated
   double resolution = 0.05;                             ///< grid cell size, metres (> 0)
@@ -150,9 +73,70 @@ struct GridMapperParams {
   /// Probability written into a cell by one hit (MRPT's maxOccupancyUpdateCertainty), in
   /// (0.5, 1). A free pass moves the cell by the same log-odds amount toward 0.
   double hit_probability = 0.65;
-  IcpParams icp;                 ///< ICP-SLAM settings (mode IcpSlam)
-  OdometryNoise odometry_noise;  ///< motion model (covariance in Odometry mode, MCL)
-  MclParams mcl;                 ///< particle filter settings (mode Mcl)
+
+  // ---- ICP (defaults measured with 16 rays in 1 m corridors, tools/bench/bench_mapper) ----
+  /// A match is accepted when more than this fraction of the scan's points found a
+  /// correspondence (MRPT's default 0.40 accepted bad matches with 16 rays). In [0, 1].
+  double icp_min_goodness = 0.5;
+  /// Maximum ICP iterations per match (>= 1).
+  unsigned int icp_max_iterations = 40;
+  /// Initial correspondence distance, metres; shrunk by icp_alpha down to
+  /// icp_smallest_threshold_dist as ICP converges. MRPT's default 0.75 m let scan points in
+  /// unmapped parts of a corridor pair with the mapped end of it and drag the pose along.
+  double icp_threshold_dist = 0.2;
+  /// Initial correspondence angular distance, radians (MRPT's default).
+  double icp_threshold_ang = 0.15 * 3.141592653589793 / 180.0;
+  /// Factor in (0, 1) by which the thresholds shrink when ICP has converged at one level.
+  double icp_alpha = 0.5;
+  /// Smallest correspondence distance, metres: the final match precision.
+  double icp_smallest_threshold_dist = 0.05;
+  /// scan_to_map: a match is refused when it moves the pose further from the odometry
+  /// prediction than this many standard deviations of the predicted uncertainty plus the
+  /// floors below. Guards against ICP sliding into a similar-looking place (the cross maze
+  /// is 4-way symmetric) and widens by itself while matches fail.
+  double icp_gate_sigmas = 3.0;
+  /// ... plus this, metres.
+  double icp_gate_floor_xy = 0.1;
+  /// ... plus this, radians.
+  double icp_gate_floor_theta = 0.1;
+  /// icp_slam: scan-to-map ICP runs once the robot has moved this far since the last ICP,
+  /// metres...
+  double icp_localization_lin_distance = 0.05;
+  /// ... or turned this much, radians.
+  double icp_localization_ang_distance = 0.1;
+  /// icp_slam: a scan enters the builder's points map once the robot has moved this far
+  /// since the last insertion, metres...
+  double icp_insertion_lin_distance = 0.5;
+  /// ... or turned this much, radians.
+  double icp_insertion_ang_distance = 0.5;
+  /// icp_slam: new map points closer than this to an existing point are fused with it,
+  /// metres. Keeps the builder's points map (and ICP's cost) bounded on revisits.
+  double icp_points_fuse_distance = 0.05;
+  /// scan_to_map: the points map of occupied cells grows as cells become occupied, and is
+  /// rebuilt from the echoes of the cells still occupied every this many steps (>= 1).
+  unsigned int icp_reference_rebuild_interval = 100;
+
+  // ---- odometry noise model ----
+  // The standard odometry motion model (Thrun, Burgard & Fox, "Probabilistic Robotics",
+  // table 5.6), the World's own: an increment is a rotation rot1, a translation trans and a
+  // rotation rot2 with variances a1 rot1² + a2 trans², a3 trans² + a4 (rot1² + rot2²),
+  // a1 rot2² + a2 trans². Defaults are WorldParams' odom_alpha1..4. Used to propagate the
+  // covariance between scan matches and as MCL's motion model.
+  double odom_alpha1 = 0.0004;        ///< rotation variance per squared rotation, rad² per rad²
+  double odom_alpha2 = 0.0004;        ///< rotation variance per squared translation, rad² per m²
+  double odom_alpha3 = 0.0004;        ///< translation variance per squared translation, m² per m²
+  double odom_alpha4 = 0.0001;        ///< translation variance per squared rotation, m² per rad²
+  double odom_min_std_xy = 0.002;     ///< noise floor on x and y per step, metres (> 0)
+  double odom_min_std_theta = 0.002;  ///< noise floor on the heading per step, radians (> 0)
+
+  // ---- Monte Carlo localization (mode mcl) ----
+  std::size_t mcl_particles = 300;  ///< particles per filter (fixed sample size), >= 1
+  /// Initial spread of the particles around a start pose (the start is known), metres.
+  double mcl_init_std_xy = 0.02;
+  /// ... and radians.
+  double mcl_init_std_theta = 0.02;
+  /// Likelihood-field sensor model: standard deviation of a hit around a wall, metres.
+  double mcl_sigma_hit = 0.1;
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;
