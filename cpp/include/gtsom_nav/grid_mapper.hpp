@@ -26,7 +26,7 @@ namespace gtsom_nav {
 enum class LocalizationMode {
   /// MRPT's ICP-SLAM (CMetricMapBuilderICP): each scan is matched by ICP against the points
   /// map the builder keeps, made of the raw scan points. With 16 rays that map is too sparse:
-  /// in the cross maze it did no better than odometry (tools/mapping_report.py), hence not
+  /// in the cross maze it did no better than odometry (tools/bench/bench_mapper), hence not
   /// the default.
   IcpSlam,
   /// Scan-to-map ICP (MRPT's CICP): each scan is matched, from the odometry prediction,
