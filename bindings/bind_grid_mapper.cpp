@@ -167,6 +167,8 @@ void bind_grid_mapper(py::module_& m) {
                      "... plus this, metres")
       .def_readwrite("icp_gate_floor_theta", &GridMapperParams::icp_gate_floor_theta,
                      "... plus this, radians")
+      .def_readwrite("icp_heading_retries", &GridMapperParams::icp_heading_retries,
+                     "scan_to_map: ICP retries from other headings when a match fails, <= 16")
       .def_readwrite("icp_localization_lin_distance",
                      &GridMapperParams::icp_localization_lin_distance,
                      "icp_slam: ICP after moving this far, metres")

@@ -185,6 +185,7 @@ void GridMapperParams::validate() const {
   non_negative(icp_insertion_ang_distance, p + "icp_insertion_ang_distance");
   non_negative(icp_points_fuse_distance, p + "icp_points_fuse_distance");
   require(icp_reference_rebuild_interval >= 1, p + "icp_reference_rebuild_interval must be >= 1");
+  require(icp_heading_retries <= 16, p + "icp_heading_retries must be <= 16");
   non_negative(odom_alpha1, p + "odom_alpha1");
   non_negative(odom_alpha2, p + "odom_alpha2");
   non_negative(odom_alpha3, p + "odom_alpha3");
@@ -400,24 +401,41 @@ struct GridMapper::Impl {
     }
     scan_points.mark_as_modified();
     if (scan_points.size() < 3) return false;
-    mrpt::slam::CICP::TReturnInfo info;
-    const auto result = matcher.Align(&reference, &scan_points, to_mrpt(pose), info);
-    if (!(info.goodness > params.icp_min_goodness)) return false;
-    mrpt::poses::CPosePDFGaussian g;
-    g.copyFrom(*result);
-    const Pose2D matched = from_mrpt(g.mean);
     const auto& ip = params;
     const double gate_xy =
         ip.icp_gate_sigmas * std::sqrt(predicted_cov(0, 0) + predicted_cov(1, 1)) +
         ip.icp_gate_floor_xy;
     const double gate_theta =
         ip.icp_gate_sigmas * std::sqrt(predicted_cov(2, 2)) + ip.icp_gate_floor_theta;
-    if (std::hypot(matched.x - pose.x, matched.y - pose.y) > gate_xy ||
-        std::abs(wrap_angle(matched.theta - pose.theta)) > gate_theta)
-      return false;
-    pose = matched;
+    // ICP from the prediction first; when that fails, from headings a few predicted standard
+    // deviations either side (far points of a scan turned by a few degrees find no
+    // correspondence within icp_threshold_dist, so ICP alone cannot undo a turn's error).
+    const double sd_theta = std::max(std::sqrt(predicted_cov(2, 2)), 0.02);
+    double best_goodness = -1.0;
+    mrpt::poses::CPosePDFGaussian best;
+    for (unsigned int k = 0; k <= ip.icp_heading_retries; ++k) {
+      Pose2D guess = pose;
+      if (k > 0) {  // offsets +1, -1, +2, -2, ... standard deviations
+        const double step = static_cast<double>((k + 1) / 2) * sd_theta;
+        guess.theta = wrap_angle(pose.theta + (k % 2 == 1 ? step : -step));
+      }
+      mrpt::slam::CICP::TReturnInfo info;
+      const auto result = matcher.Align(&reference, &scan_points, to_mrpt(guess), info);
+      if (!(info.goodness > ip.icp_min_goodness) || !(info.goodness > best_goodness)) continue;
+      mrpt::poses::CPosePDFGaussian g;
+      g.copyFrom(*result);
+      const Pose2D matched = from_mrpt(g.mean);
+      if (std::hypot(matched.x - pose.x, matched.y - pose.y) > gate_xy ||
+          std::abs(wrap_angle(matched.theta - pose.theta)) > gate_theta)
+        continue;
+      best_goodness = info.goodness;
+      best = g;
+      if (k == 0) break;  // the prediction matched: no retries
+    }
+    if (best_goodness < 0.0) return false;
+    pose = from_mrpt(best.mean);
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) match_cov(i, j) = g.cov(i, j);
+      for (int j = 0; j < 3; ++j) match_cov(i, j) = best.cov(i, j);
     return true;
   }
 

@@ -129,6 +129,10 @@ TEST(GridMapperParams, BadValuesNameTheField) {
   EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("icp_min_goodness"),
             std::string::npos);
   p = GridMapperParams{};
+  p.icp_heading_retries = 17;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("icp_heading_retries"),
+            std::string::npos);
+  p = GridMapperParams{};
   p.mcl_particles = 0;
   EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("mcl_particles"),
             std::string::npos);

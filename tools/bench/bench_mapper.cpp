@@ -292,6 +292,11 @@ int main(int argc, char** argv) {
   for (const auto mode : modes) {
     GridMapperParams p;
     p.mode = mode;
+    // The mapper's motion model is told the world's noise (covariance, gate, MCL).
+    p.odom_alpha1 *= o.alpha_scale;
+    p.odom_alpha2 *= o.alpha_scale;
+    p.odom_alpha3 *= o.alpha_scale;
+    p.odom_alpha4 *= o.alpha_scale;
     Summary s;
     for (int k = 0; k < o.seeds; ++k) {
       const std::uint64_t seed = 1000 + static_cast<std::uint64_t>(k);

@@ -112,6 +112,10 @@ struct GridMapperParams {
   /// icp_slam: new map points closer than this to an existing point are fused with it,
   /// metres. Keeps the builder's points map (and ICP's cost) bounded on revisits.
   double icp_points_fuse_distance = 0.05;
+  /// scan_to_map: when the match from the prediction fails, ICP is retried from this many
+  /// other headings (+1, -1, +2, -2, ... predicted standard deviations away, at least
+  /// 0.02 rad each); the best accepted match wins. 0 disables the retries. <= 16.
+  unsigned int icp_heading_retries = 4;
   /// scan_to_map: the points map of occupied cells grows as cells become occupied, and is
   /// rebuilt from the echoes of the cells still occupied every this many steps (>= 1).
   unsigned int icp_reference_rebuild_interval = 100;
