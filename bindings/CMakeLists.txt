@@ -5,6 +5,7 @@ pybind11_add_module(_core
   module.cpp
   bind_types.cpp
   bind_gtsom.cpp
+  bind_grid_mapper.cpp
   bind_state_space.cpp
   bind_q_learner.cpp
 )

@@ -2,8 +2,16 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(gtsom_nav_tests
   test_gtsom.cpp
+  test_maze.cpp
+  test_world.cpp
   test_state_space.cpp
   test_q_learner.cpp
 )
 target_link_libraries(gtsom_nav_tests PRIVATE gtsom_nav::core gtsom_nav_warnings GTest::gtest_main)
 gtest_discover_tests(gtsom_nav_tests DISCOVERY_TIMEOUT 60)
+
+# GridMapper (MRPT): its own executable, so that the GTSOM tests do not wait for it.
+add_executable(gtsom_nav_mapper_tests test_grid_mapper.cpp)
+target_link_libraries(gtsom_nav_mapper_tests PRIVATE gtsom_nav::core gtsom_nav_warnings
+  GTest::gtest_main)
+gtest_discover_tests(gtsom_nav_mapper_tests DISCOVERY_TIMEOUT 60)
