@@ -2,9 +2,8 @@
 
 A config has one section per level, each backed by a params struct::
 
-    [world]        WorldParams        the maze, the robot, actions, rewards (execution level)
-    [sensors]      SensorParams       the range sensors
-    [noise]        NoiseParams        odometry and sensor noise
+    [world]        WorldParams        the robot, its range sensors and odometry noise, actions,
+                                      rewards, the step cap (execution level)
     [gtsom]        GtsomParams        the GTSOM network (DESIGN.md §2-3)
     [mapper]       GridMapperParams   the occupancy grid and localization
     [state_space]  StateSpaceParams   state identification (DESIGN.md §4)
@@ -15,7 +14,9 @@ Defaults live in one place, the structs: a section's keys, types, documentation 
 defaults are read from a default instance of its struct (the C++ structs bound in
 :mod:`gtsom_nav._core`, whose docstrings are the ``///`` comments), never retyped here. A
 section whose struct is not bound in this build is listed in :data:`SECTIONS` but unavailable:
-it appears by itself once ``_core`` binds the struct of that name.
+it appears by itself once ``_core`` binds the struct of that name. A field that is itself a
+params struct (``GridMapperParams.icp``) is a sub-table, ``[mapper.icp]``, and its keys are
+``mapper.icp.max_iterations``.
 
 Presets are TOML files in ``gtsom_nav/presets/``; each may start from another with a top-level
 ``preset = "NAME"``:
@@ -136,9 +137,10 @@ class Section:
 
 #: Every section, in file order. To add a level, name its bound struct here.
 SECTIONS: tuple[Section, ...] = (
-    Section("world", "WorldParams", "the maze, the robot, actions and rewards (execution level)"),
-    Section("sensors", "SensorParams", "the range sensors"),
-    Section("noise", "NoiseParams", "odometry and sensor noise"),
+    # WorldParams holds the range sensors and the odometry noise too: no sections of their own.
+    Section(
+        "world", "WorldParams", "the robot, sensors, noise, actions, rewards (execution level)"
+    ),
     Section("gtsom", "GtsomParams", "the GTSOM network (clustering level, DESIGN.md §2-3)"),
     Section("mapper", "GridMapperParams", "the occupancy grid and localization"),
     Section("state_space", "StateSpaceParams", "state identification (DESIGN.md §4)"),
@@ -162,14 +164,29 @@ _PRESET_PACKAGE = "gtsom_nav"  # presets/*.toml inside the package
 @dataclasses.dataclass(frozen=True)
 class _Field:
     name: str
-    kind: str  # "bool" | "int" | "float" | "str" | "enum"
+    kind: str  # "bool" | "int" | "float" | "str" | "enum" | "struct"
     default: Any
     doc: str
-    enum_type: type | None = None
+    type: type | None = None  # the enum type, or the nested params struct
 
 
 def _is_enum_type(t: type) -> bool:
     return isinstance(getattr(t, "__members__", None), Mapping)
+
+
+def _field_names_docs(params_type: type) -> list[tuple[str, str]]:
+    if dataclasses.is_dataclass(params_type):
+        return [(f.name, f.metadata.get("doc", "")) for f in dataclasses.fields(params_type)]
+    return [
+        (name, attr.__doc__ or "")
+        for name, attr in vars(params_type).items()
+        if isinstance(attr, property) and attr.fset is not None
+    ]
+
+
+def _is_params_type(t: type) -> bool:
+    """A nested params struct: fields as attributes and a validate() of its own."""
+    return callable(getattr(t, "validate", None)) and bool(_field_names_docs(t))
 
 
 def _kind_of(value: Any) -> str | None:
@@ -183,43 +200,47 @@ def _kind_of(value: Any) -> str | None:
         return "float"
     if isinstance(value, str):
         return "str"
+    if _is_params_type(type(value)):
+        return "struct"
     return None
 
 
 _FIELDS_CACHE: dict[type, tuple[_Field, ...]] = {}
 
 
-def _fields_of(section: str, params_type: type) -> tuple[_Field, ...]:
+def _fields_of(label: str, params_type: type) -> tuple[_Field, ...]:
     """The fields of a params struct, from a default instance, in definition order."""
     cached = _FIELDS_CACHE.get(params_type)
     if cached is not None:
         return cached
     default = params_type()
-    if dataclasses.is_dataclass(params_type):
-        names_docs = [(f.name, f.metadata.get("doc", "")) for f in dataclasses.fields(params_type)]
-    else:
-        names_docs = [
-            (name, attr.__doc__ or "")
-            for name, attr in vars(params_type).items()
-            if isinstance(attr, property) and attr.fset is not None
-        ]
     fields = []
-    for name, doc in names_docs:
+    for name, doc in _field_names_docs(params_type):
         value = getattr(default, name)
         kind = _kind_of(value)
         if kind is None:
             raise TypeError(
-                f"{section}.{name}: a {type(value).__name__} field cannot be configured; "
-                "config fields are bool, int, float, str or enum"
+                f"{label}.{name}: a {type(value).__name__} field cannot be configured; config "
+                "fields are bool, int, float, str, enum or a nested params struct"
             )
-        fields.append(
-            _Field(
-                name, kind, value, " ".join(doc.split()), type(value) if kind == "enum" else None
-            )
-        )
+        if kind == "struct":
+            _fields_of(f"{label}.{name}", type(value))  # refuse unsupported fields early
+        typ = type(value) if kind in ("enum", "struct") else None
+        fields.append(_Field(name, kind, value, " ".join(doc.split()), typ))
     result = tuple(fields)
     _FIELDS_CACHE[params_type] = result
     return result
+
+
+def _leaf_paths(label: str, params_type: type) -> list[tuple[str, ...]]:
+    """Every scalar field as a path of names, scalars before sub-tables (TOML's order)."""
+    fields = _fields_of(label, params_type)
+    paths = [(f.name,) for f in fields if f.kind != "struct"]
+    for f in fields:
+        if f.kind == "struct":
+            assert f.type is not None
+            paths += [(f.name, *rest) for rest in _leaf_paths(f"{label}.{f.name}", f.type)]
+    return paths
 
 
 def _available_sections() -> list[Section]:
@@ -243,7 +264,8 @@ def _section(name: str, *, key: str | None = None, path: str | None = None) -> S
 
 
 def _did_you_mean(word: str, choices: Iterable[str]) -> str:
-    close = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.6)
+    choices = list(choices)
+    close = difflib.get_close_matches(word, choices, n=1, cutoff=0.6)
     if not close:
         lowered = {c.lower(): c for c in choices}
         if word.lower() in lowered:
@@ -251,19 +273,21 @@ def _did_you_mean(word: str, choices: Iterable[str]) -> str:
     return f" (did you mean {close[0]!r}?)" if close else ""
 
 
-def _resolve_key(section: str, key: str, fields: tuple[_Field, ...], *, path: str | None) -> _Field:
+def _resolve_field(
+    label: str, key: str, params_type: type, *, aliases: Mapping[str, str], path: str | None
+) -> _Field:
+    """The field named ``key`` (or its alias) of a struct; ``label`` is its table, for errors."""
+    fields = _fields_of(label, params_type)
     by_name = {f.name: f for f in fields}
     if key in by_name:
         return by_name[key]
-    aliases = ALIASES.get(section, {})
     if key in aliases:
         return by_name[aliases[key]]
-    names = list(by_name) + list(aliases)
-    known = ", ".join(by_name)
     alias_text = f" (aliases: {', '.join(aliases)})" if aliases else ""
     raise ConfigError(
-        f"unknown key{_did_you_mean(key, names)}; known: {known}{alias_text}",
-        key=f"{section}.{key}",
+        f"unknown key{_did_you_mean(key, [*by_name, *aliases])}; known: "
+        f"{', '.join(by_name)}{alias_text}",
+        key=f"{label}.{key}",
         path=path,
     )
 
@@ -307,15 +331,16 @@ def _coerce(field: _Field, value: Any) -> Any:
         if isinstance(value, str):
             return value
         raise ValueError(f"expected a string, got {got}")
-    # enum: a member, or its name
-    assert field.enum_type is not None
-    if isinstance(value, field.enum_type):
+    if field.kind == "struct":
+        raise ValueError(f"is a table of settings ([...{field.name}]), not a value; got {got}")
+    assert field.type is not None  # enum: a member, or its name
+    if isinstance(value, field.type):
         return value
     if isinstance(value, str):
-        member = _enum_from_name(field.enum_type, value)
+        member = _enum_from_name(field.type, value)
         if member is not None:
             return member
-    raise ValueError(f"expected one of {', '.join(_enum_names(field.enum_type))}, got {got}")
+    raise ValueError(f"expected one of {', '.join(_enum_names(field.type))}, got {got}")
 
 
 def _parse_text(field: _Field, text: str) -> Any:
@@ -339,7 +364,7 @@ def _parse_text(field: _Field, text: str) -> Any:
             return float(raw)
         except ValueError:
             raise ValueError(f"expected a number, got {text!r}") from None
-    return _coerce(field, raw)  # str, enum
+    return _coerce(field, raw)  # str, enum, struct (refused)
 
 
 def _to_toml_value(value: Any) -> str:
@@ -362,6 +387,24 @@ def _plain(value: Any) -> Any:
     return value.name if _is_enum_type(type(value)) else value
 
 
+def _struct_to_dict(label: str, params: Any) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for f in _fields_of(label, type(params)):
+        value = getattr(params, f.name)
+        out[f.name] = (
+            _struct_to_dict(f"{label}.{f.name}", value) if f.kind == "struct" else _plain(value)
+        )
+    return out
+
+
+def _copy_struct(label: str, source: Any, target: Any) -> None:
+    for f in _fields_of(label, type(source)):
+        if f.kind == "struct":
+            _copy_struct(f"{label}.{f.name}", getattr(source, f.name), getattr(target, f.name))
+        else:
+            setattr(target, f.name, getattr(source, f.name))
+
+
 # ---- the config ---------------------------------------------------------------------------
 
 
@@ -378,7 +421,7 @@ class Config:
     def __init__(self, preset: str | None = "default") -> None:
         """The named preset (``None``: the structs' built-in defaults)."""
         self._sections: dict[str, Any] = {}
-        self._written: dict[str, dict[str, str]] = {}  # field -> key as the user wrote it
+        self._written: dict[tuple[str, ...], str] = {}  # field path -> key as the user wrote it
         self.preset_name: str | None = None
         for section in _available_sections():
             self._sections[section.name] = section.params_type()()  # type: ignore[misc]
@@ -450,30 +493,30 @@ class Config:
         return list(self._sections)
 
     def keys(self) -> list[str]:
-        """Every key as ``"section.field"``, in file order."""
+        """Every key as ``"section.field"`` (``"section.sub.field"`` in a sub-table)."""
         return [
-            f"{name}.{f.name}"
-            for name in self._sections
-            for f in _fields_of(name, type(self._sections[name]))
+            ".".join((name, *p))
+            for name, params in self._sections.items()
+            for p in _leaf_paths(name, type(params))
         ]
 
     def get(self, key: str) -> Any:
         """The value of ``"section.field"`` (aliases accepted)."""
-        section, field = self._field(key, path=None)
-        return getattr(self._sections[section], field.name)
+        owner, field, _ = self._locate(key, path=None)
+        return getattr(owner, field.name)
 
     def set(self, key: str, value: Any) -> Config:
         """Set ``"section.field"`` (aliases accepted) to a value of its type, or to a string
         parsed by its type; the section is validated. Returns self."""
-        section, field = self._field(key, path=None)
+        owner, field, names = self._locate(key, path=None)
         try:
             if isinstance(value, str) and field.kind not in ("str", "enum"):
                 value = _parse_text(field, value)
             value = _coerce(field, value)
         except ValueError as e:
             raise ConfigError(str(e), key=key) from None
-        self._assign(section, field, value, written=key.partition(".")[2], path=None)
-        self._validate_section(section, path=None)
+        self._assign(owner, field, value, names=names, written=key, path=None)
+        self._validate_section(names[0], path=None)
         return self
 
     def override(self, assignment: str) -> Config:
@@ -505,16 +548,13 @@ class Config:
         other = Config(preset=None)
         other.preset_name = self.preset_name
         for name, params in self._sections.items():
-            for f in _fields_of(name, type(params)):
-                setattr(other._sections[name], f.name, getattr(params, f.name))
+            _copy_struct(name, params, other._sections[name])
         return other
 
     def to_dict(self) -> dict[str, dict[str, Any]]:
-        """``{section: {field: value}}`` with enums as their names (what TOML holds)."""
-        return {
-            name: {f.name: _plain(getattr(params, f.name)) for f in _fields_of(name, type(params))}
-            for name, params in self._sections.items()
-        }
+        """``{section: {field: value}}`` with enums as their names and sub-tables as dicts
+        (what TOML holds)."""
+        return {name: _struct_to_dict(name, params) for name, params in self._sections.items()}
 
     def to_toml(self, *, comments: bool = True) -> str:
         """Every key of every section, as TOML that :meth:`from_toml` reads back equal. With
@@ -535,26 +575,11 @@ class Config:
                 if comments:
                     lines += ["", f"# [{section.name}]: {section.doc} (not in this build yet)"]
                 continue
-            params = self._sections[section.name]
+            header = f"# ---- {section.name}: {section.doc}" if comments else None
             aliases = {v: k for k, v in ALIASES.get(section.name, {}).items()}
-            lines.append("")
-            if comments:
-                lines.append(f"# ---- {section.name}: {section.doc}")
-            lines.append(f"[{section.name}]")
-            for f in _fields_of(section.name, type(params)):
-                value = getattr(params, f.name)
-                if comments:
-                    note = f.doc or f.name
-                    if f.kind == "enum":
-                        note += f" (one of {', '.join(_enum_names(f.enum_type))})"  # type: ignore[arg-type]
-                    if f.name in aliases:
-                        note += f" [alias {aliases[f.name]}]"
-                    if value != f.default:
-                        note += f" [built-in default: {_to_toml_value(f.default)}]"
-                    lines += textwrap.wrap(
-                        note, width=98, initial_indent="# ", subsequent_indent="#   "
-                    )
-                lines.append(f"{f.name} = {_to_toml_value(value)}")
+            self._table_lines(
+                lines, section.name, self._sections[section.name], header, aliases, comments
+            )
         return "\n".join(lines) + "\n"
 
     def save(self, path: str | os.PathLike[str]) -> None:
@@ -588,22 +613,90 @@ class Config:
 
     # ---- internals ------------------------------------------------------------------------
 
-    def _field(self, key: str, *, path: str | None) -> tuple[str, _Field]:
-        section, dot, name = key.partition(".")
-        if not dot or not section or not name:
-            raise ConfigError("a key is section.field, e.g. gtsom.a_T", key=key, path=path)
-        _section(section, key=key, path=path)
-        fields = _fields_of(section, type(self._sections[section]))
-        return section, _resolve_key(section, name, fields, path=path)
+    @staticmethod
+    def _table_lines(
+        lines: list[str],
+        label: str,
+        params: Any,
+        header: str | None,
+        aliases: Mapping[str, str],
+        comments: bool,
+    ) -> None:
+        lines.append("")
+        if header:
+            lines.append(header)
+        lines.append(f"[{label}]")
+        fields = _fields_of(label, type(params))
+        for f in fields:
+            if f.kind == "struct":
+                continue
+            value = getattr(params, f.name)
+            if comments:
+                note = f.doc or f.name
+                if f.kind == "enum":
+                    assert f.type is not None
+                    note += f" (one of {', '.join(_enum_names(f.type))})"
+                if f.name in aliases:
+                    note += f" [alias {aliases[f.name]}]"
+                if value != f.default:
+                    note += f" [built-in default: {_to_toml_value(f.default)}]"
+                lines += textwrap.wrap(
+                    note, width=98, initial_indent="# ", subsequent_indent="#   "
+                )
+            lines.append(f"{f.name} = {_to_toml_value(value)}")
+        for f in fields:  # sub-tables after every scalar key of this table
+            if f.kind == "struct":
+                assert f.type is not None
+                what = (f.type.__doc__ or "").strip().splitlines()
+                sub_header = f"# ---- {label}.{f.name}: {what[0] if what else f.doc}"
+                sub_header = sub_header if comments else None
+                Config._table_lines(
+                    lines, f"{label}.{f.name}", getattr(params, f.name), sub_header, {}, comments
+                )
 
-    def _assign(self, section: str, field: _Field, value: Any, *, written: str, path: str | None):
+    def _locate(self, key: str, *, path: str | None) -> tuple[Any, _Field, tuple[str, ...]]:
+        """The struct that owns a key's field, the field, and its path of names."""
+        parts = key.split(".")
+        if len(parts) < 2 or not all(parts):
+            raise ConfigError("a key is section.field, e.g. gtsom.a_T", key=key, path=path)
+        _section(parts[0], key=key, path=path)
+        owner = self._sections[parts[0]]
+        names = [parts[0]]
+        aliases: Mapping[str, str] = ALIASES.get(parts[0], {})
+        for i, part in enumerate(parts[1:], start=1):
+            label = ".".join(parts[:i])
+            field = _resolve_field(label, part, type(owner), aliases=aliases, path=path)
+            names.append(field.name)
+            if i == len(parts) - 1:
+                if field.kind == "struct":
+                    raise ConfigError(
+                        f"is a table of settings; name one of its keys, e.g. {key}."
+                        f"{_fields_of(key, field.type)[0].name}",  # type: ignore[arg-type]
+                        key=key,
+                        path=path,
+                    )
+                return owner, field, tuple(names)
+            if field.kind != "struct":
+                raise ConfigError(f"{label}.{part} is a value, not a table", key=key, path=path)
+            owner = getattr(owner, field.name)
+            aliases = {}
+        raise AssertionError("unreachable")
+
+    def _assign(
+        self,
+        owner: Any,
+        field: _Field,
+        value: Any,
+        *,
+        names: tuple[str, ...],
+        written: str,
+        path: str | None,
+    ) -> None:
         try:
-            setattr(self._sections[section], field.name, value)
+            setattr(owner, field.name, value)
         except (TypeError, ValueError) as e:  # e.g. an int too large for the C++ field
-            raise ConfigError(
-                f"cannot take {value!r}: {e}", key=f"{section}.{written}", path=path
-            ) from None
-        self._written.setdefault(section, {})[field.name] = written
+            raise ConfigError(f"cannot take {value!r}: {e}", key=written, path=path) from None
+        self._written[names] = written
 
     def _validate_section(self, section: str, *, path: str | None) -> None:
         params = self._sections[section]
@@ -611,20 +704,35 @@ class Config:
             params.validate()
         except ValueError as e:
             message = str(e)
-            field = None
-            fields = _fields_of(section, type(params))
-            # The structs say "<Struct>.<field> why"; find the field to name the key.
             head, _, why = message.partition(" ")
-            struct_name, dot, field_name = head.partition(".")
-            if dot and struct_name == type(params).__name__:
-                field = next((f.name for f in fields if f.name == field_name), None)
-            if field is None:
+            names = self._field_path_in_message(section, params, head)
+            if names is None:
                 raise ConfigError(message, key=section, path=path) from None
-            written = self._written.get(section, {}).get(field, field)
-            key = f"{section}.{written}"
-            if written != field:
-                key += f" ({field})"
+            written = self._written.get(names, ".".join(names))
+            canonical = ".".join(names)
+            key = written if written == canonical else f"{written} ({names[-1]})"
             raise ConfigError(why or message, key=key, path=path) from None
+
+    @staticmethod
+    def _field_path_in_message(section: str, params: Any, head: str) -> tuple[str, ...] | None:
+        """The field a struct's validate() message names, as "Struct.field", "Struct.sub.field"
+        or "sub.field"; None if it names none."""
+        parts = head.rstrip(":").split(".")
+        if parts and parts[0] == type(params).__name__:
+            parts = parts[1:]
+        names = [section]
+        params_type: type = type(params)
+        for part in parts:
+            by_name = {f.name: f for f in _fields_of(".".join(names), params_type)}
+            field = by_name.get(part)
+            if field is None:
+                return None
+            names.append(part)
+            if field.kind != "struct":
+                return tuple(names)
+            assert field.type is not None
+            params_type = field.type
+        return None
 
     def _apply_preset(self, name: str, *, chain: tuple[str, ...]) -> None:
         if name in chain:
@@ -678,26 +786,57 @@ class Config:
                     path=source,
                 )
             _section(section_name, path=source)
-            fields = _fields_of(section_name, type(self._sections[section_name]))
-            seen: dict[str, str] = {}
-            for key, value in table.items():
-                field = _resolve_key(section_name, key, fields, path=source)
-                if field.name in seen:
-                    raise ConfigError(
-                        f"given twice (also as {seen[field.name]!r})",
-                        key=f"{section_name}.{key}",
-                        path=source,
-                    )
-                seen[field.name] = key
-                if isinstance(value, Mapping):
-                    raise ConfigError(
-                        "expected a value, got a table", key=f"{section_name}.{key}", path=source
-                    )
-                try:
-                    coerced = _coerce(field, value)
-                except ValueError as e:
-                    raise ConfigError(str(e), key=f"{section_name}.{key}", path=source) from None
-                self._assign(section_name, field, coerced, written=key, path=source)
+            self._apply_table(
+                self._sections[section_name],
+                table,
+                names=(section_name,),
+                aliases=ALIASES.get(section_name, {}),
+                source=source,
+            )
             touched.append(section_name)
         for section_name in touched:
             self._validate_section(section_name, path=source)
+
+    def _apply_table(
+        self,
+        owner: Any,
+        table: Mapping[str, Any],
+        *,
+        names: tuple[str, ...],
+        aliases: Mapping[str, str],
+        source: str | None,
+    ) -> None:
+        label = ".".join(names)
+        seen: dict[str, str] = {}
+        for key, value in table.items():
+            written = f"{label}.{key}"
+            field = _resolve_field(label, key, type(owner), aliases=aliases, path=source)
+            if field.name in seen:
+                raise ConfigError(
+                    f"given twice (also as {seen[field.name]!r})", key=written, path=source
+                )
+            seen[field.name] = key
+            if field.kind == "struct":
+                if not isinstance(value, Mapping):
+                    raise ConfigError(
+                        f"expected a table of settings ([{written}]), got {value!r}",
+                        key=written,
+                        path=source,
+                    )
+                self._apply_table(
+                    getattr(owner, field.name),
+                    value,
+                    names=(*names, field.name),
+                    aliases={},
+                    source=source,
+                )
+                continue
+            if isinstance(value, Mapping):
+                raise ConfigError("expected a value, got a table", key=written, path=source)
+            try:
+                coerced = _coerce(field, value)
+            except ValueError as e:
+                raise ConfigError(str(e), key=written, path=source) from None
+            self._assign(
+                owner, field, coerced, names=(*names, field.name), written=written, path=source
+            )

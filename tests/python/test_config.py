@@ -24,16 +24,29 @@ def test_defaults_come_from_the_structs():
     assert builtin.state_space == gn.StateSpaceParams()
     assert builtin.q_learning == gn.QLearnerParams()
     assert builtin.run == config_module.RunParams()
-    # Every field of every bound struct is a key, nothing else.
+    # Every field of every bound struct is a key (sub-structs flattened), nothing else, and
+    # its value is the struct's default.
     for section in builtin.sections():
-        struct = type(builtin[section])
-        if dataclasses.is_dataclass(struct):
-            names = {f.name for f in dataclasses.fields(struct)}
+        expected = flatten(type(builtin[section])())
+        keys = [k for k in builtin.keys() if k.split(".", 1)[0] == section]
+        assert {k.split(".", 1)[1] for k in keys} == set(expected)
+        for key in keys:
+            assert builtin.get(key) == expected[key.split(".", 1)[1]]
+
+
+def flatten(params, prefix=""):
+    """{"field": value, "sub.field": value} of a params struct, independently of config.py."""
+    if dataclasses.is_dataclass(params):
+        items = {f.name: getattr(params, f.name) for f in dataclasses.fields(params)}
+    else:
+        items = params.to_dict()
+    out = {}
+    for name, value in items.items():
+        if hasattr(value, "to_dict") or dataclasses.is_dataclass(value):
+            out.update(flatten(value, f"{prefix}{name}."))
         else:
-            names = set(struct().to_dict())
-        assert {k.split(".", 1)[1] for k in builtin.keys() if k.startswith(section + ".")} == names
-        for name in names:
-            assert builtin.get(f"{section}.{name}") == getattr(struct(), name)
+            out[f"{prefix}{name}"] = value
+    return out
 
 
 def test_presets_paper_default_grid():
@@ -286,3 +299,48 @@ def test_a_section_whose_struct_is_missing_is_refused_by_name(monkeypatch):
         Config.from_toml("[radar]\nrange = 1\n")
     assert "radar" not in Config().sections()
     assert "# [radar]: x (not in this build yet)" in Config().to_toml()
+
+
+# ---- nested params structs: sub-tables ----------------------------------------------------
+
+
+def test_nested_structs_are_sub_tables(tmp_path):
+    cfg = Config().apply(["mapper.icp.max_iterations=7", "mapper.mode=icp_slam"])
+    assert cfg.mapper.icp.max_iterations == 7
+    assert cfg.mapper.mode == gn.LocalizationMode.ICP_SLAM
+    assert cfg.get("mapper.icp.max_iterations") == 7
+    assert "mapper.odometry_noise.alpha1" in cfg.keys()
+    text = cfg.to_toml()
+    assert "[mapper.icp]" in text and "max_iterations = 7" in text
+    assert tomllib.loads(text)["mapper"]["icp"]["max_iterations"] == 7
+    assert Config.from_toml(text) == cfg
+    copy = cfg.copy()
+    copy.set("mapper.icp.max_iterations", 9)
+    assert cfg.mapper.icp.max_iterations == 7  # the copy's sub-struct is its own
+    path = write(tmp_path, "[mapper.icp]\nmin_goodness = 0.6\n")
+    assert Config.load(path).mapper.icp.min_goodness == 0.6
+
+
+@pytest.mark.parametrize(
+    ("override", "key", "why"),
+    [
+        ("mapper.icp.max_iterations=0", "mapper.icp.max_iterations", "must be >= 1"),
+        ("mapper.icp.max_iteration=3", "mapper.icp.max_iteration", "did you mean"),
+        ("mapper.icp=3", "mapper.icp", "is a table of settings"),
+        ("mapper.resolution.x=3", "mapper.resolution.x", "is a value, not a table"),
+        ("mapper.mode=sonar", "mapper.mode", "expected one of ICP_SLAM"),
+    ],
+)
+def test_nested_errors_name_the_key(override, key, why):
+    with pytest.raises(ConfigError, match=why) as e:
+        Config().override(override)
+    assert e.value.key == key
+
+
+def test_nested_file_errors_name_the_key(tmp_path):
+    with pytest.raises(ConfigError) as e:
+        Config.load(write(tmp_path, "[mapper]\nicp = 3\n"))
+    assert e.value.key == "mapper.icp" and "table of settings" in e.value.reason
+    with pytest.raises(ConfigError) as e:
+        Config.load(write(tmp_path, "[mapper.icp]\nmax_iterations = 0\n"))
+    assert e.value.key == "mapper.icp.max_iterations"
