@@ -344,3 +344,15 @@ def test_nested_file_errors_name_the_key(tmp_path):
     with pytest.raises(ConfigError) as e:
         Config.load(write(tmp_path, "[mapper.icp]\nmax_iterations = 0\n"))
     assert e.value.key == "mapper.icp.max_iterations"
+
+
+def test_a_config_pickles_and_its_sections_build_the_objects():
+    import pickle
+
+    cfg = Config().apply(["gtsom.a_T=0.8", "mapper.icp.max_iterations=12", "run.seed=3"])
+    again = pickle.loads(pickle.dumps(cfg))
+    assert again == cfg and again.preset_name == "default"
+    assert isinstance(gn.make_state_identifier(cfg.state_space), gn.GtsomStateSpace)
+    learner = gn.QLearner(cfg.q_learning, seed=cfg.run.seed)
+    assert learner.params == cfg.q_learning and learner.seed == 3
+    assert gn.Gtsom(16, cfg.gtsom).params.activity_threshold == 0.8
