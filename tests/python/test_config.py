@@ -302,54 +302,99 @@ def test_a_section_whose_struct_is_missing_is_refused_by_name(monkeypatch):
 
 
 # ---- nested params structs: sub-tables ----------------------------------------------------
+# Tested on a stand-in section, so that the test does not depend on how a real struct is laid
+# out today (GridMapperParams was nested, then flat).
 
 
-def test_nested_structs_are_sub_tables(tmp_path):
-    cfg = Config().apply(["mapper.icp.max_iterations=7", "mapper.mode=icp_slam"])
-    assert cfg.mapper.icp.max_iterations == 7
-    assert cfg.mapper.mode == gn.LocalizationMode.ICP_SLAM
-    assert cfg.get("mapper.icp.max_iterations") == 7
-    assert "mapper.odometry_noise.alpha1" in cfg.keys()
+@dataclasses.dataclass
+class Inner:
+    """Settings of the inner part."""
+
+    iterations: int = dataclasses.field(default=3, metadata={"doc": "iterations; >= 1"})
+
+    def validate(self):
+        if self.iterations < 1:
+            raise ValueError(f"Inner.iterations must be >= 1, got {self.iterations}")
+
+
+@dataclasses.dataclass
+class Outer:
+    scale: float = dataclasses.field(default=1.0, metadata={"doc": "metres"})
+    inner: Inner = dataclasses.field(default_factory=Inner, metadata={"doc": "Inner"})
+
+    def validate(self):
+        if not self.scale > 0:
+            raise ValueError(f"Outer.scale must be > 0, got {self.scale}")
+        try:
+            self.inner.validate()
+        except ValueError as e:
+            raise ValueError(f"Outer.inner.{str(e).split('.', 1)[1]}") from None
+
+
+@pytest.fixture
+def nested(monkeypatch):
+    sections = tuple(
+        config_module.Section("world", Outer, s.doc) if s.name == "world" else s
+        for s in config_module.SECTIONS
+    )
+    monkeypatch.setattr(config_module, "SECTIONS", sections)
+
+
+def test_nested_structs_are_sub_tables(nested, tmp_path):
+    cfg = Config().apply(["world.inner.iterations=7", "world.scale=2"])
+    assert cfg.world.inner.iterations == 7 and cfg.world.scale == 2.0
+    assert cfg.get("world.inner.iterations") == 7
+    assert "world.inner.iterations" in cfg.keys()
     text = cfg.to_toml()
-    assert "[mapper.icp]" in text and "max_iterations = 7" in text
-    assert tomllib.loads(text)["mapper"]["icp"]["max_iterations"] == 7
+    assert "[world.inner]" in text and "# ---- world.inner: Settings of the inner part." in text
+    assert text.index("scale = 2.0") < text.index("[world.inner]")  # scalars before sub-tables
+    assert tomllib.loads(text)["world"]["inner"]["iterations"] == 7
     assert Config.from_toml(text) == cfg
+    assert cfg.to_dict()["world"] == {"scale": 2.0, "inner": {"iterations": 7}}
     copy = cfg.copy()
-    copy.set("mapper.icp.max_iterations", 9)
-    assert cfg.mapper.icp.max_iterations == 7  # the copy's sub-struct is its own
-    path = write(tmp_path, "[mapper.icp]\nmin_goodness = 0.6\n")
-    assert Config.load(path).mapper.icp.min_goodness == 0.6
+    copy.set("world.inner.iterations", 9)
+    assert cfg.world.inner.iterations == 7  # the copy's sub-struct is its own
+    path = write(tmp_path, "[world.inner]\niterations = 4\n")
+    assert Config.load(path).world.inner.iterations == 4
 
 
 @pytest.mark.parametrize(
     ("override", "key", "why"),
     [
-        ("mapper.icp.max_iterations=0", "mapper.icp.max_iterations", "must be >= 1"),
-        ("mapper.icp.max_iteration=3", "mapper.icp.max_iteration", "did you mean"),
-        ("mapper.icp=3", "mapper.icp", "is a table of settings"),
-        ("mapper.resolution.x=3", "mapper.resolution.x", "is a value, not a table"),
-        ("mapper.mode=sonar", "mapper.mode", "expected one of ICP_SLAM"),
+        ("world.inner.iterations=0", "world.inner.iterations", "must be >= 1"),
+        ("world.inner.iteration=3", "world.inner.iteration", "did you mean"),
+        ("world.inner=3", "world.inner", "is a table of settings"),
+        ("world.scale.x=3", "world.scale.x", "is a value, not a table"),
     ],
 )
-def test_nested_errors_name_the_key(override, key, why):
+def test_nested_errors_name_the_key(nested, override, key, why):
     with pytest.raises(ConfigError, match=why) as e:
         Config().override(override)
     assert e.value.key == key
 
 
-def test_nested_file_errors_name_the_key(tmp_path):
+def test_nested_file_errors_name_the_key(nested, tmp_path):
     with pytest.raises(ConfigError) as e:
-        Config.load(write(tmp_path, "[mapper]\nicp = 3\n"))
-    assert e.value.key == "mapper.icp" and "table of settings" in e.value.reason
+        Config.load(write(tmp_path, "[world]\ninner = 3\n"))
+    assert e.value.key == "world.inner" and "table of settings" in e.value.reason
     with pytest.raises(ConfigError) as e:
-        Config.load(write(tmp_path, "[mapper.icp]\nmax_iterations = 0\n"))
-    assert e.value.key == "mapper.icp.max_iterations"
+        Config.load(write(tmp_path, "[world.inner]\niterations = 0\n"))
+    assert e.value.key == "world.inner.iterations"
+
+
+def test_the_mapper_section_takes_its_mode_by_name():
+    cfg = Config().apply(["mapper.mode=icp_slam", "mapper.resolution=0.1"])
+    assert cfg.mapper.mode == gn.LocalizationMode.ICP_SLAM
+    assert Config.from_toml(cfg.to_toml()) == cfg
+    with pytest.raises(ConfigError, match="expected one of ICP_SLAM") as e:
+        cfg.override("mapper.mode=sonar")
+    assert e.value.key == "mapper.mode"
 
 
 def test_a_config_pickles_and_its_sections_build_the_objects():
     import pickle
 
-    cfg = Config().apply(["gtsom.a_T=0.8", "mapper.icp.max_iterations=12", "run.seed=3"])
+    cfg = Config().apply(["gtsom.a_T=0.8", "mapper.resolution=0.1", "run.seed=3"])
     again = pickle.loads(pickle.dumps(cfg))
     assert again == cfg and again.preset_name == "default"
     assert isinstance(gn.make_state_identifier(cfg.state_space), gn.GtsomStateSpace)
