@@ -11,5 +11,6 @@ void bind_state_space(pybind11::module_& m);
 void bind_q_learner(pybind11::module_& m);
 void bind_maze(pybind11::module_& m);
 void bind_world(pybind11::module_& m);
+void bind_agent(pybind11::module_& m);
 
 }  // namespace gtsom_nav::bindings

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, m) {
   gtsom_nav::bindings::bind_q_learner(m);
   gtsom_nav::bindings::bind_maze(m);
   gtsom_nav::bindings::bind_world(m);
+  gtsom_nav::bindings::bind_agent(m);
 }

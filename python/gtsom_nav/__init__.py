@@ -6,9 +6,14 @@ facade. Data flows World -> (Gtsom, GridMapper) -> StateSpace -> QLearner -> act
 """
 
 from gtsom_nav._core import (
+    NO_STATE,
     Action,
+    Agent,
+    AgentParams,
+    AgentStep,
     AnchorMode,
     Bounds,
+    EpisodeRecord,
     EpisodeStats,
     Goal,
     GridMapper,
@@ -22,7 +27,6 @@ from gtsom_nav._core import (
     MapAccuracy,
     MapperUpdate,
     Maze,
-    NO_STATE,
     OccupancyGrid,
     Odometry,
     Outcome,
@@ -65,6 +69,10 @@ def _register_envs() -> None:
 _register_envs()
 
 __all__ = [
+    "Agent",
+    "AgentParams",
+    "AgentStep",
+    "EpisodeRecord",
     "Action",
     "AnchorMode",
     "Bounds",
