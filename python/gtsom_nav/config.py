@@ -102,6 +102,10 @@ class RunParams:
         default=0,
         metadata=_doc("master seed: every random generator of a run derives from it; >= 0"),
     )
+    maze: str = dataclasses.field(
+        default="cross",
+        metadata=_doc("a built-in maze name, an ASCII maze file (.txt) or a ROS map (.yaml)"),
+    )
 
     def validate(self) -> None:
         """Raise ValueError naming the first bad field."""
@@ -109,6 +113,8 @@ class RunParams:
             raise ValueError(f"RunParams.episodes must be >= 1, got {self.episodes!r}")
         if not (isinstance(self.seed, int) and 0 <= self.seed < 2**64):
             raise ValueError(f"RunParams.seed must be in [0, 2**64), got {self.seed!r}")
+        if not (isinstance(self.maze, str) and self.maze):
+            raise ValueError(f"RunParams.maze must be a non-empty string, got {self.maze!r}")
 
 
 # ---- the section registry ----------------------------------------------------------------
