@@ -373,8 +373,27 @@ others build their own. Not thread-safe: one mapper per thread.
           "(metres): the fraction of observed cells classified correctly. An occupied cell "
           "is correct within `tolerance` metres of a wall (0: one cell), a free cell when no "
           "wall crosses it.")
-      .def("save_ros_map", &GridMapper::save_ros_map, py::arg("yaml_path"),
-           "Write a ROS map_server map: the YAML and, beside it, a trinary PGM of the same stem.")
+      .def(
+          "save_ros_map",
+          [](const GridMapper& g, const py::object& yaml_path, const py::object& starts,
+             const py::object& goal) {
+            std::vector<Pose2D> st;
+            if (!starts.is_none()) {
+              for (auto s : starts) st.push_back(to_pose(s, "starts[i]"));
+            }
+            std::optional<std::array<double, 2>> gl;
+            if (!goal.is_none()) {
+              auto a = as_real_array(goal, "goal", 1);
+              if (a.size() < 2) throw py::value_error("goal: expected (x, y) in metres");
+              gl = std::array<double, 2>{a.data()[0], a.data()[1]};
+            }
+            g.save_ros_map(py::str(yaml_path).cast<std::string>(), st, gl);
+          },
+          py::arg("yaml_path"), py::arg("starts") = py::none(), py::arg("goal") = py::none(),
+          "Write a ROS map_server map: the YAML and, beside it, a trinary PGM of the same stem "
+          "(occupied p > 0.5: 0, free p < 0.5: 254, unknown: 205). `starts` ((x, y, theta) "
+          "each) and `goal` ((x, y)), when given, become the YAML keys starts and goal that "
+          "Maze.from_ros_map reads.")
       .def_property_readonly(
           "params", [](const GridMapper& g) { return GridMapperParams(g.params()); },
           "the parameters (a copy)")

@@ -865,8 +865,14 @@ MapAccuracy GridMapper::map_accuracy(const std::vector<WallSegment>& walls,
   return a;
 }
 
-void GridMapper::save_ros_map(const std::string& yaml_path) const {
+void GridMapper::save_ros_map(const std::string& yaml_path, const std::vector<Pose2D>& starts,
+                              const std::optional<std::array<double, 2>>& goal) const {
   require(!yaml_path.empty(), "GridMapper.save_ros_map: empty path");
+  for (const auto& p : starts) {
+    require(finite_pose(p), "GridMapper.save_ros_map: starts must be finite");
+  }
+  require(!goal || (std::isfinite((*goal)[0]) && std::isfinite((*goal)[1])),
+          "GridMapper.save_ros_map: goal must be finite");
   const OccupancyGrid g = occupancy_grid();
   // The image sits beside the YAML, with the same stem.
   std::string stem = yaml_path;
@@ -900,6 +906,15 @@ void GridMapper::save_ros_map(const std::string& yaml_path) const {
        << "negate: 0\n"
        << "occupied_thresh: 0.65\n"
        << "free_thresh: 0.196\n";
+  if (!starts.empty()) {
+    yaml << "starts: [";
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      yaml << (i ? ", " : "") << "[" << starts[i].x << ", " << starts[i].y << ", "
+           << starts[i].theta << "]";
+    }
+    yaml << "]\n";
+  }
+  if (goal) yaml << "goal: [" << (*goal)[0] << ", " << (*goal)[1] << "]\n";
   yaml.close();
   if (!yaml) throw std::runtime_error("GridMapper.save_ros_map: error writing " + yaml_path);
 }

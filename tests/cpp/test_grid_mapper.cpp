@@ -442,7 +442,7 @@ TEST(GridMapper, SaveRosMapWritesYamlAndATrinaryPgm) {
   const auto dir = std::filesystem::temp_directory_path() / "gtsom_nav_test_ros_map";
   std::filesystem::create_directories(dir);
   const std::string yaml = (dir / "map.yaml").string();
-  m.save_ros_map(yaml);
+  m.save_ros_map(yaml, {{3.5, 0.0, 0.5}, {0.0, -3.5, 1.5}}, std::array<double, 2>{-3.5, 0.25});
 
   std::ifstream y(yaml);
   std::stringstream ys;
@@ -453,6 +453,9 @@ TEST(GridMapper, SaveRosMapWritesYamlAndATrinaryPgm) {
   EXPECT_NE(text.find("negate: 0\n"), std::string::npos);
   EXPECT_NE(text.find("occupied_thresh: 0.65\n"), std::string::npos);
   EXPECT_NE(text.find("free_thresh: 0.196\n"), std::string::npos);
+  EXPECT_NE(text.find("starts: [[3.5, 0, 0.5], [0, -3.5, 1.5]]\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("goal: [-3.5, 0.25]\n"), std::string::npos) << text;
+  EXPECT_THROW(m.save_ros_map(yaml, {{0.0, std::nan(""), 0.0}}), std::invalid_argument);
 
   const OccupancyGrid g = m.occupancy_grid();
   std::ifstream p(dir / "map.pgm", std::ios::binary);

@@ -11,6 +11,7 @@ import pytest
 
 import gtsom_nav
 from gtsom_nav import GridMapper, GridMapperParams, LocalizationMode, Odometry, Pose2D
+from gtsom_nav.ros_map import read_ros_map_yaml
 
 # ---- a cross maze simulator (exact walls, the World's odometry noise model) ----------------
 
@@ -261,8 +262,13 @@ def test_reset_keeps_the_map_and_sets_the_pose():
 def test_ros_map_round_trip(tmp_path):
     m = GridMapper(GridMapperParams(mode="ground_truth"))
     drive(m, seed=3, steps=300)
-    m.save_ros_map(str(tmp_path / "cross.yaml"))
+    m.save_ros_map(tmp_path / "cross.yaml", starts=STARTS[:2], goal=(-3.5, 0.0))
     assert (tmp_path / "cross.pgm").is_file()
+    meta = read_ros_map_yaml(tmp_path / "cross.yaml")
+    np.testing.assert_allclose(meta["starts"], STARTS[:2], rtol=0, atol=1e-15)
+    assert meta["goal"] == [-3.5, 0.0]
+    assert meta["image"] == "cross.pgm"
+    assert meta["mode"] == "trinary"
     back = gtsom_nav.read_ros_map(tmp_path / "cross.yaml")
     assert back.resolution == pytest.approx(m.resolution)
     assert back.origin == pytest.approx(m.origin)

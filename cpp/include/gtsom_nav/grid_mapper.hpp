@@ -11,6 +11,7 @@
 /// of the maze's walls and start poses.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -263,8 +264,12 @@ class GridMapper {
   /// Writes the grid as a ROS map_server map: `yaml_path` and, beside it, an 8-bit binary
   /// PGM with the same stem. Trinary: occupied (p > 0.5) 0, free (p < 0.5) 254, unknown
   /// 205; YAML negate 0, occupied_thresh 0.65, free_thresh 0.196, origin at the grid's
-  /// lower-left corner. Throws std::runtime_error when a file cannot be written.
-  void save_ros_map(const std::string& yaml_path) const;
+  /// lower-left corner. `starts` and `goal`, when given, are written as the extra keys
+  /// `starts: [[x, y, theta], ...]` and `goal: [x, y]` that Maze.from_ros_map reads (world
+  /// frame, metres, radians). Throws std::invalid_argument on non-finite starts or goal and
+  /// std::runtime_error when a file cannot be written.
+  void save_ros_map(const std::string& yaml_path, const std::vector<Pose2D>& starts = {},
+                    const std::optional<std::array<double, 2>>& goal = std::nullopt) const;
 
   const GridMapperParams& params() const;  ///< the parameters, as validated
   std::size_t steps() const;               ///< update() calls since construction
