@@ -55,6 +55,8 @@ bench: build install
 	$(BUILD)/tools/bench/bench_gtsom
 	$(BUILD)/tools/bench/bench_mapper
 	$(PY) tools/bench/bench_gtsom.py
+	$(BUILD)/tools/bench/bench_world
+	$(PY) tools/bench/bench_world.py
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -190,7 +190,7 @@ TEST(Maze, AsciiErrorsNameTheLineAndColumn) {
   expect_error([] { Maze::from_ascii("#####\n#S..#\n#####\n", 1.0, "m.txt"); },
                {"m.txt", "no goal"});
   expect_error([] { Maze::from_ascii("#####\n#SG.#\n#.G.#\n#####\n", 1.0, "m.txt"); },
-               {"m.txt:3:3", "second goal", "m.txt:2:3"});
+               {"m.txt:3:3", "second goal", "first is at line 2, column 3"});
   expect_error([] { Maze::from_ascii("   \n\n", 1.0, "m.txt"); }, {"m.txt", "empty"});
   expect_error([] { Maze::from_ascii("S..G", 1.0, "m.txt"); }, {"m.txt", "no wall"});
   // The goal is walled off from the start.
@@ -207,8 +207,7 @@ TEST(Maze, AsciiErrorsNameTheLineAndColumn) {
   expect_error([] { Maze::from_ascii("#####\n#S.G#\n#####\n", 1.0, "m.txt", 0.3, 0.5); },
                {"m.txt:2:2", "does not fit", "radius 0.5"});
   expect_error([] { Maze::from_ascii("#####\n#S.G#\n#####\n", 0.0); }, {"cell_size"});
-  expect_error([] { Maze::from_ascii("#####\n#S.G#\n#####\n", 1.0, "m", -1.0); },
-               {"goal_radius"});
+  expect_error([] { Maze::from_ascii("#####\n#S.G#\n#####\n", 1.0, "m", -1.0); }, {"goal_radius"});
 }
 
 TEST(Maze, AsciiFile) {
