@@ -311,3 +311,57 @@ def test_occupancy_grid_validates():
         gtsom_nav.OccupancyGrid(np.full((2, 2), 0.5), 0.0)
     g = gtsom_nav.OccupancyGrid(np.full((2, 3), 0.5), 0.1, (1.0, 2.0))
     assert (g.width, g.height, g.origin) == (3, 2, (1.0, 2.0))
+
+
+# ---- with the Box2D World ---------------------------------------------------------------------
+
+
+def drive_world(mapper: GridMapper, world, steps: int, seed: int) -> float:
+    """A collision-avoiding random walk in the World; episodes end as the World ends them."""
+    rng = np.random.default_rng(seed)
+    sq, need_reset = 0.0, True
+    for _ in range(steps):
+        if need_reset:
+            r = world.reset()
+            mapper.reset_episode(r.true_pose, r.scan)
+            last = r.scan
+        room = np.asarray(last.ranges)[8] > 0.5 + 0.15 + 0.1  # ray 8 looks straight ahead
+        action = 2 if room and rng.random() < 0.7 else int(rng.integers(0, 2))
+        st = world.step(action)
+        need_reset = world.episode_over
+        last = st.scan
+        sq += mapper.update(st.scan, st.odometry, st.true_pose).position_error ** 2
+    return math.sqrt(sq / steps)
+
+
+def test_world_round_trip_through_maze_from_ros_map(tmp_path):
+    maze = gtsom_nav.Maze.builtin("cross")
+    mapper = GridMapper(GridMapperParams(mode="ground_truth"))
+    drive_world(mapper, gtsom_nav.World(maze, seed=3), 1500, seed=4)
+    goal = maze.goal
+    mapper.save_ros_map(tmp_path / "cross.yaml", starts=maze.starts, goal=(goal.x, goal.y))
+    back = gtsom_nav.Maze.from_ros_map(tmp_path / "cross.yaml")  # starts, goal from the YAML
+    assert len(back.starts) == len(maze.starts)
+    # Every wall read back lies within a cell and a half of a true wall ...
+    truth = maze.walls_array()
+    p, e = truth[:, :2], truth[:, 2:] - truth[:, :2]
+    w = back.walls_array()
+    t = np.linspace(0.0, 1.0, 11)[None, :, None]
+    pts = (w[:, None, :2] + t * (w[:, None, 2:] - w[:, None, :2])).reshape(-1, 2)[:, None, :]
+    u = np.clip(((pts - p) * e).sum(-1) / (e * e).sum(-1), 0, 1)
+    d = np.linalg.norm(pts - (p + u[..., None] * e), axis=-1).min(axis=1)
+    assert d.max() <= 1.5 * mapper.resolution + 1e-9
+    # ... and the mapper's occupied cells lie on the walls read back.
+    acc = mapper.map_accuracy(w)
+    assert acc.occupied_correct == acc.occupied_cells > 300
+
+
+def test_scan_to_map_beats_odometry_in_the_world():
+    maze = gtsom_nav.Maze.builtin("cross")
+    s2m = GridMapper(GridMapperParams(mode="scan_to_map"), seed=1)
+    odo = GridMapper(GridMapperParams(mode="odometry"), seed=1)
+    ate_s2m = drive_world(s2m, gtsom_nav.World(maze, seed=1002), 1000, seed=5)
+    ate_odo = drive_world(odo, gtsom_nav.World(maze, seed=1002), 1000, seed=5)
+    assert ate_s2m <= 0.10
+    assert 3 * ate_s2m <= ate_odo
+    assert s2m.map_accuracy(maze.walls_array()).accuracy >= 0.95
