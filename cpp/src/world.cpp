@@ -3,6 +3,8 @@
 
 #include <box2d/box2d.h>
 
+#include "gtsom_nav/binary_io.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -236,7 +238,12 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
   WorldStep& begin_episode() {
     const auto& starts = maze.starts();
     std::uniform_int_distribution<std::size_t> pick(0, starts.size() - 1);
-    place_robot(starts[pick(rng)]);
+    const Pose2D start = starts[pick(rng)];
+    // A fresh b2World every episode: an episode's physics depends on its start and actions
+    // alone, not on the Box2D history (broad-phase tree, contact lists) of earlier ones, so a
+    // world loaded from a checkpoint continues exactly (save/load).
+    build();
+    place_robot(start);
     ++episodes;
     over = false;
     last.odometry = Odometry{};
@@ -354,6 +361,95 @@ double World::goal_radius() const { return impl_->goal_radius; }
 std::int64_t World::episodes() const { return impl_->episodes; }
 const Maze& World::maze() const { return impl_->maze; }
 const WorldParams& World::params() const { return impl_->params; }
+
+namespace {
+constexpr const char* kWorldTag = "WORLD";
+constexpr std::uint32_t kWorldVersion = 1;
+
+void write_string(std::ostream& os, const std::string& s) {
+  io::write_vector(os, std::vector<char>(s.begin(), s.end()));
+}
+std::string read_string(std::istream& is, const char* what) {
+  const auto v = io::read_vector<char>(is, what, std::uint64_t{1} << 20);
+  return std::string(v.begin(), v.end());
+}
+void write_pose(std::ostream& os, const Pose2D& p) {
+  io::write_pod(os, p.x);
+  io::write_pod(os, p.y);
+  io::write_pod(os, p.theta);
+}
+Pose2D read_pose(std::istream& is) {
+  Pose2D p;
+  p.x = io::read_pod<double>(is, "pose");
+  p.y = io::read_pod<double>(is, "pose");
+  p.theta = io::read_pod<double>(is, "pose");
+  return p;
+}
+}  // namespace
+
+void World::save(std::ostream& os) const {
+  const Impl& m = *impl_;
+  if (!m.over && m.last.episode_step != 0) {
+    throw std::logic_error(
+        "World.save: only between episodes or at an episode's start (the Box2D state within an "
+        "episode is not part of the checkpoint)");
+  }
+  io::write_header(os, kWorldTag, kWorldVersion);
+  std::ostringstream gen;  // the standard library's exact text form of the engine state
+  gen << m.rng << ' ' << m.normal;
+  write_string(os, gen.str());
+  io::write_pod<std::int64_t>(os, m.episodes);
+  io::write_pod<std::uint8_t>(os, m.over);
+  write_pose(os, m.last.true_pose);
+  io::write_vector(os, m.last.scan.ranges);
+  io::write_pod(os, m.last.odometry.dx);
+  io::write_pod(os, m.last.odometry.dy);
+  io::write_pod(os, m.last.odometry.dtheta);
+  io::write_pod(os, m.last.reward);
+  io::write_pod<std::int32_t>(os, static_cast<std::int32_t>(m.last.outcome));
+  io::write_pod<std::int32_t>(os, m.last.episode_step);
+  if (!os) throw std::runtime_error("World.save: write failed");
+}
+
+void World::load_state(std::istream& is) {
+  Impl& m = *impl_;
+  io::read_header(is, kWorldTag, kWorldVersion);
+  std::istringstream gen(read_string(is, "generator state"));
+  std::mt19937_64 rng;
+  std::normal_distribution<double> normal{0.0, 1.0};
+  if (!(gen >> rng >> normal)) throw std::runtime_error("WORLD checkpoint corrupt: generator");
+  const auto episodes = io::read_pod<std::int64_t>(is, "episodes");
+  const bool over = io::read_pod<std::uint8_t>(is, "over") != 0;
+  WorldStep last;
+  last.true_pose = read_pose(is);
+  last.scan = m.last.scan;
+  last.scan.ranges = io::read_vector<double>(is, "scan", 1u << 16);
+  if (last.scan.ranges.size() != m.last.scan.ranges.size()) {
+    throw std::runtime_error("WORLD checkpoint has " + std::to_string(last.scan.ranges.size()) +
+                             " rays; this world has " +
+                             std::to_string(m.last.scan.ranges.size()));
+  }
+  last.odometry.dx = io::read_pod<double>(is, "odometry");
+  last.odometry.dy = io::read_pod<double>(is, "odometry");
+  last.odometry.dtheta = io::read_pod<double>(is, "odometry");
+  last.reward = io::read_pod<double>(is, "reward");
+  const auto outcome = io::read_pod<std::int32_t>(is, "outcome");
+  last.episode_step = io::read_pod<std::int32_t>(is, "episode step");
+  if (outcome < 0 || outcome > 3 || last.episode_step < 0 || episodes < 0 ||
+      !std::isfinite(last.true_pose.x) || !std::isfinite(last.true_pose.y) ||
+      !std::isfinite(last.true_pose.theta)) {
+    throw std::runtime_error("WORLD checkpoint corrupt: episode state");
+  }
+  last.outcome = static_cast<Outcome>(outcome);
+  // Everything read: now change the world (nothing half-loaded on an error above).
+  m.rng = rng;
+  m.normal = normal;
+  m.episodes = episodes;
+  m.build();
+  m.place_robot(last.true_pose);
+  m.over = over;
+  m.last = std::move(last);
+}
 
 RangeScan World::cast_rays(const Pose2D& pose) const {
   if (!(std::isfinite(pose.theta) && std::abs(pose.x) <= kMaxCoordinate &&

@@ -96,7 +96,13 @@ def render_episode(args: argparse.Namespace, out: str) -> Path:
     config the options give (0 trains nothing)."""
     from gtsom_nav.cli import config_from_args
     from gtsom_nav.config import Config
-    from gtsom_nav.experiment import CHECKPOINT_FILE, CONFIG_FILE, agent_params, load_maze
+    from gtsom_nav.experiment import (
+        CHECKPOINT_FILE,
+        CONFIG_FILE,
+        agent_params,
+        config_fingerprint,
+        load_maze,
+    )
 
     if args.run:
         run = Path(args.run)
@@ -105,7 +111,7 @@ def render_episode(args: argparse.Namespace, out: str) -> Path:
         if not checkpoint.is_file():
             raise FileNotFoundError(f"{run}: no {CHECKPOINT_FILE} to render from")
         agent = Agent.from_bytes(load_maze(config.run.maze), agent_params(config),
-                                 checkpoint.read_bytes())
+                                 checkpoint.read_bytes(), config_fingerprint(config))
     else:
         config = config_from_args(args)
         agent = Agent(load_maze(config.run.maze), agent_params(config))

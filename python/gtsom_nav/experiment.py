@@ -20,6 +20,7 @@ the same run never stopped.
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import json
 import math
@@ -39,6 +40,7 @@ __all__ = [
     "RunResult",
     "agent_params",
     "atomic_write",
+    "config_fingerprint",
     "load_maze",
     "read_episodes",
     "run_experiment",
@@ -108,6 +110,12 @@ def agent_params(config: Config) -> AgentParams:
         q_learning=config.q_learning,
         seed=config.run.seed,
     )
+
+
+def config_fingerprint(config: Config) -> str:
+    """SHA-256 of the resolved config's TOML: stored in every checkpoint and checked on
+    resume, so that a checkpoint is never continued under another configuration."""
+    return hashlib.sha256(config.to_toml(comments=False).encode("utf-8")).hexdigest()
 
 
 def _record_row(record: Any) -> dict[str, Any]:
@@ -214,7 +222,9 @@ def run_experiment(
         checkpoint = out / CHECKPOINT_FILE
         built = load_maze(maze)
         if checkpoint.is_file():
-            agent = Agent.from_bytes(built, agent_params(config), checkpoint.read_bytes())
+            agent = Agent.from_bytes(
+                built, agent_params(config), checkpoint.read_bytes(), config_fingerprint(config)
+            )
         else:  # stopped before the first episode ended
             agent = Agent(built, agent_params(config))
     else:
@@ -230,6 +240,7 @@ def run_experiment(
         config.save(out / CONFIG_FILE)
 
     total = config.run.episodes
+    fingerprint = config_fingerprint(config)
     agent.recording = figures
     rows = [_record_row(r) for r in agent.history]
     started = time.perf_counter()
@@ -240,7 +251,7 @@ def run_experiment(
         done = len(rows)
         if done % checkpoint_every == 0 or done == total:
             # Checkpoint first: episodes.csv never runs ahead of what a resume can redo.
-            atomic_write(out / CHECKPOINT_FILE, agent.to_bytes())
+            atomic_write(out / CHECKPOINT_FILE, agent.to_bytes(fingerprint))
             atomic_write(out / EPISODES_FILE, _episodes_csv(rows))
         if progress is not None:
             progress(done, total, rows[-1])

@@ -45,6 +45,7 @@
 /// the same seed and the same actions give the same observations, bit for bit (same build).
 
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 
 #include "gtsom_nav/maze.hpp"
@@ -192,6 +193,15 @@ class World {
   const Maze& maze() const;
   /// The (validated) parameters in force.
   const WorldParams& params() const;
+
+  /// Write the world's state (generator, episode counter, latest observation) exactly, in a
+  /// versioned binary format. Only between episodes or at an episode's start: throws
+  /// std::logic_error mid-episode. The maze and params are not written (the owner has them).
+  void save(std::ostream& os) const;
+  /// Restore a state written by save() into this world (same maze and params): it then
+  /// continues bit for bit like the saved one. Throws std::runtime_error on a wrong or
+  /// corrupt stream, and then changes nothing.
+  void load_state(std::istream& is);
 
  private:
   struct Impl;
