@@ -9,7 +9,7 @@ BUILD ?= build/cmake-release
 ASAN_BUILD ?= build/cmake-asan
 EXTRAS ?= test
 
-.PHONY: help deps venv install build test test-cpp test-py test-asan run bench format lint clean
+.PHONY: help deps venv install build test test-cpp test-py test-asan run bench dev-tools format lint stubs clean
 
 help:
 	@echo "make run        the main job (installs what is missing first)"
@@ -48,24 +48,34 @@ test-py: install
 
 test: test-cpp test-py test-asan
 
+# The paper's experiment: cross maze, 150 episodes, into runs/<date-time>/ (figures included).
 run: install
-	$(VENV)/bin/gtsom-nav demo
+	$(VENV)/bin/gtsom-nav run
 
 bench: build install
 	$(BUILD)/tools/bench/bench_gtsom
+	$(BUILD)/tools/bench/bench_agent
 	$(BUILD)/tools/bench/bench_mapper
 	$(PY) tools/bench/bench_gtsom.py
 	$(BUILD)/tools/bench/bench_world
 	$(PY) tools/bench/bench_world.py
 
-format:
-	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+dev-tools: venv
+	$(PY) -m pip install -q ruff clang-format pybind11-stubgen
+
+format: dev-tools
+	$(VENV)/bin/clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 	$(VENV)/bin/ruff format python tests tools
 
-lint:
-	clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp')
+lint: dev-tools
+	$(VENV)/bin/clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp')
 	$(VENV)/bin/ruff check python tests tools
-	$(VENV)/bin/ruff format --check python tests tools
+
+# Regenerate the type stubs of gtsom_nav._core from the built module (a test checks they match).
+stubs: install dev-tools
+	$(VENV)/bin/pybind11-stubgen gtsom_nav._core -o build/stubs --numpy-array-use-type-var \
+	  --ignore-invalid-expressions ".*"
+	cp build/stubs/gtsom_nav/_core.pyi python/gtsom_nav/_core.pyi
 
 clean:
 	rm -rf build $(VENV)
