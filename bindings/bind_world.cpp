@@ -307,7 +307,8 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
           "Run a 1-D array of actions in C++ with the GIL released. Returns a dict of arrays "
           "with one row per step taken: ranges (T, n_rays), odometry (T, 3), true_pose (T, 3), "
           "reward (T,), outcome (T,) as Outcome values. Stops early when an episode ends, "
-          "unless auto_reset (then the next action follows a reset, not recorded).")
+          "unless auto_reset (then the next action follows a reset, not recorded). While it "
+          "runs, any other call on this world (from another thread) raises RuntimeError.")
       .def_property_readonly(
           "pose", [](const World& w) { return idle(w).true_pose(); },
           "ground-truth pose (Pose2D), for evaluation only")

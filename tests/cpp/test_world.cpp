@@ -374,3 +374,27 @@ TEST(World, OdometryNoiseFollowsTheMotionModel) {
   EXPECT_NEAR(mt, kPi / 2, 0.005);
   EXPECT_NEAR(sdt, 0.1 * kPi / 2, 0.01);
 }
+
+TEST(World, CollisionsAgreeWithGeometryOverARandomRun) {
+  // 45-degree turns send the robot into corners and walls at every angle. Box2D decides; the
+  // geometry must agree: a running robot never overlaps a wall or sits inside the contact skin,
+  // and a collided one is at the wall (within the skin and Box2D's linear slop).
+  WorldParams p = noiseless();
+  p.turn_angle = kPi / 4;
+  World w(Maze::builtin("labyrinth"), p, 3);
+  std::mt19937 pick(8);
+  int collisions = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const WorldStep& s = w.step(static_cast<Action>(pick() % 3));
+    const double c = w.maze().clearance(s.true_pose.x, s.true_pose.y);
+    if (s.outcome == Outcome::Collision) {
+      ++collisions;
+      ASSERT_LT(c, p.robot_radius + kContactSkin + 1e-4) << "step " << i;
+      ASSERT_GT(c, p.robot_radius - 0.01) << "step " << i;  // stopped at, not through, the wall
+    } else {
+      ASSERT_GE(c, p.robot_radius + kContactSkin - 1e-4) << "step " << i;
+    }
+    if (s.outcome != Outcome::Running) w.reset();
+  }
+  EXPECT_GT(collisions, 500);
+}

@@ -100,7 +100,9 @@ struct WorldParams {
   /// Standard deviation of the Gaussian range noise, metres, in [0, 10000].
   double range_noise_sigma = 0.01;
 
-  // ---- odometry noise (standard odometry motion model; variances, see the file comment)
+  // ---- odometry noise (standard odometry motion model; variances, see the file comment).
+  // The defaults give ~2% (1 sigma) on distance and on turn angle, and 0.01 rad of heading per
+  // 0.5 m move: DESIGN.md §8 found ~2% drift learnable and ~5% not.
   /// Rotation noise from rotation, rad² per rad² (>= 0).
   double odom_alpha1 = 0.0004;
   /// Rotation noise from translation, rad² per m² (>= 0).
