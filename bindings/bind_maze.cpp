@@ -109,14 +109,16 @@ py::array_t<double> walls_array(const Maze& m) {
 }
 
 Maze from_ascii_any(const py::object& text_or_path, double cell_size, double goal_radius,
-                    double robot_radius, const std::optional<std::string>& name) {
+                    double robot_radius, const std::optional<std::string>& name,
+                    const std::optional<std::string>& source) {
   py::object os = py::module_::import("os");
   const bool pathlike = py::isinstance(text_or_path, os.attr("PathLike"));
   if (!pathlike && !py::isinstance<py::str>(text_or_path))
     throw py::type_error("from_ascii: expected the maze text (str with newlines) or a path, got " +
                          std::string(py::str(py::type::handle_of(text_or_path).attr("__name__"))));
   const std::string s = py::str(os.attr("fspath")(text_or_path));
-  if (pathlike || s.find('\n') == std::string::npos) {
+  // A given source says the str is the text (read by the caller), newline or not.
+  if (pathlike || (!source && s.find('\n') == std::string::npos)) {
     if (!py::bool_(os.attr("path").attr("isfile")(s))) {
       py::object err = py::module_::import("builtins").attr("FileNotFoundError");
       PyErr_SetObject(err.ptr(), py::make_tuple(2,
@@ -130,8 +132,8 @@ Maze from_ascii_any(const py::object& text_or_path, double cell_size, double goa
     if (name) return Maze(m.walls(), m.starts(), m.goal(), *name, 0.0);
     return m;
   }
-  return Maze::from_ascii(s, cell_size, "<text>", goal_radius, robot_radius,
-                          name ? *name : std::string("ascii"));
+  return Maze::from_ascii(s, cell_size, source ? *source : std::string("<text>"), goal_radius,
+                          robot_radius, name ? *name : std::string("ascii"));
 }
 
 }  // namespace
@@ -214,13 +216,15 @@ Factories: ``Maze.builtin(name)``, ``Maze.from_ascii(text_or_path)``,
       .def_static("from_ascii", &from_ascii_any, py::arg("text_or_path"),
                   py::arg("cell_size") = 1.0, py::arg("goal_radius") = kDefaultGoalRadius,
                   py::arg("robot_radius") = kDefaultRobotRadius, py::arg("name") = py::none(),
+                  py::arg("source") = py::none(),
                   R"doc(
 A maze drawn in text, one character per square cell of side ``cell_size`` metres:
 ``#`` wall; ``.`` or space free; ``G`` the goal (exactly one); ``S`` a start facing along its
 cell's open corridor; ``>`` ``^`` ``<`` ``v`` a start facing east, north, west, south.
 
 ``text_or_path``: a str containing a newline is the text; a str without one, or an
-os.PathLike, is a file to read (FileNotFoundError when missing).
+os.PathLike, is a file to read (FileNotFoundError when missing). ``source`` (a file name, for
+text the caller has read) names the text in errors and makes any str the text itself.
 
 Frame: the first line is the top row; the grid's lower-left corner is (0, 0); cell (line r,
 column c) of an H-line grid has its centre at ((c + 0.5) s, (H - 1 - r + 0.5) s). Heading of

@@ -118,6 +118,11 @@ def test_ascii_file_and_pathlike(tmp_path):
         Maze.from_ascii("no newline here, so a path")
     with pytest.raises(TypeError):
         Maze.from_ascii(42)
+    # Text read by the caller: source names it in errors, and a str is text even without "\n".
+    m = Maze.from_ascii(p.read_text(), name="room", source=str(p))
+    assert m.name == "room" and len(m.walls) == 8
+    with pytest.raises(ValueError, match=r"room\.txt:1:1: unknown character 'x'"):
+        Maze.from_ascii("x#", source=str(p))
 
 
 @pytest.mark.parametrize(
