@@ -42,7 +42,12 @@
 /// Randomness. Every random draw (start choice, range noise, odometry noise) comes from the
 /// world's std::mt19937_64, seeded by the caller. reset(seed) rebuilds the Box2D world and
 /// reseeds, so it returns the world to the state of a freshly built World(maze, params, seed):
-/// the same seed and the same actions give the same observations, bit for bit (same build).
+/// the same seed and the same actions give the same observations, bit for bit (same build:
+/// std::normal_distribution is the standard library's). reset() without a seed replaces the
+/// robot's body (no contact or solver state survives an episode) and keeps the walls.
+///
+/// Precision. Box2D computes in single precision: positions and ranges carry float rounding
+/// (~1e-7 relative); mazes must lie within kMaxCoordinate of the origin.
 
 #include <cstdint>
 #include <memory>
