@@ -42,7 +42,12 @@
 /// Randomness. Every random draw (start choice, range noise, odometry noise) comes from the
 /// world's std::mt19937_64, seeded by the caller. reset(seed) rebuilds the Box2D world and
 /// reseeds, so it returns the world to the state of a freshly built World(maze, params, seed):
-/// the same seed and the same actions give the same observations, bit for bit (same build).
+/// the same seed and the same actions give the same observations, bit for bit (same build:
+/// std::normal_distribution is the standard library's). reset() without a seed replaces the
+/// robot's body (no contact or solver state survives an episode) and keeps the walls.
+///
+/// Precision. Box2D computes in single precision: positions and ranges carry float rounding
+/// (~1e-7 relative); mazes must lie within kMaxCoordinate of the origin.
 
 #include <cstdint>
 #include <iosfwd>
@@ -101,7 +106,9 @@ struct WorldParams {
   /// Standard deviation of the Gaussian range noise, metres, in [0, 10000].
   double range_noise_sigma = 0.01;
 
-  // ---- odometry noise (standard odometry motion model; variances, see the file comment)
+  // ---- odometry noise (standard odometry motion model; variances, see the file comment).
+  // The defaults give ~2% (1 sigma) on distance and on turn angle, and 0.01 rad of heading per
+  // 0.5 m move: DESIGN.md §8 found ~2% drift learnable and ~5% not.
   /// Rotation noise from rotation, rad² per rad² (>= 0).
   double odom_alpha1 = 0.0004;
   /// Rotation noise from translation, rad² per m² (>= 0).
