@@ -15,8 +15,7 @@ defaults are read from a default instance of its struct (the C++ structs bound i
 :mod:`gtsom_nav._core`, whose docstrings are the ``///`` comments), never retyped here. A
 section whose struct is not bound in this build is listed in :data:`SECTIONS` but unavailable:
 it appears by itself once ``_core`` binds the struct of that name. A field that is itself a
-params struct (``GridMapperParams.icp``) is a sub-table, ``[mapper.icp]``, and its keys are
-``mapper.icp.max_iterations``.
+params struct is a sub-table, ``[section.sub]``, and its keys are ``section.sub.field``.
 
 Presets are TOML files in ``gtsom_nav/presets/``; each may start from another with a top-level
 ``preset = "NAME"``:
