@@ -8,11 +8,10 @@
 /// text) before anything is returned. Navigability (every start can reach the goal) depends on
 /// the robot's size, so factories take a robot radius; World checks again with its own.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "gtsom_nav/types.hpp"
 
@@ -26,6 +25,9 @@ inline constexpr double kDefaultGoalRadius = 0.3;
 /// edges carry a skin of b2_polygonRadius (2 x linear slop = 1 cm) and report a contact as soon
 /// as the robot's circle enters it.
 inline constexpr double kContactSkin = 0.01;
+/// Largest coordinate, metres, that a maze may use (|x|, |y| <= this). Box2D computes in single
+/// precision: at 1e5 m a float still resolves 8 mm.
+inline constexpr double kMaxCoordinate = 1.0e5;
 
 /// A wall: the segment from a to b, metres. Walls are two-sided (either side blocks).
 struct Segment {
@@ -108,8 +110,7 @@ class Maze {
   /// the north arm (+y), and the east, west and south arm ends hold the starts, each facing the
   /// centre. The built-in "cross" is cross(1.0, 4.0, 3.5).
   /// \param corridor_width metres. \param arm_length metres. \param end_offset metres.
-  static Maze cross(double corridor_width = 1.0, double arm_length = 4.0,
-                    double end_offset = 3.5);
+  static Maze cross(double corridor_width = 1.0, double arm_length = 4.0, double end_offset = 3.5);
 
   /// Every wall segment, metres.
   const std::vector<Segment>& walls() const { return walls_; }
