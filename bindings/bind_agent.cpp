@@ -93,9 +93,9 @@ void bind_agent(py::module_& m) {
 The agent of the paper: a World, a Gtsom and a GridMapper, a state identifier and a QLearner,
 stepped together (World -> Gtsom + GridMapper -> StateIdentifier -> QLearner -> action).
 
-``run(n)`` and ``run_episode()`` run in C++ with the GIL released. The component properties
-(``world``, ``gtsom``, ``mapper``, ``state_space``, ``learner``) are read-only views that keep
-the agent alive.
+``run(n)`` and ``run_episode()`` run in C++ with the GIL released. ``gtsom``, ``learner`` and
+``state_space`` are snapshots (copies); ``world`` and ``mapper`` are live views that keep the
+agent alive, for inspection only.
 )doc")
       .def(py::init<Maze, AgentParams>(), py::arg("maze"), py::arg("params") = AgentParams{})
       .def("begin_episode", &Agent::begin_episode, "start an episode at a random start")
@@ -152,16 +152,32 @@ the agent alive.
           },
           "the trace kept so far as columns: a dict of numpy arrays (copies), one row per "
           "observation (action -1 marks an episode start)")
-      .def_property_readonly("params", &Agent::params, "the parameters (a copy)")
-      .def_property_readonly("maze", &Agent::maze, py::return_value_policy::reference_internal)
-      .def_property_readonly("world", &Agent::world, py::return_value_policy::reference_internal)
-      .def_property_readonly("gtsom", &Agent::gtsom, py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "params", [](const Agent& a) { return AgentParams(a.params()); },
+          "the parameters (a copy)")
+      .def_property_readonly(
+          "maze", [](const Agent& a) { return Maze(a.maze()); }, "the maze (a copy)")
+      .def_property_readonly(
+          "gtsom", [](const Agent& a) { return Gtsom(a.gtsom()); },
+          "the network (a snapshot: a copy that does not follow the agent)")
+      .def_property_readonly(
+          "learner", [](const Agent& a) { return QLearner(a.learner()); },
+          "the Q-learner (a snapshot: a copy)")
+      .def_property_readonly(
+          "state_space",
+          [](const Agent& a) {
+            std::stringstream buf;
+            a.state_space().save(buf);
+            return load_state_identifier(buf);
+          },
+          "the state identifier (a snapshot: a copy)")
+      .def_property_readonly("world", &Agent::world, py::return_value_policy::reference_internal,
+                             "the world, live (keeps the agent alive); inspect it, do not step "
+                             "it: stepping it behind the agent's back desynchronises the agent")
       .def_property_readonly("mapper", &Agent::mapper,
-                             py::return_value_policy::reference_internal)
-      .def_property_readonly("state_space", &Agent::state_space,
-                             py::return_value_policy::reference_internal)
-      .def_property_readonly("learner", &Agent::learner,
-                             py::return_value_policy::reference_internal)
+                             py::return_value_policy::reference_internal,
+                             "the mapper, live (keeps the agent alive); inspect it, do not "
+                             "update it")
       .def("__repr__", [](const Agent& a) {
         std::ostringstream os;
         os << "Agent(maze=" << a.maze().name() << ", episodes=" << a.history().size()

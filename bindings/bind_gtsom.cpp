@@ -160,7 +160,9 @@ Every array property returns a new array (a copy): it does not change as the net
       .def_property_readonly("n_units", &Gtsom::n_units)
       .def_property_readonly("n_edges", &Gtsom::n_edges)
       .def_property_readonly("steps", &Gtsom::steps, "steps taken so far")
-      .def_property_readonly("params", &Gtsom::params, "the parameters (a copy)")
+      .def_property_readonly(
+          "params", [](const Gtsom& g) { return GtsomParams(g.params()); },
+          "the parameters (a copy)")
       .def_property_readonly("max_distance_seen", &Gtsom::max_distance_seen,
                              "the running maximum p(t) of eq. 5")
       .def_property_readonly(

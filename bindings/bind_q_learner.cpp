@@ -147,7 +147,9 @@ Every array returned is a copy.
             return py::make_tuple(id, values);
           },
           "(ids, values): the sorted state ids and their (n_states, n_actions) Q-values; copies")
-      .def_property_readonly("params", &QLearner::params, "the parameters (a copy)")
+      .def_property_readonly(
+          "params", [](const QLearner& q) { return QLearnerParams(q.params()); },
+          "the parameters (a copy)")
       .def_property_readonly("seed", &QLearner::seed, "the generator's seed")
       .def_property_readonly("current_state", &QLearner::current_state,
                              "state of the held decision, or -1")

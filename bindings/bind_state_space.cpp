@@ -186,7 +186,9 @@ State ids are stable and never reused. Every list or array returned is a copy.
           },
           "every live state as columns of numpy arrays (id, unit, x, y, theta), sorted by id; "
           "copies, for figures")
-      .def_property_readonly("params", &StateIdentifier::params, "the parameters (a copy)")
+      .def_property_readonly(
+          "params", [](const StateIdentifier& s) { return StateSpaceParams(s.params()); },
+          "the parameters (a copy)")
       .def("to_bytes", &save_bytes, "the whole identifier in the versioned binary format")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "an identifier (of either kind) from to_bytes(); RuntimeError on a wrong or "

@@ -259,3 +259,10 @@ def test_public_names():
     for name in gtsom_nav.__all__:
         assert hasattr(gtsom_nav, name)
     assert gtsom_nav.__version__ == "0.1.0"
+
+
+def test_params_property_is_a_copy():
+    net = Gtsom(4, GtsomParams(max_units=50))
+    p = net.params
+    p.max_units = 7
+    assert net.params.max_units == 50
