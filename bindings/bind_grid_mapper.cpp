@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "repr.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
 #include "numpy_util.hpp"
 #include "params_util.hpp"
@@ -104,13 +105,6 @@ OccupancyGrid make_grid(const py::handle& probability, double resolution,
     g.probability[i] = static_cast<float>(a.data()[i]);
   g.validate();
   return g;
-}
-
-std::string repr_pose(const Pose2D& p) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "Pose2D(x=" << p.x << ", y=" << p.y << ", theta=" << p.theta << ")";
-  return s.str();
 }
 
 }  // namespace

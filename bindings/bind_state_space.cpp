@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "repr.hpp"
 #include "gtsom_nav/state_space.hpp"
 #include "params_util.hpp"
 
@@ -39,13 +40,6 @@ py::array_t<std::int64_t> to_array(const std::vector<StateId>& v) {
   py::array_t<std::int64_t> out(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), out.mutable_data());
   return out;
-}
-
-std::string repr_pose(const Pose2D& p) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "Pose2D(x=" << p.x << ", y=" << p.y << ", theta=" << p.theta << ")";
-  return s.str();
 }
 
 }  // namespace

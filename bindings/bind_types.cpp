@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "repr.hpp"
 #include "gtsom_nav/types.hpp"
 
 namespace py = pybind11;
@@ -21,12 +22,7 @@ void bind_types(py::module_& m) {
       .def("__eq__", [](const Pose2D& a, const Pose2D& b) {
         return a.x == b.x && a.y == b.y && a.theta == b.theta;
       })
-      .def("__repr__", [](const Pose2D& p) {
-        std::ostringstream s;
-        s.precision(6);
-        s << "Pose2D(x=" << p.x << ", y=" << p.y << ", theta=" << p.theta << ")";
-        return s.str();
-      });
+      .def("__repr__", &repr_pose);
 
   py::class_<Odometry>(m, "Odometry",
                        "An odometry increment in the robot frame of the previous pose.")

@@ -73,20 +73,6 @@ StateSpaceParams read_params(std::istream& is) {
   return p;
 }
 
-void write_pose(std::ostream& os, const Pose2D& p) {
-  io::write_pod(os, p.x);
-  io::write_pod(os, p.y);
-  io::write_pod(os, p.theta);
-}
-
-Pose2D read_pose(std::istream& is) {
-  Pose2D p;
-  p.x = io::read_pod<double>(is, "anchor x");
-  p.y = io::read_pod<double>(is, "anchor y");
-  p.theta = io::read_pod<double>(is, "anchor theta");
-  return p;
-}
-
 }  // namespace
 
 void StateSpaceParams::validate() const {
@@ -257,7 +243,7 @@ void GtsomStateSpace::save(std::ostream& os) const {
   for (const StateInfo& s : all) {
     io::write_pod(os, s.id);
     io::write_pod(os, s.unit);
-    write_pose(os, s.anchor);
+    io::write_pose(os, s.anchor);
   }
   if (!os) throw std::runtime_error("GtsomStateSpace.save: write failed");
 }
@@ -273,7 +259,7 @@ std::unique_ptr<GtsomStateSpace> GtsomStateSpace::load_body(std::istream& is) {
   for (std::uint64_t k = 0; k < n; ++k) {
     const auto id = io::read_pod<StateId>(is, "state id");
     const auto unit = io::read_pod<UnitId>(is, "state unit");
-    const Pose2D anchor = read_pose(is);
+    const Pose2D anchor = io::read_pose(is, "anchor");
     // Ids ascend, so each unit's list comes back in creation order.
     if (id <= previous || id >= space->next_id_ || unit < 0) {
       throw std::runtime_error("state space checkpoint corrupt: state " + std::to_string(id));

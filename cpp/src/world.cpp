@@ -366,25 +366,6 @@ namespace {
 constexpr const char* kWorldTag = "WORLD";
 constexpr std::uint32_t kWorldVersion = 1;
 
-void write_string(std::ostream& os, const std::string& s) {
-  io::write_vector(os, std::vector<char>(s.begin(), s.end()));
-}
-std::string read_string(std::istream& is, const char* what) {
-  const auto v = io::read_vector<char>(is, what, std::uint64_t{1} << 20);
-  return std::string(v.begin(), v.end());
-}
-void write_pose(std::ostream& os, const Pose2D& p) {
-  io::write_pod(os, p.x);
-  io::write_pod(os, p.y);
-  io::write_pod(os, p.theta);
-}
-Pose2D read_pose(std::istream& is) {
-  Pose2D p;
-  p.x = io::read_pod<double>(is, "pose");
-  p.y = io::read_pod<double>(is, "pose");
-  p.theta = io::read_pod<double>(is, "pose");
-  return p;
-}
 }  // namespace
 
 void World::save(std::ostream& os) const {
@@ -397,10 +378,10 @@ void World::save(std::ostream& os) const {
   io::write_header(os, kWorldTag, kWorldVersion);
   std::ostringstream gen;  // the standard library's exact text form of the engine state
   gen << m.rng << ' ' << m.normal;
-  write_string(os, gen.str());
+  io::write_string(os, gen.str());
   io::write_pod<std::int64_t>(os, m.episodes);
   io::write_pod<std::uint8_t>(os, m.over);
-  write_pose(os, m.last.true_pose);
+  io::write_pose(os, m.last.true_pose);
   io::write_vector(os, m.last.scan.ranges);
   io::write_pod(os, m.last.odometry.dx);
   io::write_pod(os, m.last.odometry.dy);
@@ -414,14 +395,14 @@ void World::save(std::ostream& os) const {
 void World::load_state(std::istream& is) {
   Impl& m = *impl_;
   io::read_header(is, kWorldTag, kWorldVersion);
-  std::istringstream gen(read_string(is, "generator state"));
+  std::istringstream gen(io::read_string(is, "generator state"));
   std::mt19937_64 rng;
   std::normal_distribution<double> normal{0.0, 1.0};
   if (!(gen >> rng >> normal)) throw std::runtime_error("WORLD checkpoint corrupt: generator");
   const auto episodes = io::read_pod<std::int64_t>(is, "episodes");
   const bool over = io::read_pod<std::uint8_t>(is, "over") != 0;
   WorldStep last;
-  last.true_pose = read_pose(is);
+  last.true_pose = io::read_pose(is, "pose");
   last.scan = m.last.scan;
   last.scan.ranges = io::read_vector<double>(is, "scan", 1u << 16);
   if (last.scan.ranges.size() != m.last.scan.ranges.size()) {

@@ -14,6 +14,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "gtsom_nav/types.hpp"
+
 namespace gtsom_nav::io {
 
 template <class T>
@@ -48,6 +50,32 @@ std::vector<T> read_vector(std::istream& is, const char* what,
     throw std::runtime_error(std::string("checkpoint truncated while reading ") + what);
   }
   return v;
+}
+
+/// A string as a length-prefixed byte run.
+inline void write_string(std::ostream& os, const std::string& s) {
+  write_vector(os, std::vector<char>(s.begin(), s.end()));
+}
+
+inline std::string read_string(std::istream& is, const char* what,
+                               std::uint64_t max_size = std::uint64_t{1} << 20) {
+  const auto v = read_vector<char>(is, what, max_size);
+  return std::string(v.begin(), v.end());
+}
+
+/// A pose as three doubles (x, y, theta), exactly.
+inline void write_pose(std::ostream& os, const Pose2D& p) {
+  write_pod(os, p.x);
+  write_pod(os, p.y);
+  write_pod(os, p.theta);
+}
+
+inline Pose2D read_pose(std::istream& is, const char* what) {
+  Pose2D p;
+  p.x = read_pod<double>(is, what);
+  p.y = read_pod<double>(is, what);
+  p.theta = read_pod<double>(is, what);
+  return p;
 }
 
 /// Writes a component header: a tag (e.g. "GTSOM") and a format version.
