@@ -106,6 +106,17 @@ OccupancyGrid make_grid(const py::handle& probability, double resolution,
   return g;
 }
 
+py::bytes save_bytes(const GridMapper& g) {
+  std::ostringstream os(std::ios::binary);
+  g.save(os);
+  return py::bytes(os.str());
+}
+
+GridMapper load_bytes(const py::bytes& data) {
+  std::istringstream is(std::string(data), std::ios::binary);
+  return GridMapper::load(is);
+}
+
 std::string repr_pose(const Pose2D& p) {
   std::ostringstream s;
   s.precision(6);
@@ -398,6 +409,13 @@ others build their own. Not thread-safe: one mapper per thread.
           "params", [](const GridMapper& g) { return GridMapperParams(g.params()); },
           "the parameters (a copy)")
       .def_property_readonly("steps", &GridMapper::steps, "update() calls since construction")
+      .def("to_bytes", &save_bytes,
+           "An exact checkpoint in the versioned binary format: a mapper from_bytes() of it "
+           "continues bit for bit like this one (equal mappers give equal bytes).")
+      .def_static("from_bytes", &load_bytes, py::arg("data"),
+                  "A mapper from to_bytes(); RuntimeError on a foreign, newer, truncated or "
+                  "corrupt buffer")
+      .def(py::pickle(&save_bytes, &load_bytes))
       .def("__repr__", [](const GridMapper& g) {
         std::ostringstream s;
         s << "GridMapper(mode=" << to_string(g.params().mode) << ", steps=" << g.steps()

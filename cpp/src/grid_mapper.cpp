@@ -6,6 +6,8 @@
 //    a shifted sensor yaw, so that its rays land where the sensor's did.
 //  - The grid's default maxDistanceInsertion (15 m) lets a no-echo ray clear cells through
 //    walls: it is set to the sensor's range.
+// The checkpoint (save/load, at the end of this file) and why it stores what it stores: see
+// "Checkpoints" in grid_mapper.hpp.
 #include "gtsom_nav/grid_mapper.hpp"
 
 #include <mrpt/bayes/CParticleFilter.h>
@@ -20,9 +22,11 @@
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/poses/CPosePDFGaussian.h>
+#include <mrpt/poses/CRobot2DPoseEstimator.h>
 #include <mrpt/random/RandomGenerators.h>
 #include <mrpt/slam/CMetricMapBuilderICP.h>
 #include <mrpt/slam/CMonteCarloLocalization2D.h>
+#include <mrpt/version.h>
 
 #include <algorithm>
 #include <array>
@@ -30,12 +34,15 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 #include <utility>
+
+#include "gtsom_nav/binary_io.hpp"
 
 namespace gtsom_nav {
 
@@ -225,12 +232,281 @@ double distance_to_segment(double x, double y, const WallSegment& w) {
 }
 
 // ---------------------------------------------------------------------------------------
+// Checkpoint plumbing.
+
+namespace {
+
+constexpr const char* kTag = "GRID_MAPPER";
+constexpr std::uint32_t kVersion = 1;
+
+[[noreturn]] void corrupt(const std::string& what) {
+  throw std::runtime_error("checkpoint corrupt: " + what);
+}
+
+// Reads n elements without trusting n: memory grows with the bytes actually read, so a
+// corrupt count fails as a truncated stream instead of a huge allocation.
+template <class T>
+std::vector<T> read_n(std::istream& is, const char* what, std::uint64_t n) {
+  std::vector<T> v;
+  constexpr std::uint64_t kChunk = 1 << 16;
+  for (std::uint64_t done = 0; done < n;) {
+    const std::uint64_t k = std::min(kChunk, n - done);
+    v.resize(static_cast<std::size_t>(done + k));
+    if (!is.read(reinterpret_cast<char*>(v.data() + done),
+                 static_cast<std::streamsize>(sizeof(T) * k))) {
+      throw std::runtime_error(std::string("checkpoint truncated while reading ") + what);
+    }
+    done += k;
+  }
+  return v;
+}
+
+// A count, at most max_n, then that many elements.
+template <class T>
+std::vector<T> read_array(std::istream& is, const char* what, std::uint64_t max_n) {
+  const auto n = io::read_pod<std::uint64_t>(is, what);
+  if (n > max_n) corrupt(std::string("count of ") + what + " (" + std::to_string(n) + ")");
+  return read_n<T>(is, what, n);
+}
+
+template <class T, class Alloc>
+void write_array(std::ostream& os, const std::vector<T, Alloc>& v) {
+  io::write_pod<std::uint64_t>(os, v.size());
+  if (!v.empty())
+    os.write(reinterpret_cast<const char*>(v.data()),
+             static_cast<std::streamsize>(sizeof(T) * v.size()));
+}
+
+void write_string(std::ostream& os, const std::string& s) {
+  io::write_pod<std::uint64_t>(os, s.size());
+  os.write(s.data(), static_cast<std::streamsize>(s.size()));
+}
+
+std::string read_string(std::istream& is, const char* what, std::uint64_t max_n) {
+  const auto v = read_array<char>(is, what, max_n);
+  return std::string(v.begin(), v.end());
+}
+
+bool read_bool(std::istream& is, const char* what) {
+  const auto b = io::read_pod<std::uint8_t>(is, what);
+  if (b > 1) corrupt(std::string(what) + " is not a boolean");
+  return b == 1;
+}
+
+double read_finite(std::istream& is, const char* what) {
+  const double v = io::read_pod<double>(is, what);
+  if (!std::isfinite(v)) corrupt(std::string(what) + " is not finite");
+  return v;
+}
+
+// FNV-1a, 64 bits: detects any flipped byte of the payload (not an adversary).
+std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+// Every field of GridMapperParams but `mode`, in one order for writing and reading. A new
+// field changes the struct's size and stops the build here: add it to the list (and bump
+// kVersion) when that happens.
+static_assert(sizeof(GridMapperParams) == 232,
+              "GridMapperParams changed: update for_each_param and the checkpoint version");
+template <class P, class F>
+void for_each_param(P& p, F&& f) {
+  f(p.resolution, "resolution");
+  f(p.initial_half_extent, "initial_half_extent");
+  f(p.hit_probability, "hit_probability");
+  f(p.icp_min_goodness, "icp_min_goodness");
+  f(p.icp_max_iterations, "icp_max_iterations");
+  f(p.icp_threshold_dist, "icp_threshold_dist");
+  f(p.icp_threshold_ang, "icp_threshold_ang");
+  f(p.icp_alpha, "icp_alpha");
+  f(p.icp_smallest_threshold_dist, "icp_smallest_threshold_dist");
+  f(p.icp_gate_sigmas, "icp_gate_sigmas");
+  f(p.icp_gate_floor_xy, "icp_gate_floor_xy");
+  f(p.icp_gate_floor_theta, "icp_gate_floor_theta");
+  f(p.icp_localization_lin_distance, "icp_localization_lin_distance");
+  f(p.icp_localization_ang_distance, "icp_localization_ang_distance");
+  f(p.icp_insertion_lin_distance, "icp_insertion_lin_distance");
+  f(p.icp_insertion_ang_distance, "icp_insertion_ang_distance");
+  f(p.icp_points_fuse_distance, "icp_points_fuse_distance");
+  f(p.icp_heading_retries, "icp_heading_retries");
+  f(p.icp_reference_rebuild_interval, "icp_reference_rebuild_interval");
+  f(p.odom_alpha1, "odom_alpha1");
+  f(p.odom_alpha2, "odom_alpha2");
+  f(p.odom_alpha3, "odom_alpha3");
+  f(p.odom_alpha4, "odom_alpha4");
+  f(p.odom_min_std_xy, "odom_min_std_xy");
+  f(p.odom_min_std_theta, "odom_min_std_theta");
+  f(p.mcl_particles, "mcl_particles");
+  f(p.mcl_init_std_xy, "mcl_init_std_xy");
+  f(p.mcl_init_std_theta, "mcl_init_std_theta");
+  f(p.mcl_sigma_hit, "mcl_sigma_hit");
+}
+
+// An occupancy grid whose exact state can be written and restored: the protected cells,
+// size and float bounds, set directly (see "Checkpoints" in grid_mapper.hpp for why not
+// through setSize). Behaves as COccupancyGridMap2D in every other respect.
+class Grid : public mrpt::maps::COccupancyGridMap2D {
+ public:
+  using COccupancyGridMap2D::COccupancyGridMap2D;
+
+  void save_state(std::ostream& os) const {
+    io::write_pod<std::uint8_t>(os, 8 * sizeof(cellType));
+    io::write_pod<std::uint32_t>(os, m_size_x);
+    io::write_pod<std::uint32_t>(os, m_size_y);
+    for (float v : {m_xMin, m_xMax, m_yMin, m_yMax, m_resolution}) io::write_pod(os, v);
+    io::write_pod<std::uint8_t>(os, m_is_empty ? 1 : 0);
+    write_array(os, m_map);
+  }
+
+  void load_state(std::istream& is, const char* what) {
+    const std::string w(what);
+    if (io::read_pod<std::uint8_t>(is, what) != 8 * sizeof(cellType)) {
+      corrupt(w + ": cell size differs from this build's MRPT (" +
+              std::to_string(8 * sizeof(cellType)) + " bits)");
+    }
+    const auto sx = io::read_pod<std::uint32_t>(is, what);
+    const auto sy = io::read_pod<std::uint32_t>(is, what);
+    float b[5];
+    for (float& v : b) v = io::read_pod<float>(is, what);
+    const bool empty = read_bool(is, what);
+    const std::uint64_t cells = std::uint64_t{sx} * sy;
+    const float res = b[4];
+    if (!(std::isfinite(res) && res > 0.0f) || !std::isfinite(b[0]) || !std::isfinite(b[1]) ||
+        !std::isfinite(b[2]) || !std::isfinite(b[3])) {
+      corrupt(w + ": resolution or bounds are not finite");
+    }
+    // MRPT keeps max - min within a cell of size * resolution.
+    if (sx == 0 || sy == 0 || cells > (std::uint64_t{1} << 30) ||
+        std::abs(b[1] - b[0] - static_cast<float>(sx) * res) > res ||
+        std::abs(b[3] - b[2] - static_cast<float>(sy) * res) > res) {
+      corrupt(w + ": size and bounds disagree");
+    }
+    auto raw = read_array<cellType>(is, what, cells);
+    if (raw.size() != cells) corrupt(w + ": cell count is not width * height");
+    m_size_x = sx;
+    m_size_y = sy;
+    m_xMin = b[0];
+    m_xMax = b[1];
+    m_yMin = b[2];
+    m_yMax = b[3];
+    m_resolution = res;
+    m_is_empty = empty;
+    m_map = std::move(raw);
+    m_precomputedLikelihood.clear();  // a cache, refilled from the cells on demand
+    m_likelihoodCacheOutDated = true;
+  }
+};
+
+// Private state of MRPT's ICP-SLAM builder. CMetricMapBuilderICP serializes nothing of it
+// and offers no accessors, so pointers-to-member are formed where C++ does not check access:
+// in an explicit instantiation ([temp.spec.general]/6). Each Tag's member_pointer() returns
+// one; a renamed or retyped field in another MRPT fails to compile here.
+static_assert(MRPT_VERSION >= 0x250 && MRPT_VERSION < 0x260,
+              "The icp_slam checkpoint saves CMetricMapBuilderICP's private fields as of MRPT "
+              "2.5: check that list (grid_mapper.hpp, Checkpoints) against this MRPT release");
+
+template <class Tag, auto Member>
+struct Expose {
+  friend constexpr auto member_pointer(Tag) { return Member; }
+};
+
+#define GTSOM_NAV_EXPOSE(TAG, CLASS, FIELD)    \
+  struct TAG {                                 \
+    friend constexpr auto member_pointer(TAG); \
+  };                                           \
+  template struct Expose<TAG, &CLASS::FIELD>
+
+using IcpBuilder = mrpt::slam::CMetricMapBuilderICP;
+using PoseExtrapolator = mrpt::poses::CRobot2DPoseEstimator;
+GTSOM_NAV_EXPOSE(IcpLastPoseEst, IcpBuilder, m_lastPoseEst);
+GTSOM_NAV_EXPOSE(IcpLastPoseCov, IcpBuilder, m_lastPoseEst_cov);
+GTSOM_NAV_EXPOSE(IcpAuxAccumOdometry, IcpBuilder, m_auxAccumOdometry);
+GTSOM_NAV_EXPOSE(IcpDistSinceLastIcp, IcpBuilder, m_distSinceLastICP);
+GTSOM_NAV_EXPOSE(IcpDistSinceLastInsertion, IcpBuilder, m_distSinceLastInsertion);
+GTSOM_NAV_EXPOSE(IcpThereHasBeenAnOdometry, IcpBuilder, m_there_has_been_an_odometry);
+GTSOM_NAV_EXPOSE(ExtLastLocTime, PoseExtrapolator, m_last_loc_time);
+GTSOM_NAV_EXPOSE(ExtLastLoc, PoseExtrapolator, m_last_loc);
+GTSOM_NAV_EXPOSE(ExtLocOdoRef, PoseExtrapolator, m_loc_odo_ref);
+GTSOM_NAV_EXPOSE(ExtLastOdoTime, PoseExtrapolator, m_last_odo_time);
+GTSOM_NAV_EXPOSE(ExtLastOdo, PoseExtrapolator, m_last_odo);
+GTSOM_NAV_EXPOSE(ExtRobotVelLocal, PoseExtrapolator, m_robot_vel_local);
+#undef GTSOM_NAV_EXPOSE
+
+template <class Tag, class T>
+auto& field(T& object) {
+  return object.*member_pointer(Tag{});
+}
+
+void write_tpose(std::ostream& os, const mrpt::math::TPose2D& p) {
+  io::write_pod(os, p.x);
+  io::write_pod(os, p.y);
+  io::write_pod(os, p.phi);
+}
+mrpt::math::TPose2D read_tpose(std::istream& is, const char* what) {
+  mrpt::math::TPose2D p;
+  p.x = read_finite(is, what);
+  p.y = read_finite(is, what);
+  p.phi = read_finite(is, what);
+  return p;
+}
+
+void write_time(std::ostream& os, const std::optional<mrpt::Clock::time_point>& t) {
+  io::write_pod<std::uint8_t>(os, t.has_value() ? 1 : 0);
+  io::write_pod<std::int64_t>(os, t ? t->time_since_epoch().count() : 0);
+}
+std::optional<mrpt::Clock::time_point> read_time(std::istream& is, const char* what) {
+  const bool has = read_bool(is, what);
+  const auto ticks = io::read_pod<std::int64_t>(is, what);
+  if (!has) return std::nullopt;
+  return mrpt::Clock::time_point(mrpt::Clock::duration(ticks));
+}
+
+// A TDist of the builder (its type is private; only its public members are named).
+template <class D>
+void write_dist(std::ostream& os, const D& d) {
+  io::write_pod(os, d.lin);
+  io::write_pod(os, d.ang);
+  write_tpose(os, d.last_update);
+}
+template <class D>
+void read_dist(std::istream& is, D& d) {
+  d.lin = read_finite(is, "icp_slam distance counter");
+  d.ang = read_finite(is, "icp_slam distance counter");
+  d.last_update = read_tpose(is, "icp_slam distance counter");
+}
+
+template <class PointsMap>
+void write_points(std::ostream& os, const PointsMap& m) {
+  write_array(os, m.getPointsBufferRef_x());
+  write_array(os, m.getPointsBufferRef_y());
+  write_array(os, m.getPointsBufferRef_z());
+}
+void read_points(std::istream& is, mrpt::maps::CPointsMap& m, const char* what) {
+  constexpr std::uint64_t kMaxPoints = std::uint64_t{1} << 28;
+  const auto x = read_array<float>(is, what, kMaxPoints);
+  const auto y = read_array<float>(is, what, kMaxPoints);
+  const auto z = read_array<float>(is, what, kMaxPoints);
+  if (y.size() != x.size() || z.size() != x.size()) corrupt(std::string(what) + ": sizes differ");
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i]))
+      corrupt(std::string(what) + ": a point is not finite");
+  }
+  m.clear();
+  m.setAllPoints(x, y, z);  // in order: the order shapes the k-d tree built from them
+}
+
+}  // namespace
 
 struct GridMapper::Impl {
   GridMapperParams params;
   std::mt19937_64 rng;  // this mapper's own randomness (MCL)
 
-  mrpt::maps::COccupancyGridMap2D grid;
+  Grid grid;
 
   // Scan geometry, fixed by the first scan.
   bool have_geometry = false;
@@ -256,17 +532,20 @@ struct GridMapper::Impl {
   // ScanToMap: the occupied cells of `grid` as points, keyed by global cell coordinates.
   mrpt::maps::CSimplePointsMap reference;
   struct CellHits {
+    std::int64_t key = 0;       // cell_key() of the cell
     double sx = 0.0, sy = 0.0;  // sum of echo positions in the cell, metres
-    std::size_t n = 0;
+    std::uint64_t n = 0;
     bool in_reference = false;
   };
-  std::unordered_map<std::int64_t, CellHits> cell_hits;
+  // In insertion order: the rebuild walks them in an order that a checkpoint can restore.
+  std::vector<CellHits> cell_hits;
+  std::unordered_map<std::int64_t, std::size_t> cell_index;  // key -> index in cell_hits
   mrpt::maps::CSimplePointsMap scan_points;
   mrpt::slam::CICP matcher;
   std::size_t steps_since_rebuild = 0;
 
   // Mcl.
-  std::shared_ptr<mrpt::maps::COccupancyGridMap2D> prior;
+  std::shared_ptr<Grid> prior;
   std::unique_ptr<mrpt::slam::CMonteCarloLocalization2D> mcl;
   mrpt::bayes::CParticleFilter pf;
 
@@ -351,6 +630,12 @@ struct GridMapper::Impl {
                             static_cast<std::size_t>(cy) * grid.getSizeX()] < 0;  // p(free) < .5
   }
 
+  CellHits& hits_of(std::int64_t key) {
+    const auto [it, fresh] = cell_index.try_emplace(key, cell_hits.size());
+    if (fresh) cell_hits.push_back(CellHits{key, 0.0, 0.0, 0, false});
+    return cell_hits[it->second];
+  }
+
   // The reference holds one point per occupied cell: the mean of the echoes that fell in it
   // (not the cell centre, which would put every wall up to half a cell off).
   void update_reference(const RangeScan& s, const Pose2D& at) {
@@ -361,7 +646,7 @@ struct GridMapper::Impl {
       const double a = at.theta + angle_min + static_cast<double>(i) * angle_increment;
       const double hx = at.x + r * std::cos(a), hy = at.y + r * std::sin(a);
       const int cx = grid.x2idx(hx), cy = grid.y2idx(hy);
-      CellHits& h = cell_hits[cell_key(cx, cy)];
+      CellHits& h = hits_of(cell_key(cx, cy));
       h.sx += hx;
       h.sy += hy;
       ++h.n;
@@ -376,7 +661,7 @@ struct GridMapper::Impl {
     if (++steps_since_rebuild >= params.icp_reference_rebuild_interval) {
       steps_since_rebuild = 0;
       reference.clear();
-      for (auto& [key, h] : cell_hits) {
+      for (auto& h : cell_hits) {
         const double mx = h.sx / h.n, my = h.sy / h.n;
         h.in_reference = cell_occupied(grid.x2idx(mx), grid.y2idx(my));
         if (h.in_reference)
@@ -441,7 +726,7 @@ struct GridMapper::Impl {
 
   void configure_mcl(const OccupancyGrid& map) {
     map.validate();
-    prior = std::make_shared<mrpt::maps::COccupancyGridMap2D>();
+    prior = std::make_shared<Grid>();
     const float x0 = static_cast<float>(map.origin_x), y0 = static_cast<float>(map.origin_y);
     const float r = static_cast<float>(map.resolution);
     prior->setSize(x0, x0 + r * static_cast<float>(map.width), y0,
@@ -453,6 +738,11 @@ struct GridMapper::Impl {
       for (std::size_t col = 0; col < w; ++col)
         prior->setCell(static_cast<int>(col), static_cast<int>(row),
                        1.0f - map.probability[row * map.width + col]);  // MRPT: p(free)
+    configure_mcl_filter();
+  }
+
+  // The likelihood model on `prior`, the filter and its options (all from the parameters).
+  void configure_mcl_filter() {
     auto& lo = prior->likelihoodOptions;
     lo.likelihoodMethod = mrpt::maps::COccupancyGridMap2D::lmLikelihoodField_Thrun;
     lo.LF_decimation = 1;  // 16 rays: use them all (the default 5 keeps 3)
@@ -675,6 +965,7 @@ GridMapper::GridMapper(GridMapperParams params, std::uint64_t seed,
   impl_ = std::move(impl);
 }
 
+GridMapper::GridMapper(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 GridMapper::~GridMapper() = default;
 GridMapper::GridMapper(GridMapper&&) noexcept = default;
 GridMapper& GridMapper::operator=(GridMapper&&) noexcept = default;
@@ -917,6 +1208,297 @@ void GridMapper::save_ros_map(const std::string& yaml_path, const std::vector<Po
   if (goal) yaml << "goal: [" << (*goal)[0] << ", " << (*goal)[1] << "]\n";
   yaml.close();
   if (!yaml) throw std::runtime_error("GridMapper.save_ros_map: error writing " + yaml_path);
+}
+
+// ---------------------------------------------------------------------------------------
+// Checkpoint. Layout: header (tag, version), payload size, payload, FNV-1a of the payload.
+// The payload is written field by field in native byte order, no padding bytes, so that
+// equal mappers write equal bytes; its sections follow the order of Impl's members.
+
+void GridMapper::save(std::ostream& os) const {
+  const Impl& m = *impl_;
+  std::ostringstream out(std::ios::binary);
+
+  // Parameters and the generator.
+  io::write_pod<std::uint8_t>(out, static_cast<std::uint8_t>(m.params.mode));
+  for_each_param(m.params, [&](const auto& v, const char*) { io::write_pod(out, v); });
+  {
+    std::ostringstream text;
+    text << m.rng;  // the standard's text form: exact
+    write_string(out, text.str());
+  }
+  // Scan geometry.
+  io::write_pod<std::uint8_t>(out, m.have_geometry ? 1 : 0);
+  io::write_pod<std::uint64_t>(out, m.n_rays);
+  for (double v : {m.angle_min, m.angle_increment, m.range_max}) io::write_pod(out, v);
+  io::write_pod<std::uint8_t>(out, m.reversed ? 1 : 0);
+  // Pose, covariance, counters, statistics.
+  io::write_pod<std::uint8_t>(out, m.started ? 1 : 0);
+  for (double v : {m.estimate.x, m.estimate.y, m.estimate.theta}) io::write_pod(out, v);
+  for (int i = 0; i < 9; ++i) io::write_pod(out, m.cov.data()[i]);
+  io::write_pod<std::uint64_t>(out, m.total_steps);
+  io::write_pod<std::int64_t>(out, m.tick);
+  io::write_pod<std::uint64_t>(out, m.episodes.size());
+  for (const EpisodeStats& e : m.episodes) {
+    io::write_pod<std::uint64_t>(out, e.steps);
+    io::write_pod<std::uint64_t>(out, e.evaluated_steps);
+    io::write_pod(out, e.ate);
+    io::write_pod(out, e.final_position_error);
+  }
+  io::write_pod(out, m.sum_sq_error);
+  m.grid.save_state(out);
+
+  switch (m.params.mode) {
+    case LocalizationMode::ScanToMap: {
+      write_points(out, m.reference);
+      io::write_pod<std::uint64_t>(out, m.cell_hits.size());
+      for (const auto& h : m.cell_hits) {
+        io::write_pod(out, h.key);
+        io::write_pod(out, h.sx);
+        io::write_pod(out, h.sy);
+        io::write_pod<std::uint64_t>(out, h.n);
+        io::write_pod<std::uint8_t>(out, h.in_reference ? 1 : 0);
+      }
+      io::write_pod<std::uint64_t>(out, m.steps_since_rebuild);
+      break;
+    }
+    case LocalizationMode::IcpSlam: {
+      const IcpBuilder& b = *m.icp;
+      for (double v : {m.icp_odometry.x(), m.icp_odometry.y(), m.icp_odometry.phi()})
+        io::write_pod(out, v);
+      const auto* maps = b.getCurrentlyBuiltMetricMap();
+      const auto points = maps->mapByClass<mrpt::maps::CSimplePointsMap>();
+      if (maps->maps.size() != 1 || !points) {
+        throw std::logic_error("GridMapper.save: the ICP builder's map is not one points map");
+      }
+      write_points(out, *points);
+      const PoseExtrapolator& e = field<IcpLastPoseEst>(b);
+      write_time(out, field<ExtLastLocTime>(e));
+      write_tpose(out, field<ExtLastLoc>(e));
+      write_tpose(out, field<ExtLocOdoRef>(e));
+      write_time(out, field<ExtLastOdoTime>(e));
+      write_tpose(out, field<ExtLastOdo>(e));
+      const auto& vel = field<ExtRobotVelLocal>(e);
+      for (double v : {vel.vx, vel.vy, vel.omega}) io::write_pod(out, v);
+      const auto& cov = field<IcpLastPoseCov>(b);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) io::write_pod<double>(out, cov(i, j));
+      const mrpt::poses::CPose2D& acc = field<IcpAuxAccumOdometry>(b);
+      for (double v : {acc.x(), acc.y(), acc.phi()}) io::write_pod(out, v);
+      write_dist(out, field<IcpDistSinceLastIcp>(b));
+      const auto& ins = field<IcpDistSinceLastInsertion>(b);
+      io::write_pod<std::uint64_t>(out, ins.size());
+      for (const auto& [label, d] : ins) {
+        write_string(out, label);
+        write_dist(out, d);
+      }
+      io::write_pod<std::uint8_t>(out, field<IcpThereHasBeenAnOdometry>(b) ? 1 : 0);
+      break;
+    }
+    case LocalizationMode::Mcl: {
+      m.prior->save_state(out);
+      const auto& particles = m.mcl->m_particles;
+      io::write_pod<std::uint64_t>(out, particles.size());
+      for (const auto& part : particles) {
+        write_tpose(out, part.d);
+        io::write_pod(out, part.log_w);
+      }
+      break;
+    }
+    case LocalizationMode::Odometry:
+    case LocalizationMode::GroundTruth:
+      break;
+  }
+
+  const std::string payload = out.str();
+  io::write_header(os, kTag, kVersion);
+  io::write_pod<std::uint64_t>(os, payload.size());
+  os.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+  io::write_pod<std::uint64_t>(os, fnv1a(payload));
+  if (!os) throw std::runtime_error("GridMapper.save: write failed");
+}
+
+namespace {
+
+// The payload of a checkpoint, read whole and checked against its checksum.
+std::string read_payload(std::istream& is) {
+  io::read_header(is, kTag, kVersion);
+  const auto size = io::read_pod<std::uint64_t>(is, "payload size");
+  if (size > (std::uint64_t{1} << 36)) corrupt("payload size " + std::to_string(size));
+  const auto bytes = read_n<char>(is, "payload", size);
+  std::string payload(bytes.begin(), bytes.end());
+  const auto sum = io::read_pod<std::uint64_t>(is, "checksum");
+  if (sum != fnv1a(payload)) corrupt("checksum mismatch (the payload was altered)");
+  return payload;
+}
+
+}  // namespace
+
+GridMapper GridMapper::load(std::istream& is) {
+  std::string payload;
+  try {
+    payload = read_payload(is);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("GridMapper.load: ") + e.what());
+  }
+  std::istringstream in(payload, std::ios::binary);
+  try {
+    GridMapperParams params;
+    const auto mode = io::read_pod<std::uint8_t>(in, "params");
+    if (mode > static_cast<std::uint8_t>(LocalizationMode::Mcl)) corrupt("unknown mode");
+    params.mode = static_cast<LocalizationMode>(mode);
+    for_each_param(params, [&](auto& v, const char* name) {
+      v = io::read_pod<std::decay_t<decltype(v)>>(in, name);
+    });
+    try {
+      params.validate();
+    } catch (const std::invalid_argument& e) {
+      corrupt(e.what());
+    }
+    auto impl = std::make_unique<Impl>(params, 0);
+    Impl& m = *impl;
+    {
+      std::istringstream text(read_string(in, "generator state", 1 << 16));
+      text >> m.rng;
+      if (text.fail()) corrupt("generator state");
+    }
+    m.configure_grid(Pose2D{});
+    switch (params.mode) {
+      case LocalizationMode::IcpSlam:
+        m.configure_icp();
+        break;
+      case LocalizationMode::ScanToMap:
+        m.configure_scan_to_map();
+        break;
+      default:
+        break;
+    }
+
+    m.have_geometry = read_bool(in, "scan geometry");
+    const auto n_rays = io::read_pod<std::uint64_t>(in, "scan geometry");
+    m.angle_min = read_finite(in, "scan geometry");
+    m.angle_increment = read_finite(in, "scan geometry");
+    m.range_max = read_finite(in, "scan geometry");
+    m.reversed = read_bool(in, "scan geometry");
+    if (m.have_geometry) {
+      if (n_rays < 2 || n_rays > (1 << 20) || !(m.range_max > 0.0) || m.angle_increment == 0.0 ||
+          m.reversed != (m.angle_increment < 0.0)) {
+        corrupt("scan geometry");
+      }
+      m.n_rays = static_cast<std::size_t>(n_rays);
+      m.grid.insertionOptions.maxDistanceInsertion = static_cast<float>(m.range_max);
+    }
+
+    m.started = read_bool(in, "started");
+    m.estimate.x = read_finite(in, "pose");
+    m.estimate.y = read_finite(in, "pose");
+    m.estimate.theta = read_finite(in, "pose");
+    for (int i = 0; i < 9; ++i) m.cov.data()[i] = read_finite(in, "covariance");
+    m.total_steps = static_cast<std::size_t>(io::read_pod<std::uint64_t>(in, "steps"));
+    m.tick = io::read_pod<std::int64_t>(in, "clock");
+    if (m.tick < 0) corrupt("clock");
+    const auto n_episodes = io::read_pod<std::uint64_t>(in, "episodes");
+    if (n_episodes > payload.size() / 32) corrupt("episode count");
+    m.episodes.resize(static_cast<std::size_t>(n_episodes));
+    for (EpisodeStats& e : m.episodes) {
+      e.steps = static_cast<std::size_t>(io::read_pod<std::uint64_t>(in, "episode stats"));
+      e.evaluated_steps =
+          static_cast<std::size_t>(io::read_pod<std::uint64_t>(in, "episode stats"));
+      e.ate = io::read_pod<double>(in, "episode stats");  // NaN before an evaluated step
+      e.final_position_error = io::read_pod<double>(in, "episode stats");
+      if (e.evaluated_steps > e.steps) corrupt("episode stats");
+    }
+    if (m.started != !m.episodes.empty()) corrupt("episodes and the started flag disagree");
+    m.sum_sq_error = io::read_pod<double>(in, "episode error sum");
+    m.grid.load_state(in, "grid");
+
+    switch (params.mode) {
+      case LocalizationMode::ScanToMap: {
+        read_points(in, m.reference, "reference points");
+        const auto n = io::read_pod<std::uint64_t>(in, "cell echoes");
+        if (n > payload.size() / 33) corrupt("count of cell echoes");
+        m.cell_hits.reserve(static_cast<std::size_t>(n));
+        for (std::uint64_t i = 0; i < n; ++i) {
+          Impl::CellHits h;
+          h.key = io::read_pod<std::int64_t>(in, "cell echoes");
+          h.sx = read_finite(in, "cell echoes");
+          h.sy = read_finite(in, "cell echoes");
+          h.n = io::read_pod<std::uint64_t>(in, "cell echoes");
+          h.in_reference = read_bool(in, "cell echoes");
+          if (h.n == 0) corrupt("a cell without echoes");
+          if (!m.cell_index.emplace(h.key, m.cell_hits.size()).second) corrupt("duplicate cell");
+          m.cell_hits.push_back(h);
+        }
+        m.steps_since_rebuild =
+            static_cast<std::size_t>(io::read_pod<std::uint64_t>(in, "rebuild counter"));
+        if (m.steps_since_rebuild >= params.icp_reference_rebuild_interval)
+          corrupt("rebuild counter");
+        break;
+      }
+      case LocalizationMode::IcpSlam: {
+        IcpBuilder& b = *m.icp;
+        const double ox = read_finite(in, "icp odometry"), oy = read_finite(in, "icp odometry");
+        m.icp_odometry = mrpt::poses::CPose2D(ox, oy, read_finite(in, "icp odometry"));
+        const auto points =
+            b.getCurrentlyBuiltMetricMap()->mapByClass<mrpt::maps::CSimplePointsMap>();
+        if (!points) throw std::logic_error("the ICP builder has no points map");
+        read_points(in, *points, "icp_slam points map");
+        PoseExtrapolator& e = field<IcpLastPoseEst>(b);
+        field<ExtLastLocTime>(e) = read_time(in, "icp_slam pose extrapolator");
+        field<ExtLastLoc>(e) = read_tpose(in, "icp_slam pose extrapolator");
+        field<ExtLocOdoRef>(e) = read_tpose(in, "icp_slam pose extrapolator");
+        field<ExtLastOdoTime>(e) = read_time(in, "icp_slam pose extrapolator");
+        field<ExtLastOdo>(e) = read_tpose(in, "icp_slam pose extrapolator");
+        auto& vel = field<ExtRobotVelLocal>(e);
+        vel.vx = read_finite(in, "icp_slam velocity");
+        vel.vy = read_finite(in, "icp_slam velocity");
+        vel.omega = read_finite(in, "icp_slam velocity");
+        auto& cov = field<IcpLastPoseCov>(b);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) cov(i, j) = read_finite(in, "icp_slam covariance");
+        const double ax = read_finite(in, "icp_slam odometry sum");
+        const double ay = read_finite(in, "icp_slam odometry sum");
+        field<IcpAuxAccumOdometry>(b) =
+            mrpt::poses::CPose2D(ax, ay, read_finite(in, "icp_slam odometry sum"));
+        read_dist(in, field<IcpDistSinceLastIcp>(b));
+        auto& ins = field<IcpDistSinceLastInsertion>(b);
+        ins.clear();
+        const auto n = io::read_pod<std::uint64_t>(in, "icp_slam sensors");
+        if (n > 1024) corrupt("count of icp_slam sensors");
+        for (std::uint64_t i = 0; i < n; ++i) {
+          const std::string label = read_string(in, "icp_slam sensor label", 1024);
+          if (ins.count(label) != 0) corrupt("duplicate icp_slam sensor label");
+          read_dist(in, ins[label]);
+        }
+        field<IcpThereHasBeenAnOdometry>(b) = read_bool(in, "icp_slam odometry flag");
+        break;
+      }
+      case LocalizationMode::Mcl: {
+        m.prior = std::make_shared<Grid>();
+        m.prior->load_state(in, "prior map");
+        m.configure_mcl_filter();
+        const auto n = io::read_pod<std::uint64_t>(in, "particles");
+        if (n != params.mcl_particles) corrupt("particle count differs from mcl_particles");
+        auto& particles = m.mcl->m_particles;
+        particles.resize(static_cast<std::size_t>(n));
+        for (auto& part : particles) {
+          part.d = read_tpose(in, "particles");
+          part.log_w = io::read_pod<double>(in, "particles");
+          if (std::isnan(part.log_w)) corrupt("a particle weight is NaN");
+        }
+        break;
+      }
+      case LocalizationMode::Odometry:
+      case LocalizationMode::GroundTruth:
+        break;
+    }
+    if (in.peek() != std::char_traits<char>::eof()) corrupt("bytes left over after the state");
+    return GridMapper(std::move(impl));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("GridMapper.load: ") + e.what());
+  } catch (const std::logic_error& e) {  // MRPT's and ours: an inconsistent checkpoint
+    throw std::runtime_error(std::string("GridMapper.load: checkpoint corrupt: ") + e.what());
+  }
 }
 
 }  // namespace gtsom_nav

@@ -3,16 +3,20 @@
 // survives an episode reset), determinism, and every bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
 
 #include "cross_maze_fixture.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
+#include "gtsom_nav/gtsom.hpp"
 #include "gtsom_nav/maze.hpp"
 #include "gtsom_nav/world.hpp"
 
@@ -589,4 +593,381 @@ TEST(GridMapperWithWorld, SavedMapReadsBackAsAMazeWithTheSameWalls) {
   // ... and the mapper's occupied cells lie on the walls read back.
   const auto acc = m.map_accuracy(maze_walls(back));
   EXPECT_EQ(acc.occupied_correct, acc.occupied_cells);
+}
+
+// ---- checkpoints: save, load, resume -------------------------------------------------------
+
+namespace {
+
+// One input of a mapper, as the World gave it: an episode start or a step.
+struct Event {
+  bool reset = false;
+  RangeScan scan;
+  Odometry odometry;
+  Pose2D true_pose;
+};
+
+// A seeded, collision-avoiding random walk in the cross maze. Episodes end as the World ends
+// them, and also at the steps in `forced_resets`, in the middle of an episode.
+std::vector<Event> record_world(int steps, std::uint64_t world_seed, std::uint64_t action_seed,
+                                const std::vector<int>& forced_resets) {
+  gtsom_nav::World w(gtsom_nav::Maze::builtin("cross"), {}, world_seed);
+  std::mt19937_64 rng(action_seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Event> out;
+  bool need_reset = true;
+  for (int k = 0; k < steps; ++k) {
+    if (need_reset ||
+        std::find(forced_resets.begin(), forced_resets.end(), k) != forced_resets.end()) {
+      const gtsom_nav::WorldStep& r = w.reset();
+      out.push_back({true, r.scan, {}, r.true_pose});
+    }
+    const bool room = w.last_step().scan.ranges[8] > 0.5 + 0.15 + 0.1;  // ray 8: straight ahead
+    const int a = room && u(rng) < 0.7 ? 2 : (u(rng) < 0.5 ? 0 : 1);
+    const gtsom_nav::WorldStep& st = w.step(static_cast<gtsom_nav::Action>(a));
+    out.push_back({false, st.scan, st.odometry, st.true_pose});
+    need_reset = st.outcome != gtsom_nav::Outcome::Running;
+  }
+  return out;
+}
+
+// Feeds events [from, to) and returns what each update() returned.
+std::vector<MapperUpdate> feed(GridMapper& m, const std::vector<Event>& ev, std::size_t from,
+                               std::size_t to) {
+  std::vector<MapperUpdate> out;
+  for (std::size_t i = from; i < to; ++i) {
+    if (ev[i].reset) {
+      m.reset_episode(ev[i].true_pose, &ev[i].scan);
+    } else {
+      out.push_back(m.update(ev[i].scan, ev[i].odometry, &ev[i].true_pose));
+    }
+  }
+  return out;
+}
+
+std::string to_bytes(const GridMapper& m) {
+  std::ostringstream os(std::ios::binary);
+  m.save(os);
+  return os.str();
+}
+
+GridMapper from_bytes(const std::string& bytes) {
+  std::istringstream is(bytes, std::ios::binary);
+  return GridMapper::load(is);
+}
+
+// Checkpoints compared without printing kilobytes of binary on failure.
+::testing::AssertionResult same_bytes(const std::string& a, const std::string& b) {
+  if (a == b) return ::testing::AssertionSuccess();
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  return ::testing::AssertionFailure()
+         << "checkpoints of " << a.size() << " and " << b.size() << " bytes differ from byte " << i;
+}
+
+// Bit for bit: NaN equals NaN, 0.0 differs from -0.0.
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_same_pose(const Pose2D& a, const Pose2D& b, const std::string& where) {
+  EXPECT_TRUE(same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.theta, b.theta))
+      << where << ": (" << a.x << ", " << a.y << ", " << a.theta << ") vs (" << b.x << ", " << b.y
+      << ", " << b.theta << ")";
+}
+
+void expect_same_cov(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b, const std::string& where) {
+  for (int i = 0; i < 9; ++i)
+    EXPECT_TRUE(same_bits(a.data()[i], b.data()[i])) << where << ": covariance entry " << i;
+}
+
+void expect_same_updates(const std::vector<MapperUpdate>& a, const std::vector<MapperUpdate>& b,
+                         const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string where = what + ", update " + std::to_string(i);
+    expect_same_pose(a[i].pose, b[i].pose, where);
+    expect_same_cov(a[i].covariance, b[i].covariance, where);
+    EXPECT_EQ(a[i].has_covariance, b[i].has_covariance) << where;
+    EXPECT_EQ(a[i].corrected, b[i].corrected) << where;
+    EXPECT_TRUE(same_bits(a[i].position_error, b[i].position_error)) << where;
+    if (::testing::Test::HasFailure()) return;  // one report, not thousands
+  }
+}
+
+// Everything a mapper shows: pose, covariance, statistics, step count and the whole grid.
+void expect_same_mapper(const GridMapper& a, const GridMapper& b, const std::string& what) {
+  expect_same_pose(a.pose(), b.pose(), what);
+  expect_same_cov(a.covariance(), b.covariance(), what);
+  EXPECT_EQ(a.steps(), b.steps()) << what;
+  const auto& ea = a.episode_stats();
+  const auto& eb = b.episode_stats();
+  ASSERT_EQ(ea.size(), eb.size()) << what;
+  for (std::size_t i = 0; i < ea.size(); ++i) {
+    EXPECT_EQ(ea[i].steps, eb[i].steps) << what << ", episode " << i;
+    EXPECT_EQ(ea[i].evaluated_steps, eb[i].evaluated_steps) << what << ", episode " << i;
+    EXPECT_TRUE(same_bits(ea[i].ate, eb[i].ate)) << what << ", episode " << i;
+    EXPECT_TRUE(same_bits(ea[i].final_position_error, eb[i].final_position_error))
+        << what << ", episode " << i;
+  }
+  const OccupancyGrid ga = a.occupancy_grid(), gb = b.occupancy_grid();
+  EXPECT_TRUE(same_bits(ga.resolution, gb.resolution)) << what;
+  EXPECT_TRUE(same_bits(ga.origin_x, gb.origin_x) && same_bits(ga.origin_y, gb.origin_y)) << what;
+  ASSERT_EQ(ga.width, gb.width) << what;
+  ASSERT_EQ(ga.height, gb.height) << what;
+  EXPECT_TRUE(ga.probability == gb.probability) << what << ": grids differ";
+}
+
+// A prior map for mcl: a ground_truth run through the same maze.
+OccupancyGrid cross_prior_map() {
+  GridMapper m(params_for(LocalizationMode::GroundTruth), 1);
+  const auto ev = record_world(800, 77, 78, {});
+  feed(m, ev, 0, ev.size());
+  return m.occupancy_grid();
+}
+
+std::optional<OccupancyGrid> prior_for(LocalizationMode mode) {
+  if (mode != LocalizationMode::Mcl) return std::nullopt;
+  static const OccupancyGrid prior = cross_prior_map();
+  return prior;
+}
+
+std::size_t index_of_step(const std::vector<Event>& ev, int step) {
+  int k = 0;
+  for (std::size_t i = 0; i < ev.size(); ++i) {
+    if (!ev[i].reset && k++ == step) return i;
+  }
+  return ev.size();
+}
+
+class GridMapperCheckpoint : public ::testing::TestWithParam<LocalizationMode> {};
+
+}  // namespace
+
+// A mapper saved at any point and loaded continues bit for bit like the original: the same
+// updates, statistics, grid, and the same checkpoint bytes at the end. Saved after
+// construction (before the first episode) and in the middle of an episode that began with
+// a forced reset, with more episode starts after the save (one forced, mid-episode).
+TEST_P(GridMapperCheckpoint, ResumedMapperContinuesBitForBit) {
+  const LocalizationMode mode = GetParam();
+  const int steps = mode == LocalizationMode::Mcl ? 360 : 700;
+  const int save_step = steps / 2 + 7;
+  const auto ev = record_world(steps, 31, 32, {steps / 4, 3 * steps / 4});
+  const std::size_t n_resets = static_cast<std::size_t>(
+      std::count_if(ev.begin(), ev.end(), [](const Event& e) { return e.reset; }));
+  ASSERT_GE(n_resets, 3u);
+  const std::size_t cut = index_of_step(ev, save_step);
+  ASSERT_LT(cut, ev.size());
+  ASSERT_FALSE(ev[cut].reset);
+  ASSERT_TRUE(std::any_of(ev.begin() + static_cast<std::ptrdiff_t>(cut), ev.end(),
+                          [](const Event& e) { return e.reset; }))
+      << "the resumed part must contain an episode start";
+
+  const GridMapperParams p = params_for(mode);
+  // The reference: never saved.
+  GridMapper ref(p, 11, prior_for(mode));
+  const auto ref_updates = feed(ref, ev, 0, ev.size());
+  // The original: saved at construction and at the cut, continued.
+  GridMapper orig(p, 11, prior_for(mode));
+  const std::string at_start = to_bytes(orig);
+  const auto first = feed(orig, ev, 0, cut);
+  const std::string at_cut = to_bytes(orig);
+  auto rest = feed(orig, ev, cut, ev.size());
+  auto orig_updates = first;
+  orig_updates.insert(orig_updates.end(), rest.begin(), rest.end());
+  expect_same_updates(ref_updates, orig_updates, "saving changed the original's future");
+  expect_same_mapper(ref, orig, "original vs reference");
+
+  // Loaded ones write the bytes they were loaded from, then continue like the original.
+  GridMapper from_start = from_bytes(at_start);
+  GridMapper from_cut = from_bytes(at_cut);
+  EXPECT_TRUE(same_bytes(to_bytes(from_start), at_start));
+  EXPECT_TRUE(same_bytes(to_bytes(from_cut), at_cut));
+  EXPECT_EQ(from_cut.params().mode, mode);
+  EXPECT_EQ(from_cut.steps(), static_cast<std::size_t>(save_step));
+  expect_same_updates(ref_updates, feed(from_start, ev, 0, ev.size()), "loaded at construction");
+  const std::vector<MapperUpdate> ref_rest(ref_updates.begin() + save_step, ref_updates.end());
+  expect_same_updates(ref_rest, feed(from_cut, ev, cut, ev.size()), "loaded at the cut");
+  expect_same_mapper(ref, from_start, "loaded at construction vs reference");
+  expect_same_mapper(ref, from_cut, "loaded at the cut vs reference");
+  // The whole internal state, not only what the accessors show: equal bytes.
+  const std::string end = to_bytes(ref);
+  EXPECT_TRUE(same_bytes(to_bytes(orig), end));
+  EXPECT_TRUE(same_bytes(to_bytes(from_start), end));
+  EXPECT_TRUE(same_bytes(to_bytes(from_cut), end));
+  EXPECT_FALSE(same_bytes(end, at_cut));  // the state moved on
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMode, GridMapperCheckpoint,
+                         ::testing::Values(LocalizationMode::ScanToMap, LocalizationMode::IcpSlam,
+                                           LocalizationMode::Odometry,
+                                           LocalizationMode::GroundTruth, LocalizationMode::Mcl),
+                         [](const ::testing::TestParamInfo<LocalizationMode>& info) {
+                           return gtsom_nav::to_string(info.param);
+                         });
+
+namespace {
+
+// A scan_to_map checkpoint of a mapper that has seen a little of the maze.
+std::string small_checkpoint() {
+  GridMapper m(params_for(LocalizationMode::ScanToMap), 3);
+  const auto ev = record_world(60, 5, 6, {});
+  feed(m, ev, 0, ev.size());
+  return to_bytes(m);
+}
+
+std::string load_error(const std::string& bytes) {
+  try {
+    from_bytes(bytes);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Offsets in the layout: u32 tag length, the tag, u32 version, u64 payload size, payload,
+// u64 checksum.
+constexpr std::size_t kVersionAt = 4 + 11;
+constexpr std::size_t kPayloadAt = kVersionAt + 4 + 8;
+// In the payload: the mode (1 byte), the 28 other parameters (220 bytes), then the length of
+// the generator's state.
+constexpr std::size_t kRngLengthAt = 1 + 220;
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+// Replaces the payload's bytes at `at` and re-seals the checksum: a stream whose framing is
+// intact but whose contents are not.
+std::string resealed(std::string bytes, std::size_t at, const std::string& patch) {
+  bytes.replace(kPayloadAt + at, patch.size(), patch);
+  const std::string payload = bytes.substr(kPayloadAt, bytes.size() - kPayloadAt - 8);
+  const std::uint64_t h = fnv1a(payload);
+  bytes.replace(bytes.size() - 8, 8, std::string(reinterpret_cast<const char*>(&h), 8));
+  return bytes;
+}
+
+}  // namespace
+
+TEST(GridMapperCheckpoint, EqualMappersWriteEqualBytes) {
+  GridMapper a(params_for(LocalizationMode::ScanToMap), 3),
+      b(params_for(LocalizationMode::ScanToMap), 3);
+  EXPECT_TRUE(same_bytes(to_bytes(a), to_bytes(b)));
+  const auto ev = record_world(60, 5, 6, {});
+  feed(a, ev, 0, ev.size());
+  EXPECT_FALSE(same_bytes(to_bytes(a), to_bytes(b)));
+  feed(b, ev, 0, ev.size());
+  EXPECT_TRUE(same_bytes(to_bytes(a), to_bytes(b)));
+  EXPECT_TRUE(same_bytes(to_bytes(a), small_checkpoint()));
+  // The seed is part of the state (mcl draws from it), and so are the parameters.
+  GridMapper c(params_for(LocalizationMode::ScanToMap), 4);
+  GridMapperParams p = params_for(LocalizationMode::ScanToMap);
+  p.resolution = 0.1;
+  GridMapper d(p, 3);
+  const std::string fresh = to_bytes(GridMapper(params_for(LocalizationMode::ScanToMap), 3));
+  EXPECT_FALSE(same_bytes(to_bytes(c), fresh));
+  EXPECT_FALSE(same_bytes(to_bytes(d), fresh));
+}
+
+TEST(GridMapperCheckpoint, LoadConsumesExactlyItsBytes) {
+  // Checkpoints can be embedded in a larger stream (an Agent's), one after the other.
+  GridMapper a(params_for(LocalizationMode::Odometry), 1);
+  const auto ev = record_world(40, 5, 6, {});
+  feed(a, ev, 0, ev.size());
+  GridMapper b(params_for(LocalizationMode::ScanToMap), 2);
+  std::stringstream s(std::ios::in | std::ios::out | std::ios::binary);
+  a.save(s);
+  b.save(s);
+  s << "tail";
+  GridMapper a2 = GridMapper::load(s);
+  GridMapper b2 = GridMapper::load(s);
+  std::string tail;
+  s >> tail;
+  EXPECT_EQ(tail, "tail");
+  EXPECT_TRUE(same_bytes(to_bytes(a2), to_bytes(a)));
+  EXPECT_TRUE(same_bytes(to_bytes(b2), to_bytes(b)));
+  EXPECT_EQ(a2.params().mode, LocalizationMode::Odometry);
+}
+
+TEST(GridMapperCheckpoint, TruncatedStreamsAreRefused) {
+  const std::string bytes = small_checkpoint();
+  for (std::size_t len : {std::size_t{0}, std::size_t{3}, kVersionAt, kVersionAt + 4, kPayloadAt,
+                          kPayloadAt + 1, bytes.size() / 2, bytes.size() - 8, bytes.size() - 1}) {
+    const std::string msg = load_error(bytes.substr(0, len));
+    EXPECT_NE(msg.find("truncated"), std::string::npos) << "length " << len << ": " << msg;
+    EXPECT_EQ(msg.rfind("GridMapper.load: ", 0), 0u) << msg;
+  }
+}
+
+TEST(GridMapperCheckpoint, ForeignStreamsAreRefused) {
+  std::ostringstream os(std::ios::binary);
+  gtsom_nav::Gtsom(3).save(os);
+  EXPECT_NE(load_error(os.str()).find("not a GRID_MAPPER checkpoint"), std::string::npos)
+      << load_error(os.str());
+  EXPECT_NE(load_error(std::string(200, 'x')).find("not a GRID_MAPPER checkpoint"),
+            std::string::npos);
+  std::string bytes = small_checkpoint();
+  bytes[6] = 'X';  // inside the tag
+  EXPECT_NE(load_error(bytes).find("not a GRID_MAPPER checkpoint"), std::string::npos);
+}
+
+TEST(GridMapperCheckpoint, FutureVersionsAreRefused) {
+  std::string bytes = small_checkpoint();
+  const std::uint32_t v2 = 2;
+  bytes.replace(kVersionAt, 4, std::string(reinterpret_cast<const char*>(&v2), 4));
+  const std::string msg = load_error(bytes);
+  EXPECT_NE(msg.find("format version 2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("reads versions 1..1"), std::string::npos) << msg;
+}
+
+TEST(GridMapperCheckpoint, CorruptStreamsAreRefused) {
+  const std::string bytes = small_checkpoint();
+  // A flipped byte anywhere in the payload or the checksum.
+  for (std::size_t at :
+       {kPayloadAt, kPayloadAt + 100, bytes.size() / 2, bytes.size() - 9, bytes.size() - 1}) {
+    std::string b = bytes;
+    b[at] = static_cast<char>(b[at] ^ 0x10);
+    const std::string msg = load_error(b);
+    EXPECT_NE(msg.find("checksum mismatch"), std::string::npos) << "byte " << at << ": " << msg;
+  }
+  // An absurd payload size.
+  {
+    std::string b = bytes;
+    const std::uint64_t huge = ~std::uint64_t{0};
+    b.replace(kVersionAt + 4, 8, std::string(reinterpret_cast<const char*>(&huge), 8));
+    EXPECT_NE(load_error(b).find("checkpoint corrupt: payload size"), std::string::npos)
+        << load_error(b);
+  }
+  // Sealed, but inconsistent: an unknown mode, a bad parameter, a huge count.
+  EXPECT_NE(load_error(resealed(bytes, 0, std::string(1, '\x09'))).find("unknown mode"),
+            std::string::npos);
+  const double bad_resolution = -1.0;
+  const std::string msg = load_error(
+      resealed(bytes, 1, std::string(reinterpret_cast<const char*>(&bad_resolution), 8)));
+  EXPECT_NE(msg.find("checkpoint corrupt: GridMapperParams.resolution"), std::string::npos) << msg;
+  const std::uint64_t huge = std::uint64_t{1} << 40;
+  const std::string m2 = load_error(
+      resealed(bytes, kRngLengthAt, std::string(reinterpret_cast<const char*>(&huge), 8)));
+  EXPECT_NE(m2.find("checkpoint corrupt: count of generator state"), std::string::npos) << m2;
+  // Payload and framing sizes that disagree.
+  std::string shorter = bytes;
+  const std::uint64_t one_less = bytes.size() - kPayloadAt - 8 - 1;
+  shorter.replace(kVersionAt + 4, 8, std::string(reinterpret_cast<const char*>(&one_less), 8));
+  EXPECT_NE(load_error(shorter).find("checksum mismatch"), std::string::npos);
+}
+
+TEST(GridMapperCheckpoint, MclKeepsItsPriorMapAndParticles) {
+  const auto prior = *prior_for(LocalizationMode::Mcl);
+  GridMapper m(params_for(LocalizationMode::Mcl), 5, prior);
+  const auto ev = record_world(50, 8, 9, {});
+  feed(m, ev, 0, ev.size());
+  GridMapper back = from_bytes(to_bytes(m));
+  const OccupancyGrid g = back.occupancy_grid();
+  EXPECT_EQ(g.width, prior.width);
+  EXPECT_EQ(g.height, prior.height);
+  EXPECT_TRUE(g.probability == m.occupancy_grid().probability);
+  expect_same_mapper(m, back, "mcl round trip");
 }

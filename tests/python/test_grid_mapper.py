@@ -5,6 +5,8 @@ simulator of the cross maze (corridors 1 m wide, arms 4 m from the centre)."""
 from __future__ import annotations
 
 import math
+import pickle
+import struct
 
 import numpy as np
 import pytest
@@ -365,3 +367,163 @@ def test_scan_to_map_beats_odometry_in_the_world():
     assert ate_s2m <= 0.10
     assert 3 * ate_s2m <= ate_odo
     assert s2m.map_accuracy(maze.walls_array()).accuracy >= 0.95
+
+
+# ---- checkpoints: to_bytes / from_bytes / pickle ---------------------------------------------
+
+MODES = ["scan_to_map", "icp_slam", "odometry", "ground_truth", "mcl"]
+
+
+def record_world(steps: int, world_seed: int, action_seed: int, forced_resets=()):
+    """Inputs of a mapper from a seeded, collision-avoiding random walk in the World:
+    ("reset", step) at episode starts (as the World ends episodes, and at the steps in
+    forced_resets, mid-episode) and ("update", step) after every step."""
+    world = gtsom_nav.World(gtsom_nav.Maze.builtin("cross"), seed=world_seed)
+    rng = np.random.default_rng(action_seed)
+    events, need_reset, last = [], True, None
+    for k in range(steps):
+        if need_reset or k in forced_resets:
+            last = world.reset()
+            events.append(("reset", last))
+        room = np.asarray(last.scan.ranges)[8] > 0.5 + 0.15 + 0.1  # ray 8 looks straight ahead
+        action = 2 if room and rng.random() < 0.7 else int(rng.integers(0, 2))
+        st = world.step(action)
+        events.append(("update", st))
+        need_reset, last = world.episode_over, st
+    return events
+
+
+def feed(mapper: GridMapper, events) -> list:
+    """Feeds the events; returns every update's (pose, covariance, corrected, error) as bytes
+    and arrays, for exact comparison."""
+    out = []
+    for kind, st in events:
+        if kind == "reset":
+            mapper.reset_episode(st.true_pose, st.scan)
+        else:
+            u = mapper.update(st.scan, st.odometry, st.true_pose)
+            out.append((exact_pose(u.pose), np.asarray(u.covariance).tobytes(), u.corrected,
+                        struct.pack("<d", u.position_error)))  # fmt: skip
+    return out
+
+
+def exact_pose(p) -> bytes:
+    return struct.pack("<3d", p.x, p.y, p.theta)
+
+
+def exact_state(mapper: GridMapper) -> tuple:
+    """Everything the mapper shows, bit for bit (NaN == NaN): pose, covariance, steps,
+    episode statistics, the whole grid."""
+    stats = tuple(
+        (e.steps, e.evaluated_steps, struct.pack("<2d", e.ate, e.final_position_error))
+        for e in mapper.episode_stats
+    )
+    grid = mapper.occupancy_grid()
+    return (
+        exact_pose(mapper.pose),
+        np.asarray(mapper.covariance).tobytes(),
+        mapper.steps,
+        stats,
+        (grid.width, grid.height, grid.resolution, grid.origin),
+        grid.probability.tobytes(),
+    )
+
+
+@pytest.fixture(scope="module")
+def prior_map():
+    builder = GridMapper(GridMapperParams(mode="ground_truth"))
+    feed(builder, record_world(800, 77, 78))
+    return builder.occupancy_grid()
+
+
+def new_mapper(mode: str, prior_map) -> GridMapper:
+    return GridMapper(
+        GridMapperParams(mode=mode), seed=11, prior_map=prior_map if mode == "mcl" else None
+    )
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_resumed_mapper_continues_bit_for_bit(mode, prior_map):
+    steps = 300 if mode == "mcl" else 600
+    events = record_world(steps, 31, 32, forced_resets=(steps // 4, 3 * steps // 4))
+    updates = [i for i, (kind, _) in enumerate(events) if kind == "update"]
+    cut = updates[steps // 2 + 7]  # mid-episode, after a forced reset, before another
+    assert any(kind == "reset" for kind, _ in events[:cut])
+    assert any(kind == "reset" for kind, _ in events[cut:])
+
+    ref = new_mapper(mode, prior_map)
+    ref_updates = feed(ref, events)
+
+    orig = new_mapper(mode, prior_map)
+    at_start = orig.to_bytes()
+    first = feed(orig, events[:cut])
+    at_cut = orig.to_bytes()
+    pickled = pickle.dumps(orig)
+    assert feed(orig, events[cut:]) == ref_updates[len(first) :]  # saving changed nothing
+
+    from_start = GridMapper.from_bytes(at_start)
+    from_cut = GridMapper.from_bytes(at_cut)
+    unpickled = pickle.loads(pickled)
+    assert from_cut.to_bytes() == at_cut and unpickled.to_bytes() == at_cut
+    assert from_cut.steps == len(first)
+    assert from_cut.params.mode == GridMapperParams(mode=mode).mode
+    assert feed(from_start, events) == ref_updates
+    assert feed(from_cut, events[cut:]) == ref_updates[len(first) :]
+    assert feed(unpickled, events[cut:]) == ref_updates[len(first) :]
+    for m in (orig, from_start, from_cut, unpickled):
+        assert exact_state(m) == exact_state(ref)
+        assert m.to_bytes() == ref.to_bytes()  # the whole internal state
+    assert ref.to_bytes() != at_cut
+
+
+def test_equal_mappers_write_equal_bytes():
+    events = record_world(60, 5, 6)
+    a, b = GridMapper(seed=3), GridMapper(seed=3)
+    assert a.to_bytes() == b.to_bytes()
+    feed(a, events)
+    assert a.to_bytes() != b.to_bytes()
+    feed(b, events)
+    assert a.to_bytes() == b.to_bytes()
+    assert GridMapper(seed=4).to_bytes() != GridMapper(seed=3).to_bytes()
+    assert pickle.loads(pickle.dumps(a)).to_bytes() == a.to_bytes()
+    assert repr(GridMapper.from_bytes(a.to_bytes())) == repr(a)
+
+
+def small_checkpoint() -> bytes:
+    m = GridMapper(seed=3)
+    feed(m, record_world(60, 5, 6))
+    return m.to_bytes()
+
+
+VERSION_AT = 4 + len("GRID_MAPPER")  # u32 tag length, tag, u32 version, u64 size, payload, u64 sum
+PAYLOAD_AT = VERSION_AT + 4 + 8
+
+
+@pytest.mark.parametrize("length_from_end", [None, 1, 8, 100])
+def test_truncated_checkpoints_raise(length_from_end):
+    data = small_checkpoint()
+    cut = data[:3] if length_from_end is None else data[:-length_from_end]
+    with pytest.raises(RuntimeError, match=r"GridMapper\.load: checkpoint truncated"):
+        GridMapper.from_bytes(cut)
+
+
+def test_foreign_checkpoints_raise():
+    with pytest.raises(RuntimeError, match="not a GRID_MAPPER checkpoint"):
+        GridMapper.from_bytes(gtsom_nav.Gtsom(3).to_bytes())
+    with pytest.raises(RuntimeError, match="not a GRID_MAPPER checkpoint"):
+        GridMapper.from_bytes(b"\x00" * 64)
+
+
+def test_future_version_raises():
+    data = bytearray(small_checkpoint())
+    data[VERSION_AT : VERSION_AT + 4] = struct.pack("<I", 2)
+    with pytest.raises(RuntimeError, match=r"format version 2; this build reads versions 1\.\.1"):
+        GridMapper.from_bytes(bytes(data))
+
+
+@pytest.mark.parametrize("where", [PAYLOAD_AT, PAYLOAD_AT + 300, -9, -1])
+def test_corrupt_checkpoints_raise(where):
+    data = bytearray(small_checkpoint())
+    data[where] ^= 0x04
+    with pytest.raises(RuntimeError, match="checkpoint corrupt: checksum mismatch"):
+        GridMapper.from_bytes(bytes(data))

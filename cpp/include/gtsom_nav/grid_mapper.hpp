@@ -14,8 +14,10 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <istream>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -274,9 +276,62 @@ class GridMapper {
   const GridMapperParams& params() const;  ///< the parameters, as validated
   std::size_t steps() const;               ///< update() calls since construction
 
+  /// Writes an exact checkpoint: the tag "GRID_MAPPER", format version 1, then every piece
+  /// of state that influences the future (parameters, grid cells, the mode's matcher or
+  /// filter state, pose, covariance, episode statistics, counters, the generator's state),
+  /// field by field, followed by a checksum. A mapper load()ed from it continues bit for bit
+  /// like this one, and two mappers in the same state write the same bytes. See "Checkpoints"
+  /// below for what is (and is not) stored. Throws std::runtime_error when the stream fails.
+  void save(std::ostream& os) const;
+
+  /// Reads a checkpoint written by save(), consuming exactly its bytes. Throws
+  /// std::runtime_error, saying what was wrong, on a foreign tag, a version newer than this
+  /// build reads, a truncated stream, a checksum mismatch or inconsistent contents; nothing
+  /// half-built escapes.
+  static GridMapper load(std::istream& is);
+
  private:
   struct Impl;
+  explicit GridMapper(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// ---- Checkpoints (save/load): what is stored, and the MRPT facts behind it ----------------
+//
+// The occupancy grid is stored as MRPT's raw log-odds cells plus its exact float bounds and
+// size. It is not rebuilt through COccupancyGridMap2D::setSize (MRPT's own deserializer
+// does that): setSize re-rounds the bounds to multiples of the resolution, while a grid
+// that grew by itself (resizeGrid) may have bounds that are not, so a reload through setSize
+// could shift every cell. The mapper's grids are a subclass that writes the protected
+// fields directly. The likelihood-field cache of mcl's prior map is not stored: it is filled
+// lazily, cell by cell, from the cells alone, so a fresh one yields the same values.
+//
+// scan_to_map: the reference points map (every point's float x, y, z, in order: the order
+// shapes the k-d tree) and the per-cell echo sums, kept in insertion order (an
+// unordered_map's iteration order would not survive a reload, and the periodic rebuild
+// walks the cells in that order), with the rebuild counter.
+//
+// icp_slam: CMetricMapBuilderICP has no serialization of its state and keeps it private.
+// The checkpoint stores its points map (the points, in order) and the private fields that
+// decide the next steps: the pose extrapolator (CRobot2DPoseEstimator: last localization
+// and odometry with their timestamps, the odometry reference, the velocity), the pose
+// covariance, the distances since the last ICP and since the last insertion per sensor, the
+// "odometry since the last correction" flag and the accumulated odometry. They are read and
+// written through pointers-to-member formed in explicit template instantiations (the one
+// place C++ waives access checks), so a change of those fields in another MRPT release
+// fails to compile instead of silently losing state; the build also checks for MRPT 2.5.
+// Not stored, because nothing the mapper does reads them: the builder's keyframe log
+// (SF_Poses_seq, every inserted scan: CMetricMapBuilderICP::getCurrentlyBuiltMap) and its
+// path history (m_estRobotPath, only drawn by saveCurrentEstimationToImage); both restart
+// empty after a load.
+//
+// mcl: the prior map (as above), every particle's pose and log-weight, and the mapper's
+// std::mt19937_64 (its text form, exact). MRPT's process-wide generator needs no storing:
+// the mapper reseeds it from its own generator before every use. The filter's other
+// members are either options (rebuilt from the parameters) or scratch space rewritten at
+// each step by the standard-proposal, fixed-sample-size algorithm the mapper uses.
+//
+// Every mode: parameters, scan geometry, pose, covariance, episode statistics, step
+// counter, the synthetic clock of the observations' timestamps.
 
 }  // namespace gtsom_nav
