@@ -348,8 +348,8 @@ void for_each_param(P& p, F&& f) {
 }
 
 // An occupancy grid whose exact state can be written and restored: the protected cells,
-// size and float bounds, set directly (see "Checkpoints" in grid_mapper.hpp for why not
-// through setSize). Behaves as COccupancyGridMap2D in every other respect.
+// size and float bounds, set directly rather than through setSize (which re-rounds bounds).
+// Behaves as COccupancyGridMap2D in every other respect.
 class Grid : public mrpt::maps::COccupancyGridMap2D {
  public:
   using COccupancyGridMap2D::COccupancyGridMap2D;
