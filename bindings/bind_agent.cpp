@@ -178,6 +178,32 @@ agent alive, for inspection only.
                              py::return_value_policy::reference_internal,
                              "the mapper, live (keeps the agent alive); inspect it, do not "
                              "update it")
+      .def(
+          "to_bytes",
+          [](const Agent& a, const std::string& tag) {
+            std::ostringstream os(std::ios::binary);
+            a.save(os, tag);
+            return py::bytes(os.str());
+          },
+          py::arg("tag") = "",
+          "the whole agent as a versioned checkpoint (between episodes only); `tag` is stored "
+          "and must match on load")
+      .def_static(
+          "from_bytes",
+          [](Maze maze, AgentParams params, const py::bytes& data, const std::string& tag) {
+            std::istringstream is(std::string(data), std::ios::binary);
+            return Agent::load(std::move(maze), std::move(params), is, tag);
+          },
+          py::arg("maze"), py::arg("params"), py::arg("data"), py::arg("tag") = "",
+          "an agent from to_bytes() for the same maze and params; RuntimeError on a wrong, "
+          "corrupt or mismatched checkpoint")
+      .def_static(
+          "checkpoint_tag",
+          [](const py::bytes& data) {
+            std::istringstream is(std::string(data), std::ios::binary);
+            return Agent::checkpoint_tag(is);
+          },
+          py::arg("data"), "the tag stored in a checkpoint")
       .def("__repr__", [](const Agent& a) {
         std::ostringstream os;
         os << "Agent(maze=" << a.maze().name() << ", episodes=" << a.history().size()

@@ -1,7 +1,11 @@
 #include "gtsom_nav/agent.hpp"
 
+#include <istream>
+#include <ostream>
 #include <stdexcept>
 #include <string>
+
+#include "gtsom_nav/binary_io.hpp"
 
 namespace gtsom_nav {
 
@@ -188,6 +192,100 @@ std::vector<EpisodeRecord> Agent::run(int n_episodes) {
   out.reserve(static_cast<std::size_t>(n_episodes));
   for (int e = 0; e < n_episodes; ++e) out.push_back(run_episode());
   return out;
+}
+
+namespace {
+constexpr const char* kAgentTag = "AGENT";
+constexpr std::uint32_t kAgentVersion = 1;
+
+void write_record(std::ostream& os, const EpisodeRecord& r) {
+  io::write_pod<std::int64_t>(os, r.episode);
+  io::write_pod(os, r.total_reward);
+  io::write_pod<std::int32_t>(os, r.steps);
+  io::write_pod<std::int32_t>(os, static_cast<std::int32_t>(r.outcome));
+  io::write_pod<std::int32_t>(os, r.n_units);
+  io::write_pod<std::int32_t>(os, r.n_groups);
+  io::write_pod<std::int32_t>(os, r.n_states);
+  io::write_pod(os, r.ate);
+  io::write_pod(os, r.final_position_error);
+}
+
+EpisodeRecord read_record(std::istream& is) {
+  EpisodeRecord r;
+  r.episode = io::read_pod<std::int64_t>(is, "episode record");
+  r.total_reward = io::read_pod<double>(is, "episode record");
+  r.steps = io::read_pod<std::int32_t>(is, "episode record");
+  const auto outcome = io::read_pod<std::int32_t>(is, "episode record");
+  if (outcome < 1 || outcome > 3) throw std::runtime_error("AGENT checkpoint corrupt: outcome");
+  r.outcome = static_cast<Outcome>(outcome);
+  r.n_units = io::read_pod<std::int32_t>(is, "episode record");
+  r.n_groups = io::read_pod<std::int32_t>(is, "episode record");
+  r.n_states = io::read_pod<std::int32_t>(is, "episode record");
+  r.ate = io::read_pod<double>(is, "episode record");
+  r.final_position_error = io::read_pod<double>(is, "episode record");
+  return r;
+}
+}  // namespace
+
+void Agent::save(std::ostream& os, const std::string& tag) const {
+  const Impl& m = *impl_;
+  if (m.in_episode) throw std::logic_error("Agent.save: only between episodes");
+  io::write_header(os, kAgentTag, kAgentVersion);
+  io::write_string(os, tag);
+  io::write_string(os, m.world.maze().name());
+  io::write_pod<std::uint64_t>(os, m.params.seed);
+  io::write_pod<std::int64_t>(os, m.total_steps);
+  io::write_pod<std::uint64_t>(os, m.history.size());
+  for (const EpisodeRecord& r : m.history) write_record(os, r);
+  m.world.save(os);
+  m.gtsom.save(os);
+  m.mapper.save(os);
+  m.space->save(os);
+  m.learner.save(os);
+  if (!os) throw std::runtime_error("Agent.save: write failed");
+}
+
+std::string Agent::checkpoint_tag(std::istream& is) {
+  io::read_header(is, kAgentTag, kAgentVersion);
+  return io::read_string(is, "tag");
+}
+
+Agent Agent::load(Maze maze, AgentParams params, std::istream& is,
+                  const std::string& expected_tag) {
+  const std::string tag = checkpoint_tag(is);
+  if (tag != expected_tag) {
+    throw std::runtime_error("checkpoint was written for another configuration (tag '" + tag +
+                             "', expected '" + expected_tag + "')");
+  }
+  const std::string maze_name = io::read_string(is, "maze name");
+  if (maze_name != maze.name()) {
+    throw std::runtime_error("checkpoint is of maze '" + maze_name + "', not '" + maze.name() +
+                             "'");
+  }
+  const auto seed = io::read_pod<std::uint64_t>(is, "seed");
+  if (seed != params.seed) {
+    throw std::runtime_error("checkpoint has seed " + std::to_string(seed) + ", not " +
+                             std::to_string(params.seed));
+  }
+  Agent agent(std::move(maze), std::move(params));
+  Impl& m = *agent.impl_;
+  m.total_steps = io::read_pod<std::int64_t>(is, "total steps");
+  const auto n_records = io::read_pod<std::uint64_t>(is, "episode count");
+  if (n_records > (std::uint64_t{1} << 32)) throw std::runtime_error("AGENT checkpoint corrupt");
+  m.history.clear();
+  for (std::uint64_t e = 0; e < n_records; ++e) m.history.push_back(read_record(is));
+  m.world.load_state(is);
+  Gtsom gtsom = Gtsom::load(is);
+  if (gtsom.input_dim() != m.params.world.n_rays) {
+    throw std::runtime_error("checkpoint network has " + std::to_string(gtsom.input_dim()) +
+                             " inputs; the world has " + std::to_string(m.params.world.n_rays) +
+                             " rays");
+  }
+  m.gtsom = std::move(gtsom);
+  m.mapper = GridMapper::load(is);
+  m.space = load_state_identifier(is);
+  m.learner = QLearner::load(is);
+  return agent;
 }
 
 const std::vector<EpisodeRecord>& Agent::history() const { return impl_->history; }

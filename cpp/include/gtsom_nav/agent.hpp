@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "gtsom_nav/grid_mapper.hpp"
@@ -115,6 +116,20 @@ class Agent {
   const std::vector<AgentStep>& trace() const;
   /// Drop the trace kept so far.
   void clear_trace();
+
+  /// Write the whole agent exactly (network, state table, Q-values, map and localization,
+  /// every generator's state, counters, episode records) in a versioned binary format, so
+  /// that a loaded agent continues bit for bit. Only between episodes (std::logic_error
+  /// otherwise). `tag` is stored and checked on load: the experiment layer passes a
+  /// fingerprint of the resolved config so that a checkpoint is never resumed under another.
+  void save(std::ostream& os, const std::string& tag = "") const;
+  /// An agent from a checkpoint written by save(), for the same maze and params (the world
+  /// and the components are rebuilt from them, then their states read). Throws
+  /// std::runtime_error on a wrong, corrupt or mismatched (tag, ray count) checkpoint.
+  static Agent load(Maze maze, AgentParams params, std::istream& is,
+                    const std::string& expected_tag = "");
+  /// The tag stored in a checkpoint, without loading it.
+  static std::string checkpoint_tag(std::istream& is);
 
   const Maze& maze() const;
   const AgentParams& params() const;
