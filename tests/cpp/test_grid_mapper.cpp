@@ -744,56 +744,75 @@ class GridMapperCheckpoint : public ::testing::TestWithParam<LocalizationMode> {
 
 // A mapper saved at any point and loaded continues bit for bit like the original: the same
 // updates, statistics, grid, and the same checkpoint bytes at the end. Saved after
-// construction (before the first episode) and in the middle of an episode that began with
-// a forced reset, with more episode starts after the save (one forced, mid-episode).
+// construction (before the first episode), right after a forced episode start (before its
+// first update), and in the middle of an episode, with more episode starts after each save
+// (one of them forced, mid-episode).
 TEST_P(GridMapperCheckpoint, ResumedMapperContinuesBitForBit) {
   const LocalizationMode mode = GetParam();
   const int steps = mode == LocalizationMode::Mcl ? 360 : 700;
-  const int save_step = steps / 2 + 7;
   const auto ev = record_world(steps, 31, 32, {steps / 4, 3 * steps / 4});
   const std::size_t n_resets = static_cast<std::size_t>(
       std::count_if(ev.begin(), ev.end(), [](const Event& e) { return e.reset; }));
   ASSERT_GE(n_resets, 3u);
-  const std::size_t cut = index_of_step(ev, save_step);
-  ASSERT_LT(cut, ev.size());
-  ASSERT_FALSE(ev[cut].reset);
-  ASSERT_TRUE(std::any_of(ev.begin() + static_cast<std::ptrdiff_t>(cut), ev.end(),
-                          [](const Event& e) { return e.reset; }))
-      << "the resumed part must contain an episode start";
+  // Where to save: event indices, each followed by at least one more episode start.
+  const std::size_t after_reset = index_of_step(ev, steps / 4);  // the forced reset's first step
+  ASSERT_TRUE(ev[after_reset - 1].reset);
+  const std::size_t mid = index_of_step(ev, steps / 2 + 7);
+  ASSERT_FALSE(ev[mid].reset);
+  ASSERT_FALSE(ev[mid - 1].reset);
+  const std::vector<std::size_t> cuts = {0, after_reset, mid};
+  for (std::size_t c : cuts) {
+    ASSERT_TRUE(std::any_of(ev.begin() + static_cast<std::ptrdiff_t>(c), ev.end(),
+                            [](const Event& e) { return e.reset; }))
+        << "the resumed part must contain an episode start";
+  }
 
   const GridMapperParams p = params_for(mode);
   // The reference: never saved.
   GridMapper ref(p, 11, prior_for(mode));
   const auto ref_updates = feed(ref, ev, 0, ev.size());
-  // The original: saved at construction and at the cut, continued.
+  if (mode == LocalizationMode::ScanToMap || mode == LocalizationMode::IcpSlam) {
+    // The matcher's state is exercised: matches accepted after the last cut (icp_slam's
+    // 16-ray matches against its sparse points map are rarely accepted, see its doc).
+    const auto accepted = std::count_if(ref_updates.begin() + steps / 2 + 7, ref_updates.end(),
+                                        [](const MapperUpdate& u) { return u.corrected; });
+    EXPECT_GE(accepted, mode == LocalizationMode::ScanToMap ? 100 : 5);
+  }
+  // The original: saved at every cut, continued.
   GridMapper orig(p, 11, prior_for(mode));
-  const std::string at_start = to_bytes(orig);
-  const auto first = feed(orig, ev, 0, cut);
-  const std::string at_cut = to_bytes(orig);
-  auto rest = feed(orig, ev, cut, ev.size());
-  auto orig_updates = first;
-  orig_updates.insert(orig_updates.end(), rest.begin(), rest.end());
+  std::vector<std::string> saved;
+  std::vector<std::size_t> updates_before;  // update() calls before each cut
+  std::vector<MapperUpdate> orig_updates;
+  std::size_t at = 0;
+  for (std::size_t c : cuts) {
+    const auto part = feed(orig, ev, at, c);
+    orig_updates.insert(orig_updates.end(), part.begin(), part.end());
+    saved.push_back(to_bytes(orig));
+    updates_before.push_back(orig_updates.size());
+    at = c;
+  }
+  const auto last = feed(orig, ev, at, ev.size());
+  orig_updates.insert(orig_updates.end(), last.begin(), last.end());
   expect_same_updates(ref_updates, orig_updates, "saving changed the original's future");
   expect_same_mapper(ref, orig, "original vs reference");
-
-  // Loaded ones write the bytes they were loaded from, then continue like the original.
-  GridMapper from_start = from_bytes(at_start);
-  GridMapper from_cut = from_bytes(at_cut);
-  EXPECT_TRUE(same_bytes(to_bytes(from_start), at_start));
-  EXPECT_TRUE(same_bytes(to_bytes(from_cut), at_cut));
-  EXPECT_EQ(from_cut.params().mode, mode);
-  EXPECT_EQ(from_cut.steps(), static_cast<std::size_t>(save_step));
-  expect_same_updates(ref_updates, feed(from_start, ev, 0, ev.size()), "loaded at construction");
-  const std::vector<MapperUpdate> ref_rest(ref_updates.begin() + save_step, ref_updates.end());
-  expect_same_updates(ref_rest, feed(from_cut, ev, cut, ev.size()), "loaded at the cut");
-  expect_same_mapper(ref, from_start, "loaded at construction vs reference");
-  expect_same_mapper(ref, from_cut, "loaded at the cut vs reference");
-  // The whole internal state, not only what the accessors show: equal bytes.
   const std::string end = to_bytes(ref);
   EXPECT_TRUE(same_bytes(to_bytes(orig), end));
-  EXPECT_TRUE(same_bytes(to_bytes(from_start), end));
-  EXPECT_TRUE(same_bytes(to_bytes(from_cut), end));
-  EXPECT_FALSE(same_bytes(end, at_cut));  // the state moved on
+
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    const std::string what = "loaded at event " + std::to_string(cuts[k]);
+    // A loaded mapper writes the bytes it was loaded from, then continues like the original.
+    GridMapper back = from_bytes(saved[k]);
+    EXPECT_TRUE(same_bytes(to_bytes(back), saved[k])) << what;
+    EXPECT_EQ(back.params().mode, mode);
+    EXPECT_EQ(back.steps(), updates_before[k]) << what;
+    const std::vector<MapperUpdate> ref_rest(
+        ref_updates.begin() + static_cast<std::ptrdiff_t>(updates_before[k]), ref_updates.end());
+    expect_same_updates(ref_rest, feed(back, ev, cuts[k], ev.size()), what);
+    expect_same_mapper(ref, back, what + " vs reference");
+    // The whole internal state, not only what the accessors show: equal bytes.
+    EXPECT_TRUE(same_bytes(to_bytes(back), end)) << what;
+    EXPECT_FALSE(same_bytes(end, saved[k])) << what << ": the state must have moved on";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryMode, GridMapperCheckpoint,

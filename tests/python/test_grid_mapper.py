@@ -454,9 +454,14 @@ def test_resumed_mapper_continues_bit_for_bit(mode, prior_map):
     ref = new_mapper(mode, prior_map)
     ref_updates = feed(ref, events)
 
+    after_reset = updates[steps // 4]  # the forced reset's first step
+    assert events[after_reset - 1][0] == "reset"
+
     orig = new_mapper(mode, prior_map)
     at_start = orig.to_bytes()
-    first = feed(orig, events[:cut])
+    early = feed(orig, events[:after_reset])
+    at_reset = orig.to_bytes()
+    first = early + feed(orig, events[after_reset:cut])
     at_cut = orig.to_bytes()
     pickled = pickle.dumps(orig)
     assert feed(orig, events[cut:]) == ref_updates[len(first) :]  # saving changed nothing
@@ -468,9 +473,12 @@ def test_resumed_mapper_continues_bit_for_bit(mode, prior_map):
     assert from_cut.steps == len(first)
     assert from_cut.params.mode == GridMapperParams(mode=mode).mode
     assert feed(from_start, events) == ref_updates
+    from_reset = GridMapper.from_bytes(at_reset)
+    assert from_reset.to_bytes() == at_reset
+    assert feed(from_reset, events[after_reset:]) == ref_updates[len(early) :]
     assert feed(from_cut, events[cut:]) == ref_updates[len(first) :]
     assert feed(unpickled, events[cut:]) == ref_updates[len(first) :]
-    for m in (orig, from_start, from_cut, unpickled):
+    for m in (orig, from_start, from_reset, from_cut, unpickled):
         assert exact_state(m) == exact_state(ref)
         assert m.to_bytes() == ref.to_bytes()  # the whole internal state
     assert ref.to_bytes() != at_cut
