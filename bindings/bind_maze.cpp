@@ -251,7 +251,7 @@ name ``<file>:<line>:<column>``.
                 occ, w, h, resolution, to_pose(origin, "origin"), to_poses(starts, "starts"),
                 to_goal(goal, kDefaultGoalRadius), source, robot_radius, name ? *name : source);
           },
-          py::arg("grid"), py::arg("resolution"), py::arg("origin") = py::make_tuple(0, 0, 0),
+          py::arg("grid"), py::arg("resolution"), py::arg("origin"),
           py::arg("starts"), py::arg("goal"), py::arg("source") = "<map>",
           py::arg("robot_radius") = kDefaultRobotRadius, py::arg("name") = py::none(),
           "A maze from a 2-D occupancy array (rows, columns; row 0 is the TOP row, as in an "

@@ -14,7 +14,7 @@ STUB = Path(gtsom_nav.__file__).with_name("_core.pyi")
 
 
 def public(names):
-    return {n for n in names if not n.startswith("_") or n == "__init__"}
+    return {n for n in names if not n.startswith("_")}
 
 
 def stub_members() -> dict[str, set[str]]:
@@ -35,6 +35,7 @@ def stub_members() -> dict[str, set[str]]:
             members[""].add(node.name)
         elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
             members[""].add(node.target.id)
+    members[""] = {n for n in members[""] if not n.startswith("_")}
     return members
 
 
