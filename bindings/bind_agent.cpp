@@ -64,8 +64,7 @@ void bind_agent(py::module_& m) {
         std::ostringstream os;
         os << "EpisodeRecord(episode=" << r.episode << ", total_reward=" << r.total_reward
            << ", steps=" << r.steps << ", outcome=" << static_cast<int>(r.outcome)
-           << ", n_units=" << r.n_units << ", n_states=" << r.n_states << ", ate=" << r.ate
-           << ")";
+           << ", n_units=" << r.n_units << ", n_states=" << r.n_states << ", ate=" << r.ate << ")";
         return os.str();
       });
 
@@ -174,8 +173,7 @@ agent alive, for inspection only.
       .def_property_readonly("world", &Agent::world, py::return_value_policy::reference_internal,
                              "the world, live (keeps the agent alive); inspect it, do not step "
                              "it: stepping it behind the agent's back desynchronises the agent")
-      .def_property_readonly("mapper", &Agent::mapper,
-                             py::return_value_policy::reference_internal,
+      .def_property_readonly("mapper", &Agent::mapper, py::return_value_policy::reference_internal,
                              "the mapper, live (keeps the agent alive); inspect it, do not "
                              "update it")
       .def(

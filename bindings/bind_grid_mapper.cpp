@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "bindings.hpp"
-#include "repr.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
 #include "numpy_util.hpp"
 #include "params_util.hpp"
+#include "repr.hpp"
 
 namespace py = pybind11;
 

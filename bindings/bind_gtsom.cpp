@@ -118,8 +118,7 @@ Every array property returns a new array (a copy): it does not change as the net
             auto arr = as_real_array(x, "x", 1);
             if (arr.shape(0) != g.input_dim()) {
               throw py::value_error("x: expected " + std::to_string(g.input_dim()) +
-                                    " components (input_dim), got " +
-                                    std::to_string(arr.shape(0)));
+                                    " components (input_dim), got " + std::to_string(arr.shape(0)));
             }
             require_finite(arr.data(), arr.shape(0), "x");
             return g.step(arr.data());
@@ -176,8 +175,8 @@ Every array property returns a new array (a copy): it does not change as the net
           "edges",
           [](const Gtsom& g) {
             const auto el = g.edges();
-            py::array_t<std::int64_t> out({static_cast<py::ssize_t>(el.endpoints.size()),
-                                           static_cast<py::ssize_t>(2)});
+            py::array_t<std::int64_t> out(
+                {static_cast<py::ssize_t>(el.endpoints.size()), static_cast<py::ssize_t>(2)});
             auto w = out.mutable_unchecked<2>();
             for (std::size_t k = 0; k < el.endpoints.size(); ++k) {
               w(k, 0) = el.endpoints[k].first;

@@ -160,9 +160,7 @@ void bind_maze(py::module_& m) {
       });
 
   py::class_<Goal>(m, "Goal", "The goal: reached when the robot's centre is within radius.")
-      .def(py::init([](double x, double y, double radius) {
-             return Goal{x, y, radius};
-           }),
+      .def(py::init([](double x, double y, double radius) { return Goal{x, y, radius}; }),
            py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("radius") = kDefaultGoalRadius)
       .def_readwrite("x", &Goal::x, "metres")
       .def_readwrite("y", &Goal::y, "metres")
@@ -251,8 +249,8 @@ name ``<file>:<line>:<column>``.
                 occ, w, h, resolution, to_pose(origin, "origin"), to_poses(starts, "starts"),
                 to_goal(goal, kDefaultGoalRadius), source, robot_radius, name ? *name : source);
           },
-          py::arg("grid"), py::arg("resolution"), py::arg("origin"),
-          py::arg("starts"), py::arg("goal"), py::arg("source") = "<map>",
+          py::arg("grid"), py::arg("resolution"), py::arg("origin"), py::arg("starts"),
+          py::arg("goal"), py::arg("source") = "<map>",
           py::arg("robot_radius") = kDefaultRobotRadius, py::arg("name") = py::none(),
           "A maze from a 2-D occupancy array (rows, columns; row 0 is the TOP row, as in an "
           "image; truthy = wall) of cells resolution metres wide; origin (x, y, yaw) is the pose "

@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "bindings.hpp"
-#include "repr.hpp"
 #include "gtsom_nav/state_space.hpp"
 #include "params_util.hpp"
+#include "repr.hpp"
 
 namespace py = pybind11;
 
@@ -85,9 +85,7 @@ void bind_state_space(py::module_& m) {
   add_params_protocol(params);
 
   py::class_<StateQuery>(m, "StateQuery", "What the identifier is asked: winner unit and pose.")
-      .def(py::init([](UnitId winner, const Pose2D& pose) {
-             return StateQuery{winner, pose};
-           }),
+      .def(py::init([](UnitId winner, const Pose2D& pose) { return StateQuery{winner, pose}; }),
            py::arg("winner") = -1, py::arg("pose") = Pose2D{})
       .def_readwrite("winner", &StateQuery::winner, "winning GTSOM unit id (grid: ignored)")
       .def_readwrite("pose", &StateQuery::pose, "estimated pose (metres, radians)")

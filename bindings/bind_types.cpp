@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "bindings.hpp"
-#include "repr.hpp"
 #include "gtsom_nav/types.hpp"
+#include "repr.hpp"
 
 namespace py = pybind11;
 
@@ -19,9 +19,8 @@ void bind_types(py::module_& m) {
       .def_readwrite("y", &Pose2D::y, "metres")
       .def_readwrite("theta", &Pose2D::theta, "radians, counter-clockwise from +x")
       .def("__iter__", [](const Pose2D& p) { return py::iter(py::make_tuple(p.x, p.y, p.theta)); })
-      .def("__eq__", [](const Pose2D& a, const Pose2D& b) {
-        return a.x == b.x && a.y == b.y && a.theta == b.theta;
-      })
+      .def("__eq__", [](const Pose2D& a,
+                        const Pose2D& b) { return a.x == b.x && a.y == b.y && a.theta == b.theta; })
       .def("__repr__", &repr_pose);
 
   py::class_<Odometry>(m, "Odometry",

@@ -2,8 +2,9 @@
 #include "bindings.hpp"
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "C++ core of gtsom-nav (GTSOM network, maze world, mapper, agent). "
-            "Import `gtsom_nav`, not this module.";
+  m.doc() =
+      "C++ core of gtsom-nav (GTSOM network, maze world, mapper, agent). "
+      "Import `gtsom_nav`, not this module.";
   m.attr("__version__") = GTSOM_NAV_VERSION;
   gtsom_nav::bindings::bind_types(m);
   gtsom_nav::bindings::bind_gtsom(m);

@@ -14,7 +14,7 @@ namespace py = pybind11;
 /// A C-contiguous float64 array converted from any real numeric array (float, int, uint).
 /// Raises TypeError for other dtypes (bool, complex, str, object), ValueError for a wrong ndim.
 inline py::array_t<double, py::array::c_style> as_real_array(const py::handle& obj,
-                                                            const char* name, int ndim) {
+                                                             const char* name, int ndim) {
   py::array arr = py::array::ensure(obj);
   if (!arr) {
     throw py::type_error(std::string(name) + ": expected a numeric array, got " +

@@ -38,20 +38,21 @@ void add_params_protocol(py::class_<T, Extra...>& cls) {
             py::list fields = param_fields(cls);
             for (auto item : kwargs) {
               if (!fields.contains(item.first)) {
-                throw py::type_error(std::string(py::str(cls.attr("__name__"))) +
-                                     ": unknown parameter '" +
-                                     std::string(py::str(item.first)) + "'; known: " +
-                                     std::string(py::str(py::str(", ").attr("join")(fields))));
+                throw py::type_error(
+                    std::string(py::str(cls.attr("__name__"))) + ": unknown parameter '" +
+                    std::string(py::str(item.first)) +
+                    "'; known: " + std::string(py::str(py::str(", ").attr("join")(fields))));
               }
               try {
                 obj.attr(item.first) = item.second;
               } catch (py::error_already_set& e) {
-                throw py::type_error(std::string(py::str(cls.attr("__name__"))) + "." +
-                                     std::string(py::str(item.first)) + ": cannot take " +
-                                     std::string(py::repr(item.second)) + " (" +
-                                     std::string(py::str(py::type::handle_of(obj.attr(item.first))
-                                                         .attr("__name__"))) +
-                                     " expected)");
+                throw py::type_error(
+                    std::string(py::str(cls.attr("__name__"))) + "." +
+                    std::string(py::str(item.first)) + ": cannot take " +
+                    std::string(py::repr(item.second)) + " (" +
+                    std::string(
+                        py::str(py::type::handle_of(obj.attr(item.first)).attr("__name__"))) +
+                    " expected)");
               }
             }
             T value = obj.cast<T>();
@@ -60,8 +61,9 @@ void add_params_protocol(py::class_<T, Extra...>& cls) {
           }),
           "Keyword constructor: every field has a default; unknown keys and bad values raise.")
       .def("validate", &T::validate, "Raise ValueError naming the first bad field.")
-      .def("to_dict", [](const py::object& self) { return params_to_dict(self); },
-           "The fields as a dict (name -> value).")
+      .def(
+          "to_dict", [](const py::object& self) { return params_to_dict(self); },
+          "The fields as a dict (name -> value).")
       .def("copy", [](const T& self) { return T(self); })
       .def("__copy__", [](const T& self) { return T(self); })
       .def("__deepcopy__", [](const T& self, const py::dict&) { return T(self); })

@@ -1,18 +1,17 @@
 #include "gtsom_nav/gtsom.hpp"
 
-#include <istream>
-#include <ostream>
-
-#include "distance_kernel.hpp"
-#include "gtsom_nav/binary_io.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <istream>
 #include <limits>
+#include <ostream>
 #include <queue>
 #include <stdexcept>
 #include <string>
+
+#include "distance_kernel.hpp"
+#include "gtsom_nav/binary_io.hpp"
 
 namespace gtsom_nav {
 
@@ -75,9 +74,9 @@ Gtsom::Gtsom(int input_dim, GtsomParams params) : input_dim_(input_dim), params_
 
 GtsomStep Gtsom::step(const Eigen::Ref<const Eigen::VectorXd>& x) {
   if (x.size() != input_dim_) {
-    throw std::invalid_argument("Gtsom.step: input has " + std::to_string(x.size()) +
-                                " components, the network expects input_dim = " +
-                                std::to_string(input_dim_));
+    throw std::invalid_argument(
+        "Gtsom.step: input has " + std::to_string(x.size()) +
+        " components, the network expects input_dim = " + std::to_string(input_dim_));
   }
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
@@ -102,7 +101,7 @@ void Gtsom::update_memory(const double* x) {
   const double a = params_.alpha, b = params_.beta;
   for (int i = 0; i < input_dim_; ++i) {
     const double xbar_new = (1.0 - a) * x[i] + a * xbar_[i];  // integrator, eq. 1
-    y_[i] = (1.0 - b) * (xbar_new - xbar_[i]) + b * y_[i];     // differentiator, eq. 1
+    y_[i] = (1.0 - b) * (xbar_new - xbar_[i]) + b * y_[i];    // differentiator, eq. 1
     xbar_[i] = xbar_new;
     z_[i] = x[i];
   }
@@ -228,9 +227,14 @@ GtsomStep Gtsom::step_impl(const double* x) {
     if (hab_[i] < h_T) habituated_[i] = 1;
     bool guarded = false;
     switch (params_.removal_guard) {
-      case RemovalGuard::None: break;
-      case RemovalGuard::OnceHabituated: guarded = !habituated_[i]; break;
-      case RemovalGuard::MinAge: guarded = steps_ - born_[i] < params_.removal_min_age; break;
+      case RemovalGuard::None:
+        break;
+      case RemovalGuard::OnceHabituated:
+        guarded = !habituated_[i];
+        break;
+      case RemovalGuard::MinAge:
+        guarded = steps_ - born_[i] < params_.removal_min_age;
+        break;
     }
     const bool unused = hab_[i] > params_.removal_habituation && !guarded;
     if (unused && i != v) doomed.push_back(ids_[i]);
@@ -434,9 +438,9 @@ Eigen::VectorXd read_vec(std::istream& is, const char* what, Eigen::Index expect
 }
 // Field by field: no padding bytes in the file, so equal networks give equal files.
 void write_params(std::ostream& os, const GtsomParams& p) {
-  for (double v : {p.alpha, p.beta, p.tau, p.kappa, p.gamma, p.activity_threshold,
-                   p.habituation_threshold, p.neighbour_rate_divisor, p.max_winner_rate,
-                   p.removal_habituation}) {
+  for (double v :
+       {p.alpha, p.beta, p.tau, p.kappa, p.gamma, p.activity_threshold, p.habituation_threshold,
+        p.neighbour_rate_divisor, p.max_winner_rate, p.removal_habituation}) {
     io::write_pod(os, v);
   }
   io::write_pod<std::int32_t>(os, p.max_edge_age);

@@ -3,8 +3,6 @@
 
 #include <box2d/box2d.h>
 
-#include "gtsom_nav/binary_io.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -13,6 +11,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "gtsom_nav/binary_io.hpp"
 
 namespace gtsom_nav {
 
@@ -407,8 +407,7 @@ void World::load_state(std::istream& is) {
   last.scan.ranges = io::read_vector<double>(is, "scan", 1u << 16);
   if (last.scan.ranges.size() != m.last.scan.ranges.size()) {
     throw std::runtime_error("WORLD checkpoint has " + std::to_string(last.scan.ranges.size()) +
-                             " rays; this world has " +
-                             std::to_string(m.last.scan.ranges.size()));
+                             " rays; this world has " + std::to_string(m.last.scan.ranges.size()));
   }
   last.odometry.dx = io::read_pod<double>(is, "odometry");
   last.odometry.dy = io::read_pod<double>(is, "odometry");

@@ -69,15 +69,16 @@ def _register_envs() -> None:
 _register_envs()
 
 __all__ = [
+    "NO_STATE",
+    "Action",
     "Agent",
     "AgentParams",
     "AgentStep",
-    "EpisodeRecord",
-    "Action",
     "AnchorMode",
     "Bounds",
     "Config",
     "ConfigError",
+    "EpisodeRecord",
     "EpisodeStats",
     "Goal",
     "GridMapper",
@@ -91,7 +92,6 @@ __all__ = [
     "MapAccuracy",
     "MapperUpdate",
     "Maze",
-    "NO_STATE",
     "OccupancyGrid",
     "Odometry",
     "Outcome",

@@ -31,9 +31,9 @@ def _grid_image(agent: Agent, height: int):
     b = agent.maze.bounds
     res = grid.resolution
     c0 = max(0, int((b.min_x - 0.5 - grid.origin_x) / res))
-    c1 = min(grid.width, int(math.ceil((b.max_x + 0.5 - grid.origin_x) / res)))
+    c1 = min(grid.width, math.ceil((b.max_x + 0.5 - grid.origin_x) / res))
     r0 = max(0, int((b.min_y - 0.5 - grid.origin_y) / res))
-    r1 = min(grid.height, int(math.ceil((b.max_y + 0.5 - grid.origin_y) / res)))
+    r1 = min(grid.height, math.ceil((b.max_y + 0.5 - grid.origin_y) / res))
     prob = prob[r0:r1, c0:c1]
     pixels = np.round(255.0 * (1.0 - prob)).astype(np.uint8)[::-1]  # row 0 is the lowest y
     img = Image.fromarray(pixels, mode="L").convert("RGB")

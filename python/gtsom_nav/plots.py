@@ -89,9 +89,9 @@ def reward_figure(
 
 
 def _save(fig, path) -> None:
-    from gtsom_nav.experiment import atomic_write
-
     import io
+
+    from gtsom_nav.experiment import atomic_write
 
     buf = io.BytesIO()
     fig.savefig(buf, format="png")

@@ -45,7 +45,11 @@ TEST(Agent, SameSeedGivesTheSameRunBitForBit) {
     EXPECT_EQ(ra[e].ate, rb[e].ate);
   }
   EXPECT_TRUE(a.gtsom().weights() == b.gtsom().weights());
-  Agent c(Maze::builtin("cross"), [&] { auto q = p; q.seed = 8; return q; }());
+  Agent c(Maze::builtin("cross"), [&] {
+    auto q = p;
+    q.seed = 8;
+    return q;
+  }());
   const auto rc = c.run(5);
   bool differs = false;
   for (std::size_t e = 0; e < rc.size(); ++e) differs |= rc[e].total_reward != ra[e].total_reward;
@@ -60,7 +64,9 @@ TEST(Agent, EpisodeRecordsAddUp) {
     EXPECT_GE(r.steps, 1);
     steps += r.steps;
     // -1 per step but the last, whose reward is the outcome's (DESIGN.md §6).
-    const double last = r.outcome == Outcome::Goal ? 100.0 : r.outcome == Outcome::Collision ? -100.0 : -1.0;
+    const double last = r.outcome == Outcome::Goal        ? 100.0
+                        : r.outcome == Outcome::Collision ? -100.0
+                                                          : -1.0;
     EXPECT_DOUBLE_EQ(r.total_reward, -(r.steps - 1) + last);
     EXPECT_EQ(r.ate, 0.0);  // ground-truth localization
   }

@@ -147,7 +147,7 @@ TEST(GtsomEquations, InsertionNeedsBothThresholds) {
   Gtsom g(1, p);
   g.step(vec({0.0}));
   g.step(vec({1.0}));
-  EXPECT_EQ(g.step(vec({0.2})).inserted, -1);  // h_v = 1 (fresh): not below h_T
+  EXPECT_EQ(g.step(vec({0.2})).inserted, -1);   // h_v = 1 (fresh): not below h_T
   EXPECT_EQ(g.step(vec({0.21})).inserted, -1);  // activity exp(-0.01) > 0.9
   const double w0 = g.weight(0)[0];
   const GtsomStep s = g.step(vec({0.5}));  // d_0 = 0.29 < d_1 = 0.42; activity 0.75 < 0.9, h_v < 1
@@ -182,7 +182,7 @@ TEST(GtsomEquations, EdgeRemovedOncePastMaxAgeAndIsolatedUnitRemoved) {
   Gtsom g(1, p);
   g.step(vec({0.0}));
   g.step(vec({10.0}));
-  g.step(vec({0.0}));  // habituate u0
+  g.step(vec({0.0}));                         // habituate u0
   ASSERT_EQ(g.step(vec({5.0})).inserted, 2);  // tie 5 = 5: the lower index wins
   EXPECT_NEAR(g.weight(2)[0], 2.5, 1e-9);
   for (int k = 1; k <= 3; ++k) {

@@ -190,7 +190,7 @@ def test_pickle_and_bytes_round_trip_continue_identically():
 
 def test_corrupt_bytes_are_refused():
     data = Gtsom(4).to_bytes()
-    with pytest.raises(RuntimeError, match="truncated|not a GTSOM"):
+    with pytest.raises(RuntimeError, match=r"truncated|not a GTSOM"):
         Gtsom.from_bytes(data[: len(data) // 2])
     with pytest.raises(RuntimeError, match="not a GTSOM"):
         Gtsom.from_bytes(b"garbage" * 10)
@@ -239,7 +239,7 @@ def test_bad_params_are_refused(kwargs, field):
 def test_unknown_or_mistyped_param_names_the_key():
     with pytest.raises(TypeError, match="unknown parameter 'a_t'"):
         GtsomParams(a_t=0.9)
-    with pytest.raises(TypeError, match="GtsomParams.alpha"):
+    with pytest.raises(TypeError, match=r"GtsomParams\.alpha"):
         GtsomParams(alpha="high")
 
 

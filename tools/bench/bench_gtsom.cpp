@@ -36,24 +36,27 @@ int main(int argc, char** argv) {
   const std::vector<double> run = random_walk(steps, kDim, 2);
   std::printf("GTSOM C++ step, 16 inputs (z: 32), %d timed steps per size\n", steps);
   std::printf("%-22s %6s %6s %12s %10s\n", "stimulus", "target", "units", "steps/s", "ns/step");
-  for (auto mode : {gtsom_nav::StimulusMode::AllUnits, gtsom_nav::StimulusMode::WinnerAndNeighbours})
-  for (int target : {20, 100, 500}) {
-    gtsom_nav::GtsomParams p;
-    p.stimulus = mode;
-    p.max_units = target;
-    p.habituation_threshold = 1.0;  // grow quickly to the target size
-    p.activity_threshold = 0.999;
-    p.removal_habituation = 1.0;
-    gtsom_nav::Gtsom g(kDim, p);
-    for (int t = 0; g.n_units() < target && t < 200000; ++t) g.step(&grow[t * kDim]);
-    const int units = g.n_units();
-    long long checksum = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int t = 0; t < steps; ++t) checksum += g.step(&run[static_cast<std::size_t>(t) * kDim]).winner;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%-22s %6d %6d %12.0f %10.1f   (after: %d units, %d edges; checksum %lld)\n",
-                mode == gtsom_nav::StimulusMode::AllUnits ? "all units (paper)" : "winner+neighbours",
-                target, units, steps / s, 1e9 * s / steps, g.n_units(), g.n_edges(), checksum);
-  }
+  for (auto mode :
+       {gtsom_nav::StimulusMode::AllUnits, gtsom_nav::StimulusMode::WinnerAndNeighbours})
+    for (int target : {20, 100, 500}) {
+      gtsom_nav::GtsomParams p;
+      p.stimulus = mode;
+      p.max_units = target;
+      p.habituation_threshold = 1.0;  // grow quickly to the target size
+      p.activity_threshold = 0.999;
+      p.removal_habituation = 1.0;
+      gtsom_nav::Gtsom g(kDim, p);
+      for (int t = 0; g.n_units() < target && t < 200000; ++t) g.step(&grow[t * kDim]);
+      const int units = g.n_units();
+      long long checksum = 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int t = 0; t < steps; ++t)
+        checksum += g.step(&run[static_cast<std::size_t>(t) * kDim]).winner;
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf(
+          "%-22s %6d %6d %12.0f %10.1f   (after: %d units, %d edges; checksum %lld)\n",
+          mode == gtsom_nav::StimulusMode::AllUnits ? "all units (paper)" : "winner+neighbours",
+          target, units, steps / s, 1e9 * s / steps, g.n_units(), g.n_edges(), checksum);
+    }
   return 0;
 }

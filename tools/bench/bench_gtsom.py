@@ -48,7 +48,8 @@ def main(steps: int = 200_000) -> None:
             t0 = time.perf_counter()
             batch.step_many(xs)
             t_many = time.perf_counter() - t0
-            name = "all units (paper)" if stimulus == StimulusMode.ALL_UNITS else "winner+neighbours"
+            paper = stimulus == StimulusMode.ALL_UNITS
+            name = "all units (paper)" if paper else "winner+neighbours"
             print(f"{name:<22} {one.n_units:>6} {steps / t_one:>16.0f} {steps / t_many:>18.0f}")
 
 

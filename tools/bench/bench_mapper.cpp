@@ -215,17 +215,17 @@ RunFigures run(const GridMapperParams& p, const Options& o, std::uint64_t seed,
 
 struct Summary {
   std::vector<RunFigures> runs;
-  double mean(double RunFigures::*field) const {
+  double mean(double RunFigures::* field) const {
     double s = 0.0;
     for (const auto& r : runs) s += r.*field;
     return s / static_cast<double>(runs.size());
   }
-  double max(double RunFigures::*field) const {
+  double max(double RunFigures::* field) const {
     double s = -1e300;
     for (const auto& r : runs) s = std::max(s, r.*field);
     return s;
   }
-  double min(double RunFigures::*field) const {
+  double min(double RunFigures::* field) const {
     double s = 1e300;
     for (const auto& r : runs) s = std::min(s, r.*field);
     return s;

@@ -34,12 +34,12 @@ namespace gtsom_nav {
 
 /// Every parameter of every level, and the run's seed.
 struct AgentParams {
-  WorldParams world;              ///< execution level: robot, sensors, odometry noise, task
-  GtsomParams gtsom;              ///< clustering: the network
-  GridMapperParams mapper;        ///< clustering: map and localization
-  StateSpaceParams state_space;   ///< clustering: state identification
-  QLearnerParams q_learning;      ///< planning
-  std::uint64_t seed = 0;         ///< the run's seed; every generator is derived from it
+  WorldParams world;             ///< execution level: robot, sensors, odometry noise, task
+  GtsomParams gtsom;             ///< clustering: the network
+  GridMapperParams mapper;       ///< clustering: map and localization
+  StateSpaceParams state_space;  ///< clustering: state identification
+  QLearnerParams q_learning;     ///< planning
+  std::uint64_t seed = 0;        ///< the run's seed; every generator is derived from it
 
   /// Throws std::invalid_argument naming the first bad field ("AgentParams.world.n_rays...").
   void validate() const;
@@ -51,29 +51,29 @@ std::uint64_t component_seed(std::uint64_t run_seed, std::uint64_t component);
 
 /// One row of episodes.csv: what one episode did.
 struct EpisodeRecord {
-  std::int64_t episode = 0;          ///< 0-based index since the agent was built
-  double total_reward = 0.0;         ///< sum of the step rewards
-  int steps = 0;                     ///< primitive steps (actions) taken
+  std::int64_t episode = 0;            ///< 0-based index since the agent was built
+  double total_reward = 0.0;           ///< sum of the step rewards
+  int steps = 0;                       ///< primitive steps (actions) taken
   Outcome outcome = Outcome::Running;  ///< Goal, Collision or Timeout
-  int n_units = 0;                   ///< GTSOM units at the episode's end
-  int n_groups = 0;                  ///< GTSOM groups (connected components) at the end
-  int n_states = 0;                  ///< Markov states at the end
-  double ate = 0.0;                  ///< mapper's absolute trajectory error, metres (RMSE)
-  double final_position_error = 0.0; ///< mapper's position error at the last step, metres
+  int n_units = 0;                     ///< GTSOM units at the episode's end
+  int n_groups = 0;                    ///< GTSOM groups (connected components) at the end
+  int n_states = 0;                    ///< Markov states at the end
+  double ate = 0.0;                    ///< mapper's absolute trajectory error, metres (RMSE)
+  double final_position_error = 0.0;   ///< mapper's position error at the last step, metres
 };
 
 /// What one Agent::step did (and, with action -1, what begin_episode observed).
 struct AgentStep {
-  std::int64_t episode = 0;           ///< 0-based episode index
-  int action = -1;                    ///< action taken (Action as int); -1 at an episode start
-  double reward = 0.0;                ///< reward of the step
-  Outcome outcome = Outcome::Running; ///< Running, or how the episode ended
-  UnitId winner = -1;                 ///< GTSOM winner for the observation after the step
-  StateId state = kNoState;           ///< Markov state after the step
-  bool new_state = false;             ///< whether that state was created now
-  Pose2D true_pose;                   ///< simulator's pose after the step (evaluation only)
-  Pose2D estimated_pose;              ///< mapper's estimate after the step
-  int episode_step = 0;               ///< steps since the episode began
+  std::int64_t episode = 0;            ///< 0-based episode index
+  int action = -1;                     ///< action taken (Action as int); -1 at an episode start
+  double reward = 0.0;                 ///< reward of the step
+  Outcome outcome = Outcome::Running;  ///< Running, or how the episode ended
+  UnitId winner = -1;                  ///< GTSOM winner for the observation after the step
+  StateId state = kNoState;            ///< Markov state after the step
+  bool new_state = false;              ///< whether that state was created now
+  Pose2D true_pose;                    ///< simulator's pose after the step (evaluation only)
+  Pose2D estimated_pose;               ///< mapper's estimate after the step
+  int episode_step = 0;                ///< steps since the episode began
 };
 
 /// The agent of the paper: owns the world and every level.

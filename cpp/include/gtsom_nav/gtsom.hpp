@@ -10,12 +10,11 @@
 ///
 /// Nothing here is random: the first two units are the first two inputs.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "gtsom_nav/types.hpp"
 
@@ -86,11 +85,11 @@ struct GtsomParams {
 
 /// What one call of Gtsom::step did.
 struct GtsomStep {
-  UnitId winner = -1;          ///< best-matching unit v (the unit that won the competition)
-  UnitId second = -1;          ///< second-best unit s (-1 while the network has one unit)
-  double distance = 0.0;       ///< quantisation error ||z - w_v|| (before adaptation)
-  UnitId inserted = -1;        ///< unit created in this step, or -1
-  std::vector<UnitId> removed; ///< units removed in this step (never the winner)
+  UnitId winner = -1;           ///< best-matching unit v (the unit that won the competition)
+  UnitId second = -1;           ///< second-best unit s (-1 while the network has one unit)
+  double distance = 0.0;        ///< quantisation error ||z - w_v|| (before adaptation)
+  UnitId inserted = -1;         ///< unit created in this step, or -1
+  std::vector<UnitId> removed;  ///< units removed in this step (never the winner)
 };
 
 /// A growing temporal self-organizing map.
