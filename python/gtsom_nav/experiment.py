@@ -11,7 +11,8 @@ A run folder holds::
     map.png         the occupancy grid with the walls and the last episodes' paths
 
 Every file is written atomically (a temporary file in the same folder, then ``os.replace``),
-so a kill at any moment leaves each file either as it was or complete. The checkpoint and
+so a kill at any moment leaves each file either as it was or complete (a power cut is another
+matter: see ``atomic_write(durable=True)``). The checkpoint and
 episodes.csv are written at every episode boundary (``checkpoint_every``); a resumed run
 (``resume=True``) reloads the checkpoint and continues, and its episodes.csv equals that of
 the same run never stopped.
@@ -67,8 +68,10 @@ SUMMARY_FILE = "summary.json"
 CHECKPOINT_FILE = "checkpoint.bin"
 
 
-def atomic_write(path: str | os.PathLike[str], data: str | bytes) -> None:
-    """Write ``data`` to ``path`` atomically: a temporary file beside it, fsync, rename."""
+def atomic_write(path: str | os.PathLike[str], data: str | bytes, *, durable: bool = False) -> None:
+    """Write ``data`` to ``path`` atomically: a temporary file beside it, then a rename, so a
+    killed process leaves the old file or the new one, never a part. ``durable`` also fsyncs
+    the data before the rename (survives a power cut too; ~2 ms a call here)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     mode = "wb" if isinstance(data, bytes) else "w"
@@ -76,8 +79,9 @@ def atomic_write(path: str | os.PathLike[str], data: str | bytes) -> None:
     try:
         with os.fdopen(fd, mode, **({} if mode == "wb" else {"encoding": "utf-8"})) as f:
             f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
+            if durable:
+                f.flush()
+                os.fsync(f.fileno())
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
