@@ -70,6 +70,7 @@ Gtsom::Gtsom(int input_dim, GtsomParams params) : input_dim_(input_dim), params_
   constexpr int kInitialCapacity = 16;
   weights_ = Eigen::MatrixXd::Zero(kInitialCapacity, weight_dim_);
   hab_.resize(kInitialCapacity);
+  min_hab_.resize(kInitialCapacity);
 }
 
 GtsomStep Gtsom::step(const Eigen::Ref<const Eigen::VectorXd>& x) {
@@ -146,14 +147,9 @@ GtsomStep Gtsom::step_impl(const double* x) {
   }
   if (s == v || s < 0) s = (v == 0) ? 1 : 0;  // all distances equal
   const bool all_units = params_.stimulus == StimulusMode::AllUnits;
-  // Only the literal reading needs every unit's distance; GWR's needs v and its neighbours.
-  if (all_units) {
-    dist_ = dist_.sqrt();
-  } else {
-    dist_[v] = std::sqrt(dist_[v]);
-    for (const Edge& e : adj_[v]) dist_[e.to] = std::sqrt(dist_[e.to]);
-  }
-  const double dv = dist_[v];
+  // dist_ keeps the squared distances; the winner's distance is needed now, every unit's only
+  // by the literal reading's habituation (in the fused kernel below).
+  const double dv = std::sqrt(dist_[v]);
   out.winner = ids_[v];
   out.second = ids_[s];
   out.distance = dv;
@@ -171,18 +167,16 @@ GtsomStep Gtsom::step_impl(const double* x) {
     connect(v, s);
   }
 
-  // Stimuli for habituation (eq. 3), from the distances before adaptation.
-  stim_.resize(n);
-  if (all_units) {
-    stim_ = (-dist_).exp();
-  } else {
-    stim_.setZero();
-    stim_[v] = std::exp(-dv);
-    for (const Edge& e : adj_[v]) stim_[e.to] = std::exp(-dist_[e.to]);
+  // GWR's stimuli (eq. 3) for the winner and its neighbours, from the distances before
+  // adaptation; the literal reading's come from dist_ in the habituation kernel.
+  if (!all_units) {
+    stim_.setZero(n);
+    stim_[v] = kernels::exp_neg(dv);
+    for (const Edge& e : adj_[v]) stim_[e.to] = kernels::exp_neg(std::sqrt(dist_[e.to]));
   }
 
   p_ = std::max(dv, p_);  // eq. 5
-  const double activity = std::exp(-dv);
+  const double activity = kernels::exp_neg(dv);
   const bool room = params_.max_units == 0 || n < params_.max_units;
   if (activity < params_.activity_threshold && hab_[v] < params_.habituation_threshold && room) {
     // Insertion (eq. 6). As in GWR, a step either inserts or adapts, never both.
@@ -202,10 +196,16 @@ GtsomStep Gtsom::step_impl(const double* x) {
     }
   }
 
-  // Habituation (eq. 2) of the n units that competed (a unit inserted now starts fresh at 1).
+  // Habituation (eq. 2) of the n units that competed (a unit inserted now starts fresh at 1),
+  // and each unit's lowest habituation so far (the once-habituated removal guard).
   const double tau = params_.tau, kappa = params_.kappa, gamma = params_.gamma;
-  auto h = hab_.head(n).array();
-  h += tau * (kappa * (1.0 - h) - gamma * h * stim_);
+  if (all_units) {
+    habituate_all(n, tau, kappa, gamma);
+  } else {
+    auto h = hab_.head(n).array();
+    h += tau * (kappa * (1.0 - h) - gamma * h * stim_);
+    min_hab_.head(n) = min_hab_.head(n).cwiseMin(hab_.head(n));
+  }
 
   // Edges of v older than I_max go; their other ends may be left isolated.
   std::vector<int> maybe_isolated;
@@ -223,21 +223,23 @@ GtsomStep Gtsom::step_impl(const double* x) {
   // stays: it has just been matched to the input.
   std::vector<UnitId> doomed;
   const double h_T = params_.habituation_threshold;
-  for (int i = 0; i < n; ++i) {
-    if (hab_[i] < h_T) habituated_[i] = 1;
-    bool guarded = false;
-    switch (params_.removal_guard) {
-      case RemovalGuard::None:
-        break;
-      case RemovalGuard::OnceHabituated:
-        guarded = !habituated_[i];
-        break;
-      case RemovalGuard::MinAge:
-        guarded = steps_ - born_[i] < params_.removal_min_age;
-        break;
+  // Any unit above the removal threshold at all? (Rare: the per-unit guard checks run only then.)
+  if ((hab_.head(n).array() > params_.removal_habituation).any()) {
+    for (int i = 0; i < n; ++i) {
+      if (!(hab_[i] > params_.removal_habituation) || i == v) continue;
+      bool guarded = false;
+      switch (params_.removal_guard) {
+        case RemovalGuard::None:
+          break;
+        case RemovalGuard::OnceHabituated:
+          guarded = !(min_hab_[i] < h_T);
+          break;
+        case RemovalGuard::MinAge:
+          guarded = steps_ - born_[i] < params_.removal_min_age;
+          break;
+      }
+      if (!guarded) doomed.push_back(ids_[i]);
     }
-    const bool unused = hab_[i] > params_.removal_habituation && !guarded;
-    if (unused && i != v) doomed.push_back(ids_[i]);
   }
   for (int i : maybe_isolated) {
     if (adj_[i].empty()) doomed.push_back(ids_[i]);
@@ -258,6 +260,11 @@ GtsomStep Gtsom::step_impl(const double* x) {
   return out;
 }
 
+void Gtsom::habituate_all(int n, double tau, double kappa, double gamma) {
+  static const kernels::HabituateAllFn kernel = kernels::best_habituate_all();
+  kernel(dist_.data(), n, tau, kappa, gamma, hab_.data(), min_hab_.data());
+}
+
 void Gtsom::squared_distances(int n, double* out) const {
   // Chosen once per process: AVX2 where the CPU has it; bit-identical to the SSE2 build.
   static const kernels::SquaredDistancesFn kernel = kernels::best_squared_distances();
@@ -273,10 +280,11 @@ int Gtsom::add_unit(const Eigen::Ref<const Eigen::VectorXd>& w) {
     grown.topRows(n) = weights_.topRows(n);
     weights_.swap(grown);
     hab_.conservativeResize(cap);
+    min_hab_.conservativeResize(cap);
   }
   weights_.row(n) = w.transpose();
   hab_[n] = 1.0;
-  habituated_.push_back(0);
+  min_hab_[n] = 1.0;
   born_.push_back(steps_);
   ids_.push_back(next_id_);
   adj_.emplace_back();
@@ -293,7 +301,7 @@ void Gtsom::remove_unit(int index) {
     // Swap-remove: the last unit moves into the freed slot; fix the references to it.
     weights_.row(index) = weights_.row(last);
     hab_[index] = hab_[last];
-    habituated_[index] = habituated_[last];
+    min_hab_[index] = min_hab_[last];
     born_[index] = born_[last];
     ids_[index] = ids_[last];
     adj_[index] = std::move(adj_[last]);
@@ -305,7 +313,6 @@ void Gtsom::remove_unit(int index) {
     }
   }
   weights_.row(last).setZero();
-  habituated_.pop_back();
   born_.pop_back();
   ids_.pop_back();
   adj_.pop_back();
@@ -480,7 +487,7 @@ void Gtsom::save(std::ostream& os) const {
   for (int i = 0; i < n; ++i) {
     write_vec(os, weights_.row(i).transpose());
     io::write_pod(os, hab_[i]);
-    io::write_pod(os, habituated_[i]);
+    io::write_pod(os, min_hab_[i]);
     io::write_pod(os, born_[i]);
     io::write_pod(os, ids_[i]);
     io::write_vector(os, adj_[i]);
@@ -506,7 +513,7 @@ Gtsom Gtsom::load(std::istream& is) {
     const Eigen::VectorXd w = read_vec(is, "weights", g.weight_dim_);
     g.add_unit(w);
     g.hab_[i] = io::read_pod<double>(is, "habituation");
-    g.habituated_[i] = io::read_pod<std::uint8_t>(is, "habituated");
+    g.min_hab_[i] = io::read_pod<double>(is, "lowest habituation");
     g.born_[i] = io::read_pod<std::int64_t>(is, "birth step");
     g.ids_[i] = io::read_pod<UnitId>(is, "id");
     adj.push_back(io::read_vector<Edge>(is, "edges", static_cast<std::uint64_t>(n)));

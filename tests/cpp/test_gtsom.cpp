@@ -518,3 +518,34 @@ TEST(GtsomKernel, Sse2AndAvx2BuildsAgreeBitForBit) {
     }
   }
 }
+
+// The stimulus exp(-d) of the kernels is within 2 ulp of std::exp over the range that matters,
+// and the all-units habituation kernel agrees bit for bit between its builds.
+TEST(GtsomKernel, ExpMatchesStdExpAndHabituationBuildsAgree) {
+  for (double d = 0.0; d < 40.0; d += 0.0137) {
+    const double ours = gtsom_nav::kernels::exp_neg(d), ref = std::exp(-d);
+    EXPECT_LE(std::abs(ours - ref), 2.0 * std::abs(std::nextafter(ref, 0.0) - ref)) << d;
+  }
+  EXPECT_EQ(gtsom_nav::kernels::exp_neg(0.0), 1.0);
+  EXPECT_GT(gtsom_nav::kernels::exp_neg(1e9), 0.0);  // clamped at exp(-708), no NaN
+  EXPECT_LT(gtsom_nav::kernels::exp_neg(1e9), 1e-300);
+
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 9.0), hu(0.3, 1.0);
+  for (int n : {1, 3, 4, 37}) {
+    std::vector<double> q(n), h(n), low(n);
+    for (int i = 0; i < n; ++i) q[i] = u(rng), h[i] = hu(rng), low[i] = hu(rng);
+    std::vector<double> h2 = h, low2 = low, h3 = h;
+    gtsom_nav::kernels::sse2::habituate_all(q.data(), n, 0.002, 1.0, 1.0, h.data(), low.data());
+    if (__builtin_cpu_supports("avx2")) {
+      gtsom_nav::kernels::avx2::habituate_all(q.data(), n, 0.002, 1.0, 1.0, h2.data(), low2.data());
+      EXPECT_EQ(h, h2);
+      EXPECT_EQ(low, low2);
+    }
+    for (int i = 0; i < n; ++i) {  // eq. 2 with eq. 3 by hand
+      const double s = std::exp(-std::sqrt(q[i]));
+      EXPECT_NEAR(h[i], h3[i] + 0.002 * ((1.0 - h3[i]) - h3[i] * s), 1e-16);
+      EXPECT_LE(low[i], h[i]);
+    }
+  }
+}

@@ -166,6 +166,7 @@ class Gtsom {
 
   GtsomStep step_impl(const double* x);
   void squared_distances(int n, double* out) const;
+  void habituate_all(int n, double tau, double kappa, double gamma);
   void update_memory(const double* x);
   int add_unit(const Eigen::Ref<const Eigen::VectorXd>& w);
   void remove_unit(int index);
@@ -186,8 +187,8 @@ class Gtsom {
   // rows past n_units() are zero.
   Eigen::MatrixXd weights_;
   Eigen::VectorXd hab_;
-  std::vector<std::uint8_t> habituated_;  // h has once fallen below h_T (removal guard)
-  std::vector<std::int64_t> born_;        // step at which each unit was inserted
+  Eigen::VectorXd min_hab_;         // lowest habituation each unit has had (guard)
+  std::vector<std::int64_t> born_;  // step at which each unit was inserted
   std::vector<UnitId> ids_;
   std::vector<std::vector<Edge>> adj_;
   std::vector<int> index_of_id_;  // id -> storage index, -1 once removed
