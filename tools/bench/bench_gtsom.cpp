@@ -30,12 +30,13 @@ std::vector<double> random_walk(int steps, int dim, unsigned seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int steps = argc > 1 ? std::atoi(argv[1]) : 1000000;
+  const int steps = argc > 1 ? std::atoi(argv[1]) : 300000;
   constexpr int kDim = 16;
   const std::vector<double> grow = random_walk(200000, kDim, 1);
   const std::vector<double> run = random_walk(steps, kDim, 2);
   std::printf("GTSOM C++ step, 16 inputs (z: 32), %d timed steps per size\n", steps);
-  std::printf("%-22s %6s %6s %12s %10s\n", "stimulus", "target", "units", "steps/s", "ns/step");
+  std::printf("%-22s %6s %6s %12s %10s %12s\n", "stimulus", "target", "units", "best steps/s",
+              "ns/step", "median");
   for (auto mode :
        {gtsom_nav::StimulusMode::AllUnits, gtsom_nav::StimulusMode::WinnerAndNeighbours})
     for (int target : {20, 100, 500}) {
@@ -48,15 +49,26 @@ int main(int argc, char** argv) {
       gtsom_nav::Gtsom g(kDim, p);
       for (int t = 0; g.n_units() < target && t < 200000; ++t) g.step(&grow[t * kDim]);
       const int units = g.n_units();
-      long long checksum = 0;
+      // Best and median of 5 rounds on the same inputs from the same grown network (copies), so
+    // that other load on the machine shows as spread, not as a lower figure.
+    std::vector<double> rates;
+    long long checksum = 0;
+    int edges_after = 0, units_after = 0;
+    for (int round = 0; round < 5; ++round) {
+      gtsom_nav::Gtsom net = g;
+      checksum = 0;
       const auto t0 = std::chrono::steady_clock::now();
-      for (int t = 0; t < steps; ++t)
-        checksum += g.step(&run[static_cast<std::size_t>(t) * kDim]).winner;
+      for (int t = 0; t < steps; ++t) checksum += net.step(&run[static_cast<std::size_t>(t) * kDim]).winner;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf(
-          "%-22s %6d %6d %12.0f %10.1f   (after: %d units, %d edges; checksum %lld)\n",
-          mode == gtsom_nav::StimulusMode::AllUnits ? "all units (paper)" : "winner+neighbours",
-          target, units, steps / s, 1e9 * s / steps, g.n_units(), g.n_edges(), checksum);
+      rates.push_back(steps / s);
+      edges_after = net.n_edges();
+      units_after = net.n_units();
     }
+    std::sort(rates.begin(), rates.end());
+    std::printf("%-22s %6d %6d %12.0f %10.1f %12.0f   (after: %d units, %d edges; checksum %lld)\n",
+                mode == gtsom_nav::StimulusMode::AllUnits ? "all units (paper)" : "winner+neighbours",
+                target, units, rates.back(), 1e9 / rates.back(), rates[2], units_after, edges_after,
+                checksum);
+  }
   return 0;
 }
