@@ -59,6 +59,7 @@ bench: build install
 	$(PY) tools/bench/bench_gtsom.py
 	$(BUILD)/tools/bench/bench_world
 	$(PY) tools/bench/bench_world.py
+	$(PY) tools/bench/bench_sweep.py
 
 dev-tools: venv
 	$(PY) -m pip install -q ruff clang-format pybind11-stubgen

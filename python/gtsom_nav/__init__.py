@@ -53,6 +53,7 @@ from gtsom_nav._core import (
 from gtsom_nav.config import Config, ConfigError
 from gtsom_nav.maze_io import from_ros_map as _maze_from_ros_map
 from gtsom_nav.ros_map import read_ros_map
+from gtsom_nav.sweep import run_sweep
 
 # Maze.from_ros_map is written in Python (PyYAML + Pillow); attach it where users look for it.
 Maze.from_ros_map = staticmethod(_maze_from_ros_map)
@@ -115,4 +116,5 @@ __all__ = [
     "__version__",
     "make_state_identifier",
     "read_ros_map",
+    "run_sweep",
 ]

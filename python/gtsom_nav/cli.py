@@ -2,6 +2,7 @@
 
     gtsom-nav run       the paper's experiment (or any config) into a run folder
     gtsom-nav render    an animated GIF of one episode
+    gtsom-nav sweep     many runs: mazes x grid values x seeds, on local cores or Ray
     gtsom-nav mazes     the built-in mazes
     gtsom-nav demo      a GTSOM demo on a sensor-like stream
 """
@@ -162,6 +163,10 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--out", metavar="FILE", default="episode.gif", help="the GIF to write")
     render.add_argument("--fps", type=_positive_int, default=8, help="frames per second (8)")
     render.set_defaults(func=_cmd_render)
+
+    from gtsom_nav.sweep import add_sweep_parser
+
+    add_sweep_parser(sub)
 
     mazes = sub.add_parser("mazes", help="the built-in mazes, a line each")
     mazes.set_defaults(func=_cmd_mazes)
