@@ -260,8 +260,6 @@ def run_experiment(
         if progress is not None:
             progress(done, total, rows[-1])
     wall = time.perf_counter() - started
-    if not rows:  # zero episodes requested cannot happen (run.episodes >= 1), but be exact
-        atomic_write(out / EPISODES_FILE, _episodes_csv(rows))
     typed = read_episodes(out / EPISODES_FILE)
     summary = summarize(typed)
     steps = agent.total_steps - steps_before

@@ -111,7 +111,7 @@ def groups_figure(agent, path: str | os.PathLike[str], last_episodes: int = 30) 
     gtsom = agent.gtsom
     groups = gtsom.groups()
     label = _group_of_units(gtsom)
-    trace = agent.trace() if agent.recording or len(agent.trace()["episode"]) else None
+    trace = agent.trace()
     n_groups = max(1, len(groups))
     cols = min(4, n_groups) + 1
     rows_n = int(np.ceil((n_groups + 1) / cols))
@@ -119,7 +119,7 @@ def groups_figure(agent, path: str | os.PathLike[str], last_episodes: int = 30) 
                              squeeze=False)
     axes = axes.ravel()
     cmap = plt.get_cmap("tab10" if n_groups <= 10 else "tab20")
-    if trace is not None and len(trace["episode"]):
+    if len(trace["episode"]):
         keep = trace["episode"] >= trace["episode"].max() - last_episodes + 1
         winners = trace["winner"][keep]
         gx, gy, gt = trace["true_x"][keep], trace["true_y"][keep], trace["true_theta"][keep]
