@@ -221,6 +221,14 @@ Every array property returns a new array (a copy): it does not change as the net
           "connected components of the unit graph (the paper's groups): a list of id arrays, "
           "each sorted, ordered by smallest id")
       .def(
+          "group_of",
+          [](const Gtsom& g, UnitId id) {
+            const std::vector<UnitId> grp = g.group_of(id);
+            return to_array(grp);
+          },
+          py::arg("unit_id"),
+          "the group (connected component) of one unit, sorted; IndexError for an unknown id")
+      .def(
           "group_labels",
           [](const Gtsom& g) {
             const auto labels = g.group_labels();

@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "bindings.hpp"
@@ -55,6 +56,14 @@ void bind_state_space(py::module_& m) {
       .value("POSITION_HEADING", AnchorMode::PositionHeading,
              "(x, y, theta): within R and within heading_tolerance (DESIGN.md §8)");
 
+  py::enum_<InheritScope>(m, "InheritScope",
+                          "Which states a new GTSOM state may inherit its Q-values from.")
+      .value("ANY_UNIT", InheritScope::AnyUnit,
+             "the nearest state of any unit: spatial generalisation (DESIGN.md §8)")
+      .value("SAME_GROUP", InheritScope::SameGroup,
+             "only states of units in the winner's group (its connected component)")
+      .value("SAME_UNIT", InheritScope::SameUnit, "only the winner's own states");
+
   py::class_<StateSpaceParams> params(
       m, "StateSpaceParams",
       "Parameters of state identification, for both kinds (each reads its own fields). "
@@ -74,6 +83,8 @@ void bind_state_space(py::module_& m) {
                      "inherit_radius (DESIGN.md §8); off in the paper")
       .def_readwrite("inherit_radius", &StateSpaceParams::inherit_radius,
                      "how far the state inherited from may be; metres, >= 0")
+      .def_readwrite("inherit_scope", &StateSpaceParams::inherit_scope,
+                     "whose states may be inherited from: ANY_UNIT, SAME_GROUP or SAME_UNIT")
       .def_readwrite("cell_size", &StateSpaceParams::cell_size,
                      "grid: side of a square cell; metres, > 0")
       .def_readwrite("heading_bins", &StateSpaceParams::heading_bins,
@@ -84,11 +95,19 @@ void bind_state_space(py::module_& m) {
                      "grid: cell boundaries at origin_y + j * cell_size; metres");
   add_params_protocol(params);
 
-  py::class_<StateQuery>(m, "StateQuery", "What the identifier is asked: winner unit and pose.")
-      .def(py::init([](UnitId winner, const Pose2D& pose) { return StateQuery{winner, pose}; }),
-           py::arg("winner") = -1, py::arg("pose") = Pose2D{})
+  py::class_<StateQuery>(m, "StateQuery",
+                         "What the identifier is asked: winner unit, pose, winner's group.")
+      .def(py::init([](UnitId winner, const Pose2D& pose, std::vector<UnitId> winner_group) {
+             std::sort(winner_group.begin(), winner_group.end());
+             return StateQuery{winner, pose, std::move(winner_group)};
+           }),
+           py::arg("winner") = -1, py::arg("pose") = Pose2D{},
+           py::arg("winner_group") = std::vector<UnitId>{})
       .def_readwrite("winner", &StateQuery::winner, "winning GTSOM unit id (grid: ignored)")
       .def_readwrite("pose", &StateQuery::pose, "estimated pose (metres, radians)")
+      .def_readwrite("winner_group", &StateQuery::winner_group,
+                     "units of the winner's group, sorted (Gtsom.group_of); read only with "
+                     "inherit_scope SAME_GROUP (a list copy: assign, don't append)")
       .def("__repr__", [](const StateQuery& q) {
         return "StateQuery(winner=" + std::to_string(q.winner) + ", pose=" + repr_pose(q.pose) +
                ")";
@@ -137,10 +156,13 @@ State ids are stable and never reused. Every list or array returned is a copy.
            "changed) on a non-finite pose or, for GTSOM states, a winner < 0.")
       .def(
           "identify",
-          [](StateIdentifier& s, UnitId winner, const Pose2D& pose) {
-            return s.identify(StateQuery{winner, pose});
+          [](StateIdentifier& s, UnitId winner, const Pose2D& pose,
+             std::vector<UnitId> winner_group) {
+            std::sort(winner_group.begin(), winner_group.end());
+            return s.identify(StateQuery{winner, pose, std::move(winner_group)});
           },
-          py::arg("winner"), py::arg("pose"), "identify(StateQuery(winner, pose))")
+          py::arg("winner"), py::arg("pose"), py::arg("winner_group") = std::vector<UnitId>{},
+          "identify(StateQuery(winner, pose, winner_group))")
       .def("remove_unit", &StateIdentifier::remove_unit, py::arg("unit"),
            "Drop the states a removed GTSOM unit owned; returns their ids (a list), to drop "
            "their Q-values too. Empty for a unit that owns none, and always for the grid.")

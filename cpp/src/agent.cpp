@@ -73,7 +73,14 @@ struct Agent::Impl {
     }
     winner = g.winner;
     pose = mapper.pose();
-    obs = space->identify(StateQuery{g.winner, pose});
+    query.winner = g.winner;
+    query.pose = pose;
+    // The winner's group only when inheritance asks for it (a graph walk per step).
+    const StateSpaceParams& sp = space->params();
+    if (sp.inherit_values && sp.inherit_scope == InheritScope::SameGroup) {
+      gtsom.group_of(g.winner, query.winner_group);
+    }
+    obs = space->identify(query);
     if (obs.is_new) learner.add_state(obs.state, obs.inherit_from);
   }
 
@@ -102,6 +109,7 @@ struct Agent::Impl {
 
   std::vector<double> inputs;  // normalised ranges, reused every step
   StateObservation obs;
+  StateQuery query;  // reused every step (its winner_group keeps its capacity)
   UnitId winner = -1;
   Pose2D pose;
   bool in_episode = false;

@@ -419,6 +419,32 @@ std::vector<std::vector<UnitId>> Gtsom::groups() const {
   return out;
 }
 
+void Gtsom::group_of(UnitId id, std::vector<UnitId>& out) const {
+  const int start = index_of(id);
+  out.clear();
+  // Units of a group are few (tens): a linear "seen" test over out beats allocating flags.
+  std::vector<int> stack{start};
+  out.push_back(id);
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    for (const Edge& e : adj_[i]) {
+      const UnitId other = ids_[e.to];
+      if (std::find(out.begin(), out.end(), other) == out.end()) {
+        out.push_back(other);
+        stack.push_back(e.to);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+}
+
+std::vector<UnitId> Gtsom::group_of(UnitId id) const {
+  std::vector<UnitId> out;
+  group_of(id, out);
+  return out;
+}
+
 std::vector<int> Gtsom::group_labels() const {
   const auto gs = groups();
   std::vector<int> labels(n_units(), -1);

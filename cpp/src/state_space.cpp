@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr const char* kTag = "STATE_SPACE";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: inherit_scope
 
 void require(bool ok, const std::string& field, const std::string& why) {
   if (!ok) throw std::invalid_argument("StateSpaceParams." + field + " " + why);
@@ -47,6 +47,7 @@ void write_params(std::ostream& os, const StateSpaceParams& p) {
   io::write_pod(os, p.heading_tolerance);
   io::write_pod(os, static_cast<std::uint8_t>(p.inherit_values));
   io::write_pod(os, p.inherit_radius);
+  io::write_pod(os, static_cast<std::uint8_t>(p.inherit_scope));
   io::write_pod(os, p.cell_size);
   io::write_pod(os, p.heading_bins);
   io::write_pod(os, p.origin_x);
@@ -61,6 +62,7 @@ StateSpaceParams read_params(std::istream& is) {
   p.heading_tolerance = io::read_pod<double>(is, "heading_tolerance");
   p.inherit_values = io::read_pod<std::uint8_t>(is, "inherit_values") != 0;
   p.inherit_radius = io::read_pod<double>(is, "inherit_radius");
+  p.inherit_scope = static_cast<InheritScope>(io::read_pod<std::uint8_t>(is, "inherit_scope"));
   p.cell_size = io::read_pod<double>(is, "cell_size");
   p.heading_bins = io::read_pod<int>(is, "heading_bins");
   p.origin_x = io::read_pod<double>(is, "origin_x");
@@ -87,6 +89,9 @@ void StateSpaceParams::validate() const {
           "must be in (0, pi] (radians), got " + num(heading_tolerance));
   require(inherit_radius >= 0.0 && std::isfinite(inherit_radius), "inherit_radius",
           "must be finite and >= 0 (metres), got " + num(inherit_radius));
+  require(inherit_scope == InheritScope::AnyUnit || inherit_scope == InheritScope::SameGroup ||
+              inherit_scope == InheritScope::SameUnit,
+          "inherit_scope", "is not an InheritScope");
   require(cell_size > 0.0 && std::isfinite(cell_size), "cell_size",
           "must be finite and > 0 (metres), got " + num(cell_size));
   require(heading_bins >= 1, "heading_bins", "must be >= 1, got " + std::to_string(heading_bins));
@@ -140,6 +145,15 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
                                 std::to_string(query.winner));
   }
   require_finite_pose(query.pose, "GtsomStateSpace.identify");
+  const bool same_group =
+      params_.inherit_values && params_.inherit_scope == InheritScope::SameGroup;
+  if (same_group &&
+      !std::binary_search(query.winner_group.begin(), query.winner_group.end(), query.winner)) {
+    throw std::invalid_argument(
+        "GtsomStateSpace.identify: inherit_scope SAME_GROUP needs query.winner_group, the "
+        "sorted units of the winner's group (Gtsom.group_of), containing the winner " +
+        std::to_string(query.winner));
+  }
   const Pose2D& p = query.pose;
   auto squared_distance = [&p](const Anchor& a) {
     const double dx = a.pose.x - p.x, dy = a.pose.y - p.y;
@@ -163,12 +177,25 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
     if (best != nullptr) return {best->id, false, kNoState};
   }
 
-  // A new state: first find what it inherits from (before it exists, so never itself). Every
-  // unit's states are candidates; ties go to the smaller (older) id, whatever the map order.
+  // A new state: first find what it inherits from (before it exists, so never itself). The
+  // states of every unit the scope allows are candidates; ties go to the smaller (older) id,
+  // whatever the map order.
   StateObservation obs{next_id_, true, kNoState};
   if (params_.inherit_values) {
+    auto allowed = [&](UnitId unit) {
+      switch (params_.inherit_scope) {
+        case InheritScope::AnyUnit:
+          return true;
+        case InheritScope::SameGroup:
+          return std::binary_search(query.winner_group.begin(), query.winner_group.end(), unit);
+        case InheritScope::SameUnit:
+          return unit == query.winner;
+      }
+      return false;
+    };
     double best_d2 = 0.0;
     for (const auto& [unit, anchors] : states_of_unit_) {
+      if (!allowed(unit)) continue;
       for (const Anchor& a : anchors) {
         if (!matches(a, p, params_.inherit_radius)) continue;
         const double d2 = squared_distance(a);

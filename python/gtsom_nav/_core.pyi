@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EpisodeStats', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'LocalizationMode', 'MapAccuracy', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateIdentifier', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'make_state_identifier', 'ray_layout']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EpisodeStats', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MapAccuracy', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateIdentifier', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'make_state_identifier', 'ray_layout']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -403,6 +403,10 @@ class Gtsom:
     def group_labels(self) -> numpy.typing.NDArray[numpy.int64]:
         """
         index into groups() of every unit, in ids order
+        """
+    def group_of(self, unit_id: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        the group (connected component) of one unit, sorted; IndexError for an unknown id
         """
     def groups(self) -> list:
         """
@@ -1155,6 +1159,56 @@ class AnchorMode:
     @property
     def value(self) -> int:
         ...
+class InheritScope:
+    """
+    Which states a new GTSOM state may inherit its Q-values from.
+    
+    Members:
+    
+      ANY_UNIT : the nearest state of any unit: spatial generalisation (DESIGN.md §8)
+    
+      SAME_GROUP : only states of units in the winner's group (its connected component)
+    
+      SAME_UNIT : only the winner's own states
+    """
+    ANY_UNIT: typing.ClassVar[InheritScope]
+    SAME_GROUP: typing.ClassVar[InheritScope]
+    SAME_UNIT: typing.ClassVar[InheritScope]
+    __members__: typing.ClassVar[dict[str, InheritScope]]
+    @typing.overload
+    def __eq__(self, other: InheritScope) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: InheritScope) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class StateSpaceParams:
     """
     Parameters of state identification, for both kinds (each reads its own fields). Defaults are the paper's reading. Keyword-constructible and validated.
@@ -1231,6 +1285,14 @@ class StateSpaceParams:
     def inherit_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def inherit_scope(self) -> InheritScope:
+        """
+        whose states may be inherited from: ANY_UNIT, SAME_GROUP or SAME_UNIT
+        """
+    @inherit_scope.setter
+    def inherit_scope(self, arg0: InheritScope) -> None:
+        ...
+    @property
     def inherit_values(self) -> bool:
         """
         a new state inherits the Q-values of the nearest state within inherit_radius (DESIGN.md §8); off in the paper
@@ -1272,9 +1334,9 @@ class StateSpaceParams:
         ...
 class StateQuery:
     """
-    What the identifier is asked: winner unit and pose.
+    What the identifier is asked: winner unit, pose, winner's group.
     """
-    def __init__(self, winner: typing.SupportsInt | typing.SupportsIndex = -1, pose: Pose2D = ...) -> None:
+    def __init__(self, winner: typing.SupportsInt | typing.SupportsIndex = -1, pose: Pose2D = ..., winner_group: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1293,6 +1355,14 @@ class StateQuery:
         """
     @winner.setter
     def winner(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def winner_group(self) -> list[int]:
+        """
+        units of the winner's group, sorted (Gtsom.group_of); read only with inherit_scope SAME_GROUP (a list copy: assign, don't append)
+        """
+    @winner_group.setter
+    def winner_group(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
         ...
 class StateObservation:
     """
@@ -1374,9 +1444,9 @@ class StateIdentifier:
         The state for a StateQuery; creates one when none matches. ValueError (nothing changed) on a non-finite pose or, for GTSOM states, a winner < 0.
         """
     @typing.overload
-    def identify(self, winner: typing.SupportsInt | typing.SupportsIndex, pose: Pose2D) -> StateObservation:
+    def identify(self, winner: typing.SupportsInt | typing.SupportsIndex, pose: Pose2D, winner_group: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> StateObservation:
         """
-        identify(StateQuery(winner, pose))
+        identify(StateQuery(winner, pose, winner_group))
         """
     def remove_unit(self, unit: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
         """

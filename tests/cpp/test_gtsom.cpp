@@ -298,6 +298,11 @@ TEST(GtsomGrowth, GrowsToThePrototypesThenHoldsAndForgetsAnUnvisitedOne) {
     }
   }
   EXPECT_EQ(groups_at, (std::vector<int>{1, 1, 1}));
+  // group_of(u) is the component groups() lists for u, whichever member asks.
+  for (const auto& group : groups) {
+    for (UnitId id : group) EXPECT_EQ(g.group_of(id), group);
+  }
+  EXPECT_THROW(g.group_of(-5), std::out_of_range);
 
   // Stop visiting prototype 2: its units' habituation recovers past 0.99 and they go.
   std::vector<UnitId> removed;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "gtsom_nav/state_space.hpp"
 
@@ -169,6 +171,74 @@ TEST(GtsomStateSpace, InheritanceRespectsTheHeadingAnchorAndIsOffByDefault) {
   GtsomStateSpace plain;  // inherit_values = false
   plain.identify(at(1, 0.0, 0.0));
   EXPECT_EQ(plain.identify(at(2, 0.0, 0.0)).inherit_from, kNoState);
+}
+
+// Units 1 and 2 form one group, unit 3 another; the nearest state to (0, 0) belongs to unit 3.
+TEST(GtsomStateSpace, InheritScopeLimitsWhoseStatesAreCandidates) {
+  StateSpaceParams p;
+  p.inherit_values = true;
+  p.inherit_radius = 0.60;
+  const std::vector<UnitId> group12 = {1, 2};
+  const std::vector<UnitId> group3 = {3};
+  auto query = [](UnitId unit, double x, const std::vector<UnitId>& group) {
+    return StateQuery{unit, Pose2D{x, 0.0, 0.0}, group};
+  };
+  for (InheritScope scope :
+       {InheritScope::AnyUnit, InheritScope::SameGroup, InheritScope::SameUnit}) {
+    p.inherit_scope = scope;
+    GtsomStateSpace space(p);
+    const StateId of_unit1 = space.identify(query(1, 0.55, group12)).state;   // 0.55 m away
+    const StateId of_unit2 = space.identify(query(2, -0.45, group12)).state;  // 0.45 m away
+    const StateId of_unit3 = space.identify(query(3, 0.10, group3)).state;    // 0.10 m away
+    // A new state of unit 1 at (0, 0): unit 1's own state at 0.55 m is beyond R = 0.40, so the
+    // state is new, and what it inherits depends on the scope alone.
+    const StateObservation fresh = space.identify(query(1, 0.0, group12));
+    ASSERT_TRUE(fresh.is_new);
+    switch (scope) {
+      case InheritScope::AnyUnit:
+        EXPECT_EQ(fresh.inherit_from, of_unit3);  // the nearest of all
+        break;
+      case InheritScope::SameGroup:
+        EXPECT_EQ(fresh.inherit_from, of_unit2);  // unit 3 is in another group
+        break;
+      case InheritScope::SameUnit:
+        EXPECT_EQ(fresh.inherit_from, of_unit1);  // only the winner's own states
+        break;
+    }
+  }
+}
+
+TEST(GtsomStateSpace, SameGroupScopeRequiresTheWinnersGroupAndChangesNothingWithoutIt) {
+  StateSpaceParams p;
+  p.inherit_values = true;
+  p.inherit_scope = InheritScope::SameGroup;
+  GtsomStateSpace space(p);
+  try {
+    space.identify(StateQuery{4, Pose2D{0.0, 0.0, 0.0}, {1, 2}});  // 4 is not in {1, 2}
+    FAIL() << "a group without the winner was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("winner_group"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(space.n_states(), 0);
+  EXPECT_EQ(space.n_created(), 0);
+  // Without inheritance the group is never read.
+  GtsomStateSpace plain;
+  EXPECT_TRUE(plain.identify(at(4, 0.0, 0.0)).is_new);
+}
+
+TEST(GtsomStateSpace, InheritScopeSurvivesACheckpoint) {
+  StateSpaceParams p;
+  p.inherit_values = true;
+  p.inherit_scope = InheritScope::SameUnit;
+  GtsomStateSpace space(p);
+  space.identify(at(1, 0.0, 0.0));
+  std::stringstream buf;
+  space.save(buf);
+  const auto loaded = load_state_identifier(buf);
+  EXPECT_EQ(loaded->params().inherit_scope, InheritScope::SameUnit);
+  StateSpaceParams bad = p;
+  bad.inherit_scope = static_cast<InheritScope>(7);
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 
 TEST(GtsomStateSpace, RefusesBadQueriesWithoutChangingAnything) {

@@ -74,7 +74,12 @@ def test_presets_paper_default_grid():
     assert default.preset_name == "default"
     assert default.state_space.anchor == gn.AnchorMode.POSITION_HEADING
     assert default.state_space.inherit_values is True
-    assert default.gtsom == paper.gtsom and default.q_learning == paper.q_learning
+    assert default.state_space.inherit_scope == gn.InheritScope.SAME_GROUP
+    # The default's network differs from the paper's in exactly the two documented fields.
+    changed = {k for k, v in default.gtsom.to_dict().items() if paper.gtsom.to_dict()[k] != v}
+    assert changed == {"max_winner_rate", "max_edge_age"}
+    assert (default.gtsom.max_winner_rate, default.gtsom.max_edge_age) == (0.1, 20)
+    assert default.q_learning == paper.q_learning
 
     grid = Config.preset("grid")
     assert grid.state_space.kind == gn.StateSpaceKind.GRID

@@ -174,8 +174,11 @@ def test_edges_and_groups_are_consistent():
         assert uid in net
         np.testing.assert_array_equal(net.weight(uid), net.weights[net.ids.tolist().index(uid)])
         assert set(net.neighbours(uid).tolist()) <= ids
+        np.testing.assert_array_equal(net.group_of(uid), groups[label_of[uid]])
     with pytest.raises(IndexError, match="no unit with id"):
         net.weight(10**9)
+    with pytest.raises(IndexError, match="no unit with id"):
+        net.group_of(10**9)
 
 
 def test_pickle_and_bytes_round_trip_continue_identically():

@@ -94,6 +94,22 @@ def test_new_state_names_the_nearest_state_to_inherit_from():
     assert space.identify(q(3, 9.0, 9.0)).inherit_from == gn.NO_STATE
 
 
+def test_same_group_scope_inherits_only_within_the_winners_group():
+    params = gn.StateSpaceParams(
+        inherit_values=True, inherit_radius=0.6, inherit_scope=gn.InheritScope.SAME_GROUP
+    )
+    space = gn.GtsomStateSpace(params)
+    other_group = space.identify(3, gn.Pose2D(0.1, 0.0, 0.0), [3]).state  # nearest, unit 3
+    same_group = space.identify(2, gn.Pose2D(-0.45, 0.0, 0.0), [2, 1]).state
+    # The group may come unsorted from Python: it is sorted on the way in.
+    fresh = space.identify(gn.StateQuery(1, gn.Pose2D(0.0, 0.0, 0.0), [2, 1]))
+    assert fresh.is_new and fresh.inherit_from == same_group != other_group
+    with pytest.raises(ValueError, match="winner_group"):
+        space.identify(4, gn.Pose2D(5.0, 5.0, 0.0))  # no group given: refused, nothing added
+    assert len(space) == 3
+    assert gn.StateQuery(1, gn.Pose2D(), [5, 1]).winner_group == [1, 5]
+
+
 def test_bad_queries_raise_and_change_nothing():
     space = gn.GtsomStateSpace()
     with pytest.raises(ValueError, match="winner"):

@@ -50,25 +50,28 @@ int main(int argc, char** argv) {
       for (int t = 0; g.n_units() < target && t < 200000; ++t) g.step(&grow[t * kDim]);
       const int units = g.n_units();
       // Best and median of 5 rounds on the same inputs from the same grown network (copies), so
-    // that other load on the machine shows as spread, not as a lower figure.
-    std::vector<double> rates;
-    long long checksum = 0;
-    int edges_after = 0, units_after = 0;
-    for (int round = 0; round < 5; ++round) {
-      gtsom_nav::Gtsom net = g;
-      checksum = 0;
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int t = 0; t < steps; ++t) checksum += net.step(&run[static_cast<std::size_t>(t) * kDim]).winner;
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      rates.push_back(steps / s);
-      edges_after = net.n_edges();
-      units_after = net.n_units();
+      // that other load on the machine shows as spread, not as a lower figure.
+      std::vector<double> rates;
+      long long checksum = 0;
+      int edges_after = 0, units_after = 0;
+      for (int round = 0; round < 5; ++round) {
+        gtsom_nav::Gtsom net = g;
+        checksum = 0;
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int t = 0; t < steps; ++t)
+          checksum += net.step(&run[static_cast<std::size_t>(t) * kDim]).winner;
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        rates.push_back(steps / s);
+        edges_after = net.n_edges();
+        units_after = net.n_units();
+      }
+      std::sort(rates.begin(), rates.end());
+      std::printf(
+          "%-22s %6d %6d %12.0f %10.1f %12.0f   (after: %d units, %d edges; checksum %lld)\n",
+          mode == gtsom_nav::StimulusMode::AllUnits ? "all units (paper)" : "winner+neighbours",
+          target, units, rates.back(), 1e9 / rates.back(), rates[2], units_after, edges_after,
+          checksum);
     }
-    std::sort(rates.begin(), rates.end());
-    std::printf("%-22s %6d %6d %12.0f %10.1f %12.0f   (after: %d units, %d edges; checksum %lld)\n",
-                mode == gtsom_nav::StimulusMode::AllUnits ? "all units (paper)" : "winner+neighbours",
-                target, units, rates.back(), 1e9 / rates.back(), rates[2], units_after, edges_after,
-                checksum);
-  }
   return 0;
 }

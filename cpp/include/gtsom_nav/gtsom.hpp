@@ -149,6 +149,11 @@ class Gtsom {
   /// Connected components of the unit graph ("groups", the paper's figure 4): each sorted by
   /// id, the list sorted by smallest id.
   std::vector<std::vector<UnitId>> groups() const;
+  /// The group (connected component) of one unit, sorted by id, into out (its capacity is
+  /// reused: cheap enough to call every step). Throws std::out_of_range for an unknown id.
+  void group_of(UnitId id, std::vector<UnitId>& out) const;
+  /// The group of one unit, sorted by id (a new vector).
+  std::vector<UnitId> group_of(UnitId id) const;
   /// Group index (into groups()) of every unit, in ids() order.
   std::vector<int> group_labels() const;
 

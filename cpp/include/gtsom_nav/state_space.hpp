@@ -48,6 +48,19 @@ enum class AnchorMode : std::uint8_t {
   PositionHeading = 1,
 };
 
+/// Which existing states a new GTSOM state may inherit its Q-values from (with inherit_values).
+enum class InheritScope : std::uint8_t {
+  /// The nearest state of any unit: pure spatial generalisation (DESIGN.md §8's prototype).
+  /// Near a junction it can copy a value learnt facing a wall into a state facing open space.
+  AnyUnit = 0,
+  /// Only states of units in the winner's group (its connected component in the GTSOM graph):
+  /// nearby and perceptually alike, so the copied values were learnt in the same kind of
+  /// situation (the paper's groups put to use).
+  SameGroup = 1,
+  /// Only the winner's own states (same prototype, another place).
+  SameUnit = 2,
+};
+
 /// Parameters of state identification, for both kinds (each kind reads its own fields).
 /// Defaults are the paper's reading (DESIGN.md §3, §4).
 struct StateSpaceParams {
@@ -71,6 +84,8 @@ struct StateSpaceParams {
   /// With inherit_values: how far an existing state may be from the new state's anchor to be
   /// inherited from (inclusive). Metres, >= 0. §8 measured R and 0.6 m.
   double inherit_radius = 0.40;
+  /// With inherit_values: whose states may be inherited from (see InheritScope).
+  InheritScope inherit_scope = InheritScope::AnyUnit;
 
   // ---- GridStateSpace --------------------------------------------------------------------
   /// Side of a square grid cell. Metres, > 0.
@@ -93,6 +108,9 @@ struct StateQuery {
   UnitId winner = -1;
   /// Estimated pose from the mapper's localization (metres, radians).
   Pose2D pose;
+  /// Units of the winner's group, sorted by id (Gtsom::group_of). Read only by a
+  /// GtsomStateSpace with InheritScope::SameGroup, which requires it to hold the winner.
+  std::vector<UnitId> winner_group;
 };
 
 /// The answer: which state, whether it was just created, and what it should inherit.
@@ -163,8 +181,10 @@ class GtsomStateSpace final : public StateIdentifier {
   /// Among the winner's states whose anchor is within R of the pose (and, with a heading
   /// anchor, within heading_tolerance of its heading), the nearest by position is the state
   /// (ties: the older state). If none, a new state of the winner is anchored at the pose;
-  /// with inherit_values, inherit_from names the nearest other state (any unit) within
-  /// inherit_radius (and heading_tolerance), ties to the older one.
+  /// with inherit_values, inherit_from names the nearest other state within inherit_radius
+  /// (and heading_tolerance) among those inherit_scope allows, ties to the older one. Throws
+  /// std::invalid_argument when inherit_scope is SameGroup and query.winner_group does not
+  /// contain the winner.
   StateObservation identify(const StateQuery& query) override;
   std::vector<StateId> remove_unit(UnitId unit) override;
 
