@@ -1,0 +1,587 @@
+"""The results report (issue 6): every measurement behind docs/results.md, rerunnable.
+
+``python tools/report.py`` (or :func:`build_report`) runs each *method* of each *study* over
+the same seeds as an ordinary sweep (:func:`gtsom_nav.sweep.run_sweep`: one run folder per
+seed, complete runs skipped, half-done ones resumed), then writes the markdown report and its
+figures. Every number in it comes from the run folders, so a reader who reruns the command
+gets the same numbers: each run is a pure function of its config and seed.
+
+A study is one table: the reproduction of the paper, the ablation of the default's choices,
+the two open problems of the paper (eligibility traces, exploration), the baselines. A method
+is a preset plus ``key=value`` overrides (what ``gtsom-nav run --preset P --set K=V`` takes).
+
+Measures, per run: the first episode that reaches the goal (1-based; "never" counts as
+worse than any episode); success over the last 50 episodes (episodes 101-150 of 150); the
+area under the reward curve (the mean episode reward over all episodes); the GTSOM's groups
+at the end. Per method, over seeds: the median first goal with a 95% percentile bootstrap
+interval of the median; the IQM of success and of the AUC with 95% bootstrap intervals
+(:func:`gtsom_nav.sweep.stratified_bootstrap_ci`); the number of seeds ending with 4-7 groups.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import math
+import shlex
+import shutil
+import sys
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from gtsom_nav.config import Config
+from gtsom_nav.experiment import EPISODES_FILE, atomic_write, read_episodes
+from gtsom_nav.sweep import (
+    BOOTSTRAP_REPS,
+    BOOTSTRAP_SEED,
+    CONFIDENCE,
+    interquartile_mean,
+    parse_seeds,
+    run_sweep,
+    stratified_bootstrap_ci,
+)
+
+#: The seeds every method is reported on. Nobody tuned on them: the default's choices were
+#: chosen on seeds 0-19, the parameters of the open-problem methods on seeds 100-119.
+REPORT_SEEDS = "1000-1019"
+#: Success is measured over this many last episodes.
+SUCCESS_WINDOW = 50
+#: The paper's kind of network: this many groups (figure 4 found 5).
+GROUP_RANGE = (4, 7)
+
+
+@dataclass(frozen=True)
+class Method:
+    """One configuration, run over every seed of its study."""
+
+    key: str  #: folder name, unique within the report
+    label: str  #: what the tables call it
+    preset: str = "default"
+    overrides: tuple[str, ...] = ()  #: "section.key=value", applied in order
+    note: str = ""  #: one line for the table
+
+    def config(self, episodes: int) -> Config:
+        config = Config.preset(self.preset)
+        for item in self.overrides:
+            key, _, value = item.partition("=")
+            config.set(key, value)
+        config.set("run.episodes", episodes)
+        return config
+
+    def command(self, maze: str, episodes: int, seeds: str, out: str) -> str:
+        parts = ["gtsom-nav", "sweep", "--preset", self.preset, "--maze", maze]
+        parts += ["--episodes", str(episodes), "--seeds", seeds]
+        for item in self.overrides:
+            parts += ["--set", item]
+        parts += ["--out", out]
+        return shlex.join(parts)
+
+
+@dataclass(frozen=True)
+class Study:
+    """One table of the report: methods x mazes, the same seeds for all."""
+
+    key: str
+    title: str
+    intro: str
+    methods: tuple[Method, ...]
+    mazes: tuple[str, ...] = ("cross",)
+    episodes: dict[str, int] = field(default_factory=lambda: {"cross": 150})
+    #: Compare every method with this one (its key), for the "first goal vs ..." column.
+    reference: str | None = None
+
+    def episodes_on(self, maze: str) -> int:
+        return self.episodes.get(maze, 150)
+
+
+def default_studies() -> list[Study]:
+    """The studies of docs/results.md."""
+    default = Method("default", "default", note="the working reading (presets/default.toml)")
+    reproduce = Study(
+        "reproduce",
+        "1. Reproduction: the default on the cross maze",
+        "The paper's experiment (section 4): the cross maze, 150 episodes, the default mapper "
+        "(`scan_to_map`); the same with the other localization modes, and the paper's literal "
+        "reading (preset `paper`).",
+        (
+            default,
+            Method(
+                "icp_slam",
+                "default, `icp_slam` mapper",
+                overrides=("mapper.mode=ICP_SLAM",),
+                note="MRPT's ICP-SLAM map builder",
+            ),
+            Method(
+                "ground_truth",
+                "default, ground-truth poses",
+                overrides=("mapper.mode=GROUND_TRUTH",),
+                note="the simulator's pose: the localization oracle",
+            ),
+            Method(
+                "odometry",
+                "default, odometry only",
+                overrides=("mapper.mode=ODOMETRY",),
+                note="dead reckoning, ~1 m drift over a run",
+            ),
+            Method(
+                "paper", "`paper` preset", preset="paper", note="the paper's reading, literally"
+            ),
+        ),
+        reference="default",
+    )
+    ablation = Study(
+        "ablation",
+        "2. Ablation: each choice of the default switched off in turn",
+        "Each row is the default with one choice put back to the paper's value (or, for the "
+        "inheritance scope and radius, to the prototype's choice of DESIGN.md §8).",
+        (
+            default,
+            Method(
+                "no_rate_cap",
+                "no winner-rate cap",
+                overrides=("gtsom.max_winner_rate=1.0",),
+                note="e_v uncapped (the paper)",
+            ),
+            Method(
+                "edge_age_100",
+                "edges age out after 100",
+                overrides=("gtsom.max_edge_age=100",),
+                note="I_max = 100 (the paper)",
+            ),
+            Method(
+                "inherit_any_unit",
+                "inherit from any unit",
+                overrides=("state_space.inherit_scope=ANY_UNIT",),
+                note="not only the winner's group (DESIGN.md §8)",
+            ),
+            Method(
+                "inherit_radius_04",
+                "inherit within R = 0.4 m",
+                overrides=("state_space.inherit_radius=0.4",),
+                note="only from the same place, not from one step away",
+            ),
+            Method(
+                "no_inheritance",
+                "no inheritance",
+                overrides=("state_space.inherit_values=false",),
+                note="new states start at Q = 0 (the paper)",
+            ),
+            Method(
+                "position_anchor",
+                "anchor without heading",
+                overrides=("state_space.anchor=POSITION",),
+                note="states anchored at (x, y) (the paper)",
+            ),
+        ),
+        reference="default",
+    )
+    baselines = Study(
+        "baselines",
+        "4. Baselines on the same task",
+        "Tabular Q-learning on fixed (x, y, heading) grid cells from the same localization "
+        "(preset `grid`), and the agent with the GTSOM's temporal memory off (a plain growing "
+        "network, z = x).",
+        (
+            default,
+            Method("grid", "grid states", preset="grid", note="0.4 m cells x 4 headings"),
+            Method(
+                "no_temporal_memory",
+                "no temporal memory",
+                overrides=("gtsom.temporal_memory=false",),
+                note="z = x: a plain growing network",
+            ),
+        ),
+        reference="default",
+    )
+    return [reproduce, ablation, baselines]
+
+
+# ---- measures -------------------------------------------------------------------------------
+
+
+@dataclass
+class RunMeasures:
+    """What one run folder measured."""
+
+    seed: int
+    first_goal: int | None  #: 1-based episode, None: never
+    success: float  #: over the last SUCCESS_WINDOW episodes
+    auc: float  #: mean episode reward over all episodes
+    groups: int  #: GTSOM groups after the last episode
+    units: int
+    states: int
+    episodes: int
+    rewards: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+
+
+def measure_run(run_dir: Path, seed: int) -> RunMeasures:
+    rows = read_episodes(run_dir / EPISODES_FILE)
+    if not rows:
+        raise ValueError(f"{run_dir / EPISODES_FILE}: no episodes")
+    goals = [r["outcome"] == "goal" for r in rows]
+    first = next((r["episode"] for r, g in zip(rows, goals) if g), None)
+    last = goals[-SUCCESS_WINDOW:]
+    return RunMeasures(
+        seed=seed,
+        first_goal=first,
+        success=sum(last) / len(last),
+        auc=float(np.mean([r["total_reward"] for r in rows])),
+        groups=rows[-1]["n_groups"],
+        units=rows[-1]["n_units"],
+        states=rows[-1]["n_states"],
+        episodes=len(rows),
+        rewards=np.array([r["total_reward"] for r in rows], dtype=float),
+    )
+
+
+def _bootstrap_median_ci(values: Sequence[float]) -> tuple[float, float]:
+    """95% percentile bootstrap interval of the median (inf allowed: 'never')."""
+    x = np.asarray(values, dtype=float)
+    rng = np.random.default_rng(BOOTSTRAP_SEED)
+    medians = np.median(x[rng.integers(0, len(x), size=(BOOTSTRAP_REPS, len(x)))], axis=1)
+    tail = 100 * (1 - CONFIDENCE) / 2
+    low, high = np.percentile(medians, [tail, 100 - tail], method="lower")
+    return float(low), float(high)
+
+
+@dataclass
+class MethodSummary:
+    """A method on one maze, over its seeds."""
+
+    method: Method
+    maze: str
+    runs: list[RunMeasures]
+
+    @property
+    def first_goals(self) -> list[float]:
+        return [math.inf if r.first_goal is None else float(r.first_goal) for r in self.runs]
+
+    def first_goal_median(self) -> float:
+        return float(np.median(self.first_goals))
+
+    def first_goal_ci(self) -> tuple[float, float]:
+        return _bootstrap_median_ci(self.first_goals)
+
+    def never(self) -> int:
+        return sum(r.first_goal is None for r in self.runs)
+
+    def iqm_ci(self, values: Sequence[float]) -> tuple[float, float, float]:
+        low, high = stratified_bootstrap_ci([list(values)])
+        return float(interquartile_mean(values)), low, high
+
+    def success(self) -> tuple[float, float, float]:
+        return self.iqm_ci([r.success for r in self.runs])
+
+    def success_median(self) -> float:
+        return float(np.median([r.success for r in self.runs]))
+
+    def auc(self) -> tuple[float, float, float]:
+        return self.iqm_ci([r.auc for r in self.runs])
+
+    def groups_in_range(self) -> int:
+        lo, hi = GROUP_RANGE
+        return sum(lo <= r.groups <= hi for r in self.runs)
+
+    def groups_median(self) -> float:
+        return float(np.median([r.groups for r in self.runs]))
+
+
+# ---- running --------------------------------------------------------------------------------
+
+
+def run_study(
+    study: Study,
+    work: Path,
+    seeds: str,
+    *,
+    workers: int | None = None,
+    log: Callable[[str], None] = print,
+) -> list[MethodSummary]:
+    """Run (or resume, or skip when complete) every method of a study; its summaries."""
+    seed_list = parse_seeds(seeds)
+    summaries = []
+    for method in study.methods:
+        for maze in study.mazes:
+            out = work / study.key / method.key / maze
+            episodes = study.episodes_on(maze)
+            result = run_sweep(
+                method.config(episodes),
+                out,
+                mazes=[maze],
+                seeds=seed_list,
+                workers=workers,
+                figures=False,
+            )
+            runs = [measure_run(run.out_dir, run.seed) for run in result.runs]
+            done = MethodSummary(method, maze, runs)
+            summaries.append(done)
+            log(
+                f"{study.key}/{method.key}/{maze}: first goal median "
+                f"{_fmt_episode(done.first_goal_median())}, success IQM {done.success()[0]:.2f}"
+            )
+    return summaries
+
+
+# ---- figures ---------------------------------------------------------------------------------
+
+
+def study_figure(study: Study, summaries: Sequence[MethodSummary], path: Path) -> Path:
+    """Per maze: every method's learning curve (the mean over seeds of the 12-episode moving
+    average of the reward, with a 95% bootstrap band) and its first-goal episodes per seed."""
+    from gtsom_nav.plots import _pyplot, _save, moving_average
+    from gtsom_nav.sweep import CURVE_PERIOD, bootstrap_band
+
+    plt = _pyplot()
+    mazes = list(study.mazes)
+    fig, axes = plt.subplots(
+        2,
+        len(mazes),
+        figsize=(7.0 * len(mazes), 7.5),
+        dpi=100,
+        squeeze=False,
+        gridspec_kw={"height_ratios": [1.3, 1.0]},
+    )
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for col, maze in enumerate(mazes):
+        ax_curve, ax_first = axes[0][col], axes[1][col]
+        on_maze = [s for s in summaries if s.maze == maze]
+        episodes = study.episodes_on(maze)
+        for i, s in enumerate(on_maze):
+            colour = colours[i % len(colours)]
+            length = min(len(r.rewards) for r in s.runs)
+            curves = np.array([moving_average(r.rewards, CURVE_PERIOD)[:length] for r in s.runs])
+            mean, low, high = bootstrap_band(curves)
+            x = np.arange(1, length + 1)
+            ax_curve.plot(x, mean, color=colour, lw=1.5, label=s.method.label.replace("`", ""))
+            ax_curve.fill_between(x, low, high, color=colour, alpha=0.15, lw=0)
+            firsts = np.array(s.first_goals)
+            reached = firsts[np.isfinite(firsts)]
+            jitter = np.random.default_rng(BOOTSTRAP_SEED).uniform(-0.18, 0.18, len(firsts))
+            y = i + jitter
+            ax_first.scatter(reached, y[np.isfinite(firsts)], s=12, color=colour, zorder=3)
+            never = ~np.isfinite(firsts)
+            ax_first.scatter(
+                np.full(never.sum(), episodes * 1.05),
+                y[never],
+                marker="x",
+                s=18,
+                color=colour,
+                zorder=3,
+            )
+            median = s.first_goal_median()
+            if math.isfinite(median):
+                ax_first.plot([median] * 2, [i - 0.32, i + 0.32], color="black", lw=2)
+        ax_curve.set_title(
+            f"{maze}: reward, {CURVE_PERIOD}-episode moving average (mean over seeds, "
+            "95% bootstrap band)",
+            fontsize=9,
+        )
+        ax_curve.set_xlabel("episode")
+        ax_curve.set_ylabel("total reward")
+        ax_curve.grid(alpha=0.3)
+        ax_curve.legend(fontsize=7, loc="lower right")
+        ax_first.axvline(episodes * 1.025, color="grey", lw=0.8, ls=":")
+        ax_first.set_yticks(range(len(on_maze)))
+        ax_first.set_yticklabels([s.method.label.replace("`", "") for s in on_maze], fontsize=7)
+        ax_first.set_ylim(len(on_maze) - 0.5, -0.5)
+        ax_first.set_xlabel("first episode reaching the goal, per seed (bar: median; x: never)")
+        ax_first.grid(alpha=0.3, axis="x")
+    fig.tight_layout()
+    _save(fig, path)
+    return path
+
+
+def typical_seed(summary: MethodSummary) -> int:
+    """The seed whose AUC is the median one (the lower middle for an even count)."""
+    order = sorted(summary.runs, key=lambda r: (r.auc, r.seed))
+    return order[(len(order) - 1) // 2].seed
+
+
+# ---- the markdown -----------------------------------------------------------------------------
+
+
+def _fmt_episode(value: float) -> str:
+    return "never" if math.isinf(value) else f"{value:g}"
+
+
+def _fmt_interval(value: float, low: float, high: float, digits: int = 2) -> str:
+    return f"{value:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]"
+
+
+def _study_table(study: Study, summaries: list[MethodSummary]) -> list[str]:
+    multi = len(study.mazes) > 1
+    head = ["method"] + (["maze"] if multi else [])
+    head += [
+        "first goal, median [95% CI]",
+        "never",
+        f"success last {SUCCESS_WINDOW}: median / IQM [95% CI]",
+        "AUC (mean reward): IQM [95% CI]",
+        f"groups {GROUP_RANGE[0]}-{GROUP_RANGE[1]} (median)",
+    ]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for s in summaries:
+        low, high = s.first_goal_ci()
+        n = len(s.runs)
+        cells = [s.method.label] + ([s.maze] if multi else [])
+        cells += [
+            f"{_fmt_episode(s.first_goal_median())} [{_fmt_episode(low)}, {_fmt_episode(high)}]",
+            f"{s.never()}/{n}",
+            f"{s.success_median():.2f} / " + _fmt_interval(*s.success()),
+            _fmt_interval(*s.auc(), digits=1),
+            f"{s.groups_in_range()}/{n} ({s.groups_median():g})",
+        ]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+def _seed_table(summary: MethodSummary) -> list[str]:
+    lines = [
+        "| seed | first goal | success last 50 | AUC | units | groups | states |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in summary.runs:
+        first = "never" if r.first_goal is None else str(r.first_goal)
+        lines.append(
+            f"| {r.seed} | {first} | {r.success:.2f} | {r.auc:.1f} | {r.units} | {r.groups} "
+            f"| {r.states} |"
+        )
+    return lines
+
+
+def _commands(study: Study, seeds: str, work: str) -> list[str]:
+    lines = ["```sh"]
+    for method in study.methods:
+        for maze in study.mazes:
+            out = f"{work}/{study.key}/{method.key}/{maze}"
+            lines.append(method.command(maze, study.episodes_on(maze), seeds, out))
+    lines.append("```")
+    return lines
+
+
+def write_markdown(
+    path: Path,
+    studies: Sequence[Study],
+    results: dict[str, list[MethodSummary]],
+    *,
+    seeds: str,
+    work: str,
+    figures: dict[str, str],
+    preamble: Sequence[str] = (),
+) -> None:
+    """docs/results.md from the studies' summaries."""
+    lines = [
+        "# Results",
+        "",
+        "Generated by `python tools/report.py` on "
+        f"{_dt.date.today().isoformat()}; every number below comes from the run folders it "
+        f"wrote (under `{work}/`). Seeds {seeds} for every method; nobody tuned on them. Each "
+        "run is a pure function of its config and seed, so rerunning the command gives the "
+        "same numbers.",
+        "",
+        f"Measures: the first episode that reaches the goal (median over seeds, 95% bootstrap "
+        "interval of the median; *never* counts as later than any episode); success over the "
+        f"last {SUCCESS_WINDOW} episodes and the mean episode reward over all episodes (AUC), "
+        "each as the interquartile mean over seeds with a 95% bootstrap interval (Agarwal et "
+        f"al. 2021); seeds whose network ends with {GROUP_RANGE[0]}-{GROUP_RANGE[1]} groups.",
+        "",
+        *preamble,
+    ]
+    for study in studies:
+        summaries = results[study.key]
+        lines += ["", f"## {study.title}", "", study.intro, ""]
+        lines += _study_table(study, summaries)
+        notes = [f"- {m.label}: {m.note}" for m in study.methods if m.note]
+        if notes:
+            lines += ["", *notes]
+        if study.key in figures:
+            lines += ["", figures[study.key]]
+        lines += ["", "Commands (the report runs these):", "", *_commands(study, seeds, work)]
+        if study.key == "reproduce":
+            lines += ["", "Every seed of the default:", "", *_seed_table(summaries[0])]
+    atomic_write(path, "\n".join(lines) + "\n")
+
+
+def build_report(
+    out: Path,
+    work: Path,
+    *,
+    seeds: str = REPORT_SEEDS,
+    studies: Sequence[Study] | None = None,
+    workers: int | None = None,
+    log: Callable[[str], None] = print,
+) -> dict[str, list[MethodSummary]]:
+    """Run every study into ``work`` and write the report to ``out`` (a .md file)."""
+    studies = list(default_studies() if studies is None else studies)
+    keys = [s.key for s in studies]
+    if len(set(keys)) != len(keys):
+        raise ValueError(f"study keys must be unique, got {keys}")
+    for study in studies:
+        mkeys = [m.key for m in study.methods]
+        if len(set(mkeys)) != len(mkeys):
+            raise ValueError(f"study {study.key!r}: method keys must be unique, got {mkeys}")
+        for method in study.methods:  # a bad key fails here, before anything runs
+            method.config(150)
+    results = {s.key: run_study(s, work, seeds, workers=workers, log=log) for s in studies}
+    fig_dir = out.parent / out.stem
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    figures = {}
+    for study in studies:
+        path = study_figure(study, results[study.key], fig_dir / f"{study.key}.png")
+        figures[study.key] = f"![{study.title}]({fig_dir.name}/{path.name})"
+    preamble = _typical_run(results[studies[0].key][0], work, fig_dir, log)
+    write_markdown(
+        out, studies, results, seeds=seeds, work=str(work), figures=figures, preamble=preamble
+    )
+    return results
+
+
+def _typical_run(
+    summary: MethodSummary, work: Path, fig_dir: Path, log: Callable[[str], None]
+) -> list[str]:
+    """Run the typical seed of the first method again with its figures; the report shows its
+    reward curve and groups next to the paper's."""
+    from gtsom_nav.experiment import run_experiment
+
+    seed = typical_seed(summary)
+    config = summary.method.config(summary.runs[0].episodes)
+    config.set("run.seed", seed)
+    run_dir = work / "typical" / summary.method.key / summary.maze
+    if run_dir.exists():  # ours, and cheap to redo: a run is a function of config and seed
+        shutil.rmtree(run_dir)
+    result = run_experiment(config, run_dir, maze=summary.maze, figures=True)
+    for name in ("reward.png", "groups.png"):
+        (fig_dir / f"typical_{name}").write_bytes((run_dir / name).read_bytes())
+    log(f"typical run: seed {seed} -> {run_dir}")
+    s = result.summary
+    return [
+        f"## The typical run: {summary.method.label}, seed {seed}",
+        "",
+        f"The seed with the median AUC among the {len(summary.runs)} seeds of the first table "
+        f"(`gtsom-nav run --preset {summary.method.preset} --seed {seed}`): first goal at "
+        f"episode {s['first_goal_episode']}, success over the last {SUCCESS_WINDOW} episodes "
+        f"{s[f'success_rate_last_{SUCCESS_WINDOW}']:.0%}, {s['final_units']} units in "
+        f"{s['final_groups']} groups.",
+        "",
+        f"![reward]({fig_dir.name}/typical_reward.png)",
+        "",
+        f"![groups]({fig_dir.name}/typical_groups.png)",
+    ]
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", default="docs/results.md", help="the report (markdown)")
+    parser.add_argument("--work", default="runs/report", help="where the run folders go")
+    parser.add_argument("--seeds", default=REPORT_SEEDS, help="seeds for every method")
+    parser.add_argument("--workers", type=int, default=None, help="runs at once (every core)")
+    args = parser.parse_args(argv)
+    build_report(Path(args.out), Path(args.work), seeds=args.seeds, workers=args.workers)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

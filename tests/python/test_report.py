@@ -1,0 +1,106 @@
+"""The results report (gtsom_nav.report, tools/report.py): measures, statistics, the markdown."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gtsom_nav import ConfigError
+from gtsom_nav import report as rp
+
+
+def runs(*firsts, groups=5, auc=-50.0):
+    return [
+        rp.RunMeasures(
+            seed=i,
+            first_goal=f,
+            success=0.5,
+            auc=auc + i,
+            groups=groups,
+            units=9,
+            states=40,
+            episodes=150,
+        )
+        for i, f in enumerate(firsts)
+    ]
+
+
+def test_first_goal_median_counts_never_as_latest():
+    method = rp.Method("m", "m")
+    # 5, 7, never -> 7; 5, never, never -> never.
+    assert rp.MethodSummary(method, "cross", runs(5, 7, None)).first_goal_median() == 7
+    assert math.isinf(rp.MethodSummary(method, "cross", runs(5, None, None)).first_goal_median())
+    s = rp.MethodSummary(method, "cross", runs(3, 9, None, 4))
+    assert s.first_goal_median() == 6.5 and s.never() == 1
+    low, high = s.first_goal_ci()
+    assert low <= 6.5 <= high and s.first_goal_ci() == (low, high)  # seeded: same interval
+
+
+def test_group_range_and_typical_seed():
+    s = rp.MethodSummary(rp.Method("m", "m"), "cross", runs(1, 2, 3, 4, groups=5))
+    s.runs[0].groups, s.runs[1].groups = 3, 8
+    assert s.groups_in_range() == 2 and s.groups_median() == 5
+    # AUCs -50, -49, -48, -47: the lower middle is seed 1.
+    assert rp.typical_seed(s) == 1
+
+
+def test_bad_override_is_refused_before_anything_runs(tmp_path):
+    bad = rp.Study("s", "S", "", (rp.Method("bad", "bad", overrides=("gtsom.no_such_key=1",)),))
+    with pytest.raises(ConfigError, match="no_such_key"):
+        rp.build_report(tmp_path / "r.md", tmp_path / "work", seeds="0", studies=[bad])
+    assert not (tmp_path / "work").exists() and not (tmp_path / "r.md").exists()
+    twice = rp.Study("s", "S", "", (rp.Method("a", "a"), rp.Method("a", "b")))
+    with pytest.raises(ValueError, match="method keys must be unique"):
+        rp.build_report(tmp_path / "r.md", tmp_path / "work", seeds="0", studies=[twice])
+
+
+def _episodes(path: Path) -> list[dict[str, str]]:
+    with open(path, newline="", encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
+def test_report_numbers_come_from_the_run_folders_and_repeat(tmp_path):
+    study = rp.Study(
+        "reproduce",
+        "tiny",
+        "two methods, three seeds",
+        (
+            rp.Method("default", "default"),
+            rp.Method("plain", "no inheritance", overrides=("state_space.inherit_values=false",)),
+        ),
+        episodes={"cross": 12},
+    )
+    out, work = tmp_path / "results.md", tmp_path / "work"
+    logged: list[str] = []
+    results = rp.build_report(out, work, seeds="0-2", studies=[study], log=logged.append)
+    text = out.read_text(encoding="utf-8")
+    assert (tmp_path / "results" / "reproduce.png").is_file()
+    assert (tmp_path / "results" / "typical_groups.png").is_file()
+    # The per-seed table of the first method, recomputed here from its episodes.csv files.
+    for measured in results["reproduce"][0].runs:
+        folder = work / "reproduce" / "default" / "cross" / "runs"
+        (run_dir,) = folder.glob(f"*seed={measured.seed:03d}")
+        rows = _episodes(run_dir / "episodes.csv")
+        first = next((int(r["episode"]) for r in rows if r["outcome"] == "goal"), None)
+        auc = np.mean([float(r["total_reward"]) for r in rows])
+        goals = [r["outcome"] == "goal" for r in rows]
+        assert (measured.first_goal, measured.auc) == (first, pytest.approx(auc, abs=0))
+        assert measured.success == sum(goals) / len(goals)  # 12 < 50: every episode
+        cell = "never" if first is None else str(first)
+        last = rows[-1]
+        row = (
+            f"| {measured.seed} | {cell} | {measured.success:.2f} | {auc:.1f} | "
+            f"{last['n_units']} | {last['n_groups']} | {last['n_states']} |"
+        )
+        assert row in text
+    assert "--set state_space.inherit_values=false" in text  # the commands are listed
+    # Again: complete runs are skipped and every number is the same.
+    again = rp.build_report(out, work, seeds="0-2", studies=[study], log=logged.append)
+    assert [[r.rewards.tolist() for r in s.runs] for s in again["reproduce"]] == [
+        [r.rewards.tolist() for r in s.runs] for s in results["reproduce"]
+    ]
+    assert out.read_text(encoding="utf-8") == text
