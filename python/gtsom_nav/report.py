@@ -304,7 +304,7 @@ def run_study(
     summaries = []
     for method in study.methods:
         for maze in study.mazes:
-            out = work / study.key / method.key / maze
+            out = work / method.key / maze
             episodes = study.episodes_on(maze)
             result = run_sweep(
                 method.config(episodes),
@@ -454,7 +454,7 @@ def _commands(study: Study, seeds: str, work: str) -> list[str]:
     lines = ["```sh"]
     for method in study.methods:
         for maze in study.mazes:
-            out = f"{work}/{study.key}/{method.key}/{maze}"
+            out = f"{work}/{method.key}/{maze}"
             lines.append(method.command(maze, study.episodes_on(maze), seeds, out))
     lines.append("```")
     return lines
@@ -523,6 +523,18 @@ def build_report(
             raise ValueError(f"study {study.key!r}: method keys must be unique, got {mkeys}")
         for method in study.methods:  # a bad key fails here, before anything runs
             method.config(150)
+    # A method's runs live in work/<method key>/<maze>, shared by every study that lists it
+    # (the default is run once): the same key must mean the same configuration everywhere.
+    seen: dict[str, Method] = {}
+    for study in studies:
+        for method in study.methods:
+            other = seen.setdefault(method.key, method)
+            if (other.preset, other.overrides) != (method.preset, method.overrides):
+                raise ValueError(
+                    f"method key {method.key!r} names two configurations: "
+                    f"{other.preset} {list(other.overrides)} and "
+                    f"{method.preset} {list(method.overrides)}"
+                )
     results = {s.key: run_study(s, work, seeds, workers=workers, log=log) for s in studies}
     fig_dir = out.parent / out.stem
     fig_dir.mkdir(parents=True, exist_ok=True)
@@ -535,6 +547,27 @@ def build_report(
         out, studies, results, seeds=seeds, work=str(work), figures=figures, preamble=preamble
     )
     return results
+
+
+#: What the typical run's groups figure shows, in words, beside the paper's figure 4 (read off
+#: the figure by hand when the default was chosen; a changed default needs a new reading).
+GROUPS_IN_WORDS = """\
+The paper's figure 4 found 5 groups: the corridor with the wall behind, the corridor with the
+wall ahead, two for moving across a corridor, one for the intersection. The typical run's
+groups (above; each panel shows where and facing which way its units win over the last 30
+episodes) are the same kinds of situation, some split by distance:
+
+- across a corridor, facing a side wall (group 1: both directions in one group here, where
+  the paper had two);
+- the intersection (group 2: every heading at the centre);
+- moving towards a dead end with the wall ahead (groups 3 and 8: up the goal arm, out to the
+  ends of the side arms), and at the goal itself (group 7);
+- moving inwards from an arm's end with the wall behind (group 4: the three start arms);
+- approaching the intersection, the open crossing ahead (groups 5 and 6).
+
+Seed 0 (`make run`, the README's figure) has exactly 5 groups: the intersection, across a
+corridor, the wall behind near the arm ends, the wall ahead towards a dead end, and the arms
+on the way in."""
 
 
 def _typical_run(
@@ -567,6 +600,8 @@ def _typical_run(
         f"![reward]({fig_dir.name}/typical_reward.png)",
         "",
         f"![groups]({fig_dir.name}/typical_groups.png)",
+        "",
+        GROUPS_IN_WORDS,
     ]
 
 

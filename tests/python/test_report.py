@@ -56,6 +56,11 @@ def test_bad_override_is_refused_before_anything_runs(tmp_path):
     twice = rp.Study("s", "S", "", (rp.Method("a", "a"), rp.Method("a", "b")))
     with pytest.raises(ValueError, match="method keys must be unique"):
         rp.build_report(tmp_path / "r.md", tmp_path / "work", seeds="0", studies=[twice])
+    one = rp.Study("s1", "S", "", (rp.Method("a", "a"),))
+    other = rp.Study("s2", "S", "", (rp.Method("a", "a", overrides=("gtsom.a_T=0.8",)),))
+    with pytest.raises(ValueError, match="method key 'a' names two configurations"):
+        rp.build_report(tmp_path / "r.md", tmp_path / "work", seeds="0", studies=[one, other])
+    assert not (tmp_path / "work").exists()
 
 
 def _episodes(path: Path) -> list[dict[str, str]]:
@@ -82,7 +87,7 @@ def test_report_numbers_come_from_the_run_folders_and_repeat(tmp_path):
     assert (tmp_path / "results" / "typical_groups.png").is_file()
     # The per-seed table of the first method, recomputed here from its episodes.csv files.
     for measured in results["reproduce"][0].runs:
-        folder = work / "reproduce" / "default" / "cross" / "runs"
+        folder = work / "default" / "cross" / "runs"
         (run_dir,) = folder.glob(f"*seed={measured.seed:03d}")
         rows = _episodes(run_dir / "episodes.csv")
         first = next((int(r["episode"]) for r in rows if r["outcome"] == "goal"), None)
