@@ -31,6 +31,18 @@ py::dict record_to_dict(const EpisodeRecord& r) {
 }  // namespace
 
 void bind_agent(py::module_& m) {
+  py::class_<ExplorationParams> exploration(
+      m, "ExplorationParams",
+      "Learning-only exploration bonuses that need the map (the count bonus is "
+      "QLearnerParams.count_bonus). Never part of a recorded reward.");
+  exploration.def(py::init<>())
+      .def_readwrite("frontier_bonus", &ExplorationParams::frontier_bonus,
+                     "reward per m^2 of the cells within frontier_radius of the robot that a "
+                     "step's scan turned from unknown to known; finite, >= 0, 0 = off")
+      .def_readwrite("frontier_radius", &ExplorationParams::frontier_radius,
+                     "radius of that disc around the pose before the step, metres, in (0, 10]");
+  add_params_protocol(exploration);
+
   py::class_<AgentParams> params(m, "AgentParams",
                                  "Every parameter of every level, and the run's seed. Each "
                                  "section is the bound params struct of its level.");
@@ -41,6 +53,8 @@ void bind_agent(py::module_& m) {
       .def_readwrite("state_space", &AgentParams::state_space,
                      "StateSpaceParams: state identification")
       .def_readwrite("q_learning", &AgentParams::q_learning, "QLearnerParams: planning")
+      .def_readwrite("exploration", &AgentParams::exploration,
+                     "ExplorationParams: learning-only bonuses from the map")
       .def_readwrite("seed", &AgentParams::seed,
                      "the run's seed (every component's generator is derived from it)");
   add_params_protocol(params);
@@ -80,6 +94,9 @@ void bind_agent(py::module_& m) {
       .def_readonly("true_pose", &AgentStep::true_pose, "simulator's pose (evaluation only)")
       .def_readonly("estimated_pose", &AgentStep::estimated_pose, "mapper's estimate")
       .def_readonly("episode_step", &AgentStep::episode_step)
+      .def_readonly("exploration_bonus", &AgentStep::exploration_bonus,
+                    "learning-only bonus the learner got on top of reward (frontier bonus); "
+                    "in no recorded reward")
       .def("__repr__", [](const AgentStep& s) {
         std::ostringstream os;
         os << "AgentStep(action=" << s.action << ", reward=" << s.reward
@@ -116,7 +133,7 @@ agent alive, for inspection only.
             const auto n = static_cast<py::ssize_t>(t.size());
             py::array_t<std::int64_t> episode(n), step(n), action(n), outcome(n), winner(n),
                 state(n);
-            py::array_t<double> reward(n), tx(n), ty(n), tt(n), ex(n), ey(n), et(n);
+            py::array_t<double> reward(n), bonus(n), tx(n), ty(n), tt(n), ex(n), ey(n), et(n);
             for (py::ssize_t i = 0; i < n; ++i) {
               const AgentStep& s = t[static_cast<std::size_t>(i)];
               episode.mutable_at(i) = s.episode;
@@ -126,6 +143,7 @@ agent alive, for inspection only.
               winner.mutable_at(i) = s.winner;
               state.mutable_at(i) = s.state;
               reward.mutable_at(i) = s.reward;
+              bonus.mutable_at(i) = s.exploration_bonus;
               tx.mutable_at(i) = s.true_pose.x;
               ty.mutable_at(i) = s.true_pose.y;
               tt.mutable_at(i) = s.true_pose.theta;
@@ -138,6 +156,7 @@ agent alive, for inspection only.
             d["episode_step"] = step;
             d["action"] = action;
             d["reward"] = reward;
+            d["exploration_bonus"] = bonus;
             d["outcome"] = outcome;
             d["winner"] = winner;
             d["state"] = state;

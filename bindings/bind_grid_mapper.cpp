@@ -260,6 +260,15 @@ void bind_grid_mapper(py::module_& m) {
         return s.str();
       });
 
+  py::class_<CellCount>(m, "CellCount", "Cells of the grid in a disc (GridMapper.count_cells).")
+      .def_readonly("unknown", &CellCount::unknown,
+                    "cells never observed (p exactly 0.5, or off the grid)")
+      .def_readonly("total", &CellCount::total, "cells whose centre lies in the disc")
+      .def("__repr__", [](const CellCount& c) {
+        return "CellCount(unknown=" + std::to_string(c.unknown) +
+               ", total=" + std::to_string(c.total) + ")";
+      });
+
   py::class_<OccupancyGrid>(
       m, "OccupancyGrid",
       "An occupancy grid as plain data: probability[row, col] covers x from origin_x + "
@@ -355,6 +364,10 @@ others build their own. Not thread-safe: one mapper per thread.
           },
           "the current episode's absolute trajectory error, metres")
       .def("occupancy_grid", &GridMapper::occupancy_grid, "the grid as an OccupancyGrid (a copy)")
+      .def("count_cells", &GridMapper::count_cells, py::arg("x"), py::arg("y"), py::arg("radius"),
+           "The cells whose centre lies within radius metres of (x, y), and how many are still "
+           "unknown (off the grid counts as unknown); reads only that window. ValueError for a "
+           "non-finite point or a radius outside (0, 100].")
       .def_property_readonly(
           "map", [](const GridMapper& g) { return grid_array(g.occupancy_grid()); },
           "occupancy probabilities, (height, width) float32, row 0 at the lowest y (a copy)")

@@ -61,7 +61,16 @@ void bind_q_learner(py::module_& m) {
                      "Q-value of every action of a new state that inherits nothing; finite")
       .def_readwrite("max_hold_steps", &QLearnerParams::max_hold_steps,
                      "a decision held this many primitive steps in one state ends as if the "
-                     "state changed; >= 0, 0 = never (the paper)");
+                     "state changed; >= 0, 0 = never (the paper)")
+      .def_readwrite("trace_decay", &QLearnerParams::trace_decay,
+                     "lambda of Watkins's Q(lambda) with replacing traces (config key "
+                     "q_learning.lambda), in [0, 1]; traces decay by discount^m * lambda per "
+                     "decision and are cut after an exploratory action; 0 = one-step "
+                     "Q-learning (the paper), bit for bit")
+      .def_readwrite("count_bonus", &QLearnerParams::count_bonus,
+                     "beta of the learning-only count bonus beta / sqrt(n(s, a)) added to the "
+                     "return of every update, n counting the updates of (s, a); reward units, "
+                     ">= 0, 0 = off");
   add_params_protocol(params);
 
   py::class_<QLearner>(m, "QLearner", R"doc(
@@ -127,6 +136,26 @@ Every array returned is a copy.
           },
           py::arg("state"), py::arg("values"),
           "Overwrite one state's Q-values (n_actions finite values).")
+      .def_property_readonly_static(
+          "TRACE_CUTOFF", [](const py::object&) { return QLearner::kTraceCutoff; },
+          "a trace below this (absolute; traces are in [0, 1]) is dropped as 0")
+      .def(
+          "traces", [](const QLearner& q, StateId s) { return to_array(q.traces(s)); },
+          py::arg("state"),
+          "eligibility traces of one state, n_actions values in [0, 1] (a copy); IndexError "
+          "for an unknown state")
+      .def_property_readonly("n_active_traces", &QLearner::n_active_traces,
+                             "number of states with a live (nonzero) trace")
+      .def(
+          "update_counts",
+          [](const QLearner& q, StateId s) {
+            const auto c = q.update_counts(s);
+            py::array_t<std::int64_t> out(static_cast<py::ssize_t>(c.size()));
+            std::copy(c.begin(), c.end(), out.mutable_data());
+            return out;
+          },
+          py::arg("state"),
+          "updates made of each action of one state (the n of the count bonus; a copy)")
       .def("value", &QLearner::value, py::arg("state"), "max_a Q(state, a)")
       .def("greedy_action", &QLearner::greedy_action, py::arg("state"),
            "argmax_a Q(state, a), the lowest index on ties (no random draw)")

@@ -1,5 +1,6 @@
 #include "gtsom_nav/agent.hpp"
 
+#include <cmath>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
@@ -36,12 +37,27 @@ std::uint64_t component_seed(std::uint64_t run_seed, std::uint64_t component) {
   return z ^ (z >> 31);
 }
 
+void ExplorationParams::validate() const {
+  // Written so that NaN fails every check.
+  if (!(std::isfinite(frontier_bonus) && frontier_bonus >= 0.0)) {
+    throw std::invalid_argument(
+        "ExplorationParams.frontier_bonus must be finite and >= 0 (0: off), got " +
+        std::to_string(frontier_bonus));
+  }
+  if (!(frontier_radius > 0.0 && frontier_radius <= 10.0)) {
+    throw std::invalid_argument(
+        "ExplorationParams.frontier_radius must be in (0, 10] metres, got " +
+        std::to_string(frontier_radius));
+  }
+}
+
 void AgentParams::validate() const {
   validate_section(world, "world");
   validate_section(gtsom, "gtsom");
   validate_section(mapper, "mapper");
   validate_section(state_space, "state_space");
   validate_section(q_learning, "q_learning");
+  validate_section(exploration, "exploration");
   if (q_learning.n_actions != 3) {
     throw std::invalid_argument(
         "AgentParams.q_learning.n_actions must be 3 (turn left, turn right, forward), got " +
@@ -66,8 +82,20 @@ struct Agent::Impl {
     for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i] = ws.scan.ranges[i] * inv_range;
     const GtsomStep g = gtsom.step(inputs.data());
     for (UnitId unit : g.removed) learner.remove_states(space->remove_unit(unit));
+    bonus = 0.0;
     if (episode_start) {
       mapper.reset_episode(ws.true_pose, &ws.scan);
+    } else if (params.exploration.frontier_bonus > 0.0) {
+      // The same disc (around the pose before the step) before and after the scan enters.
+      const double r = params.exploration.frontier_radius;
+      const Pose2D before = mapper.pose();
+      const CellCount c0 = mapper.count_cells(before.x, before.y, r);
+      mapper.update(ws.scan, ws.odometry, &ws.true_pose);
+      const CellCount c1 = mapper.count_cells(before.x, before.y, r);
+      // Clamped: a cell can (rarely) fall back to exactly 0.5 under hits and misses.
+      const double gained = c0.unknown > c1.unknown ? double(c0.unknown - c1.unknown) : 0.0;
+      const double res = mapper.params().resolution;
+      bonus = params.exploration.frontier_bonus * gained * res * res;
     } else {
       mapper.update(ws.scan, ws.odometry, &ws.true_pose);
     }
@@ -104,6 +132,7 @@ struct Agent::Impl {
   StateObservation obs;
   UnitId winner = -1;
   Pose2D pose;
+  double bonus = 0.0;  // learning-only frontier bonus of the last observation
   bool in_episode = false;
   double episode_reward = 0.0;
   int episode_steps = 0;
@@ -151,11 +180,14 @@ AgentStep Agent::step() {
   out.episode = static_cast<std::int64_t>(m.history.size());
   out.action = m.learner.act(m.obs.state);
   const WorldStep& ws = m.world.step(static_cast<Action>(out.action));
-  m.learner.observe_reward(ws.reward);
-  m.episode_reward += ws.reward;
+  m.episode_reward += ws.reward;  // the task's reward only: bonuses are for the learner
   ++m.episode_steps;
   ++m.total_steps;
   m.observe(ws, /*episode_start=*/false);
+  // After observe (which computes the bonus): the same as before it, since a removal of the
+  // held state in observe discards this reward either way.
+  m.learner.observe_reward(m.bonus > 0.0 ? ws.reward + m.bonus : ws.reward);
+  out.exploration_bonus = m.bonus;
   if (ws.outcome == Outcome::Goal || ws.outcome == Outcome::Collision) {
     m.learner.end_episode(/*terminal=*/true);
   } else if (ws.outcome == Outcome::Timeout) {

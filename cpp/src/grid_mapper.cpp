@@ -1114,6 +1114,40 @@ OccupancyGrid GridMapper::occupancy_grid() const {
   return out;
 }
 
+CellCount GridMapper::count_cells(double x, double y, double radius) const {
+  require(std::isfinite(x) && std::isfinite(y), "GridMapper.count_cells: the point must be finite");
+  require(
+      std::isfinite(radius) && radius > 0.0 && radius <= 100.0,
+      "GridMapper.count_cells: radius must be in (0, 100] metres, got " + std::to_string(radius));
+  const mrpt::maps::COccupancyGridMap2D& g =
+      impl_->params.mode == LocalizationMode::Mcl ? *impl_->prior : impl_->grid;
+  const double res = g.getResolution();
+  const double x0 = g.getXMin(), y0 = g.getYMin();
+  const auto size_x = static_cast<long>(g.getSizeX()), size_y = static_cast<long>(g.getSizeY());
+  const auto& raw = g.getRawMap();
+  // Lattice indices (relative to the grid's corner, possibly off the grid) of the disc's
+  // bounding box.
+  const long cx_lo = static_cast<long>(std::floor((x - radius - x0) / res));
+  const long cx_hi = static_cast<long>(std::floor((x + radius - x0) / res));
+  const long cy_lo = static_cast<long>(std::floor((y - radius - y0) / res));
+  const long cy_hi = static_cast<long>(std::floor((y + radius - y0) / res));
+  const double r2 = radius * radius;
+  CellCount out;
+  for (long cy = cy_lo; cy <= cy_hi; ++cy) {
+    const double dy = y0 + (static_cast<double>(cy) + 0.5) * res - y;
+    const bool row_on_grid = cy >= 0 && cy < size_y;
+    for (long cx = cx_lo; cx <= cx_hi; ++cx) {
+      const double dx = x0 + (static_cast<double>(cx) + 0.5) * res - x;
+      if (dx * dx + dy * dy > r2) continue;
+      ++out.total;
+      const bool on_grid = row_on_grid && cx >= 0 && cx < size_x;
+      // MRPT's log-odds cell 0 is probability 0.5: never observed.
+      if (!on_grid || raw[static_cast<std::size_t>(cx + cy * size_x)] == 0) ++out.unknown;
+    }
+  }
+  return out;
+}
+
 MapAccuracy GridMapper::map_accuracy(const std::vector<WallSegment>& walls,
                                      double tolerance) const {
   require(std::isfinite(tolerance) && tolerance >= 0.0,

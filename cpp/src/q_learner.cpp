@@ -16,7 +16,10 @@ namespace gtsom_nav {
 namespace {
 
 constexpr const char* kTag = "QLEARNER";
-constexpr std::uint32_t kVersion = 1;
+// Version 2 added trace_decay and count_bonus, and per-row traces and update counts. Version 1
+// checkpoints (which had neither) are read with lambda = 0, beta = 0 and zero traces and
+// counts: exactly the learner that wrote them.
+constexpr std::uint32_t kVersion = 2;
 
 void require(bool ok, const std::string& field, const std::string& why) {
   if (!ok) throw std::invalid_argument("QLearnerParams." + field + " " + why);
@@ -30,9 +33,11 @@ void write_params(std::ostream& os, const QLearnerParams& p) {
   io::write_pod(os, static_cast<std::uint8_t>(p.reward_mode));
   io::write_pod(os, p.initial_value);
   io::write_pod(os, p.max_hold_steps);
+  io::write_pod(os, p.trace_decay);
+  io::write_pod(os, p.count_bonus);
 }
 
-QLearnerParams read_params(std::istream& is) {
+QLearnerParams read_params(std::istream& is, std::uint32_t version) {
   QLearnerParams p;
   p.n_actions = io::read_pod<int>(is, "n_actions");
   p.learning_rate = io::read_pod<double>(is, "learning_rate");
@@ -41,6 +46,10 @@ QLearnerParams read_params(std::istream& is) {
   p.reward_mode = static_cast<RewardMode>(io::read_pod<std::uint8_t>(is, "reward_mode"));
   p.initial_value = io::read_pod<double>(is, "initial_value");
   p.max_hold_steps = io::read_pod<int>(is, "max_hold_steps");
+  if (version >= 2) {
+    p.trace_decay = io::read_pod<double>(is, "trace_decay");
+    p.count_bonus = io::read_pod<double>(is, "count_bonus");
+  }
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {
@@ -66,6 +75,10 @@ void QLearnerParams::validate() const {
           "must be finite, got " + std::to_string(initial_value));
   require(max_hold_steps >= 0, "max_hold_steps",
           "must be >= 0 (0: never), got " + std::to_string(max_hold_steps));
+  require(trace_decay >= 0.0 && trace_decay <= 1.0, "trace_decay",
+          "must be in [0, 1] (lambda; 0: off), got " + std::to_string(trace_decay));
+  require(count_bonus >= 0.0 && std::isfinite(count_bonus), "count_bonus",
+          "must be finite and >= 0 (0: off), got " + std::to_string(count_bonus));
 }
 
 QLearner::QLearner(QLearnerParams params, std::uint64_t seed)
@@ -90,6 +103,10 @@ void QLearner::add_state(StateId state, StateId inherit_from) {
   const int r = static_cast<int>(state_of_row_.size());
   values_.resize(values_.size() + n_actions_, params_.initial_value);
   if (source >= 0) std::copy_n(row_values(source), n_actions_, row_values(r));
+  // Only the Q-values are inherited: a new state starts with no trace and no count.
+  traces_.resize(traces_.size() + n_actions_, 0.0);
+  counts_.resize(counts_.size() + n_actions_, 0);
+  active_pos_.push_back(-1);
   state_of_row_.push_back(state);
   row_of_.emplace(state, r);
 }
@@ -99,15 +116,28 @@ bool QLearner::remove_state(StateId state) {
   if (it == row_of_.end()) return false;
   const int r = it->second;
   const int last = static_cast<int>(state_of_row_.size()) - 1;
-  if (r != last) {  // move the last row into the hole: every per-state array moves together
+  deactivate_row(r);  // its trace leaves with it
+  if (r != last) {    // move the last row into the hole: every per-state array moves together
     std::copy_n(row_values(last), n_actions_, row_values(r));
+    std::copy_n(row_traces(last), n_actions_, row_traces(r));
+    std::copy_n(row_counts(last), n_actions_, row_counts(r));
+    active_pos_[r] = active_pos_[last];
+    if (active_pos_[r] >= 0) active_rows_[static_cast<std::size_t>(active_pos_[r])] = r;
     state_of_row_[r] = state_of_row_[last];
     row_of_[state_of_row_[r]] = r;
   }
   state_of_row_.pop_back();
   values_.resize(values_.size() - n_actions_);
+  traces_.resize(traces_.size() - n_actions_);
+  counts_.resize(counts_.size() - n_actions_);
+  active_pos_.pop_back();
   row_of_.erase(state);
-  if (state == current_state_) clear_held();  // in_episode_ stays: later rewards are dropped
+  if (state == current_state_) {
+    // The pending decision's TD error will never exist, so the TD errors along the traces
+    // would no longer be consecutive: cut them (see the file comment).
+    clear_held();  // in_episode_ stays: later rewards are dropped
+    clear_traces();
+  }
   return true;
 }
 
@@ -186,31 +216,63 @@ void QLearner::end_episode(bool terminal, StateId next_state) {
 
 void QLearner::reset_episode() {
   clear_held();
+  clear_traces();
   in_episode_ = false;
 }
 
 void QLearner::update_held(StateId next_state) {
+  const int r = row(current_state_, "QLearner.update");
+  const auto a = static_cast<std::size_t>(current_action_);
   double target = pending_return_;
+  double bootstrap = 0.0;  // discount^m, 0 for a terminal transition
   if (next_state != kNoState) {
-    const double bootstrap =
-        params_.reward_mode == RewardMode::Sum ? params_.discount : pending_discount_;
+    bootstrap = params_.reward_mode == RewardMode::Sum ? params_.discount : pending_discount_;
     target += bootstrap * value(next_state);
   }
-  double& q = row_values(row(current_state_, "QLearner.update"))[current_action_];
-  q += params_.learning_rate * (target - q);
+  const std::int64_t n = ++row_counts(r)[a];
+  if (params_.count_bonus > 0.0) target += params_.count_bonus / std::sqrt(static_cast<double>(n));
   ++n_updates_;
+  double& q = row_values(r)[a];
+  if (params_.trace_decay == 0.0) {  // one-step Q-learning: the code path of before
+    q += params_.learning_rate * (target - q);
+    return;
+  }
+  const double step = params_.learning_rate * (target - q);
+  // Replacing trace: (s, a) gets 1, s's other actions 0.
+  double* e = row_traces(r);
+  std::fill_n(e, n_actions_, 0.0);
+  e[a] = 1.0;
+  activate_row(r);
+  const double decay = bootstrap * params_.trace_decay;
+  // Backwards, so that a row swap-removed from the list is one already visited.
+  for (std::size_t i = active_rows_.size(); i-- > 0;) {
+    const int k = active_rows_[i];
+    double* qk = row_values(k);
+    double* ek = row_traces(k);
+    double live = 0.0;
+    for (std::size_t b = 0; b < n_actions_; ++b) {
+      qk[b] += step * ek[b];
+      ek[b] *= decay;
+      if (ek[b] < kTraceCutoff) ek[b] = 0.0;
+      live = std::max(live, ek[b]);
+    }
+    if (live == 0.0) deactivate_row(k);
+  }
 }
 
 void QLearner::decide(StateId state) {
   const double* q = row_values(row(state, "QLearner.act"));
+  const double best = *std::max_element(q, q + n_actions_);
   int action;
   // One uniform draw per decision, then one index draw on either branch (never skipped), so
   // the number of draws does not depend on the Q-values.
   if (uniform01() < params_.epsilon) {
     action = uniform_index(params_.n_actions);
     ++n_explorations_;
+    // Watkins: after a non-greedy action the returns are no longer the greedy policy's. A
+    // random action that happens to be among the argmax keeps the traces.
+    if (q[action] != best) clear_traces();
   } else {
-    const double best = *std::max_element(q, q + n_actions_);
     ties_.clear();
     for (std::size_t a = 0; a < n_actions_; ++a) {
       if (q[a] == best) ties_.push_back(static_cast<int>(a));
@@ -223,6 +285,31 @@ void QLearner::decide(StateId state) {
   pending_steps_ = 0;
   pending_return_ = 0.0;
   pending_discount_ = 1.0;
+}
+
+void QLearner::clear_traces() {
+  for (int r : active_rows_) {
+    std::fill_n(row_traces(r), n_actions_, 0.0);
+    active_pos_[static_cast<std::size_t>(r)] = -1;
+  }
+  active_rows_.clear();
+}
+
+void QLearner::activate_row(int r) {
+  auto& pos = active_pos_[static_cast<std::size_t>(r)];
+  if (pos >= 0) return;
+  pos = static_cast<int>(active_rows_.size());
+  active_rows_.push_back(r);
+}
+
+void QLearner::deactivate_row(int r) {
+  auto& pos = active_pos_[static_cast<std::size_t>(r)];
+  if (pos < 0) return;
+  const int moved = active_rows_.back();
+  active_rows_[static_cast<std::size_t>(pos)] = moved;
+  active_pos_[static_cast<std::size_t>(moved)] = pos;
+  active_rows_.pop_back();
+  pos = -1;  // after the move: moved may be r itself
 }
 
 void QLearner::clear_held() {
@@ -278,6 +365,17 @@ int QLearner::greedy_action(StateId state) const {
   return static_cast<int>(std::max_element(q, q + n_actions_) - q);  // first maximum
 }
 
+std::vector<double> QLearner::traces(StateId state) const {
+  const double* e = row_traces(row(state, "QLearner.traces"));
+  return std::vector<double>(e, e + n_actions_);
+}
+
+std::vector<std::int64_t> QLearner::update_counts(StateId state) const {
+  const auto* c =
+      counts_.data() + static_cast<std::size_t>(row(state, "QLearner.update_counts")) * n_actions_;
+  return std::vector<std::int64_t>(c, c + n_actions_);
+}
+
 // ---- save / load --------------------------------------------------------------------------
 
 void QLearner::save(std::ostream& os) const {
@@ -293,8 +391,14 @@ void QLearner::save(std::ostream& os) const {
   io::write_pod<std::uint64_t>(os, ids.size());
   for (StateId s : ids) {
     io::write_pod(os, s);
-    os.write(reinterpret_cast<const char*>(row_values(row_of_.at(s))),
+    const int r = row_of_.at(s);
+    os.write(reinterpret_cast<const char*>(row_values(r)),
              static_cast<std::streamsize>(sizeof(double) * n_actions_));
+    os.write(reinterpret_cast<const char*>(row_traces(r)),
+             static_cast<std::streamsize>(sizeof(double) * n_actions_));
+    os.write(
+        reinterpret_cast<const char*>(counts_.data() + static_cast<std::size_t>(r) * n_actions_),
+        static_cast<std::streamsize>(sizeof(std::int64_t) * n_actions_));
   }
   io::write_pod(os, current_state_);
   io::write_pod(os, current_action_);
@@ -309,8 +413,8 @@ void QLearner::save(std::ostream& os) const {
 }
 
 QLearner QLearner::load(std::istream& is) {
-  io::read_header(is, kTag, kVersion);
-  const QLearnerParams params = read_params(is);
+  const std::uint32_t version = io::read_header(is, kTag, kVersion);
+  const QLearnerParams params = read_params(is, version);
   const auto seed = io::read_pod<std::uint64_t>(is, "seed");
   QLearner q(params, seed);
   const auto rng_chars = io::read_vector<char>(is, "generator state", 1u << 16);
@@ -319,15 +423,25 @@ QLearner QLearner::load(std::istream& is) {
   if (!rng_text) throw std::runtime_error("QLEARNER checkpoint corrupt: generator state");
   const auto n = io::read_pod<std::uint64_t>(is, "number of states");
   if (n > (std::uint64_t{1} << 32)) throw std::runtime_error("QLEARNER checkpoint corrupt");
-  std::vector<double> values(q.n_actions_);
+  std::vector<double> values(q.n_actions_), traces(q.n_actions_, 0.0);
+  std::vector<std::int64_t> counts(q.n_actions_, 0);
   for (std::uint64_t k = 0; k < n; ++k) {
     const auto s = io::read_pod<StateId>(is, "state id");
     for (double& v : values) v = io::read_pod<double>(is, "Q-value");
-    if (s < 0 || q.has_state(s)) {
-      throw std::runtime_error("QLEARNER checkpoint corrupt: state " + std::to_string(s));
+    if (version >= 2) {
+      for (double& e : traces) e = io::read_pod<double>(is, "trace");
+      for (std::int64_t& c : counts) c = io::read_pod<std::int64_t>(is, "update count");
     }
+    bool ok = s >= 0 && !q.has_state(s);
+    for (double e : traces) ok = ok && e >= 0.0 && e <= 1.0;  // NaN fails
+    for (std::int64_t c : counts) ok = ok && c >= 0;
+    if (!ok) throw std::runtime_error("QLEARNER checkpoint corrupt: state " + std::to_string(s));
     q.add_state(s);
-    std::copy(values.begin(), values.end(), q.row_values(q.row_of_.at(s)));
+    const int r = q.row_of_.at(s);
+    std::copy(values.begin(), values.end(), q.row_values(r));
+    std::copy(traces.begin(), traces.end(), q.row_traces(r));
+    std::copy(counts.begin(), counts.end(), q.row_counts(r));
+    if (*std::max_element(traces.begin(), traces.end()) > 0.0) q.activate_row(r);
   }
   q.current_state_ = io::read_pod<StateId>(is, "held state");
   q.current_action_ = io::read_pod<int>(is, "held action");

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EpisodeStats', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'LocalizationMode', 'MapAccuracy', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateIdentifier', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'make_state_identifier', 'ray_layout']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EpisodeStats', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'LocalizationMode', 'MapAccuracy', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateIdentifier', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'make_state_identifier', 'ray_layout']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -925,6 +925,22 @@ class MapAccuracy:
         """
         ... on a wall
         """
+class CellCount:
+    """
+    Cells of the grid in a disc (GridMapper.count_cells).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def total(self) -> int:
+        """
+        cells whose centre lies in the disc
+        """
+    @property
+    def unknown(self) -> int:
+        """
+        cells never observed (p exactly 0.5, or off the grid)
+        """
 class OccupancyGrid:
     """
     An occupancy grid as plain data: probability[row, col] covers x from origin_x + col*resolution, y from origin_y + row*resolution (row 0 is the lowest y, as in ROS nav_msgs/OccupancyGrid). 0.5 means never observed.
@@ -992,6 +1008,10 @@ class GridMapper:
         ...
     def __setstate__(self, arg0: bytes) -> None:
         ...
+    def count_cells(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex) -> CellCount:
+        """
+        The cells whose centre lies within radius metres of (x, y), and how many are still unknown (off the grid counts as unknown); reads only that window. ValueError for a non-finite point or a radius outside (0, 100].
+        """
     def map_accuracy(self, walls: typing.Any, tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> MapAccuracy:
         """
         Accuracy against walls given as an (N, 4) array of segments x0, y0, x1, y1 (metres): the fraction of observed cells classified correctly. An occupied cell is correct within `tolerance` metres of a wall (0: one cell), a free cell when no wall crosses it.
@@ -1536,6 +1556,14 @@ class QLearnerParams:
         Raise ValueError naming the first bad field.
         """
     @property
+    def count_bonus(self) -> float:
+        """
+        beta of the learning-only count bonus beta / sqrt(n(s, a)) added to the return of every update, n counting the updates of (s, a); reward units, >= 0, 0 = off
+        """
+    @count_bonus.setter
+    def count_bonus(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def discount(self) -> float:
         """
         gamma_Q per primitive step, in [0, 1]; the paper: 0.95
@@ -1591,6 +1619,14 @@ class QLearnerParams:
     @reward_mode.setter
     def reward_mode(self, arg0: RewardMode) -> None:
         ...
+    @property
+    def trace_decay(self) -> float:
+        """
+        lambda of Watkins's Q(lambda) with replacing traces (config key q_learning.lambda), in [0, 1]; traces decay by discount^m * lambda per decision and are cut after an exploratory action; 0 = one-step Q-learning (the paper), bit for bit
+        """
+    @trace_decay.setter
+    def trace_decay(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class QLearner:
     """
     Epsilon-greedy tabular Q-learning with held decisions over a state set that grows and shrinks.
@@ -1603,6 +1639,7 @@ class QLearner:
     
     Every array returned is a copy.
     """
+    TRACE_CUTOFF: typing.ClassVar[float] = 1e-06
     @staticmethod
     def from_bytes(data: bytes) -> QLearner:
         """
@@ -1680,6 +1717,14 @@ class QLearner:
         """
         the whole learner (generator state included), versioned
         """
+    def traces(self, state: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        eligibility traces of one state, n_actions values in [0, 1] (a copy); IndexError for an unknown state
+        """
+    def update_counts(self, state: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        updates made of each action of one state (the n of the count bonus; a copy)
+        """
     def value(self, state: typing.SupportsInt | typing.SupportsIndex) -> float:
         """
         max_a Q(state, a)
@@ -1693,6 +1738,11 @@ class QLearner:
     def current_state(self) -> int:
         """
         state of the held decision, or -1
+        """
+    @property
+    def n_active_traces(self) -> int:
+        """
+        number of states with a live (nonzero) trace
         """
     @property
     def n_decisions(self) -> int:
@@ -2397,6 +2447,57 @@ class World:
         """
         same as pose
         """
+class ExplorationParams:
+    """
+    Learning-only exploration bonuses that need the map (the count bonus is QLearnerParams.count_bonus). Never part of a recorded reward.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> ExplorationParams:
+        ...
+    def __deepcopy__(self, arg0: dict) -> ExplorationParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword constructor: every field has a default; unknown keys and bad values raise.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def copy(self) -> ExplorationParams:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (name -> value).
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first bad field.
+        """
+    @property
+    def frontier_bonus(self) -> float:
+        """
+        reward per m^2 of the cells within frontier_radius of the robot that a step's scan turned from unknown to known; finite, >= 0, 0 = off
+        """
+    @frontier_bonus.setter
+    def frontier_bonus(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frontier_radius(self) -> float:
+        """
+        radius of that disc around the pose before the step, metres, in (0, 10]
+        """
+    @frontier_radius.setter
+    def frontier_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class AgentParams:
     """
     Every parameter of every level, and the run's seed. Each section is the bound params struct of its level.
@@ -2432,6 +2533,14 @@ class AgentParams:
         """
         Raise ValueError naming the first bad field.
         """
+    @property
+    def exploration(self) -> ExplorationParams:
+        """
+        ExplorationParams: learning-only bonuses from the map
+        """
+    @exploration.setter
+    def exploration(self, arg0: ExplorationParams) -> None:
+        ...
     @property
     def gtsom(self) -> GtsomParams:
         """
@@ -2556,6 +2665,11 @@ class AgentStep:
     def estimated_pose(self) -> Pose2D:
         """
         mapper's estimate
+        """
+    @property
+    def exploration_bonus(self) -> float:
+        """
+        learning-only bonus the learner got on top of reward (frontier bonus); in no recorded reward
         """
     @property
     def new_state(self) -> bool:

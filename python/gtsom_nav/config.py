@@ -7,7 +7,8 @@ A config has one section per level, each backed by a params struct::
     [gtsom]        GtsomParams        the GTSOM network (DESIGN.md §2-3)
     [mapper]       GridMapperParams   the occupancy grid and localization
     [state_space]  StateSpaceParams   state identification (DESIGN.md §4)
-    [q_learning]   QLearnerParams     Q-learning (DESIGN.md §5)
+    [q_learning]   QLearnerParams     Q-learning (DESIGN.md §5), Q(lambda), the count bonus
+    [exploration]  ExplorationParams  learning-only exploration bonuses from the map (frontier)
     [run]          RunParams          the experiment around the agent: episodes, seed
 
 Defaults live in one place, the structs: a section's keys, types, documentation and built-in
@@ -150,6 +151,11 @@ SECTIONS: tuple[Section, ...] = (
     Section("mapper", "GridMapperParams", "the occupancy grid and localization"),
     Section("state_space", "StateSpaceParams", "state identification (DESIGN.md §4)"),
     Section("q_learning", "QLearnerParams", "Q-learning (planning level, DESIGN.md §5)"),
+    Section(
+        "exploration",
+        "ExplorationParams",
+        "learning-only exploration bonuses from the map (issue 6); never in a recorded reward",
+    ),
     Section("run", RunParams, "the experiment: episodes and seed"),
 )
 
@@ -157,7 +163,8 @@ SECTIONS: tuple[Section, ...] = (
 ALIASES: dict[str, dict[str, str]] = {
     "gtsom": {"a_T": "activity_threshold", "h_T": "habituation_threshold", "I_max": "max_edge_age"},
     "state_space": {"R": "radius"},
-    "q_learning": {"lr": "learning_rate", "gamma_Q": "discount"},
+    # "lambda" is a Python keyword, hence the field's name; the alias is the usual symbol.
+    "q_learning": {"lr": "learning_rate", "gamma_Q": "discount", "lambda": "trace_decay"},
 }
 
 #: Top-level keys of a file (outside every section).

@@ -112,6 +112,7 @@ def agent_params(config: Config) -> AgentParams:
         mapper=config.mapper,
         state_space=config.state_space,
         q_learning=config.q_learning,
+        exploration=config.exploration,
         seed=config.run.seed,
     )
 
@@ -281,4 +282,3 @@ def run_experiment(
         plots.groups_figure(agent, out / "groups.png")
         plots.map_figure(agent, out / "map.png")
     return RunResult(out, typed, summary, agent)
-

@@ -10,7 +10,11 @@ A sweep folder holds::
                              settings as columns
     sweep_summary.json/.csv  per variant: success over the last 50 episodes as the IQM with a
                              95% stratified bootstrap interval, medians of the first-goal
-                             episode and the final reward
+                             episode and the final reward, the area under the reward curve
+                             (mean episode reward over the run) as the IQM with an interval,
+                             and the median first-goal episode over every run (a run that
+                             never reached the goal counting as episodes + 1) with an
+                             interval
     learning_curves.png      per variant, the mean over seeds of the 12-episode moving average
                              of the reward, with a 95% bootstrap band across seeds
     first_goal.png           the distribution over seeds of the first episode reaching the goal
@@ -481,6 +485,18 @@ class _RunData:
     def success(self) -> float:
         return float(self.goals[-SUCCESS_WINDOW:].mean())
 
+    @property
+    def auc(self) -> float:
+        """Area under the reward curve: the mean episode reward over the whole run."""
+        return float(self.rewards.mean())
+
+    @property
+    def first_goal_or_never(self) -> float:
+        """The first episode reaching the goal, or episodes + 1 for a run that never did (a
+        censored value: it keeps such runs in a median over every run)."""
+        first = self.first_goal
+        return float(first if first is not None else len(self.rewards) + 1)
+
 
 def _load_run_data(runs: Sequence[PlannedRun]) -> list[_RunData]:
     from gtsom_nav.experiment import EPISODES_FILE, read_episodes
@@ -521,6 +537,14 @@ def _summary_row(
     reached = [f for f in firsts if f is not None]
     low, high = stratified_bootstrap_ci(strata)
     final_avg = [float(_moving_average(d.rewards)[-1]) for d in members]
+    # The strata of the other measures: the same runs, grouped as `strata` groups successes.
+    groups = _strata_of(members, strata)
+    auc = [d.auc for d in members]
+    auc_low, auc_high = stratified_bootstrap_ci([[d.auc for d in g] for g in groups])
+    censored = [d.first_goal_or_never for d in members]
+    fg_low, fg_high = stratified_bootstrap_ci(
+        [[d.first_goal_or_never for d in g] for g in groups], _median
+    )
     return {
         "variant": variant,
         "maze": maze,
@@ -535,7 +559,25 @@ def _summary_row(
         "first_goal_median": _median_or_none(reached),
         "runs_reaching_goal": len(reached),
         f"final_reward_avg{CURVE_PERIOD}_median": float(np.median(final_avg)),
+        "first_goal_median_all": float(np.median(censored)),
+        "first_goal_all_ci_low": fg_low,
+        "first_goal_all_ci_high": fg_high,
+        "reward_auc_iqm": float(interquartile_mean(auc)),
+        "reward_auc_ci_low": auc_low,
+        "reward_auc_ci_high": auc_high,
+        "reward_auc_mean": float(np.mean(auc)),
     }
+
+
+def _median(x: Any, axis: int = -1) -> Any:
+    return np.median(x, axis=axis)
+
+
+def _strata_of(members: list[_RunData], strata: list[list[float]]) -> list[list[_RunData]]:
+    """The runs of each stratum: one stratum of every run, or (several mazes) one per maze."""
+    if len(strata) == 1:
+        return [members]
+    return list(_group(members, lambda d: d.run.maze).values())
 
 
 def summarize_sweep(runs: Sequence[PlannedRun]) -> list[dict[str, Any]]:

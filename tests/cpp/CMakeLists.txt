@@ -7,7 +7,9 @@ add_executable(gtsom_nav_tests
   test_world_checkpoint.cpp
   test_state_space.cpp
   test_q_learner.cpp
+  test_q_lambda.cpp
   test_agent.cpp
+  test_exploration.cpp
 )
 target_link_libraries(gtsom_nav_tests PRIVATE gtsom_nav::core gtsom_nav_warnings GTest::gtest_main)
 gtest_discover_tests(gtsom_nav_tests DISCOVERY_TIMEOUT 60)

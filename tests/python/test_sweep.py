@@ -335,6 +335,18 @@ def test_summary_and_figures_from_the_episodes(tmp_path):
     reached = [f for f in firsts if f is not None]
     assert row["runs_reaching_goal"] == len(reached)
     assert row["first_goal_median"] == (float(np.median(reached)) if reached else None)
+    # Every run counts in first_goal_median_all: a run without a goal as episodes + 1 = 7.
+    assert row["first_goal_median_all"] == float(np.median([f or 7 for f in firsts]))
+    assert row["first_goal_all_ci_low"] <= row["first_goal_median_all"]
+    assert row["first_goal_median_all"] <= row["first_goal_all_ci_high"]
+    # Area under the reward curve: each run's mean episode reward, IQM over runs.
+    aucs = [
+        float(np.mean([float(r["total_reward"]) for r in read_csv(run.out_dir / EPISODES_FILE)]))
+        for run in result.runs
+    ]
+    assert row["reward_auc_iqm"] == pytest.approx(interquartile_mean(aucs))
+    assert row["reward_auc_mean"] == pytest.approx(np.mean(aucs))
+    assert row["reward_auc_ci_low"] <= row["reward_auc_iqm"] <= row["reward_auc_ci_high"]
     for name in ("learning_curves.png", "first_goal.png", "final_performance.png"):
         assert (tmp_path / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert [p.name for p in result.figures] == [

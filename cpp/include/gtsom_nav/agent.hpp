@@ -14,6 +14,12 @@
 /// knows where it is put down; the map is kept). Goal and collision end an episode as
 /// terminal transitions, the step cap as a time-out (bootstrapped from the state reached).
 ///
+/// Exploration bonuses (issue 6; DESIGN.md §7, "an incentive to explore unknown areas") are
+/// learning-only: they are added to the reward the learner sees, never to AgentStep::reward or
+/// EpisodeRecord::total_reward, so episodes.csv keeps the task's reward and every method is
+/// compared on the same measure. The count bonus is the learner's (QLearnerParams::count_bonus);
+/// the frontier bonus is here (ExplorationParams), because it needs the mapper's grid.
+///
 /// Randomness: one run seed; each component's generator is seeded from it by a fixed mix
 /// (component_seed), so the same seed gives the same run, bit for bit.
 
@@ -32,14 +38,38 @@
 
 namespace gtsom_nav {
 
+/// The frontier bonus: an incentive to go where the map is still unknown, from the occupancy
+/// grid. Per primitive step, the learner's reward gets
+///
+///     frontier_bonus * (area, m², of the cells within frontier_radius of the pose estimated
+///                       before the step that this step's scan turned from unknown to known)
+///
+/// (the information this step gained near the robot, in m²; MRPT's never-observed cells are
+/// those at probability 0.5). Chosen over "the fraction of unknown cells near the robot": in a
+/// maze the cells behind the walls are never observed, so that fraction never reaches 0 and
+/// rewards standing near outer walls forever; the gain is 0 once the neighbourhood is mapped,
+/// which is when exploring it has nothing left to give. Cost: two reads of a bounded window of
+/// (2 frontier_radius / resolution)² cells per step (GridMapper::count_cells), not the map.
+struct ExplorationParams {
+  /// Reward per m² of the disc newly observed by a step; finite, >= 0; 0 = off (the paper).
+  /// A forward step of 0.5 m into an unmapped corridor observes about 0.5 m² in a 1.5 m disc.
+  double frontier_bonus = 0.0;
+  /// Radius of the disc around the robot, metres, in (0, 10].
+  double frontier_radius = 1.5;
+
+  /// Throws std::invalid_argument naming the first bad field ("ExplorationParams.<field> ...").
+  void validate() const;
+};
+
 /// Every parameter of every level, and the run's seed.
 struct AgentParams {
-  WorldParams world;             ///< execution level: robot, sensors, odometry noise, task
-  GtsomParams gtsom;             ///< clustering: the network
-  GridMapperParams mapper;       ///< clustering: map and localization
-  StateSpaceParams state_space;  ///< clustering: state identification
-  QLearnerParams q_learning;     ///< planning
-  std::uint64_t seed = 0;        ///< the run's seed; every generator is derived from it
+  WorldParams world;              ///< execution level: robot, sensors, odometry noise, task
+  GtsomParams gtsom;              ///< clustering: the network
+  GridMapperParams mapper;        ///< clustering: map and localization
+  StateSpaceParams state_space;   ///< clustering: state identification
+  QLearnerParams q_learning;      ///< planning
+  ExplorationParams exploration;  ///< learning-only exploration bonuses that need the map
+  std::uint64_t seed = 0;         ///< the run's seed; every generator is derived from it
 
   /// Throws std::invalid_argument naming the first bad field ("AgentParams.world.n_rays...").
   void validate() const;
@@ -74,6 +104,9 @@ struct AgentStep {
   Pose2D true_pose;                    ///< simulator's pose after the step (evaluation only)
   Pose2D estimated_pose;               ///< mapper's estimate after the step
   int episode_step = 0;                ///< steps since the episode began
+  /// Learning-only bonus the learner got on top of `reward` this step (frontier bonus), reward
+  /// units; 0 when off. Not part of any recorded reward.
+  double exploration_bonus = 0.0;
 };
 
 /// The agent of the paper: owns the world and every level.

@@ -202,6 +202,12 @@ struct OccupancyGrid {
   void validate() const;
 };
 
+/// Cells of the grid in a disc (GridMapper::count_cells).
+struct CellCount {
+  std::size_t unknown = 0;  ///< cells never observed (probability exactly 0.5, or off the grid)
+  std::size_t total = 0;    ///< cells whose centre lies in the disc
+};
+
 /// Distance from the point (x, y) to the segment, metres.
 double distance_to_segment(double x, double y, const WallSegment& wall);
 
@@ -255,6 +261,15 @@ class GridMapper {
 
   /// The grid as plain data (a copy).
   OccupancyGrid occupancy_grid() const;
+
+  /// The cells whose centre lies within `radius` metres of (x, y) (world frame), and how many
+  /// of them are still unknown; a cell beyond the allocated grid counts as unknown (it was
+  /// never observed). Reads only the disc's bounding window of cells, O((radius /
+  /// resolution)^2), not the whole map: cheap enough for every step (the Agent's frontier
+  /// bonus). Cells are those of the grid's own lattice, which keeps its cells in place when it
+  /// grows. Throws std::invalid_argument for a non-finite point or a radius outside
+  /// (0, 100] metres.
+  CellCount count_cells(double x, double y, double radius) const;
 
   /// Map accuracy against `walls`. Each observed cell is classified occupied (p > 0.5) or
   /// free (p < 0.5). An occupied cell is correct when a wall passes within `tolerance`

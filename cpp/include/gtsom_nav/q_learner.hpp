@@ -26,8 +26,58 @@
 /// between standard libraries), so a seed gives the same actions on every platform.
 ///
 /// Per-state data lives in dense rows (a slot map: state id -> row); removing a state moves the
-/// last row into its place, O(1). Every per-state array (today the Q-values; Q(lambda) will add
-/// eligibility traces) lives in that storage and leaves with its state in remove_state.
+/// last row into its place, O(1). Every per-state array (Q-values, eligibility traces, update
+/// counts; n_actions entries per row each) lives in that storage and leaves with its state in
+/// remove_state.
+///
+/// Eligibility traces: Watkins's Q(lambda) (Watkins 1989; Sutton & Barto 1998, sec. 7.6) with
+/// replacing traces, over held decisions (params trace_decay = lambda, config key
+/// q_learning.lambda). At the update of the held decision (s, a), with TD error
+///
+///     delta = G + discount^m * max_a' Q(s', a') - Q(s, a)       (G, m as above)
+///
+/// the trace of (s, a) is set to 1 and those of s's other actions to 0 (replacing traces,
+/// Singh & Sutton 1996), every (x, b) with a live trace moves by learning_rate * delta *
+/// e(x, b), and then every trace decays by discount^m * lambda: the decay of the SMDP
+/// lambda-return, since the next decision's TD error reaches (s, a) discounted by the same
+/// discount^m its bootstrap had. When the next decision is exploratory (its action is not
+/// among the argmax of Q(s', .)) every trace is cut to 0: Watkins's rule, which keeps the
+/// backed-up returns those of the greedy policy, so the learner stays off-policy Q-learning
+/// (the paper's learner). Peng's Q(lambda) would keep the traces but learn a mixture of the
+/// greedy and the epsilon-greedy policy's values, and is not convergent in general; with
+/// epsilon = 0.05 a trace is cut about once every 20 decisions, so Watkins's loses little.
+/// Replacing rather than accumulating: the robot revisits states within an episode (turning in
+/// place, going back and forth), and an accumulating trace above 1 with learning_rate 0.9
+/// would move Q by more than delta (overshoot); a replacing trace is at most 1, so no update
+/// moves a Q-value past its target by more than one-step Q-learning would.
+/// A trace below kTraceCutoff (absolute; traces are in [0, 1]) is dropped, and the rows with a
+/// live trace are kept in a list, so an update costs O(live traces), not O(states): with
+/// discount^m * lambda = 0.95 * 0.9 a trace lives at most ~88 decisions.
+/// Traces are cleared at every episode end (and by reset_episode), and live only within an
+/// episode. trace_decay = 0 takes the one-step code path: the learner of before, bit for bit.
+///
+/// Why the update stays sound when states vanish (the paper's open problem, DESIGN.md §7):
+/// - A removed state's Q-values and traces leave together (same row). Its credit simply stops
+///   propagating: for every other state this is exactly as if the removed state's trace had been
+///   cut to 0 at that moment, which Watkins's method does anyway after every exploratory action.
+///   Each update that already happened used TD errors of transitions between states that
+///   existed then; nothing of them needs undoing.
+/// - No other state's Q-value or trace is touched by a removal, so the other states keep valid
+///   truncated lambda-returns.
+/// - The TD errors credited along the traces must come from consecutive decisions (they
+///   telescope into the lambda-return). A removal of the held state drops the pending decision
+///   (its TD error will never exist) and so cuts every trace: the earlier states keep the
+///   returns truncated at the removed state, bootstrapped from its value as it was when they
+///   were updated, which is a valid n-step return.
+/// - A new state starts with zero traces (and zero counts), also when it inherits Q-values.
+///
+/// Count bonus (count_bonus = beta > 0): the update of (s, a) adds beta / sqrt(n(s, a)) to its
+/// return G, where n(s, a) counts the updates of (s, a) so far, this one included (the
+/// MBIE-EB form of Strehl & Littman 2008). Per (state, action), not per state: at a junction
+/// the robot is in a well-known state, and it is the rarely taken action out of it (the
+/// unexplored arm) that should look better; a state count would raise every action alike.
+/// Learning-only: the bonus enters the TD error (and so travels along the traces), never the
+/// rewards anyone records.
 
 #include <cstdint>
 #include <iosfwd>
@@ -68,6 +118,12 @@ struct QLearnerParams {
   /// leave (a turn in a heading-blind state) does not trap the robot until the time-out.
   /// Primitive steps, >= 0; 0 = never (the paper).
   int max_hold_steps = 0;
+  /// lambda of Watkins's Q(lambda) (see the file comment), in [0, 1]; config key
+  /// q_learning.lambda (an alias). 0 = one-step Q-learning, the paper's learner, bit for bit.
+  double trace_decay = 0.0;
+  /// beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see
+  /// the file comment). Reward units, finite, >= 0; 0 = off.
+  double count_bonus = 0.0;
 
   /// Throws std::invalid_argument naming the first bad field ("QLearnerParams.<field> ...").
   void validate() const;
@@ -76,6 +132,9 @@ struct QLearnerParams {
 /// Epsilon-greedy tabular Q-learning with held decisions over a changing state set.
 class QLearner {
  public:
+  /// A trace below this (absolute; traces are in [0, 1]) is dropped as 0.
+  static constexpr double kTraceCutoff = 1e-6;
+
   /// Validates params. seed: the generator's seed (every random draw of the learner).
   explicit QLearner(QLearnerParams params = {}, std::uint64_t seed = 0);
 
@@ -115,10 +174,10 @@ class QLearner {
   /// bootstrap 0. Not terminal (a time-out): updated bootstrapping from next_state, the state
   /// the robot is in (it may equal the held state), or dropped if next_state is kNoState.
   /// Nothing is updated when no reward was observed since the last decision. Then the held
-  /// decision is cleared. Throws std::out_of_range for an unknown next_state.
+  /// decision and every trace are cleared. Throws std::out_of_range for an unknown next_state.
   void end_episode(bool terminal, StateId next_state = kNoState);
-  /// Forget the held decision without an update (e.g. before the first episode of a resumed
-  /// run). Q-values stay.
+  /// Forget the held decision and every trace without an update (e.g. before the first
+  /// episode of a resumed run). Q-values and counts stay.
   void reset_episode();
 
   // ---- inspection ------------------------------------------------------------------------
@@ -131,6 +190,14 @@ class QLearner {
   double value(StateId state) const;
   /// argmax_a Q(state, a), the lowest index on ties (no random draw); throws std::out_of_range.
   int greedy_action(StateId state) const;
+  /// Eligibility traces of one state (n_actions values in [0, 1], a copy); throws
+  /// std::out_of_range.
+  std::vector<double> traces(StateId state) const;
+  /// Number of states with a live (nonzero) trace.
+  int n_active_traces() const { return static_cast<int>(active_rows_.size()); }
+  /// Updates made of each action of one state (n_actions counts, a copy; the n of the count
+  /// bonus); throws std::out_of_range.
+  std::vector<std::int64_t> update_counts(StateId state) const;
 
   const QLearnerParams& params() const { return params_; }
   /// The seed the generator was created with.
@@ -162,11 +229,21 @@ class QLearner {
   const double* row_values(int r) const {
     return values_.data() + static_cast<std::size_t>(r) * n_actions_;
   }
+  double* row_traces(int r) { return traces_.data() + static_cast<std::size_t>(r) * n_actions_; }
+  const double* row_traces(int r) const {
+    return traces_.data() + static_cast<std::size_t>(r) * n_actions_;
+  }
+  std::int64_t* row_counts(int r) {
+    return counts_.data() + static_cast<std::size_t>(r) * n_actions_;
+  }
   void update_held(StateId next_state);  // kNoState: terminal (bootstrap 0)
   void decide(StateId state);
   void clear_held();
-  double uniform01();        // [0, 1), 53 random bits
-  int uniform_index(int n);  // [0, n), unbiased
+  void clear_traces();
+  void activate_row(int r);    // put r in the live-trace list (if not there)
+  void deactivate_row(int r);  // take r out of it (if there), O(1)
+  double uniform01();          // [0, 1), 53 random bits
+  int uniform_index(int n);    // [0, n), unbiased
 
   QLearnerParams params_;
   std::size_t n_actions_;
@@ -177,6 +254,10 @@ class QLearner {
   std::unordered_map<StateId, int> row_of_;
   std::vector<StateId> state_of_row_;
   std::vector<double> values_;
+  std::vector<double> traces_;        // n_rows x n_actions, in [0, 1]
+  std::vector<std::int64_t> counts_;  // n_rows x n_actions: updates of (s, a)
+  std::vector<int> active_pos_;       // per row: index in active_rows_, or -1
+  std::vector<int> active_rows_;      // rows with a live trace, in no particular order
 
   // The held decision.
   StateId current_state_ = kNoState;
