@@ -133,8 +133,8 @@ TEST(FrontierBonus, OffByDefaultAndThenTheRunIsUnchanged) {
   EXPECT_EQ(a.history().back().total_reward, b.history().back().total_reward);
   EXPECT_EQ(a.history().back().steps, b.history().back().steps);
   // With the bonus, the same seed learns from other rewards: the run differs, reproducibly.
-  Agent c(Maze::builtin("cross"), frontier_params(5.0)), d(Maze::builtin("cross"),
-                                                          frontier_params(5.0));
+  Agent c(Maze::builtin("cross"), frontier_params(5.0)),
+      d(Maze::builtin("cross"), frontier_params(5.0));
   const auto rc = c.run(8), rd = d.run(8);
   for (std::size_t e = 0; e < rc.size(); ++e) {
     EXPECT_EQ(rc[e].total_reward, rd[e].total_reward);
