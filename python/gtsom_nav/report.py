@@ -34,10 +34,9 @@ import numpy as np
 from gtsom_nav.config import Config
 from gtsom_nav.experiment import EPISODES_FILE, atomic_write, read_episodes
 from gtsom_nav.sweep import (
-    BOOTSTRAP_REPS,
     BOOTSTRAP_SEED,
-    CONFIDENCE,
     interquartile_mean,
+    median,
     parse_seeds,
     run_sweep,
     stratified_bootstrap_ci,
@@ -48,6 +47,8 @@ from gtsom_nav.sweep import (
 REPORT_SEEDS = "1000-1019"
 #: Success is measured over this many last episodes.
 SUCCESS_WINDOW = 50
+#: Episodes on the labyrinth (the cross: the paper's 150).
+LABYRINTH_EPISODES = 500
 #: The paper's kind of network: this many groups (figure 4 found 5).
 GROUP_RANGE = (4, 7)
 
@@ -177,6 +178,43 @@ def default_studies() -> list[Study]:
         ),
         reference="default",
     )
+    open_problems = Study(
+        "open_problems",
+        "3. The paper's open problems: eligibility traces and exploration",
+        "Watkins's Q(λ) and two exploration incentives (docs/learning.md), each on top of the "
+        "default. Each method's parameter was chosen from 4 values on seeds 100-119 of the "
+        "cross maze (the same budget for each; the rule, fixed beforehand: the lowest median "
+        "first goal among values whose success interval overlaps the default's): λ from "
+        "0.3/0.6/0.9 (0.3), the count bonus β from 0.5/1/2/4 (0.5), the frontier bonus from "
+        "1/3/10/30 reward per m² (30). The issue's target: one of them reaches the goal first "
+        "at least 30% sooner (median) on the cross without hurting final success. The "
+        "labyrinth (13 x 11 m, several junctions and dead ends) gets "
+        f"{LABYRINTH_EPISODES} episodes.",
+        (
+            default,
+            Method(
+                "lambda_03",
+                "Q(λ), λ = 0.3",
+                overrides=("q_learning.lambda=0.3",),
+                note="Watkins's, replacing traces",
+            ),
+            Method(
+                "count_bonus_05",
+                "count bonus β = 0.5",
+                overrides=("q_learning.count_bonus=0.5",),
+                note="β/√n(s, a) added to each update's return",
+            ),
+            Method(
+                "frontier_30",
+                "frontier bonus 30",
+                overrides=("exploration.frontier_bonus=30",),
+                note="30 reward per m² newly seen within 1.5 m",
+            ),
+        ),
+        mazes=("cross", "labyrinth"),
+        episodes={"cross": 150, "labyrinth": LABYRINTH_EPISODES},
+        reference="default",
+    )
     baselines = Study(
         "baselines",
         "4. Baselines on the same task",
@@ -195,7 +233,7 @@ def default_studies() -> list[Study]:
         ),
         reference="default",
     )
-    return [reproduce, ablation, baselines]
+    return [reproduce, ablation, open_problems, baselines]
 
 
 # ---- measures -------------------------------------------------------------------------------
@@ -236,16 +274,6 @@ def measure_run(run_dir: Path, seed: int) -> RunMeasures:
     )
 
 
-def _bootstrap_median_ci(values: Sequence[float]) -> tuple[float, float]:
-    """95% percentile bootstrap interval of the median (inf allowed: 'never')."""
-    x = np.asarray(values, dtype=float)
-    rng = np.random.default_rng(BOOTSTRAP_SEED)
-    medians = np.median(x[rng.integers(0, len(x), size=(BOOTSTRAP_REPS, len(x)))], axis=1)
-    tail = 100 * (1 - CONFIDENCE) / 2
-    low, high = np.percentile(medians, [tail, 100 - tail], method="lower")
-    return float(low), float(high)
-
-
 @dataclass
 class MethodSummary:
     """A method on one maze, over its seeds."""
@@ -256,13 +284,25 @@ class MethodSummary:
 
     @property
     def first_goals(self) -> list[float]:
+        """First-goal episodes, inf for never."""
         return [math.inf if r.first_goal is None else float(r.first_goal) for r in self.runs]
 
+    def _censored(self) -> list[float]:
+        # As the sweep summary does: never = episodes + 1, later than any episode, so that a
+        # median over every run (and its bootstrap) stays finite; shown as "never".
+        return [min(f, self.runs[0].episodes + 1.0) for f in self.first_goals]
+
+    def _shown(self, value: float) -> float:
+        return math.inf if value > self.runs[0].episodes else value
+
     def first_goal_median(self) -> float:
-        return float(np.median(self.first_goals))
+        """Median over every seed; inf (never) when most seeds never reached the goal."""
+        return self._shown(float(np.median(self._censored())))
 
     def first_goal_ci(self) -> tuple[float, float]:
-        return _bootstrap_median_ci(self.first_goals)
+        """95% stratified bootstrap interval of that median (the sweep's statistic)."""
+        low, high = stratified_bootstrap_ci([self._censored()], statistic=median)
+        return self._shown(low), self._shown(high)
 
     def never(self) -> int:
         return sum(r.first_goal is None for r in self.runs)
@@ -410,23 +450,36 @@ def _fmt_interval(value: float, low: float, high: float, digits: int = 2) -> str
     return f"{value:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]"
 
 
+def _relative(summary: MethodSummary, reference: MethodSummary | None) -> str:
+    """The median first goal against the reference's, as a signed percentage."""
+    if reference is None or summary is reference:
+        return "n/a"
+    mine, theirs = summary.first_goal_median(), reference.first_goal_median()
+    if math.isinf(mine) or math.isinf(theirs):
+        return "n/a"
+    return f"{100.0 * (mine - theirs) / theirs:+.0f}%"
+
+
 def _study_table(study: Study, summaries: list[MethodSummary]) -> list[str]:
     multi = len(study.mazes) > 1
     head = ["method"] + (["maze"] if multi else [])
     head += [
         "first goal, median [95% CI]",
+        *(["vs " + study.reference] if study.reference else []),
         "never",
         f"success last {SUCCESS_WINDOW}: median / IQM [95% CI]",
         "AUC (mean reward): IQM [95% CI]",
         f"groups {GROUP_RANGE[0]}-{GROUP_RANGE[1]} (median)",
     ]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    reference = {s.maze: s for s in summaries if s.method.key == study.reference}
     for s in summaries:
         low, high = s.first_goal_ci()
         n = len(s.runs)
         cells = [s.method.label] + ([s.maze] if multi else [])
         cells += [
             f"{_fmt_episode(s.first_goal_median())} [{_fmt_episode(low)}, {_fmt_episode(high)}]",
+            *([_relative(s, reference.get(s.maze))] if study.reference else []),
             f"{s.never()}/{n}",
             f"{s.success_median():.2f} / " + _fmt_interval(*s.success()),
             _fmt_interval(*s.auc(), digits=1),

@@ -543,7 +543,7 @@ def _summary_row(
     auc_low, auc_high = stratified_bootstrap_ci([[d.auc for d in g] for g in groups])
     censored = [d.first_goal_or_never for d in members]
     fg_low, fg_high = stratified_bootstrap_ci(
-        [[d.first_goal_or_never for d in g] for g in groups], _median
+        [[d.first_goal_or_never for d in g] for g in groups], median
     )
     return {
         "variant": variant,
@@ -569,7 +569,8 @@ def _summary_row(
     }
 
 
-def _median(x: Any, axis: int = -1) -> Any:
+def median(x: Any, axis: int = -1) -> Any:
+    """The median along ``axis`` (a statistic for :func:`stratified_bootstrap_ci`)."""
     return np.median(x, axis=axis)
 
 
