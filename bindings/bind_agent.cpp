@@ -97,7 +97,10 @@ stepped together (World -> Gtsom + GridMapper -> StateIdentifier -> QLearner -> 
 agent alive, for inspection only.
 )doc")
       .def(py::init<Maze, AgentParams>(), py::arg("maze"), py::arg("params") = AgentParams{})
-      .def("begin_episode", &Agent::begin_episode, "start an episode at a random start")
+      .def("begin_episode", py::overload_cast<>(&Agent::begin_episode),
+           "start an episode at a random start")
+      .def("begin_episode", py::overload_cast<int>(&Agent::begin_episode), py::arg("start_index"),
+           "start an episode at maze.starts[start_index] (IndexError for a bad index)")
       .def("step", &Agent::step, "one primitive step of the running episode")
       .def_property_readonly("in_episode", &Agent::in_episode)
       .def("run_episode", &Agent::run_episode, py::call_guard<py::gil_scoped_release>(),
@@ -109,6 +112,14 @@ agent alive, for inspection only.
       .def_property("recording", &Agent::recording, &Agent::set_recording,
                     "keep a trace of every observation from now on (off by default)")
       .def("clear_trace", &Agent::clear_trace)
+      .def_property("learning", &Agent::learning, &Agent::set_learning,
+                    "True (default): epsilon-greedy with Q-updates. False: greedy actions "
+                    "(lowest index on ties), no reward reaches the learner; the network and "
+                    "mapper still adapt. Not saved. Switch between episodes only")
+      .def("reseed_world", &Agent::reseed_world, py::arg("seed"),
+           "reseed the world's generator (noise, start draws), between episodes")
+      .def("set_q_values", &Agent::set_q_values, py::arg("state"), py::arg("values"),
+           "overwrite one state's Q-values in the agent's learner (a hand-made policy)")
       .def(
           "trace",
           [](const Agent& a) {

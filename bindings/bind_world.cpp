@@ -246,6 +246,15 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
           "Begin an episode; with a seed, reseed and rebuild first. Returns the WorldStep at "
           "the start (zero odometry, reward 0, RUNNING).")
       .def(
+          "reset_at",
+          [](World& w, int start_index) { return WorldStep(idle(w).reset_at(start_index)); },
+          py::arg("start_index"),
+          "Begin an episode at maze.starts[start_index] (no start draw); IndexError for a bad "
+          "index. Returns the WorldStep at the start.")
+      .def(
+          "reseed", [](World& w, std::uint64_t seed) { idle(w).reseed(seed); }, py::arg("seed"),
+          "Reseed the generator (noise, start draws) and nothing else.")
+      .def(
           "step",
           [](World& w, const py::handle& a) { return WorldStep(idle(w).step(to_action(a))); },
           py::arg("action"), "Apply an Action (or 0, 1, 2). RuntimeError once the episode is over.")

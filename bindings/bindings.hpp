@@ -12,5 +12,6 @@ void bind_q_learner(pybind11::module_& m);
 void bind_maze(pybind11::module_& m);
 void bind_world(pybind11::module_& m);
 void bind_agent(pybind11::module_& m);
+void bind_evaluation(pybind11::module_& m);
 
 }  // namespace gtsom_nav::bindings

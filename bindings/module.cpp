@@ -14,4 +14,5 @@ PYBIND11_MODULE(_core, m) {
   gtsom_nav::bindings::bind_maze(m);
   gtsom_nav::bindings::bind_world(m);
   gtsom_nav::bindings::bind_agent(m);
+  gtsom_nav::bindings::bind_evaluation(m);
 }

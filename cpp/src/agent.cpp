@@ -111,6 +111,7 @@ struct Agent::Impl {
   std::vector<EpisodeRecord> history;
   bool recording = false;
   std::vector<AgentStep> trace;
+  bool learning = true;  // off: greedy evaluation (set_learning)
 };
 
 Agent::Agent(Maze maze, AgentParams params) {
@@ -123,9 +124,17 @@ Agent::Agent(Agent&&) noexcept = default;
 Agent& Agent::operator=(Agent&&) noexcept = default;
 
 void Agent::begin_episode() {
+  if (impl_->in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
+  start_episode(impl_->world.reset());
+}
+
+void Agent::begin_episode(int start_index) {
+  if (impl_->in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
+  start_episode(impl_->world.reset_at(start_index));
+}
+
+void Agent::start_episode(const WorldStep& ws) {
   Impl& m = *impl_;
-  if (m.in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
-  const WorldStep& ws = m.world.reset();
   m.gtsom.reset_memory();
   m.learner.reset_episode();
   m.observe(ws, /*episode_start=*/true);
@@ -149,14 +158,17 @@ AgentStep Agent::step() {
   if (!m.in_episode) throw std::logic_error("Agent.step: no episode is running (begin_episode)");
   AgentStep out;
   out.episode = static_cast<std::int64_t>(m.history.size());
-  out.action = m.learner.act(m.obs.state);
+  // Learning off (greedy evaluation): the greedy action, no reward to the learner, no update.
+  out.action = m.learning ? m.learner.act(m.obs.state) : m.learner.greedy_action(m.obs.state);
   const WorldStep& ws = m.world.step(static_cast<Action>(out.action));
-  m.learner.observe_reward(ws.reward);
+  if (m.learning) m.learner.observe_reward(ws.reward);
   m.episode_reward += ws.reward;
   ++m.episode_steps;
   ++m.total_steps;
   m.observe(ws, /*episode_start=*/false);
-  if (ws.outcome == Outcome::Goal || ws.outcome == Outcome::Collision) {
+  if (!m.learning) {
+    // Greedy evaluation: the learner is not driven, nothing to update.
+  } else if (ws.outcome == Outcome::Goal || ws.outcome == Outcome::Collision) {
     m.learner.end_episode(/*terminal=*/true);
   } else if (ws.outcome == Outcome::Timeout) {
     // The step cap is not part of the state: bootstrap from where the robot is.
@@ -286,6 +298,21 @@ Agent Agent::load(Maze maze, AgentParams params, std::istream& is,
   m.space = load_state_identifier(is);
   m.learner = QLearner::load(is);
   return agent;
+}
+
+void Agent::set_learning(bool on) {
+  if (impl_->in_episode) throw std::logic_error("Agent.set_learning: only between episodes");
+  impl_->learning = on;
+}
+bool Agent::learning() const { return impl_->learning; }
+
+void Agent::reseed_world(std::uint64_t seed) {
+  if (impl_->in_episode) throw std::logic_error("Agent.reseed_world: only between episodes");
+  impl_->world.reseed(seed);
+}
+
+void Agent::set_q_values(StateId state, const std::vector<double>& values) {
+  impl_->learner.set_q_values(state, values);
 }
 
 const std::vector<EpisodeRecord>& Agent::history() const { return impl_->history; }

@@ -238,7 +238,10 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
   WorldStep& begin_episode() {
     const auto& starts = maze.starts();
     std::uniform_int_distribution<std::size_t> pick(0, starts.size() - 1);
-    const Pose2D start = starts[pick(rng)];
+    return begin_episode_at(starts[pick(rng)]);
+  }
+
+  WorldStep& begin_episode_at(const Pose2D start) {
     // A fresh b2World every episode: an episode's physics depends on its start and actions
     // alone, not on the Box2D history (broad-phase tree, contact lists) of earlier ones, so a
     // world loaded from a checkpoint continues exactly (save/load).
@@ -350,6 +353,21 @@ const WorldStep& World::reset(std::uint64_t seed) {
   impl_->episodes = 0;
   impl_->build();
   return impl_->begin_episode();
+}
+
+const WorldStep& World::reset_at(int start_index) {
+  const auto& starts = impl_->maze.starts();
+  if (start_index < 0 || static_cast<std::size_t>(start_index) >= starts.size()) {
+    throw std::out_of_range("World.reset_at: start_index must be in [0, " +
+                            std::to_string(starts.size()) + "), got " +
+                            std::to_string(start_index));
+  }
+  return impl_->begin_episode_at(starts[static_cast<std::size_t>(start_index)]);
+}
+
+void World::reseed(std::uint64_t seed) {
+  impl_->rng.seed(seed);
+  impl_->normal.reset();
 }
 
 const WorldStep& World::step(Action action) { return impl_->step(action); }

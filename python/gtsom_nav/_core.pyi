@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EpisodeStats', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'LocalizationMode', 'MapAccuracy', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateIdentifier', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'make_state_identifier', 'ray_layout']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EpisodeStats', 'EvaluationEpisode', 'EvaluationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'LocalizationMode', 'MapAccuracy', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateIdentifier', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_identifier', 'ray_layout']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -2347,9 +2347,17 @@ class World:
         """
         Noise-free RangeScan from any pose (nothing moves, no random draw).
         """
+    def reseed(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Reseed the generator (noise, start draws) and nothing else.
+        """
     def reset(self, seed: typing.SupportsInt | typing.SupportsIndex | None = None) -> WorldStep:
         """
         Begin an episode; with a seed, reseed and rebuild first. Returns the WorldStep at the start (zero odometry, reward 0, RUNNING).
+        """
+    def reset_at(self, start_index: typing.SupportsInt | typing.SupportsIndex) -> WorldStep:
+        """
+        Begin an episode at maze.starts[start_index] (no start draw); IndexError for a bad index. Returns the WorldStep at the start.
         """
     def rollout(self, actions: typing.Any, auto_reset: bool = False) -> dict:
         """
@@ -2606,12 +2614,22 @@ class Agent:
         ...
     def __repr__(self) -> str:
         ...
+    @typing.overload
     def begin_episode(self) -> None:
         """
         start an episode at a random start
         """
+    @typing.overload
+    def begin_episode(self, start_index: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        start an episode at maze.starts[start_index] (IndexError for a bad index)
+        """
     def clear_trace(self) -> None:
         ...
+    def reseed_world(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        reseed the world's generator (noise, start draws), between episodes
+        """
     def run(self, n_episodes: typing.SupportsInt | typing.SupportsIndex) -> list[EpisodeRecord]:
         """
         n episodes; returns their EpisodeRecords
@@ -2619,6 +2637,10 @@ class Agent:
     def run_episode(self) -> EpisodeRecord:
         """
         a whole episode; returns its EpisodeRecord
+        """
+    def set_q_values(self, state: typing.SupportsInt | typing.SupportsIndex, values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        """
+        overwrite one state's Q-values in the agent's learner (a hand-made policy)
         """
     def step(self) -> AgentStep:
         """
@@ -2650,6 +2672,14 @@ class Agent:
         """
         the Q-learner (a snapshot: a copy)
         """
+    @property
+    def learning(self) -> bool:
+        """
+        True (default): epsilon-greedy with Q-updates. False: greedy actions (lowest index on ties), no reward reaches the learner; the network and mapper still adapt. Not saved. Switch between episodes only
+        """
+    @learning.setter
+    def learning(self, arg1: bool) -> None:
+        ...
     @property
     def mapper(self) -> GridMapper:
         """
@@ -2686,9 +2716,120 @@ class Agent:
         """
         the world, live (keeps the agent alive); inspect it, do not step it: stepping it behind the agent's back desynchronises the agent
         """
+class EvaluationParams:
+    """
+    How a greedy evaluation runs.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> EvaluationParams:
+        ...
+    def __deepcopy__(self, arg0: dict) -> EvaluationParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword constructor: every field has a default; unknown keys and bad values raise.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def copy(self) -> EvaluationParams:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (name -> value).
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first bad field.
+        """
+    @property
+    def episodes_per_start(self) -> int:
+        """
+        rounds over the maze's start poses (episodes per start), >= 1
+        """
+    @episodes_per_start.setter
+    def episodes_per_start(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def index(self) -> int:
+        """
+        the evaluation's index, part of its noise seed; by convention the learning episodes finished, >= 0
+        """
+    @index.setter
+    def index(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class EvaluationEpisode:
+    """
+    One greedy evaluation episode (a row of evaluation.csv).
+    """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        ...
+    @property
+    def eval_episode(self) -> int:
+        """
+        0-based within the evaluation
+        """
+    @property
+    def final_position_error(self) -> float:
+        """
+        mapper's position error at the last step, metres
+        """
+    @property
+    def new_states(self) -> int:
+        """
+        states the evaluation copy created
+        """
+    @property
+    def noise_seed(self) -> int:
+        """
+        the seed of the copy's world generator
+        """
+    @property
+    def outcome(self) -> Outcome:
+        """
+        Outcome.GOAL, COLLISION or TIMEOUT
+        """
+    @property
+    def start_index(self) -> int:
+        """
+        which start pose
+        """
+    @property
+    def steps(self) -> int:
+        """
+        primitive steps taken
+        """
+    @property
+    def total_reward(self) -> float:
+        """
+        sum of the step rewards
+        """
 def component_seed(run_seed: typing.SupportsInt | typing.SupportsIndex, component: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
     The seed of one component's generator, derived from the run seed (SplitMix64).
+    """
+def evaluate(agent: Agent, params: EvaluationParams = ...) -> list[EvaluationEpisode]:
+    """
+    Greedy evaluation of the agent's current policy on copies of it: every start pose
+    in turn, params.episodes_per_start rounds, epsilon 0 (lowest index on ties), no Q-update; each
+    episode on a fresh copy whose world noise comes from evaluation_seed(run seed, params.index,
+    episode). The agent is not changed. RuntimeError mid-episode, ValueError for bad params.
+    Returns a list of EvaluationEpisode.
+    """
+def evaluation_seed(run_seed: typing.SupportsInt | typing.SupportsIndex, index: typing.SupportsInt | typing.SupportsIndex, eval_episode: typing.SupportsInt | typing.SupportsIndex) -> int:
+    """
+    The noise seed of evaluation episode eval_episode of evaluation index of a run (SplitMix64 mixes of the run seed, a fixed tag, the index and the episode).
     """
 def make_state_identifier(params: StateSpaceParams) -> StateIdentifier:
     """

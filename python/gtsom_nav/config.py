@@ -88,6 +88,10 @@ def _doc(text: str) -> dict[str, str]:
     return {"doc": text}
 
 
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
 @dataclasses.dataclass
 class RunParams:
     """Parameters of one run (the experiment around the agent).
@@ -105,6 +109,17 @@ class RunParams:
         default="cross",
         metadata=_doc("a built-in maze name, an ASCII maze file (.txt) or a ROS map (.yaml)"),
     )
+    eval_every: int = dataclasses.field(
+        default=10,
+        metadata=_doc(
+            "learning episodes between greedy evaluations (evaluation.csv; the last episode "
+            "is always followed by one); 0 = never; >= 0"
+        ),
+    )
+    eval_episodes_per_start: int = dataclasses.field(
+        default=1,
+        metadata=_doc("greedy evaluation episodes per start pose of the maze, each; >= 1"),
+    )
 
     def validate(self) -> None:
         """Raise ValueError naming the first bad field."""
@@ -114,6 +129,15 @@ class RunParams:
             raise ValueError(f"RunParams.seed must be in [0, 2**64), got {self.seed!r}")
         if not (isinstance(self.maze, str) and self.maze):
             raise ValueError(f"RunParams.maze must be a non-empty string, got {self.maze!r}")
+        if not (_is_int(self.eval_every) and self.eval_every >= 0):
+            raise ValueError(
+                f"RunParams.eval_every must be an integer >= 0 (0 = never), got {self.eval_every!r}"
+            )
+        if not (_is_int(self.eval_episodes_per_start) and self.eval_episodes_per_start >= 1):
+            raise ValueError(
+                "RunParams.eval_episodes_per_start must be an integer >= 1, got "
+                f"{self.eval_episodes_per_start!r}"
+            )
 
 
 # ---- the section registry ----------------------------------------------------------------

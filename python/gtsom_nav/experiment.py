@@ -4,7 +4,11 @@ A run folder holds::
 
     config.toml     the resolved configuration (every key): repeats the run exactly
     episodes.csv    a row per episode (see EPISODE_COLUMNS)
-    summary.json    first goal, success over the last 50 episodes, final sizes, timing
+    evaluation.csv  a row per greedy evaluation episode (see EVALUATION_COLUMNS), every
+                    ``run.eval_every`` learning episodes and after the last one; absent when
+                    ``run.eval_every = 0``
+    summary.json    first goal, success over the last 50 episodes, final sizes, timing, and
+                    the greedy success rate of the final evaluation
     checkpoint.bin  the whole agent at the last episode boundary (Agent.to_bytes)
     reward.png      the paper's figure 3: a dot per episode and the 12-episode moving average
     groups.png      the paper's figure 4: where each GTSOM group wins, and the unit graph
@@ -16,6 +20,13 @@ matter: see ``atomic_write(durable=True)``). The checkpoint and
 episodes.csv are written at every episode boundary (``checkpoint_every``); a resumed run
 (``resume=True``) reloads the checkpoint and continues, and its episodes.csv equals that of
 the same run never stopped.
+
+Greedy evaluation (``gtsom_nav.evaluate``, C++ evaluation.hpp) runs on copies of the agent, so
+it never changes the learning run: episodes.csv is the same with or without it. Each
+evaluation covers every start pose of the maze ``run.eval_episodes_per_start`` times, with
+epsilon 0 and no Q-updates; its noise comes from ``evaluation_seed(run seed, after_episode,
+eval_episode)``. evaluation.csv is written with the checkpoint, and a resumed run drops the rows
+of evaluations after its checkpoint before redoing them, so it equals an uninterrupted run's.
 """
 
 from __future__ import annotations
@@ -33,19 +44,23 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from gtsom_nav._core import Agent, AgentParams, Maze, Outcome
+from gtsom_nav._core import Agent, AgentParams, EvaluationParams, Maze, Outcome, evaluate
 from gtsom_nav.config import Config
 
 __all__ = [
     "EPISODE_COLUMNS",
+    "EVALUATION_COLUMNS",
     "RunResult",
     "agent_params",
     "atomic_write",
     "config_fingerprint",
+    "evaluation_csv",
     "load_maze",
     "read_episodes",
+    "read_evaluation",
     "run_experiment",
     "summarize",
+    "summarize_evaluation",
 ]
 
 #: The columns of episodes.csv. ``episode`` is 1-based, as in the paper's figure 3.
@@ -60,12 +75,33 @@ EPISODE_COLUMNS = (
     "ate",
 )
 
+#: The columns of evaluation.csv: a row per greedy evaluation episode. ``after_episode``: the
+#: learning episodes finished when the evaluation ran (its index); ``eval_episode``: 0-based
+#: within the evaluation; ``start_index``: which start pose of the maze; ``new_states``: states
+#: the evaluation copy created (0 for methods without states); ``final_position_error``: the
+#: localization's error at the last step, metres (0 where there is none); ``noise_seed``: the
+#: seed of the world's noise in that episode.
+EVALUATION_COLUMNS = (
+    "after_episode",
+    "eval_episode",
+    "start_index",
+    "total_reward",
+    "steps",
+    "outcome",
+    "new_states",
+    "final_position_error",
+    "noise_seed",
+)
+
 _OUTCOME_NAMES = {Outcome.GOAL: "goal", Outcome.COLLISION: "collision", Outcome.TIMEOUT: "timeout"}
 
 CONFIG_FILE = "config.toml"
 EPISODES_FILE = "episodes.csv"
 SUMMARY_FILE = "summary.json"
 CHECKPOINT_FILE = "checkpoint.bin"
+EVALUATION_FILE = "evaluation.csv"
+#: Evaluations at the end of a run averaged by summary.json's greedy_success_last_3.
+EVAL_AVERAGE_LAST = 3
 
 
 def atomic_write(path: str | os.PathLike[str], data: str | bytes, *, durable: bool = False) -> None:
@@ -135,12 +171,85 @@ def _record_row(record: Any) -> dict[str, Any]:
     }
 
 
+def _raw_rows(path: Path) -> list[dict[str, str]]:
+    with open(path, newline="", encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
 def _episodes_csv(rows: list[dict[str, Any]]) -> str:
     out = io.StringIO()
     writer = csv.DictWriter(out, fieldnames=EPISODE_COLUMNS, lineterminator="\n")
     writer.writeheader()
     writer.writerows(rows)
     return out.getvalue()
+
+
+def _evaluation_row(after_episode: int, e: Any) -> dict[str, Any]:
+    return {
+        "after_episode": after_episode,
+        "eval_episode": e.eval_episode,
+        "start_index": e.start_index,
+        "total_reward": e.total_reward,
+        "steps": e.steps,
+        "outcome": _OUTCOME_NAMES[e.outcome],
+        "new_states": e.new_states,
+        "final_position_error": repr(float(e.final_position_error)),
+        "noise_seed": e.noise_seed,
+    }
+
+
+def evaluation_csv(rows: list[dict[str, Any]]) -> str:
+    """The text of an evaluation.csv holding ``rows`` (dicts of EVALUATION_COLUMNS)."""
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=EVALUATION_COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    return out.getvalue()
+
+
+def read_evaluation(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
+    """The rows of an evaluation.csv, typed (ints, floats, outcome names)."""
+    ints = ("after_episode", "eval_episode", "start_index", "steps", "new_states", "noise_seed")
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    typed = []
+    for row in rows:
+        t: dict[str, Any] = {k: int(row[k]) for k in ints}
+        t["total_reward"] = float(row["total_reward"])
+        t["final_position_error"] = float(row["final_position_error"])
+        t["outcome"] = row["outcome"]
+        typed.append({k: t[k] for k in EVALUATION_COLUMNS})
+    return typed
+
+
+def summarize_evaluation(
+    rows: list[dict[str, Any]], *, last: int = EVAL_AVERAGE_LAST
+) -> dict[str, Any]:
+    """From evaluation.csv rows: the greedy success rate (goal fraction) of the final
+    evaluation, its mean over the last ``last`` evaluations, the final evaluation's mean reward,
+    and the first evaluation whose every episode reached the goal (its after_episode, or None).
+    Every value is None without rows."""
+    by_eval: dict[int, list[dict[str, Any]]] = {}
+    for r in rows:
+        by_eval.setdefault(r["after_episode"], []).append(r)
+    rates = {k: sum(r["outcome"] == "goal" for r in v) / len(v) for k, v in by_eval.items()}
+    order = sorted(by_eval)
+    if not order:
+        return {
+            "evaluations": 0,
+            "greedy_success_final": None,
+            f"greedy_success_last_{last}": None,
+            "greedy_reward_final": None,
+            "greedy_first_all_goal_after": None,
+        }
+    final = by_eval[order[-1]]
+    return {
+        "evaluations": len(order),
+        "greedy_success_final": rates[order[-1]],
+        f"greedy_success_last_{last}": sum(rates[k] for k in order[-last:]) / len(order[-last:]),
+        "greedy_reward_final": sum(r["total_reward"] for r in final) / len(final),
+        "greedy_first_all_goal_after": next((k for k in order if rates[k] == 1.0), None),
+    }
 
 
 def read_episodes(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
@@ -244,17 +353,36 @@ def run_experiment(
         config.save(out / CONFIG_FILE)
 
     total = config.run.episodes
+    eval_every = config.run.eval_every
+    eval_params = EvaluationParams(episodes_per_start=config.run.eval_episodes_per_start)
     fingerprint = config_fingerprint(config)
     agent.recording = figures
     rows = [_record_row(r) for r in agent.history]
+    # Evaluations after the checkpoint's episodes are redone (deterministically) below.
+    eval_path = out / EVALUATION_FILE
+    eval_rows = [
+        r
+        for r in (_raw_rows(eval_path) if resume and eval_path.is_file() else [])
+        if int(r["after_episode"]) <= len(rows)
+    ]
     started = time.perf_counter()
+    eval_wall = 0.0
     steps_before = agent.total_steps
     while len(rows) < total:
         record = agent.run_episode()
         rows.append(_record_row(record))
         done = len(rows)
+        if eval_every > 0 and (done % eval_every == 0 or done == total):
+            eval_started = time.perf_counter()
+            eval_params.index = done
+            eval_rows += [_evaluation_row(done, e) for e in evaluate(agent, eval_params)]
+            eval_wall += time.perf_counter() - eval_started
         if done % checkpoint_every == 0 or done == total:
-            # Checkpoint first: episodes.csv never runs ahead of what a resume can redo.
+            # evaluation.csv before the checkpoint: it may run ahead of the checkpoint (a resume
+            # drops those rows and redoes them), never behind (evaluations of past agents
+            # cannot be redone). Then the checkpoint: episodes.csv never runs ahead of it.
+            if eval_every > 0:
+                atomic_write(eval_path, evaluation_csv(eval_rows))
             atomic_write(out / CHECKPOINT_FILE, agent.to_bytes(fingerprint))
             atomic_write(out / EPISODES_FILE, _episodes_csv(rows))
         if progress is not None:
@@ -262,6 +390,9 @@ def run_experiment(
     wall = time.perf_counter() - started
     typed = read_episodes(out / EPISODES_FILE)
     summary = summarize(typed)
+    if eval_every > 0:
+        summary.update(summarize_evaluation(read_evaluation(eval_path)))
+        summary["eval_wall_time_s"] = eval_wall
     steps = agent.total_steps - steps_before
     summary.update(
         {
@@ -281,4 +412,3 @@ def run_experiment(
         plots.groups_figure(agent, out / "groups.png")
         plots.map_figure(agent, out / "map.png")
     return RunResult(out, typed, summary, agent)
-

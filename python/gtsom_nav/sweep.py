@@ -10,7 +10,10 @@ A sweep folder holds::
                              settings as columns
     sweep_summary.json/.csv  per variant: success over the last 50 episodes as the IQM with a
                              95% stratified bootstrap interval, medians of the first-goal
-                             episode and the final reward
+                             episode and the final reward; reward_auc (mean episode reward
+                             over all episodes) and, when every run has an evaluation.csv, the
+                             greedy success of the final evaluation and its mean over the last
+                             3 evaluations, each as IQM + interval, median and mean
     learning_curves.png      per variant, the mean over seeds of the 12-episode moving average
                              of the reward, with a 95% bootstrap band across seeds
     first_goal.png           the distribution over seeds of the first episode reaching the goal
@@ -86,6 +89,8 @@ DEFAULT_SEEDS = "0-19"
 SUCCESS_WINDOW = 50
 #: The moving average of the learning curves, in episodes (the paper's figure 3).
 CURVE_PERIOD = 12
+#: Evaluations at the end of a run averaged by the greedy_success_last_N columns.
+GREEDY_LAST = 3
 #: Bootstrap resamples, confidence level and the generator's seed of every interval.
 BOOTSTRAP_REPS = 2000
 CONFIDENCE = 0.95
@@ -471,6 +476,23 @@ class _RunData:
     run: PlannedRun
     rewards: np.ndarray
     goals: np.ndarray  # 1.0 where the episode reached the goal
+    #: Greedy success rate of each evaluation in evaluation.csv, in order; None without one.
+    greedy: np.ndarray | None = None
+
+    @property
+    def reward_auc(self) -> float:
+        """Mean episode reward over every episode (the area under the reward curve)."""
+        return float(self.rewards.mean())
+
+    @property
+    def greedy_final(self) -> float:
+        assert self.greedy is not None
+        return float(self.greedy[-1])
+
+    @property
+    def greedy_last(self) -> float:
+        assert self.greedy is not None
+        return float(self.greedy[-GREEDY_LAST:].mean())
 
     @property
     def first_goal(self) -> int | None:
@@ -483,16 +505,29 @@ class _RunData:
 
 
 def _load_run_data(runs: Sequence[PlannedRun]) -> list[_RunData]:
-    from gtsom_nav.experiment import EPISODES_FILE, read_episodes
+    from gtsom_nav.experiment import (
+        EPISODES_FILE,
+        EVALUATION_FILE,
+        read_episodes,
+        read_evaluation,
+    )
 
     data = []
     for run in runs:
         rows = read_episodes(run.out_dir / EPISODES_FILE)
+        greedy = None
+        if (run.out_dir / EVALUATION_FILE).is_file():
+            by_eval: dict[int, list[bool]] = {}
+            for r in read_evaluation(run.out_dir / EVALUATION_FILE):
+                by_eval.setdefault(r["after_episode"], []).append(r["outcome"] == "goal")
+            if by_eval:
+                greedy = np.array([np.mean(by_eval[k]) for k in sorted(by_eval)], dtype=float)
         data.append(
             _RunData(
                 run,
                 np.array([r["total_reward"] for r in rows], dtype=float),
                 np.array([r["outcome"] == "goal" for r in rows], dtype=float),
+                greedy,
             )
         )
     return data
@@ -509,18 +544,41 @@ def _median_or_none(values: Sequence[float]) -> float | None:
     return float(np.median(values)) if len(values) else None
 
 
+def _iqm_columns(
+    name: str, strata: list[list[_RunData]], measure: Callable[[_RunData], float]
+) -> dict[str, float]:
+    """``name``_iqm, _ci_low, _ci_high (stratified bootstrap), _median, _mean of a per-run
+    measure over the runs of every stratum."""
+    values = [[measure(d) for d in stratum] for stratum in strata]
+    pooled = [v for stratum in values for v in stratum]
+    low, high = stratified_bootstrap_ci(values)
+    return {
+        f"{name}_iqm": float(interquartile_mean(pooled)),
+        f"{name}_ci_low": low,
+        f"{name}_ci_high": high,
+        f"{name}_median": float(np.median(pooled)),
+        f"{name}_mean": float(np.mean(pooled)),
+    }
+
+
 def _summary_row(
     maze: str,
     settings: tuple[tuple[str, str], ...],
     members: list[_RunData],
-    strata: list[list[float]],
+    strata: list[list[_RunData]],
     variant: str,
 ) -> dict[str, Any]:
     successes = [d.success for d in members]
     firsts = [d.first_goal for d in members]
     reached = [f for f in firsts if f is not None]
-    low, high = stratified_bootstrap_ci(strata)
+    low, high = stratified_bootstrap_ci([[d.success for d in stratum] for stratum in strata])
     final_avg = [float(_moving_average(d.rewards)[-1]) for d in members]
+    extra = _iqm_columns("reward_auc", strata, lambda d: d.reward_auc)
+    if all(d.greedy is not None for d in members):
+        extra.update(_iqm_columns("greedy_success_final", strata, lambda d: d.greedy_final))
+        extra.update(
+            _iqm_columns(f"greedy_success_last_{GREEDY_LAST}", strata, lambda d: d.greedy_last)
+        )
     return {
         "variant": variant,
         "maze": maze,
@@ -535,6 +593,7 @@ def _summary_row(
         "first_goal_median": _median_or_none(reached),
         "runs_reaching_goal": len(reached),
         f"final_reward_avg{CURVE_PERIOD}_median": float(np.median(final_avg)),
+        **extra,
     }
 
 
@@ -549,15 +608,11 @@ def summarize_sweep(runs: Sequence[PlannedRun]) -> list[dict[str, Any]]:
     rows = []
     for variant, members in _group(data, lambda d: d.run.variant).items():
         run = members[0].run
-        rows.append(
-            _summary_row(run.maze, run.settings, members, [[d.success for d in members]], variant)
-        )
+        rows.append(_summary_row(run.maze, run.settings, members, [members], variant))
     mazes = list(dict.fromkeys(r.maze for r in runs))
     if len(mazes) > 1:
         for settings, members in _group(data, lambda d: d.run.settings).items():
-            strata = [
-                [d.success for d in ms] for ms in _group(members, lambda d: d.run.maze).values()
-            ]
+            strata = list(_group(members, lambda d: d.run.maze).values())
             label = "__".join(["all", *(f"{k}={v}" for k, v in sorted(settings))])
             rows.append(_summary_row("all", settings, members, strata, label))
     return rows

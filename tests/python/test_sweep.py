@@ -492,3 +492,37 @@ def test_ray_backend_gives_the_same_sweep_csv_as_local(tmp_path, ray_instance):
     ).read_bytes()
     assert [r.name for r in remote.runs] == [r.name for r in local.runs]
     assert len(remote.started) == 12
+
+
+def test_summary_has_reward_auc_and_greedy_success_from_evaluation_csv(tmp_path):
+    from gtsom_nav.experiment import EVALUATION_FILE, read_evaluation
+
+    config = fast_config(6).apply(["run.eval_every=2"])
+    result = run_sweep(config, tmp_path, mazes=["corridor"], seeds="0-3", workers=1, figures=False)
+    (row,) = result.summary
+    aucs, finals, lasts = [], [], []
+    for run in result.runs:
+        rewards = [float(r["total_reward"]) for r in read_csv(run.out_dir / EPISODES_FILE)]
+        aucs.append(np.mean(rewards))
+        rows = read_evaluation(run.out_dir / EVALUATION_FILE)
+        rates = [
+            np.mean([r["outcome"] == "goal" for r in rows if r["after_episode"] == k])
+            for k in (2, 4, 6)
+        ]
+        finals.append(rates[-1])
+        lasts.append(np.mean(rates))
+    assert row["reward_auc_iqm"] == pytest.approx(interquartile_mean(aucs))
+    assert row["reward_auc_ci_low"] <= row["reward_auc_iqm"] <= row["reward_auc_ci_high"]
+    assert row["greedy_success_final_iqm"] == pytest.approx(interquartile_mean(finals))
+    assert row["greedy_success_last_3_mean"] == pytest.approx(np.mean(lasts))
+    # Without evaluation.csv there are no greedy columns.
+    plain = run_sweep(
+        fast_config(2).apply(["run.eval_every=0"]),
+        tmp_path / "plain",
+        mazes=["corridor"],
+        seeds="0",
+        workers=1,
+        figures=False,
+    )
+    assert "greedy_success_final_iqm" not in plain.summary[0]
+    assert "reward_auc_iqm" in plain.summary[0]

@@ -92,6 +92,9 @@ class Agent {
   /// told the start pose, the first observation identified. Throws std::logic_error while an
   /// episode is running.
   void begin_episode();
+  /// begin_episode() at maze().starts()[start_index] instead of a random start (World::reset_at;
+  /// std::out_of_range for a bad index).
+  void begin_episode(int start_index);
   /// One primitive step of the running episode. Throws std::logic_error outside an episode.
   AgentStep step();
   /// Whether an episode is running.
@@ -117,6 +120,23 @@ class Agent {
   /// Drop the trace kept so far.
   void clear_trace();
 
+  // ---- greedy evaluation support (evaluation.hpp runs it on a copy) ----------------------
+  /// Learning on (the default) or off. Off: every decision is greedy on the current Q-values,
+  /// QLearner::greedy_action (the lowest index on ties, no random draw), and no reward reaches
+  /// the learner, so no Q-value changes and no exploration bonus applies. The network and the
+  /// mapper still adapt (they must, to identify states), new states still get Q-values
+  /// (inherited or initial) and removed units still take theirs away. Not saved: a loaded agent
+  /// learns. Switch it only between episodes (std::logic_error otherwise).
+  void set_learning(bool on);
+  bool learning() const;
+  /// Reseed the world's generator (range and odometry noise, start draws) between episodes:
+  /// World::reseed. Evaluation copies take their noise from a seed of their own this way.
+  /// std::logic_error while an episode is running.
+  void reseed_world(std::uint64_t seed);
+  /// Overwrite one state's Q-values (a hand-made policy, tests): QLearner::set_q_values and its
+  /// errors.
+  void set_q_values(StateId state, const std::vector<double>& values);
+
   /// Write the whole agent exactly (network, state table, Q-values, map and localization,
   /// every generator's state, counters, episode records) in a versioned binary format, so
   /// that a loaded agent continues bit for bit. Only between episodes (std::logic_error
@@ -140,6 +160,7 @@ class Agent {
   const QLearner& learner() const;
 
  private:
+  void start_episode(const WorldStep& ws);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -177,6 +177,15 @@ class World {
   const WorldStep& reset();
   /// Reseed the generator with seed, rebuild the Box2D world, then reset().
   const WorldStep& reset(std::uint64_t seed);
+  /// Start a new episode at maze().starts()[start_index] instead of a random start: no draw
+  /// from the generator for the start (the noise of the episode still comes from it). For
+  /// evaluation episodes that cover every start in turn (evaluation.hpp). Throws
+  /// std::out_of_range for an index outside [0, starts().size()). Returns as reset().
+  const WorldStep& reset_at(int start_index);
+  /// Reseed the generator (range and odometry noise, start draws) with seed, and nothing else:
+  /// the robot, the episode and the episode counter stay. Evaluation episodes take their noise
+  /// from a seed of their own this way (evaluation.hpp).
+  void reseed(std::uint64_t seed);
   /// Apply one action; returns last_step() (see reset()). Throws std::logic_error when the
   /// episode is over (call reset()), and std::invalid_argument for an action outside the enum.
   const WorldStep& step(Action action);

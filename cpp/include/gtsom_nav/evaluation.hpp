@@ -1,0 +1,70 @@
+#pragma once
+/// \file evaluation.hpp
+/// Greedy evaluation episodes, kept apart from learning (issue 6: "greedy evaluation episodes
+/// kept apart from learning ones").
+///
+/// evaluate(agent, params) runs episodes of the agent's current policy on COPIES of the agent
+/// (an in-memory checkpoint, Agent::save then Agent::load), so the agent itself is never
+/// touched: a run that evaluates every 10 episodes learns bit for bit like one that never does.
+///
+/// Protocol:
+/// - Coverage: every start pose of the maze in turn, params.episodes_per_start rounds
+///   (round r, start s is evaluation episode r * n_starts + s). Deterministic: no start draw.
+/// - Policy: greedy (epsilon 0), QLearner::greedy_action with its lowest-index tie-break; no
+///   Q-update, no reward to the learner, no exploration bonus (Agent::set_learning(false)).
+/// - Independence: each evaluation episode starts from a fresh copy of the same snapshot, so
+///   episodes do not depend on each other or on their order.
+/// - What still adapts: inside a copy the GTSOM and the mapper keep adapting, and new states
+///   get Q-values (inherited or initial) — they must, to identify states. The copy is thrown
+///   away after its episode, so none of it reaches the learning run.
+/// - Noise: the copy's world generator (range and odometry noise) is reseeded with
+///   evaluation_seed(run seed, params.index, evaluation episode): independent of the learning
+///   run's own stream, and the same for every method evaluated at the same index (the DQN
+///   baseline uses the same scheme through MazeEnv). By convention params.index is the number
+///   of learning episodes finished when the evaluation runs (evaluation.csv's after_episode).
+///   The mapper's own generator (particle filter draws, if any) continues from the snapshot.
+/// - Step cap: the world's max_steps, as in learning; a greedy policy that loops ends as a
+///   time-out.
+
+#include <cstdint>
+#include <vector>
+
+#include "gtsom_nav/agent.hpp"
+
+namespace gtsom_nav {
+
+/// How an evaluation runs.
+struct EvaluationParams {
+  /// Rounds over the maze's start poses: episodes per start, >= 1.
+  int episodes_per_start = 1;
+  /// The evaluation's index, part of its noise seed (evaluation_seed). By convention the
+  /// number of learning episodes finished when it runs. >= 0.
+  std::int64_t index = 0;
+
+  /// Throws std::invalid_argument naming the first bad field ("EvaluationParams.<field> ...").
+  void validate() const;
+};
+
+/// One greedy evaluation episode (a row of evaluation.csv, without after_episode).
+struct EvaluationEpisode {
+  int eval_episode = 0;                ///< 0-based within the evaluation
+  int start_index = 0;                 ///< which start pose of the maze (Maze::starts)
+  double total_reward = 0.0;           ///< sum of the step rewards
+  int steps = 0;                       ///< primitive steps taken
+  Outcome outcome = Outcome::Running;  ///< Goal, Collision or Timeout
+  int new_states = 0;                  ///< states the copy created (its start included)
+  double final_position_error = 0.0;   ///< mapper's position error at the last step, metres
+  std::uint64_t noise_seed = 0;        ///< the seed of the copy's world generator
+};
+
+/// The seed of evaluation episode eval_episode of evaluation `index` of a run: SplitMix64
+/// mixes (component_seed) of the run seed with a fixed evaluation tag, then the index, then
+/// the episode. Fixed forever, so that old evaluations stay reproducible.
+std::uint64_t evaluation_seed(std::uint64_t run_seed, std::int64_t index, int eval_episode);
+
+/// Greedy evaluation of the agent's current policy (see the file comment); the agent is not
+/// changed. Only between episodes (std::logic_error otherwise); std::invalid_argument for bad
+/// params. Returns n_starts * episodes_per_start episodes in evaluation order.
+std::vector<EvaluationEpisode> evaluate(const Agent& agent, const EvaluationParams& params = {});
+
+}  // namespace gtsom_nav
