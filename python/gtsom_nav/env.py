@@ -9,9 +9,14 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from gtsom_nav._core import Maze, Outcome, World, WorldParams
+from gtsom_nav._core import GridMapper, GridMapperParams, Maze, Outcome, World, WorldParams
 
-__all__ = ["MazeEnv", "make_maze"]
+__all__ = ["OBSERVATIONS", "POSE_SOURCES", "MazeEnv", "make_maze"]
+
+#: The observation modes of MazeEnv (see its docstring).
+OBSERVATIONS = ("ranges", "ranges_pose")
+#: Where ``observation="ranges_pose"`` takes the pose from.
+POSE_SOURCES = ("mapper", "ground_truth")
 
 
 def make_maze(maze: str | os.PathLike | Maze) -> Maze:
@@ -55,10 +60,22 @@ class MazeEnv(gym.Env):
 
     ## Observation Space
 
-    ``Box(0, 1, (n_rays,), float32)``: the range readings divided by ``range_max``. Ray i points
-    at ``angle_min + i * angle_increment`` from the heading; with the default 16 rays over 360°
-    ray 0 looks straight back, ray 4 right, ray 8 ahead, ray 12 left. A ray with no echo reads
-    exactly 1. Readings carry Gaussian noise (``range_noise_sigma``).
+    ``observation="ranges"`` (default): ``Box(0, 1, (n_rays,), float32)``, the range readings
+    divided by ``range_max``. Ray i points at ``angle_min + i * angle_increment`` from the
+    heading; with the default 16 rays over 360° ray 0 looks straight back, ray 4 right, ray 8
+    ahead, ray 12 left. A ray with no echo reads exactly 1. Readings carry Gaussian noise
+    (``range_noise_sigma``). Ranges alone are aliased: the cross looks the same in several
+    arms.
+
+    ``observation="ranges_pose"``: ``Box(-2, 2, (n_rays + 4,), float32)``, the ranges as above,
+    then the pose as (x', y', cos theta, sin theta) with x' = (x - cx) / h, y' = (y - cy) / h,
+    (cx, cy) the centre of the maze's bounds and h half their larger side (so the maze spans
+    [-1, 1]; clipped to [-2, 2]). The pose comes from ``pose_source``: ``"mapper"`` (default), a
+    :class:`gtsom_nav.GridMapper` with ``mapper_params`` (default: its default localization,
+    scan_to_map) fed with the scans and the noisy odometry, as the GTSOM agent's state
+    identifier is; or ``"ground_truth"``, the simulator's pose (an advantage no GTSOM run with
+    a real mapper has). The mapper keeps its map across episodes and is told the start pose at
+    each reset, as the agent's is.
 
     ## Rewards
 
@@ -69,7 +86,11 @@ class MazeEnv(gym.Env):
     ## Starting State
 
     The robot at one of the maze's start poses, chosen uniformly at random by the world's
-    generator (seeded through ``reset(seed=...)``).
+    generator (seeded through ``reset(seed=...)``). ``reset(options={"start_index": i})``
+    starts at ``maze.starts[i]`` instead (no start draw); with a seed too, only the world's
+    generator is reseeded (``World.reseed``: the Box2D world, the episode counter and the
+    mapper's map are kept), which is how greedy evaluation episodes get their noise
+    (``gtsom_nav.evaluation_seed``).
 
     ## Episode End
 
@@ -95,6 +116,9 @@ class MazeEnv(gym.Env):
     - ``maze``: a built-in name (``cross``, ``t_maze``, ``corridor``, ``labyrinth``), a
       :class:`gtsom_nav.Maze`, a ROS map YAML path, or an ASCII maze file.
     - ``params``: a :class:`gtsom_nav.WorldParams` or a dict of its fields.
+    - ``observation``: ``"ranges"`` or ``"ranges_pose"`` (see Observation Space).
+    - ``pose_source``: ``"mapper"`` or ``"ground_truth"``; ``mapper_params``: a
+      :class:`gtsom_nav.GridMapperParams` or a dict of its fields (``"mapper"`` only).
     - any further keyword: a field of WorldParams (e.g. ``n_rays=32``, ``forward_step=0.25``).
     - ``render_mode``: ``None`` or ``"rgb_array"``; ``render_width``: image width in pixels.
 
@@ -111,8 +135,19 @@ class MazeEnv(gym.Env):
         params: WorldParams | dict | None = None,
         render_mode: str | None = None,
         render_width: int = 480,
+        observation: str = "ranges",
+        pose_source: str = "mapper",
+        mapper_params: GridMapperParams | dict | None = None,
         **overrides: Any,
     ):
+        if observation not in OBSERVATIONS:
+            raise ValueError(
+                f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}"
+            )
+        if pose_source not in POSE_SOURCES:
+            raise ValueError(
+                f"pose_source must be one of {', '.join(POSE_SOURCES)}, got {pose_source!r}"
+            )
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(
                 f"render_mode must be None or one of {self.metadata['render_modes']}, "
@@ -136,13 +171,49 @@ class MazeEnv(gym.Env):
         self._seeded = False
         n = self.world_params.n_rays
         self._range_max = self.world_params.range_max
-        self.observation_space = spaces.Box(0.0, 1.0, shape=(n,), dtype=np.float32)
+        self.observation = observation
+        self.pose_source = pose_source
+        self.mapper: GridMapper | None = None
+        if isinstance(mapper_params, dict):
+            mapper_params = GridMapperParams(**mapper_params)
+        elif mapper_params is not None and not isinstance(mapper_params, GridMapperParams):
+            raise TypeError(
+                "mapper_params: expected GridMapperParams or dict, got "
+                f"{type(mapper_params).__name__}"
+            )
+        self.mapper_params = mapper_params or GridMapperParams()
+        if observation == "ranges":
+            self.observation_space = spaces.Box(0.0, 1.0, shape=(n,), dtype=np.float32)
+        else:
+            b = self.maze.bounds
+            self._centre = ((b.min_x + b.max_x) / 2, (b.min_y + b.max_y) / 2)
+            self._half = max(b.max_x - b.min_x, b.max_y - b.min_y) / 2
+            self.observation_space = spaces.Box(-2.0, 2.0, shape=(n + 4,), dtype=np.float32)
+            if pose_source == "mapper":
+                self.mapper = GridMapper(self.mapper_params, 0)
         self.action_space = spaces.Discrete(3)
 
-    def _observe(self, s) -> tuple[np.ndarray, dict]:
+    def _pose_features(self, s, *, start: bool) -> np.ndarray:
+        if self.pose_source == "ground_truth":
+            p = s.true_pose
+        else:
+            assert self.mapper is not None
+            if start:
+                self.mapper.reset_episode(s.true_pose, s.scan)
+            else:
+                self.mapper.update(s.scan, s.odometry, s.true_pose)
+            p = self.mapper.pose
+        cx, cy = self._centre
+        x = np.clip((p.x - cx) / self._half, -2.0, 2.0)
+        y = np.clip((p.y - cy) / self._half, -2.0, 2.0)
+        return np.array([x, y, np.cos(p.theta), np.sin(p.theta)], dtype=np.float32)
+
+    def _observe(self, s, *, start: bool = False) -> tuple[np.ndarray, dict]:
         ranges = s.ranges
         # The world clamps readings to [0, range_max], so the quotient is in [0, 1] exactly.
         obs = (ranges / self._range_max).astype(np.float32)
+        if self.observation == "ranges_pose":
+            obs = np.concatenate([obs, self._pose_features(s, start=start)])
         p, o = s.true_pose, s.odometry
         info = {
             "outcome": s.outcome,
@@ -156,16 +227,35 @@ class MazeEnv(gym.Env):
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
+        options = dict(options or {})
+        start_index = options.pop("start_index", None)
         if options:
-            raise ValueError(f"options: this environment takes none, got {sorted(options)}")
-        if seed is not None:
+            raise ValueError(
+                f"options: this environment takes only 'start_index', got {sorted(options)}"
+            )
+        if start_index is not None:
+            if not isinstance(start_index, (int, np.integer)) or isinstance(start_index, bool):
+                raise ValueError(f"options['start_index'] must be an int, got {start_index!r}")
+            n_starts = len(self.maze.starts)
+            if not 0 <= start_index < n_starts:
+                raise ValueError(
+                    f"options['start_index'] must be in [0, {n_starts}), got {start_index}"
+                )
+            if seed is not None:
+                self.world.reseed(int(seed) % 2**64)
+            elif not self._seeded:
+                self.world.reseed(int(self.np_random.integers(0, 2**63)))
+            s = self.world.reset_at(int(start_index))
+        elif seed is not None:
             s = self.world.reset(int(seed) % 2**64)
+            if self.mapper is not None:  # a fresh world: a fresh map too
+                self.mapper = GridMapper(self.mapper_params, int(seed) % 2**64)
         elif not self._seeded:
             s = self.world.reset(int(self.np_random.integers(0, 2**63)))
         else:
             s = self.world.reset()
         self._seeded = True
-        return self._observe(s)
+        return self._observe(s, start=True)
 
     def step(self, action):
         # Discrete.contains, without its per-call overhead (a third of a step).
@@ -180,7 +270,7 @@ class MazeEnv(gym.Env):
         if not self._seeded:
             raise RuntimeError("call reset() before step()")
         s = self.world.step(int(action))
-        obs, info = self._observe(s)
+        obs, info = self._observe(s, start=False)
         terminated = s.outcome in (Outcome.GOAL, Outcome.COLLISION)
         truncated = s.outcome == Outcome.TIMEOUT
         return obs, float(s.reward), terminated, truncated, info
