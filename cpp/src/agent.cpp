@@ -148,6 +148,7 @@ struct Agent::Impl {
   std::vector<EpisodeRecord> history;
   bool recording = false;
   std::vector<AgentStep> trace;
+  bool learning = true;  // off: greedy evaluation (set_learning)
 };
 
 Agent::Agent(Maze maze, AgentParams params) {
@@ -160,9 +161,17 @@ Agent::Agent(Agent&&) noexcept = default;
 Agent& Agent::operator=(Agent&&) noexcept = default;
 
 void Agent::begin_episode() {
+  if (impl_->in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
+  start_episode(impl_->world.reset());
+}
+
+void Agent::begin_episode(int start_index) {
+  if (impl_->in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
+  start_episode(impl_->world.reset_at(start_index));
+}
+
+void Agent::start_episode(const WorldStep& ws) {
   Impl& m = *impl_;
-  if (m.in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
-  const WorldStep& ws = m.world.reset();
   m.gtsom.reset_memory();
   m.learner.reset_episode();
   m.observe(ws, /*episode_start=*/true);
@@ -186,7 +195,8 @@ AgentStep Agent::step() {
   if (!m.in_episode) throw std::logic_error("Agent.step: no episode is running (begin_episode)");
   AgentStep out;
   out.episode = static_cast<std::int64_t>(m.history.size());
-  out.action = m.learner.act(m.obs.state);
+  // Learning off (greedy evaluation): the greedy action, no reward to the learner, no update.
+  out.action = m.learning ? m.learner.act(m.obs.state) : m.learner.greedy_action(m.obs.state);
   const WorldStep& ws = m.world.step(static_cast<Action>(out.action));
   m.episode_reward += ws.reward;  // the task's reward only: bonuses are for the learner
   ++m.episode_steps;
@@ -194,9 +204,11 @@ AgentStep Agent::step() {
   m.observe(ws, /*episode_start=*/false);
   // After observe (which computes the bonus): the same as before it, since a removal of the
   // held state in observe discards this reward either way.
-  m.learner.observe_reward(m.bonus > 0.0 ? ws.reward + m.bonus : ws.reward);
+  if (m.learning) m.learner.observe_reward(m.bonus > 0.0 ? ws.reward + m.bonus : ws.reward);
   out.exploration_bonus = m.bonus;
-  if (ws.outcome == Outcome::Goal || ws.outcome == Outcome::Collision) {
+  if (!m.learning) {
+    // Greedy evaluation: the learner is not driven, nothing to update.
+  } else if (ws.outcome == Outcome::Goal || ws.outcome == Outcome::Collision) {
     m.learner.end_episode(/*terminal=*/true);
   } else if (ws.outcome == Outcome::Timeout) {
     // The step cap is not part of the state: bootstrap from where the robot is.
@@ -326,6 +338,21 @@ Agent Agent::load(Maze maze, AgentParams params, std::istream& is,
   m.space = load_state_identifier(is);
   m.learner = QLearner::load(is);
   return agent;
+}
+
+void Agent::set_learning(bool on) {
+  if (impl_->in_episode) throw std::logic_error("Agent.set_learning: only between episodes");
+  impl_->learning = on;
+}
+bool Agent::learning() const { return impl_->learning; }
+
+void Agent::reseed_world(std::uint64_t seed) {
+  if (impl_->in_episode) throw std::logic_error("Agent.reseed_world: only between episodes");
+  impl_->world.reseed(seed);
+}
+
+void Agent::set_q_values(StateId state, const std::vector<double>& values) {
+  impl_->learner.set_q_values(state, values);
 }
 
 const std::vector<EpisodeRecord>& Agent::history() const { return impl_->history; }
