@@ -159,6 +159,9 @@ Every array returned is a copy.
       .def("value", &QLearner::value, py::arg("state"), "max_a Q(state, a)")
       .def("greedy_action", &QLearner::greedy_action, py::arg("state"),
            "argmax_a Q(state, a), the lowest index on ties (no random draw)")
+      .def("sample_greedy_action", &QLearner::sample_greedy_action, py::arg("state"),
+           "argmax_a Q(state, a), ties broken at random by the learner's generator (one draw; "
+           "what greedy evaluation uses)")
       .def(
           "q_table",
           [](const QLearner& q) {

@@ -365,6 +365,16 @@ int QLearner::greedy_action(StateId state) const {
   return static_cast<int>(std::max_element(q, q + n_actions_) - q);  // first maximum
 }
 
+int QLearner::sample_greedy_action(StateId state) {
+  const double* q = row_values(row(state, "QLearner.sample_greedy_action"));
+  const double best = *std::max_element(q, q + n_actions_);
+  ties_.clear();
+  for (std::size_t a = 0; a < n_actions_; ++a) {
+    if (q[a] == best) ties_.push_back(static_cast<int>(a));
+  }
+  return ties_[static_cast<std::size_t>(uniform_index(static_cast<int>(ties_.size())))];
+}
+
 std::vector<double> QLearner::traces(StateId state) const {
   const double* e = row_traces(row(state, "QLearner.traces"));
   return std::vector<double>(e, e + n_actions_);

@@ -1775,6 +1775,10 @@ class QLearner:
         """
         Forget the held decision without an update; Q-values stay.
         """
+    def sample_greedy_action(self, state: typing.SupportsInt | typing.SupportsIndex) -> int:
+        """
+        argmax_a Q(state, a), ties broken at random by the learner's generator (one draw; what greedy evaluation uses)
+        """
     def set_q_values(self, state: typing.SupportsInt | typing.SupportsIndex, values: typing.Any) -> None:
         """
         Overwrite one state's Q-values (n_actions finite values).

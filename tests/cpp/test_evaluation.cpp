@@ -101,12 +101,25 @@ TEST(Evaluation, HandSetPolicyDoesWhatItSays) {
   EXPECT_EQ(forward[2].outcome, Outcome::Goal);
   EXPECT_EQ(forward[2].total_reward, 100.0 - (forward[2].steps - 1));
 
-  // Ties go to the lowest index: all-equal values turn left in place until the time-out.
-  a.set_q_values(s, {0.5, 0.5, 0.5});
+  // Ties are broken at random, but only among the best: left and right tied above forward
+  // turn in place (never a collision) until the time-out.
+  a.set_q_values(s, {0.5, 0.5, 0.0});
   for (const auto& e : evaluate(a)) {
     EXPECT_EQ(e.outcome, Outcome::Timeout);
     EXPECT_EQ(e.steps, 40);
     EXPECT_EQ(e.total_reward, -40.0);
+  }
+  // All three tied: forward gets drawn too, so the robot leaves its start (a fixed
+  // lowest-index rule would turn left for all 40 steps); the draws repeat exactly.
+  a.set_q_values(s, {0.5, 0.5, 0.5});
+  const auto tied = evaluate(a);
+  int ended_early = 0;
+  for (const auto& e : tied) ended_early += e.outcome != Outcome::Timeout;
+  EXPECT_GT(ended_early, 0);
+  const auto again = evaluate(a);
+  for (std::size_t i = 0; i < tied.size(); ++i) {
+    EXPECT_EQ(tied[i].steps, again[i].steps);
+    EXPECT_EQ(tied[i].outcome, again[i].outcome);
   }
   // The agent's own Q-values are what was set: evaluation changed nothing.
   EXPECT_EQ(a.learner().q_values(s), (std::vector<double>{0.5, 0.5, 0.5}));

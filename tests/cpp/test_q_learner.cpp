@@ -172,6 +172,16 @@ TEST(QLearner, TiesAreBrokenAtRandom) {
   EXPECT_GT(best[1], 100);
   EXPECT_EQ(best[2], 0);
   EXPECT_EQ(q.greedy_action(9999), 0);  // the deterministic query: the first maximum
+  // The sampled greedy action: ties among the best at random, never the worse action, and
+  // no decision, update or Q-value change.
+  std::array<int, 3> sampled{};
+  const auto decisions = q.n_decisions();
+  for (int k = 0; k < 400; ++k) ++sampled[static_cast<std::size_t>(q.sample_greedy_action(9999))];
+  EXPECT_GT(sampled[0], 100);
+  EXPECT_GT(sampled[1], 100);
+  EXPECT_EQ(sampled[2], 0);
+  EXPECT_EQ(q.n_decisions(), decisions);
+  EXPECT_EQ(q.q_values(9999), (std::vector<double>{1.0, 1.0, 0.0}));
 }
 
 TEST(QLearner, EpsilonIsTheExplorationRate) {

@@ -111,11 +111,11 @@ def test_hand_set_q_table_reaches_the_goal_or_times_out_as_predicted():
     (episode,) = gtsom_nav.evaluate(agent)
     assert episode.outcome == gtsom_nav.Outcome.GOAL
     assert episode.total_reward == 100.0 - (episode.steps - 1)
-    agent.set_q_values(state, [2.0, 2.0, 2.0])  # a tie: the lowest index, turn left for ever
+    agent.set_q_values(state, [2.0, 2.0, 1.0])  # left and right tied: turns in place for ever
     (episode,) = gtsom_nav.evaluate(agent)
     assert episode.outcome == gtsom_nav.Outcome.TIMEOUT
     assert (episode.steps, episode.total_reward) == (30, -30.0)
-    assert list(agent.learner.q_values(state)) == [2.0, 2.0, 2.0]
+    assert list(agent.learner.q_values(state)) == [2.0, 2.0, 1.0]
 
 
 def test_hand_set_forward_policy_on_the_cross_collides_from_the_side_arms():

@@ -155,8 +155,8 @@ class Agent {
 
   // ---- greedy evaluation support (evaluation.hpp runs it on a copy) ----------------------
   /// Learning on (the default) or off. Off: every decision is greedy on the current Q-values,
-  /// QLearner::greedy_action (the lowest index on ties, no random draw), and no reward reaches
-  /// the learner, so no Q-value changes and no exploration bonus applies. The network and the
+  /// QLearner::sample_greedy_action (ties broken at random by the learner's generator), and no
+  /// reward reaches the learner, so no Q-value changes and no exploration bonus applies. The network and the
   /// mapper still adapt (they must, to identify states), new states still get Q-values
   /// (inherited or initial) and removed units still take theirs away. Not saved: a loaded agent
   /// learns. Switch it only between episodes (std::logic_error otherwise).

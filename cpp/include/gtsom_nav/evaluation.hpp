@@ -10,8 +10,11 @@
 /// Protocol:
 /// - Coverage: every start pose of the maze in turn, params.episodes_per_start rounds
 ///   (round r, start s is evaluation episode r * n_starts + s). Deterministic: no start draw.
-/// - Policy: greedy (epsilon 0), QLearner::greedy_action with its lowest-index tie-break; no
-///   Q-update, no reward to the learner, no exploration bonus (Agent::set_learning(false)).
+/// - Policy: greedy (epsilon 0), QLearner::sample_greedy_action: ties among the best actions
+///   are broken at random by the copy's learner generator (deterministic: every copy starts
+///   from the snapshot's generator state); a fixed lowest-index rule would turn left forever
+///   in states whose values are still all equal. No Q-update, no reward to the learner, no
+///   exploration bonus (Agent::set_learning(false)).
 /// - Independence: each evaluation episode starts from a fresh copy of the same snapshot, so
 ///   episodes do not depend on each other or on their order.
 /// - What still adapts: inside a copy the GTSOM and the mapper keep adapting, and new states

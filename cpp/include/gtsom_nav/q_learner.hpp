@@ -190,6 +190,11 @@ class QLearner {
   double value(StateId state) const;
   /// argmax_a Q(state, a), the lowest index on ties (no random draw); throws std::out_of_range.
   int greedy_action(StateId state) const;
+  /// argmax_a Q(state, a) with ties broken uniformly at random by the learner's generator (one
+  /// index draw, as a greedy decision of act() makes); no update, nothing else changes. What
+  /// greedy evaluation uses: the fixed lowest-index rule would turn left forever in a state
+  /// whose values are still all equal. Throws std::out_of_range.
+  int sample_greedy_action(StateId state);
   /// Eligibility traces of one state (n_actions values in [0, 1], a copy); throws
   /// std::out_of_range.
   std::vector<double> traces(StateId state) const;
