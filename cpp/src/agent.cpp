@@ -196,7 +196,8 @@ AgentStep Agent::step() {
   AgentStep out;
   out.episode = static_cast<std::int64_t>(m.history.size());
   // Learning off (greedy evaluation): the greedy action, no reward to the learner, no update.
-  out.action = m.learning ? m.learner.act(m.obs.state) : m.learner.sample_greedy_action(m.obs.state);
+  out.action =
+      m.learning ? m.learner.act(m.obs.state) : m.learner.sample_greedy_action(m.obs.state);
   const WorldStep& ws = m.world.step(static_cast<Action>(out.action));
   m.episode_reward += ws.reward;  // the task's reward only: bonuses are for the learner
   ++m.episode_steps;

@@ -156,10 +156,10 @@ class Agent {
   // ---- greedy evaluation support (evaluation.hpp runs it on a copy) ----------------------
   /// Learning on (the default) or off. Off: every decision is greedy on the current Q-values,
   /// QLearner::sample_greedy_action (ties broken at random by the learner's generator), and no
-  /// reward reaches the learner, so no Q-value changes and no exploration bonus applies. The network and the
-  /// mapper still adapt (they must, to identify states), new states still get Q-values
-  /// (inherited or initial) and removed units still take theirs away. Not saved: a loaded agent
-  /// learns. Switch it only between episodes (std::logic_error otherwise).
+  /// reward reaches the learner, so no Q-value changes and no exploration bonus applies. The
+  /// network and the mapper still adapt (they must, to identify states), new states still get
+  /// Q-values (inherited or initial) and removed units still take theirs away. Not saved: a loaded
+  /// agent learns. Switch it only between episodes (std::logic_error otherwise).
   void set_learning(bool on);
   bool learning() const;
   /// Reseed the world's generator (range and odometry noise, start draws) between episodes:
