@@ -20,6 +20,7 @@ interval of the median; the IQM of success and of the AUC with 95% bootstrap int
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as _dt
 import math
 import shlex
@@ -32,7 +33,14 @@ from pathlib import Path
 import numpy as np
 
 from gtsom_nav.config import Config
-from gtsom_nav.experiment import EPISODES_FILE, atomic_write, read_episodes
+from gtsom_nav.experiment import (
+    EPISODES_FILE,
+    EVALUATION_FILE,
+    atomic_write,
+    read_episodes,
+    read_evaluation,
+    summarize_evaluation,
+)
 from gtsom_nav.sweep import (
     BOOTSTRAP_SEED,
     interquartile_mean,
@@ -47,6 +55,8 @@ from gtsom_nav.sweep import (
 REPORT_SEEDS = "1000-1019"
 #: Success is measured over this many last episodes.
 SUCCESS_WINDOW = 50
+#: Seeds of the long DQN runs (120k steps each).
+DQN_LONG_SEEDS = "1000-1009"
 #: Episodes on the labyrinth (the cross: the paper's 150).
 LABYRINTH_EPISODES = 500
 #: The paper's kind of network: this many groups (figure 4 found 5).
@@ -62,6 +72,15 @@ class Method:
     preset: str = "default"
     overrides: tuple[str, ...] = ()  #: "section.key=value", applied in order
     note: str = ""  #: one line for the table
+    #: "agent" (the GTSOM agent of the preset) or "dqn" (gtsom_nav.baselines.run_dqn).
+    kind: str = "agent"
+    #: DQN only: environment steps per run; 0 = the median steps of the study's reference
+    #: method over the same seeds (the same experience as the tabular agent had).
+    dqn_steps: int = 0
+    #: DQN only: greedy evaluation every this many environment steps (0: every 10 episodes).
+    dqn_eval_every_steps: int = 0
+    #: Seeds of this method, when not the study's (a costly method on fewer seeds).
+    seeds: str | None = None
 
     def config(self, episodes: int) -> Config:
         config = Config.preset(self.preset)
@@ -71,7 +90,14 @@ class Method:
         config.set("run.episodes", episodes)
         return config
 
-    def command(self, maze: str, episodes: int, seeds: str, out: str) -> str:
+    def command(self, maze: str, episodes: int, seeds: str, out: str, steps: int = 0) -> str:
+        if self.kind == "dqn":
+            parts = ["gtsom-nav", "baseline", "dqn", "--maze", maze, "--seeds", seeds]
+            parts += ["--steps", str(steps or self.dqn_steps), "--workers", "2"]
+            if self.dqn_eval_every_steps:
+                parts += ["--eval-every", "0", "--eval-every-steps"]
+                parts += [str(self.dqn_eval_every_steps)]
+            return shlex.join([*parts, "--out", out])
         parts = ["gtsom-nav", "sweep", "--preset", self.preset, "--maze", maze]
         parts += ["--episodes", str(episodes), "--seeds", seeds]
         for item in self.overrides:
@@ -219,8 +245,11 @@ def default_studies() -> list[Study]:
         "baselines",
         "4. Baselines on the same task",
         "Tabular Q-learning on fixed (x, y, heading) grid cells from the same localization "
-        "(preset `grid`), and the agent with the GTSOM's temporal memory off (a plain growing "
-        "network, z = x).",
+        "(preset `grid`); the agent with the GTSOM's temporal memory off (a plain growing "
+        "network, z = x); stable-baselines3 DQN on the Gymnasium environment, at the same "
+        "number of environment steps and at its usual budget. Greedy success: the last "
+        "greedy evaluation (every start pose once, no exploration, no learning; every 10 "
+        "episodes during the run, on throw-away copies of the agent).",
         (
             default,
             Method("grid", "grid states", preset="grid", note="0.4 m cells x 4 headings"),
@@ -229,6 +258,24 @@ def default_studies() -> list[Study]:
                 "no temporal memory",
                 overrides=("gtsom.temporal_memory=false",),
                 note="z = x: a plain growing network",
+            ),
+            Method(
+                "dqn_same_steps",
+                "DQN, same steps",
+                kind="dqn",
+                note="stable-baselines3 DQN (docs/baselines.md) on ranges + the mapper's pose, "
+                "for the median number of steps the default took over 150 episodes",
+            ),
+            Method(
+                "dqn_120k",
+                "DQN, 120k steps",
+                kind="dqn",
+                dqn_steps=120_000,
+                dqn_eval_every_steps=5000,
+                seeds=DQN_LONG_SEEDS,
+                note=f"DQN's usual budget (rl-baselines3-zoo), seeds {DQN_LONG_SEEDS} only "
+                "(~4 min per run on one core); its AUC and first goal are over its thousands "
+                "of episodes",
             ),
         ),
         reference="default",
@@ -251,7 +298,18 @@ class RunMeasures:
     units: int
     states: int
     episodes: int
+    steps: int  #: environment steps over the whole run
+    #: Greedy success rate of the last evaluation (evaluation.csv), None without one.
+    greedy_final: float | None
     rewards: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+
+
+def _greedy_final(run_dir: Path) -> float | None:
+    path = run_dir / EVALUATION_FILE
+    if not path.is_file():
+        return None
+    summary = summarize_evaluation(read_evaluation(path))
+    return summary["greedy_success_final"]
 
 
 def measure_run(run_dir: Path, seed: int) -> RunMeasures:
@@ -270,6 +328,8 @@ def measure_run(run_dir: Path, seed: int) -> RunMeasures:
         units=rows[-1]["n_units"],
         states=rows[-1]["n_states"],
         episodes=len(rows),
+        steps=sum(r["steps"] for r in rows),
+        greedy_final=_greedy_final(run_dir),
         rewards=np.array([r["total_reward"] for r in rows], dtype=float),
     )
 
@@ -281,6 +341,7 @@ class MethodSummary:
     method: Method
     maze: str
     runs: list[RunMeasures]
+    steps: int = 0  #: DQN: environment steps per run
 
     @property
     def first_goals(self) -> list[float]:
@@ -320,6 +381,13 @@ class MethodSummary:
     def auc(self) -> tuple[float, float, float]:
         return self.iqm_ci([r.auc for r in self.runs])
 
+    def greedy(self) -> tuple[float, float, float] | None:
+        """IQM [CI] of the final greedy success, when every run was evaluated."""
+        values = [r.greedy_final for r in self.runs]
+        if any(v is None for v in values):
+            return None
+        return self.iqm_ci([float(v) for v in values if v is not None])
+
     def groups_in_range(self) -> int:
         lo, hi = GROUP_RANGE
         return sum(lo <= r.groups <= hi for r in self.runs)
@@ -340,12 +408,22 @@ def run_study(
     log: Callable[[str], None] = print,
 ) -> list[MethodSummary]:
     """Run (or resume, or skip when complete) every method of a study; its summaries."""
-    seed_list = parse_seeds(seeds)
-    summaries = []
+    summaries: list[MethodSummary] = []
     for method in study.methods:
+        seed_list = parse_seeds(method.seeds or seeds)
         for maze in study.mazes:
             out = work / method.key / maze
             episodes = study.episodes_on(maze)
+            if method.kind == "dqn":
+                steps = dqn_budget(method, study, maze, summaries)
+                runs = _run_dqn(method, maze, seed_list, steps, out, workers)
+                done = MethodSummary(method, maze, runs, steps=steps)
+                summaries.append(done)
+                log(
+                    f"{method.key}/{maze}: {steps} steps, first goal median "
+                    f"{_fmt_episode(done.first_goal_median())}, success IQM {done.success()[0]:.2f}"
+                )
+                continue
             result = run_sweep(
                 method.config(episodes),
                 out,
@@ -362,6 +440,37 @@ def run_study(
                 f"{_fmt_episode(done.first_goal_median())}, success IQM {done.success()[0]:.2f}"
             )
     return summaries
+
+
+def dqn_budget(method: Method, study: Study, maze: str, done: Sequence[MethodSummary]) -> int:
+    """A DQN method's steps per run: its own, or the median over seeds of the reference's."""
+    if method.dqn_steps:
+        return method.dqn_steps
+    reference = [s for s in done if s.method.key == study.reference and s.maze == maze]
+    if not reference:
+        raise ValueError(
+            f"study {study.key!r}: DQN method {method.key!r} takes its steps from the "
+            f"reference {study.reference!r}, which must come before it"
+        )
+    return int(np.median([r.steps for r in reference[0].runs]))
+
+
+def _run_dqn(
+    method: Method, maze: str, seeds: list[int], steps: int, out: Path, workers: int | None
+) -> list[RunMeasures]:
+    from gtsom_nav.baselines import run_dqn_seeds
+
+    every = method.dqn_eval_every_steps
+    run_dqn_seeds(
+        maze,
+        seeds,
+        steps,
+        out,
+        workers=workers or 2,
+        eval_every=0 if every else 10,
+        eval_every_steps=every,
+    )
+    return [measure_run(out / f"dqn__{Path(maze).stem}__seed={s:03d}", s) for s in seeds]
 
 
 # ---- figures ---------------------------------------------------------------------------------
@@ -390,7 +499,8 @@ def study_figure(study: Study, summaries: Sequence[MethodSummary], path: Path) -
         episodes = study.episodes_on(maze)
         for i, s in enumerate(on_maze):
             colour = colours[i % len(colours)]
-            length = min(len(r.rewards) for r in s.runs)
+            # At most the study's episodes: DQN runs have thousands, the agents 150.
+            length = min(episodes, *(len(r.rewards) for r in s.runs))
             curves = np.array([moving_average(r.rewards, CURVE_PERIOD)[:length] for r in s.runs])
             mean, low, high = bootstrap_band(curves)
             x = np.arange(1, length + 1)
@@ -469,6 +579,7 @@ def _study_table(study: Study, summaries: list[MethodSummary]) -> list[str]:
         "never",
         f"success last {SUCCESS_WINDOW}: median / IQM [95% CI]",
         "AUC (mean reward): IQM [95% CI]",
+        "greedy success, final eval: IQM [95% CI]",
         f"groups {GROUP_RANGE[0]}-{GROUP_RANGE[1]} (median)",
     ]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -483,7 +594,10 @@ def _study_table(study: Study, summaries: list[MethodSummary]) -> list[str]:
             f"{s.never()}/{n}",
             f"{s.success_median():.2f} / " + _fmt_interval(*s.success()),
             _fmt_interval(*s.auc(), digits=1),
-            f"{s.groups_in_range()}/{n} ({s.groups_median():g})",
+            "n/a" if s.greedy() is None else _fmt_interval(*s.greedy()),
+            "n/a"
+            if s.method.kind == "dqn"
+            else f"{s.groups_in_range()}/{n} ({s.groups_median():g})",
         ]
         lines.append("| " + " | ".join(cells) + " |")
     return lines
@@ -503,12 +617,21 @@ def _seed_table(summary: MethodSummary) -> list[str]:
     return lines
 
 
-def _commands(study: Study, seeds: str, work: str) -> list[str]:
+def _commands(study: Study, seeds: str, work: str, summaries: Sequence[MethodSummary]) -> list[str]:
+    steps = {(s.method.key, s.maze): s.steps for s in summaries}
     lines = ["```sh"]
     for method in study.methods:
         for maze in study.mazes:
             out = f"{work}/{method.key}/{maze}"
-            lines.append(method.command(maze, study.episodes_on(maze), seeds, out))
+            lines.append(
+                method.command(
+                    maze,
+                    study.episodes_on(maze),
+                    method.seeds or seeds,
+                    out,
+                    steps.get((method.key, maze), 0),
+                )
+            )
     lines.append("```")
     return lines
 
@@ -550,7 +673,12 @@ def write_markdown(
             lines += ["", *notes]
         if study.key in figures:
             lines += ["", figures[study.key]]
-        lines += ["", "Commands (the report runs these):", "", *_commands(study, seeds, work)]
+        lines += [
+            "",
+            "Commands (the report runs these):",
+            "",
+            *_commands(study, seeds, work, summaries),
+        ]
         if study.key == "reproduce":
             lines += ["", "Every seed of the default:", "", *_seed_table(summaries[0])]
     atomic_write(path, "\n".join(lines) + "\n")
@@ -582,7 +710,7 @@ def build_report(
     for study in studies:
         for method in study.methods:
             other = seen.setdefault(method.key, method)
-            if (other.preset, other.overrides) != (method.preset, method.overrides):
+            if other != dataclasses.replace(method, label=other.label, note=other.note):
                 raise ValueError(
                     f"method key {method.key!r} names two configurations: "
                     f"{other.preset} {list(other.overrides)} and "

@@ -24,6 +24,8 @@ def runs(*firsts, groups=5, auc=-50.0):
             units=9,
             states=40,
             episodes=150,
+            steps=4000 + i,
+            greedy_final=None if i == 0 else 1.0,
         )
         for i, f in enumerate(firsts)
     ]
@@ -46,6 +48,22 @@ def test_group_range_and_typical_seed():
     assert s.groups_in_range() == 2 and s.groups_median() == 5
     # AUCs -50, -49, -48, -47: the lower middle is seed 1.
     assert rp.typical_seed(s) == 1
+    # Seed 0 has no evaluation: no greedy column; with every run evaluated, the IQM.
+    assert s.greedy() is None
+    s.runs[0].greedy_final = 1.0
+    assert s.greedy() == (1.0, 1.0, 1.0)
+
+
+def test_dqn_budget_is_the_reference_median_unless_given():
+    study = rp.Study("b", "B", "", (rp.Method("default", "d"),), reference="default")
+    ref = rp.MethodSummary(rp.Method("default", "d"), "cross", runs(1, 2, 3))  # 4000-4002
+    same = rp.Method("dqn", "dqn", kind="dqn")
+    assert rp.dqn_budget(same, study, "cross", [ref]) == 4001
+    assert (
+        rp.dqn_budget(rp.Method("dqn", "dqn", kind="dqn", dqn_steps=99), study, "cross", []) == 99
+    )
+    with pytest.raises(ValueError, match="must come before it"):
+        rp.dqn_budget(same, study, "cross", [])
 
 
 def test_bad_override_is_refused_before_anything_runs(tmp_path):
@@ -76,6 +94,7 @@ def test_report_numbers_come_from_the_run_folders_and_repeat(tmp_path):
         (
             rp.Method("default", "default"),
             rp.Method("plain", "no inheritance", overrides=("state_space.inherit_values=false",)),
+            rp.Method("dqn", "DQN", kind="dqn", dqn_steps=200, seeds="0"),
         ),
         episodes={"cross": 12},
     )
@@ -103,6 +122,11 @@ def test_report_numbers_come_from_the_run_folders_and_repeat(tmp_path):
         )
         assert row in text
     assert "--set state_space.inherit_values=false" in text  # the commands are listed
+    assert "gtsom-nav baseline dqn --maze cross --seeds 0 --steps 200" in text
+    (dqn,) = results["reproduce"][2].runs
+    assert dqn.steps <= 200 and dqn.greedy_final is not None  # the final evaluation
+    # The default was evaluated after episode 10 (run.eval_every = 10): a greedy column.
+    assert results["reproduce"][0].greedy() is not None
     # Again: complete runs are skipped and every number is the same.
     again = rp.build_report(out, work, seeds="0-2", studies=[study], log=logged.append)
     assert [[r.rewards.tolist() for r in s.runs] for s in again["reproduce"]] == [
