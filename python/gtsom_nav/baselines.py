@@ -56,7 +56,7 @@ import numpy as np
 
 from gtsom_nav._core import GridMapper, Maze, Outcome, evaluation_seed
 from gtsom_nav.config import Config
-from gtsom_nav.env import OBSERVATIONS, POSE_SOURCES, MazeEnv
+from gtsom_nav.env import MazeEnv, check_observation
 from gtsom_nav.experiment import (
     EPISODES_FILE,
     EVALUATION_FILE,
@@ -275,14 +275,7 @@ def run_dqn(
     ImportError when stable-baselines3 is missing.
     """
     _check_args(maze, seed, steps, eval_every, eval_every_steps, eval_episodes_per_start)
-    if observation not in OBSERVATIONS:
-        raise ValueError(
-            f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}"
-        )
-    if pose_source not in POSE_SOURCES:
-        raise ValueError(
-            f"pose_source must be one of {', '.join(POSE_SOURCES)}, got {pose_source!r}"
-        )
+    check_observation(observation, pose_source)
     out = Path(out_dir)
     if (out / EPISODES_FILE).exists() or (out / SUMMARY_FILE).exists():
         raise FileExistsError(f"{out} already holds a run; choose another out_dir")

@@ -37,6 +37,18 @@ def make_maze(maze: str | os.PathLike | Maze) -> Maze:
     raise TypeError(f"maze: expected a Maze, a built-in name or a path, got {type(maze).__name__}")
 
 
+def check_observation(observation: str, pose_source: str) -> None:
+    """ValueError naming a bad ``observation`` or ``pose_source`` (MazeEnv's arguments)."""
+    if observation not in OBSERVATIONS:
+        raise ValueError(
+            f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}"
+        )
+    if pose_source not in POSE_SOURCES:
+        raise ValueError(
+            f"pose_source must be one of {', '.join(POSE_SOURCES)}, got {pose_source!r}"
+        )
+
+
 class MazeEnv(gym.Env):
     """
     ## Description
@@ -140,14 +152,7 @@ class MazeEnv(gym.Env):
         mapper_params: GridMapperParams | dict | None = None,
         **overrides: Any,
     ):
-        if observation not in OBSERVATIONS:
-            raise ValueError(
-                f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}"
-            )
-        if pose_source not in POSE_SOURCES:
-            raise ValueError(
-                f"pose_source must be one of {', '.join(POSE_SOURCES)}, got {pose_source!r}"
-            )
+        check_observation(observation, pose_source)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(
                 f"render_mode must be None or one of {self.metadata['render_modes']}, "

@@ -480,7 +480,7 @@ def study_figure(study: Study, summaries: Sequence[MethodSummary], path: Path) -
     """Per maze: every method's learning curve (the mean over seeds of the 12-episode moving
     average of the reward, with a 95% bootstrap band) and its first-goal episodes per seed."""
     from gtsom_nav.plots import _pyplot, _save, moving_average
-    from gtsom_nav.sweep import CURVE_PERIOD, bootstrap_band
+    from gtsom_nav.sweep import CURVE_PERIOD, bootstrap_band, style_reward_axes
 
     plt = _pyplot()
     mazes = list(study.mazes)
@@ -523,15 +523,7 @@ def study_figure(study: Study, summaries: Sequence[MethodSummary], path: Path) -
             median = s.first_goal_median()
             if math.isfinite(median):
                 ax_first.plot([median] * 2, [i - 0.32, i + 0.32], color="black", lw=2)
-        ax_curve.set_title(
-            f"{maze}: reward, {CURVE_PERIOD}-episode moving average (mean over seeds, "
-            "95% bootstrap band)",
-            fontsize=9,
-        )
-        ax_curve.set_xlabel("episode")
-        ax_curve.set_ylabel("total reward")
-        ax_curve.grid(alpha=0.3)
-        ax_curve.legend(fontsize=7, loc="lower right")
+        style_reward_axes(ax_curve, maze)
         ax_first.axvline(episodes * 1.025, color="grey", lw=0.8, ls=":")
         ax_first.set_yticks(range(len(on_maze)))
         ax_first.set_yticklabels([s.method.label.replace("`", "") for s in on_maze], fontsize=7)

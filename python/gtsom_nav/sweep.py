@@ -681,6 +681,19 @@ def _save_figure(fig: Any, path: Path) -> None:
     _save(fig, path)
 
 
+def style_reward_axes(ax: Any, maze: str) -> None:
+    """Title, labels, grid and legend of a learning-curve panel (sweep and report figures)."""
+    ax.set_title(
+        f"{maze}: {CURVE_PERIOD}-episode moving average of the reward, mean over seeds, "
+        f"{CONFIDENCE:.0%} bootstrap band",
+        fontsize=9,
+    )
+    ax.set_xlabel("episode")
+    ax.set_ylabel("total reward")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="lower right")
+
+
 def sweep_figures(
     runs: Sequence[PlannedRun], rows: list[dict[str, Any]], out_dir: Path
 ) -> list[Path]:
@@ -709,15 +722,7 @@ def sweep_figures(
             label = f"{_variant_label(members[0].run, with_maze=False)} (n={len(members)})"
             ax.plot(x, mean, color=colour, lw=1.6, label=label)
             ax.fill_between(x, low, high, color=colour, alpha=0.2, lw=0)
-        ax.set_title(
-            f"{maze}: {CURVE_PERIOD}-episode moving average, {CONFIDENCE:.0%} "
-            "bootstrap band over seeds",
-            fontsize=9,
-        )
-        ax.set_xlabel("episode")
-        ax.set_ylabel("total reward")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="lower right")
+        style_reward_axes(ax, maze)
     fig.tight_layout()
     written.append(out_dir / "learning_curves.png")
     _save_figure(fig, written[-1])
