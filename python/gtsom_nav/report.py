@@ -715,7 +715,11 @@ def build_report(
     for study in studies:
         path = study_figure(study, results[study.key], fig_dir / f"{study.key}.png")
         figures[study.key] = f"![{study.title}]({fig_dir.name}/{path.name})"
-    preamble = _typical_run(results[studies[0].key][0], work, fig_dir, log)
+    first = results[studies[0].key]
+    preamble = _typical_run(first[0], work, fig_dir, log, GROUPS_IN_WORDS)
+    for summary in first[1:]:  # the paper's reading, honestly, when the first study has it
+        if summary.method.key == "paper":
+            preamble += ["", *_typical_run(summary, work, fig_dir, log, PAPER_IN_WORDS)]
     write_markdown(
         out, studies, results, seeds=seeds, work=str(work), figures=figures, preamble=preamble
     )
@@ -743,11 +747,23 @@ corridor, the wall behind near the arm ends, the wall ahead towards a dead end, 
 on the way in."""
 
 
+#: The same for the `paper` preset's typical run.
+PAPER_IN_WORDS = """\
+The paper's literal reading never reaches the goal in this seed (18 of 20 seeds never do): the
+reward stays near -100, every episode a collision within a few steps, then falls as longer
+episodes wander and still collide. Its network, though, does make the paper's kind of groups
+(here 4; 2-7 over the seeds): across a corridor facing a side wall (group 1, both directions),
+towards a dead end with the wall ahead (2), the intersection (3), inwards with the wall behind
+(4). What fails is not the clustering but the planning on top of it: states anchored at (x, y)
+alone and starting from Q = 0 (the ablation below: without the heading in the anchor the
+default fails too, success 0.06; without inheritance it learns late and half as well, 0.55)."""
+
+
 def _typical_run(
-    summary: MethodSummary, work: Path, fig_dir: Path, log: Callable[[str], None]
+    summary: MethodSummary, work: Path, fig_dir: Path, log: Callable[[str], None], words: str
 ) -> list[str]:
-    """Run the typical seed of the first method again with its figures; the report shows its
-    reward curve and groups next to the paper's."""
+    """Run the typical seed of a method again with its figures; the report shows its reward
+    curve and groups next to the paper's, with ``words`` below them."""
     from gtsom_nav.experiment import run_experiment
 
     seed = typical_seed(summary)
@@ -757,24 +773,25 @@ def _typical_run(
     if run_dir.exists():  # ours, and cheap to redo: a run is a function of config and seed
         shutil.rmtree(run_dir)
     result = run_experiment(config, run_dir, maze=summary.maze, figures=True)
+    key = summary.method.key
     for name in ("reward.png", "groups.png"):
-        (fig_dir / f"typical_{name}").write_bytes((run_dir / name).read_bytes())
+        (fig_dir / f"typical_{key}_{name}").write_bytes((run_dir / name).read_bytes())
     log(f"typical run: seed {seed} -> {run_dir}")
     s = result.summary
     return [
         f"## The typical run: {summary.method.label}, seed {seed}",
         "",
-        f"The seed with the median AUC among the {len(summary.runs)} seeds of the first table "
+        f"The seed with the median AUC among its {len(summary.runs)} seeds in the first table "
         f"(`gtsom-nav run --preset {summary.method.preset} --seed {seed}`): first goal at "
         f"episode {s['first_goal_episode']}, success over the last {SUCCESS_WINDOW} episodes "
         f"{s[f'success_rate_last_{SUCCESS_WINDOW}']:.0%}, {s['final_units']} units in "
         f"{s['final_groups']} groups.",
         "",
-        f"![reward]({fig_dir.name}/typical_reward.png)",
+        f"![reward]({fig_dir.name}/typical_{key}_reward.png)",
         "",
-        f"![groups]({fig_dir.name}/typical_groups.png)",
+        f"![groups]({fig_dir.name}/typical_{key}_groups.png)",
         "",
-        GROUPS_IN_WORDS,
+        words,
     ]
 
 

@@ -103,7 +103,7 @@ def test_report_numbers_come_from_the_run_folders_and_repeat(tmp_path):
     results = rp.build_report(out, work, seeds="0-2", studies=[study], log=logged.append)
     text = out.read_text(encoding="utf-8")
     assert (tmp_path / "results" / "reproduce.png").is_file()
-    assert (tmp_path / "results" / "typical_groups.png").is_file()
+    assert (tmp_path / "results" / "typical_default_groups.png").is_file()
     # The per-seed table of the first method, recomputed here from its episodes.csv files.
     for measured in results["reproduce"][0].runs:
         folder = work / "default" / "cross" / "runs"
