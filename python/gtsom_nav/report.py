@@ -554,12 +554,56 @@ def _fmt_interval(value: float, low: float, high: float, digits: int = 2) -> str
 
 def _relative(summary: MethodSummary, reference: MethodSummary | None) -> str:
     """The median first goal against the reference's, as a signed percentage."""
-    if reference is None or summary is reference:
-        return "n/a"
+    if reference is None or summary is reference or summary.method.kind == "dqn":
+        return "n/a"  # DQN's episodes are not the agent's: compare steps (docs/baselines.md)
     mine, theirs = summary.first_goal_median(), reference.first_goal_median()
     if math.isinf(mine) or math.isinf(theirs):
         return "n/a"
     return f"{100.0 * (mine - theirs) / theirs:+.0f}%"
+
+
+def _fmt_ci(interval: tuple[float, float]) -> str:
+    return f"[{_fmt_episode(interval[0])}, {_fmt_episode(interval[1])}]"
+
+
+def _overlaps(a: tuple[float, float, float], b: tuple[float, float, float]) -> bool:
+    return a[1] <= b[2] and b[1] <= a[2]
+
+
+def bars(results: dict[str, list[MethodSummary]]) -> list[str]:
+    """The issue's bars, each checked against the measured numbers (a line per bar)."""
+    lines = []
+    reproduce = results.get("reproduce", [])
+    lo, hi = GROUP_RANGE
+    for s in reproduce:
+        if s.method.preset != "default" or s.maze != "cross":
+            continue
+        first, success, groups = s.first_goal_median(), s.success_median(), s.groups_in_range()
+        ok = first <= 60 and success >= 0.8 and groups > len(s.runs) / 2
+        lines.append(
+            f"- {s.method.label}: median first goal {_fmt_episode(first)} (bar: at most 60), "
+            f"median success over the last {SUCCESS_WINDOW} episodes {success:.2f} (bar: at "
+            f"least 0.80), {lo}-{hi} groups in {groups} of {len(s.runs)} seeds (bar: most): "
+            + ("**met**" if ok else "**not met**")
+        )
+    open_problems = results.get("open_problems", [])
+    default = {s.maze: s for s in open_problems if s.method.key == "default"}
+    for s in open_problems:
+        ref = default.get(s.maze)
+        if s.maze != "cross" or ref is None or s is ref:
+            continue
+        first, theirs = s.first_goal_median(), ref.first_goal_median()
+        sooner = math.isfinite(first) and first <= 0.7 * theirs
+        kept = _overlaps(s.success(), ref.success()) or s.success()[0] >= ref.success()[0]
+        lines.append(
+            f"- {s.method.label}: median first goal {_fmt_episode(first)} "
+            f"{_fmt_ci(s.first_goal_ci())} against the default's {_fmt_episode(theirs)} "
+            f"{_fmt_ci(ref.first_goal_ci())} ({_relative(s, ref)}; bar: at least 30% "
+            f"sooner), success IQM {s.success()[0]:.2f} against {ref.success()[0]:.2f} "
+            "(bar: not hurt, intervals overlapping): "
+            + ("**met**" if sooner and kept else "**not met**")
+        )
+    return lines
 
 
 def _study_table(study: Study, summaries: list[MethodSummary]) -> list[str]:
@@ -653,6 +697,10 @@ def write_markdown(
         f"last {SUCCESS_WINDOW} episodes and the mean episode reward over all episodes (AUC), "
         "each as the interquartile mean over seeds with a 95% bootstrap interval (Agarwal et "
         f"al. 2021); seeds whose network ends with {GROUP_RANGE[0]}-{GROUP_RANGE[1]} groups.",
+        "",
+        "## Against the issue's bars",
+        "",
+        *bars(results),
         "",
         *preamble,
     ]
@@ -782,8 +830,9 @@ def _typical_run(
         f"## The typical run: {summary.method.label}, seed {seed}",
         "",
         f"The seed with the median AUC among its {len(summary.runs)} seeds in the first table "
-        f"(`gtsom-nav run --preset {summary.method.preset} --seed {seed}`): first goal at "
-        f"episode {s['first_goal_episode']}, success over the last {SUCCESS_WINDOW} episodes "
+        f"(`gtsom-nav run --preset {summary.method.preset} --seed {seed}`): first goal "
+        + ("never" if s["first_goal_episode"] is None else f"at episode {s['first_goal_episode']}")
+        + f", success over the last {SUCCESS_WINDOW} episodes "
         f"{s[f'success_rate_last_{SUCCESS_WINDOW}']:.0%}, {s['final_units']} units in "
         f"{s['final_groups']} groups.",
         "",

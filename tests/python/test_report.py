@@ -54,6 +54,32 @@ def test_group_range_and_typical_seed():
     assert s.greedy() == (1.0, 1.0, 1.0)
 
 
+def test_bars_say_met_or_not_from_the_numbers():
+    def summary(key, firsts, success, preset="default"):
+        rs = runs(*firsts)
+        for r in rs:
+            r.success = success
+        return rp.MethodSummary(rp.Method(key, key, preset=preset), "cross", rs)
+
+    results = {
+        "reproduce": [
+            summary("default", [10, 20, 30], 0.9),
+            summary("paper", [None] * 3, 0.0, "paper"),
+        ],
+        "open_problems": [
+            summary("default", [10, 20, 30], 0.9),
+            summary("fast", [5, 10, 12], 0.9),  # 10 <= 0.7 * 20, same success: met
+            summary("slow", [10, 18, 30], 0.9),  # 18 > 14: not met
+        ],
+    }
+    lines = rp.bars(results)
+    assert len(lines) == 3  # the paper preset is not held to the bar
+    assert lines[0].startswith("- default: median first goal 20") and lines[0].endswith("**met**")
+    assert "fast: median first goal 10" in lines[1] and lines[1].endswith("**met**")
+    assert "(-50%" in lines[1]
+    assert lines[2].endswith("**not met**")
+
+
 def test_dqn_budget_is_the_reference_median_unless_given():
     study = rp.Study("b", "B", "", (rp.Method("default", "d"),), reference="default")
     ref = rp.MethodSummary(rp.Method("default", "d"), "cross", runs(1, 2, 3))  # 4000-4002
