@@ -44,7 +44,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["from_ros_map", "read_ros_map_walls"]
+__all__ = ["from_ros_map", "read_ros_map_layers", "read_ros_map_walls"]
 
 _DEFAULT_OCCUPIED = 0.65
 _DEFAULT_FREE = 0.196
@@ -83,6 +83,21 @@ def read_ros_map_walls(yaml_path: str | os.PathLike, unknown_is_wall: bool = Fal
     Returns a dict with ``walls`` (a bool array, rows top to bottom, True = wall),
     ``resolution``, ``origin`` (x, y, yaw), ``starts`` and ``goal`` (from the YAML, or None),
     and ``source`` (the YAML path as given).
+    """
+    m = read_ros_map_layers(yaml_path)
+    m["walls"] = m["occupied"] | m["unknown"] if unknown_is_wall else m["occupied"]
+    return m
+
+
+def read_ros_map_layers(yaml_path: str | os.PathLike) -> dict:
+    """Read and check a map_server YAML and its image: the one reader of ROS maps here, for
+    mazes (:func:`read_ros_map_walls`) and occupancy grids (:func:`gtsom_nav.read_ros_map`).
+
+    Returns a dict with ``occupied``, ``free`` and ``unknown`` (bool arrays, rows top to
+    bottom, each pixel in exactly one), ``occupancy`` (float array in [0, 1]: the pixel's
+    occupancy p, or v / 100 in raw mode; 0.5 where raw v > 100), ``mode``, ``resolution``,
+    ``origin`` (x, y, yaw), ``starts`` and ``goal`` (from the YAML, or None), ``doc`` (every
+    YAML key) and ``source`` (the YAML path as given).
     """
     import yaml
     from PIL import Image, UnidentifiedImageError
@@ -159,7 +174,10 @@ def read_ros_map_walls(yaml_path: str | os.PathLike, unknown_is_wall: bool = Fal
             occupied &= ~unknown_alpha
             free &= ~unknown_alpha
     unknown = ~(occupied | free)
-    walls = occupied | unknown if unknown_is_wall else occupied
+    if mode == "raw":
+        occupancy = np.where(value <= 100.0, value / 100.0, 0.5)
+    else:
+        occupancy = value / 255.0 if negate else (255.0 - value) / 255.0
 
     starts = doc.get("starts")
     if starts is not None:
@@ -173,7 +191,12 @@ def read_ros_map_walls(yaml_path: str | os.PathLike, unknown_is_wall: bool = Fal
     if goal is not None:
         goal = _numbers(goal, (2, 3), "key 'goal' ([x, y] or [x, y, radius])", src)
     return {
-        "walls": walls,
+        "occupied": occupied,
+        "free": free,
+        "unknown": unknown,
+        "occupancy": occupancy,
+        "mode": mode,
+        "doc": doc,
         "resolution": resolution,
         "origin": origin,
         "starts": starts,

@@ -55,8 +55,9 @@ from gtsom_nav.sweep import (
 REPORT_SEEDS = "1000-1019"
 #: Success is measured over this many last episodes.
 SUCCESS_WINDOW = 50
-#: Seeds of the long DQN runs (120k steps each).
-DQN_LONG_SEEDS = "1000-1009"
+#: Seeds of the long DQN runs (120k steps each, ~4 min per run on one core): every report
+#: seed; a quick look can pass fewer.
+DQN_LONG_SEEDS = REPORT_SEEDS
 #: Episodes on the labyrinth (the cross: the paper's 150).
 LABYRINTH_EPISODES = 500
 #: The paper's kind of network: this many groups (figure 4 found 5).
@@ -273,9 +274,9 @@ def default_studies() -> list[Study]:
                 dqn_steps=120_000,
                 dqn_eval_every_steps=5000,
                 seeds=DQN_LONG_SEEDS,
-                note=f"DQN's usual budget (rl-baselines3-zoo), seeds {DQN_LONG_SEEDS} only "
-                "(~4 min per run on one core); its AUC and first goal are over its thousands "
-                "of episodes",
+                note="DQN's usual budget (rl-baselines3-zoo's tuned small-task settings; ~4 "
+                "min per run on one core); its AUC and first goal are over its thousands of "
+                "episodes",
             ),
         ),
         reference="default",
