@@ -526,6 +526,9 @@ def study_figure(study: Study, summaries: Sequence[MethodSummary], path: Path) -
                 ax_first.plot([median] * 2, [i - 0.32, i + 0.32], color="black", lw=2)
         style_reward_axes(ax_curve, maze)
         ax_first.axvline(episodes * 1.025, color="grey", lw=0.8, ls=":")
+        latest = max((f for m in on_maze for f in m.first_goals if math.isfinite(f)), default=1)
+        if latest > 3 * episodes:  # DQN's thousands of episodes next to the agents' 150
+            ax_first.set_xscale("log")
         ax_first.set_yticks(range(len(on_maze)))
         ax_first.set_yticklabels([s.method.label.replace("`", "") for s in on_maze], fontsize=7)
         ax_first.set_ylim(len(on_maze) - 0.5, -0.5)
