@@ -299,16 +299,6 @@ double read_finite(std::istream& is, const char* what) {
   return v;
 }
 
-// FNV-1a, 64 bits: detects any flipped byte of the payload (not an adversary).
-std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (const unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 // Every field of GridMapperParams but `mode`, in one order for writing and reading. A new
 // field changes the struct's size and stops the build here: add it to the list (and bump
 // kVersion) when that happens.
@@ -1348,7 +1338,7 @@ void GridMapper::save(std::ostream& os) const {
   io::write_header(os, kTag, kVersion);
   io::write_pod<std::uint64_t>(os, payload.size());
   os.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-  io::write_pod<std::uint64_t>(os, fnv1a(payload));
+  io::write_pod<std::uint64_t>(os, io::fnv1a(payload));
   if (!os) throw std::runtime_error("GridMapper.save: write failed");
 }
 
@@ -1362,7 +1352,7 @@ std::string read_payload(std::istream& is) {
   const auto bytes = read_n<char>(is, "payload", size);
   std::string payload(bytes.begin(), bytes.end());
   const auto sum = io::read_pod<std::uint64_t>(is, "checksum");
-  if (sum != fnv1a(payload)) corrupt("checksum mismatch (the payload was altered)");
+  if (sum != io::fnv1a(payload)) corrupt("checksum mismatch (the payload was altered)");
   return payload;
 }
 

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "cross_maze_fixture.hpp"
+#include "gtsom_nav/binary_io.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
 #include "gtsom_nav/gtsom.hpp"
 #include "gtsom_nav/maze.hpp"
@@ -850,21 +851,12 @@ constexpr std::size_t kPayloadAt = kVersionAt + 4 + 8;
 // the generator's state.
 constexpr std::size_t kRngLengthAt = 1 + 220;
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (const unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 // Replaces the payload's bytes at `at` and re-seals the checksum: a stream whose framing is
 // intact but whose contents are not.
 std::string resealed(std::string bytes, std::size_t at, const std::string& patch) {
   bytes.replace(kPayloadAt + at, patch.size(), patch);
   const std::string payload = bytes.substr(kPayloadAt, bytes.size() - kPayloadAt - 8);
-  const std::uint64_t h = fnv1a(payload);
+  const std::uint64_t h = gtsom_nav::io::fnv1a(payload);
   bytes.replace(bytes.size() - 8, 8, std::string(reinterpret_cast<const char*>(&h), 8));
   return bytes;
 }

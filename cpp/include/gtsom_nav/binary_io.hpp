@@ -101,4 +101,14 @@ inline std::uint32_t read_header(std::istream& is, const std::string& tag,
   return version;
 }
 
+/// FNV-1a, 64 bits, of a checkpoint payload: detects any flipped byte (not an adversary).
+inline std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
 }  // namespace gtsom_nav::io
