@@ -8,14 +8,28 @@ JOBS ?= $(shell nproc)
 BUILD ?= build/cmake-release
 ASAN_BUILD ?= build/cmake-asan
 EXTRAS ?= test
+# Warnings are errors under CI (CI=true) and wherever WERROR=ON is given.
+WERROR ?= $(if $(CI),ON,OFF)
 
-.PHONY: help deps venv install build test test-cpp test-py test-asan run bench dev-tools format lint stubs clean
+.PHONY: help deps venv install build test test-cpp test-py test-asan run bench dev-tools format lint typecheck stubs stubs-check clean
 
 help:
-	@echo "make run        the main job (installs what is missing first)"
-	@echo "make test       every test: ctest, pytest, and the C++ tests under ASan+UBSan"
-	@echo "make bench      the benchmarks in tools/bench (figures for the README)"
-	@echo "make format     clang-format + ruff format;  make lint: ruff + clang-format --dry-run"
+	@echo "make run          the main job: the paper's experiment (installs what is missing first)"
+	@echo "make test         everything CI runs: lint, typecheck, stubs-check, test-cpp, test-py, test-asan"
+	@echo "make deps         the Debian packages (tools/install-deps.sh)"
+	@echo "make install      the package into ./.venv (non-editable, with the [test] extra)"
+	@echo "make build        the C++ core, tests and benchmarks (CMake, Release) in $(BUILD)"
+	@echo "make test-cpp     ctest on the Release build"
+	@echo "make test-py      pytest on the installed package"
+	@echo "make test-asan    ctest under AddressSanitizer + UndefinedBehaviorSanitizer"
+	@echo "make lint         ruff check, ruff format --check, clang-format --dry-run"
+	@echo "make typecheck    mypy on the package ([tool.mypy] in pyproject.toml)"
+	@echo "make stubs        regenerate python/gtsom_nav/_core.pyi from the built module"
+	@echo "make stubs-check  regenerate the stubs elsewhere and fail on any difference"
+	@echo "make format       clang-format -i and ruff format"
+	@echo "make bench        the benchmarks in tools/bench (figures for the README)"
+	@echo "make dev-tools    the pinned developer tools (tools/dev-requirements.txt)"
+	@echo "make clean        remove build/ and .venv/"
 
 deps:
 	@bash tools/install-deps.sh
@@ -31,14 +45,15 @@ install: venv
 	$(PY) -m pip install -q ".[$(EXTRAS)]"
 
 build: deps
-	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DGTSOM_NAV_WERROR=$(WERROR)
 	cmake --build $(BUILD) -j $(JOBS)
 
 test-cpp: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 test-asan: deps
-	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGTSOM_NAV_SANITIZE=ON -DGTSOM_NAV_BUILD_BENCH=OFF
+	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGTSOM_NAV_SANITIZE=ON -DGTSOM_NAV_BUILD_BENCH=OFF \
+	  -DGTSOM_NAV_WERROR=$(WERROR)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
@@ -46,7 +61,7 @@ test-asan: deps
 test-py: install
 	$(PY) -m pytest
 
-test: test-cpp test-py test-asan
+test: lint typecheck stubs-check test-cpp test-py test-asan
 
 # The paper's experiment: cross maze, 150 episodes, into runs/<date-time>/ (figures included).
 run: install
@@ -62,7 +77,7 @@ bench: build install
 	$(PY) tools/bench/bench_sweep.py
 
 dev-tools: venv
-	$(PY) -m pip install -q ruff clang-format pybind11-stubgen
+	$(PY) -m pip install -q -r tools/dev-requirements.txt
 
 format: dev-tools
 	$(VENV)/bin/clang-format -i $$(git ls-files '*.cpp' '*.hpp')
@@ -71,12 +86,23 @@ format: dev-tools
 lint: dev-tools
 	$(VENV)/bin/clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp')
 	$(VENV)/bin/ruff check python tests tools
+	$(VENV)/bin/ruff format --check python tests tools
+
+typecheck: install dev-tools
+	$(VENV)/bin/mypy
 
 # Regenerate the type stubs of gtsom_nav._core from the built module (a test checks they match).
-stubs: install dev-tools
-	$(VENV)/bin/pybind11-stubgen gtsom_nav._core -o build/stubs --numpy-array-use-type-var \
+STUBGEN = $(VENV)/bin/pybind11-stubgen gtsom_nav._core -o build/stubs --numpy-array-use-type-var \
 	  --ignore-invalid-expressions ".*"
+
+stubs: install dev-tools
+	$(STUBGEN)
 	cp build/stubs/gtsom_nav/_core.pyi python/gtsom_nav/_core.pyi
+
+stubs-check: install dev-tools
+	$(STUBGEN)
+	@diff -u python/gtsom_nav/_core.pyi build/stubs/gtsom_nav/_core.pyi \
+	  || { echo "python/gtsom_nav/_core.pyi is stale: run 'make stubs' and commit it"; exit 1; }
 
 clean:
 	rm -rf build $(VENV)
