@@ -66,15 +66,17 @@ def blobs(
 def half_moons(
     samples: int, dim: int = 16, *, noise: float = 0.02, seed: int
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Two interleaved half-moons in the first two coordinates (scaled into [0, 1]), the other
-    coordinates 0.5; random order; and their labels."""
+    """Two interleaved half-moons (scikit-learn's shape: unit-radius arcs, the second shifted
+    by (1, -0.5)) scaled as one into [0.1, 0.9], random order, and the labels. The two
+    coordinates are repeated across the ``dim`` inputs (u, v, u, v, ...), each with its own
+    Gaussian noise ``noise``: like the other streams, every input carries the signal, so the
+    network's absolute granularity (a_T) meets the shape at the scale of the other streams."""
     rng = np.random.default_rng(seed)
     labels = rng.integers(2, size=samples)
     t = rng.random(samples) * np.pi
     u = np.where(labels == 0, np.cos(t), 1.0 - np.cos(t))
     v = np.where(labels == 0, np.sin(t), 0.5 - np.sin(t))
-    x = np.full((samples, dim), 0.5)
-    x[:, 0] = (u + 1.0) / 3.0
-    x[:, 1] = (v + 0.5) / 1.5 * 0.8 + 0.1
-    x[:, :2] += rng.normal(0.0, noise, (samples, 2))
+    scale = 0.8 / 3.0  # u spans [-1, 2]
+    uv = np.stack([0.1 + (u + 1.0) * scale, 0.5 + (v - 0.25) * scale], axis=1)
+    x = np.tile(uv, (1, dim // 2 + 1))[:, :dim] + rng.normal(0.0, noise, (samples, dim))
     return np.clip(x, 0.0, 1.0), labels
