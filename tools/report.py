@@ -5,12 +5,210 @@ paper's open problems, baselines), from run folders it writes under runs/report/
     .venv/bin/python tools/report.py --seeds 1000-1004 --out /tmp/results.md   # a quick look
 
 Rerunning skips complete runs and resumes half-done ones, so an interrupted report continues.
-The logic lives in gtsom_nav.report (tested); this is its command line.
+The studies of the report are defined here and its prose is docs/results.template.md; the
+machinery (running, measures, statistics, tables, figures) is gtsom_nav.experiments.report,
+tested in tests/python/test_report.py.
 """
 
-import sys
+from __future__ import annotations
 
-from gtsom_nav.report import main
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from gtsom_nav.experiments.report import Method, Study, build_report
+
+#: The seeds every method is reported on. Nobody tuned on them: the default's choices were
+#: chosen on seeds 0-19, the parameters of the open-problem methods on seeds 100-119.
+REPORT_SEEDS = "1000-1019"
+#: Seeds of the long DQN runs (120k steps each, ~4 min per run on one core): every report
+#: seed; a quick look can pass fewer.
+DQN_LONG_SEEDS = REPORT_SEEDS
+#: Episodes on the labyrinth (the cross: the paper's 150).
+LABYRINTH_EPISODES = 500
+#: The report's prose, with the placeholders gtsom_nav.experiments.report.build fills.
+TEMPLATE = Path(__file__).resolve().parent.parent / "docs" / "results.template.md"
+
+
+def default_studies() -> list[Study]:
+    """The studies of docs/results.md."""
+    default = Method("default", "default", note="the working reading (presets/default.toml)")
+    reproduce = Study(
+        "reproduce",
+        "1. Reproduction: the default on the cross maze",
+        "The paper's experiment (section 4): the cross maze, 150 episodes, the default mapper "
+        "(`scan_to_map`); the same with the other localization modes, and the paper's literal "
+        "reading (preset `paper`).",
+        (
+            default,
+            Method(
+                "icp_slam",
+                "default, `icp_slam` mapper",
+                overrides=("mapper.mode=ICP_SLAM",),
+                note="MRPT's ICP-SLAM map builder",
+            ),
+            Method(
+                "ground_truth",
+                "default, ground-truth poses",
+                overrides=("mapper.mode=GROUND_TRUTH",),
+                note="the simulator's pose: the localization oracle",
+            ),
+            Method(
+                "odometry",
+                "default, odometry only",
+                overrides=("mapper.mode=ODOMETRY",),
+                note="dead reckoning, ~1 m drift over a run",
+            ),
+            Method(
+                "paper", "`paper` preset", preset="paper", note="the paper's reading, literally"
+            ),
+        ),
+        reference="default",
+    )
+    ablation = Study(
+        "ablation",
+        "2. Ablation: each choice of the default switched off in turn",
+        "Each row is the default with one choice put back to the paper's value (or, for the "
+        "inheritance scope and radius, to the prototype's choice of DESIGN.md §8).",
+        (
+            default,
+            Method(
+                "no_rate_cap",
+                "no winner-rate cap",
+                overrides=("gtsom.max_winner_rate=1.0",),
+                note="e_v uncapped (the paper)",
+            ),
+            Method(
+                "edge_age_100",
+                "edges age out after 100",
+                overrides=("gtsom.max_edge_age=100",),
+                note="I_max = 100 (the paper)",
+            ),
+            Method(
+                "inherit_any_unit",
+                "inherit from any unit",
+                overrides=("state_space.inherit_scope=ANY_UNIT",),
+                note="not only the winner's group (DESIGN.md §8)",
+            ),
+            Method(
+                "inherit_radius_04",
+                "inherit within R = 0.4 m",
+                overrides=("state_space.inherit_radius=0.4",),
+                note="only from the same place, not from one step away",
+            ),
+            Method(
+                "no_inheritance",
+                "no inheritance",
+                overrides=("state_space.inherit_values=false",),
+                note="new states start at Q = 0 (the paper)",
+            ),
+            Method(
+                "position_anchor",
+                "anchor without heading",
+                overrides=("state_space.anchor=POSITION",),
+                note="states anchored at (x, y) (the paper)",
+            ),
+        ),
+        reference="default",
+    )
+    open_problems = Study(
+        "open_problems",
+        "3. The paper's open problems: eligibility traces and exploration",
+        "Watkins's Q(λ) and two exploration incentives (docs/learning.md), each on top of the "
+        "default. Each method's parameter was chosen from 4 values on seeds 100-119 of the "
+        "cross maze (the same budget for each; the rule, fixed beforehand: the lowest median "
+        "first goal among values whose success interval overlaps the default's): λ from "
+        "0.3/0.6/0.9 (0.3), the count bonus β from 0.5/1/2/4 (0.5), the frontier bonus from "
+        "1/3/10/30 reward per m² (30). The issue's target: one of them reaches the goal first "
+        "at least 30% sooner (median) on the cross without hurting final success. The "
+        "labyrinth (13 x 11 m, several junctions and dead ends) gets "
+        f"{LABYRINTH_EPISODES} episodes.",
+        (
+            default,
+            Method(
+                "lambda_03",
+                "Q(λ), λ = 0.3",
+                overrides=("q_learning.lambda=0.3",),
+                note="Watkins's, replacing traces",
+            ),
+            Method(
+                "count_bonus_05",
+                "count bonus β = 0.5",
+                overrides=("q_learning.count_bonus=0.5",),
+                note="β/√n(s, a) added to each update's return",
+            ),
+            Method(
+                "frontier_30",
+                "frontier bonus 30",
+                overrides=("exploration.frontier_bonus=30",),
+                note="30 reward per m² newly seen within 1.5 m",
+            ),
+        ),
+        mazes=("cross", "labyrinth"),
+        episodes={"cross": 150, "labyrinth": LABYRINTH_EPISODES},
+        reference="default",
+    )
+    baselines = Study(
+        "baselines",
+        "4. Baselines on the same task",
+        "Tabular Q-learning on fixed (x, y, heading) grid cells from the same localization "
+        "(preset `grid`); the agent with the GTSOM's temporal memory off (a plain growing "
+        "network, z = x); stable-baselines3 DQN on the Gymnasium environment, at the same "
+        "number of environment steps and at its usual budget. Greedy success: the last "
+        "greedy evaluation (every start pose once, no exploration, no learning; every 10 "
+        "episodes during the run, on throw-away copies of the agent).",
+        (
+            default,
+            Method("grid", "grid states", preset="grid", note="0.4 m cells x 4 headings"),
+            Method(
+                "no_temporal_memory",
+                "no temporal memory",
+                overrides=("gtsom.temporal_memory=false",),
+                note="z = x: a plain growing network",
+            ),
+            Method(
+                "dqn_same_steps",
+                "DQN, same steps",
+                kind="dqn",
+                note="stable-baselines3 DQN (docs/baselines.md) on ranges + the mapper's pose, "
+                "for the median number of steps the default took over 150 episodes",
+            ),
+            Method(
+                "dqn_120k",
+                "DQN, 120k steps",
+                kind="dqn",
+                dqn_steps=120_000,
+                dqn_eval_every_steps=5000,
+                seeds=DQN_LONG_SEEDS,
+                note="DQN's usual budget (rl-baselines3-zoo's tuned small-task settings; ~4 "
+                "min per run on one core); its AUC and first goal are over its thousands of "
+                "episodes",
+            ),
+        ),
+        reference="default",
+    )
+    return [reproduce, ablation, open_problems, baselines]
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=(__doc__ or "").split("\n\n")[0])
+    parser.add_argument("--out", default="docs/results.md", help="the report (markdown)")
+    parser.add_argument("--work", default="runs/report", help="where the run folders go")
+    parser.add_argument("--seeds", default=REPORT_SEEDS, help="seeds for every method")
+    parser.add_argument("--workers", type=int, default=None, help="runs at once (every core)")
+    parser.add_argument("--template", default=str(TEMPLATE), help="the report's markdown template")
+    args = parser.parse_args(argv)
+    build_report(
+        Path(args.out),
+        Path(args.work),
+        seeds=args.seeds,
+        studies=default_studies(),
+        workers=args.workers,
+        template=Path(args.template).read_text(encoding="utf-8"),
+    )
+    return 0
+
 
 if __name__ == "__main__":
     sys.exit(main())

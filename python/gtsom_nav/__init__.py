@@ -3,7 +3,30 @@ occupancy grid and reinforcement learning, after Menegaz & Engel.
 
 The C++ core lives in :mod:`gtsom_nav._core`; this package re-exports it with a Pythonic
 facade. Data flows World -> (Gtsom, GridMapper) -> StateSpace -> QLearner -> action.
+
+The package is layered; a module imports only from its own layer or the ones below it
+(tests/python/test_layout.py checks this, and that no two modules import each other):
+
+1. ``_core``: the C++ module.
+2. ``io`` (run-folder files, atomic writes, CSV, mazes by name or file, ROS maps) and
+   ``analysis`` (IQM, bootstrap intervals, moving averages, run summaries, the shared
+   constants): plain values in and out.
+3. ``config``: :class:`Config`, its presets and the field reflection under it.
+4. ``plots``: figures and renders, from values (rows, agents, curves, worlds).
+5. ``envs``: the Gymnasium environment ``gtsom_nav/Maze-v0`` and its registration.
+6. ``experiments``: one run (``run``), where runs execute (``backends``), sweeps (``plan``,
+   ``sweep``), the results report (``report``), the baselines (``baselines``), the demo.
+7. ``cli``: the ``gtsom-nav`` command line.
+
+This facade sits above them all. Importing it loads the C++ module, the config and the io
+layer, and registers the environment; sweep, report and plotting machinery (and matplotlib)
+load on first use: ``gtsom_nav.run_sweep`` and ``gtsom_nav.run_experiment`` are resolved
+lazily.
 """
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
 
 from gtsom_nav._core import (
     NO_STATE,
@@ -56,23 +79,37 @@ from gtsom_nav._core import (
     make_state_identifier,
 )
 from gtsom_nav.config import Config, ConfigError
-from gtsom_nav.maze_io import from_ros_map as _maze_from_ros_map
-from gtsom_nav.ros_map import read_ros_map
-from gtsom_nav.sweep import run_sweep
+from gtsom_nav.envs import register_envs
+from gtsom_nav.io.mazes import load_maze
+from gtsom_nav.io.ros_map import maze_from_ros_map, read_ros_map
 
-# Maze.from_ros_map is written in Python (PyYAML + Pillow); attach it where users look for it.
-Maze.from_ros_map = staticmethod(_maze_from_ros_map)
+if TYPE_CHECKING:
+    from gtsom_nav.experiments.run import run_experiment
+    from gtsom_nav.experiments.sweep import run_sweep
+
+# Gymnasium >= 1.0 does not auto-load plugins: importing gtsom_nav registers the env.
+register_envs()
+
+#: Names resolved on first use (module __getattr__), with the module that defines each.
+_LAZY = {
+    "run_experiment": "gtsom_nav.experiments.run",
+    "run_sweep": "gtsom_nav.experiments.sweep",
+}
 
 
-def _register_envs() -> None:
-    # Gymnasium >= 1.0 does not auto-load plugins: importing gtsom_nav registers the env.
-    import gymnasium
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        import importlib
 
-    if "gtsom_nav/Maze-v0" not in gymnasium.registry:
-        gymnasium.register(id="gtsom_nav/Maze-v0", entry_point="gtsom_nav.env:MazeEnv")
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'gtsom_nav' has no attribute {name!r}")
 
 
-_register_envs()
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_LAZY})
+
 
 __all__ = [
     "NO_STATE",
@@ -124,7 +161,10 @@ __all__ = [
     "__version__",
     "evaluate",
     "evaluation_seed",
+    "load_maze",
     "make_state_identifier",
+    "maze_from_ros_map",
     "read_ros_map",
+    "run_experiment",
     "run_sweep",
 ]

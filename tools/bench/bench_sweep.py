@@ -25,11 +25,11 @@ import time
 from pathlib import Path
 
 import numpy as np
-
 from gtsom_nav.backends import LocalBackend, available_cpus
-from gtsom_nav.config import Config
 from gtsom_nav.experiment import EPISODES_FILE, run_experiment
 from gtsom_nav.sweep import SweepResult, run_sweep, sweep_figures
+
+from gtsom_nav.config import Config
 
 
 def run_one_after_another(config: Config, seeds: list[int], root: Path) -> float:

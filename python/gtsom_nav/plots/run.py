@@ -1,7 +1,7 @@
 """The run's figures, drawn with matplotlib's Agg backend (no display needed).
 
 - :func:`reward_figure`: the paper's figure 3, a dot per episode (coloured by outcome) and the
-  12-episode moving average.
+  12-episode moving average (CURVE_PERIOD).
 - :func:`groups_figure`: the paper's figure 4, one panel per GTSOM group showing where in the
   maze its units win, and the unit graph projected to 2-D (principal components of the
   weights), coloured by group.
@@ -17,57 +17,18 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["groups_figure", "map_figure", "moving_average", "reward_figure"]
+from gtsom_nav.analysis.gtsom import group_of_units
+from gtsom_nav.analysis.stats import CURVE_PERIOD, moving_average
+from gtsom_nav.plots.figures import OUTCOME_COLOURS, draw_walls, pyplot, save_figure
 
-OUTCOME_COLOURS = {"goal": "#2a9d4b", "collision": "#d1495b", "timeout": "#8d99ae"}
-
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg", force=True)
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def moving_average(values: Sequence[float], period: int = 12) -> np.ndarray:
-    """Trailing moving average; the first period-1 points average what exists so far."""
-    v = np.asarray(values, dtype=float)
-    if period < 1:
-        raise ValueError(f"period must be >= 1, got {period}")
-    c = np.cumsum(np.r_[0.0, v])
-    n = np.arange(1, len(v) + 1)
-    lo = np.maximum(0, n - period)
-    return (c[n] - c[lo]) / (n - lo)
-
-
-def _draw_walls(ax, maze, **kw) -> None:
-    style = {"color": "black", "lw": 1.5, **kw}
-    for w in maze.walls:
-        ax.plot([w.a[0], w.b[0]], [w.a[1], w.b[1]], **style)
-    g = maze.goal
-    ax.add_patch(_circle((g.x, g.y), g.radius, color="#2a9d4b", alpha=0.35))
-    ax.set_aspect("equal")
-    b = maze.bounds
-    pad = 0.2
-    ax.set_xlim(b.min_x - pad, b.max_x + pad)
-    ax.set_ylim(b.min_y - pad, b.max_y + pad)
-    ax.set_xticks([])
-    ax.set_yticks([])
-
-
-def _circle(xy, r, **kw):
-    from matplotlib.patches import Circle
-
-    return Circle(xy, r, **kw)
+__all__ = ["groups_figure", "map_figure", "reward_figure"]
 
 
 def reward_figure(
-    rows: Sequence[dict[str, Any]], path: str | os.PathLike[str], period: int = 12
+    rows: Sequence[dict[str, Any]], path: str | os.PathLike[str], period: int = CURVE_PERIOD
 ) -> None:
     """Figure 3 of the paper from episodes.csv rows."""
-    plt = _pyplot()
+    plt = pyplot()
     episodes = [r["episode"] for r in rows]
     rewards = [r["total_reward"] for r in rows]
     fig, ax = plt.subplots(figsize=(7.5, 4.0), dpi=110)
@@ -77,46 +38,37 @@ def reward_figure(
         if xs:
             ax.scatter(xs, ys, s=12, color=colour, label=outcome, zorder=3)
     if rows:
-        ax.plot(episodes, moving_average(rewards, period), color="black", lw=1.6,
-                label=f"{period}-episode moving average")
+        ax.plot(
+            episodes,
+            moving_average(rewards, period),
+            color="black",
+            lw=1.6,
+            label=f"{period}-episode moving average",
+        )
     ax.set_xlabel("episode")
     ax.set_ylabel("total reward")
     ax.set_title("Reward per episode (the paper's figure 3)")
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=8)
     fig.tight_layout()
-    _save(fig, path)
+    save_figure(fig, path)
 
 
-def _save(fig, path) -> None:
-    import io
-
-    from gtsom_nav.experiment import atomic_write
-
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png")
-    _pyplot().close(fig)
-    atomic_write(path, buf.getvalue())
-
-
-def _group_of_units(gtsom) -> dict[int, int]:
-    return dict(zip(gtsom.ids.tolist(), gtsom.group_labels().tolist()))
-
-
-def groups_figure(agent, path: str | os.PathLike[str], last_episodes: int = 30) -> None:
+def groups_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int = 30) -> None:
     """Figure 4 of the paper: where each group of the final network wins (over the trace of
     the last ``last_episodes`` episodes, true positions, arrows for the heading) and the
     unit graph projected onto the first two principal components of the weights."""
-    plt = _pyplot()
+    plt = pyplot()
     gtsom = agent.gtsom
     groups = gtsom.groups()
-    label = _group_of_units(gtsom)
+    label = group_of_units(gtsom)
     trace = agent.trace()
     n_groups = max(1, len(groups))
     cols = min(4, n_groups) + 1
     rows_n = int(np.ceil((n_groups + 1) / cols))
-    fig, axes = plt.subplots(rows_n, cols, figsize=(3.0 * cols, 3.0 * rows_n), dpi=100,
-                             squeeze=False)
+    fig, axes = plt.subplots(
+        rows_n, cols, figsize=(3.0 * cols, 3.0 * rows_n), dpi=100, squeeze=False
+    )
     axes = axes.ravel()
     cmap = plt.get_cmap("tab10" if n_groups <= 10 else "tab20")
     if len(trace["episode"]):
@@ -129,11 +81,19 @@ def groups_figure(agent, path: str | os.PathLike[str], last_episodes: int = 30) 
         gx = gy = gt = np.array([])
     for g in range(n_groups):
         ax = axes[g]
-        _draw_walls(ax, agent.maze, lw=1.0)
+        draw_walls(ax, agent.maze, lw=1.0)
         sel = wins == g
         if sel.any():
-            ax.quiver(gx[sel], gy[sel], np.cos(gt[sel]), np.sin(gt[sel]), color=cmap(g % 20),
-                      scale=18, width=0.012, alpha=0.6)
+            ax.quiver(
+                gx[sel],
+                gy[sel],
+                np.cos(gt[sel]),
+                np.sin(gt[sel]),
+                color=cmap(g % 20),
+                scale=18,
+                width=0.012,
+                alpha=0.6,
+            )
         size = len(groups[g]) if g < len(groups) else 0
         ax.set_title(f"group {g + 1}: {size} units, {int(sel.sum())} wins", fontsize=8)
     ax = axes[n_groups]
@@ -154,13 +114,13 @@ def groups_figure(agent, path: str | os.PathLike[str], last_episodes: int = 30) 
         extra.axis("off")
     fig.suptitle(f"GTSOM groups: {len(groups)} (the paper's figure 4 found 5)", fontsize=10)
     fig.tight_layout()
-    _save(fig, path)
+    save_figure(fig, path)
 
 
-def map_figure(agent, path: str | os.PathLike[str], last_episodes: int = 3) -> None:
+def map_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int = 3) -> None:
     """The occupancy grid, the true walls, and the true (solid) and estimated (dashed) paths
     of the last ``last_episodes`` episodes."""
-    plt = _pyplot()
+    plt = pyplot()
     grid = agent.mapper.occupancy_grid()
     prob = np.asarray(grid.probability, dtype=float).reshape(grid.height, grid.width)
     extent = (
@@ -170,9 +130,16 @@ def map_figure(agent, path: str | os.PathLike[str], last_episodes: int = 3) -> N
         grid.origin_y + grid.height * grid.resolution,
     )
     fig, ax = plt.subplots(figsize=(5.5, 5.5), dpi=110)
-    ax.imshow(1.0 - prob, origin="lower", extent=extent, cmap="gray", vmin=0, vmax=1,
-              interpolation="nearest")
-    _draw_walls(ax, agent.maze, color="#e76f51", lw=0.8, alpha=0.8)
+    ax.imshow(
+        1.0 - prob,
+        origin="lower",
+        extent=extent,
+        cmap="gray",
+        vmin=0,
+        vmax=1,
+        interpolation="nearest",
+    )
+    draw_walls(ax, agent.maze, color="#e76f51", lw=0.8, alpha=0.8)
     trace = agent.trace()
     if len(trace["episode"]):
         last = trace["episode"].max()
@@ -181,10 +148,16 @@ def map_figure(agent, path: str | os.PathLike[str], last_episodes: int = 3) -> N
             if not sel.any():
                 continue
             colour = plt.get_cmap("viridis")(k / max(1, last_episodes - 1))
-            ax.plot(trace["true_x"][sel], trace["true_y"][sel], "-", color=colour, lw=1.4,
-                    label=f"episode {e + 1} (true)")
+            ax.plot(
+                trace["true_x"][sel],
+                trace["true_y"][sel],
+                "-",
+                color=colour,
+                lw=1.4,
+                label=f"episode {e + 1} (true)",
+            )
             ax.plot(trace["est_x"][sel], trace["est_y"][sel], "--", color=colour, lw=1.0)
         ax.legend(loc="upper right", fontsize=7)
     ax.set_title(f"Occupancy grid ({grid.resolution:.2f} m cells), walls, paths", fontsize=9)
     fig.tight_layout()
-    _save(fig, path)
+    save_figure(fig, path)

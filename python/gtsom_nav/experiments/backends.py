@@ -1,8 +1,7 @@
 """Where a sweep's runs execute: one small interface, two backends.
 
-- :class:`LocalBackend`: a process pool over this machine's cores (``concurrent.futures`` with
-  the ``spawn`` start method: a fresh interpreter per worker, the same on Linux, macOS and
-  Windows, and no fork of a process that holds C++ state).
+- :class:`LocalBackend`: a process pool over this machine's cores (:func:`process_pool_map`:
+  ``concurrent.futures`` with the ``spawn`` start method).
 - :class:`RayBackend`: Ray tasks (``pip install gtsom-nav[ray]``), on a local Ray instance or
   an existing cluster (``address``). On a cluster every node needs gtsom-nav installed and
   the sweep folder on a shared filesystem: each task writes its own run folder.
@@ -17,14 +16,19 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import platform
 import time
 from abc import ABC, abstractmethod
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypeVar
 
 from gtsom_nav.config import Config
+from gtsom_nav.experiments.run import run_experiment
+
+T = TypeVar("T")
+R = TypeVar("R")
 
 __all__ = [
     "BACKENDS",
@@ -36,6 +40,7 @@ __all__ = [
     "available_cpus",
     "execute_run",
     "make_backend",
+    "process_pool_map",
 ]
 
 
@@ -82,10 +87,6 @@ def execute_run(task: RunTask) -> RunOutcome:
     Errors come back as a :class:`RunOutcome` rather than an exception, so one failing run
     does not stop the others; the sweep reports them at the end.
     """
-    import platform
-
-    from gtsom_nav.experiment import run_experiment
-
     worker = f"{platform.node()}:{os.getpid()}"
     started = time.perf_counter()
     try:
@@ -164,24 +165,41 @@ class LocalBackend(Backend):
         return self._workers
 
     def run(self, tasks: Sequence[RunTask]) -> Iterator[RunOutcome]:
-        if not tasks:
-            return
-        # No more processes than runs: each spawn costs an interpreter and the C++ module.
-        n = min(self._workers, len(tasks))
-        context = multiprocessing.get_context("spawn")
-        pool = ProcessPoolExecutor(max_workers=n, mp_context=context)
-        try:
-            pending: set[Future[RunOutcome]] = {pool.submit(execute_run, t) for t in tasks}
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for future in done:
-                    yield future.result()
-        except BaseException:  # Ctrl-C, a crashed worker, the consumer stopped
-            _stop_now(pool)
-            raise
-        # Every result is in: the workers exit while the sweep writes its tables (the
-        # interpreter joins them at exit at the latest).
-        pool.shutdown(wait=False)
+        for _, outcome in process_pool_map(execute_run, tasks, workers=self._workers):
+            yield outcome
+
+
+def process_pool_map(
+    fn: Callable[[T], R], items: Sequence[T], *, workers: int
+) -> Iterator[tuple[int, R]]:
+    """``(index, fn(items[index]))`` for every item, as each finishes (any order), from at
+    most ``workers`` spawned processes: the one process pool of gtsom-nav (sweeps' local
+    backend, the DQN baseline's seeds).
+
+    The ``spawn`` start method gives a fresh interpreter per worker, the same on Linux, macOS
+    and Windows, and no fork of a process that holds C++ state; ``fn`` and the items must
+    pickle. An exception in ``fn`` comes out here; then, as on Ctrl-C or when the consumer
+    stops, the workers are ended at once (run folders resume from their last checkpoint).
+    """
+    if not items:
+        return
+    # No more processes than items: each spawn costs an interpreter and the C++ module.
+    n = min(workers, len(items))
+    context = multiprocessing.get_context("spawn")
+    pool = ProcessPoolExecutor(max_workers=n, mp_context=context)
+    try:
+        index: dict[Future[R], int] = {pool.submit(fn, item): i for i, item in enumerate(items)}
+        pending = set(index)
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for future in done:
+                yield index[future], future.result()
+    except BaseException:  # Ctrl-C, a crashed worker, the consumer stopped, fn raised
+        _stop_now(pool)
+        raise
+    # Every result is in: the workers exit while the caller goes on (the interpreter joins
+    # them at exit at the latest).
+    pool.shutdown(wait=False)
 
 
 def _stop_now(pool: ProcessPoolExecutor) -> None:

@@ -1,4 +1,4 @@
-"""`gtsom-nav render`: an animated GIF of one episode.
+"""An animated GIF of one episode (``gtsom-nav render``).
 
 Each frame shows, left, the maze with the robot and its rays (true pose) and the mapper's
 estimate (a cross); right, the occupancy grid as it has grown so far; below, the step, the
@@ -7,15 +7,17 @@ action, the GTSOM winner and its group, the Markov state and the reward so far.
 
 from __future__ import annotations
 
-import argparse
 import io
 import math
+import os
 from pathlib import Path
 
 import numpy as np
 
 from gtsom_nav._core import Agent
-from gtsom_nav.render import render_rgb
+from gtsom_nav.analysis.gtsom import group_of_units
+from gtsom_nav.io.files import atomic_write
+from gtsom_nav.plots.render import render_rgb
 
 __all__ = ["episode_frames", "render_episode"]
 
@@ -61,15 +63,19 @@ def episode_frames(agent: Agent, width: int = 360, max_frames: int = 400) -> lis
         r = 5
         draw.line([(ex - r, ey - r), (ex + r, ey + r)], fill=(230, 120, 0), width=2)
         draw.line([(ex - r, ey + r), (ex + r, ey - r)], fill=(230, 120, 0), width=2)
-        draw.line([(ex, ey), (ex + 2 * r * math.cos(est.theta), ey - 2 * r * math.sin(est.theta))],
-                  fill=(230, 120, 0), width=1)
+        draw.line(
+            [(ex, ey), (ex + 2 * r * math.cos(est.theta), ey - 2 * r * math.sin(est.theta))],
+            fill=(230, 120, 0),
+            width=1,
+        )
         grid_img = _grid_image(agent, world_img.height)
-        frame = Image.new("RGB", (world_img.width + grid_img.width + 8, world_img.height + 34),
-                          (255, 255, 255))
+        frame = Image.new(
+            "RGB", (world_img.width + grid_img.width + 8, world_img.height + 34), (255, 255, 255)
+        )
         frame.paste(world_img, (0, 0))
         frame.paste(grid_img, (world_img.width + 8, 0))
         gtsom = agent.gtsom
-        groups = dict(zip(gtsom.ids.tolist(), gtsom.group_labels().tolist()))
+        groups = group_of_units(gtsom)
         winner = info.get("winner", -1)
         text = (
             f"episode {len(agent.history) + (1 if agent.in_episode else 0)}  step {info['step']}  "
@@ -83,45 +89,30 @@ def episode_frames(agent: Agent, width: int = 360, max_frames: int = 400) -> lis
             break
         s = agent.step()
         total += s.reward
-        info = {"action": s.action, "reward": s.reward, "step": s.episode_step,
-                "winner": s.winner, "state": s.state}
+        info = {
+            "action": s.action,
+            "reward": s.reward,
+            "step": s.episode_step,
+            "winner": s.winner,
+            "state": s.state,
+        }
     while agent.in_episode:  # past max_frames: finish the episode without drawing
         agent.step()
     return frames
 
 
-def render_episode(args: argparse.Namespace, out: str) -> Path:
-    """The episode the command-line options name: the next episode of ``--run DIR`` (from its
-    checkpoint), or the first episode after ``--episodes`` episodes of training with the
-    config the options give (0 trains nothing)."""
-    from gtsom_nav.cli import config_from_args
-    from gtsom_nav.config import Config
-    from gtsom_nav.experiment import (
-        CHECKPOINT_FILE,
-        CONFIG_FILE,
-        agent_params,
-        config_fingerprint,
-        load_maze,
-    )
-
-    if args.run:
-        run = Path(args.run)
-        config = Config.load(run / CONFIG_FILE)
-        checkpoint = run / CHECKPOINT_FILE
-        if not checkpoint.is_file():
-            raise FileNotFoundError(f"{run}: no {CHECKPOINT_FILE} to render from")
-        agent = Agent.from_bytes(load_maze(config.run.maze), agent_params(config),
-                                 checkpoint.read_bytes(), config_fingerprint(config))
-    else:
-        config = config_from_args(args)
-        agent = Agent(load_maze(config.run.maze), agent_params(config))
-        if args.episodes:
-            agent.run(args.episodes)
+def render_episode(agent: Agent, out: str | os.PathLike[str], *, fps: int = 8) -> Path:
+    """Animate the next episode of ``agent`` (it runs it) as a GIF at ``out``, written
+    atomically; returns its path."""
     frames = episode_frames(agent)
     buf = io.BytesIO()
-    frames[0].save(buf, format="GIF", save_all=True, append_images=frames[1:],
-                   duration=round(1000 / args.fps), loop=0)
-    from gtsom_nav.experiment import atomic_write
-
+    frames[0].save(
+        buf,
+        format="GIF",
+        save_all=True,
+        append_images=frames[1:],
+        duration=round(1000 / fps),
+        loop=0,
+    )
     atomic_write(out, buf.getvalue())
     return Path(out)

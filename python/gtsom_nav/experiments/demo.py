@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from gtsom_nav import Gtsom, GtsomParams
+from gtsom_nav._core import Gtsom, GtsomParams
+from gtsom_nav.analysis.gtsom import group_of_units
 
 
 def corridor_stream(steps: int, seed: int, n_rays: int = 16) -> tuple[np.ndarray, np.ndarray]:
@@ -46,7 +47,7 @@ def main(steps: int = 20000, seed: int = 0) -> Gtsom:
     print(f"  {net!r}")
     print(f"  max quantisation error seen: {net.max_distance_seen:.3f}")
     groups = net.groups()
-    label_of = dict(zip(net.ids.tolist(), net.group_labels().tolist()))
+    label_of = group_of_units(net)
     tail = slice(steps // 2, None)  # after the network has settled
     print(f"  {len(groups)} group(s); where each wins over the last {steps - steps // 2} steps:")
     for g, members in enumerate(groups):

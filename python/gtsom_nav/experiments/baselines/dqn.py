@@ -3,7 +3,7 @@
 Needs the ``baselines`` extra (``pip install 'gtsom-nav[baselines]'``: stable-baselines3 and a
 pinned CPU torch). From Python::
 
-    from gtsom_nav.baselines import run_dqn
+    from gtsom_nav.experiments.baselines import run_dqn
     summary = run_dqn("cross", seed=0, steps=120_000, out_dir="runs/dqn-cross-0")
 
 or ``gtsom-nav baseline dqn --maze cross --seed 0 --steps 120000 --out DIR`` (``--seeds 0-4``
@@ -19,7 +19,7 @@ A DQN run folder holds the files of a GTSOM run folder, in the same formats:
     summary.json    summarize() + summarize_evaluation() as for GTSOM runs, plus the
                     settings, the hyperparameters and timing
 
-Protocol, the GTSOM agent's own (experiment.py, evaluation.hpp):
+Protocol, the GTSOM agent's own (experiments/run.py, evaluation.hpp):
 - the world is the config's ``[world]`` (default preset: the same task, step cap and noise);
 - observation: ranges + pose (``"ranges_pose"``, default): ranges alone are aliased (the cross
   looks the same in several arms), while the GTSOM agent has the mapper's pose; the pose comes
@@ -47,33 +47,37 @@ import math
 import os
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
-from gtsom_nav._core import GridMapper, Maze, Outcome, evaluation_seed
+from gtsom_nav._core import GridMapper, evaluation_seed
+from gtsom_nav.analysis.runs import summarize, summarize_evaluation
+from gtsom_nav.analysis.stats import SUCCESS_WINDOW, interquartile_mean, stratified_bootstrap_ci
 from gtsom_nav.config import Config
-from gtsom_nav.env import MazeEnv, check_observation
-from gtsom_nav.experiment import (
+from gtsom_nav.envs.maze import MazeEnv, check_observation
+from gtsom_nav.experiments.backends import process_pool_map
+from gtsom_nav.io.files import atomic_write
+from gtsom_nav.io.mazes import load_maze
+from gtsom_nav.io.run_folder import (
     EPISODES_FILE,
     EVALUATION_FILE,
     SUMMARY_FILE,
-    atomic_write,
+    episode_row,
+    episodes_csv,
     evaluation_csv,
+    evaluation_row,
     read_episodes,
     read_evaluation,
-    summarize,
-    summarize_evaluation,
 )
-from gtsom_nav.experiment import _episodes_csv as episodes_csv
 
 __all__ = [
     "DQN_HYPERPARAMS",
     "ZOO_STEPS",
     "dqn_hyperparams",
+    "dqn_run_dir",
     "require_sb3",
     "run_dqn",
     "run_dqn_seeds",
@@ -101,8 +105,6 @@ DQN_HYPERPARAMS: dict[str, Any] = {
 ZOO_STEPS = 120_000
 #: The keys whose values count environment steps: scaled by steps / ZOO_STEPS for other budgets.
 _STEP_KEYS = ("learning_starts", "target_update_interval")
-
-_OUTCOME_NAMES = {Outcome.GOAL: "goal", Outcome.COLLISION: "collision", Outcome.TIMEOUT: "timeout"}
 
 _MISSING = (
     "the DQN baseline needs stable-baselines3 and torch, which are not installed: "
@@ -169,16 +171,7 @@ class _Recorder(gym.Wrapper):
                 stats = base.mapper.episode_stats
                 ate = float(stats[-1].ate) if stats else 0.0
             self.rows.append(
-                {
-                    "episode": len(self.rows) + 1,
-                    "total_reward": self._reward,
-                    "steps": self._length,
-                    "outcome": _OUTCOME_NAMES[info["outcome"]],
-                    "n_units": 0,
-                    "n_groups": 0,
-                    "n_states": 0,
-                    "ate": repr(ate),
-                }
+                episode_row(len(self.rows) + 1, self._reward, self._length, info["outcome"], ate)
             )
             self._on_episode_end(len(self.rows), self.steps)
         return obs, reward, terminated, truncated, info
@@ -215,17 +208,9 @@ def _greedy_evaluation(
                 stats = eval_env.mapper.episode_stats
                 error = float(stats[-1].final_position_error) if stats else 0.0
             rows.append(
-                {
-                    "after_episode": after_episode,
-                    "eval_episode": j,
-                    "start_index": start,
-                    "total_reward": total,
-                    "steps": steps,
-                    "outcome": _OUTCOME_NAMES[info["outcome"]],
-                    "new_states": 0,
-                    "final_position_error": repr(error),
-                    "noise_seed": noise_seed,
-                }
+                evaluation_row(
+                    after_episode, j, start, total, steps, info["outcome"], error, noise_seed
+                )
             )
     return rows
 
@@ -233,11 +218,7 @@ def _greedy_evaluation(
 def _check_args(
     maze: str, seed: int, steps: int, eval_every: int, eval_every_steps: int, per_start: int
 ) -> None:
-    if maze not in Maze.builtin_names() and not Path(maze).is_file():
-        raise ValueError(
-            f"maze {maze!r}: not a built-in ({', '.join(Maze.builtin_names())}) nor an "
-            "existing file"
-        )
+    load_maze(maze)  # ValueError naming the spec when it does not load
     for name, value, low in [
         ("seed", seed, 0),
         ("steps", steps, 1),
@@ -280,8 +261,6 @@ def run_dqn(
     if (out / EPISODES_FILE).exists() or (out / SUMMARY_FILE).exists():
         raise FileExistsError(f"{out} already holds a run; choose another out_dir")
     sb3, torch = require_sb3()
-    from gtsom_nav.experiment import load_maze
-
     config = (config or Config.preset("default")).copy().validate()
     built = load_maze(maze)
     hp = dqn_hyperparams(steps, hyperparams)
@@ -375,6 +354,11 @@ def _run_dqn_task(kwargs: dict[str, Any]) -> dict[str, Any]:
     return run_dqn(**kwargs)
 
 
+def dqn_run_dir(root: str | os.PathLike[str], maze: str, seed: int) -> Path:
+    """The run folder of ``seed`` in a seed sweep of :func:`run_dqn_seeds` into ``root``."""
+    return Path(root) / f"dqn__{Path(maze).stem}__seed={seed:03d}"
+
+
 def run_dqn_seeds(
     maze: str,
     seeds: Sequence[int],
@@ -392,7 +376,7 @@ def run_dqn_seeds(
     root = Path(out_dir)
     tasks, summaries = [], {}
     for seed in seeds:
-        folder = root / f"dqn__{Path(maze).stem}__seed={seed:03d}"
+        folder = dqn_run_dir(root, maze, seed)
         if (folder / SUMMARY_FILE).is_file():
             summaries[seed] = json.loads((folder / SUMMARY_FILE).read_text())
         else:
@@ -403,23 +387,17 @@ def run_dqn_seeds(
         for task in tasks:
             summaries[task["seed"]] = run_dqn(**task)
     else:
-        import multiprocessing
-
-        context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-            for task, summary in zip(tasks, pool.map(_run_dqn_task, tasks)):
-                summaries[task["seed"]] = summary
+        for i, summary in process_pool_map(_run_dqn_task, tasks, workers=workers):
+            summaries[tasks[i]["seed"]] = summary
     return [summaries[s] for s in seeds]
 
 
 def seed_table(summaries: Sequence[dict[str, Any]]) -> dict[str, Any]:
-    """IQM with a 95% bootstrap interval over seeds of success over the last 50 training
-    episodes, the final greedy success and reward_auc, as in sweep_summary; the median first
-    goal episode over the seeds that reached it."""
-    from gtsom_nav.sweep import interquartile_mean, stratified_bootstrap_ci
-
+    """IQM with a 95% bootstrap interval over seeds of success over the last SUCCESS_WINDOW
+    training episodes, the final greedy success and reward_auc, as in sweep_summary; the
+    median first goal episode over the seeds that reached it."""
     out: dict[str, Any] = {"runs": len(summaries)}
-    for key in ("success_rate_last_50", "greedy_success_final", "reward_auc"):
+    for key in (f"success_rate_last_{SUCCESS_WINDOW}", "greedy_success_final", "reward_auc"):
         values = [s.get(key) for s in summaries]
         values = [v for v in values if v is not None and not math.isnan(v)]
         if values:

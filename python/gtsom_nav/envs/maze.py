@@ -2,39 +2,21 @@
 
 from __future__ import annotations
 
-import os
 from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from gtsom_nav._core import GridMapper, GridMapperParams, Maze, Outcome, World, WorldParams
+from gtsom_nav._core import GridMapper, GridMapperParams, Outcome, World, WorldParams
+from gtsom_nav.io.mazes import MazeSpec, load_maze
 
-__all__ = ["OBSERVATIONS", "POSE_SOURCES", "MazeEnv", "make_maze"]
+__all__ = ["OBSERVATIONS", "POSE_SOURCES", "MazeEnv", "check_observation"]
 
 #: The observation modes of MazeEnv (see its docstring).
 OBSERVATIONS = ("ranges", "ranges_pose")
 #: Where ``observation="ranges_pose"`` takes the pose from.
 POSE_SOURCES = ("mapper", "ground_truth")
-
-
-def make_maze(maze: str | os.PathLike | Maze) -> Maze:
-    """A Maze from a Maze, a built-in name, a ROS map YAML path, or an ASCII maze file/text."""
-    if isinstance(maze, Maze):
-        return maze
-    if isinstance(maze, str) and maze in Maze.builtin_names():
-        return Maze.builtin(maze)
-    if isinstance(maze, (str, os.PathLike)):
-        text = os.fspath(maze)
-        if "\n" not in text and text.lower().endswith((".yaml", ".yml")):
-            return Maze.from_ros_map(text)
-        if "\n" in text or os.path.isfile(text):
-            return Maze.from_ascii(text)
-        raise ValueError(
-            f"maze: {text!r} is neither a built-in ({', '.join(Maze.builtin_names())}) nor a file"
-        )
-    raise TypeError(f"maze: expected a Maze, a built-in name or a path, got {type(maze).__name__}")
 
 
 def check_observation(observation: str, pose_source: str) -> None:
@@ -143,7 +125,7 @@ class MazeEnv(gym.Env):
 
     def __init__(
         self,
-        maze: str | os.PathLike | Maze = "cross",
+        maze: MazeSpec = "cross",
         params: WorldParams | dict | None = None,
         render_mode: str | None = None,
         render_width: int = 480,
@@ -168,7 +150,7 @@ class MazeEnv(gym.Env):
             raise TypeError(f"params: expected WorldParams or dict, got {type(params).__name__}")
         fields.update(overrides)
         self.world_params = WorldParams(**fields)
-        self.maze = make_maze(maze)
+        self.maze = load_maze(maze)
         self.render_mode = render_mode
         self.render_width = int(render_width)
         # Seeded for real on the first reset: from reset(seed=) or from self.np_random.
@@ -283,6 +265,6 @@ class MazeEnv(gym.Env):
     def render(self):
         if self.render_mode != "rgb_array":
             return None
-        from gtsom_nav.render import render_rgb
+        from gtsom_nav.plots.render import render_rgb
 
         return render_rgb(self.world, width=self.render_width)

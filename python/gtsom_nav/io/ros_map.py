@@ -1,4 +1,5 @@
-"""Reading mazes from ROS map_server maps (a YAML file naming a PGM or PNG image).
+"""ROS map_server maps (a YAML file naming a PGM or PNG image): as mazes
+(:func:`maze_from_ros_map`) and as occupancy grids (:func:`read_ros_map`).
 
 The YAML keys follow map_server:
 
@@ -32,6 +33,19 @@ Walls are the outline of the wall pixels, merged into maximal straight segments 
 ``Maze.from_occupancy``). Every problem raises before anything is built: ``FileNotFoundError``
 for a missing YAML or image file, ``ValueError`` naming the file and the key (or the YAML line)
 for everything else.
+
+As an occupancy grid (:func:`read_ros_map`), for instance to give a map saved by an earlier
+run (:meth:`GridMapper.save_ros_map`, C++) to the ``mcl`` mode::
+
+    mapper.save_ros_map("runs/cross/map.yaml")
+    prior = read_ros_map("runs/cross/map.yaml")
+    mcl = GridMapper(GridMapperParams(mode="mcl"), seed=1, prior_map=prior)
+
+each pixel becomes a probability: trinary maps (the default) 1.0 where occupied, 0.0 where
+free, 0.5 where unknown; ``scale`` maps keep the pixel's own occupancy p where unknown; ``raw``
+maps take v / 100 (0.5 above 100). The origin's yaw must be 0: an OccupancyGrid is axis-aligned.
+
+Both read the file with :func:`read_ros_map_layers`, the one reader of ROS maps here.
 """
 
 from __future__ import annotations
@@ -44,7 +58,15 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["from_ros_map", "read_ros_map_layers", "read_ros_map_walls"]
+from gtsom_nav._core import DEFAULT_GOAL_RADIUS, DEFAULT_ROBOT_RADIUS, Maze, OccupancyGrid
+
+__all__ = [
+    "maze_from_ros_map",
+    "read_ros_map",
+    "read_ros_map_layers",
+    "read_ros_map_walls",
+    "read_ros_map_yaml",
+]
 
 _DEFAULT_OCCUPIED = 0.65
 _DEFAULT_FREE = 0.196
@@ -91,7 +113,7 @@ def read_ros_map_walls(yaml_path: str | os.PathLike, unknown_is_wall: bool = Fal
 
 def read_ros_map_layers(yaml_path: str | os.PathLike) -> dict:
     """Read and check a map_server YAML and its image: the one reader of ROS maps here, for
-    mazes (:func:`read_ros_map_walls`) and occupancy grids (:func:`gtsom_nav.read_ros_map`).
+    mazes (:func:`read_ros_map_walls`) and occupancy grids (:func:`read_ros_map`).
 
     Returns a dict with ``occupied``, ``free`` and ``unknown`` (bool arrays, rows top to
     bottom, each pixel in exactly one), ``occupancy`` (float array in [0, 1]: the pixel's
@@ -218,7 +240,7 @@ def _pixel_values(img) -> tuple[np.ndarray, np.ndarray | None]:
     return value, (rgba[..., 3] if has_alpha else None)
 
 
-def from_ros_map(
+def maze_from_ros_map(
     yaml_path: str | os.PathLike,
     starts: Sequence[Sequence[float]] | None = None,
     goal: Sequence[float] | None = None,
@@ -226,7 +248,7 @@ def from_ros_map(
     goal_radius: float | None = None,
     unknown_is_wall: bool = False,
     name: str | None = None,
-):
+) -> Maze:
     """A Maze from a ROS map_server map (YAML + PGM/PNG); see this module's docstring.
 
     ``starts``: ``[(x, y, theta), ...]`` in metres and radians, world frame; ``goal``:
@@ -234,8 +256,6 @@ def from_ros_map(
     ``goal``. ``goal_radius`` (metres) applies to a goal given without a radius (default
     0.3 m). ``robot_radius`` (default 0.15 m) is the robot the navigability check uses.
     """
-    from gtsom_nav._core import DEFAULT_GOAL_RADIUS, DEFAULT_ROBOT_RADIUS, Maze
-
     m = read_ros_map_walls(yaml_path, unknown_is_wall=unknown_is_wall)
     src = m["source"]
     if starts is None:
@@ -261,4 +281,33 @@ def from_ros_map(
         source=src,
         robot_radius=DEFAULT_ROBOT_RADIUS if robot_radius is None else float(robot_radius),
         name=name if name is not None else Path(src).stem,
+    )
+
+
+# ---- occupancy grids ----------------------------------------------------------------------
+
+
+def read_ros_map_yaml(yaml_path: str | os.PathLike) -> dict:
+    """The keys of a map_server YAML file, checked, with its image read (see
+    :func:`read_ros_map_layers`; this returns its ``doc``)."""
+    return read_ros_map_layers(yaml_path)["doc"]
+
+
+def read_ros_map(yaml_path: str | os.PathLike) -> OccupancyGrid:
+    """Read a map_server map as an OccupancyGrid (row 0 at the lowest y, as the grid's)."""
+    m = read_ros_map_layers(yaml_path)
+    x, y, yaw = m["origin"]
+    if yaw != 0.0:
+        raise ValueError(
+            f"{m['source']}: key 'origin': a rotated origin (yaw {yaw}) is not supported for an "
+            "occupancy grid"
+        )
+    if m["mode"] == "raw":
+        prob = m["occupancy"]
+    else:
+        unknown = m["occupancy"] if m["mode"] == "scale" else 0.5
+        prob = np.where(m["occupied"], 1.0, np.where(m["free"], 0.0, unknown))
+    # Image rows run from the top (highest y) down; the grid's row 0 is the lowest y.
+    return OccupancyGrid(
+        np.ascontiguousarray(prob[::-1], dtype=np.float64), m["resolution"], (x, y)
     )

@@ -1,0 +1,37 @@
+"""Numbers from runs: the statistics of sweeps and reports (:mod:`~gtsom_nav.analysis.stats`)
+and the summaries of one run's rows (:mod:`~gtsom_nav.analysis.runs`).
+
+Pure numpy over plain values: imports nothing of gtsom_nav.
+"""
+
+from gtsom_nav.analysis.runs import greedy_rates, summarize, summarize_evaluation
+from gtsom_nav.analysis.stats import (
+    BOOTSTRAP_REPS,
+    BOOTSTRAP_SEED,
+    CONFIDENCE,
+    CURVE_PERIOD,
+    EVAL_AVERAGE_LAST,
+    SUCCESS_WINDOW,
+    bootstrap_band,
+    interquartile_mean,
+    median,
+    moving_average,
+    stratified_bootstrap_ci,
+)
+
+__all__ = [
+    "BOOTSTRAP_REPS",
+    "BOOTSTRAP_SEED",
+    "CONFIDENCE",
+    "CURVE_PERIOD",
+    "EVAL_AVERAGE_LAST",
+    "SUCCESS_WINDOW",
+    "bootstrap_band",
+    "greedy_rates",
+    "interquartile_mean",
+    "median",
+    "moving_average",
+    "stratified_bootstrap_ci",
+    "summarize",
+    "summarize_evaluation",
+]

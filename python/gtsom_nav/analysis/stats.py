@@ -1,0 +1,116 @@
+"""The statistics of sweeps and reports, and the constants every summary shares.
+
+A few lines of seeded numpy (:func:`interquartile_mean`, :func:`stratified_bootstrap_ci`,
+:func:`bootstrap_band`), after Agarwal et al., "Deep RL at the edge of the statistical
+precipice" (NeurIPS 2021) and its rliable library.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "BOOTSTRAP_REPS",
+    "BOOTSTRAP_SEED",
+    "CONFIDENCE",
+    "CURVE_PERIOD",
+    "EVAL_AVERAGE_LAST",
+    "SUCCESS_WINDOW",
+    "bootstrap_band",
+    "interquartile_mean",
+    "median",
+    "moving_average",
+    "stratified_bootstrap_ci",
+]
+
+#: Episodes at the end of a run over which success is measured (summary.json, sweeps, report).
+SUCCESS_WINDOW = 50
+#: The moving average of the learning curves, in episodes (the paper's figure 3).
+CURVE_PERIOD = 12
+#: Evaluations at the end of a run averaged by the greedy_success_last_N values.
+EVAL_AVERAGE_LAST = 3
+#: Bootstrap resamples, confidence level and the generator's seed of every interval.
+BOOTSTRAP_REPS = 2000
+CONFIDENCE = 0.95
+BOOTSTRAP_SEED = 0
+
+
+def interquartile_mean(values: Any, axis: int = -1) -> Any:
+    """The interquartile mean: the mean of what remains after cutting ``floor(n/4)`` of the
+    sorted values from each end (``scipy.stats.trim_mean(x, 0.25)``, rliable's IQM), along
+    ``axis``."""
+    x = np.sort(np.asarray(values, dtype=float), axis=axis)
+    n = x.shape[axis]
+    if n == 0:
+        raise ValueError("interquartile_mean of no values")
+    cut = int(0.25 * n)
+    return np.mean(np.take(x, np.arange(cut, n - cut), axis=axis), axis=axis)
+
+
+def median(x: Any, axis: int = -1) -> Any:
+    """The median along ``axis`` (a statistic for :func:`stratified_bootstrap_ci`)."""
+    return np.median(x, axis=axis)
+
+
+def stratified_bootstrap_ci(
+    strata: Sequence[Sequence[float]],
+    statistic: Callable[..., Any] = interquartile_mean,
+    *,
+    reps: int = BOOTSTRAP_REPS,
+    confidence: float = CONFIDENCE,
+    seed: int = BOOTSTRAP_SEED,
+) -> tuple[float, float]:
+    """A percentile bootstrap interval of ``statistic`` over the pooled strata, resampling
+    with replacement within each stratum (runs within a task, as rliable does), so that every
+    resample keeps each stratum's size. ``statistic(x, axis=-1)`` reduces the last axis.
+
+    Deterministic: the resamples come from ``numpy.random.default_rng(seed)``.
+    """
+    if not strata or any(len(s) == 0 for s in strata):
+        raise ValueError("stratified_bootstrap_ci needs at least one value in every stratum")
+    if not 0 < confidence < 1:
+        raise ValueError(f"confidence must be in (0, 1), got {confidence}")
+    rng = np.random.default_rng(seed)
+    samples = []
+    for stratum in strata:
+        s = np.asarray(stratum, dtype=float)
+        samples.append(s[rng.integers(0, len(s), size=(reps, len(s)))])
+    stats = statistic(np.concatenate(samples, axis=1), axis=-1)
+    tail = 100 * (1 - confidence) / 2
+    low, high = np.percentile(stats, [tail, 100 - tail])
+    return float(low), float(high)
+
+
+def bootstrap_band(
+    curves: Any,
+    *,
+    reps: int = BOOTSTRAP_REPS,
+    confidence: float = CONFIDENCE,
+    seed: int = BOOTSTRAP_SEED,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The mean curve over runs (rows of ``curves``, one per seed) and a pointwise percentile
+    bootstrap band: seeds resampled with replacement, the same resample for every episode.
+    Returns (mean, low, high)."""
+    c = np.asarray(curves, dtype=float)
+    if c.ndim != 2 or c.shape[0] == 0:
+        raise ValueError(f"bootstrap_band needs a (runs, episodes) array, got shape {c.shape}")
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, c.shape[0], size=(reps, c.shape[0]))
+    means = c[idx].mean(axis=1)  # (reps, episodes)
+    tail = 100 * (1 - confidence) / 2
+    low, high = np.percentile(means, [tail, 100 - tail], axis=0)
+    return c.mean(axis=0), low, high
+
+
+def moving_average(values: Sequence[float], period: int = CURVE_PERIOD) -> np.ndarray:
+    """Trailing moving average; the first period-1 points average what exists so far."""
+    v = np.asarray(values, dtype=float)
+    if period < 1:
+        raise ValueError(f"period must be >= 1, got {period}")
+    c = np.cumsum(np.r_[0.0, v])
+    n = np.arange(1, len(v) + 1)
+    lo = np.maximum(0, n - period)
+    return (c[n] - c[lo]) / (n - lo)

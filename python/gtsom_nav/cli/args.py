@@ -1,0 +1,68 @@
+"""Argument helpers of the ``gtsom-nav`` commands: number types, the options that choose a
+configuration, and the config they name."""
+
+from __future__ import annotations
+
+import argparse
+
+from gtsom_nav.config import Config, ConfigError
+
+__all__ = ["add_config_arguments", "config_from_args", "non_negative_int", "positive_int"]
+
+
+def non_negative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {value}")
+    return value
+
+
+def positive_int(text: str) -> int:
+    value = non_negative_int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
+def add_config_arguments(parser: argparse.ArgumentParser) -> None:
+    """The options that choose a configuration (shared by run, render and sweep)."""
+    parser.add_argument("--config", metavar="FILE", help="a TOML config file")
+    parser.add_argument(
+        "--preset",
+        metavar="NAME",
+        help=f"a named preset ({', '.join(Config.presets())}); default: default",
+    )
+    parser.add_argument(
+        "--maze",
+        metavar="NAME|PATH",
+        help="a built-in maze (gtsom-nav mazes), an ASCII file or a ROS map YAML",
+    )
+    parser.add_argument("--episodes", type=positive_int, metavar="N", help="episodes (150)")
+    parser.add_argument("--seed", type=non_negative_int, metavar="S", help="the run's seed (0)")
+    parser.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override one key, e.g. gtsom.a_T=0.85",
+    )
+
+
+def config_from_args(args: argparse.Namespace) -> Config:
+    """The config the options name: a file or preset, then --maze/--episodes/--seed, then
+    --set overrides in order. Raises ConfigError naming the key."""
+    if args.config and args.preset:
+        raise ConfigError("give --config or --preset, not both")
+    config = Config.load(args.config) if args.config else Config.preset(args.preset or "default")
+    if args.maze is not None:
+        config.set("run.maze", args.maze)
+    if args.episodes is not None:
+        config.set("run.episodes", args.episodes)
+    if args.seed is not None:
+        config.set("run.seed", args.seed)
+    config.apply(args.overrides)
+    return config.validate()

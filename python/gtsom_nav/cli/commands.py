@@ -1,0 +1,233 @@
+"""The commands of ``gtsom-nav``: one function per subcommand, taking the parsed options
+(:mod:`gtsom_nav.cli.parser` builds the parser) and returning the exit status.
+
+gtsom-nav run       the paper's experiment (or any config) into a run folder
+gtsom-nav render    an animated GIF of one episode
+gtsom-nav sweep     many runs: mazes x grid values x seeds, on local cores or Ray
+gtsom-nav baseline  a baseline on the same task (dqn: stable-baselines3 DQN)
+gtsom-nav mazes     the built-in mazes
+gtsom-nav demo      a GTSOM demo on a sensor-like stream
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import json
+import math
+import sys
+from pathlib import Path
+from typing import IO, Any
+
+from gtsom_nav._core import Maze
+from gtsom_nav.analysis.stats import CURVE_PERIOD, SUCCESS_WINDOW
+from gtsom_nav.cli.args import config_from_args
+from gtsom_nav.config import Config
+from gtsom_nav.experiments.backends import RunOutcome
+from gtsom_nav.experiments.plan import PlannedRun, SweepError, parse_grid, parse_seeds
+from gtsom_nav.experiments.run import load_agent, new_agent, run_experiment
+from gtsom_nav.experiments.sweep import SUMMARY_CSV, SUMMARY_JSON, SWEEP_CSV, run_sweep
+
+__all__ = [
+    "ProgressBar",
+    "cmd_baseline",
+    "cmd_demo",
+    "cmd_mazes",
+    "cmd_render",
+    "cmd_run",
+    "cmd_sweep",
+]
+
+
+class ProgressBar:
+    """One line on stderr: episodes done, running reward (CURVE_PERIOD-episode mean), success
+    rate over the last SUCCESS_WINDOW episodes."""
+
+    def __init__(self, stream: IO[str] = sys.stderr, width: int = 30):
+        self.stream = stream
+        self.width = width
+        self.rewards: list[float] = []
+        self.goals: list[bool] = []
+
+    def __call__(self, done: int, total: int, row: dict[str, Any]) -> None:
+        self.rewards.append(float(row["total_reward"]))
+        self.goals.append(row["outcome"] == "goal")
+        fill = round(self.width * done / total)
+        recent = self.rewards[-CURVE_PERIOD:]
+        last = self.goals[-SUCCESS_WINDOW:]
+        self.stream.write(
+            f"\r[{'#' * fill}{'.' * (self.width - fill)}] {done}/{total}  "
+            f"reward {row['total_reward']:7.1f} "
+            f"(avg{CURVE_PERIOD} {sum(recent) / len(recent):7.1f})  "
+            f"success(last {len(last)}) {sum(last) / len(last):4.0%}"
+        )
+        if done == total:
+            self.stream.write("\n")
+        self.stream.flush()
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    progress = None if args.quiet else ProgressBar()
+    if args.resume:
+        result = run_experiment(Config(), args.resume, resume=True, progress=progress)
+    else:
+        config = config_from_args(args)
+        out = args.out or str(Path("runs") / _dt.datetime.now().strftime("%Y%m%d-%H%M%S"))
+        result = run_experiment(config, out, maze=config.run.maze, progress=progress)
+    s = result.summary
+    first = s["first_goal_episode"]
+    print(
+        f"{result.out_dir}: {s['episodes']} episodes on {s['maze']} (seed {s['seed']}); "
+        f"first goal at episode {first if first is not None else 'never'}; "
+        f"success over the last {SUCCESS_WINDOW}: {s[f'success_rate_last_{SUCCESS_WINDOW}']:.0%}; "
+        f"{s['final_units']} units, {s['final_groups']} groups, {s['final_states']} states; "
+        f"{s['wall_time_s']:.2f} s ({s['steps_per_second']:.0f} steps/s)"
+    )
+    print(f"figures: {result.out_dir / 'reward.png'}, groups.png, map.png")
+    return 0
+
+
+def cmd_mazes(_: argparse.Namespace) -> int:
+    for name in Maze.builtin_names():
+        maze = Maze.builtin(name)
+        b = maze.bounds
+        print(
+            f"{name:<12} {b.max_x - b.min_x:4.1f} x {b.max_y - b.min_y:4.1f} m, "
+            f"{len(maze.walls):3d} walls, {len(maze.starts)} start(s), "
+            f"goal at ({maze.goal.x:.2f}, {maze.goal.y:.2f})"
+        )
+    return 0
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    """The next episode of ``--run DIR`` (from its checkpoint), or the first episode after
+    ``--episodes`` episodes of training with the config the options give (0 trains
+    nothing), as a GIF."""
+    from gtsom_nav.plots.animate import render_episode
+
+    if args.run:
+        agent = load_agent(args.run)
+    else:
+        agent = new_agent(config_from_args(args))
+        if args.episodes:
+            agent.run(args.episodes)
+    path = render_episode(agent, args.out, fps=args.fps)
+    print(f"wrote {path}")
+    return 0
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from gtsom_nav.experiments.demo import main as demo_main
+
+    demo_main(steps=args.steps, seed=args.seed)
+    return 0
+
+
+def cmd_baseline(args: argparse.Namespace) -> int:
+    from gtsom_nav.experiments.baselines import run_dqn, run_dqn_seeds, seed_table, steps_of_run
+
+    if (args.steps is None) == (args.steps_from is None):
+        raise ValueError("give --steps N or --steps-from RUN_DIR (one of them)")
+    steps = args.steps if args.steps is not None else steps_of_run(args.steps_from)
+    config = config_from_args(
+        argparse.Namespace(**{**vars(args), "maze": args.maze, "episodes": None, "seed": None})
+    )
+    common = {
+        "config": config,
+        "observation": args.observation,
+        "pose_source": args.pose_source,
+        "eval_every": args.eval_every,
+        "eval_every_steps": args.eval_every_steps,
+        "eval_episodes_per_start": args.eval_episodes_per_start,
+    }
+    out = args.out or str(Path("runs") / f"dqn-{_dt.datetime.now():%Y%m%d-%H%M%S}")
+    if args.seeds is None:
+        summaries = [run_dqn(args.maze, args.seed, steps, out, **common)]
+    else:
+        summaries = run_dqn_seeds(
+            args.maze, parse_seeds(args.seeds), steps, out, workers=args.workers, **common
+        )
+    for s in summaries:
+        first = s["first_goal_episode"]
+        print(
+            f"dqn {s['maze']} seed {s['seed']}: {s['steps']} steps, {s['episodes']} episodes; "
+            f"first goal {first if first is not None else 'never'}; success over the last "
+            f"{SUCCESS_WINDOW}: {s.get(f'success_rate_last_{SUCCESS_WINDOW}', math.nan):.0%}; "
+            "greedy success (final): "
+            f"{s['greedy_success_final']:.0%}; {s['wall_time_s']:.1f} s"
+        )
+    if len(summaries) > 1:
+        print(json.dumps(seed_table(summaries), indent=2))
+    print(f"run folders under {out}")
+    return 0
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    """``gtsom-nav sweep``: parse, check everything, run, report."""
+    seeds = parse_seeds(args.seeds)
+    grid = [parse_grid(g) for g in args.grid]
+    if args.backend == "local" and args.address is not None:
+        raise SweepError("--address: for the ray backend only (--backend ray)")
+    # config_from_args reads one --maze and --seed; the sweep sets those per run itself.
+    config = config_from_args(argparse.Namespace(**{**vars(args), "maze": None, "seed": None}))
+    out = args.out or str(Path("sweeps") / _dt.datetime.now().strftime("%Y%m%d-%H%M%S"))
+    err = sys.stderr
+
+    def on_plan(runs: list[PlannedRun], status: dict[str, str]) -> None:
+        counts = {s: sum(v == s for v in status.values()) for s in ("complete", "partial", "new")}
+        print(
+            f"sweep: {len(runs)} runs into {Path(out).resolve()}: {counts['new']} new, "
+            f"{counts['partial']} to resume, {counts['complete']} complete (skipped); "
+            f"backend {args.backend}",
+            file=err,
+        )
+
+    def progress(outcome: RunOutcome, done: int, total: int) -> None:
+        if outcome.ok:
+            s = outcome.summary or {}
+            first = s.get("first_goal_episode")
+            print(
+                f"[{done}/{total}] {outcome.name}: success(last {SUCCESS_WINDOW}) "
+                f"{s.get(f'success_rate_last_{SUCCESS_WINDOW}', math.nan):.0%}, first goal "
+                f"{first if first is not None else 'never'} ({outcome.wall_time_s:.1f} s)",
+                file=err,
+            )
+        else:
+            print(f"[{done}/{total}] {outcome.name}: FAILED: {outcome.error}", file=err)
+
+    try:
+        result = run_sweep(
+            config,
+            out,
+            mazes=args.mazes,
+            seeds=seeds,
+            grid=grid,
+            backend=args.backend,
+            workers=args.workers,
+            address=args.address,
+            figures=not args.no_figures,
+            run_figures=args.run_figures,
+            checkpoint_every=args.checkpoint_every,
+            progress=None if args.quiet else progress,
+            on_plan=None if args.quiet else on_plan,
+        )
+    except KeyboardInterrupt:
+        print(
+            f"\ngtsom-nav sweep: interrupted; run the same command with --out {out} to "
+            "continue (complete runs are skipped, half-done ones resume)",
+            file=err,
+        )
+        return 130
+    key = f"success_last_{SUCCESS_WINDOW}"
+    for row in result.summary:
+        first = row["first_goal_median"]
+        print(
+            f"{row['variant']}: {row['runs']} runs, success(last {SUCCESS_WINDOW}) IQM "
+            f"{row[f'{key}_iqm']:.2f} [{row[f'{key}_ci_low']:.2f}, {row[f'{key}_ci_high']:.2f}], "
+            f"first goal median {first if first is not None else 'never'}"
+        )
+    print(
+        f"{result.out_dir}: {SWEEP_CSV}, {SUMMARY_JSON}, {SUMMARY_CSV}"
+        + (", " + ", ".join(p.name for p in result.figures) if result.figures else "")
+    )
+    return 0

@@ -1,0 +1,56 @@
+"""One configuration for every level of gtsom-nav: a TOML file, named presets, overrides.
+
+A config has one section per level, each backed by a params struct::
+
+    [world]        WorldParams        the robot, its range sensors and odometry noise, actions,
+                                      rewards, the step cap (execution level)
+    [gtsom]        GtsomParams        the GTSOM network (DESIGN.md §2-3)
+    [mapper]       GridMapperParams   the occupancy grid and localization
+    [state_space]  StateSpaceParams   state identification (DESIGN.md §4)
+    [q_learning]   QLearnerParams     Q-learning (DESIGN.md §5), Q(lambda), the count bonus
+    [exploration]  ExplorationParams  learning-only exploration bonuses from the map (frontier)
+    [run]          RunParams          the experiment around the agent: episodes, seed
+
+Defaults live in one place, the structs: a section's keys, types, documentation and built-in
+defaults are read from a default instance of its struct (the C++ structs bound in
+:mod:`gtsom_nav._core`, whose docstrings are the ``///`` comments), never retyped here. A
+section whose struct is not bound in this build is listed in :data:`SECTIONS` but unavailable:
+it appears by itself once ``_core`` binds the struct of that name. A field that is itself a
+params struct is a sub-table, ``[section.sub]``, and its keys are ``section.sub.field``.
+
+Presets are TOML files in ``gtsom_nav/presets/``; each may start from another with a top-level
+``preset = "NAME"``:
+
+- ``paper``: the literal reading of DESIGN.md §2-6, every value of §3 written out;
+- ``default``: ``paper`` plus the working choices of DESIGN.md §8 implemented so far (a heading
+  in the state's anchor; new states inherit the Q-values of the nearest state within R);
+- ``grid``: ``default`` with the fixed (x, y, heading) grid states, the planning baseline.
+
+A config file has the same form. The keys it leaves out come from its preset, ``default``
+unless it says otherwise. ``Config.to_toml()`` writes every key, so a saved config repeats a
+run exactly. Overrides are ``"section.key=value"`` strings (``--set gtsom.a_T=0.85``), parsed
+by the key's type. The paper's symbols are accepted as aliases (:data:`ALIASES`).
+
+Every refusal is a :class:`ConfigError` (a ``ValueError``) that names the key, as written, and
+why, and for a file the file.
+"""
+
+from gtsom_nav.config.config import Config
+from gtsom_nav.config.schema import (
+    ALIASES,
+    SECTIONS,
+    ConfigError,
+    RunParams,
+    Section,
+    canonical_key,
+)
+
+__all__ = [
+    "ALIASES",
+    "SECTIONS",
+    "Config",
+    "ConfigError",
+    "RunParams",
+    "Section",
+    "canonical_key",
+]

@@ -1,0 +1,206 @@
+"""The sections of a config, the paper's aliases of keys, and the error every refusal raises.
+
+:data:`SECTIONS` names each section's params struct; a struct bound in :mod:`gtsom_nav._core`
+is looked up when used, so a struct bound later is picked up without a change here.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from typing import Any
+
+from gtsom_nav import _core
+from gtsom_nav.config.fields import Field, did_you_mean, fields_of
+
+__all__ = [
+    "ALIASES",
+    "PRESET_PACKAGE",
+    "SECTIONS",
+    "TOP_LEVEL_KEYS",
+    "ConfigError",
+    "RunParams",
+    "Section",
+    "available_sections",
+    "canonical_key",
+    "find_section",
+    "resolve_field",
+]
+
+
+class ConfigError(ValueError):
+    """A config file, preset, override or value was refused.
+
+    ``key`` is the offending key as it was written (``"gtsom.a_T"``), or ``None``;
+    ``path`` the file it came from, or ``None``; ``reason`` the why alone.
+    """
+
+    def __init__(self, reason: str, *, key: str | None = None, path: str | None = None):
+        self.reason = reason
+        self.key = key
+        self.path = path
+        where = ": ".join(p for p in (path, key) if p)
+        super().__init__(f"{where}: {reason}" if where else reason)
+
+
+# ---- the run section: no C++ struct yet ------------------------------------------------
+
+
+def _doc(text: str) -> dict[str, str]:
+    return {"doc": text}
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+@dataclasses.dataclass
+class RunParams:
+    """Parameters of one run (the experiment around the agent).
+
+    A Python struct until the C++ Experiment binds its own; then its ``Section`` names that
+    struct instead, and this class goes.
+    """
+
+    episodes: int = dataclasses.field(default=150, metadata=_doc("episodes per run; >= 1"))
+    seed: int = dataclasses.field(
+        default=0,
+        metadata=_doc("master seed: every random generator of a run derives from it; >= 0"),
+    )
+    maze: str = dataclasses.field(
+        default="cross",
+        metadata=_doc("a built-in maze name, an ASCII maze file (.txt) or a ROS map (.yaml)"),
+    )
+    eval_every: int = dataclasses.field(
+        default=10,
+        metadata=_doc(
+            "learning episodes between greedy evaluations (evaluation.csv; the last episode "
+            "is always followed by one); 0 = never; >= 0"
+        ),
+    )
+    eval_episodes_per_start: int = dataclasses.field(
+        default=1,
+        metadata=_doc("greedy evaluation episodes per start pose of the maze, each; >= 1"),
+    )
+
+    def validate(self) -> None:
+        """Raise ValueError naming the first bad field."""
+        if not (isinstance(self.episodes, int) and self.episodes >= 1):
+            raise ValueError(f"RunParams.episodes must be >= 1, got {self.episodes!r}")
+        if not (isinstance(self.seed, int) and 0 <= self.seed < 2**64):
+            raise ValueError(f"RunParams.seed must be in [0, 2**64), got {self.seed!r}")
+        if not (isinstance(self.maze, str) and self.maze):
+            raise ValueError(f"RunParams.maze must be a non-empty string, got {self.maze!r}")
+        if not (_is_int(self.eval_every) and self.eval_every >= 0):
+            raise ValueError(
+                f"RunParams.eval_every must be an integer >= 0 (0 = never), got {self.eval_every!r}"
+            )
+        if not (_is_int(self.eval_episodes_per_start) and self.eval_episodes_per_start >= 1):
+            raise ValueError(
+                "RunParams.eval_episodes_per_start must be an integer >= 1, got "
+                f"{self.eval_episodes_per_start!r}"
+            )
+
+
+# ---- the section registry ----------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class Section:
+    """One section of the config: its name, its params struct, a line of documentation.
+
+    ``params`` is the name of a struct bound in :mod:`gtsom_nav._core` (looked up when used,
+    so a struct bound later is picked up without a change here) or a Python class. Either must
+    default-construct, expose its fields as attributes (def_readwrite properties, or dataclass
+    fields) and have ``validate()`` raising ValueError naming the field.
+    """
+
+    name: str
+    params: str | type
+    doc: str
+
+    def params_type(self) -> type | None:
+        """The struct, or None when this build does not bind it."""
+        if isinstance(self.params, str):
+            return getattr(_core, self.params, None)
+        return self.params
+
+
+#: Every section, in file order. To add a level, name its bound struct here.
+SECTIONS: tuple[Section, ...] = (
+    # WorldParams holds the range sensors and the odometry noise too: no sections of their own.
+    Section(
+        "world", "WorldParams", "the robot, sensors, noise, actions, rewards (execution level)"
+    ),
+    Section("gtsom", "GtsomParams", "the GTSOM network (clustering level, DESIGN.md §2-3)"),
+    Section("mapper", "GridMapperParams", "the occupancy grid and localization"),
+    Section("state_space", "StateSpaceParams", "state identification (DESIGN.md §4)"),
+    Section("q_learning", "QLearnerParams", "Q-learning (planning level, DESIGN.md §5)"),
+    Section(
+        "exploration",
+        "ExplorationParams",
+        "learning-only exploration bonuses from the map (issue 6); never in a recorded reward",
+    ),
+    Section("run", RunParams, "the experiment: episodes and seed"),
+)
+
+#: The paper's symbols, accepted wherever a key is: ``section -> {alias: field}``.
+ALIASES: dict[str, dict[str, str]] = {
+    "gtsom": {"a_T": "activity_threshold", "h_T": "habituation_threshold", "I_max": "max_edge_age"},
+    "state_space": {"R": "radius"},
+    # "lambda" is a Python keyword, hence the field's name; the alias is the usual symbol.
+    "q_learning": {"lr": "learning_rate", "gamma_Q": "discount", "lambda": "trace_decay"},
+}
+
+#: Top-level keys of a file (outside every section).
+TOP_LEVEL_KEYS = ("preset",)
+
+PRESET_PACKAGE = "gtsom_nav.config"  # presets/*.toml beside this module
+
+
+def available_sections() -> list[Section]:
+    return [s for s in SECTIONS if s.params_type() is not None]
+
+
+def find_section(name: str, *, key: str | None = None, path: str | None = None) -> Section:
+    for s in SECTIONS:
+        if s.name == name:
+            if s.params_type() is None:
+                raise ConfigError(
+                    f"section [{name}] is not available in this build yet "
+                    f"(gtsom_nav._core has no {s.params})",
+                    key=key or name,
+                    path=path,
+                )
+            return s
+    known = ", ".join(s.name for s in available_sections())
+    hint = did_you_mean(name, [s.name for s in SECTIONS])
+    raise ConfigError(f"unknown section [{name}]{hint}; known: {known}", key=key or name, path=path)
+
+
+def resolve_field(
+    label: str, key: str, params_type: type, *, aliases: Mapping[str, str], path: str | None
+) -> Field:
+    """The field named ``key`` (or its alias) of a struct; ``label`` is its table, for errors."""
+    fields = fields_of(label, params_type)
+    by_name = {f.name: f for f in fields}
+    if key in by_name:
+        return by_name[key]
+    if key in aliases:
+        return by_name[aliases[key]]
+    alias_text = f" (aliases: {', '.join(aliases)})" if aliases else ""
+    raise ConfigError(
+        f"unknown key{did_you_mean(key, [*by_name, *aliases])}; known: "
+        f"{', '.join(by_name)}{alias_text}",
+        key=f"{label}.{key}",
+        path=path,
+    )
+
+
+def canonical_key(key: str) -> str:
+    """``key`` with the paper's alias of its field replaced by the field's name
+    (``gtsom.a_T`` -> ``gtsom.activity_threshold``)."""
+    parts = key.split(".")
+    if len(parts) >= 2:
+        parts[1] = ALIASES.get(parts[0], {}).get(parts[1], parts[1])
+    return ".".join(parts)

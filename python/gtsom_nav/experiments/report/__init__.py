@@ -1,0 +1,42 @@
+"""The results report (issue 6): every measurement behind docs/results.md, rerunnable.
+
+:func:`build_report` runs each *method* of each *study* over the same seeds as an ordinary
+sweep, then writes a markdown report from a template and the figures
+(:mod:`~gtsom_nav.experiments.report.build`); the measures and statistics are
+:mod:`~gtsom_nav.experiments.report.measures`. The studies of docs/results.md, and its prose,
+live outside the package: tools/report.py and docs/results.template.md.
+"""
+
+from gtsom_nav.experiments.report.build import (
+    bars,
+    build_report,
+    default_template,
+    run_study,
+    write_markdown,
+)
+from gtsom_nav.experiments.report.measures import (
+    GROUP_RANGE,
+    Method,
+    MethodSummary,
+    RunMeasures,
+    Study,
+    dqn_budget,
+    measure_run,
+    typical_seed,
+)
+
+__all__ = [
+    "GROUP_RANGE",
+    "Method",
+    "MethodSummary",
+    "RunMeasures",
+    "Study",
+    "bars",
+    "build_report",
+    "default_template",
+    "dqn_budget",
+    "measure_run",
+    "run_study",
+    "typical_seed",
+    "write_markdown",
+]

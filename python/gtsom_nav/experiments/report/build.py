@@ -1,0 +1,483 @@
+"""Building the results report: run every method of every study over the same seeds as an
+ordinary sweep (:func:`gtsom_nav.experiments.sweep.run_sweep`: one run folder per seed,
+complete runs skipped, half-done ones resumed), then fill a markdown template with the
+tables, the issue's bars and the figures. Every number comes from the run folders, so a reader
+who reruns it gets the same numbers: each run is a pure function of its config and seed.
+
+The template is markdown with placeholders, each ``{{name}}`` or ``{{name ARG}}``:
+
+``{{date}}``, ``{{work}}``, ``{{seeds}}``, ``{{success_window}}``, ``{{group_low}}``,
+``{{group_high}}``
+    today's date, the run folders' root, the seeds, the measures' constants;
+``{{bars}}``
+    the issue's bars, each checked against the numbers (a line per bar);
+``{{typical}}``, ``{{typical KEY}}``
+    the typical run (the seed of the median AUC, run again with its figures) of the first
+    study's first method, or of its method KEY;
+``{{studies}}``
+    every study: its table, notes, figure, commands (and the reproduction's seeds).
+
+The package's template (``template.md`` beside this module) has no prose about any one
+result; docs/results.md is filled from docs/results.template.md by tools/report.py.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime as _dt
+import math
+import re
+import shutil
+from collections.abc import Callable, Sequence
+from importlib import resources
+from pathlib import Path
+
+from gtsom_nav.analysis.stats import SUCCESS_WINDOW
+from gtsom_nav.experiments.plan import parse_seeds
+from gtsom_nav.experiments.report.measures import (
+    GROUP_RANGE,
+    Method,
+    MethodSummary,
+    RunMeasures,
+    Study,
+    dqn_budget,
+    measure_run,
+    typical_seed,
+)
+from gtsom_nav.experiments.run import run_experiment
+from gtsom_nav.experiments.sweep import run_sweep
+from gtsom_nav.io.files import atomic_write
+
+__all__ = [
+    "bars",
+    "build_report",
+    "default_template",
+    "run_study",
+    "write_markdown",
+]
+
+
+# ---- running --------------------------------------------------------------------------------
+
+
+def run_study(
+    study: Study,
+    work: Path,
+    seeds: str,
+    *,
+    workers: int | None = None,
+    log: Callable[[str], None] = print,
+) -> list[MethodSummary]:
+    """Run (or resume, or skip when complete) every method of a study; its summaries."""
+    summaries: list[MethodSummary] = []
+    for method in study.methods:
+        seed_list = parse_seeds(method.seeds or seeds)
+        for maze in study.mazes:
+            out = work / method.key / maze
+            episodes = study.episodes_on(maze)
+            if method.kind == "dqn":
+                steps = dqn_budget(method, study, maze, summaries)
+                runs = _run_dqn(method, maze, seed_list, steps, out, workers)
+                done = MethodSummary(method, maze, runs, steps=steps)
+                summaries.append(done)
+                log(
+                    f"{method.key}/{maze}: {steps} steps, first goal median "
+                    f"{_fmt_episode(done.first_goal_median())}, success IQM {done.success()[0]:.2f}"
+                )
+                continue
+            result = run_sweep(
+                method.config(episodes),
+                out,
+                mazes=[maze],
+                seeds=seed_list,
+                workers=workers,
+                figures=False,
+            )
+            runs = [measure_run(run.out_dir, run.seed) for run in result.runs]
+            done = MethodSummary(method, maze, runs)
+            summaries.append(done)
+            log(
+                f"{study.key}/{method.key}/{maze}: first goal median "
+                f"{_fmt_episode(done.first_goal_median())}, success IQM {done.success()[0]:.2f}"
+            )
+    return summaries
+
+
+def _run_dqn(
+    method: Method, maze: str, seeds: list[int], steps: int, out: Path, workers: int | None
+) -> list[RunMeasures]:
+    from gtsom_nav.experiments.baselines.dqn import dqn_run_dir, run_dqn_seeds
+
+    every = method.dqn_eval_every_steps
+    run_dqn_seeds(
+        maze,
+        seeds,
+        steps,
+        out,
+        workers=workers or 2,
+        eval_every=0 if every else 10,
+        eval_every_steps=every,
+    )
+    return [measure_run(dqn_run_dir(out, maze, s), s) for s in seeds]
+
+
+# ---- the markdown -----------------------------------------------------------------------------
+
+
+def _fmt_episode(value: float) -> str:
+    return "never" if math.isinf(value) else f"{value:g}"
+
+
+def _fmt_interval(value: float, low: float, high: float, digits: int = 2) -> str:
+    return f"{value:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]"
+
+
+def _relative(summary: MethodSummary, reference: MethodSummary | None) -> str:
+    """The median first goal against the reference's, as a signed percentage."""
+    if reference is None or summary is reference or summary.method.kind == "dqn":
+        return "n/a"  # DQN's episodes are not the agent's: compare steps (docs/baselines.md)
+    mine, theirs = summary.first_goal_median(), reference.first_goal_median()
+    if math.isinf(mine) or math.isinf(theirs):
+        return "n/a"
+    return f"{100.0 * (mine - theirs) / theirs:+.0f}%"
+
+
+def _fmt_ci(interval: tuple[float, float]) -> str:
+    return f"[{_fmt_episode(interval[0])}, {_fmt_episode(interval[1])}]"
+
+
+def _overlaps(a: tuple[float, float, float], b: tuple[float, float, float]) -> bool:
+    return a[1] <= b[2] and b[1] <= a[2]
+
+
+def bars(results: dict[str, list[MethodSummary]]) -> list[str]:
+    """The issue's bars, each checked against the measured numbers (a line per bar)."""
+    lines = []
+    reproduce = results.get("reproduce", [])
+    lo, hi = GROUP_RANGE
+    for s in reproduce:
+        if s.method.preset != "default" or s.maze != "cross":
+            continue
+        first, success, groups = s.first_goal_median(), s.success_median(), s.groups_in_range()
+        ok = first <= 60 and success >= 0.8 and groups > len(s.runs) / 2
+        lines.append(
+            f"- {s.method.label}: median first goal {_fmt_episode(first)} (bar: at most 60), "
+            f"median success over the last {SUCCESS_WINDOW} episodes {success:.2f} (bar: at "
+            f"least 0.80), {lo}-{hi} groups in {groups} of {len(s.runs)} seeds (bar: most): "
+            + ("**met**" if ok else "**not met**")
+        )
+    open_problems = results.get("open_problems", [])
+    default = {s.maze: s for s in open_problems if s.method.key == "default"}
+    for s in open_problems:
+        ref = default.get(s.maze)
+        if s.maze != "cross" or ref is None or s is ref:
+            continue
+        first, theirs = s.first_goal_median(), ref.first_goal_median()
+        sooner = math.isfinite(first) and first <= 0.7 * theirs
+        kept = _overlaps(s.success(), ref.success()) or s.success()[0] >= ref.success()[0]
+        lines.append(
+            f"- {s.method.label}: median first goal {_fmt_episode(first)} "
+            f"{_fmt_ci(s.first_goal_ci())} against the default's {_fmt_episode(theirs)} "
+            f"{_fmt_ci(ref.first_goal_ci())} ({_relative(s, ref)}; bar: at least 30% "
+            f"sooner), success IQM {s.success()[0]:.2f} against {ref.success()[0]:.2f} "
+            "(bar: not hurt, intervals overlapping): "
+            + ("**met**" if sooner and kept else "**not met**")
+        )
+    return lines
+
+
+def _study_table(study: Study, summaries: list[MethodSummary]) -> list[str]:
+    multi = len(study.mazes) > 1
+    head = ["method"] + (["maze"] if multi else [])
+    head += [
+        "first goal, median [95% CI]",
+        *(["vs " + study.reference] if study.reference else []),
+        "never",
+        f"success last {SUCCESS_WINDOW}: median / IQM [95% CI]",
+        "AUC (mean reward): IQM [95% CI]",
+        "greedy success, final eval: IQM [95% CI]",
+        f"groups {GROUP_RANGE[0]}-{GROUP_RANGE[1]} (median)",
+    ]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    reference = {s.maze: s for s in summaries if s.method.key == study.reference}
+    for s in summaries:
+        low, high = s.first_goal_ci()
+        n = len(s.runs)
+        cells = [s.method.label] + ([s.maze] if multi else [])
+        cells += [
+            f"{_fmt_episode(s.first_goal_median())} [{_fmt_episode(low)}, {_fmt_episode(high)}]",
+            *([_relative(s, reference.get(s.maze))] if study.reference else []),
+            f"{s.never()}/{n}",
+            f"{s.success_median():.2f} / " + _fmt_interval(*s.success()),
+            _fmt_interval(*s.auc(), digits=1),
+            "n/a" if s.greedy() is None else _fmt_interval(*s.greedy()),
+            "n/a"
+            if s.method.kind == "dqn"
+            else f"{s.groups_in_range()}/{n} ({s.groups_median():g})",
+        ]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+def _seed_table(summary: MethodSummary) -> list[str]:
+    lines = [
+        "| seed | first goal | success last 50 | AUC | units | groups | states |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in summary.runs:
+        first = "never" if r.first_goal is None else str(r.first_goal)
+        lines.append(
+            f"| {r.seed} | {first} | {r.success:.2f} | {r.auc:.1f} | {r.units} | {r.groups} "
+            f"| {r.states} |"
+        )
+    return lines
+
+
+def _commands(study: Study, seeds: str, work: str, summaries: Sequence[MethodSummary]) -> list[str]:
+    steps = {(s.method.key, s.maze): s.steps for s in summaries}
+    lines = ["```sh"]
+    for method in study.methods:
+        for maze in study.mazes:
+            out = f"{work}/{method.key}/{maze}"
+            lines.append(
+                method.command(
+                    maze,
+                    study.episodes_on(maze),
+                    method.seeds or seeds,
+                    out,
+                    steps.get((method.key, maze), 0),
+                )
+            )
+    lines.append("```")
+    return lines
+
+
+#: A placeholder of a report template: ``{{name}}`` or ``{{name ARG}}``.
+_PLACEHOLDER = re.compile(r"\{\{\s*(\w+)(?:\s+(\S+?))?\s*\}\}")
+_NAMES = ("date", "work", "seeds", "success_window", "group_low", "group_high", "bars")
+_BLOCKS = ("typical", "studies")
+
+
+def default_template() -> str:
+    """The package's report template (``template.md``): the measures, the bars, the typical
+    run of the first method, every study; no prose about any one result."""
+    return resources.files(__package__).joinpath("template.md").read_text("utf-8")
+
+
+def _typical_keys(template: str, studies: Sequence[Study]) -> list[str]:
+    """The method keys of the template's ``{{typical ...}}`` placeholders, in order (the first
+    study's first method for a bare ``{{typical}}``). Raises ValueError naming an unknown
+    placeholder or a method the first study does not have, before anything runs."""
+    keys = []
+    first = {m.key for m in studies[0].methods} if studies else set()
+    for match in _PLACEHOLDER.finditer(template):
+        name, arg = match.group(1), match.group(2)
+        if name not in (*_NAMES, *_BLOCKS) or (arg is not None and name != "typical"):
+            raise ValueError(
+                f"report template: unknown placeholder {match.group(0)!r}; known: "
+                + ", ".join(f"{{{{{n}}}}}" for n in (*_NAMES, *_BLOCKS))
+                + ", {{typical KEY}}"
+            )
+        if name == "typical":
+            if not studies or not studies[0].methods:
+                raise ValueError("report template: {{typical}} needs a study with a method")
+            key = arg if arg is not None else studies[0].methods[0].key
+            if key not in first:
+                raise ValueError(
+                    f"report template: {match.group(0)}: the first study ({studies[0].key!r}) "
+                    f"has no method {key!r}; it has {', '.join(sorted(first))}"
+                )
+            keys.append(key)
+    return keys
+
+
+def _study_lines(
+    study: Study,
+    summaries: list[MethodSummary],
+    *,
+    seeds: str,
+    work: str,
+    figure: str | None,
+) -> list[str]:
+    lines = [f"## {study.title}", "", study.intro, ""]
+    lines += _study_table(study, summaries)
+    notes = [f"- {m.label}: {m.note}" for m in study.methods if m.note]
+    if notes:
+        lines += ["", *notes]
+    if figure is not None:
+        lines += ["", figure]
+    lines += [
+        "",
+        "Commands (the report runs these):",
+        "",
+        *_commands(study, seeds, work, summaries),
+    ]
+    if study.key == "reproduce":
+        lines += ["", "Every seed of the default:", "", *_seed_table(summaries[0])]
+    return lines
+
+
+def write_markdown(
+    path: Path,
+    studies: Sequence[Study],
+    results: dict[str, list[MethodSummary]],
+    *,
+    seeds: str,
+    work: str,
+    figures: dict[str, str],
+    typical: dict[str, Sequence[str]] | None = None,
+    template: str | None = None,
+) -> None:
+    """The report from the studies' summaries: ``template`` (default
+    :func:`default_template`) with its placeholders filled. ``figures`` is each study's figure
+    line by study key, ``typical`` each typical run's lines by method key."""
+    text = default_template() if template is None else template
+    typical = dict(typical or {})
+    values = {
+        "date": _dt.date.today().isoformat(),
+        "work": work,
+        "seeds": seeds,
+        "success_window": str(SUCCESS_WINDOW),
+        "group_low": str(GROUP_RANGE[0]),
+        "group_high": str(GROUP_RANGE[1]),
+        "bars": "\n".join(bars(results)),
+        "studies": "\n\n".join(
+            "\n".join(
+                _study_lines(
+                    study,
+                    results[study.key],
+                    seeds=seeds,
+                    work=work,
+                    figure=figures.get(study.key),
+                )
+            )
+            for study in studies
+        ),
+    }
+
+    def fill(match: re.Match[str]) -> str:
+        name, arg = match.group(1), match.group(2)
+        if name == "typical":
+            key = arg if arg is not None else studies[0].methods[0].key
+            return "\n".join(typical[key])
+        return values[name]
+
+    _typical_keys(text, studies)  # unknown placeholders: ValueError naming them
+    atomic_write(path, _PLACEHOLDER.sub(fill, text))
+
+
+def build_report(
+    out: Path,
+    work: Path,
+    *,
+    seeds: str,
+    studies: Sequence[Study],
+    workers: int | None = None,
+    log: Callable[[str], None] = print,
+    template: str | None = None,
+) -> dict[str, list[MethodSummary]]:
+    """Run every study into ``work`` and write the report to ``out`` (a .md file, its figures
+    in the folder of its stem beside it) from ``template`` (default: the package's)."""
+    studies = list(studies)
+    keys = [s.key for s in studies]
+    if len(set(keys)) != len(keys):
+        raise ValueError(f"study keys must be unique, got {keys}")
+    for study in studies:
+        mkeys = [m.key for m in study.methods]
+        if len(set(mkeys)) != len(mkeys):
+            raise ValueError(f"study {study.key!r}: method keys must be unique, got {mkeys}")
+        for method in study.methods:  # a bad key fails here, before anything runs
+            method.config(150)
+    # A method's runs live in work/<method key>/<maze>, shared by every study that lists it
+    # (the default is run once): the same key must mean the same configuration everywhere.
+    seen: dict[str, Method] = {}
+    for study in studies:
+        for method in study.methods:
+            other = seen.setdefault(method.key, method)
+            if other != dataclasses.replace(method, label=other.label, note=other.note):
+                raise ValueError(
+                    f"method key {method.key!r} names two configurations: "
+                    f"{other.preset} {list(other.overrides)} and "
+                    f"{method.preset} {list(method.overrides)}"
+                )
+    text = default_template() if template is None else template
+    typical_keys = _typical_keys(text, studies)
+    results = {s.key: run_study(s, work, seeds, workers=workers, log=log) for s in studies}
+    fig_dir = out.parent / out.stem
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    figures = {}
+    for study in studies:
+        path = _study_figure(study, results[study.key], fig_dir / f"{study.key}.png")
+        figures[study.key] = f"![{study.title}]({fig_dir.name}/{path.name})"
+    first = {s.method.key: s for s in results[studies[0].key]}
+    typical = {
+        key: _typical_run(first[key], work, fig_dir, log) for key in dict.fromkeys(typical_keys)
+    }
+    write_markdown(
+        out,
+        studies,
+        results,
+        seeds=seeds,
+        work=str(work),
+        figures=figures,
+        typical=typical,
+        template=text,
+    )
+    return results
+
+
+def _study_figure(study: Study, summaries: Sequence[MethodSummary], path: Path) -> Path:
+    """The study's figure (:func:`gtsom_nav.plots.report.study_figure`) from its summaries."""
+    from gtsom_nav.plots.report import MethodRuns, StudyPanel, study_figure
+
+    panels = [
+        StudyPanel(
+            maze=maze,
+            episodes=study.episodes_on(maze),
+            methods=[
+                MethodRuns(
+                    label=s.method.label.replace("`", ""),
+                    rewards=[r.rewards for r in s.runs],
+                    first_goals=s.first_goals,
+                    first_goal_median=s.first_goal_median(),
+                )
+                for s in summaries
+                if s.maze == maze
+            ],
+        )
+        for maze in study.mazes
+    ]
+    return study_figure(panels, path)
+
+
+def _typical_run(
+    summary: MethodSummary, work: Path, fig_dir: Path, log: Callable[[str], None]
+) -> list[str]:
+    """Run the typical seed of a method again with its figures: the report's lines showing
+    its reward curve and groups (the template says what they show, next to the paper's)."""
+    seed = typical_seed(summary)
+    config = summary.method.config(summary.runs[0].episodes)
+    config.set("run.seed", seed)
+    run_dir = work / "typical" / summary.method.key / summary.maze
+    if run_dir.exists():  # ours, and cheap to redo: a run is a function of config and seed
+        shutil.rmtree(run_dir)
+    result = run_experiment(config, run_dir, maze=summary.maze, figures=True)
+    key = summary.method.key
+    for name in ("reward.png", "groups.png"):
+        (fig_dir / f"typical_{key}_{name}").write_bytes((run_dir / name).read_bytes())
+    log(f"typical run: seed {seed} -> {run_dir}")
+    s = result.summary
+    return [
+        f"## The typical run: {summary.method.label}, seed {seed}",
+        "",
+        f"The seed with the median AUC among its {len(summary.runs)} seeds in the first table "
+        f"(`gtsom-nav run --preset {summary.method.preset} --seed {seed}`): first goal "
+        + ("never" if s["first_goal_episode"] is None else f"at episode {s['first_goal_episode']}")
+        + f", success over the last {SUCCESS_WINDOW} episodes "
+        f"{s[f'success_rate_last_{SUCCESS_WINDOW}']:.0%}, {s['final_units']} units in "
+        f"{s['final_groups']} groups.",
+        "",
+        f"![reward]({fig_dir.name}/typical_{key}_reward.png)",
+        "",
+        f"![groups]({fig_dir.name}/typical_{key}_groups.png)",
+    ]

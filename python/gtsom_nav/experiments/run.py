@@ -1,0 +1,253 @@
+"""One run of the paper's experiment into a run folder, resumable.
+
+A run folder holds (file names and columns: :mod:`gtsom_nav.io.run_folder`)::
+
+    config.toml     the resolved configuration (every key): repeats the run exactly
+    episodes.csv    a row per episode (see EPISODE_COLUMNS)
+    evaluation.csv  a row per greedy evaluation episode (see EVALUATION_COLUMNS), every
+                    ``run.eval_every`` learning episodes and after the last one; absent when
+                    ``run.eval_every = 0``
+    summary.json    first goal, success over the last 50 episodes, final sizes, timing, and
+                    the greedy success rate of the final evaluation
+    checkpoint.bin  the whole agent at the last episode boundary (Agent.to_bytes)
+    reward.png      the paper's figure 3: a dot per episode and the 12-episode moving average
+    groups.png      the paper's figure 4: where each GTSOM group wins, and the unit graph
+    map.png         the occupancy grid with the walls and the last episodes' paths
+
+Every file is written atomically (a temporary file in the same folder, then ``os.replace``),
+so a kill at any moment leaves each file either as it was or complete (a power cut is another
+matter: see ``atomic_write(durable=True)``). The checkpoint and
+episodes.csv are written at every episode boundary (``checkpoint_every``); a resumed run
+(``resume=True``) reloads the checkpoint and continues, and its episodes.csv equals that of
+the same run never stopped.
+
+Greedy evaluation (``gtsom_nav.evaluate``, C++ evaluation.hpp) runs on copies of the agent, so
+it never changes the learning run: episodes.csv is the same with or without it. Each
+evaluation covers every start pose of the maze ``run.eval_episodes_per_start`` times, with
+epsilon 0 and no Q-updates; its noise comes from ``evaluation_seed(run seed, after_episode,
+eval_episode)``. evaluation.csv is written with the checkpoint, and a resumed run drops the rows
+of evaluations after its checkpoint before redoing them, so it equals an uninterrupted run's.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from gtsom_nav._core import Agent, AgentParams, EvaluationParams, evaluate
+from gtsom_nav.analysis.runs import summarize, summarize_evaluation
+from gtsom_nav.config import Config
+from gtsom_nav.io.files import atomic_write, read_csv_rows
+from gtsom_nav.io.mazes import load_maze
+from gtsom_nav.io.run_folder import (
+    CHECKPOINT_FILE,
+    CONFIG_FILE,
+    EPISODES_FILE,
+    EVALUATION_FILE,
+    SUMMARY_FILE,
+    episode_row,
+    episodes_csv,
+    evaluation_csv,
+    evaluation_row,
+    read_episodes,
+    read_evaluation,
+)
+
+__all__ = [
+    "Progress",
+    "RunResult",
+    "agent_params",
+    "config_fingerprint",
+    "load_agent",
+    "new_agent",
+    "run_experiment",
+]
+
+
+def agent_params(config: Config) -> AgentParams:
+    """The AgentParams of a config: one section per level, and the run's seed."""
+    return AgentParams(
+        world=config.world,
+        gtsom=config.gtsom,
+        mapper=config.mapper,
+        state_space=config.state_space,
+        q_learning=config.q_learning,
+        exploration=config.exploration,
+        seed=config.run.seed,
+    )
+
+
+def config_fingerprint(config: Config) -> str:
+    """SHA-256 of the resolved config's TOML: stored in every checkpoint and checked on
+    resume, so that a checkpoint is never continued under another configuration."""
+    return hashlib.sha256(config.to_toml(comments=False).encode("utf-8")).hexdigest()
+
+
+def new_agent(config: Config) -> Agent:
+    """A fresh agent of ``config`` on its ``run.maze``."""
+    return Agent(load_maze(config.run.maze), agent_params(config))
+
+
+def load_agent(run_dir: str | os.PathLike[str], *, missing_ok: bool = False) -> Agent:
+    """The agent of the run folder ``run_dir`` at its checkpoint (its config.toml the config,
+    checked against the checkpoint's fingerprint). Without a checkpoint: FileNotFoundError,
+    or with ``missing_ok`` a fresh agent (a run stopped before its first episode ended)."""
+    run = Path(run_dir)
+    config = Config.load(run / CONFIG_FILE)
+    checkpoint = run / CHECKPOINT_FILE
+    if not checkpoint.is_file():
+        if missing_ok:
+            return new_agent(config)
+        raise FileNotFoundError(f"{run}: no {CHECKPOINT_FILE} to render from")
+    return Agent.from_bytes(
+        load_maze(config.run.maze),
+        agent_params(config),
+        checkpoint.read_bytes(),
+        config_fingerprint(config),
+    )
+
+
+def _record_row(record: Any) -> dict[str, Any]:
+    return episode_row(
+        record.episode + 1,
+        record.total_reward,
+        record.steps,
+        record.outcome,
+        record.ate,
+        n_units=record.n_units,
+        n_groups=record.n_groups,
+        n_states=record.n_states,
+    )
+
+
+def _evaluation_row(after_episode: int, e: Any) -> dict[str, Any]:
+    return evaluation_row(
+        after_episode,
+        e.eval_episode,
+        e.start_index,
+        e.total_reward,
+        e.steps,
+        e.outcome,
+        e.final_position_error,
+        e.noise_seed,
+        new_states=e.new_states,
+    )
+
+
+@dataclass
+class RunResult:
+    """What run_experiment produced."""
+
+    out_dir: Path
+    rows: list[dict[str, Any]]
+    summary: dict[str, Any]
+    agent: Agent
+
+
+Progress = Callable[[int, int, dict[str, Any]], None]
+
+
+def run_experiment(
+    config: Config,
+    out_dir: str | os.PathLike[str],
+    *,
+    maze: str = "cross",
+    resume: bool = False,
+    progress: Progress | None = None,
+    figures: bool = True,
+    checkpoint_every: int = 1,
+) -> RunResult:
+    """Run ``config.run.episodes`` episodes of the agent on ``maze`` into ``out_dir``.
+
+    With ``resume``, ``out_dir`` must hold a run: its config.toml is the config (the
+    ``config`` argument is ignored) and its checkpoint the starting point. ``progress`` is
+    called after each episode with (episodes done, episodes in all, the episode's row).
+    """
+    out = Path(out_dir)
+    if checkpoint_every < 1:
+        raise ValueError(f"checkpoint_every must be >= 1, got {checkpoint_every}")
+    if resume:
+        config_path = out / CONFIG_FILE
+        if not config_path.is_file():
+            raise FileNotFoundError(f"{out}: no {CONFIG_FILE}: not a run folder to resume")
+        config = Config.load(config_path)
+        maze = config.run.maze
+        agent = load_agent(out, missing_ok=True)  # no checkpoint: stopped before episode 1
+    else:
+        if (out / CONFIG_FILE).exists():
+            raise FileExistsError(
+                f"{out} already holds a run ({CONFIG_FILE}); resume it or choose another --out"
+            )
+        config = config.copy()
+        config.set("run.maze", maze)
+        config.validate()
+        agent = new_agent(config)
+        out.mkdir(parents=True, exist_ok=True)
+        config.save(out / CONFIG_FILE)
+
+    total = config.run.episodes
+    eval_every = config.run.eval_every
+    eval_params = EvaluationParams(episodes_per_start=config.run.eval_episodes_per_start)
+    fingerprint = config_fingerprint(config)
+    agent.recording = figures
+    rows = [_record_row(r) for r in agent.history]
+    # Evaluations after the checkpoint's episodes are redone (deterministically) below.
+    eval_path = out / EVALUATION_FILE
+    eval_rows = [
+        r
+        for r in (read_csv_rows(eval_path) if resume and eval_path.is_file() else [])
+        if int(r["after_episode"]) <= len(rows)
+    ]
+    started = time.perf_counter()
+    eval_wall = 0.0
+    steps_before = agent.total_steps
+    while len(rows) < total:
+        record = agent.run_episode()
+        rows.append(_record_row(record))
+        done = len(rows)
+        if eval_every > 0 and (done % eval_every == 0 or done == total):
+            eval_started = time.perf_counter()
+            eval_params.index = done
+            eval_rows += [_evaluation_row(done, e) for e in evaluate(agent, eval_params)]
+            eval_wall += time.perf_counter() - eval_started
+        if done % checkpoint_every == 0 or done == total:
+            # evaluation.csv before the checkpoint: it may run ahead of the checkpoint (a resume
+            # drops those rows and redoes them), never behind (evaluations of past agents
+            # cannot be redone). Then the checkpoint: episodes.csv never runs ahead of it.
+            if eval_every > 0:
+                atomic_write(eval_path, evaluation_csv(eval_rows))
+            atomic_write(out / CHECKPOINT_FILE, agent.to_bytes(fingerprint))
+            atomic_write(out / EPISODES_FILE, episodes_csv(rows))
+        if progress is not None:
+            progress(done, total, rows[-1])
+    wall = time.perf_counter() - started
+    typed = read_episodes(out / EPISODES_FILE)
+    summary = summarize(typed)
+    if eval_every > 0:
+        summary.update(summarize_evaluation(read_evaluation(eval_path)))
+        summary["eval_wall_time_s"] = eval_wall
+    steps = agent.total_steps - steps_before
+    summary.update(
+        {
+            "maze": maze,
+            "seed": config.run.seed,
+            "wall_time_s": wall,
+            "steps_this_session": steps,
+            "steps_per_second": steps / wall if wall > 0 else None,
+            "total_steps": agent.total_steps,
+        }
+    )
+    atomic_write(out / SUMMARY_FILE, json.dumps(summary, indent=2) + "\n")
+    if figures:
+        from gtsom_nav.plots.run import groups_figure, map_figure, reward_figure
+
+        reward_figure(typed, out / "reward.png")
+        groups_figure(agent, out / "groups.png")
+        map_figure(agent, out / "map.png")
+    return RunResult(out, typed, summary, agent)

@@ -1,0 +1,63 @@
+"""Writing files atomically, and CSV text in and out (the one writer and reader of every CSV
+of a run or a sweep folder)."""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+import tempfile
+from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+__all__ = ["atomic_write", "csv_text", "read_csv_rows"]
+
+
+def atomic_write(path: str | os.PathLike[str], data: str | bytes, *, durable: bool = False) -> None:
+    """Write ``data`` to ``path`` atomically: a temporary file beside it, then a rename, so a
+    killed process leaves the old file or the new one, never a part. ``durable`` also fsyncs
+    the data before the rename (survives a power cut too; ~2 ms a call here). The folder is
+    created when missing."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    try:
+        if isinstance(data, bytes):
+            with os.fdopen(fd, "wb") as fb:
+                fb.write(data)
+                if durable:
+                    fb.flush()
+                    os.fsync(fb.fileno())
+        else:
+            with os.fdopen(fd, "w", encoding="utf-8") as ft:
+                ft.write(data)
+                if durable:
+                    ft.flush()
+                    os.fsync(ft.fileno())
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def csv_text(
+    columns: Sequence[str],
+    rows: Iterable[Mapping[str, Any]] = (),
+    *,
+    values: Iterable[Sequence[Any]] = (),
+) -> str:
+    """The text of a CSV file: a header of ``columns``, then ``rows`` (dicts keyed by column)
+    and ``values`` (sequences in column order). Lines end in ``\\n``."""
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=list(columns), lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    csv.writer(out, lineterminator="\n").writerows(values)
+    return out.getvalue()
+
+
+def read_csv_rows(path: str | os.PathLike[str]) -> list[dict[str, str]]:
+    """The rows of a CSV file with a header, as text (``csv.DictReader``)."""
+    with open(path, newline="", encoding="utf-8") as f:
+        return list(csv.DictReader(f))

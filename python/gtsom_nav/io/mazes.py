@@ -1,0 +1,44 @@
+"""A maze by name or file: the one lookup of ``run.maze``, ``--maze`` and the env's ``maze``."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Union
+
+from gtsom_nav._core import Maze
+from gtsom_nav.io.ros_map import maze_from_ros_map
+
+__all__ = ["MazeSpec", "load_maze"]
+
+#: What names a maze: a Maze, a built-in name, an ASCII maze (text with newlines, or a file),
+#: or a ROS map_server YAML file.
+MazeSpec = Union[Maze, str, "os.PathLike[str]"]
+
+
+def load_maze(spec: MazeSpec) -> Maze:
+    """A maze from a :class:`Maze` (returned as is), a built-in name
+    (``Maze.builtin_names()``), ASCII maze text (a str with newlines), an ASCII maze file
+    (named after its stem) or a ROS map_server YAML (``.yaml``/``.yml``, see
+    :func:`~gtsom_nav.io.ros_map.maze_from_ros_map`). Raises ValueError naming the spec,
+    TypeError for something else."""
+    if isinstance(spec, Maze):
+        return spec
+    if not isinstance(spec, (str, os.PathLike)):
+        raise TypeError(
+            f"maze: expected a Maze, a built-in name or a path, got {type(spec).__name__}"
+        )
+    text = os.fspath(spec)
+    if isinstance(spec, str) and text in Maze.builtin_names():
+        return Maze.builtin(text)
+    if "\n" in text:
+        return Maze.from_ascii(text)
+    path = Path(text)
+    if path.suffix.lower() in (".yaml", ".yml"):
+        return maze_from_ros_map(text)
+    if path.is_file():
+        return Maze.from_ascii(path.read_text(encoding="utf-8"), name=path.stem, source=text)
+    raise ValueError(
+        f"maze {text!r}: not a built-in ({', '.join(Maze.builtin_names())}) nor an existing "
+        "file (.txt ASCII maze or .yaml ROS map)"
+    )
