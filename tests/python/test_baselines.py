@@ -1,4 +1,5 @@
-"""The DQN baseline (gtsom_nav.baselines): reproducible, same files and protocol as GTSOM runs."""
+"""The DQN baseline (gtsom_nav.experiments.baselines): reproducible, same files and protocol
+as GTSOM runs."""
 
 from __future__ import annotations
 
@@ -8,25 +9,21 @@ import numpy as np
 import pytest
 
 import gtsom_nav
-from gtsom_nav import Config
-from gtsom_nav.baselines import dqn_hyperparams, require_sb3, run_dqn, steps_of_run
+from conftest import GROUND_TRUTH, small_config
 from gtsom_nav.cli import main
-from gtsom_nav.env import MazeEnv
-from gtsom_nav.experiment import (
+from gtsom_nav.envs.maze import MazeEnv
+from gtsom_nav.experiments.baselines import dqn_hyperparams, require_sb3, run_dqn, steps_of_run
+from gtsom_nav.experiments.run import run_experiment
+from gtsom_nav.io.run_folder import (
     EPISODE_COLUMNS,
     EVALUATION_COLUMNS,
     read_episodes,
     read_evaluation,
-    run_experiment,
 )
 
 
-def short_config() -> Config:
-    return Config.preset("default").set("world.max_steps", 60)
-
-
 def test_a_seeded_dqn_run_is_reproducible_bit_for_bit(tmp_path):
-    kwargs = {"config": short_config(), "eval_every": 4}
+    kwargs = {"config": small_config(None, "world.max_steps=60"), "eval_every": 4}
     a = run_dqn("cross", 1, 300, tmp_path / "a", **kwargs)
     run_dqn("cross", 1, 300, tmp_path / "b", **kwargs)  # same seed: same files
     for name in ("episodes.csv", "evaluation.csv"):
@@ -60,8 +57,22 @@ def test_a_seeded_dqn_run_is_reproducible_bit_for_bit(tmp_path):
 
 
 def test_evaluation_does_not_change_dqn_training(tmp_path):
-    run_dqn("corridor", 0, 250, tmp_path / "eval", config=short_config(), eval_every=1)
-    run_dqn("corridor", 0, 250, tmp_path / "final", config=short_config(), eval_every=0)
+    run_dqn(
+        "corridor",
+        0,
+        250,
+        tmp_path / "eval",
+        config=small_config(None, "world.max_steps=60"),
+        eval_every=1,
+    )
+    run_dqn(
+        "corridor",
+        0,
+        250,
+        tmp_path / "final",
+        config=small_config(None, "world.max_steps=60"),
+        eval_every=0,
+    )
     assert (tmp_path / "eval" / "episodes.csv").read_bytes() == (
         tmp_path / "final" / "episodes.csv"
     ).read_bytes()
@@ -109,9 +120,18 @@ def test_cli_refuses_bad_baseline_options(tmp_path, capsys):
 
 
 def test_an_existing_run_folder_is_not_overwritten(tmp_path):
-    run_dqn("corridor", 0, 50, tmp_path / "run", config=short_config(), eval_every=0)
+    run_dqn(
+        "corridor",
+        0,
+        50,
+        tmp_path / "run",
+        config=small_config(None, "world.max_steps=60"),
+        eval_every=0,
+    )
     with pytest.raises(FileExistsError, match="already holds a run"):
-        run_dqn("corridor", 0, 50, tmp_path / "run", config=short_config())
+        run_dqn(
+            "corridor", 0, 50, tmp_path / "run", config=small_config(None, "world.max_steps=60")
+        )
 
 
 def test_missing_stable_baselines3_says_which_extra_to_install(monkeypatch):
@@ -128,7 +148,7 @@ def test_missing_stable_baselines3_says_which_extra_to_install(monkeypatch):
 
 
 def test_steps_of_a_gtsom_run_folder_and_scaled_hyperparameters(tmp_path):
-    config = Config.preset("default").apply(["run.episodes=3", "mapper.mode=ground_truth"])
+    config = small_config(3, GROUND_TRUTH)
     result = run_experiment(config, tmp_path / "run", figures=False)
     assert steps_of_run(tmp_path / "run") == result.summary["total_steps"]
     with pytest.raises(FileNotFoundError, match="not a run folder"):

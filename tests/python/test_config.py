@@ -10,10 +10,9 @@ from pathlib import Path
 import pytest
 
 import gtsom_nav as gn
-from gtsom_nav import config as config_module
 from gtsom_nav.config import Config, ConfigError
-
-tomllib = config_module.tomllib  # tomllib, or tomli before Python 3.11
+from gtsom_nav.config import schema as config_module
+from gtsom_nav.config.config import tomllib  # tomllib, or tomli before Python 3.11
 
 # ---- defaults and presets -----------------------------------------------------------------
 

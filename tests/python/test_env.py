@@ -9,7 +9,7 @@ from gymnasium.utils.env_checker import check_env
 
 import gtsom_nav
 from gtsom_nav import Maze, Outcome
-from gtsom_nav.env import MazeEnv
+from gtsom_nav.envs.maze import MazeEnv
 
 
 def make(**kw):
@@ -116,7 +116,7 @@ def test_arguments(tmp_path):
     p = tmp_path / "room.txt"
     p.write_text("#######\n#S...G#\n#######\n")
     assert make(maze=str(p)).unwrapped.maze.name == "room"
-    with pytest.raises(ValueError, match="neither a built-in"):
+    with pytest.raises(ValueError, match="not a built-in"):
         make(maze="nowhere")
     with pytest.raises(TypeError, match="unknown parameter 'bogus'"):
         make(bogus=1)

@@ -5,25 +5,15 @@ from __future__ import annotations
 import pytest
 
 import gtsom_nav
+from conftest import small_config
 from gtsom_nav import Config, ConfigError
-from gtsom_nav.experiment import (
-    EVALUATION_COLUMNS,
-    agent_params,
-    load_maze,
-    read_evaluation,
-    run_experiment,
-    summarize_evaluation,
-)
+from gtsom_nav.analysis.runs import summarize_evaluation
+from gtsom_nav.experiments.run import agent_params, run_experiment
+from gtsom_nav.io.mazes import load_maze
+from gtsom_nav.io.run_folder import EVALUATION_COLUMNS, read_evaluation
 
-
-def small_config(episodes: int = 7, eval_every: int = 3, per_start: int = 1) -> Config:
-    config = Config.preset("default")
-    config.set("run.episodes", episodes)
-    config.set("run.seed", 4)
-    config.set("run.eval_every", eval_every)
-    config.set("run.eval_episodes_per_start", per_start)
-    config.set("world.max_steps", 80)
-    return config
+#: The runs of these tests: seed 4, episodes of at most 80 steps.
+SHORT = ("run.seed=4", "world.max_steps=80")
 
 
 def one_state_agent(maze: str) -> tuple[gtsom_nav.Agent, int]:
@@ -46,8 +36,8 @@ def one_state_agent(maze: str) -> tuple[gtsom_nav.Agent, int]:
 
 
 def test_evaluation_does_not_perturb_learning(tmp_path):
-    run_experiment(small_config(eval_every=2), tmp_path / "eval", figures=False)
-    run_experiment(small_config(eval_every=0), tmp_path / "plain", figures=False)
+    run_experiment(small_config(7, *SHORT, "run.eval_every=2"), tmp_path / "eval", figures=False)
+    run_experiment(small_config(7, *SHORT, "run.eval_every=0"), tmp_path / "plain", figures=False)
     assert (tmp_path / "eval" / "episodes.csv").read_bytes() == (
         tmp_path / "plain" / "episodes.csv"
     ).read_bytes()
@@ -55,8 +45,8 @@ def test_evaluation_does_not_perturb_learning(tmp_path):
     # The whole agent, generators included, not only its episode records, is the same (the
     # run folders' checkpoints differ in their config tag: compare agents directly).
     maze = load_maze("cross")
-    a = gtsom_nav.Agent(maze, agent_params(small_config()))
-    b = gtsom_nav.Agent(maze, agent_params(small_config()))
+    a = gtsom_nav.Agent(maze, agent_params(small_config(7, *SHORT, "run.eval_every=3")))
+    b = gtsom_nav.Agent(maze, agent_params(small_config(7, *SHORT, "run.eval_every=3")))
     for _ in range(3):
         a.run_episode()
         b.run_episode()
@@ -65,7 +55,11 @@ def test_evaluation_does_not_perturb_learning(tmp_path):
 
 
 def test_evaluation_csv_covers_every_start_and_summary_has_greedy_success(tmp_path):
-    result = run_experiment(small_config(per_start=2), tmp_path / "run", figures=False)
+    result = run_experiment(
+        small_config(7, *SHORT, "run.eval_every=3", "run.eval_episodes_per_start=2"),
+        tmp_path / "run",
+        figures=False,
+    )
     path = tmp_path / "run" / "evaluation.csv"
     assert path.read_text().splitlines()[0] == ",".join(EVALUATION_COLUMNS)
     rows = read_evaluation(path)
@@ -88,7 +82,7 @@ def test_evaluation_csv_covers_every_start_and_summary_has_greedy_success(tmp_pa
 
 def test_evaluate_is_deterministic_and_leaves_the_agent_alone():
     maze = load_maze("cross")
-    params = agent_params(small_config())
+    params = agent_params(small_config(7, *SHORT, "run.eval_every=3"))
     agent = gtsom_nav.Agent(maze, params)
     agent.run(2)
     before = agent.to_bytes()
@@ -128,7 +122,7 @@ def test_hand_set_forward_policy_on_the_cross_collides_from_the_side_arms():
 
 
 def test_interrupted_and_resumed_run_has_the_same_evaluation_csv(tmp_path):
-    config = small_config(episodes=8, eval_every=2)
+    config = small_config(8, *SHORT, "run.eval_every=2")
     run_experiment(config, tmp_path / "whole", figures=False)
 
     class Stop(Exception):

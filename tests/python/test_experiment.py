@@ -10,31 +10,27 @@ import time
 import pytest
 
 import gtsom_nav
+from conftest import small_config
 from gtsom_nav import Config
+from gtsom_nav.analysis.runs import summarize
 from gtsom_nav.cli import main
-from gtsom_nav.experiment import (
-    EPISODE_COLUMNS,
-    agent_params,
-    config_fingerprint,
-    load_maze,
-    read_episodes,
-    run_experiment,
-    summarize,
-)
-
-
-def small_config(episodes: int = 12, seed: int = 3, preset: str = "default") -> Config:
-    config = Config.preset(preset)
-    config.set("run.episodes", episodes)
-    config.set("run.seed", seed)
-    return config
+from gtsom_nav.experiments.run import agent_params, config_fingerprint, run_experiment
+from gtsom_nav.io.mazes import load_maze
+from gtsom_nav.io.run_folder import EPISODE_COLUMNS, read_episodes
 
 
 def test_a_run_writes_its_folder(tmp_path):
-    result = run_experiment(small_config(), tmp_path / "run")
+    result = run_experiment(small_config(12, "run.seed=3"), tmp_path / "run")
     out = tmp_path / "run"
-    for name in ("config.toml", "episodes.csv", "summary.json", "checkpoint.bin",
-                 "reward.png", "groups.png", "map.png"):
+    for name in (
+        "config.toml",
+        "episodes.csv",
+        "summary.json",
+        "checkpoint.bin",
+        "reward.png",
+        "groups.png",
+        "map.png",
+    ):
         assert (out / name).is_file(), name
     for png in ("reward.png", "groups.png", "map.png"):
         assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -60,12 +56,36 @@ def result_config(result) -> Config:
 
 def test_summary_by_hand():
     rows = [
-        {"episode": 1, "outcome": "collision", "n_units": 2, "n_groups": 1, "n_states": 3,
-         "ate": 0.1, "total_reward": -101.0, "steps": 2},
-        {"episode": 2, "outcome": "goal", "n_units": 3, "n_groups": 1, "n_states": 4,
-         "ate": 0.3, "total_reward": 90.0, "steps": 11},
-        {"episode": 3, "outcome": "timeout", "n_units": 4, "n_groups": 2, "n_states": 5,
-         "ate": 0.2, "total_reward": -300.0, "steps": 300},
+        {
+            "episode": 1,
+            "outcome": "collision",
+            "n_units": 2,
+            "n_groups": 1,
+            "n_states": 3,
+            "ate": 0.1,
+            "total_reward": -101.0,
+            "steps": 2,
+        },
+        {
+            "episode": 2,
+            "outcome": "goal",
+            "n_units": 3,
+            "n_groups": 1,
+            "n_states": 4,
+            "ate": 0.3,
+            "total_reward": 90.0,
+            "steps": 11,
+        },
+        {
+            "episode": 3,
+            "outcome": "timeout",
+            "n_units": 4,
+            "n_groups": 2,
+            "n_states": 5,
+            "ate": 0.2,
+            "total_reward": -300.0,
+            "steps": 300,
+        },
     ]
     s = summarize(rows, window=2)
     assert s["first_goal_episode"] == 2
@@ -76,9 +96,9 @@ def test_summary_by_hand():
 
 
 def test_same_seed_twice_gives_identical_episodes(tmp_path):
-    run_experiment(small_config(), tmp_path / "a", figures=False)
-    run_experiment(small_config(), tmp_path / "b", figures=False)
-    run_experiment(small_config(seed=4), tmp_path / "c", figures=False)
+    run_experiment(small_config(12, "run.seed=3"), tmp_path / "a", figures=False)
+    run_experiment(small_config(12, "run.seed=3"), tmp_path / "b", figures=False)
+    run_experiment(small_config(12, "run.seed=4"), tmp_path / "c", figures=False)
     a = (tmp_path / "a" / "episodes.csv").read_bytes()
     assert a == (tmp_path / "b" / "episodes.csv").read_bytes()
     assert a != (tmp_path / "c" / "episodes.csv").read_bytes()
@@ -89,14 +109,19 @@ class Stop(Exception):
 
 
 def test_interrupted_and_resumed_equals_uninterrupted(tmp_path):
-    run_experiment(small_config(), tmp_path / "whole", figures=False)
+    run_experiment(small_config(12, "run.seed=3"), tmp_path / "whole", figures=False)
 
     def stop_after_five(done, total, row):
         if done == 5:
             raise Stop
 
     with pytest.raises(Stop):
-        run_experiment(small_config(), tmp_path / "cut", figures=False, progress=stop_after_five)
+        run_experiment(
+            small_config(12, "run.seed=3"),
+            tmp_path / "cut",
+            figures=False,
+            progress=stop_after_five,
+        )
     assert len(read_episodes(tmp_path / "cut" / "episodes.csv")) == 5
     run_experiment(Config(), tmp_path / "cut", resume=True, figures=False)
     assert (tmp_path / "cut" / "episodes.csv").read_bytes() == (
@@ -111,7 +136,8 @@ def test_killed_run_resumes_to_the_same_episodes(tmp_path):
     cut = tmp_path / "cut"
     proc = subprocess.Popen(
         [sys.executable, "-m", "gtsom_nav.cli", "run", *args, "--out", str(cut)],
-        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
     )
     try:
         deadline = time.monotonic() + 120
@@ -129,20 +155,25 @@ def test_killed_run_resumes_to_the_same_episodes(tmp_path):
 
 
 def test_checkpoint_is_refused_under_another_config(tmp_path):
-    run_experiment(small_config(episodes=3), tmp_path / "run", figures=False)
+    run_experiment(small_config(3, "run.seed=3"), tmp_path / "run", figures=False)
     config = Config.load(tmp_path / "run" / "config.toml")
     other = config.copy().set("gtsom.a_T", 0.8)
     data = (tmp_path / "run" / "checkpoint.bin").read_bytes()
     with pytest.raises(RuntimeError, match="another configuration"):
-        gtsom_nav.Agent.from_bytes(load_maze("cross"), agent_params(other), data,
-                                   config_fingerprint(other))
+        gtsom_nav.Agent.from_bytes(
+            load_maze("cross"), agent_params(other), data, config_fingerprint(other)
+        )
     with pytest.raises(RuntimeError, match="checkpoint"):
-        gtsom_nav.Agent.from_bytes(load_maze("cross"), agent_params(config), data[: len(data) // 2],
-                                   config_fingerprint(config))
+        gtsom_nav.Agent.from_bytes(
+            load_maze("cross"),
+            agent_params(config),
+            data[: len(data) // 2],
+            config_fingerprint(config),
+        )
 
 
 def test_agent_checkpoint_continues_bit_for_bit():
-    params = agent_params(small_config())
+    params = agent_params(small_config(12, "run.seed=3"))
     maze = load_maze("cross")
     a = gtsom_nav.Agent(maze, params)
     a.run(6)
@@ -157,9 +188,9 @@ def test_agent_checkpoint_continues_bit_for_bit():
 
 
 def test_an_existing_run_folder_is_not_overwritten(tmp_path):
-    run_experiment(small_config(episodes=2), tmp_path / "run", figures=False)
+    run_experiment(small_config(2, "run.seed=3"), tmp_path / "run", figures=False)
     with pytest.raises(FileExistsError, match="already holds a run"):
-        run_experiment(small_config(episodes=2), tmp_path / "run", figures=False)
+        run_experiment(small_config(2, "run.seed=3"), tmp_path / "run", figures=False)
 
 
 def test_cli_run_prints_a_summary(tmp_path, capsys):

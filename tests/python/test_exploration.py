@@ -14,7 +14,7 @@ import pytest
 import gtsom_nav as gn
 from gtsom_nav import _core
 from gtsom_nav.config import Config, ConfigError
-from gtsom_nav.experiment import agent_params, config_fingerprint
+from gtsom_nav.experiments.run import agent_params, config_fingerprint
 
 
 @pytest.mark.parametrize("bad", [-0.1, 1.5, math.nan])

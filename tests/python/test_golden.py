@@ -10,7 +10,7 @@ from __future__ import annotations
 import hashlib
 
 from gtsom_nav import Config
-from gtsom_nav.experiment import run_experiment
+from gtsom_nav.experiments.run import run_experiment
 
 EPISODES_SHA256 = "7b33ec4bf2f5eae75894d10657bfacaca857ff5688dad7ae13ee34afb9d82e63"
 EVALUATION_SHA256 = "e4c8ab11a48b7cc54e968dc99bf7cf227ad471764ed7595df985eb887b68e7ba"

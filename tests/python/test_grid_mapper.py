@@ -13,7 +13,7 @@ import pytest
 
 import gtsom_nav
 from gtsom_nav import GridMapper, GridMapperParams, LocalizationMode, Odometry, Pose2D
-from gtsom_nav.ros_map import read_ros_map_yaml
+from gtsom_nav.io.ros_map import read_ros_map_yaml
 
 # ---- a cross maze simulator (exact walls, the World's odometry noise model) ----------------
 
@@ -294,43 +294,6 @@ def test_mcl_localizes_on_a_saved_map(tmp_path):
         GridMapper(GridMapperParams(mode="mcl"))
 
 
-def test_read_ros_map_modes_by_hand(tmp_path):
-    # A 2 x 2 image, top row first: 0, 50 / 100, 255 (map_server's raw -1 is stored as 255).
-    (tmp_path / "m.pgm").write_bytes(b"P5\n2 2\n255\n" + bytes([0, 50, 100, 255]))
-    head = "image: m.pgm\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\n"
-    (tmp_path / "raw.yaml").write_text(head + "mode: raw\n")
-    raw = gtsom_nav.read_ros_map(tmp_path / "raw.yaml")
-    # Grid row 0 is the lowest y: the image's bottom row.
-    np.testing.assert_array_equal(raw.probability, [[1.0, 0.5], [0.0, 0.5]])
-    assert raw.origin == (1.0, 2.0) and raw.resolution == 0.5
-    # Trinary: p = (255 - v) / 255 -> 1, 0.80, 0.61, 0; > 0.65 occupied, < 0.196 free.
-    (tmp_path / "tri.yaml").write_text(head)
-    tri = gtsom_nav.read_ros_map(tmp_path / "tri.yaml")
-    np.testing.assert_array_equal(tri.probability, [[0.5, 0.0], [1.0, 1.0]])
-    # Scale: the unknown pixel keeps its own p = 155 / 255.
-    (tmp_path / "scale.yaml").write_text(head + "mode: scale\n")
-    scale = gtsom_nav.read_ros_map(tmp_path / "scale.yaml")
-    np.testing.assert_allclose(scale.probability, [[155 / 255, 0.0], [1.0, 1.0]], rtol=1e-6)
-    (tmp_path / "yaw.yaml").write_text(head.replace("0.0]", "0.5]"))
-    with pytest.raises(ValueError, match="rotated origin"):
-        gtsom_nav.read_ros_map(tmp_path / "yaw.yaml")
-
-
-def test_read_ros_map_errors(tmp_path):
-    (tmp_path / "bad.yaml").write_text("image: missing.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")
-    with pytest.raises(FileNotFoundError, match=r"missing\.pgm"):
-        gtsom_nav.read_ros_map(tmp_path / "bad.yaml")
-    (tmp_path / "neg.yaml").write_text("image: x.pgm\nresolution: -1\norigin: [0, 0, 0]\n")
-    with pytest.raises(ValueError, match="resolution"):
-        gtsom_nav.read_ros_map(tmp_path / "neg.yaml")
-    (tmp_path / "junk.yaml").write_text("image x.pgm\n")
-    with pytest.raises(ValueError, match=r"junk\.yaml: expected a YAML mapping"):
-        gtsom_nav.read_ros_map(tmp_path / "junk.yaml")
-    (tmp_path / "broken.yaml").write_text("image: x.pgm\nresolution: [0.05\n")
-    with pytest.raises(ValueError, match=r"broken\.yaml:3:1: malformed YAML"):
-        gtsom_nav.read_ros_map(tmp_path / "broken.yaml")
-
-
 def test_occupancy_grid_validates():
     with pytest.raises(ValueError, match=r"outside \[0, 1\]"):
         gtsom_nav.OccupancyGrid(np.full((2, 2), 2.0), 0.05)
@@ -367,7 +330,7 @@ def test_world_round_trip_through_maze_from_ros_map(tmp_path):
     drive_world(mapper, gtsom_nav.World(maze, seed=3), 1500, seed=4)
     goal = maze.goal
     mapper.save_ros_map(tmp_path / "cross.yaml", starts=maze.starts, goal=(goal.x, goal.y))
-    back = gtsom_nav.Maze.from_ros_map(tmp_path / "cross.yaml")  # starts, goal from the YAML
+    back = gtsom_nav.maze_from_ros_map(tmp_path / "cross.yaml")  # starts, goal from the YAML
     assert len(back.starts) == len(maze.starts)
     # Every wall read back lies within a cell and a half of a true wall ...
     truth = maze.walls_array()

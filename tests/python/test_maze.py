@@ -5,10 +5,8 @@ import pickle
 
 import numpy as np
 import pytest
-import yaml
-from PIL import Image
 
-import gtsom_nav
+from conftest import room_pixels
 from gtsom_nav import Goal, Maze, Pose2D, Segment
 
 
@@ -153,139 +151,6 @@ def test_ascii_robot_size_and_arguments():
         Maze.from_ascii(ROOM, cell_size=-1.0)
     with pytest.raises(ValueError, match="goal_radius"):
         Maze.from_ascii(ROOM, goal_radius=0.0)
-
-
-# ---- ROS map_server maps ---------------------------------------------------------------
-
-
-def write_map(tmp_path, pixels, name="map", fmt="pgm", **yaml_keys):
-    """A map_server map: `pixels` is a uint8 image (rows top to bottom)."""
-    image = f"{name}.{fmt}"
-    Image.fromarray(np.asarray(pixels, dtype=np.uint8)).save(tmp_path / image)
-    doc = {
-        "image": image,
-        "resolution": 0.1,
-        "origin": [-1.0, 2.0, 0.0],
-        "negate": 0,
-        "occupied_thresh": 0.65,
-        "free_thresh": 0.196,
-    }
-    doc.update(yaml_keys)
-    doc = {k: v for k, v in doc.items() if v is not None}
-    path = tmp_path / f"{name}.yaml"
-    path.write_text(yaml.safe_dump(doc))
-    return path
-
-
-def room_pixels(w=30, h=10):
-    """A room of w x h pixels: black (0) border one pixel thick, white (254) inside."""
-    px = np.full((h, w), 254, dtype=np.uint8)
-    px[0, :] = px[-1, :] = px[:, 0] = px[:, -1] = 0
-    return px
-
-
-def test_ros_map_walls_origin_and_keys(tmp_path):
-    path = write_map(tmp_path, room_pixels(), starts=[[-0.5, 2.5, 0.0]], goal=[1.5, 2.5])
-    m = Maze.from_ros_map(path)
-    assert m.name == "map"
-    # 30 x 10 pixels of 0.1 m from (-1, 2): the walls span x in [-1, 2], y in [2, 3].
-    assert tuple(m.bounds) == pytest.approx((-1.0, 2.0, 2.0, 3.0))
-    assert len(m.walls) == 8  # runs merged: outer and inner rectangle, 4 sides each
-    assert m.clearance(0.5, 2.5) == pytest.approx(0.4)
-    assert tuple(m.goal) == pytest.approx((1.5, 2.5, 0.3))
-    # Arguments win over the YAML keys.
-    m2 = gtsom_nav.maze_io.from_ros_map(path, starts=[(0.0, 2.5, 1.0)], goal=(1.0, 2.5, 0.2))
-    assert m2.starts[0].theta == 1.0 and m2.goal.radius == 0.2
-
-
-def test_ros_map_png_negate_and_modes(tmp_path):
-    inverted = 255 - room_pixels()
-    path = write_map(
-        tmp_path, inverted, fmt="png", negate=1, starts=[[-0.5, 2.5, 0.0]], goal=[1.5, 2.5]
-    )
-    assert len(Maze.from_ros_map(path).walls) == 8
-    # Grey (unknown) pixels across the room: free by default, a wall on request.
-    px = room_pixels()
-    px[:, 15] = 128
-    path = write_map(tmp_path, px, name="grey", starts=[[-0.5, 2.5, 0.0]], goal=[1.5, 2.5])
-    Maze.from_ros_map(path)
-    with pytest.raises(ValueError, match="unreachable"):
-        Maze.from_ros_map(path, unknown_is_wall=True)
-    # raw: the pixel value is the occupancy in percent.
-    raw = np.where(room_pixels() == 0, 100, 0)
-    path = write_map(
-        tmp_path, raw, name="raw", mode="raw", starts=[[-0.5, 2.5, 0.0]], goal=[1.5, 2.5]
-    )
-    assert len(Maze.from_ros_map(path).walls) == 8
-
-
-def test_ros_map_start_and_goal_errors(tmp_path):
-    px = room_pixels()
-    path = write_map(tmp_path, px)
-    with pytest.raises(ValueError, match=r"map\.yaml: no starts"):
-        Maze.from_ros_map(path)
-    with pytest.raises(ValueError, match=r"map\.yaml: no goal"):
-        Maze.from_ros_map(path, starts=[(-0.5, 2.5, 0.0)])
-    with pytest.raises(ValueError, match=r"map\.yaml: start 0 .* inside a wall"):
-        Maze.from_ros_map(path, starts=[(-0.95, 2.5, 0.0)], goal=(1.5, 2.5))
-    with pytest.raises(ValueError, match=r"map\.yaml: start 0 .* outside the map"):
-        Maze.from_ros_map(path, starts=[(-5.0, 2.5, 0.0)], goal=(1.5, 2.5))
-    with pytest.raises(ValueError, match=r"map\.yaml: goal .* outside the map"):
-        Maze.from_ros_map(path, starts=[(-0.5, 2.5, 0.0)], goal=(9.0, 2.5))
-    with pytest.raises(ValueError, match=r"map\.yaml: start 0 .* too close"):
-        Maze.from_ros_map(path, starts=[(-0.5, 2.15, 0.0)], goal=(1.5, 2.5))
-    px[:, 15] = 0  # a wall across the room
-    path = write_map(tmp_path, px, name="split")
-    with pytest.raises(ValueError, match=r"split\.yaml: goal .* unreachable from start 0"):
-        Maze.from_ros_map(path, starts=[(-0.5, 2.5, 0.0)], goal=(1.5, 2.5))
-
-
-@pytest.mark.parametrize(
-    ("keys", "message"),
-    [
-        ({"resolution": 0}, r"key 'resolution' must be > 0"),
-        ({"resolution": -0.05}, r"key 'resolution' must be > 0"),
-        ({"resolution": "fine"}, r"key 'resolution' must be a finite number"),
-        ({"resolution": None}, r"missing required key 'resolution'"),
-        ({"image": None}, r"missing required key 'image'"),
-        ({"origin": None}, r"missing required key 'origin'"),
-        ({"origin": [0, 0]}, r"key 'origin'"),
-        ({"negate": 2}, r"key 'negate' must be 0 or 1"),
-        ({"occupied_thresh": 1.5}, r"key 'occupied_thresh' must be in \[0, 1\]"),
-        ({"free_thresh": -0.1}, r"key 'free_thresh' must be in \[0, 1\]"),
-        ({"free_thresh": 0.7}, r"key 'free_thresh' \(0.7\) must be below 'occupied_thresh'"),
-        ({"mode": "fancy"}, r"key 'mode' must be one of trinary, scale, raw"),
-        ({"starts": [[0, 0]]}, r"key 'starts' item 0"),
-        ({"starts": []}, r"key 'starts' must be a non-empty list"),
-        ({"goal": "north"}, r"key 'goal'"),
-    ],
-)
-def test_ros_map_bad_keys(tmp_path, keys, message):
-    base = {"starts": [[-0.5, 2.5, 0.0]], "goal": [1.5, 2.5]}
-    base.update(keys)
-    path = write_map(tmp_path, room_pixels(), **base)
-    with pytest.raises(ValueError, match=r"map\.yaml: " + message):
-        Maze.from_ros_map(path)
-
-
-def test_ros_map_file_errors(tmp_path):
-    with pytest.raises(FileNotFoundError):
-        Maze.from_ros_map(tmp_path / "none.yaml")
-    path = write_map(tmp_path, room_pixels(), image="gone.pgm")
-    with pytest.raises(FileNotFoundError, match=r"map\.yaml: key 'image': image file not found"):
-        Maze.from_ros_map(path, starts=[(-0.5, 2.5, 0.0)], goal=(1.5, 2.5))
-    (tmp_path / "junk.pgm").write_bytes(b"this is not an image")
-    path = write_map(tmp_path, room_pixels(), image="junk.pgm")
-    with pytest.raises(ValueError, match=r"map\.yaml: key 'image': cannot read"):
-        Maze.from_ros_map(path, starts=[(-0.5, 2.5, 0.0)], goal=(1.5, 2.5))
-    bad = tmp_path / "bad.yaml"
-    bad.write_text("image: map.pgm\nresolution: [0.1\norigin: [0, 0, 0]\n")
-    with pytest.raises(ValueError, match=r"bad\.yaml:\d+:\d+: malformed YAML"):
-        Maze.from_ros_map(bad)
-    listy = tmp_path / "list.yaml"
-    listy.write_text("- 1\n- 2\n")
-    with pytest.raises(ValueError, match=r"list\.yaml: expected a YAML mapping"):
-        Maze.from_ros_map(listy)
 
 
 def test_occupancy_array_directly():

@@ -1,4 +1,5 @@
-"""The results report (gtsom_nav.report, tools/report.py): measures, statistics, the markdown."""
+"""The results report (gtsom_nav.experiments.report, tools/report.py): measures, statistics,
+the markdown."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import numpy as np
 import pytest
 
 from gtsom_nav import ConfigError
-from gtsom_nav import report as rp
+from gtsom_nav.experiments import report as rp
 
 
 def runs(*firsts, groups=5, auc=-50.0):

@@ -56,8 +56,18 @@ def test_stubs_exist_and_are_shipped():
     assert Path(gtsom_nav.__file__).with_name("py.typed").is_file()
 
 
+#: Members the stubs name that _core binds only once the C++ branch of the layout refactor is
+#: merged: ``Maze.from_ros_map`` (a static method calling gtsom_nav.io.ros_map.
+#: maze_from_ros_map, formerly attached by monkey-patching in gtsom_nav/__init__.py). Exempt
+#: only while _core lacks it; remove this once it is bound.
+PENDING_IN_CORE = {("Maze", "from_ros_map")}
+
+
 def test_stubs_name_every_class_and_function():
     stub, real = stub_members(), module_members()
+    for cls, name in PENDING_IN_CORE:
+        if name not in real.get(cls, set()):
+            stub[cls].discard(name)
     assert set(stub) == set(real), "classes differ: run `make stubs`"
     for cls in real:
         missing = real[cls] - stub[cls]

@@ -14,29 +14,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gtsom_nav.backends import Backend, LocalBackend, RunOutcome, RunTask
+from conftest import GROUND_TRUTH, small_config
+from gtsom_nav.analysis.stats import bootstrap_band, interquartile_mean, stratified_bootstrap_ci
 from gtsom_nav.cli import main
-from gtsom_nav.config import Config, ConfigError
-from gtsom_nav.experiment import EPISODE_COLUMNS, EPISODES_FILE, run_experiment
-from gtsom_nav.sweep import (
-    SWEEP_CSV,
-    SweepError,
-    bootstrap_band,
-    interquartile_mean,
-    parse_grid,
-    parse_seeds,
-    plan_sweep,
-    run_status,
-    run_sweep,
-    stratified_bootstrap_ci,
-)
+from gtsom_nav.config import ConfigError
+from gtsom_nav.experiments.backends import Backend, LocalBackend, RunOutcome, RunTask
+from gtsom_nav.experiments.plan import SweepError, parse_grid, parse_seeds, plan_sweep, run_status
+from gtsom_nav.experiments.run import run_experiment
+from gtsom_nav.experiments.sweep import SWEEP_CSV, run_sweep
+from gtsom_nav.io.run_folder import EPISODE_COLUMNS, EPISODES_FILE
 
 ROOM = "#######\n#S...G#\n#######\n"
-
-
-def fast_config(episodes: int = 4) -> Config:
-    """The default config with ground-truth localization: a run of a few episodes in ms."""
-    return Config().apply([f"run.episodes={episodes}", "mapper.mode=ground_truth"])
 
 
 def files_and_mtimes(folder: Path) -> dict[str, int]:
@@ -115,7 +103,11 @@ def test_grid_option_is_a_key_and_its_values():
 def test_run_folders_are_named_from_settings_and_seed(tmp_path):
     grid = [("gtsom.a_T", ["0.8", "0.85"]), ("mapper.mode", ["ground_truth"])]
     runs = plan_sweep(
-        fast_config(), tmp_path, mazes=["cross", "corridor"], seeds=[0, 12], grid=grid
+        small_config(4, GROUND_TRUTH),
+        tmp_path,
+        mazes=["cross", "corridor"],
+        seeds=[0, 12],
+        grid=grid,
     )
     assert len(runs) == 2 * 2 * 2
     assert runs[0].name == "cross__gtsom.activity_threshold=0.8__mapper.mode=GROUND_TRUTH__seed=000"
@@ -132,7 +124,7 @@ def test_run_folders_are_named_from_settings_and_seed(tmp_path):
     # Stable: the alias or the field's name, another spelling of a value, another order of
     # the --grid options give the same folders.
     again = plan_sweep(
-        fast_config(),
+        small_config(4, GROUND_TRUTH),
         tmp_path,
         mazes=["cross", "corridor"],
         seeds=[0, 12],
@@ -147,7 +139,9 @@ def test_run_folder_names_are_filesystem_safe(tmp_path):
     other = tmp_path / "other" / "my maze (v2).txt"
     other.parent.mkdir()
     other.write_text(ROOM)
-    runs = plan_sweep(fast_config(), tmp_path, mazes=[str(maze_file), str(other)], seeds=[3])
+    runs = plan_sweep(
+        small_config(4, GROUND_TRUTH), tmp_path, mazes=[str(maze_file), str(other)], seeds=[3]
+    )
     names = [r.name for r in runs]
     assert all(re.fullmatch(r"[A-Za-z0-9._+=-]+", n) for n in names), names
     assert names[0].startswith("my_maze__v2_-") and names[0].endswith("__seed=003")
@@ -156,26 +150,26 @@ def test_run_folder_names_are_filesystem_safe(tmp_path):
 
 def test_bad_grid_keys_values_and_mazes_are_refused_naming_them(tmp_path):
     with pytest.raises(ConfigError, match=r"gtsom\.no_such_key: unknown key") as e:
-        plan_sweep(fast_config(), tmp_path, grid=[("gtsom.no_such_key", ["1"])])
+        plan_sweep(small_config(4, GROUND_TRUTH), tmp_path, grid=[("gtsom.no_such_key", ["1"])])
     assert e.value.key == "gtsom.no_such_key"
     with pytest.raises(ConfigError, match=r"gtsom\.a_T: expected a number, got 'high'"):
-        plan_sweep(fast_config(), tmp_path, grid=[("gtsom.a_T", ["0.8", "high"])])
+        plan_sweep(small_config(4, GROUND_TRUTH), tmp_path, grid=[("gtsom.a_T", ["0.8", "high"])])
     with pytest.raises(ConfigError, match=r"mapper\.mode: expected one of"):
-        plan_sweep(fast_config(), tmp_path, grid=[("mapper.mode", ["telepathy"])])
+        plan_sweep(small_config(4, GROUND_TRUTH), tmp_path, grid=[("mapper.mode", ["telepathy"])])
     with pytest.raises(SweepError, match=r"--grid run\.seed: the sweep sets it; use --seeds"):
-        plan_sweep(fast_config(), tmp_path, grid=[("run.seed", ["1", "2"])])
+        plan_sweep(small_config(4, GROUND_TRUTH), tmp_path, grid=[("run.seed", ["1", "2"])])
     with pytest.raises(SweepError, match=r"--grid gtsom\.activity_threshold: .*given twice"):
         plan_sweep(
-            fast_config(),
+            small_config(4, GROUND_TRUTH),
             tmp_path,
             grid=[("gtsom.a_T", ["0.8"]), ("gtsom.activity_threshold", ["0.9"])],
         )
     with pytest.raises(SweepError, match=r"--grid: two combinations give the same run"):
-        plan_sweep(fast_config(), tmp_path, grid=[("gtsom.a_T", ["0.8", "0.80"])])
+        plan_sweep(small_config(4, GROUND_TRUTH), tmp_path, grid=[("gtsom.a_T", ["0.8", "0.80"])])
     with pytest.raises(ValueError, match=r"maze 'atlantis'"):
-        plan_sweep(fast_config(), tmp_path, mazes=["cross", "atlantis"])
+        plan_sweep(small_config(4, GROUND_TRUTH), tmp_path, mazes=["cross", "atlantis"])
     with pytest.raises(SweepError, match=r"--maze: 'cross' is given twice"):
-        plan_sweep(fast_config(), tmp_path, mazes=["cross", "cross"])
+        plan_sweep(small_config(4, GROUND_TRUTH), tmp_path, mazes=["cross", "cross"])
 
 
 @pytest.mark.parametrize(
@@ -214,9 +208,9 @@ def test_command_line_parse_errors_name_the_option(capsys):
 
 
 def test_a_folder_holding_another_config_is_refused_before_anything_runs(tmp_path):
-    (run,) = plan_sweep(fast_config(4), tmp_path, mazes=["corridor"], seeds=[0])
+    (run,) = plan_sweep(small_config(4, GROUND_TRUTH), tmp_path, mazes=["corridor"], seeds=[0])
     run.out_dir.mkdir(parents=True)
-    fast_config(4).apply(["run.maze=corridor", "run.seed=0", "gtsom.a_T=0.5"]).save(
+    small_config(4, GROUND_TRUTH).apply(["run.maze=corridor", "run.seed=0", "gtsom.a_T=0.5"]).save(
         run.out_dir / "config.toml"
     )
     with pytest.raises(
@@ -226,7 +220,9 @@ def test_a_folder_holding_another_config_is_refused_before_anything_runs(tmp_pat
     ):
         run_status(run)
     with pytest.raises(SweepError, match="another config"):
-        run_sweep(fast_config(4), tmp_path, mazes=["corridor"], seeds=[0], backend=NoWork())
+        run_sweep(
+            small_config(4, GROUND_TRUTH), tmp_path, mazes=["corridor"], seeds=[0], backend=NoWork()
+        )
 
 
 # ---- statistics -------------------------------------------------------------------------------
@@ -286,7 +282,7 @@ def read_csv(path: Path) -> list[dict[str, str]]:
 
 def test_sweep_csv_holds_every_episode_of_every_run(tmp_path):
     result = run_sweep(
-        fast_config(3),
+        small_config(3, GROUND_TRUTH),
         tmp_path,
         mazes=["corridor", "cross"],
         seeds="0-1",
@@ -322,7 +318,9 @@ def test_sweep_csv_holds_every_episode_of_every_run(tmp_path):
 
 
 def test_summary_and_figures_from_the_episodes(tmp_path):
-    result = run_sweep(fast_config(6), tmp_path, mazes=["corridor"], seeds="0-3", workers=2)
+    result = run_sweep(
+        small_config(6, GROUND_TRUTH), tmp_path, mazes=["corridor"], seeds="0-3", workers=2
+    )
     (row,) = result.summary
     successes, firsts = [], []
     for run in result.runs:
@@ -357,7 +355,7 @@ def test_summary_and_figures_from_the_episodes(tmp_path):
 
 
 def test_local_pool_equals_the_runs_one_after_another(tmp_path):
-    config = fast_config(5)
+    config = small_config(5, GROUND_TRUTH)
     result = run_sweep(
         config,
         tmp_path / "pool",
@@ -383,11 +381,11 @@ def test_local_pool_equals_the_runs_one_after_another(tmp_path):
 
 def test_restart_skips_complete_runs(tmp_path):
     options = dict(mazes=["corridor"], seeds="0-2", figures=False)
-    first = run_sweep(fast_config(3), tmp_path, workers=2, **options)
+    first = run_sweep(small_config(3, GROUND_TRUTH), tmp_path, workers=2, **options)
     assert len(first.started) == 3
     before = files_and_mtimes(tmp_path / "runs")
     table = (tmp_path / SWEEP_CSV).read_bytes()
-    again = run_sweep(fast_config(3), tmp_path, backend=NoWork(), **options)
+    again = run_sweep(small_config(3, GROUND_TRUTH), tmp_path, backend=NoWork(), **options)
     assert again.skipped == [r.name for r in first.runs]
     assert again.started == [] and again.resumed == []
     assert files_and_mtimes(tmp_path / "runs") == before
@@ -395,7 +393,7 @@ def test_restart_skips_complete_runs(tmp_path):
 
 
 def test_restart_resumes_a_half_done_run_to_the_same_result(tmp_path):
-    config = fast_config(6)
+    config = small_config(6, GROUND_TRUTH)
     runs = plan_sweep(config, tmp_path / "sweep", mazes=["cross"], seeds=[0, 1])
     half = runs[1]
 
@@ -425,7 +423,9 @@ def test_a_failed_run_is_reported_and_the_others_kept(tmp_path):
     # A maze file that disappears after the plan was checked: its run fails in the worker.
     room = tmp_path / "room.txt"
     room.write_text(ROOM)
-    runs = plan_sweep(fast_config(2), tmp_path / "sweep", mazes=["corridor", str(room)], seeds=[0])
+    runs = plan_sweep(
+        small_config(2, GROUND_TRUTH), tmp_path / "sweep", mazes=["corridor", str(room)], seeds=[0]
+    )
     room.unlink()
     tasks = [RunTask(r.name, r.config, str(r.out_dir)) for r in runs]
     outcomes = {o.name: o for o in LocalBackend(workers=2).run(tasks)}
@@ -486,7 +486,7 @@ def ray_instance():
 
 
 def test_ray_backend_gives_the_same_sweep_csv_as_local(tmp_path, ray_instance):
-    from gtsom_nav.backends import RayBackend
+    from gtsom_nav.experiments.backends import RayBackend
 
     options = dict(
         mazes=["corridor", "cross"],
@@ -494,10 +494,14 @@ def test_ray_backend_gives_the_same_sweep_csv_as_local(tmp_path, ray_instance):
         figures=False,
         grid=[("q_learning.epsilon", ["0.1", "0.3"])],
     )
-    local = run_sweep(fast_config(4), tmp_path / "local", backend="local", workers=2, **options)
+    local = run_sweep(
+        small_config(4, GROUND_TRUTH), tmp_path / "local", backend="local", workers=2, **options
+    )
     with RayBackend() as backend:
         assert backend.workers == 2
-        remote = run_sweep(fast_config(4), tmp_path / "ray", backend=backend, **options)
+        remote = run_sweep(
+            small_config(4, GROUND_TRUTH), tmp_path / "ray", backend=backend, **options
+        )
     assert ray_instance.is_initialized()  # the shared instance stays up
     assert (tmp_path / "local" / SWEEP_CSV).read_bytes() == (
         tmp_path / "ray" / SWEEP_CSV
@@ -507,9 +511,9 @@ def test_ray_backend_gives_the_same_sweep_csv_as_local(tmp_path, ray_instance):
 
 
 def test_summary_has_reward_auc_and_greedy_success_from_evaluation_csv(tmp_path):
-    from gtsom_nav.experiment import EVALUATION_FILE, read_evaluation
+    from gtsom_nav.io.run_folder import EVALUATION_FILE, read_evaluation
 
-    config = fast_config(6).apply(["run.eval_every=2"])
+    config = small_config(6, GROUND_TRUTH).apply(["run.eval_every=2"])
     result = run_sweep(config, tmp_path, mazes=["corridor"], seeds="0-3", workers=1, figures=False)
     (row,) = result.summary
     aucs, finals, lasts = [], [], []
@@ -529,7 +533,7 @@ def test_summary_has_reward_auc_and_greedy_success_from_evaluation_csv(tmp_path)
     assert row["greedy_success_last_3_mean"] == pytest.approx(np.mean(lasts))
     # Without evaluation.csv there are no greedy columns.
     plain = run_sweep(
-        fast_config(2).apply(["run.eval_every=0"]),
+        small_config(2, GROUND_TRUTH).apply(["run.eval_every=0"]),
         tmp_path / "plain",
         mazes=["corridor"],
         seeds="0",

@@ -1,0 +1,7 @@
+"""``python -m gtsom_nav.cli``: the ``gtsom-nav`` command line."""
+
+import sys
+
+from gtsom_nav.cli import main
+
+sys.exit(main())
