@@ -105,7 +105,7 @@ def bootstrap_band(
     return c.mean(axis=0), low, high
 
 
-def moving_average(values: Sequence[float], period: int = CURVE_PERIOD) -> np.ndarray:
+def moving_average(values: Sequence[float] | np.ndarray, period: int = CURVE_PERIOD) -> np.ndarray:
     """Trailing moving average; the first period-1 points average what exists so far."""
     v = np.asarray(values, dtype=float)
     if period < 1:

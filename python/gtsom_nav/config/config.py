@@ -274,8 +274,8 @@ class Config:
             if f.kind == "struct":
                 assert f.type is not None
                 what = (f.type.__doc__ or "").strip().splitlines()
-                sub_header = f"# ---- {label}.{f.name}: {what[0] if what else f.doc}"
-                sub_header = sub_header if comments else None
+                title = f"# ---- {label}.{f.name}: {what[0] if what else f.doc}"
+                sub_header = title if comments else None
                 Config._table_lines(
                     lines, f"{label}.{f.name}", getattr(params, f.name), sub_header, {}, comments
                 )

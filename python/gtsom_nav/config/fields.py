@@ -106,7 +106,7 @@ def fields_of(label: str, params_type: type) -> tuple[Field, ...]:
 def leaf_paths(label: str, params_type: type) -> list[tuple[str, ...]]:
     """Every scalar field as a path of names, scalars before sub-tables (TOML's order)."""
     fields = fields_of(label, params_type)
-    paths = [(f.name,) for f in fields if f.kind != "struct"]
+    paths: list[tuple[str, ...]] = [(f.name,) for f in fields if f.kind != "struct"]
     for f in fields:
         if f.kind == "struct":
             assert f.type is not None
@@ -131,14 +131,15 @@ _FALSE = {"false", "0", "no", "off"}
 
 
 def enum_names(enum_type: type) -> list[str]:
-    return list(enum_type.__members__)
+    return list(getattr(enum_type, "__members__"))  # noqa: B009 - a bound enum, not a type
 
 
 def enum_from_name(enum_type: type, text: str) -> Any | None:
     def norm(s: str) -> str:
         return s.replace("_", "").replace("-", "").lower()
 
-    for name, member in enum_type.__members__.items():
+    members: Mapping[str, Any] = getattr(enum_type, "__members__")  # noqa: B009
+    for name, member in members.items():
         if norm(name) == norm(text):
             return member
     return None

@@ -407,7 +407,11 @@ def run_sweep(
     failures: list[RunOutcome] = []
     if tasks:
         owned = isinstance(backend, str)
-        pool = make_backend(backend, workers=workers, address=address) if owned else backend
+        pool = (
+            make_backend(backend, workers=workers, address=address)
+            if isinstance(backend, str)
+            else backend
+        )
         try:
             for done, outcome in enumerate(pool.run(tasks), start=1):
                 if not outcome.ok:

@@ -40,7 +40,7 @@ def _grid_image(agent: Agent, height: int):
     pixels = np.round(255.0 * (1.0 - prob)).astype(np.uint8)[::-1]  # row 0 is the lowest y
     img = Image.fromarray(pixels, mode="L").convert("RGB")
     scale = height / img.height
-    return img.resize((max(1, round(img.width * scale)), height), Image.NEAREST)
+    return img.resize((max(1, round(img.width * scale)), height), Image.Resampling.NEAREST)
 
 
 def episode_frames(agent: Agent, width: int = 360, max_frames: int = 400) -> list:
@@ -76,10 +76,10 @@ def episode_frames(agent: Agent, width: int = 360, max_frames: int = 400) -> lis
         frame.paste(grid_img, (world_img.width + 8, 0))
         gtsom = agent.gtsom
         groups = group_of_units(gtsom)
-        winner = info.get("winner", -1)
+        winner = int(info.get("winner", -1))
         text = (
             f"episode {len(agent.history) + (1 if agent.in_episode else 0)}  step {info['step']}  "
-            f"{_ACTIONS[info['action']]}  reward {total:.0f}  winner {winner} "
+            f"{_ACTIONS[int(info['action'])]}  reward {total:.0f}  winner {winner} "
             f"(group {groups.get(winner, -1) + 1})  state {info.get('state', -1)}  "
             f"{gtsom.n_units} units"
         )

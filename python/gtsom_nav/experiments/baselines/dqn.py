@@ -129,7 +129,7 @@ def dqn_hyperparams(steps: int, overrides: dict[str, Any] | None = None) -> dict
     is a fraction of the budget already. Then ``overrides``."""
     hp = {k: (dict(v) if isinstance(v, dict) else v) for k, v in DQN_HYPERPARAMS.items()}
     for key in _STEP_KEYS:
-        hp[key] = max(1, round(hp[key] * steps / ZOO_STEPS))
+        hp[key] = max(1, round(DQN_HYPERPARAMS[key] * steps / ZOO_STEPS))
     hp.update(overrides or {})
     return hp
 
@@ -161,7 +161,7 @@ class _Recorder(gym.Wrapper):
 
     def step(self, action: Any) -> Any:
         obs, reward, terminated, truncated, info = self.env.step(action)
-        self._reward += reward
+        self._reward += float(reward)
         self._length += 1
         self.steps += 1
         if terminated or truncated:
@@ -322,7 +322,9 @@ def run_dqn(
     atomic_write(out / EVALUATION_FILE, evaluation_csv(eval_rows))
     atomic_write(out / EPISODES_FILE, episodes_csv(recorder.rows))
     rows = read_episodes(out / EPISODES_FILE)
-    summary = summarize(rows) if rows else {"episodes": 0, "first_goal_episode": None}
+    summary: dict[str, Any] = (
+        summarize(rows) if rows else {"episodes": 0, "first_goal_episode": None}
+    )
     # The area under the reward curve: mean episode reward over every training episode.
     summary["reward_auc"] = float(np.mean([r["total_reward"] for r in rows])) if rows else None
     summary.update(summarize_evaluation(read_evaluation(out / EVALUATION_FILE)))
@@ -398,8 +400,9 @@ def seed_table(summaries: Sequence[dict[str, Any]]) -> dict[str, Any]:
     median first goal episode over the seeds that reached it."""
     out: dict[str, Any] = {"runs": len(summaries)}
     for key in (f"success_rate_last_{SUCCESS_WINDOW}", "greedy_success_final", "reward_auc"):
-        values = [s.get(key) for s in summaries]
-        values = [v for v in values if v is not None and not math.isnan(v)]
+        values = [
+            float(v) for s in summaries if (v := s.get(key)) is not None and not math.isnan(v)
+        ]
         if values:
             low, high = stratified_bootstrap_ci([values])
             out[f"{key}_iqm"] = float(interquartile_mean(values))

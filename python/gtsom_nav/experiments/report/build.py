@@ -28,7 +28,7 @@ import datetime as _dt
 import math
 import re
 import shutil
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from importlib import resources
 from pathlib import Path
 
@@ -210,7 +210,7 @@ def _study_table(study: Study, summaries: list[MethodSummary]) -> list[str]:
             f"{s.never()}/{n}",
             f"{s.success_median():.2f} / " + _fmt_interval(*s.success()),
             _fmt_interval(*s.auc(), digits=1),
-            "n/a" if s.greedy() is None else _fmt_interval(*s.greedy()),
+            "n/a" if (greedy := s.greedy()) is None else _fmt_interval(*greedy),
             "n/a"
             if s.method.kind == "dqn"
             else f"{s.groups_in_range()}/{n} ({s.groups_median():g})",
@@ -325,7 +325,7 @@ def write_markdown(
     seeds: str,
     work: str,
     figures: dict[str, str],
-    typical: dict[str, Sequence[str]] | None = None,
+    typical: Mapping[str, Sequence[str]] | None = None,
     template: str | None = None,
 ) -> None:
     """The report from the studies' summaries: ``template`` (default
