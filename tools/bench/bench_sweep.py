@@ -25,11 +25,12 @@ import time
 from pathlib import Path
 
 import numpy as np
-from gtsom_nav.backends import LocalBackend, available_cpus
-from gtsom_nav.experiment import EPISODES_FILE, run_experiment
-from gtsom_nav.sweep import SweepResult, run_sweep, sweep_figures
 
 from gtsom_nav.config import Config
+from gtsom_nav.experiments.backends import LocalBackend, available_cpus
+from gtsom_nav.experiments.run import run_experiment
+from gtsom_nav.experiments.sweep import SweepResult, run_sweep, write_sweep_figures
+from gtsom_nav.io.run_folder import EPISODES_FILE
 
 
 def run_one_after_another(config: Config, seeds: list[int], root: Path) -> float:
@@ -101,7 +102,7 @@ def main() -> int:
                 f"sweep {sweep_times[-1]:6.2f} s, ratio {wall / sequential_times[-1]:.2f}"
             )
         started = time.perf_counter()
-        sweep_figures(result.runs, result.summary, scratch / f"sweep-{args.repeat - 1}")
+        write_sweep_figures(result.runs, result.summary, scratch / f"sweep-{args.repeat - 1}")
         figures_s = time.perf_counter() - started
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
