@@ -22,6 +22,7 @@ from gtsom_nav.io.run_folder import (
 )
 
 
+@pytest.mark.slow
 def test_a_seeded_dqn_run_is_reproducible_bit_for_bit(tmp_path):
     kwargs = {"config": small_config(None, "world.max_steps=60"), "eval_every": 4}
     a = run_dqn("cross", 1, 300, tmp_path / "a", **kwargs)

@@ -129,6 +129,7 @@ def test_interrupted_and_resumed_equals_uninterrupted(tmp_path):
     ).read_bytes()
 
 
+@pytest.mark.slow
 def test_killed_run_resumes_to_the_same_episodes(tmp_path):
     """SIGKILL a `gtsom-nav run` once it has checkpointed, resume it, compare."""
     args = ["--preset", "default", "--episodes", "40", "--seed", "5", "--quiet"]

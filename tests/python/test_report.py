@@ -113,6 +113,7 @@ def _episodes(path: Path) -> list[dict[str, str]]:
         return list(csv.DictReader(f))
 
 
+@pytest.mark.slow
 def test_report_numbers_come_from_the_run_folders_and_repeat(tmp_path):
     study = rp.Study(
         "reproduce",
@@ -160,3 +161,26 @@ def test_report_numbers_come_from_the_run_folders_and_repeat(tmp_path):
         [r.rewards.tolist() for r in s.runs] for s in results["reproduce"]
     ]
     assert out.read_text(encoding="utf-8") == text
+
+
+def test_the_report_of_docs_results_md_is_well_formed():
+    """tools/report.py's studies build their configs, and docs/results.template.md names only
+    placeholders build_report fills (the typical runs of methods the first study has)."""
+    import importlib.util
+
+    root = Path(__file__).resolve().parents[2]
+    spec = importlib.util.spec_from_file_location("report_tool", root / "tools" / "report.py")
+    assert spec is not None and spec.loader is not None
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    studies = tool.default_studies()
+    for study in studies:
+        for method in study.methods:
+            method.config(study.episodes_on(study.mazes[0]))
+    template = tool.TEMPLATE.read_text(encoding="utf-8")
+    assert rp.check_template(template, studies) == ["default", "paper"]
+    assert rp.check_template(rp.default_template(), studies) == ["default"]
+    with pytest.raises(ValueError, match="unknown placeholder"):
+        rp.check_template("{{nope}}", studies)
+    with pytest.raises(ValueError, match="has no method 'grid'"):
+        rp.check_template("{{typical grid}}", studies)

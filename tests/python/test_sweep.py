@@ -317,6 +317,7 @@ def test_sweep_csv_holds_every_episode_of_every_run(tmp_path):
     assert len(read_csv(tmp_path / "sweep_summary.csv")) == 6
 
 
+@pytest.mark.slow
 def test_summary_and_figures_from_the_episodes(tmp_path):
     result = run_sweep(
         small_config(6, GROUND_TRUTH), tmp_path, mazes=["corridor"], seeds="0-3", workers=2
@@ -434,6 +435,7 @@ def test_a_failed_run_is_reported_and_the_others_kept(tmp_path):
     assert "room.txt" in outcomes[runs[1].name].error
 
 
+@pytest.mark.slow
 def test_the_command_writes_ordinary_run_folders(tmp_path, capsys):
     out = tmp_path / "sweep"
     assert (

@@ -10,6 +10,7 @@ live outside the package: tools/report.py and docs/results.template.md.
 from gtsom_nav.experiments.report.build import (
     bars,
     build_report,
+    check_template,
     default_template,
     run_study,
     write_markdown,
@@ -33,6 +34,7 @@ __all__ = [
     "Study",
     "bars",
     "build_report",
+    "check_template",
     "default_template",
     "dqn_budget",
     "measure_run",

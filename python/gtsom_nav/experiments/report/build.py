@@ -51,6 +51,7 @@ from gtsom_nav.io.files import atomic_write
 __all__ = [
     "bars",
     "build_report",
+    "check_template",
     "default_template",
     "run_study",
     "write_markdown",
@@ -264,7 +265,7 @@ def default_template() -> str:
     return resources.files(__package__).joinpath("template.md").read_text("utf-8")
 
 
-def _typical_keys(template: str, studies: Sequence[Study]) -> list[str]:
+def check_template(template: str, studies: Sequence[Study]) -> list[str]:
     """The method keys of the template's ``{{typical ...}}`` placeholders, in order (the first
     study's first method for a bare ``{{typical}}``). Raises ValueError naming an unknown
     placeholder or a method the first study does not have, before anything runs."""
@@ -362,7 +363,7 @@ def write_markdown(
             return "\n".join(typical[key])
         return values[name]
 
-    _typical_keys(text, studies)  # unknown placeholders: ValueError naming them
+    check_template(text, studies)  # unknown placeholders: ValueError naming them
     atomic_write(path, _PLACEHOLDER.sub(fill, text))
 
 
@@ -401,7 +402,7 @@ def build_report(
                     f"{method.preset} {list(method.overrides)}"
                 )
     text = default_template() if template is None else template
-    typical_keys = _typical_keys(text, studies)
+    typical_keys = check_template(text, studies)
     results = {s.key: run_study(s, work, seeds, workers=workers, log=log) for s in studies}
     fig_dir = out.parent / out.stem
     fig_dir.mkdir(parents=True, exist_ok=True)
