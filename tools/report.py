@@ -27,7 +27,7 @@ REPORT_SEEDS = "1000-1019"
 DQN_LONG_SEEDS = REPORT_SEEDS
 #: Episodes on the labyrinth (the cross: the paper's 150).
 LABYRINTH_EPISODES = 500
-#: The report's prose, with the placeholders gtsom_nav.experiments.report.build fills.
+#: The report's prose, with the placeholders gtsom_nav.experiments.report.writer fills.
 TEMPLATE = Path(__file__).resolve().parent.parent / "docs" / "results.template.md"
 
 

@@ -2,19 +2,11 @@
 
 :func:`build_report` runs each *method* of each *study* over the same seeds as an ordinary
 sweep, then writes a markdown report from a template and the figures
-(:mod:`~gtsom_nav.experiments.report.build`); the measures and statistics are
+(:mod:`~gtsom_nav.experiments.report.writer`); the measures and statistics are
 :mod:`~gtsom_nav.experiments.report.measures`. The studies of docs/results.md, and its prose,
 live outside the package: tools/report.py and docs/results.template.md.
 """
 
-from gtsom_nav.experiments.report.build import (
-    bars,
-    build_report,
-    check_template,
-    default_template,
-    run_study,
-    write_markdown,
-)
 from gtsom_nav.experiments.report.measures import (
     GROUP_RANGE,
     Method,
@@ -24,6 +16,14 @@ from gtsom_nav.experiments.report.measures import (
     dqn_budget,
     measure_run,
     typical_seed,
+)
+from gtsom_nav.experiments.report.writer import (
+    bars,
+    build_report,
+    check_template,
+    default_template,
+    run_study,
+    write_markdown,
 )
 
 __all__ = [
