@@ -1,0 +1,44 @@
+"""The results report (issue 6): every measurement behind docs/results.md, rerunnable.
+
+:func:`build_report` runs each *method* of each *study* over the same seeds as an ordinary
+sweep, then writes a markdown report from a template and the figures
+(:mod:`~gtsom_nav.experiments.report.writer`); the measures and statistics are
+:mod:`~gtsom_nav.experiments.report.measures`. The studies of docs/results.md, and its prose,
+live outside the package: tools/report.py and docs/results.template.md.
+"""
+
+from gtsom_nav.experiments.report.measures import (
+    GROUP_RANGE,
+    Method,
+    MethodSummary,
+    RunMeasures,
+    Study,
+    dqn_budget,
+    measure_run,
+    typical_seed,
+)
+from gtsom_nav.experiments.report.writer import (
+    bars,
+    build_report,
+    check_template,
+    default_template,
+    run_study,
+    write_markdown,
+)
+
+__all__ = [
+    "GROUP_RANGE",
+    "Method",
+    "MethodSummary",
+    "RunMeasures",
+    "Study",
+    "bars",
+    "build_report",
+    "check_template",
+    "default_template",
+    "dqn_budget",
+    "measure_run",
+    "run_study",
+    "typical_seed",
+    "write_markdown",
+]
