@@ -13,6 +13,6 @@ pybind11_add_module(_core
   bind_agent.cpp
   bind_evaluation.cpp
 )
-target_link_libraries(_core PRIVATE gtsom_nav::core gtsom_nav_warnings)
+target_link_libraries(_core PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)
 target_compile_definitions(_core PRIVATE GTSOM_NAV_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core DESTINATION gtsom_nav)

@@ -107,7 +107,7 @@ void bind_agent(py::module_& m) {
 
   py::class_<Agent>(m, "Agent", R"doc(
 The agent of the paper: a World, a Gtsom and a GridMapper, a state identifier and a QLearner,
-stepped together (World -> Gtsom + GridMapper -> StateIdentifier -> QLearner -> action).
+stepped together (World -> Gtsom + GridMapper -> StateSpace -> QLearner -> action).
 
 ``run(n)`` and ``run_episode()`` run in C++ with the GIL released. ``gtsom``, ``learner`` and
 ``state_space`` are snapshots (copies); ``world`` and ``mapper`` are live views that keep the
@@ -197,7 +197,7 @@ agent alive, for inspection only.
           [](const Agent& a) {
             std::stringstream buf;
             a.state_space().save(buf);
-            return load_state_identifier(buf);
+            return load_state_space(buf);
           },
           "the state identifier (a snapshot: a copy)")
       .def_property_readonly("world", &Agent::world, py::return_value_policy::reference_internal,

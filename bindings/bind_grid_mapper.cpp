@@ -68,14 +68,14 @@ RangeScan to_scan(const py::handle& obj, const py::object& angle_min,
   return s;  // the C++ side validates values (NaN, range, ray count) with named errors
 }
 
-std::vector<WallSegment> to_walls(const py::handle& obj) {
+std::vector<Segment> to_walls(const py::handle& obj) {
   auto a = as_real_array(obj, "walls", 2);
   if (a.shape(1) != 4) {
     throw py::value_error("walls: expected an (N, 4) array of segments x0, y0, x1, y1; got " +
                           std::to_string(a.shape(1)) + " columns");
   }
   require_finite(a.data(), a.size(), "walls");
-  std::vector<WallSegment> out(static_cast<std::size_t>(a.shape(0)));
+  std::vector<Segment> out(static_cast<std::size_t>(a.shape(0)));
   for (std::size_t i = 0; i < out.size(); ++i) {
     const double* r = a.data() + 4 * i;
     out[i] = {r[0], r[1], r[2], r[3]};
@@ -123,14 +123,14 @@ GridMapper load_bytes(const py::bytes& data) {
 void bind_grid_mapper(py::module_& m) {
   py::enum_<LocalizationMode>(m, "LocalizationMode",
                               "How the GridMapper estimates the robot's pose.")
-      .value("ICP_SLAM", LocalizationMode::IcpSlam,
+      .value("ICP_SLAM", LocalizationMode::icp_slam,
              "MRPT's CMetricMapBuilderICP (ICP against its map of raw scan points)")
-      .value("SCAN_TO_MAP", LocalizationMode::ScanToMap,
+      .value("SCAN_TO_MAP", LocalizationMode::scan_to_map,
              "MRPT's CICP against the occupied cells of the mapper's own grid (the default)")
-      .value("ODOMETRY", LocalizationMode::Odometry, "dead reckoning: the honest baseline")
-      .value("GROUND_TRUTH", LocalizationMode::GroundTruth,
+      .value("ODOMETRY", LocalizationMode::odometry, "dead reckoning: the honest baseline")
+      .value("GROUND_TRUTH", LocalizationMode::ground_truth,
              "the simulator's true pose: for ablations and reference maps only")
-      .value("MCL", LocalizationMode::Mcl,
+      .value("MCL", LocalizationMode::mcl,
              "MRPT's particle filter on a map saved earlier (prior_map)");
 
   py::class_<GridMapperParams> params(
@@ -228,17 +228,17 @@ void bind_grid_mapper(py::module_& m) {
         return s.str();
       });
 
-  py::class_<EpisodeStats>(m, "EpisodeStats", "Trajectory error of one episode.")
-      .def_readonly("steps", &EpisodeStats::steps, "update() calls in the episode")
-      .def_readonly("evaluated_steps", &EpisodeStats::evaluated_steps, "of which had a true pose")
-      .def_readonly("ate", &EpisodeStats::ate,
+  py::class_<MapperEpisodeRecord>(m, "MapperEpisodeRecord", "Trajectory error of one episode.")
+      .def_readonly("steps", &MapperEpisodeRecord::steps, "update() calls in the episode")
+      .def_readonly("evaluated_steps", &MapperEpisodeRecord::evaluated_steps, "of which had a true pose")
+      .def_readonly("ate", &MapperEpisodeRecord::ate,
                     "absolute trajectory error: RMSE of position, metres (NaN if none)")
-      .def_readonly("final_position_error", &EpisodeStats::final_position_error,
+      .def_readonly("final_position_error", &MapperEpisodeRecord::final_position_error,
                     "error at the last evaluated step, metres (NaN if none)")
-      .def("__repr__", [](const EpisodeStats& e) {
+      .def("__repr__", [](const MapperEpisodeRecord& e) {
         std::ostringstream s;
         s.precision(6);
-        s << "EpisodeStats(steps=" << e.steps << ", evaluated_steps=" << e.evaluated_steps
+        s << "MapperEpisodeRecord(steps=" << e.steps << ", evaluated_steps=" << e.evaluated_steps
           << ", ate=" << e.ate << ", final_position_error=" << e.final_position_error << ")";
         return s.str();
       });
@@ -353,13 +353,13 @@ others build their own. Not thread-safe: one mapper per thread.
       .def_property_readonly("covariance", &GridMapper::covariance,
                              "3x3 covariance of the estimate (a copy)")
       .def_property_readonly(
-          "episode_stats",
-          [](const GridMapper& g) { return std::vector<EpisodeStats>(g.episode_stats()); },
-          "EpisodeStats of every episode so far, the current one last")
+          "episode_records",
+          [](const GridMapper& g) { return std::vector<MapperEpisodeRecord>(g.episode_records()); },
+          "MapperEpisodeRecord of every episode so far, the current one last")
       .def_property_readonly(
           "ate",
           [](const GridMapper& g) {
-            const auto& e = g.episode_stats();
+            const auto& e = g.episode_records();
             return e.empty() ? std::nan("") : e.back().ate;
           },
           "the current episode's absolute trajectory error, metres")
@@ -426,7 +426,7 @@ others build their own. Not thread-safe: one mapper per thread.
       .def("__repr__", [](const GridMapper& g) {
         std::ostringstream s;
         s << "GridMapper(mode=" << to_string(g.params().mode) << ", steps=" << g.steps()
-          << ", episodes=" << g.episode_stats().size() << ", pose=" << repr_pose(g.pose()) << ")";
+          << ", episodes=" << g.episode_records().size() << ", pose=" << repr_pose(g.pose()) << ")";
         return s.str();
       });
 }

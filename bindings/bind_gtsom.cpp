@@ -38,17 +38,17 @@ Gtsom load_bytes(const py::bytes& data) {
 void bind_gtsom(py::module_& m) {
   py::enum_<StimulusMode>(m, "StimulusMode",
                           "Which units receive a stimulus in the habituation update (eq. 2).")
-      .value("ALL_UNITS", StimulusMode::AllUnits,
+      .value("ALL_UNITS", StimulusMode::all_units,
              "every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading)")
-      .value("WINNER_AND_NEIGHBOURS", StimulusMode::WinnerAndNeighbours,
+      .value("WINNER_AND_NEIGHBOURS", StimulusMode::winner_and_neighbours,
              "as in GWR: the winner and its graph neighbours only; the rest get S = 0");
 
   py::enum_<RemovalGuard>(m, "RemovalGuard",
                           "What keeps a fresh unit (h = 1) from being removed as unused at once.")
-      .value("NONE", RemovalGuard::None, "no guard")
-      .value("ONCE_HABITUATED", RemovalGuard::OnceHabituated,
+      .value("NONE", RemovalGuard::none, "no guard")
+      .value("ONCE_HABITUATED", RemovalGuard::once_habituated,
              "only units whose habituation once fell below habituation_threshold")
-      .value("MIN_AGE", RemovalGuard::MinAge,
+      .value("MIN_AGE", RemovalGuard::min_age,
              "only units that have lived at least removal_min_age steps");
 
   py::class_<GtsomParams> params(m, "GtsomParams",

@@ -36,10 +36,10 @@ py::array_t<double> to_array(const std::vector<double>& v) {
 
 void bind_q_learner(py::module_& m) {
   py::enum_<RewardMode>(m, "RewardMode", "Which return a held decision is updated with.")
-      .value("SUM", RewardMode::Sum,
+      .value("SUM", RewardMode::sum,
              "G = sum of the rewards since the last update, bootstrap discount^1 (DESIGN.md §5 "
              "as written)")
-      .value("SEMI_MARKOV", RewardMode::SemiMarkov,
+      .value("SEMI_MARKOV", RewardMode::semi_markov,
              "G = sum_i discount^i r_i over the k steps held, bootstrap discount^k (SMDP)");
 
   py::class_<QLearnerParams> params(m, "QLearnerParams",
@@ -93,7 +93,7 @@ Every array returned is a copy.
            "Drop a state and its per-state data; False if unknown. A decision held in it is "
            "dropped without an update.")
       .def("remove_states", &QLearner::remove_states, py::arg("states"),
-           "Drop several states (e.g. StateIdentifier.remove_unit's result); returns how many "
+           "Drop several states (e.g. StateSpace.remove_unit's result); returns how many "
            "were present.")
       .def("has_state", &QLearner::has_state, py::arg("state"))
       .def("__contains__", &QLearner::has_state, py::arg("state"))

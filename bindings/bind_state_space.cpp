@@ -16,21 +16,21 @@ namespace gtsom_nav::bindings {
 
 namespace {
 
-py::bytes save_bytes(const StateIdentifier& s) {
+py::bytes save_bytes(const StateSpace& s) {
   std::ostringstream os(std::ios::binary);
   s.save(os);
   return py::bytes(os.str());
 }
 
-std::unique_ptr<StateIdentifier> load_bytes(const py::bytes& data) {
+std::unique_ptr<StateSpace> load_bytes(const py::bytes& data) {
   std::istringstream is(std::string(data), std::ios::binary);
-  return load_state_identifier(is);
+  return load_state_space(is);
 }
 
 /// Loads and checks that the checkpoint holds the expected kind (for pickling one class).
 template <class T>
 std::unique_ptr<T> load_as(const py::bytes& data, const char* name) {
-  std::unique_ptr<StateIdentifier> any = load_bytes(data);
+  std::unique_ptr<StateSpace> any = load_bytes(data);
   if (dynamic_cast<T*>(any.get()) == nullptr) {
     throw std::runtime_error(std::string("checkpoint does not hold a ") + name);
   }
@@ -47,22 +47,22 @@ py::array_t<std::int64_t> to_array(const std::vector<StateId>& v) {
 
 void bind_state_space(py::module_& m) {
   py::enum_<StateSpaceKind>(m, "StateSpaceKind", "Which state identifier to build.")
-      .value("GTSOM", StateSpaceKind::Gtsom, "GTSOM unit x anchored location (DESIGN.md §4)")
-      .value("GRID", StateSpaceKind::Grid,
+      .value("GTSOM", StateSpaceKind::gtsom, "GTSOM unit x anchored location (DESIGN.md §4)")
+      .value("GRID", StateSpaceKind::grid,
              "fixed (x, y, heading) grid cells from the pose estimate alone (the baseline)");
 
   py::enum_<AnchorMode>(m, "AnchorMode", "What a GTSOM state's anchor holds.")
-      .value("POSITION", AnchorMode::Position, "(x, y) only: the paper's reading")
-      .value("POSITION_HEADING", AnchorMode::PositionHeading,
+      .value("POSITION", AnchorMode::position, "(x, y) only: the paper's reading")
+      .value("POSITION_HEADING", AnchorMode::position_heading,
              "(x, y, theta): within R and within heading_tolerance (DESIGN.md §8)");
 
   py::enum_<InheritScope>(m, "InheritScope",
                           "Which states a new GTSOM state may inherit its Q-values from.")
-      .value("ANY_UNIT", InheritScope::AnyUnit,
+      .value("ANY_UNIT", InheritScope::any_unit,
              "the nearest state of any unit: spatial generalisation (DESIGN.md §8)")
-      .value("SAME_GROUP", InheritScope::SameGroup,
+      .value("SAME_GROUP", InheritScope::same_group,
              "only states of units in the winner's group (its connected component)")
-      .value("SAME_UNIT", InheritScope::SameUnit, "only the winner's own states");
+      .value("SAME_UNIT", InheritScope::same_unit, "only the winner's own states");
 
   py::class_<StateSpaceParams> params(
       m, "StateSpaceParams",
@@ -70,7 +70,7 @@ void bind_state_space(py::module_& m) {
       "Defaults are the paper's reading. Keyword-constructible and validated.");
   params.def(py::init<>())
       .def_readwrite("kind", &StateSpaceParams::kind,
-                     "which identifier make_state_identifier builds")
+                     "which identifier make_state_space builds")
       .def_readwrite("radius", &StateSpaceParams::radius,
                      "R: a state of the winner within this distance is the state; metres, > 0")
       .def_readwrite("anchor", &StateSpaceParams::anchor,
@@ -145,39 +145,39 @@ void bind_state_space(py::module_& m) {
                ", anchor=" + repr_pose(s.anchor) + ")";
       });
 
-  py::class_<StateIdentifier>(m, "StateIdentifier", R"doc(
+  py::class_<StateSpace>(m, "StateSpace", R"doc(
 Turns (winner unit, estimated pose) into a discrete state id. Build one with
-``make_state_identifier(params)`` or as GtsomStateSpace / GridStateSpace.
+``make_state_space(params)`` or as GtsomStateSpace / GridStateSpace.
 
 State ids are stable and never reused. Every list or array returned is a copy.
 )doc")
-      .def("identify", &StateIdentifier::identify, py::arg("query"),
+      .def("identify", &StateSpace::identify, py::arg("query"),
            "The state for a StateQuery; creates one when none matches. ValueError (nothing "
            "changed) on a non-finite pose or, for GTSOM states, a winner < 0.")
       .def(
           "identify",
-          [](StateIdentifier& s, UnitId winner, const Pose2D& pose,
+          [](StateSpace& s, UnitId winner, const Pose2D& pose,
              std::vector<UnitId> winner_group) {
             std::sort(winner_group.begin(), winner_group.end());
             return s.identify(StateQuery{winner, pose, std::move(winner_group)});
           },
           py::arg("winner"), py::arg("pose"), py::arg("winner_group") = std::vector<UnitId>{},
           "identify(StateQuery(winner, pose, winner_group))")
-      .def("remove_unit", &StateIdentifier::remove_unit, py::arg("unit"),
+      .def("remove_unit", &StateSpace::remove_unit, py::arg("unit"),
            "Drop the states a removed GTSOM unit owned; returns their ids (a list), to drop "
            "their Q-values too. Empty for a unit that owns none, and always for the grid.")
-      .def_property_readonly("n_states", &StateIdentifier::n_states, "live states")
-      .def_property_readonly("n_created", &StateIdentifier::n_created,
+      .def_property_readonly("n_states", &StateSpace::n_states, "live states")
+      .def_property_readonly("n_created", &StateSpace::n_created,
                              "states ever created (ids are never reused)")
-      .def("has_state", &StateIdentifier::has_state, py::arg("state"))
-      .def("__contains__", &StateIdentifier::has_state, py::arg("state"))
-      .def("__len__", &StateIdentifier::n_states)
-      .def("state_info", &StateIdentifier::state_info, py::arg("state"),
+      .def("has_state", &StateSpace::has_state, py::arg("state"))
+      .def("__contains__", &StateSpace::has_state, py::arg("state"))
+      .def("__len__", &StateSpace::n_states)
+      .def("state_info", &StateSpace::state_info, py::arg("state"),
            "one live state; IndexError for an unknown id")
-      .def("states", &StateIdentifier::states, "every live state, sorted by id (a list)")
+      .def("states", &StateSpace::states, "every live state, sorted by id (a list)")
       .def(
           "state_table",
-          [](const StateIdentifier& s) {
+          [](const StateSpace& s) {
             const auto all = s.states();
             const auto n = static_cast<py::ssize_t>(all.size());
             py::array_t<std::int64_t> id(n), unit(n);
@@ -201,14 +201,14 @@ State ids are stable and never reused. Every list or array returned is a copy.
           "every live state as columns of numpy arrays (id, unit, x, y, theta), sorted by id; "
           "copies, for figures")
       .def_property_readonly(
-          "params", [](const StateIdentifier& s) { return StateSpaceParams(s.params()); },
+          "params", [](const StateSpace& s) { return StateSpaceParams(s.params()); },
           "the parameters (a copy)")
       .def("to_bytes", &save_bytes, "the whole identifier in the versioned binary format")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "an identifier (of either kind) from to_bytes(); RuntimeError on a wrong or "
                   "corrupt buffer");
 
-  py::class_<GtsomStateSpace, StateIdentifier>(m, "GtsomStateSpace", R"doc(
+  py::class_<GtsomStateSpace, StateSpace>(m, "GtsomStateSpace", R"doc(
 GTSOM unit x anchored location (DESIGN.md §4). The winner's nearest state within R (and, with
 AnchorMode.POSITION_HEADING, within heading_tolerance) is the state, else a new one is
 anchored at the pose. Different units never share a state.
@@ -227,12 +227,12 @@ anchored at the pose. Different units never share a state.
         std::ostringstream os;
         os << "GtsomStateSpace(n_states=" << s.n_states() << ", n_units=" << s.n_units()
            << ", radius=" << p.radius
-           << ", anchor=" << (p.anchor == AnchorMode::Position ? "POSITION" : "POSITION_HEADING")
+           << ", anchor=" << (p.anchor == AnchorMode::position ? "POSITION" : "POSITION_HEADING")
            << ", inherit_values=" << (p.inherit_values ? "True" : "False") << ")";
         return os.str();
       });
 
-  py::class_<GridStateSpace, StateIdentifier>(m, "GridStateSpace", R"doc(
+  py::class_<GridStateSpace, StateSpace>(m, "GridStateSpace", R"doc(
 Fixed (x, y, heading) grid cells from the pose estimate alone; the winner is ignored. Cells are
 numbered in the order first visited. The baseline that tests the planning level alone.
 )doc")
@@ -255,7 +255,7 @@ numbered in the order first visited. The baseline that tests the planning level 
         return os.str();
       });
 
-  m.def("make_state_identifier", &make_state_identifier, py::arg("params"),
+  m.def("make_state_space", &make_state_space, py::arg("params"),
         "Build the identifier params.kind names (GtsomStateSpace or GridStateSpace).");
 }
 

@@ -21,13 +21,13 @@ namespace {
 
 const char* outcome_name(Outcome o) {
   switch (o) {
-    case Outcome::Running:
+    case Outcome::running:
       return "RUNNING";
-    case Outcome::Goal:
+    case Outcome::goal:
       return "GOAL";
-    case Outcome::Collision:
+    case Outcome::collision:
       return "COLLISION";
-    case Outcome::Timeout:
+    case Outcome::timeout:
       return "TIMEOUT";
   }
   return "?";
@@ -140,15 +140,15 @@ void bind_world(py::module_& m) {
   }
 
   py::enum_<Action>(m, "Action", "The paper's three actions.")
-      .value("TURN_LEFT", Action::TurnLeft, "turn turn_angle counter-clockwise in place")
-      .value("TURN_RIGHT", Action::TurnRight, "turn turn_angle clockwise in place")
-      .value("FORWARD", Action::Forward, "drive forward_step along the heading");
+      .value("TURN_LEFT", Action::turn_left, "turn turn_angle counter-clockwise in place")
+      .value("TURN_RIGHT", Action::turn_right, "turn turn_angle clockwise in place")
+      .value("FORWARD", Action::forward, "drive forward_step along the heading");
 
   py::enum_<Outcome>(m, "Outcome", "How a step left the episode.")
-      .value("RUNNING", Outcome::Running, "the episode goes on")
-      .value("GOAL", Outcome::Goal, "the robot reached the goal (terminated)")
-      .value("COLLISION", Outcome::Collision, "the robot touched a wall (terminated)")
-      .value("TIMEOUT", Outcome::Timeout, "the step cap was reached (truncated)");
+      .value("RUNNING", Outcome::running, "the episode goes on")
+      .value("GOAL", Outcome::goal, "the robot reached the goal (terminated)")
+      .value("COLLISION", Outcome::collision, "the robot touched a wall (terminated)")
+      .value("TIMEOUT", Outcome::timeout, "the step cap was reached (truncated)");
 
   py::class_<WorldParams> params(m, "WorldParams",
                                  "Every parameter of the maze world; defaults from DESIGN.md §6. "
@@ -207,11 +207,11 @@ void bind_world(py::module_& m) {
       .def_property_readonly(
           "terminated",
           [](const WorldStep& s) {
-            return s.outcome == Outcome::Goal || s.outcome == Outcome::Collision;
+            return s.outcome == Outcome::goal || s.outcome == Outcome::collision;
           },
           "goal or collision")
       .def_property_readonly(
-          "truncated", [](const WorldStep& s) { return s.outcome == Outcome::Timeout; },
+          "truncated", [](const WorldStep& s) { return s.outcome == Outcome::timeout; },
           "the step cap ended the episode")
       .def("__repr__", [](const WorldStep& s) {
         std::ostringstream os;

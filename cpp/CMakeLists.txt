@@ -1,11 +1,18 @@
-# The C++ core: one .cpp per public header.
+# The C++ core: one .cpp per public header (the mapper: one folder, a file per job).
 add_library(gtsom_nav_core STATIC
   src/gtsom.cpp
   src/distance_kernel_sse2.cpp
   src/distance_kernel_avx2.cpp
   src/maze.cpp
   src/world.cpp
-  src/grid_mapper.cpp
+  src/grid_mapper/params.cpp
+  src/grid_mapper/grid.cpp
+  src/grid_mapper/scan_to_map.cpp
+  src/grid_mapper/icp_slam.cpp
+  src/grid_mapper/mcl.cpp
+  src/grid_mapper/mapper.cpp
+  src/grid_mapper/metrics_export.cpp
+  src/grid_mapper/checkpoint.cpp
   src/state_space.cpp
   src/q_learner.cpp
   src/agent.cpp
@@ -16,8 +23,13 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(src/distance_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
 endif()
 add_library(gtsom_nav::core ALIAS gtsom_nav_core)
-target_include_directories(gtsom_nav_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(gtsom_nav_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The private layer src/detail/ (require, angles, checkpoint framing): for the core's own
+# sources, and for the bindings and tests that check the framing from outside.
+add_library(gtsom_nav_detail INTERFACE)
+target_include_directories(gtsom_nav_detail INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gtsom_nav_core
   PUBLIC Eigen3::Eigen
   PRIVATE gtsom_nav_warnings box2d::box2d mrpt::maps mrpt::slam)

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <istream>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
-#include "gtsom_nav/binary_io.hpp"
+#include "detail/binary_io.hpp"
+#include "detail/fields.hpp"
 
 namespace gtsom_nav {
 
@@ -39,16 +41,12 @@ std::uint64_t component_seed(std::uint64_t run_seed, std::uint64_t component) {
 
 void ExplorationParams::validate() const {
   // Written so that NaN fails every check.
-  if (!(std::isfinite(frontier_bonus) && frontier_bonus >= 0.0)) {
-    throw std::invalid_argument(
-        "ExplorationParams.frontier_bonus must be finite and >= 0 (0: off), got " +
-        std::to_string(frontier_bonus));
-  }
-  if (!(frontier_radius > 0.0 && frontier_radius <= 10.0)) {
-    throw std::invalid_argument(
-        "ExplorationParams.frontier_radius must be in (0, 10] metres, got " +
-        std::to_string(frontier_radius));
-  }
+  detail::check(&ExplorationParams::frontier_bonus,
+                std::isfinite(frontier_bonus) && frontier_bonus >= 0.0,
+                "must be finite and >= 0 (0: off), got ", frontier_bonus);
+  detail::check(&ExplorationParams::frontier_radius,
+                frontier_radius > 0.0 && frontier_radius <= 10.0,
+                "must be in (0, 10] metres, got ", frontier_radius);
 }
 
 void AgentParams::validate() const {
@@ -71,7 +69,7 @@ struct Agent::Impl {
         world(std::move(maze_in), p.world, component_seed(p.seed, kWorldSeedTag)),
         gtsom(p.world.n_rays, p.gtsom),
         mapper(p.mapper, component_seed(p.seed, kMapperSeedTag)),
-        space(make_state_identifier(p.state_space)),
+        space(make_state_space(p.state_space)),
         learner(p.q_learning, component_seed(p.seed, kLearnerSeedTag)),
         inputs(static_cast<std::size_t>(p.world.n_rays)) {}
 
@@ -105,7 +103,7 @@ struct Agent::Impl {
     query.pose = pose;
     // The winner's group only when inheritance asks for it (a graph walk per step).
     const StateSpaceParams& sp = space->params();
-    if (sp.inherit_values && sp.inherit_scope == InheritScope::SameGroup) {
+    if (sp.inherit_values && sp.inherit_scope == InheritScope::same_group) {
       gtsom.group_of(g.winner, query.winner_group);
     }
     obs = space->identify(query);
@@ -121,7 +119,7 @@ struct Agent::Impl {
     rec.n_units = gtsom.n_units();
     rec.n_groups = static_cast<int>(gtsom.groups().size());
     rec.n_states = space->n_states();
-    const auto& stats = mapper.episode_stats();
+    const auto& stats = mapper.episode_records();
     rec.ate = stats.empty() ? 0.0 : stats.back().ate;
     rec.final_position_error = stats.empty() ? 0.0 : stats.back().final_position_error;
     history.push_back(rec);
@@ -132,7 +130,7 @@ struct Agent::Impl {
   World world;
   Gtsom gtsom;
   GridMapper mapper;
-  std::unique_ptr<StateIdentifier> space;
+  std::unique_ptr<StateSpace> space;
   QLearner learner;
 
   std::vector<double> inputs;  // normalised ranges, reused every step
@@ -209,9 +207,9 @@ AgentStep Agent::step() {
   out.exploration_bonus = m.bonus;
   if (!m.learning) {
     // Greedy evaluation: the learner is not driven, nothing to update.
-  } else if (ws.outcome == Outcome::Goal || ws.outcome == Outcome::Collision) {
+  } else if (ws.outcome == Outcome::goal || ws.outcome == Outcome::collision) {
     m.learner.end_episode(/*terminal=*/true);
-  } else if (ws.outcome == Outcome::Timeout) {
+  } else if (ws.outcome == Outcome::timeout) {
     // The step cap is not part of the state: bootstrap from where the robot is.
     m.learner.end_episode(/*terminal=*/false, m.obs.state);
   }
@@ -224,7 +222,7 @@ AgentStep Agent::step() {
   out.estimated_pose = m.pose;
   out.episode_step = ws.episode_step;
   if (m.recording) m.trace.push_back(out);
-  if (ws.outcome != Outcome::Running) m.finish_episode(ws.outcome);
+  if (ws.outcome != Outcome::running) m.finish_episode(ws.outcome);
   return out;
 }
 
@@ -249,7 +247,10 @@ std::vector<EpisodeRecord> Agent::run(int n_episodes) {
 
 namespace {
 constexpr const char* kAgentTag = "AGENT";
-constexpr std::uint32_t kAgentVersion = 1;
+namespace io = detail::io;
+// 2: one frame (tag, version, length, payload, checksum over the whole frame); the payload
+// holds the components' own frames.
+constexpr std::uint32_t kAgentVersion = 2;
 
 void write_record(std::ostream& os, const EpisodeRecord& r) {
   io::write_pod<std::int64_t>(os, r.episode);
@@ -280,10 +281,10 @@ EpisodeRecord read_record(std::istream& is) {
 }
 }  // namespace
 
-void Agent::save(std::ostream& os, const std::string& tag) const {
+void Agent::save(std::ostream& stream, const std::string& tag) const {
   const Impl& m = *impl_;
   if (m.in_episode) throw std::logic_error("Agent.save: only between episodes");
-  io::write_header(os, kAgentTag, kAgentVersion);
+  std::ostringstream os(std::ios::binary);
   io::write_string(os, tag);
   io::write_string(os, m.world.maze().name());
   io::write_pod<std::uint64_t>(os, m.params.seed);
@@ -295,17 +296,19 @@ void Agent::save(std::ostream& os, const std::string& tag) const {
   m.mapper.save(os);
   m.space->save(os);
   m.learner.save(os);
-  if (!os) throw std::runtime_error("Agent.save: write failed");
+  io::write_frame(stream, kAgentTag, kAgentVersion, os.str());
+  if (!stream) throw std::runtime_error("Agent.save: write failed");
 }
 
-std::string Agent::checkpoint_tag(std::istream& is) {
-  io::read_header(is, kAgentTag, kAgentVersion);
+std::string Agent::checkpoint_tag(std::istream& stream) {
+  std::istringstream is(io::read_frame(stream, kAgentTag, kAgentVersion), std::ios::binary);
   return io::read_string(is, "tag");
 }
 
-Agent Agent::load(Maze maze, AgentParams params, std::istream& is,
+Agent Agent::load(Maze maze, AgentParams params, std::istream& stream,
                   const std::string& expected_tag) {
-  const std::string tag = checkpoint_tag(is);
+  std::istringstream is(io::read_frame(stream, kAgentTag, kAgentVersion), std::ios::binary);
+  const std::string tag = io::read_string(is, "tag");
   if (tag != expected_tag) {
     throw std::runtime_error("checkpoint was written for another configuration (tag '" + tag +
                              "', expected '" + expected_tag + "')");
@@ -336,8 +339,9 @@ Agent Agent::load(Maze maze, AgentParams params, std::istream& is,
   }
   m.gtsom = std::move(gtsom);
   m.mapper = GridMapper::load(is);
-  m.space = load_state_identifier(is);
+  m.space = load_state_space(is);
   m.learner = QLearner::load(is);
+  io::expect_end(is, kAgentTag);
   return agent;
 }
 
@@ -367,7 +371,7 @@ const AgentParams& Agent::params() const { return impl_->params; }
 const World& Agent::world() const { return impl_->world; }
 const Gtsom& Agent::gtsom() const { return impl_->gtsom; }
 const GridMapper& Agent::mapper() const { return impl_->mapper; }
-const StateIdentifier& Agent::state_space() const { return *impl_->space; }
+const StateSpace& Agent::state_space() const { return *impl_->space; }
 const QLearner& Agent::learner() const { return impl_->learner; }
 
 }  // namespace gtsom_nav

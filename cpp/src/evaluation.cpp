@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "detail/fields.hpp"
+
 namespace gtsom_nav {
 
 namespace {
@@ -12,14 +14,9 @@ constexpr std::uint64_t kEvaluationSeedTag = 0x4556414CULL;
 }  // namespace
 
 void EvaluationParams::validate() const {
-  if (episodes_per_start < 1) {
-    throw std::invalid_argument("EvaluationParams.episodes_per_start must be >= 1, got " +
-                                std::to_string(episodes_per_start));
-  }
-  if (index < 0) {
-    throw std::invalid_argument("EvaluationParams.index must be >= 0, got " +
-                                std::to_string(index));
-  }
+  detail::check(&EvaluationParams::episodes_per_start, episodes_per_start >= 1,
+                "must be >= 1, got ", episodes_per_start);
+  detail::check(&EvaluationParams::index, index >= 0, "must be >= 0, got ", index);
 }
 
 std::uint64_t evaluation_seed(std::uint64_t run_seed, std::int64_t index, int eval_episode) {

@@ -7,19 +7,17 @@
 #include <limits>
 #include <ostream>
 #include <queue>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "detail/binary_io.hpp"
+#include "detail/fields.hpp"
 #include "distance_kernel.hpp"
-#include "gtsom_nav/binary_io.hpp"
 
 namespace gtsom_nav {
 
 namespace {
-
-void require(bool ok, const std::string& field, const std::string& why) {
-  if (!ok) throw std::invalid_argument("GtsomParams." + field + " " + why);
-}
 
 bool in_unit_interval_open_left(double v) { return v > 0.0 && v <= 1.0; }
 
@@ -27,34 +25,22 @@ bool in_unit_interval_open_left(double v) { return v > 0.0 && v <= 1.0; }
 
 void GtsomParams::validate() const {
   // Written so that NaN fails every check.
-  require(alpha >= 0.0 && alpha < 1.0, "alpha", "must be in [0, 1), got " + std::to_string(alpha));
-  require(beta >= 0.0 && beta < 1.0, "beta", "must be in [0, 1), got " + std::to_string(beta));
-  require(in_unit_interval_open_left(tau), "tau", "must be in (0, 1], got " + std::to_string(tau));
-  require(kappa >= 0.0 && std::isfinite(kappa), "kappa",
-          "must be finite and >= 0, got " + std::to_string(kappa));
-  require(gamma >= 0.0 && std::isfinite(gamma), "gamma",
-          "must be finite and >= 0, got " + std::to_string(gamma));
-  require(in_unit_interval_open_left(activity_threshold), "activity_threshold",
-          "must be in (0, 1], got " + std::to_string(activity_threshold));
-  require(in_unit_interval_open_left(habituation_threshold), "habituation_threshold",
-          "must be in (0, 1], got " + std::to_string(habituation_threshold));
-  require(max_edge_age >= 1, "max_edge_age", "must be >= 1, got " + std::to_string(max_edge_age));
-  require(neighbour_rate_divisor >= 1.0 && std::isfinite(neighbour_rate_divisor),
-          "neighbour_rate_divisor",
-          "must be finite and >= 1, got " + std::to_string(neighbour_rate_divisor));
-  require(in_unit_interval_open_left(max_winner_rate), "max_winner_rate",
-          "must be in (0, 1], got " + std::to_string(max_winner_rate));
-  require(stimulus == StimulusMode::AllUnits || stimulus == StimulusMode::WinnerAndNeighbours,
-          "stimulus", "is not a StimulusMode");
-  require(in_unit_interval_open_left(removal_habituation), "removal_habituation",
-          "must be in (0, 1], got " + std::to_string(removal_habituation));
-  require(removal_guard == RemovalGuard::None || removal_guard == RemovalGuard::OnceHabituated ||
-              removal_guard == RemovalGuard::MinAge,
-          "removal_guard", "is not a RemovalGuard");
-  require(removal_min_age >= 1, "removal_min_age",
-          "must be >= 1, got " + std::to_string(removal_min_age));
-  require(max_units == 0 || max_units >= 2, "max_units",
-          "must be 0 (no cap) or >= 2, got " + std::to_string(max_units));
+  detail::check(&GtsomParams::alpha, alpha >= 0.0 && alpha < 1.0, "must be in [0, 1), got ", alpha);
+  detail::check(&GtsomParams::beta, beta >= 0.0 && beta < 1.0, "must be in [0, 1), got ", beta);
+  detail::check(&GtsomParams::tau, in_unit_interval_open_left(tau), "must be in (0, 1], got ", tau);
+  detail::check(&GtsomParams::kappa, kappa >= 0.0 && std::isfinite(kappa), "must be finite and >= 0, got ", kappa);
+  detail::check(&GtsomParams::gamma, gamma >= 0.0 && std::isfinite(gamma), "must be finite and >= 0, got ", gamma);
+  detail::check(&GtsomParams::activity_threshold, in_unit_interval_open_left(activity_threshold), "must be in (0, 1], got ", activity_threshold);
+  detail::check(&GtsomParams::habituation_threshold, in_unit_interval_open_left(habituation_threshold), "must be in (0, 1], got ", habituation_threshold);
+  detail::check(&GtsomParams::max_edge_age, max_edge_age >= 1, "must be >= 1, got ", max_edge_age);
+  detail::check(&GtsomParams::neighbour_rate_divisor, neighbour_rate_divisor >= 1.0 && std::isfinite(neighbour_rate_divisor), "must be finite and >= 1, got ", neighbour_rate_divisor);
+  detail::check(&GtsomParams::max_winner_rate, in_unit_interval_open_left(max_winner_rate), "must be in (0, 1], got ", max_winner_rate);
+  detail::check(&GtsomParams::stimulus, stimulus == StimulusMode::all_units || stimulus == StimulusMode::winner_and_neighbours, "is not a StimulusMode");
+  detail::check(&GtsomParams::removal_habituation, in_unit_interval_open_left(removal_habituation), "must be in (0, 1], got ", removal_habituation);
+  detail::check(&GtsomParams::removal_guard, removal_guard == RemovalGuard::none || removal_guard == RemovalGuard::once_habituated ||
+              removal_guard == RemovalGuard::min_age, "is not a RemovalGuard");
+  detail::check(&GtsomParams::removal_min_age, removal_min_age >= 1, "must be >= 1, got ", removal_min_age);
+  detail::check(&GtsomParams::max_units, max_units == 0 || max_units >= 2, "must be 0 (no cap) or >= 2, got ", max_units);
 }
 
 Gtsom::Gtsom(int input_dim, GtsomParams params) : input_dim_(input_dim), params_(params) {
@@ -146,7 +132,7 @@ GtsomStep Gtsom::step_impl(const double* x) {
     }
   }
   if (s == v || s < 0) s = (v == 0) ? 1 : 0;  // all distances equal
-  const bool all_units = params_.stimulus == StimulusMode::AllUnits;
+  const bool all_units = params_.stimulus == StimulusMode::all_units;
   // dist_ keeps the squared distances; the winner's distance is needed now, every unit's only
   // by the literal reading's habituation (in the fused kernel below).
   const double dv = std::sqrt(dist_[v]);
@@ -229,12 +215,12 @@ GtsomStep Gtsom::step_impl(const double* x) {
       if (!(hab_[i] > params_.removal_habituation) || i == v) continue;
       bool guarded = false;
       switch (params_.removal_guard) {
-        case RemovalGuard::None:
+        case RemovalGuard::none:
           break;
-        case RemovalGuard::OnceHabituated:
+        case RemovalGuard::once_habituated:
           guarded = !(min_hab_[i] < h_T);
           break;
-        case RemovalGuard::MinAge:
+        case RemovalGuard::min_age:
           guarded = steps_ - born_[i] < params_.removal_min_age;
           break;
       }
@@ -455,8 +441,10 @@ std::vector<int> Gtsom::group_labels() const {
 }
 
 namespace {
+namespace io = detail::io;
 constexpr const char* kTag = "GTSOM";
-constexpr std::uint32_t kVersion = 1;
+// 2: one frame (tag, version, length, payload, checksum over the whole frame).
+constexpr std::uint32_t kVersion = 2;
 
 void write_vec(std::ostream& os, const Eigen::VectorXd& v) {
   io::write_vector(os, std::vector<double>(v.data(), v.data() + v.size()));
@@ -469,42 +457,12 @@ Eigen::VectorXd read_vec(std::istream& is, const char* what, Eigen::Index expect
   }
   return Eigen::Map<const Eigen::VectorXd>(v.data(), expected);
 }
-// Field by field: no padding bytes in the file, so equal networks give equal files.
-void write_params(std::ostream& os, const GtsomParams& p) {
-  for (double v :
-       {p.alpha, p.beta, p.tau, p.kappa, p.gamma, p.activity_threshold, p.habituation_threshold,
-        p.neighbour_rate_divisor, p.max_winner_rate, p.removal_habituation}) {
-    io::write_pod(os, v);
-  }
-  io::write_pod<std::int32_t>(os, p.max_edge_age);
-  io::write_pod<std::int32_t>(os, p.max_units);
-  io::write_pod<std::int32_t>(os, p.removal_min_age);
-  io::write_pod<std::uint8_t>(os, static_cast<std::uint8_t>(p.stimulus));
-  io::write_pod<std::uint8_t>(os, static_cast<std::uint8_t>(p.removal_guard));
-  io::write_pod<std::uint8_t>(os, p.temporal_memory);
-}
-
-GtsomParams read_params(std::istream& is) {
-  GtsomParams p;
-  for (double* v : {&p.alpha, &p.beta, &p.tau, &p.kappa, &p.gamma, &p.activity_threshold,
-                    &p.habituation_threshold, &p.neighbour_rate_divisor, &p.max_winner_rate,
-                    &p.removal_habituation}) {
-    *v = io::read_pod<double>(is, "params");
-  }
-  p.max_edge_age = io::read_pod<std::int32_t>(is, "params");
-  p.max_units = io::read_pod<std::int32_t>(is, "params");
-  p.removal_min_age = io::read_pod<std::int32_t>(is, "params");
-  p.stimulus = static_cast<StimulusMode>(io::read_pod<std::uint8_t>(is, "params"));
-  p.removal_guard = static_cast<RemovalGuard>(io::read_pod<std::uint8_t>(is, "params"));
-  p.temporal_memory = io::read_pod<std::uint8_t>(is, "params") != 0;
-  return p;
-}
 }  // namespace
 
-void Gtsom::save(std::ostream& os) const {
-  io::write_header(os, kTag, kVersion);
+void Gtsom::save(std::ostream& stream) const {
+  std::ostringstream os(std::ios::binary);
   io::write_pod(os, input_dim_);
-  write_params(os, params_);
+  detail::write_fields(os, params_);
   write_vec(os, xbar_);
   write_vec(os, y_);
   write_vec(os, z_);
@@ -521,13 +479,15 @@ void Gtsom::save(std::ostream& os) const {
   io::write_pod(os, next_id_);
   io::write_pod(os, p_);
   io::write_pod(os, steps_);
-  if (!os) throw std::runtime_error("Gtsom.save: write failed");
+  io::write_frame(stream, kTag, kVersion, os.str());
+  if (!stream) throw std::runtime_error("Gtsom.save: write failed");
 }
 
-Gtsom Gtsom::load(std::istream& is) {
-  io::read_header(is, kTag, kVersion);
+Gtsom Gtsom::load(std::istream& stream) {
+  std::istringstream is(io::read_frame(stream, kTag, kVersion), std::ios::binary);
   const int input_dim = io::read_pod<int>(is, "input_dim");
-  const GtsomParams params = read_params(is);
+  GtsomParams params;
+  detail::read_fields(is, params);
   Gtsom g(input_dim, params);  // validates both
   g.xbar_ = read_vec(is, "memory integrator", input_dim);
   g.y_ = read_vec(is, "memory output", input_dim);
@@ -564,6 +524,7 @@ Gtsom Gtsom::load(std::istream& is) {
     }
   }
   g.adj_ = std::move(adj);
+  io::expect_end(is, kTag);
   return g;
 }
 

@@ -11,11 +11,13 @@
 #include <stdexcept>
 #include <utility>
 
+#include "detail/angles.hpp"
+
 namespace gtsom_nav {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 
 std::string fmt(double v) {
   std::ostringstream s;

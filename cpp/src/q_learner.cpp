@@ -9,47 +9,22 @@
 #include <stdexcept>
 #include <string>
 
-#include "gtsom_nav/binary_io.hpp"
+#include "detail/binary_io.hpp"
+#include "detail/fields.hpp"
 
 namespace gtsom_nav {
 
 namespace {
 
+namespace io = detail::io;
 constexpr const char* kTag = "QLEARNER";
-// Version 2 added trace_decay and count_bonus, and per-row traces and update counts. Version 1
-// checkpoints (which had neither) are read with lambda = 0, beta = 0 and zero traces and
-// counts: exactly the learner that wrote them.
-constexpr std::uint32_t kVersion = 2;
+// 3: one frame (tag, version, length, payload, checksum over the whole frame). Older
+// versions are refused.
+constexpr std::uint32_t kVersion = 3;
 
-void require(bool ok, const std::string& field, const std::string& why) {
-  if (!ok) throw std::invalid_argument("QLearnerParams." + field + " " + why);
-}
-
-void write_params(std::ostream& os, const QLearnerParams& p) {
-  io::write_pod(os, p.n_actions);
-  io::write_pod(os, p.learning_rate);
-  io::write_pod(os, p.discount);
-  io::write_pod(os, p.epsilon);
-  io::write_pod(os, static_cast<std::uint8_t>(p.reward_mode));
-  io::write_pod(os, p.initial_value);
-  io::write_pod(os, p.max_hold_steps);
-  io::write_pod(os, p.trace_decay);
-  io::write_pod(os, p.count_bonus);
-}
-
-QLearnerParams read_params(std::istream& is, std::uint32_t version) {
+QLearnerParams read_params(std::istream& is) {
   QLearnerParams p;
-  p.n_actions = io::read_pod<int>(is, "n_actions");
-  p.learning_rate = io::read_pod<double>(is, "learning_rate");
-  p.discount = io::read_pod<double>(is, "discount");
-  p.epsilon = io::read_pod<double>(is, "epsilon");
-  p.reward_mode = static_cast<RewardMode>(io::read_pod<std::uint8_t>(is, "reward_mode"));
-  p.initial_value = io::read_pod<double>(is, "initial_value");
-  p.max_hold_steps = io::read_pod<int>(is, "max_hold_steps");
-  if (version >= 2) {
-    p.trace_decay = io::read_pod<double>(is, "trace_decay");
-    p.count_bonus = io::read_pod<double>(is, "count_bonus");
-  }
+  detail::read_fields(is, p);
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {
@@ -62,23 +37,15 @@ QLearnerParams read_params(std::istream& is, std::uint32_t version) {
 
 void QLearnerParams::validate() const {
   // Written so that NaN fails every check.
-  require(n_actions >= 1, "n_actions", "must be >= 1, got " + std::to_string(n_actions));
-  require(learning_rate > 0.0 && learning_rate <= 1.0, "learning_rate",
-          "must be in (0, 1], got " + std::to_string(learning_rate));
-  require(discount >= 0.0 && discount <= 1.0, "discount",
-          "must be in [0, 1], got " + std::to_string(discount));
-  require(epsilon >= 0.0 && epsilon <= 1.0, "epsilon",
-          "must be in [0, 1], got " + std::to_string(epsilon));
-  require(reward_mode == RewardMode::Sum || reward_mode == RewardMode::SemiMarkov, "reward_mode",
-          "is not a RewardMode");
-  require(std::isfinite(initial_value), "initial_value",
-          "must be finite, got " + std::to_string(initial_value));
-  require(max_hold_steps >= 0, "max_hold_steps",
-          "must be >= 0 (0: never), got " + std::to_string(max_hold_steps));
-  require(trace_decay >= 0.0 && trace_decay <= 1.0, "trace_decay",
-          "must be in [0, 1] (lambda; 0: off), got " + std::to_string(trace_decay));
-  require(count_bonus >= 0.0 && std::isfinite(count_bonus), "count_bonus",
-          "must be finite and >= 0 (0: off), got " + std::to_string(count_bonus));
+  detail::check(&QLearnerParams::n_actions, n_actions >= 1, "must be >= 1, got ", n_actions);
+  detail::check(&QLearnerParams::learning_rate, learning_rate > 0.0 && learning_rate <= 1.0, "must be in (0, 1], got ", learning_rate);
+  detail::check(&QLearnerParams::discount, discount >= 0.0 && discount <= 1.0, "must be in [0, 1], got ", discount);
+  detail::check(&QLearnerParams::epsilon, epsilon >= 0.0 && epsilon <= 1.0, "must be in [0, 1], got ", epsilon);
+  detail::check(&QLearnerParams::reward_mode, reward_mode == RewardMode::sum || reward_mode == RewardMode::semi_markov, "is not a RewardMode");
+  detail::check(&QLearnerParams::initial_value, std::isfinite(initial_value), "must be finite, got ", initial_value);
+  detail::check(&QLearnerParams::max_hold_steps, max_hold_steps >= 0, "must be >= 0 (0: never), got ", max_hold_steps);
+  detail::check(&QLearnerParams::trace_decay, trace_decay >= 0.0 && trace_decay <= 1.0, "must be in [0, 1] (lambda; 0: off), got ", trace_decay);
+  detail::check(&QLearnerParams::count_bonus, count_bonus >= 0.0 && std::isfinite(count_bonus), "must be finite and >= 0 (0: off), got ", count_bonus);
 }
 
 QLearner::QLearner(QLearnerParams params, std::uint64_t seed)
@@ -193,7 +160,7 @@ void QLearner::observe_reward(double reward) {
     throw std::logic_error("QLearner.observe_reward: no decision this episode (call act first)");
   }
   if (current_state_ == kNoState) return;  // the held decision's state was removed
-  if (params_.reward_mode == RewardMode::Sum) {
+  if (params_.reward_mode == RewardMode::sum) {
     pending_return_ += reward;
   } else {
     pending_return_ += pending_discount_ * reward;
@@ -226,7 +193,7 @@ void QLearner::update_held(StateId next_state) {
   double target = pending_return_;
   double bootstrap = 0.0;  // discount^m, 0 for a terminal transition
   if (next_state != kNoState) {
-    bootstrap = params_.reward_mode == RewardMode::Sum ? params_.discount : pending_discount_;
+    bootstrap = params_.reward_mode == RewardMode::sum ? params_.discount : pending_discount_;
     target += bootstrap * value(next_state);
   }
   const std::int64_t n = ++row_counts(r)[a];
@@ -388,9 +355,9 @@ std::vector<std::int64_t> QLearner::update_counts(StateId state) const {
 
 // ---- save / load --------------------------------------------------------------------------
 
-void QLearner::save(std::ostream& os) const {
-  io::write_header(os, kTag, kVersion);
-  write_params(os, params_);
+void QLearner::save(std::ostream& stream) const {
+  std::ostringstream os(std::ios::binary);
+  detail::write_fields(os, params_);
   io::write_pod(os, seed_);
   std::ostringstream rng_text;  // the standard's textual form of the engine state: exact
   rng_text << rng_;
@@ -419,12 +386,13 @@ void QLearner::save(std::ostream& os) const {
   io::write_pod(os, n_updates_);
   io::write_pod(os, n_decisions_);
   io::write_pod(os, n_explorations_);
-  if (!os) throw std::runtime_error("QLearner.save: write failed");
+  io::write_frame(stream, kTag, kVersion, os.str());
+  if (!stream) throw std::runtime_error("QLearner.save: write failed");
 }
 
-QLearner QLearner::load(std::istream& is) {
-  const std::uint32_t version = io::read_header(is, kTag, kVersion);
-  const QLearnerParams params = read_params(is, version);
+QLearner QLearner::load(std::istream& stream) {
+  std::istringstream is(io::read_frame(stream, kTag, kVersion), std::ios::binary);
+  const QLearnerParams params = read_params(is);
   const auto seed = io::read_pod<std::uint64_t>(is, "seed");
   QLearner q(params, seed);
   const auto rng_chars = io::read_vector<char>(is, "generator state", 1u << 16);
@@ -438,10 +406,8 @@ QLearner QLearner::load(std::istream& is) {
   for (std::uint64_t k = 0; k < n; ++k) {
     const auto s = io::read_pod<StateId>(is, "state id");
     for (double& v : values) v = io::read_pod<double>(is, "Q-value");
-    if (version >= 2) {
-      for (double& e : traces) e = io::read_pod<double>(is, "trace");
-      for (std::int64_t& c : counts) c = io::read_pod<std::int64_t>(is, "update count");
-    }
+    for (double& e : traces) e = io::read_pod<double>(is, "trace");
+    for (std::int64_t& c : counts) c = io::read_pod<std::int64_t>(is, "update count");
     bool ok = s >= 0 && !q.has_state(s);
     for (double e : traces) ok = ok && e >= 0.0 && e <= 1.0;  // NaN fails
     for (std::int64_t c : counts) ok = ok && c >= 0;
@@ -469,6 +435,7 @@ QLearner QLearner::load(std::istream& is) {
   if (!held_ok || q.pending_steps_ < 0) {
     throw std::runtime_error("QLEARNER checkpoint corrupt: held decision");
   }
+  io::expect_end(is, kTag);
   return q;
 }
 

@@ -5,22 +5,23 @@
 #include <istream>
 #include <limits>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
-#include "gtsom_nav/binary_io.hpp"
+#include "detail/angles.hpp"
+#include "detail/binary_io.hpp"
+#include "detail/fields.hpp"
 
 namespace gtsom_nav {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
+namespace io = detail::io;
 constexpr const char* kTag = "STATE_SPACE";
-constexpr std::uint32_t kVersion = 2;  // 2: inherit_scope
-
-void require(bool ok, const std::string& field, const std::string& why) {
-  if (!ok) throw std::invalid_argument("StateSpaceParams." + field + " " + why);
-}
+// 3: one frame (tag, version, length, payload, checksum over the whole frame).
+constexpr std::uint32_t kVersion = 3;
 
 std::string num(double v) {
   std::string s = std::to_string(v);
@@ -34,39 +35,13 @@ double heading_difference(double a, double b) {
 }
 
 void require_finite_pose(const Pose2D& p, const char* who) {
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
-    throw std::invalid_argument(std::string(who) + ": pose must be finite, got (" + num(p.x) +
-                                ", " + num(p.y) + ", " + num(p.theta) + ")");
-  }
-}
-
-void write_params(std::ostream& os, const StateSpaceParams& p) {
-  io::write_pod(os, static_cast<std::uint8_t>(p.kind));
-  io::write_pod(os, p.radius);
-  io::write_pod(os, static_cast<std::uint8_t>(p.anchor));
-  io::write_pod(os, p.heading_tolerance);
-  io::write_pod(os, static_cast<std::uint8_t>(p.inherit_values));
-  io::write_pod(os, p.inherit_radius);
-  io::write_pod(os, static_cast<std::uint8_t>(p.inherit_scope));
-  io::write_pod(os, p.cell_size);
-  io::write_pod(os, p.heading_bins);
-  io::write_pod(os, p.origin_x);
-  io::write_pod(os, p.origin_y);
+  detail::require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta), who,
+                  ": pose must be finite, got (", p.x, ", ", p.y, ", ", p.theta, ")");
 }
 
 StateSpaceParams read_params(std::istream& is) {
   StateSpaceParams p;
-  p.kind = static_cast<StateSpaceKind>(io::read_pod<std::uint8_t>(is, "kind"));
-  p.radius = io::read_pod<double>(is, "radius");
-  p.anchor = static_cast<AnchorMode>(io::read_pod<std::uint8_t>(is, "anchor"));
-  p.heading_tolerance = io::read_pod<double>(is, "heading_tolerance");
-  p.inherit_values = io::read_pod<std::uint8_t>(is, "inherit_values") != 0;
-  p.inherit_radius = io::read_pod<double>(is, "inherit_radius");
-  p.inherit_scope = static_cast<InheritScope>(io::read_pod<std::uint8_t>(is, "inherit_scope"));
-  p.cell_size = io::read_pod<double>(is, "cell_size");
-  p.heading_bins = io::read_pod<int>(is, "heading_bins");
-  p.origin_x = io::read_pod<double>(is, "origin_x");
-  p.origin_y = io::read_pod<double>(is, "origin_y");
+  detail::read_fields(is, p);
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {
@@ -79,63 +54,62 @@ StateSpaceParams read_params(std::istream& is) {
 
 void StateSpaceParams::validate() const {
   // Written so that NaN fails every check.
-  require(kind == StateSpaceKind::Gtsom || kind == StateSpaceKind::Grid, "kind",
-          "is not a StateSpaceKind");
-  require(radius > 0.0 && std::isfinite(radius), "radius",
-          "must be finite and > 0 (metres), got " + num(radius));
-  require(anchor == AnchorMode::Position || anchor == AnchorMode::PositionHeading, "anchor",
-          "is not an AnchorMode");
-  require(heading_tolerance > 0.0 && heading_tolerance <= kPi, "heading_tolerance",
-          "must be in (0, pi] (radians), got " + num(heading_tolerance));
-  require(inherit_radius >= 0.0 && std::isfinite(inherit_radius), "inherit_radius",
-          "must be finite and >= 0 (metres), got " + num(inherit_radius));
-  require(inherit_scope == InheritScope::AnyUnit || inherit_scope == InheritScope::SameGroup ||
-              inherit_scope == InheritScope::SameUnit,
-          "inherit_scope", "is not an InheritScope");
-  require(cell_size > 0.0 && std::isfinite(cell_size), "cell_size",
-          "must be finite and > 0 (metres), got " + num(cell_size));
-  require(heading_bins >= 1, "heading_bins", "must be >= 1, got " + std::to_string(heading_bins));
-  require(std::isfinite(origin_x), "origin_x", "must be finite, got " + num(origin_x));
-  require(std::isfinite(origin_y), "origin_y", "must be finite, got " + num(origin_y));
+  detail::check(&StateSpaceParams::kind, kind == StateSpaceKind::gtsom || kind == StateSpaceKind::grid, "is not a StateSpaceKind");
+  detail::check(&StateSpaceParams::radius, radius > 0.0 && std::isfinite(radius), "must be finite and > 0 (metres), got ", radius);
+  detail::check(&StateSpaceParams::anchor, anchor == AnchorMode::position || anchor == AnchorMode::position_heading, "is not an AnchorMode");
+  detail::check(&StateSpaceParams::heading_tolerance, heading_tolerance > 0.0 && heading_tolerance <= kPi, "must be in (0, pi] (radians), got ", heading_tolerance);
+  detail::check(&StateSpaceParams::inherit_radius, inherit_radius >= 0.0 && std::isfinite(inherit_radius), "must be finite and >= 0 (metres), got ", inherit_radius);
+  detail::check(&StateSpaceParams::inherit_scope, inherit_scope == InheritScope::any_unit || inherit_scope == InheritScope::same_group ||
+              inherit_scope == InheritScope::same_unit, "is not an InheritScope");
+  detail::check(&StateSpaceParams::cell_size, cell_size > 0.0 && std::isfinite(cell_size), "must be finite and > 0 (metres), got ", cell_size);
+  detail::check(&StateSpaceParams::heading_bins, heading_bins >= 1, "must be >= 1, got ", heading_bins);
+  detail::check(&StateSpaceParams::origin_x, std::isfinite(origin_x), "must be finite, got ", origin_x);
+  detail::check(&StateSpaceParams::origin_y, std::isfinite(origin_y), "must be finite, got ", origin_y);
 }
 
 // ---- factory and loading ----------------------------------------------------------------
 
-std::unique_ptr<StateIdentifier> make_state_identifier(const StateSpaceParams& params) {
+std::unique_ptr<StateSpace> make_state_space(const StateSpaceParams& params) {
   params.validate();
   switch (params.kind) {
-    case StateSpaceKind::Gtsom:
+    case StateSpaceKind::gtsom:
       return std::make_unique<GtsomStateSpace>(params);
-    case StateSpaceKind::Grid:
+    case StateSpaceKind::grid:
       return std::make_unique<GridStateSpace>(params);
   }
   throw std::invalid_argument("StateSpaceParams.kind is not a StateSpaceKind");
 }
 
-std::unique_ptr<StateIdentifier> load_state_identifier(std::istream& is) {
-  io::read_header(is, kTag, kVersion);
+std::unique_ptr<StateSpace> load_state_space(std::istream& stream) {
+  std::istringstream is(io::read_frame(stream, kTag, kVersion), std::ios::binary);
   const auto kind = static_cast<StateSpaceKind>(io::read_pod<std::uint8_t>(is, "identifier kind"));
+  std::unique_ptr<StateSpace> space;
   switch (kind) {
-    case StateSpaceKind::Gtsom:
-      return GtsomStateSpace::load_body(is);
-    case StateSpaceKind::Grid:
-      return GridStateSpace::load_body(is);
+    case StateSpaceKind::gtsom:
+      space = GtsomStateSpace::load_body(is);
+      break;
+    case StateSpaceKind::grid:
+      space = GridStateSpace::load_body(is);
+      break;
+    default:
+      throw std::runtime_error("state space checkpoint corrupt: unknown identifier kind " +
+                               std::to_string(static_cast<int>(kind)));
   }
-  throw std::runtime_error("state space checkpoint corrupt: unknown identifier kind " +
-                           std::to_string(static_cast<int>(kind)));
+  io::expect_end(is, kTag);
+  return space;
 }
 
 // ---- GtsomStateSpace ----------------------------------------------------------------------
 
 GtsomStateSpace::GtsomStateSpace(StateSpaceParams params) : params_(params) {
   params_.validate();
-  params_.kind = StateSpaceKind::Gtsom;
+  params_.kind = StateSpaceKind::gtsom;
 }
 
 bool GtsomStateSpace::matches(const Anchor& a, const Pose2D& p, double radius) const {
   const double dx = a.pose.x - p.x, dy = a.pose.y - p.y;
   if (dx * dx + dy * dy > radius * radius) return false;
-  return params_.anchor == AnchorMode::Position ||
+  return params_.anchor == AnchorMode::position ||
          heading_difference(a.pose.theta, p.theta) <= params_.heading_tolerance;
 }
 
@@ -146,7 +120,7 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
   }
   require_finite_pose(query.pose, "GtsomStateSpace.identify");
   const bool same_group =
-      params_.inherit_values && params_.inherit_scope == InheritScope::SameGroup;
+      params_.inherit_values && params_.inherit_scope == InheritScope::same_group;
   if (same_group &&
       !std::binary_search(query.winner_group.begin(), query.winner_group.end(), query.winner)) {
     throw std::invalid_argument(
@@ -184,11 +158,11 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
   if (params_.inherit_values) {
     auto allowed = [&](UnitId unit) {
       switch (params_.inherit_scope) {
-        case InheritScope::AnyUnit:
+        case InheritScope::any_unit:
           return true;
-        case InheritScope::SameGroup:
+        case InheritScope::same_group:
           return std::binary_search(query.winner_group.begin(), query.winner_group.end(), unit);
-        case InheritScope::SameUnit:
+        case InheritScope::same_unit:
           return unit == query.winner;
       }
       return false;
@@ -259,10 +233,10 @@ std::vector<StateId> GtsomStateSpace::states_of_unit(UnitId unit) const {
   return out;
 }
 
-void GtsomStateSpace::save(std::ostream& os) const {
-  io::write_header(os, kTag, kVersion);
-  io::write_pod(os, static_cast<std::uint8_t>(StateSpaceKind::Gtsom));
-  write_params(os, params_);
+void GtsomStateSpace::save(std::ostream& stream) const {
+  std::ostringstream os(std::ios::binary);
+  io::write_pod(os, static_cast<std::uint8_t>(StateSpaceKind::gtsom));
+  detail::write_fields(os, params_);
   io::write_pod(os, next_id_);
   // Written in id order, so the file does not depend on the hash map's iteration order.
   const auto all = states();
@@ -272,7 +246,8 @@ void GtsomStateSpace::save(std::ostream& os) const {
     io::write_pod(os, s.unit);
     io::write_pose(os, s.anchor);
   }
-  if (!os) throw std::runtime_error("GtsomStateSpace.save: write failed");
+  io::write_frame(stream, kTag, kVersion, os.str());
+  if (!stream) throw std::runtime_error("GtsomStateSpace.save: write failed");
 }
 
 std::unique_ptr<GtsomStateSpace> GtsomStateSpace::load_body(std::istream& is) {
@@ -302,7 +277,7 @@ std::unique_ptr<GtsomStateSpace> GtsomStateSpace::load_body(std::istream& is) {
 
 GridStateSpace::GridStateSpace(StateSpaceParams params) : params_(params) {
   params_.validate();
-  params_.kind = StateSpaceKind::Grid;
+  params_.kind = StateSpaceKind::grid;
 }
 
 std::size_t GridStateSpace::CellHash::operator()(const Cell& c) const {
@@ -375,17 +350,18 @@ std::vector<StateInfo> GridStateSpace::states() const {
   return out;
 }
 
-void GridStateSpace::save(std::ostream& os) const {
-  io::write_header(os, kTag, kVersion);
-  io::write_pod(os, static_cast<std::uint8_t>(StateSpaceKind::Grid));
-  write_params(os, params_);
+void GridStateSpace::save(std::ostream& stream) const {
+  std::ostringstream os(std::ios::binary);
+  io::write_pod(os, static_cast<std::uint8_t>(StateSpaceKind::grid));
+  detail::write_fields(os, params_);
   io::write_pod<std::uint64_t>(os, cells_.size());
   for (const Cell& c : cells_) {
     io::write_pod(os, c.i);
     io::write_pod(os, c.j);
     io::write_pod(os, c.heading);
   }
-  if (!os) throw std::runtime_error("GridStateSpace.save: write failed");
+  io::write_frame(stream, kTag, kVersion, os.str());
+  if (!stream) throw std::runtime_error("GridStateSpace.save: write failed");
 }
 
 std::unique_ptr<GridStateSpace> GridStateSpace::load_body(std::istream& is) {

@@ -12,14 +12,17 @@
 #include <utility>
 #include <vector>
 
-#include "gtsom_nav/binary_io.hpp"
+#include "detail/angles.hpp"
+#include "detail/binary_io.hpp"
+#include "detail/fields.hpp"
 
 namespace gtsom_nav {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
+using detail::kPi;
+using detail::kTwoPi;
+namespace io = detail::io;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -28,20 +31,7 @@ std::string fmt(double v) {
   return s.str();
 }
 
-// Wrap an angle into (-pi, pi].
-double wrap(double a) {
-  if (a > kPi || a <= -kPi) {
-    a = std::remainder(a, kTwoPi);
-    if (a <= -kPi) a += kTwoPi;
-  }
-  return a;
-}
-
-void require(bool ok, const char* field, const std::string& rule, double value) {
-  if (!ok)
-    throw std::invalid_argument(std::string("WorldParams.") + field + " must be " + rule +
-                                ", got " + fmt(value));
-}
+using detail::wrap_angle;
 
 }  // namespace
 
@@ -49,36 +39,29 @@ void WorldParams::validate() const {
   // The upper bounds keep every derived Box2D quantity (single precision: time step, density,
   // ray end points) finite and meaningful; none limits a sensible robot.
   auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-  require(in(robot_radius, 1e-3, 100.0), "robot_radius", "in [0.001, 100] (metres)", robot_radius);
-  require(in(robot_mass, 1e-6, 1e6), "robot_mass", "in [1e-6, 1e6] (kg)", robot_mass);
-  require(in(forward_step, 1e-4, 100.0), "forward_step", "in [0.0001, 100] (metres)", forward_step);
-  require(std::isfinite(turn_angle) && turn_angle > 0 && turn_angle <= kPi, "turn_angle",
-          "in (0, pi] (radians)", turn_angle);
-  require(in(forward_speed, 1e-3, 1e3), "forward_speed", "in [0.001, 1000] (m/s)", forward_speed);
-  require(substeps >= 1 && substeps <= 10000, "substeps", "in [1, 10000]", substeps);
-  require(forward_step / substeps <= 2.0, "substeps",
-          "large enough that forward_step / substeps <= 2 m (Box2D's b2_maxTranslation)", substeps);
-  require(velocity_iterations >= 1 && velocity_iterations <= 1000, "velocity_iterations",
-          "in [1, 1000]", velocity_iterations);
-  require(position_iterations >= 1 && position_iterations <= 1000, "position_iterations",
-          "in [1, 1000]", position_iterations);
-  require(n_rays >= 1 && n_rays <= 4096, "n_rays", "in [1, 4096]", n_rays);
-  require(std::isfinite(fov) && fov > 0 && fov <= kTwoPi + 1e-9, "fov", "in (0, 2 pi] (radians)",
-          fov);
-  require(in(range_max, 1e-3, 1e4), "range_max", "in [0.001, 10000] (metres)", range_max);
-  require(in(range_noise_sigma, 0.0, 1e4), "range_noise_sigma", "in [0, 10000] (metres)",
-          range_noise_sigma);
-  require(in(odom_alpha1, 0.0, 1e6), "odom_alpha1", "finite and >= 0", odom_alpha1);
-  require(in(odom_alpha2, 0.0, 1e6), "odom_alpha2", "finite and >= 0", odom_alpha2);
-  require(in(odom_alpha3, 0.0, 1e6), "odom_alpha3", "finite and >= 0", odom_alpha3);
-  require(in(odom_alpha4, 0.0, 1e6), "odom_alpha4", "finite and >= 0", odom_alpha4);
-  require(std::isfinite(move_reward), "move_reward", "finite", move_reward);
-  require(std::isfinite(turn_reward), "turn_reward", "finite", turn_reward);
-  require(std::isfinite(collision_reward), "collision_reward", "finite", collision_reward);
-  require(std::isfinite(goal_reward), "goal_reward", "finite", goal_reward);
-  require(in(goal_radius, 0.0, 1e4), "goal_radius", "in [0, 10000] (metres; 0 = the maze's)",
-          goal_radius);
-  require(max_steps >= 1, "max_steps", ">= 1", max_steps);
+  detail::check(&WorldParams::robot_radius, in(robot_radius, 1e-3, 100.0), "must be ", "in [0.001, 100] (metres)", ", got ", detail::g(robot_radius));
+  detail::check(&WorldParams::robot_mass, in(robot_mass, 1e-6, 1e6), "must be ", "in [1e-6, 1e6] (kg)", ", got ", detail::g(robot_mass));
+  detail::check(&WorldParams::forward_step, in(forward_step, 1e-4, 100.0), "must be ", "in [0.0001, 100] (metres)", ", got ", detail::g(forward_step));
+  detail::check(&WorldParams::turn_angle, std::isfinite(turn_angle) && turn_angle > 0 && turn_angle <= kPi, "must be ", "in (0, pi] (radians)", ", got ", detail::g(turn_angle));
+  detail::check(&WorldParams::forward_speed, in(forward_speed, 1e-3, 1e3), "must be ", "in [0.001, 1000] (m/s)", ", got ", detail::g(forward_speed));
+  detail::check(&WorldParams::substeps, substeps >= 1 && substeps <= 10000, "must be ", "in [1, 10000]", ", got ", detail::g(substeps));
+  detail::check(&WorldParams::substeps, forward_step / substeps <= 2.0, "must be ", "large enough that forward_step / substeps <= 2 m (Box2D's b2_maxTranslation)", ", got ", detail::g(substeps));
+  detail::check(&WorldParams::velocity_iterations, velocity_iterations >= 1 && velocity_iterations <= 1000, "must be ", "in [1, 1000]", ", got ", detail::g(velocity_iterations));
+  detail::check(&WorldParams::position_iterations, position_iterations >= 1 && position_iterations <= 1000, "must be ", "in [1, 1000]", ", got ", detail::g(position_iterations));
+  detail::check(&WorldParams::n_rays, n_rays >= 1 && n_rays <= 4096, "must be ", "in [1, 4096]", ", got ", detail::g(n_rays));
+  detail::check(&WorldParams::fov, std::isfinite(fov) && fov > 0 && fov <= kTwoPi + 1e-9, "must be ", "in (0, 2 pi] (radians)", ", got ", detail::g(fov));
+  detail::check(&WorldParams::range_max, in(range_max, 1e-3, 1e4), "must be ", "in [0.001, 10000] (metres)", ", got ", detail::g(range_max));
+  detail::check(&WorldParams::range_noise_sigma, in(range_noise_sigma, 0.0, 1e4), "must be ", "in [0, 10000] (metres)", ", got ", detail::g(range_noise_sigma));
+  detail::check(&WorldParams::odom_alpha1, in(odom_alpha1, 0.0, 1e6), "must be ", "finite and >= 0", ", got ", detail::g(odom_alpha1));
+  detail::check(&WorldParams::odom_alpha2, in(odom_alpha2, 0.0, 1e6), "must be ", "finite and >= 0", ", got ", detail::g(odom_alpha2));
+  detail::check(&WorldParams::odom_alpha3, in(odom_alpha3, 0.0, 1e6), "must be ", "finite and >= 0", ", got ", detail::g(odom_alpha3));
+  detail::check(&WorldParams::odom_alpha4, in(odom_alpha4, 0.0, 1e6), "must be ", "finite and >= 0", ", got ", detail::g(odom_alpha4));
+  detail::check(&WorldParams::move_reward, std::isfinite(move_reward), "must be ", "finite", ", got ", detail::g(move_reward));
+  detail::check(&WorldParams::turn_reward, std::isfinite(turn_reward), "must be ", "finite", ", got ", detail::g(turn_reward));
+  detail::check(&WorldParams::collision_reward, std::isfinite(collision_reward), "must be ", "finite", ", got ", detail::g(collision_reward));
+  detail::check(&WorldParams::goal_reward, std::isfinite(goal_reward), "must be ", "finite", ", got ", detail::g(goal_reward));
+  detail::check(&WorldParams::goal_radius, in(goal_radius, 0.0, 1e4), "must be ", "in [0, 10000] (metres; 0 = the maze's)", ", got ", detail::g(goal_radius));
+  detail::check(&WorldParams::max_steps, max_steps >= 1, "must be ", ">= 1", ", got ", detail::g(max_steps));
 }
 
 RayLayout ray_layout(int n_rays, double fov) {
@@ -164,7 +147,7 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
     fd.friction = 0.0f;
     fd.restitution = 0.0f;
     robot_fixture = robot->CreateFixture(&fd);
-    theta = wrap(start.theta);
+    theta = wrap_angle(start.theta);
     contact = false;
   }
 
@@ -219,8 +202,8 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
   Odometry odometry(const Pose2D& a, const Pose2D& b) {
     const double wx = b.x - a.x, wy = b.y - a.y;
     const double trans = std::hypot(wx, wy);
-    const double rot1 = trans < 1e-9 ? 0.0 : wrap(std::atan2(wy, wx) - a.theta);
-    const double rot2 = wrap(b.theta - a.theta - rot1);
+    const double rot1 = trans < 1e-9 ? 0.0 : wrap_angle(std::atan2(wy, wx) - a.theta);
+    const double rot2 = wrap_angle(b.theta - a.theta - rot1);
     const double a1 = params.odom_alpha1, a2 = params.odom_alpha2, a3 = params.odom_alpha3,
                  a4 = params.odom_alpha4;
     double r1 = rot1, t = trans, r2 = rot2;
@@ -251,7 +234,7 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
     over = false;
     last.odometry = Odometry{};
     last.reward = 0.0;
-    last.outcome = Outcome::Running;
+    last.outcome = Outcome::running;
     last.episode_step = 0;
     last.true_pose = pose();
     scan_into(robot->GetPosition(), theta, last.scan, true);
@@ -261,8 +244,8 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
   WorldStep& step(Action action) {
     if (over)
       throw std::logic_error("World.step: the episode is over (" +
-                             std::string(last.outcome == Outcome::Goal        ? "goal"
-                                         : last.outcome == Outcome::Collision ? "collision"
+                             std::string(last.outcome == Outcome::goal        ? "goal"
+                                         : last.outcome == Outcome::collision ? "collision"
                                                                               : "timeout") +
                              "); call reset() first");
     const int a = static_cast<int>(action);
@@ -272,9 +255,9 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
           "(Forward), got " +
           std::to_string(a));
     const Pose2D before = pose();
-    Outcome outcome = Outcome::Running;
+    Outcome outcome = Outcome::running;
     double reward;
-    if (action == Action::Forward) {
+    if (action == Action::forward) {
       reward = params.move_reward;
       const float v = float(params.forward_speed);
       const b2Vec2 vel(v * float(std::cos(theta)), v * float(std::sin(theta)));
@@ -285,13 +268,13 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
         robot->SetLinearVelocity(vel);
         world->Step(dt, params.velocity_iterations, params.position_iterations);
         if (contact) {
-          outcome = Outcome::Collision;
+          outcome = Outcome::collision;
           break;
         }
         const b2Vec2 p = robot->GetPosition();
         const double gx = double(p.x) - maze.goal().x, gy = double(p.y) - maze.goal().y;
         if (gx * gx + gy * gy <= g2) {
-          outcome = Outcome::Goal;
+          outcome = Outcome::goal;
           break;
         }
       }
@@ -301,25 +284,25 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
       // wall is a collision now (and not a spurious one at the start of the next move). This is
       // the narrow phase of b2World::Step alone (the contact manager belongs to the non-const
       // world, so the const_cast is sound); a whole Step(0) costs twice as much here.
-      if (outcome == Outcome::Running) {
+      if (outcome == Outcome::running) {
         const_cast<b2ContactManager&>(world->GetContactManager()).Collide();
-        if (contact) outcome = Outcome::Collision;
+        if (contact) outcome = Outcome::collision;
       }
     } else {
       reward = params.turn_reward;
-      theta = wrap(theta + (action == Action::TurnLeft ? params.turn_angle : -params.turn_angle));
+      theta = wrap_angle(theta + (action == Action::turn_left ? params.turn_angle : -params.turn_angle));
     }
     ++last.episode_step;
-    if (outcome == Outcome::Collision) reward = params.collision_reward;
-    if (outcome == Outcome::Goal) reward = params.goal_reward;
-    if (outcome == Outcome::Running && last.episode_step >= params.max_steps)
-      outcome = Outcome::Timeout;
+    if (outcome == Outcome::collision) reward = params.collision_reward;
+    if (outcome == Outcome::goal) reward = params.goal_reward;
+    if (outcome == Outcome::running && last.episode_step >= params.max_steps)
+      outcome = Outcome::timeout;
     last.true_pose = pose();
     last.odometry = odometry(before, last.true_pose);
     last.reward = reward;
     last.outcome = outcome;
     scan_into(robot->GetPosition(), theta, last.scan, true);
-    over = outcome != Outcome::Running;
+    over = outcome != Outcome::running;
     return last;
   }
 };
@@ -382,7 +365,8 @@ const WorldParams& World::params() const { return impl_->params; }
 
 namespace {
 constexpr const char* kWorldTag = "WORLD";
-constexpr std::uint32_t kWorldVersion = 1;
+// 2: one frame (tag, version, length, payload, checksum over the whole frame).
+constexpr std::uint32_t kWorldVersion = 2;
 
 }  // namespace
 
@@ -393,7 +377,13 @@ void World::save(std::ostream& os) const {
         "World.save: only between episodes or at an episode's start (the Box2D state within an "
         "episode is not part of the checkpoint)");
   }
-  io::write_header(os, kWorldTag, kWorldVersion);
+  std::ostringstream out(std::ios::binary);
+  save_payload(m, out);
+  io::write_frame(os, kWorldTag, kWorldVersion, out.str());
+  if (!os) throw std::runtime_error("World.save: write failed");
+}
+
+void World::save_payload(const Impl& m, std::ostream& os) {
   std::ostringstream gen;  // the standard library's exact text form of the engine state
   gen << m.rng << ' ' << m.normal;
   io::write_string(os, gen.str());
@@ -407,12 +397,11 @@ void World::save(std::ostream& os) const {
   io::write_pod(os, m.last.reward);
   io::write_pod<std::int32_t>(os, static_cast<std::int32_t>(m.last.outcome));
   io::write_pod<std::int32_t>(os, m.last.episode_step);
-  if (!os) throw std::runtime_error("World.save: write failed");
 }
 
-void World::load_state(std::istream& is) {
+void World::load_state(std::istream& stream) {
   Impl& m = *impl_;
-  io::read_header(is, kWorldTag, kWorldVersion);
+  std::istringstream is(io::read_frame(stream, kWorldTag, kWorldVersion), std::ios::binary);
   std::istringstream gen(io::read_string(is, "generator state"));
   std::mt19937_64 rng;
   std::normal_distribution<double> normal{0.0, 1.0};
@@ -439,6 +428,7 @@ void World::load_state(std::istream& is) {
     throw std::runtime_error("WORLD checkpoint corrupt: episode state");
   }
   last.outcome = static_cast<Outcome>(outcome);
+  io::expect_end(is, kWorldTag);
   // Everything read: now change the world (nothing half-loaded on an error above).
   m.rng = rng;
   m.normal = normal;

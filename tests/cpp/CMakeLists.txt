@@ -13,11 +13,11 @@ add_executable(gtsom_nav_tests
   test_evaluation.cpp
   test_golden.cpp
 )
-target_link_libraries(gtsom_nav_tests PRIVATE gtsom_nav::core gtsom_nav_warnings GTest::gtest_main)
+target_link_libraries(gtsom_nav_tests PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings GTest::gtest_main)
 gtest_discover_tests(gtsom_nav_tests DISCOVERY_TIMEOUT 60)
 
 # GridMapper (MRPT): its own executable, so that the GTSOM tests do not wait for it.
 add_executable(gtsom_nav_mapper_tests test_grid_mapper.cpp)
-target_link_libraries(gtsom_nav_mapper_tests PRIVATE gtsom_nav::core gtsom_nav_warnings
+target_link_libraries(gtsom_nav_mapper_tests PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings
   GTest::gtest_main)
 gtest_discover_tests(gtsom_nav_mapper_tests DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,7 @@
 // odometry noise from the standard odometry motion model. It stands in for the Box2D World
 // so that the mapper can be tested alone; its geometry is DESIGN.md §6's.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -13,19 +14,24 @@
 #include "gtsom_nav/grid_mapper.hpp"
 #include "gtsom_nav/types.hpp"
 
+#include "detail/angles.hpp"
+
 namespace gtsom_nav::testing {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 
 /// Four corridors 1 m wide meeting at the origin, each arm ending 4 m from the centre.
-inline std::vector<WallSegment> cross_maze_walls(double half_width = 0.5, double arm = 4.0) {
+inline std::vector<Segment> cross_maze_walls(double half_width = 0.5, double arm = 4.0) {
   const double w = half_width, a = arm;
-  return {
+  const std::vector<std::array<double, 4>> ends = {
       {w, w, a, w},   {w, -w, a, -w},   {a, -w, a, w},    // east arm
       {-w, w, -a, w}, {-w, -w, -a, -w}, {-a, -w, -a, w},  // west arm
       {w, w, w, a},   {-w, w, -w, a},   {-w, a, w, a},    // north arm
       {w, -w, w, -a}, {-w, -w, -w, -a}, {-w, -a, w, -a},  // south arm
   };
+  std::vector<Segment> out;
+  for (const auto& e : ends) out.push_back({{e[0], e[1]}, {e[2], e[3]}});
+  return out;
 }
 
 /// The arm ends 3.5 m from the centre, facing the centre: east, north, west, south.
@@ -34,14 +40,14 @@ inline std::vector<Pose2D> cross_maze_starts() {
 }
 
 /// Distance along the ray from (x, y) at angle a to the first wall, or +inf.
-inline double ray_distance(double x, double y, double a, const std::vector<WallSegment>& walls) {
+inline double ray_distance(double x, double y, double a, const std::vector<Segment>& walls) {
   const double dx = std::cos(a), dy = std::sin(a);
   double best = std::numeric_limits<double>::infinity();
   for (const auto& w : walls) {
-    const double ex = w.x1 - w.x0, ey = w.y1 - w.y0;
+    const double ex = w.b.x() - w.a.x(), ey = w.b.y() - w.a.y();
     const double den = dx * ey - dy * ex;
     if (std::abs(den) < 1e-12) continue;  // parallel
-    const double qx = w.x0 - x, qy = w.y0 - y;
+    const double qx = w.a.x() - x, qy = w.a.y() - y;
     const double t = (qx * ey - qy * ex) / den;  // along the ray
     const double u = (qx * dy - qy * dx) / den;  // along the wall
     if (t > 1e-12 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
@@ -51,7 +57,7 @@ inline double ray_distance(double x, double y, double a, const std::vector<WallS
 
 /// A scan in the ROS convention: n rays over 360 degrees starting at -pi, no echo reads
 /// exactly range_max, Gaussian noise of sd `sigma` on every echo (clamped to the range).
-inline RangeScan cast_scan(const Pose2D& p, const std::vector<WallSegment>& walls, int n,
+inline RangeScan cast_scan(const Pose2D& p, const std::vector<Segment>& walls, int n,
                            double range_max, double sigma, std::mt19937_64* rng) {
   RangeScan s;
   s.angle_min = -kPi;
@@ -96,7 +102,7 @@ class CrossMazeSim {
 
   CrossMazeSim(Config c, std::uint64_t seed) : cfg_(c), rng_(seed), walls_(cross_maze_walls()) {}
 
-  const std::vector<WallSegment>& walls() const { return walls_; }
+  const std::vector<Segment>& walls() const { return walls_; }
   const Pose2D& pose() const { return pose_; }
   void place(const Pose2D& p) { pose_ = p; }
   RangeScan scan() {
@@ -153,7 +159,7 @@ class CrossMazeSim {
  private:
   Config cfg_;
   std::mt19937_64 rng_;
-  std::vector<WallSegment> walls_;
+  std::vector<Segment> walls_;
   Pose2D pose_;
 };
 

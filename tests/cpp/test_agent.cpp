@@ -13,8 +13,8 @@ namespace {
 AgentParams grid_params(std::uint64_t seed) {
   AgentParams p;
   p.seed = seed;
-  p.mapper.mode = LocalizationMode::GroundTruth;
-  p.state_space.kind = StateSpaceKind::Grid;
+  p.mapper.mode = LocalizationMode::ground_truth;
+  p.state_space.kind = StateSpaceKind::grid;
   p.state_space.cell_size = 0.5;
   p.state_space.origin_x = -0.25;  // corridor centres at cell centres
   p.state_space.origin_y = -0.25;
@@ -24,7 +24,7 @@ AgentParams grid_params(std::uint64_t seed) {
 
 double success(const std::vector<EpisodeRecord>& h, std::size_t from, std::size_t to) {
   int goals = 0;
-  for (std::size_t e = from; e < to; ++e) goals += h[e].outcome == Outcome::Goal;
+  for (std::size_t e = from; e < to; ++e) goals += h[e].outcome == Outcome::goal;
   return static_cast<double>(goals) / static_cast<double>(to - from);
 }
 
@@ -60,12 +60,12 @@ TEST(Agent, EpisodeRecordsAddUp) {
   Agent a(Maze::builtin("cross"), grid_params(1));
   std::int64_t steps = 0;
   for (const EpisodeRecord& r : a.run(10)) {
-    EXPECT_NE(r.outcome, Outcome::Running);
+    EXPECT_NE(r.outcome, Outcome::running);
     EXPECT_GE(r.steps, 1);
     steps += r.steps;
     // -1 per step but the last, whose reward is the outcome's (DESIGN.md §6).
-    const double last = r.outcome == Outcome::Goal        ? 100.0
-                        : r.outcome == Outcome::Collision ? -100.0
+    const double last = r.outcome == Outcome::goal        ? 100.0
+                        : r.outcome == Outcome::collision ? -100.0
                                                           : -1.0;
     EXPECT_DOUBLE_EQ(r.total_reward, -(r.steps - 1) + last);
     EXPECT_EQ(r.ate, 0.0);  // ground-truth localization

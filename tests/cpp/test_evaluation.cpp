@@ -27,8 +27,8 @@ std::string checkpoint(const Agent& a) {
 // hand-set Q-table of that state is a constant action everywhere.
 AgentParams one_state_params() {
   AgentParams p;
-  p.mapper.mode = LocalizationMode::GroundTruth;
-  p.state_space.kind = StateSpaceKind::Grid;
+  p.mapper.mode = LocalizationMode::ground_truth;
+  p.state_space.kind = StateSpaceKind::grid;
   p.state_space.cell_size = 100.0;
   p.state_space.heading_bins = 1;
   p.state_space.origin_x = -50.0;
@@ -77,7 +77,7 @@ TEST(Evaluation, IsDeterministicAndCoversEveryStart) {
       EXPECT_EQ(ra[i].noise_seed, r->noise_seed);
     }
     EXPECT_EQ(ra[i].noise_seed, evaluation_seed(5, 3, static_cast<int>(i)));
-    EXPECT_NE(ra[i].outcome, Outcome::Running);
+    EXPECT_NE(ra[i].outcome, Outcome::running);
   }
   // Another index draws other noise.
   EXPECT_NE(evaluation_seed(5, 3, 0), evaluation_seed(5, 4, 0));
@@ -96,16 +96,16 @@ TEST(Evaluation, HandSetPolicyDoesWhatItSays) {
   a.set_q_values(s, {0.0, 0.0, 1.0});
   const auto forward = evaluate(a);
   ASSERT_EQ(forward.size(), 3u);
-  EXPECT_EQ(forward[0].outcome, Outcome::Collision);
-  EXPECT_EQ(forward[1].outcome, Outcome::Collision);
-  EXPECT_EQ(forward[2].outcome, Outcome::Goal);
+  EXPECT_EQ(forward[0].outcome, Outcome::collision);
+  EXPECT_EQ(forward[1].outcome, Outcome::collision);
+  EXPECT_EQ(forward[2].outcome, Outcome::goal);
   EXPECT_EQ(forward[2].total_reward, 100.0 - (forward[2].steps - 1));
 
   // Ties are broken at random, but only among the best: left and right tied above forward
   // turn in place (never a collision) until the time-out.
   a.set_q_values(s, {0.5, 0.5, 0.0});
   for (const auto& e : evaluate(a)) {
-    EXPECT_EQ(e.outcome, Outcome::Timeout);
+    EXPECT_EQ(e.outcome, Outcome::timeout);
     EXPECT_EQ(e.steps, 40);
     EXPECT_EQ(e.total_reward, -40.0);
   }
@@ -114,7 +114,7 @@ TEST(Evaluation, HandSetPolicyDoesWhatItSays) {
   a.set_q_values(s, {0.5, 0.5, 0.5});
   const auto tied = evaluate(a);
   int ended_early = 0;
-  for (const auto& e : tied) ended_early += e.outcome != Outcome::Timeout;
+  for (const auto& e : tied) ended_early += e.outcome != Outcome::timeout;
   EXPECT_GT(ended_early, 0);
   const auto again = evaluate(a);
   for (std::size_t i = 0; i < tied.size(); ++i) {

@@ -27,7 +27,7 @@ RangeScan ring_scan(double r) {
 AgentParams frontier_params(double bonus, std::uint64_t seed = 3) {
   AgentParams p;
   p.seed = seed;
-  p.mapper.mode = LocalizationMode::GroundTruth;
+  p.mapper.mode = LocalizationMode::ground_truth;
   p.exploration.frontier_bonus = bonus;
   p.world.max_steps = 200;
   return p;
@@ -37,7 +37,7 @@ AgentParams frontier_params(double bonus, std::uint64_t seed = 3) {
 
 TEST(GridMapperCountCells, UnknownUntilAScanThenUnchangedByTheSameScan) {
   GridMapperParams mp;
-  mp.mode = LocalizationMode::GroundTruth;
+  mp.mode = LocalizationMode::ground_truth;
   GridMapper m(mp, 0);
   m.reset_episode({0.0, 0.0, 0.0});
   const CellCount empty = m.count_cells(0.0, 0.0, 1.0);
@@ -107,7 +107,7 @@ TEST(FrontierBonus, PositiveInAnUnknownMapThenZeroAndNeverInTheRecordedReward) {
       // The learner saw reward + bonus: a held decision's pending return (SUM) right after the
       // step includes it, when the step did not end the decision's episode.
       const QLearner& q = a.learner();
-      if (s.outcome == Outcome::Running && q.pending_steps() == 1) {
+      if (s.outcome == Outcome::running && q.pending_steps() == 1) {
         EXPECT_DOUBLE_EQ(q.pending_return(), s.reward + s.exploration_bonus);
       }
     }

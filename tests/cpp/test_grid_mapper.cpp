@@ -15,13 +15,13 @@
 #include <string>
 
 #include "cross_maze_fixture.hpp"
-#include "gtsom_nav/binary_io.hpp"
+#include "detail/binary_io.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
 #include "gtsom_nav/gtsom.hpp"
 #include "gtsom_nav/maze.hpp"
 #include "gtsom_nav/world.hpp"
 
-using gtsom_nav::EpisodeStats;
+using gtsom_nav::MapperEpisodeRecord;
 using gtsom_nav::GridMapper;
 using gtsom_nav::GridMapperParams;
 using gtsom_nav::LocalizationMode;
@@ -30,7 +30,7 @@ using gtsom_nav::OccupancyGrid;
 using gtsom_nav::Odometry;
 using gtsom_nav::Pose2D;
 using gtsom_nav::RangeScan;
-using gtsom_nav::WallSegment;
+using gtsom_nav::Segment;
 using gtsom_nav::testing::CrossMazeSim;
 using gtsom_nav::testing::kPi;
 
@@ -113,7 +113,7 @@ std::string invalid_argument_message(F&& f) {
 TEST(GridMapperParams, DefaultsAreValidAndScanToMap) {
   GridMapperParams p;
   EXPECT_NO_THROW(p.validate());
-  EXPECT_EQ(p.mode, LocalizationMode::ScanToMap);
+  EXPECT_EQ(p.mode, LocalizationMode::scan_to_map);
   EXPECT_DOUBLE_EQ(p.resolution, 0.05);
 }
 
@@ -153,11 +153,11 @@ TEST(GridMapperParams, BadValuesNameTheField) {
 }
 
 TEST(LocalizationMode, NamesRoundTripAndUnknownNamesRaise) {
-  for (auto m : {LocalizationMode::IcpSlam, LocalizationMode::ScanToMap, LocalizationMode::Odometry,
-                 LocalizationMode::GroundTruth, LocalizationMode::Mcl}) {
+  for (auto m : {LocalizationMode::icp_slam, LocalizationMode::scan_to_map, LocalizationMode::odometry,
+                 LocalizationMode::ground_truth, LocalizationMode::mcl}) {
     EXPECT_EQ(gtsom_nav::localization_mode_from_string(gtsom_nav::to_string(m)), m);
   }
-  EXPECT_EQ(gtsom_nav::to_string(LocalizationMode::IcpSlam), "icp_slam");
+  EXPECT_EQ(gtsom_nav::to_string(LocalizationMode::icp_slam), "icp_slam");
   const std::string msg =
       invalid_argument_message([] { gtsom_nav::localization_mode_from_string("slam"); });
   EXPECT_NE(msg.find("'slam'"), std::string::npos) << msg;
@@ -167,12 +167,12 @@ TEST(LocalizationMode, NamesRoundTripAndUnknownNamesRaise) {
 // ---- bad input -------------------------------------------------------------------------
 
 TEST(GridMapper, UpdateBeforeResetIsALogicError) {
-  GridMapper m(params_for(LocalizationMode::Odometry), 1);
+  GridMapper m(params_for(LocalizationMode::odometry), 1);
   EXPECT_THROW(m.update(flat_scan(), Odometry{}), std::logic_error);
 }
 
 TEST(GridMapper, BadScansRaiseAndChangeNothing) {
-  GridMapper m(params_for(LocalizationMode::ScanToMap), 1);
+  GridMapper m(params_for(LocalizationMode::scan_to_map), 1);
   m.reset_episode({0.0, 0.0, 0.0});
   m.update(flat_scan(), Odometry{0.1, 0.0, 0.0});
   const Pose2D before = m.pose();
@@ -208,28 +208,28 @@ TEST(GridMapper, BadScansRaiseAndChangeNothing) {
 }
 
 TEST(GridMapper, GroundTruthModeNeedsTheTruePose) {
-  GridMapper m(params_for(LocalizationMode::GroundTruth), 1);
+  GridMapper m(params_for(LocalizationMode::ground_truth), 1);
   m.reset_episode({});
   EXPECT_THROW(m.update(flat_scan(), Odometry{}), std::invalid_argument);
 }
 
 TEST(GridMapper, PriorMapIsRequiredByMclAndRefusedByTheOthers) {
-  EXPECT_THROW(GridMapper(params_for(LocalizationMode::Mcl), 1), std::invalid_argument);
+  EXPECT_THROW(GridMapper(params_for(LocalizationMode::mcl), 1), std::invalid_argument);
   OccupancyGrid g;
   g.width = 2;
   g.height = 2;
   g.probability = {0.5f, 0.5f, 0.5f, 0.5f};
-  EXPECT_THROW(GridMapper(params_for(LocalizationMode::Odometry), 1, g), std::invalid_argument);
+  EXPECT_THROW(GridMapper(params_for(LocalizationMode::odometry), 1, g), std::invalid_argument);
   g.probability = {0.5f, 0.5f, 0.5f};  // not height*width
-  EXPECT_THROW(GridMapper(params_for(LocalizationMode::Mcl), 1, g), std::invalid_argument);
+  EXPECT_THROW(GridMapper(params_for(LocalizationMode::mcl), 1, g), std::invalid_argument);
   g.probability = {0.5f, 0.5f, 0.5f, 1.5f};
-  EXPECT_THROW(GridMapper(params_for(LocalizationMode::Mcl), 1, g), std::invalid_argument);
+  EXPECT_THROW(GridMapper(params_for(LocalizationMode::mcl), 1, g), std::invalid_argument);
 }
 
 // ---- values by hand --------------------------------------------------------------------
 
 TEST(GridMapper, OdometryModeComposesIncrementsInTheRobotFrame) {
-  GridMapper m(params_for(LocalizationMode::Odometry), 1);
+  GridMapper m(params_for(LocalizationMode::odometry), 1);
   m.reset_episode({1.0, 2.0, kPi / 2});                                    // facing +y
   m.update(flat_scan(), Odometry{1.0, 0.0, 0.0});                          // to (1, 3)
   m.update(flat_scan(), Odometry{0.0, 0.0, -kPi / 2});                     // now facing +x
@@ -248,14 +248,14 @@ TEST(GridMapper, OdometryModeComposesIncrementsInTheRobotFrame) {
 }
 
 TEST(GridMapper, HeadingIsWrappedToMinusPiPi) {
-  GridMapper m(params_for(LocalizationMode::Odometry), 1);
+  GridMapper m(params_for(LocalizationMode::odometry), 1);
   m.reset_episode({0.0, 0.0, 3.0});
   const MapperUpdate u = m.update(flat_scan(), Odometry{0.0, 0.0, 1.0});
   EXPECT_NEAR(u.pose.theta, 4.0 - 2.0 * kPi, 1e-12);
 }
 
 TEST(GridMapper, AtePerEpisodeIsTheRmsPositionError) {
-  GridMapper m(params_for(LocalizationMode::Odometry), 1);
+  GridMapper m(params_for(LocalizationMode::odometry), 1);
   m.reset_episode({0.0, 0.0, 0.0});
   const Pose2D t1{0.3, 0.4, 0.0};  // the estimate stays at the origin: error 0.5
   m.update(flat_scan(), Odometry{}, &t1);
@@ -266,7 +266,7 @@ TEST(GridMapper, AtePerEpisodeIsTheRmsPositionError) {
   m.update(flat_scan(), Odometry{}, &t2);
   const MapperUpdate u = m.update(flat_scan(), Odometry{}, &t3);
   EXPECT_DOUBLE_EQ(u.position_error, 1.0);
-  const auto& e = m.episode_stats();
+  const auto& e = m.episode_records();
   ASSERT_EQ(e.size(), 2u);
   EXPECT_EQ(e[0].steps, 3u);
   EXPECT_EQ(e[0].evaluated_steps, 2u);
@@ -277,7 +277,7 @@ TEST(GridMapper, AtePerEpisodeIsTheRmsPositionError) {
 }
 
 TEST(GridMapper, DistanceToSegment) {
-  const WallSegment w{0.0, 0.0, 2.0, 0.0};
+  const Segment w{{0.0, 0.0}, {2.0, 0.0}};
   EXPECT_DOUBLE_EQ(gtsom_nav::distance_to_segment(1.0, 0.5, w), 0.5);
   EXPECT_DOUBLE_EQ(gtsom_nav::distance_to_segment(3.0, 0.0, w), 1.0);  // past the end
   EXPECT_DOUBLE_EQ(gtsom_nav::distance_to_segment(-3.0, 4.0, w), 5.0);
@@ -288,7 +288,7 @@ TEST(GridMapper, DistanceToSegment) {
 // A map built at the true poses has its occupied cells on the walls. This is what fails
 // without the work-around for MRPT's aperture/n ray spacing (FIELD_NOTES: 45% near a wall).
 TEST(GridMapper, MapAtTruePosesLiesOnTheWalls) {
-  GridMapper m(params_for(LocalizationMode::GroundTruth), 1);
+  GridMapper m(params_for(LocalizationMode::ground_truth), 1);
   run(m, 7, 1200);  // 1 cm range noise spreads the echoes over the wall's cells
   const auto acc = m.map_accuracy(gtsom_nav::testing::cross_maze_walls());
   ASSERT_GT(acc.occupied_cells, 400u);  // the walls are 32 m long: 640 cells of 5 cm
@@ -297,19 +297,17 @@ TEST(GridMapper, MapAtTruePosesLiesOnTheWalls) {
   EXPECT_EQ(acc.observed_cells, acc.occupied_cells + acc.free_cells);
   EXPECT_EQ(acc.correct_cells, acc.occupied_correct + acc.free_correct);
   // Against walls moved 0.25 m diagonally (off every wall's line) the same map is wrong.
-  std::vector<WallSegment> shifted = gtsom_nav::testing::cross_maze_walls();
+  std::vector<Segment> shifted = gtsom_nav::testing::cross_maze_walls();
   for (auto& w : shifted) {
-    w.x0 += 0.25;
-    w.x1 += 0.25;
-    w.y0 += 0.25;
-    w.y1 += 0.25;
+    w.a += Eigen::Vector2d(0.25, 0.25);
+    w.b += Eigen::Vector2d(0.25, 0.25);
   }
   EXPECT_LT(m.map_accuracy(shifted).occupied_correct, acc.occupied_cells / 10);
 }
 
 TEST(GridMapper, ReversedRayOrderGivesTheSameMap) {
-  GridMapper a(params_for(LocalizationMode::GroundTruth), 1);
-  GridMapper b(params_for(LocalizationMode::GroundTruth), 1);
+  GridMapper a(params_for(LocalizationMode::ground_truth), 1);
+  GridMapper b(params_for(LocalizationMode::ground_truth), 1);
   CrossMazeSim sim({}, 3);
   sim.place({2.0, 0.0, 0.3});
   RangeScan s = sim.scan();
@@ -326,7 +324,7 @@ TEST(GridMapper, ReversedRayOrderGivesTheSameMap) {
 }
 
 TEST(GridMapper, EpisodeResetKeepsTheMapAndSetsThePose) {
-  GridMapper m(params_for(LocalizationMode::ScanToMap), 1);
+  GridMapper m(params_for(LocalizationMode::scan_to_map), 1);
   run(m, 5, 150, 1000);
   const OccupancyGrid before = m.occupancy_grid();
   const auto acc_before = m.map_accuracy(gtsom_nav::testing::cross_maze_walls());
@@ -339,16 +337,16 @@ TEST(GridMapper, EpisodeResetKeepsTheMapAndSetsThePose) {
   EXPECT_EQ(m.occupancy_grid().probability, before.probability);
   EXPECT_EQ(m.map_accuracy(gtsom_nav::testing::cross_maze_walls()).observed_cells,
             acc_before.observed_cells);
-  EXPECT_EQ(m.episode_stats().size(), 2u);
-  EXPECT_EQ(m.episode_stats().back().steps, 0u);
-  EXPECT_TRUE(std::isnan(m.episode_stats().back().ate));
+  EXPECT_EQ(m.episode_records().size(), 2u);
+  EXPECT_EQ(m.episode_records().back().steps, 0u);
+  EXPECT_TRUE(std::isnan(m.episode_records().back().ate));
 }
 
 // ---- localization ----------------------------------------------------------------------
 
 TEST(GridMapper, ScanToMapBeatsOdometryOnASeededNoisyRun) {
-  GridMapper odo(params_for(LocalizationMode::Odometry), 1);
-  GridMapper s2m(params_for(LocalizationMode::ScanToMap), 1);
+  GridMapper odo(params_for(LocalizationMode::odometry), 1);
+  GridMapper s2m(params_for(LocalizationMode::scan_to_map), 1);
   const double ate_odo = run(odo, 11, 800).ate;
   const double ate_s2m = run(s2m, 11, 800).ate;
   EXPECT_LE(ate_s2m, 0.10);
@@ -359,7 +357,7 @@ TEST(GridMapper, ScanToMapBeatsOdometryOnASeededNoisyRun) {
 }
 
 TEST(GridMapper, IcpSlamStartsAtTheResetPoseAndTracksAStillRobot) {
-  GridMapper m(params_for(LocalizationMode::IcpSlam), 1);
+  GridMapper m(params_for(LocalizationMode::icp_slam), 1);
   CrossMazeSim sim({}, 2);
   const Pose2D start{3.5, 0.0, kPi};
   sim.place(start);
@@ -383,10 +381,10 @@ TEST(GridMapper, IcpSlamStartsAtTheResetPoseAndTracksAStillRobot) {
 }
 
 TEST(GridMapper, MclLocalizesOnAMapBuiltEarlier) {
-  GridMapper builder(params_for(LocalizationMode::GroundTruth), 1);
+  GridMapper builder(params_for(LocalizationMode::ground_truth), 1);
   run(builder, 21, 400);
-  GridMapper mcl(params_for(LocalizationMode::Mcl), 3, builder.occupancy_grid());
-  GridMapper odo(params_for(LocalizationMode::Odometry), 3);
+  GridMapper mcl(params_for(LocalizationMode::mcl), 3, builder.occupancy_grid());
+  GridMapper odo(params_for(LocalizationMode::odometry), 3);
   const double ate_mcl = run(mcl, 22, 300).ate;
   const double ate_odo = run(odo, 22, 300).ate;
   EXPECT_LE(ate_mcl, 0.10);
@@ -399,17 +397,17 @@ TEST(GridMapper, MclLocalizesOnAMapBuiltEarlier) {
 
 TEST(GridMapper, TwoSeededRunsGiveIdenticalMapsAndPoses) {
   for (auto mode :
-       {LocalizationMode::ScanToMap, LocalizationMode::IcpSlam, LocalizationMode::Odometry}) {
+       {LocalizationMode::scan_to_map, LocalizationMode::icp_slam, LocalizationMode::odometry}) {
     GridMapper a(params_for(mode), 9), b(params_for(mode), 9);
     expect_same(run(a, 4, 300), run(b, 4, 300));
   }
 }
 
 TEST(GridMapper, MclRunsDependOnlyOnTheirOwnSeed) {
-  GridMapper builder(params_for(LocalizationMode::GroundTruth), 1);
+  GridMapper builder(params_for(LocalizationMode::ground_truth), 1);
   run(builder, 21, 300);
   const OccupancyGrid prior = builder.occupancy_grid();
-  GridMapperParams p = params_for(LocalizationMode::Mcl);
+  GridMapperParams p = params_for(LocalizationMode::mcl);
   p.mcl_particles = 100;
   GridMapper alone(p, 5, prior);
   const RunResult ref = run(alone, 8, 120);
@@ -442,7 +440,7 @@ TEST(GridMapper, MclRunsDependOnlyOnTheirOwnSeed) {
 // ---- ROS map files -------------------------------------------------------------------------
 
 TEST(GridMapper, SaveRosMapWritesYamlAndATrinaryPgm) {
-  GridMapper m(params_for(LocalizationMode::GroundTruth), 1);
+  GridMapper m(params_for(LocalizationMode::ground_truth), 1);
   run(m, 7, 200);
   const auto dir = std::filesystem::temp_directory_path() / "gtsom_nav_test_ros_map";
   std::filesystem::create_directories(dir);
@@ -499,11 +497,7 @@ TEST(GridMapper, SaveRosMapWritesYamlAndATrinaryPgm) {
 
 namespace {
 
-std::vector<WallSegment> maze_walls(const gtsom_nav::Maze& maze) {
-  std::vector<WallSegment> out;
-  for (const auto& w : maze.walls()) out.push_back({w.a.x(), w.a.y(), w.b.x(), w.b.y()});
-  return out;
-}
+std::vector<Segment> maze_walls(const gtsom_nav::Maze& maze) { return maze.walls(); }
 
 // A collision-avoiding random walk in the World; episodes end as the World ends them.
 double drive_world(GridMapper& m, gtsom_nav::World& w, int steps, std::uint64_t seed) {
@@ -520,7 +514,7 @@ double drive_world(GridMapper& m, gtsom_nav::World& w, int steps, std::uint64_t 
     const bool room = s.ranges[8] > 0.5 + 0.15 + 0.1;  // ray 8 looks straight ahead
     const int a = room && u(rng) < 0.7 ? 2 : (u(rng) < 0.5 ? 0 : 1);
     const gtsom_nav::WorldStep& st = w.step(static_cast<gtsom_nav::Action>(a));
-    need_reset = st.outcome != gtsom_nav::Outcome::Running;
+    need_reset = st.outcome != gtsom_nav::Outcome::running;
     sq += std::pow(m.update(st.scan, st.odometry, &st.true_pose).position_error, 2);
   }
   return std::sqrt(sq / steps);
@@ -531,8 +525,8 @@ double drive_world(GridMapper& m, gtsom_nav::World& w, int steps, std::uint64_t 
 TEST(GridMapperWithWorld, ScanToMapBeatsOdometryInTheCrossMaze) {
   const auto maze = gtsom_nav::Maze::builtin("cross");
   gtsom_nav::World w1(maze, {}, 1002), w2(maze, {}, 1002);
-  GridMapper s2m(params_for(LocalizationMode::ScanToMap), 1);
-  GridMapper odo(params_for(LocalizationMode::Odometry), 1);
+  GridMapper s2m(params_for(LocalizationMode::scan_to_map), 1);
+  GridMapper odo(params_for(LocalizationMode::odometry), 1);
   const double ate_s2m = drive_world(s2m, w1, 1000, 5);
   const double ate_odo = drive_world(odo, w2, 1000, 5);
   EXPECT_LE(ate_s2m, 0.10);
@@ -545,7 +539,7 @@ TEST(GridMapperWithWorld, ScanToMapBeatsOdometryInTheCrossMaze) {
 TEST(GridMapperWithWorld, SavedMapReadsBackAsAMazeWithTheSameWalls) {
   const auto maze = gtsom_nav::Maze::builtin("cross");
   gtsom_nav::World w(maze, {}, 3);
-  GridMapper m(params_for(LocalizationMode::GroundTruth), 1);
+  GridMapper m(params_for(LocalizationMode::ground_truth), 1);
   drive_world(m, w, 1500, 4);
   const auto dir = std::filesystem::temp_directory_path() / "gtsom_nav_test_round_trip";
   std::filesystem::create_directories(dir);
@@ -627,7 +621,7 @@ std::vector<Event> record_world(int steps, std::uint64_t world_seed, std::uint64
     const int a = room && u(rng) < 0.7 ? 2 : (u(rng) < 0.5 ? 0 : 1);
     const gtsom_nav::WorldStep& st = w.step(static_cast<gtsom_nav::Action>(a));
     out.push_back({false, st.scan, st.odometry, st.true_pose});
-    need_reset = st.outcome != gtsom_nav::Outcome::Running;
+    need_reset = st.outcome != gtsom_nav::Outcome::running;
   }
   return out;
 }
@@ -699,8 +693,8 @@ void expect_same_mapper(const GridMapper& a, const GridMapper& b, const std::str
   expect_same_pose(a.pose(), b.pose(), what);
   expect_same_cov(a.covariance(), b.covariance(), what);
   EXPECT_EQ(a.steps(), b.steps()) << what;
-  const auto& ea = a.episode_stats();
-  const auto& eb = b.episode_stats();
+  const auto& ea = a.episode_records();
+  const auto& eb = b.episode_records();
   ASSERT_EQ(ea.size(), eb.size()) << what;
   for (std::size_t i = 0; i < ea.size(); ++i) {
     EXPECT_EQ(ea[i].steps, eb[i].steps) << what << ", episode " << i;
@@ -719,14 +713,14 @@ void expect_same_mapper(const GridMapper& a, const GridMapper& b, const std::str
 
 // A prior map for mcl: a ground_truth run through the same maze.
 OccupancyGrid cross_prior_map() {
-  GridMapper m(params_for(LocalizationMode::GroundTruth), 1);
+  GridMapper m(params_for(LocalizationMode::ground_truth), 1);
   const auto ev = record_world(800, 77, 78, {});
   feed(m, ev, 0, ev.size());
   return m.occupancy_grid();
 }
 
 std::optional<OccupancyGrid> prior_for(LocalizationMode mode) {
-  if (mode != LocalizationMode::Mcl) return std::nullopt;
+  if (mode != LocalizationMode::mcl) return std::nullopt;
   static const OccupancyGrid prior = cross_prior_map();
   return prior;
 }
@@ -750,7 +744,7 @@ class GridMapperCheckpoint : public ::testing::TestWithParam<LocalizationMode> {
 // (one of them forced, mid-episode).
 TEST_P(GridMapperCheckpoint, ResumedMapperContinuesBitForBit) {
   const LocalizationMode mode = GetParam();
-  const int steps = mode == LocalizationMode::Mcl ? 360 : 700;
+  const int steps = mode == LocalizationMode::mcl ? 360 : 700;
   const auto ev = record_world(steps, 31, 32, {steps / 4, 3 * steps / 4});
   const std::size_t n_resets = static_cast<std::size_t>(
       std::count_if(ev.begin(), ev.end(), [](const Event& e) { return e.reset; }));
@@ -772,12 +766,12 @@ TEST_P(GridMapperCheckpoint, ResumedMapperContinuesBitForBit) {
   // The reference: never saved.
   GridMapper ref(p, 11, prior_for(mode));
   const auto ref_updates = feed(ref, ev, 0, ev.size());
-  if (mode == LocalizationMode::ScanToMap || mode == LocalizationMode::IcpSlam) {
+  if (mode == LocalizationMode::scan_to_map || mode == LocalizationMode::icp_slam) {
     // The matcher's state is exercised: matches accepted after the last cut (icp_slam's
     // 16-ray matches against its sparse points map are rarely accepted, see its doc).
     const auto accepted = std::count_if(ref_updates.begin() + steps / 2 + 7, ref_updates.end(),
                                         [](const MapperUpdate& u) { return u.corrected; });
-    EXPECT_GE(accepted, mode == LocalizationMode::ScanToMap ? 100 : 5);
+    EXPECT_GE(accepted, mode == LocalizationMode::scan_to_map ? 100 : 5);
   }
   // The original: saved at every cut, continued.
   GridMapper orig(p, 11, prior_for(mode));
@@ -817,9 +811,9 @@ TEST_P(GridMapperCheckpoint, ResumedMapperContinuesBitForBit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryMode, GridMapperCheckpoint,
-                         ::testing::Values(LocalizationMode::ScanToMap, LocalizationMode::IcpSlam,
-                                           LocalizationMode::Odometry,
-                                           LocalizationMode::GroundTruth, LocalizationMode::Mcl),
+                         ::testing::Values(LocalizationMode::scan_to_map, LocalizationMode::icp_slam,
+                                           LocalizationMode::odometry,
+                                           LocalizationMode::ground_truth, LocalizationMode::mcl),
                          [](const ::testing::TestParamInfo<LocalizationMode>& info) {
                            return gtsom_nav::to_string(info.param);
                          });
@@ -828,7 +822,7 @@ namespace {
 
 // A scan_to_map checkpoint of a mapper that has seen a little of the maze.
 std::string small_checkpoint() {
-  GridMapper m(params_for(LocalizationMode::ScanToMap), 3);
+  GridMapper m(params_for(LocalizationMode::scan_to_map), 3);
   const auto ev = record_world(60, 5, 6, {});
   feed(m, ev, 0, ev.size());
   return to_bytes(m);
@@ -855,8 +849,8 @@ constexpr std::size_t kRngLengthAt = 1 + 220;
 // intact but whose contents are not.
 std::string resealed(std::string bytes, std::size_t at, const std::string& patch) {
   bytes.replace(kPayloadAt + at, patch.size(), patch);
-  const std::string payload = bytes.substr(kPayloadAt, bytes.size() - kPayloadAt - 8);
-  const std::uint64_t h = gtsom_nav::io::fnv1a(payload);
+  // The checksum covers the whole frame before it.
+  const std::uint64_t h = gtsom_nav::detail::io::fnv1a(bytes.data(), bytes.size() - 8);
   bytes.replace(bytes.size() - 8, 8, std::string(reinterpret_cast<const char*>(&h), 8));
   return bytes;
 }
@@ -864,8 +858,8 @@ std::string resealed(std::string bytes, std::size_t at, const std::string& patch
 }  // namespace
 
 TEST(GridMapperCheckpoint, EqualMappersWriteEqualBytes) {
-  GridMapper a(params_for(LocalizationMode::ScanToMap), 3),
-      b(params_for(LocalizationMode::ScanToMap), 3);
+  GridMapper a(params_for(LocalizationMode::scan_to_map), 3),
+      b(params_for(LocalizationMode::scan_to_map), 3);
   EXPECT_TRUE(same_bytes(to_bytes(a), to_bytes(b)));
   const auto ev = record_world(60, 5, 6, {});
   feed(a, ev, 0, ev.size());
@@ -874,21 +868,21 @@ TEST(GridMapperCheckpoint, EqualMappersWriteEqualBytes) {
   EXPECT_TRUE(same_bytes(to_bytes(a), to_bytes(b)));
   EXPECT_TRUE(same_bytes(to_bytes(a), small_checkpoint()));
   // The seed is part of the state (mcl draws from it), and so are the parameters.
-  GridMapper c(params_for(LocalizationMode::ScanToMap), 4);
-  GridMapperParams p = params_for(LocalizationMode::ScanToMap);
+  GridMapper c(params_for(LocalizationMode::scan_to_map), 4);
+  GridMapperParams p = params_for(LocalizationMode::scan_to_map);
   p.resolution = 0.1;
   GridMapper d(p, 3);
-  const std::string fresh = to_bytes(GridMapper(params_for(LocalizationMode::ScanToMap), 3));
+  const std::string fresh = to_bytes(GridMapper(params_for(LocalizationMode::scan_to_map), 3));
   EXPECT_FALSE(same_bytes(to_bytes(c), fresh));
   EXPECT_FALSE(same_bytes(to_bytes(d), fresh));
 }
 
 TEST(GridMapperCheckpoint, LoadConsumesExactlyItsBytes) {
   // Checkpoints can be embedded in a larger stream (an Agent's), one after the other.
-  GridMapper a(params_for(LocalizationMode::Odometry), 1);
+  GridMapper a(params_for(LocalizationMode::odometry), 1);
   const auto ev = record_world(40, 5, 6, {});
   feed(a, ev, 0, ev.size());
-  GridMapper b(params_for(LocalizationMode::ScanToMap), 2);
+  GridMapper b(params_for(LocalizationMode::scan_to_map), 2);
   std::stringstream s(std::ios::in | std::ios::out | std::ios::binary);
   a.save(s);
   b.save(s);
@@ -900,7 +894,7 @@ TEST(GridMapperCheckpoint, LoadConsumesExactlyItsBytes) {
   EXPECT_EQ(tail, "tail");
   EXPECT_TRUE(same_bytes(to_bytes(a2), to_bytes(a)));
   EXPECT_TRUE(same_bytes(to_bytes(b2), to_bytes(b)));
-  EXPECT_EQ(a2.params().mode, LocalizationMode::Odometry);
+  EXPECT_EQ(a2.params().mode, LocalizationMode::odometry);
 }
 
 TEST(GridMapperCheckpoint, TruncatedStreamsAreRefused) {
@@ -927,22 +921,35 @@ TEST(GridMapperCheckpoint, ForeignStreamsAreRefused) {
 
 TEST(GridMapperCheckpoint, FutureVersionsAreRefused) {
   std::string bytes = small_checkpoint();
-  const std::uint32_t v2 = 2;
-  bytes.replace(kVersionAt, 4, std::string(reinterpret_cast<const char*>(&v2), 4));
+  const std::uint32_t v3 = 3;
+  bytes.replace(kVersionAt, 4, std::string(reinterpret_cast<const char*>(&v3), 4));
   const std::string msg = load_error(bytes);
-  EXPECT_NE(msg.find("format version 2"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("reads versions 1..1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("format version 3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("reads version 2 only"), std::string::npos) << msg;
+}
+
+TEST(GridMapperCheckpoint, OlderVersionsAreRefused) {
+  std::string bytes = small_checkpoint();
+  const std::uint32_t v1 = 1;
+  bytes.replace(kVersionAt, 4, std::string(reinterpret_cast<const char*>(&v1), 4));
+  const std::string msg = load_error(bytes);
+  EXPECT_NE(msg.find("format version 1; this build reads version 2 only"), std::string::npos)
+      << msg;
 }
 
 TEST(GridMapperCheckpoint, CorruptStreamsAreRefused) {
   const std::string bytes = small_checkpoint();
-  // A flipped byte anywhere in the payload or the checksum.
-  for (std::size_t at :
-       {kPayloadAt, kPayloadAt + 100, bytes.size() / 2, bytes.size() - 9, bytes.size() - 1}) {
+  // A flipped byte anywhere in the payload, its size or the checksum.
+  for (std::size_t at : {kVersionAt + 4, kPayloadAt - 1, kPayloadAt, kPayloadAt + 100,
+                         bytes.size() / 2, bytes.size() - 9, bytes.size() - 1}) {
     std::string b = bytes;
     b[at] = static_cast<char>(b[at] ^ 0x10);
     const std::string msg = load_error(b);
-    EXPECT_NE(msg.find("checksum mismatch"), std::string::npos) << "byte " << at << ": " << msg;
+    const bool in_size = at >= kVersionAt + 4 && at < kPayloadAt;  // refused as a bad size too
+    EXPECT_TRUE(msg.find("checksum mismatch") != std::string::npos ||
+                (in_size && (msg.find("checkpoint corrupt: payload size") != std::string::npos ||
+                             msg.find("truncated") != std::string::npos)))
+        << "byte " << at << ": " << msg;
   }
   // An absurd payload size.
   {
@@ -971,8 +978,8 @@ TEST(GridMapperCheckpoint, CorruptStreamsAreRefused) {
 }
 
 TEST(GridMapperCheckpoint, MclKeepsItsPriorMapAndParticles) {
-  const auto prior = *prior_for(LocalizationMode::Mcl);
-  GridMapper m(params_for(LocalizationMode::Mcl), 5, prior);
+  const auto prior = *prior_for(LocalizationMode::mcl);
+  GridMapper m(params_for(LocalizationMode::mcl), 5, prior);
   const auto ev = record_world(50, 8, 9, {});
   feed(m, ev, 0, ev.size());
   GridMapper back = from_bytes(to_bytes(m));

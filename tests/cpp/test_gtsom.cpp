@@ -128,7 +128,7 @@ TEST(GtsomEquations, HabituationFixedPoint) {
 
 TEST(GtsomEquations, WinnerAndNeighboursStimulusLeavesOthersRecovering) {
   GtsomParams p = no_memory();
-  p.stimulus = StimulusMode::WinnerAndNeighbours;
+  p.stimulus = StimulusMode::winner_and_neighbours;
   Gtsom g(1, p);
   g.step(vec({0.0}));
   g.step(vec({1.0}));
@@ -213,7 +213,7 @@ TEST(GtsomRemoval, GuardKeepsFreshUnits) {
   guarded.habituation_threshold = 1.0;
   guarded.activity_threshold = 0.1;
   GtsomParams unguarded = guarded;
-  unguarded.removal_guard = gtsom_nav::RemovalGuard::None;
+  unguarded.removal_guard = gtsom_nav::RemovalGuard::none;
   unguarded.habituation_threshold = 0.5;  // fresh units stay above h_T...
   guarded.habituation_threshold = 0.5;    // ...in both networks
   for (bool guard : {true, false}) {
@@ -271,8 +271,8 @@ unsigned growth_seed() {
 // level: see the docs.)
 TEST(GtsomGrowth, GrowsToThePrototypesThenHoldsAndForgetsAnUnvisitedOne) {
   GtsomParams p = no_memory();
-  p.stimulus = StimulusMode::WinnerAndNeighbours;
-  p.removal_guard = gtsom_nav::RemovalGuard::MinAge;
+  p.stimulus = StimulusMode::winner_and_neighbours;
+  p.removal_guard = gtsom_nav::RemovalGuard::min_age;
   Gtsom g(4, p);
   PrototypeStream stream(growth_seed());
   std::uniform_int_distribution<int> pick3(0, 2), pick2(0, 1);
@@ -324,7 +324,7 @@ TEST(GtsomGrowth, GrowsToThePrototypesThenHoldsAndForgetsAnUnvisitedOne) {
 // h_T = 0.7 are never removed.)
 TEST(GtsomRemoval, LiteralReadingForgetsAFarPrototype) {
   GtsomParams p = no_memory();
-  p.removal_guard = gtsom_nav::RemovalGuard::MinAge;
+  p.removal_guard = gtsom_nav::RemovalGuard::min_age;
   Gtsom g(4, p);
   PrototypeStream stream(3);
   std::uniform_int_distribution<int> pick3(0, 2), pick2(0, 1);

@@ -10,14 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "gtsom_nav/binary_io.hpp"
+#include "checkpoint_util.hpp"
+#include "detail/binary_io.hpp"
 #include "gtsom_nav/q_learner.hpp"
 
 namespace gtsom_nav {
 namespace {
 
+namespace io = detail::io;
+
 // lr 0.5, discount 0.9, greedy, lambda as given.
-QLearnerParams lam(double trace_decay, RewardMode mode = RewardMode::Sum) {
+QLearnerParams lam(double trace_decay, RewardMode mode = RewardMode::sum) {
   QLearnerParams p;
   p.learning_rate = 0.5;
   p.discount = 0.9;
@@ -114,7 +117,7 @@ TEST(QLambda, ThreeStateChainComputedByHand) {
 }
 
 TEST(QLambda, SemiMarkovTracesDecayByTheUpdatesDiscount) {
-  QLearner q(lam(0.5, RewardMode::SemiMarkov));
+  QLearner q(lam(0.5, RewardMode::semi_markov));
   add_chain(q, 2);
   q.act(0);
   q.observe_reward(-1.0);
@@ -365,7 +368,7 @@ TEST(QLambda, LambdaZeroIsTheLearnerOfBeforeBitForBit) {
   QLearnerParams a;
   a.epsilon = 0.2;
   QLearnerParams b = a;
-  b.reward_mode = RewardMode::SemiMarkov;
+  b.reward_mode = RewardMode::semi_markov;
   b.max_hold_steps = 3;
   b.learning_rate = 0.3;
   EXPECT_EQ(drive_hash(a, 20000), 4884060296889962990ULL);
@@ -425,39 +428,22 @@ TEST(QLambda, SaveLoadMidRunContinuesBitForBitWithTracesAndCounts) {
   }
 }
 
-TEST(QLambda, VersionOneCheckpointsLoadWithoutTracesOrBonus) {
-  // A version-1 checkpoint (before Q(lambda)), written field by field as that format had it.
+TEST(QLambda, OlderCheckpointFormatsAreRefusedWithAClearMessage) {
+  // A version-1 header (before Q(lambda) and before the checksummed frame): refused by name.
   std::stringstream os;
-  io::write_header(os, "QLEARNER", 1);
-  io::write_pod(os, 3);     // n_actions
-  io::write_pod(os, 0.9);   // learning_rate
-  io::write_pod(os, 0.95);  // discount
-  io::write_pod(os, 0.05);  // epsilon
-  io::write_pod(os, std::uint8_t{0});
-  io::write_pod(os, 0.0);  // initial_value
-  io::write_pod(os, 0);    // max_hold_steps
-  io::write_pod(os, std::uint64_t{11});
-  std::ostringstream rng_text;
-  rng_text << std::mt19937_64(11);
-  const std::string rng = rng_text.str();
-  io::write_vector(os, std::vector<char>(rng.begin(), rng.end()));
-  io::write_pod(os, std::uint64_t{1});  // one state
-  io::write_pod(os, StateId{4});
-  for (double v : {1.0, 2.0, 3.0}) io::write_pod(os, v);
-  io::write_pod(os, kNoState);
-  io::write_pod(os, -1);
-  io::write_pod(os, 0);
-  io::write_pod(os, 0.0);
-  io::write_pod(os, 1.0);
-  io::write_pod(os, std::uint8_t{0});
-  for (int k = 0; k < 3; ++k) io::write_pod(os, std::int64_t{k});
-  const QLearner q = QLearner::load(os);
-  EXPECT_EQ(q.params().trace_decay, 0.0);
-  EXPECT_EQ(q.params().count_bonus, 0.0);
-  EXPECT_EQ(q.q_values(4), (std::vector<double>{1.0, 2.0, 3.0}));
-  EXPECT_EQ(q.traces(4), (std::vector<double>{0.0, 0.0, 0.0}));
-  EXPECT_EQ(q.update_counts(4), (std::vector<std::int64_t>{0, 0, 0}));
-  EXPECT_EQ(q.n_explorations(), 2);
+  io::write_pod<std::uint32_t>(os, 8);
+  os.write("QLEARNER", 8);
+  io::write_pod<std::uint32_t>(os, 1);
+  io::write_pod(os, 3);  // n_actions, and so on: never read
+  try {
+    (void)QLearner::load(os);
+    FAIL() << "a version-1 checkpoint was loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("QLEARNER checkpoint has format version 1; this build "
+                                         "reads version 3 only"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(QLambda, CorruptTracesAreRefused) {
@@ -465,18 +451,28 @@ TEST(QLambda, CorruptTracesAreRefused) {
   add_chain(q, 1);
   std::stringstream buf;
   q.save(buf);
-  std::string bytes = buf.str();
-  // The row's traces follow its Q-values {0, 0, 1}: the first 1.0 in the stream is Q(0, 2)
-  // (the parameters hold 0.5, 0.9, 0 and 0.5). Make the trace after it 2 (> 1).
-  const double one = 1.0;
-  std::string needle(reinterpret_cast<const char*>(&one), sizeof one);
-  const auto at = bytes.find(needle);  // Q(0, 2) = 1, the last Q-value of the row
-  ASSERT_NE(at, std::string::npos);
-  const double two = 2.0;
-  bytes.replace(at + sizeof(double), sizeof two,
-                std::string(reinterpret_cast<const char*>(&two), sizeof two));
+  // The row's traces follow its Q-values {0, 0, 1}: the first 1.0 in the payload is Q(0, 2)
+  // (the parameters hold 0.5, 0.9, 0 and 0.5). Make the trace after it 2 (> 1), and seal the
+  // frame again, so that the trace check itself (not the checksum) must refuse it.
+  bool found = false;
+  const std::string bytes = testing::reseal(buf.str(), "QLEARNER", 3, [&](std::string& payload) {
+    const double one = 1.0;
+    const auto at = payload.find(std::string(reinterpret_cast<const char*>(&one), sizeof one));
+    found = at != std::string::npos;  // Q(0, 2) = 1, the last Q-value of the row
+    if (!found) return;
+    const double two = 2.0;
+    payload.replace(at + sizeof(double), sizeof two,
+                    std::string(reinterpret_cast<const char*>(&two), sizeof two));
+  });
+  ASSERT_TRUE(found);
   std::stringstream bad(bytes);
-  EXPECT_THROW(QLearner::load(bad), std::runtime_error);
+  try {
+    (void)QLearner::load(bad);
+    FAIL() << "a trace of 2 was loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint corrupt: state"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 namespace gtsom_nav {
 namespace {
 
-QLearnerParams greedy(double lr = 0.5, double discount = 0.9, RewardMode mode = RewardMode::Sum) {
+QLearnerParams greedy(double lr = 0.5, double discount = 0.9, RewardMode mode = RewardMode::sum) {
   QLearnerParams p;
   p.learning_rate = lr;
   p.discount = discount;
@@ -26,7 +26,7 @@ TEST(QLearnerParams, DefaultsAreThePapersValues) {
   EXPECT_DOUBLE_EQ(p.learning_rate, 0.9);
   EXPECT_DOUBLE_EQ(p.discount, 0.95);
   EXPECT_DOUBLE_EQ(p.epsilon, 0.05);
-  EXPECT_EQ(p.reward_mode, RewardMode::Sum);
+  EXPECT_EQ(p.reward_mode, RewardMode::sum);
   EXPECT_DOUBLE_EQ(p.initial_value, 0.0);
   EXPECT_NO_THROW(p.validate());
 }
@@ -81,7 +81,7 @@ TEST(QLearner, SumRewardUpdateComputedByHand) {
 }
 
 TEST(QLearner, SemiMarkovUpdateComputedByHand) {
-  QLearner q(greedy(0.5, 0.9, RewardMode::SemiMarkov));
+  QLearner q(greedy(0.5, 0.9, RewardMode::semi_markov));
   q.add_state(0);
   q.add_state(1);
   q.set_q_values(0, {0.0, 0.0, 3.0});
@@ -276,7 +276,7 @@ TEST(QLearner, EpisodeEndsTerminalTruncatedAndMisuse) {
 TEST(QLearner, SaveLoadContinuesBitForBit) {
   QLearnerParams p;
   p.epsilon = 0.25;
-  p.reward_mode = RewardMode::SemiMarkov;
+  p.reward_mode = RewardMode::semi_markov;
   QLearner q(p, 5);
   auto drive = [](QLearner& l, int from, int to, std::vector<int>& out) {
     for (int k = from; k < to; ++k) {

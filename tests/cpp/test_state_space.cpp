@@ -20,9 +20,9 @@ StateQuery at(UnitId unit, double x, double y, double theta = 0.0) {
 
 TEST(StateSpaceParams, DefaultsAreThePapersReading) {
   const StateSpaceParams p;
-  EXPECT_EQ(p.kind, StateSpaceKind::Gtsom);
+  EXPECT_EQ(p.kind, StateSpaceKind::gtsom);
   EXPECT_DOUBLE_EQ(p.radius, 0.40);
-  EXPECT_EQ(p.anchor, AnchorMode::Position);
+  EXPECT_EQ(p.anchor, AnchorMode::position);
   EXPECT_FALSE(p.inherit_values);
   EXPECT_NO_THROW(p.validate());
 }
@@ -54,7 +54,7 @@ TEST(StateSpaceParams, ValidateNamesTheField) {
   p = {};
   p.cell_size = -1.0;
   EXPECT_THROW(GridStateSpace{p}, std::invalid_argument);
-  EXPECT_THROW(make_state_identifier(p), std::invalid_argument);
+  EXPECT_THROW(make_state_space(p), std::invalid_argument);
 }
 
 TEST(GtsomStateSpace, SameUnitWithinRadiusIsTheSameState) {
@@ -105,7 +105,7 @@ TEST(GtsomStateSpace, PositionAnchorIgnoresHeading) {
 
 TEST(GtsomStateSpace, HeadingAnchorSeparatesHeadingsBeyondTheTolerance) {
   StateSpaceParams p;
-  p.anchor = AnchorMode::PositionHeading;  // tolerance pi/4
+  p.anchor = AnchorMode::position_heading;  // tolerance pi/4
   GtsomStateSpace space(p);
   const auto east = space.identify(at(0, 0.0, 0.0, 0.0));
   const auto west = space.identify(at(0, 0.0, 0.0, kPi));
@@ -160,7 +160,7 @@ TEST(GtsomStateSpace, InheritanceNamesTheNearestStateOfAnyUnitWithinTheRadius) {
 
 TEST(GtsomStateSpace, InheritanceRespectsTheHeadingAnchorAndIsOffByDefault) {
   StateSpaceParams p;
-  p.anchor = AnchorMode::PositionHeading;
+  p.anchor = AnchorMode::position_heading;
   p.inherit_values = true;
   GtsomStateSpace space(p);
   space.identify(at(1, 0.0, 0.0, kPi));  // facing west
@@ -184,7 +184,7 @@ TEST(GtsomStateSpace, InheritScopeLimitsWhoseStatesAreCandidates) {
     return StateQuery{unit, Pose2D{x, 0.0, 0.0}, group};
   };
   for (InheritScope scope :
-       {InheritScope::AnyUnit, InheritScope::SameGroup, InheritScope::SameUnit}) {
+       {InheritScope::any_unit, InheritScope::same_group, InheritScope::same_unit}) {
     p.inherit_scope = scope;
     GtsomStateSpace space(p);
     const StateId of_unit1 = space.identify(query(1, 0.55, group12)).state;   // 0.55 m away
@@ -195,13 +195,13 @@ TEST(GtsomStateSpace, InheritScopeLimitsWhoseStatesAreCandidates) {
     const StateObservation fresh = space.identify(query(1, 0.0, group12));
     ASSERT_TRUE(fresh.is_new);
     switch (scope) {
-      case InheritScope::AnyUnit:
+      case InheritScope::any_unit:
         EXPECT_EQ(fresh.inherit_from, of_unit3);  // the nearest of all
         break;
-      case InheritScope::SameGroup:
+      case InheritScope::same_group:
         EXPECT_EQ(fresh.inherit_from, of_unit2);  // unit 3 is in another group
         break;
-      case InheritScope::SameUnit:
+      case InheritScope::same_unit:
         EXPECT_EQ(fresh.inherit_from, of_unit1);  // only the winner's own states
         break;
     }
@@ -211,7 +211,7 @@ TEST(GtsomStateSpace, InheritScopeLimitsWhoseStatesAreCandidates) {
 TEST(GtsomStateSpace, SameGroupScopeRequiresTheWinnersGroupAndChangesNothingWithoutIt) {
   StateSpaceParams p;
   p.inherit_values = true;
-  p.inherit_scope = InheritScope::SameGroup;
+  p.inherit_scope = InheritScope::same_group;
   GtsomStateSpace space(p);
   try {
     space.identify(StateQuery{4, Pose2D{0.0, 0.0, 0.0}, {1, 2}});  // 4 is not in {1, 2}
@@ -229,13 +229,13 @@ TEST(GtsomStateSpace, SameGroupScopeRequiresTheWinnersGroupAndChangesNothingWith
 TEST(GtsomStateSpace, InheritScopeSurvivesACheckpoint) {
   StateSpaceParams p;
   p.inherit_values = true;
-  p.inherit_scope = InheritScope::SameUnit;
+  p.inherit_scope = InheritScope::same_unit;
   GtsomStateSpace space(p);
   space.identify(at(1, 0.0, 0.0));
   std::stringstream buf;
   space.save(buf);
-  const auto loaded = load_state_identifier(buf);
-  EXPECT_EQ(loaded->params().inherit_scope, InheritScope::SameUnit);
+  const auto loaded = load_state_space(buf);
+  EXPECT_EQ(loaded->params().inherit_scope, InheritScope::same_unit);
   StateSpaceParams bad = p;
   bad.inherit_scope = static_cast<InheritScope>(7);
   EXPECT_THROW(bad.validate(), std::invalid_argument);
@@ -252,18 +252,18 @@ TEST(GtsomStateSpace, RefusesBadQueriesWithoutChangingAnything) {
 
 TEST(GtsomStateSpace, SaveLoadContinuesIdentically) {
   StateSpaceParams p;
-  p.anchor = AnchorMode::PositionHeading;
+  p.anchor = AnchorMode::position_heading;
   p.inherit_values = true;
   GtsomStateSpace space(p);
   for (int k = 0; k < 40; ++k) space.identify(at(k % 4, 0.13 * k, -0.07 * k, 0.3 * k));
   space.remove_unit(2);
   std::stringstream buf;
   space.save(buf);
-  auto loaded = load_state_identifier(buf);
+  auto loaded = load_state_space(buf);
   ASSERT_NE(dynamic_cast<GtsomStateSpace*>(loaded.get()), nullptr);
   EXPECT_EQ(loaded->n_states(), space.n_states());
   EXPECT_EQ(loaded->n_created(), space.n_created());
-  EXPECT_EQ(loaded->params().anchor, AnchorMode::PositionHeading);
+  EXPECT_EQ(loaded->params().anchor, AnchorMode::position_heading);
   for (int k = 0; k < 40; ++k) {
     const auto q = at(k % 5, 0.11 * k, -0.05 * k, -0.2 * k);
     const auto a = space.identify(q);
@@ -273,7 +273,7 @@ TEST(GtsomStateSpace, SaveLoadContinuesIdentically) {
     EXPECT_EQ(a.inherit_from, b.inherit_from);
   }
   std::stringstream garbage("not a checkpoint at all");
-  EXPECT_THROW(load_state_identifier(garbage), std::runtime_error);
+  EXPECT_THROW(load_state_space(garbage), std::runtime_error);
   std::string bytes;
   {
     std::stringstream again;
@@ -281,7 +281,7 @@ TEST(GtsomStateSpace, SaveLoadContinuesIdentically) {
     bytes = again.str();
   }
   std::stringstream truncated(bytes.substr(0, bytes.size() / 2));
-  EXPECT_THROW(load_state_identifier(truncated), std::runtime_error);
+  EXPECT_THROW(load_state_space(truncated), std::runtime_error);
 }
 
 TEST(GridStateSpace, CellsAreFixedAndIgnoreTheWinner) {
@@ -322,15 +322,15 @@ TEST(GridStateSpace, HeadingBinsAreCentredOnTheAxes) {
 
 TEST(GridStateSpace, SaveLoadAndFactory) {
   StateSpaceParams p;
-  p.kind = StateSpaceKind::Grid;
+  p.kind = StateSpaceKind::grid;
   p.cell_size = 0.5;
   p.heading_bins = 8;
-  auto grid = make_state_identifier(p);
+  auto grid = make_state_space(p);
   ASSERT_NE(dynamic_cast<GridStateSpace*>(grid.get()), nullptr);
   for (int k = 0; k < 30; ++k) grid->identify(at(-1, 0.2 * k, 0.1 * k, 0.4 * k));
   std::stringstream buf;
   grid->save(buf);
-  auto loaded = load_state_identifier(buf);
+  auto loaded = load_state_space(buf);
   ASSERT_NE(dynamic_cast<GridStateSpace*>(loaded.get()), nullptr);
   EXPECT_EQ(loaded->n_states(), grid->n_states());
   EXPECT_EQ(loaded->params().heading_bins, 8);

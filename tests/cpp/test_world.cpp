@@ -164,7 +164,7 @@ TEST(World, RangesComputedByHand) {
 TEST(World, ResetObservation) {
   World w(Maze::builtin("cross"), WorldParams{}, 3);
   const WorldStep& r = w.reset();
-  EXPECT_EQ(r.outcome, Outcome::Running);
+  EXPECT_EQ(r.outcome, Outcome::running);
   EXPECT_EQ(r.episode_step, 0);
   EXPECT_EQ(r.reward, 0.0);
   EXPECT_EQ(r.odometry.dx, 0.0);
@@ -190,8 +190,8 @@ TEST(World, ResetsVisitEveryStart) {
 
 TEST(World, ForwardMovesHalfAMetreThroughBox2D) {
   World w(cross_from({-3.5, 0.0, 0.0}), noiseless(), 1);
-  const WorldStep s = w.step(Action::Forward);
-  EXPECT_EQ(s.outcome, Outcome::Running);
+  const WorldStep s = w.step(Action::forward);
+  EXPECT_EQ(s.outcome, Outcome::running);
   EXPECT_EQ(s.reward, -1.0);
   EXPECT_EQ(s.episode_step, 1);
   EXPECT_NEAR(s.true_pose.x, -3.0, 1e-6);
@@ -204,7 +204,7 @@ TEST(World, ForwardMovesHalfAMetreThroughBox2D) {
 
 TEST(World, TurnsAreExactQuarterTurnsInPlace) {
   World w(cross_from({-3.5, 0.0, 0.0}), noiseless(), 1);
-  const WorldStep l = w.step(Action::TurnLeft);
+  const WorldStep l = w.step(Action::turn_left);
   EXPECT_EQ(l.reward, -1.0);
   EXPECT_DOUBLE_EQ(l.true_pose.theta, kPi / 2);
   EXPECT_EQ(l.true_pose.x, -3.5);
@@ -212,11 +212,11 @@ TEST(World, TurnsAreExactQuarterTurnsInPlace) {
   EXPECT_DOUBLE_EQ(l.odometry.dtheta, kPi / 2);
   EXPECT_EQ(l.odometry.dx, 0.0);
   EXPECT_NEAR(l.scan.ranges[8], 0.5, 1e-5);  // now facing the north side wall
-  const WorldStep r = w.step(Action::TurnRight);
+  const WorldStep r = w.step(Action::turn_right);
   EXPECT_DOUBLE_EQ(r.true_pose.theta, 0.0);
   EXPECT_DOUBLE_EQ(r.odometry.dtheta, -kPi / 2);
-  w.step(Action::TurnRight);
-  const WorldStep b = w.step(Action::TurnRight);
+  w.step(Action::turn_right);
+  const WorldStep b = w.step(Action::turn_right);
   EXPECT_NEAR(std::abs(b.true_pose.theta), kPi, 1e-12);  // wrapped into (-pi, pi]
   EXPECT_GT(b.true_pose.theta, 0.0);
 }
@@ -224,17 +224,17 @@ TEST(World, TurnsAreExactQuarterTurnsInPlace) {
 TEST(World, CollisionIsBox2DContactAndEndsTheEpisode) {
   // Facing the end wall 0.5 m away: a 0.5 m move must touch it.
   World w(cross_from({3.5, 0.0, 0.0}), noiseless(), 1);
-  const WorldStep s = w.step(Action::Forward);
-  EXPECT_EQ(s.outcome, Outcome::Collision);
+  const WorldStep s = w.step(Action::forward);
+  EXPECT_EQ(s.outcome, Outcome::collision);
   EXPECT_EQ(s.reward, -100.0);
   EXPECT_TRUE(w.episode_over());
   // Stopped at the wall: the circle touches x = 4 (within Box2D's skin and slop).
   EXPECT_NEAR(s.true_pose.x, 4.0 - 0.15, 0.02);
   EXPECT_LE(s.true_pose.x, 4.0 - 0.15 + 0.006);
-  EXPECT_THROW(w.step(Action::TurnLeft), std::logic_error);
+  EXPECT_THROW(w.step(Action::turn_left), std::logic_error);
   const WorldStep r = w.reset();
-  EXPECT_EQ(r.outcome, Outcome::Running);
-  EXPECT_NO_THROW(w.step(Action::TurnLeft));
+  EXPECT_EQ(r.outcome, Outcome::running);
+  EXPECT_NO_THROW(w.step(Action::turn_left));
 }
 
 TEST(World, ContactStartsAtBox2DsSkin) {
@@ -242,9 +242,9 @@ TEST(World, ContactStartsAtBox2DsSkin) {
   // Box2D gives every edge, so Box2D reports a contact.
   const double r = 0.15;
   World clear(corridor(0.5 + 0.5 + r + 0.02), noiseless(), 1);
-  EXPECT_EQ(clear.step(Action::Forward).outcome, Outcome::Running);
+  EXPECT_EQ(clear.step(Action::forward).outcome, Outcome::running);
   World skin(corridor(0.5 + 0.5 + r + 0.005), noiseless(), 1);
-  EXPECT_EQ(skin.step(Action::Forward).outcome, Outcome::Collision);
+  EXPECT_EQ(skin.step(Action::forward).outcome, Outcome::collision);
 }
 
 TEST(World, NoTunnellingAtOneSubstep) {
@@ -252,8 +252,8 @@ TEST(World, NoTunnellingAtOneSubstep) {
   WorldParams p = noiseless();
   p.substeps = 1;
   World w(corridor(0.5 + 0.3), p, 1);
-  const WorldStep s = w.step(Action::Forward);
-  EXPECT_EQ(s.outcome, Outcome::Collision);
+  const WorldStep s = w.step(Action::forward);
+  EXPECT_EQ(s.outcome, Outcome::collision);
   EXPECT_LT(s.true_pose.x, 0.8 - 0.15 + 0.006);
   EXPECT_GT(s.true_pose.x, 0.6);
 }
@@ -263,12 +263,12 @@ TEST(World, ReachingTheGoal) {
   // radius (0.3 m around (0, 3.5)) at its first sub-step, y = 3.25, and stops there.
   World w(cross_from({0.0, -3.5, kPi / 2}), noiseless(), 1);
   for (int i = 0; i < 13; ++i) {
-    const WorldStep& s = w.step(Action::Forward);
-    ASSERT_EQ(s.outcome, Outcome::Running) << "move " << i;
+    const WorldStep& s = w.step(Action::forward);
+    ASSERT_EQ(s.outcome, Outcome::running) << "move " << i;
     ASSERT_EQ(s.reward, -1.0);
   }
-  const WorldStep s = w.step(Action::Forward);
-  EXPECT_EQ(s.outcome, Outcome::Goal);
+  const WorldStep s = w.step(Action::forward);
+  EXPECT_EQ(s.outcome, Outcome::goal);
   EXPECT_EQ(s.reward, 100.0);
   EXPECT_NEAR(s.true_pose.y, 3.25, 1e-5);
   EXPECT_TRUE(w.episode_over());
@@ -277,20 +277,20 @@ TEST(World, ReachingTheGoal) {
   p.goal_radius = 1.1;
   World near(cross_from({0.0, -3.5, kPi / 2}), p, 1);
   EXPECT_DOUBLE_EQ(near.goal_radius(), 1.1);
-  for (int i = 0; i < 11; ++i) ASSERT_EQ(near.step(Action::Forward).outcome, Outcome::Running);
-  EXPECT_EQ(near.step(Action::Forward).outcome, Outcome::Goal);  // y = 2.5 at 1.0 m
+  for (int i = 0; i < 11; ++i) ASSERT_EQ(near.step(Action::forward).outcome, Outcome::running);
+  EXPECT_EQ(near.step(Action::forward).outcome, Outcome::goal);  // y = 2.5 at 1.0 m
 }
 
 TEST(World, TimeoutAtTheStepCap) {
   WorldParams p = noiseless();
   p.max_steps = 5;
   World w(Maze::builtin("cross"), p, 1);
-  for (int i = 0; i < 4; ++i) ASSERT_EQ(w.step(Action::TurnLeft).outcome, Outcome::Running);
-  const WorldStep s = w.step(Action::TurnLeft);
-  EXPECT_EQ(s.outcome, Outcome::Timeout);
+  for (int i = 0; i < 4; ++i) ASSERT_EQ(w.step(Action::turn_left).outcome, Outcome::running);
+  const WorldStep s = w.step(Action::turn_left);
+  EXPECT_EQ(s.outcome, Outcome::timeout);
   EXPECT_EQ(s.reward, -1.0);
   EXPECT_EQ(s.episode_step, 5);
-  EXPECT_THROW(w.step(Action::Forward), std::logic_error);
+  EXPECT_THROW(w.step(Action::forward), std::logic_error);
 }
 
 TEST(World, BadActionIsRejected) {
@@ -308,7 +308,7 @@ TEST(World, SameSeedSameActionsSameObservations) {
   World b(Maze::builtin("labyrinth"), WorldParams{}, 42);
   // b first runs another history, then is reseeded: it must match a fresh world.
   for (int i = 0; i < 50; ++i)
-    if (b.step(Action::Forward).outcome != Outcome::Running) b.reset();
+    if (b.step(Action::forward).outcome != Outcome::running) b.reset();
   b.reset(42);
   a.reset(42);
   int episodes = 0;
@@ -317,7 +317,7 @@ TEST(World, SameSeedSameActionsSameObservations) {
     const WorldStep sb = b.step(act);
     expect_same(sa, sb);
     if (::testing::Test::HasFailure()) return;
-    if (sa.outcome != Outcome::Running) {
+    if (sa.outcome != Outcome::running) {
       expect_same(a.reset(), b.reset());
       ++episodes;
     }
@@ -329,7 +329,7 @@ TEST(World, DifferentSeedsDrawDifferentNoise) {
   World a(cross_from({3.5, 0.0, kPi}), WorldParams{}, 1);
   World b(cross_from({3.5, 0.0, kPi}), WorldParams{}, 2);
   EXPECT_NE(a.last_step().scan.ranges[0], b.last_step().scan.ranges[0]);
-  EXPECT_NE(a.step(Action::Forward).odometry.dx, b.step(Action::Forward).odometry.dx);
+  EXPECT_NE(a.step(Action::forward).odometry.dx, b.step(Action::forward).odometry.dx);
 }
 
 TEST(World, RangeNoiseHasTheSetSigmaAndSparesNoEchoRays) {
@@ -360,10 +360,10 @@ TEST(World, OdometryNoiseFollowsTheMotionModel) {
   double s = 0, s2 = 0, t = 0, t2 = 0;
   for (int i = 0; i < n; ++i) {
     w.reset();
-    const double dx = w.step(Action::Forward).odometry.dx;
+    const double dx = w.step(Action::forward).odometry.dx;
     s += dx;
     s2 += dx * dx;
-    const double dth = w.step(Action::TurnLeft).odometry.dtheta;
+    const double dth = w.step(Action::turn_left).odometry.dtheta;
     t += dth;
     t2 += dth * dth;
   }
@@ -387,14 +387,14 @@ TEST(World, CollisionsAgreeWithGeometryOverARandomRun) {
   for (int i = 0; i < 20000; ++i) {
     const WorldStep& s = w.step(static_cast<Action>(pick() % 3));
     const double c = w.maze().clearance(s.true_pose.x, s.true_pose.y);
-    if (s.outcome == Outcome::Collision) {
+    if (s.outcome == Outcome::collision) {
       ++collisions;
       ASSERT_LT(c, p.robot_radius + kContactSkin + 1e-4) << "step " << i;
       ASSERT_GT(c, p.robot_radius - 0.01) << "step " << i;  // stopped at, not through, the wall
     } else {
       ASSERT_GE(c, p.robot_radius + kContactSkin - 1e-4) << "step " << i;
     }
-    if (s.outcome != Outcome::Running) w.reset();
+    if (s.outcome != Outcome::running) w.reset();
   }
   EXPECT_GT(collisions, 500);
 }

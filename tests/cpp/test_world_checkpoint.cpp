@@ -16,7 +16,7 @@ std::vector<double> run_episodes(World& w, int episodes, std::uint64_t action_se
   std::vector<double> out;
   for (int e = 0; e < episodes; ++e) {
     const WorldStep* s = &w.reset();
-    while (s->outcome == Outcome::Running) {
+    while (s->outcome == Outcome::running) {
       s = &w.step(static_cast<Action>(rng() % 3));
       out.insert(out.end(), s->scan.ranges.begin(), s->scan.ranges.end());
       out.push_back(s->true_pose.x);
@@ -51,7 +51,7 @@ TEST(WorldCheckpoint, SavingMidEpisodeIsRefused) {
   w.reset();
   std::stringstream ok;
   w.save(ok);  // at the episode's start: allowed
-  w.step(Action::TurnLeft);
+  w.step(Action::turn_left);
   std::stringstream buf;
   EXPECT_THROW(w.save(buf), std::logic_error);
 }

@@ -1,13 +1,13 @@
 # Benchmarks print figures; they assert nothing. Run them with `make bench`.
 add_executable(bench_gtsom bench_gtsom.cpp)
-target_link_libraries(bench_gtsom PRIVATE gtsom_nav::core gtsom_nav_warnings)
+target_link_libraries(bench_gtsom PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)
 # Mapping report (issue 4): ATE, map accuracy and us/update per localization mode.
 add_executable(bench_mapper bench_mapper.cpp)
 target_include_directories(bench_mapper PRIVATE ${PROJECT_SOURCE_DIR}/tests/cpp)
-target_link_libraries(bench_mapper PRIVATE gtsom_nav::core gtsom_nav_warnings)
+target_link_libraries(bench_mapper PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)
 add_executable(bench_world bench_world.cpp)
-target_link_libraries(bench_world PRIVATE gtsom_nav::core gtsom_nav_warnings)
+target_link_libraries(bench_world PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)
 add_executable(bench_agent bench_agent.cpp)
-target_link_libraries(bench_agent PRIVATE gtsom_nav::core gtsom_nav_warnings)
+target_link_libraries(bench_agent PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)
 add_executable(bench_state_spaces bench_state_spaces.cpp)
-target_link_libraries(bench_state_spaces PRIVATE gtsom_nav::core gtsom_nav_warnings)
+target_link_libraries(bench_state_spaces PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)

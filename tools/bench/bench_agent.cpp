@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(seed));
   std::printf("%-14s %10s %10s %12s %8s %8s\n", "mapper", "wall s", "steps", "steps/s", "goals",
               "units");
-  for (LocalizationMode mode : {LocalizationMode::ScanToMap, LocalizationMode::IcpSlam,
-                                LocalizationMode::Odometry, LocalizationMode::GroundTruth}) {
+  for (LocalizationMode mode : {LocalizationMode::scan_to_map, LocalizationMode::icp_slam,
+                                LocalizationMode::odometry, LocalizationMode::ground_truth}) {
     AgentParams p;
     p.seed = seed;
     p.mapper.mode = mode;
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     const auto records = agent.run(episodes);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     int goals = 0;
-    for (const auto& r : records) goals += r.outcome == Outcome::Goal;
+    for (const auto& r : records) goals += r.outcome == Outcome::goal;
     std::printf("%-14s %10.3f %10lld %12.0f %8d %8d\n", to_string(mode).c_str(), s,
                 static_cast<long long>(agent.total_steps()), agent.total_steps() / s, goals,
                 agent.gtsom().n_units());

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   std::printf("%-22s %6s %6s %12s %10s %12s\n", "stimulus", "target", "units", "best steps/s",
               "ns/step", "median");
   for (auto mode :
-       {gtsom_nav::StimulusMode::AllUnits, gtsom_nav::StimulusMode::WinnerAndNeighbours})
+       {gtsom_nav::StimulusMode::all_units, gtsom_nav::StimulusMode::winner_and_neighbours})
     for (int target : {20, 100, 500}) {
       gtsom_nav::GtsomParams p;
       p.stimulus = mode;
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
       std::sort(rates.begin(), rates.end());
       std::printf(
           "%-22s %6d %6d %12.0f %10.1f %12.0f   (after: %d units, %d edges; checksum %lld)\n",
-          mode == gtsom_nav::StimulusMode::AllUnits ? "all units (paper)" : "winner+neighbours",
+          mode == gtsom_nav::StimulusMode::all_units ? "all units (paper)" : "winner+neighbours",
           target, units, rates.back(), 1e9 / rates.back(), rates[2], units_after, edges_after,
           checksum);
     }

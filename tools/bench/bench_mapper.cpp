@@ -71,7 +71,7 @@ struct RunFigures {
 class Driver {
  public:
   virtual ~Driver() = default;
-  virtual std::vector<WallSegment> walls() const = 0;
+  virtual std::vector<Segment> walls() const = 0;
   virtual RangeScan reset(Pose2D& start) = 0;
   struct Step {
     RangeScan scan;
@@ -104,10 +104,8 @@ class WorldDriver final : public Driver {
     p.odom_alpha4 *= o.alpha_scale;
     return p;
   }
-  std::vector<WallSegment> walls() const override {
-    std::vector<WallSegment> out;
-    for (const auto& w : world_.maze().walls()) out.push_back({w.a.x(), w.a.y(), w.b.x(), w.b.y()});
-    return out;
+  std::vector<Segment> walls() const override {
+    return world_.maze().walls();
   }
   RangeScan reset(Pose2D& start) override {
     const WorldStep& r = world_.reset();
@@ -120,7 +118,7 @@ class WorldDriver final : public Driver {
         choose_action(last_, world_.params().forward_step, world_.params().robot_radius, rng_);
     const WorldStep& w = world_.step(static_cast<Action>(a));
     last_ = w.scan;
-    return {w.scan, w.odometry, w.true_pose, w.outcome != Outcome::Running};
+    return {w.scan, w.odometry, w.true_pose, w.outcome != Outcome::running};
   }
 
  private:
@@ -140,7 +138,7 @@ class SyntheticDriver final : public Driver {
     c.alpha4 *= o.alpha_scale;
     return c;
   }
-  std::vector<WallSegment> walls() const override { return sim_.walls(); }
+  std::vector<Segment> walls() const override { return sim_.walls(); }
   RangeScan reset(Pose2D& start) override {
     const auto starts = testing::cross_maze_starts();
     start = starts[std::uniform_int_distribution<std::size_t>(0, starts.size() - 1)(rng_)];
@@ -197,10 +195,10 @@ RunFigures run(const GridMapperParams& p, const Options& o, std::uint64_t seed,
     last = u.position_error;
     corrected += u.corrected ? 1 : 0;
   }
-  episodes_out = static_cast<double>(m.episode_stats().size());
+  episodes_out = static_cast<double>(m.episode_records().size());
   RunFigures f;
   f.ate = std::sqrt(sq / o.steps);
-  for (const auto& e : m.episode_stats()) f.worst_episode = std::max(f.worst_episode, e.ate);
+  for (const auto& e : m.episode_records()) f.worst_episode = std::max(f.worst_episode, e.ate);
   f.final_error = last;
   f.accuracy = m.map_accuracy(d->walls()).accuracy;
   f.episodes = episodes_out;
@@ -282,9 +280,9 @@ int main(int argc, char** argv) {
                     : "episodes ending at goal, collision or timeout",
       o.rays, o.alpha_scale, o.seeds);
 
-  const LocalizationMode modes[] = {LocalizationMode::ScanToMap, LocalizationMode::IcpSlam,
-                                    LocalizationMode::Odometry, LocalizationMode::GroundTruth,
-                                    LocalizationMode::Mcl};
+  const LocalizationMode modes[] = {LocalizationMode::scan_to_map, LocalizationMode::icp_slam,
+                                    LocalizationMode::odometry, LocalizationMode::ground_truth,
+                                    LocalizationMode::mcl};
   std::printf("%-13s %8s %8s %8s %8s %8s %8s %8s %8s %8s %6s %5s\n", "mode", "ATE m", "worst",
               "ep.worst", "final m", "map acc", "worst", "cpu us", "med us", "p95 us", "corr",
               "eps");
@@ -301,11 +299,11 @@ int main(int argc, char** argv) {
     for (int k = 0; k < o.seeds; ++k) {
       const std::uint64_t seed = 1000 + static_cast<std::uint64_t>(k);
       std::optional<OccupancyGrid> prior;
-      if (mode == LocalizationMode::Mcl) {
+      if (mode == LocalizationMode::mcl) {
         // MCL runs on a map saved by an earlier run: one built at the true poses with another
         // seed (another random walk).
         GridMapperParams gt;
-        gt.mode = LocalizationMode::GroundTruth;
+        gt.mode = LocalizationMode::ground_truth;
         OccupancyGrid g;
         run(gt, o, seed + 500, std::nullopt, &g);
         prior = g;

@@ -26,16 +26,16 @@ int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 10;
   const std::string mapper = argc > 2 ? argv[2] : "ground_truth";
   const Variant variants[] = {
-      {"gtsom (x, y): paper", StateSpaceKind::Gtsom, AnchorMode::Position, false},
-      {"gtsom (x, y, theta)", StateSpaceKind::Gtsom, AnchorMode::PositionHeading, false},
-      {"... + inherit: default", StateSpaceKind::Gtsom, AnchorMode::PositionHeading, true},
-      {"grid 0.4 m x 4", StateSpaceKind::Grid, AnchorMode::Position, false},
+      {"gtsom (x, y): paper", StateSpaceKind::gtsom, AnchorMode::position, false},
+      {"gtsom (x, y, theta)", StateSpaceKind::gtsom, AnchorMode::position_heading, false},
+      {"... + inherit: default", StateSpaceKind::gtsom, AnchorMode::position_heading, true},
+      {"grid 0.4 m x 4", StateSpaceKind::grid, AnchorMode::position, false},
   };
   std::printf("cross maze, 150 episodes, seeds 0..%d, mapper %s\n", seeds - 1, mapper.c_str());
   std::printf("%-24s %-12s %12s %6s %14s %8s\n", "states", "reward", "first goal", "never",
               "success 101+", "states");
   for (const Variant& v : variants) {
-    for (RewardMode mode : {RewardMode::Sum, RewardMode::SemiMarkov}) {
+    for (RewardMode mode : {RewardMode::sum, RewardMode::semi_markov}) {
       std::vector<int> firsts;
       std::vector<double> success;
       double states = 0.0;
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
         const auto records = agent.run(150);
         int first = -1, goals = 0;
         for (int e = 0; e < 150; ++e) {
-          const bool goal = records[static_cast<std::size_t>(e)].outcome == Outcome::Goal;
+          const bool goal = records[static_cast<std::size_t>(e)].outcome == Outcome::goal;
           if (goal && first < 0) first = e + 1;
           if (goal && e >= 100) ++goals;
         }
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       const std::string first =
           firsts.empty() ? "-" : std::to_string(firsts[firsts.size() / 2]);  // upper median
       std::printf("%-24s %-12s %12s %6d %14.2f %8.0f\n", v.name,
-                  mode == RewardMode::Sum ? "SUM" : "SEMI_MARKOV", first.c_str(),
+                  mode == RewardMode::sum ? "SUM" : "SEMI_MARKOV", first.c_str(),
                   seeds - static_cast<int>(firsts.size()), success[success.size() / 2],
                   states / seeds);
     }

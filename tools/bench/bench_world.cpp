@@ -54,7 +54,7 @@ void bench(const char* name, World& world, long steps, int rounds,
     for (long i = 0; i < steps; ++i) {
       const WorldStep& s = world.step(policy());
       checksum += s.scan.ranges[0] + s.reward;
-      if (s.outcome != Outcome::Running) {
+      if (s.outcome != Outcome::running) {
         world.reset();
         ++episodes;
       }
@@ -95,10 +95,10 @@ int main(int argc, char** argv) {
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> pick(0, 2);
   bench("uniform", world, steps, rounds, [&] { return static_cast<Action>(pick(rng)); });
-  bench("forward", world, steps, rounds, [] { return Action::Forward; });
+  bench("forward", world, steps, rounds, [] { return Action::forward; });
   WorldParams turn_params = params;
   turn_params.max_steps = 100;
   World turner(Maze::builtin(maze_name), turn_params, 1);
-  bench("turns", turner, steps, rounds, [] { return Action::TurnLeft; });
+  bench("turns", turner, steps, rounds, [] { return Action::turn_left; });
   return 0;
 }

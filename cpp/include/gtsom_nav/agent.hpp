@@ -3,7 +3,7 @@
 /// The whole system of the paper, one step at a time (DESIGN.md §1):
 ///
 ///     World --(RangeScan, Odometry)--> Gtsom (winner) + GridMapper (pose)
-///           --(StateQuery)--> StateIdentifier --(StateObservation)--> QLearner --> Action
+///           --(StateQuery)--> StateSpace --(StateObservation)--> QLearner --> Action
 ///
 /// Each level sees the one below only through those small structs. Per primitive step the
 /// Agent: normalises the ranges by range_max and steps the GTSOM (the removed units take
@@ -84,7 +84,7 @@ struct EpisodeRecord {
   std::int64_t episode = 0;            ///< 0-based index since the agent was built
   double total_reward = 0.0;           ///< sum of the step rewards
   int steps = 0;                       ///< primitive steps (actions) taken
-  Outcome outcome = Outcome::Running;  ///< Goal, Collision or Timeout
+  Outcome outcome = Outcome::running;  ///< Goal, Collision or Timeout
   int n_units = 0;                     ///< GTSOM units at the episode's end
   int n_groups = 0;                    ///< GTSOM groups (connected components) at the end
   int n_states = 0;                    ///< Markov states at the end
@@ -97,7 +97,7 @@ struct AgentStep {
   std::int64_t episode = 0;            ///< 0-based episode index
   int action = -1;                     ///< action taken (Action as int); -1 at an episode start
   double reward = 0.0;                 ///< reward of the step
-  Outcome outcome = Outcome::Running;  ///< Running, or how the episode ended
+  Outcome outcome = Outcome::running;  ///< Running, or how the episode ended
   UnitId winner = -1;                  ///< GTSOM winner for the observation after the step
   StateId state = kNoState;            ///< Markov state after the step
   bool new_state = false;              ///< whether that state was created now
@@ -189,7 +189,7 @@ class Agent {
   const World& world() const;
   const Gtsom& gtsom() const;
   const GridMapper& mapper() const;
-  const StateIdentifier& state_space() const;
+  const StateSpace& state_space() const;
   const QLearner& learner() const;
 
  private:

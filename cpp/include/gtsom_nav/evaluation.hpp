@@ -54,7 +54,7 @@ struct EvaluationEpisode {
   int start_index = 0;                 ///< which start pose of the maze (Maze::starts)
   double total_reward = 0.0;           ///< sum of the step rewards
   int steps = 0;                       ///< primitive steps taken
-  Outcome outcome = Outcome::Running;  ///< Goal, Collision or Timeout
+  Outcome outcome = Outcome::running;  ///< Goal, Collision or Timeout
   int new_states = 0;                  ///< states the copy created (its start included)
   double final_position_error = 0.0;   ///< mapper's position error at the last step, metres
   std::uint64_t noise_seed = 0;        ///< the seed of the copy's world generator

@@ -26,26 +26,26 @@
 namespace gtsom_nav {
 
 /// How the mapper estimates the robot's pose, i.e. at which pose each scan enters the grid.
-enum class LocalizationMode {
+enum class LocalizationMode : std::uint8_t {
   /// MRPT's ICP-SLAM (CMetricMapBuilderICP): each scan is matched by ICP against the points
   /// map the builder keeps, made of the raw scan points. With 16 rays that map is too sparse:
   /// in the cross maze it did no better than odometry (tools/bench/bench_mapper), hence not
   /// the default.
-  IcpSlam,
+  icp_slam,
   /// Scan-to-map ICP (MRPT's CICP): each scan is matched, from the odometry prediction,
   /// against a dense points map made of the occupied cells of this mapper's own grid. Dense
   /// wall points make point-to-point ICP behave like point-to-line matching, which sparse
   /// 16-ray scans (what CMetricMapBuilderICP matches against) cannot. The default.
-  ScanToMap,
+  scan_to_map,
   /// Dead reckoning: odometry increments composed, nothing corrects the drift. The honest
   /// baseline every other mode must beat.
-  Odometry,
+  odometry,
   /// The simulator's true pose, given to update(). For ablations and for building reference
   /// maps only: a real robot has no such input.
-  GroundTruth,
+  ground_truth,
   /// MRPT's particle filter (CMonteCarloLocalization2D) on a map saved by an earlier run
   /// (GridMapper's prior_map). The prior map is kept as is: no scan is inserted.
-  Mcl,
+  mcl,
 };
 
 /// The snake_case name of a mode: "icp_slam", "scan_to_map", "odometry", "ground_truth",
@@ -56,19 +56,11 @@ std::string to_string(LocalizationMode mode);
 /// unknown value and the accepted ones.
 LocalizationMode localization_mode_from_string(const std::string& name);
 
-/// A wall as plain data: the segment from (x0, y0) to (x1, y1), metres, world frame.
-struct WallSegment {
-  double x0 = 0.0;  ///< first end, x, metres
-  double y0 = 0.0;  ///< first end, y, metres
-  double x1 = 0.0;  ///< second end, x, metres
-  double y1 = 0.0;  ///< second end, y, metres
-};
-
 /// Parameters of a GridMapper: one flat struct of plain values with defaults (so that every
 /// field can be set from a config file), validated by validate(). Field prefixes group them:
 /// icp_ (the icp_slam and scan_to_map matchers), odom_ (the odometry noise model), mcl_.
 struct GridMapperParams {
-  LocalizationMode mode = LocalizationMode::ScanToMap;  ///< how poses are estimated
+  LocalizationMode mode = LocalizationMode::scan_to_map;  ///< how poses are estimated
   double resolution = 0.05;                             ///< grid cell size, metres (> 0)
   /// Half-size of the grid allocated at construction, metres, centred on the first start
   /// pose. The grid grows by itself when scans reach beyond it.
@@ -163,8 +155,9 @@ struct MapperUpdate {
   double position_error = 0.0;
 };
 
-/// Trajectory error of one episode (since the last reset_episode()).
-struct EpisodeStats {
+/// The mapper's record of one episode (since the last reset_episode()): its trajectory error.
+/// The mapper's counterpart of the Agent's EpisodeRecord.
+struct MapperEpisodeRecord {
   std::size_t steps = 0;            ///< update() calls in the episode
   std::size_t evaluated_steps = 0;  ///< of which had a true pose
   /// Absolute trajectory error: RMSE of position against the true pose over the evaluated
@@ -209,7 +202,7 @@ struct CellCount {
 };
 
 /// Distance from the point (x, y) to the segment, metres.
-double distance_to_segment(double x, double y, const WallSegment& wall);
+double distance_to_segment(double x, double y, const Segment& wall);
 
 /// Builds an occupancy grid online and localizes the robot in it, one scan at a time.
 ///
@@ -257,7 +250,7 @@ class GridMapper {
   Eigen::Matrix3d covariance() const;
 
   /// Error statistics of every episode so far, the current one last.
-  const std::vector<EpisodeStats>& episode_stats() const;
+  const std::vector<MapperEpisodeRecord>& episode_records() const;
 
   /// The grid as plain data (a copy).
   OccupancyGrid occupancy_grid() const;
@@ -276,7 +269,7 @@ class GridMapper {
   /// metres of its centre (0 means one cell, `resolution`: a wall that runs along a cell
   /// boundary belongs to either neighbour); a free cell is correct when no wall passes
   /// within half a cell of its centre (the wall does not cross its interior).
-  MapAccuracy map_accuracy(const std::vector<WallSegment>& walls, double tolerance = 0.0) const;
+  MapAccuracy map_accuracy(const std::vector<Segment>& walls, double tolerance = 0.0) const;
 
   /// Writes the grid as a ROS map_server map: `yaml_path` and, beside it, an 8-bit binary
   /// PGM with the same stem. Trinary: occupied (p > 0.5) 0, free (p < 0.5) 254, unknown

@@ -23,20 +23,20 @@ namespace gtsom_nav {
 /// Which units receive a stimulus S_i in the habituation update (eq. 2).
 enum class StimulusMode : std::uint8_t {
   /// Every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading).
-  AllUnits = 0,
+  all_units = 0,
   /// As in GWR: the winner and its graph neighbours get S_i = exp(-||z - w_i||), others 0.
-  WinnerAndNeighbours = 1,
+  winner_and_neighbours = 1,
 };
 
 /// What keeps a fresh unit (h = 1 at insertion) from being removed as "unused" at once.
 enum class RemovalGuard : std::uint8_t {
   /// No guard: any unit above removal_habituation goes (removes most new units at once).
-  None = 0,
+  none = 0,
   /// Only a unit whose habituation has once fallen below habituation_threshold (DESIGN.md §2).
   /// A unit that is never used enough to habituate is never removed by this rule.
-  OnceHabituated = 1,
+  once_habituated = 1,
   /// Only a unit that has been in the network for at least removal_min_age steps.
-  MinAge = 2,
+  min_age = 2,
 };
 
 /// Parameters of the network. Defaults are the paper's values (DESIGN.md §3).
@@ -65,13 +65,13 @@ struct GtsomParams {
   /// quantisation error is the largest seen so far). In (0, 1]; 1 = no cap (the paper).
   double max_winner_rate = 1.0;
   /// Which units are stimulated in the habituation update.
-  StimulusMode stimulus = StimulusMode::AllUnits;
+  StimulusMode stimulus = StimulusMode::all_units;
   /// A unit is "unused", and removed, when its habituation exceeds this value ("very close to
   /// 1"). In (0, 1].
   double removal_habituation = 0.99;
   /// Guard against removing a fresh unit (h = 1 at insertion) by habituation.
-  RemovalGuard removal_guard = RemovalGuard::OnceHabituated;
-  /// With RemovalGuard::MinAge: steps a unit must have lived before it can be removed as
+  RemovalGuard removal_guard = RemovalGuard::once_habituated;
+  /// With RemovalGuard::min_age: steps a unit must have lived before it can be removed as
   /// unused. >= 1.
   int removal_min_age = 1000;
   /// Feed z = [x, y] (true) or z = x alone (false: a plain growing network, no temporal memory).

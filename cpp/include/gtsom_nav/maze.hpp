@@ -29,12 +29,6 @@ inline constexpr double kContactSkin = 0.01;
 /// precision: at 1e5 m a float still resolves 8 mm.
 inline constexpr double kMaxCoordinate = 1.0e5;
 
-/// A wall: the segment from a to b, metres. Walls are two-sided (either side blocks).
-struct Segment {
-  Eigen::Vector2d a = Eigen::Vector2d::Zero();  ///< one end, metres
-  Eigen::Vector2d b = Eigen::Vector2d::Zero();  ///< the other end, metres
-};
-
 /// The goal object: reached when the robot's centre comes within `radius` of (x, y).
 struct Goal {
   double x = 0.0;                      ///< centre, metres

@@ -4,7 +4,7 @@
 ///
 /// The learner is driven once per primitive step:
 ///
-///     obs = space.identify({winner, pose});    // StateIdentifier
+///     obs = space.identify({winner, pose});    // StateSpace
 ///     a = q.act(obs);                          // adds a new state, decides or keeps the action
 ///     r = world.step(a);
 ///     q.observe_reward(r);
@@ -93,10 +93,10 @@ namespace gtsom_nav {
 enum class RewardMode : std::uint8_t {
   /// G = r_0 + ... + r_{k-1}, bootstrap discount^1: the rewards gathered since the last update
   /// count as one reward. The literal reading of DESIGN.md §5 (the paper's formula).
-  Sum = 0,
+  sum = 0,
   /// G = sum_{i<k} discount^i r_i, bootstrap discount^k: the discounted semi-Markov return of an
   /// option that lasted k steps. Consistent with the per-step discount.
-  SemiMarkov = 1,
+  semi_markov = 1,
 };
 
 /// Parameters of the learner. Defaults are the paper's values (DESIGN.md §3).
@@ -110,7 +110,7 @@ struct QLearnerParams {
   /// Probability of a uniformly random action at a decision, in [0, 1]. The paper: 0.05.
   double epsilon = 0.05;
   /// How the rewards of a held decision are turned into its return.
-  RewardMode reward_mode = RewardMode::Sum;
+  RewardMode reward_mode = RewardMode::sum;
   /// Q-value of every action of a new state that inherits nothing. Finite. DESIGN.md §5: 0.
   double initial_value = 0.0;
   /// A decision held this many steps in one state ends as if the state had changed (updated,
@@ -147,7 +147,7 @@ class QLearner {
   /// decision was made in it, that decision is dropped without an update (there is nothing
   /// left to update) and the next act() decides afresh.
   bool remove_state(StateId state);
-  /// Drop several states (e.g. what StateIdentifier::remove_unit returned); returns how many
+  /// Drop several states (e.g. what StateSpace::remove_unit returned); returns how many
   /// were present.
   int remove_states(const std::vector<StateId>& states);
   /// Whether a state has Q-values here.

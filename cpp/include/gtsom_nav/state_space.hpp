@@ -30,50 +30,50 @@ using StateId = std::int64_t;
 /// "No state": returned as StateObservation::inherit_from when there is nothing to inherit.
 inline constexpr StateId kNoState = -1;
 
-/// Which state identifier to build (make_state_identifier).
+/// Which state identifier to build (make_state_space).
 enum class StateSpaceKind : std::uint8_t {
   /// GTSOM unit x anchored location (DESIGN.md §4; the paper).
-  Gtsom = 0,
+  gtsom = 0,
   /// Fixed (x, y, heading) grid cells from the pose estimate alone (the baseline).
-  Grid = 1,
+  grid = 1,
 };
 
 /// What a GTSOM state's anchor holds, and so what "within R" means.
 enum class AnchorMode : std::uint8_t {
   /// Position (x, y) only: the paper's reading.
-  Position = 0,
+  position = 0,
   /// Position and heading: a state matches when its anchor is within R and its heading within
   /// heading_tolerance. The working reading of DESIGN.md §8 (the same readings facing either
   /// way across a corridor need opposite turns).
-  PositionHeading = 1,
+  position_heading = 1,
 };
 
 /// Which existing states a new GTSOM state may inherit its Q-values from (with inherit_values).
 enum class InheritScope : std::uint8_t {
   /// The nearest state of any unit: pure spatial generalisation (DESIGN.md §8's prototype).
   /// Near a junction it can copy a value learnt facing a wall into a state facing open space.
-  AnyUnit = 0,
+  any_unit = 0,
   /// Only states of units in the winner's group (its connected component in the GTSOM graph):
   /// nearby and perceptually alike, so the copied values were learnt in the same kind of
   /// situation (the paper's groups put to use).
-  SameGroup = 1,
+  same_group = 1,
   /// Only the winner's own states (same prototype, another place).
-  SameUnit = 2,
+  same_unit = 2,
 };
 
 /// Parameters of state identification, for both kinds (each kind reads its own fields).
 /// Defaults are the paper's reading (DESIGN.md §3, §4).
 struct StateSpaceParams {
-  /// Which identifier make_state_identifier builds.
-  StateSpaceKind kind = StateSpaceKind::Gtsom;
+  /// Which identifier make_state_space builds.
+  StateSpaceKind kind = StateSpaceKind::gtsom;
 
   // ---- GtsomStateSpace -------------------------------------------------------------------
   /// R: a state of the winner whose anchor lies within this distance of the pose is the
   /// state (inclusive). Metres, > 0. The paper's "40", read as centimetres.
   double radius = 0.40;
   /// What an anchor holds: (x, y) (the paper) or (x, y, theta).
-  AnchorMode anchor = AnchorMode::Position;
-  /// With AnchorMode::PositionHeading: largest heading difference at which a state still
+  AnchorMode anchor = AnchorMode::position;
+  /// With AnchorMode::position_heading: largest heading difference at which a state still
   /// matches (inclusive). Radians, in (0, pi]. Default pi/4: half of a 90-degree turn, so the
   /// four headings of the cross maze never share a state.
   double heading_tolerance = 0.7853981633974483;
@@ -85,7 +85,7 @@ struct StateSpaceParams {
   /// inherited from (inclusive). Metres, >= 0. §8 measured R and 0.6 m.
   double inherit_radius = 0.40;
   /// With inherit_values: whose states may be inherited from (see InheritScope).
-  InheritScope inherit_scope = InheritScope::AnyUnit;
+  InheritScope inherit_scope = InheritScope::any_unit;
 
   // ---- GridStateSpace --------------------------------------------------------------------
   /// Side of a square grid cell. Metres, > 0.
@@ -109,7 +109,7 @@ struct StateQuery {
   /// Estimated pose from the mapper's localization (metres, radians).
   Pose2D pose;
   /// Units of the winner's group, sorted by id (Gtsom::group_of). Read only by a
-  /// GtsomStateSpace with InheritScope::SameGroup, which requires it to hold the winner.
+  /// GtsomStateSpace with InheritScope::same_group, which requires it to hold the winner.
   std::vector<UnitId> winner_group;
 };
 
@@ -131,14 +131,14 @@ struct StateInfo {
   /// The GTSOM unit that owns it (-1 for grid states).
   UnitId unit = -1;
   /// Where it is anchored: the pose that created it (GTSOM; theta is kept but matched only in
-  /// AnchorMode::PositionHeading), or the cell centre and heading-bin centre (grid).
+  /// AnchorMode::position_heading), or the cell centre and heading-bin centre (grid).
   Pose2D anchor;
 };
 
 /// The interface through which the Agent turns (winner, pose) into a state id.
-class StateIdentifier {
+class StateSpace {
  public:
-  virtual ~StateIdentifier() = default;
+  virtual ~StateSpace() = default;
 
   /// The state for this query; creates one when no existing state matches. Throws
   /// std::invalid_argument (and changes nothing) on a non-finite pose or a missing winner.
@@ -167,13 +167,13 @@ class StateIdentifier {
 };
 
 /// Build the identifier params.kind names (validates params).
-std::unique_ptr<StateIdentifier> make_state_identifier(const StateSpaceParams& params);
-/// Read an identifier written by StateIdentifier::save (either kind); throws
+std::unique_ptr<StateSpace> make_state_space(const StateSpaceParams& params);
+/// Read an identifier written by StateSpace::save (either kind); throws
 /// std::runtime_error on a wrong or corrupt stream.
-std::unique_ptr<StateIdentifier> load_state_identifier(std::istream& is);
+std::unique_ptr<StateSpace> load_state_space(std::istream& is);
 
 /// GTSOM unit x anchored location (DESIGN.md §4). Different units never share a state.
-class GtsomStateSpace final : public StateIdentifier {
+class GtsomStateSpace final : public StateSpace {
  public:
   /// Validates params (its kind field is not read).
   explicit GtsomStateSpace(StateSpaceParams params = {});
@@ -195,7 +195,7 @@ class GtsomStateSpace final : public StateIdentifier {
   std::vector<StateInfo> states() const override;
   const StateSpaceParams& params() const override { return params_; }
   void save(std::ostream& os) const override;
-  /// Read the body written by save() after the kind tag (load_state_identifier calls this).
+  /// Read the body written by save() after the kind tag (load_state_space calls this).
   static std::unique_ptr<GtsomStateSpace> load_body(std::istream& is);
 
   /// Number of units that own at least one state.
@@ -219,7 +219,7 @@ class GtsomStateSpace final : public StateIdentifier {
 
 /// Fixed (x, y, heading) grid cells from the pose estimate alone; the winner is ignored.
 /// Cells are numbered lazily in the order first visited, so the grid needs no bounds.
-class GridStateSpace final : public StateIdentifier {
+class GridStateSpace final : public StateSpace {
  public:
   /// Validates params (its kind field is not read).
   explicit GridStateSpace(StateSpaceParams params = {});
@@ -238,7 +238,7 @@ class GridStateSpace final : public StateIdentifier {
   std::vector<StateInfo> states() const override;
   const StateSpaceParams& params() const override { return params_; }
   void save(std::ostream& os) const override;
-  /// Read the body written by save() after the kind tag (load_state_identifier calls this).
+  /// Read the body written by save() after the kind tag (load_state_space calls this).
   static std::unique_ptr<GridStateSpace> load_body(std::istream& is);
 
   /// Integer cell (i, j, heading bin) of a pose. Throws std::invalid_argument on a

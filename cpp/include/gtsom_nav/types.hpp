@@ -4,6 +4,7 @@
 /// World -> (Gtsom, GridMapper) -> StateSpace -> QLearner -> action.
 /// Units are SI throughout: metres, radians, seconds.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,13 @@ struct RangeScan {
   double angle_min = 0.0;        ///< angle of ray 0 relative to the heading, radians
   double angle_increment = 0.0;  ///< angle between consecutive rays, radians
   double range_max = 4.0;        ///< sensor range, metres
+};
+
+/// A wall (of a Maze; the true walls of GridMapper::map_accuracy): the segment from a to b,
+/// metres, world frame. Walls are two-sided (either side blocks).
+struct Segment {
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();  ///< one end, metres
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();  ///< the other end, metres
 };
 
 /// Stable identifier of a GTSOM unit. Ids are never reused within one network.

@@ -60,17 +60,17 @@ namespace gtsom_nav {
 
 /// The three actions of the paper (section 4).
 enum class Action : int {
-  TurnLeft = 0,   ///< turn turn_angle counter-clockwise in place
-  TurnRight = 1,  ///< turn turn_angle clockwise in place
-  Forward = 2,    ///< drive forward_step along the heading
+  turn_left = 0,   ///< turn turn_angle counter-clockwise in place
+  turn_right = 1,  ///< turn turn_angle clockwise in place
+  forward = 2,    ///< drive forward_step along the heading
 };
 
 /// How a step left the episode.
 enum class Outcome : int {
-  Running = 0,    ///< the episode goes on
-  Goal = 1,       ///< the robot reached the goal: episode over
-  Collision = 2,  ///< the robot touched a wall: episode over
-  Timeout = 3,    ///< max_steps reached without goal or collision: episode over (truncated)
+  running = 0,    ///< the episode goes on
+  goal = 1,       ///< the robot reached the goal: episode over
+  collision = 2,  ///< the robot touched a wall: episode over
+  timeout = 3,    ///< max_steps reached without goal or collision: episode over (truncated)
 };
 
 /// Every parameter of the world, with the defaults of DESIGN.md §6. Units in each comment.
@@ -142,7 +142,7 @@ struct WorldStep {
   RangeScan scan;                      ///< ranges at the pose after the step, metres
   Odometry odometry;                   ///< noisy increment since the previous step (0 at reset)
   double reward = 0.0;                 ///< reward of this step (0 at reset)
-  Outcome outcome = Outcome::Running;  ///< Running, or how the episode ended
+  Outcome outcome = Outcome::running;  ///< Running, or how the episode ended
   Pose2D true_pose;                    ///< ground truth after the step, for evaluation only
   int episode_step = 0;                ///< steps since the reset (0 at reset, 1 after one step)
 };
@@ -171,7 +171,7 @@ class World {
   World& operator=(const World&) = delete;
 
   /// Start a new episode at a start chosen uniformly at random by the world's generator.
-  /// Returns the scan at the start, a zero odometry, reward 0 and Outcome::Running.
+  /// Returns the scan at the start, a zero odometry, reward 0 and Outcome::running.
   /// The returned reference is last_step(): valid, and overwritten, until the next reset or
   /// step (copy it to keep it; returning a reference spares an allocation per step).
   const WorldStep& reset();
@@ -221,6 +221,7 @@ class World {
 
  private:
   struct Impl;
+  static void save_payload(const Impl& m, std::ostream& os);  // the checkpoint's payload
   std::unique_ptr<Impl> impl_;
 };
 

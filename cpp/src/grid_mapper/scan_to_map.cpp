@@ -1,0 +1,140 @@
+// scan_to_map: scan-to-map ICP (MRPT's CICP) against a points map of the occupied cells of
+// the mapper's own grid, from the odometry prediction, gated and retried at other headings.
+#include <mrpt/poses/CPosePDFGaussian.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "grid_mapper/impl.hpp"
+
+namespace gtsom_nav {
+
+using namespace grid_mapper;
+
+void GridMapper::Impl::configure_scan_to_map() {
+  auto& c = matcher.options;
+  c.maxIterations = params.icp_max_iterations;
+  c.thresholdDist = params.icp_threshold_dist;
+  c.thresholdAng = params.icp_threshold_ang;
+  c.ALFA = params.icp_alpha;
+  c.smallestThresholdDist = params.icp_smallest_threshold_dist;
+  c.corresponding_points_decimation = 1;
+  matcher.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+  matcher.logging_enable_console_output = false;
+  reference.insertionOptions.isPlanarMap = true;
+}
+
+std::int64_t GridMapper::Impl::cell_key(int cx, int cy) const {
+  // Global integer cell coordinates: stable when the grid grows.
+  const double res = grid.getResolution();
+  const auto gx = static_cast<std::int64_t>(std::floor(grid.idx2x(cx) / res));
+  const auto gy = static_cast<std::int64_t>(std::floor(grid.idx2y(cy) / res));
+  // Unsigned arithmetic: shifting a negative coordinate would be undefined.
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(gx) << 32) ^
+                                   (static_cast<std::uint64_t>(gy) & 0xffffffffULL));
+}
+
+bool GridMapper::Impl::cell_occupied(int cx, int cy) const {
+  if (cx < 0 || cy < 0 || cx >= static_cast<int>(grid.getSizeX()) ||
+      cy >= static_cast<int>(grid.getSizeY()))
+    return false;
+  return grid.getRawMap()[static_cast<std::size_t>(cx) +
+                          static_cast<std::size_t>(cy) * grid.getSizeX()] < 0;  // p(free) < .5
+}
+
+GridMapper::Impl::CellHits& GridMapper::Impl::hits_of(std::int64_t key) {
+  const auto [it, fresh] = cell_index.try_emplace(key, cell_hits.size());
+  if (fresh) cell_hits.push_back(CellHits{key, 0.0, 0.0, 0, false});
+  return cell_hits[it->second];
+}
+
+// The reference holds one point per occupied cell: the mean of the echoes that fell in it
+// (not the cell centre, which would put every wall up to half a cell off).
+void GridMapper::Impl::update_reference(const RangeScan& s, const Pose2D& at) {
+  bool added = false;
+  for (std::size_t i = 0; i < n_rays; ++i) {
+    const double r = s.ranges[i];
+    if (!(r > 0.0 && r < range_max)) continue;
+    const double a = at.theta + angle_min + static_cast<double>(i) * angle_increment;
+    const double hx = at.x + r * std::cos(a), hy = at.y + r * std::sin(a);
+    const int cx = grid.x2idx(hx), cy = grid.y2idx(hy);
+    CellHits& h = hits_of(cell_key(cx, cy));
+    h.sx += hx;
+    h.sy += hy;
+    ++h.n;
+    if (!h.in_reference && cell_occupied(cx, cy)) {
+      h.in_reference = true;
+      reference.insertPointFast(static_cast<float>(h.sx / h.n), static_cast<float>(h.sy / h.n),
+                                0.0f);
+      added = true;
+    }
+  }
+  // Every so often, rebuild: means move as echoes accumulate, and cells may turn free.
+  if (++steps_since_rebuild >= params.icp_reference_rebuild_interval) {
+    steps_since_rebuild = 0;
+    reference.clear();
+    for (auto& h : cell_hits) {
+      const double mx = h.sx / h.n, my = h.sy / h.n;
+      h.in_reference = cell_occupied(grid.x2idx(mx), grid.y2idx(my));
+      if (h.in_reference)
+        reference.insertPointFast(static_cast<float>(mx), static_cast<float>(my), 0.0f);
+    }
+    added = true;
+  }
+  if (added) reference.mark_as_modified();
+}
+
+// Returns the pose after matching `s` from the prediction, and whether a match was accepted.
+bool GridMapper::Impl::scan_to_map_step(const RangeScan& s, Pose2D& pose,
+                                        const Eigen::Matrix3d& predicted_cov,
+                                        Eigen::Matrix3d& match_cov) {
+  if (reference.size() < 3) return false;
+  scan_points.clear();
+  for (std::size_t i = 0; i < n_rays; ++i) {
+    const double r = s.ranges[i];
+    if (!(r > 0.0 && r < range_max)) continue;
+    const double a = angle_min + static_cast<double>(i) * angle_increment;
+    scan_points.insertPointFast(static_cast<float>(r * std::cos(a)),
+                                static_cast<float>(r * std::sin(a)), 0.0f);
+  }
+  scan_points.mark_as_modified();
+  if (scan_points.size() < 3) return false;
+  const auto& ip = params;
+  const double gate_xy =
+      ip.icp_gate_sigmas * std::sqrt(predicted_cov(0, 0) + predicted_cov(1, 1)) +
+      ip.icp_gate_floor_xy;
+  const double gate_theta =
+      ip.icp_gate_sigmas * std::sqrt(predicted_cov(2, 2)) + ip.icp_gate_floor_theta;
+  // ICP from the prediction first; when that fails, from headings a few predicted standard
+  // deviations either side (far points of a scan turned by a few degrees find no
+  // correspondence within icp_threshold_dist, so ICP alone cannot undo a turn's error).
+  const double sd_theta = std::max(std::sqrt(predicted_cov(2, 2)), 0.02);
+  double best_goodness = -1.0;
+  mrpt::poses::CPosePDFGaussian best;
+  for (unsigned int k = 0; k <= ip.icp_heading_retries; ++k) {
+    Pose2D guess = pose;
+    if (k > 0) {  // offsets +1, -1, +2, -2, ... standard deviations
+      const double step = static_cast<double>((k + 1) / 2) * sd_theta;
+      guess.theta = wrap_angle(pose.theta + (k % 2 == 1 ? step : -step));
+    }
+    mrpt::slam::CICP::TReturnInfo info;
+    const auto result = matcher.Align(&reference, &scan_points, to_mrpt(guess), info);
+    if (!(info.goodness > ip.icp_min_goodness) || !(info.goodness > best_goodness)) continue;
+    mrpt::poses::CPosePDFGaussian g;
+    g.copyFrom(*result);
+    const Pose2D matched = from_mrpt(g.mean);
+    if (std::hypot(matched.x - pose.x, matched.y - pose.y) > gate_xy ||
+        std::abs(wrap_angle(matched.theta - pose.theta)) > gate_theta)
+      continue;
+    best_goodness = info.goodness;
+    best = g;
+    if (k == 0) break;  // the prediction matched: no retries
+  }
+  if (best_goodness < 0.0) return false;
+  pose = from_mrpt(best.mean);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) match_cov(i, j) = best.cov(i, j);
+  return true;
+}
+
+}  // namespace gtsom_nav
