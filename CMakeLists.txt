@@ -11,6 +11,7 @@ else()
 endif()
 option(GTSOM_NAV_BUILD_PYTHON "Build the pybind11 module gtsom_nav._core" ${_gtsom_nav_python_default})
 option(GTSOM_NAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(GTSOM_NAV_WERROR "Treat warnings as errors (-Werror) in the core, bindings, tests and benchmarks" OFF)
 option(GTSOM_NAV_NATIVE "Compile for this CPU (-march=native): faster, less portable" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -30,6 +31,9 @@ find_package(mrpt-slam REQUIRED)
 
 add_library(gtsom_nav_warnings INTERFACE)
 target_compile_options(gtsom_nav_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(GTSOM_NAV_WERROR)
+  target_compile_options(gtsom_nav_warnings INTERFACE -Werror)
+endif()
 if(GTSOM_NAV_SANITIZE)
   target_compile_options(gtsom_nav_warnings INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

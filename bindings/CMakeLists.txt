@@ -1,7 +1,16 @@
 # pybind11 module gtsom_nav._core: one bind_<topic>.cpp per concept.
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.12 CONFIG REQUIRED)
+# Docstrings of the parameter fields, from the headers' comments (one source).
+file(GLOB GTSOM_NAV_PUBLIC_HEADERS ${PROJECT_SOURCE_DIR}/cpp/include/gtsom_nav/*.hpp)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/field_docs.hpp
+  COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen_field_docs.py
+          ${CMAKE_CURRENT_BINARY_DIR}/field_docs.hpp ${GTSOM_NAV_PUBLIC_HEADERS}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen_field_docs.py ${GTSOM_NAV_PUBLIC_HEADERS}
+  COMMENT "Docstrings of the parameter fields from the headers")
 pybind11_add_module(_core
+  ${CMAKE_CURRENT_BINARY_DIR}/field_docs.hpp
   module.cpp
   bind_types.cpp
   bind_gtsom.cpp
@@ -13,6 +22,7 @@ pybind11_add_module(_core
   bind_agent.cpp
   bind_evaluation.cpp
 )
+target_include_directories(_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(_core PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)
 target_compile_definitions(_core PRIVATE GTSOM_NAV_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core DESTINATION gtsom_nav)

@@ -35,12 +35,8 @@ void bind_agent(py::module_& m) {
       m, "ExplorationParams",
       "Learning-only exploration bonuses that need the map (the count bonus is "
       "QLearnerParams.count_bonus). Never part of a recorded reward.");
-  exploration.def(py::init<>())
-      .def_readwrite("frontier_bonus", &ExplorationParams::frontier_bonus,
-                     "reward per m^2 of the cells within frontier_radius of the robot that a "
-                     "step's scan turned from unknown to known; finite, >= 0, 0 = off")
-      .def_readwrite("frontier_radius", &ExplorationParams::frontier_radius,
-                     "radius of that disc around the pose before the step, metres, in (0, 10]");
+  exploration.def(py::init<>());
+  bind_fields(exploration);
   add_params_protocol(exploration);
 
   py::class_<AgentParams> params(m, "AgentParams",
@@ -66,7 +62,7 @@ void bind_agent(py::module_& m) {
       .def_readonly("episode", &EpisodeRecord::episode, "0-based index")
       .def_readonly("total_reward", &EpisodeRecord::total_reward, "sum of the step rewards")
       .def_readonly("steps", &EpisodeRecord::steps, "primitive steps taken")
-      .def_readonly("outcome", &EpisodeRecord::outcome, "Outcome.GOAL, COLLISION or TIMEOUT")
+      .def_readonly("outcome", &EpisodeRecord::outcome, "Outcome.goal, collision or timeout")
       .def_readonly("n_units", &EpisodeRecord::n_units, "GTSOM units at the end")
       .def_readonly("n_groups", &EpisodeRecord::n_groups, "GTSOM groups at the end")
       .def_readonly("n_states", &EpisodeRecord::n_states, "Markov states at the end")
@@ -131,7 +127,8 @@ agent alive, for inspection only.
       .def("clear_trace", &Agent::clear_trace)
       .def_property("learning", &Agent::learning, &Agent::set_learning,
                     "True (default): epsilon-greedy with Q-updates. False: greedy actions "
-                    "(lowest index on ties), no reward reaches the learner; the network and "
+                    "(ties broken at random by the learner's generator, "
+                    "QLearner.sample_greedy_action), no reward reaches the learner; the network and "
                     "mapper still adapt. Not saved. Switch between episodes only")
       .def("reseed_world", &Agent::reseed_world, py::arg("seed"),
            "reseed the world's generator (noise, start draws), between episodes")

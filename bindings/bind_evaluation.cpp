@@ -31,12 +31,8 @@ py::dict episode_to_dict(const EvaluationEpisode& e) {
 
 void bind_evaluation(py::module_& m) {
   py::class_<EvaluationParams> params(m, "EvaluationParams", "How a greedy evaluation runs.");
-  params.def(py::init<>())
-      .def_readwrite("episodes_per_start", &EvaluationParams::episodes_per_start,
-                     "rounds over the maze's start poses (episodes per start), >= 1")
-      .def_readwrite("index", &EvaluationParams::index,
-                     "the evaluation's index, part of its noise seed; by convention the "
-                     "learning episodes finished, >= 0");
+  params.def(py::init<>());
+  bind_fields(params);
   add_params_protocol(params);
 
   py::class_<EvaluationEpisode>(m, "EvaluationEpisode",
@@ -46,7 +42,7 @@ void bind_evaluation(py::module_& m) {
       .def_readonly("start_index", &EvaluationEpisode::start_index, "which start pose")
       .def_readonly("total_reward", &EvaluationEpisode::total_reward, "sum of the step rewards")
       .def_readonly("steps", &EvaluationEpisode::steps, "primitive steps taken")
-      .def_readonly("outcome", &EvaluationEpisode::outcome, "Outcome.GOAL, COLLISION or TIMEOUT")
+      .def_readonly("outcome", &EvaluationEpisode::outcome, "Outcome.goal, collision or timeout")
       .def_readonly("new_states", &EvaluationEpisode::new_states,
                     "states the evaluation copy created")
       .def_readonly("final_position_error", &EvaluationEpisode::final_position_error,
@@ -69,7 +65,7 @@ void bind_evaluation(py::module_& m) {
   m.def("evaluate", &evaluate, py::arg("agent"), py::arg("params") = EvaluationParams{},
         py::call_guard<py::gil_scoped_release>(),
         R"doc(Greedy evaluation of the agent's current policy on copies of it: every start pose
-in turn, params.episodes_per_start rounds, epsilon 0 (lowest index on ties), no Q-update; each
+in turn, params.episodes_per_start rounds, epsilon 0 (ties broken at random: QLearner.sample_greedy_action), no Q-update; each
 episode on a fresh copy whose world noise comes from evaluation_seed(run seed, params.index,
 episode). The agent is not changed. RuntimeError mid-episode, ValueError for bad params.
 Returns a list of EvaluationEpisode.)doc");

@@ -11,17 +11,17 @@
 
 #include "bindings.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
+#include "gtsom_nav/world.hpp"
 #include "numpy_util.hpp"
 #include "params_util.hpp"
 #include "repr.hpp"
+#include "walls.hpp"
 
 namespace py = pybind11;
 
 namespace gtsom_nav::bindings {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A Pose2D, or any sequence of three numbers (x, y, theta).
 Pose2D to_pose(const py::handle& obj, const char* name) {
@@ -62,25 +62,13 @@ RangeScan to_scan(const py::handle& obj, const py::object& angle_min,
     if (structured) return obj.attr(attr).cast<double>();
     return fallback;
   };
-  s.angle_min = pick(angle_min, "angle_min", -kPi);
-  s.angle_increment = pick(angle_increment, "angle_increment", n > 0 ? 2.0 * kPi / n : 0.0);
-  s.range_max = pick(range_max, "range_max", 4.0);
+  // The World's defaults, from WorldParams and ray_layout themselves.
+  const WorldParams world;
+  const RayLayout layout = ray_layout(static_cast<int>(n), world.fov);
+  s.angle_min = pick(angle_min, "angle_min", layout.angle_min);
+  s.angle_increment = pick(angle_increment, "angle_increment", layout.angle_increment);
+  s.range_max = pick(range_max, "range_max", world.range_max);
   return s;  // the C++ side validates values (NaN, range, ray count) with named errors
-}
-
-std::vector<Segment> to_walls(const py::handle& obj) {
-  auto a = as_real_array(obj, "walls", 2);
-  if (a.shape(1) != 4) {
-    throw py::value_error("walls: expected an (N, 4) array of segments x0, y0, x1, y1; got " +
-                          std::to_string(a.shape(1)) + " columns");
-  }
-  require_finite(a.data(), a.size(), "walls");
-  std::vector<Segment> out(static_cast<std::size_t>(a.shape(0)));
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const double* r = a.data() + 4 * i;
-    out[i] = {r[0], r[1], r[2], r[3]};
-  }
-  return out;
 }
 
 py::array_t<float> grid_array(const OccupancyGrid& g) {
@@ -123,14 +111,14 @@ GridMapper load_bytes(const py::bytes& data) {
 void bind_grid_mapper(py::module_& m) {
   py::enum_<LocalizationMode>(m, "LocalizationMode",
                               "How the GridMapper estimates the robot's pose.")
-      .value("ICP_SLAM", LocalizationMode::icp_slam,
+      .value("icp_slam", LocalizationMode::icp_slam,
              "MRPT's CMetricMapBuilderICP (ICP against its map of raw scan points)")
-      .value("SCAN_TO_MAP", LocalizationMode::scan_to_map,
+      .value("scan_to_map", LocalizationMode::scan_to_map,
              "MRPT's CICP against the occupied cells of the mapper's own grid (the default)")
-      .value("ODOMETRY", LocalizationMode::odometry, "dead reckoning: the honest baseline")
-      .value("GROUND_TRUTH", LocalizationMode::ground_truth,
+      .value("odometry", LocalizationMode::odometry, "dead reckoning: the honest baseline")
+      .value("ground_truth", LocalizationMode::ground_truth,
              "the simulator's true pose: for ablations and reference maps only")
-      .value("MCL", LocalizationMode::mcl,
+      .value("mcl", LocalizationMode::mcl,
              "MRPT's particle filter on a map saved earlier (prior_map)");
 
   py::class_<GridMapperParams> params(
@@ -148,67 +136,8 @@ void bind_grid_mapper(py::module_& m) {
               p.mode = v.cast<LocalizationMode>();
             }
           },
-          "how poses are estimated (LocalizationMode or its name)")
-      .def_readwrite("resolution", &GridMapperParams::resolution, "cell size, metres (> 0)")
-      .def_readwrite("initial_half_extent", &GridMapperParams::initial_half_extent,
-                     "half-size of the first allocation, metres (the grid grows)")
-      .def_readwrite("hit_probability", &GridMapperParams::hit_probability,
-                     "occupancy written by one hit, in (0.5, 1)")
-      .def_readwrite("icp_min_goodness", &GridMapperParams::icp_min_goodness,
-                     "fraction of scan points that must match to accept, in [0, 1]")
-      .def_readwrite("icp_max_iterations", &GridMapperParams::icp_max_iterations,
-                     "ICP iterations per match, >= 1")
-      .def_readwrite("icp_threshold_dist", &GridMapperParams::icp_threshold_dist,
-                     "initial correspondence distance, metres")
-      .def_readwrite("icp_threshold_ang", &GridMapperParams::icp_threshold_ang,
-                     "initial correspondence angular distance, radians")
-      .def_readwrite("icp_alpha", &GridMapperParams::icp_alpha,
-                     "threshold shrink factor, in (0, 1)")
-      .def_readwrite("icp_smallest_threshold_dist", &GridMapperParams::icp_smallest_threshold_dist,
-                     "final correspondence distance, metres")
-      .def_readwrite("icp_gate_sigmas", &GridMapperParams::icp_gate_sigmas,
-                     "scan_to_map: refuse matches beyond this many predicted std devs ...")
-      .def_readwrite("icp_gate_floor_xy", &GridMapperParams::icp_gate_floor_xy,
-                     "... plus this, metres")
-      .def_readwrite("icp_gate_floor_theta", &GridMapperParams::icp_gate_floor_theta,
-                     "... plus this, radians")
-      .def_readwrite("icp_heading_retries", &GridMapperParams::icp_heading_retries,
-                     "scan_to_map: ICP retries from other headings when a match fails, <= 16")
-      .def_readwrite("icp_localization_lin_distance",
-                     &GridMapperParams::icp_localization_lin_distance,
-                     "icp_slam: ICP after moving this far, metres")
-      .def_readwrite("icp_localization_ang_distance",
-                     &GridMapperParams::icp_localization_ang_distance,
-                     "icp_slam: ... or turning this much, radians")
-      .def_readwrite("icp_insertion_lin_distance", &GridMapperParams::icp_insertion_lin_distance,
-                     "icp_slam: insert a scan after moving this far, metres")
-      .def_readwrite("icp_insertion_ang_distance", &GridMapperParams::icp_insertion_ang_distance,
-                     "icp_slam: ... or turning this much, radians")
-      .def_readwrite("icp_points_fuse_distance", &GridMapperParams::icp_points_fuse_distance,
-                     "icp_slam: fuse new map points closer than this, metres")
-      .def_readwrite("icp_reference_rebuild_interval",
-                     &GridMapperParams::icp_reference_rebuild_interval,
-                     "scan_to_map: rebuild the points map every this many steps, >= 1")
-      .def_readwrite("odom_alpha1", &GridMapperParams::odom_alpha1,
-                     "odometry rotation variance per squared rotation, rad^2 per rad^2")
-      .def_readwrite("odom_alpha2", &GridMapperParams::odom_alpha2,
-                     "odometry rotation variance per squared translation, rad^2 per m^2")
-      .def_readwrite("odom_alpha3", &GridMapperParams::odom_alpha3,
-                     "odometry translation variance per squared translation, m^2 per m^2")
-      .def_readwrite("odom_alpha4", &GridMapperParams::odom_alpha4,
-                     "odometry translation variance per squared rotation, m^2 per rad^2")
-      .def_readwrite("odom_min_std_xy", &GridMapperParams::odom_min_std_xy,
-                     "odometry noise floor per step, metres")
-      .def_readwrite("odom_min_std_theta", &GridMapperParams::odom_min_std_theta,
-                     "odometry noise floor per step, radians")
-      .def_readwrite("mcl_particles", &GridMapperParams::mcl_particles,
-                     "mcl: particles (fixed sample size), >= 1")
-      .def_readwrite("mcl_init_std_xy", &GridMapperParams::mcl_init_std_xy,
-                     "mcl: initial spread around a start pose, metres")
-      .def_readwrite("mcl_init_std_theta", &GridMapperParams::mcl_init_std_theta,
-                     "mcl: initial spread around a start pose, radians")
-      .def_readwrite("mcl_sigma_hit", &GridMapperParams::mcl_sigma_hit,
-                     "mcl: likelihood-field std dev of a hit around a wall, metres");
+          "how poses are estimated (LocalizationMode or its name)");
+  bind_fields(params, {"mode"});
   add_params_protocol(params);
 
   py::class_<MapperUpdate>(m, "MapperUpdate", "What one GridMapper.update estimated.")

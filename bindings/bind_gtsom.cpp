@@ -38,50 +38,24 @@ Gtsom load_bytes(const py::bytes& data) {
 void bind_gtsom(py::module_& m) {
   py::enum_<StimulusMode>(m, "StimulusMode",
                           "Which units receive a stimulus in the habituation update (eq. 2).")
-      .value("ALL_UNITS", StimulusMode::all_units,
+      .value("all_units", StimulusMode::all_units,
              "every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading)")
-      .value("WINNER_AND_NEIGHBOURS", StimulusMode::winner_and_neighbours,
+      .value("winner_and_neighbours", StimulusMode::winner_and_neighbours,
              "as in GWR: the winner and its graph neighbours only; the rest get S = 0");
 
   py::enum_<RemovalGuard>(m, "RemovalGuard",
                           "What keeps a fresh unit (h = 1) from being removed as unused at once.")
-      .value("NONE", RemovalGuard::none, "no guard")
-      .value("ONCE_HABITUATED", RemovalGuard::once_habituated,
+      .value("none", RemovalGuard::none, "no guard")
+      .value("once_habituated", RemovalGuard::once_habituated,
              "only units whose habituation once fell below habituation_threshold")
-      .value("MIN_AGE", RemovalGuard::min_age,
+      .value("min_age", RemovalGuard::min_age,
              "only units that have lived at least removal_min_age steps");
 
   py::class_<GtsomParams> params(m, "GtsomParams",
                                  "Parameters of the GTSOM network; defaults are the paper's "
-                                 "values (DESIGN.md §3). Keyword-constructible and validated.");
-  params.def(py::init<>())
-      .def_readwrite("alpha", &GtsomParams::alpha, "integrator constant of eq. 1, in [0, 1)")
-      .def_readwrite("beta", &GtsomParams::beta, "differentiator constant of eq. 1, in [0, 1)")
-      .def_readwrite("tau", &GtsomParams::tau, "habituation rate of eq. 2, per step, in (0, 1]")
-      .def_readwrite("kappa", &GtsomParams::kappa, "habituation recovery constant of eq. 2, >= 0")
-      .def_readwrite("gamma", &GtsomParams::gamma, "habituation decay constant of eq. 2, >= 0")
-      .def_readwrite("activity_threshold", &GtsomParams::activity_threshold,
-                     "a_T of eq. 6: insert when exp(-||z - w_v||) < a_T; in (0, 1]")
-      .def_readwrite("habituation_threshold", &GtsomParams::habituation_threshold,
-                     "h_T of eq. 6: insert only when the winner's h_v < h_T; in (0, 1]")
-      .def_readwrite("max_edge_age", &GtsomParams::max_edge_age,
-                     "I_max: an edge older than this many steps is removed; >= 1")
-      .def_readwrite("neighbour_rate_divisor", &GtsomParams::neighbour_rate_divisor,
-                     "e_n = e_v / neighbour_rate_divisor (eq. 5); >= 1")
-      .def_readwrite("max_winner_rate", &GtsomParams::max_winner_rate,
-                     "cap on the winner's rate e_v, in (0, 1]; 1 = no cap (the paper)")
-      .def_readwrite("stimulus", &GtsomParams::stimulus,
-                     "which units are stimulated in the habituation update")
-      .def_readwrite("removal_habituation", &GtsomParams::removal_habituation,
-                     "a unit whose habituation exceeds this is unused and removed; in (0, 1]")
-      .def_readwrite("removal_guard", &GtsomParams::removal_guard,
-                     "what keeps a fresh unit from being removed as unused at once")
-      .def_readwrite("removal_min_age", &GtsomParams::removal_min_age,
-                     "with RemovalGuard.MIN_AGE: steps a unit lives before it may be removed")
-      .def_readwrite("temporal_memory", &GtsomParams::temporal_memory,
-                     "z = [x, y] (True) or z = x (False: a plain growing network)")
-      .def_readwrite("max_units", &GtsomParams::max_units,
-                     "hard cap on the number of units; 0 = no cap");
+                                 "values (docs/design.md §3). Keyword-constructible and validated.");
+  params.def(py::init<>());
+  bind_fields(params);
   add_params_protocol(params);
 
   py::class_<GtsomStep>(m, "GtsomStep", "What one call of Gtsom.step did.")

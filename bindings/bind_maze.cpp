@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "gtsom_nav/maze.hpp"
 #include "numpy_util.hpp"
+#include "walls.hpp"
 
 namespace py = pybind11;
 
@@ -64,35 +65,6 @@ Goal to_goal(const py::handle& obj, double default_radius) {
   if (py::isinstance<Goal>(obj)) return obj.cast<Goal>();
   const auto v = numbers(obj, 2, 3, "goal (x, y[, radius])");
   return {v[0], v[1], v.size() > 2 ? v[2] : default_radius};
-}
-
-// Walls from a list of Segment or an array of shape (N, 4) or (N, 2, 2).
-std::vector<Segment> to_walls(const py::handle& obj) {
-  if (py::isinstance<py::sequence>(obj) && !py::isinstance<py::str>(obj)) {
-    auto seq = py::reinterpret_borrow<py::sequence>(obj);
-    if (seq.size() > 0 && py::isinstance<Segment>(seq[0])) {
-      std::vector<Segment> out;
-      std::size_t i = 0;
-      for (auto item : seq) {
-        if (!py::isinstance<Segment>(item))
-          throw py::type_error("walls[" + std::to_string(i) + "]: expected a Segment");
-        out.push_back(item.cast<Segment>());
-        ++i;
-      }
-      return out;
-    }
-  }
-  py::array arr = py::array::ensure(obj);
-  if (!arr) throw py::type_error("walls: expected Segments or an array of shape (N, 4)");
-  const int nd = static_cast<int>(arr.ndim());
-  auto a = as_real_array(obj, "walls", nd == 3 ? 3 : 2);
-  const bool ok = (nd == 2 && a.shape(1) == 4) || (nd == 3 && a.shape(1) == 2 && a.shape(2) == 2);
-  if (!ok && a.size() != 0) throw py::value_error("walls: expected shape (N, 4) or (N, 2, 2)");
-  const double* d = a.data();
-  std::vector<Segment> out;
-  for (py::ssize_t i = 0; i < (a.size() / 4); ++i)
-    out.push_back({{d[4 * i], d[4 * i + 1]}, {d[4 * i + 2], d[4 * i + 3]}});
-  return out;
 }
 
 py::array_t<double> walls_array(const Maze& m) {
@@ -212,7 +184,7 @@ Factories: ``Maze.builtin(name)``, ``Maze.from_ascii(text_or_path)``,
                   "A built-in maze: 'corridor', 'cross' (the paper's), 'labyrinth', 't_maze'.")
       .def_static("builtin_names", &Maze::builtin_names, "Names of the built-in mazes, sorted.")
       .def_static("from_ascii", &from_ascii_any, py::arg("text_or_path"),
-                  py::arg("cell_size") = 1.0, py::arg("goal_radius") = kDefaultGoalRadius,
+                  py::arg("cell_size") = kDefaultCellSize, py::arg("goal_radius") = kDefaultGoalRadius,
                   py::arg("robot_radius") = kDefaultRobotRadius, py::arg("name") = py::none(),
                   py::arg("source") = py::none(),
                   R"doc(
@@ -255,9 +227,10 @@ name ``<file>:<line>:<column>``.
           "A maze from a 2-D occupancy array (rows, columns; row 0 is the TOP row, as in an "
           "image; truthy = wall) of cells resolution metres wide; origin (x, y, yaw) is the pose "
           "of the lower-left corner. Walls: the outline of the occupied cells, merged.")
-      .def_static("cross", &Maze::cross, py::arg("corridor_width") = 1.0,
-                  py::arg("arm_length") = 4.0, py::arg("end_offset") = 3.5,
-                  "The cross of DESIGN.md §6 with other sizes (metres).")
+      .def_static("cross", &Maze::cross, py::arg("corridor_width") = kDefaultCorridorWidth,
+                  py::arg("arm_length") = kDefaultArmLength,
+                  py::arg("end_offset") = kDefaultEndOffset,
+                  "The cross of docs/design.md §6 with other sizes (metres).")
       .def_property_readonly(
           "walls", [](const Maze& mz) { return mz.walls(); },
           "the walls, a list of Segment (a copy); see walls_array() for numpy")

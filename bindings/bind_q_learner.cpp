@@ -36,41 +36,17 @@ py::array_t<double> to_array(const std::vector<double>& v) {
 
 void bind_q_learner(py::module_& m) {
   py::enum_<RewardMode>(m, "RewardMode", "Which return a held decision is updated with.")
-      .value("SUM", RewardMode::sum,
-             "G = sum of the rewards since the last update, bootstrap discount^1 (DESIGN.md §5 "
+      .value("sum", RewardMode::sum,
+             "G = sum of the rewards since the last update, bootstrap discount^1 (docs/design.md §5 "
              "as written)")
-      .value("SEMI_MARKOV", RewardMode::semi_markov,
+      .value("semi_markov", RewardMode::semi_markov,
              "G = sum_i discount^i r_i over the k steps held, bootstrap discount^k (SMDP)");
 
   py::class_<QLearnerParams> params(m, "QLearnerParams",
                                     "Parameters of the Q-learner; defaults are the paper's "
-                                    "values (DESIGN.md §3). Keyword-constructible and validated.");
-  params.def(py::init<>())
-      .def_readwrite("n_actions", &QLearnerParams::n_actions, "number of actions; >= 1")
-      .def_readwrite("learning_rate", &QLearnerParams::learning_rate,
-                     "step size of the update, in (0, 1]; the paper: 0.9")
-      .def_readwrite("discount", &QLearnerParams::discount,
-                     "gamma_Q per primitive step, in [0, 1]; the paper: 0.95")
-      .def_readwrite("epsilon", &QLearnerParams::epsilon,
-                     "probability of a uniformly random action at a decision, in [0, 1]; the "
-                     "paper: 0.05")
-      .def_readwrite("reward_mode", &QLearnerParams::reward_mode,
-                     "SUM (DESIGN.md §5 as written) or SEMI_MARKOV (discounted over the k steps "
-                     "a decision was held)")
-      .def_readwrite("initial_value", &QLearnerParams::initial_value,
-                     "Q-value of every action of a new state that inherits nothing; finite")
-      .def_readwrite("max_hold_steps", &QLearnerParams::max_hold_steps,
-                     "a decision held this many primitive steps in one state ends as if the "
-                     "state changed; >= 0, 0 = never (the paper)")
-      .def_readwrite("trace_decay", &QLearnerParams::trace_decay,
-                     "lambda of Watkins's Q(lambda) with replacing traces (config key "
-                     "q_learning.lambda), in [0, 1]; traces decay by discount^m * lambda per "
-                     "decision and are cut after an exploratory action; 0 = one-step "
-                     "Q-learning (the paper), bit for bit")
-      .def_readwrite("count_bonus", &QLearnerParams::count_bonus,
-                     "beta of the learning-only count bonus beta / sqrt(n(s, a)) added to the "
-                     "return of every update, n counting the updates of (s, a); reward units, "
-                     ">= 0, 0 = off");
+                                    "values (docs/design.md §3). Keyword-constructible and validated.");
+  params.def(py::init<>());
+  bind_fields(params);
   add_params_protocol(params);
 
   py::class_<QLearner>(m, "QLearner", R"doc(

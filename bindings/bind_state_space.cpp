@@ -47,52 +47,29 @@ py::array_t<std::int64_t> to_array(const std::vector<StateId>& v) {
 
 void bind_state_space(py::module_& m) {
   py::enum_<StateSpaceKind>(m, "StateSpaceKind", "Which state identifier to build.")
-      .value("GTSOM", StateSpaceKind::gtsom, "GTSOM unit x anchored location (DESIGN.md §4)")
-      .value("GRID", StateSpaceKind::grid,
+      .value("gtsom", StateSpaceKind::gtsom, "GTSOM unit x anchored location (docs/design.md §4)")
+      .value("grid", StateSpaceKind::grid,
              "fixed (x, y, heading) grid cells from the pose estimate alone (the baseline)");
 
   py::enum_<AnchorMode>(m, "AnchorMode", "What a GTSOM state's anchor holds.")
-      .value("POSITION", AnchorMode::position, "(x, y) only: the paper's reading")
-      .value("POSITION_HEADING", AnchorMode::position_heading,
-             "(x, y, theta): within R and within heading_tolerance (DESIGN.md §8)");
+      .value("position", AnchorMode::position, "(x, y) only: the paper's reading")
+      .value("position_heading", AnchorMode::position_heading,
+             "(x, y, theta): within R and within heading_tolerance (docs/design.md §8)");
 
   py::enum_<InheritScope>(m, "InheritScope",
                           "Which states a new GTSOM state may inherit its Q-values from.")
-      .value("ANY_UNIT", InheritScope::any_unit,
-             "the nearest state of any unit: spatial generalisation (DESIGN.md §8)")
-      .value("SAME_GROUP", InheritScope::same_group,
+      .value("any_unit", InheritScope::any_unit,
+             "the nearest state of any unit: spatial generalisation (docs/design.md §8)")
+      .value("same_group", InheritScope::same_group,
              "only states of units in the winner's group (its connected component)")
-      .value("SAME_UNIT", InheritScope::same_unit, "only the winner's own states");
+      .value("same_unit", InheritScope::same_unit, "only the winner's own states");
 
   py::class_<StateSpaceParams> params(
       m, "StateSpaceParams",
       "Parameters of state identification, for both kinds (each reads its own fields). "
       "Defaults are the paper's reading. Keyword-constructible and validated.");
-  params.def(py::init<>())
-      .def_readwrite("kind", &StateSpaceParams::kind,
-                     "which identifier make_state_space builds")
-      .def_readwrite("radius", &StateSpaceParams::radius,
-                     "R: a state of the winner within this distance is the state; metres, > 0")
-      .def_readwrite("anchor", &StateSpaceParams::anchor,
-                     "what an anchor holds: POSITION (the paper) or POSITION_HEADING")
-      .def_readwrite("heading_tolerance", &StateSpaceParams::heading_tolerance,
-                     "with POSITION_HEADING: largest heading difference that still matches; "
-                     "radians, in (0, pi]")
-      .def_readwrite("inherit_values", &StateSpaceParams::inherit_values,
-                     "a new state inherits the Q-values of the nearest state within "
-                     "inherit_radius (DESIGN.md §8); off in the paper")
-      .def_readwrite("inherit_radius", &StateSpaceParams::inherit_radius,
-                     "how far the state inherited from may be; metres, >= 0")
-      .def_readwrite("inherit_scope", &StateSpaceParams::inherit_scope,
-                     "whose states may be inherited from: ANY_UNIT, SAME_GROUP or SAME_UNIT")
-      .def_readwrite("cell_size", &StateSpaceParams::cell_size,
-                     "grid: side of a square cell; metres, > 0")
-      .def_readwrite("heading_bins", &StateSpaceParams::heading_bins,
-                     "grid: number of heading bins, bin 0 centred on heading 0; >= 1")
-      .def_readwrite("origin_x", &StateSpaceParams::origin_x,
-                     "grid: cell boundaries at origin_x + i * cell_size; metres")
-      .def_readwrite("origin_y", &StateSpaceParams::origin_y,
-                     "grid: cell boundaries at origin_y + j * cell_size; metres");
+  params.def(py::init<>());
+  bind_fields(params);
   add_params_protocol(params);
 
   py::class_<StateQuery>(m, "StateQuery",
@@ -107,7 +84,7 @@ void bind_state_space(py::module_& m) {
       .def_readwrite("pose", &StateQuery::pose, "estimated pose (metres, radians)")
       .def_readwrite("winner_group", &StateQuery::winner_group,
                      "units of the winner's group, sorted (Gtsom.group_of); read only with "
-                     "inherit_scope SAME_GROUP (a list copy: assign, don't append)")
+                     "inherit_scope same_group (a list copy: assign, don't append)")
       .def("__repr__", [](const StateQuery& q) {
         return "StateQuery(winner=" + std::to_string(q.winner) + ", pose=" + repr_pose(q.pose) +
                ")";
@@ -209,8 +186,8 @@ State ids are stable and never reused. Every list or array returned is a copy.
                   "corrupt buffer");
 
   py::class_<GtsomStateSpace, StateSpace>(m, "GtsomStateSpace", R"doc(
-GTSOM unit x anchored location (DESIGN.md §4). The winner's nearest state within R (and, with
-AnchorMode.POSITION_HEADING, within heading_tolerance) is the state, else a new one is
+GTSOM unit x anchored location (docs/design.md §4). The winner's nearest state within R (and, with
+AnchorMode.position_heading, within heading_tolerance) is the state, else a new one is
 anchored at the pose. Different units never share a state.
 )doc")
       .def(py::init<StateSpaceParams>(), py::arg("params") = StateSpaceParams{})
@@ -227,7 +204,7 @@ anchored at the pose. Different units never share a state.
         std::ostringstream os;
         os << "GtsomStateSpace(n_states=" << s.n_states() << ", n_units=" << s.n_units()
            << ", radius=" << p.radius
-           << ", anchor=" << (p.anchor == AnchorMode::position ? "POSITION" : "POSITION_HEADING")
+           << ", anchor=" << (p.anchor == AnchorMode::position ? "POSITION" : "position_heading")
            << ", inherit_values=" << (p.inherit_values ? "True" : "False") << ")";
         return os.str();
       });

@@ -14,7 +14,7 @@ namespace gtsom_nav::bindings {
 void bind_types(py::module_& m) {
   py::class_<Pose2D>(m, "Pose2D", "A pose in the plane: x, y in metres, theta in radians.")
       .def(py::init([](double x, double y, double theta) { return Pose2D{x, y, theta}; }),
-           py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("theta") = 0.0)
+           py::arg("x") = Pose2D{}.x, py::arg("y") = Pose2D{}.y, py::arg("theta") = Pose2D{}.theta)
       .def_readwrite("x", &Pose2D::x, "metres")
       .def_readwrite("y", &Pose2D::y, "metres")
       .def_readwrite("theta", &Pose2D::theta, "radians, counter-clockwise from +x")
@@ -26,7 +26,8 @@ void bind_types(py::module_& m) {
   py::class_<Odometry>(m, "Odometry",
                        "An odometry increment in the robot frame of the previous pose.")
       .def(py::init([](double dx, double dy, double dtheta) { return Odometry{dx, dy, dtheta}; }),
-           py::arg("dx") = 0.0, py::arg("dy") = 0.0, py::arg("dtheta") = 0.0)
+           py::arg("dx") = Odometry{}.dx, py::arg("dy") = Odometry{}.dy,
+           py::arg("dtheta") = Odometry{}.dtheta)
       .def_readwrite("dx", &Odometry::dx, "forward displacement, metres")
       .def_readwrite("dy", &Odometry::dy, "leftward displacement, metres")
       .def_readwrite("dtheta", &Odometry::dtheta, "heading change, radians")

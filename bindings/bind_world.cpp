@@ -85,10 +85,10 @@ Action to_action(const py::handle& a) {
     throw py::type_error("action: expected an Action or an int in {0, 1, 2}, got " +
                          std::string(py::repr(a)));
   } catch (const py::cast_error&) {
-    throw py::value_error("action: must be 0 (TURN_LEFT), 1 (TURN_RIGHT) or 2 (FORWARD)");
+    throw py::value_error("action: must be 0 (turn_left), 1 (turn_right) or 2 (forward)");
   }
   if (v < 0 || v > 2)
-    throw py::value_error("action: must be 0 (TURN_LEFT), 1 (TURN_RIGHT) or 2 (FORWARD), got " +
+    throw py::value_error("action: must be 0 (turn_left), 1 (turn_right) or 2 (forward), got " +
                           std::to_string(v));
   return static_cast<Action>(v);
 }
@@ -108,8 +108,9 @@ void bind_world(py::module_& m) {
                return RangeScan{std::vector<double>(a.data(), a.data() + a.size()), angle_min,
                                 angle_increment, range_max};
              }),
-             py::arg("ranges"), py::arg("angle_min") = 0.0, py::arg("angle_increment") = 0.0,
-             py::arg("range_max") = 4.0)
+             py::arg("ranges"), py::arg("angle_min") = RangeScan{}.angle_min,
+             py::arg("angle_increment") = RangeScan{}.angle_increment,
+             py::arg("range_max") = RangeScan{}.range_max)
         .def_property(
             "ranges", [](const RangeScan& s) { return ranges_array(s.ranges); },
             [](RangeScan& s, const py::handle& v) {
@@ -140,57 +141,21 @@ void bind_world(py::module_& m) {
   }
 
   py::enum_<Action>(m, "Action", "The paper's three actions.")
-      .value("TURN_LEFT", Action::turn_left, "turn turn_angle counter-clockwise in place")
-      .value("TURN_RIGHT", Action::turn_right, "turn turn_angle clockwise in place")
-      .value("FORWARD", Action::forward, "drive forward_step along the heading");
+      .value("turn_left", Action::turn_left, "turn turn_angle counter-clockwise in place")
+      .value("turn_right", Action::turn_right, "turn turn_angle clockwise in place")
+      .value("forward", Action::forward, "drive forward_step along the heading");
 
   py::enum_<Outcome>(m, "Outcome", "How a step left the episode.")
-      .value("RUNNING", Outcome::running, "the episode goes on")
-      .value("GOAL", Outcome::goal, "the robot reached the goal (terminated)")
-      .value("COLLISION", Outcome::collision, "the robot touched a wall (terminated)")
-      .value("TIMEOUT", Outcome::timeout, "the step cap was reached (truncated)");
+      .value("running", Outcome::running, "the episode goes on")
+      .value("goal", Outcome::goal, "the robot reached the goal (terminated)")
+      .value("collision", Outcome::collision, "the robot touched a wall (terminated)")
+      .value("timeout", Outcome::timeout, "the step cap was reached (truncated)");
 
   py::class_<WorldParams> params(m, "WorldParams",
-                                 "Every parameter of the maze world; defaults from DESIGN.md §6. "
+                                 "Every parameter of the maze world; defaults from docs/design.md §6. "
                                  "Keyword-constructible, validated (ValueError names the field).");
-  params.def(py::init<>())
-      .def_readwrite("robot_radius", &WorldParams::robot_radius, "metres, in [0.001, 100]")
-      .def_readwrite("robot_mass", &WorldParams::robot_mass, "kg, in [1e-6, 1e6]")
-      .def_readwrite("forward_step", &WorldParams::forward_step,
-                     "distance of one FORWARD, metres, in [0.0001, 100]")
-      .def_readwrite("turn_angle", &WorldParams::turn_angle, "radians, in (0, pi]")
-      .def_readwrite("forward_speed", &WorldParams::forward_speed,
-                     "m/s, in [0.001, 1000]; sets Box2D's time step")
-      .def_readwrite("substeps", &WorldParams::substeps,
-                     "Box2D steps per forward move, in [1, 10000]; step / substeps <= 2 m")
-      .def_readwrite("velocity_iterations", &WorldParams::velocity_iterations,
-                     "Box2D, in [1, 1000]")
-      .def_readwrite("position_iterations", &WorldParams::position_iterations,
-                     "Box2D, in [1, 1000]")
-      .def_readwrite("n_rays", &WorldParams::n_rays, "number of range rays, in [1, 4096]")
-      .def_readwrite("fov", &WorldParams::fov, "field of view, radians, in (0, 2 pi]")
-      .def_readwrite("range_max", &WorldParams::range_max,
-                     "sensor range, metres, in [0.001, 10000]; no echo reads exactly this")
-      .def_readwrite("range_noise_sigma", &WorldParams::range_noise_sigma,
-                     "std of the Gaussian range noise, metres, in [0, 10000]")
-      .def_readwrite("odom_alpha1", &WorldParams::odom_alpha1,
-                     "odometry: rotation noise from rotation, rad^2/rad^2")
-      .def_readwrite("odom_alpha2", &WorldParams::odom_alpha2,
-                     "odometry: rotation noise from translation, rad^2/m^2")
-      .def_readwrite("odom_alpha3", &WorldParams::odom_alpha3,
-                     "odometry: translation noise from translation, m^2/m^2")
-      .def_readwrite("odom_alpha4", &WorldParams::odom_alpha4,
-                     "odometry: translation noise from rotation, m^2/rad^2")
-      .def_readwrite("move_reward", &WorldParams::move_reward, "reward of a FORWARD")
-      .def_readwrite("turn_reward", &WorldParams::turn_reward, "reward of a turn")
-      .def_readwrite("collision_reward", &WorldParams::collision_reward,
-                     "reward of the colliding step (replaces the move reward)")
-      .def_readwrite("goal_reward", &WorldParams::goal_reward,
-                     "reward of the step reaching the goal (replaces the move reward)")
-      .def_readwrite("goal_radius", &WorldParams::goal_radius,
-                     "goal recognition radius, metres; 0 = the maze's")
-      .def_readwrite("max_steps", &WorldParams::max_steps,
-                     "steps per episode, >= 1; reaching it is a TIMEOUT");
+  params.def(py::init<>());
+  bind_fields(params);
   add_params_protocol(params);
 
   py::class_<WorldStep>(m, "WorldStep", "What one reset or step observed (a copy).")

@@ -5,11 +5,38 @@
 // __eq__ that list every field, to_dict(), and pickling, all derived from those properties.
 #include <pybind11/pybind11.h>
 
+#include <stdexcept>
 #include <string>
+#include <type_traits>
+
+#include "detail/fields.hpp"
+#include "field_docs.hpp"
 
 namespace gtsom_nav::bindings {
 
 namespace py = pybind11;
+
+/// Binds every field of P's list (detail/fields.hpp) as a read-write property, in list order,
+/// documented by the field's own header comment (field_docs.hpp, generated from the headers),
+/// except the fields named in `skip` (bound by hand before, e.g. one that also takes a name).
+template <class P, class... Extra>
+void bind_fields(py::class_<P, Extra...>& cls, std::initializer_list<const char*> skip = {}) {
+  detail::for_each_field<P>([&](const auto& entry) {
+    for (const char* name : skip) {
+      if (std::string(name) == entry.name) return;
+    }
+    using T = std::decay_t<decltype(std::declval<P&>().*entry.member)>;
+    const std::string key = std::string(detail::ParamFields<P>::name) + "." + entry.name;
+    const char* doc = field_doc(key.c_str());
+    if (doc == nullptr) throw std::logic_error("no header comment for " + key);
+    const auto member = entry.member;
+    cls.def_property(
+        entry.name, [member](const P& p) -> T { return p.*member; },
+        py::cpp_function([member](P& p, T value) { p.*member = value; }, py::is_method(cls),
+                         py::arg("value")),
+        doc);
+  });
+}
 
 /// Names of the data fields of a bound params class: its properties, in definition order.
 inline py::list param_fields(const py::handle& cls) {

@@ -124,7 +124,7 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
   if (same_group &&
       !std::binary_search(query.winner_group.begin(), query.winner_group.end(), query.winner)) {
     throw std::invalid_argument(
-        "GtsomStateSpace.identify: inherit_scope SAME_GROUP needs query.winner_group, the "
+        "GtsomStateSpace.identify: inherit_scope same_group needs query.winner_group, the "
         "sorted units of the winner's group (Gtsom.group_of), containing the winner " +
         std::to_string(query.winner));
   }

@@ -249,11 +249,9 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
                                                                               : "timeout") +
                              "); call reset() first");
     const int a = static_cast<int>(action);
-    if (a < 0 || a > 2)
-      throw std::invalid_argument(
-          "World.step: action must be 0 (TurnLeft), 1 (TurnRight) or 2 "
-          "(Forward), got " +
-          std::to_string(a));
+    detail::require(a >= 0 && a <= 2,
+                    "World.step: action must be 0 (turn_left), 1 (turn_right) or 2 (forward), got ",
+                    a);
     const Pose2D before = pose();
     Outcome outcome = Outcome::running;
     double reward;

@@ -14,7 +14,7 @@ from gtsom_nav._core import (
     AnchorMode,
     Bounds,
     EpisodeRecord,
-    EpisodeStats,
+    MapperEpisodeRecord,
     EvaluationEpisode,
     EvaluationParams,
     Goal,
@@ -40,7 +40,7 @@ from gtsom_nav._core import (
     RemovalGuard,
     RewardMode,
     Segment,
-    StateIdentifier,
+    StateSpace,
     StateInfo,
     StateObservation,
     StateQuery,
@@ -53,7 +53,7 @@ from gtsom_nav._core import (
     __version__,
     evaluate,
     evaluation_seed,
-    make_state_identifier,
+    make_state_space,
 )
 from gtsom_nav.config import Config, ConfigError
 from gtsom_nav.maze_io import from_ros_map as _maze_from_ros_map
@@ -85,7 +85,7 @@ __all__ = [
     "Config",
     "ConfigError",
     "EpisodeRecord",
-    "EpisodeStats",
+    "MapperEpisodeRecord",
     "EvaluationEpisode",
     "EvaluationParams",
     "Goal",
@@ -111,7 +111,7 @@ __all__ = [
     "RemovalGuard",
     "RewardMode",
     "Segment",
-    "StateIdentifier",
+    "StateSpace",
     "StateInfo",
     "StateObservation",
     "StateQuery",
@@ -124,7 +124,7 @@ __all__ = [
     "__version__",
     "evaluate",
     "evaluation_seed",
-    "make_state_identifier",
+    "make_state_space",
     "read_ros_map",
     "run_sweep",
 ]

@@ -102,7 +102,7 @@ ZOO_STEPS = 120_000
 #: The keys whose values count environment steps: scaled by steps / ZOO_STEPS for other budgets.
 _STEP_KEYS = ("learning_starts", "target_update_interval")
 
-_OUTCOME_NAMES = {Outcome.GOAL: "goal", Outcome.COLLISION: "collision", Outcome.TIMEOUT: "timeout"}
+_OUTCOME_NAMES = {Outcome.goal: "goal", Outcome.collision: "collision", Outcome.timeout: "timeout"}
 
 _MISSING = (
     "the DQN baseline needs stable-baselines3 and torch, which are not installed: "
@@ -166,7 +166,7 @@ class _Recorder(gym.Wrapper):
             base: MazeEnv = self.env.unwrapped  # type: ignore[assignment]
             ate = 0.0
             if base.mapper is not None:
-                stats = base.mapper.episode_stats
+                stats = base.mapper.episode_records
                 ate = float(stats[-1].ate) if stats else 0.0
             self.rows.append(
                 {
@@ -212,7 +212,7 @@ def _greedy_evaluation(
                 done = terminated or truncated
             error = 0.0
             if eval_env.mapper is not None:
-                stats = eval_env.mapper.episode_stats
+                stats = eval_env.mapper.episode_records
                 error = float(stats[-1].final_position_error) if stats else 0.0
             rows.append(
                 {

@@ -222,7 +222,7 @@ class MazeEnv(gym.Env):
         p, o = s.true_pose, s.odometry
         info = {
             "outcome": s.outcome,
-            "is_success": s.outcome == Outcome.GOAL,
+            "is_success": s.outcome == Outcome.goal,
             "true_pose": np.array([p.x, p.y, p.theta]),
             "odometry": np.array([o.dx, o.dy, o.dtheta]),
             "ranges": ranges,
@@ -276,8 +276,8 @@ class MazeEnv(gym.Env):
             raise RuntimeError("call reset() before step()")
         s = self.world.step(int(action))
         obs, info = self._observe(s, start=False)
-        terminated = s.outcome in (Outcome.GOAL, Outcome.COLLISION)
-        truncated = s.outcome == Outcome.TIMEOUT
+        terminated = s.outcome in (Outcome.goal, Outcome.collision)
+        truncated = s.outcome == Outcome.timeout
         return obs, float(s.reward), terminated, truncated, info
 
     def render(self):

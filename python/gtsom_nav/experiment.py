@@ -93,7 +93,7 @@ EVALUATION_COLUMNS = (
     "noise_seed",
 )
 
-_OUTCOME_NAMES = {Outcome.GOAL: "goal", Outcome.COLLISION: "collision", Outcome.TIMEOUT: "timeout"}
+_OUTCOME_NAMES = {Outcome.goal: "goal", Outcome.collision: "collision", Outcome.timeout: "timeout"}
 
 CONFIG_FILE = "config.toml"
 EPISODES_FILE = "episodes.csv"

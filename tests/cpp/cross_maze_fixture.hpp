@@ -2,7 +2,7 @@
 // A small exact simulator of the paper's cross maze for the mapper's tests: walls as
 // segments, an exact ray caster, a robot that turns by 90 degrees or drives 0.5 m, and
 // odometry noise from the standard odometry motion model. It stands in for the Box2D World
-// so that the mapper can be tested alone; its geometry is DESIGN.md §6's.
+// so that the mapper can be tested alone; its geometry is docs/design.md §6's.
 #include <algorithm>
 #include <array>
 #include <cmath>

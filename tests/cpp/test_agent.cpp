@@ -1,5 +1,5 @@
 // The agent end to end: determinism, and the planning level learning the cross maze on grid
-// states with ground-truth poses (the baseline the prototype of DESIGN.md §8 learnt with).
+// states with ground-truth poses (the baseline the prototype of docs/design.md §8 learnt with).
 #include <gtest/gtest.h>
 
 #include <numeric>
@@ -63,7 +63,7 @@ TEST(Agent, EpisodeRecordsAddUp) {
     EXPECT_NE(r.outcome, Outcome::running);
     EXPECT_GE(r.steps, 1);
     steps += r.steps;
-    // -1 per step but the last, whose reward is the outcome's (DESIGN.md §6).
+    // -1 per step but the last, whose reward is the outcome's (docs/design.md §6).
     const double last = r.outcome == Outcome::goal        ? 100.0
                         : r.outcome == Outcome::collision ? -100.0
                                                           : -1.0;

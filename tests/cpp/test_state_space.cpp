@@ -15,7 +15,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 StateQuery at(UnitId unit, double x, double y, double theta = 0.0) {
-  return StateQuery{unit, Pose2D{x, y, theta}};
+  return StateQuery{unit, Pose2D{x, y, theta}, {}};
 }
 
 TEST(StateSpaceParams, DefaultsAreThePapersReading) {

@@ -63,7 +63,7 @@ def test_presets_paper_default_grid():
     )
     assert (g.max_edge_age, g.kappa, g.gamma) == (100, 1.0, 1.0)
     assert paper.state_space.radius == 0.40
-    assert paper.state_space.anchor == gn.AnchorMode.POSITION
+    assert paper.state_space.anchor == gn.AnchorMode.position
     assert paper.state_space.inherit_values is False
     q = paper.q_learning
     assert (q.learning_rate, q.discount, q.epsilon) == (0.9, 0.95, 0.05)
@@ -72,9 +72,9 @@ def test_presets_paper_default_grid():
     default = Config()
     assert default == Config.preset("default")
     assert default.preset_name == "default"
-    assert default.state_space.anchor == gn.AnchorMode.POSITION_HEADING
+    assert default.state_space.anchor == gn.AnchorMode.position_heading
     assert default.state_space.inherit_values is True
-    assert default.state_space.inherit_scope == gn.InheritScope.SAME_GROUP
+    assert default.state_space.inherit_scope == gn.InheritScope.same_group
     # The default's network differs from the paper's in exactly the two documented fields.
     changed = {k for k, v in default.gtsom.to_dict().items() if paper.gtsom.to_dict()[k] != v}
     assert changed == {"max_winner_rate", "max_edge_age"}
@@ -82,8 +82,8 @@ def test_presets_paper_default_grid():
     assert default.q_learning == paper.q_learning
 
     grid = Config.preset("grid")
-    assert grid.state_space.kind == gn.StateSpaceKind.GRID
-    assert isinstance(gn.make_state_identifier(grid.state_space), gn.GridStateSpace)
+    assert grid.state_space.kind == gn.StateSpaceKind.grid
+    assert isinstance(gn.make_state_space(grid.state_space), gn.GridStateSpace)
 
 
 def test_unknown_preset_is_refused_with_a_hint():
@@ -105,7 +105,7 @@ def test_a_file_overrides_its_preset_and_aliases_work(tmp_path):
     cfg = Config.load(path)
     assert cfg.gtsom.activity_threshold == 0.85
     assert cfg.q_learning.epsilon == 0.0 and isinstance(cfg.q_learning.epsilon, float)
-    assert cfg.state_space.anchor == gn.AnchorMode.POSITION  # from "paper"
+    assert cfg.state_space.anchor == gn.AnchorMode.position  # from "paper"
     # Without a preset key a file starts from "default".
     assert Config.load(write(tmp_path, "[run]\nseed = 4\n")).state_space.inherit_values is True
 
@@ -130,8 +130,8 @@ def test_printed_config_documents_every_key():
     assert set(data) == {"preset", *Config().sections()}
     assert "# a_T of eq. 6" in text and "[alias a_T]" in text
     assert "[built-in default: false]" in text  # inherit_values differs from the struct
-    assert 'anchor = "POSITION_HEADING"' in text
-    assert "one of SUM, SEMI_MARKOV" in text
+    assert 'anchor = "position_heading"' in text
+    assert "one of sum, semi_markov" in text
 
 
 def test_file_errors_name_the_file(tmp_path):
@@ -154,7 +154,7 @@ def test_file_errors_name_the_file(tmp_path):
         ("[gtsom]\nmax_edge_age = 2.5\n", "gtsom.max_edge_age", "expected an integer"),
         ('[gtsom]\nalpha = "high"\n', "gtsom.alpha", "expected a number"),
         ("[gtsom]\ntemporal_memory = 1\n", "gtsom.temporal_memory", "expected true or false"),
-        ('[gtsom]\nstimulus = "some"\n', "gtsom.stimulus", "expected one of ALL_UNITS"),
+        ('[gtsom]\nstimulus = "some"\n', "gtsom.stimulus", "expected one of all_units"),
         ("[gtsom]\na_t = 0.8\n", "gtsom.a_t", r"unknown key \(did you mean 'a_T'\?\)"),
         (
             "[gtsom]\na_T = 0.8\nactivity_threshold = 0.8\n",
@@ -170,9 +170,9 @@ def test_file_errors_name_the_file(tmp_path):
         (
             '[state_space]\nanchor = "sideways"\n',
             "state_space.anchor",
-            "expected one of POSITION, POSITION_HEADING",
+            "expected one of position, position_heading",
         ),
-        ('[q_learning]\nreward_mode = "mean"\n', "q_learning.reward_mode", "SEMI_MARKOV"),
+        ('[q_learning]\nreward_mode = "mean"\n', "q_learning.reward_mode", "semi_markov"),
         ("[q_learning]\nlr = 2.0\n", "q_learning.lr (learning_rate)", "must be in"),
         ("[run]\nepisodes = 0\n", "run.episodes", "must be >= 1"),
         ("[run]\nseed = -1\n", "run.seed", "must be in"),
@@ -209,9 +209,9 @@ def test_overrides_are_parsed_by_the_fields_type():
     assert cfg.get("gtsom.a_T") == 0.85
     assert cfg.gtsom.max_edge_age == 50
     assert cfg.gtsom.temporal_memory is False
-    assert cfg.gtsom.stimulus == gn.StimulusMode.WINNER_AND_NEIGHBOURS
-    assert cfg.state_space.anchor == gn.AnchorMode.POSITION
-    assert cfg.q_learning.reward_mode == gn.RewardMode.SEMI_MARKOV
+    assert cfg.gtsom.stimulus == gn.StimulusMode.winner_and_neighbours
+    assert cfg.state_space.anchor == gn.AnchorMode.position
+    assert cfg.q_learning.reward_mode == gn.RewardMode.semi_markov
     assert cfg.q_learning.discount == 0.99
     assert cfg.run.episodes == 10
 
@@ -248,7 +248,7 @@ def test_a_refused_override_says_so_without_an_equals_sign():
 
 def test_set_takes_python_values_and_checks_them():
     cfg = Config()
-    cfg.set("state_space.anchor", gn.AnchorMode.POSITION).set("state_space.R", 1)
+    cfg.set("state_space.anchor", gn.AnchorMode.position).set("state_space.R", 1)
     assert cfg.state_space.radius == 1.0 and isinstance(cfg.state_space.radius, float)
     with pytest.raises(ConfigError, match="expected true or false"):
         cfg.set("state_space.inherit_values", 1)
@@ -389,9 +389,9 @@ def test_nested_file_errors_name_the_key(nested, tmp_path):
 
 def test_the_mapper_section_takes_its_mode_by_name():
     cfg = Config().apply(["mapper.mode=icp_slam", "mapper.resolution=0.1"])
-    assert cfg.mapper.mode == gn.LocalizationMode.ICP_SLAM
+    assert cfg.mapper.mode == gn.LocalizationMode.icp_slam
     assert Config.from_toml(cfg.to_toml()) == cfg
-    with pytest.raises(ConfigError, match="expected one of ICP_SLAM") as e:
+    with pytest.raises(ConfigError, match="expected one of icp_slam") as e:
         cfg.override("mapper.mode=sonar")
     assert e.value.key == "mapper.mode"
 
@@ -402,7 +402,7 @@ def test_a_config_pickles_and_its_sections_build_the_objects():
     cfg = Config().apply(["gtsom.a_T=0.8", "mapper.resolution=0.1", "run.seed=3"])
     again = pickle.loads(pickle.dumps(cfg))
     assert again == cfg and again.preset_name == "default"
-    assert isinstance(gn.make_state_identifier(cfg.state_space), gn.GtsomStateSpace)
+    assert isinstance(gn.make_state_space(cfg.state_space), gn.GtsomStateSpace)
     learner = gn.QLearner(cfg.q_learning, seed=cfg.run.seed)
     assert learner.params == cfg.q_learning and learner.seed == 3
     assert gn.Gtsom(16, cfg.gtsom).params.activity_threshold == 0.8

@@ -71,7 +71,7 @@ def test_observation_reward_and_info():
     assert ((obs >= 0) & (obs <= 1)).all()
     assert np.allclose(obs, info["ranges"] / 4.0)
     assert obs[8] == 1.0  # straight ahead from every start: more than 4 m of corridor
-    assert info["outcome"] == Outcome.RUNNING and info["episode_step"] == 0
+    assert info["outcome"] == Outcome.running and info["episode_step"] == 0
     assert not info["is_success"]
     x, y, _ = info["true_pose"]
     assert math.hypot(x, y) == pytest.approx(3.5)
@@ -87,12 +87,12 @@ def test_terminated_on_collision_truncated_at_cap():
     env.step(0)  # facing back toward the end wall, 0.5 m away
     _, r, term, trunc, info = env.step(2)
     assert (r, term, trunc) == (-100.0, True, False)
-    assert info["outcome"] == Outcome.COLLISION
+    assert info["outcome"] == Outcome.collision
     env.reset(seed=1)
     for _ in range(3):
         assert env.step(0)[3] is False
     _, r, term, trunc, info = env.step(0)
-    assert (term, trunc, info["outcome"]) == (False, True, Outcome.TIMEOUT)
+    assert (term, trunc, info["outcome"]) == (False, True, Outcome.timeout)
 
 
 def test_reaching_the_goal_is_success():

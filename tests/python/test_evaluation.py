@@ -35,7 +35,7 @@ def one_state_agent(maze: str) -> tuple[gtsom_nav.Agent, int]:
         ("state_space.heading_bins", 1),
         ("state_space.origin_x", -50.0),
         ("state_space.origin_y", -50.0),
-        ("mapper.mode", "GROUND_TRUTH"),
+        ("mapper.mode", "ground_truth"),
         ("world.max_steps", 30),
     ]:
         config.set(key, value)
@@ -109,11 +109,11 @@ def test_hand_set_q_table_reaches_the_goal_or_times_out_as_predicted():
     agent, state = one_state_agent("corridor")  # start at the west end facing the east goal
     agent.set_q_values(state, [0.0, 0.0, 1.0])  # always forward
     (episode,) = gtsom_nav.evaluate(agent)
-    assert episode.outcome == gtsom_nav.Outcome.GOAL
+    assert episode.outcome == gtsom_nav.Outcome.goal
     assert episode.total_reward == 100.0 - (episode.steps - 1)
     agent.set_q_values(state, [2.0, 2.0, 1.0])  # left and right tied: turns in place for ever
     (episode,) = gtsom_nav.evaluate(agent)
-    assert episode.outcome == gtsom_nav.Outcome.TIMEOUT
+    assert episode.outcome == gtsom_nav.Outcome.timeout
     assert (episode.steps, episode.total_reward) == (30, -30.0)
     assert list(agent.learner.q_values(state)) == [2.0, 2.0, 1.0]
 
@@ -124,7 +124,7 @@ def test_hand_set_forward_policy_on_the_cross_collides_from_the_side_arms():
     outcomes = [e.outcome for e in gtsom_nav.evaluate(agent)]
     # Starts: east and west facing the centre (through it into the far wall), south facing north.
     Outcome = gtsom_nav.Outcome
-    assert outcomes == [Outcome.COLLISION, Outcome.COLLISION, Outcome.GOAL]
+    assert outcomes == [Outcome.collision, Outcome.collision, Outcome.goal]
 
 
 def test_interrupted_and_resumed_run_has_the_same_evaluation_csv(tmp_path):

@@ -109,10 +109,10 @@ def drive(mapper: GridMapper, seed: int, steps: int, episode_len: int = 100, **s
 
 def test_params_defaults_modes_and_names():
     p = GridMapperParams()
-    assert p.mode == LocalizationMode.SCAN_TO_MAP
+    assert p.mode == LocalizationMode.scan_to_map
     assert p.resolution == 0.05
-    assert GridMapperParams(mode="icp_slam").mode == LocalizationMode.ICP_SLAM
-    assert GridMapperParams(mode=LocalizationMode.MCL).mode == LocalizationMode.MCL
+    assert GridMapperParams(mode="icp_slam").mode == LocalizationMode.icp_slam
+    assert GridMapperParams(mode=LocalizationMode.mcl).mode == LocalizationMode.mcl
     p.icp_min_goodness = 0.6
     assert p.icp_min_goodness == 0.6
     assert GridMapperParams(odom_alpha1=0.001).odom_alpha1 == 0.001
@@ -231,7 +231,7 @@ def test_scan_to_map_beats_odometry_on_a_seeded_noisy_run():
     assert ate_s2m <= 0.10
     assert 3 * ate_s2m <= ate_odo
     assert s2m.map_accuracy(CROSS_WALLS).accuracy >= 0.95
-    stats = s2m.episode_stats
+    stats = s2m.episode_records
     assert len(stats) == 5
     assert all(s.steps == 100 for s in stats)
 
@@ -441,7 +441,7 @@ def exact_state(mapper: GridMapper) -> tuple:
     episode statistics, the whole grid."""
     stats = tuple(
         (e.steps, e.evaluated_steps, struct.pack("<2d", e.ate, e.final_position_error))
-        for e in mapper.episode_stats
+        for e in mapper.episode_records
     )
     grid = mapper.occupancy_grid()
     return (
@@ -549,8 +549,8 @@ def test_foreign_checkpoints_raise():
 
 def test_future_version_raises():
     data = bytearray(small_checkpoint())
-    data[VERSION_AT : VERSION_AT + 4] = struct.pack("<I", 2)
-    with pytest.raises(RuntimeError, match=r"format version 2; this build reads versions 1\.\.1"):
+    data[VERSION_AT : VERSION_AT + 4] = struct.pack("<I", 3)
+    with pytest.raises(RuntimeError, match=r"format version 3; this build reads version 2 only"):
         GridMapper.from_bytes(bytes(data))
 
 

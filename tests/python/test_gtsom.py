@@ -200,16 +200,16 @@ def test_corrupt_bytes_are_refused():
 
 
 def test_params_keyword_construction_repr_and_equality():
-    p = GtsomParams(activity_threshold=0.85, stimulus=StimulusMode.WINNER_AND_NEIGHBOURS)
+    p = GtsomParams(activity_threshold=0.85, stimulus=StimulusMode.winner_and_neighbours)
     assert p.activity_threshold == 0.85
     assert p.alpha == 0.70 and p.beta == 0.30 and p.tau == 0.002  # the paper's defaults
     assert p.habituation_threshold == 0.7 and p.max_edge_age == 100
-    assert p.removal_guard == RemovalGuard.ONCE_HABITUATED
+    assert p.removal_guard == RemovalGuard.once_habituated
     assert "activity_threshold=0.85" in repr(p)
-    assert p == GtsomParams(activity_threshold=0.85, stimulus=StimulusMode.WINNER_AND_NEIGHBOURS)
+    assert p == GtsomParams(activity_threshold=0.85, stimulus=StimulusMode.winner_and_neighbours)
     assert p != GtsomParams()
     assert pickle.loads(pickle.dumps(p)) == p
-    assert p.to_dict()["stimulus"] == StimulusMode.WINNER_AND_NEIGHBOURS
+    assert p.to_dict()["stimulus"] == StimulusMode.winner_and_neighbours
     net = Gtsom(3, p)
     assert net.params == p
 

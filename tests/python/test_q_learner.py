@@ -11,7 +11,7 @@ import pytest
 import gtsom_nav as gn
 
 
-def greedy(mode=gn.RewardMode.SUM, lr=0.5, discount=0.9) -> gn.QLearnerParams:
+def greedy(mode=gn.RewardMode.sum, lr=0.5, discount=0.9) -> gn.QLearnerParams:
     return gn.QLearnerParams(learning_rate=lr, discount=discount, epsilon=0.0, reward_mode=mode)
 
 
@@ -27,7 +27,7 @@ def two_states(params: gn.QLearnerParams) -> gn.QLearner:
 def test_params_defaults_are_the_papers_values():
     p = gn.QLearnerParams()
     assert (p.n_actions, p.learning_rate, p.discount, p.epsilon) == (3, 0.9, 0.95, 0.05)
-    assert p.reward_mode == gn.RewardMode.SUM
+    assert p.reward_mode == gn.RewardMode.sum
     with pytest.raises(ValueError, match=r"QLearnerParams\.epsilon"):
         gn.QLearnerParams(epsilon=1.5)
 
@@ -48,7 +48,7 @@ def test_sum_update_by_hand_and_terminal_bootstraps_zero():
 
 
 def test_semi_markov_update_by_hand():
-    q = two_states(greedy(gn.RewardMode.SEMI_MARKOV))
+    q = two_states(greedy(gn.RewardMode.semi_markov))
     q.act(0)
     q.observe_reward(-1.0)
     q.observe_reward(-1.0)
@@ -140,7 +140,7 @@ def test_misuse_raises():
 
 
 def test_checkpoint_continues_identically():
-    q = gn.QLearner(gn.QLearnerParams(epsilon=0.3, reward_mode=gn.RewardMode.SEMI_MARKOV), seed=9)
+    q = gn.QLearner(gn.QLearnerParams(epsilon=0.3, reward_mode=gn.RewardMode.semi_markov), seed=9)
     for k in range(50):
         s = (k * 7) % 11
         if s not in q:
@@ -198,7 +198,7 @@ class Corridor:
 def test_grid_states_learn_the_corridor():
     rng = np.random.default_rng(0)
     world = Corridor(rng)
-    space = gn.make_state_identifier(gn.StateSpaceParams(kind=gn.StateSpaceKind.GRID))
+    space = gn.make_state_space(gn.StateSpaceParams(kind=gn.StateSpaceKind.grid))
     learner = gn.QLearner(gn.QLearnerParams(), seed=0)  # the paper's lr, gamma, epsilon
     successes = []
     for _episode in range(120):

@@ -20,12 +20,12 @@ def q(unit: int, x: float, y: float, theta: float = 0.0) -> gn.StateQuery:
 
 def test_params_defaults_are_the_papers_reading_and_keywords_are_checked():
     p = gn.StateSpaceParams()
-    assert p.kind == gn.StateSpaceKind.GTSOM
+    assert p.kind == gn.StateSpaceKind.gtsom
     assert p.radius == pytest.approx(0.40)
-    assert p.anchor == gn.AnchorMode.POSITION
+    assert p.anchor == gn.AnchorMode.position
     assert p.inherit_values is False
-    p = gn.StateSpaceParams(radius=0.5, anchor=gn.AnchorMode.POSITION_HEADING)
-    assert (p.radius, p.anchor) == (0.5, gn.AnchorMode.POSITION_HEADING)
+    p = gn.StateSpaceParams(radius=0.5, anchor=gn.AnchorMode.position_heading)
+    assert (p.radius, p.anchor) == (0.5, gn.AnchorMode.position_heading)
     assert "radius=0.5" in repr(p)
     assert pickle.loads(pickle.dumps(p)) == p
     with pytest.raises(TypeError, match="unknown parameter 'radious'"):
@@ -60,7 +60,7 @@ def test_different_units_never_share_a_state():
 
 
 def test_heading_anchor_separates_opposite_headings():
-    space = gn.GtsomStateSpace(gn.StateSpaceParams(anchor=gn.AnchorMode.POSITION_HEADING))
+    space = gn.GtsomStateSpace(gn.StateSpaceParams(anchor=gn.AnchorMode.position_heading))
     east = space.identify(q(0, 0.0, 0.0, 0.0))
     west = space.identify(q(0, 0.0, 0.0, math.pi))
     assert west.is_new and west.state != east.state
@@ -96,7 +96,7 @@ def test_new_state_names_the_nearest_state_to_inherit_from():
 
 def test_same_group_scope_inherits_only_within_the_winners_group():
     params = gn.StateSpaceParams(
-        inherit_values=True, inherit_radius=0.6, inherit_scope=gn.InheritScope.SAME_GROUP
+        inherit_values=True, inherit_radius=0.6, inherit_scope=gn.InheritScope.same_group
     )
     space = gn.GtsomStateSpace(params)
     other_group = space.identify(3, gn.Pose2D(0.1, 0.0, 0.0), [3]).state  # nearest, unit 3
@@ -120,7 +120,7 @@ def test_bad_queries_raise_and_change_nothing():
 
 
 def test_state_table_and_checkpoint_round_trip():
-    params = gn.StateSpaceParams(anchor=gn.AnchorMode.POSITION_HEADING, inherit_values=True)
+    params = gn.StateSpaceParams(anchor=gn.AnchorMode.position_heading, inherit_values=True)
     space = gn.GtsomStateSpace(params)
     rng = np.random.default_rng(0)
     for _ in range(60):
@@ -131,7 +131,7 @@ def test_state_table_and_checkpoint_round_trip():
     assert set(table) == {"id", "unit", "x", "y", "theta"}
     assert list(table["id"]) == [s.id for s in space.states()]
     assert 1 not in set(table["unit"])
-    copies = [gn.StateIdentifier.from_bytes(space.to_bytes()), pickle.loads(pickle.dumps(space))]
+    copies = [gn.StateSpace.from_bytes(space.to_bytes()), pickle.loads(pickle.dumps(space))]
     queries = [q(int(rng.integers(5)), *rng.uniform(-2, 2, size=3)) for _ in range(30)]
     expected = [space.identify(query) for query in queries]
     assert any(o.is_new for o in expected) and not all(o.is_new for o in expected)
@@ -140,14 +140,14 @@ def test_state_table_and_checkpoint_round_trip():
         assert copy.params == params
         assert [copy.identify(query) for query in queries] == expected
     with pytest.raises(RuntimeError, match="STATE_SPACE"):
-        gn.StateIdentifier.from_bytes(b"garbage bytes here")
+        gn.StateSpace.from_bytes(b"garbage bytes here")
 
 
 # ---- grid states ---------------------------------------------------------------------------
 
 
 def test_grid_cells_and_heading_bins():
-    grid = gn.make_state_identifier(gn.StateSpaceParams(kind=gn.StateSpaceKind.GRID))
+    grid = gn.make_state_space(gn.StateSpaceParams(kind=gn.StateSpaceKind.grid))
     assert isinstance(grid, gn.GridStateSpace)
     a = grid.identify(q(-1, 0.05, 0.05, 0.0))
     assert a.is_new and a.inherit_from == gn.NO_STATE
@@ -168,7 +168,7 @@ def test_states_follow_the_network_through_unit_removals():
     Q-values along. Afterwards no state belongs to a unit the network no longer has."""
     gtsom = gn.Gtsom(
         4,
-        gn.GtsomParams(max_edge_age=3, removal_guard=gn.RemovalGuard.NONE, activity_threshold=0.95),
+        gn.GtsomParams(max_edge_age=3, removal_guard=gn.RemovalGuard.none, activity_threshold=0.95),
     )
     space = gn.GtsomStateSpace()
     learner = gn.QLearner(gn.QLearnerParams(epsilon=0.2), seed=1)

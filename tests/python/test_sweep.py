@@ -136,7 +136,7 @@ def test_run_folders_are_named_from_settings_and_seed(tmp_path):
         tmp_path,
         mazes=["cross", "corridor"],
         seeds=[0, 12],
-        grid=[("mapper.mode", ["GROUND_TRUTH"]), ("gtsom.activity_threshold", ["0.80", "8.5e-1"])],
+        grid=[("mapper.mode", ["ground_truth"]), ("gtsom.activity_threshold", ["0.80", "8.5e-1"])],
     )
     assert sorted(r.name for r in again) == sorted(r.name for r in runs)
 

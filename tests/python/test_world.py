@@ -66,36 +66,36 @@ def test_ranges_by_hand_and_step_semantics():
     assert scan.angles()[8] == pytest.approx(0.0)
     assert (scan.angle_min, scan.range_max) == (-math.pi, 4.0)
 
-    s = w.step(Action.FORWARD)
-    assert (s.outcome, s.reward, s.episode_step) == (Outcome.RUNNING, -1.0, 1)
+    s = w.step(Action.forward)
+    assert (s.outcome, s.reward, s.episode_step) == (Outcome.running, -1.0, 1)
     assert s.true_pose.x == pytest.approx(3.0, abs=1e-6)
     assert s.odometry.dx == pytest.approx(0.5, abs=1e-6)
     assert w.pose.x == pytest.approx(3.0, abs=1e-6)
 
-    w.step(Action.TURN_LEFT)
-    w.step(Action.TURN_LEFT)  # now facing east, the end wall 1 m ahead
-    w.step(Action.FORWARD)
-    s = w.step(Action.FORWARD)
-    assert s.outcome == Outcome.COLLISION and s.terminated and not s.truncated
+    w.step(Action.turn_left)
+    w.step(Action.turn_left)  # now facing east, the end wall 1 m ahead
+    w.step(Action.forward)
+    s = w.step(Action.forward)
+    assert s.outcome == Outcome.collision and s.terminated and not s.truncated
     assert s.reward == -100.0
     assert w.episode_over
     with pytest.raises(RuntimeError, match=r"episode is over .*collision.*reset"):
-        w.step(Action.FORWARD)
-    assert w.reset().outcome == Outcome.RUNNING
+        w.step(Action.forward)
+    assert w.reset().outcome == Outcome.running
 
 
 def test_goal_and_timeout():
     w = World(cross_from(0.0, -3.5, math.pi / 2), noiseless(), seed=1)
     for _ in range(13):
-        assert w.step(Action.FORWARD).outcome == Outcome.RUNNING
-    s = w.step(Action.FORWARD)
-    assert (s.outcome, s.reward) == (Outcome.GOAL, 100.0)
+        assert w.step(Action.forward).outcome == Outcome.running
+    s = w.step(Action.forward)
+    assert (s.outcome, s.reward) == (Outcome.goal, 100.0)
     assert s.terminated
     t = World(Maze.builtin("cross"), noiseless(max_steps=3), seed=1)
-    t.step(Action.TURN_LEFT)
-    t.step(Action.TURN_LEFT)
-    s = t.step(Action.TURN_LEFT)
-    assert s.outcome == Outcome.TIMEOUT and s.truncated and not s.terminated
+    t.step(Action.turn_left)
+    t.step(Action.turn_left)
+    s = t.step(Action.turn_left)
+    assert s.outcome == Outcome.timeout and s.truncated and not s.terminated
 
 
 def test_actions_accept_ints_and_reject_others():
@@ -113,11 +113,11 @@ def test_actions_accept_ints_and_reject_others():
 
 def test_steps_and_arrays_are_copies():
     w = World(Maze.builtin("cross"), WorldParams(), seed=5)
-    first = w.step(Action.TURN_LEFT)
+    first = w.step(Action.turn_left)
     r = first.ranges
     r[:] = -1.0
     assert (first.ranges >= 0).all()
-    w.step(Action.TURN_LEFT)
+    w.step(Action.turn_left)
     assert first.episode_step == 1  # not overwritten by the next step
 
 
@@ -127,7 +127,7 @@ def test_params_maze_and_goal_properties_are_copies():
     w.params.n_rays = 1000
     w.params.max_steps = 1
     assert (w.params.n_rays, w.params.max_steps) == (16, 500)
-    assert w.step(Action.TURN_LEFT).ranges.shape == (16,)
+    assert w.step(Action.turn_left).ranges.shape == (16,)
     m = w.maze
     m.goal.x = 9.0
     assert w.maze.goal.x == 0.0 and m.goal.x == 0.0
@@ -160,7 +160,7 @@ def test_same_seed_same_rollout_bit_for_bit():
     for k in ("ranges", "odometry", "true_pose", "reward", "outcome"):
         assert np.array_equal(ra[k], rb[k]), k
     assert len(ra["reward"]) == 2000
-    assert (ra["outcome"] != int(Outcome.RUNNING)).sum() > 10  # many episodes ended
+    assert (ra["outcome"] != int(Outcome.running)).sum() > 10  # many episodes ended
     c = World(Maze.builtin("labyrinth"), WorldParams(), seed=10)
     assert not np.array_equal(c.rollout(acts, auto_reset=True)["ranges"], ra["ranges"])
 
@@ -177,7 +177,7 @@ def test_rollout_equals_stepping():
         assert np.array_equal(s.ranges, ra["ranges"][t])
         assert (s.odometry.dx, s.odometry.dy, s.odometry.dtheta) == tuple(ra["odometry"][t])
         assert s.reward == ra["reward"][t] and int(s.outcome) == ra["outcome"][t]
-    assert b.episode_over == (n < 300 or ra["outcome"][-1] != int(Outcome.RUNNING))
+    assert b.episode_over == (n < 300 or ra["outcome"][-1] != int(Outcome.running))
     with pytest.raises(ValueError, match=r"actions\[1\]"):
         a.rollout(np.array([0, 5]))
     with pytest.raises(TypeError, match="1-D integer"):

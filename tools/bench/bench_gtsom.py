@@ -37,7 +37,7 @@ def main(steps: int = 200_000) -> None:
     xs = random_walk(steps, 16, 2)
     print(f"GTSOM from Python, 16 inputs (z: 32), {steps} timed steps per size")
     print(f"{'stimulus':<22} {'units':>6} {'step() steps/s':>16} {'step_many steps/s':>18}")
-    for stimulus in (StimulusMode.ALL_UNITS, StimulusMode.WINNER_AND_NEIGHBOURS):
+    for stimulus in (StimulusMode.all_units, StimulusMode.winner_and_neighbours):
         for target in (20, 100, 500):
             one, batch = grown(target, stimulus), grown(target, stimulus)
             step = one.step
@@ -48,7 +48,7 @@ def main(steps: int = 200_000) -> None:
             t0 = time.perf_counter()
             batch.step_many(xs)
             t_many = time.perf_counter() - t0
-            paper = stimulus == StimulusMode.ALL_UNITS
+            paper = stimulus == StimulusMode.all_units
             name = "all units (paper)" if paper else "winner+neighbours"
             print(f"{name:<22} {one.n_units:>6} {steps / t_one:>16.0f} {steps / t_many:>18.0f}")
 

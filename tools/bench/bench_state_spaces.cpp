@@ -1,4 +1,4 @@
-// The state identifiers of DESIGN.md §4/§8 on the cross-maze Agent: first goal and success over
+// The state identifiers of docs/design.md §4/§8 on the cross-maze Agent: first goal and success over
 // episodes 101-150, for each variant and reward reading, over several seeds. Prints figures;
 // asserts nothing. Usage: bench_state_spaces [seeds=10] [mapper=ground_truth|scan_to_map|...]
 #include <algorithm>
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       const std::string first =
           firsts.empty() ? "-" : std::to_string(firsts[firsts.size() / 2]);  // upper median
       std::printf("%-24s %-12s %12s %6d %14.2f %8.0f\n", v.name,
-                  mode == RewardMode::sum ? "SUM" : "SEMI_MARKOV", first.c_str(),
+                  mode == RewardMode::sum ? "SUM" : "semi_markov", first.c_str(),
                   seeds - static_cast<int>(firsts.size()), success[success.size() / 2],
                   states / seeds);
     }

@@ -31,7 +31,7 @@ def main(steps: int = 100_000) -> None:
 
     def by_step():
         for a in actions.tolist():
-            if world.step(a).outcome != gtsom_nav.Outcome.RUNNING:
+            if world.step(a).outcome != gtsom_nav.Outcome.running:
                 world.reset()
 
     def by_rollout():

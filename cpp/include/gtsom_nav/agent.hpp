@@ -1,6 +1,6 @@
 #pragma once
 /// \file agent.hpp
-/// The whole system of the paper, one step at a time (DESIGN.md §1):
+/// The whole system of the paper, one step at a time (docs/design.md §1):
 ///
 ///     World --(RangeScan, Odometry)--> Gtsom (winner) + GridMapper (pose)
 ///           --(StateQuery)--> StateSpace --(StateObservation)--> QLearner --> Action
@@ -14,7 +14,7 @@
 /// knows where it is put down; the map is kept). Goal and collision end an episode as
 /// terminal transitions, the step cap as a time-out (bootstrapped from the state reached).
 ///
-/// Exploration bonuses (issue 6; DESIGN.md §7, "an incentive to explore unknown areas") are
+/// Exploration bonuses (issue 6; docs/design.md §7, "an incentive to explore unknown areas") are
 /// learning-only: they are added to the reward the learner sees, never to AgentStep::reward or
 /// EpisodeRecord::total_reward, so episodes.csv keeps the task's reward and every method is
 /// compared on the same measure. The count bonus is the learner's (QLearnerParams::count_bonus);

@@ -1,6 +1,6 @@
 #pragma once
 /// \file grid_mapper.hpp
-/// The grid-map level of DESIGN.md §1 and §4: an occupancy grid built online from range
+/// The grid-map level of docs/design.md §1 and §4: an occupancy grid built online from range
 /// scans, and the robot's self-localization that the state identifier trusts.
 ///
 /// The implementation runs on MRPT 2.5 (COccupancyGridMap2D, CMetricMapBuilderICP, CICP,
@@ -146,10 +146,10 @@ struct MapperUpdate {
   Pose2D pose;  ///< estimated pose after the step, world frame (theta in (-pi, pi])
   /// Covariance of (x, y, theta) in metres² / m·rad / rad²; meaningful when has_covariance.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  /// False in GroundTruth mode (no estimate, hence no uncertainty); true otherwise.
+  /// False in ground_truth mode (no estimate, hence no uncertainty); true otherwise.
   bool has_covariance = false;
-  /// True when a scan match corrected the pose this step: an accepted ICP match (IcpSlam),
-  /// every filter update (Mcl). False for Odometry and GroundTruth.
+  /// True when a scan match corrected the pose this step: an accepted ICP match (icp_slam),
+  /// every filter update (mcl). False for odometry and ground_truth.
   bool corrected = false;
   /// Distance from the estimated to the true position, metres, or NaN without a true pose.
   double position_error = 0.0;
@@ -214,8 +214,8 @@ double distance_to_segment(double x, double y, const Segment& wall);
 /// state. One mapper must not be used from two threads at once.
 class GridMapper {
  public:
-  /// A mapper with an empty map. `seed` seeds its randomness (used by the Mcl mode only; the
-  /// others are deterministic). `prior_map` is required by the Mcl mode and refused by the
+  /// A mapper with an empty map. `seed` seeds its randomness (used by the mcl mode only; the
+  /// others are deterministic). `prior_map` is required by the mcl mode and refused by the
   /// others (so that it is never silently ignored).
   /// Throws std::invalid_argument on bad params or a missing/bad prior map.
   GridMapper(GridMapperParams params, std::uint64_t seed,
@@ -230,17 +230,17 @@ class GridMapper {
   /// with zero uncertainty, the map is kept, and the episode's error statistics restart.
   /// `scan`, when given, is the scan taken at `start` (the World's reset() gives one): it
   /// enters the map at the exact start pose, which anchors the map in the world frame (the
-  /// first episode's) and re-anchors the robot (later ones). Mcl ignores it (its map is fixed).
+  /// first episode's) and re-anchors the robot (later ones). mcl ignores it (its map is fixed).
   /// Throws std::invalid_argument on a non-finite pose or a bad scan (see update()).
   void reset_episode(const Pose2D& start, const RangeScan* scan = nullptr);
 
   /// One step: the robot moved by `odometry` (robot frame of the previous pose) and then took
   /// `scan`. Returns the new pose estimate, and inserts the scan into the grid at it.
-  /// `true_pose`, when given, is the simulator's pose after the move: the GroundTruth mode
+  /// `true_pose`, when given, is the simulator's pose after the move: the ground_truth mode
   /// uses it as the estimate; every mode uses it for the error statistics only.
   /// Throws std::invalid_argument on a bad scan (wrong ray count or geometry against the
   /// first scan, NaN, negative or beyond-range readings), non-finite odometry, a missing
-  /// true pose in GroundTruth mode, and std::logic_error before the first reset_episode().
+  /// true pose in ground_truth mode, and std::logic_error before the first reset_episode().
   MapperUpdate update(const RangeScan& scan, const Odometry& odometry,
                       const Pose2D* true_pose = nullptr);
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file gtsom.hpp
-/// The growing temporal self-organizing map (GTSOM, Bastos 2007) as read in DESIGN.md §2.
+/// The growing temporal self-organizing map (GTSOM, Bastos 2007) as read in docs/design.md §2.
 ///
 /// Each step takes one raw input vector x(t) (for the robot: ranges normalised to [0, 1]),
 /// passes it through the differentiator-integrator memory (eq. 1), and lets the units compete
@@ -32,14 +32,14 @@ enum class StimulusMode : std::uint8_t {
 enum class RemovalGuard : std::uint8_t {
   /// No guard: any unit above removal_habituation goes (removes most new units at once).
   none = 0,
-  /// Only a unit whose habituation has once fallen below habituation_threshold (DESIGN.md §2).
+  /// Only a unit whose habituation has once fallen below habituation_threshold (docs/design.md §2).
   /// A unit that is never used enough to habituate is never removed by this rule.
   once_habituated = 1,
   /// Only a unit that has been in the network for at least removal_min_age steps.
   min_age = 2,
 };
 
-/// Parameters of the network. Defaults are the paper's values (DESIGN.md §3).
+/// Parameters of the network. Defaults are the paper's values (docs/design.md §3).
 struct GtsomParams {
   /// Integrator constant alpha of the temporal memory (eq. 1), in [0, 1).
   double alpha = 0.70;
@@ -51,8 +51,8 @@ struct GtsomParams {
   double kappa = 1.0;
   /// Habituation decay constant gamma (eq. 2), >= 0.
   double gamma = 1.0;
-  /// Activity threshold a_T (eq. 6): insert when exp(-||z - w_v||) < a_T. In (0, 1]; sets the
-  /// granularity (higher: more units).
+  /// a_T of eq. 6 (activity threshold): insert when exp(-||z - w_v||) < a_T. In (0, 1]; sets
+  /// the granularity (higher: more units).
   double activity_threshold = 0.9;
   /// Habituation threshold h_T (eq. 6): insert only when the winner's h_v < h_T. In (0, 1]; sets
   /// the growing speed (higher: faster growth).

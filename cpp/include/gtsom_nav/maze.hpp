@@ -1,6 +1,6 @@
 #pragma once
 /// \file maze.hpp
-/// The geometry of a task (DESIGN.md §6): walls as line segments, start poses, and a goal, in
+/// The geometry of a task (docs/design.md §6): walls as line segments, start poses, and a goal, in
 /// metres in the world frame (x right, y up, headings counter-clockwise from +x).
 ///
 /// A Maze is immutable and always valid: every factory validates its input and throws
@@ -17,9 +17,9 @@
 
 namespace gtsom_nav {
 
-/// Default robot radius, metres (DESIGN.md §6). WorldParams::robot_radius starts from it.
+/// Default robot radius, metres (docs/design.md §6). WorldParams::robot_radius starts from it.
 inline constexpr double kDefaultRobotRadius = 0.15;
-/// Default goal recognition radius, metres (DESIGN.md §6).
+/// Default goal recognition radius, metres (docs/design.md §6).
 inline constexpr double kDefaultGoalRadius = 0.3;
 /// Extra clearance, metres, that a robot needs beyond its radius to stay out of contact: Box2D
 /// edges carry a skin of b2_polygonRadius (2 x linear slop = 1 cm) and report a contact as soon
@@ -28,6 +28,13 @@ inline constexpr double kContactSkin = 0.01;
 /// Largest coordinate, metres, that a maze may use (|x|, |y| <= this). Box2D computes in single
 /// precision: at 1e5 m a float still resolves 8 mm.
 inline constexpr double kMaxCoordinate = 1.0e5;
+/// Default side of an ASCII maze's cell, metres (from_ascii).
+inline constexpr double kDefaultCellSize = 1.0;
+/// The cross of docs/design.md §6 by default (cross()): corridor width, arm length (centre to the
+/// end wall) and the starts' and goal's distance from the centre, metres.
+inline constexpr double kDefaultCorridorWidth = 1.0;
+inline constexpr double kDefaultArmLength = 4.0;
+inline constexpr double kDefaultEndOffset = 3.5;
 
 /// The goal object: reached when the robot's centre comes within `radius` of (x, y).
 struct Goal {
@@ -77,13 +84,13 @@ class Maze {
   /// Walls are the outline of the '#' cells, merged into maximal straight segments.
   /// \param source names the text in error messages ("<file>:<line>:<column>: ...").
   /// \param cell_size metres, > 0.  \param goal_radius metres, > 0.  \param robot_radius m.
-  static Maze from_ascii(const std::string& text, double cell_size = 1.0,
+  static Maze from_ascii(const std::string& text, double cell_size = kDefaultCellSize,
                          const std::string& source = "<text>",
                          double goal_radius = kDefaultGoalRadius,
                          double robot_radius = kDefaultRobotRadius, const std::string& name = "");
   /// from_ascii on the contents of a file; errors name the file. Throws std::invalid_argument
   /// when the file cannot be read.
-  static Maze from_ascii_file(const std::string& path, double cell_size = 1.0,
+  static Maze from_ascii_file(const std::string& path, double cell_size = kDefaultCellSize,
                               double goal_radius = kDefaultGoalRadius,
                               double robot_radius = kDefaultRobotRadius);
 
@@ -99,12 +106,13 @@ class Maze {
                              double robot_radius = kDefaultRobotRadius,
                              const std::string& name = "");
 
-  /// The cross of DESIGN.md §6: four corridors of width corridor_width meeting at (0, 0), each
+  /// The cross of docs/design.md §6: four corridors of width corridor_width meeting at (0, 0), each
   /// ending in a wall arm_length from the centre; the goal sits end_offset from the centre in
   /// the north arm (+y), and the east, west and south arm ends hold the starts, each facing the
   /// centre. The built-in "cross" is cross(1.0, 4.0, 3.5).
   /// \param corridor_width metres. \param arm_length metres. \param end_offset metres.
-  static Maze cross(double corridor_width = 1.0, double arm_length = 4.0, double end_offset = 3.5);
+  static Maze cross(double corridor_width = kDefaultCorridorWidth,
+                    double arm_length = kDefaultArmLength, double end_offset = kDefaultEndOffset);
 
   /// Every wall segment, metres.
   const std::vector<Segment>& walls() const { return walls_; }

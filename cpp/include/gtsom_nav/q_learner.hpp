@@ -1,6 +1,6 @@
 #pragma once
 /// \file q_learner.hpp
-/// Tabular Q-learning over a state set that grows and shrinks while it learns (DESIGN.md §5).
+/// Tabular Q-learning over a state set that grows and shrinks while it learns (docs/design.md §5).
 ///
 /// The learner is driven once per primitive step:
 ///
@@ -16,7 +16,7 @@
 ///
 ///     Q(s, a) += learning_rate * (G + discount^m * max_a' Q(s', a') - Q(s, a))
 ///
-/// where, by RewardMode, G is the plain sum of the k rewards and m = 1 (DESIGN.md §5 as
+/// where, by RewardMode, G is the plain sum of the k rewards and m = 1 (docs/design.md §5 as
 /// written), or G = sum_i discount^i r_i and m = k (semi-Markov / SMDP Q-learning, Bradtke &
 /// Duff 1995: a held action is an option that lasted k steps). A terminal transition (goal,
 /// collision) bootstraps with 0.
@@ -56,7 +56,7 @@
 /// Traces are cleared at every episode end (and by reset_episode), and live only within an
 /// episode. trace_decay = 0 takes the one-step code path: the learner of before, bit for bit.
 ///
-/// Why the update stays sound when states vanish (the paper's open problem, DESIGN.md §7):
+/// Why the update stays sound when states vanish (the paper's open problem, docs/design.md §7):
 /// - A removed state's Q-values and traces leave together (same row). Its credit simply stops
 ///   propagating: for every other state this is exactly as if the removed state's trace had been
 ///   cut to 0 at that moment, which Watkins's method does anyway after every exploratory action.
@@ -89,17 +89,17 @@
 
 namespace gtsom_nav {
 
-/// Which return a held decision is updated with (DESIGN.md §5 leaves it open).
+/// Which return a held decision is updated with (docs/design.md §5 leaves it open).
 enum class RewardMode : std::uint8_t {
   /// G = r_0 + ... + r_{k-1}, bootstrap discount^1: the rewards gathered since the last update
-  /// count as one reward. The literal reading of DESIGN.md §5 (the paper's formula).
+  /// count as one reward. The literal reading of docs/design.md §5 (the paper's formula).
   sum = 0,
   /// G = sum_{i<k} discount^i r_i, bootstrap discount^k: the discounted semi-Markov return of an
   /// option that lasted k steps. Consistent with the per-step discount.
   semi_markov = 1,
 };
 
-/// Parameters of the learner. Defaults are the paper's values (DESIGN.md §3).
+/// Parameters of the learner. Defaults are the paper's values (docs/design.md §3).
 struct QLearnerParams {
   /// Number of actions (the robot: 0 turn left, 1 turn right, 2 forward, per the World). >= 1.
   int n_actions = 3;
@@ -111,7 +111,7 @@ struct QLearnerParams {
   double epsilon = 0.05;
   /// How the rewards of a held decision are turned into its return.
   RewardMode reward_mode = RewardMode::sum;
-  /// Q-value of every action of a new state that inherits nothing. Finite. DESIGN.md §5: 0.
+  /// Q-value of every action of a new state that inherits nothing. Finite. docs/design.md §5: 0.
   double initial_value = 0.0;
   /// A decision held this many steps in one state ends as if the state had changed (updated,
   /// bootstrapping from that same state, and decided anew), so a state that an action cannot

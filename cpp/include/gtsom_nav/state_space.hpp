@@ -1,13 +1,13 @@
 #pragma once
 /// \file state_space.hpp
-/// State identification (DESIGN.md §4): turns what the clustering level knows (the GTSOM
+/// State identification (docs/design.md §4): turns what the clustering level knows (the GTSOM
 /// winner and the estimated pose) into a discrete Markov state id for the planning level.
 ///
 /// Two identifiers behind one interface:
 /// - GtsomStateSpace: every GTSOM unit owns a list of states anchored at locations; the
 ///   nearest state of the winner within a radius R is the state, else a new one is created at
 ///   the pose. Anchors are (x, y) (the paper) or (x, y, theta) with a heading tolerance (the
-///   working reading, DESIGN.md §8). When the network removes a unit its states go too.
+///   working reading, docs/design.md §8). When the network removes a unit its states go too.
 /// - GridStateSpace: a fixed grid of (x, y, heading) cells from the same pose estimate; no
 ///   GTSOM involved. The baseline that tests the planning level alone.
 ///
@@ -32,7 +32,7 @@ inline constexpr StateId kNoState = -1;
 
 /// Which state identifier to build (make_state_space).
 enum class StateSpaceKind : std::uint8_t {
-  /// GTSOM unit x anchored location (DESIGN.md §4; the paper).
+  /// GTSOM unit x anchored location (docs/design.md §4; the paper).
   gtsom = 0,
   /// Fixed (x, y, heading) grid cells from the pose estimate alone (the baseline).
   grid = 1,
@@ -43,14 +43,14 @@ enum class AnchorMode : std::uint8_t {
   /// Position (x, y) only: the paper's reading.
   position = 0,
   /// Position and heading: a state matches when its anchor is within R and its heading within
-  /// heading_tolerance. The working reading of DESIGN.md §8 (the same readings facing either
+  /// heading_tolerance. The working reading of docs/design.md §8 (the same readings facing either
   /// way across a corridor need opposite turns).
   position_heading = 1,
 };
 
 /// Which existing states a new GTSOM state may inherit its Q-values from (with inherit_values).
 enum class InheritScope : std::uint8_t {
-  /// The nearest state of any unit: pure spatial generalisation (DESIGN.md §8's prototype).
+  /// The nearest state of any unit: pure spatial generalisation (docs/design.md §8's prototype).
   /// Near a junction it can copy a value learnt facing a wall into a state facing open space.
   any_unit = 0,
   /// Only states of units in the winner's group (its connected component in the GTSOM graph):
@@ -62,7 +62,7 @@ enum class InheritScope : std::uint8_t {
 };
 
 /// Parameters of state identification, for both kinds (each kind reads its own fields).
-/// Defaults are the paper's reading (DESIGN.md §3, §4).
+/// Defaults are the paper's reading (docs/design.md §3, §4).
 struct StateSpaceParams {
   /// Which identifier make_state_space builds.
   StateSpaceKind kind = StateSpaceKind::gtsom;
@@ -78,7 +78,7 @@ struct StateSpaceParams {
   /// four headings of the cross maze never share a state.
   double heading_tolerance = 0.7853981633974483;
   /// A new state inherits the Q-values of the nearest existing state (of any unit) within
-  /// inherit_radius (and, with a heading anchor, within heading_tolerance). DESIGN.md §8:
+  /// inherit_radius (and, with a heading anchor, within heading_tolerance). docs/design.md §8:
   /// makes up for the network's instability. Off in the paper.
   bool inherit_values = false;
   /// With inherit_values: how far an existing state may be from the new state's anchor to be
@@ -172,7 +172,7 @@ std::unique_ptr<StateSpace> make_state_space(const StateSpaceParams& params);
 /// std::runtime_error on a wrong or corrupt stream.
 std::unique_ptr<StateSpace> load_state_space(std::istream& is);
 
-/// GTSOM unit x anchored location (DESIGN.md §4). Different units never share a state.
+/// GTSOM unit x anchored location (docs/design.md §4). Different units never share a state.
 class GtsomStateSpace final : public StateSpace {
  public:
   /// Validates params (its kind field is not read).
@@ -183,7 +183,7 @@ class GtsomStateSpace final : public StateSpace {
   /// (ties: the older state). If none, a new state of the winner is anchored at the pose;
   /// with inherit_values, inherit_from names the nearest other state within inherit_radius
   /// (and heading_tolerance) among those inherit_scope allows, ties to the older one. Throws
-  /// std::invalid_argument when inherit_scope is SameGroup and query.winner_group does not
+  /// std::invalid_argument when inherit_scope is same_group and query.winner_group does not
   /// contain the winner.
   StateObservation identify(const StateQuery& query) override;
   std::vector<StateId> remove_unit(UnitId unit) override;
