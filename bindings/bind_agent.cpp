@@ -43,16 +43,22 @@ void bind_agent(py::module_& m) {
                                  "Every parameter of every level, and the run's seed. Each "
                                  "section is the bound params struct of its level.");
   params.def(py::init<>())
-      .def_readwrite("world", &AgentParams::world, "WorldParams: robot, sensors, noise, task")
-      .def_readwrite("gtsom", &AgentParams::gtsom, "GtsomParams: the network")
-      .def_readwrite("mapper", &AgentParams::mapper, "GridMapperParams: map and localization")
-      .def_readwrite("state_space", &AgentParams::state_space,
-                     "StateSpaceParams: state identification")
-      .def_readwrite("q_learning", &AgentParams::q_learning, "QLearnerParams: planning")
-      .def_readwrite("exploration", &AgentParams::exploration,
-                     "ExplorationParams: learning-only bonuses from the map")
-      .def_readwrite("seed", &AgentParams::seed,
-                     "the run's seed (every component's generator is derived from it)");
+      .def_property("world", field_getter(&AgentParams::world), field_setter(&AgentParams::world),
+                    "WorldParams: robot, sensors, noise, task")
+      .def_property("gtsom", field_getter(&AgentParams::gtsom), field_setter(&AgentParams::gtsom),
+                    "GtsomParams: the network")
+      .def_property("mapper", field_getter(&AgentParams::mapper),
+                    field_setter(&AgentParams::mapper), "GridMapperParams: map and localization")
+      .def_property("state_space", field_getter(&AgentParams::state_space),
+                    field_setter(&AgentParams::state_space),
+                    "StateSpaceParams: state identification")
+      .def_property("q_learning", field_getter(&AgentParams::q_learning),
+                    field_setter(&AgentParams::q_learning), "QLearnerParams: planning")
+      .def_property("exploration", field_getter(&AgentParams::exploration),
+                    field_setter(&AgentParams::exploration),
+                    "ExplorationParams: learning-only bonuses from the map")
+      .def_property("seed", field_getter(&AgentParams::seed), field_setter(&AgentParams::seed),
+                    "the run's seed (every component's generator is derived from it)");
   add_params_protocol(params);
 
   m.def("component_seed", &component_seed, py::arg("run_seed"), py::arg("component"),
@@ -122,14 +128,17 @@ agent alive, for inspection only.
            "n episodes; returns their EpisodeRecords")
       .def_property_readonly("history", &Agent::history, "records of every finished episode")
       .def_property_readonly("total_steps", &Agent::total_steps)
-      .def_property("recording", &Agent::recording, &Agent::set_recording,
+      .def_property("recording", &Agent::recording,
+                    py::cpp_function(&Agent::set_recording, py::arg("self"), py::arg("value")),
                     "keep a trace of every observation from now on (off by default)")
       .def("clear_trace", &Agent::clear_trace)
-      .def_property("learning", &Agent::learning, &Agent::set_learning,
-                    "True (default): epsilon-greedy with Q-updates. False: greedy actions "
-                    "(ties broken at random by the learner's generator, "
-                    "QLearner.sample_greedy_action), no reward reaches the learner; the network and "
-                    "mapper still adapt. Not saved. Switch between episodes only")
+      .def_property(
+          "learning", &Agent::learning,
+          py::cpp_function(&Agent::set_learning, py::arg("self"), py::arg("value")),
+          "True (default): epsilon-greedy with Q-updates. False: greedy actions "
+          "(ties broken at random by the learner's generator, "
+          "QLearner.sample_greedy_action), no reward reaches the learner; the network and "
+          "mapper still adapt. Not saved. Switch between episodes only")
       .def("reseed_world", &Agent::reseed_world, py::arg("seed"),
            "reseed the world's generator (noise, start draws), between episodes")
       .def("set_q_values", &Agent::set_q_values, py::arg("state"), py::arg("values"),

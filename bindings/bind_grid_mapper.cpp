@@ -129,13 +129,15 @@ void bind_grid_mapper(py::module_& m) {
   params.def(py::init<>())
       .def_property(
           "mode", [](const GridMapperParams& p) { return p.mode; },
-          [](GridMapperParams& p, const py::object& v) {
-            if (py::isinstance<py::str>(v)) {
-              p.mode = localization_mode_from_string(v.cast<std::string>());
-            } else {
-              p.mode = v.cast<LocalizationMode>();
-            }
-          },
+          py::cpp_function(
+              [](GridMapperParams& p, const py::object& v) {
+                if (py::isinstance<py::str>(v)) {
+                  p.mode = localization_mode_from_string(v.cast<std::string>());
+                } else {
+                  p.mode = v.cast<LocalizationMode>();
+                }
+              },
+              py::arg("self"), py::arg("value")),
           "how poses are estimated (LocalizationMode or its name)");
   bind_fields(params, {"mode"});
   add_params_protocol(params);
@@ -159,7 +161,8 @@ void bind_grid_mapper(py::module_& m) {
 
   py::class_<MapperEpisodeRecord>(m, "MapperEpisodeRecord", "Trajectory error of one episode.")
       .def_readonly("steps", &MapperEpisodeRecord::steps, "update() calls in the episode")
-      .def_readonly("evaluated_steps", &MapperEpisodeRecord::evaluated_steps, "of which had a true pose")
+      .def_readonly("evaluated_steps", &MapperEpisodeRecord::evaluated_steps,
+                    "of which had a true pose")
       .def_readonly("ate", &MapperEpisodeRecord::ate,
                     "absolute trajectory error: RMSE of position, metres (NaN if none)")
       .def_readonly("final_position_error", &MapperEpisodeRecord::final_position_error,

@@ -51,9 +51,10 @@ void bind_gtsom(py::module_& m) {
       .value("min_age", RemovalGuard::min_age,
              "only units that have lived at least removal_min_age steps");
 
-  py::class_<GtsomParams> params(m, "GtsomParams",
-                                 "Parameters of the GTSOM network; defaults are the paper's "
-                                 "values (docs/design.md §3). Keyword-constructible and validated.");
+  py::class_<GtsomParams> params(
+      m, "GtsomParams",
+      "Parameters of the GTSOM network; defaults are the paper's "
+      "values (docs/design.md §3). Keyword-constructible and validated.");
   params.def(py::init<>());
   bind_fields(params);
   add_params_protocol(params);

@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "gtsom_nav/maze.hpp"
 #include "numpy_util.hpp"
+#include "params_util.hpp"
 #include "walls.hpp"
 
 namespace py = pybind11;
@@ -125,7 +126,9 @@ void bind_maze(py::module_& m) {
           "the other end (x, y), metres")
       .def_property_readonly(
           "length", [](const Segment& s) { return (s.b - s.a).norm(); }, "metres")
-      .def("__eq__", [](const Segment& x, const Segment& y) { return x.a == y.a && x.b == y.b; })
+      .def(
+          "__eq__", [](const Segment& x, const Segment& y) { return x.a == y.a && x.b == y.b; },
+          py::arg("other"))
       .def("__repr__", [](const Segment& s) {
         return "Segment(a=(" + num(s.a.x()) + ", " + num(s.a.y()) + "), b=(" + num(s.b.x()) + ", " +
                num(s.b.y()) + "))";
@@ -134,12 +137,17 @@ void bind_maze(py::module_& m) {
   py::class_<Goal>(m, "Goal", "The goal: reached when the robot's centre is within radius.")
       .def(py::init([](double x, double y, double radius) { return Goal{x, y, radius}; }),
            py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("radius") = kDefaultGoalRadius)
-      .def_readwrite("x", &Goal::x, "metres")
-      .def_readwrite("y", &Goal::y, "metres")
-      .def_readwrite("radius", &Goal::radius, "recognition radius, metres")
+      .def_property("x", field_getter(&Goal::x), field_setter(&Goal::x), "metres")
+      .def_property("y", field_getter(&Goal::y), field_setter(&Goal::y), "metres")
+      .def_property("radius", field_getter(&Goal::radius), field_setter(&Goal::radius),
+                    "recognition radius, metres")
       .def("__iter__", [](const Goal& g) { return py::iter(py::make_tuple(g.x, g.y, g.radius)); })
-      .def("__eq__", [](const Goal& a,
-                        const Goal& b) { return a.x == b.x && a.y == b.y && a.radius == b.radius; })
+      .def(
+          "__eq__",
+          [](const Goal& a, const Goal& b) {
+            return a.x == b.x && a.y == b.y && a.radius == b.radius;
+          },
+          py::arg("other"))
       .def("__repr__", [](const Goal& g) {
         return "Goal(x=" + num(g.x) + ", y=" + num(g.y) + ", radius=" + num(g.radius) + ")";
       });
@@ -184,7 +192,8 @@ Factories: ``Maze.builtin(name)``, ``Maze.from_ascii(text_or_path)``,
                   "A built-in maze: 'corridor', 'cross' (the paper's), 'labyrinth', 't_maze'.")
       .def_static("builtin_names", &Maze::builtin_names, "Names of the built-in mazes, sorted.")
       .def_static("from_ascii", &from_ascii_any, py::arg("text_or_path"),
-                  py::arg("cell_size") = kDefaultCellSize, py::arg("goal_radius") = kDefaultGoalRadius,
+                  py::arg("cell_size") = kDefaultCellSize,
+                  py::arg("goal_radius") = kDefaultGoalRadius,
                   py::arg("robot_radius") = kDefaultRobotRadius, py::arg("name") = py::none(),
                   py::arg("source") = py::none(),
                   R"doc(

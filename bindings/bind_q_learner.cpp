@@ -36,15 +36,17 @@ py::array_t<double> to_array(const std::vector<double>& v) {
 
 void bind_q_learner(py::module_& m) {
   py::enum_<RewardMode>(m, "RewardMode", "Which return a held decision is updated with.")
-      .value("sum", RewardMode::sum,
-             "G = sum of the rewards since the last update, bootstrap discount^1 (docs/design.md §5 "
-             "as written)")
+      .value(
+          "sum", RewardMode::sum,
+          "G = sum of the rewards since the last update, bootstrap discount^1 (docs/design.md §5 "
+          "as written)")
       .value("semi_markov", RewardMode::semi_markov,
              "G = sum_i discount^i r_i over the k steps held, bootstrap discount^k (SMDP)");
 
-  py::class_<QLearnerParams> params(m, "QLearnerParams",
-                                    "Parameters of the Q-learner; defaults are the paper's "
-                                    "values (docs/design.md §3). Keyword-constructible and validated.");
+  py::class_<QLearnerParams> params(
+      m, "QLearnerParams",
+      "Parameters of the Q-learner; defaults are the paper's "
+      "values (docs/design.md §3). Keyword-constructible and validated.");
   params.def(py::init<>());
   bind_fields(params);
   add_params_protocol(params);

@@ -80,11 +80,14 @@ void bind_state_space(py::module_& m) {
            }),
            py::arg("winner") = -1, py::arg("pose") = Pose2D{},
            py::arg("winner_group") = std::vector<UnitId>{})
-      .def_readwrite("winner", &StateQuery::winner, "winning GTSOM unit id (grid: ignored)")
-      .def_readwrite("pose", &StateQuery::pose, "estimated pose (metres, radians)")
-      .def_readwrite("winner_group", &StateQuery::winner_group,
-                     "units of the winner's group, sorted (Gtsom.group_of); read only with "
-                     "inherit_scope same_group (a list copy: assign, don't append)")
+      .def_property("winner", field_getter(&StateQuery::winner), field_setter(&StateQuery::winner),
+                    "winning GTSOM unit id (grid: ignored)")
+      .def_property("pose", field_getter(&StateQuery::pose), field_setter(&StateQuery::pose),
+                    "estimated pose (metres, radians)")
+      .def_property("winner_group", field_getter(&StateQuery::winner_group),
+                    field_setter(&StateQuery::winner_group),
+                    "units of the winner's group, sorted (Gtsom.group_of); read only with "
+                    "inherit_scope same_group (a list copy: assign, don't append)")
       .def("__repr__", [](const StateQuery& q) {
         return "StateQuery(winner=" + std::to_string(q.winner) + ", pose=" + repr_pose(q.pose) +
                ")";
@@ -97,14 +100,19 @@ void bind_state_space(py::module_& m) {
            }),
            py::arg("state") = kNoState, py::arg("is_new") = false,
            py::arg("inherit_from") = kNoState)
-      .def_readwrite("state", &StateObservation::state, "the current state id")
-      .def_readwrite("is_new", &StateObservation::is_new, "True when this call created it")
-      .def_readwrite("inherit_from", &StateObservation::inherit_from,
-                     "for a new state: the state whose Q-values it should copy, or -1")
-      .def("__eq__",
-           [](const StateObservation& a, const StateObservation& b) {
-             return a.state == b.state && a.is_new == b.is_new && a.inherit_from == b.inherit_from;
-           })
+      .def_property("state", field_getter(&StateObservation::state),
+                    field_setter(&StateObservation::state), "the current state id")
+      .def_property("is_new", field_getter(&StateObservation::is_new),
+                    field_setter(&StateObservation::is_new), "True when this call created it")
+      .def_property("inherit_from", field_getter(&StateObservation::inherit_from),
+                    field_setter(&StateObservation::inherit_from),
+                    "for a new state: the state whose Q-values it should copy, or -1")
+      .def(
+          "__eq__",
+          [](const StateObservation& a, const StateObservation& b) {
+            return a.state == b.state && a.is_new == b.is_new && a.inherit_from == b.inherit_from;
+          },
+          py::arg("other"))
       .def("__repr__", [](const StateObservation& o) {
         return "StateObservation(state=" + std::to_string(o.state) +
                ", is_new=" + (o.is_new ? "True" : "False") +
@@ -133,8 +141,7 @@ State ids are stable and never reused. Every list or array returned is a copy.
            "changed) on a non-finite pose or, for GTSOM states, a winner < 0.")
       .def(
           "identify",
-          [](StateSpace& s, UnitId winner, const Pose2D& pose,
-             std::vector<UnitId> winner_group) {
+          [](StateSpace& s, UnitId winner, const Pose2D& pose, std::vector<UnitId> winner_group) {
             std::sort(winner_group.begin(), winner_group.end());
             return s.identify(StateQuery{winner, pose, std::move(winner_group)});
           },

@@ -113,14 +113,19 @@ void bind_world(py::module_& m) {
              py::arg("range_max") = RangeScan{}.range_max)
         .def_property(
             "ranges", [](const RangeScan& s) { return ranges_array(s.ranges); },
-            [](RangeScan& s, const py::handle& v) {
-              auto a = as_real_array(v, "ranges", 1);
-              s.ranges.assign(a.data(), a.data() + a.size());
-            },
+            py::cpp_function(
+                [](RangeScan& s, const py::handle& v) {
+                  auto a = as_real_array(v, "ranges", 1);
+                  s.ranges.assign(a.data(), a.data() + a.size());
+                },
+                py::arg("self"), py::arg("value")),
             "distances, metres (a float64 copy)")
-        .def_readwrite("angle_min", &RangeScan::angle_min, "radians, relative to the heading")
-        .def_readwrite("angle_increment", &RangeScan::angle_increment, "radians")
-        .def_readwrite("range_max", &RangeScan::range_max, "metres")
+        .def_property("angle_min", field_getter(&RangeScan::angle_min),
+                      field_setter(&RangeScan::angle_min), "radians, relative to the heading")
+        .def_property("angle_increment", field_getter(&RangeScan::angle_increment),
+                      field_setter(&RangeScan::angle_increment), "radians")
+        .def_property("range_max", field_getter(&RangeScan::range_max),
+                      field_setter(&RangeScan::range_max), "metres")
         .def(
             "angles",
             [](const RangeScan& s) {
@@ -151,9 +156,10 @@ void bind_world(py::module_& m) {
       .value("collision", Outcome::collision, "the robot touched a wall (terminated)")
       .value("timeout", Outcome::timeout, "the step cap was reached (truncated)");
 
-  py::class_<WorldParams> params(m, "WorldParams",
-                                 "Every parameter of the maze world; defaults from docs/design.md §6. "
-                                 "Keyword-constructible, validated (ValueError names the field).");
+  py::class_<WorldParams> params(
+      m, "WorldParams",
+      "Every parameter of the maze world; defaults from docs/design.md §6. "
+      "Keyword-constructible, validated (ValueError names the field).");
   params.def(py::init<>());
   bind_fields(params);
   add_params_protocol(params);

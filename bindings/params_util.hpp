@@ -16,6 +16,18 @@ namespace gtsom_nav::bindings {
 
 namespace py = pybind11;
 
+/// The getter and setter of a plain data member, for def_property: what def_readwrite binds,
+/// but with the setter's argument named ("value") in signatures and stubs.
+template <class C, class T>
+py::cpp_function field_getter(T C::* member) {
+  return py::cpp_function([member](const C& c) -> const T& { return c.*member; }, py::arg("self"));
+}
+template <class C, class T>
+py::cpp_function field_setter(T C::* member) {
+  return py::cpp_function([member](C& c, const T& value) { c.*member = value; }, py::arg("self"),
+                          py::arg("value"));
+}
+
 /// Binds every field of P's list (detail/fields.hpp) as a read-write property, in list order,
 /// documented by the field's own header comment (field_docs.hpp, generated from the headers),
 /// except the fields named in `skip` (bound by hand before, e.g. one that also takes a name).
@@ -93,12 +105,15 @@ void add_params_protocol(py::class_<T, Extra...>& cls) {
           "The fields as a dict (name -> value).")
       .def("copy", [](const T& self) { return T(self); })
       .def("__copy__", [](const T& self) { return T(self); })
-      .def("__deepcopy__", [](const T& self, const py::dict&) { return T(self); })
-      .def("__eq__",
-           [](const py::object& self, const py::object& other) {
-             if (!py::isinstance(other, py::type::handle_of(self))) return false;
-             return params_to_dict(self).equal(params_to_dict(other));
-           })
+      .def(
+          "__deepcopy__", [](const T& self, const py::dict&) { return T(self); }, py::arg("memo"))
+      .def(
+          "__eq__",
+          [](const py::object& self, const py::object& other) {
+            if (!py::isinstance(other, py::type::handle_of(self))) return false;
+            return params_to_dict(self).equal(params_to_dict(other));
+          },
+          py::arg("other"))
       .def("__repr__",
            [](const py::object& self) {
              std::string s = std::string(py::str(py::type::handle_of(self).attr("__name__"))) + "(";

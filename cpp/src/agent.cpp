@@ -45,8 +45,8 @@ void ExplorationParams::validate() const {
                 std::isfinite(frontier_bonus) && frontier_bonus >= 0.0,
                 "must be finite and >= 0 (0: off), got ", frontier_bonus);
   detail::check(&ExplorationParams::frontier_radius,
-                frontier_radius > 0.0 && frontier_radius <= 10.0,
-                "must be in (0, 10] metres, got ", frontier_radius);
+                frontier_radius > 0.0 && frontier_radius <= 10.0, "must be in (0, 10] metres, got ",
+                frontier_radius);
 }
 
 void AgentParams::validate() const {

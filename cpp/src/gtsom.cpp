@@ -28,19 +28,36 @@ void GtsomParams::validate() const {
   detail::check(&GtsomParams::alpha, alpha >= 0.0 && alpha < 1.0, "must be in [0, 1), got ", alpha);
   detail::check(&GtsomParams::beta, beta >= 0.0 && beta < 1.0, "must be in [0, 1), got ", beta);
   detail::check(&GtsomParams::tau, in_unit_interval_open_left(tau), "must be in (0, 1], got ", tau);
-  detail::check(&GtsomParams::kappa, kappa >= 0.0 && std::isfinite(kappa), "must be finite and >= 0, got ", kappa);
-  detail::check(&GtsomParams::gamma, gamma >= 0.0 && std::isfinite(gamma), "must be finite and >= 0, got ", gamma);
-  detail::check(&GtsomParams::activity_threshold, in_unit_interval_open_left(activity_threshold), "must be in (0, 1], got ", activity_threshold);
-  detail::check(&GtsomParams::habituation_threshold, in_unit_interval_open_left(habituation_threshold), "must be in (0, 1], got ", habituation_threshold);
+  detail::check(&GtsomParams::kappa, kappa >= 0.0 && std::isfinite(kappa),
+                "must be finite and >= 0, got ", kappa);
+  detail::check(&GtsomParams::gamma, gamma >= 0.0 && std::isfinite(gamma),
+                "must be finite and >= 0, got ", gamma);
+  detail::check(&GtsomParams::activity_threshold, in_unit_interval_open_left(activity_threshold),
+                "must be in (0, 1], got ", activity_threshold);
+  detail::check(&GtsomParams::habituation_threshold,
+                in_unit_interval_open_left(habituation_threshold), "must be in (0, 1], got ",
+                habituation_threshold);
   detail::check(&GtsomParams::max_edge_age, max_edge_age >= 1, "must be >= 1, got ", max_edge_age);
-  detail::check(&GtsomParams::neighbour_rate_divisor, neighbour_rate_divisor >= 1.0 && std::isfinite(neighbour_rate_divisor), "must be finite and >= 1, got ", neighbour_rate_divisor);
-  detail::check(&GtsomParams::max_winner_rate, in_unit_interval_open_left(max_winner_rate), "must be in (0, 1], got ", max_winner_rate);
-  detail::check(&GtsomParams::stimulus, stimulus == StimulusMode::all_units || stimulus == StimulusMode::winner_and_neighbours, "is not a StimulusMode");
-  detail::check(&GtsomParams::removal_habituation, in_unit_interval_open_left(removal_habituation), "must be in (0, 1], got ", removal_habituation);
-  detail::check(&GtsomParams::removal_guard, removal_guard == RemovalGuard::none || removal_guard == RemovalGuard::once_habituated ||
-              removal_guard == RemovalGuard::min_age, "is not a RemovalGuard");
-  detail::check(&GtsomParams::removal_min_age, removal_min_age >= 1, "must be >= 1, got ", removal_min_age);
-  detail::check(&GtsomParams::max_units, max_units == 0 || max_units >= 2, "must be 0 (no cap) or >= 2, got ", max_units);
+  detail::check(&GtsomParams::neighbour_rate_divisor,
+                neighbour_rate_divisor >= 1.0 && std::isfinite(neighbour_rate_divisor),
+                "must be finite and >= 1, got ", neighbour_rate_divisor);
+  detail::check(&GtsomParams::max_winner_rate, in_unit_interval_open_left(max_winner_rate),
+                "must be in (0, 1], got ", max_winner_rate);
+  detail::check(
+      &GtsomParams::stimulus,
+      stimulus == StimulusMode::all_units || stimulus == StimulusMode::winner_and_neighbours,
+      "is not a StimulusMode");
+  detail::check(&GtsomParams::removal_habituation, in_unit_interval_open_left(removal_habituation),
+                "must be in (0, 1], got ", removal_habituation);
+  detail::check(&GtsomParams::removal_guard,
+                removal_guard == RemovalGuard::none ||
+                    removal_guard == RemovalGuard::once_habituated ||
+                    removal_guard == RemovalGuard::min_age,
+                "is not a RemovalGuard");
+  detail::check(&GtsomParams::removal_min_age, removal_min_age >= 1, "must be >= 1, got ",
+                removal_min_age);
+  detail::check(&GtsomParams::max_units, max_units == 0 || max_units >= 2,
+                "must be 0 (no cap) or >= 2, got ", max_units);
 }
 
 Gtsom::Gtsom(int input_dim, GtsomParams params) : input_dim_(input_dim), params_(params) {

@@ -38,14 +38,23 @@ QLearnerParams read_params(std::istream& is) {
 void QLearnerParams::validate() const {
   // Written so that NaN fails every check.
   detail::check(&QLearnerParams::n_actions, n_actions >= 1, "must be >= 1, got ", n_actions);
-  detail::check(&QLearnerParams::learning_rate, learning_rate > 0.0 && learning_rate <= 1.0, "must be in (0, 1], got ", learning_rate);
-  detail::check(&QLearnerParams::discount, discount >= 0.0 && discount <= 1.0, "must be in [0, 1], got ", discount);
-  detail::check(&QLearnerParams::epsilon, epsilon >= 0.0 && epsilon <= 1.0, "must be in [0, 1], got ", epsilon);
-  detail::check(&QLearnerParams::reward_mode, reward_mode == RewardMode::sum || reward_mode == RewardMode::semi_markov, "is not a RewardMode");
-  detail::check(&QLearnerParams::initial_value, std::isfinite(initial_value), "must be finite, got ", initial_value);
-  detail::check(&QLearnerParams::max_hold_steps, max_hold_steps >= 0, "must be >= 0 (0: never), got ", max_hold_steps);
-  detail::check(&QLearnerParams::trace_decay, trace_decay >= 0.0 && trace_decay <= 1.0, "must be in [0, 1] (lambda; 0: off), got ", trace_decay);
-  detail::check(&QLearnerParams::count_bonus, count_bonus >= 0.0 && std::isfinite(count_bonus), "must be finite and >= 0 (0: off), got ", count_bonus);
+  detail::check(&QLearnerParams::learning_rate, learning_rate > 0.0 && learning_rate <= 1.0,
+                "must be in (0, 1], got ", learning_rate);
+  detail::check(&QLearnerParams::discount, discount >= 0.0 && discount <= 1.0,
+                "must be in [0, 1], got ", discount);
+  detail::check(&QLearnerParams::epsilon, epsilon >= 0.0 && epsilon <= 1.0,
+                "must be in [0, 1], got ", epsilon);
+  detail::check(&QLearnerParams::reward_mode,
+                reward_mode == RewardMode::sum || reward_mode == RewardMode::semi_markov,
+                "is not a RewardMode");
+  detail::check(&QLearnerParams::initial_value, std::isfinite(initial_value),
+                "must be finite, got ", initial_value);
+  detail::check(&QLearnerParams::max_hold_steps, max_hold_steps >= 0,
+                "must be >= 0 (0: never), got ", max_hold_steps);
+  detail::check(&QLearnerParams::trace_decay, trace_decay >= 0.0 && trace_decay <= 1.0,
+                "must be in [0, 1] (lambda; 0: off), got ", trace_decay);
+  detail::check(&QLearnerParams::count_bonus, count_bonus >= 0.0 && std::isfinite(count_bonus),
+                "must be finite and >= 0 (0: off), got ", count_bonus);
 }
 
 QLearner::QLearner(QLearnerParams params, std::uint64_t seed)

@@ -7,13 +7,13 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EpisodeStats', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MapAccuracy', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateIdentifier', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_identifier', 'ray_layout']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'ray_layout']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
     """
     __hash__: typing.ClassVar[None] = None
-    def __eq__(self, arg0: Pose2D) -> bool:
+    def __eq__(self, other: Pose2D) -> bool:
         ...
     def __init__(self, x: typing.SupportsFloat | typing.SupportsIndex = 0.0, y: typing.SupportsFloat | typing.SupportsIndex = 0.0, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
@@ -27,7 +27,7 @@ class Pose2D:
         radians, counter-clockwise from +x
         """
     @theta.setter
-    def theta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def theta(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def x(self) -> float:
@@ -35,7 +35,7 @@ class Pose2D:
         metres
         """
     @x.setter
-    def x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def x(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def y(self) -> float:
@@ -43,7 +43,7 @@ class Pose2D:
         metres
         """
     @y.setter
-    def y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def y(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Odometry:
     """
@@ -61,7 +61,7 @@ class Odometry:
         heading change, radians
         """
     @dtheta.setter
-    def dtheta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dtheta(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def dx(self) -> float:
@@ -69,7 +69,7 @@ class Odometry:
         forward displacement, metres
         """
     @dx.setter
-    def dx(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dx(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def dy(self) -> float:
@@ -77,7 +77,7 @@ class Odometry:
         leftward displacement, metres
         """
     @dy.setter
-    def dy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dy(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class StimulusMode:
     """
@@ -85,13 +85,13 @@ class StimulusMode:
     
     Members:
     
-      ALL_UNITS : every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading)
+      all_units : every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading)
     
-      WINNER_AND_NEIGHBOURS : as in GWR: the winner and its graph neighbours only; the rest get S = 0
+      winner_and_neighbours : as in GWR: the winner and its graph neighbours only; the rest get S = 0
     """
-    ALL_UNITS: typing.ClassVar[StimulusMode]
-    WINNER_AND_NEIGHBOURS: typing.ClassVar[StimulusMode]
     __members__: typing.ClassVar[dict[str, StimulusMode]]
+    all_units: typing.ClassVar[StimulusMode]
+    winner_and_neighbours: typing.ClassVar[StimulusMode]
     @typing.overload
     def __eq__(self, other: StimulusMode) -> bool:
         ...
@@ -132,16 +132,16 @@ class RemovalGuard:
     
     Members:
     
-      NONE : no guard
+      none : no guard
     
-      ONCE_HABITUATED : only units whose habituation once fell below habituation_threshold
+      once_habituated : only units whose habituation once fell below habituation_threshold
     
-      MIN_AGE : only units that have lived at least removal_min_age steps
+      min_age : only units that have lived at least removal_min_age steps
     """
-    MIN_AGE: typing.ClassVar[RemovalGuard]
-    NONE: typing.ClassVar[RemovalGuard]
-    ONCE_HABITUATED: typing.ClassVar[RemovalGuard]
     __members__: typing.ClassVar[dict[str, RemovalGuard]]
+    min_age: typing.ClassVar[RemovalGuard]
+    none: typing.ClassVar[RemovalGuard]
+    once_habituated: typing.ClassVar[RemovalGuard]
     @typing.overload
     def __eq__(self, other: RemovalGuard) -> bool:
         ...
@@ -178,14 +178,14 @@ class RemovalGuard:
         ...
 class GtsomParams:
     """
-    Parameters of the GTSOM network; defaults are the paper's values (DESIGN.md §3). Keyword-constructible and validated.
+    Parameters of the GTSOM network; defaults are the paper's values (docs/design.md §3). Keyword-constructible and validated.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> GtsomParams:
         ...
-    def __deepcopy__(self, arg0: dict) -> GtsomParams:
+    def __deepcopy__(self, memo: dict) -> GtsomParams:
         ...
-    def __eq__(self, arg0: typing.Any) -> bool:
+    def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -214,130 +214,130 @@ class GtsomParams:
     @property
     def activity_threshold(self) -> float:
         """
-        a_T of eq. 6: insert when exp(-||z - w_v||) < a_T; in (0, 1]
+        a_T of eq. 6 (activity threshold): insert when exp(-||z - w_v||) < a_T. In (0, 1]; sets the granularity (higher: more units).
         """
     @activity_threshold.setter
-    def activity_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def activity_threshold(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def alpha(self) -> float:
         """
-        integrator constant of eq. 1, in [0, 1)
+        Integrator constant alpha of the temporal memory (eq. 1), in [0, 1).
         """
     @alpha.setter
-    def alpha(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def alpha(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def beta(self) -> float:
         """
-        differentiator constant of eq. 1, in [0, 1)
+        Differentiator constant beta of the temporal memory (eq. 1), in [0, 1).
         """
     @beta.setter
-    def beta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def beta(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def gamma(self) -> float:
         """
-        habituation decay constant of eq. 2, >= 0
+        Habituation decay constant gamma (eq. 2), >= 0.
         """
     @gamma.setter
-    def gamma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def gamma(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def habituation_threshold(self) -> float:
         """
-        h_T of eq. 6: insert only when the winner's h_v < h_T; in (0, 1]
+        Habituation threshold h_T (eq. 6): insert only when the winner's h_v < h_T. In (0, 1]; sets the growing speed (higher: faster growth).
         """
     @habituation_threshold.setter
-    def habituation_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def habituation_threshold(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kappa(self) -> float:
         """
-        habituation recovery constant of eq. 2, >= 0
+        Habituation recovery constant kappa (eq. 2), >= 0.
         """
     @kappa.setter
-    def kappa(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kappa(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_edge_age(self) -> int:
         """
-        I_max: an edge older than this many steps is removed; >= 1
+        I_max: an edge whose age exceeds this many steps is removed. >= 1.
         """
     @max_edge_age.setter
-    def max_edge_age(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_edge_age(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_units(self) -> int:
         """
-        hard cap on the number of units; 0 = no cap
+        Hard cap on the number of units (0: no cap). Insertion stops at the cap.
         """
     @max_units.setter
-    def max_units(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_units(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_winner_rate(self) -> float:
         """
-        cap on the winner's rate e_v, in (0, 1]; 1 = no cap (the paper)
+        Upper bound on the winner's learning rate e_v (eq. 5 gives e_v = 1 whenever the quantisation error is the largest seen so far). In (0, 1]; 1 = no cap (the paper).
         """
     @max_winner_rate.setter
-    def max_winner_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def max_winner_rate(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def neighbour_rate_divisor(self) -> float:
         """
-        e_n = e_v / neighbour_rate_divisor (eq. 5); >= 1
+        Neighbour learning rate e_n = e_v / neighbour_rate_divisor (eq. 5). >= 1.
         """
     @neighbour_rate_divisor.setter
-    def neighbour_rate_divisor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def neighbour_rate_divisor(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def removal_guard(self) -> RemovalGuard:
         """
-        what keeps a fresh unit from being removed as unused at once
+        Guard against removing a fresh unit (h = 1 at insertion) by habituation.
         """
     @removal_guard.setter
-    def removal_guard(self, arg0: RemovalGuard) -> None:
+    def removal_guard(self, value: RemovalGuard) -> None:
         ...
     @property
     def removal_habituation(self) -> float:
         """
-        a unit whose habituation exceeds this is unused and removed; in (0, 1]
+        A unit is "unused", and removed, when its habituation exceeds this value ("very close to 1"). In (0, 1].
         """
     @removal_habituation.setter
-    def removal_habituation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def removal_habituation(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def removal_min_age(self) -> int:
         """
-        with RemovalGuard.MIN_AGE: steps a unit lives before it may be removed
+        With RemovalGuard::min_age: steps a unit must have lived before it can be removed as unused. >= 1.
         """
     @removal_min_age.setter
-    def removal_min_age(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def removal_min_age(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def stimulus(self) -> StimulusMode:
         """
-        which units are stimulated in the habituation update
+        Which units are stimulated in the habituation update.
         """
     @stimulus.setter
-    def stimulus(self, arg0: StimulusMode) -> None:
+    def stimulus(self, value: StimulusMode) -> None:
         ...
     @property
     def tau(self) -> float:
         """
-        habituation rate of eq. 2, per step, in (0, 1]
+        Habituation rate tau (eq. 2), per step, in (0, 1].
         """
     @tau.setter
-    def tau(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def tau(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def temporal_memory(self) -> bool:
         """
-        z = [x, y] (True) or z = x (False: a plain growing network)
+        Feed z = [x, y] (true) or z = x alone (false: a plain growing network, no temporal memory).
         """
     @temporal_memory.setter
-    def temporal_memory(self, arg0: bool) -> None:
+    def temporal_memory(self, value: bool) -> None:
         ...
 class GtsomStep:
     """
@@ -506,22 +506,22 @@ class LocalizationMode:
     
     Members:
     
-      ICP_SLAM : MRPT's CMetricMapBuilderICP (ICP against its map of raw scan points)
+      icp_slam : MRPT's CMetricMapBuilderICP (ICP against its map of raw scan points)
     
-      SCAN_TO_MAP : MRPT's CICP against the occupied cells of the mapper's own grid (the default)
+      scan_to_map : MRPT's CICP against the occupied cells of the mapper's own grid (the default)
     
-      ODOMETRY : dead reckoning: the honest baseline
+      odometry : dead reckoning: the honest baseline
     
-      GROUND_TRUTH : the simulator's true pose: for ablations and reference maps only
+      ground_truth : the simulator's true pose: for ablations and reference maps only
     
-      MCL : MRPT's particle filter on a map saved earlier (prior_map)
+      mcl : MRPT's particle filter on a map saved earlier (prior_map)
     """
-    GROUND_TRUTH: typing.ClassVar[LocalizationMode]
-    ICP_SLAM: typing.ClassVar[LocalizationMode]
-    MCL: typing.ClassVar[LocalizationMode]
-    ODOMETRY: typing.ClassVar[LocalizationMode]
-    SCAN_TO_MAP: typing.ClassVar[LocalizationMode]
     __members__: typing.ClassVar[dict[str, LocalizationMode]]
+    ground_truth: typing.ClassVar[LocalizationMode]
+    icp_slam: typing.ClassVar[LocalizationMode]
+    mcl: typing.ClassVar[LocalizationMode]
+    odometry: typing.ClassVar[LocalizationMode]
+    scan_to_map: typing.ClassVar[LocalizationMode]
     @typing.overload
     def __eq__(self, other: LocalizationMode) -> bool:
         ...
@@ -563,9 +563,9 @@ class GridMapperParams:
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> GridMapperParams:
         ...
-    def __deepcopy__(self, arg0: dict) -> GridMapperParams:
+    def __deepcopy__(self, memo: dict) -> GridMapperParams:
         ...
-    def __eq__(self, arg0: typing.Any) -> bool:
+    def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -594,178 +594,178 @@ class GridMapperParams:
     @property
     def hit_probability(self) -> float:
         """
-        occupancy written by one hit, in (0.5, 1)
+        Probability written into a cell by one hit (MRPT's maxOccupancyUpdateCertainty), in (0.5, 1). A free pass moves the cell by the same log-odds amount toward 0.
         """
     @hit_probability.setter
-    def hit_probability(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def hit_probability(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_alpha(self) -> float:
         """
-        threshold shrink factor, in (0, 1)
+        Factor in (0, 1) by which the thresholds shrink when ICP has converged at one level.
         """
     @icp_alpha.setter
-    def icp_alpha(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_alpha(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_gate_floor_theta(self) -> float:
         """
-        ... plus this, radians
+        ... plus this, radians.
         """
     @icp_gate_floor_theta.setter
-    def icp_gate_floor_theta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_gate_floor_theta(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_gate_floor_xy(self) -> float:
         """
-        ... plus this, metres
+        ... plus this, metres.
         """
     @icp_gate_floor_xy.setter
-    def icp_gate_floor_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_gate_floor_xy(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_gate_sigmas(self) -> float:
         """
-        scan_to_map: refuse matches beyond this many predicted std devs ...
+        scan_to_map: a match is refused when it moves the pose further from the odometry prediction than this many standard deviations of the predicted uncertainty plus the floors below. Guards against ICP sliding into a similar-looking place (the cross maze is 4-way symmetric) and widens by itself while matches fail.
         """
     @icp_gate_sigmas.setter
-    def icp_gate_sigmas(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_gate_sigmas(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_heading_retries(self) -> int:
         """
-        scan_to_map: ICP retries from other headings when a match fails, <= 16
+        scan_to_map: when the match from the prediction fails, ICP is retried from this many other headings (+1, -1, +2, -2, ... predicted standard deviations away, at least 0.02 rad each); the best accepted match wins. 0 disables the retries. <= 16.
         """
     @icp_heading_retries.setter
-    def icp_heading_retries(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def icp_heading_retries(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_insertion_ang_distance(self) -> float:
         """
-        icp_slam: ... or turning this much, radians
+        ... or turned this much, radians.
         """
     @icp_insertion_ang_distance.setter
-    def icp_insertion_ang_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_insertion_ang_distance(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_insertion_lin_distance(self) -> float:
         """
-        icp_slam: insert a scan after moving this far, metres
+        icp_slam: a scan enters the builder's points map once the robot has moved this far since the last insertion, metres...
         """
     @icp_insertion_lin_distance.setter
-    def icp_insertion_lin_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_insertion_lin_distance(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_localization_ang_distance(self) -> float:
         """
-        icp_slam: ... or turning this much, radians
+        ... or turned this much, radians.
         """
     @icp_localization_ang_distance.setter
-    def icp_localization_ang_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_localization_ang_distance(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_localization_lin_distance(self) -> float:
         """
-        icp_slam: ICP after moving this far, metres
+        icp_slam: scan-to-map ICP runs once the robot has moved this far since the last ICP, metres...
         """
     @icp_localization_lin_distance.setter
-    def icp_localization_lin_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_localization_lin_distance(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_max_iterations(self) -> int:
         """
-        ICP iterations per match, >= 1
+        Maximum ICP iterations per match (>= 1).
         """
     @icp_max_iterations.setter
-    def icp_max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def icp_max_iterations(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_min_goodness(self) -> float:
         """
-        fraction of scan points that must match to accept, in [0, 1]
+        A match is accepted when more than this fraction of the scan's points found a correspondence (MRPT's default 0.40 accepted bad matches with 16 rays). In [0, 1].
         """
     @icp_min_goodness.setter
-    def icp_min_goodness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_min_goodness(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_points_fuse_distance(self) -> float:
         """
-        icp_slam: fuse new map points closer than this, metres
+        icp_slam: new map points closer than this to an existing point are fused with it, metres. Keeps the builder's points map (and ICP's cost) bounded on revisits.
         """
     @icp_points_fuse_distance.setter
-    def icp_points_fuse_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_points_fuse_distance(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_reference_rebuild_interval(self) -> int:
         """
-        scan_to_map: rebuild the points map every this many steps, >= 1
+        scan_to_map: the points map of occupied cells grows as cells become occupied, and is rebuilt from the echoes of the cells still occupied every this many steps (>= 1).
         """
     @icp_reference_rebuild_interval.setter
-    def icp_reference_rebuild_interval(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def icp_reference_rebuild_interval(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_smallest_threshold_dist(self) -> float:
         """
-        final correspondence distance, metres
+        Smallest correspondence distance, metres: the final match precision.
         """
     @icp_smallest_threshold_dist.setter
-    def icp_smallest_threshold_dist(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_smallest_threshold_dist(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_threshold_ang(self) -> float:
         """
-        initial correspondence angular distance, radians
+        Initial correspondence angular distance, radians (MRPT's default).
         """
     @icp_threshold_ang.setter
-    def icp_threshold_ang(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_threshold_ang(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def icp_threshold_dist(self) -> float:
         """
-        initial correspondence distance, metres
+        Initial correspondence distance, metres; shrunk by icp_alpha down to icp_smallest_threshold_dist as ICP converges. MRPT's default 0.75 m let scan points in unmapped parts of a corridor pair with the mapped end of it and drag the pose along.
         """
     @icp_threshold_dist.setter
-    def icp_threshold_dist(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def icp_threshold_dist(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def initial_half_extent(self) -> float:
         """
-        half-size of the first allocation, metres (the grid grows)
+        Half-size of the grid allocated at construction, metres, centred on the first start pose. The grid grows by itself when scans reach beyond it.
         """
     @initial_half_extent.setter
-    def initial_half_extent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def initial_half_extent(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mcl_init_std_theta(self) -> float:
         """
-        mcl: initial spread around a start pose, radians
+        ... and radians.
         """
     @mcl_init_std_theta.setter
-    def mcl_init_std_theta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mcl_init_std_theta(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mcl_init_std_xy(self) -> float:
         """
-        mcl: initial spread around a start pose, metres
+        Initial spread of the particles around a start pose (the start is known), metres.
         """
     @mcl_init_std_xy.setter
-    def mcl_init_std_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mcl_init_std_xy(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mcl_particles(self) -> int:
         """
-        mcl: particles (fixed sample size), >= 1
+        particles per filter (fixed sample size), >= 1
         """
     @mcl_particles.setter
-    def mcl_particles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def mcl_particles(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def mcl_sigma_hit(self) -> float:
         """
-        mcl: likelihood-field std dev of a hit around a wall, metres
+        Likelihood-field sensor model: standard deviation of a hit around a wall, metres.
         """
     @mcl_sigma_hit.setter
-    def mcl_sigma_hit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mcl_sigma_hit(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mode(self) -> LocalizationMode:
@@ -773,63 +773,63 @@ class GridMapperParams:
         how poses are estimated (LocalizationMode or its name)
         """
     @mode.setter
-    def mode(self, arg1: typing.Any) -> None:
+    def mode(self, value: typing.Any) -> None:
         ...
     @property
     def odom_alpha1(self) -> float:
         """
-        odometry rotation variance per squared rotation, rad^2 per rad^2
+        rotation variance per squared rotation, rad² per rad²
         """
     @odom_alpha1.setter
-    def odom_alpha1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def odom_alpha1(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def odom_alpha2(self) -> float:
         """
-        odometry rotation variance per squared translation, rad^2 per m^2
+        rotation variance per squared translation, rad² per m²
         """
     @odom_alpha2.setter
-    def odom_alpha2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def odom_alpha2(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def odom_alpha3(self) -> float:
         """
-        odometry translation variance per squared translation, m^2 per m^2
+        translation variance per squared translation, m² per m²
         """
     @odom_alpha3.setter
-    def odom_alpha3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def odom_alpha3(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def odom_alpha4(self) -> float:
         """
-        odometry translation variance per squared rotation, m^2 per rad^2
+        translation variance per squared rotation, m² per rad²
         """
     @odom_alpha4.setter
-    def odom_alpha4(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def odom_alpha4(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def odom_min_std_theta(self) -> float:
         """
-        odometry noise floor per step, radians
+        noise floor on the heading per step, radians (> 0)
         """
     @odom_min_std_theta.setter
-    def odom_min_std_theta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def odom_min_std_theta(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def odom_min_std_xy(self) -> float:
         """
-        odometry noise floor per step, metres
+        noise floor on x and y per step, metres (> 0)
         """
     @odom_min_std_xy.setter
-    def odom_min_std_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def odom_min_std_xy(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def resolution(self) -> float:
         """
-        cell size, metres (> 0)
+        grid cell size, metres (> 0)
         """
     @resolution.setter
-    def resolution(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def resolution(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class MapperUpdate:
     """
@@ -862,7 +862,7 @@ class MapperUpdate:
         """
         distance to the true position, metres; NaN without a true pose
         """
-class EpisodeStats:
+class MapperEpisodeRecord:
     """
     Trajectory error of one episode.
     """
@@ -1051,9 +1051,9 @@ class GridMapper:
         3x3 covariance of the estimate (a copy)
         """
     @property
-    def episode_stats(self) -> list[EpisodeStats]:
+    def episode_records(self) -> list[MapperEpisodeRecord]:
         """
-        EpisodeStats of every episode so far, the current one last
+        MapperEpisodeRecord of every episode so far, the current one last
         """
     @property
     def map(self) -> numpy.typing.NDArray[numpy.float32]:
@@ -1091,13 +1091,13 @@ class StateSpaceKind:
     
     Members:
     
-      GTSOM : GTSOM unit x anchored location (DESIGN.md §4)
+      gtsom : GTSOM unit x anchored location (docs/design.md §4)
     
-      GRID : fixed (x, y, heading) grid cells from the pose estimate alone (the baseline)
+      grid : fixed (x, y, heading) grid cells from the pose estimate alone (the baseline)
     """
-    GRID: typing.ClassVar[StateSpaceKind]
-    GTSOM: typing.ClassVar[StateSpaceKind]
     __members__: typing.ClassVar[dict[str, StateSpaceKind]]
+    grid: typing.ClassVar[StateSpaceKind]
+    gtsom: typing.ClassVar[StateSpaceKind]
     @typing.overload
     def __eq__(self, other: StateSpaceKind) -> bool:
         ...
@@ -1138,13 +1138,13 @@ class AnchorMode:
     
     Members:
     
-      POSITION : (x, y) only: the paper's reading
+      position : (x, y) only: the paper's reading
     
-      POSITION_HEADING : (x, y, theta): within R and within heading_tolerance (DESIGN.md §8)
+      position_heading : (x, y, theta): within R and within heading_tolerance (docs/design.md §8)
     """
-    POSITION: typing.ClassVar[AnchorMode]
-    POSITION_HEADING: typing.ClassVar[AnchorMode]
     __members__: typing.ClassVar[dict[str, AnchorMode]]
+    position: typing.ClassVar[AnchorMode]
+    position_heading: typing.ClassVar[AnchorMode]
     @typing.overload
     def __eq__(self, other: AnchorMode) -> bool:
         ...
@@ -1185,16 +1185,16 @@ class InheritScope:
     
     Members:
     
-      ANY_UNIT : the nearest state of any unit: spatial generalisation (DESIGN.md §8)
+      any_unit : the nearest state of any unit: spatial generalisation (docs/design.md §8)
     
-      SAME_GROUP : only states of units in the winner's group (its connected component)
+      same_group : only states of units in the winner's group (its connected component)
     
-      SAME_UNIT : only the winner's own states
+      same_unit : only the winner's own states
     """
-    ANY_UNIT: typing.ClassVar[InheritScope]
-    SAME_GROUP: typing.ClassVar[InheritScope]
-    SAME_UNIT: typing.ClassVar[InheritScope]
     __members__: typing.ClassVar[dict[str, InheritScope]]
+    any_unit: typing.ClassVar[InheritScope]
+    same_group: typing.ClassVar[InheritScope]
+    same_unit: typing.ClassVar[InheritScope]
     @typing.overload
     def __eq__(self, other: InheritScope) -> bool:
         ...
@@ -1236,9 +1236,9 @@ class StateSpaceParams:
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> StateSpaceParams:
         ...
-    def __deepcopy__(self, arg0: dict) -> StateSpaceParams:
+    def __deepcopy__(self, memo: dict) -> StateSpaceParams:
         ...
-    def __eq__(self, arg0: typing.Any) -> bool:
+    def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -1267,90 +1267,90 @@ class StateSpaceParams:
     @property
     def anchor(self) -> AnchorMode:
         """
-        what an anchor holds: POSITION (the paper) or POSITION_HEADING
+        What an anchor holds: (x, y) (the paper) or (x, y, theta).
         """
     @anchor.setter
-    def anchor(self, arg0: AnchorMode) -> None:
+    def anchor(self, value: AnchorMode) -> None:
         ...
     @property
     def cell_size(self) -> float:
         """
-        grid: side of a square cell; metres, > 0
+        Side of a square grid cell. Metres, > 0.
         """
     @cell_size.setter
-    def cell_size(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def cell_size(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def heading_bins(self) -> int:
         """
-        grid: number of heading bins, bin 0 centred on heading 0; >= 1
+        Number of heading bins (1 = position only). Bin 0 is centred on heading 0, bin k on k * 2 pi / heading_bins. >= 1.
         """
     @heading_bins.setter
-    def heading_bins(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def heading_bins(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def heading_tolerance(self) -> float:
         """
-        with POSITION_HEADING: largest heading difference that still matches; radians, in (0, pi]
+        With AnchorMode::position_heading: largest heading difference at which a state still matches (inclusive). Radians, in (0, pi]. Default pi/4: half of a 90-degree turn, so the four headings of the cross maze never share a state.
         """
     @heading_tolerance.setter
-    def heading_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def heading_tolerance(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def inherit_radius(self) -> float:
         """
-        how far the state inherited from may be; metres, >= 0
+        With inherit_values: how far an existing state may be from the new state's anchor to be inherited from (inclusive). Metres, >= 0. §8 measured R and 0.6 m.
         """
     @inherit_radius.setter
-    def inherit_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def inherit_radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def inherit_scope(self) -> InheritScope:
         """
-        whose states may be inherited from: ANY_UNIT, SAME_GROUP or SAME_UNIT
+        With inherit_values: whose states may be inherited from (see InheritScope).
         """
     @inherit_scope.setter
-    def inherit_scope(self, arg0: InheritScope) -> None:
+    def inherit_scope(self, value: InheritScope) -> None:
         ...
     @property
     def inherit_values(self) -> bool:
         """
-        a new state inherits the Q-values of the nearest state within inherit_radius (DESIGN.md §8); off in the paper
+        A new state inherits the Q-values of the nearest existing state (of any unit) within inherit_radius (and, with a heading anchor, within heading_tolerance). docs/design.md §8: makes up for the network's instability. Off in the paper.
         """
     @inherit_values.setter
-    def inherit_values(self, arg0: bool) -> None:
+    def inherit_values(self, value: bool) -> None:
         ...
     @property
     def kind(self) -> StateSpaceKind:
         """
-        which identifier make_state_identifier builds
+        Which identifier make_state_space builds.
         """
     @kind.setter
-    def kind(self, arg0: StateSpaceKind) -> None:
+    def kind(self, value: StateSpaceKind) -> None:
         ...
     @property
     def origin_x(self) -> float:
         """
-        grid: cell boundaries at origin_x + i * cell_size; metres
+        The grid's cell boundaries lie at origin_x + i * cell_size. Metres, finite.
         """
     @origin_x.setter
-    def origin_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def origin_x(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def origin_y(self) -> float:
         """
-        grid: cell boundaries at origin_y + j * cell_size; metres
+        The grid's cell boundaries lie at origin_y + j * cell_size. Metres, finite.
         """
     @origin_y.setter
-    def origin_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def origin_y(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def radius(self) -> float:
         """
-        R: a state of the winner within this distance is the state; metres, > 0
+        R: a state of the winner whose anchor lies within this distance of the pose is the state (inclusive). Metres, > 0. The paper's "40", read as centimetres.
         """
     @radius.setter
-    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class StateQuery:
     """
@@ -1366,7 +1366,7 @@ class StateQuery:
         estimated pose (metres, radians)
         """
     @pose.setter
-    def pose(self, arg0: Pose2D) -> None:
+    def pose(self, value: Pose2D) -> None:
         ...
     @property
     def winner(self) -> int:
@@ -1374,22 +1374,22 @@ class StateQuery:
         winning GTSOM unit id (grid: ignored)
         """
     @winner.setter
-    def winner(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def winner(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def winner_group(self) -> list[int]:
         """
-        units of the winner's group, sorted (Gtsom.group_of); read only with inherit_scope SAME_GROUP (a list copy: assign, don't append)
+        units of the winner's group, sorted (Gtsom.group_of); read only with inherit_scope same_group (a list copy: assign, don't append)
         """
     @winner_group.setter
-    def winner_group(self, arg0: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
+    def winner_group(self, value: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
         ...
 class StateObservation:
     """
     Which state, whether it is new, and what it inherits (or -1).
     """
     __hash__: typing.ClassVar[None] = None
-    def __eq__(self, arg0: StateObservation) -> bool:
+    def __eq__(self, other: StateObservation) -> bool:
         ...
     def __init__(self, state: typing.SupportsInt | typing.SupportsIndex = -1, is_new: bool = False, inherit_from: typing.SupportsInt | typing.SupportsIndex = -1) -> None:
         ...
@@ -1401,7 +1401,7 @@ class StateObservation:
         for a new state: the state whose Q-values it should copy, or -1
         """
     @inherit_from.setter
-    def inherit_from(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def inherit_from(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def is_new(self) -> bool:
@@ -1409,7 +1409,7 @@ class StateObservation:
         True when this call created it
         """
     @is_new.setter
-    def is_new(self, arg0: bool) -> None:
+    def is_new(self, value: bool) -> None:
         ...
     @property
     def state(self) -> int:
@@ -1417,7 +1417,7 @@ class StateObservation:
         the current state id
         """
     @state.setter
-    def state(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def state(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class StateInfo:
     """
@@ -1440,15 +1440,15 @@ class StateInfo:
         """
         owning GTSOM unit, or -1 for a grid state
         """
-class StateIdentifier:
+class StateSpace:
     """
     Turns (winner unit, estimated pose) into a discrete state id. Build one with
-    ``make_state_identifier(params)`` or as GtsomStateSpace / GridStateSpace.
+    ``make_state_space(params)`` or as GtsomStateSpace / GridStateSpace.
     
     State ids are stable and never reused. Every list or array returned is a copy.
     """
     @staticmethod
-    def from_bytes(data: bytes) -> StateIdentifier:
+    def from_bytes(data: bytes) -> StateSpace:
         """
         an identifier (of either kind) from to_bytes(); RuntimeError on a wrong or corrupt buffer
         """
@@ -1503,13 +1503,13 @@ class StateIdentifier:
         """
         the parameters (a copy)
         """
-class GtsomStateSpace(StateIdentifier):
+class GtsomStateSpace(StateSpace):
     """
-    GTSOM unit x anchored location (DESIGN.md §4). The winner's nearest state within R (and, with
-    AnchorMode.POSITION_HEADING, within heading_tolerance) is the state, else a new one is
+    GTSOM unit x anchored location (docs/design.md §4). The winner's nearest state within R (and, with
+    AnchorMode.position_heading, within heading_tolerance) is the state, else a new one is
     anchored at the pose. Different units never share a state.
     """
-    def __getstate__(self: StateIdentifier) -> bytes:
+    def __getstate__(self: StateSpace) -> bytes:
         ...
     def __init__(self, params: StateSpaceParams = ...) -> None:
         ...
@@ -1526,12 +1526,12 @@ class GtsomStateSpace(StateIdentifier):
         """
         units that own a state
         """
-class GridStateSpace(StateIdentifier):
+class GridStateSpace(StateSpace):
     """
     Fixed (x, y, heading) grid cells from the pose estimate alone; the winner is ignored. Cells are
     numbered in the order first visited. The baseline that tests the planning level alone.
     """
-    def __getstate__(self: StateIdentifier) -> bytes:
+    def __getstate__(self: StateSpace) -> bytes:
         ...
     def __init__(self, params: StateSpaceParams = ...) -> None:
         ...
@@ -1549,13 +1549,13 @@ class RewardMode:
     
     Members:
     
-      SUM : G = sum of the rewards since the last update, bootstrap discount^1 (DESIGN.md §5 as written)
+      sum : G = sum of the rewards since the last update, bootstrap discount^1 (docs/design.md §5 as written)
     
-      SEMI_MARKOV : G = sum_i discount^i r_i over the k steps held, bootstrap discount^k (SMDP)
+      semi_markov : G = sum_i discount^i r_i over the k steps held, bootstrap discount^k (SMDP)
     """
-    SEMI_MARKOV: typing.ClassVar[RewardMode]
-    SUM: typing.ClassVar[RewardMode]
     __members__: typing.ClassVar[dict[str, RewardMode]]
+    semi_markov: typing.ClassVar[RewardMode]
+    sum: typing.ClassVar[RewardMode]
     @typing.overload
     def __eq__(self, other: RewardMode) -> bool:
         ...
@@ -1592,14 +1592,14 @@ class RewardMode:
         ...
 class QLearnerParams:
     """
-    Parameters of the Q-learner; defaults are the paper's values (DESIGN.md §3). Keyword-constructible and validated.
+    Parameters of the Q-learner; defaults are the paper's values (docs/design.md §3). Keyword-constructible and validated.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> QLearnerParams:
         ...
-    def __deepcopy__(self, arg0: dict) -> QLearnerParams:
+    def __deepcopy__(self, memo: dict) -> QLearnerParams:
         ...
-    def __eq__(self, arg0: typing.Any) -> bool:
+    def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -1628,74 +1628,74 @@ class QLearnerParams:
     @property
     def count_bonus(self) -> float:
         """
-        beta of the learning-only count bonus beta / sqrt(n(s, a)) added to the return of every update, n counting the updates of (s, a); reward units, >= 0, 0 = off
+        beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see the file comment). Reward units, finite, >= 0; 0 = off.
         """
     @count_bonus.setter
-    def count_bonus(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def count_bonus(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def discount(self) -> float:
         """
-        gamma_Q per primitive step, in [0, 1]; the paper: 0.95
+        Discount gamma_Q per primitive step, in [0, 1]. The paper: 0.95.
         """
     @discount.setter
-    def discount(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def discount(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def epsilon(self) -> float:
         """
-        probability of a uniformly random action at a decision, in [0, 1]; the paper: 0.05
+        Probability of a uniformly random action at a decision, in [0, 1]. The paper: 0.05.
         """
     @epsilon.setter
-    def epsilon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def epsilon(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def initial_value(self) -> float:
         """
-        Q-value of every action of a new state that inherits nothing; finite
+        Q-value of every action of a new state that inherits nothing. Finite. docs/design.md §5: 0.
         """
     @initial_value.setter
-    def initial_value(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def initial_value(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def learning_rate(self) -> float:
         """
-        step size of the update, in (0, 1]; the paper: 0.9
+        Step size of the update, in (0, 1]. The paper: 0.9.
         """
     @learning_rate.setter
-    def learning_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def learning_rate(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_hold_steps(self) -> int:
         """
-        a decision held this many primitive steps in one state ends as if the state changed; >= 0, 0 = never (the paper)
+        A decision held this many steps in one state ends as if the state had changed (updated, bootstrapping from that same state, and decided anew), so a state that an action cannot leave (a turn in a heading-blind state) does not trap the robot until the time-out. Primitive steps, >= 0; 0 = never (the paper).
         """
     @max_hold_steps.setter
-    def max_hold_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_hold_steps(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def n_actions(self) -> int:
         """
-        number of actions; >= 1
+        Number of actions (the robot: 0 turn left, 1 turn right, 2 forward, per the World). >= 1.
         """
     @n_actions.setter
-    def n_actions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def n_actions(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def reward_mode(self) -> RewardMode:
         """
-        SUM (DESIGN.md §5 as written) or SEMI_MARKOV (discounted over the k steps a decision was held)
+        How the rewards of a held decision are turned into its return.
         """
     @reward_mode.setter
-    def reward_mode(self, arg0: RewardMode) -> None:
+    def reward_mode(self, value: RewardMode) -> None:
         ...
     @property
     def trace_decay(self) -> float:
         """
-        lambda of Watkins's Q(lambda) with replacing traces (config key q_learning.lambda), in [0, 1]; traces decay by discount^m * lambda per decision and are cut after an exploratory action; 0 = one-step Q-learning (the paper), bit for bit
+        lambda of Watkins's Q(lambda) (see the file comment), in [0, 1]; config key q_learning.lambda (an alias). 0 = one-step Q-learning, the paper's learner, bit for bit.
         """
     @trace_decay.setter
-    def trace_decay(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def trace_decay(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class QLearner:
     """
@@ -1769,7 +1769,7 @@ class QLearner:
         """
     def remove_states(self, states: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> int:
         """
-        Drop several states (e.g. StateIdentifier.remove_unit's result); returns how many were present.
+        Drop several states (e.g. StateSpace.remove_unit's result); returns how many were present.
         """
     def reset_episode(self) -> None:
         """
@@ -1861,7 +1861,7 @@ class Segment:
     A wall: the segment from a to b, metres (two-sided).
     """
     __hash__: typing.ClassVar[None] = None
-    def __eq__(self, arg0: Segment) -> bool:
+    def __eq__(self, other: Segment) -> bool:
         ...
     def __init__(self, a: typing.Any, b: typing.Any) -> None:
         ...
@@ -1887,7 +1887,7 @@ class Goal:
     The goal: reached when the robot's centre is within radius.
     """
     __hash__: typing.ClassVar[None] = None
-    def __eq__(self, arg0: Goal) -> bool:
+    def __eq__(self, other: Goal) -> bool:
         ...
     def __init__(self, x: typing.SupportsFloat | typing.SupportsIndex = 0.0, y: typing.SupportsFloat | typing.SupportsIndex = 0.0, radius: typing.SupportsFloat | typing.SupportsIndex = 0.3) -> None:
         ...
@@ -1901,7 +1901,7 @@ class Goal:
         recognition radius, metres
         """
     @radius.setter
-    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def x(self) -> float:
@@ -1909,7 +1909,7 @@ class Goal:
         metres
         """
     @x.setter
-    def x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def x(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def y(self) -> float:
@@ -1917,7 +1917,7 @@ class Goal:
         metres
         """
     @y.setter
-    def y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def y(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Bounds:
     """
@@ -1963,7 +1963,7 @@ class Maze:
     @staticmethod
     def cross(corridor_width: typing.SupportsFloat | typing.SupportsIndex = 1.0, arm_length: typing.SupportsFloat | typing.SupportsIndex = 4.0, end_offset: typing.SupportsFloat | typing.SupportsIndex = 3.5) -> Maze:
         """
-        The cross of DESIGN.md §6 with other sizes (metres).
+        The cross of docs/design.md §6 with other sizes (metres).
         """
     @staticmethod
     def from_ascii(text_or_path: typing.Any, cell_size: typing.SupportsFloat | typing.SupportsIndex = 1.0, goal_radius: typing.SupportsFloat | typing.SupportsIndex = 0.3, robot_radius: typing.SupportsFloat | typing.SupportsIndex = 0.15, name: str | None = None, source: str | None = None) -> Maze:
@@ -2064,7 +2064,7 @@ class RangeScan:
         radians
         """
     @angle_increment.setter
-    def angle_increment(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def angle_increment(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def angle_min(self) -> float:
@@ -2072,7 +2072,7 @@ class RangeScan:
         radians, relative to the heading
         """
     @angle_min.setter
-    def angle_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def angle_min(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def range_max(self) -> float:
@@ -2080,7 +2080,7 @@ class RangeScan:
         metres
         """
     @range_max.setter
-    def range_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def range_max(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def ranges(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -2088,7 +2088,7 @@ class RangeScan:
         distances, metres (a float64 copy)
         """
     @ranges.setter
-    def ranges(self, arg1: typing.Any) -> None:
+    def ranges(self, value: typing.Any) -> None:
         ...
 class Action:
     """
@@ -2096,16 +2096,16 @@ class Action:
     
     Members:
     
-      TURN_LEFT : turn turn_angle counter-clockwise in place
+      turn_left : turn turn_angle counter-clockwise in place
     
-      TURN_RIGHT : turn turn_angle clockwise in place
+      turn_right : turn turn_angle clockwise in place
     
-      FORWARD : drive forward_step along the heading
+      forward : drive forward_step along the heading
     """
-    FORWARD: typing.ClassVar[Action]
-    TURN_LEFT: typing.ClassVar[Action]
-    TURN_RIGHT: typing.ClassVar[Action]
     __members__: typing.ClassVar[dict[str, Action]]
+    forward: typing.ClassVar[Action]
+    turn_left: typing.ClassVar[Action]
+    turn_right: typing.ClassVar[Action]
     @typing.overload
     def __eq__(self, other: Action) -> bool:
         ...
@@ -2146,19 +2146,19 @@ class Outcome:
     
     Members:
     
-      RUNNING : the episode goes on
+      running : the episode goes on
     
-      GOAL : the robot reached the goal (terminated)
+      goal : the robot reached the goal (terminated)
     
-      COLLISION : the robot touched a wall (terminated)
+      collision : the robot touched a wall (terminated)
     
-      TIMEOUT : the step cap was reached (truncated)
+      timeout : the step cap was reached (truncated)
     """
-    COLLISION: typing.ClassVar[Outcome]
-    GOAL: typing.ClassVar[Outcome]
-    RUNNING: typing.ClassVar[Outcome]
-    TIMEOUT: typing.ClassVar[Outcome]
     __members__: typing.ClassVar[dict[str, Outcome]]
+    collision: typing.ClassVar[Outcome]
+    goal: typing.ClassVar[Outcome]
+    running: typing.ClassVar[Outcome]
+    timeout: typing.ClassVar[Outcome]
     @typing.overload
     def __eq__(self, other: Outcome) -> bool:
         ...
@@ -2195,14 +2195,14 @@ class Outcome:
         ...
 class WorldParams:
     """
-    Every parameter of the maze world; defaults from DESIGN.md §6. Keyword-constructible, validated (ValueError names the field).
+    Every parameter of the maze world; defaults from docs/design.md §6. Keyword-constructible, validated (ValueError names the field).
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> WorldParams:
         ...
-    def __deepcopy__(self, arg0: dict) -> WorldParams:
+    def __deepcopy__(self, memo: dict) -> WorldParams:
         ...
-    def __eq__(self, arg0: typing.Any) -> bool:
+    def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -2231,178 +2231,178 @@ class WorldParams:
     @property
     def collision_reward(self) -> float:
         """
-        reward of the colliding step (replaces the move reward)
+        Reward of the step that collides (finite).
         """
     @collision_reward.setter
-    def collision_reward(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def collision_reward(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def forward_speed(self) -> float:
         """
-        m/s, in [0.001, 1000]; sets Box2D's time step
+        Speed of a forward move, metres per second, in [0.001, 1000]; sets Box2D's time step.
         """
     @forward_speed.setter
-    def forward_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def forward_speed(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def forward_step(self) -> float:
         """
-        distance of one FORWARD, metres, in [0.0001, 100]
+        Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/design.md §8.
         """
     @forward_step.setter
-    def forward_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def forward_step(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def fov(self) -> float:
         """
-        field of view, radians, in (0, 2 pi]
+        Field of view of the rays, radians, in (0, 2 pi]; centred on the heading.
         """
     @fov.setter
-    def fov(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def fov(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def goal_radius(self) -> float:
         """
-        goal recognition radius, metres; 0 = the maze's
+        Goal recognition radius, metres, in [0, 10000]; 0 uses the maze's goal radius (0.3 m for every built-in).
         """
     @goal_radius.setter
-    def goal_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def goal_radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def goal_reward(self) -> float:
         """
-        reward of the step reaching the goal (replaces the move reward)
+        Reward of the step that reaches the goal (finite).
         """
     @goal_reward.setter
-    def goal_reward(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def goal_reward(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_steps(self) -> int:
         """
-        steps per episode, >= 1; reaching it is a TIMEOUT
+        Steps per episode (>= 1); the step that reaches it ends the episode as Timeout.
         """
     @max_steps.setter
-    def max_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_steps(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def move_reward(self) -> float:
         """
-        reward of a FORWARD
+        Reward of a Forward action that neither collides nor reaches the goal (finite).
         """
     @move_reward.setter
-    def move_reward(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def move_reward(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def n_rays(self) -> int:
         """
-        number of range rays, in [1, 4096]
+        Number of rays (>= 1, <= 4096).
         """
     @n_rays.setter
-    def n_rays(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def n_rays(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def odom_alpha1(self) -> float:
         """
-        odometry: rotation noise from rotation, rad^2/rad^2
+        Rotation noise from rotation, rad² per rad² (>= 0).
         """
     @odom_alpha1.setter
-    def odom_alpha1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def odom_alpha1(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def odom_alpha2(self) -> float:
         """
-        odometry: rotation noise from translation, rad^2/m^2
+        Rotation noise from translation, rad² per m² (>= 0).
         """
     @odom_alpha2.setter
-    def odom_alpha2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def odom_alpha2(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def odom_alpha3(self) -> float:
         """
-        odometry: translation noise from translation, m^2/m^2
+        Translation noise from translation, m² per m² (>= 0): 0.0004 is 2% (1 sigma).
         """
     @odom_alpha3.setter
-    def odom_alpha3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def odom_alpha3(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def odom_alpha4(self) -> float:
         """
-        odometry: translation noise from rotation, m^2/rad^2
+        Translation noise from rotation, m² per rad² (>= 0).
         """
     @odom_alpha4.setter
-    def odom_alpha4(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def odom_alpha4(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def position_iterations(self) -> int:
         """
-        Box2D, in [1, 1000]
+        Box2D position-constraint iterations per step, in [1, 1000].
         """
     @position_iterations.setter
-    def position_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def position_iterations(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def range_max(self) -> float:
         """
-        sensor range, metres, in [0.001, 10000]; no echo reads exactly this
+        Sensor range, metres, in [0.001, 10000]. A ray with no echo reads exactly this.
         """
     @range_max.setter
-    def range_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def range_max(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def range_noise_sigma(self) -> float:
         """
-        std of the Gaussian range noise, metres, in [0, 10000]
+        Standard deviation of the Gaussian range noise, metres, in [0, 10000].
         """
     @range_noise_sigma.setter
-    def range_noise_sigma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def range_noise_sigma(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def robot_mass(self) -> float:
         """
-        kg, in [1e-6, 1e6]
+        Robot mass, kg, in [1e-6, 1e6]. Only matters in contacts: the base is velocity-controlled.
         """
     @robot_mass.setter
-    def robot_mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def robot_mass(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def robot_radius(self) -> float:
         """
-        metres, in [0.001, 100]
+        Robot radius, metres, in [0.001, 100].
         """
     @robot_radius.setter
-    def robot_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def robot_radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def substeps(self) -> int:
         """
-        Box2D steps per forward move, in [1, 10000]; step / substeps <= 2 m
+        Box2D steps per forward move, in [1, 10000]. forward_step / substeps must not exceed 2 m (Box2D's b2_maxTranslation per step). The default 2 moves 0.25 m per Box2D step: more than the robot's radius, which Box2D's continuous collision (time of impact against static walls) handles; each extra sub-step costs ~0.7 us, and the goal test runs after each one.
         """
     @substeps.setter
-    def substeps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def substeps(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def turn_angle(self) -> float:
         """
-        radians, in (0, pi]
+        Heading change of one turn, radians, in (0, pi]. The paper: 90 degrees.
         """
     @turn_angle.setter
-    def turn_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def turn_angle(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def turn_reward(self) -> float:
         """
-        reward of a turn
+        Reward of a turn (finite). docs/design.md §8: free turns made the agent spin in place.
         """
     @turn_reward.setter
-    def turn_reward(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def turn_reward(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def velocity_iterations(self) -> int:
         """
-        Box2D, in [1, 1000]
+        Box2D velocity-constraint iterations per step, in [1, 1000].
         """
     @velocity_iterations.setter
-    def velocity_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def velocity_iterations(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class WorldStep:
     """
@@ -2536,9 +2536,9 @@ class ExplorationParams:
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ExplorationParams:
         ...
-    def __deepcopy__(self, arg0: dict) -> ExplorationParams:
+    def __deepcopy__(self, memo: dict) -> ExplorationParams:
         ...
-    def __eq__(self, arg0: typing.Any) -> bool:
+    def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -2567,18 +2567,18 @@ class ExplorationParams:
     @property
     def frontier_bonus(self) -> float:
         """
-        reward per m^2 of the cells within frontier_radius of the robot that a step's scan turned from unknown to known; finite, >= 0, 0 = off
+        Reward per m² of the disc newly observed by a step; finite, >= 0; 0 = off (the paper). A forward step of 0.5 m into an unmapped corridor observes about 0.5 m² in a 1.5 m disc.
         """
     @frontier_bonus.setter
-    def frontier_bonus(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def frontier_bonus(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def frontier_radius(self) -> float:
         """
-        radius of that disc around the pose before the step, metres, in (0, 10]
+        Radius of the disc around the robot, metres, in (0, 10].
         """
     @frontier_radius.setter
-    def frontier_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def frontier_radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class AgentParams:
     """
@@ -2587,9 +2587,9 @@ class AgentParams:
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> AgentParams:
         ...
-    def __deepcopy__(self, arg0: dict) -> AgentParams:
+    def __deepcopy__(self, memo: dict) -> AgentParams:
         ...
-    def __eq__(self, arg0: typing.Any) -> bool:
+    def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -2621,7 +2621,7 @@ class AgentParams:
         ExplorationParams: learning-only bonuses from the map
         """
     @exploration.setter
-    def exploration(self, arg0: ExplorationParams) -> None:
+    def exploration(self, value: ExplorationParams) -> None:
         ...
     @property
     def gtsom(self) -> GtsomParams:
@@ -2629,7 +2629,7 @@ class AgentParams:
         GtsomParams: the network
         """
     @gtsom.setter
-    def gtsom(self, arg0: GtsomParams) -> None:
+    def gtsom(self, value: GtsomParams) -> None:
         ...
     @property
     def mapper(self) -> GridMapperParams:
@@ -2637,7 +2637,7 @@ class AgentParams:
         GridMapperParams: map and localization
         """
     @mapper.setter
-    def mapper(self, arg0: GridMapperParams) -> None:
+    def mapper(self, value: GridMapperParams) -> None:
         ...
     @property
     def q_learning(self) -> QLearnerParams:
@@ -2645,7 +2645,7 @@ class AgentParams:
         QLearnerParams: planning
         """
     @q_learning.setter
-    def q_learning(self, arg0: QLearnerParams) -> None:
+    def q_learning(self, value: QLearnerParams) -> None:
         ...
     @property
     def seed(self) -> int:
@@ -2653,7 +2653,7 @@ class AgentParams:
         the run's seed (every component's generator is derived from it)
         """
     @seed.setter
-    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def seed(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def state_space(self) -> StateSpaceParams:
@@ -2661,7 +2661,7 @@ class AgentParams:
         StateSpaceParams: state identification
         """
     @state_space.setter
-    def state_space(self, arg0: StateSpaceParams) -> None:
+    def state_space(self, value: StateSpaceParams) -> None:
         ...
     @property
     def world(self) -> WorldParams:
@@ -2669,7 +2669,7 @@ class AgentParams:
         WorldParams: robot, sensors, noise, task
         """
     @world.setter
-    def world(self, arg0: WorldParams) -> None:
+    def world(self, value: WorldParams) -> None:
         ...
 class EpisodeRecord:
     """
@@ -2712,7 +2712,7 @@ class EpisodeRecord:
     @property
     def outcome(self) -> Outcome:
         """
-        Outcome.GOAL, COLLISION or TIMEOUT
+        Outcome.goal, collision or timeout
         """
     @property
     def steps(self) -> int:
@@ -2782,7 +2782,7 @@ class AgentStep:
 class Agent:
     """
     The agent of the paper: a World, a Gtsom and a GridMapper, a state identifier and a QLearner,
-    stepped together (World -> Gtsom + GridMapper -> StateIdentifier -> QLearner -> action).
+    stepped together (World -> Gtsom + GridMapper -> StateSpace -> QLearner -> action).
     
     ``run(n)`` and ``run_episode()`` run in C++ with the GIL released. ``gtsom``, ``learner`` and
     ``state_space`` are snapshots (copies); ``world`` and ``mapper`` are live views that keep the
@@ -2863,10 +2863,10 @@ class Agent:
     @property
     def learning(self) -> bool:
         """
-        True (default): epsilon-greedy with Q-updates. False: greedy actions (lowest index on ties), no reward reaches the learner; the network and mapper still adapt. Not saved. Switch between episodes only
+        True (default): epsilon-greedy with Q-updates. False: greedy actions (ties broken at random by the learner's generator, QLearner.sample_greedy_action), no reward reaches the learner; the network and mapper still adapt. Not saved. Switch between episodes only
         """
     @learning.setter
-    def learning(self, arg1: bool) -> None:
+    def learning(self, value: bool) -> None:
         ...
     @property
     def mapper(self) -> GridMapper:
@@ -2889,10 +2889,10 @@ class Agent:
         keep a trace of every observation from now on (off by default)
         """
     @recording.setter
-    def recording(self, arg1: bool) -> None:
+    def recording(self, value: bool) -> None:
         ...
     @property
-    def state_space(self) -> StateIdentifier:
+    def state_space(self) -> StateSpace:
         """
         the state identifier (a snapshot: a copy)
         """
@@ -2911,9 +2911,9 @@ class EvaluationParams:
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> EvaluationParams:
         ...
-    def __deepcopy__(self, arg0: dict) -> EvaluationParams:
+    def __deepcopy__(self, memo: dict) -> EvaluationParams:
         ...
-    def __eq__(self, arg0: typing.Any) -> bool:
+    def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -2942,18 +2942,18 @@ class EvaluationParams:
     @property
     def episodes_per_start(self) -> int:
         """
-        rounds over the maze's start poses (episodes per start), >= 1
+        Rounds over the maze's start poses: episodes per start, >= 1.
         """
     @episodes_per_start.setter
-    def episodes_per_start(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def episodes_per_start(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def index(self) -> int:
         """
-        the evaluation's index, part of its noise seed; by convention the learning episodes finished, >= 0
+        The evaluation's index, part of its noise seed (evaluation_seed). By convention the number of learning episodes finished when it runs. >= 0.
         """
     @index.setter
-    def index(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def index(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class EvaluationEpisode:
     """
@@ -2986,7 +2986,7 @@ class EvaluationEpisode:
     @property
     def outcome(self) -> Outcome:
         """
-        Outcome.GOAL, COLLISION or TIMEOUT
+        Outcome.goal, collision or timeout
         """
     @property
     def start_index(self) -> int:
@@ -3010,7 +3010,7 @@ def component_seed(run_seed: typing.SupportsInt | typing.SupportsIndex, componen
 def evaluate(agent: Agent, params: EvaluationParams = ...) -> list[EvaluationEpisode]:
     """
     Greedy evaluation of the agent's current policy on copies of it: every start pose
-    in turn, params.episodes_per_start rounds, epsilon 0 (lowest index on ties), no Q-update; each
+    in turn, params.episodes_per_start rounds, epsilon 0 (ties broken at random: QLearner.sample_greedy_action), no Q-update; each
     episode on a fresh copy whose world noise comes from evaluation_seed(run seed, params.index,
     episode). The agent is not changed. RuntimeError mid-episode, ValueError for bad params.
     Returns a list of EvaluationEpisode.
@@ -3019,7 +3019,7 @@ def evaluation_seed(run_seed: typing.SupportsInt | typing.SupportsIndex, index: 
     """
     The noise seed of evaluation episode eval_episode of evaluation index of a run (SplitMix64 mixes of the run seed, a fixed tag, the index and the episode).
     """
-def make_state_identifier(params: StateSpaceParams) -> StateIdentifier:
+def make_state_space(params: StateSpaceParams) -> StateSpace:
     """
     Build the identifier params.kind names (GtsomStateSpace or GridStateSpace).
     """

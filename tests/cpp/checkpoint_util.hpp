@@ -19,8 +19,8 @@ inline std::string frame_payload(const std::string& bytes, const std::string& ta
 }
 
 /// `bytes` (one frame) with its payload changed by `mutate`, sealed again.
-inline std::string reseal(const std::string& bytes, const std::string& tag,
-                          std::uint32_t version, const std::function<void(std::string&)>& mutate) {
+inline std::string reseal(const std::string& bytes, const std::string& tag, std::uint32_t version,
+                          const std::function<void(std::string&)>& mutate) {
   std::string payload = frame_payload(bytes, tag, version);
   mutate(payload);
   std::ostringstream os(std::ios::binary);

@@ -11,10 +11,9 @@
 #include <random>
 #include <vector>
 
+#include "detail/angles.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
 #include "gtsom_nav/types.hpp"
-
-#include "detail/angles.hpp"
 
 namespace gtsom_nav::testing {
 

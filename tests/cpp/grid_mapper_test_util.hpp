@@ -21,10 +21,10 @@
 #include "gtsom_nav/maze.hpp"
 #include "gtsom_nav/world.hpp"
 
-using gtsom_nav::MapperEpisodeRecord;
 using gtsom_nav::GridMapper;
 using gtsom_nav::GridMapperParams;
 using gtsom_nav::LocalizationMode;
+using gtsom_nav::MapperEpisodeRecord;
 using gtsom_nav::MapperUpdate;
 using gtsom_nav::OccupancyGrid;
 using gtsom_nav::Odometry;
@@ -33,7 +33,6 @@ using gtsom_nav::RangeScan;
 using gtsom_nav::Segment;
 using gtsom_nav::testing::CrossMazeSim;
 using gtsom_nav::testing::kPi;
-
 
 namespace gtsom_nav::mapper_test {
 
@@ -61,7 +60,7 @@ struct RunResult {
 // Drives the simulated robot with a collision-free random walk, `episode_len` steps per
 // episode from the four arm ends in turn, and feeds the mapper.
 inline RunResult run(GridMapper& m, std::uint64_t sim_seed, int steps, int episode_len = 100,
-              CrossMazeSim::Config cfg = {}) {
+                     CrossMazeSim::Config cfg = {}) {
   CrossMazeSim sim(cfg, sim_seed);
   const auto starts = gtsom_nav::testing::cross_maze_starts();
   RunResult out;
@@ -106,7 +105,6 @@ std::string invalid_argument_message(F&& f) {
   }
   return "<no std::invalid_argument thrown>";
 }
-
 
 }  // namespace gtsom_nav::mapper_test
 

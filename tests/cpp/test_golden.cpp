@@ -63,7 +63,9 @@ TEST(Golden, WorldRolloutOnTheCrossMaze) {
   for (int i = 0; i < 3000; ++i) {
     lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
     const int pick = static_cast<int>((lcg >> 33) % 4);
-    const Action a = pick == 0 ? Action::turn_left : pick == 1 ? Action::turn_right : Action::forward;
+    const Action a = pick == 0   ? Action::turn_left
+                     : pick == 1 ? Action::turn_right
+                                 : Action::forward;
     add_step(h, world.step(a));
     if (world.episode_over()) add_step(h, world.reset());
   }

@@ -49,8 +49,9 @@ TEST(GridMapperParams, BadValuesNameTheField) {
 }
 
 TEST(LocalizationMode, NamesRoundTripAndUnknownNamesRaise) {
-  for (auto m : {LocalizationMode::icp_slam, LocalizationMode::scan_to_map, LocalizationMode::odometry,
-                 LocalizationMode::ground_truth, LocalizationMode::mcl}) {
+  for (auto m :
+       {LocalizationMode::icp_slam, LocalizationMode::scan_to_map, LocalizationMode::odometry,
+        LocalizationMode::ground_truth, LocalizationMode::mcl}) {
     EXPECT_EQ(gtsom_nav::localization_mode_from_string(gtsom_nav::to_string(m)), m);
   }
   EXPECT_EQ(gtsom_nav::to_string(LocalizationMode::icp_slam), "icp_slam");

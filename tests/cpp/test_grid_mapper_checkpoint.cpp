@@ -223,8 +223,8 @@ TEST_P(GridMapperCheckpoint, ResumedMapperContinuesBitForBit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryMode, GridMapperCheckpoint,
-                         ::testing::Values(LocalizationMode::scan_to_map, LocalizationMode::icp_slam,
-                                           LocalizationMode::odometry,
+                         ::testing::Values(LocalizationMode::scan_to_map,
+                                           LocalizationMode::icp_slam, LocalizationMode::odometry,
                                            LocalizationMode::ground_truth, LocalizationMode::mcl),
                          [](const ::testing::TestParamInfo<LocalizationMode>& info) {
                            return gtsom_nav::to_string(info.param);

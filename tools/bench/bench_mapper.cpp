@@ -104,9 +104,7 @@ class WorldDriver final : public Driver {
     p.odom_alpha4 *= o.alpha_scale;
     return p;
   }
-  std::vector<Segment> walls() const override {
-    return world_.maze().walls();
-  }
+  std::vector<Segment> walls() const override { return world_.maze().walls(); }
   RangeScan reset(Pose2D& start) override {
     const WorldStep& r = world_.reset();
     start = r.true_pose;

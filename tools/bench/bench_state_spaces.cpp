@@ -1,5 +1,5 @@
-// The state identifiers of docs/design.md §4/§8 on the cross-maze Agent: first goal and success over
-// episodes 101-150, for each variant and reward reading, over several seeds. Prints figures;
+// The state identifiers of docs/design.md §4/§8 on the cross-maze Agent: first goal and success
+// over episodes 101-150, for each variant and reward reading, over several seeds. Prints figures;
 // asserts nothing. Usage: bench_state_spaces [seeds=10] [mapper=ground_truth|scan_to_map|...]
 #include <algorithm>
 #include <cstdio>

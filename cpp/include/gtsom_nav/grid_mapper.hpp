@@ -61,7 +61,7 @@ LocalizationMode localization_mode_from_string(const std::string& name);
 /// icp_ (the icp_slam and scan_to_map matchers), odom_ (the odometry noise model), mcl_.
 struct GridMapperParams {
   LocalizationMode mode = LocalizationMode::scan_to_map;  ///< how poses are estimated
-  double resolution = 0.05;                             ///< grid cell size, metres (> 0)
+  double resolution = 0.05;                               ///< grid cell size, metres (> 0)
   /// Half-size of the grid allocated at construction, metres, centred on the first start
   /// pose. The grid grows by itself when scans reach beyond it.
   double initial_half_extent = 5.0;

@@ -62,7 +62,7 @@ namespace gtsom_nav {
 enum class Action : int {
   turn_left = 0,   ///< turn turn_angle counter-clockwise in place
   turn_right = 1,  ///< turn turn_angle clockwise in place
-  forward = 2,    ///< drive forward_step along the heading
+  forward = 2,     ///< drive forward_step along the heading
 };
 
 /// How a step left the episode.

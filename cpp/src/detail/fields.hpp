@@ -32,10 +32,10 @@ namespace gtsom_nav::detail {
 template <class C, class T>
 struct Field {
   const char* name;
-  T C::*member;
+  T C::* member;
 };
 template <class C, class T>
-constexpr Field<C, T> field(const char* name, T C::*member) {
+constexpr Field<C, T> field(const char* name, T C::* member) {
   return {name, member};
 }
 
@@ -68,9 +68,8 @@ struct ParamFields<GtsomParams> {
       GTSOM_NAV_F(P, gamma), GTSOM_NAV_F(P, activity_threshold),
       GTSOM_NAV_F(P, habituation_threshold), GTSOM_NAV_F(P, max_edge_age),
       GTSOM_NAV_F(P, neighbour_rate_divisor), GTSOM_NAV_F(P, max_winner_rate),
-      GTSOM_NAV_F(P, stimulus), GTSOM_NAV_F(P, removal_habituation),
-      GTSOM_NAV_F(P, removal_guard), GTSOM_NAV_F(P, removal_min_age),
-      GTSOM_NAV_F(P, temporal_memory), GTSOM_NAV_F(P, max_units));
+      GTSOM_NAV_F(P, stimulus), GTSOM_NAV_F(P, removal_habituation), GTSOM_NAV_F(P, removal_guard),
+      GTSOM_NAV_F(P, removal_min_age), GTSOM_NAV_F(P, temporal_memory), GTSOM_NAV_F(P, max_units));
 };
 
 template <>
@@ -141,7 +140,7 @@ constexpr void for_each_field(F&& f) {
 
 /// The listed name of one field of P ("?" if it is not listed).
 template <class P, class T>
-const char* field_name(T P::*member) {
+const char* field_name(T P::* member) {
   const char* out = "?";
   for_each_field<P>([&](const auto& entry) {
     if constexpr (std::is_same_v<std::decay_t<decltype(entry)>, Field<P, T>>) {
@@ -154,7 +153,7 @@ const char* field_name(T P::*member) {
 /// validate()'s check of one field: throws std::invalid_argument "<P>.<field> <why...>" when
 /// `ok` is false. The name comes from P's list; nothing is formatted on success.
 template <class P, class T, class... Why>
-inline void check(T P::*member, bool ok, const Why&... why) {
+inline void check(T P::* member, bool ok, const Why&... why) {
   if (__builtin_expect(!ok, 0)) {
     fail<std::invalid_argument>(ParamFields<P>::name, ".", field_name(member), " ", why...);
   }

@@ -51,9 +51,7 @@ void read_points(std::istream& is, mrpt::maps::CPointsMap& m, const char* what) 
 
 namespace {
 
-void write_pose(std::ostream& os, const mrpt::poses::CPose2D& p) {
-  write_tpose(os, p.asTPose());
-}
+void write_pose(std::ostream& os, const mrpt::poses::CPose2D& p) { write_tpose(os, p.asTPose()); }
 mrpt::poses::CPose2D read_pose(std::istream& is, const char* what) {
   return mrpt::poses::CPose2D(read_tpose(is, what));
 }
@@ -273,7 +271,8 @@ GridMapper GridMapper::load(std::istream& is) {
           h.n = io::read_pod<std::uint64_t>(in, "cell echoes");
           h.in_reference = io::read_bool(in, "cell echoes");
           if (h.n == 0) io::corrupt("a cell without echoes");
-          if (!m.cell_index.emplace(h.key, m.cell_hits.size()).second) io::corrupt("duplicate cell");
+          if (!m.cell_index.emplace(h.key, m.cell_hits.size()).second)
+            io::corrupt("duplicate cell");
           m.cell_hits.push_back(h);
         }
         m.steps_since_rebuild =

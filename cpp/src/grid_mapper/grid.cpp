@@ -155,12 +155,11 @@ void GridMapper::Impl::check_scan(const RangeScan& s) {
     grid.insertionOptions.maxDistanceInsertion = static_cast<float>(range_max);
     return;
   }
-  require(n == n_rays, "RangeScan.ranges has ", n, " rays; this mapper's first scan had ",
-          n_rays);
-  require(s.angle_min == angle_min && s.angle_increment == angle_increment &&
-              s.range_max == range_max,
-          "RangeScan: angle_min, angle_increment and range_max must stay those of the first "
-          "scan");
+  require(n == n_rays, "RangeScan.ranges has ", n, " rays; this mapper's first scan had ", n_rays);
+  require(
+      s.angle_min == angle_min && s.angle_increment == angle_increment && s.range_max == range_max,
+      "RangeScan: angle_min, angle_increment and range_max must stay those of the first "
+      "scan");
 }
 
 // Fills `o` with the scan in MRPT's convention: ray i at -aperture/2 + i*aperture/(n-1) from

@@ -49,8 +49,7 @@ bool IcpSlam::latest_pose(mrpt::poses::CPose2D& out) const {
   }
   const bool odometry_newer =
       has_odometry && (!has_localization || odometry_tick > localization_tick);
-  out = odometry_newer ? last_localization + (odometry - localization_odometry)
-                       : last_localization;
+  out = odometry_newer ? last_localization + (odometry - localization_odometry) : last_localization;
   return true;
 }
 
@@ -78,12 +77,11 @@ bool IcpSlam::process_scan(const mrpt::obs::CObservation2DRangeScan& scan, std::
   since_icp.update_distances(predicted);
   if (has_insertion) since_insertion.update_distances(predicted);
 
-  const bool skip_icp =
-      odometry_since_icp &&
-      since_icp.lin <
-          std::min(params.icp_localization_lin_distance, params.icp_insertion_lin_distance) &&
-      since_icp.ang <
-          std::min(params.icp_localization_ang_distance, params.icp_insertion_ang_distance);
+  const bool skip_icp = odometry_since_icp &&
+                        since_icp.lin < std::min(params.icp_localization_lin_distance,
+                                                 params.icp_insertion_lin_distance) &&
+                        since_icp.ang < std::min(params.icp_localization_ang_distance,
+                                                 params.icp_insertion_ang_distance);
 
   bool can_do_icp = false;
   bool accepted = false;
@@ -118,10 +116,9 @@ bool IcpSlam::process_scan(const mrpt::obs::CObservation2DRangeScan& scan, std::
 
   // Insertion: far enough from the last one and the match (if tried) accepted; the first scan
   // and every scan while the map is empty.
-  bool insert = !has_insertion ||
-                ((!can_do_icp || accepted) &&
-                 (since_insertion.lin >= params.icp_insertion_lin_distance ||
-                  since_insertion.ang >= params.icp_insertion_ang_distance));
+  bool insert = !has_insertion || ((!can_do_icp || accepted) &&
+                                   (since_insertion.lin >= params.icp_insertion_lin_distance ||
+                                    since_insertion.ang >= params.icp_insertion_ang_distance));
   if (points.empty()) insert = true;
   if (insert) {
     mrpt::poses::CPose2D current;

@@ -158,7 +158,9 @@ MapperUpdate GridMapper::update(const RangeScan& scan, const Odometry& odometry,
 
 Pose2D GridMapper::pose() const { return impl_->estimate; }
 Eigen::Matrix3d GridMapper::covariance() const { return impl_->cov; }
-const std::vector<MapperEpisodeRecord>& GridMapper::episode_records() const { return impl_->episodes; }
+const std::vector<MapperEpisodeRecord>& GridMapper::episode_records() const {
+  return impl_->episodes;
+}
 const GridMapperParams& GridMapper::params() const { return impl_->params; }
 std::size_t GridMapper::steps() const { return impl_->total_steps; }
 

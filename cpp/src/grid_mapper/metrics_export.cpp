@@ -13,8 +13,7 @@ namespace gtsom_nav {
 using namespace grid_mapper;
 
 OccupancyGrid GridMapper::occupancy_grid() const {
-  const mrpt::maps::COccupancyGridMap2D& g =
-      impl_->current_map();
+  const mrpt::maps::COccupancyGridMap2D& g = impl_->current_map();
   OccupancyGrid out;
   out.resolution = g.getResolution();
   out.origin_x = g.getXMin();
@@ -32,11 +31,9 @@ OccupancyGrid GridMapper::occupancy_grid() const {
 
 CellCount GridMapper::count_cells(double x, double y, double radius) const {
   require(std::isfinite(x) && std::isfinite(y), "GridMapper.count_cells: the point must be finite");
-  require(
-      std::isfinite(radius) && radius > 0.0 && radius <= 100.0,
-      "GridMapper.count_cells: radius must be in (0, 100] metres, got ", radius);
-  const mrpt::maps::COccupancyGridMap2D& g =
-      impl_->current_map();
+  require(std::isfinite(radius) && radius > 0.0 && radius <= 100.0,
+          "GridMapper.count_cells: radius must be in (0, 100] metres, got ", radius);
+  const mrpt::maps::COccupancyGridMap2D& g = impl_->current_map();
   const double res = g.getResolution();
   const double x0 = g.getXMin(), y0 = g.getYMin();
   const auto size_x = static_cast<long>(g.getSizeX()), size_y = static_cast<long>(g.getSizeY());
@@ -64,16 +61,14 @@ CellCount GridMapper::count_cells(double x, double y, double radius) const {
   return out;
 }
 
-MapAccuracy GridMapper::map_accuracy(const std::vector<Segment>& walls,
-                                     double tolerance) const {
+MapAccuracy GridMapper::map_accuracy(const std::vector<Segment>& walls, double tolerance) const {
   require(std::isfinite(tolerance) && tolerance >= 0.0,
           "GridMapper.map_accuracy: tolerance must be finite and >= 0");
   for (const auto& w : walls) {
     require(w.a.allFinite() && w.b.allFinite(),
-        "GridMapper.map_accuracy: wall coordinates must be finite");
+            "GridMapper.map_accuracy: wall coordinates must be finite");
   }
-  const mrpt::maps::COccupancyGridMap2D& g =
-      impl_->current_map();
+  const mrpt::maps::COccupancyGridMap2D& g = impl_->current_map();
   const double res = g.getResolution();
   const double occ_tol = tolerance > 0.0 ? tolerance : res;
   const double free_tol = 0.5 * res * (1.0 - 1e-6);  // a wall on the boundary leaves it free

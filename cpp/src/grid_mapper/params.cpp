@@ -15,11 +15,11 @@ using P = GridMapperParams;
 using detail::check;
 
 template <class T>
-void positive(T P::*f, double v) {
+void positive(T P::* f, double v) {
   check(f, std::isfinite(v) && v > 0.0, "must be a finite value > 0, got ", v);
 }
 template <class T>
-void non_negative(T P::*f, double v) {
+void non_negative(T P::* f, double v) {
   check(f, std::isfinite(v) && v >= 0.0, "must be a finite value >= 0, got ", v);
 }
 
@@ -42,8 +42,9 @@ std::string to_string(LocalizationMode mode) {
 }
 
 LocalizationMode localization_mode_from_string(const std::string& name) {
-  for (auto m : {LocalizationMode::icp_slam, LocalizationMode::scan_to_map, LocalizationMode::odometry,
-                 LocalizationMode::ground_truth, LocalizationMode::mcl}) {
+  for (auto m :
+       {LocalizationMode::icp_slam, LocalizationMode::scan_to_map, LocalizationMode::odometry,
+        LocalizationMode::ground_truth, LocalizationMode::mcl}) {
     if (to_string(m) == name) return m;
   }
   detail::fail("localization mode: unknown value '", name,
@@ -81,8 +82,7 @@ void GridMapperParams::validate() const {
   non_negative(&P::icp_insertion_lin_distance, icp_insertion_lin_distance);
   non_negative(&P::icp_insertion_ang_distance, icp_insertion_ang_distance);
   non_negative(&P::icp_points_fuse_distance, icp_points_fuse_distance);
-  check(&P::icp_reference_rebuild_interval, icp_reference_rebuild_interval >= 1,
-        "must be >= 1");
+  check(&P::icp_reference_rebuild_interval, icp_reference_rebuild_interval >= 1, "must be >= 1");
   check(&P::icp_heading_retries, icp_heading_retries <= 16, "must be <= 16");
   non_negative(&P::odom_alpha1, odom_alpha1);
   non_negative(&P::odom_alpha2, odom_alpha2);

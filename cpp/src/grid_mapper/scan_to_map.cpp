@@ -100,9 +100,8 @@ bool GridMapper::Impl::scan_to_map_step(const RangeScan& s, Pose2D& pose,
   scan_points.mark_as_modified();
   if (scan_points.size() < 3) return false;
   const auto& ip = params;
-  const double gate_xy =
-      ip.icp_gate_sigmas * std::sqrt(predicted_cov(0, 0) + predicted_cov(1, 1)) +
-      ip.icp_gate_floor_xy;
+  const double gate_xy = ip.icp_gate_sigmas * std::sqrt(predicted_cov(0, 0) + predicted_cov(1, 1)) +
+                         ip.icp_gate_floor_xy;
   const double gate_theta =
       ip.icp_gate_sigmas * std::sqrt(predicted_cov(2, 2)) + ip.icp_gate_floor_theta;
   // ICP from the prediction first; when that fails, from headings a few predicted standard
