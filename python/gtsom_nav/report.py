@@ -138,13 +138,13 @@ def default_studies() -> list[Study]:
             Method(
                 "icp_slam",
                 "default, `icp_slam` mapper",
-                overrides=("mapper.mode=ICP_SLAM",),
+                overrides=("mapper.mode=icp_slam",),
                 note="MRPT's ICP-SLAM map builder",
             ),
             Method(
                 "ground_truth",
                 "default, ground-truth poses",
-                overrides=("mapper.mode=GROUND_TRUTH",),
+                overrides=("mapper.mode=ground_truth",),
                 note="the simulator's pose: the localization oracle",
             ),
             Method(
@@ -181,7 +181,7 @@ def default_studies() -> list[Study]:
             Method(
                 "inherit_any_unit",
                 "inherit from any unit",
-                overrides=("state_space.inherit_scope=ANY_UNIT",),
+                overrides=("state_space.inherit_scope=any_unit",),
                 note="not only the winner's group (DESIGN.md §8)",
             ),
             Method(

@@ -200,7 +200,7 @@ def test_overrides_are_parsed_by_the_fields_type():
             "gtsom.temporal_memory=false",
             "gtsom.stimulus=winner_and_neighbours",
             "state_space.anchor=Position",
-            "q_learning.reward_mode=SEMI_MARKOV",
+            "q_learning.reward_mode=semi_markov",
             "q_learning.gamma_Q=0.99",
             "run.episodes=10",
         ]

@@ -118,9 +118,9 @@ def test_run_folders_are_named_from_settings_and_seed(tmp_path):
         fast_config(), tmp_path, mazes=["cross", "corridor"], seeds=[0, 12], grid=grid
     )
     assert len(runs) == 2 * 2 * 2
-    assert runs[0].name == "cross__gtsom.activity_threshold=0.8__mapper.mode=GROUND_TRUTH__seed=000"
+    assert runs[0].name == "cross__gtsom.activity_threshold=0.8__mapper.mode=ground_truth__seed=000"
     assert runs[-1].name == (
-        "corridor__gtsom.activity_threshold=0.85__mapper.mode=GROUND_TRUTH__seed=012"
+        "corridor__gtsom.activity_threshold=0.85__mapper.mode=ground_truth__seed=012"
     )
     assert all(r.out_dir == tmp_path.resolve() / "runs" / r.name for r in runs)
     assert len({r.name for r in runs}) == len(runs)
