@@ -12,6 +12,7 @@ add_executable(gtsom_nav_tests
   test_exploration.cpp
   test_evaluation.cpp
   test_golden.cpp
+  test_checkpoint_frames.cpp
 )
 target_link_libraries(gtsom_nav_tests PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings GTest::gtest_main)
 gtest_discover_tests(gtsom_nav_tests DISCOVERY_TIMEOUT 60)
