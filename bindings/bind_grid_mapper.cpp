@@ -112,7 +112,7 @@ void bind_grid_mapper(py::module_& m) {
   py::enum_<LocalizationMode>(m, "LocalizationMode",
                               "How the GridMapper estimates the robot's pose.")
       .value("icp_slam", LocalizationMode::icp_slam,
-             "MRPT's CMetricMapBuilderICP (ICP against its map of raw scan points)")
+             "ICP-SLAM as in MRPT's CMetricMapBuilderICP (ICP against a map of raw scan points)")
       .value("scan_to_map", LocalizationMode::scan_to_map,
              "MRPT's CICP against the occupied cells of the mapper's own grid (the default)")
       .value("odometry", LocalizationMode::odometry, "dead reckoning: the honest baseline")

@@ -506,7 +506,7 @@ class LocalizationMode:
     
     Members:
     
-      icp_slam : MRPT's CMetricMapBuilderICP (ICP against its map of raw scan points)
+      icp_slam : ICP-SLAM as in MRPT's CMetricMapBuilderICP (ICP against a map of raw scan points)
     
       scan_to_map : MRPT's CICP against the occupied cells of the mapper's own grid (the default)
     

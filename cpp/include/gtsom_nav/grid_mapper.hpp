@@ -3,9 +3,9 @@
 /// The grid-map level of docs/design.md §1 and §4: an occupancy grid built online from range
 /// scans, and the robot's self-localization that the state identifier trusts.
 ///
-/// The implementation runs on MRPT 2.5 (COccupancyGridMap2D, CMetricMapBuilderICP, CICP,
+/// The implementation runs on MRPT 2.5 (COccupancyGridMap2D, CICP, CSimplePointsMap,
 /// CMonteCarloLocalization2D). No MRPT header is included here: the mapper is a pimpl, so
-/// only grid_mapper.cpp pays their compile cost and users need no MRPT include paths.
+/// only cpp/src/grid_mapper/ pays their compile cost and users need no MRPT include paths.
 ///
 /// Frames and units: SI (metres, radians); every pose is in the world (map) frame, the frame
 /// of the maze's walls and start poses.
@@ -27,10 +27,10 @@ namespace gtsom_nav {
 
 /// How the mapper estimates the robot's pose, i.e. at which pose each scan enters the grid.
 enum class LocalizationMode : std::uint8_t {
-  /// MRPT's ICP-SLAM (CMetricMapBuilderICP): each scan is matched by ICP against the points
-  /// map the builder keeps, made of the raw scan points. With 16 rays that map is too sparse:
-  /// in the cross maze it did no better than odometry (tools/bench/bench_mapper), hence not
-  /// the default.
+  /// ICP-SLAM as in MRPT's CMetricMapBuilderICP (built here on CICP): each scan is matched by
+  /// ICP against a points map of the raw scan points. With 16 rays that map is too sparse: in
+  /// the cross maze it did no better than odometry (tools/bench/bench_mapper), hence not the
+  /// default.
   icp_slam,
   /// Scan-to-map ICP (MRPT's CICP): each scan is matched, from the odometry prediction,
   /// against a dense points map made of the occupied cells of this mapper's own grid. Dense
@@ -284,7 +284,7 @@ class GridMapper {
   const GridMapperParams& params() const;  ///< the parameters, as validated
   std::size_t steps() const;               ///< update() calls since construction
 
-  /// Writes an exact checkpoint: the tag "GRID_MAPPER", format version 1, then every piece
+  /// Writes an exact checkpoint: the tag "GRID_MAPPER", format version 2, then every piece
   /// of state that influences the future (parameters, grid cells, the mode's matcher or
   /// filter state, pose, covariance, episode statistics, counters, the generator's state),
   /// field by field, followed by a checksum. A mapper load()ed from it continues bit for bit
@@ -306,10 +306,11 @@ class GridMapper {
 
 // ---- Checkpoints (save/load): what is stored, and the MRPT facts behind it ----------------
 //
-// Layout: the header of binary_io.hpp (tag "GRID_MAPPER", version), the payload's size, the
-// payload, and an FNV-1a checksum of the payload (so a flipped byte is refused rather than
-// loaded). load() reads the payload whole before it builds anything and consumes exactly the
-// checkpoint's bytes, so checkpoints can be embedded in a larger stream (an Agent's).
+// Layout: one checkpoint frame (cpp/src/detail/binary_io.hpp): tag "GRID_MAPPER", format
+// version 2, the payload's length, the payload, and an FNV-1a 64 checksum of the whole frame
+// (so a flipped bit anywhere is refused rather than loaded). load() reads the frame whole
+// before it builds anything and consumes exactly its bytes, so checkpoints can be embedded in
+// a larger stream (an Agent's). Older versions are refused.
 // Sizes after a 2,000-step cross-maze run (9 episodes, default parameters): scan_to_map
 // 103 kB, icp_slam 147 kB, odometry 144 kB, ground_truth 73 kB, mcl 119 kB (mostly grid
 // cells, one byte each); save and load take about a millisecond.
@@ -327,20 +328,12 @@ class GridMapper {
 // are kept in insertion order: the periodic rebuild walks them, and an unordered_map's
 // iteration order would not survive a reload.
 //
-// icp_slam: CMetricMapBuilderICP serializes none of its state and keeps it private. The
-// checkpoint stores its points map (the points, in order) and the private fields that decide
-// what it does next: the pose extrapolator (CRobot2DPoseEstimator: last localization and
-// odometry with their timestamps, the odometry reference, the velocity), the pose
-// covariance, the distances since the last ICP and since the last insertion per sensor, the
-// "odometry since the last correction" flag and the accumulated odometry. They are reached
-// through pointers-to-member formed in explicit template instantiations (where C++ waives
-// access checks): a renamed or retyped field in another MRPT release fails to compile, and
-// the build checks for MRPT 2.5 so that a new field cannot be missed silently.
-// Not stored, as nothing the mapper calls reads them: the builder's keyframe log
-// (SF_Poses_seq, every inserted scan, read by getCurrentlyBuiltMap) and its path history
-// (m_estRobotPath, read by saveCurrentEstimationToImage). Both restart empty after a load;
-// the mapper's behaviour, poses and checkpoint bytes are unaffected. (Both grow for as long
-// as a builder lives, by a scan per keyframe and a pose per observation.)
+// icp_slam: the mode is the mapper's own ICP-SLAM (CICP and a points map of raw scan points,
+// after MRPT's CMetricMapBuilderICP, on MRPT's public API only), so all its state is the
+// mapper's: the points map (the points, in order), the pose bookkeeping (integrated odometry,
+// the last accepted pose and the odometry reading at that time, their clock ticks), the last
+// match's covariance, the displacement counters since the last ICP and the last insertion, and
+// the "odometry since the last ICP" flag. Nothing depends on an MRPT release's private fields.
 //
 // mcl: the prior map (as the grid above), every particle's pose and log-weight. Its
 // likelihood-field cache is not stored: it is filled lazily, cell by cell, from the cells
