@@ -35,28 +35,30 @@ void bind_agent(py::module_& m) {
       m, "ExplorationParams",
       "Learning-only exploration bonuses that need the map (the count bonus is "
       "QLearnerParams.count_bonus). Never part of a recorded reward.");
-  exploration.def(py::init<>())
-      .def_readwrite("frontier_bonus", &ExplorationParams::frontier_bonus,
-                     "reward per m^2 of the cells within frontier_radius of the robot that a "
-                     "step's scan turned from unknown to known; finite, >= 0, 0 = off")
-      .def_readwrite("frontier_radius", &ExplorationParams::frontier_radius,
-                     "radius of that disc around the pose before the step, metres, in (0, 10]");
+  exploration.def(py::init<>());
+  bind_fields(exploration);
   add_params_protocol(exploration);
 
   py::class_<AgentParams> params(m, "AgentParams",
                                  "Every parameter of every level, and the run's seed. Each "
                                  "section is the bound params struct of its level.");
   params.def(py::init<>())
-      .def_readwrite("world", &AgentParams::world, "WorldParams: robot, sensors, noise, task")
-      .def_readwrite("gtsom", &AgentParams::gtsom, "GtsomParams: the network")
-      .def_readwrite("mapper", &AgentParams::mapper, "GridMapperParams: map and localization")
-      .def_readwrite("state_space", &AgentParams::state_space,
-                     "StateSpaceParams: state identification")
-      .def_readwrite("q_learning", &AgentParams::q_learning, "QLearnerParams: planning")
-      .def_readwrite("exploration", &AgentParams::exploration,
-                     "ExplorationParams: learning-only bonuses from the map")
-      .def_readwrite("seed", &AgentParams::seed,
-                     "the run's seed (every component's generator is derived from it)");
+      .def_property("world", field_getter(&AgentParams::world), field_setter(&AgentParams::world),
+                    "WorldParams: robot, sensors, noise, task")
+      .def_property("gtsom", field_getter(&AgentParams::gtsom), field_setter(&AgentParams::gtsom),
+                    "GtsomParams: the network")
+      .def_property("mapper", field_getter(&AgentParams::mapper),
+                    field_setter(&AgentParams::mapper), "GridMapperParams: map and localization")
+      .def_property("state_space", field_getter(&AgentParams::state_space),
+                    field_setter(&AgentParams::state_space),
+                    "StateSpaceParams: state identification")
+      .def_property("q_learning", field_getter(&AgentParams::q_learning),
+                    field_setter(&AgentParams::q_learning), "QLearnerParams: planning")
+      .def_property("exploration", field_getter(&AgentParams::exploration),
+                    field_setter(&AgentParams::exploration),
+                    "ExplorationParams: learning-only bonuses from the map")
+      .def_property("seed", field_getter(&AgentParams::seed), field_setter(&AgentParams::seed),
+                    "the run's seed (every component's generator is derived from it)");
   add_params_protocol(params);
 
   m.def("component_seed", &component_seed, py::arg("run_seed"), py::arg("component"),
@@ -66,7 +68,7 @@ void bind_agent(py::module_& m) {
       .def_readonly("episode", &EpisodeRecord::episode, "0-based index")
       .def_readonly("total_reward", &EpisodeRecord::total_reward, "sum of the step rewards")
       .def_readonly("steps", &EpisodeRecord::steps, "primitive steps taken")
-      .def_readonly("outcome", &EpisodeRecord::outcome, "Outcome.GOAL, COLLISION or TIMEOUT")
+      .def_readonly("outcome", &EpisodeRecord::outcome, "Outcome.goal, collision or timeout")
       .def_readonly("n_units", &EpisodeRecord::n_units, "GTSOM units at the end")
       .def_readonly("n_groups", &EpisodeRecord::n_groups, "GTSOM groups at the end")
       .def_readonly("n_states", &EpisodeRecord::n_states, "Markov states at the end")
@@ -107,7 +109,7 @@ void bind_agent(py::module_& m) {
 
   py::class_<Agent>(m, "Agent", R"doc(
 The agent of the paper: a World, a Gtsom and a GridMapper, a state identifier and a QLearner,
-stepped together (World -> Gtsom + GridMapper -> StateIdentifier -> QLearner -> action).
+stepped together (World -> Gtsom + GridMapper -> StateSpace -> QLearner -> action).
 
 ``run(n)`` and ``run_episode()`` run in C++ with the GIL released. ``gtsom``, ``learner`` and
 ``state_space`` are snapshots (copies); ``world`` and ``mapper`` are live views that keep the
@@ -126,13 +128,17 @@ agent alive, for inspection only.
            "n episodes; returns their EpisodeRecords")
       .def_property_readonly("history", &Agent::history, "records of every finished episode")
       .def_property_readonly("total_steps", &Agent::total_steps)
-      .def_property("recording", &Agent::recording, &Agent::set_recording,
+      .def_property("recording", &Agent::recording,
+                    py::cpp_function(&Agent::set_recording, py::arg("self"), py::arg("value")),
                     "keep a trace of every observation from now on (off by default)")
       .def("clear_trace", &Agent::clear_trace)
-      .def_property("learning", &Agent::learning, &Agent::set_learning,
-                    "True (default): epsilon-greedy with Q-updates. False: greedy actions "
-                    "(lowest index on ties), no reward reaches the learner; the network and "
-                    "mapper still adapt. Not saved. Switch between episodes only")
+      .def_property(
+          "learning", &Agent::learning,
+          py::cpp_function(&Agent::set_learning, py::arg("self"), py::arg("value")),
+          "True (default): epsilon-greedy with Q-updates. False: greedy actions "
+          "(ties broken at random by the learner's generator, "
+          "QLearner.sample_greedy_action), no reward reaches the learner; the network and "
+          "mapper still adapt. Not saved. Switch between episodes only")
       .def("reseed_world", &Agent::reseed_world, py::arg("seed"),
            "reseed the world's generator (noise, start draws), between episodes")
       .def("set_q_values", &Agent::set_q_values, py::arg("state"), py::arg("values"),
@@ -197,7 +203,7 @@ agent alive, for inspection only.
           [](const Agent& a) {
             std::stringstream buf;
             a.state_space().save(buf);
-            return load_state_identifier(buf);
+            return load_state_space(buf);
           },
           "the state identifier (a snapshot: a copy)")
       .def_property_readonly("world", &Agent::world, py::return_value_policy::reference_internal,

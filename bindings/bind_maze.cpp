@@ -8,6 +8,8 @@
 #include "bindings.hpp"
 #include "gtsom_nav/maze.hpp"
 #include "numpy_util.hpp"
+#include "params_util.hpp"
+#include "walls.hpp"
 
 namespace py = pybind11;
 
@@ -64,35 +66,6 @@ Goal to_goal(const py::handle& obj, double default_radius) {
   if (py::isinstance<Goal>(obj)) return obj.cast<Goal>();
   const auto v = numbers(obj, 2, 3, "goal (x, y[, radius])");
   return {v[0], v[1], v.size() > 2 ? v[2] : default_radius};
-}
-
-// Walls from a list of Segment or an array of shape (N, 4) or (N, 2, 2).
-std::vector<Segment> to_walls(const py::handle& obj) {
-  if (py::isinstance<py::sequence>(obj) && !py::isinstance<py::str>(obj)) {
-    auto seq = py::reinterpret_borrow<py::sequence>(obj);
-    if (seq.size() > 0 && py::isinstance<Segment>(seq[0])) {
-      std::vector<Segment> out;
-      std::size_t i = 0;
-      for (auto item : seq) {
-        if (!py::isinstance<Segment>(item))
-          throw py::type_error("walls[" + std::to_string(i) + "]: expected a Segment");
-        out.push_back(item.cast<Segment>());
-        ++i;
-      }
-      return out;
-    }
-  }
-  py::array arr = py::array::ensure(obj);
-  if (!arr) throw py::type_error("walls: expected Segments or an array of shape (N, 4)");
-  const int nd = static_cast<int>(arr.ndim());
-  auto a = as_real_array(obj, "walls", nd == 3 ? 3 : 2);
-  const bool ok = (nd == 2 && a.shape(1) == 4) || (nd == 3 && a.shape(1) == 2 && a.shape(2) == 2);
-  if (!ok && a.size() != 0) throw py::value_error("walls: expected shape (N, 4) or (N, 2, 2)");
-  const double* d = a.data();
-  std::vector<Segment> out;
-  for (py::ssize_t i = 0; i < (a.size() / 4); ++i)
-    out.push_back({{d[4 * i], d[4 * i + 1]}, {d[4 * i + 2], d[4 * i + 3]}});
-  return out;
 }
 
 py::array_t<double> walls_array(const Maze& m) {
@@ -153,7 +126,9 @@ void bind_maze(py::module_& m) {
           "the other end (x, y), metres")
       .def_property_readonly(
           "length", [](const Segment& s) { return (s.b - s.a).norm(); }, "metres")
-      .def("__eq__", [](const Segment& x, const Segment& y) { return x.a == y.a && x.b == y.b; })
+      .def(
+          "__eq__", [](const Segment& x, const Segment& y) { return x.a == y.a && x.b == y.b; },
+          py::arg("other"))
       .def("__repr__", [](const Segment& s) {
         return "Segment(a=(" + num(s.a.x()) + ", " + num(s.a.y()) + "), b=(" + num(s.b.x()) + ", " +
                num(s.b.y()) + "))";
@@ -162,12 +137,17 @@ void bind_maze(py::module_& m) {
   py::class_<Goal>(m, "Goal", "The goal: reached when the robot's centre is within radius.")
       .def(py::init([](double x, double y, double radius) { return Goal{x, y, radius}; }),
            py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("radius") = kDefaultGoalRadius)
-      .def_readwrite("x", &Goal::x, "metres")
-      .def_readwrite("y", &Goal::y, "metres")
-      .def_readwrite("radius", &Goal::radius, "recognition radius, metres")
+      .def_property("x", field_getter(&Goal::x), field_setter(&Goal::x), "metres")
+      .def_property("y", field_getter(&Goal::y), field_setter(&Goal::y), "metres")
+      .def_property("radius", field_getter(&Goal::radius), field_setter(&Goal::radius),
+                    "recognition radius, metres")
       .def("__iter__", [](const Goal& g) { return py::iter(py::make_tuple(g.x, g.y, g.radius)); })
-      .def("__eq__", [](const Goal& a,
-                        const Goal& b) { return a.x == b.x && a.y == b.y && a.radius == b.radius; })
+      .def(
+          "__eq__",
+          [](const Goal& a, const Goal& b) {
+            return a.x == b.x && a.y == b.y && a.radius == b.radius;
+          },
+          py::arg("other"))
       .def("__repr__", [](const Goal& g) {
         return "Goal(x=" + num(g.x) + ", y=" + num(g.y) + ", radius=" + num(g.radius) + ")";
       });
@@ -212,7 +192,8 @@ Factories: ``Maze.builtin(name)``, ``Maze.from_ascii(text_or_path)``,
                   "A built-in maze: 'corridor', 'cross' (the paper's), 'labyrinth', 't_maze'.")
       .def_static("builtin_names", &Maze::builtin_names, "Names of the built-in mazes, sorted.")
       .def_static("from_ascii", &from_ascii_any, py::arg("text_or_path"),
-                  py::arg("cell_size") = 1.0, py::arg("goal_radius") = kDefaultGoalRadius,
+                  py::arg("cell_size") = kDefaultCellSize,
+                  py::arg("goal_radius") = kDefaultGoalRadius,
                   py::arg("robot_radius") = kDefaultRobotRadius, py::arg("name") = py::none(),
                   py::arg("source") = py::none(),
                   R"doc(
@@ -255,9 +236,26 @@ name ``<file>:<line>:<column>``.
           "A maze from a 2-D occupancy array (rows, columns; row 0 is the TOP row, as in an "
           "image; truthy = wall) of cells resolution metres wide; origin (x, y, yaw) is the pose "
           "of the lower-left corner. Walls: the outline of the occupied cells, merged.")
-      .def_static("cross", &Maze::cross, py::arg("corridor_width") = 1.0,
-                  py::arg("arm_length") = 4.0, py::arg("end_offset") = 3.5,
-                  "The cross of DESIGN.md §6 with other sizes (metres).")
+      .def_static(
+          "from_ros_map",
+          // The map_server reader is Python (PyYAML + Pillow): forward to it, so that the C++
+          // class carries the constructor users look for without patching it from Python.
+          [](const py::object& yaml_path, const py::object& starts, const py::object& goal,
+             const py::object& robot_radius, const py::object& goal_radius,
+             bool unknown_is_wall, const py::object& name) {
+            return py::module_::import("gtsom_nav.io.ros_map")
+                .attr("maze_from_ros_map")(yaml_path, starts, goal, robot_radius, goal_radius,
+                                           unknown_is_wall, name);
+          },
+          py::arg("yaml_path"), py::arg("starts") = py::none(), py::arg("goal") = py::none(),
+          py::arg("robot_radius") = py::none(), py::arg("goal_radius") = py::none(),
+          py::arg("unknown_is_wall") = false, py::arg("name") = py::none(),
+          "A Maze from a ROS map_server map (YAML + PGM/PNG): "
+          "gtsom_nav.io.ros_map.maze_from_ros_map, which documents the arguments.")
+      .def_static("cross", &Maze::cross, py::arg("corridor_width") = kDefaultCorridorWidth,
+                  py::arg("arm_length") = kDefaultArmLength,
+                  py::arg("end_offset") = kDefaultEndOffset,
+                  "The cross of docs/design.md §6 with other sizes (metres).")
       .def_property_readonly(
           "walls", [](const Maze& mz) { return mz.walls(); },
           "the walls, a list of Segment (a copy); see walls_array() for numpy")

@@ -10,6 +10,7 @@ import yaml
 from PIL import Image
 
 from conftest import room_pixels
+from gtsom_nav import Maze
 from gtsom_nav.io.ros_map import maze_from_ros_map, read_ros_map
 
 # ---- as mazes ----------------------------------------------------------------------------
@@ -46,6 +47,9 @@ def test_ros_map_walls_origin_and_keys(tmp_path):
     # Arguments win over the YAML keys.
     m2 = maze_from_ros_map(path, starts=[(0.0, 2.5, 1.0)], goal=(1.0, 2.5, 0.2))
     assert m2.starts[0].theta == 1.0 and m2.goal.radius == 0.2
+    # The C++ class's constructor is the same function, with the same keywords.
+    m3 = Maze.from_ros_map(path, starts=[(0.0, 2.5, 1.0)], goal=(1.0, 2.5, 0.2), name="room")
+    assert m3.walls == m2.walls and m3.starts == m2.starts and m3.name == "room"
 
 
 def test_ros_map_png_negate_and_modes(tmp_path):

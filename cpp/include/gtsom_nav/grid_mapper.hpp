@@ -1,11 +1,11 @@
 #pragma once
 /// \file grid_mapper.hpp
-/// The grid-map level of DESIGN.md §1 and §4: an occupancy grid built online from range
+/// The grid-map level of docs/design.md §1 and §4: an occupancy grid built online from range
 /// scans, and the robot's self-localization that the state identifier trusts.
 ///
-/// The implementation runs on MRPT 2.5 (COccupancyGridMap2D, CMetricMapBuilderICP, CICP,
+/// The implementation runs on MRPT 2.5 (COccupancyGridMap2D, CICP, CSimplePointsMap,
 /// CMonteCarloLocalization2D). No MRPT header is included here: the mapper is a pimpl, so
-/// only grid_mapper.cpp pays their compile cost and users need no MRPT include paths.
+/// only cpp/src/grid_mapper/ pays their compile cost and users need no MRPT include paths.
 ///
 /// Frames and units: SI (metres, radians); every pose is in the world (map) frame, the frame
 /// of the maze's walls and start poses.
@@ -26,26 +26,26 @@
 namespace gtsom_nav {
 
 /// How the mapper estimates the robot's pose, i.e. at which pose each scan enters the grid.
-enum class LocalizationMode {
-  /// MRPT's ICP-SLAM (CMetricMapBuilderICP): each scan is matched by ICP against the points
-  /// map the builder keeps, made of the raw scan points. With 16 rays that map is too sparse:
-  /// in the cross maze it did no better than odometry (tools/bench/bench_mapper), hence not
-  /// the default.
-  IcpSlam,
+enum class LocalizationMode : std::uint8_t {
+  /// ICP-SLAM as in MRPT's CMetricMapBuilderICP (built here on CICP): each scan is matched by
+  /// ICP against a points map of the raw scan points. With 16 rays that map is too sparse: in
+  /// the cross maze it did no better than odometry (tools/bench/bench_mapper), hence not the
+  /// default.
+  icp_slam,
   /// Scan-to-map ICP (MRPT's CICP): each scan is matched, from the odometry prediction,
   /// against a dense points map made of the occupied cells of this mapper's own grid. Dense
   /// wall points make point-to-point ICP behave like point-to-line matching, which sparse
   /// 16-ray scans (what CMetricMapBuilderICP matches against) cannot. The default.
-  ScanToMap,
+  scan_to_map,
   /// Dead reckoning: odometry increments composed, nothing corrects the drift. The honest
   /// baseline every other mode must beat.
-  Odometry,
+  odometry,
   /// The simulator's true pose, given to update(). For ablations and for building reference
   /// maps only: a real robot has no such input.
-  GroundTruth,
+  ground_truth,
   /// MRPT's particle filter (CMonteCarloLocalization2D) on a map saved by an earlier run
   /// (GridMapper's prior_map). The prior map is kept as is: no scan is inserted.
-  Mcl,
+  mcl,
 };
 
 /// The snake_case name of a mode: "icp_slam", "scan_to_map", "odometry", "ground_truth",
@@ -56,20 +56,12 @@ std::string to_string(LocalizationMode mode);
 /// unknown value and the accepted ones.
 LocalizationMode localization_mode_from_string(const std::string& name);
 
-/// A wall as plain data: the segment from (x0, y0) to (x1, y1), metres, world frame.
-struct WallSegment {
-  double x0 = 0.0;  ///< first end, x, metres
-  double y0 = 0.0;  ///< first end, y, metres
-  double x1 = 0.0;  ///< second end, x, metres
-  double y1 = 0.0;  ///< second end, y, metres
-};
-
 /// Parameters of a GridMapper: one flat struct of plain values with defaults (so that every
 /// field can be set from a config file), validated by validate(). Field prefixes group them:
 /// icp_ (the icp_slam and scan_to_map matchers), odom_ (the odometry noise model), mcl_.
 struct GridMapperParams {
-  LocalizationMode mode = LocalizationMode::ScanToMap;  ///< how poses are estimated
-  double resolution = 0.05;                             ///< grid cell size, metres (> 0)
+  LocalizationMode mode = LocalizationMode::scan_to_map;  ///< how poses are estimated
+  double resolution = 0.05;                               ///< grid cell size, metres (> 0)
   /// Half-size of the grid allocated at construction, metres, centred on the first start
   /// pose. The grid grows by itself when scans reach beyond it.
   double initial_half_extent = 5.0;
@@ -154,17 +146,18 @@ struct MapperUpdate {
   Pose2D pose;  ///< estimated pose after the step, world frame (theta in (-pi, pi])
   /// Covariance of (x, y, theta) in metres² / m·rad / rad²; meaningful when has_covariance.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  /// False in GroundTruth mode (no estimate, hence no uncertainty); true otherwise.
+  /// False in ground_truth mode (no estimate, hence no uncertainty); true otherwise.
   bool has_covariance = false;
-  /// True when a scan match corrected the pose this step: an accepted ICP match (IcpSlam),
-  /// every filter update (Mcl). False for Odometry and GroundTruth.
+  /// True when a scan match corrected the pose this step: an accepted ICP match (icp_slam),
+  /// every filter update (mcl). False for odometry and ground_truth.
   bool corrected = false;
   /// Distance from the estimated to the true position, metres, or NaN without a true pose.
   double position_error = 0.0;
 };
 
-/// Trajectory error of one episode (since the last reset_episode()).
-struct EpisodeStats {
+/// The mapper's record of one episode (since the last reset_episode()): its trajectory error.
+/// The mapper's counterpart of the Agent's EpisodeRecord.
+struct MapperEpisodeRecord {
   std::size_t steps = 0;            ///< update() calls in the episode
   std::size_t evaluated_steps = 0;  ///< of which had a true pose
   /// Absolute trajectory error: RMSE of position against the true pose over the evaluated
@@ -209,7 +202,7 @@ struct CellCount {
 };
 
 /// Distance from the point (x, y) to the segment, metres.
-double distance_to_segment(double x, double y, const WallSegment& wall);
+double distance_to_segment(double x, double y, const Segment& wall);
 
 /// Builds an occupancy grid online and localizes the robot in it, one scan at a time.
 ///
@@ -221,8 +214,8 @@ double distance_to_segment(double x, double y, const WallSegment& wall);
 /// state. One mapper must not be used from two threads at once.
 class GridMapper {
  public:
-  /// A mapper with an empty map. `seed` seeds its randomness (used by the Mcl mode only; the
-  /// others are deterministic). `prior_map` is required by the Mcl mode and refused by the
+  /// A mapper with an empty map. `seed` seeds its randomness (used by the mcl mode only; the
+  /// others are deterministic). `prior_map` is required by the mcl mode and refused by the
   /// others (so that it is never silently ignored).
   /// Throws std::invalid_argument on bad params or a missing/bad prior map.
   GridMapper(GridMapperParams params, std::uint64_t seed,
@@ -237,17 +230,17 @@ class GridMapper {
   /// with zero uncertainty, the map is kept, and the episode's error statistics restart.
   /// `scan`, when given, is the scan taken at `start` (the World's reset() gives one): it
   /// enters the map at the exact start pose, which anchors the map in the world frame (the
-  /// first episode's) and re-anchors the robot (later ones). Mcl ignores it (its map is fixed).
+  /// first episode's) and re-anchors the robot (later ones). mcl ignores it (its map is fixed).
   /// Throws std::invalid_argument on a non-finite pose or a bad scan (see update()).
   void reset_episode(const Pose2D& start, const RangeScan* scan = nullptr);
 
   /// One step: the robot moved by `odometry` (robot frame of the previous pose) and then took
   /// `scan`. Returns the new pose estimate, and inserts the scan into the grid at it.
-  /// `true_pose`, when given, is the simulator's pose after the move: the GroundTruth mode
+  /// `true_pose`, when given, is the simulator's pose after the move: the ground_truth mode
   /// uses it as the estimate; every mode uses it for the error statistics only.
   /// Throws std::invalid_argument on a bad scan (wrong ray count or geometry against the
   /// first scan, NaN, negative or beyond-range readings), non-finite odometry, a missing
-  /// true pose in GroundTruth mode, and std::logic_error before the first reset_episode().
+  /// true pose in ground_truth mode, and std::logic_error before the first reset_episode().
   MapperUpdate update(const RangeScan& scan, const Odometry& odometry,
                       const Pose2D* true_pose = nullptr);
 
@@ -257,7 +250,7 @@ class GridMapper {
   Eigen::Matrix3d covariance() const;
 
   /// Error statistics of every episode so far, the current one last.
-  const std::vector<EpisodeStats>& episode_stats() const;
+  const std::vector<MapperEpisodeRecord>& episode_records() const;
 
   /// The grid as plain data (a copy).
   OccupancyGrid occupancy_grid() const;
@@ -276,7 +269,7 @@ class GridMapper {
   /// metres of its centre (0 means one cell, `resolution`: a wall that runs along a cell
   /// boundary belongs to either neighbour); a free cell is correct when no wall passes
   /// within half a cell of its centre (the wall does not cross its interior).
-  MapAccuracy map_accuracy(const std::vector<WallSegment>& walls, double tolerance = 0.0) const;
+  MapAccuracy map_accuracy(const std::vector<Segment>& walls, double tolerance = 0.0) const;
 
   /// Writes the grid as a ROS map_server map: `yaml_path` and, beside it, an 8-bit binary
   /// PGM with the same stem. Trinary: occupied (p > 0.5) 0, free (p < 0.5) 254, unknown
@@ -291,7 +284,7 @@ class GridMapper {
   const GridMapperParams& params() const;  ///< the parameters, as validated
   std::size_t steps() const;               ///< update() calls since construction
 
-  /// Writes an exact checkpoint: the tag "GRID_MAPPER", format version 1, then every piece
+  /// Writes an exact checkpoint: the tag "GRID_MAPPER", format version 2, then every piece
   /// of state that influences the future (parameters, grid cells, the mode's matcher or
   /// filter state, pose, covariance, episode statistics, counters, the generator's state),
   /// field by field, followed by a checksum. A mapper load()ed from it continues bit for bit
@@ -313,10 +306,11 @@ class GridMapper {
 
 // ---- Checkpoints (save/load): what is stored, and the MRPT facts behind it ----------------
 //
-// Layout: the header of binary_io.hpp (tag "GRID_MAPPER", version), the payload's size, the
-// payload, and an FNV-1a checksum of the payload (so a flipped byte is refused rather than
-// loaded). load() reads the payload whole before it builds anything and consumes exactly the
-// checkpoint's bytes, so checkpoints can be embedded in a larger stream (an Agent's).
+// Layout: one checkpoint frame (cpp/src/detail/binary_io.hpp): tag "GRID_MAPPER", format
+// version 2, the payload's length, the payload, and an FNV-1a 64 checksum of the whole frame
+// (so a flipped bit anywhere is refused rather than loaded). load() reads the frame whole
+// before it builds anything and consumes exactly its bytes, so checkpoints can be embedded in
+// a larger stream (an Agent's). Older versions are refused.
 // Sizes after a 2,000-step cross-maze run (9 episodes, default parameters): scan_to_map
 // 103 kB, icp_slam 147 kB, odometry 144 kB, ground_truth 73 kB, mcl 119 kB (mostly grid
 // cells, one byte each); save and load take about a millisecond.
@@ -334,20 +328,12 @@ class GridMapper {
 // are kept in insertion order: the periodic rebuild walks them, and an unordered_map's
 // iteration order would not survive a reload.
 //
-// icp_slam: CMetricMapBuilderICP serializes none of its state and keeps it private. The
-// checkpoint stores its points map (the points, in order) and the private fields that decide
-// what it does next: the pose extrapolator (CRobot2DPoseEstimator: last localization and
-// odometry with their timestamps, the odometry reference, the velocity), the pose
-// covariance, the distances since the last ICP and since the last insertion per sensor, the
-// "odometry since the last correction" flag and the accumulated odometry. They are reached
-// through pointers-to-member formed in explicit template instantiations (where C++ waives
-// access checks): a renamed or retyped field in another MRPT release fails to compile, and
-// the build checks for MRPT 2.5 so that a new field cannot be missed silently.
-// Not stored, as nothing the mapper calls reads them: the builder's keyframe log
-// (SF_Poses_seq, every inserted scan, read by getCurrentlyBuiltMap) and its path history
-// (m_estRobotPath, read by saveCurrentEstimationToImage). Both restart empty after a load;
-// the mapper's behaviour, poses and checkpoint bytes are unaffected. (Both grow for as long
-// as a builder lives, by a scan per keyframe and a pose per observation.)
+// icp_slam: the mode is the mapper's own ICP-SLAM (CICP and a points map of raw scan points,
+// after MRPT's CMetricMapBuilderICP, on MRPT's public API only), so all its state is the
+// mapper's: the points map (the points, in order), the pose bookkeeping (integrated odometry,
+// the last accepted pose and the odometry reading at that time, their clock ticks), the last
+// match's covariance, the displacement counters since the last ICP and the last insertion, and
+// the "odometry since the last ICP" flag. Nothing depends on an MRPT release's private fields.
 //
 // mcl: the prior map (as the grid above), every particle's pose and log-weight. Its
 // likelihood-field cache is not stored: it is filled lazily, cell by cell, from the cells

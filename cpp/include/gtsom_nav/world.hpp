@@ -1,6 +1,6 @@
 #pragma once
 /// \file world.hpp
-/// The execution level (DESIGN.md §1, §6): a circular robot among the walls of a Maze,
+/// The execution level (docs/design.md §1, §6): a circular robot among the walls of a Maze,
 /// simulated with Box2D 2.4, with range sensors, noisy odometry and the task's rewards.
 ///
 /// Physics. The walls are two-sided b2EdgeShape fixtures on one static body; the robot is a
@@ -60,27 +60,27 @@ namespace gtsom_nav {
 
 /// The three actions of the paper (section 4).
 enum class Action : int {
-  TurnLeft = 0,   ///< turn turn_angle counter-clockwise in place
-  TurnRight = 1,  ///< turn turn_angle clockwise in place
-  Forward = 2,    ///< drive forward_step along the heading
+  turn_left = 0,   ///< turn turn_angle counter-clockwise in place
+  turn_right = 1,  ///< turn turn_angle clockwise in place
+  forward = 2,     ///< drive forward_step along the heading
 };
 
 /// How a step left the episode.
 enum class Outcome : int {
-  Running = 0,    ///< the episode goes on
-  Goal = 1,       ///< the robot reached the goal: episode over
-  Collision = 2,  ///< the robot touched a wall: episode over
-  Timeout = 3,    ///< max_steps reached without goal or collision: episode over (truncated)
+  running = 0,    ///< the episode goes on
+  goal = 1,       ///< the robot reached the goal: episode over
+  collision = 2,  ///< the robot touched a wall: episode over
+  timeout = 3,    ///< max_steps reached without goal or collision: episode over (truncated)
 };
 
-/// Every parameter of the world, with the defaults of DESIGN.md §6. Units in each comment.
+/// Every parameter of the world, with the defaults of docs/design.md §6. Units in each comment.
 struct WorldParams {
   // ---- robot and motion
   /// Robot radius, metres, in [0.001, 100].
   double robot_radius = kDefaultRobotRadius;
   /// Robot mass, kg, in [1e-6, 1e6]. Only matters in contacts: the base is velocity-controlled.
   double robot_mass = 10.0;
-  /// Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: DESIGN.md §8.
+  /// Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/design.md §8.
   double forward_step = 0.50;
   /// Heading change of one turn, radians, in (0, pi]. The paper: 90 degrees.
   double turn_angle = 1.57079632679489661923;
@@ -108,7 +108,7 @@ struct WorldParams {
 
   // ---- odometry noise (standard odometry motion model; variances, see the file comment).
   // The defaults give ~2% (1 sigma) on distance and on turn angle, and 0.01 rad of heading per
-  // 0.5 m move: DESIGN.md §8 found ~2% drift learnable and ~5% not.
+  // 0.5 m move: docs/design.md §8 found ~2% drift learnable and ~5% not.
   /// Rotation noise from rotation, rad² per rad² (>= 0).
   double odom_alpha1 = 0.0004;
   /// Rotation noise from translation, rad² per m² (>= 0).
@@ -118,10 +118,10 @@ struct WorldParams {
   /// Translation noise from rotation, m² per rad² (>= 0).
   double odom_alpha4 = 0.0001;
 
-  // ---- task (DESIGN.md §6). Terminal rewards replace the step's move or turn reward.
+  // ---- task (docs/design.md §6). Terminal rewards replace the step's move or turn reward.
   /// Reward of a Forward action that neither collides nor reaches the goal (finite).
   double move_reward = -1.0;
-  /// Reward of a turn (finite). DESIGN.md §8: free turns made the agent spin in place.
+  /// Reward of a turn (finite). docs/design.md §8: free turns made the agent spin in place.
   double turn_reward = -1.0;
   /// Reward of the step that collides (finite).
   double collision_reward = -100.0;
@@ -142,7 +142,7 @@ struct WorldStep {
   RangeScan scan;                      ///< ranges at the pose after the step, metres
   Odometry odometry;                   ///< noisy increment since the previous step (0 at reset)
   double reward = 0.0;                 ///< reward of this step (0 at reset)
-  Outcome outcome = Outcome::Running;  ///< Running, or how the episode ended
+  Outcome outcome = Outcome::running;  ///< Running, or how the episode ended
   Pose2D true_pose;                    ///< ground truth after the step, for evaluation only
   int episode_step = 0;                ///< steps since the reset (0 at reset, 1 after one step)
 };
@@ -171,7 +171,7 @@ class World {
   World& operator=(const World&) = delete;
 
   /// Start a new episode at a start chosen uniformly at random by the world's generator.
-  /// Returns the scan at the start, a zero odometry, reward 0 and Outcome::Running.
+  /// Returns the scan at the start, a zero odometry, reward 0 and Outcome::running.
   /// The returned reference is last_step(): valid, and overwritten, until the next reset or
   /// step (copy it to keep it; returning a reference spares an allocation per step).
   const WorldStep& reset();
@@ -221,6 +221,7 @@ class World {
 
  private:
   struct Impl;
+  static void save_payload(const Impl& m, std::ostream& os);  // the checkpoint's payload
   std::unique_ptr<Impl> impl_;
 };
 

@@ -73,8 +73,8 @@ EVALUATION_COLUMNS = (
     "noise_seed",
 )
 
-#: An episode's outcome as the CSV files write it.
-OUTCOME_NAMES = {Outcome.GOAL: "goal", Outcome.COLLISION: "collision", Outcome.TIMEOUT: "timeout"}
+#: An ended episode's outcome as the CSV files write it: the enum member's own name.
+OUTCOME_NAMES = {o: o.name for o in (Outcome.goal, Outcome.collision, Outcome.timeout)}
 
 
 def episode_row(

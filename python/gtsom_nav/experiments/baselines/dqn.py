@@ -168,7 +168,7 @@ class _Recorder(gym.Wrapper):
             base: MazeEnv = self.env.unwrapped  # type: ignore[assignment]
             ate = 0.0
             if base.mapper is not None:
-                stats = base.mapper.episode_stats
+                stats = base.mapper.episode_records
                 ate = float(stats[-1].ate) if stats else 0.0
             self.rows.append(
                 episode_row(len(self.rows) + 1, self._reward, self._length, info["outcome"], ate)
@@ -205,7 +205,7 @@ def _greedy_evaluation(
                 done = terminated or truncated
             error = 0.0
             if eval_env.mapper is not None:
-                stats = eval_env.mapper.episode_stats
+                stats = eval_env.mapper.episode_records
                 error = float(stats[-1].final_position_error) if stats else 0.0
             rows.append(
                 evaluation_row(
