@@ -241,8 +241,8 @@ name ``<file>:<line>:<column>``.
           // The map_server reader is Python (PyYAML + Pillow): forward to it, so that the C++
           // class carries the constructor users look for without patching it from Python.
           [](const py::object& yaml_path, const py::object& starts, const py::object& goal,
-             const py::object& robot_radius, const py::object& goal_radius,
-             bool unknown_is_wall, const py::object& name) {
+             const py::object& robot_radius, const py::object& goal_radius, bool unknown_is_wall,
+             const py::object& name) {
             return py::module_::import("gtsom_nav.io.ros_map")
                 .attr("maze_from_ros_map")(yaml_path, starts, goal, robot_radius, goal_radius,
                                            unknown_is_wall, name);

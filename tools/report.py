@@ -70,7 +70,7 @@ def default_studies() -> list[Study]:
         "ablation",
         "2. Ablation: each choice of the default switched off in turn",
         "Each row is the default with one choice put back to the paper's value (or, for the "
-        "inheritance scope and radius, to the prototype's choice of DESIGN.md §8).",
+        "inheritance scope and radius, to the prototype's choice of docs/design.md §8).",
         (
             default,
             Method(
@@ -89,7 +89,7 @@ def default_studies() -> list[Study]:
                 "inherit_any_unit",
                 "inherit from any unit",
                 overrides=("state_space.inherit_scope=any_unit",),
-                note="not only the winner's group (DESIGN.md §8)",
+                note="not only the winner's group (docs/design.md §8)",
             ),
             Method(
                 "inherit_radius_04",

@@ -51,7 +51,7 @@ def flatten(params, prefix=""):
 def test_presets_paper_default_grid():
     assert {"paper", "default", "grid"} <= set(Config.presets())
     paper = Config.preset("paper")
-    # DESIGN.md §3, literally.
+    # docs/design.md §3, literally.
     g = paper.gtsom
     assert (g.alpha, g.beta, g.tau, g.activity_threshold, g.habituation_threshold) == (
         0.70,

@@ -4,10 +4,10 @@ A config has one section per level, each backed by a params struct::
 
     [world]        WorldParams        the robot, its range sensors and odometry noise, actions,
                                       rewards, the step cap (execution level)
-    [gtsom]        GtsomParams        the GTSOM network (DESIGN.md §2-3)
+    [gtsom]        GtsomParams        the GTSOM network (docs/design.md §2-3)
     [mapper]       GridMapperParams   the occupancy grid and localization
-    [state_space]  StateSpaceParams   state identification (DESIGN.md §4)
-    [q_learning]   QLearnerParams     Q-learning (DESIGN.md §5), Q(lambda), the count bonus
+    [state_space]  StateSpaceParams   state identification (docs/design.md §4)
+    [q_learning]   QLearnerParams     Q-learning (docs/design.md §5), Q(lambda), the count bonus
     [exploration]  ExplorationParams  learning-only exploration bonuses from the map (frontier)
     [run]          RunParams          the experiment around the agent: episodes, seed
 
@@ -21,8 +21,8 @@ params struct is a sub-table, ``[section.sub]``, and its keys are ``section.sub.
 Presets are TOML files in ``gtsom_nav/presets/``; each may start from another with a top-level
 ``preset = "NAME"``:
 
-- ``paper``: the literal reading of DESIGN.md §2-6, every value of §3 written out;
-- ``default``: ``paper`` plus the working choices of DESIGN.md §8 implemented so far (a heading
+- ``paper``: the literal reading of docs/design.md §2-6, every value of §3 written out;
+- ``default``: ``paper`` plus the working choices of docs/design.md §8 implemented so far (a heading
   in the state's anchor; new states inherit the Q-values of the nearest state within R);
 - ``grid``: ``default`` with the fixed (x, y, heading) grid states, the planning baseline.
 

@@ -132,10 +132,10 @@ SECTIONS: tuple[Section, ...] = (
     Section(
         "world", "WorldParams", "the robot, sensors, noise, actions, rewards (execution level)"
     ),
-    Section("gtsom", "GtsomParams", "the GTSOM network (clustering level, DESIGN.md §2-3)"),
+    Section("gtsom", "GtsomParams", "the GTSOM network (clustering level, docs/design.md §2-3)"),
     Section("mapper", "GridMapperParams", "the occupancy grid and localization"),
-    Section("state_space", "StateSpaceParams", "state identification (DESIGN.md §4)"),
-    Section("q_learning", "QLearnerParams", "Q-learning (planning level, DESIGN.md §5)"),
+    Section("state_space", "StateSpaceParams", "state identification (docs/design.md §4)"),
+    Section("q_learning", "QLearnerParams", "Q-learning (planning level, docs/design.md §5)"),
     Section(
         "exploration",
         "ExplorationParams",

@@ -108,7 +108,7 @@ _STEP_KEYS = ("learning_starts", "target_update_interval")
 
 _MISSING = (
     "the DQN baseline needs stable-baselines3 and torch, which are not installed: "
-    "pip install 'gtsom-nav[baselines]' (torch pinned to the CPU build, see FIELD_NOTES)"
+    "pip install 'gtsom-nav[baselines]' (torch pinned to the CPU build, see docs/design.md §9.7)"
 )
 
 
