@@ -12,6 +12,7 @@
 #include "bindings.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
 #include "gtsom_nav/world.hpp"
+#include "hints.hpp"
 #include "numpy_util.hpp"
 #include "params_util.hpp"
 #include "repr.hpp"
@@ -22,6 +23,21 @@ namespace py = pybind11;
 namespace gtsom_nav::bindings {
 
 namespace {
+
+// A Pose2D or (x, y, theta).
+using PoseLike = Hinted<hint::Or<hint::Of<Pose2D>, hint::ArrayLike>>;
+// RangeScan and Segment are bound after this file (bind_world, bind_maze): hint::Of would
+// not resolve yet when these signatures are made, so they are named.
+struct RangeScanName {
+  static constexpr auto name = py::detail::const_name("gtsom_nav._core.RangeScan");
+};
+struct SegmentName {
+  static constexpr auto name = py::detail::const_name("gtsom_nav._core.Segment");
+};
+using ScanLike = Hinted<hint::Or<RangeScanName, hint::ArrayLike>>;
+using OdometryLike = Hinted<hint::Or<hint::Of<Odometry>, hint::ArrayLike>>;
+using OptionalFloat = Hinted<hint::Optional<hint::Float>>;
+using WallsLike = Hinted<hint::Or<hint::Sequence<SegmentName>, hint::ArrayLike>>;
 
 // A Pose2D, or any sequence of three numbers (x, y, theta).
 Pose2D to_pose(const py::handle& obj, const char* name) {
@@ -77,8 +93,7 @@ py::array_t<float> grid_array(const OccupancyGrid& g) {
   return out;
 }
 
-OccupancyGrid make_grid(const py::handle& probability, double resolution,
-                        const py::handle& origin) {
+OccupancyGrid make_grid(const ArrayLike& probability, double resolution, const ArrayLike& origin) {
   auto a = as_real_array(probability, "probability", 2);
   OccupancyGrid g;
   g.resolution = resolution;
@@ -130,7 +145,8 @@ void bind_grid_mapper(py::module_& m) {
       .def_property(
           "mode", [](const GridMapperParams& p) { return p.mode; },
           py::cpp_function(
-              [](GridMapperParams& p, const py::object& v) {
+              [](GridMapperParams& p,
+                 const Hinted<hint::Or<hint::Of<LocalizationMode>, hint::Str>>& v) {
                 if (py::isinstance<py::str>(v)) {
                   p.mode = localization_mode_from_string(v.cast<std::string>());
                 } else {
@@ -236,8 +252,8 @@ the map is kept), then update(scan, odometry, true_pose) after every step. The m
 localizes on a map saved earlier (prior_map, e.g. another mapper's occupancy_grid()); the
 others build their own. Not thread-safe: one mapper per thread.
 )doc")
-      .def(py::init([](const py::object& params, std::uint64_t seed,
-                       std::optional<OccupancyGrid> prior_map) {
+      .def(py::init([](const Hinted<hint::Optional<hint::Of<GridMapperParams>>>& params,
+                       std::uint64_t seed, std::optional<OccupancyGrid> prior_map) {
              GridMapperParams p =
                  params.is_none() ? GridMapperParams{} : params.cast<GridMapperParams>();
              return GridMapper(p, seed, std::move(prior_map));
@@ -245,9 +261,9 @@ others build their own. Not thread-safe: one mapper per thread.
            py::arg("params") = py::none(), py::arg("seed") = 0, py::arg("prior_map") = py::none())
       .def(
           "reset_episode",
-          [](GridMapper& g, const py::object& start, const py::object& scan,
-             const py::object& angle_min, const py::object& angle_increment,
-             const py::object& range_max) {
+          [](GridMapper& g, const PoseLike& start,
+             const Hinted<hint::Optional<ScanLike::Hint>>& scan, const OptionalFloat& angle_min,
+             const OptionalFloat& angle_increment, const OptionalFloat& range_max) {
             const Pose2D s = to_pose(start, "start");
             if (scan.is_none()) {
               g.reset_episode(s);
@@ -263,9 +279,10 @@ others build their own. Not thread-safe: one mapper per thread.
           "kept. `scan`, the scan taken there, anchors the map (see update for its forms).")
       .def(
           "update",
-          [](GridMapper& g, const py::object& scan, const py::object& odometry,
-             const py::object& true_pose, const py::object& angle_min,
-             const py::object& angle_increment, const py::object& range_max) {
+          [](GridMapper& g, const ScanLike& scan, const OdometryLike& odometry,
+             const Hinted<hint::Optional<PoseLike::Hint>>& true_pose,
+             const OptionalFloat& angle_min, const OptionalFloat& angle_increment,
+             const OptionalFloat& range_max) {
             const RangeScan rs = to_scan(scan, angle_min, angle_increment, range_max);
             const Odometry o = to_odometry(odometry);
             std::optional<Pose2D> truth;
@@ -315,7 +332,7 @@ others build their own. Not thread-safe: one mapper per thread.
           "cell size, metres")
       .def(
           "map_accuracy",
-          [](const GridMapper& g, const py::object& walls, double tolerance) {
+          [](const GridMapper& g, const WallsLike& walls, double tolerance) {
             return g.map_accuracy(to_walls(walls), tolerance);
           },
           py::arg("walls"), py::arg("tolerance") = 0.0,
@@ -325,8 +342,9 @@ others build their own. Not thread-safe: one mapper per thread.
           "wall crosses it.")
       .def(
           "save_ros_map",
-          [](const GridMapper& g, const py::object& yaml_path, const py::object& starts,
-             const py::object& goal) {
+          [](const GridMapper& g, const PathLike& yaml_path,
+             const Hinted<hint::Optional<hint::Sequence<PoseLike::Hint>>>& starts,
+             const Hinted<hint::Optional<hint::ArrayLike>>& goal) {
             std::vector<Pose2D> st;
             if (!starts.is_none()) {
               for (auto s : starts) st.push_back(to_pose(s, "starts[i]"));
@@ -354,7 +372,7 @@ others build their own. Not thread-safe: one mapper per thread.
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "A mapper from to_bytes(); RuntimeError on a foreign, newer, truncated or "
                   "corrupt buffer")
-      .def(py::pickle(&save_bytes, &load_bytes))
+      .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
       .def("__repr__", [](const GridMapper& g) {
         std::ostringstream s;
         s << "GridMapper(mode=" << to_string(g.params().mode) << ", steps=" << g.steps()

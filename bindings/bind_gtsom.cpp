@@ -7,6 +7,7 @@
 
 #include "bindings.hpp"
 #include "gtsom_nav/gtsom.hpp"
+#include "hints.hpp"
 #include "numpy_util.hpp"
 #include "params_util.hpp"
 
@@ -89,7 +90,7 @@ Every array property returns a new array (a copy): it does not change as the net
            "Create an empty network for inputs of ``input_dim`` components.")
       .def(
           "step",
-          [](Gtsom& g, const py::handle& x) {
+          [](Gtsom& g, const ArrayLike& x) {
             auto arr = as_real_array(x, "x", 1);
             if (arr.shape(0) != g.input_dim()) {
               throw py::value_error("x: expected " + std::to_string(g.input_dim()) +
@@ -103,7 +104,7 @@ Every array property returns a new array (a copy): it does not change as the net
           "Raises (and changes nothing) on a wrong length, NaN/inf or a non-numeric array.")
       .def(
           "step_many",
-          [](Gtsom& g, const py::handle& xs) {
+          [](Gtsom& g, const ArrayLike& xs) {
             auto arr = as_real_array(xs, "X", 2);
             if (arr.shape(1) != g.input_dim()) {
               throw py::value_error("X: expected shape (T, " + std::to_string(g.input_dim()) +
@@ -215,7 +216,7 @@ Every array property returns a new array (a copy): it does not change as the net
       .def("to_bytes", &save_bytes, "the whole network in the versioned binary format")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "a network from to_bytes(); RuntimeError on a wrong or corrupt buffer")
-      .def(py::pickle(&save_bytes, &load_bytes))
+      .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
       .def("__repr__", [](const Gtsom& g) {
         std::ostringstream os;
         os << "Gtsom(input_dim=" << g.input_dim() << ", n_units=" << g.n_units()

@@ -7,6 +7,7 @@
 
 #include "bindings.hpp"
 #include "gtsom_nav/maze.hpp"
+#include "hints.hpp"
 #include "numpy_util.hpp"
 #include "params_util.hpp"
 #include "walls.hpp"
@@ -16,6 +17,15 @@ namespace py = pybind11;
 namespace gtsom_nav::bindings {
 
 namespace {
+
+// A Pose2D or (x, y[, theta]).
+using PoseHint = hint::Or<hint::Of<Pose2D>, hint::Numbers>;
+using PoseLike = Hinted<PoseHint>;
+using PosesLike = Hinted<hint::Sequence<PoseHint>>;
+// A Goal or (x, y[, radius]).
+using GoalHint = hint::Or<hint::Of<Goal>, hint::Numbers>;
+using GoalLike = Hinted<GoalHint>;
+using WallsLike = Hinted<hint::Or<hint::Sequence<hint::Of<Segment>>, hint::ArrayLike>>;
 
 std::string num(double v) {
   std::ostringstream s;
@@ -81,7 +91,7 @@ py::array_t<double> walls_array(const Maze& m) {
   return out;
 }
 
-Maze from_ascii_any(const py::object& text_or_path, double cell_size, double goal_radius,
+Maze from_ascii_any(const PathLike& text_or_path, double cell_size, double goal_radius,
                     double robot_radius, const std::optional<std::string>& name,
                     const std::optional<std::string>& source) {
   py::object os = py::module_::import("os");
@@ -113,7 +123,7 @@ Maze from_ascii_any(const py::object& text_or_path, double cell_size, double goa
 
 void bind_maze(py::module_& m) {
   py::class_<Segment>(m, "Segment", "A wall: the segment from a to b, metres (two-sided).")
-      .def(py::init([](const py::handle& a, const py::handle& b) {
+      .def(py::init([](const Hinted<hint::Numbers>& a, const Hinted<hint::Numbers>& b) {
              const auto pa = numbers(a, 2, 2, "a (x, y)"), pb = numbers(b, 2, 2, "b (x, y)");
              return Segment{{pa[0], pa[1]}, {pb[0], pb[1]}};
            }),
@@ -179,7 +189,7 @@ through free space) is checked for ``robot_radius``; World checks again for its 
 Factories: ``Maze.builtin(name)``, ``Maze.from_ascii(text_or_path)``,
 ``Maze.from_ros_map(yaml_path)``, ``Maze.from_occupancy(grid, resolution)``, ``Maze.cross()``.
 )doc")
-      .def(py::init([](const py::handle& walls, const py::handle& starts, const py::handle& goal,
+      .def(py::init([](const WallsLike& walls, const PosesLike& starts, const GoalLike& goal,
                        const std::string& name, double robot_radius) {
              return Maze(to_walls(walls), to_poses(starts, "starts"),
                          to_goal(goal, kDefaultGoalRadius), name, robot_radius);
@@ -214,8 +224,8 @@ name ``<file>:<line>:<column>``.
 )doc")
       .def_static(
           "from_occupancy",
-          [](const py::handle& grid, double resolution, const py::handle& origin,
-             const py::handle& starts, const py::handle& goal, const std::string& source,
+          [](const ArrayLike& grid, double resolution, const PoseLike& origin,
+             const PosesLike& starts, const GoalLike& goal, const std::string& source,
              double robot_radius, const std::optional<std::string>& name) {
             py::array arr = py::array::ensure(grid);
             if (!arr) throw py::type_error("grid: expected a 2-D array");
@@ -240,12 +250,16 @@ name ``<file>:<line>:<column>``.
           "from_ros_map",
           // The map_server reader is Python (PyYAML + Pillow): forward to it, so that the C++
           // class carries the constructor users look for without patching it from Python.
-          [](const py::object& yaml_path, const py::object& starts, const py::object& goal,
-             const py::object& robot_radius, const py::object& goal_radius,
-             bool unknown_is_wall, const py::object& name) {
-            return py::module_::import("gtsom_nav.io.ros_map")
-                .attr("maze_from_ros_map")(yaml_path, starts, goal, robot_radius, goal_radius,
-                                           unknown_is_wall, name);
+          [](const PathLike& yaml_path,
+             const Hinted<hint::Optional<hint::Sequence<hint::Numbers>>>& starts,
+             const Hinted<hint::Optional<hint::Numbers>>& goal,
+             const Hinted<hint::Optional<hint::Float>>& robot_radius,
+             const Hinted<hint::Optional<hint::Float>>& goal_radius, bool unknown_is_wall,
+             const Hinted<hint::Optional<hint::Str>>& name) {
+            return Hinted<hint::Of<Maze>>(py::module_::import("gtsom_nav.io.ros_map")
+                                              .attr("maze_from_ros_map")(yaml_path, starts, goal,
+                                                                         robot_radius, goal_radius,
+                                                                         unknown_is_wall, name));
           },
           py::arg("yaml_path"), py::arg("starts") = py::none(), py::arg("goal") = py::none(),
           py::arg("robot_radius") = py::none(), py::arg("goal_radius") = py::none(),
@@ -278,18 +292,20 @@ name ``<file>:<line>:<column>``.
            "Raise ValueError unless a robot of this radius fits at every start and can reach "
            "the goal radius from each.")
       .def(py::pickle(
-          [](const Maze& mz) {
-            py::list starts;
-            for (const Pose2D& s : mz.starts()) starts.append(py::make_tuple(s.x, s.y, s.theta));
-            const Goal& g = mz.goal();
-            return py::make_tuple(walls_array(mz), starts, py::make_tuple(g.x, g.y, g.radius),
-                                  mz.name());
-          },
-          [](const py::tuple& t) {
-            if (t.size() != 4) throw py::value_error("Maze: bad pickle state");
-            return Maze(to_walls(t[0]), to_poses(t[1], "starts"), to_goal(t[2], kDefaultGoalRadius),
-                        t[3].cast<std::string>(), 0.0);
-          }))
+               [](const Maze& mz) {
+                 py::list starts;
+                 for (const Pose2D& s : mz.starts())
+                   starts.append(py::make_tuple(s.x, s.y, s.theta));
+                 const Goal& g = mz.goal();
+                 return py::make_tuple(walls_array(mz), starts, py::make_tuple(g.x, g.y, g.radius),
+                                       mz.name());
+               },
+               [](const py::tuple& t) {
+                 if (t.size() != 4) throw py::value_error("Maze: bad pickle state");
+                 return Maze(to_walls(t[0]), to_poses(t[1], "starts"),
+                             to_goal(t[2], kDefaultGoalRadius), t[3].cast<std::string>(), 0.0);
+               }),
+           py::arg("state"))
       .def("__repr__", [](const Maze& mz) {
         const Bounds& b = mz.bounds();
         return "Maze(name='" + mz.name() + "', walls=" + std::to_string(mz.walls().size()) +

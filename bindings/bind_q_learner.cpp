@@ -6,6 +6,7 @@
 
 #include "bindings.hpp"
 #include "gtsom_nav/q_learner.hpp"
+#include "hints.hpp"
 #include "numpy_util.hpp"
 #include "params_util.hpp"
 
@@ -107,7 +108,7 @@ Every array returned is a copy.
           py::arg("state"), "Q-values of one state (a copy); IndexError for an unknown state")
       .def(
           "set_q_values",
-          [](QLearner& q, StateId s, const py::handle& values) {
+          [](QLearner& q, StateId s, const ArrayLike& values) {
             auto arr = as_real_array(values, "values", 1);
             require_finite(arr.data(), arr.shape(0), "values");
             q.set_q_values(s, std::vector<double>(arr.data(), arr.data() + arr.shape(0)));
@@ -175,7 +176,7 @@ Every array returned is a copy.
       .def("to_bytes", &save_bytes, "the whole learner (generator state included), versioned")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "a learner from to_bytes(); RuntimeError on a wrong or corrupt buffer")
-      .def(py::pickle(&save_bytes, &load_bytes))
+      .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
       .def("__repr__", [](const QLearner& q) {
         std::ostringstream os;
         os << "QLearner(n_states=" << q.n_states() << ", n_actions=" << q.params().n_actions

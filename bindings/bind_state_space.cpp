@@ -204,8 +204,9 @@ anchored at the pose. Different units never share a state.
           [](const GtsomStateSpace& s, UnitId unit) { return to_array(s.states_of_unit(unit)); },
           py::arg("unit"), "ids of a unit's states in creation order (empty if none); a copy")
       .def(py::pickle(
-          &save_bytes,
-          [](const py::bytes& d) { return load_as<GtsomStateSpace>(d, "GtsomStateSpace"); }))
+               &save_bytes,
+               [](const py::bytes& d) { return load_as<GtsomStateSpace>(d, "GtsomStateSpace"); }),
+           py::arg("state"))
       .def("__repr__", [](const GtsomStateSpace& s) {
         const auto& p = s.params();
         std::ostringstream os;
@@ -229,8 +230,9 @@ numbered in the order first visited. The baseline that tests the planning level 
           },
           py::arg("pose"), "the cell (i, j, heading_bin) of a pose")
       .def(py::pickle(
-          &save_bytes,
-          [](const py::bytes& d) { return load_as<GridStateSpace>(d, "GridStateSpace"); }))
+               &save_bytes,
+               [](const py::bytes& d) { return load_as<GridStateSpace>(d, "GridStateSpace"); }),
+           py::arg("state"))
       .def("__repr__", [](const GridStateSpace& s) {
         const auto& p = s.params();
         std::ostringstream os;

@@ -10,6 +10,7 @@
 
 #include "bindings.hpp"
 #include "gtsom_nav/world.hpp"
+#include "hints.hpp"
 #include "numpy_util.hpp"
 #include "params_util.hpp"
 
@@ -18,6 +19,11 @@ namespace py = pybind11;
 namespace gtsom_nav::bindings {
 
 namespace {
+
+// An Action or its int value.
+using ActionLike = Hinted<hint::Or<hint::Of<Action>, hint::Of<int>>>;
+// A Pose2D or (x, y, theta).
+using PoseLike = Hinted<hint::Or<hint::Of<Pose2D>, hint::ArrayLike>>;
 
 const char* outcome_name(Outcome o) {
   switch (o) {
@@ -102,7 +108,7 @@ void bind_world(py::module_& m) {
                           "One sweep of range sensors (ROS LaserScan convention): ray i points "
                           "at angle_min + i * angle_increment from the heading; a ray with no "
                           "echo reads exactly range_max.")
-        .def(py::init([](const py::handle& ranges, double angle_min, double angle_increment,
+        .def(py::init([](const ArrayLike& ranges, double angle_min, double angle_increment,
                          double range_max) {
                auto a = as_real_array(ranges, "ranges", 1);
                return RangeScan{std::vector<double>(a.data(), a.data() + a.size()), angle_min,
@@ -114,7 +120,7 @@ void bind_world(py::module_& m) {
         .def_property(
             "ranges", [](const RangeScan& s) { return ranges_array(s.ranges); },
             py::cpp_function(
-                [](RangeScan& s, const py::handle& v) {
+                [](RangeScan& s, const ArrayLike& v) {
                   auto a = as_real_array(v, "ranges", 1);
                   s.ranges.assign(a.data(), a.data() + a.size());
                 },
@@ -227,11 +233,11 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
           "Reseed the generator (noise, start draws) and nothing else.")
       .def(
           "step",
-          [](World& w, const py::handle& a) { return WorldStep(idle(w).step(to_action(a))); },
+          [](World& w, const ActionLike& a) { return WorldStep(idle(w).step(to_action(a))); },
           py::arg("action"), "Apply an Action (or 0, 1, 2). RuntimeError once the episode is over.")
       .def(
           "rollout",
-          [](World& w, const py::handle& actions_obj, bool auto_reset) {
+          [](World& w, const ArrayLike& actions_obj, bool auto_reset) {
             py::array arr = py::array::ensure(actions_obj);
             if (!arr || arr.ndim() != 1 || (arr.dtype().kind() != 'i' && arr.dtype().kind() != 'u'))
               throw py::type_error("actions: expected a 1-D integer array");
@@ -309,7 +315,7 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
           "the WorldParams (a copy; changing it changes nothing in the world)")
       .def(
           "cast_rays",
-          [](const World& w, const py::handle& pose) {
+          [](const World& w, const PoseLike& pose) {
             Pose2D p;
             if (py::isinstance<Pose2D>(pose)) {
               p = pose.cast<Pose2D>();

@@ -130,7 +130,8 @@ void add_params_protocol(py::class_<T, Extra...>& cls) {
                         py::object obj = py::type::of<T>()();
                         for (auto item : state) obj.attr(item.first) = item.second;
                         return obj.cast<T>();
-                      }));
+                      }),
+           py::arg("state"));
   cls.attr("__hash__") = py::none();
 }
 

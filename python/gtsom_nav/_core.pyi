@@ -5,6 +5,7 @@ from __future__ import annotations
 import collections.abc
 import numpy
 import numpy.typing
+import os
 import typing
 __all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'ray_layout']
 class Pose2D:
@@ -198,7 +199,7 @@ class GtsomParams:
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __setstate__(self, state: dict) -> None:
         ...
     def copy(self) -> GtsomParams:
         ...
@@ -397,7 +398,7 @@ class Gtsom:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: bytes) -> None:
+    def __setstate__(self, state: bytes) -> None:
         ...
     def group_labels(self) -> numpy.typing.NDArray[numpy.int64]:
         """
@@ -419,11 +420,11 @@ class Gtsom:
         """
         Clear the temporal memory (e.g. at an episode start); units and edges stay.
         """
-    def step(self, x: typing.Any) -> GtsomStep:
+    def step(self, x: numpy.typing.ArrayLike) -> GtsomStep:
         """
         One step on a 1-D input of any real dtype (contiguous or not). Returns a GtsomStep. Raises (and changes nothing) on a wrong length, NaN/inf or a non-numeric array.
         """
-    def step_many(self, X: typing.Any) -> numpy.typing.NDArray[numpy.int64]:
+    def step_many(self, X: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.int64]:
         """
         Run one step per row of a (T, input_dim) array in C++ (the GIL released); returns the T winner ids. The whole array is checked before the first step.
         """
@@ -578,7 +579,7 @@ class GridMapperParams:
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __setstate__(self, state: dict) -> None:
         ...
     def copy(self) -> GridMapperParams:
         ...
@@ -772,7 +773,7 @@ class GridMapperParams:
         how poses are estimated (LocalizationMode or its name)
         """
     @mode.setter
-    def mode(self, value: typing.Any) -> None:
+    def mode(self, value: LocalizationMode | str) -> None:
         ...
     @property
     def odom_alpha1(self) -> float:
@@ -948,7 +949,7 @@ class OccupancyGrid:
     """
     An occupancy grid as plain data: probability[row, col] covers x from origin_x + col*resolution, y from origin_y + row*resolution (row 0 is the lowest y, as in ROS nav_msgs/OccupancyGrid). 0.5 means never observed.
     """
-    def __init__(self, probability: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: typing.Any = (0.0, 0.0)) -> None:
+    def __init__(self, probability: numpy.typing.ArrayLike, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: numpy.typing.ArrayLike = (0.0, 0.0)) -> None:
         """
         From a (height, width) array of probabilities in [0, 1], a cell size in metres and the (x, y) of the lower-left corner of cell [0, 0].
         """
@@ -1005,17 +1006,17 @@ class GridMapper:
         """
     def __getstate__(self) -> bytes:
         ...
-    def __init__(self, params: typing.Any = None, seed: typing.SupportsInt | typing.SupportsIndex = 0, prior_map: OccupancyGrid | None = None) -> None:
+    def __init__(self, params: GridMapperParams | None = None, seed: typing.SupportsInt | typing.SupportsIndex = 0, prior_map: OccupancyGrid | None = None) -> None:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: bytes) -> None:
+    def __setstate__(self, state: bytes) -> None:
         ...
     def count_cells(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex) -> CellCount:
         """
         The cells whose centre lies within radius metres of (x, y), and how many are still unknown (off the grid counts as unknown); reads only that window. ValueError for a non-finite point or a radius outside (0, 100].
         """
-    def map_accuracy(self, walls: typing.Any, tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> MapAccuracy:
+    def map_accuracy(self, walls: collections.abc.Sequence[Segment] | numpy.typing.ArrayLike, tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> MapAccuracy:
         """
         Accuracy against walls given as an (N, 4) array of segments x0, y0, x1, y1 (metres): the fraction of observed cells classified correctly. An occupied cell is correct within `tolerance` metres of a wall (0: one cell), a free cell when no wall crosses it.
         """
@@ -1023,11 +1024,11 @@ class GridMapper:
         """
         the grid as an OccupancyGrid (a copy)
         """
-    def reset_episode(self, start: typing.Any, scan: typing.Any = None, *, angle_min: typing.Any = None, angle_increment: typing.Any = None, range_max: typing.Any = None) -> None:
+    def reset_episode(self, start: Pose2D | numpy.typing.ArrayLike, scan: RangeScan | numpy.typing.ArrayLike | None = None, *, angle_min: float | None = None, angle_increment: float | None = None, range_max: float | None = None) -> None:
         """
         Start an episode at the known pose `start` (Pose2D or (x, y, theta)); the map is kept. `scan`, the scan taken there, anchors the map (see update for its forms).
         """
-    def save_ros_map(self, yaml_path: typing.Any, starts: typing.Any = None, goal: typing.Any = None) -> None:
+    def save_ros_map(self, yaml_path: str | os.PathLike[str], starts: collections.abc.Sequence[Pose2D | numpy.typing.ArrayLike] | None = None, goal: numpy.typing.ArrayLike | None = None) -> None:
         """
         Write a ROS map_server map: the YAML and, beside it, a trinary PGM of the same stem (occupied p > 0.5: 0, free p < 0.5: 254, unknown: 205). `starts` ((x, y, theta) each) and `goal` ((x, y)), when given, become the YAML keys starts and goal that Maze.from_ros_map reads.
         """
@@ -1035,7 +1036,7 @@ class GridMapper:
         """
         An exact checkpoint in the versioned binary format: a mapper from_bytes() of it continues bit for bit like this one (equal mappers give equal bytes).
         """
-    def update(self, scan: typing.Any, odometry: typing.Any, true_pose: typing.Any = None, *, angle_min: typing.Any = None, angle_increment: typing.Any = None, range_max: typing.Any = None) -> MapperUpdate:
+    def update(self, scan: RangeScan | numpy.typing.ArrayLike, odometry: Odometry | numpy.typing.ArrayLike, true_pose: Pose2D | numpy.typing.ArrayLike | None = None, *, angle_min: float | None = None, angle_increment: float | None = None, range_max: float | None = None) -> MapperUpdate:
         """
         One step: the robot moved by `odometry` (Odometry or (dx, dy, dtheta), robot frame of the previous pose), then took `scan`: an object with ranges, angle_min, angle_increment and range_max, or an array of ranges (metres) whose geometry defaults to the World's (n rays over 360 degrees from -pi, range_max 4 m). `true_pose` is used by ground_truth mode and for the error statistics only.
         """
@@ -1251,7 +1252,7 @@ class StateSpaceParams:
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __setstate__(self, state: dict) -> None:
         ...
     def copy(self) -> StateSpaceParams:
         ...
@@ -1514,7 +1515,7 @@ class GtsomStateSpace(StateSpace):
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: bytes) -> None:
+    def __setstate__(self, state: bytes) -> None:
         ...
     def states_of_unit(self, unit: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.int64]:
         """
@@ -1536,7 +1537,7 @@ class GridStateSpace(StateSpace):
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: bytes) -> None:
+    def __setstate__(self, state: bytes) -> None:
         ...
     def cell_of(self, pose: Pose2D) -> tuple[int, int, int]:
         """
@@ -1612,7 +1613,7 @@ class QLearnerParams:
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __setstate__(self, state: dict) -> None:
         ...
     def copy(self) -> QLearnerParams:
         ...
@@ -1724,7 +1725,7 @@ class QLearner:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: bytes) -> None:
+    def __setstate__(self, state: bytes) -> None:
         ...
     @typing.overload
     def act(self, observation: StateObservation) -> int:
@@ -1778,7 +1779,7 @@ class QLearner:
         """
         argmax_a Q(state, a), ties broken at random by the learner's generator (one draw; what greedy evaluation uses)
         """
-    def set_q_values(self, state: typing.SupportsInt | typing.SupportsIndex, values: typing.Any) -> None:
+    def set_q_values(self, state: typing.SupportsInt | typing.SupportsIndex, values: numpy.typing.ArrayLike) -> None:
         """
         Overwrite one state's Q-values (n_actions finite values).
         """
@@ -1862,7 +1863,7 @@ class Segment:
     __hash__: typing.ClassVar[None] = None
     def __eq__(self, other: Segment) -> bool:
         ...
-    def __init__(self, a: typing.Any, b: typing.Any) -> None:
+    def __init__(self, a: collections.abc.Sequence[float], b: collections.abc.Sequence[float]) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1965,7 +1966,7 @@ class Maze:
         The cross of docs/design.md §6 with other sizes (metres).
         """
     @staticmethod
-    def from_ascii(text_or_path: typing.Any, cell_size: typing.SupportsFloat | typing.SupportsIndex = 1.0, goal_radius: typing.SupportsFloat | typing.SupportsIndex = 0.3, robot_radius: typing.SupportsFloat | typing.SupportsIndex = 0.15, name: str | None = None, source: str | None = None) -> Maze:
+    def from_ascii(text_or_path: str | os.PathLike[str], cell_size: typing.SupportsFloat | typing.SupportsIndex = 1.0, goal_radius: typing.SupportsFloat | typing.SupportsIndex = 0.3, robot_radius: typing.SupportsFloat | typing.SupportsIndex = 0.15, name: str | None = None, source: str | None = None) -> Maze:
         """
         A maze drawn in text, one character per square cell of side ``cell_size`` metres:
         ``#`` wall; ``.`` or space free; ``G`` the goal (exactly one); ``S`` a start facing along its
@@ -1983,24 +1984,24 @@ class Maze:
         name ``<file>:<line>:<column>``.
         """
     @staticmethod
-    def from_occupancy(grid: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: typing.Any, starts: typing.Any, goal: typing.Any, source: str = '<map>', robot_radius: typing.SupportsFloat | typing.SupportsIndex = 0.15, name: str | None = None) -> Maze:
+    def from_occupancy(grid: numpy.typing.ArrayLike, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: Pose2D | collections.abc.Sequence[float], starts: collections.abc.Sequence[Pose2D | collections.abc.Sequence[float]], goal: Goal | collections.abc.Sequence[float], source: str = '<map>', robot_radius: typing.SupportsFloat | typing.SupportsIndex = 0.15, name: str | None = None) -> Maze:
         """
         A maze from a 2-D occupancy array (rows, columns; row 0 is the TOP row, as in an image; truthy = wall) of cells resolution metres wide; origin (x, y, yaw) is the pose of the lower-left corner. Walls: the outline of the occupied cells, merged.
         """
     @staticmethod
-    def from_ros_map(yaml_path: typing.Any, starts: typing.Any = None, goal: typing.Any = None, robot_radius: typing.Any = None, goal_radius: typing.Any = None, unknown_is_wall: bool = False, name: typing.Any = None) -> typing.Any:
+    def from_ros_map(yaml_path: str | os.PathLike[str], starts: collections.abc.Sequence[collections.abc.Sequence[float]] | None = None, goal: collections.abc.Sequence[float] | None = None, robot_radius: float | None = None, goal_radius: float | None = None, unknown_is_wall: bool = False, name: str | None = None) -> Maze:
         """
         A Maze from a ROS map_server map (YAML + PGM/PNG): gtsom_nav.io.ros_map.maze_from_ros_map, which documents the arguments.
         """
     def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], list, tuple[float, float, float], str]:
         ...
-    def __init__(self, walls: typing.Any, starts: typing.Any, goal: typing.Any, name: str = 'custom', robot_radius: typing.SupportsFloat | typing.SupportsIndex = 0.15) -> None:
+    def __init__(self, walls: collections.abc.Sequence[Segment] | numpy.typing.ArrayLike, starts: collections.abc.Sequence[Pose2D | collections.abc.Sequence[float]], goal: Goal | collections.abc.Sequence[float], name: str = 'custom', robot_radius: typing.SupportsFloat | typing.SupportsIndex = 0.15) -> None:
         """
         walls: Segments or an (N, 4) array of x1, y1, x2, y2; starts: Pose2D or (x, y, theta); goal: Goal or (x, y[, radius]). robot_radius = 0 checks only the geometry.
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __setstate__(self, state: tuple) -> None:
         ...
     def check_navigable(self, robot_radius: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
@@ -2041,7 +2042,7 @@ class RangeScan:
     """
     One sweep of range sensors (ROS LaserScan convention): ray i points at angle_min + i * angle_increment from the heading; a ray with no echo reads exactly range_max.
     """
-    def __init__(self, ranges: typing.Any, angle_min: typing.SupportsFloat | typing.SupportsIndex = 0.0, angle_increment: typing.SupportsFloat | typing.SupportsIndex = 0.0, range_max: typing.SupportsFloat | typing.SupportsIndex = 4.0) -> None:
+    def __init__(self, ranges: numpy.typing.ArrayLike, angle_min: typing.SupportsFloat | typing.SupportsIndex = 0.0, angle_increment: typing.SupportsFloat | typing.SupportsIndex = 0.0, range_max: typing.SupportsFloat | typing.SupportsIndex = 4.0) -> None:
         ...
     def __len__(self) -> int:
         ...
@@ -2081,7 +2082,7 @@ class RangeScan:
         distances, metres (a float64 copy)
         """
     @ranges.setter
-    def ranges(self, value: typing.Any) -> None:
+    def ranges(self, value: numpy.typing.ArrayLike) -> None:
         ...
 class Action:
     """
@@ -2209,7 +2210,7 @@ class WorldParams:
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __setstate__(self, state: dict) -> None:
         ...
     def copy(self) -> WorldParams:
         ...
@@ -2460,7 +2461,7 @@ class World:
         ...
     def __repr__(self) -> str:
         ...
-    def cast_rays(self, pose: typing.Any) -> RangeScan:
+    def cast_rays(self, pose: Pose2D | numpy.typing.ArrayLike) -> RangeScan:
         """
         Noise-free RangeScan from any pose (nothing moves, no random draw).
         """
@@ -2476,11 +2477,11 @@ class World:
         """
         Begin an episode at maze.starts[start_index] (no start draw); IndexError for a bad index. Returns the WorldStep at the start.
         """
-    def rollout(self, actions: typing.Any, auto_reset: bool = False) -> dict:
+    def rollout(self, actions: numpy.typing.ArrayLike, auto_reset: bool = False) -> dict:
         """
         Run a 1-D array of actions in C++ with the GIL released. Returns a dict of arrays with one row per step taken: ranges (T, n_rays), odometry (T, 3), true_pose (T, 3), reward (T,), outcome (T,) as Outcome values. Stops early when an episode ends, unless auto_reset (then the next action follows a reset, not recorded). While it runs, any other call on this world (from another thread) raises RuntimeError.
         """
-    def step(self, action: typing.Any) -> WorldStep:
+    def step(self, action: Action | typing.SupportsInt | typing.SupportsIndex) -> WorldStep:
         """
         Apply an Action (or 0, 1, 2). RuntimeError once the episode is over.
         """
@@ -2545,7 +2546,7 @@ class ExplorationParams:
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __setstate__(self, state: dict) -> None:
         ...
     def copy(self) -> ExplorationParams:
         ...
@@ -2596,7 +2597,7 @@ class AgentParams:
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __setstate__(self, state: dict) -> None:
         ...
     def copy(self) -> AgentParams:
         ...
@@ -2920,7 +2921,7 @@ class EvaluationParams:
         """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __setstate__(self, state: dict) -> None:
         ...
     def copy(self) -> EvaluationParams:
         ...
