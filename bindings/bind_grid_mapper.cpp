@@ -124,17 +124,13 @@ GridMapper load_bytes(const py::bytes& data) {
 }  // namespace
 
 void bind_grid_mapper(py::module_& m) {
-  py::enum_<LocalizationMode>(m, "LocalizationMode",
-                              "How the GridMapper estimates the robot's pose.")
-      .value("icp_slam", LocalizationMode::icp_slam,
-             "ICP-SLAM as in MRPT's CMetricMapBuilderICP (ICP against a map of raw scan points)")
-      .value("scan_to_map", LocalizationMode::scan_to_map,
-             "MRPT's CICP against the occupied cells of the mapper's own grid (the default)")
-      .value("odometry", LocalizationMode::odometry, "dead reckoning: the honest baseline")
+  py::enum_<LocalizationMode>(m, "LocalizationMode", enum_doc("LocalizationMode"))
+      .value("icp_slam", LocalizationMode::icp_slam, enum_doc("LocalizationMode.icp_slam"))
+      .value("scan_to_map", LocalizationMode::scan_to_map, enum_doc("LocalizationMode.scan_to_map"))
+      .value("odometry", LocalizationMode::odometry, enum_doc("LocalizationMode.odometry"))
       .value("ground_truth", LocalizationMode::ground_truth,
-             "the simulator's true pose: for ablations and reference maps only")
-      .value("mcl", LocalizationMode::mcl,
-             "MRPT's particle filter on a map saved earlier (prior_map)");
+             enum_doc("LocalizationMode.ground_truth"))
+      .value("mcl", LocalizationMode::mcl, enum_doc("LocalizationMode.mcl"));
 
   py::class_<GridMapperParams> params(
       m, "GridMapperParams",

@@ -37,20 +37,16 @@ Gtsom load_bytes(const py::bytes& data) {
 }  // namespace
 
 void bind_gtsom(py::module_& m) {
-  py::enum_<StimulusMode>(m, "StimulusMode",
-                          "Which units receive a stimulus in the habituation update (eq. 2).")
-      .value("all_units", StimulusMode::all_units,
-             "every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading)")
+  py::enum_<StimulusMode>(m, "StimulusMode", enum_doc("StimulusMode"))
+      .value("all_units", StimulusMode::all_units, enum_doc("StimulusMode.all_units"))
       .value("winner_and_neighbours", StimulusMode::winner_and_neighbours,
-             "as in GWR: the winner and its graph neighbours only; the rest get S = 0");
+             enum_doc("StimulusMode.winner_and_neighbours"));
 
-  py::enum_<RemovalGuard>(m, "RemovalGuard",
-                          "What keeps a fresh unit (h = 1) from being removed as unused at once.")
-      .value("none", RemovalGuard::none, "no guard")
+  py::enum_<RemovalGuard>(m, "RemovalGuard", enum_doc("RemovalGuard"))
+      .value("none", RemovalGuard::none, enum_doc("RemovalGuard.none"))
       .value("once_habituated", RemovalGuard::once_habituated,
-             "only units whose habituation once fell below habituation_threshold")
-      .value("min_age", RemovalGuard::min_age,
-             "only units that have lived at least removal_min_age steps");
+             enum_doc("RemovalGuard.once_habituated"))
+      .value("min_age", RemovalGuard::min_age, enum_doc("RemovalGuard.min_age"));
 
   py::class_<GtsomParams> params(
       m, "GtsomParams",

@@ -36,13 +36,9 @@ py::array_t<double> to_array(const std::vector<double>& v) {
 }  // namespace
 
 void bind_q_learner(py::module_& m) {
-  py::enum_<RewardMode>(m, "RewardMode", "Which return a held decision is updated with.")
-      .value(
-          "sum", RewardMode::sum,
-          "G = sum of the rewards since the last update, bootstrap discount^1 (docs/design.md §5 "
-          "as written)")
-      .value("semi_markov", RewardMode::semi_markov,
-             "G = sum_i discount^i r_i over the k steps held, bootstrap discount^k (SMDP)");
+  py::enum_<RewardMode>(m, "RewardMode", enum_doc("RewardMode"))
+      .value("sum", RewardMode::sum, enum_doc("RewardMode.sum"))
+      .value("semi_markov", RewardMode::semi_markov, enum_doc("RewardMode.semi_markov"));
 
   py::class_<QLearnerParams> params(
       m, "QLearnerParams",

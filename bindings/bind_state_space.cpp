@@ -46,23 +46,19 @@ py::array_t<std::int64_t> to_array(const std::vector<StateId>& v) {
 }  // namespace
 
 void bind_state_space(py::module_& m) {
-  py::enum_<StateSpaceKind>(m, "StateSpaceKind", "Which state identifier to build.")
-      .value("gtsom", StateSpaceKind::gtsom, "GTSOM unit x anchored location (docs/design.md §4)")
-      .value("grid", StateSpaceKind::grid,
-             "fixed (x, y, heading) grid cells from the pose estimate alone (the baseline)");
+  py::enum_<StateSpaceKind>(m, "StateSpaceKind", enum_doc("StateSpaceKind"))
+      .value("gtsom", StateSpaceKind::gtsom, enum_doc("StateSpaceKind.gtsom"))
+      .value("grid", StateSpaceKind::grid, enum_doc("StateSpaceKind.grid"));
 
-  py::enum_<AnchorMode>(m, "AnchorMode", "What a GTSOM state's anchor holds.")
-      .value("position", AnchorMode::position, "(x, y) only: the paper's reading")
+  py::enum_<AnchorMode>(m, "AnchorMode", enum_doc("AnchorMode"))
+      .value("position", AnchorMode::position, enum_doc("AnchorMode.position"))
       .value("position_heading", AnchorMode::position_heading,
-             "(x, y, theta): within R and within heading_tolerance (docs/design.md §8)");
+             enum_doc("AnchorMode.position_heading"));
 
-  py::enum_<InheritScope>(m, "InheritScope",
-                          "Which states a new GTSOM state may inherit its Q-values from.")
-      .value("any_unit", InheritScope::any_unit,
-             "the nearest state of any unit: spatial generalisation (docs/design.md §8)")
-      .value("same_group", InheritScope::same_group,
-             "only states of units in the winner's group (its connected component)")
-      .value("same_unit", InheritScope::same_unit, "only the winner's own states");
+  py::enum_<InheritScope>(m, "InheritScope", enum_doc("InheritScope"))
+      .value("any_unit", InheritScope::any_unit, enum_doc("InheritScope.any_unit"))
+      .value("same_group", InheritScope::same_group, enum_doc("InheritScope.same_group"))
+      .value("same_unit", InheritScope::same_unit, enum_doc("InheritScope.same_unit"));
 
   py::class_<StateSpaceParams> params(
       m, "StateSpaceParams",

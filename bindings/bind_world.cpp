@@ -151,16 +151,16 @@ void bind_world(py::module_& m) {
         });
   }
 
-  py::enum_<Action>(m, "Action", "The paper's three actions.")
-      .value("turn_left", Action::turn_left, "turn turn_angle counter-clockwise in place")
-      .value("turn_right", Action::turn_right, "turn turn_angle clockwise in place")
-      .value("forward", Action::forward, "drive forward_step along the heading");
+  py::enum_<Action>(m, "Action", enum_doc("Action"))
+      .value("turn_left", Action::turn_left, enum_doc("Action.turn_left"))
+      .value("turn_right", Action::turn_right, enum_doc("Action.turn_right"))
+      .value("forward", Action::forward, enum_doc("Action.forward"));
 
-  py::enum_<Outcome>(m, "Outcome", "How a step left the episode.")
-      .value("running", Outcome::running, "the episode goes on")
-      .value("goal", Outcome::goal, "the robot reached the goal (terminated)")
-      .value("collision", Outcome::collision, "the robot touched a wall (terminated)")
-      .value("timeout", Outcome::timeout, "the step cap was reached (truncated)");
+  py::enum_<Outcome>(m, "Outcome", enum_doc("Outcome"))
+      .value("running", Outcome::running, enum_doc("Outcome.running"))
+      .value("goal", Outcome::goal, enum_doc("Outcome.goal"))
+      .value("collision", Outcome::collision, enum_doc("Outcome.collision"))
+      .value("timeout", Outcome::timeout, enum_doc("Outcome.timeout"));
 
   py::class_<WorldParams> params(
       m, "WorldParams",

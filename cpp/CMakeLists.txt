@@ -1,9 +1,12 @@
-# The C++ core: one .cpp per public header (the mapper: one folder, a file per job).
+# The C++ core: one .cpp per public header (the mapper and the maze: one folder each, a file
+# per job).
 add_library(gtsom_nav_core STATIC
   src/gtsom.cpp
   src/distance_kernel_sse2.cpp
   src/distance_kernel_avx2.cpp
-  src/maze.cpp
+  src/maze/geometry.cpp
+  src/maze/builtin.cpp
+  src/maze/parse.cpp
   src/world.cpp
   src/grid_mapper/params.cpp
   src/grid_mapper/grid.cpp

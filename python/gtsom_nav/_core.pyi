@@ -81,13 +81,13 @@ class Odometry:
         ...
 class StimulusMode:
     """
-    Which units receive a stimulus in the habituation update (eq. 2).
+    Which units receive a stimulus S_i in the habituation update (eq. 2).
     
     Members:
     
-      all_units : every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading)
+      all_units : Every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading).
     
-      winner_and_neighbours : as in GWR: the winner and its graph neighbours only; the rest get S = 0
+      winner_and_neighbours : As in GWR: the winner and its graph neighbours get S_i = exp(-||z - w_i||), others 0.
     """
     __members__: typing.ClassVar[dict[str, StimulusMode]]
     all_units: typing.ClassVar[StimulusMode]
@@ -128,15 +128,15 @@ class StimulusMode:
         ...
 class RemovalGuard:
     """
-    What keeps a fresh unit (h = 1) from being removed as unused at once.
+    What keeps a fresh unit (h = 1 at insertion) from being removed as "unused" at once.
     
     Members:
     
-      none : no guard
+      none : No guard: any unit above removal_habituation goes (removes most new units at once).
     
-      once_habituated : only units whose habituation once fell below habituation_threshold
+      once_habituated : Only a unit whose habituation has once fallen below habituation_threshold (docs/design.md §2). A unit that is never used enough to habituate is never removed by this rule.
     
-      min_age : only units that have lived at least removal_min_age steps
+      min_age : Only a unit that has been in the network for at least removal_min_age steps.
     """
     __members__: typing.ClassVar[dict[str, RemovalGuard]]
     min_age: typing.ClassVar[RemovalGuard]
@@ -502,19 +502,19 @@ class Gtsom:
         """
 class LocalizationMode:
     """
-    How the GridMapper estimates the robot's pose.
+    How the mapper estimates the robot's pose, i.e. at which pose each scan enters the grid.
     
     Members:
     
-      icp_slam : ICP-SLAM as in MRPT's CMetricMapBuilderICP (ICP against a map of raw scan points)
+      icp_slam : ICP-SLAM as in MRPT's CMetricMapBuilderICP (built here on CICP): each scan is matched by ICP against a points map of the raw scan points. With 16 rays that map is too sparse: in the cross maze it did no better than odometry (tools/bench/bench_mapper), hence not the default.
     
-      scan_to_map : MRPT's CICP against the occupied cells of the mapper's own grid (the default)
+      scan_to_map : Scan-to-map ICP (MRPT's CICP): each scan is matched, from the odometry prediction, against a dense points map made of the occupied cells of this mapper's own grid. Dense wall points make point-to-point ICP behave like point-to-line matching, which sparse 16-ray scans (what CMetricMapBuilderICP matches against) cannot. The default.
     
-      odometry : dead reckoning: the honest baseline
+      odometry : Dead reckoning: odometry increments composed, nothing corrects the drift. The honest baseline every other mode must beat.
     
-      ground_truth : the simulator's true pose: for ablations and reference maps only
+      ground_truth : The simulator's true pose, given to update(). For ablations and for building reference maps only: a real robot has no such input.
     
-      mcl : MRPT's particle filter on a map saved earlier (prior_map)
+      mcl : MRPT's particle filter (CMonteCarloLocalization2D) on a map saved by an earlier run (GridMapper's prior_map). The prior map is kept as is: no scan is inserted.
     """
     __members__: typing.ClassVar[dict[str, LocalizationMode]]
     ground_truth: typing.ClassVar[LocalizationMode]
@@ -1087,13 +1087,13 @@ class GridMapper:
         """
 class StateSpaceKind:
     """
-    Which state identifier to build.
+    Which state identifier to build (make_state_space).
     
     Members:
     
-      gtsom : GTSOM unit x anchored location (docs/design.md §4)
+      gtsom : GTSOM unit x anchored location (docs/design.md §4; the paper).
     
-      grid : fixed (x, y, heading) grid cells from the pose estimate alone (the baseline)
+      grid : Fixed (x, y, heading) grid cells from the pose estimate alone (the baseline).
     """
     __members__: typing.ClassVar[dict[str, StateSpaceKind]]
     grid: typing.ClassVar[StateSpaceKind]
@@ -1134,13 +1134,13 @@ class StateSpaceKind:
         ...
 class AnchorMode:
     """
-    What a GTSOM state's anchor holds.
+    What a GTSOM state's anchor holds, and so what "within R" means.
     
     Members:
     
-      position : (x, y) only: the paper's reading
+      position : Position (x, y) only: the paper's reading.
     
-      position_heading : (x, y, theta): within R and within heading_tolerance (docs/design.md §8)
+      position_heading : Position and heading: a state matches when its anchor is within R and its heading within heading_tolerance. The working reading of docs/design.md §8 (the same readings facing either way across a corridor need opposite turns).
     """
     __members__: typing.ClassVar[dict[str, AnchorMode]]
     position: typing.ClassVar[AnchorMode]
@@ -1181,15 +1181,15 @@ class AnchorMode:
         ...
 class InheritScope:
     """
-    Which states a new GTSOM state may inherit its Q-values from.
+    Which existing states a new GTSOM state may inherit its Q-values from (with inherit_values).
     
     Members:
     
-      any_unit : the nearest state of any unit: spatial generalisation (docs/design.md §8)
+      any_unit : The nearest state of any unit: pure spatial generalisation (docs/design.md §8's prototype). Near a junction it can copy a value learnt facing a wall into a state facing open space.
     
-      same_group : only states of units in the winner's group (its connected component)
+      same_group : Only states of units in the winner's group (its connected component in the GTSOM graph): nearby and perceptually alike, so the copied values were learnt in the same kind of situation (the paper's groups put to use).
     
-      same_unit : only the winner's own states
+      same_unit : Only the winner's own states (same prototype, another place).
     """
     __members__: typing.ClassVar[dict[str, InheritScope]]
     any_unit: typing.ClassVar[InheritScope]
@@ -1545,13 +1545,13 @@ class GridStateSpace(StateSpace):
         """
 class RewardMode:
     """
-    Which return a held decision is updated with.
+    Which return a held decision is updated with (docs/design.md §5 leaves it open).
     
     Members:
     
-      sum : G = sum of the rewards since the last update, bootstrap discount^1 (docs/design.md §5 as written)
+      sum : G = r_0 + ... + r_{k-1}, bootstrap discount^1: the rewards gathered since the last update count as one reward. The literal reading of docs/design.md §5 (the paper's formula).
     
-      semi_markov : G = sum_i discount^i r_i over the k steps held, bootstrap discount^k (SMDP)
+      semi_markov : G = sum_{i<k} discount^i r_i, bootstrap discount^k: the discounted semi-Markov return of an option that lasted k steps. Consistent with the per-step discount.
     """
     __members__: typing.ClassVar[dict[str, RewardMode]]
     semi_markov: typing.ClassVar[RewardMode]
@@ -2086,7 +2086,7 @@ class RangeScan:
         ...
 class Action:
     """
-    The paper's three actions.
+    The three actions of the paper (section 4).
     
     Members:
     
@@ -2142,11 +2142,11 @@ class Outcome:
     
       running : the episode goes on
     
-      goal : the robot reached the goal (terminated)
+      goal : the robot reached the goal: episode over
     
-      collision : the robot touched a wall (terminated)
+      collision : the robot touched a wall: episode over
     
-      timeout : the step cap was reached (truncated)
+      timeout : max_steps reached without goal or collision: episode over (truncated)
     """
     __members__: typing.ClassVar[dict[str, Outcome]]
     collision: typing.ClassVar[Outcome]
