@@ -219,7 +219,7 @@ agent alive, for inspection only.
             a.save(os, tag);
             return py::bytes(os.str());
           },
-          py::arg("tag") = "",
+          py::arg("tag") = kDefaultCheckpointTag,
           "the whole agent as a versioned checkpoint (between episodes only); `tag` is stored "
           "and must match on load")
       .def_static(
@@ -228,7 +228,8 @@ agent alive, for inspection only.
             std::istringstream is(std::string(data), std::ios::binary);
             return Agent::load(std::move(maze), std::move(params), is, tag);
           },
-          py::arg("maze"), py::arg("params"), py::arg("data"), py::arg("tag") = "",
+          py::arg("maze"), py::arg("params"), py::arg("data"),
+          py::arg("tag") = kDefaultCheckpointTag,
           "an agent from to_bytes() for the same maze and params; RuntimeError on a wrong, "
           "corrupt or mismatched checkpoint")
       .def_static(

@@ -254,7 +254,8 @@ others build their own. Not thread-safe: one mapper per thread.
                  params.is_none() ? GridMapperParams{} : params.cast<GridMapperParams>();
              return GridMapper(p, seed, std::move(prior_map));
            }),
-           py::arg("params") = py::none(), py::arg("seed") = 0, py::arg("prior_map") = py::none())
+           py::arg("params") = py::none(), py::arg("seed") = kDefaultSeed,
+           py::arg("prior_map") = py::none())
       .def(
           "reset_episode",
           [](GridMapper& g, const PoseLike& start,
@@ -331,7 +332,7 @@ others build their own. Not thread-safe: one mapper per thread.
           [](const GridMapper& g, const WallsLike& walls, double tolerance) {
             return g.map_accuracy(to_walls(walls), tolerance);
           },
-          py::arg("walls"), py::arg("tolerance") = 0.0,
+          py::arg("walls"), py::arg("tolerance") = kDefaultMapTolerance,
           "Accuracy against walls given as an (N, 4) array of segments x0, y0, x1, y1 "
           "(metres): the fraction of observed cells classified correctly. An occupied cell "
           "is correct within `tolerance` metres of a wall (0: one cell), a free cell when no "

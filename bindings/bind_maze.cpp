@@ -146,7 +146,7 @@ void bind_maze(py::module_& m) {
 
   py::class_<Goal>(m, "Goal", "The goal: reached when the robot's centre is within radius.")
       .def(py::init([](double x, double y, double radius) { return Goal{x, y, radius}; }),
-           py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("radius") = kDefaultGoalRadius)
+           py::arg("x") = Goal{}.x, py::arg("y") = Goal{}.y, py::arg("radius") = Goal{}.radius)
       .def_property("x", field_getter(&Goal::x), field_setter(&Goal::x), "metres")
       .def_property("y", field_getter(&Goal::y), field_setter(&Goal::y), "metres")
       .def_property("radius", field_getter(&Goal::radius), field_setter(&Goal::radius),
@@ -194,7 +194,7 @@ Factories: ``Maze.builtin(name)``, ``Maze.from_ascii(text_or_path)``,
              return Maze(to_walls(walls), to_poses(starts, "starts"),
                          to_goal(goal, kDefaultGoalRadius), name, robot_radius);
            }),
-           py::arg("walls"), py::arg("starts"), py::arg("goal"), py::arg("name") = "custom",
+           py::arg("walls"), py::arg("starts"), py::arg("goal"), py::arg("name") = kDefaultMazeName,
            py::arg("robot_radius") = kDefaultRobotRadius,
            "walls: Segments or an (N, 4) array of x1, y1, x2, y2; starts: Pose2D or (x, y, "
            "theta); goal: Goal or (x, y[, radius]). robot_radius = 0 checks only the geometry.")
@@ -241,7 +241,7 @@ name ``<file>:<line>:<column>``.
                 to_goal(goal, kDefaultGoalRadius), source, robot_radius, name ? *name : source);
           },
           py::arg("grid"), py::arg("resolution"), py::arg("origin"), py::arg("starts"),
-          py::arg("goal"), py::arg("source") = "<map>",
+          py::arg("goal"), py::arg("source") = kDefaultMapSource,
           py::arg("robot_radius") = kDefaultRobotRadius, py::arg("name") = py::none(),
           "A maze from a 2-D occupancy array (rows, columns; row 0 is the TOP row, as in an "
           "image; truthy = wall) of cells resolution metres wide; origin (x, y, yaw) is the pose "

@@ -60,7 +60,7 @@ state identifier drops states. Random draws come from the learner's own seeded g
 Every array returned is a copy.
 )doc")
       .def(py::init<QLearnerParams, std::uint64_t>(), py::arg("params") = QLearnerParams{},
-           py::arg("seed") = 0)
+           py::arg("seed") = kDefaultSeed)
       .def("add_state", &QLearner::add_state, py::arg("state"), py::arg("inherit_from") = kNoState,
            "Create a state's Q-values: a copy of inherit_from's, or initial_value. ValueError "
            "for a negative or existing id, IndexError for an unknown inherit_from.")

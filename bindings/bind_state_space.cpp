@@ -74,7 +74,7 @@ void bind_state_space(py::module_& m) {
              std::sort(winner_group.begin(), winner_group.end());
              return StateQuery{winner, pose, std::move(winner_group)};
            }),
-           py::arg("winner") = -1, py::arg("pose") = Pose2D{},
+           py::arg("winner") = StateQuery{}.winner, py::arg("pose") = StateQuery{}.pose,
            py::arg("winner_group") = std::vector<UnitId>{})
       .def_property("winner", field_getter(&StateQuery::winner), field_setter(&StateQuery::winner),
                     "winning GTSOM unit id (grid: ignored)")
@@ -94,8 +94,9 @@ void bind_state_space(py::module_& m) {
       .def(py::init([](StateId state, bool is_new, StateId inherit_from) {
              return StateObservation{state, is_new, inherit_from};
            }),
-           py::arg("state") = kNoState, py::arg("is_new") = false,
-           py::arg("inherit_from") = kNoState)
+           py::arg("state") = StateObservation{}.state,
+           py::arg("is_new") = StateObservation{}.is_new,
+           py::arg("inherit_from") = StateObservation{}.inherit_from)
       .def_property("state", field_getter(&StateObservation::state),
                     field_setter(&StateObservation::state), "the current state id")
       .def_property("is_new", field_getter(&StateObservation::is_new),

@@ -212,7 +212,7 @@ the next ``reset``. Same seed and same actions: the same observations, bit for b
 Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL released.
 )doc")
       .def(py::init<Maze, WorldParams, std::uint64_t>(), py::arg("maze"),
-           py::arg("params") = WorldParams{}, py::arg("seed") = 0)
+           py::arg("params") = WorldParams{}, py::arg("seed") = kDefaultSeed)
       .def(
           "reset",
           [](World& w, std::optional<std::uint64_t> seed) {

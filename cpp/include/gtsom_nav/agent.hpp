@@ -38,6 +38,9 @@
 
 namespace gtsom_nav {
 
+/// The checkpoint tag of Agent::save and Agent::load when none is given.
+inline constexpr const char* kDefaultCheckpointTag = "";
+
 /// The frontier bonus: an incentive to go where the map is still unknown, from the occupancy
 /// grid. Per primitive step, the learner's reward gets
 ///
@@ -175,12 +178,12 @@ class Agent {
   /// that a loaded agent continues bit for bit. Only between episodes (std::logic_error
   /// otherwise). `tag` is stored and checked on load: the experiment layer passes a
   /// fingerprint of the resolved config so that a checkpoint is never resumed under another.
-  void save(std::ostream& os, const std::string& tag = "") const;
+  void save(std::ostream& os, const std::string& tag = kDefaultCheckpointTag) const;
   /// An agent from a checkpoint written by save(), for the same maze and params (the world
   /// and the components are rebuilt from them, then their states read). Throws
   /// std::runtime_error on a wrong, corrupt or mismatched (tag, ray count) checkpoint.
   static Agent load(Maze maze, AgentParams params, std::istream& is,
-                    const std::string& expected_tag = "");
+                    const std::string& expected_tag = kDefaultCheckpointTag);
   /// The tag stored in a checkpoint, without loading it.
   static std::string checkpoint_tag(std::istream& is);
 

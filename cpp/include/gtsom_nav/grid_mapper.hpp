@@ -167,6 +167,9 @@ struct MapperEpisodeRecord {
   double final_position_error = 0.0;
 };
 
+/// GridMapper::map_accuracy's default tolerance, metres: 0 means one cell.
+inline constexpr double kDefaultMapTolerance = 0.0;
+
 /// Map accuracy against the true walls (see GridMapper::map_accuracy for the rule).
 struct MapAccuracy {
   std::size_t observed_cells = 0;    ///< cells whose probability is not 0.5
@@ -269,7 +272,8 @@ class GridMapper {
   /// metres of its centre (0 means one cell, `resolution`: a wall that runs along a cell
   /// boundary belongs to either neighbour); a free cell is correct when no wall passes
   /// within half a cell of its centre (the wall does not cross its interior).
-  MapAccuracy map_accuracy(const std::vector<Segment>& walls, double tolerance = 0.0) const;
+  MapAccuracy map_accuracy(const std::vector<Segment>& walls,
+                           double tolerance = kDefaultMapTolerance) const;
 
   /// Writes the grid as a ROS map_server map: `yaml_path` and, beside it, an 8-bit binary
   /// PGM with the same stem. Trinary: occupied (p > 0.5) 0, free (p < 0.5) 254, unknown

@@ -19,6 +19,10 @@ namespace gtsom_nav {
 
 /// Default robot radius, metres (docs/design.md §6). WorldParams::robot_radius starts from it.
 inline constexpr double kDefaultRobotRadius = 0.15;
+/// The name of a Maze built from its parts when none is given.
+inline constexpr const char* kDefaultMazeName = "custom";
+/// How Maze::from_occupancy names its map in errors when no source is given.
+inline constexpr const char* kDefaultMapSource = "<map>";
 /// Default goal recognition radius, metres (docs/design.md §6).
 inline constexpr double kDefaultGoalRadius = 0.3;
 /// Extra clearance, metres, that a robot needs beyond its radius to stay out of contact: Box2D
@@ -61,7 +65,7 @@ class Maze {
   /// that radius. Pass robot_radius = 0 to check only the plain geometry.
   /// \param robot_radius metres, >= 0.
   Maze(std::vector<Segment> walls, std::vector<Pose2D> starts, Goal goal,
-       std::string name = "custom", double robot_radius = kDefaultRobotRadius);
+       std::string name = kDefaultMazeName, double robot_radius = kDefaultRobotRadius);
 
   /// A built-in maze by name (see builtin_names()); throws std::invalid_argument for an
   /// unknown name, listing the known ones.
@@ -102,7 +106,7 @@ class Maze {
   /// frame and must lie inside the image. \param source names the map in error messages.
   static Maze from_occupancy(const std::vector<std::uint8_t>& occupied, int width, int height,
                              double resolution, const Pose2D& origin, std::vector<Pose2D> starts,
-                             Goal goal, const std::string& source = "<map>",
+                             Goal goal, const std::string& source = kDefaultMapSource,
                              double robot_radius = kDefaultRobotRadius,
                              const std::string& name = "");
 

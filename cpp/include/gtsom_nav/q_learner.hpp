@@ -136,7 +136,7 @@ class QLearner {
   static constexpr double kTraceCutoff = 1e-6;
 
   /// Validates params. seed: the generator's seed (every random draw of the learner).
-  explicit QLearner(QLearnerParams params = {}, std::uint64_t seed = 0);
+  explicit QLearner(QLearnerParams params = {}, std::uint64_t seed = kDefaultSeed);
 
   // ---- the state set ---------------------------------------------------------------------
   /// Create the Q-values of a new state: a copy of inherit_from's (when it is not kNoState),

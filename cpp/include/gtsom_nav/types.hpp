@@ -10,6 +10,9 @@
 
 namespace gtsom_nav {
 
+/// The seed a component's generator gets when none is given (World, QLearner, GridMapper).
+inline constexpr std::uint64_t kDefaultSeed = 0;
+
 /// A pose in the plane, in the world (map) frame.
 struct Pose2D {
   double x = 0.0;      ///< position, metres

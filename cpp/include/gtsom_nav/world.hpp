@@ -163,7 +163,7 @@ class World {
   /// from the generator, ready to step. Throws std::invalid_argument when the params are bad,
   /// or when the maze is not navigable for params.robot_radius (a start too close to a wall,
   /// a start already within the goal radius, a goal unreachable from some start).
-  World(Maze maze, WorldParams params = {}, std::uint64_t seed = 0);
+  World(Maze maze, WorldParams params = {}, std::uint64_t seed = kDefaultSeed);
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
