@@ -177,14 +177,25 @@ def test_import_gtsom_nav_stays_light():
     assert out.strip() == "[]", out
 
 
-@pytest.mark.parametrize("folder", ["python/gtsom_nav", "tests/python", "tools"])
-def test_no_file_grows_past_600_lines(folder):
+@pytest.mark.parametrize(
+    ("folder", "patterns"),
+    [
+        ("python/gtsom_nav", ("*.py",)),
+        ("tests/python", ("*.py",)),
+        ("tools", ("*.py",)),
+        ("cpp", ("*.cpp", "*.hpp")),
+        ("bindings", ("*.cpp", "*.hpp")),
+        ("tests/cpp", ("*.cpp", "*.hpp")),
+    ],
+)
+def test_no_file_grows_past_600_lines(folder, patterns):
     root = REPO / folder
     if not root.is_dir():
         pytest.skip(f"{folder}: not in this tree (an installed package)")
     long = {
         str(p.relative_to(REPO)): n
-        for p in root.rglob("*.py")
+        for pattern in patterns
+        for p in root.rglob(pattern)
         if (n := len(p.read_text(encoding="utf-8").splitlines())) > 600
     }
     assert not long, long

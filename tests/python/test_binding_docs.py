@@ -1,0 +1,50 @@
+"""The docstrings of the bound enums and of their values are the `///` comments of the public
+headers (bindings/gen_field_docs.py, one source): checked against the headers themselves."""
+
+from __future__ import annotations
+
+import enum
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+from gtsom_nav import _core
+
+REPO = Path(__file__).resolve().parents[2]
+HEADERS = sorted((REPO / "cpp" / "include" / "gtsom_nav").glob("*.hpp"))
+GENERATOR = REPO / "bindings" / "gen_field_docs.py"
+
+
+def header_enum_docs() -> dict[str, str]:
+    if not GENERATOR.is_file() or not HEADERS:
+        pytest.skip("the headers are not in this tree (an installed package)")
+    spec = importlib.util.spec_from_file_location("gen_field_docs", GENERATOR)
+    assert spec is not None and spec.loader is not None
+    gen = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(gen)
+    docs: dict[str, str] = {}
+    for h in HEADERS:
+        docs.update(gen.enum_docs(h.read_text(encoding="utf-8")))
+    return docs
+
+
+def bound_enums() -> list[type]:
+    return [
+        v
+        for v in vars(_core).values()
+        if isinstance(v, type) and "__entries" in vars(v) and not issubclass(v, enum.Enum)
+    ]
+
+
+def test_there_are_bound_enums():
+    assert {e.__name__ for e in bound_enums()} >= {"Action", "Outcome", "LocalizationMode"}
+
+
+@pytest.mark.parametrize("cls", bound_enums(), ids=lambda c: c.__name__)
+def test_enum_docstrings_are_the_header_comments(cls):
+    docs = header_enum_docs()
+    assert cls.__doc__.splitlines()[0] == docs[cls.__name__]
+    for name, (_value, doc) in cls.__entries.items():
+        assert doc == docs[f"{cls.__name__}.{name}"], f"{cls.__name__}.{name}"
+        assert doc, f"{cls.__name__}.{name} has no docstring"
