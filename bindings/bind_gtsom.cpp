@@ -7,6 +7,7 @@
 
 #include "bindings.hpp"
 #include "gtsom_nav/gtsom.hpp"
+#include "hints.hpp"
 #include "numpy_util.hpp"
 #include "params_util.hpp"
 
@@ -36,20 +37,16 @@ Gtsom load_bytes(const py::bytes& data) {
 }  // namespace
 
 void bind_gtsom(py::module_& m) {
-  py::enum_<StimulusMode>(m, "StimulusMode",
-                          "Which units receive a stimulus in the habituation update (eq. 2).")
-      .value("all_units", StimulusMode::all_units,
-             "every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading)")
+  py::enum_<StimulusMode>(m, "StimulusMode", enum_doc("StimulusMode"))
+      .value("all_units", StimulusMode::all_units, enum_doc("StimulusMode.all_units"))
       .value("winner_and_neighbours", StimulusMode::winner_and_neighbours,
-             "as in GWR: the winner and its graph neighbours only; the rest get S = 0");
+             enum_doc("StimulusMode.winner_and_neighbours"));
 
-  py::enum_<RemovalGuard>(m, "RemovalGuard",
-                          "What keeps a fresh unit (h = 1) from being removed as unused at once.")
-      .value("none", RemovalGuard::none, "no guard")
+  py::enum_<RemovalGuard>(m, "RemovalGuard", enum_doc("RemovalGuard"))
+      .value("none", RemovalGuard::none, enum_doc("RemovalGuard.none"))
       .value("once_habituated", RemovalGuard::once_habituated,
-             "only units whose habituation once fell below habituation_threshold")
-      .value("min_age", RemovalGuard::min_age,
-             "only units that have lived at least removal_min_age steps");
+             enum_doc("RemovalGuard.once_habituated"))
+      .value("min_age", RemovalGuard::min_age, enum_doc("RemovalGuard.min_age"));
 
   py::class_<GtsomParams> params(
       m, "GtsomParams",
@@ -89,7 +86,7 @@ Every array property returns a new array (a copy): it does not change as the net
            "Create an empty network for inputs of ``input_dim`` components.")
       .def(
           "step",
-          [](Gtsom& g, const py::handle& x) {
+          [](Gtsom& g, const ArrayLike& x) {
             auto arr = as_real_array(x, "x", 1);
             if (arr.shape(0) != g.input_dim()) {
               throw py::value_error("x: expected " + std::to_string(g.input_dim()) +
@@ -103,7 +100,7 @@ Every array property returns a new array (a copy): it does not change as the net
           "Raises (and changes nothing) on a wrong length, NaN/inf or a non-numeric array.")
       .def(
           "step_many",
-          [](Gtsom& g, const py::handle& xs) {
+          [](Gtsom& g, const ArrayLike& xs) {
             auto arr = as_real_array(xs, "X", 2);
             if (arr.shape(1) != g.input_dim()) {
               throw py::value_error("X: expected shape (T, " + std::to_string(g.input_dim()) +
@@ -215,7 +212,7 @@ Every array property returns a new array (a copy): it does not change as the net
       .def("to_bytes", &save_bytes, "the whole network in the versioned binary format")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "a network from to_bytes(); RuntimeError on a wrong or corrupt buffer")
-      .def(py::pickle(&save_bytes, &load_bytes))
+      .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
       .def("__repr__", [](const Gtsom& g) {
         std::ostringstream os;
         os << "Gtsom(input_dim=" << g.input_dim() << ", n_units=" << g.n_units()

@@ -6,6 +6,7 @@
 
 #include "bindings.hpp"
 #include "gtsom_nav/q_learner.hpp"
+#include "hints.hpp"
 #include "numpy_util.hpp"
 #include "params_util.hpp"
 
@@ -35,13 +36,9 @@ py::array_t<double> to_array(const std::vector<double>& v) {
 }  // namespace
 
 void bind_q_learner(py::module_& m) {
-  py::enum_<RewardMode>(m, "RewardMode", "Which return a held decision is updated with.")
-      .value(
-          "sum", RewardMode::sum,
-          "G = sum of the rewards since the last update, bootstrap discount^1 (docs/design.md §5 "
-          "as written)")
-      .value("semi_markov", RewardMode::semi_markov,
-             "G = sum_i discount^i r_i over the k steps held, bootstrap discount^k (SMDP)");
+  py::enum_<RewardMode>(m, "RewardMode", enum_doc("RewardMode"))
+      .value("sum", RewardMode::sum, enum_doc("RewardMode.sum"))
+      .value("semi_markov", RewardMode::semi_markov, enum_doc("RewardMode.semi_markov"));
 
   py::class_<QLearnerParams> params(
       m, "QLearnerParams",
@@ -63,7 +60,7 @@ state identifier drops states. Random draws come from the learner's own seeded g
 Every array returned is a copy.
 )doc")
       .def(py::init<QLearnerParams, std::uint64_t>(), py::arg("params") = QLearnerParams{},
-           py::arg("seed") = 0)
+           py::arg("seed") = kDefaultSeed)
       .def("add_state", &QLearner::add_state, py::arg("state"), py::arg("inherit_from") = kNoState,
            "Create a state's Q-values: a copy of inherit_from's, or initial_value. ValueError "
            "for a negative or existing id, IndexError for an unknown inherit_from.")
@@ -107,7 +104,7 @@ Every array returned is a copy.
           py::arg("state"), "Q-values of one state (a copy); IndexError for an unknown state")
       .def(
           "set_q_values",
-          [](QLearner& q, StateId s, const py::handle& values) {
+          [](QLearner& q, StateId s, const ArrayLike& values) {
             auto arr = as_real_array(values, "values", 1);
             require_finite(arr.data(), arr.shape(0), "values");
             q.set_q_values(s, std::vector<double>(arr.data(), arr.data() + arr.shape(0)));
@@ -175,7 +172,7 @@ Every array returned is a copy.
       .def("to_bytes", &save_bytes, "the whole learner (generator state included), versioned")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "a learner from to_bytes(); RuntimeError on a wrong or corrupt buffer")
-      .def(py::pickle(&save_bytes, &load_bytes))
+      .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
       .def("__repr__", [](const QLearner& q) {
         std::ostringstream os;
         os << "QLearner(n_states=" << q.n_states() << ", n_actions=" << q.params().n_actions

@@ -46,23 +46,19 @@ py::array_t<std::int64_t> to_array(const std::vector<StateId>& v) {
 }  // namespace
 
 void bind_state_space(py::module_& m) {
-  py::enum_<StateSpaceKind>(m, "StateSpaceKind", "Which state identifier to build.")
-      .value("gtsom", StateSpaceKind::gtsom, "GTSOM unit x anchored location (docs/design.md §4)")
-      .value("grid", StateSpaceKind::grid,
-             "fixed (x, y, heading) grid cells from the pose estimate alone (the baseline)");
+  py::enum_<StateSpaceKind>(m, "StateSpaceKind", enum_doc("StateSpaceKind"))
+      .value("gtsom", StateSpaceKind::gtsom, enum_doc("StateSpaceKind.gtsom"))
+      .value("grid", StateSpaceKind::grid, enum_doc("StateSpaceKind.grid"));
 
-  py::enum_<AnchorMode>(m, "AnchorMode", "What a GTSOM state's anchor holds.")
-      .value("position", AnchorMode::position, "(x, y) only: the paper's reading")
+  py::enum_<AnchorMode>(m, "AnchorMode", enum_doc("AnchorMode"))
+      .value("position", AnchorMode::position, enum_doc("AnchorMode.position"))
       .value("position_heading", AnchorMode::position_heading,
-             "(x, y, theta): within R and within heading_tolerance (docs/design.md §8)");
+             enum_doc("AnchorMode.position_heading"));
 
-  py::enum_<InheritScope>(m, "InheritScope",
-                          "Which states a new GTSOM state may inherit its Q-values from.")
-      .value("any_unit", InheritScope::any_unit,
-             "the nearest state of any unit: spatial generalisation (docs/design.md §8)")
-      .value("same_group", InheritScope::same_group,
-             "only states of units in the winner's group (its connected component)")
-      .value("same_unit", InheritScope::same_unit, "only the winner's own states");
+  py::enum_<InheritScope>(m, "InheritScope", enum_doc("InheritScope"))
+      .value("any_unit", InheritScope::any_unit, enum_doc("InheritScope.any_unit"))
+      .value("same_group", InheritScope::same_group, enum_doc("InheritScope.same_group"))
+      .value("same_unit", InheritScope::same_unit, enum_doc("InheritScope.same_unit"));
 
   py::class_<StateSpaceParams> params(
       m, "StateSpaceParams",
@@ -78,7 +74,7 @@ void bind_state_space(py::module_& m) {
              std::sort(winner_group.begin(), winner_group.end());
              return StateQuery{winner, pose, std::move(winner_group)};
            }),
-           py::arg("winner") = -1, py::arg("pose") = Pose2D{},
+           py::arg("winner") = StateQuery{}.winner, py::arg("pose") = StateQuery{}.pose,
            py::arg("winner_group") = std::vector<UnitId>{})
       .def_property("winner", field_getter(&StateQuery::winner), field_setter(&StateQuery::winner),
                     "winning GTSOM unit id (grid: ignored)")
@@ -98,8 +94,9 @@ void bind_state_space(py::module_& m) {
       .def(py::init([](StateId state, bool is_new, StateId inherit_from) {
              return StateObservation{state, is_new, inherit_from};
            }),
-           py::arg("state") = kNoState, py::arg("is_new") = false,
-           py::arg("inherit_from") = kNoState)
+           py::arg("state") = StateObservation{}.state,
+           py::arg("is_new") = StateObservation{}.is_new,
+           py::arg("inherit_from") = StateObservation{}.inherit_from)
       .def_property("state", field_getter(&StateObservation::state),
                     field_setter(&StateObservation::state), "the current state id")
       .def_property("is_new", field_getter(&StateObservation::is_new),
@@ -204,8 +201,9 @@ anchored at the pose. Different units never share a state.
           [](const GtsomStateSpace& s, UnitId unit) { return to_array(s.states_of_unit(unit)); },
           py::arg("unit"), "ids of a unit's states in creation order (empty if none); a copy")
       .def(py::pickle(
-          &save_bytes,
-          [](const py::bytes& d) { return load_as<GtsomStateSpace>(d, "GtsomStateSpace"); }))
+               &save_bytes,
+               [](const py::bytes& d) { return load_as<GtsomStateSpace>(d, "GtsomStateSpace"); }),
+           py::arg("state"))
       .def("__repr__", [](const GtsomStateSpace& s) {
         const auto& p = s.params();
         std::ostringstream os;
@@ -229,8 +227,9 @@ numbered in the order first visited. The baseline that tests the planning level 
           },
           py::arg("pose"), "the cell (i, j, heading_bin) of a pose")
       .def(py::pickle(
-          &save_bytes,
-          [](const py::bytes& d) { return load_as<GridStateSpace>(d, "GridStateSpace"); }))
+               &save_bytes,
+               [](const py::bytes& d) { return load_as<GridStateSpace>(d, "GridStateSpace"); }),
+           py::arg("state"))
       .def("__repr__", [](const GridStateSpace& s) {
         const auto& p = s.params();
         std::ostringstream os;
