@@ -17,8 +17,8 @@ GENERATOR = REPO / "bindings" / "gen_field_docs.py"
 
 
 def header_enum_docs() -> dict[str, str]:
-    if not GENERATOR.is_file() or not HEADERS:
-        pytest.skip("the headers are not in this tree (an installed package)")
+    # The tests run from a checkout: the headers and the generator are beside them.
+    assert GENERATOR.is_file() and HEADERS, "cpp/include/gtsom_nav or the generator is missing"
     spec = importlib.util.spec_from_file_location("gen_field_docs", GENERATOR)
     assert spec is not None and spec.loader is not None
     gen = importlib.util.module_from_spec(spec)
