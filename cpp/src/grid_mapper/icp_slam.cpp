@@ -27,15 +27,7 @@ void IcpSlam::Dist::update_pose(const mrpt::poses::CPose2D& p) {
 }
 
 void IcpSlam::configure(const GridMapperParams& params) {
-  auto& c = icp.options;
-  c.maxIterations = params.icp_max_iterations;
-  c.thresholdDist = params.icp_threshold_dist;
-  c.thresholdAng = params.icp_threshold_ang;
-  c.ALFA = params.icp_alpha;
-  c.smallestThresholdDist = params.icp_smallest_threshold_dist;
-  c.corresponding_points_decimation = 1;  // 16 rays: every point counts
-  icp.setMinLoggingLevel(mrpt::system::LVL_ERROR);
-  icp.logging_enable_console_output = false;
+  set_icp_options(icp, params);
   auto& o = points.insertionOptions;
   o.minDistBetweenLaserPoints = static_cast<float>(params.icp_points_fuse_distance);
   o.fuseWithExisting = params.icp_points_fuse_distance > 0.0;

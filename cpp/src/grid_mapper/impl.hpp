@@ -57,6 +57,10 @@ bool finite_pose(const Pose2D& p);
 /// The covariance of one odometry increment, in the frame of the previous pose, from the
 /// rot1-trans-rot2 decomposition of the standard odometry motion model.
 Eigen::Matrix3d increment_covariance(const Odometry& d, const GridMapperParams& n);
+
+/// Sets `icp` from the mapper's ICP parameters, quiet, every scan point used (16 rays: every
+/// point counts). Both scan-matching modes (scan_to_map, icp_slam) match with it.
+void set_icp_options(mrpt::slam::CICP& icp, const GridMapperParams& params);
 /// Covariance of p (+) d given cov(p) (world frame) and cov(d) (frame of p).
 Eigen::Matrix3d propagate(const Pose2D& p, const Odometry& d, const Eigen::Matrix3d& cov_p,
                           const Eigen::Matrix3d& cov_d);

@@ -11,16 +11,20 @@ namespace gtsom_nav {
 
 using namespace grid_mapper;
 
-void GridMapper::Impl::configure_scan_to_map() {
-  auto& c = matcher.options;
+void grid_mapper::set_icp_options(mrpt::slam::CICP& icp, const GridMapperParams& params) {
+  auto& c = icp.options;
   c.maxIterations = params.icp_max_iterations;
   c.thresholdDist = params.icp_threshold_dist;
   c.thresholdAng = params.icp_threshold_ang;
   c.ALFA = params.icp_alpha;
   c.smallestThresholdDist = params.icp_smallest_threshold_dist;
-  c.corresponding_points_decimation = 1;
-  matcher.setMinLoggingLevel(mrpt::system::LVL_ERROR);
-  matcher.logging_enable_console_output = false;
+  c.corresponding_points_decimation = 1;  // 16 rays: every point counts
+  icp.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+  icp.logging_enable_console_output = false;
+}
+
+void GridMapper::Impl::configure_scan_to_map() {
+  set_icp_options(matcher, params);
   reference.insertionOptions.isPlanarMap = true;
 }
 
