@@ -190,8 +190,7 @@ def test_import_gtsom_nav_stays_light():
 )
 def test_no_file_grows_past_600_lines(folder, patterns):
     root = REPO / folder
-    if not root.is_dir():
-        pytest.skip(f"{folder}: not in this tree (an installed package)")
+    assert root.is_dir(), f"{folder}: missing (the tests run from a checkout)"
     long = {
         str(p.relative_to(REPO)): n
         for pattern in patterns
