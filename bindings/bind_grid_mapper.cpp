@@ -124,19 +124,17 @@ GridMapper load_bytes(const py::bytes& data) {
 }  // namespace
 
 void bind_grid_mapper(py::module_& m) {
-  py::enum_<LocalizationMode>(m, "LocalizationMode", enum_doc("LocalizationMode"))
-      .value("icp_slam", LocalizationMode::icp_slam, enum_doc("LocalizationMode.icp_slam"))
-      .value("scan_to_map", LocalizationMode::scan_to_map, enum_doc("LocalizationMode.scan_to_map"))
-      .value("odometry", LocalizationMode::odometry, enum_doc("LocalizationMode.odometry"))
-      .value("ground_truth", LocalizationMode::ground_truth,
-             enum_doc("LocalizationMode.ground_truth"))
-      .value("mcl", LocalizationMode::mcl, enum_doc("LocalizationMode.mcl"));
+  bind_enum<LocalizationMode>(m, "LocalizationMode",
+                              {{"icp_slam", LocalizationMode::icp_slam},
+                               {"scan_to_map", LocalizationMode::scan_to_map},
+                               {"odometry", LocalizationMode::odometry},
+                               {"ground_truth", LocalizationMode::ground_truth},
+                               {"mcl", LocalizationMode::mcl}});
 
   py::class_<GridMapperParams> params(
       m, "GridMapperParams",
       "Parameters of a GridMapper; keyword-constructible and validated. `mode` takes a "
-      "LocalizationMode or its name ('scan_to_map', 'icp_slam', 'odometry', 'ground_truth', "
-      "'mcl').");
+      "LocalizationMode or a member's name (e.g. 'scan_to_map').");
   params.def(py::init<>())
       .def_property(
           "mode", [](const GridMapperParams& p) { return p.mode; },

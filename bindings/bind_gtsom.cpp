@@ -37,16 +37,14 @@ Gtsom load_bytes(const py::bytes& data) {
 }  // namespace
 
 void bind_gtsom(py::module_& m) {
-  py::enum_<StimulusMode>(m, "StimulusMode", enum_doc("StimulusMode"))
-      .value("all_units", StimulusMode::all_units, enum_doc("StimulusMode.all_units"))
-      .value("winner_and_neighbours", StimulusMode::winner_and_neighbours,
-             enum_doc("StimulusMode.winner_and_neighbours"));
+  bind_enum<StimulusMode>(m, "StimulusMode",
+                          {{"all_units", StimulusMode::all_units},
+                           {"winner_and_neighbours", StimulusMode::winner_and_neighbours}});
 
-  py::enum_<RemovalGuard>(m, "RemovalGuard", enum_doc("RemovalGuard"))
-      .value("none", RemovalGuard::none, enum_doc("RemovalGuard.none"))
-      .value("once_habituated", RemovalGuard::once_habituated,
-             enum_doc("RemovalGuard.once_habituated"))
-      .value("min_age", RemovalGuard::min_age, enum_doc("RemovalGuard.min_age"));
+  bind_enum<RemovalGuard>(m, "RemovalGuard",
+                          {{"none", RemovalGuard::none},
+                           {"once_habituated", RemovalGuard::once_habituated},
+                           {"min_age", RemovalGuard::min_age}});
 
   py::class_<GtsomParams> params(
       m, "GtsomParams",

@@ -36,9 +36,8 @@ py::array_t<double> to_array(const std::vector<double>& v) {
 }  // namespace
 
 void bind_q_learner(py::module_& m) {
-  py::enum_<RewardMode>(m, "RewardMode", enum_doc("RewardMode"))
-      .value("sum", RewardMode::sum, enum_doc("RewardMode.sum"))
-      .value("semi_markov", RewardMode::semi_markov, enum_doc("RewardMode.semi_markov"));
+  bind_enum<RewardMode>(m, "RewardMode",
+                        {{"sum", RewardMode::sum}, {"semi_markov", RewardMode::semi_markov}});
 
   py::class_<QLearnerParams> params(
       m, "QLearnerParams",

@@ -46,19 +46,17 @@ py::array_t<std::int64_t> to_array(const std::vector<StateId>& v) {
 }  // namespace
 
 void bind_state_space(py::module_& m) {
-  py::enum_<StateSpaceKind>(m, "StateSpaceKind", enum_doc("StateSpaceKind"))
-      .value("gtsom", StateSpaceKind::gtsom, enum_doc("StateSpaceKind.gtsom"))
-      .value("grid", StateSpaceKind::grid, enum_doc("StateSpaceKind.grid"));
+  bind_enum<StateSpaceKind>(m, "StateSpaceKind",
+                            {{"gtsom", StateSpaceKind::gtsom}, {"grid", StateSpaceKind::grid}});
 
-  py::enum_<AnchorMode>(m, "AnchorMode", enum_doc("AnchorMode"))
-      .value("position", AnchorMode::position, enum_doc("AnchorMode.position"))
-      .value("position_heading", AnchorMode::position_heading,
-             enum_doc("AnchorMode.position_heading"));
+  bind_enum<AnchorMode>(
+      m, "AnchorMode",
+      {{"position", AnchorMode::position}, {"position_heading", AnchorMode::position_heading}});
 
-  py::enum_<InheritScope>(m, "InheritScope", enum_doc("InheritScope"))
-      .value("any_unit", InheritScope::any_unit, enum_doc("InheritScope.any_unit"))
-      .value("same_group", InheritScope::same_group, enum_doc("InheritScope.same_group"))
-      .value("same_unit", InheritScope::same_unit, enum_doc("InheritScope.same_unit"));
+  bind_enum<InheritScope>(m, "InheritScope",
+                          {{"any_unit", InheritScope::any_unit},
+                           {"same_group", InheritScope::same_group},
+                           {"same_unit", InheritScope::same_unit}});
 
   py::class_<StateSpaceParams> params(
       m, "StateSpaceParams",

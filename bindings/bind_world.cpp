@@ -151,16 +151,16 @@ void bind_world(py::module_& m) {
         });
   }
 
-  py::enum_<Action>(m, "Action", enum_doc("Action"))
-      .value("turn_left", Action::turn_left, enum_doc("Action.turn_left"))
-      .value("turn_right", Action::turn_right, enum_doc("Action.turn_right"))
-      .value("forward", Action::forward, enum_doc("Action.forward"));
+  bind_enum<Action>(m, "Action",
+                    {{"turn_left", Action::turn_left},
+                     {"turn_right", Action::turn_right},
+                     {"forward", Action::forward}});
 
-  py::enum_<Outcome>(m, "Outcome", enum_doc("Outcome"))
-      .value("running", Outcome::running, enum_doc("Outcome.running"))
-      .value("goal", Outcome::goal, enum_doc("Outcome.goal"))
-      .value("collision", Outcome::collision, enum_doc("Outcome.collision"))
-      .value("timeout", Outcome::timeout, enum_doc("Outcome.timeout"));
+  bind_enum<Outcome>(m, "Outcome",
+                     {{"running", Outcome::running},
+                      {"goal", Outcome::goal},
+                      {"collision", Outcome::collision},
+                      {"timeout", Outcome::timeout}});
 
   py::class_<WorldParams> params(
       m, "WorldParams",

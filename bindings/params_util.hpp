@@ -5,9 +5,11 @@
 // __eq__ that list every field, to_dict(), and pickling, all derived from those properties.
 #include <pybind11/pybind11.h>
 
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "detail/fields.hpp"
 #include "field_docs.hpp"
@@ -15,6 +17,18 @@
 namespace gtsom_nav::bindings {
 
 namespace py = pybind11;
+
+/// Binds enum E as `name`, with the header's `///` comments (field_docs.hpp) as the enum's and
+/// each member's docstring: every name is written once, the doc keys "E" and "E.member" follow.
+template <class E>
+py::enum_<E> bind_enum(py::module_& m, const char* name,
+                       std::initializer_list<std::pair<const char*, E>> members) {
+  py::enum_<E> e(m, name, enum_doc(name));
+  for (const auto& [member, value] : members) {
+    e.value(member, value, enum_doc((std::string(name) + "." + member).c_str()));
+  }
+  return e;
+}
 
 /// The getter and setter of a plain data member, for def_property: what def_readwrite binds,
 /// but with the setter's argument named ("value") in signatures and stubs.

@@ -558,7 +558,7 @@ class LocalizationMode:
         ...
 class GridMapperParams:
     """
-    Parameters of a GridMapper; keyword-constructible and validated. `mode` takes a LocalizationMode or its name ('scan_to_map', 'icp_slam', 'odometry', 'ground_truth', 'mcl').
+    Parameters of a GridMapper; keyword-constructible and validated. `mode` takes a LocalizationMode or a member's name (e.g. 'scan_to_map').
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> GridMapperParams:
