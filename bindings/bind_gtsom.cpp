@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "bindings.hpp"
@@ -34,12 +35,35 @@ Gtsom load_bytes(const py::bytes& data) {
   return Gtsom::load(is);
 }
 
+// Raises ValueError naming the first element the network refuses (NaN, infinite, or beyond
+// Gtsom::kMaxAbsInput), as name[i] for one input or name[row, column] for a batch.
+void require_network_input(const double* data, py::ssize_t n, int input_dim, const char* name,
+                           bool batch) {
+  const auto bad = Gtsom::first_bad_input(data, n);
+  if (bad < 0) return;
+  const double v = data[bad];
+  std::ostringstream msg;
+  msg << name << "[";
+  if (batch) msg << bad / input_dim << ", ";
+  msg << bad % input_dim << "] is ";
+  if (std::isnan(v)) {
+    msg << "NaN";
+  } else if (std::isinf(v)) {
+    msg << "infinite";
+  } else {
+    msg << v;
+  }
+  msg << "; every value must be finite and within +-" << Gtsom::kMaxAbsInput;
+  throw py::value_error(msg.str());
+}
+
 }  // namespace
 
 void bind_gtsom(py::module_& m) {
   bind_enum<StimulusMode>(m, "StimulusMode",
                           {{"all_units", StimulusMode::all_units},
-                           {"winner_and_neighbours", StimulusMode::winner_and_neighbours}});
+                           {"winner_and_neighbours", StimulusMode::winner_and_neighbours},
+                           {"winner_only", StimulusMode::winner_only}});
 
   bind_enum<RemovalGuard>(m, "RemovalGuard",
                           {{"none", RemovalGuard::none},
@@ -48,9 +72,13 @@ void bind_gtsom(py::module_& m) {
 
   py::class_<GtsomParams> params(
       m, "GtsomParams",
-      "Parameters of the GTSOM network; defaults are the paper's "
-      "values (docs/design.md §3). Keyword-constructible and validated.");
+      "Parameters of the GTSOM network; the defaults are this library's reading of eqs. 1-6 "
+      "(docs/design.md §2.3), GtsomParams.paper() the paper's, literally (docs/design.md §3). "
+      "Keyword-constructible and validated.");
   params.def(py::init<>());
+  params.def_static("paper", &GtsomParams::paper,
+                    "The paper's reading, literally: every value of docs/design.md §3, eq. 3 "
+                    "stimulating every unit, no cap on e_v, removal guarded by once_habituated.");
   bind_fields(params);
   add_params_protocol(params);
 
@@ -90,7 +118,7 @@ Every array property returns a new array (a copy): it does not change as the net
               throw py::value_error("x: expected " + std::to_string(g.input_dim()) +
                                     " components (input_dim), got " + std::to_string(arr.shape(0)));
             }
-            require_finite(arr.data(), arr.shape(0), "x");
+            require_network_input(arr.data(), arr.shape(0), g.input_dim(), "x", false);
             return g.step(arr.data());
           },
           py::arg("x"),
@@ -105,7 +133,7 @@ Every array property returns a new array (a copy): it does not change as the net
                                     "), got (" + std::to_string(arr.shape(0)) + ", " +
                                     std::to_string(arr.shape(1)) + ")");
             }
-            require_finite(arr.data(), arr.size(), "X");
+            require_network_input(arr.data(), arr.size(), g.input_dim(), "X", true);
             const py::ssize_t t_max = arr.shape(0);
             py::array_t<std::int64_t> winners(t_max);
             std::int64_t* out = winners.mutable_data();

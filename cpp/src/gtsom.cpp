@@ -23,6 +23,15 @@ bool in_unit_interval_open_left(double v) { return v > 0.0 && v <= 1.0; }
 
 }  // namespace
 
+GtsomParams GtsomParams::paper() {
+  GtsomParams p;
+  p.kappa = 1.0;
+  p.stimulus = StimulusMode::all_units;
+  p.removal_habituation = 0.99;
+  p.removal_guard = RemovalGuard::once_habituated;
+  return p;
+}
+
 void GtsomParams::validate() const {
   // Written so that NaN fails every check.
   detail::check(&GtsomParams::alpha, alpha >= 0.0 && alpha < 1.0, "must be in [0, 1), got ", alpha);
@@ -45,7 +54,8 @@ void GtsomParams::validate() const {
                 "must be in (0, 1], got ", max_winner_rate);
   detail::check(
       &GtsomParams::stimulus,
-      stimulus == StimulusMode::all_units || stimulus == StimulusMode::winner_and_neighbours,
+      stimulus == StimulusMode::all_units || stimulus == StimulusMode::winner_and_neighbours ||
+          stimulus == StimulusMode::winner_only,
       "is not a StimulusMode");
   detail::check(&GtsomParams::removal_habituation, in_unit_interval_open_left(removal_habituation),
                 "must be in (0, 1], got ", removal_habituation);
@@ -82,15 +92,30 @@ GtsomStep Gtsom::step(const Eigen::Ref<const Eigen::VectorXd>& x) {
         "Gtsom.step: input has " + std::to_string(x.size()) +
         " components, the network expects input_dim = " + std::to_string(input_dim_));
   }
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i])) {
-      throw std::invalid_argument("Gtsom.step: input component " + std::to_string(i) + " is " +
-                                  (std::isnan(x[i]) ? "NaN" : "infinite"));
-    }
-  }
   // Ref may be strided; the implementation reads a contiguous buffer.
   x_scratch_ = x;
+  const Eigen::Index bad = first_bad_input(x_scratch_.data(), x_scratch_.size());
+  if (bad >= 0) {
+    const double v = x_scratch_[bad];
+    std::ostringstream msg;
+    msg << "Gtsom.step: input component " << bad << " is ";
+    if (std::isnan(v)) {
+      msg << "NaN";
+    } else if (std::isinf(v)) {
+      msg << "infinite";
+    } else {
+      msg << v << ", beyond the +-" << kMaxAbsInput << " the network accepts";
+    }
+    throw std::invalid_argument(msg.str());
+  }
   return step_impl(x_scratch_.data());
+}
+
+Eigen::Index Gtsom::first_bad_input(const double* x, Eigen::Index n) {
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!(std::abs(x[i]) <= kMaxAbsInput)) return i;  // NaN fails the comparison too
+  }
+  return -1;
 }
 
 GtsomStep Gtsom::step(const double* x) { return step_impl(x); }
@@ -172,10 +197,13 @@ GtsomStep Gtsom::step_impl(const double* x) {
 
   // GWR's stimuli (eq. 3) for the winner and its neighbours, from the distances before
   // adaptation; the literal reading's come from dist_ in the habituation kernel.
-  if (!all_units) {
+  if (params_.stimulus == StimulusMode::winner_and_neighbours) {
     stim_.setZero(n);
     stim_[v] = kernels::exp_neg(dv);
     for (const Edge& e : adj_[v]) stim_[e.to] = kernels::exp_neg(std::sqrt(dist_[e.to]));
+  } else if (params_.stimulus == StimulusMode::winner_only) {
+    stim_.setZero(n);
+    stim_[v] = 1.0;
   }
 
   p_ = std::max(dv, p_);  // eq. 5

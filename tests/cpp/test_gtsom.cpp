@@ -24,8 +24,9 @@ Eigen::VectorXd vec(std::initializer_list<double> v) {
   return out;
 }
 
+// The paper's reading without temporal memory: the by-hand values below follow its equations.
 GtsomParams no_memory() {
-  GtsomParams p;
+  GtsomParams p = GtsomParams::paper();
   p.temporal_memory = false;
   return p;
 }
@@ -124,6 +125,51 @@ TEST(GtsomEquations, HabituationFixedPoint) {
     }
     EXPECT_NEAR(h[g.index_of(0)], 1.0 / (1.0 + gamma), 1e-9);  // the winner sits on the input
   }
+}
+
+// The library's reading (the defaults): only the winner is stimulated, with S = 1 however far
+// the input is, so it settles at kappa / (kappa + gamma) and the others recover towards 1.
+TEST(GtsomEquations, WinnerOnlyStimulusByHand) {
+  GtsomParams p;
+  p.temporal_memory = false;
+  ASSERT_EQ(p.stimulus, StimulusMode::winner_only);
+  p.removal_min_age = 1000000;  // unit 1 never wins for 20k steps: keep it (see GtsomRemoval)
+  Gtsom g(1, p);
+  g.step(vec({0.0}));
+  g.step(vec({5.0}));
+  g.step(vec({0.4}));  // winner unit 0, far from the input: S = 1 all the same
+  Eigen::VectorXd h = g.habituation();
+  EXPECT_NEAR(h[0], 1.0 - 0.002 * 1.0 * 1.0, 1e-15);  // tau (kappa (1 - 1) - gamma 1 S)
+  EXPECT_EQ(h[1], 1.0);                                // not stimulated, already at 1
+  for (int t = 0; t < 20000; ++t) g.step(vec({0.0}));
+  h = g.habituation();
+  const double fixed = p.kappa / (p.kappa + p.gamma);
+  EXPECT_NEAR(h[g.index_of(0)], fixed, 1e-9);
+  EXPECT_EQ(h[g.index_of(1)], 1.0);
+  // Input at unit 1: it fires (h = 1 - tau gamma), unit 0 recovers as h += tau kappa (1 - h).
+  const double h0 = h[g.index_of(0)];
+  const GtsomStep s = g.step(vec({5.0}));
+  ASSERT_EQ(s.winner, 1);
+  ASSERT_EQ(s.inserted, -1);
+  h = g.habituation();
+  EXPECT_NEAR(h[g.index_of(1)], 1.0 - 0.002 * 1.0, 1e-15);
+  EXPECT_NEAR(h[g.index_of(0)], h0 + 0.002 * 0.1 * (1.0 - h0), 1e-15);
+}
+
+// The paper's literal parameters stay available by name.
+TEST(GtsomParamsTest, PaperIsTheLiteralReading) {
+  const GtsomParams p = GtsomParams::paper();
+  EXPECT_EQ(p.stimulus, StimulusMode::all_units);
+  EXPECT_EQ(p.kappa, 1.0);
+  EXPECT_EQ(p.gamma, 1.0);
+  EXPECT_EQ(p.tau, 0.002);
+  EXPECT_EQ(p.activity_threshold, 0.9);
+  EXPECT_EQ(p.habituation_threshold, 0.7);
+  EXPECT_EQ(p.max_edge_age, 100);
+  EXPECT_EQ(p.max_winner_rate, 1.0);
+  EXPECT_EQ(p.removal_habituation, 0.99);
+  EXPECT_EQ(p.removal_guard, gtsom_nav::RemovalGuard::once_habituated);
+  EXPECT_NO_THROW(p.validate());
 }
 
 TEST(GtsomEquations, WinnerAndNeighboursStimulusLeavesOthersRecovering) {
@@ -446,6 +492,9 @@ TEST(GtsomInput, BadInputIsRefusedAndChangesNothing) {
   EXPECT_THROW(g.step(vec({0.1, 0.2})), std::invalid_argument);
   EXPECT_THROW(g.step(vec({0.1, NAN, 0.3})), std::invalid_argument);
   EXPECT_THROW(g.step(vec({0.1, INFINITY, 0.3})), std::invalid_argument);
+  // Finite but so large that the squared distances would overflow (eq. 5 would give NaN).
+  EXPECT_THROW(g.step(vec({1e155, 1e155, 1e155})), std::invalid_argument);
+  EXPECT_THROW(g.step(vec({0.1, -1e101, 0.3})), std::invalid_argument);
   EXPECT_EQ(g.steps(), 2);
   EXPECT_TRUE(g.weights() == before);
   EXPECT_TRUE(g.memory_integrator() == memory);

@@ -26,6 +26,10 @@ enum class StimulusMode : std::uint8_t {
   all_units = 0,
   /// As in GWR: the winner and its graph neighbours get S_i = exp(-||z - w_i||), others 0.
   winner_and_neighbours = 1,
+  /// Only the winner, with S_v = 1 ("it fired", as GWR's firing counter); others 0. Under a
+  /// steady input the winner's h settles at kappa / (kappa + gamma), independent of how far the
+  /// input is, so insertion (h_v < h_T) stays possible for distant inputs (docs/design.md §2.3).
+  winner_only = 2,
 };
 
 /// What keeps a fresh unit (h = 1 at insertion) from being removed as "unused" at once.
@@ -39,7 +43,9 @@ enum class RemovalGuard : std::uint8_t {
   min_age = 2,
 };
 
-/// Parameters of the network. Defaults are the paper's values (docs/design.md §3).
+/// Parameters of the network. The defaults are this library's reading of eqs. 1-6 (docs/design.md
+/// §2.3): the paper's values except where that reading stalls or never forgets; paper() is the
+/// paper's reading, literally (docs/design.md §3).
 struct GtsomParams {
   /// Integrator constant alpha of the temporal memory (eq. 1), in [0, 1).
   double alpha = 0.70;
@@ -47,8 +53,9 @@ struct GtsomParams {
   double beta = 0.30;
   /// Habituation rate tau (eq. 2), per step, in (0, 1].
   double tau = 0.002;
-  /// Habituation recovery constant kappa (eq. 2), >= 0.
-  double kappa = 1.0;
+  /// Habituation recovery constant kappa (eq. 2), >= 0. A steadily firing winner settles at
+  /// h = kappa / (kappa + gamma) = 0.09 (the paper: 1.0, which settles at 0.5).
+  double kappa = 0.1;
   /// Habituation decay constant gamma (eq. 2), >= 0.
   double gamma = 1.0;
   /// a_T of eq. 6 (activity threshold): insert when exp(-||z - w_v||) < a_T. In (0, 1]; sets
@@ -64,13 +71,15 @@ struct GtsomParams {
   /// Upper bound on the winner's learning rate e_v (eq. 5 gives e_v = 1 whenever the
   /// quantisation error is the largest seen so far). In (0, 1]; 1 = no cap (the paper).
   double max_winner_rate = 1.0;
-  /// Which units are stimulated in the habituation update.
-  StimulusMode stimulus = StimulusMode::all_units;
+  /// Which units are stimulated in the habituation update (the paper: all_units).
+  StimulusMode stimulus = StimulusMode::winner_only;
   /// A unit is "unused", and removed, when its habituation exceeds this value ("very close to
-  /// 1"). In (0, 1].
-  double removal_habituation = 0.99;
-  /// Guard against removing a fresh unit (h = 1 at insertion) by habituation.
-  RemovalGuard removal_guard = RemovalGuard::once_habituated;
+  /// 1"). In (0, 1]. Recovering from 0.09 at rate tau * kappa, a unit passes 0.999 after
+  /// ~34k steps without a win (the paper's 0.99: ~23k).
+  double removal_habituation = 0.999;
+  /// Guard against removing a fresh unit (h = 1 at insertion) by habituation (the paper's
+  /// reading: once_habituated).
+  RemovalGuard removal_guard = RemovalGuard::min_age;
   /// With RemovalGuard::min_age: steps a unit must have lived before it can be removed as
   /// unused. >= 1.
   int removal_min_age = 1000;
@@ -78,6 +87,10 @@ struct GtsomParams {
   bool temporal_memory = true;
   /// Hard cap on the number of units (0: no cap). Insertion stops at the cap.
   int max_units = 0;
+
+  /// The paper's reading, literally: every value of docs/design.md §3, eq. 3 stimulating every
+  /// unit, no cap on e_v, removal guarded by once_habituated.
+  static GtsomParams paper();
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
@@ -98,10 +111,18 @@ class Gtsom {
   /// \param input_dim number of raw input components (>= 1).
   explicit Gtsom(int input_dim, GtsomParams params = {});
 
-  /// One step on raw input x (size input_dim, finite values). Throws std::invalid_argument on
-  /// a wrong size or a non-finite value, and then changes nothing.
+  /// Largest |x_i| an input may have. Beyond it the squared distances overflow to infinity
+  /// and the adaptive rate of eq. 5 becomes inf / inf = NaN, which would poison every weight.
+  static constexpr double kMaxAbsInput = 1e100;
+  /// Index of the first of x[0..n) that is NaN, infinite or beyond ±kMaxAbsInput; -1 if none.
+  static Eigen::Index first_bad_input(const double* x, Eigen::Index n);
+
+  /// One step on raw input x (size input_dim, every |x_i| <= kMaxAbsInput). Throws
+  /// std::invalid_argument naming the component on a wrong size, NaN, infinity or a value
+  /// beyond the bound, and then changes nothing.
   GtsomStep step(const Eigen::Ref<const Eigen::VectorXd>& x);
-  /// Pointer form of step for callers that own plain buffers (no validation of the size).
+  /// Pointer form of step for callers that own plain buffers and have checked them (no
+  /// validation: see first_bad_input).
   GtsomStep step(const double* x);
 
   /// Clear the temporal memory (x̄ = y = 0), e.g. at an episode start. Units and edges stay.
