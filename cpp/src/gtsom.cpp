@@ -26,6 +26,7 @@ bool in_unit_interval_open_left(double v) { return v > 0.0 && v <= 1.0; }
 GtsomParams GtsomParams::paper() {
   GtsomParams p;
   p.kappa = 1.0;
+  p.max_edge_age = 100;
   p.stimulus = StimulusMode::all_units;
   p.removal_habituation = 0.99;
   p.removal_guard = RemovalGuard::once_habituated;

@@ -88,10 +88,13 @@ class StimulusMode:
       all_units : Every unit: S_i = exp(-||z - w_i||) (eq. 3 read literally; the paper's reading).
     
       winner_and_neighbours : As in GWR: the winner and its graph neighbours get S_i = exp(-||z - w_i||), others 0.
+    
+      winner_only : Only the winner, with S_v = 1 ("it fired", as GWR's firing counter); others 0. Under a steady input the winner's h settles at kappa / (kappa + gamma), independent of how far the input is, so insertion (h_v < h_T) stays possible for distant inputs (docs/design.md §2.3).
     """
     __members__: typing.ClassVar[dict[str, StimulusMode]]
     all_units: typing.ClassVar[StimulusMode]
     winner_and_neighbours: typing.ClassVar[StimulusMode]
+    winner_only: typing.ClassVar[StimulusMode]
     @typing.overload
     def __eq__(self, other: StimulusMode) -> bool:
         ...
@@ -178,9 +181,14 @@ class RemovalGuard:
         ...
 class GtsomParams:
     """
-    Parameters of the GTSOM network; defaults are the paper's values (docs/design.md §3). Keyword-constructible and validated.
+    Parameters of the GTSOM network; the defaults are this library's reading of eqs. 1-6 (docs/design.md §2.3), GtsomParams.paper() the paper's, literally (docs/design.md §3). Keyword-constructible and validated.
     """
     __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def paper() -> GtsomParams:
+        """
+        The paper's reading, literally: every value of docs/design.md §3, eq. 3 stimulating every unit, no cap on e_v, removal guarded by once_habituated.
+        """
     def __copy__(self) -> GtsomParams:
         ...
     def __deepcopy__(self, memo: dict) -> GtsomParams:
@@ -254,7 +262,7 @@ class GtsomParams:
     @property
     def kappa(self) -> float:
         """
-        Habituation recovery constant kappa (eq. 2), >= 0.
+        Habituation recovery constant kappa (eq. 2), >= 0. A steadily firing winner settles at h = kappa / (kappa + gamma) = 0.09 (the paper: 1.0, which settles at 0.5).
         """
     @kappa.setter
     def kappa(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -262,7 +270,7 @@ class GtsomParams:
     @property
     def max_edge_age(self) -> int:
         """
-        I_max: an edge whose age exceeds this many steps is removed. >= 1.
+        I_max: an edge whose age exceeds this many steps is removed. >= 1. (The paper: 100; at 50 the agent's network falls into the paper's kind of groups, docs/design.md §2.3.)
         """
     @max_edge_age.setter
     def max_edge_age(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -294,7 +302,7 @@ class GtsomParams:
     @property
     def removal_guard(self) -> RemovalGuard:
         """
-        Guard against removing a fresh unit (h = 1 at insertion) by habituation.
+        Guard against removing a fresh unit (h = 1 at insertion) by habituation (the paper's reading: once_habituated).
         """
     @removal_guard.setter
     def removal_guard(self, value: RemovalGuard) -> None:
@@ -302,7 +310,7 @@ class GtsomParams:
     @property
     def removal_habituation(self) -> float:
         """
-        A unit is "unused", and removed, when its habituation exceeds this value ("very close to 1"). In (0, 1].
+        A unit is "unused", and removed, when its habituation exceeds this value ("very close to 1"). In (0, 1]. Recovering from 0.09 at rate tau * kappa, a unit passes 0.999 after ~34k steps without a win (the paper's 0.99: ~23k).
         """
     @removal_habituation.setter
     def removal_habituation(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -318,7 +326,7 @@ class GtsomParams:
     @property
     def stimulus(self) -> StimulusMode:
         """
-        Which units are stimulated in the habituation update.
+        Which units are stimulated in the habituation update (the paper: all_units).
         """
     @stimulus.setter
     def stimulus(self, value: StimulusMode) -> None:

@@ -93,5 +93,6 @@ TEST(Golden, AgentRunOnTheCrossMaze) {
   const Eigen::MatrixXd w = agent.gtsom().weights();
   h.add(static_cast<std::int64_t>(w.rows()));
   for (Eigen::Index i = 0; i < w.size(); ++i) h.add(w.data()[i]);
-  EXPECT_EQ(h.value(), 0x562f91abaedf5106ULL) << std::hex << "0x" << h.value();
+  // Re-pinned when the GTSOM defaults became the winner-only reading (CHANGELOG, Unreleased).
+  EXPECT_EQ(h.value(), 0x8e549f9ccd0ab1f6ULL) << std::hex << "0x" << h.value();
 }

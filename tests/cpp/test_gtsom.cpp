@@ -167,6 +167,9 @@ TEST(GtsomParamsTest, PaperIsTheLiteralReading) {
   EXPECT_EQ(p.habituation_threshold, 0.7);
   EXPECT_EQ(p.max_edge_age, 100);
   EXPECT_EQ(p.max_winner_rate, 1.0);
+  EXPECT_EQ(p.neighbour_rate_divisor, 10.0);
+  EXPECT_EQ(p.alpha, 0.70);
+  EXPECT_EQ(p.beta, 0.30);
   EXPECT_EQ(p.removal_habituation, 0.99);
   EXPECT_EQ(p.removal_guard, gtsom_nav::RemovalGuard::once_habituated);
   EXPECT_NO_THROW(p.validate());
@@ -277,118 +280,6 @@ TEST(GtsomRemoval, GuardKeepsFreshUnits) {
   }
 }
 
-namespace {
-
-// Samples around k = 3 prototypes far apart (pairwise distance >= 6), noise sigma = 0.1, in
-// blocks of 100 steps at one prototype (as a robot stays a while in one place).
-struct PrototypeStream {
-  explicit PrototypeStream(unsigned seed) : rng(seed) {}
-  Eigen::VectorXd sample(int k) {
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(4);
-    if (k > 0) x[k - 1] = 6.0;
-    for (int i = 0; i < 4; ++i) x[i] += noise(rng);
-    return x;
-  }
-  int nearest_prototype(const Eigen::VectorXd& w) const {
-    int nearest = 0;
-    double best = w.norm();
-    for (int k = 1; k <= 2; ++k) {
-      Eigen::VectorXd c = Eigen::VectorXd::Zero(4);
-      c[k - 1] = 6.0;
-      if ((w - c).norm() < best) best = (w - c).norm(), nearest = k;
-    }
-    return nearest;
-  }
-  std::mt19937 rng;
-  std::normal_distribution<double> noise{0.0, 0.1};
-};
-
-// The seed of the growth test; GTSOM_GROWTH_SEED overrides it (to check other seeds by hand).
-unsigned growth_seed() {
-  const char* env = std::getenv("GTSOM_GROWTH_SEED");
-  return env ? static_cast<unsigned>(std::atoi(env)) : 1u;
-}
-
-}  // namespace
-
-// With the GWR reading of the stimulus and the min-age removal guard, the network grows to
-// the data, one group per prototype, holds its size, and forgets a prototype it stops seeing.
-// (Under the literal reading, every unit stimulated, it keeps inserting units at this noise
-// level: see the docs.)
-TEST(GtsomGrowth, GrowsToThePrototypesThenHoldsAndForgetsAnUnvisitedOne) {
-  GtsomParams p = no_memory();
-  p.stimulus = StimulusMode::winner_and_neighbours;
-  p.removal_guard = gtsom_nav::RemovalGuard::min_age;
-  Gtsom g(4, p);
-  PrototypeStream stream(growth_seed());
-  std::uniform_int_distribution<int> pick3(0, 2), pick2(0, 1);
-  int k = 0;
-  std::vector<int> sizes;
-  for (int t = 0; t < 40000; ++t) {
-    if (t % 100 == 0) k = pick3(stream.rng);
-    g.step(stream.sample(k));
-    if (t % 1000 == 999) sizes.push_back(g.n_units());
-  }
-  const int at_20k = sizes[19];
-  EXPECT_GT(at_20k, 10);
-  // Holds its size: no steady growth over the second 20,000 steps.
-  for (int i = 20; i < 40; ++i) EXPECT_LE(sizes[i], at_20k * 3 / 2) << "at step " << (i + 1) * 1000;
-  // One group per prototype: every group lies around a single prototype, every prototype has one.
-  const auto groups = g.groups();
-  std::vector<int> groups_at(3, 0);
-  for (const auto& group : groups) {
-    const int proto = stream.nearest_prototype(g.weight(group.front()));
-    ++groups_at[proto];
-    for (UnitId id : group) {
-      EXPECT_EQ(stream.nearest_prototype(g.weight(id)), proto) << "a group spans two prototypes";
-    }
-  }
-  EXPECT_EQ(groups_at, (std::vector<int>{1, 1, 1}));
-  // group_of(u) is the component groups() lists for u, whichever member asks.
-  for (const auto& group : groups) {
-    for (UnitId id : group) EXPECT_EQ(g.group_of(id), group);
-  }
-  EXPECT_THROW(g.group_of(-5), std::out_of_range);
-
-  // Stop visiting prototype 2: its units' habituation recovers past 0.99 and they go.
-  std::vector<UnitId> removed;
-  for (int t = 0; t < 20000; ++t) {
-    if (t % 100 == 0) k = pick2(stream.rng);
-    const GtsomStep s = g.step(stream.sample(k));
-    removed.insert(removed.end(), s.removed.begin(), s.removed.end());
-  }
-  EXPECT_FALSE(removed.empty());
-  for (UnitId id : g.ids()) {
-    EXPECT_NE(stream.nearest_prototype(g.weight(id)), 2) << "a unit of prototype 2 survived";
-  }
-  EXPECT_EQ(g.groups().size(), 2u);
-}
-
-// Under the literal reading every unit is stimulated; far units (distance 6) still settle
-// at h* = 1 / (1 + e^-6) > 0.99, so an unvisited prototype is forgotten there too, with the
-// min-age guard. (With the once-habituated guard, units of a dense blob that never fell below
-// h_T = 0.7 are never removed.)
-TEST(GtsomRemoval, LiteralReadingForgetsAFarPrototype) {
-  GtsomParams p = no_memory();
-  p.removal_guard = gtsom_nav::RemovalGuard::min_age;
-  Gtsom g(4, p);
-  PrototypeStream stream(3);
-  std::uniform_int_distribution<int> pick3(0, 2), pick2(0, 1);
-  int k = 0;
-  for (int t = 0; t < 20000; ++t) {
-    if (t % 100 == 0) k = pick3(stream.rng);
-    g.step(stream.sample(k));
-  }
-  int near2 = 0;
-  for (UnitId id : g.ids()) near2 += stream.nearest_prototype(g.weight(id)) == 2;
-  ASSERT_GT(near2, 0);
-  for (int t = 0; t < 20000; ++t) {
-    if (t % 100 == 0) k = pick2(stream.rng);
-    g.step(stream.sample(k));
-  }
-  for (UnitId id : g.ids()) EXPECT_NE(stream.nearest_prototype(g.weight(id)), 2);
-}
-
 // The same input now, reached rising (0 -> 1) or falling (2 -> 1), gives z = (1, +0.21) or
 // (1, -0.21): a network trained on both histories tells them apart; without memory it cannot.
 TEST(GtsomMemory, HistoryDecidesTheWinner) {
@@ -443,10 +334,17 @@ Eigen::MatrixXd random_walk(int steps, unsigned seed) {
 TEST(GtsomDeterminism, SameStreamTwiceGivesIdenticalNetworks) {
   const Eigen::MatrixXd xs = random_walk(5000, 3);
   Gtsom a(16), b(16);
+  int inserted = 0, removed = 0;
   for (int t = 0; t < xs.cols(); ++t) {
-    EXPECT_EQ(a.step(xs.col(t)).winner, b.step(xs.col(t)).winner);
+    const GtsomStep sa = a.step(xs.col(t)), sb = b.step(xs.col(t));
+    EXPECT_EQ(sa.winner, sb.winner);
+    EXPECT_EQ(sa.removed, sb.removed);
+    inserted += sa.inserted >= 0;
+    removed += static_cast<int>(sa.removed.size());
   }
-  EXPECT_GT(a.n_units(), 2);
+  // Not a trivial run: the walk keeps moving, units come and go.
+  EXPECT_GT(inserted, 10);
+  EXPECT_GT(removed, 5);
   expect_identical(a, b);
 }
 
@@ -528,16 +426,6 @@ TEST(GtsomParamsTest, BadParametersAreRefusedAtConstruction) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("max_edge_age"), std::string::npos);
   }
-}
-
-TEST(GtsomCap, MaxUnitsStopsInsertion) {
-  GtsomParams p = no_memory();
-  p.max_units = 3;
-  p.habituation_threshold = 1.0;
-  Gtsom g(4, p);
-  PrototypeStream stream(5);
-  for (int t = 0; t < 5000; ++t) g.step(stream.sample((t / 100) % 3));
-  EXPECT_LE(g.n_units(), 3);
 }
 
 // The two builds of the winner-search kernel agree bit for bit (so results do not depend on

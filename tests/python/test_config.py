@@ -74,10 +74,12 @@ def test_presets_paper_default_grid():
     assert default.state_space.anchor == gn.AnchorMode.position_heading
     assert default.state_space.inherit_values is True
     assert default.state_space.inherit_scope == gn.InheritScope.same_group
-    # The default's network differs from the paper's in exactly the two documented fields.
+    # The presets' networks are the class's two readings: a user who writes GtsomParams()
+    # gets the default preset's network, GtsomParams.paper() the paper preset's.
+    assert default.gtsom == gn.GtsomParams()
+    assert paper.gtsom == gn.GtsomParams.paper()
     changed = {k for k, v in default.gtsom.to_dict().items() if paper.gtsom.to_dict()[k] != v}
-    assert changed == {"max_winner_rate", "max_edge_age"}
-    assert (default.gtsom.max_winner_rate, default.gtsom.max_edge_age) == (0.1, 20)
+    assert changed == {"stimulus", "kappa", "removal_habituation", "removal_guard", "max_edge_age"}
     assert default.q_learning == paper.q_learning
 
     grid = Config.preset("grid")

@@ -12,8 +12,9 @@ import hashlib
 from gtsom_nav import Config
 from gtsom_nav.experiments.run import run_experiment
 
-EPISODES_SHA256 = "7b33ec4bf2f5eae75894d10657bfacaca857ff5688dad7ae13ee34afb9d82e63"
-EVALUATION_SHA256 = "e4c8ab11a48b7cc54e968dc99bf7cf227ad471764ed7595df985eb887b68e7ba"
+EPISODES_SHA256 = "933f3f606a526593617b5ad3c2ce1a9027cae0dd91458e4c5534fbf0d9cf3d60"
+EVALUATION_SHA256 = "a5156a46b83d63845db06b0c3e65d2e50840b6ab7188bb4bb00a4e386453d0b1"
+# Re-pinned when the GTSOM defaults became the winner-only reading (CHANGELOG, Unreleased).
 
 
 def test_default_run_of_the_paper_experiment_is_pinned(tmp_path):

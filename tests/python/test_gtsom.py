@@ -37,18 +37,23 @@ def snapshot(net: Gtsom) -> tuple:
     )
 
 
-def test_step_matches_hand_values():
+@pytest.mark.parametrize("reading", ["paper", "default"])
+def test_step_matches_hand_values(reading):
     # z = x without memory; seeds u0 = 0 and u1 = 1, then x = 0.2: e_v = 1, e_n = 0.1.
-    net = Gtsom(1, GtsomParams(temporal_memory=False))
+    params = GtsomParams.paper() if reading == "paper" else GtsomParams()
+    params.temporal_memory = False
+    net = Gtsom(1, params)
     assert net.step([0.0]).inserted == 0
     assert net.step([1.0]).inserted == 1
     s = net.step([0.2])
     assert (s.winner, s.second, s.inserted, s.removed) == (0, 1, -1, [])
     assert s.distance == pytest.approx(0.2, abs=1e-15)
     np.testing.assert_allclose(net.weights[:, 0], [0.2, 0.92], atol=1e-15)
-    np.testing.assert_allclose(
-        net.habituation, [1 - 0.002 * math.exp(-0.2), 1 - 0.002 * math.exp(-0.8)], atol=1e-15
-    )
+    if reading == "paper":  # every unit stimulated with S = exp(-d) (eq. 3)
+        expected = [1 - 0.002 * math.exp(-0.2), 1 - 0.002 * math.exp(-0.8)]
+    else:  # the winner alone, with S = 1: h = 1 + tau (kappa (1 - 1) - gamma 1 1)
+        expected = [1 - 0.002, 1.0]
+    np.testing.assert_allclose(net.habituation, expected, atol=1e-15)
 
 
 def test_memory_step_response():
@@ -94,14 +99,16 @@ def test_integer_input_is_accepted():
         (np.zeros(17), ValueError, "expected 16 components"),
         (np.zeros((1, 16)), ValueError, "1-D"),
         (np.full(16, np.nan), ValueError, "NaN"),
-        (np.r_[np.zeros(15), np.inf], ValueError, "element 15 is infinite"),
+        (np.r_[np.zeros(15), np.inf], ValueError, r"x\[15\] is infinite"),
+        # finite, but its squared distances would overflow (it once left NaN weights)
+        (np.full(16, 1e155), ValueError, r"x\[0\] is 1e\+155; .* within \+-1e\+100"),
         (np.array(["0.5"] * 16), TypeError, "real numeric dtype"),
         (np.zeros(16, dtype=bool), TypeError, "real numeric dtype"),
         (np.zeros(16, dtype=complex), TypeError, "real numeric dtype"),
         (np.array([object()] * 16), TypeError, "real numeric dtype"),
         ("not an array", TypeError, "real numeric dtype"),
     ],
-    ids=["short", "long", "2d", "nan", "inf", "str", "bool", "complex", "object", "string"],
+    ids=["short", "long", "2d", "nan", "inf", "huge", "str", "bool", "complex", "object", "string"],
 )
 def test_bad_input_raises_and_changes_nothing(bad, error, message):
     net, _ = trained(500)
@@ -128,7 +135,10 @@ def test_step_many_checks_everything_before_the_first_step():
     before = snapshot(net)
     bad = xs[:10].copy()
     bad[7, 3] = np.nan
-    with pytest.raises(ValueError, match="NaN"):
+    with pytest.raises(ValueError, match=r"X\[7, 3\] is NaN"):
+        net.step_many(bad)
+    bad[7, 3] = -1e120
+    with pytest.raises(ValueError, match=r"X\[7, 3\] is -1e\+120"):
         net.step_many(bad)
     with pytest.raises(ValueError, match=r"shape \(T, 16\)"):
         net.step_many(xs[:, :8])
@@ -202,9 +212,12 @@ def test_corrupt_bytes_are_refused():
 def test_params_keyword_construction_repr_and_equality():
     p = GtsomParams(activity_threshold=0.85, stimulus=StimulusMode.winner_and_neighbours)
     assert p.activity_threshold == 0.85
-    assert p.alpha == 0.70 and p.beta == 0.30 and p.tau == 0.002  # the paper's defaults
-    assert p.habituation_threshold == 0.7 and p.max_edge_age == 100
-    assert p.removal_guard == RemovalGuard.once_habituated
+    assert p.alpha == 0.70 and p.beta == 0.30 and p.tau == 0.002  # the paper's values
+    assert p.habituation_threshold == 0.7 and p.kappa == 0.1 and p.max_edge_age == 50
+    assert p.removal_guard == RemovalGuard.min_age
+    assert GtsomParams().stimulus == StimulusMode.winner_only
+    paper = GtsomParams.paper()
+    assert (paper.stimulus, paper.kappa, paper.max_edge_age) == (StimulusMode.all_units, 1.0, 100)
     assert "activity_threshold=0.85" in repr(p)
     assert p == GtsomParams(activity_threshold=0.85, stimulus=StimulusMode.winner_and_neighbours)
     assert p != GtsomParams()

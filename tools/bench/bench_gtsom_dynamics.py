@@ -1,8 +1,10 @@
 """Does the GTSOM behave like a growing network? The streams of tools/reference/streams.py,
-each over 10 seeds, every seed printed, for a GtsomParams given as key=value pairs (the class
-defaults when none), with the plain GWR of tools/reference/gwr.py as the yardstick.
+each over 10 seeds, every seed printed, for a GtsomParams given as key=value pairs on top of
+the class defaults (``--base paper``: on GtsomParams.paper()), with the plain GWR of
+tools/reference/gwr.py as the yardstick.
 
-    .venv/bin/python tools/bench/bench_gtsom_dynamics.py [--seeds 10] [--gwr] [key=value ...]
+    .venv/bin/python tools/bench/bench_gtsom_dynamics.py [--seeds 10] [--first-seed 0]
+        [--base default|paper] [--gwr] [key=value ...]
 
 Inputs live in [0, 1]^16 and go through the public API (Gtsom.step_many) with the temporal
 memory as configured. QE = mean input-space distance of fresh samples to their winner.
@@ -27,8 +29,8 @@ import gtsom_nav as gn
 DIM = 16
 
 
-def parse_params(pairs: list[str]) -> gn.GtsomParams:
-    p = gn.GtsomParams()
+def parse_params(pairs: list[str], base: str = "default") -> gn.GtsomParams:
+    p = gn.GtsomParams.paper() if base == "paper" else gn.GtsomParams()
     for pair in pairs:
         key, _, text = pair.partition("=")
         if not hasattr(p, key):
@@ -138,14 +140,16 @@ def gwr_dwell(seed: int) -> dict[str, object]:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--first-seed", type=int, default=0, help="seeds first..first+seeds-1")
+    ap.add_argument("--base", choices=("default", "paper"), default="default")
     ap.add_argument("--gwr", action="store_true", help="also run the numpy GWR (slow)")
     ap.add_argument("params", nargs="*", help="GtsomParams fields as key=value")
     args = ap.parse_args(argv)
-    params = parse_params(args.params)
-    print("GtsomParams:", " ".join(args.params) or "(class defaults)")
+    params = parse_params(args.params, args.base)
+    print(f"GtsomParams: {args.base}", " ".join(args.params))
     rows = []
     t0 = time.perf_counter()
-    for seed in range(args.seeds):
+    for seed in range(args.first_seed, args.first_seed + args.seeds):
         row = {"seed": seed}
         row.update(bar_dwell_settle_forget(params, seed))
         row.update(bar_structure(params, seed))

@@ -64,8 +64,9 @@ struct GtsomParams {
   /// Habituation threshold h_T (eq. 6): insert only when the winner's h_v < h_T. In (0, 1]; sets
   /// the growing speed (higher: faster growth).
   double habituation_threshold = 0.7;
-  /// I_max: an edge whose age exceeds this many steps is removed. >= 1.
-  int max_edge_age = 100;
+  /// I_max: an edge whose age exceeds this many steps is removed. >= 1. (The paper: 100; at
+  /// 50 the agent's network falls into the paper's kind of groups, docs/design.md §2.3.)
+  int max_edge_age = 50;
   /// Neighbour learning rate e_n = e_v / neighbour_rate_divisor (eq. 5). >= 1.
   double neighbour_rate_divisor = 10.0;
   /// Upper bound on the winner's learning rate e_v (eq. 5 gives e_v = 1 whenever the
