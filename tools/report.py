@@ -27,6 +27,15 @@ REPORT_SEEDS = "1000-1019"
 DQN_LONG_SEEDS = REPORT_SEEDS
 #: Episodes on the labyrinth (the cross: the paper's 150).
 LABYRINTH_EPISODES = 500
+#: The GtsomParams fields where the default's network differs from GtsomParams.paper(), with
+#: the paper's values (a test checks the two readings differ in exactly these).
+PAPER_NETWORK = (
+    "stimulus=all_units",
+    "kappa=1.0",
+    "removal_habituation=0.99",
+    "removal_guard=once_habituated",
+    "max_edge_age=100",
+)
 #: The report's prose, with the placeholders gtsom_nav.experiments.report.writer fills.
 TEMPLATE = Path(__file__).resolve().parent.parent / "docs" / "results.template.md"
 
@@ -70,20 +79,50 @@ def default_studies() -> list[Study]:
         "ablation",
         "2. Ablation: each choice of the default switched off in turn",
         "Each row is the default with one choice put back to the paper's value (or, for the "
-        "inheritance scope and radius, to the prototype's choice of docs/design.md §8).",
+        "inheritance scope and radius, to the prototype's choice of docs/design.md §8); the "
+        "network rows are the readings of docs/design.md §2.3, and the previous default's "
+        "network for comparison.",
         (
             default,
             Method(
-                "no_rate_cap",
-                "no winner-rate cap",
-                overrides=("gtsom.max_winner_rate=1.0",),
-                note="e_v uncapped (the paper)",
+                "stimulus_all_units",
+                "every unit stimulated",
+                overrides=("gtsom.stimulus=all_units",),
+                note="S_i = exp(-d_i) for every unit (eq. 3, the paper)",
+            ),
+            Method(
+                "kappa_1",
+                "κ = 1",
+                overrides=("gtsom.kappa=1.0",),
+                note="a firing winner settles at h = 0.5 (the paper)",
+            ),
+            Method(
+                "removal_paper",
+                "removal at 0.99, once-habituated guard",
+                overrides=(
+                    "gtsom.removal_habituation=0.99",
+                    "gtsom.removal_guard=once_habituated",
+                ),
+                note="the paper's threshold, the guard of its literal reading",
             ),
             Method(
                 "edge_age_100",
                 "edges age out after 100",
                 overrides=("gtsom.max_edge_age=100",),
                 note="I_max = 100 (the paper)",
+            ),
+            Method(
+                "paper_network",
+                "the paper's network",
+                overrides=tuple(f"gtsom.{k}" for k in PAPER_NETWORK),
+                note="all of the above at once: GtsomParams.paper()",
+            ),
+            Method(
+                "previous_network",
+                "the previous default's network",
+                overrides=tuple(f"gtsom.{k}" for k in PAPER_NETWORK)
+                + ("gtsom.max_winner_rate=0.1", "gtsom.max_edge_age=20"),
+                note="the paper's with e_v capped at 0.1 and I_max = 20 (until issue 11)",
             ),
             Method(
                 "inherit_any_unit",

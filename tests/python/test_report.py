@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import gtsom_nav as gn
 from gtsom_nav import ConfigError
 from gtsom_nav.experiments import report as rp
 
@@ -177,6 +178,9 @@ def test_the_report_of_docs_results_md_is_well_formed():
     for study in studies:
         for method in study.methods:
             method.config(study.episodes_on(study.mazes[0]))
+    # The ablation's "paper's network" row is exactly the paper's reading of the network.
+    paper_network = gn.Config.preset("default").apply(f"gtsom.{k}" for k in tool.PAPER_NETWORK)
+    assert paper_network.gtsom == gn.GtsomParams.paper()
     template = tool.TEMPLATE.read_text(encoding="utf-8")
     assert rp.check_template(template, studies) == ["default", "paper"]
     assert rp.check_template(rp.default_template(), studies) == ["default"]
