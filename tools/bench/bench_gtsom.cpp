@@ -1,6 +1,7 @@
 // Steps per second of the GTSOM network on a seeded 16-sensor random walk (z has 32
 // components), at about 20, 100 and 500 units. The network is grown to size with a cap
-// (max_units) and then timed on fresh inputs, so the size holds during the measurement.
+// (max_units) and then timed on fresh inputs, so the size holds during the measurement; each
+// stimulus reading in turn (the defaults otherwise).
 // Usage: bench_gtsom [steps]
 #include <algorithm>
 #include <chrono>
@@ -37,8 +38,9 @@ int main(int argc, char** argv) {
   std::printf("GTSOM C++ step, 16 inputs (z: 32), %d timed steps per size\n", steps);
   std::printf("%-22s %6s %6s %12s %10s %12s\n", "stimulus", "target", "units", "best steps/s",
               "ns/step", "median");
+  using gtsom_nav::StimulusMode;
   for (auto mode :
-       {gtsom_nav::StimulusMode::all_units, gtsom_nav::StimulusMode::winner_and_neighbours})
+       {StimulusMode::winner_only, StimulusMode::all_units, StimulusMode::winner_and_neighbours})
     for (int target : {20, 100, 500}) {
       gtsom_nav::GtsomParams p;
       p.stimulus = mode;
@@ -69,7 +71,9 @@ int main(int argc, char** argv) {
       std::sort(rates.begin(), rates.end());
       std::printf(
           "%-22s %6d %6d %12.0f %10.1f %12.0f   (after: %d units, %d edges; checksum %lld)\n",
-          mode == gtsom_nav::StimulusMode::all_units ? "all units (paper)" : "winner+neighbours",
+          mode == StimulusMode::winner_only ? "winner only (default)"
+          : mode == StimulusMode::all_units ? "all units (paper)"
+                                            : "winner+neighbours",
           target, units, rates.back(), 1e9 / rates.back(), rates[2], units_after, edges_after,
           checksum);
     }
