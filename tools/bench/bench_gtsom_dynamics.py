@@ -1,4 +1,4 @@
-"""Does the GTSOM behave like a growing network? The streams of tools/reference/streams.py,
+"""Does the GTSOM behave like a growing network? The streams of gtsom_nav.analysis.streams,
 each over 10 seeds, every seed printed, for a GtsomParams given as key=value pairs on top of
 the class defaults (``--base paper``: on GtsomParams.paper()), with the plain GWR of
 tools/reference/gwr.py as the yardstick.
@@ -22,9 +22,11 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "reference"))
 
 from gwr import Gwr
-from streams import blobs, dwell, fresh_samples, half_moons, prototypes
 
 import gtsom_nav as gn
+from gtsom_nav.analysis.gtsom import quantization_error as qe
+from gtsom_nav.analysis.gtsom import units_near
+from gtsom_nav.analysis.streams import blobs, dwell, fresh_samples, half_moons, prototypes
 
 DIM = 16
 
@@ -54,22 +56,7 @@ def parse_params(pairs: list[str], base: str = "default") -> gn.GtsomParams:
 
 
 def stream(protos: np.ndarray, steps: int, seed: int, dwell_steps: int = 50) -> np.ndarray:
-    return np.array([x for x, _ in dwell(protos, steps, seed=seed, dwell_steps=dwell_steps)])
-
-
-def input_weights(net) -> np.ndarray:
-    return np.asarray(net.weights)[:, :DIM]
-
-
-def qe(net, x: np.ndarray) -> float:
-    w = input_weights(net)
-    return float(np.sqrt(((x[:, None, :] - w[None]) ** 2).sum(2)).min(1).mean())
-
-
-def units_near(net, points: np.ndarray, radius: float = 0.15) -> int:
-    w = input_weights(net)
-    d = np.sqrt(((w[:, None, :] - points[None]) ** 2).sum(2))
-    return int((d.min(1) < radius).sum())
+    return dwell(protos, steps, seed=seed, dwell_steps=dwell_steps)[0]
 
 
 def bar_dwell_settle_forget(params, seed: int) -> dict[str, object]:
