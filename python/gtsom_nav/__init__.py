@@ -10,9 +10,9 @@ The package is layered; a module imports only from its own layer or the ones bel
 1. ``_core``: the C++ module.
 2. ``io`` (run-folder files, atomic writes, CSV, mazes by name or file, ROS maps) and
    ``analysis`` (IQM, bootstrap intervals, moving averages, run summaries, the shared
-   constants): plain values in and out.
+   constants, GTSOM measures and the GTSOM's test streams): plain values in and out.
 3. ``config``: :class:`Config`, its presets and the field reflection under it.
-4. ``plots``: figures and renders, from values (rows, agents, curves, worlds).
+4. ``plots``: figures and renders, from values (rows, agents, curves, worlds, recordings).
 5. ``envs``: the Gymnasium environment ``gtsom_nav/Maze-v0`` and its registration.
 6. ``experiments``: one run (``run``), where runs execute (``backends``), sweeps (``plan``,
    ``sweep``), the results report (``report``), the baselines (``baselines``), the demo.

@@ -8,7 +8,7 @@ from gtsom_nav.cli import main
 
 
 def test_demo_prints_what_the_network_learnt(capsys):
-    assert main(["demo", "--steps", "3000", "--seed", "1"]) == 0
+    assert main(["demo", "--stream", "corridor", "--steps", "3000", "--seed", "1"]) == 0
     out = capsys.readouterr().out
     assert "GTSOM demo: 3000 steps" in out
     assert "group 0:" in out

@@ -1,5 +1,7 @@
-"""Numbers from runs: the statistics of sweeps and reports (:mod:`~gtsom_nav.analysis.stats`)
-and the summaries of one run's rows (:mod:`~gtsom_nav.analysis.runs`).
+"""Numbers from runs: the statistics of sweeps and reports (:mod:`~gtsom_nav.analysis.stats`),
+the summaries of one run's rows (:mod:`~gtsom_nav.analysis.runs`), what a GTSOM network
+learnt and a recorder of it over a stream (:mod:`~gtsom_nav.analysis.gtsom`), and the input
+streams the GTSOM is judged on (:mod:`~gtsom_nav.analysis.streams`).
 
 Pure numpy over plain values: imports nothing of gtsom_nav.
 """

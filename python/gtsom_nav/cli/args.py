@@ -4,10 +4,19 @@ configuration, and the config they name."""
 from __future__ import annotations
 
 import argparse
+import math
+from pathlib import Path
 
 from gtsom_nav.config import Config, ConfigError
 
-__all__ = ["add_config_arguments", "config_from_args", "non_negative_int", "positive_int"]
+__all__ = [
+    "add_config_arguments",
+    "config_from_args",
+    "folder_path",
+    "non_negative_int",
+    "positive_float",
+    "positive_int",
+]
 
 
 def non_negative_int(text: str) -> int:
@@ -25,6 +34,30 @@ def positive_int(text: str) -> int:
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
     return value
+
+
+def positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text}")
+    return value
+
+
+def folder_path(text: str) -> Path:
+    """A folder to write into: it may not exist yet, but neither it nor any parent may be a
+    file."""
+    path = Path(text)
+    if not text:
+        raise argparse.ArgumentTypeError("an empty path")
+    for p in (path, *path.parents):
+        if p.exists():
+            if not p.is_dir():
+                raise argparse.ArgumentTypeError(f"{str(p)!r} is a file, not a folder")
+            break
+    return path
 
 
 def add_config_arguments(parser: argparse.ArgumentParser) -> None:

@@ -6,7 +6,7 @@ gtsom-nav render    an animated GIF of one episode
 gtsom-nav sweep     many runs: mazes x grid values x seeds, on local cores or Ray
 gtsom-nav baseline  a baseline on the same task (dqn: stable-baselines3 DQN)
 gtsom-nav mazes     the built-in mazes
-gtsom-nav demo      a GTSOM demo on a sensor-like stream
+gtsom-nav demo      the GTSOM on its test streams: figures, CSV files, a table
 """
 
 from __future__ import annotations
@@ -117,9 +117,33 @@ def cmd_render(args: argparse.Namespace) -> int:
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
-    from gtsom_nav.experiments.demo import main as demo_main
+    """``gtsom-nav demo``: the test streams into a folder, and a table of what the networks
+    learnt; ``--stream corridor``: the corridor demo (prints only)."""
+    from gtsom_nav.experiments.demo import NETWORKS, network_params, run_streams, summary_table
+    from gtsom_nav.experiments.demo import main as corridor_demo
 
-    demo_main(steps=args.steps, seed=args.seed)
+    if args.stream == "corridor":
+        if args.out is not None:
+            raise ValueError("--out: the corridor demo writes no files")
+        if args.scale is not None:
+            raise ValueError("--scale: not for the corridor demo (give --steps)")
+        steps = args.steps if args.steps is not None else 20000
+        corridor_demo(steps=steps, seed=args.seed, params=network_params(args.network))
+        return 0
+    out = args.out or Path("runs") / f"demo-{_dt.datetime.now():%Y%m%d-%H%M%S}"
+    result = run_streams(
+        args.stream,
+        out_dir=out,
+        network=args.network,
+        seed=args.seed,
+        scale=1.0 if args.scale is None else args.scale,
+        steps=args.steps,
+    )
+    length = f"{args.steps} steps per stream" if args.steps else f"scale {args.scale or 1:g}"
+    print(f"GTSOM demo: {NETWORKS[args.network]}; seed {args.seed}, {length}")
+    print(summary_table(result))
+    names = ", ".join(p.name for p in result.files)
+    print(f"{result.out_dir}: {names} ({result.wall_time_s:.1f} s)")
     return 0
 
 

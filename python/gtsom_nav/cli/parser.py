@@ -5,12 +5,20 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from gtsom_nav.analysis.streams import STREAMS
 from gtsom_nav.cli import commands
-from gtsom_nav.cli.args import add_config_arguments, non_negative_int, positive_int
+from gtsom_nav.cli.args import (
+    add_config_arguments,
+    folder_path,
+    non_negative_int,
+    positive_float,
+    positive_int,
+)
 from gtsom_nav.experiments.backends import BACKENDS
+from gtsom_nav.experiments.demo import NETWORKS
 from gtsom_nav.experiments.plan import DEFAULT_SEEDS
 
-__all__ = ["add_sweep_parser", "build_parser"]
+__all__ = ["add_demo_parser", "add_sweep_parser", "build_parser"]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -121,10 +129,59 @@ def build_parser() -> argparse.ArgumentParser:
     mazes = sub.add_parser("mazes", help="the built-in mazes, a line each")
     mazes.set_defaults(func=commands.cmd_mazes)
 
-    demo = sub.add_parser("demo", help="a GTSOM demo on a sensor-like stream")
-    demo.add_argument("--steps", type=non_negative_int, default=20000)
-    demo.add_argument("--seed", type=non_negative_int, default=0)
-    demo.set_defaults(func=commands.cmd_demo)
+    add_demo_parser(sub)
+    return parser
+
+
+def add_demo_parser(subparsers: Any) -> argparse.ArgumentParser:
+    """Add ``gtsom-nav demo`` to the command's subparsers; returns its parser."""
+    parser = subparsers.add_parser(
+        "demo",
+        help="the GTSOM's behaviour on its test streams, as figures and CSV files",
+        description="Run the streams the GTSOM is judged on (inputs in [0, 1]^16), each "
+        "through a fresh network, and write into --out a CSV of the recorded series (step, "
+        "units, quantization error on fresh samples, groups, units per true cluster) and a "
+        "figure per stream, and overview.png; print the values at the end of each phase. "
+        "--stream corridor: the older demo on simulated range readings (prints only).",
+    )
+    parser.add_argument(
+        "--stream",
+        choices=[*STREAMS, "all", "corridor"],
+        default="all",
+        help="dwell: 5 prototypes, 50 steps on each visit (30k steps); settle: dwell "
+        "continued (230k); forget: 5 prototypes then 4 (230k), and a set A then a disjoint "
+        "set B (150k); switch: 5 prototypes, a switch every step (500k); blobs: 5 Gaussian "
+        "blobs (40k); moons: two half-moons (40k); all: every one of these (default); "
+        "corridor: the corridor demo",
+    )
+    parser.add_argument(
+        "--network",
+        choices=list(NETWORKS),
+        default="default",
+        help="default: GtsomParams() (the library's reading); paper: GtsomParams.paper() "
+        "(the literal reading)",
+    )
+    parser.add_argument("--seed", type=non_negative_int, default=0, help="the seed (0)")
+    length = parser.add_mutually_exclusive_group()
+    length.add_argument(
+        "--scale",
+        type=positive_float,
+        metavar="F",
+        help="every phase of every stream F times its judged length (1)",
+    )
+    length.add_argument(
+        "--steps",
+        type=positive_int,
+        metavar="N",
+        help="each stream N steps long, its phases in proportion (corridor: 20000)",
+    )
+    parser.add_argument(
+        "--out",
+        type=folder_path,
+        metavar="DIR",
+        help="the folder for the CSV files and figures (default runs/demo-<date-time>/)",
+    )
+    parser.set_defaults(func=commands.cmd_demo)
     return parser
 
 
