@@ -17,7 +17,6 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -58,10 +57,7 @@ def network_params(network: str) -> GtsomParams:
     if network == "default":
         return GtsomParams()
     if network == "paper":
-        # Through Any: the committed _core.pyi predates GtsomParams.paper() (it is stale at
-        # 44de205; `make stubs` regenerates it). A plain call once the stub has it.
-        params_type: Any = GtsomParams
-        return params_type.paper()
+        return GtsomParams.paper()
     raise ValueError(f"unknown network {network!r}; expected one of {', '.join(NETWORKS)}")
 
 
