@@ -120,8 +120,11 @@ def default_studies() -> list[Study]:
             Method(
                 "previous_network",
                 "the previous default's network",
-                overrides=tuple(f"gtsom.{k}" for k in PAPER_NETWORK)
-                + ("gtsom.max_winner_rate=0.1", "gtsom.max_edge_age=20"),
+                overrides=(
+                    *(f"gtsom.{k}" for k in PAPER_NETWORK),
+                    "gtsom.max_winner_rate=0.1",
+                    "gtsom.max_edge_age=20",
+                ),
                 note="the paper's with e_v capped at 0.1 and I_max = 20 (until issue 11)",
             ),
             Method(

@@ -53,11 +53,11 @@ void GtsomParams::validate() const {
                 "must be finite and >= 1, got ", neighbour_rate_divisor);
   detail::check(&GtsomParams::max_winner_rate, in_unit_interval_open_left(max_winner_rate),
                 "must be in (0, 1], got ", max_winner_rate);
-  detail::check(
-      &GtsomParams::stimulus,
-      stimulus == StimulusMode::all_units || stimulus == StimulusMode::winner_and_neighbours ||
-          stimulus == StimulusMode::winner_only,
-      "is not a StimulusMode");
+  detail::check(&GtsomParams::stimulus,
+                stimulus == StimulusMode::all_units ||
+                    stimulus == StimulusMode::winner_and_neighbours ||
+                    stimulus == StimulusMode::winner_only,
+                "is not a StimulusMode");
   detail::check(&GtsomParams::removal_habituation, in_unit_interval_open_left(removal_habituation),
                 "must be in (0, 1], got ", removal_habituation);
   detail::check(&GtsomParams::removal_guard,

@@ -140,7 +140,7 @@ TEST(GtsomEquations, WinnerOnlyStimulusByHand) {
   g.step(vec({0.4}));  // winner unit 0, far from the input: S = 1 all the same
   Eigen::VectorXd h = g.habituation();
   EXPECT_NEAR(h[0], 1.0 - 0.002 * 1.0 * 1.0, 1e-15);  // tau (kappa (1 - 1) - gamma 1 S)
-  EXPECT_EQ(h[1], 1.0);                                // not stimulated, already at 1
+  EXPECT_EQ(h[1], 1.0);                               // not stimulated, already at 1
   for (int t = 0; t < 20000; ++t) g.step(vec({0.0}));
   h = g.habituation();
   const double fixed = p.kappa / (p.kappa + p.gamma);

@@ -26,77 +26,65 @@ from gwr import Gwr
 import gtsom_nav as gn
 from gtsom_nav.analysis.gtsom import quantization_error as qe
 from gtsom_nav.analysis.gtsom import units_near
-from gtsom_nav.analysis.streams import blobs, dwell, fresh_samples, half_moons, prototypes
+from gtsom_nav.analysis.streams import derive_seed, dwell, scenario
 
 DIM = 16
+#: derive_seed key of the late continuation of the settle stream (no scenario uses 99).
+LATE_KEY = 99
 
 
 def parse_params(pairs: list[str], base: str = "default") -> gn.GtsomParams:
-    p = gn.GtsomParams.paper() if base == "paper" else gn.GtsomParams()
-    for pair in pairs:
-        key, _, text = pair.partition("=")
-        if not hasattr(p, key):
-            raise SystemExit(f"unknown GtsomParams field {key!r}")
-        old = getattr(p, key)
-        if isinstance(old, bool):
-            value: object = text.lower() in ("1", "true", "yes")
-        elif isinstance(old, int) and not hasattr(type(old), "__members__"):
-            value = int(text)
-        elif isinstance(old, float):
-            value = float(text)
-        else:  # an enum, by member name
-            members = type(old).__members__
-            match = [m for n, m in members.items() if n.lower() == text.lower()]
-            if not match:
-                raise SystemExit(f"{key}: expected one of {', '.join(members)}, got {text!r}")
-            value = match[0]
-        setattr(p, key, value)
-    p.validate()
-    return p
+    """GtsomParams from key=value pairs over the class defaults or GtsomParams.paper(), parsed
+    as the config's gtsom.* keys are (the default and paper presets' networks are those)."""
+    try:
+        config = gn.Config.preset(base).apply(f"gtsom.{pair}" for pair in pairs)
+    except gn.ConfigError as err:
+        raise SystemExit(str(err)) from None
+    return config.gtsom
 
 
-def stream(protos: np.ndarray, steps: int, seed: int, dwell_steps: int = 50) -> np.ndarray:
-    return dwell(protos, steps, seed=seed, dwell_steps=dwell_steps)[0]
+def fed(params: gn.GtsomParams, *arrays: np.ndarray) -> gn.Gtsom:
+    net = gn.Gtsom(DIM, params)
+    for x in arrays:
+        net.step_many(x)
+    return net
 
 
 def bar_dwell_settle_forget(params, seed: int) -> dict[str, object]:
-    protos = prototypes(5, DIM, seed=seed)
-    net = gn.Gtsom(DIM, params)
-    net.step_many(stream(protos, 30_000, seed + 100))
+    settle = scenario("settle", seed=seed)  # its first phase is the dwell stream
+    net = fed(params, settle.phases[0].X)
     out: dict[str, object] = {
         "units_30k": net.n_units,
-        "qe_30k": qe(net, fresh_samples(protos, seed=seed + 200)),
+        "qe_30k": qe(net, settle.phases[0].fresh),
     }
     counts = []
-    rest = stream(protos, 200_000, seed + 300)
-    for chunk in np.array_split(rest, 20):
+    for chunk in np.array_split(settle.phases[1].X, 20):
         net.step_many(chunk)
         counts.append(net.n_units)
     # the unit count at the end against 100k steps earlier
     out["settle_change"] = abs(counts[-1] - counts[9]) / max(1, counts[9])
-    # forget: from a fresh 30k on all 5, 200k on the first 4
-    net = gn.Gtsom(DIM, params)
-    net.step_many(stream(protos, 30_000, seed + 100))
-    net.step_many(stream(protos[:4], 200_000, seed + 400))
-    out["left_dropped"] = units_near(net, protos[4:])
-    # A (4) for 50k, then a disjoint B (4) for 100k
-    a, b = prototypes(4, DIM, seed=seed + 500), prototypes(4, DIM, seed=seed + 600)
-    net = gn.Gtsom(DIM, params)
-    net.step_many(stream(a, 50_000, seed + 700))
-    net.step_many(stream(b, 100_000, seed + 800))
-    out["left_a"] = units_near(net, a)
-    out["qe_b"] = qe(net, fresh_samples(b, seed=seed + 900))
+    # and later (not a bar; docs/design.md §2.3): the settle stream continued to 1M steps,
+    # the change over the last 500k
+    more, _ = dwell(settle.points, 770_000, seed=derive_seed(seed, LATE_KEY))
+    net.step_many(more[:270_000])
+    at_500k = net.n_units
+    net.step_many(more[270_000:])
+    out["change_500k_1m"] = abs(net.n_units - at_500k) / max(1, at_500k)
+    out["units_1m"] = net.n_units
+    drop = scenario("forget_drop", seed=seed)
+    net = fed(params, *(p.X for p in drop.phases))
+    out["left_dropped"] = units_near(net, drop.points[4:])
+    swap = scenario("forget_swap", seed=seed)
+    net = fed(params, *(p.X for p in swap.phases))
+    out["left_a"] = units_near(net, swap.points[:4])
+    out["qe_b"] = qe(net, swap.phases[1].fresh)
     out["units_b"] = net.n_units
     return out
 
 
 def bar_structure(params, seed: int) -> dict[str, object]:
-    x, _ = blobs(5, 40_000, DIM, seed=seed)
-    net = gn.Gtsom(DIM, params)
-    net.step_many(x)
-    moons, _ = half_moons(40_000, DIM, seed=seed)
-    net2 = gn.Gtsom(DIM, params)
-    net2.step_many(moons)
+    net = fed(params, scenario("blobs", seed=seed).phases[0].X)
+    net2 = fed(params, scenario("moons", seed=seed).phases[0].X)
     return {
         "blob_groups": len(net.groups()),
         "moon_groups": len(net2.groups()),
@@ -106,22 +94,15 @@ def bar_structure(params, seed: int) -> dict[str, object]:
 
 
 def bar_bounded(params, seed: int) -> dict[str, object]:
-    protos = prototypes(5, DIM, seed=seed)
-    net = gn.Gtsom(DIM, params)
-    for _ in range(5):
-        net.step_many(stream(protos, 100_000, seed + 1000 + _, dwell_steps=1))
-    return {"units_switching": net.n_units}
+    return {"units_switching": fed(params, scenario("switch", seed=seed).phases[0].X).n_units}
 
 
 def gwr_dwell(seed: int) -> dict[str, object]:
-    protos = prototypes(5, DIM, seed=seed)
+    phase = scenario("dwell", seed=seed).phases[0]
     g = Gwr(DIM, seed=seed)
-    for x in stream(protos, 30_000, seed + 100):
+    for x in phase.X:
         g.step(x)
-    return {
-        "gwr_units": g.n_units,
-        "gwr_qe": g.quantization_error(fresh_samples(protos, seed=seed + 200)),
-    }
+    return {"gwr_units": g.n_units, "gwr_qe": g.quantization_error(phase.fresh)}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -150,35 +131,41 @@ def main(argv: list[str] | None = None) -> int:
             ),
             flush=True,
         )
+    # (bar, its per-seed test, the share of seeds that must pass)
     bars = [
         (
-            "1 dwell: >= 5 units and QE <= 0.05, every seed",
-            all(r["units_30k"] >= 5 and r["qe_30k"] <= 0.05 for r in rows),
+            "1 dwell: >= 5 units and QE <= 0.05",
+            lambda r: r["units_30k"] >= 5 and r["qe_30k"] <= 0.05,
+            1.0,
         ),
         (
-            "2 settle: units change <= 5% over the last 100k steps, every seed",
-            all(r["settle_change"] <= 0.05 for r in rows),
+            "2 settle: units change <= 5% over the last 100k",
+            lambda r: r["settle_change"] <= 0.05,
+            1.0,
         ),
         (
-            "3 forget: no unit within 0.15 of the dropped prototype, every seed",
-            all(r["left_dropped"] == 0 for r in rows),
+            "3 forget: no unit within 0.15 of the dropped prototype",
+            lambda r: r["left_dropped"] == 0,
+            1.0,
         ),
         (
-            "3 forget: A -> B leaves no unit of A and QE on B <= 0.05, every seed",
-            all(r["left_a"] == 0 and r["qe_b"] <= 0.05 for r in rows),
+            "3 forget: A -> B leaves no unit of A, QE on B <= 0.05",
+            lambda r: r["left_a"] == 0 and r["qe_b"] <= 0.05,
+            1.0,
         ),
+        ("4 structure: exactly 5 blob groups", lambda r: r["blob_groups"] == 5, 0.8),
+        ("4 structure: 2 half-moon groups", lambda r: r["moon_groups"] == 2, 1.0),
         (
-            "4 structure: exactly 5 blob groups in >= 80% of seeds",
-            sum(r["blob_groups"] == 5 for r in rows) >= 0.8 * len(rows),
-        ),
-        ("4 structure: 2 half-moon groups in every seed", all(r["moon_groups"] == 2 for r in rows)),
-        (
-            "5 bounded: 5-50 units after 500k switching steps, every seed",
-            all(5 <= r["units_switching"] <= 50 for r in rows),
+            "5 bounded: 5-50 units after 500k switching",
+            lambda r: 5 <= r["units_switching"] <= 50,
+            1.0,
         ),
     ]
-    for name, ok in bars:
-        print(f"[{'PASS' if ok else 'FAIL'}] {name}")
+    for name, test, share in bars:
+        passed = sum(bool(test(r)) for r in rows)
+        ok = passed >= share * len(rows)
+        need = "every seed" if share == 1.0 else f">= {share:.0%} of seeds"
+        print(f"[{'PASS' if ok else 'FAIL'}] {name}: {passed}/{len(rows)} seeds (needs {need})")
     print(f"({time.perf_counter() - t0:.0f} s)")
     return 0
 
