@@ -1,7 +1,7 @@
 // Steps per second of the GTSOM network on a seeded 16-sensor random walk (z has 32
 // components), at about 20, 100 and 500 units. The network is grown to size with a cap
 // (max_units) and then timed on fresh inputs, so the size holds during the measurement; each
-// stimulus reading in turn (the defaults otherwise).
+// stimulus reading in turn (the literal one with the paper's other values, GtsomParams::paper()).
 // Usage: bench_gtsom [steps]
 #include <algorithm>
 #include <chrono>
@@ -42,7 +42,9 @@ int main(int argc, char** argv) {
   for (auto mode :
        {StimulusMode::winner_only, StimulusMode::all_units, StimulusMode::winner_and_neighbours})
     for (int target : {20, 100, 500}) {
-      gtsom_nav::GtsomParams p;
+      // The literal stimulus with the paper's other values, the others on the defaults.
+      gtsom_nav::GtsomParams p = mode == StimulusMode::all_units ? gtsom_nav::GtsomParams::paper()
+                                                                 : gtsom_nav::GtsomParams{};
       p.stimulus = mode;
       p.max_units = target;
       p.habituation_threshold = 1.0;  // grow quickly to the target size
