@@ -59,87 +59,26 @@ unsigned growth_seed() {
   return env ? static_cast<unsigned>(std::atoi(env)) : 1u;
 }
 
-}  // namespace
-
-// With the GWR reading of the stimulus and the min-age removal guard, the network grows to
-// the data, one group per prototype, holds its size, and forgets a prototype it stops seeing.
-// (Under the literal reading, every unit stimulated, it keeps inserting units at this noise
-// level: see the docs.)
-TEST(GtsomGrowth, GrowsToThePrototypesThenHoldsAndForgetsAnUnvisitedOne) {
-  GtsomParams p = no_memory();
-  p.stimulus = StimulusMode::winner_and_neighbours;
-  p.removal_guard = gtsom_nav::RemovalGuard::min_age;
-  Gtsom g(4, p);
-  PrototypeStream stream(growth_seed());
-  std::uniform_int_distribution<int> pick3(0, 2), pick2(0, 1);
-  int k = 0;
+// `steps` steps on prototypes 0..k-1, a block of 100 steps at one drawn at random; returns the
+// unit count after every 1000 steps, and counts the units removed into *removed if given.
+std::vector<int> feed(Gtsom& g, PrototypeStream& stream, int k, int steps, int* removed = nullptr) {
+  std::uniform_int_distribution<int> pick(0, k - 1);
+  int proto = 0;
   std::vector<int> sizes;
-  for (int t = 0; t < 40000; ++t) {
-    if (t % 100 == 0) k = pick3(stream.rng);
-    g.step(stream.sample(k));
+  for (int t = 0; t < steps; ++t) {
+    if (t % 100 == 0) proto = pick(stream.rng);
+    const GtsomStep s = g.step(stream.sample(proto));
+    if (removed) *removed += static_cast<int>(s.removed.size());
     if (t % 1000 == 999) sizes.push_back(g.n_units());
   }
+  return sizes;
+}
+
+// No steady growth over the second half of 40,000 steps (sizes: one per 1000 steps).
+void expect_holds_its_size(const std::vector<int>& sizes) {
   const int at_20k = sizes[19];
-  EXPECT_GT(at_20k, 10);
-  // Holds its size: no steady growth over the second 20,000 steps.
   for (int i = 20; i < 40; ++i) EXPECT_LE(sizes[i], at_20k * 3 / 2) << "at step " << (i + 1) * 1000;
-  // One group per prototype: every group lies around a single prototype, every prototype has one.
-  const auto groups = g.groups();
-  std::vector<int> groups_at(3, 0);
-  for (const auto& group : groups) {
-    const int proto = stream.nearest_prototype(g.weight(group.front()));
-    ++groups_at[proto];
-    for (UnitId id : group) {
-      EXPECT_EQ(stream.nearest_prototype(g.weight(id)), proto) << "a group spans two prototypes";
-    }
-  }
-  EXPECT_EQ(groups_at, (std::vector<int>{1, 1, 1}));
-  // group_of(u) is the component groups() lists for u, whichever member asks.
-  for (const auto& group : groups) {
-    for (UnitId id : group) EXPECT_EQ(g.group_of(id), group);
-  }
-  EXPECT_THROW(g.group_of(-5), std::out_of_range);
-
-  // Stop visiting prototype 2: its units' habituation recovers past 0.99 and they go.
-  std::vector<UnitId> removed;
-  for (int t = 0; t < 20000; ++t) {
-    if (t % 100 == 0) k = pick2(stream.rng);
-    const GtsomStep s = g.step(stream.sample(k));
-    removed.insert(removed.end(), s.removed.begin(), s.removed.end());
-  }
-  EXPECT_FALSE(removed.empty());
-  for (UnitId id : g.ids()) {
-    EXPECT_NE(stream.nearest_prototype(g.weight(id)), 2) << "a unit of prototype 2 survived";
-  }
-  EXPECT_EQ(g.groups().size(), 2u);
 }
-
-// Under the literal reading every unit is stimulated; far units (distance 6) still settle
-// at h* = 1 / (1 + e^-6) > 0.99, so an unvisited prototype is forgotten there too, with the
-// min-age guard. (With the once-habituated guard, units of a dense blob that never fell below
-// h_T = 0.7 are never removed.)
-TEST(GtsomRemoval, LiteralReadingForgetsAFarPrototype) {
-  GtsomParams p = no_memory();
-  p.removal_guard = gtsom_nav::RemovalGuard::min_age;
-  Gtsom g(4, p);
-  PrototypeStream stream(3);
-  std::uniform_int_distribution<int> pick3(0, 2), pick2(0, 1);
-  int k = 0;
-  for (int t = 0; t < 20000; ++t) {
-    if (t % 100 == 0) k = pick3(stream.rng);
-    g.step(stream.sample(k));
-  }
-  int near2 = 0;
-  for (UnitId id : g.ids()) near2 += stream.nearest_prototype(g.weight(id)) == 2;
-  ASSERT_GT(near2, 0);
-  for (int t = 0; t < 20000; ++t) {
-    if (t % 100 == 0) k = pick2(stream.rng);
-    g.step(stream.sample(k));
-  }
-  for (UnitId id : g.ids()) EXPECT_NE(stream.nearest_prototype(g.weight(id)), 2);
-}
-
-namespace {
 
 // Every group lies around a single prototype and every prototype has exactly one.
 void expect_one_group_per_prototype(const Gtsom& g, const PrototypeStream& stream, int k) {
@@ -157,30 +96,66 @@ void expect_one_group_per_prototype(const Gtsom& g, const PrototypeStream& strea
 
 }  // namespace
 
+// With the GWR reading of the stimulus and the min-age removal guard, the network grows to
+// the data, one group per prototype, holds its size, and forgets a prototype it stops seeing.
+// (Under the literal reading, every unit stimulated, it keeps inserting units at this noise
+// level: see the docs.)
+TEST(GtsomGrowth, GrowsToThePrototypesThenHoldsAndForgetsAnUnvisitedOne) {
+  GtsomParams p = no_memory();
+  p.stimulus = StimulusMode::winner_and_neighbours;
+  p.removal_guard = gtsom_nav::RemovalGuard::min_age;
+  Gtsom g(4, p);
+  PrototypeStream stream(growth_seed());
+  const std::vector<int> sizes = feed(g, stream, 3, 40000);
+  EXPECT_GT(sizes[19], 10);
+  expect_holds_its_size(sizes);
+  expect_one_group_per_prototype(g, stream, 3);
+  // group_of(u) is the component groups() lists for u, whichever member asks.
+  for (const auto& group : g.groups()) {
+    for (UnitId id : group) EXPECT_EQ(g.group_of(id), group);
+  }
+  EXPECT_THROW(g.group_of(-5), std::out_of_range);
+
+  // Stop visiting prototype 2: its units' habituation recovers past 0.99 and they go.
+  int removed = 0;
+  feed(g, stream, 2, 20000, &removed);
+  EXPECT_GT(removed, 0);
+  for (UnitId id : g.ids()) {
+    EXPECT_NE(stream.nearest_prototype(g.weight(id)), 2) << "a unit of prototype 2 survived";
+  }
+  EXPECT_EQ(g.groups().size(), 2u);
+}
+
+// Under the literal reading every unit is stimulated; far units (distance 6) still settle
+// at h* = 1 / (1 + e^-6) > 0.99, so an unvisited prototype is forgotten there too, with the
+// min-age guard. (With the once-habituated guard, units of a dense blob that never fell below
+// h_T = 0.7 are never removed.)
+TEST(GtsomRemoval, LiteralReadingForgetsAFarPrototype) {
+  GtsomParams p = no_memory();
+  p.removal_guard = gtsom_nav::RemovalGuard::min_age;
+  Gtsom g(4, p);
+  PrototypeStream stream(3);
+  feed(g, stream, 3, 20000);
+  int near2 = 0;
+  for (UnitId id : g.ids()) near2 += stream.nearest_prototype(g.weight(id)) == 2;
+  ASSERT_GT(near2, 0);
+  feed(g, stream, 2, 20000);
+  for (UnitId id : g.ids()) EXPECT_NE(stream.nearest_prototype(g.weight(id)), 2);
+}
+
 // The defaults (winner-only stimulus, kappa = 0.1, min-age guard, removal at 0.999): the same
 // growth, hold and one group per prototype; an abandoned prototype's units recover past 0.999
 // in ~34k steps without a win and go.
 TEST(GtsomGrowth, DefaultsGrowHoldAndForget) {
   Gtsom g(4, no_memory(GtsomParams{}));
   PrototypeStream stream(growth_seed());
-  std::uniform_int_distribution<int> pick3(0, 2), pick2(0, 1);
-  int k = 0;
-  std::vector<int> sizes;
-  for (int t = 0; t < 40000; ++t) {
-    if (t % 100 == 0) k = pick3(stream.rng);
-    g.step(stream.sample(k));
-    if (t % 1000 == 999) sizes.push_back(g.n_units());
-  }
-  const int at_20k = sizes[19];
-  EXPECT_GE(at_20k, 3);
-  for (int i = 20; i < 40; ++i) EXPECT_LE(sizes[i], at_20k * 3 / 2) << "at step " << (i + 1) * 1000;
+  const std::vector<int> sizes = feed(g, stream, 3, 40000);
+  EXPECT_GE(sizes[19], 3);
+  expect_holds_its_size(sizes);
   expect_one_group_per_prototype(g, stream, 3);
 
   int removed = 0;
-  for (int t = 0; t < 60000; ++t) {
-    if (t % 100 == 0) k = pick2(stream.rng);
-    removed += static_cast<int>(g.step(stream.sample(k)).removed.size());
-  }
+  feed(g, stream, 2, 60000, &removed);
   EXPECT_GT(removed, 0);
   expect_one_group_per_prototype(g, stream, 2);
 }
