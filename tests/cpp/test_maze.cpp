@@ -180,6 +180,27 @@ TEST(Maze, AsciiPaddingBlankLinesAndCarriageReturns) {
   EXPECT_DOUBLE_EQ(a.starts()[0].y, b.starts()[0].y);
 }
 
+// A UTF-8 byte-order mark and lone-CR line ends (issue 14) read as the plain file does, and
+// a line number in an error counts CR-only lines.
+TEST(Maze, AsciiByteOrderMarkAndCrOnlyLineEnds) {
+  const Maze plain = Maze::from_ascii("#####\n#S.G#\n#####\n");
+  for (const char* text : {"\xEF\xBB\xBF#####\n#S.G#\n#####\n", "#####\r#S.G#\r#####\r",
+                           "\xEF\xBB\xBF#####\r\n#S.G#\r#####"}) {
+    const Maze m = Maze::from_ascii(text);
+    ASSERT_EQ(m.walls().size(), plain.walls().size()) << text;
+    for (std::size_t i = 0; i < m.walls().size(); ++i) {
+      EXPECT_EQ(m.walls()[i].a, plain.walls()[i].a);
+      EXPECT_EQ(m.walls()[i].b, plain.walls()[i].b);
+    }
+    EXPECT_EQ(m.goal().x, plain.goal().x);
+    EXPECT_EQ(m.goal().y, plain.goal().y);
+  }
+  expect_error([] { Maze::from_ascii("#####\r#S.G#\r##x##\r", 1.0, "m.txt"); }, {"m.txt:3:3"});
+  // A BOM anywhere else is still an unknown character.
+  expect_error([] { Maze::from_ascii("#####\n#S\xEF\xBB\xBFG#\n#####\n", 1.0, "m.txt"); },
+               {"m.txt:2:3", "unknown character"});
+}
+
 TEST(Maze, AsciiErrorsNameTheLineAndColumn) {
   expect_error([] { Maze::from_ascii("#####\n#S.G#\n##x##\n", 1.0, "m.txt"); },
                {"m.txt:3:3", "unknown character 'x'"});

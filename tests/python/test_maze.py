@@ -8,6 +8,7 @@ import pytest
 
 from conftest import room_pixels
 from gtsom_nav import Goal, Maze, Pose2D, Segment
+from gtsom_nav.io.mazes import load_maze
 
 
 def test_builtins():
@@ -100,6 +101,21 @@ def test_ascii_text_and_frame():
     assert (s.x, s.y, s.theta) == (0.75, 0.75, 0.0)
     assert (m.goal.x, m.goal.y) == (2.75, 0.75)
     assert len(m.walls) == 8  # outer and inner outline, merged
+
+
+@pytest.mark.parametrize(
+    "raw",
+    [b"\xef\xbb\xbf" + ROOM.encode(), ROOM.encode().replace(b"\n", b"\r")],
+    ids=["utf8_bom", "cr_only"],
+)
+def test_ascii_file_with_a_bom_or_cr_line_ends_reads_as_plain(tmp_path, raw):
+    # issue 14: both were refused ("unknown character byte 0xef").
+    plain = Maze.from_ascii(ROOM)
+    p = tmp_path / "room.txt"
+    p.write_bytes(raw)
+    for m in (Maze.from_ascii(p), load_maze(str(p))):
+        assert m.walls == plain.walls
+        assert (m.goal.x, m.goal.y) == (plain.goal.x, plain.goal.y)
 
 
 def test_ascii_file_and_pathlike(tmp_path):

@@ -44,20 +44,22 @@ Maze Maze::from_ascii(const std::string& text, double cell_size, const std::stri
   if (!(robot_radius >= 0.0 && finite(robot_radius)))
     throw std::invalid_argument(src + ": robot_radius must be finite and >= 0, got " +
                                 fmt(robot_radius));
-  // Split into lines, keeping the 1-based line number of each.
+  // Split into lines at LF, CRLF or a lone CR (old Mac files), keeping the 1-based line number
+  // of each; a UTF-8 byte-order mark at the start is skipped (as the ROS YAML reader does).
   std::vector<std::string> lines;
   {
+    std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
     std::string cur;
-    for (char ch : text) {
-      if (ch == '\n') {
-        if (!cur.empty() && cur.back() == '\r') cur.pop_back();
+    for (; i < text.size(); ++i) {
+      const char ch = text[i];
+      if (ch == '\n' || ch == '\r') {
         lines.push_back(cur);
         cur.clear();
+        if (ch == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
       } else {
         cur.push_back(ch);
       }
     }
-    if (!cur.empty() && cur.back() == '\r') cur.pop_back();
     if (!cur.empty()) lines.push_back(cur);
   }
   auto blank = [](const std::string& l) { return l.find_first_not_of(' ') == std::string::npos; };
