@@ -3,7 +3,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <cmath>
 #include <sstream>
 
 #include "bindings.hpp"
@@ -41,19 +40,10 @@ void require_network_input(const double* data, py::ssize_t n, int input_dim, con
                            bool batch) {
   const auto bad = Gtsom::first_bad_input(data, n);
   if (bad < 0) return;
-  const double v = data[bad];
   std::ostringstream msg;
   msg << name << "[";
   if (batch) msg << bad / input_dim << ", ";
-  msg << bad % input_dim << "] is ";
-  if (std::isnan(v)) {
-    msg << "NaN";
-  } else if (std::isinf(v)) {
-    msg << "infinite";
-  } else {
-    msg << v;
-  }
-  msg << "; every value must be finite and within +-" << Gtsom::kMaxAbsInput;
+  msg << bad % input_dim << "] is " << Gtsom::why_refused(data[bad]);
   throw py::value_error(msg.str());
 }
 

@@ -97,19 +97,18 @@ GtsomStep Gtsom::step(const Eigen::Ref<const Eigen::VectorXd>& x) {
   x_scratch_ = x;
   const Eigen::Index bad = first_bad_input(x_scratch_.data(), x_scratch_.size());
   if (bad >= 0) {
-    const double v = x_scratch_[bad];
-    std::ostringstream msg;
-    msg << "Gtsom.step: input component " << bad << " is ";
-    if (std::isnan(v)) {
-      msg << "NaN";
-    } else if (std::isinf(v)) {
-      msg << "infinite";
-    } else {
-      msg << v << ", beyond the +-" << kMaxAbsInput << " the network accepts";
-    }
-    throw std::invalid_argument(msg.str());
+    throw std::invalid_argument("Gtsom.step: input component " + std::to_string(bad) + " is " +
+                                why_refused(x_scratch_[bad]));
   }
   return step_impl(x_scratch_.data());
+}
+
+std::string Gtsom::why_refused(double value) {
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return "infinite";
+  std::ostringstream msg;
+  msg << value << ", beyond the +-" << kMaxAbsInput << " the network accepts";
+  return msg.str();
 }
 
 Eigen::Index Gtsom::first_bad_input(const double* x, Eigen::Index n) {
@@ -157,7 +156,6 @@ GtsomStep Gtsom::step_impl(const double* x) {
   }
 
   // Winner v and second best s (ties go to the lower storage index: deterministic).
-  dist_.resize(n);
   dist_.resize(n);
   squared_distances(n, dist_.data());
   int v = 0, s = -1;

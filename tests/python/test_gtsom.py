@@ -101,7 +101,7 @@ def test_integer_input_is_accepted():
         (np.full(16, np.nan), ValueError, "NaN"),
         (np.r_[np.zeros(15), np.inf], ValueError, r"x\[15\] is infinite"),
         # finite, but its squared distances would overflow (it once left NaN weights)
-        (np.full(16, 1e155), ValueError, r"x\[0\] is 1e\+155; .* within \+-1e\+100"),
+        (np.full(16, 1e155), ValueError, r"x\[0\] is 1e\+155, beyond the \+-1e\+100"),
         (np.array(["0.5"] * 16), TypeError, "real numeric dtype"),
         (np.zeros(16, dtype=bool), TypeError, "real numeric dtype"),
         (np.zeros(16, dtype=complex), TypeError, "real numeric dtype"),
@@ -138,7 +138,7 @@ def test_step_many_checks_everything_before_the_first_step():
     with pytest.raises(ValueError, match=r"X\[7, 3\] is NaN"):
         net.step_many(bad)
     bad[7, 3] = -1e120
-    with pytest.raises(ValueError, match=r"X\[7, 3\] is -1e\+120"):
+    with pytest.raises(ValueError, match=r"X\[7, 3\] is -1e\+120, beyond the \+-1e\+100"):
         net.step_many(bad)
     with pytest.raises(ValueError, match=r"shape \(T, 16\)"):
         net.step_many(xs[:, :8])

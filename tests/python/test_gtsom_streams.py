@@ -125,7 +125,7 @@ def test_stays_bounded_when_the_input_never_dwells():
 def test_a_huge_finite_input_leaves_the_network_finite_and_growing():
     phase = scenario("dwell", seed=2, steps=5000).phases[0]
     net = fed(gn.GtsomParams(), phase.X)
-    with pytest.raises(ValueError, match="within"):
+    with pytest.raises(ValueError, match=r"beyond the \+-1e\+100"):
         net.step(np.full(16, 1e155))
     net.step(np.full(16, 1e100))  # the bound itself is accepted...
     assert np.isfinite(net.weights).all()  # ...and leaves every weight finite

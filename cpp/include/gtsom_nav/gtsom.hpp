@@ -117,6 +117,9 @@ class Gtsom {
   static constexpr double kMaxAbsInput = 1e100;
   /// Index of the first of x[0..n) that is NaN, infinite or beyond ±kMaxAbsInput; -1 if none.
   static Eigen::Index first_bad_input(const double* x, Eigen::Index n);
+  /// Why a value first_bad_input found is refused: "NaN", "infinite", or the value and the
+  /// bound (for error messages that name the element themselves).
+  static std::string why_refused(double value);
 
   /// One step on raw input x (size input_dim, every |x_i| <= kMaxAbsInput). Throws
   /// std::invalid_argument naming the component on a wrong size, NaN, infinity or a value
