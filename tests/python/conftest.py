@@ -2,9 +2,18 @@
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
+from hypothesis import settings
 
 from gtsom_nav import Config
+
+# Hypothesis: a few seconds per property test by default; HYPOTHESIS_PROFILE=fuzz (make fuzz)
+# for a long search. No deadline: a slow example on a loaded machine is not a failure.
+settings.register_profile("default", max_examples=100, deadline=None)
+settings.register_profile("fuzz", max_examples=20_000, deadline=None)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
 
 #: Ground-truth localization: a run of a few episodes takes milliseconds (for the tests where
 #: the mapper is not what is tested).

@@ -233,7 +233,8 @@ def test_load_applies_overrides_after_the_file(tmp_path):
         ("nothing.alpha=1", "nothing.alpha", "unknown section"),
         ("gtsom=1", "gtsom", "a key is section.field"),
         ("gtsom.alpha=", "gtsom.alpha", "empty value"),
-        ("q_learning.n_actions=99999999999", "q_learning.n_actions", "cannot take"),
+        # Too large for the C++ int: the range says what the key takes (issue 14, item 7).
+        ("q_learning.n_actions=99999999999", "q_learning.n_actions", r"must be in \[1, 1000\]"),
     ],
 )
 def test_override_errors_name_the_key(override, key, why):
@@ -292,7 +293,9 @@ def test_a_section_appears_when_its_struct_exists(monkeypatch):
     cfg = Config().apply(["world.forward_step=0.25"])
     assert cfg.sections()[0] == "world"
     assert cfg.world.forward_step == 0.25
-    assert "[world]\n# metres [built-in default: 0.5]\nforward_step = 0.25" in cfg.to_toml()
+    comment = "# metres [range [0.0001, 100]] [built-in default: 0.5]"
+    expected = f"[world]\n{comment}\nforward_step = 0.25"
+    assert expected in cfg.to_toml()
     assert Config.from_toml(cfg.to_toml()) == cfg
     with pytest.raises(ConfigError, match=r"world\.forward_step: must be > 0"):
         cfg.set("world.forward_step", -1.0)
@@ -407,3 +410,78 @@ def test_a_config_pickles_and_its_sections_build_the_objects():
     learner = gn.QLearner(cfg.q_learning, seed=cfg.run.seed)
     assert learner.params == cfg.q_learning and learner.seed == 3
     assert gn.Gtsom(16, cfg.gtsom).params.activity_threshold == 0.8
+
+
+# ---- ranges (issue 14, item 7) ------------------------------------------------------------
+
+
+def test_every_numeric_key_has_a_range_and_every_range_a_key():
+    from gtsom_nav.config import RANGES
+
+    config = Config()
+    numeric = {
+        k
+        for k in config.keys()
+        if isinstance(config.get(k), (int, float))
+        and not isinstance(config.get(k), bool)
+        and not hasattr(config.get(k), "name")  # an enum member
+    }
+    assert numeric == set(RANGES)
+    for preset in Config.presets():  # every preset's value lies in its range
+        p = Config.preset(preset)
+        for key, (low, high) in RANGES.items():
+            assert low <= p.get(key) <= high, (preset, key)
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "limits"),
+    [
+        ("run.episodes", 99999999999999999999999, "[1, 1000000]"),
+        ("run.episodes", "99999999999999999999999", "[1, 1000000]"),
+        ("run.seed", 2**64, "[0, 2**64)"),  # RunParams.validate()'s own words
+        ("world.n_rays", 5000, "[1, 4096]"),
+        ("gtsom.max_edge_age", "1e12", None),  # not an integer: refused by its type
+        ("gtsom.a_T", "inf", "(0, 1]"),  # GtsomParams.validate()'s finer words win
+        ("mapper.mcl_particles", 10**20, "[1, 1000000]"),
+        ("q_learning.discount", "nan", "[0, 1]"),
+    ],
+)
+def test_a_value_out_of_its_range_is_refused_naming_key_and_limits(key, value, limits):
+    with pytest.raises(ConfigError) as exc:
+        Config().set(key, value)
+    assert str(exc.value).startswith(f"{key}")
+    if limits is not None:
+        assert f"must be in {limits}" in str(exc.value)
+
+
+def test_a_file_value_out_of_its_range_names_the_file_key_and_limits(tmp_path):
+    path = tmp_path / "huge.toml"
+    path.write_text("[run]\nepisodes = 99999999999999999999999\n")
+    with pytest.raises(ConfigError, match=r"huge\.toml: run\.episodes: must be in \[1, 1000000\]"):
+        Config.load(path)
+
+
+def test_a_saved_config_states_each_keys_range():
+    text = Config().to_toml()
+    assert "[range [1, 1000000]]" in text  # run.episodes
+    assert "[range [1, 4096]]" in text  # world.n_rays
+
+
+def test_a_shorthand_and_a_set_of_the_same_key_are_refused():
+    import argparse
+
+    from gtsom_nav.cli.args import config_from_args
+
+    def args(**given):
+        base = {"config": None, "preset": None, "maze": None, "episodes": None, "seed": None}
+        return argparse.Namespace(**{**base, "overrides": [], **given})
+
+    with pytest.raises(ConfigError, match=r"run\.episodes: given twice, by --episodes"):
+        config_from_args(args(episodes=2, overrides=["run.episodes=99999999999999999999999"]))
+    with pytest.raises(ConfigError, match=r"run\.seed: given twice, by --seed"):
+        config_from_args(args(seed=1, overrides=["run.seed=1"]))
+    with pytest.raises(ConfigError, match=r"run\.maze: given twice, by --maze"):
+        config_from_args(args(maze="cross", overrides=["run.maze = corridor"]))
+    # Alone, each is the same setting.
+    assert config_from_args(args(episodes=7)).run.episodes == 7
+    assert config_from_args(args(overrides=["run.episodes=7"])).run.episodes == 7

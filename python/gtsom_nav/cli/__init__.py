@@ -1,37 +1,80 @@
 """The ``gtsom-nav`` command line: :func:`main` (the console script), the parser
 (:mod:`~gtsom_nav.cli.parser`), the argument helpers (:mod:`~gtsom_nav.cli.args`) and the
 commands (:mod:`~gtsom_nav.cli.commands`).
+
+Errors: a user's mistake (a bad or missing file, a folder where a file belongs, bad TOML, an
+unknown key, a value out of range, a damaged checkpoint, a folder that is not gtsom-nav's) is
+one line on stderr, ``gtsom-nav COMMAND: error: ...``, and exit status 2, as argparse's own.
+Anything else is a bug: its traceback, a line asking to report it, and exit status 1. Ctrl-C
+is exit status 130, without a traceback.
 """
 
 from __future__ import annotations
 
+import csv
+import os
 import sys
+import traceback
 
 from gtsom_nav.cli.parser import build_parser
-from gtsom_nav.config import ConfigError
 
-__all__ = ["build_parser", "main"]
+__all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_USAGE", "build_parser", "main", "user_error"]
+
+EXIT_USAGE = 2  #: a user's mistake (argparse's status for a bad option too)
+EXIT_INTERNAL = 1  #: a bug: traceback printed
+EXIT_INTERRUPTED = 130  #: Ctrl-C (128 + SIGINT)
+
+REPORT_TO = "the gtsom-nav maintainers (the project's issue tracker)"
+
+
+def user_error(e: BaseException) -> str | None:
+    """The one line to print for an exception that stems from the user's input, or None for
+    one that is a bug. User errors: ValueError (ConfigError, SweepError, CheckpointError, a
+    bad maze or CSV), OSError (a missing, unreadable or misplaced file or folder; a folder
+    refused by claim_folder), RuntimeError (the C++ core refusing a file, e.g. a damaged
+    checkpoint), ImportError (an optional extra not installed), csv.Error, and PIL's refusal
+    of an image larger than its decompression-bomb limit."""
+    pil_image = sys.modules.get("PIL.Image")  # loaded if PIL raised the error
+    bomb = getattr(pil_image, "DecompressionBombError", None)
+    if isinstance(e, OSError) and e.filename is not None and e.strerror:
+        where = os.fsdecode(e.filename)
+        return f"{where}: {e.strerror}"
+    if bomb is not None and isinstance(e, bomb):
+        # gtsom_nav.io.ros_map reads map images; PIL's message does not name the file.
+        return f"a map image too large to read (PIL refuses it: {e})"
+    if isinstance(e, (ValueError, OSError, RuntimeError, ImportError, csv.Error)):
+        return str(e) or type(e).__name__
+    return None
+
+
+def _one_line(text: str) -> str:
+    return "; ".join(line.strip() for line in text.splitlines() if line.strip())
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    name = f"gtsom-nav {args.command}"
     try:
-        return args.func(args)
-    except (
-        ConfigError,
-        ValueError,
-        FileNotFoundError,
-        FileExistsError,
-        RuntimeError,
-        ImportError,
-    ) as e:
-        print(f"gtsom-nav {args.command}: error: {e}", file=sys.stderr)
-        return 2
+        return int(args.func(args))
     except KeyboardInterrupt:
+        hint = (
+            "; the run folder holds the last checkpoint (resume with --resume DIR)"
+            if args.command == "run"
+            else ""
+        )
+        print(f"\n{name}: interrupted{hint}", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Exception as e:
+        message = user_error(e)
+        if message is not None:
+            print(f"{name}: error: {_one_line(message)}", file=sys.stderr)
+            return EXIT_USAGE
+        traceback.print_exc()
         print(
-            f"\ngtsom-nav {args.command}: interrupted; the run folder holds the last "
-            "checkpoint (resume with --resume DIR)",
+            f"{name}: internal error ({type(e).__name__}): this is a bug in gtsom-nav, not in "
+            f"your input; please report it to {REPORT_TO}, with the command and the "
+            "traceback above",
             file=sys.stderr,
         )
-        return 130
+        return EXIT_INTERNAL

@@ -85,11 +85,29 @@ def add_config_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
+#: The options that are shorthands of a --set key: giving both is refused (see config_from_args).
+SHORTHANDS = {"maze": "run.maze", "episodes": "run.episodes", "seed": "run.seed"}
+
+
 def config_from_args(args: argparse.Namespace) -> Config:
     """The config the options name: a file or preset, then --maze/--episodes/--seed, then
-    --set overrides in order. Raises ConfigError naming the key."""
+    --set overrides in order. Raises ConfigError naming the key.
+
+    --maze, --episodes and --seed are shorthands of --set run.maze=, run.episodes= and
+    run.seed=; giving a shorthand and a --set of the same key is refused (ConfigError naming
+    both), whatever the values, rather than one silently winning."""
     if args.config and args.preset:
         raise ConfigError("give --config or --preset, not both")
+    for option, key in SHORTHANDS.items():
+        if getattr(args, option, None) is None:
+            continue
+        for assignment in args.overrides:
+            written = assignment.partition("=")[0].strip()
+            if written == key:
+                raise ConfigError(
+                    f"given twice, by --{option} and by --set {assignment}; give one of them",
+                    key=key,
+                )
     config = Config.load(args.config) if args.config else Config.preset(args.preset or "default")
     if args.maze is not None:
         config.set("run.maze", args.maze)

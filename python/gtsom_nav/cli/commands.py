@@ -153,8 +153,9 @@ def cmd_baseline(args: argparse.Namespace) -> int:
     if (args.steps is None) == (args.steps_from is None):
         raise ValueError("give --steps N or --steps-from RUN_DIR (one of them)")
     steps = args.steps if args.steps is not None else steps_of_run(args.steps_from)
+    # The maze and seed are run_dqn's own arguments; the config gives [world] and [mapper].
     config = config_from_args(
-        argparse.Namespace(**{**vars(args), "maze": args.maze, "episodes": None, "seed": None})
+        argparse.Namespace(**{**vars(args), "maze": None, "episodes": None, "seed": None})
     )
     common = {
         "config": config,

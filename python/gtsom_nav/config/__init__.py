@@ -31,11 +31,18 @@ unless it says otherwise. ``Config.to_toml()`` writes every key, so a saved conf
 run exactly. Overrides are ``"section.key=value"`` strings (``--set gtsom.a_T=0.85``), parsed
 by the key's type. The paper's symbols are accepted as aliases (:data:`ALIASES`).
 
+Every integer and float key has a documented sane range (:data:`~gtsom_nav.config.ranges.RANGES`,
+also written in each key's comment in a saved config.toml); a value outside it (or NaN) is
+refused, naming the key and the limits.
+
 Every refusal is a :class:`ConfigError` (a ``ValueError``) that names the key, as written, and
-why, and for a file the file.
+why, and for a file the file. Nothing else is raised for a bad file, key or value: any text
+given to :meth:`Config.override` or :meth:`Config.from_toml` either gives a valid config or
+raises ConfigError (tests/python/test_config_fuzz.py checks this with random inputs).
 """
 
 from gtsom_nav.config.config import Config
+from gtsom_nav.config.ranges import RANGES
 from gtsom_nav.config.schema import (
     ALIASES,
     SECTIONS,
@@ -47,6 +54,7 @@ from gtsom_nav.config.schema import (
 
 __all__ = [
     "ALIASES",
+    "RANGES",
     "SECTIONS",
     "Config",
     "ConfigError",

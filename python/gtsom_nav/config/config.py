@@ -31,6 +31,7 @@ from gtsom_nav.config.fields import (
     struct_to_dict,
     to_toml_value,
 )
+from gtsom_nav.config.ranges import range_of, range_text
 from gtsom_nav.config.schema import (
     ALIASES,
     PRESET_PACKAGE,
@@ -264,6 +265,9 @@ class Config:
                     note += f" (one of {', '.join(enum_names(f.type))})"
                 if f.name in aliases:
                     note += f" [alias {aliases[f.name]}]"
+                limits = range_of(f"{label}.{f.name}") if f.kind in ("int", "float") else None
+                if limits is not None:
+                    note += f" [range {range_text(limits)}]"
                 if value != f.default:
                     note += f" [built-in default: {to_toml_value(f.default)}]"
                 lines += textwrap.wrap(
@@ -318,11 +322,46 @@ class Config:
         written: str,
         path: str | None,
     ) -> None:
+        limits = range_of(".".join(names)) if field.kind in ("int", "float") else None
+        if limits is not None and not limits[0] <= value <= limits[1]:  # NaN fails too
+            self._refuse_out_of_range(owner, field, value, limits, names, written, path)
         try:
             setattr(owner, field.name, value)
         except (TypeError, ValueError) as e:  # e.g. an int too large for the C++ field
             raise ConfigError(f"cannot take {value!r}: {e}", key=written, path=path) from None
         self._written[names] = written
+
+    def _refuse_out_of_range(
+        self,
+        owner: Any,
+        field: Field,
+        value: Any,
+        limits: tuple[Any, Any],
+        names: tuple[str, ...],
+        written: str,
+        path: str | None,
+    ) -> None:
+        """Raise ConfigError for a value outside its key's range: the struct's own message
+        when its validate() refuses the value too (it names the finer condition, e.g. an open
+        bound), else the range's. The field keeps its previous value either way."""
+        previous = getattr(owner, field.name)
+        try:
+            setattr(owner, field.name, value)
+        except (TypeError, ValueError, OverflowError):
+            pass  # too large for the C++ field: the range says what it takes
+        else:
+            try:
+                self._written[names] = written  # the struct's message names the key as written
+                self._validate_section(names[0], path=path)
+            finally:
+                setattr(owner, field.name, previous)
+        canonical = ".".join(names)
+        key = written if written == canonical else f"{written} ({names[-1]})"
+        raise ConfigError(
+            f"must be in {range_text(limits)} (gtsom_nav.config.ranges), got {value!r}",
+            key=key,
+            path=path,
+        )
 
     def _validate_section(self, section: str, *, path: str | None) -> None:
         params = self._sections[section]

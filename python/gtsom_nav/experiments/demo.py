@@ -24,6 +24,7 @@ from gtsom_nav._core import Gtsom, GtsomParams
 from gtsom_nav.analysis.gtsom import RECORD_CHUNK, Recording, group_of_units, record
 from gtsom_nav.analysis.streams import DIM, Scenario, phase_ends, scenario, scenarios_of
 from gtsom_nav.io.files import atomic_write, csv_text
+from gtsom_nav.io.run_folder import claim_folder
 from gtsom_nav.plots.gtsom_dynamics import dynamics_figure, overview_figure
 
 __all__ = [
@@ -120,11 +121,12 @@ def run_streams(
     ``<scenario>.png`` (:func:`~gtsom_nav.plots.gtsom_dynamics.dynamics_figure`) and
     ``overview.png``. Phase lengths are the judged ones times ``scale``, or resized to
     ``steps`` in all. Every file is written atomically; the same arguments write the same
-    CSV files."""
+    CSV files. ``out_dir`` must be new, empty or a demo folder (its marker, ``gtsom-nav.json``):
+    FileExistsError for any other folder, whose files are never overwritten."""
     started = time.perf_counter()
     names = scenarios_of(stream)
     params = network_params(network)
-    out = Path(out_dir)
+    out = claim_folder(out_dir, "demo", reuse=True)
     result = DemoResult(out, network, seed)
     for name in names:
         s = scenario(name, seed=seed, scale=scale, steps=steps)

@@ -27,6 +27,14 @@ evaluation covers every start pose of the maze ``run.eval_episodes_per_start`` t
 epsilon 0 and no Q-updates; its noise comes from ``evaluation_seed(run seed, after_episode,
 eval_episode)``. evaluation.csv is written with the checkpoint, and a resumed run drops the rows
 of evaluations after its checkpoint before redoing them, so it equals an uninterrupted run's.
+
+The folder is marked as a run folder (``gtsom-nav.json``,
+:func:`~gtsom_nav.io.run_folder.claim_folder`) before anything else is written, and a new run
+goes only into a new or empty folder (or one holding nothing but the marker). A resume
+refuses, with :class:`CheckpointError` and before any episode runs, a folder whose
+checkpoint.bin is missing while episodes.csv holds rows, or is not a readable regular file,
+or is refused by the loader (damaged: a flipped byte fails its checksum; written under another
+config); it never starts such a run again from episode 0.
 """
 
 from __future__ import annotations
@@ -34,6 +42,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import stat
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -51,6 +60,7 @@ from gtsom_nav.io.run_folder import (
     EPISODES_FILE,
     EVALUATION_FILE,
     SUMMARY_FILE,
+    claim_folder,
     episode_row,
     episodes_csv,
     evaluation_csv,
@@ -60,6 +70,8 @@ from gtsom_nav.io.run_folder import (
 )
 
 __all__ = [
+    "FIGURE_FILES",
+    "CheckpointError",
     "Progress",
     "RunResult",
     "agent_params",
@@ -94,23 +106,77 @@ def new_agent(config: Config) -> Agent:
     return Agent(load_maze(config.run.maze), agent_params(config))
 
 
+#: The figures a run draws into its folder (``figures=True``).
+FIGURE_FILES = ("reward.png", "groups.png", "map.png")
+
+
+class CheckpointError(ValueError):
+    """A run folder's checkpoint cannot be continued: missing although episodes.csv holds
+    rows, not a readable regular file, or refused by the loader (damaged, another config).
+    The message names the file and what to do."""
+
+
+def _read_checkpoint(run: Path) -> bytes | None:
+    """The bytes of ``run``'s checkpoint.bin; None when there is none at all (not even a
+    dangling link). CheckpointError when it exists but is not a readable regular file."""
+    checkpoint = run / CHECKPOINT_FILE
+    if not os.path.lexists(checkpoint):
+        return None
+    try:
+        mode = checkpoint.stat().st_mode  # follows links: a loop or a dangling one raises
+        if stat.S_ISDIR(mode):
+            raise CheckpointError(f"{checkpoint}: is a folder, not a checkpoint file")
+        if not stat.S_ISREG(mode):
+            raise CheckpointError(f"{checkpoint}: is not a regular file")
+        return checkpoint.read_bytes()
+    except OSError as e:
+        raise CheckpointError(f"{checkpoint}: cannot read it ({e.strerror or e})") from None
+
+
+def _episodes_written(run: Path) -> int:
+    """Rows of ``run``'s episodes.csv (0 without one)."""
+    path = run / EPISODES_FILE
+    return len(read_csv_rows(path)) if os.path.lexists(path) else 0
+
+
 def load_agent(run_dir: str | os.PathLike[str], *, missing_ok: bool = False) -> Agent:
     """The agent of the run folder ``run_dir`` at its checkpoint (its config.toml the config,
     checked against the checkpoint's fingerprint). Without a checkpoint: FileNotFoundError,
-    or with ``missing_ok`` a fresh agent (a run stopped before its first episode ended)."""
+    or with ``missing_ok`` a fresh agent (a run stopped before its first episode ended) --
+    unless episodes.csv holds rows, when that would silently start the run again:
+    CheckpointError. A checkpoint that is not a readable file, or that the loader refuses
+    (damaged, another config): CheckpointError naming it."""
     run = Path(run_dir)
     config = Config.load(run / CONFIG_FILE)
-    checkpoint = run / CHECKPOINT_FILE
-    if not checkpoint.is_file():
-        if missing_ok:
-            return new_agent(config)
-        raise FileNotFoundError(f"{run}: no {CHECKPOINT_FILE} to render from")
-    return Agent.from_bytes(
-        load_maze(config.run.maze),
-        agent_params(config),
-        checkpoint.read_bytes(),
-        config_fingerprint(config),
-    )
+    data = _read_checkpoint(run)
+    if data is None:
+        if not missing_ok:
+            raise FileNotFoundError(f"{run}: no {CHECKPOINT_FILE} to render from")
+        written = _episodes_written(run)
+        if written:
+            raise CheckpointError(
+                f"{run}: no {CHECKPOINT_FILE}, but {EPISODES_FILE} holds {written} episode(s): "
+                "cannot resume them (the run would start again from episode 1); restore the "
+                "checkpoint, or start a new run with --out"
+            )
+        return new_agent(config)
+    try:
+        return Agent.from_bytes(
+            load_maze(config.run.maze), agent_params(config), data, config_fingerprint(config)
+        )
+    except RuntimeError as e:  # the C++ loader: damaged (checksum), truncated, another config
+        raise CheckpointError(
+            f"{run / CHECKPOINT_FILE}: refused ({e}); the run cannot continue from it"
+        ) from None
+
+
+def _check_regular_files(out: Path, names: tuple[str, ...]) -> None:
+    """Each of ``names`` in ``out`` is absent or a regular file (a resume rewrites them; a
+    folder or a link loop in their place would fail after the first episode)."""
+    for name in names:
+        path = out / name
+        if os.path.lexists(path) and not path.is_file():
+            raise FileExistsError(f"{path}: is not a regular file; a run folder's {name} must be")
 
 
 def _record_row(record: Any) -> dict[str, Any]:
@@ -178,7 +244,10 @@ def run_experiment(
             raise FileNotFoundError(f"{out}: no {CONFIG_FILE}: not a run folder to resume")
         config = Config.load(config_path)
         maze = config.run.maze
+        _check_regular_files(out, (EPISODES_FILE, EVALUATION_FILE, SUMMARY_FILE, *FIGURE_FILES))
         agent = load_agent(out, missing_ok=True)  # no checkpoint: stopped before episode 1
+        # A folder written before the marker existed is marked now; one of another kind refused.
+        claim_folder(out, "run", reuse=True, legacy=lambda p: (p / CONFIG_FILE).is_file())
     else:
         if (out / CONFIG_FILE).exists():
             raise FileExistsError(
@@ -188,7 +257,7 @@ def run_experiment(
         config.set("run.maze", maze)
         config.validate()
         agent = new_agent(config)
-        out.mkdir(parents=True, exist_ok=True)
+        claim_folder(out, "run")  # new, empty or marker-only: never over a user's files
         config.save(out / CONFIG_FILE)
 
     total = config.run.episodes
@@ -247,7 +316,8 @@ def run_experiment(
     if figures:
         from gtsom_nav.plots.run import groups_figure, map_figure, reward_figure
 
-        reward_figure(typed, out / "reward.png")
-        groups_figure(agent, out / "groups.png")
-        map_figure(agent, out / "map.png")
+        reward_png, groups_png, map_png = (out / name for name in FIGURE_FILES)
+        reward_figure(typed, reward_png)
+        groups_figure(agent, groups_png)
+        map_figure(agent, map_png)
     return RunResult(out, typed, summary, agent)

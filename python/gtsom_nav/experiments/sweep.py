@@ -2,6 +2,7 @@
 
 A sweep folder holds::
 
+    gtsom-nav.json           the marker: a sweep folder (gtsom_nav.io.run_folder.claim_folder)
     sweep.json               what was asked (base config, mazes, grid, seeds), for the record
     runs/<run>/              one run folder per run (experiments.run.run_experiment): episodes.csv,
                              config.toml, summary.json, checkpoint.bin; `gtsom-nav run
@@ -27,7 +28,9 @@ aggregates each grid combination over the mazes (maze ``"all"``), bootstrapping 
 each maze (stratified, as rliable does).
 
 Run folders are named from their settings and seed, so the same sweep started again skips
-complete runs, resumes half-done ones and refuses a folder holding another config.
+complete runs, resumes half-done ones and refuses a folder holding another config. A sweep
+writes only into a new or empty folder or a sweep folder (its marker, or, written before the
+marker existed, its sweep.json): never into a folder of someone else's files.
 
 From Python::
 
@@ -76,9 +79,12 @@ from gtsom_nav.experiments.plan import (
 )
 from gtsom_nav.io.files import atomic_write, csv_text, read_csv_rows
 from gtsom_nav.io.run_folder import (
+    CONFIG_FILE,
     EPISODE_COLUMNS,
     EPISODES_FILE,
     EVALUATION_FILE,
+    claim_folder,
+    folder_kind,
     read_episodes,
     read_evaluation,
 )
@@ -340,6 +346,20 @@ class SweepResult:
 SweepProgress = Callable[[RunOutcome, int, int], None]
 
 
+def _is_legacy_sweep(folder: Path) -> bool:
+    """A sweep folder written before the marker existed: its sweep.json, or nothing but
+    ``runs/`` holding run folders (as a sweep leaves it before writing sweep.json)."""
+    if (folder / SPEC_FILE).is_file():
+        return True
+    runs = folder / "runs"
+    if {p.name for p in folder.iterdir()} != {"runs"} or not runs.is_dir():
+        return False
+    return all(
+        p.is_dir() and (folder_kind(p) == "run" or (p / CONFIG_FILE).is_file())
+        for p in runs.iterdir()
+    )
+
+
 def run_sweep(
     config: Config,
     out_dir: str | Path,
@@ -390,6 +410,7 @@ def run_sweep(
         "seeds": list(dict.fromkeys(r.seed for r in runs)),
         "runs": [r.name for r in runs],
     }
+    claim_folder(out, "sweep", reuse=True, legacy=_is_legacy_sweep)
     atomic_write(out / SPEC_FILE, json.dumps(spec, indent=2) + "\n")
 
     tasks = [

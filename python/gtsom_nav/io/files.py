@@ -58,6 +58,10 @@ def csv_text(
 
 
 def read_csv_rows(path: str | os.PathLike[str]) -> list[dict[str, str]]:
-    """The rows of a CSV file with a header, as text (``csv.DictReader``)."""
+    """The rows of a CSV file with a header, as text (``csv.DictReader``). A file that is not
+    UTF-8 CSV raises ValueError naming it (OSError as ``open`` raises it)."""
     with open(path, newline="", encoding="utf-8") as f:
-        return list(csv.DictReader(f))
+        try:
+            return list(csv.DictReader(f))
+        except (csv.Error, UnicodeDecodeError) as e:
+            raise ValueError(f"{os.fspath(path)}: not a readable CSV file ({e})") from None

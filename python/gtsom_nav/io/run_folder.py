@@ -9,16 +9,24 @@ formats by the DQN baseline) holds::
     summary.json    first goal, success over the last episodes, final sizes, timing
     checkpoint.bin  the whole agent at the last episode boundary (Agent.to_bytes)
     reward.png, groups.png, map.png   the run's figures (gtsom_nav.plots.run)
+    gtsom-nav.json  the marker: this folder is gtsom-nav's, and of which kind (run, sweep, ...)
+
+Every folder gtsom-nav writes (a run, a sweep, a demo, a baseline run) gets the marker first
+(:func:`claim_folder`), and nothing is written into an existing folder that is neither empty
+nor marked as one of that kind: a user's own ``episodes.csv`` or ``summary.json`` is never
+overwritten.
 """
 
 from __future__ import annotations
 
+import json
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any
 
 from gtsom_nav._core import Outcome
-from gtsom_nav.io.files import csv_text, read_csv_rows
+from gtsom_nav.io.files import atomic_write, csv_text, read_csv_rows
 
 __all__ = [
     "CHECKPOINT_FILE",
@@ -27,12 +35,16 @@ __all__ = [
     "EPISODE_COLUMNS",
     "EVALUATION_COLUMNS",
     "EVALUATION_FILE",
+    "FOLDER_KINDS",
+    "MARKER_FILE",
     "OUTCOME_NAMES",
     "SUMMARY_FILE",
+    "claim_folder",
     "episode_row",
     "episodes_csv",
     "evaluation_csv",
     "evaluation_row",
+    "folder_kind",
     "read_episodes",
     "read_evaluation",
 ]
@@ -42,6 +54,16 @@ EPISODES_FILE = "episodes.csv"
 SUMMARY_FILE = "summary.json"
 CHECKPOINT_FILE = "checkpoint.bin"
 EVALUATION_FILE = "evaluation.csv"
+MARKER_FILE = "gtsom-nav.json"
+
+#: The kinds of folder gtsom-nav writes, as the marker names them, and what writes each.
+FOLDER_KINDS = {
+    "run": "a run (gtsom-nav run)",
+    "sweep": "a sweep (gtsom-nav sweep)",
+    "demo": "a demo (gtsom-nav demo)",
+    "dqn-run": "a DQN baseline run (gtsom-nav baseline dqn)",
+    "dqn-seeds": "DQN baseline runs of several seeds (gtsom-nav baseline dqn --seeds)",
+}
 
 #: The columns of episodes.csv. ``episode`` is 1-based, as in the paper's figure 3.
 EPISODE_COLUMNS = (
@@ -138,31 +160,120 @@ def evaluation_csv(rows: Sequence[dict[str, Any]]) -> str:
     return csv_text(EVALUATION_COLUMNS, rows)
 
 
+def _damaged(path: str | os.PathLike[str], what: str, e: Exception) -> ValueError:
+    why = f"no column {e}" if isinstance(e, KeyError) else str(e)
+    return ValueError(f"{os.fspath(path)}: not a readable {what} ({why})")
+
+
 def read_episodes(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
-    """The rows of an episodes.csv, typed (ints, floats, outcome names)."""
-    return [
-        {
-            "episode": int(row["episode"]),
-            "total_reward": float(row["total_reward"]),
-            "steps": int(row["steps"]),
-            "outcome": row["outcome"],
-            "n_units": int(row["n_units"]),
-            "n_groups": int(row["n_groups"]),
-            "n_states": int(row["n_states"]),
-            "ate": float(row["ate"]),
-        }
-        for row in read_csv_rows(path)
-    ]
+    """The rows of an episodes.csv, typed (ints, floats, outcome names). ValueError naming
+    the file when a row or column is damaged."""
+    try:
+        return [
+            {
+                "episode": int(row["episode"]),
+                "total_reward": float(row["total_reward"]),
+                "steps": int(row["steps"]),
+                "outcome": row["outcome"],
+                "n_units": int(row["n_units"]),
+                "n_groups": int(row["n_groups"]),
+                "n_states": int(row["n_states"]),
+                "ate": float(row["ate"]),
+            }
+            for row in read_csv_rows(path)
+        ]
+    except (KeyError, TypeError, ValueError) as e:  # a missing column or cell, a bad number
+        raise _damaged(path, EPISODES_FILE, e) from None
 
 
 def read_evaluation(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
-    """The rows of an evaluation.csv, typed (ints, floats, outcome names)."""
+    """The rows of an evaluation.csv, typed (ints, floats, outcome names). ValueError naming
+    the file when a row or column is damaged."""
     ints = ("after_episode", "eval_episode", "start_index", "steps", "new_states", "noise_seed")
     typed = []
-    for row in read_csv_rows(path):
-        t: dict[str, Any] = {k: int(row[k]) for k in ints}
-        t["total_reward"] = float(row["total_reward"])
-        t["final_position_error"] = float(row["final_position_error"])
-        t["outcome"] = row["outcome"]
-        typed.append({k: t[k] for k in EVALUATION_COLUMNS})
+    try:
+        for row in read_csv_rows(path):
+            t: dict[str, Any] = {k: int(row[k]) for k in ints}
+            t["total_reward"] = float(row["total_reward"])
+            t["final_position_error"] = float(row["final_position_error"])
+            t["outcome"] = row["outcome"]
+            typed.append({k: t[k] for k in EVALUATION_COLUMNS})
+    except (KeyError, TypeError, ValueError) as e:
+        raise _damaged(path, EVALUATION_FILE, e) from None
     return typed
+
+
+# ---- the folder marker ---------------------------------------------------------------------
+
+
+def _is_leftover(name: str) -> bool:
+    """A temporary file of :func:`~gtsom_nav.io.files.atomic_write` left by a killed process."""
+    return name.startswith(".") and name.endswith(".tmp")
+
+
+def folder_kind(path: str | os.PathLike[str]) -> str | None:
+    """The kind of gtsom-nav folder ``path`` is (a key of :data:`FOLDER_KINDS`), from its
+    marker; None without a marker. ValueError naming the marker when it cannot be read."""
+    marker = Path(path) / MARKER_FILE
+    if not os.path.lexists(marker):
+        return None
+    try:
+        data = json.loads(marker.read_bytes().decode("utf-8"))
+    except (OSError, ValueError) as e:
+        raise ValueError(f"{marker}: cannot read this folder marker: {e}") from None
+    kind = data.get("kind") if isinstance(data, dict) else None
+    if kind not in FOLDER_KINDS:
+        raise ValueError(f"{marker}: not a gtsom-nav folder marker (kind {kind!r})")
+    return str(kind)
+
+
+def claim_folder(
+    path: str | os.PathLike[str],
+    kind: str,
+    *,
+    reuse: bool = False,
+    legacy: Callable[[Path], bool] | None = None,
+) -> Path:
+    """Make ``path`` a folder of ``kind`` to write into, marked as such, or refuse it.
+
+    Accepted: a path that does not exist (created), an empty folder, or a folder whose marker
+    names ``kind`` and that holds nothing else (with ``reuse``: whatever else it holds, as a
+    sweep folder being continued). An unmarked folder that ``legacy(path)`` accepts (one
+    written before the marker existed) is marked and accepted. Anything else raises
+    FileExistsError naming the folder and what it holds: gtsom-nav never writes into a folder
+    it did not create.
+    """
+    if kind not in FOLDER_KINDS:
+        raise ValueError(f"unknown folder kind {kind!r}; known: {', '.join(FOLDER_KINDS)}")
+    folder = Path(path)
+    if os.path.lexists(folder) and not folder.is_dir():
+        raise FileExistsError(f"{folder}: exists and is not a folder")
+    held = (
+        sorted(
+            p.name for p in folder.iterdir() if p.name != MARKER_FILE and not _is_leftover(p.name)
+        )
+        if folder.is_dir()
+        else []
+    )
+    marked = folder_kind(folder) if folder.is_dir() else None
+    if marked is not None and marked != kind:
+        raise FileExistsError(
+            f"{folder} is {FOLDER_KINDS[marked]} folder, not {FOLDER_KINDS[kind]} folder: "
+            "choose another folder"
+        )
+    if marked is None and held and not (legacy is not None and legacy(folder)):
+        shown = ", ".join(held[:4]) + (", ..." if len(held) > 4 else "")
+        raise FileExistsError(
+            f"{folder} is not empty ({shown}) and not a gtsom-nav folder (no {MARKER_FILE}): "
+            "gtsom-nav writes only into a new or empty folder, never over files it did not "
+            "write; choose another folder"
+        )
+    if marked is not None and held and not reuse:
+        shown = ", ".join(held[:4]) + (", ..." if len(held) > 4 else "")
+        raise FileExistsError(
+            f"{folder} already holds {FOLDER_KINDS[kind]} ({shown}); choose another folder"
+        )
+    if marked is None:
+        marker = {"kind": kind, "written_by": "gtsom-nav", "format": 1}
+        atomic_write(folder / MARKER_FILE, json.dumps(marker, indent=2) + "\n")
+    return folder

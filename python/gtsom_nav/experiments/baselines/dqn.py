@@ -18,6 +18,7 @@ A DQN run folder holds the files of a GTSOM run folder, in the same formats:
                     final_position_error the mapper's (0 without a mapper)
     summary.json    summarize() + summarize_evaluation() as for GTSOM runs, plus the
                     settings, the hyperparameters and timing
+    gtsom-nav.json  the marker (kind dqn-run; the folder of several seeds: dqn-seeds)
 
 Protocol, the GTSOM agent's own (experiments/run.py, evaluation.hpp):
 - the world is the config's ``[world]`` (default preset: the same task, step cap and noise);
@@ -65,6 +66,7 @@ from gtsom_nav.io.run_folder import (
     EPISODES_FILE,
     EVALUATION_FILE,
     SUMMARY_FILE,
+    claim_folder,
     episode_row,
     episodes_csv,
     evaluation_csv,
@@ -252,7 +254,8 @@ def run_dqn(
     preset, the GTSOM agent's). ``eval_every`` training episodes between greedy evaluations
     (0 = only the final one), or ``eval_every_steps`` environment steps instead.
 
-    Raises ValueError naming a bad argument, FileExistsError when ``out_dir`` holds a run,
+    Raises ValueError naming a bad argument, FileExistsError when ``out_dir`` holds a run or
+    is a folder gtsom-nav did not write (:func:`~gtsom_nav.io.run_folder.claim_folder`),
     ImportError when stable-baselines3 is missing.
     """
     _check_args(maze, seed, steps, eval_every, eval_every_steps, eval_episodes_per_start)
@@ -264,6 +267,7 @@ def run_dqn(
     config = (config or Config.preset("default")).copy().validate()
     built = load_maze(maze)
     hp = dqn_hyperparams(steps, hyperparams)
+    claim_folder(out, "dqn-run")  # before training: new, empty or marker-only
 
     def make_env() -> MazeEnv:
         return MazeEnv(
@@ -375,7 +379,12 @@ def run_dqn_seeds(
     (each run uses one torch thread). Returns the summaries in seed order."""
     if workers < 1:
         raise ValueError(f"workers must be >= 1, got {workers}")
-    root = Path(out_dir)
+    root = claim_folder(
+        out_dir,
+        "dqn-seeds",
+        reuse=True,
+        legacy=lambda p: all(c.is_dir() and c.name.startswith("dqn__") for c in p.iterdir()),
+    )
     tasks, summaries = [], {}
     for seed in seeds:
         folder = dqn_run_dir(root, maze, seed)
