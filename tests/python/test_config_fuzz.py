@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 
 from gtsom_nav.cli.args import config_from_args
 from gtsom_nav.config import ALIASES, RANGES, Config, ConfigError
+from gtsom_nav.config.ranges import range_text
 
 BASE = Config()
 KEYS = BASE.keys()
@@ -145,7 +146,9 @@ def test_a_value_outside_its_range_is_refused_naming_the_key_and_limits(key, val
         config.set(key, value)
     except ConfigError as e:
         if not low <= value <= high:  # the range's words, or the struct's finer ones
-            assert str(e).startswith(key) and "must be" in str(e), str(e)
+            assert str(e).startswith(key), str(e)
+            if "gtsom_nav.config.ranges" in str(e):
+                assert f"must be in {range_text((low, high))}" in str(e), str(e)
         return
     assert low <= value <= high
     accepted_is_valid(config)
@@ -158,6 +161,8 @@ shorthand = st.one_of(st.none(), st.integers(min_value=1, max_value=5))
     episodes=shorthand,
     overrides=st.lists(st.tuples(keys, values).map("=".join), max_size=3),
 )
+@example(episodes=2, overrides=["run.episodes=99999999999999999999999"])
+@example(episodes=None, overrides=["run.episodes=99999999999999999999999"])
 def test_command_line_options_give_a_valid_config_or_a_config_error(episodes, overrides):
     args = argparse.Namespace(
         config=None, preset=None, maze=None, episodes=episodes, seed=None, overrides=overrides

@@ -202,7 +202,8 @@ def test_demo_writes_the_figures_and_csv_files_and_repeats_them(tmp_path, capsys
     args = ["demo", "--stream", "dwell", "--steps", "3000", "--seed", "4"]
     assert main([*args, "--out", str(out1)]) == 0
     printed = capsys.readouterr().out
-    assert sorted(p.name for p in out1.iterdir()) == ["dwell.csv", "dwell.png", "overview.png"]
+    names = sorted(p.name for p in out1.iterdir())
+    assert names == ["dwell.csv", "dwell.png", "gtsom-nav.json", "overview.png"]  # + the marker
     for png in ("dwell.png", "overview.png"):
         assert (out1 / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     lines = (out1 / "dwell.csv").read_text().splitlines()
