@@ -285,6 +285,9 @@ name ``<file>:<line>:<column>``.
           "bounds", [](const Maze& mz) { return mz.bounds(); },
           "bounding box of the walls (a copy)")
       .def_property_readonly("name", &Maze::name)
+      .def_property_readonly("content_hash", &Maze::content_hash,
+                             "64-bit hash of the walls, starts and goal, bit for bit (not the "
+                             "name): checkpoints identify their maze by it")
       .def("clearance", &Maze::clearance, py::arg("x"), py::arg("y"),
            "distance (metres) from a point to the nearest wall")
       .def("check_navigable", &Maze::check_navigable, py::arg("robot_radius"),

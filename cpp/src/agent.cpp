@@ -250,7 +250,9 @@ constexpr const char* kAgentTag = "AGENT";
 namespace io = detail::io;
 // 2: one frame (tag, version, length, payload, checksum over the whole frame); the payload
 // holds the components' own frames.
-constexpr std::uint32_t kAgentVersion = 2;
+// 3: the maze's content hash after its name (a maze is identified by its walls, starts and
+// goal, not its name).
+constexpr std::uint32_t kAgentVersion = 3;
 
 void write_record(std::ostream& os, const EpisodeRecord& r) {
   io::write_pod<std::int64_t>(os, r.episode);
@@ -287,6 +289,7 @@ void Agent::save(std::ostream& stream, const std::string& tag) const {
   std::ostringstream os(std::ios::binary);
   io::write_string(os, tag);
   io::write_string(os, m.world.maze().name());
+  io::write_pod<std::uint64_t>(os, m.world.maze().content_hash());
   io::write_pod<std::uint64_t>(os, m.params.seed);
   io::write_pod<std::int64_t>(os, m.total_steps);
   io::write_pod<std::uint64_t>(os, m.history.size());
@@ -314,9 +317,13 @@ Agent Agent::load(Maze maze, AgentParams params, std::istream& stream,
                              "', expected '" + expected_tag + "')");
   }
   const std::string maze_name = io::read_string(is, "maze name");
-  if (maze_name != maze.name()) {
-    throw std::runtime_error("checkpoint is of maze '" + maze_name + "', not '" + maze.name() +
-                             "'");
+  const auto maze_hash = io::read_pod<std::uint64_t>(is, "maze content hash");
+  if (maze_hash != maze.content_hash()) {
+    const bool same_name = maze_name == maze.name();
+    throw std::runtime_error(
+        "checkpoint is of maze '" + maze_name + "' (content hash " + io::hex(maze_hash) +
+        "), not of this maze '" + maze.name() + "' (" + io::hex(maze.content_hash()) + ")" +
+        (same_name ? ": same name, but its walls, starts or goal differ" : ""));
   }
   const auto seed = io::read_pod<std::uint64_t>(is, "seed");
   if (seed != params.seed) {

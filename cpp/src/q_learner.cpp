@@ -37,7 +37,8 @@ QLearnerParams read_params(std::istream& is) {
 
 void QLearnerParams::validate() const {
   // Written so that NaN fails every check.
-  detail::check(&QLearnerParams::n_actions, n_actions >= 1, "must be >= 1, got ", n_actions);
+  detail::check(&QLearnerParams::n_actions, n_actions >= 1 && n_actions <= QLearner::kMaxActions,
+                "must be in [1, ", QLearner::kMaxActions, "], got ", n_actions);
   detail::check(&QLearnerParams::learning_rate, learning_rate > 0.0 && learning_rate <= 1.0,
                 "must be in (0, 1], got ", learning_rate);
   detail::check(&QLearnerParams::discount, discount >= 0.0 && discount <= 1.0,
@@ -47,14 +48,17 @@ void QLearnerParams::validate() const {
   detail::check(&QLearnerParams::reward_mode,
                 reward_mode == RewardMode::sum || reward_mode == RewardMode::semi_markov,
                 "is not a RewardMode");
-  detail::check(&QLearnerParams::initial_value, std::isfinite(initial_value),
-                "must be finite, got ", initial_value);
+  detail::check(&QLearnerParams::initial_value,
+                std::abs(initial_value) <= QLearner::kMaxAbsValue,  // false for NaN
+                "must be finite with |initial_value| <= ", detail::g(QLearner::kMaxAbsValue),
+                ", got ", detail::g(initial_value));
   detail::check(&QLearnerParams::max_hold_steps, max_hold_steps >= 0,
                 "must be >= 0 (0: never), got ", max_hold_steps);
   detail::check(&QLearnerParams::trace_decay, trace_decay >= 0.0 && trace_decay <= 1.0,
                 "must be in [0, 1] (lambda; 0: off), got ", trace_decay);
-  detail::check(&QLearnerParams::count_bonus, count_bonus >= 0.0 && std::isfinite(count_bonus),
-                "must be finite and >= 0 (0: off), got ", count_bonus);
+  detail::check(&QLearnerParams::count_bonus,
+                count_bonus >= 0.0 && count_bonus <= QLearner::kMaxAbsValue, "must be in [0, ",
+                detail::g(QLearner::kMaxAbsValue), "] (0: off), got ", detail::g(count_bonus));
 }
 
 QLearner::QLearner(QLearnerParams params, std::uint64_t seed)
@@ -161,9 +165,9 @@ int QLearner::act(const StateObservation& obs) {
 }
 
 void QLearner::observe_reward(double reward) {
-  if (!std::isfinite(reward)) {
-    throw std::invalid_argument("QLearner.observe_reward: reward must be finite, got " +
-                                std::to_string(reward));
+  if (!(std::abs(reward) <= kMaxAbsValue)) {  // NaN too
+    detail::fail("QLearner.observe_reward: reward must be finite with |reward| <= ",
+                 detail::g(kMaxAbsValue), " (QLearner::kMaxAbsValue), got ", detail::g(reward));
   }
   if (!in_episode_) {
     throw std::logic_error("QLearner.observe_reward: no decision this episode (call act first)");
@@ -326,6 +330,10 @@ void QLearner::set_q_values(StateId state, const std::vector<double>& values) {
     if (!std::isfinite(values[a])) {
       throw std::invalid_argument("QLearner.set_q_values: value " + std::to_string(a) +
                                   " is not finite");
+    }
+    if (std::abs(values[a]) > kMaxAbsValue) {
+      detail::fail("QLearner.set_q_values: value ", a, " = ", detail::g(values[a]),
+                   " is beyond |.| <= ", detail::g(kMaxAbsValue), " (QLearner::kMaxAbsValue)");
     }
   }
   std::copy(values.begin(), values.end(), row_values(r));

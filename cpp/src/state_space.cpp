@@ -34,9 +34,13 @@ double heading_difference(double a, double b) {
   return d > kPi ? 2.0 * kPi - d : d;
 }
 
+// Finite, and within kMaxCoordinate of the origin (squared distances stay far from overflow).
 void require_finite_pose(const Pose2D& p, const char* who) {
-  detail::require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta), who,
-                  ": pose must be finite, got (", p.x, ", ", p.y, ", ", p.theta, ")");
+  detail::require(
+      std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate && std::isfinite(p.theta),
+      who, ": pose must be finite with |x|, |y| <= ", detail::g(kMaxCoordinate),
+      " m (kMaxCoordinate), got (", detail::g(p.x), ", ", detail::g(p.y), ", ", detail::g(p.theta),
+      ")");
 }
 
 StateSpaceParams read_params(std::istream& is) {

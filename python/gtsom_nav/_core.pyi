@@ -744,6 +744,14 @@ class GridMapperParams:
     def initial_half_extent(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def max_map_size(self) -> float:
+        """
+        Largest width and height the grid may grow to, metres: a bound on memory (at resolution 0.05 m, 400 m is 8000 x 8000 one-byte cells, 64 MB). A start pose or an odometry increment that would put the robot's sensor range beyond it is refused (std::invalid_argument naming the pose and this field). At least 2 initial_half_extent and at most 40000 cells of resolution.
+        """
+    @max_map_size.setter
+    def max_map_size(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def mcl_init_std_theta(self) -> float:
         """
         ... and radians.
@@ -1636,7 +1644,7 @@ class QLearnerParams:
     @property
     def count_bonus(self) -> float:
         """
-        beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see the file comment). Reward units, finite, >= 0; 0 = off.
+        beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see the file comment). Reward units, in [0, 1e100]; 0 = off.
         """
     @count_bonus.setter
     def count_bonus(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1660,7 +1668,7 @@ class QLearnerParams:
     @property
     def initial_value(self) -> float:
         """
-        Q-value of every action of a new state that inherits nothing. Finite. docs/design.md §5: 0.
+        Q-value of every action of a new state that inherits nothing, |.| <= 1e100 (QLearner::kMaxAbsValue). docs/design.md §5: 0.
         """
     @initial_value.setter
     def initial_value(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1684,7 +1692,7 @@ class QLearnerParams:
     @property
     def n_actions(self) -> int:
         """
-        Number of actions (the robot: 0 turn left, 1 turn right, 2 forward, per the World). >= 1.
+        Number of actions (the robot: 0 turn left, 1 turn right, 2 forward, per the World), in [1, QLearner::kMaxActions = 1024].
         """
     @n_actions.setter
     def n_actions(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -2027,6 +2035,11 @@ class Maze:
     def bounds(self) -> Bounds:
         """
         bounding box of the walls (a copy)
+        """
+    @property
+    def content_hash(self) -> int:
+        """
+        64-bit hash of the walls, starts and goal, bit for bit (not the name): checkpoints identify their maze by it
         """
     @property
     def goal(self) -> Goal:

@@ -114,5 +114,33 @@ TEST(CheckpointFrames, AgentRefusesEveryFlippedBit) {
       997);
 }
 
+// Issue 14: Agent::load checked the maze by name only, so a maze whose goal moved under the
+// same name was accepted.
+TEST(CheckpointFrames, AgentRefusesAMazeWhoseContentDiffersUnderTheSameName) {
+  AgentParams p;
+  p.seed = 2;
+  p.mapper.mode = LocalizationMode::odometry;
+  p.world.max_steps = 20;
+  const Maze cross = Maze::builtin("cross");
+  Agent a(cross, p);
+  a.run(1);
+  std::ostringstream os;
+  a.save(os, "tag");
+  Goal moved = cross.goal();
+  moved.y -= 0.25;
+  const Maze same_name(cross.walls(), cross.starts(), moved, cross.name());
+  std::istringstream is(os.str());
+  try {
+    (void)Agent::load(same_name, p, is, "tag");
+    ADD_FAILURE() << "a moved goal was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("walls, starts or goal differ"), std::string::npos) << msg;
+  }
+  const Maze renamed(cross.walls(), cross.starts(), cross.goal(), "renamed");
+  std::istringstream again(os.str());
+  EXPECT_NO_THROW((void)Agent::load(renamed, p, again, "tag"));
+}
+
 }  // namespace
 }  // namespace gtsom_nav

@@ -94,6 +94,10 @@ TEST(GridMapper, BadScansRaiseAndChangeNothing) {
   s = flat_scan();
   s.ranges.clear();
   EXPECT_THROW(m.update(s, Odometry{}), std::invalid_argument);
+  s = flat_scan();
+  s.range_max = 1e300;  // finite, but MRPT's float range would be inf
+  EXPECT_NE(invalid_argument_message([&] { m.update(s, Odometry{}); }).find("kMaxCoordinate"),
+            std::string::npos);
   EXPECT_THROW(m.update(flat_scan(), Odometry{std::nan(""), 0.0, 0.0}), std::invalid_argument);
   const Pose2D bad_truth{0.0, std::nan(""), 0.0};
   EXPECT_THROW(m.update(flat_scan(), Odometry{}, &bad_truth), std::invalid_argument);
@@ -102,6 +106,80 @@ TEST(GridMapper, BadScansRaiseAndChangeNothing) {
   EXPECT_EQ(m.steps(), 1u);
   EXPECT_EQ(m.pose().x, before.x);
   EXPECT_EQ(m.occupancy_grid().probability, grid_before.probability);
+}
+
+// Issue 14: odometry of 1e6 m after one step segfaulted (the grid tried to grow to 4e7
+// cells a side); a far start pose too. Now both are refused in every mode, naming the field
+// and the limit, and the mapper works on as before.
+TEST(GridMapper, PosesBeyondTheMapsMaximumSizeAreRefused) {
+  for (auto mode : {LocalizationMode::scan_to_map, LocalizationMode::icp_slam,
+                    LocalizationMode::odometry, LocalizationMode::ground_truth}) {
+    GridMapperParams p = params_for(mode);
+    p.max_map_size = 100.0;
+    GridMapper m(p, 1);
+    const Pose2D start{0.0, 0.0, 0.0};
+    m.reset_episode(start, nullptr);
+    const Pose2D truth{0.1, 0.0, 0.0};
+    m.update(flat_scan(), Odometry{0.1, 0.0, 0.0}, &truth);
+    const Pose2D before = m.pose();
+    const OccupancyGrid grid_before = m.occupancy_grid();
+
+    const Pose2D far_truth{1e4, 0.0, 0.0};
+    const std::string msg = invalid_argument_message(
+        [&] { m.update(flat_scan(), Odometry{1e4, 0.0, 0.0}, &far_truth); });
+    EXPECT_NE(msg.find("max_map_size = 100 m"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("odometry"), std::string::npos) << msg;
+    EXPECT_NE(invalid_argument_message([&] {
+                m.update(flat_scan(), Odometry{1e6, 0.0, 0.0}, &far_truth);
+              }).find("largest coordinate"),
+              std::string::npos);
+    EXPECT_THROW(m.update(flat_scan(), Odometry{0.0, 95.0, 0.0}, &far_truth),
+                 std::invalid_argument);
+    EXPECT_NE(
+        invalid_argument_message([&] { m.reset_episode({1e7, 0.0, 0.0}); }).find("start pose"),
+        std::string::npos);
+    EXPECT_THROW(m.reset_episode({0.0, -1e10, 0.0}), std::invalid_argument);
+    EXPECT_EQ(m.steps(), 1u);
+    EXPECT_EQ(m.pose().x, before.x);
+    EXPECT_EQ(m.occupancy_grid().probability, grid_before.probability);
+
+    // Within the limit (the map grows from ~10 m to ~90 m wide): accepted.
+    const Pose2D near_truth{40.0, 0.0, 0.0};
+    m.reset_episode(near_truth, nullptr);
+    EXPECT_NO_THROW(m.update(flat_scan(), Odometry{0.1, 0.0, 0.0}, &near_truth));
+    EXPECT_EQ(m.steps(), 2u);
+  }
+}
+
+TEST(GridMapper, AFreshMapperRefusesCoordinatesBeyondWhatAFloatGridHolds) {
+  GridMapper m(params_for(LocalizationMode::odometry), 1);
+  const std::string msg = invalid_argument_message([&] { m.reset_episode({2e5, 0.0, 0.0}); });
+  EXPECT_NE(msg.find("largest coordinate"), std::string::npos) << msg;
+  EXPECT_THROW(m.reset_episode({0.0, 1e20, 0.0}), std::invalid_argument);
+  EXPECT_NO_THROW(m.reset_episode({9e4, -9e4, 0.0}));  // a fresh grid centres on the start
+  EXPECT_NO_THROW(m.update(flat_scan(), Odometry{0.1, 0.0, 0.0}));
+  GridMapperParams p;
+  p.max_map_size = 5.0;  // < 2 initial_half_extent
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("max_map_size"),
+            std::string::npos);
+  p.max_map_size = 1e4;  // 200000 cells of 5 cm
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+TEST(OccupancyGrid, ValidateRefusesMapsTooLargeOrTooFar) {
+  OccupancyGrid g;
+  g.width = 4;
+  g.height = 3;
+  g.probability.assign(12, 0.5f);
+  EXPECT_NO_THROW(g.validate());
+  g.origin_x = 1e300;
+  EXPECT_NE(invalid_argument_message([&] { g.validate(); }).find("kMaxCoordinate"),
+            std::string::npos);
+  g.origin_x = 0.0;
+  g.width = 50000;
+  g.probability.assign(50000 * 3, 0.5f);
+  EXPECT_NE(invalid_argument_message([&] { g.validate(); }).find("at most 40000 a side"),
+            std::string::npos);
 }
 
 TEST(GridMapper, GroundTruthModeNeedsTheTruePose) {

@@ -381,6 +381,30 @@ TEST(GtsomCheckpoint, CorruptOrForeignStreamIsRefused) {
   EXPECT_THROW(Gtsom::load(future), std::runtime_error);
 }
 
+// Issue 14: the largest inputs step() takes, mixed with small ones, for thousands of steps,
+// under the defaults and the literal reading with temporal memory on, leave every stored
+// number finite (1e155 once left 64 NaN weights and an infinite max_distance_seen).
+TEST(GtsomInput, ExtremeFiniteInputsKeepEveryStoredNumberFinite) {
+  for (GtsomParams p : {GtsomParams{}, GtsomParams::paper()}) {
+    p.temporal_memory = true;
+    Gtsom g(3, p);
+    const double big = Gtsom::kMaxAbsInput;
+    for (int k = 0; k < 3000; ++k) {
+      const double s = (k % 3 == 0) ? big : (k % 3 == 1 ? -big : 1e-300);
+      const GtsomStep out = g.step(vec({s, (k % 5) * 0.1, k % 2 == 0 ? -s : 0.5}));
+      ASSERT_TRUE(std::isfinite(out.distance)) << k;
+    }
+    EXPECT_TRUE(g.weights().allFinite());
+    EXPECT_TRUE(g.habituation().allFinite());
+    EXPECT_TRUE(g.memory_integrator().allFinite());
+    EXPECT_TRUE(g.memory_output().allFinite());
+    EXPECT_TRUE(std::isfinite(g.max_distance_seen()));
+    std::stringstream buf;
+    g.save(buf);
+    EXPECT_NO_THROW((void)Gtsom::load(buf));
+  }
+}
+
 TEST(GtsomInput, BadInputIsRefusedAndChangesNothing) {
   Gtsom g(3);
   g.step(vec({0.1, 0.2, 0.3}));

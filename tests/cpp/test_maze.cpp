@@ -276,6 +276,38 @@ TEST(Maze, ConstructorValidates) {
   expect_error([&] { c.check_navigable(0.6, 0.3); }, {"start 0", "radius 0.6"});
 }
 
+// Issue 14: from_ascii(..., goal_radius=10) in an 8 m maze was accepted, every start inside
+// the goal.
+TEST(Maze, AStartInsideTheGoalRadiusIsRefused) {
+  const Maze c = Maze::builtin("cross");
+  const Goal g = c.goal();
+  expect_error([&] { Maze(c.walls(), c.starts(), Goal{g.x, g.y, 10.0}); },
+               {"start 0", "within the goal radius (10 m)"});
+  expect_error([&] { Maze::from_ascii("#####\n#S G#\n#####\n", 1.0, "t", 2.5); },
+               {"within the goal radius"});
+  EXPECT_NO_THROW(Maze::from_ascii("#####\n#S G#\n#####\n", 1.0, "t", 1.5));
+}
+
+TEST(Maze, ContentHashSeesWallsStartsAndGoalButNotTheName) {
+  const Maze c = Maze::builtin("cross");
+  const Maze renamed(c.walls(), c.starts(), c.goal(), "another name");
+  EXPECT_EQ(renamed.content_hash(), c.content_hash());
+  EXPECT_EQ(Maze::builtin("cross").content_hash(), c.content_hash());
+  Goal moved = c.goal();
+  moved.y -= 0.25;
+  EXPECT_NE(Maze(c.walls(), c.starts(), moved, c.name()).content_hash(), c.content_hash());
+  Goal wider = c.goal();
+  wider.radius += 1e-12;
+  EXPECT_NE(Maze(c.walls(), c.starts(), wider, c.name()).content_hash(), c.content_hash());
+  auto starts = c.starts();
+  starts[0].theta += 0.5;
+  EXPECT_NE(Maze(c.walls(), starts, c.goal(), c.name()).content_hash(), c.content_hash());
+  auto walls = c.walls();
+  std::swap(walls[0], walls[1]);
+  EXPECT_NE(Maze(walls, c.starts(), c.goal(), c.name()).content_hash(), c.content_hash());
+  EXPECT_NE(Maze::builtin("t_maze").content_hash(), c.content_hash());
+}
+
 TEST(Maze, OccupancyOutlineAndOrigin) {
   // 6 x 4 image, 0.5 m cells, a ring of occupied cells; origin at (10, 20).
   const int W = 6, H = 4;

@@ -62,7 +62,7 @@ TEST(QLambda, ParamsAreValidatedByName) {
   EXPECT_EQ(message_of(p), "no error");
   for (double bad : {-1.0, std::nan(""), HUGE_VAL}) {
     p.count_bonus = bad;
-    EXPECT_NE(message_of(p).find("QLearnerParams.count_bonus must be finite and >= 0"),
+    EXPECT_NE(message_of(p).find("QLearnerParams.count_bonus must be in [0, 1e+100]"),
               std::string::npos)
         << bad;
   }

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "gtsom_nav/q_learner.hpp"
@@ -18,6 +20,16 @@ QLearnerParams greedy(double lr = 0.5, double discount = 0.9, RewardMode mode = 
   p.epsilon = 0.0;
   p.reward_mode = mode;
   return p;
+}
+
+template <class F>
+std::string invalid_argument_message(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no std::invalid_argument)";
 }
 
 TEST(QLearnerParams, DefaultsAreThePapersValues) {
@@ -271,6 +283,60 @@ TEST(QLearner, EpisodeEndsTerminalTruncatedAndMisuse) {
   EXPECT_THROW(q.end_episode(false, 42), std::out_of_range);
   EXPECT_THROW(q.observe_reward(std::nan("")), std::invalid_argument);
   (void)b;
+}
+
+// Issue 14: three observe_reward(1e308) made a Q-value inf, and n_actions = 1e9 was taken.
+TEST(QLearner, RefusesMagnitudesThatWouldOverflowAndNamesTheLimit) {
+  QLearner q(greedy(1.0, 0.5));
+  q.add_state(0);
+  q.act(0);
+  const std::string msg = invalid_argument_message([&] { q.observe_reward(1e308); });
+  EXPECT_NE(msg.find("|reward| <= 1e+100"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("1e+308"), std::string::npos) << msg;
+  EXPECT_THROW(q.observe_reward(-1e101), std::invalid_argument);
+  EXPECT_NO_THROW(q.observe_reward(-1e100));
+  EXPECT_THROW(q.set_q_values(0, {0.0, 2e100, 0.0}), std::invalid_argument);
+  QLearnerParams p;
+  p.n_actions = 1'000'000'000;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("n_actions must be in [1, 1024]"),
+            std::string::npos);
+  p = QLearnerParams{};
+  p.initial_value = -1e200;
+  EXPECT_NE(invalid_argument_message([&] { p.validate(); }).find("initial_value"),
+            std::string::npos);
+  p = QLearnerParams{};
+  p.count_bonus = 1e101;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+// The largest inputs the learner takes, for many steps, leave every stored number finite.
+TEST(QLearner, ExtremeFiniteInputsKeepEveryStoredNumberFinite) {
+  for (double lambda : {0.0, 0.9}) {
+    for (RewardMode mode : {RewardMode::sum, RewardMode::semi_markov}) {
+      QLearnerParams p;
+      p.discount = 0.999;
+      p.trace_decay = lambda;
+      p.reward_mode = mode;
+      p.count_bonus = QLearner::kMaxAbsValue;
+      p.initial_value = QLearner::kMaxAbsValue;
+      p.max_hold_steps = 50;
+      QLearner q(p, 3);
+      for (int k = 0; k < 20000; ++k) {
+        const StateId s = (k / 7) % 5;
+        if (!q.has_state(s)) q.add_state(s);
+        q.act(s);
+        q.observe_reward(k % 3 == 0 ? -QLearner::kMaxAbsValue : QLearner::kMaxAbsValue);
+        if (k % 500 == 499) q.end_episode(false, s);
+      }
+      for (StateId s = 0; s < 5; ++s) {
+        for (double v : q.q_values(s)) EXPECT_TRUE(std::isfinite(v)) << s;
+        for (double e : q.traces(s)) EXPECT_TRUE(std::isfinite(e)) << s;
+      }
+      std::stringstream buf;
+      q.save(buf);
+      EXPECT_NO_THROW((void)QLearner::load(buf));
+    }
+  }
 }
 
 TEST(QLearner, SaveLoadContinuesBitForBit) {

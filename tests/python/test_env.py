@@ -157,3 +157,31 @@ def test_render_rgb_array_without_display(monkeypatch):
     env.step(2)
     assert not np.array_equal(env.render(), before)  # the picture follows the robot
     assert MazeEnv(maze="cross").render() is None  # no render_mode: nothing drawn
+
+
+def test_a_closed_env_refuses_to_step_reset_or_render():
+    # Issue 14: step() after close() returned normally.
+    env = gymnasium.make("gtsom_nav/Maze-v0", render_mode="rgb_array")
+    env.reset(seed=1)
+    env.close()
+    for call in (lambda: env.step(2), lambda: env.reset(seed=1), env.render):
+        with pytest.raises(RuntimeError, match="closed MazeEnv"):
+            call()
+    env.close()  # a second close is a no-op
+
+
+@pytest.mark.parametrize("seed", [2**64, -1, True, np.True_, 1.5, "3"])
+def test_seeds_outside_64_bits_or_not_ints_are_refused(seed):
+    # Issue 14: seed=2**64 wrapped onto seed 0 and seed=True was taken as 1.
+    env = MazeEnv()
+    with pytest.raises(ValueError, match=r"seed must be None or an int in \[0, 2\*\*64\)"):
+        env.reset(seed=seed)
+
+
+def test_the_largest_seed_is_taken_as_an_int_or_a_numpy_integer():
+    a, b = MazeEnv(), MazeEnv()
+    obs_a, _ = a.reset(seed=2**64 - 1)
+    obs_b, _ = b.reset(seed=np.uint64(2**64 - 1))
+    assert np.array_equal(obs_a, obs_b)
+    for action in [2, 2, 0, 2]:
+        assert np.array_equal(a.step(action)[0], b.step(action)[0])

@@ -28,7 +28,7 @@ def test_lambda_out_of_range_is_refused_naming_the_field(bad):
 
 @pytest.mark.parametrize("bad", [-1.0, math.nan, math.inf])
 def test_bad_bonuses_are_refused_naming_the_field(bad):
-    with pytest.raises(ValueError, match=r"QLearnerParams\.count_bonus must be finite"):
+    with pytest.raises(ValueError, match=r"QLearnerParams\.count_bonus must be in \[0, 1e\+100\]"):
         _core.QLearnerParams(count_bonus=bad)
     with pytest.raises(ValueError, match=r"ExplorationParams\.frontier_bonus must be finite"):
         _core.ExplorationParams(frontier_bonus=bad)

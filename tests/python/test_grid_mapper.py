@@ -17,6 +17,44 @@ from gtsom_nav.io.ros_map import read_ros_map_yaml
 
 # ---- a cross maze simulator (exact walls, the World's odometry noise model) ----------------
 
+
+@pytest.mark.parametrize("mode", ["scan_to_map", "icp_slam", "odometry"])
+def test_huge_odometry_and_far_starts_are_refused_not_a_crash(mode):
+    # Issue 14: after one step, odometry (1e6, 0, 0) segfaulted the interpreter, 1e10 aborted
+    # on MRPT's assert, and reset_episode((1e7, 0, 0)) segfaulted.
+    m = GridMapper(GridMapperParams(mode=mode))
+    m.reset_episode((0.0, 0.0, 0.0))
+    m.update(np.ones(16), (0.1, 0.0, 0.0))
+    grid = m.occupancy_grid()
+    for odometry in [(1e6, 0.0, 0.0), (1e10, 0.0, 0.0), (0.0, 450.0, 0.0)]:
+        with pytest.raises(
+            ValueError, match=r"odometry puts the robot at .*(max_map_size|largest)"
+        ):
+            m.update(np.ones(16), odometry)
+    with pytest.raises(ValueError, match="max_map_size = 400 m"):
+        m.update(np.ones(16), (400.0, 0.0, 0.0))
+    for start in [(1e7, 0.0, 0.0), (0.0, -1e5, 0.0)]:
+        with pytest.raises(ValueError, match="start pose puts the robot"):
+            m.reset_episode(start)
+    assert m.steps == 1
+    assert np.array_equal(m.occupancy_grid().probability, grid.probability)
+    m.update(np.ones(16), (0.1, 0.0, 0.0))  # still works
+    assert m.steps == 2
+
+
+def test_max_map_size_is_a_validated_parameter():
+    assert GridMapperParams().max_map_size == 400.0
+    with pytest.raises(ValueError, match=r"max_map_size must be finite and >= 2 initial_half"):
+        GridMapper(GridMapperParams(max_map_size=4.0))
+    with pytest.raises(ValueError, match=r"max_map_size is more than 40000 cells"):
+        GridMapper(GridMapperParams(max_map_size=3000.0))
+    m = GridMapper(GridMapperParams(mode="odometry", max_map_size=20.0))
+    m.reset_episode((0.0, 0.0, 0.0))
+    m.update(np.ones(16), (3.0, 0.0, 0.0))
+    with pytest.raises(ValueError, match="max_map_size = 20 m"):
+        m.update(np.ones(16), (8.0, 0.0, 0.0))
+
+
 W, A = 0.5, 4.0
 CROSS_WALLS = np.array(
     [
@@ -512,8 +550,8 @@ def test_foreign_checkpoints_raise():
 
 def test_future_version_raises():
     data = bytearray(small_checkpoint())
-    data[VERSION_AT : VERSION_AT + 4] = struct.pack("<I", 3)
-    with pytest.raises(RuntimeError, match=r"format version 3; this build reads version 2 only"):
+    data[VERSION_AT : VERSION_AT + 4] = struct.pack("<I", 4)
+    with pytest.raises(RuntimeError, match=r"format version 4; this build reads version 3 only"):
         GridMapper.from_bytes(bytes(data))
 
 

@@ -175,3 +175,41 @@ def test_occupancy_array_directly():
     assert tuple(m.bounds) == pytest.approx((0.0, 0.0, 3.0, 1.0))
     with pytest.raises(ValueError, match="2-D"):
         Maze.from_occupancy(grid.ravel(), 0.1, (0, 0, 0), [(0.5, 0.5, 0.0)], (2.5, 0.5))
+
+
+def test_a_goal_radius_that_holds_a_start_is_refused():
+    # Issue 14: from_ascii(..., goal_radius=10) was accepted in an 8 m maze.
+    text = "#########\n#S     G#\n#########\n"
+    with pytest.raises(ValueError, match=r"start 0 .* within the goal radius \(10 m\)"):
+        Maze.from_ascii(text, goal_radius=10)
+    assert Maze.from_ascii(text, goal_radius=0.4).goal.radius == 0.4
+
+
+def test_content_hash_tells_a_moved_goal_from_a_renamed_maze():
+    cross = Maze.builtin("cross")
+    g = cross.goal
+    moved = Maze(cross.walls, cross.starts, Goal(g.x, g.y - 0.25, g.radius), name="cross")
+    renamed = Maze(cross.walls, cross.starts, g, name="mine")
+    assert (
+        renamed.content_hash == cross.content_hash == pickle.loads(pickle.dumps(cross)).content_hash
+    )
+    assert moved.content_hash != cross.content_hash
+    assert 0 <= cross.content_hash < 2**64
+
+
+def test_an_agent_checkpoint_refuses_a_maze_whose_goal_moved_under_the_same_name():
+    # Issue 14: Agent.from_bytes checked the maze by name only.
+    from gtsom_nav import Agent, AgentParams
+
+    params = AgentParams()
+    params.seed = 1
+    params.world.max_steps = 30
+    cross = Maze.builtin("cross")
+    agent = Agent(cross, params)
+    agent.run(1)
+    data = agent.to_bytes("t")
+    g = cross.goal
+    moved = Maze(cross.walls, cross.starts, Goal(g.x, g.y - 0.25, g.radius), name="cross")
+    with pytest.raises(RuntimeError, match="same name, but its walls, starts or goal differ"):
+        Agent.from_bytes(moved, params, data, "t")
+    assert Agent.from_bytes(cross, params, data, "t").to_bytes("t") == data

@@ -220,3 +220,20 @@ def test_grid_states_learn_the_corridor():
         successes.append(reached)
     first, last = np.mean(successes[:30]), np.mean(successes[-30:])
     assert last >= 0.8 and last > first
+
+
+def test_rewards_and_values_beyond_the_limit_are_refused():
+    # Issue 14: three observe_reward(1e308) made a Q-value inf; n_actions=10**9 was taken.
+    q = gn.QLearner(gn.QLearnerParams(epsilon=0.0), 1)
+    q.add_state(0)
+    q.act(0)
+    for _ in range(3):
+        with pytest.raises(ValueError, match=r"\|reward\| <= 1e\+100 .*got 1e\+308"):
+            q.observe_reward(1e308)
+    q.observe_reward(-1e100)
+    q.end_episode(True)
+    assert all(math.isfinite(v) for v in q.q_values(0))
+    with pytest.raises(ValueError, match="n_actions must be in \\[1, 1024\\]"):
+        gn.QLearnerParams(n_actions=10**9)
+    with pytest.raises(ValueError, match="value 1 = 1e\\+200"):
+        q.set_q_values(0, [0.0, 1e200, 0.0])

@@ -65,6 +65,12 @@ struct GridMapperParams {
   /// Half-size of the grid allocated at construction, metres, centred on the first start
   /// pose. The grid grows by itself when scans reach beyond it.
   double initial_half_extent = 5.0;
+  /// Largest width and height the grid may grow to, metres: a bound on memory (at
+  /// resolution 0.05 m, 400 m is 8000 x 8000 one-byte cells, 64 MB). A start pose or an
+  /// odometry increment that would put the robot's sensor range beyond it is refused
+  /// (std::invalid_argument naming the pose and this field). At least 2 initial_half_extent
+  /// and at most 40000 cells of resolution.
+  double max_map_size = 400.0;
   /// Probability written into a cell by one hit (MRPT's maxOccupancyUpdateCertainty), in
   /// (0.5, 1). A free pass moves the cell by the same log-odds amount toward 0.
   double hit_probability = 0.65;

@@ -29,9 +29,6 @@ inline constexpr double kDefaultGoalRadius = 0.3;
 /// edges carry a skin of b2_polygonRadius (2 x linear slop = 1 cm) and report a contact as soon
 /// as the robot's circle enters it.
 inline constexpr double kContactSkin = 0.01;
-/// Largest coordinate, metres, that a maze may use (|x|, |y| <= this). Box2D computes in single
-/// precision: at 1e5 m a float still resolves 8 mm.
-inline constexpr double kMaxCoordinate = 1.0e5;
 /// Default side of an ASCII maze's cell, metres (from_ascii).
 inline constexpr double kDefaultCellSize = 1.0;
 /// The cross of docs/design.md §6 by default (cross()): corridor width, arm length (centre to the
@@ -128,6 +125,10 @@ class Maze {
   const Bounds& bounds() const { return bounds_; }
   /// A short name ("cross", a file name, "custom").
   const std::string& name() const { return name_; }
+  /// A 64-bit hash (FNV-1a) of what the robot lives in: every wall, start and the goal,
+  /// bit for bit, in order; not the name. Checkpoints identify their maze by it, so a maze
+  /// whose goal moved under the same name is told apart.
+  std::uint64_t content_hash() const;
 
   /// Smallest distance, metres, from a point to any wall.
   double clearance(double x, double y) const;

@@ -101,7 +101,8 @@ enum class RewardMode : std::uint8_t {
 
 /// Parameters of the learner. Defaults are the paper's values (docs/design.md §3).
 struct QLearnerParams {
-  /// Number of actions (the robot: 0 turn left, 1 turn right, 2 forward, per the World). >= 1.
+  /// Number of actions (the robot: 0 turn left, 1 turn right, 2 forward, per the World), in
+  /// [1, QLearner::kMaxActions = 1024].
   int n_actions = 3;
   /// Step size of the update, in (0, 1]. The paper: 0.9.
   double learning_rate = 0.9;
@@ -111,7 +112,8 @@ struct QLearnerParams {
   double epsilon = 0.05;
   /// How the rewards of a held decision are turned into its return.
   RewardMode reward_mode = RewardMode::sum;
-  /// Q-value of every action of a new state that inherits nothing. Finite. docs/design.md §5: 0.
+  /// Q-value of every action of a new state that inherits nothing, |.| <= 1e100
+  /// (QLearner::kMaxAbsValue). docs/design.md §5: 0.
   double initial_value = 0.0;
   /// A decision held this many steps in one state ends as if the state had changed (updated,
   /// bootstrapping from that same state, and decided anew), so a state that an action cannot
@@ -122,7 +124,7 @@ struct QLearnerParams {
   /// q_learning.lambda (an alias). 0 = one-step Q-learning, the paper's learner, bit for bit.
   double trace_decay = 0.0;
   /// beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see
-  /// the file comment). Reward units, finite, >= 0; 0 = off.
+  /// the file comment). Reward units, in [0, 1e100]; 0 = off.
   double count_bonus = 0.0;
 
   /// Throws std::invalid_argument naming the first bad field ("QLearnerParams.<field> ...").
@@ -134,6 +136,13 @@ class QLearner {
  public:
   /// A trace below this (absolute; traces are in [0, 1]) is dropped as 0.
   static constexpr double kTraceCutoff = 1e-6;
+  /// Largest |reward|, |Q-value| (set_q_values, initial_value) and count_bonus the learner
+  /// takes. With rewards this small a held return summed over 1e9 steps and its Q-value
+  /// stay finite for any discount < 1 (|Q| <= max |G| / (1 - discount)); 1e308 three
+  /// times overflowed to inf.
+  static constexpr double kMaxAbsValue = 1e100;
+  /// Largest n_actions: every state stores a value, a trace and a count per action (24 bytes).
+  static constexpr int kMaxActions = 1024;
 
   /// Validates params. seed: the generator's seed (every random draw of the learner).
   explicit QLearner(QLearnerParams params = {}, std::uint64_t seed = kDefaultSeed);
@@ -183,8 +192,9 @@ class QLearner {
   // ---- inspection ------------------------------------------------------------------------
   /// Q-values of one state (n_actions values, a copy); throws std::out_of_range.
   std::vector<double> q_values(StateId state) const;
-  /// Overwrite the Q-values of one state (n_actions finite values); throws std::out_of_range
-  /// for an unknown state, std::invalid_argument for a wrong size or a non-finite value.
+  /// Overwrite the Q-values of one state (n_actions values, |.| <= kMaxAbsValue); throws
+  /// std::out_of_range for an unknown state, std::invalid_argument for a wrong size or a
+  /// non-finite or too large value.
   void set_q_values(StateId state, const std::vector<double>& values);
   /// max_a Q(state, a); throws std::out_of_range.
   double value(StateId state) const;

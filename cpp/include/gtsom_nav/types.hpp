@@ -13,6 +13,12 @@ namespace gtsom_nav {
 /// The seed a component's generator gets when none is given (World, QLearner, GridMapper).
 inline constexpr std::uint64_t kDefaultSeed = 0;
 
+/// Largest |x| or |y| of any position the library takes (maze walls, starts, goal; poses and
+/// odometry-integrated estimates; state-space queries), metres. Box2D and MRPT's occupancy
+/// grid compute in single precision: at 1e5 m a float still resolves 8 mm, beyond it the
+/// grid's cells stop lining up. Larger values are refused (std::invalid_argument).
+inline constexpr double kMaxCoordinate = 1.0e5;
+
 /// A pose in the plane, in the world (map) frame.
 struct Pose2D {
   double x = 0.0;      ///< position, metres

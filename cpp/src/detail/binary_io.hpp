@@ -137,6 +137,14 @@ inline std::uint64_t fnv1a(const char* data, std::size_t n,
 }
 inline std::uint64_t fnv1a(const std::string& bytes) { return fnv1a(bytes.data(), bytes.size()); }
 
+/// A 64-bit value as 16 hexadecimal digits, e.g. "0x00ff00ff00ff00ff" (hashes in messages).
+inline std::string hex(std::uint64_t v) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string s = "0x0000000000000000";
+  for (int i = 17; i >= 2; --i, v >>= 4) s[static_cast<std::size_t>(i)] = kDigits[v & 0xf];
+  return s;
+}
+
 /// The frame's bytes before its checksum: tag length, tag, version, payload length, payload.
 inline std::string frame_body(const std::string& tag, std::uint32_t version,
                               const std::string& payload) {

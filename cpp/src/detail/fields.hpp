@@ -99,19 +99,20 @@ struct ParamFields<GridMapperParams> {
   static constexpr const char* name = "GridMapperParams";
   static constexpr auto list = std::make_tuple(
       GTSOM_NAV_F(P, mode), GTSOM_NAV_F(P, resolution), GTSOM_NAV_F(P, initial_half_extent),
-      GTSOM_NAV_F(P, hit_probability), GTSOM_NAV_F(P, icp_min_goodness),
-      GTSOM_NAV_F(P, icp_max_iterations), GTSOM_NAV_F(P, icp_threshold_dist),
-      GTSOM_NAV_F(P, icp_threshold_ang), GTSOM_NAV_F(P, icp_alpha),
-      GTSOM_NAV_F(P, icp_smallest_threshold_dist), GTSOM_NAV_F(P, icp_gate_sigmas),
-      GTSOM_NAV_F(P, icp_gate_floor_xy), GTSOM_NAV_F(P, icp_gate_floor_theta),
-      GTSOM_NAV_F(P, icp_heading_retries), GTSOM_NAV_F(P, icp_localization_lin_distance),
-      GTSOM_NAV_F(P, icp_localization_ang_distance), GTSOM_NAV_F(P, icp_insertion_lin_distance),
-      GTSOM_NAV_F(P, icp_insertion_ang_distance), GTSOM_NAV_F(P, icp_points_fuse_distance),
-      GTSOM_NAV_F(P, icp_reference_rebuild_interval), GTSOM_NAV_F(P, odom_alpha1),
-      GTSOM_NAV_F(P, odom_alpha2), GTSOM_NAV_F(P, odom_alpha3), GTSOM_NAV_F(P, odom_alpha4),
-      GTSOM_NAV_F(P, odom_min_std_xy), GTSOM_NAV_F(P, odom_min_std_theta),
-      GTSOM_NAV_F(P, mcl_particles), GTSOM_NAV_F(P, mcl_init_std_xy),
-      GTSOM_NAV_F(P, mcl_init_std_theta), GTSOM_NAV_F(P, mcl_sigma_hit));
+      GTSOM_NAV_F(P, max_map_size), GTSOM_NAV_F(P, hit_probability),
+      GTSOM_NAV_F(P, icp_min_goodness), GTSOM_NAV_F(P, icp_max_iterations),
+      GTSOM_NAV_F(P, icp_threshold_dist), GTSOM_NAV_F(P, icp_threshold_ang),
+      GTSOM_NAV_F(P, icp_alpha), GTSOM_NAV_F(P, icp_smallest_threshold_dist),
+      GTSOM_NAV_F(P, icp_gate_sigmas), GTSOM_NAV_F(P, icp_gate_floor_xy),
+      GTSOM_NAV_F(P, icp_gate_floor_theta), GTSOM_NAV_F(P, icp_heading_retries),
+      GTSOM_NAV_F(P, icp_localization_lin_distance), GTSOM_NAV_F(P, icp_localization_ang_distance),
+      GTSOM_NAV_F(P, icp_insertion_lin_distance), GTSOM_NAV_F(P, icp_insertion_ang_distance),
+      GTSOM_NAV_F(P, icp_points_fuse_distance), GTSOM_NAV_F(P, icp_reference_rebuild_interval),
+      GTSOM_NAV_F(P, odom_alpha1), GTSOM_NAV_F(P, odom_alpha2), GTSOM_NAV_F(P, odom_alpha3),
+      GTSOM_NAV_F(P, odom_alpha4), GTSOM_NAV_F(P, odom_min_std_xy),
+      GTSOM_NAV_F(P, odom_min_std_theta), GTSOM_NAV_F(P, mcl_particles),
+      GTSOM_NAV_F(P, mcl_init_std_xy), GTSOM_NAV_F(P, mcl_init_std_theta),
+      GTSOM_NAV_F(P, mcl_sigma_hit));
 };
 
 template <>

@@ -109,7 +109,8 @@ namespace {
 constexpr const char* kTag = "GRID_MAPPER";
 // 2: one frame whose checksum covers the whole frame; the parameters in their field list's
 // order; icp_slam's own state instead of CMetricMapBuilderICP's private fields.
-constexpr std::uint32_t kVersion = 2;
+// 3: GridMapperParams.max_map_size.
+constexpr std::uint32_t kVersion = 3;
 }  // namespace
 
 using namespace grid_mapper;

@@ -130,11 +130,12 @@ const mrpt::maps::COccupancyGridMap2D& GridMapper::Impl::current_map() const {
   return params.mode == LocalizationMode::mcl ? *prior : grid;
 }
 
-void GridMapper::Impl::check_scan(const RangeScan& s) {
+void GridMapper::Impl::check_scan(const RangeScan& s) const {
   const std::size_t n = s.ranges.size();
   require(n >= 2, "RangeScan.ranges must have at least 2 rays, got ", n);
-  require(std::isfinite(s.range_max) && s.range_max > 0.0,
-          "RangeScan.range_max must be a finite value > 0, got ", s.range_max);
+  require(s.range_max > 0.0 && s.range_max <= kMaxCoordinate,  // false for NaN
+          "RangeScan.range_max must be in (0, ", detail::g(kMaxCoordinate),
+          "] m (kMaxCoordinate), got ", detail::g(s.range_max));
   require(std::isfinite(s.angle_min), "RangeScan.angle_min must be finite");
   require(std::isfinite(s.angle_increment) && s.angle_increment != 0.0,
           "RangeScan.angle_increment must be finite and non-zero");
@@ -145,21 +146,43 @@ void GridMapper::Impl::check_scan(const RangeScan& s) {
     require(std::isfinite(r) && r >= 0.0 && r <= s.range_max, "RangeScan.ranges[", i, "] = ", r,
             " must be finite and in [0, range_max = ", s.range_max, "]");
   }
-  if (!have_geometry) {
-    have_geometry = true;
-    n_rays = n;
-    angle_min = s.angle_min;
-    angle_increment = s.angle_increment;
-    range_max = s.range_max;
-    reversed = s.angle_increment < 0.0;
-    grid.insertionOptions.maxDistanceInsertion = static_cast<float>(range_max);
-    return;
-  }
+  if (!have_geometry) return;
   require(n == n_rays, "RangeScan.ranges has ", n, " rays; this mapper's first scan had ", n_rays);
   require(
       s.angle_min == angle_min && s.angle_increment == angle_increment && s.range_max == range_max,
       "RangeScan: angle_min, angle_increment and range_max must stay those of the first "
       "scan");
+}
+
+void GridMapper::Impl::adopt_geometry(const RangeScan& s) {
+  if (have_geometry) return;
+  have_geometry = true;
+  n_rays = s.ranges.size();
+  angle_min = s.angle_min;
+  angle_increment = s.angle_increment;
+  range_max = s.range_max;
+  reversed = s.angle_increment < 0.0;
+  grid.insertionOptions.maxDistanceInsertion = static_cast<float>(range_max);
+}
+
+void GridMapper::Impl::check_reach(const Pose2D& p, double sensor_range, bool fresh,
+                                   const char* who, const char* cause) const {
+  const double reach = sensor_range + kGrowthSlack;
+  const double h = params.initial_half_extent;
+  const double x0 = fresh ? p.x - h : std::min<double>(grid.getXMin(), p.x - reach);
+  const double x1 = fresh ? p.x + h : std::max<double>(grid.getXMax(), p.x + reach);
+  const double y0 = fresh ? p.y - h : std::min<double>(grid.getYMin(), p.y - reach);
+  const double y1 = fresh ? p.y + h : std::max<double>(grid.getYMax(), p.y + reach);
+  const bool near = std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate;
+  if (near && x1 - x0 <= params.max_map_size && y1 - y0 <= params.max_map_size) return;
+  if (!near) {
+    detail::fail(who, ": ", cause, " puts the robot at (", detail::g(p.x), ", ", detail::g(p.y),
+                 ") m, beyond the largest coordinate a map can hold (", detail::g(kMaxCoordinate),
+                 " m)");
+  }
+  detail::fail(who, ": ", cause, " puts the robot at (", detail::g(p.x), ", ", detail::g(p.y),
+               ") m, where the map would grow to ", detail::g(x1 - x0), " m x ", detail::g(y1 - y0),
+               " m, beyond GridMapperParams.max_map_size = ", detail::g(params.max_map_size), " m");
 }
 
 // Fills `o` with the scan in MRPT's convention: ray i at -aperture/2 + i*aperture/(n-1) from

@@ -46,6 +46,9 @@ using detail::kPi;
 using detail::require;
 using detail::wrap_angle;
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// What the grid may add beyond the sensor's range when it grows, metres (MRPT resizes
+/// with a margin; ICP may also move the pose from the odometry's prediction).
+inline constexpr double kGrowthSlack = 2.0;
 
 // ---- poses and the odometry motion model (grid.cpp) ----------------------------------------
 Pose2D compose(const Pose2D& p, const Odometry& d);
@@ -196,7 +199,21 @@ struct GridMapper::Impl {
 
   // grid.cpp
   void configure_grid(const Pose2D& centre);
-  void check_scan(const RangeScan& s);
+  /// Refuses a scan that is malformed or whose geometry differs from the first one's.
+  /// Changes nothing: adopt_geometry() takes the first scan's geometry once every check of
+  /// the call has passed.
+  void check_scan(const RangeScan& s) const;
+  void adopt_geometry(const RangeScan& s);
+  /// Refuses (std::invalid_argument, `who` and `cause` in the message) a pose whose sensor
+  /// range (metres) would grow the grid beyond params.max_map_size, or whose coordinates
+  /// pass kMaxCoordinate; `fresh` when the grid is about to be allocated around `p`.
+  /// Changes nothing.
+  void check_reach(const Pose2D& p, double sensor_range, bool fresh, const char* who,
+                   const char* cause) const;
+  /// The range of the scans this mapper takes (the first scan's), or of `s` before any.
+  double sensor_range(const RangeScan* s) const {
+    return have_geometry ? range_max : (s != nullptr ? s->range_max : 0.0);
+  }
   void fill_scan(const RangeScan& s, mrpt::obs::CObservation2DRangeScan& o, bool grid_fix) const;
   void insert_into_grid(const RangeScan& s, const Pose2D& at);
   const mrpt::maps::COccupancyGridMap2D& current_map() const;

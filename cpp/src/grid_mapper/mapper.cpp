@@ -52,9 +52,10 @@ void GridMapper::reset_episode(const Pose2D& start, const RangeScan* scan) {
   Impl& m = *impl_;
   if (scan != nullptr) m.check_scan(*scan);
   const Pose2D s{start.x, start.y, wrap_angle(start.theta)};
-  if (!m.started && m.total_steps == 0) {
-    m.configure_grid(s);  // centre the first allocation on where the robot is
-  }
+  const bool fresh = !m.started && m.total_steps == 0;
+  m.check_reach(s, m.sensor_range(scan), fresh, "GridMapper.reset_episode", "the start pose");
+  if (scan != nullptr) m.adopt_geometry(*scan);
+  if (fresh) m.configure_grid(s);  // centre the first allocation on where the robot is
   switch (m.params.mode) {
     case LocalizationMode::icp_slam:
       m.icp_teleport(s);
@@ -104,6 +105,9 @@ MapperUpdate GridMapper::update(const RangeScan& scan, const Odometry& odometry,
   require(m.params.mode != LocalizationMode::ground_truth || true_pose != nullptr,
           "GridMapper.update: mode ground_truth needs the true pose");
   m.check_scan(scan);  // before any state changes
+  m.check_reach(compose(m.estimate, odometry), m.sensor_range(&scan), false, "GridMapper.update",
+                "the odometry");
+  m.adopt_geometry(scan);
 
   MapperUpdate u;
   const Eigen::Matrix3d step_cov = increment_covariance(odometry, m.params);

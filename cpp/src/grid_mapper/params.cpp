@@ -62,6 +62,11 @@ void GridMapperParams::validate() const {
   positive(&P::initial_half_extent, initial_half_extent);
   check(&P::initial_half_extent, initial_half_extent / resolution <= 20000.0,
         "is more than 20000 cells of resolution");
+  check(&P::max_map_size, std::isfinite(max_map_size) && max_map_size >= 2.0 * initial_half_extent,
+        "must be finite and >= 2 initial_half_extent (", 2.0 * initial_half_extent, " m), got ",
+        max_map_size);
+  check(&P::max_map_size, max_map_size / resolution <= 40000.0,
+        "is more than 40000 cells of resolution (", max_map_size / resolution, ")");
   check(&P::hit_probability,
         std::isfinite(hit_probability) && hit_probability > 0.5 && hit_probability < 1.0,
         "must be in (0.5, 1), got ", hit_probability);
@@ -104,6 +109,15 @@ void OccupancyGrid::validate() const {
   require(std::isfinite(origin_x) && std::isfinite(origin_y),
           "OccupancyGrid.origin must be finite");
   require(width >= 1 && height >= 1, "OccupancyGrid must have at least one cell");
+  require(width <= 40000 && height <= 40000, "OccupancyGrid is ", width, " x ", height,
+          " cells; at most 40000 a side");
+  const double far_x = std::max(std::abs(origin_x), std::abs(origin_x + width * resolution));
+  const double far_y = std::max(std::abs(origin_y), std::abs(origin_y + height * resolution));
+  require(far_x <= kMaxCoordinate && far_y <= kMaxCoordinate,
+          "OccupancyGrid reaches beyond ", detail::g(kMaxCoordinate),
+          " m of the origin (kMaxCoordinate): origin (", detail::g(origin_x), ", ",
+          detail::g(origin_y), "), ", width, " x ", height, " cells of ", detail::g(resolution),
+          " m");
   require(probability.size() == width * height, "OccupancyGrid.probability has ",
           probability.size(), " values, expected height*width = ", width * height);
   for (std::size_t i = 0; i < probability.size(); ++i) {

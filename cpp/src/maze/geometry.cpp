@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "detail/binary_io.hpp"
 #include "gtsom_nav/maze.hpp"
 #include "maze/impl.hpp"
 
@@ -207,6 +208,16 @@ void Maze::check_geometry(const std::string& source) const {
   if (!inside(goal_.x, goal_.y))
     throw std::invalid_argument(p + "goal at " + point_str(goal_.x, goal_.y) +
                                 " is outside the walls' bounds");
+  // A start already at the goal makes every episode from it end before its first step (a
+  // goal_radius of 10 m in an 8 m maze was accepted).
+  for (std::size_t i = 0; i < starts_.size(); ++i) {
+    const Pose2D& s = starts_[i];
+    if (std::hypot(s.x - goal_.x, s.y - goal_.y) <= goal_.radius)
+      throw std::invalid_argument(p + "start " + std::to_string(i) + " at " + point_str(s.x, s.y) +
+                                  " lies within the goal radius (" + fmt(goal_.radius) +
+                                  " m) of the goal at " + point_str(goal_.x, goal_.y) +
+                                  ": its episodes would end before they begin");
+  }
 }
 
 Maze::Maze(std::vector<Segment> walls, std::vector<Pose2D> starts, Goal goal, std::string name,
@@ -218,6 +229,24 @@ Maze::Maze(std::vector<Segment> walls, std::vector<Pose2D> starts, Goal goal, st
                                 fmt(robot_radius));
   if (robot_radius > 0.0) m.check_navigable(robot_radius, m.goal_.radius);
   *this = std::move(m);
+}
+
+std::uint64_t Maze::content_hash() const {
+  std::uint64_t h = detail::io::fnv1a(nullptr, 0);
+  auto add = [&h](double v) { h = detail::io::fnv1a(reinterpret_cast<const char*>(&v), 8, h); };
+  auto add_count = [&h](std::uint64_t n) {
+    h = detail::io::fnv1a(reinterpret_cast<const char*>(&n), 8, h);
+  };
+  add_count(walls_.size());
+  for (const Segment& w : walls_) {
+    for (double v : {w.a.x(), w.a.y(), w.b.x(), w.b.y()}) add(v);
+  }
+  add_count(starts_.size());
+  for (const Pose2D& s : starts_) {
+    for (double v : {s.x, s.y, s.theta}) add(v);
+  }
+  for (double v : {goal_.x, goal_.y, goal_.radius}) add(v);
+  return h;
 }
 
 double Maze::clearance(double x, double y) const {

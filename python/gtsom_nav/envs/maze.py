@@ -156,6 +156,7 @@ class MazeEnv(gym.Env):
         # Seeded for real on the first reset: from reset(seed=) or from self.np_random.
         self.world = World(self.maze, self.world_params, 0)
         self._seeded = False
+        self._closed = False
         n = self.world_params.n_rays
         self._range_max = self.world_params.range_max
         self.observation = observation
@@ -213,7 +214,15 @@ class MazeEnv(gym.Env):
         return obs, info
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
-        super().reset(seed=seed)
+        self._check_open("reset")
+        if seed is not None and (
+            not isinstance(seed, (int, np.integer))
+            or isinstance(seed, (bool, np.bool_))
+            or not 0 <= seed < 2**64
+        ):
+            # The world's generator takes 64 bits: a larger seed would wrap onto a smaller one.
+            raise ValueError(f"seed must be None or an int in [0, 2**64), got {seed!r}")
+        super().reset(seed=None if seed is None else int(seed))
         options = dict(options or {})
         start_index = options.pop("start_index", None)
         if options:
@@ -229,14 +238,14 @@ class MazeEnv(gym.Env):
                     f"options['start_index'] must be in [0, {n_starts}), got {start_index}"
                 )
             if seed is not None:
-                self.world.reseed(int(seed) % 2**64)
+                self.world.reseed(int(seed))
             elif not self._seeded:
                 self.world.reseed(int(self.np_random.integers(0, 2**63)))
             s = self.world.reset_at(int(start_index))
         elif seed is not None:
-            s = self.world.reset(int(seed) % 2**64)
+            s = self.world.reset(int(seed))
             if self.mapper is not None:  # a fresh world: a fresh map too
-                self.mapper = GridMapper(self.mapper_params, int(seed) % 2**64)
+                self.mapper = GridMapper(self.mapper_params, int(seed))
         elif not self._seeded:
             s = self.world.reset(int(self.np_random.integers(0, 2**63)))
         else:
@@ -245,6 +254,7 @@ class MazeEnv(gym.Env):
         return self._observe(s, start=True)
 
     def step(self, action):
+        self._check_open("step")
         # Discrete.contains, without its per-call overhead (a third of a step).
         if isinstance(action, np.ndarray) and action.shape == () and action.dtype.kind in "iu":
             action = action.item()
@@ -263,8 +273,19 @@ class MazeEnv(gym.Env):
         return obs, float(s.reward), terminated, truncated, info
 
     def render(self):
+        self._check_open("render")
         if self.render_mode != "rgb_array":
             return None
         from gtsom_nav.plots.render import render_rgb
 
         return render_rgb(self.world, width=self.render_width)
+
+    def close(self) -> None:
+        """Ends the environment: reset(), step() and render() after it raise RuntimeError
+        (a closed env's step used to return normally). Calling close() again is a no-op."""
+        self._closed = True
+        super().close()
+
+    def _check_open(self, call: str) -> None:
+        if self._closed:
+            raise RuntimeError(f"{call}() on a closed {type(self).__name__}: make a new one")
