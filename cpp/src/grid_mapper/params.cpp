@@ -113,11 +113,10 @@ void OccupancyGrid::validate() const {
           " cells; at most 40000 a side");
   const double far_x = std::max(std::abs(origin_x), std::abs(origin_x + width * resolution));
   const double far_y = std::max(std::abs(origin_y), std::abs(origin_y + height * resolution));
-  require(far_x <= kMaxCoordinate && far_y <= kMaxCoordinate,
-          "OccupancyGrid reaches beyond ", detail::g(kMaxCoordinate),
-          " m of the origin (kMaxCoordinate): origin (", detail::g(origin_x), ", ",
-          detail::g(origin_y), "), ", width, " x ", height, " cells of ", detail::g(resolution),
-          " m");
+  require(far_x <= kMaxCoordinate && far_y <= kMaxCoordinate, "OccupancyGrid reaches beyond ",
+          detail::g(kMaxCoordinate), " m of the origin (kMaxCoordinate): origin (",
+          detail::g(origin_x), ", ", detail::g(origin_y), "), ", width, " x ", height, " cells of ",
+          detail::g(resolution), " m");
   require(probability.size() == width * height, "OccupancyGrid.probability has ",
           probability.size(), " values, expected height*width = ", width * height);
   for (std::size_t i = 0; i < probability.size(); ++i) {
