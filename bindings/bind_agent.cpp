@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "busy_agent.hpp"
 #include "gtsom_nav/agent.hpp"
 #include "params_util.hpp"
 
@@ -114,38 +115,59 @@ stepped together (World -> Gtsom + GridMapper -> StateSpace -> QLearner -> actio
 ``run(n)`` and ``run_episode()`` run in C++ with the GIL released. ``gtsom``, ``learner`` and
 ``state_space`` are snapshots (copies); ``world`` and ``mapper`` are live views that keep the
 agent alive, for inspection only.
+
+One agent may be shared between Python threads: while ``run``, ``run_episode`` or
+``evaluate(agent)`` runs (GIL released), any other call on the agent, or on its live ``world``
+or ``mapper``, from another thread raises RuntimeError ("Agent: busy in run() on another
+thread", "World: busy in Agent.run() on another thread"); it does not wait. A call on the
+agent also raises while its world or mapper is busy in a call of its own.
 )doc")
       .def(py::init<Maze, AgentParams>(), py::arg("maze"), py::arg("params") = AgentParams{})
-      .def("begin_episode", py::overload_cast<>(&Agent::begin_episode),
+      .def("begin_episode", guarded(py::overload_cast<>(&Agent::begin_episode)),
            "start an episode at a random start")
-      .def("begin_episode", py::overload_cast<int>(&Agent::begin_episode), py::arg("start_index"),
+      .def("begin_episode", guarded(py::overload_cast<int>(&Agent::begin_episode)), py::arg("start_index"),
            "start an episode at maze.starts[start_index] (IndexError for a bad index)")
-      .def("step", &Agent::step, "one primitive step of the running episode")
-      .def_property_readonly("in_episode", &Agent::in_episode)
-      .def("run_episode", &Agent::run_episode, py::call_guard<py::gil_scoped_release>(),
-           "a whole episode; returns its EpisodeRecord")
-      .def("run", &Agent::run, py::arg("n_episodes"), py::call_guard<py::gil_scoped_release>(),
-           "n episodes; returns their EpisodeRecords")
-      .def_property_readonly("history", &Agent::history, "records of every finished episode")
-      .def_property_readonly("total_steps", &Agent::total_steps)
-      .def_property("recording", &Agent::recording,
-                    py::cpp_function(&Agent::set_recording, py::arg("self"), py::arg("value")),
+      .def("step", guarded(&Agent::step), "one primitive step of the running episode")
+      .def_property_readonly("in_episode", guarded(&Agent::in_episode))
+      .def(
+          "run_episode",
+          [](Agent& a) {
+            const BusyGuard busy = busy_agent(a, "run_episode()");
+            py::gil_scoped_release release;
+            return a.run_episode();
+          },
+          "a whole episode, GIL released; returns its EpisodeRecord")
+      .def(
+          "run",
+          [](Agent& a, int n_episodes) {
+            const BusyGuard busy = busy_agent(a, "run()");
+            py::gil_scoped_release release;
+            return a.run(n_episodes);
+          },
+          py::arg("n_episodes"), "n episodes, GIL released; returns their EpisodeRecords")
+      .def_property_readonly("history", guarded(&Agent::history), "records of every finished episode")
+      .def_property_readonly("total_steps", guarded(&Agent::total_steps))
+      .def_property("recording", guarded(&Agent::recording),
+                    py::cpp_function(guarded(&Agent::set_recording), py::arg("self"), py::arg("value")),
                     "keep a trace of every observation from now on (off by default)")
-      .def("clear_trace", &Agent::clear_trace)
+      .def("clear_trace", guarded(&Agent::clear_trace))
       .def_property(
-          "learning", &Agent::learning,
-          py::cpp_function(&Agent::set_learning, py::arg("self"), py::arg("value")),
+          "learning", guarded(&Agent::learning),
+          py::cpp_function(guarded(&Agent::set_learning), py::arg("self"), py::arg("value")),
           "True (default): epsilon-greedy with Q-updates. False: greedy actions "
           "(ties broken at random by the learner's generator, "
           "QLearner.sample_greedy_action), no reward reaches the learner; the network and "
           "mapper still adapt. Not saved. Switch between episodes only")
-      .def("reseed_world", &Agent::reseed_world, py::arg("seed"),
+      .def("reseed_world", guarded(&Agent::reseed_world), py::arg("seed"),
            "reseed the world's generator (noise, start draws), between episodes")
-      .def("set_q_values", &Agent::set_q_values, py::arg("state"), py::arg("values"),
+      .def("set_q_values", guarded(&Agent::set_q_values), py::arg("state"), py::arg("values"),
            "overwrite one state's Q-values in the agent's learner (a hand-made policy)")
       .def(
           "trace",
           [](const Agent& a) {
+            // Busy while the columns are made: allocating them may run Python code (a garbage
+            // collection) that lets another thread in, and `t` refers into the agent.
+            const BusyGuard busy = busy_agent(a, "trace()");
             const auto& t = a.trace();
             const auto n = static_cast<py::ssize_t>(t.size());
             py::array_t<std::int64_t> episode(n), step(n), action(n), outcome(n), winner(n),
@@ -188,35 +210,35 @@ agent alive, for inspection only.
           "the trace kept so far as columns: a dict of numpy arrays (copies), one row per "
           "observation (action -1 marks an episode start)")
       .def_property_readonly(
-          "params", [](const Agent& a) { return AgentParams(a.params()); },
+          "params", [](const Agent& a) { return AgentParams(idle(a).params()); },
           "the parameters (a copy)")
       .def_property_readonly(
-          "maze", [](const Agent& a) { return Maze(a.maze()); }, "the maze (a copy)")
+          "maze", [](const Agent& a) { return Maze(idle(a).maze()); }, "the maze (a copy)")
       .def_property_readonly(
-          "gtsom", [](const Agent& a) { return Gtsom(a.gtsom()); },
+          "gtsom", [](const Agent& a) { return Gtsom(idle(a).gtsom()); },
           "the network (a snapshot: a copy that does not follow the agent)")
       .def_property_readonly(
-          "learner", [](const Agent& a) { return QLearner(a.learner()); },
+          "learner", [](const Agent& a) { return QLearner(idle(a).learner()); },
           "the Q-learner (a snapshot: a copy)")
       .def_property_readonly(
           "state_space",
           [](const Agent& a) {
             std::stringstream buf;
-            a.state_space().save(buf);
+            idle(a).state_space().save(buf);
             return load_state_space(buf);
           },
           "the state identifier (a snapshot: a copy)")
-      .def_property_readonly("world", &Agent::world, py::return_value_policy::reference_internal,
+      .def_property_readonly("world", guarded(&Agent::world), py::return_value_policy::reference_internal,
                              "the world, live (keeps the agent alive); inspect it, do not step "
                              "it: stepping it behind the agent's back desynchronises the agent")
-      .def_property_readonly("mapper", &Agent::mapper, py::return_value_policy::reference_internal,
+      .def_property_readonly("mapper", guarded(&Agent::mapper), py::return_value_policy::reference_internal,
                              "the mapper, live (keeps the agent alive); inspect it, do not "
                              "update it")
       .def(
           "to_bytes",
           [](const Agent& a, const std::string& tag) {
             std::ostringstream os(std::ios::binary);
-            a.save(os, tag);
+            idle(a).save(os, tag);
             return py::bytes(os.str());
           },
           py::arg("tag") = kDefaultCheckpointTag,
@@ -241,7 +263,7 @@ agent alive, for inspection only.
           py::arg("data"), "the tag stored in a checkpoint")
       .def("__repr__", [](const Agent& a) {
         std::ostringstream os;
-        os << "Agent(maze=" << a.maze().name() << ", episodes=" << a.history().size()
+        os << "Agent(maze=" << idle(a).maze().name() << ", episodes=" << a.history().size()
            << ", steps=" << a.total_steps() << ", units=" << a.gtsom().n_units()
            << ", states=" << a.state_space().n_states() << ")";
         return os.str();

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "busy.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
 #include "gtsom_nav/world.hpp"
 #include "hints.hpp"
@@ -112,7 +113,7 @@ OccupancyGrid make_grid(const ArrayLike& probability, double resolution, const A
 
 py::bytes save_bytes(const GridMapper& g) {
   std::ostringstream os(std::ios::binary);
-  g.save(os);
+  idle(g).save(os);
   return py::bytes(os.str());
 }
 
@@ -244,7 +245,9 @@ An occupancy grid built online from range scans, and the robot's pose in it (MRP
 Call reset_episode(start, scan) at every episode start (the robot knows where it is put;
 the map is kept), then update(scan, odometry, true_pose) after every step. The mcl mode
 localizes on a map saved earlier (prior_map, e.g. another mapper's occupancy_grid()); the
-others build their own. Not thread-safe: one mapper per thread.
+others build their own. One mapper may be shared between Python threads: while ``update``
+runs (GIL released), any other call on it from another thread raises RuntimeError
+("GridMapper: busy in update() on another thread"); it does not wait.
 )doc")
       .def(py::init([](const Hinted<hint::Optional<hint::Of<GridMapperParams>>>& params,
                        std::uint64_t seed, std::optional<OccupancyGrid> prior_map) {
@@ -259,12 +262,14 @@ others build their own. Not thread-safe: one mapper per thread.
           [](GridMapper& g, const PoseLike& start,
              const Hinted<hint::Optional<ScanLike::Hint>>& scan, const OptionalFloat& angle_min,
              const OptionalFloat& angle_increment, const OptionalFloat& range_max) {
+            // The conversions may run Python code (another thread may start a call): check
+            // idle after them, right before the mapper is touched.
             const Pose2D s = to_pose(start, "start");
             if (scan.is_none()) {
-              g.reset_episode(s);
+              idle(g).reset_episode(s);
             } else {
               const RangeScan rs = to_scan(scan, angle_min, angle_increment, range_max);
-              g.reset_episode(s, &rs);
+              idle(g).reset_episode(s, &rs);
             }
           },
           py::arg("start"), py::arg("scan") = py::none(), py::kw_only(),
@@ -282,6 +287,7 @@ others build their own. Not thread-safe: one mapper per thread.
             const Odometry o = to_odometry(odometry);
             std::optional<Pose2D> truth;
             if (!true_pose.is_none()) truth = to_pose(true_pose, "true_pose");
+            BusyGuard busy(&g, "GridMapper", "update()");
             py::gil_scoped_release release;
             return g.update(rs, o, truth ? &*truth : nullptr);
           },
@@ -292,43 +298,46 @@ others build their own. Not thread-safe: one mapper per thread.
           "of the previous pose), then took `scan`: an object with ranges, angle_min, "
           "angle_increment and range_max, or an array of ranges (metres) whose geometry "
           "defaults to the World's (n rays over 360 degrees from -pi, range_max 4 m). "
-          "`true_pose` is used by ground_truth mode and for the error statistics only.")
-      .def_property_readonly("pose", &GridMapper::pose, "current estimate, world frame")
-      .def_property_readonly("covariance", &GridMapper::covariance,
+          "`true_pose` is used by ground_truth mode and for the error statistics only. Runs with "
+          "the GIL released: meanwhile any other call on this mapper (from another thread) "
+          "raises RuntimeError.")
+      .def_property_readonly("pose", guarded(&GridMapper::pose), "current estimate, world frame")
+      .def_property_readonly("covariance", guarded(&GridMapper::covariance),
                              "3x3 covariance of the estimate (a copy)")
       .def_property_readonly(
           "episode_records",
-          [](const GridMapper& g) { return std::vector<MapperEpisodeRecord>(g.episode_records()); },
+          [](const GridMapper& g) { return std::vector<MapperEpisodeRecord>(idle(g).episode_records()); },
           "MapperEpisodeRecord of every episode so far, the current one last")
       .def_property_readonly(
           "ate",
           [](const GridMapper& g) {
-            const auto& e = g.episode_records();
+            const auto& e = idle(g).episode_records();
             return e.empty() ? std::nan("") : e.back().ate;
           },
           "the current episode's absolute trajectory error, metres")
-      .def("occupancy_grid", &GridMapper::occupancy_grid, "the grid as an OccupancyGrid (a copy)")
-      .def("count_cells", &GridMapper::count_cells, py::arg("x"), py::arg("y"), py::arg("radius"),
+      .def("occupancy_grid", guarded(&GridMapper::occupancy_grid), "the grid as an OccupancyGrid (a copy)")
+      .def("count_cells", guarded(&GridMapper::count_cells), py::arg("x"), py::arg("y"), py::arg("radius"),
            "The cells whose centre lies within radius metres of (x, y), and how many are still "
            "unknown (off the grid counts as unknown); reads only that window. ValueError for a "
            "non-finite point or a radius outside (0, 100].")
       .def_property_readonly(
-          "map", [](const GridMapper& g) { return grid_array(g.occupancy_grid()); },
+          "map", [](const GridMapper& g) { return grid_array(idle(g).occupancy_grid()); },
           "occupancy probabilities, (height, width) float32, row 0 at the lowest y (a copy)")
       .def_property_readonly(
           "origin",
           [](const GridMapper& g) {
-            const auto o = g.occupancy_grid();
+            const auto o = idle(g).occupancy_grid();
             return py::make_tuple(o.origin_x, o.origin_y);
           },
           "(x, y) of the lower-left corner of map[0, 0], metres")
       .def_property_readonly(
-          "resolution", [](const GridMapper& g) { return g.occupancy_grid().resolution; },
+          "resolution", [](const GridMapper& g) { return idle(g).occupancy_grid().resolution; },
           "cell size, metres")
       .def(
           "map_accuracy",
           [](const GridMapper& g, const WallsLike& walls, double tolerance) {
-            return g.map_accuracy(to_walls(walls), tolerance);
+            const auto w = to_walls(walls);
+            return idle(g).map_accuracy(w, tolerance);
           },
           py::arg("walls"), py::arg("tolerance") = kDefaultMapTolerance,
           "Accuracy against walls given as an (N, 4) array of segments x0, y0, x1, y1 "
@@ -350,7 +359,8 @@ others build their own. Not thread-safe: one mapper per thread.
               if (a.size() < 2) throw py::value_error("goal: expected (x, y) in metres");
               gl = std::array<double, 2>{a.data()[0], a.data()[1]};
             }
-            g.save_ros_map(py::str(yaml_path).cast<std::string>(), st, gl);
+            const std::string path = py::str(yaml_path).cast<std::string>();
+            idle(g).save_ros_map(path, st, gl);
           },
           py::arg("yaml_path"), py::arg("starts") = py::none(), py::arg("goal") = py::none(),
           "Write a ROS map_server map: the YAML and, beside it, a trinary PGM of the same stem "
@@ -358,9 +368,9 @@ others build their own. Not thread-safe: one mapper per thread.
           "each) and `goal` ((x, y)), when given, become the YAML keys starts and goal that "
           "Maze.from_ros_map reads.")
       .def_property_readonly(
-          "params", [](const GridMapper& g) { return GridMapperParams(g.params()); },
+          "params", [](const GridMapper& g) { return GridMapperParams(idle(g).params()); },
           "the parameters (a copy)")
-      .def_property_readonly("steps", &GridMapper::steps, "update() calls since construction")
+      .def_property_readonly("steps", guarded(&GridMapper::steps), "update() calls since construction")
       .def("to_bytes", &save_bytes,
            "An exact checkpoint in the versioned binary format: a mapper from_bytes() of it "
            "continues bit for bit like this one (equal mappers give equal bytes).")
@@ -370,7 +380,7 @@ others build their own. Not thread-safe: one mapper per thread.
       .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
       .def("__repr__", [](const GridMapper& g) {
         std::ostringstream s;
-        s << "GridMapper(mode=" << to_string(g.params().mode) << ", steps=" << g.steps()
+        s << "GridMapper(mode=" << to_string(idle(g).params().mode) << ", steps=" << g.steps()
           << ", episodes=" << g.episode_records().size() << ", pose=" << repr_pose(g.pose()) << ")";
         return s.str();
       });

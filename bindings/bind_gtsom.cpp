@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "busy.hpp"
 #include "gtsom_nav/gtsom.hpp"
 #include "hints.hpp"
 #include "numpy_util.hpp"
@@ -25,7 +26,7 @@ py::array_t<std::int64_t> to_array(const std::vector<UnitId>& v) {
 
 py::bytes save_bytes(const Gtsom& g) {
   std::ostringstream os(std::ios::binary);
-  g.save(os);
+  idle(g).save(os);
   return py::bytes(os.str());
 }
 
@@ -97,13 +98,17 @@ inserts units where the input is new, adapts the winner and its neighbours, habi
 removes old edges and unused units. Unit ids are stable and never reused.
 
 Every array property returns a new array (a copy): it does not change as the network learns.
+One network may be shared between Python threads: while ``step_many`` runs (GIL released),
+any other call on the network from another thread raises RuntimeError ("Gtsom: busy in
+step_many() on another thread"); it does not wait.
 )doc")
       .def(py::init<int, GtsomParams>(), py::arg("input_dim"), py::arg("params") = GtsomParams{},
            "Create an empty network for inputs of ``input_dim`` components.")
       .def(
           "step",
           [](Gtsom& g, const ArrayLike& x) {
-            auto arr = as_real_array(x, "x", 1);
+            auto arr = as_real_array(x, "x", 1);  // may run Python code: check idle after it
+            idle(g);
             if (arr.shape(0) != g.input_dim()) {
               throw py::value_error("x: expected " + std::to_string(g.input_dim()) +
                                     " components (input_dim), got " + std::to_string(arr.shape(0)));
@@ -118,6 +123,8 @@ Every array property returns a new array (a copy): it does not change as the net
           "step_many",
           [](Gtsom& g, const ArrayLike& xs) {
             auto arr = as_real_array(xs, "X", 2);
+            // Busy from here (raises if it already is) to the end, GIL-free part included.
+            BusyGuard busy(&g, "Gtsom", "step_many()");
             if (arr.shape(1) != g.input_dim()) {
               throw py::value_error("X: expected shape (T, " + std::to_string(g.input_dim()) +
                                     "), got (" + std::to_string(arr.shape(0)) + ", " +
@@ -138,31 +145,32 @@ Every array property returns a new array (a copy): it does not change as the net
           },
           py::arg("X"),
           "Run one step per row of a (T, input_dim) array in C++ (the GIL released); returns "
-          "the T winner ids. The whole array is checked before the first step.")
-      .def("reset_memory", &Gtsom::reset_memory,
+          "the T winner ids. The whole array is checked before the first step. While it runs, "
+          "any other call on this network (from another thread) raises RuntimeError.")
+      .def("reset_memory", guarded(&Gtsom::reset_memory),
            "Clear the temporal memory (e.g. at an episode start); units and edges stay.")
-      .def_property_readonly("input_dim", &Gtsom::input_dim)
-      .def_property_readonly("weight_dim", &Gtsom::weight_dim,
+      .def_property_readonly("input_dim", guarded(&Gtsom::input_dim))
+      .def_property_readonly("weight_dim", guarded(&Gtsom::weight_dim),
                              "dimension of z: 2*input_dim with temporal memory, else input_dim")
-      .def_property_readonly("n_units", &Gtsom::n_units)
-      .def_property_readonly("n_edges", &Gtsom::n_edges)
-      .def_property_readonly("steps", &Gtsom::steps, "steps taken so far")
+      .def_property_readonly("n_units", guarded(&Gtsom::n_units))
+      .def_property_readonly("n_edges", guarded(&Gtsom::n_edges))
+      .def_property_readonly("steps", guarded(&Gtsom::steps), "steps taken so far")
       .def_property_readonly(
-          "params", [](const Gtsom& g) { return GtsomParams(g.params()); },
+          "params", [](const Gtsom& g) { return GtsomParams(idle(g).params()); },
           "the parameters (a copy)")
-      .def_property_readonly("max_distance_seen", &Gtsom::max_distance_seen,
+      .def_property_readonly("max_distance_seen", guarded(&Gtsom::max_distance_seen),
                              "the running maximum p(t) of eq. 5")
       .def_property_readonly(
-          "ids", [](const Gtsom& g) { return to_array(g.ids()); },
+          "ids", [](const Gtsom& g) { return to_array(idle(g).ids()); },
           "unit ids in storage order (the row order of weights and habituation); a copy")
-      .def_property_readonly("weights", &Gtsom::weights,
+      .def_property_readonly("weights", guarded(&Gtsom::weights),
                              "weights, (n_units, weight_dim), rows in ids order; a copy")
-      .def_property_readonly("habituation", &Gtsom::habituation,
+      .def_property_readonly("habituation", guarded(&Gtsom::habituation),
                              "habituation of each unit, in ids order; a copy")
       .def_property_readonly(
           "edges",
           [](const Gtsom& g) {
-            const auto el = g.edges();
+            const auto el = idle(g).edges();
             py::array_t<std::int64_t> out(
                 {static_cast<py::ssize_t>(el.endpoints.size()), static_cast<py::ssize_t>(2)});
             auto w = out.mutable_unchecked<2>();
@@ -176,7 +184,7 @@ Every array property returns a new array (a copy): it does not change as the net
       .def_property_readonly(
           "edge_ages",
           [](const Gtsom& g) {
-            const auto el = g.edges();
+            const auto el = idle(g).edges();
             py::array_t<std::int64_t> out(static_cast<py::ssize_t>(el.ages.size()));
             std::copy(el.ages.begin(), el.ages.end(), out.mutable_data());
             return out;
@@ -185,25 +193,26 @@ Every array property returns a new array (a copy): it does not change as the net
       .def_property_readonly(
           "memory",
           [](const Gtsom& g) {
+            idle(g);
             return py::make_tuple(Eigen::VectorXd(g.memory_integrator()),
                                   Eigen::VectorXd(g.memory_output()));
           },
           "the temporal memory (x_bar, y) of eq. 1; copies")
       .def_property_readonly(
-          "last_input", [](const Gtsom& g) { return Eigen::VectorXd(g.last_input()); },
+          "last_input", [](const Gtsom& g) { return Eigen::VectorXd(idle(g).last_input()); },
           "the latest z = [x, y] the units saw; a copy")
-      .def("weight", &Gtsom::weight, py::arg("unit_id"),
+      .def("weight", guarded(&Gtsom::weight), py::arg("unit_id"),
            "weight vector of one unit (a copy); IndexError for an unknown id")
       .def(
-          "neighbours", [](const Gtsom& g, UnitId id) { return to_array(g.neighbours(id)); },
+          "neighbours", [](const Gtsom& g, UnitId id) { return to_array(idle(g).neighbours(id)); },
           py::arg("unit_id"), "graph neighbours of one unit, sorted; IndexError for an unknown id")
-      .def("__contains__", &Gtsom::has_unit, py::arg("unit_id"))
-      .def("__len__", &Gtsom::n_units)
+      .def("__contains__", guarded(&Gtsom::has_unit), py::arg("unit_id"))
+      .def("__len__", guarded(&Gtsom::n_units))
       .def(
           "groups",
           [](const Gtsom& g) {
             py::list out;
-            for (const auto& grp : g.groups()) out.append(to_array(grp));
+            for (const auto& grp : idle(g).groups()) out.append(to_array(grp));
             return out;
           },
           "connected components of the unit graph (the paper's groups): a list of id arrays, "
@@ -211,7 +220,7 @@ Every array property returns a new array (a copy): it does not change as the net
       .def(
           "group_of",
           [](const Gtsom& g, UnitId id) {
-            const std::vector<UnitId> grp = g.group_of(id);
+            const std::vector<UnitId> grp = idle(g).group_of(id);
             return to_array(grp);
           },
           py::arg("unit_id"),
@@ -219,7 +228,7 @@ Every array property returns a new array (a copy): it does not change as the net
       .def(
           "group_labels",
           [](const Gtsom& g) {
-            const auto labels = g.group_labels();
+            const auto labels = idle(g).group_labels();
             py::array_t<std::int64_t> out(static_cast<py::ssize_t>(labels.size()));
             std::copy(labels.begin(), labels.end(), out.mutable_data());
             return out;
@@ -231,7 +240,7 @@ Every array property returns a new array (a copy): it does not change as the net
       .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
       .def("__repr__", [](const Gtsom& g) {
         std::ostringstream os;
-        os << "Gtsom(input_dim=" << g.input_dim() << ", n_units=" << g.n_units()
+        os << "Gtsom(input_dim=" << idle(g).input_dim() << ", n_units=" << g.n_units()
            << ", n_edges=" << g.n_edges() << ", n_groups=" << g.groups().size()
            << ", steps=" << g.steps() << ")";
         return os.str();

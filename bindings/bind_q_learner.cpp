@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "busy.hpp"
 #include "gtsom_nav/q_learner.hpp"
 #include "hints.hpp"
 #include "numpy_util.hpp"
@@ -18,7 +19,7 @@ namespace {
 
 py::bytes save_bytes(const QLearner& q) {
   std::ostringstream os(std::ios::binary);
-  q.save(os);
+  idle(q).save(os);
   return py::bytes(os.str());
 }
 
@@ -56,57 +57,59 @@ decides anew), then ``q.observe_reward(r)``; at a goal or collision ``q.end_epis
 (bootstrap 0), at a time-out ``q.end_episode(False, state)``. ``q.remove_states(ids)`` when the
 state identifier drops states. Random draws come from the learner's own seeded generator.
 
-Every array returned is a copy.
+Every array returned is a copy. No call releases the GIL; like every native object, a learner
+raises RuntimeError ("QLearner: busy in <call> on another thread") rather than wait if a call
+finds it inside a GIL-free call on another thread.
 )doc")
       .def(py::init<QLearnerParams, std::uint64_t>(), py::arg("params") = QLearnerParams{},
            py::arg("seed") = kDefaultSeed)
-      .def("add_state", &QLearner::add_state, py::arg("state"), py::arg("inherit_from") = kNoState,
+      .def("add_state", guarded(&QLearner::add_state), py::arg("state"), py::arg("inherit_from") = kNoState,
            "Create a state's Q-values: a copy of inherit_from's, or initial_value. ValueError "
            "for a negative or existing id, IndexError for an unknown inherit_from.")
-      .def("remove_state", &QLearner::remove_state, py::arg("state"),
+      .def("remove_state", guarded(&QLearner::remove_state), py::arg("state"),
            "Drop a state and its per-state data; False if unknown. A decision held in it is "
            "dropped without an update.")
-      .def("remove_states", &QLearner::remove_states, py::arg("states"),
+      .def("remove_states", guarded(&QLearner::remove_states), py::arg("states"),
            "Drop several states (e.g. StateSpace.remove_unit's result); returns how many "
            "were present.")
-      .def("has_state", &QLearner::has_state, py::arg("state"))
-      .def("__contains__", &QLearner::has_state, py::arg("state"))
-      .def("__len__", &QLearner::n_states)
-      .def_property_readonly("n_states", &QLearner::n_states)
+      .def("has_state", guarded(&QLearner::has_state), py::arg("state"))
+      .def("__contains__", guarded(&QLearner::has_state), py::arg("state"))
+      .def("__len__", guarded(&QLearner::n_states))
+      .def_property_readonly("n_states", guarded(&QLearner::n_states))
       .def(
           "states",
           [](const QLearner& q) {
-            const auto ids = q.states();
+            const auto ids = idle(q).states();
             py::array_t<std::int64_t> out(static_cast<py::ssize_t>(ids.size()));
             std::copy(ids.begin(), ids.end(), out.mutable_data());
             return out;
           },
           "ids of every state with Q-values, sorted; a copy")
-      .def("act", py::overload_cast<const StateObservation&>(&QLearner::act),
+      .def("act", guarded(py::overload_cast<const StateObservation&>(&QLearner::act)),
            py::arg("observation"),
            "add_state(obs.state, obs.inherit_from) if obs.is_new, then act(obs.state)")
-      .def("act", py::overload_cast<StateId>(&QLearner::act), py::arg("state"),
+      .def("act", guarded(py::overload_cast<StateId>(&QLearner::act)), py::arg("state"),
            "The action for the current state (held while the state stays the same; on a "
            "change the held decision is updated first). IndexError for an unknown state.")
-      .def("observe_reward", &QLearner::observe_reward, py::arg("reward"),
+      .def("observe_reward", guarded(&QLearner::observe_reward), py::arg("reward"),
            "The reward of the primitive step just taken (finite). RuntimeError before the "
            "first act() of an episode.")
-      .def("end_episode", &QLearner::end_episode, py::arg("terminal"),
+      .def("end_episode", guarded(&QLearner::end_episode), py::arg("terminal"),
            py::arg("next_state") = kNoState,
            "terminal=True (goal, collision): update the held decision with bootstrap 0. "
            "terminal=False (time-out): bootstrap from next_state, or drop it if next_state is "
            "-1. Then clear the held decision.")
-      .def("reset_episode", &QLearner::reset_episode,
+      .def("reset_episode", guarded(&QLearner::reset_episode),
            "Forget the held decision without an update; Q-values stay.")
       .def(
-          "q_values", [](const QLearner& q, StateId s) { return to_array(q.q_values(s)); },
+          "q_values", [](const QLearner& q, StateId s) { return to_array(idle(q).q_values(s)); },
           py::arg("state"), "Q-values of one state (a copy); IndexError for an unknown state")
       .def(
           "set_q_values",
           [](QLearner& q, StateId s, const ArrayLike& values) {
             auto arr = as_real_array(values, "values", 1);
             require_finite(arr.data(), arr.shape(0), "values");
-            q.set_q_values(s, std::vector<double>(arr.data(), arr.data() + arr.shape(0)));
+            idle(q).set_q_values(s, std::vector<double>(arr.data(), arr.data() + arr.shape(0)));
           },
           py::arg("state"), py::arg("values"),
           "Overwrite one state's Q-values (n_actions finite values).")
@@ -114,32 +117,32 @@ Every array returned is a copy.
           "TRACE_CUTOFF", [](const py::object&) { return QLearner::kTraceCutoff; },
           "a trace below this (absolute; traces are in [0, 1]) is dropped as 0")
       .def(
-          "traces", [](const QLearner& q, StateId s) { return to_array(q.traces(s)); },
+          "traces", [](const QLearner& q, StateId s) { return to_array(idle(q).traces(s)); },
           py::arg("state"),
           "eligibility traces of one state, n_actions values in [0, 1] (a copy); IndexError "
           "for an unknown state")
-      .def_property_readonly("n_active_traces", &QLearner::n_active_traces,
+      .def_property_readonly("n_active_traces", guarded(&QLearner::n_active_traces),
                              "number of states with a live (nonzero) trace")
       .def(
           "update_counts",
           [](const QLearner& q, StateId s) {
-            const auto c = q.update_counts(s);
+            const auto c = idle(q).update_counts(s);
             py::array_t<std::int64_t> out(static_cast<py::ssize_t>(c.size()));
             std::copy(c.begin(), c.end(), out.mutable_data());
             return out;
           },
           py::arg("state"),
           "updates made of each action of one state (the n of the count bonus; a copy)")
-      .def("value", &QLearner::value, py::arg("state"), "max_a Q(state, a)")
-      .def("greedy_action", &QLearner::greedy_action, py::arg("state"),
+      .def("value", guarded(&QLearner::value), py::arg("state"), "max_a Q(state, a)")
+      .def("greedy_action", guarded(&QLearner::greedy_action), py::arg("state"),
            "argmax_a Q(state, a), the lowest index on ties (no random draw)")
-      .def("sample_greedy_action", &QLearner::sample_greedy_action, py::arg("state"),
+      .def("sample_greedy_action", guarded(&QLearner::sample_greedy_action), py::arg("state"),
            "argmax_a Q(state, a), ties broken at random by the learner's generator (one draw; "
            "what greedy evaluation uses)")
       .def(
           "q_table",
           [](const QLearner& q) {
-            const auto ids = q.states();
+            const auto ids = idle(q).states();
             const auto n = static_cast<py::ssize_t>(ids.size());
             const auto k = static_cast<py::ssize_t>(q.params().n_actions);
             py::array_t<std::int64_t> id(n);
@@ -154,19 +157,19 @@ Every array returned is a copy.
           },
           "(ids, values): the sorted state ids and their (n_states, n_actions) Q-values; copies")
       .def_property_readonly(
-          "params", [](const QLearner& q) { return QLearnerParams(q.params()); },
+          "params", [](const QLearner& q) { return QLearnerParams(idle(q).params()); },
           "the parameters (a copy)")
-      .def_property_readonly("seed", &QLearner::seed, "the generator's seed")
-      .def_property_readonly("current_state", &QLearner::current_state,
+      .def_property_readonly("seed", guarded(&QLearner::seed), "the generator's seed")
+      .def_property_readonly("current_state", guarded(&QLearner::current_state),
                              "state of the held decision, or -1")
-      .def_property_readonly("current_action", &QLearner::current_action, "the held action, or -1")
-      .def_property_readonly("pending_steps", &QLearner::pending_steps,
+      .def_property_readonly("current_action", guarded(&QLearner::current_action), "the held action, or -1")
+      .def_property_readonly("pending_steps", guarded(&QLearner::pending_steps),
                              "primitive steps since the held decision was made")
-      .def_property_readonly("pending_return", &QLearner::pending_return,
+      .def_property_readonly("pending_return", guarded(&QLearner::pending_return),
                              "return accumulated so far for the held decision")
-      .def_property_readonly("n_updates", &QLearner::n_updates, "Q-updates made so far")
-      .def_property_readonly("n_decisions", &QLearner::n_decisions, "decisions made so far")
-      .def_property_readonly("n_explorations", &QLearner::n_explorations,
+      .def_property_readonly("n_updates", guarded(&QLearner::n_updates), "Q-updates made so far")
+      .def_property_readonly("n_decisions", guarded(&QLearner::n_decisions), "decisions made so far")
+      .def_property_readonly("n_explorations", guarded(&QLearner::n_explorations),
                              "decisions that took the random branch")
       .def("to_bytes", &save_bytes, "the whole learner (generator state included), versioned")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
@@ -174,7 +177,7 @@ Every array returned is a copy.
       .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
       .def("__repr__", [](const QLearner& q) {
         std::ostringstream os;
-        os << "QLearner(n_states=" << q.n_states() << ", n_actions=" << q.params().n_actions
+        os << "QLearner(n_states=" << idle(q).n_states() << ", n_actions=" << q.params().n_actions
            << ", n_updates=" << q.n_updates() << ", seed=" << q.seed() << ")";
         return os.str();
       });

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "busy.hpp"
 #include "gtsom_nav/state_space.hpp"
 #include "params_util.hpp"
 #include "repr.hpp"
@@ -14,11 +15,26 @@ namespace py = pybind11;
 
 namespace gtsom_nav::bindings {
 
+// A state space is marked busy by its StateSpace address (what an Agent registers): the
+// subclasses check that one.
+template <>
+struct BusyParts<GtsomStateSpace> {
+  static void require_idle(const GtsomStateSpace& s) {
+    bindings::require_idle({static_cast<const StateSpace*>(&s)});
+  }
+};
+template <>
+struct BusyParts<GridStateSpace> {
+  static void require_idle(const GridStateSpace& s) {
+    bindings::require_idle({static_cast<const StateSpace*>(&s)});
+  }
+};
+
 namespace {
 
 py::bytes save_bytes(const StateSpace& s) {
   std::ostringstream os(std::ios::binary);
-  s.save(os);
+  idle(s).save(os);
   return py::bytes(os.str());
 }
 
@@ -129,35 +145,38 @@ void bind_state_space(py::module_& m) {
 Turns (winner unit, estimated pose) into a discrete state id. Build one with
 ``make_state_space(params)`` or as GtsomStateSpace / GridStateSpace.
 
-State ids are stable and never reused. Every list or array returned is a copy.
+State ids are stable and never reused. Every list or array returned is a copy. No call releases
+the GIL; like every native object, an identifier raises RuntimeError ("GtsomStateSpace: busy
+in <call> on another thread") rather than wait if a call finds it inside a GIL-free call on
+another thread.
 )doc")
-      .def("identify", &StateSpace::identify, py::arg("query"),
+      .def("identify", guarded(&StateSpace::identify), py::arg("query"),
            "The state for a StateQuery; creates one when none matches. ValueError (nothing "
            "changed) on a non-finite pose or, for GTSOM states, a winner < 0.")
       .def(
           "identify",
           [](StateSpace& s, UnitId winner, const Pose2D& pose, std::vector<UnitId> winner_group) {
             std::sort(winner_group.begin(), winner_group.end());
-            return s.identify(StateQuery{winner, pose, std::move(winner_group)});
+            return idle(s).identify(StateQuery{winner, pose, std::move(winner_group)});
           },
           py::arg("winner"), py::arg("pose"), py::arg("winner_group") = std::vector<UnitId>{},
           "identify(StateQuery(winner, pose, winner_group))")
-      .def("remove_unit", &StateSpace::remove_unit, py::arg("unit"),
+      .def("remove_unit", guarded(&StateSpace::remove_unit), py::arg("unit"),
            "Drop the states a removed GTSOM unit owned; returns their ids (a list), to drop "
            "their Q-values too. Empty for a unit that owns none, and always for the grid.")
-      .def_property_readonly("n_states", &StateSpace::n_states, "live states")
-      .def_property_readonly("n_created", &StateSpace::n_created,
+      .def_property_readonly("n_states", guarded(&StateSpace::n_states), "live states")
+      .def_property_readonly("n_created", guarded(&StateSpace::n_created),
                              "states ever created (ids are never reused)")
-      .def("has_state", &StateSpace::has_state, py::arg("state"))
-      .def("__contains__", &StateSpace::has_state, py::arg("state"))
-      .def("__len__", &StateSpace::n_states)
-      .def("state_info", &StateSpace::state_info, py::arg("state"),
+      .def("has_state", guarded(&StateSpace::has_state), py::arg("state"))
+      .def("__contains__", guarded(&StateSpace::has_state), py::arg("state"))
+      .def("__len__", guarded(&StateSpace::n_states))
+      .def("state_info", guarded(&StateSpace::state_info), py::arg("state"),
            "one live state; IndexError for an unknown id")
-      .def("states", &StateSpace::states, "every live state, sorted by id (a list)")
+      .def("states", guarded(&StateSpace::states), "every live state, sorted by id (a list)")
       .def(
           "state_table",
           [](const StateSpace& s) {
-            const auto all = s.states();
+            const auto all = idle(s).states();
             const auto n = static_cast<py::ssize_t>(all.size());
             py::array_t<std::int64_t> id(n), unit(n);
             py::array_t<double> x(n), y(n), theta(n);
@@ -180,7 +199,7 @@ State ids are stable and never reused. Every list or array returned is a copy.
           "every live state as columns of numpy arrays (id, unit, x, y, theta), sorted by id; "
           "copies, for figures")
       .def_property_readonly(
-          "params", [](const StateSpace& s) { return StateSpaceParams(s.params()); },
+          "params", [](const StateSpace& s) { return StateSpaceParams(idle(s).params()); },
           "the parameters (a copy)")
       .def("to_bytes", &save_bytes, "the whole identifier in the versioned binary format")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
@@ -193,17 +212,17 @@ AnchorMode.position_heading, within heading_tolerance) is the state, else a new 
 anchored at the pose. Different units never share a state.
 )doc")
       .def(py::init<StateSpaceParams>(), py::arg("params") = StateSpaceParams{})
-      .def_property_readonly("n_units", &GtsomStateSpace::n_units, "units that own a state")
+      .def_property_readonly("n_units", guarded(&GtsomStateSpace::n_units), "units that own a state")
       .def(
           "states_of_unit",
-          [](const GtsomStateSpace& s, UnitId unit) { return to_array(s.states_of_unit(unit)); },
+          [](const GtsomStateSpace& s, UnitId unit) { return to_array(idle(s).states_of_unit(unit)); },
           py::arg("unit"), "ids of a unit's states in creation order (empty if none); a copy")
       .def(py::pickle(
                &save_bytes,
                [](const py::bytes& d) { return load_as<GtsomStateSpace>(d, "GtsomStateSpace"); }),
            py::arg("state"))
       .def("__repr__", [](const GtsomStateSpace& s) {
-        const auto& p = s.params();
+        const auto& p = idle(s).params();
         std::ostringstream os;
         os << "GtsomStateSpace(n_states=" << s.n_states() << ", n_units=" << s.n_units()
            << ", radius=" << p.radius
@@ -220,7 +239,7 @@ numbered in the order first visited. The baseline that tests the planning level 
       .def(
           "cell_of",
           [](const GridStateSpace& s, const Pose2D& pose) {
-            const auto c = s.cell_of(pose);
+            const auto c = idle(s).cell_of(pose);
             return py::make_tuple(c.i, c.j, c.heading);
           },
           py::arg("pose"), "the cell (i, j, heading_bin) of a pose")
@@ -229,7 +248,7 @@ numbered in the order first visited. The baseline that tests the planning level 
                [](const py::bytes& d) { return load_as<GridStateSpace>(d, "GridStateSpace"); }),
            py::arg("state"))
       .def("__repr__", [](const GridStateSpace& s) {
-        const auto& p = s.params();
+        const auto& p = idle(s).params();
         std::ostringstream os;
         os << "GridStateSpace(n_states=" << s.n_states() << ", cell_size=" << p.cell_size
            << ", heading_bins=" << p.heading_bins << ")";

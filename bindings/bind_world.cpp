@@ -3,12 +3,11 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <mutex>
 #include <optional>
 #include <sstream>
-#include <unordered_set>
 
 #include "bindings.hpp"
+#include "busy.hpp"
 #include "gtsom_nav/world.hpp"
 #include "hints.hpp"
 #include "numpy_util.hpp"
@@ -44,40 +43,6 @@ py::array_t<double> ranges_array(const std::vector<double>& r) {
   std::copy(r.begin(), r.end(), out.mutable_data());
   return out;
 }
-
-// Worlds inside a GIL-free rollout. Any other call on such a world (from another Python
-// thread) raises instead of racing with the C++ loop.
-std::mutex busy_mutex;
-std::unordered_set<const World*> busy_worlds;
-
-const World& idle(const World& w) {
-  std::lock_guard<std::mutex> lock(busy_mutex);
-  if (busy_worlds.count(&w)) throw std::runtime_error("World: busy in rollout() on another thread");
-  return w;
-}
-World& idle(World& w) {
-  idle(static_cast<const World&>(w));
-  return w;
-}
-
-// Marks a world busy for its lifetime (the rollout), or raises when it already is.
-class BusyGuard {
- public:
-  explicit BusyGuard(const World& w) : w_(&w) {
-    std::lock_guard<std::mutex> lock(busy_mutex);
-    if (!busy_worlds.insert(w_).second)
-      throw std::runtime_error("World: busy in rollout() on another thread");
-  }
-  ~BusyGuard() {
-    std::lock_guard<std::mutex> lock(busy_mutex);
-    busy_worlds.erase(w_);
-  }
-  BusyGuard(const BusyGuard&) = delete;
-  BusyGuard& operator=(const BusyGuard&) = delete;
-
- private:
-  const World* w_;
-};
 
 Action to_action(const py::handle& a) {
   if (py::isinstance<Action>(a)) return a.cast<Action>();
@@ -209,7 +174,9 @@ generator; ``reset(seed)`` reseeds and rebuilds, giving the state of a fresh Wor
 seed. ``step(action)`` drives the robot and returns a WorldStep (ranges, odometry, reward,
 outcome, true pose). After a GOAL, COLLISION or TIMEOUT, ``step`` raises RuntimeError until
 the next ``reset``. Same seed and same actions: the same observations, bit for bit.
-Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL released.
+``rollout`` runs many steps with the GIL released. One world may be shared between Python
+threads: while ``rollout`` runs, any other call on the world from another thread raises
+RuntimeError ("World: busy in rollout() on another thread"); it does not wait.
 )doc")
       .def(py::init<Maze, WorldParams, std::uint64_t>(), py::arg("maze"),
            py::arg("params") = WorldParams{}, py::arg("seed") = kDefaultSeed)
@@ -233,7 +200,10 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
           "Reseed the generator (noise, start draws) and nothing else.")
       .def(
           "step",
-          [](World& w, const ActionLike& a) { return WorldStep(idle(w).step(to_action(a))); },
+          [](World& w, const ActionLike& a) {
+            const Action action = to_action(a);  // may run Python code (__index__): first
+            return WorldStep(idle(w).step(action));
+          },
           py::arg("action"), "Apply an Action (or 0, 1, 2). RuntimeError once the episode is over.")
       .def(
           "rollout",
@@ -243,6 +213,8 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
               throw py::type_error("actions: expected a 1-D integer array");
             auto acts =
                 py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(arr);
+            // Busy from here (raises if it already is) to the end, GIL-free part included.
+            BusyGuard busy(&w, "World", "rollout()");
             const py::ssize_t T = acts.size();
             const std::int64_t* a = acts.data();
             for (py::ssize_t t = 0; t < T; ++t)
@@ -261,7 +233,6 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
             std::int32_t* pc = outcome.mutable_data();
             py::ssize_t done = 0;
             {
-              BusyGuard busy(w);
               py::gil_scoped_release release;
               for (; done < T; ++done) {
                 if (w.episode_over()) {
@@ -303,10 +274,10 @@ Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL 
       .def_property_readonly(
           "last_step", [](const World& w) { return WorldStep(idle(w).last_step()); },
           "the latest WorldStep (a copy)")
-      .def_property_readonly("episode_over", &World::episode_over)
-      .def_property_readonly("episodes", &World::episodes,
+      .def_property_readonly("episode_over", guarded(&World::episode_over))
+      .def_property_readonly("episodes", guarded(&World::episodes),
                              "episodes begun since construction or the last reset(seed)")
-      .def_property_readonly("goal_radius", &World::goal_radius, "the goal radius in force, metres")
+      .def_property_readonly("goal_radius", guarded(&World::goal_radius), "the goal radius in force, metres")
       // Copies: through a reference Python could change n_rays under the world's feet.
       .def_property_readonly(
           "maze", [](const World& w) { return idle(w).maze(); }, "the Maze (a copy)")
