@@ -125,7 +125,8 @@ agent also raises while its world or mapper is busy in a call of its own.
       .def(py::init<Maze, AgentParams>(), py::arg("maze"), py::arg("params") = AgentParams{})
       .def("begin_episode", guarded(py::overload_cast<>(&Agent::begin_episode)),
            "start an episode at a random start")
-      .def("begin_episode", guarded(py::overload_cast<int>(&Agent::begin_episode)), py::arg("start_index"),
+      .def("begin_episode", guarded(py::overload_cast<int>(&Agent::begin_episode)),
+           py::arg("start_index"),
            "start an episode at maze.starts[start_index] (IndexError for a bad index)")
       .def("step", guarded(&Agent::step), "one primitive step of the running episode")
       .def_property_readonly("in_episode", guarded(&Agent::in_episode))
@@ -145,11 +146,13 @@ agent also raises while its world or mapper is busy in a call of its own.
             return a.run(n_episodes);
           },
           py::arg("n_episodes"), "n episodes, GIL released; returns their EpisodeRecords")
-      .def_property_readonly("history", guarded(&Agent::history), "records of every finished episode")
+      .def_property_readonly("history", guarded(&Agent::history),
+                             "records of every finished episode")
       .def_property_readonly("total_steps", guarded(&Agent::total_steps))
-      .def_property("recording", guarded(&Agent::recording),
-                    py::cpp_function(guarded(&Agent::set_recording), py::arg("self"), py::arg("value")),
-                    "keep a trace of every observation from now on (off by default)")
+      .def_property(
+          "recording", guarded(&Agent::recording),
+          py::cpp_function(guarded(&Agent::set_recording), py::arg("self"), py::arg("value")),
+          "keep a trace of every observation from now on (off by default)")
       .def("clear_trace", guarded(&Agent::clear_trace))
       .def_property(
           "learning", guarded(&Agent::learning),
@@ -228,10 +231,12 @@ agent also raises while its world or mapper is busy in a call of its own.
             return load_state_space(buf);
           },
           "the state identifier (a snapshot: a copy)")
-      .def_property_readonly("world", guarded(&Agent::world), py::return_value_policy::reference_internal,
+      .def_property_readonly("world", guarded(&Agent::world),
+                             py::return_value_policy::reference_internal,
                              "the world, live (keeps the agent alive); inspect it, do not step "
                              "it: stepping it behind the agent's back desynchronises the agent")
-      .def_property_readonly("mapper", guarded(&Agent::mapper), py::return_value_policy::reference_internal,
+      .def_property_readonly("mapper", guarded(&Agent::mapper),
+                             py::return_value_policy::reference_internal,
                              "the mapper, live (keeps the agent alive); inspect it, do not "
                              "update it")
       .def(

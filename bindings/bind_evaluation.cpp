@@ -71,7 +71,7 @@ void bind_evaluation(py::module_& m) {
         return evaluate(agent, params);
       },
       py::arg("agent"), py::arg("params") = EvaluationParams{},
-        R"doc(Greedy evaluation of the agent's current policy on copies of it: every start pose
+      R"doc(Greedy evaluation of the agent's current policy on copies of it: every start pose
 in turn, params.episodes_per_start rounds, epsilon 0 (ties broken at random: QLearner.sample_greedy_action), no Q-update; each
 episode on a fresh copy whose world noise comes from evaluation_seed(run seed, params.index,
 episode). The agent is not changed. RuntimeError mid-episode, ValueError for bad params.

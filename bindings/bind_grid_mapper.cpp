@@ -306,7 +306,9 @@ runs (GIL released), any other call on it from another thread raises RuntimeErro
                              "3x3 covariance of the estimate (a copy)")
       .def_property_readonly(
           "episode_records",
-          [](const GridMapper& g) { return std::vector<MapperEpisodeRecord>(idle(g).episode_records()); },
+          [](const GridMapper& g) {
+            return std::vector<MapperEpisodeRecord>(idle(g).episode_records());
+          },
           "MapperEpisodeRecord of every episode so far, the current one last")
       .def_property_readonly(
           "ate",
@@ -315,8 +317,10 @@ runs (GIL released), any other call on it from another thread raises RuntimeErro
             return e.empty() ? std::nan("") : e.back().ate;
           },
           "the current episode's absolute trajectory error, metres")
-      .def("occupancy_grid", guarded(&GridMapper::occupancy_grid), "the grid as an OccupancyGrid (a copy)")
-      .def("count_cells", guarded(&GridMapper::count_cells), py::arg("x"), py::arg("y"), py::arg("radius"),
+      .def("occupancy_grid", guarded(&GridMapper::occupancy_grid),
+           "the grid as an OccupancyGrid (a copy)")
+      .def("count_cells", guarded(&GridMapper::count_cells), py::arg("x"), py::arg("y"),
+           py::arg("radius"),
            "The cells whose centre lies within radius metres of (x, y), and how many are still "
            "unknown (off the grid counts as unknown); reads only that window. ValueError for a "
            "non-finite point or a radius outside (0, 100].")
@@ -370,7 +374,8 @@ runs (GIL released), any other call on it from another thread raises RuntimeErro
       .def_property_readonly(
           "params", [](const GridMapper& g) { return GridMapperParams(idle(g).params()); },
           "the parameters (a copy)")
-      .def_property_readonly("steps", guarded(&GridMapper::steps), "update() calls since construction")
+      .def_property_readonly("steps", guarded(&GridMapper::steps),
+                             "update() calls since construction")
       .def("to_bytes", &save_bytes,
            "An exact checkpoint in the versioned binary format: a mapper from_bytes() of it "
            "continues bit for bit like this one (equal mappers give equal bytes).")

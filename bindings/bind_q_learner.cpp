@@ -63,7 +63,8 @@ finds it inside a GIL-free call on another thread.
 )doc")
       .def(py::init<QLearnerParams, std::uint64_t>(), py::arg("params") = QLearnerParams{},
            py::arg("seed") = kDefaultSeed)
-      .def("add_state", guarded(&QLearner::add_state), py::arg("state"), py::arg("inherit_from") = kNoState,
+      .def("add_state", guarded(&QLearner::add_state), py::arg("state"),
+           py::arg("inherit_from") = kNoState,
            "Create a state's Q-values: a copy of inherit_from's, or initial_value. ValueError "
            "for a negative or existing id, IndexError for an unknown inherit_from.")
       .def("remove_state", guarded(&QLearner::remove_state), py::arg("state"),
@@ -162,13 +163,15 @@ finds it inside a GIL-free call on another thread.
       .def_property_readonly("seed", guarded(&QLearner::seed), "the generator's seed")
       .def_property_readonly("current_state", guarded(&QLearner::current_state),
                              "state of the held decision, or -1")
-      .def_property_readonly("current_action", guarded(&QLearner::current_action), "the held action, or -1")
+      .def_property_readonly("current_action", guarded(&QLearner::current_action),
+                             "the held action, or -1")
       .def_property_readonly("pending_steps", guarded(&QLearner::pending_steps),
                              "primitive steps since the held decision was made")
       .def_property_readonly("pending_return", guarded(&QLearner::pending_return),
                              "return accumulated so far for the held decision")
       .def_property_readonly("n_updates", guarded(&QLearner::n_updates), "Q-updates made so far")
-      .def_property_readonly("n_decisions", guarded(&QLearner::n_decisions), "decisions made so far")
+      .def_property_readonly("n_decisions", guarded(&QLearner::n_decisions),
+                             "decisions made so far")
       .def_property_readonly("n_explorations", guarded(&QLearner::n_explorations),
                              "decisions that took the random branch")
       .def("to_bytes", &save_bytes, "the whole learner (generator state included), versioned")

@@ -212,10 +212,13 @@ AnchorMode.position_heading, within heading_tolerance) is the state, else a new 
 anchored at the pose. Different units never share a state.
 )doc")
       .def(py::init<StateSpaceParams>(), py::arg("params") = StateSpaceParams{})
-      .def_property_readonly("n_units", guarded(&GtsomStateSpace::n_units), "units that own a state")
+      .def_property_readonly("n_units", guarded(&GtsomStateSpace::n_units),
+                             "units that own a state")
       .def(
           "states_of_unit",
-          [](const GtsomStateSpace& s, UnitId unit) { return to_array(idle(s).states_of_unit(unit)); },
+          [](const GtsomStateSpace& s, UnitId unit) {
+            return to_array(idle(s).states_of_unit(unit));
+          },
           py::arg("unit"), "ids of a unit's states in creation order (empty if none); a copy")
       .def(py::pickle(
                &save_bytes,

@@ -11,8 +11,8 @@ namespace gtsom_nav::bindings {
 template <>
 struct BusyParts<Agent> {
   static void require_idle(const Agent& a) {
-    bindings::require_idle({&a, &a.world(), &a.mapper(), &a.gtsom(), &a.state_space(),
-                            &a.learner()});
+    bindings::require_idle(
+        {&a, &a.world(), &a.mapper(), &a.gtsom(), &a.state_space(), &a.learner()});
   }
 };
 

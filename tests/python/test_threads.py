@@ -23,10 +23,9 @@ import numpy as np
 import pytest
 
 import gtsom_nav as gn
+from conftest import GROUND_TRUTH, small_config
 from gtsom_nav import _core
 from gtsom_nav.experiments.run import agent_params
-
-from conftest import GROUND_TRUTH, small_config
 
 #: How long to wait for a worker to become busy: a bound against hanging, not a measurement.
 BOUND_S = 60.0
