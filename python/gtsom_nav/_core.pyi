@@ -388,6 +388,9 @@ class Gtsom:
     removes old edges and unused units. Unit ids are stable and never reused.
     
     Every array property returns a new array (a copy): it does not change as the network learns.
+    One network may be shared between Python threads: while ``step_many`` runs (GIL released),
+    any other call on the network from another thread raises RuntimeError ("Gtsom: busy in
+    step_many() on another thread"); it does not wait.
     """
     @staticmethod
     def from_bytes(data: bytes) -> Gtsom:
@@ -434,7 +437,7 @@ class Gtsom:
         """
     def step_many(self, X: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.int64]:
         """
-        Run one step per row of a (T, input_dim) array in C++ (the GIL released); returns the T winner ids. The whole array is checked before the first step.
+        Run one step per row of a (T, input_dim) array in C++ (the GIL released); returns the T winner ids. The whole array is checked before the first step. While it runs, any other call on this network (from another thread) raises RuntimeError.
         """
     def to_bytes(self) -> bytes:
         """
@@ -1005,7 +1008,9 @@ class GridMapper:
     Call reset_episode(start, scan) at every episode start (the robot knows where it is put;
     the map is kept), then update(scan, odometry, true_pose) after every step. The mcl mode
     localizes on a map saved earlier (prior_map, e.g. another mapper's occupancy_grid()); the
-    others build their own. Not thread-safe: one mapper per thread.
+    others build their own. One mapper may be shared between Python threads: while ``update``
+    runs (GIL released), any other call on it from another thread raises RuntimeError
+    ("GridMapper: busy in update() on another thread"); it does not wait.
     """
     @staticmethod
     def from_bytes(data: bytes) -> GridMapper:
@@ -1046,7 +1051,7 @@ class GridMapper:
         """
     def update(self, scan: RangeScan | numpy.typing.ArrayLike, odometry: Odometry | numpy.typing.ArrayLike, true_pose: Pose2D | numpy.typing.ArrayLike | None = None, *, angle_min: float | None = None, angle_increment: float | None = None, range_max: float | None = None) -> MapperUpdate:
         """
-        One step: the robot moved by `odometry` (Odometry or (dx, dy, dtheta), robot frame of the previous pose), then took `scan`: an object with ranges, angle_min, angle_increment and range_max, or an array of ranges (metres) whose geometry defaults to the World's (n rays over 360 degrees from -pi, range_max 4 m). `true_pose` is used by ground_truth mode and for the error statistics only.
+        One step: the robot moved by `odometry` (Odometry or (dx, dy, dtheta), robot frame of the previous pose), then took `scan`: an object with ranges, angle_min, angle_increment and range_max, or an array of ranges (metres) whose geometry defaults to the World's (n rays over 360 degrees from -pi, range_max 4 m). `true_pose` is used by ground_truth mode and for the error statistics only. Runs with the GIL released: meanwhile any other call on this mapper (from another thread) raises RuntimeError.
         """
     @property
     def ate(self) -> float:
@@ -1453,7 +1458,10 @@ class StateSpace:
     Turns (winner unit, estimated pose) into a discrete state id. Build one with
     ``make_state_space(params)`` or as GtsomStateSpace / GridStateSpace.
     
-    State ids are stable and never reused. Every list or array returned is a copy.
+    State ids are stable and never reused. Every list or array returned is a copy. No call releases
+    the GIL; like every native object, an identifier raises RuntimeError ("GtsomStateSpace: busy
+    in <call> on another thread") rather than wait if a call finds it inside a GIL-free call on
+    another thread.
     """
     @staticmethod
     def from_bytes(data: bytes) -> StateSpace:
@@ -1715,7 +1723,9 @@ class QLearner:
     (bootstrap 0), at a time-out ``q.end_episode(False, state)``. ``q.remove_states(ids)`` when the
     state identifier drops states. Random draws come from the learner's own seeded generator.
     
-    Every array returned is a copy.
+    Every array returned is a copy. No call releases the GIL; like every native object, a learner
+    raises RuntimeError ("QLearner: busy in <call> on another thread") rather than wait if a call
+    finds it inside a GIL-free call on another thread.
     """
     TRACE_CUTOFF: typing.ClassVar[float] = 1e-06
     @staticmethod
@@ -2463,7 +2473,9 @@ class World:
     seed. ``step(action)`` drives the robot and returns a WorldStep (ranges, odometry, reward,
     outcome, true pose). After a GOAL, COLLISION or TIMEOUT, ``step`` raises RuntimeError until
     the next ``reset``. Same seed and same actions: the same observations, bit for bit.
-    Not thread-safe; one World per thread. ``rollout`` runs many steps with the GIL released.
+    ``rollout`` runs many steps with the GIL released. One world may be shared between Python
+    threads: while ``rollout`` runs, any other call on the world from another thread raises
+    RuntimeError ("World: busy in rollout() on another thread"); it does not wait.
     """
     def __init__(self, maze: Maze, params: WorldParams = ..., seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
@@ -2789,6 +2801,12 @@ class Agent:
     ``run(n)`` and ``run_episode()`` run in C++ with the GIL released. ``gtsom``, ``learner`` and
     ``state_space`` are snapshots (copies); ``world`` and ``mapper`` are live views that keep the
     agent alive, for inspection only.
+    
+    One agent may be shared between Python threads: while ``run``, ``run_episode`` or
+    ``evaluate(agent)`` runs (GIL released), any other call on the agent, or on its live ``world``
+    or ``mapper``, from another thread raises RuntimeError ("Agent: busy in run() on another
+    thread", "World: busy in Agent.run() on another thread"); it does not wait. A call on the
+    agent also raises while its world or mapper is busy in a call of its own.
     """
     @staticmethod
     def checkpoint_tag(data: bytes) -> str:
@@ -2822,11 +2840,11 @@ class Agent:
         """
     def run(self, n_episodes: typing.SupportsInt | typing.SupportsIndex) -> list[EpisodeRecord]:
         """
-        n episodes; returns their EpisodeRecords
+        n episodes, GIL released; returns their EpisodeRecords
         """
     def run_episode(self) -> EpisodeRecord:
         """
-        a whole episode; returns its EpisodeRecord
+        a whole episode, GIL released; returns its EpisodeRecord
         """
     def set_q_values(self, state: typing.SupportsInt | typing.SupportsIndex, values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         """
@@ -3005,6 +3023,10 @@ class EvaluationEpisode:
         """
         sum of the step rewards
         """
+def _hold_busy(obj: typing.Any, wait: collections.abc.Callable) -> None:
+    """
+    For tests: mark a QLearner or a state space busy, as a GIL-free call would, until wait() returns (e.g. threading.Event().wait, which lets other threads run).
+    """
 def component_seed(run_seed: typing.SupportsInt | typing.SupportsIndex, component: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
     The seed of one component's generator, derived from the run seed (SplitMix64).
@@ -3015,7 +3037,9 @@ def evaluate(agent: Agent, params: EvaluationParams = ...) -> list[EvaluationEpi
     in turn, params.episodes_per_start rounds, epsilon 0 (ties broken at random: QLearner.sample_greedy_action), no Q-update; each
     episode on a fresh copy whose world noise comes from evaluation_seed(run seed, params.index,
     episode). The agent is not changed. RuntimeError mid-episode, ValueError for bad params.
-    Returns a list of EvaluationEpisode.
+    Runs with the GIL released; meanwhile any other call on the agent from another thread raises
+    RuntimeError ("Agent: busy in evaluate() on another thread"), and so does this one while the
+    agent is busy. Returns a list of EvaluationEpisode.
     """
 def evaluation_seed(run_seed: typing.SupportsInt | typing.SupportsIndex, index: typing.SupportsInt | typing.SupportsIndex, eval_episode: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
