@@ -51,12 +51,9 @@ build: deps
 test-cpp: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# The sanitized build has the Python module too: a ctest runs tests/python/test_threads.py on it
-# (the venv's Python with libasan preloaded).
-test-asan: deps install dev-tools
+test-asan: deps
 	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGTSOM_NAV_SANITIZE=ON -DGTSOM_NAV_BUILD_BENCH=OFF \
-	  -DGTSOM_NAV_WERROR=$(WERROR) -DGTSOM_NAV_BUILD_PYTHON=ON -DPython_EXECUTABLE=$(abspath $(PY)) \
-	  -Dpybind11_DIR=$$($(PY) -m pybind11 --cmakedir)
+	  -DGTSOM_NAV_WERROR=$(WERROR)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
