@@ -234,7 +234,7 @@ def test_load_applies_overrides_after_the_file(tmp_path):
         ("gtsom=1", "gtsom", "a key is section.field"),
         ("gtsom.alpha=", "gtsom.alpha", "empty value"),
         # Too large for the C++ int: the range says what the key takes (issue 14, item 7).
-        ("q_learning.n_actions=99999999999", "q_learning.n_actions", r"must be in \[1, 1000\]"),
+        ("q_learning.n_actions=99999999999", "q_learning.n_actions", r"must be in \[1, 1024\]"),
     ],
 )
 def test_override_errors_name_the_key(override, key, why):

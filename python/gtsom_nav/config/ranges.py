@@ -67,6 +67,7 @@ RANGES: dict[str, tuple[Number, Number]] = {
     # [mapper]
     "mapper.resolution": (0.0001, 100.0),  # metres
     "mapper.initial_half_extent": (0.0, 10_000.0),  # metres
+    "mapper.max_map_size": (0.0, 10_000.0),  # metres; validate(): <= 40000 cells, >= 2 extents
     "mapper.hit_probability": (0.5, 1.0),  # validate(): open at both ends
     "mapper.icp_min_goodness": (0.0, 1.0),
     "mapper.icp_max_iterations": (1, 100_000),
@@ -100,10 +101,10 @@ RANGES: dict[str, tuple[Number, Number]] = {
     "state_space.inherit_radius": (0.0, 10_000.0),  # metres
     "state_space.cell_size": (0.0, 10_000.0),  # metres; validate(): > 0
     "state_space.heading_bins": (1, 3600),
-    "state_space.origin_x": (-1e6, 1e6),  # metres
-    "state_space.origin_y": (-1e6, 1e6),  # metres
+    "state_space.origin_x": (-1e5, 1e5),  # metres; kMaxCoordinate
+    "state_space.origin_y": (-1e5, 1e5),  # metres; kMaxCoordinate
     # [q_learning]
-    "q_learning.n_actions": (1, 1000),
+    "q_learning.n_actions": (1, 1024),  # QLearner::kMaxActions
     "q_learning.learning_rate": (0.0, 1.0),  # validate(): > 0
     "q_learning.discount": (0.0, 1.0),
     "q_learning.epsilon": (0.0, 1.0),
