@@ -136,6 +136,7 @@ numeric = [k for k in RANGES if k in KEYS]
 
 
 @given(key=st.sampled_from(numeric), value=st.floats(allow_nan=True) | st.integers())
+@example(key="mapper.resolution", value=4.835724670870637e-174)  # refused by another field too
 def test_a_value_outside_its_range_is_refused_naming_the_key_and_limits(key, value):
     low, high = RANGES[key]
     config = Config()

@@ -344,6 +344,8 @@ class Config:
         """Raise ConfigError for a value outside its key's range: the struct's own message
         when its validate() refuses the value too (it names the finer condition, e.g. an open
         bound), else the range's. The field keeps its previous value either way."""
+        canonical = ".".join(names)
+        key = written if written == canonical else f"{written} ({names[-1]})"
         previous = getattr(owner, field.name)
         try:
             setattr(owner, field.name, value)
@@ -353,10 +355,11 @@ class Config:
             try:
                 self._written[names] = written  # the struct's message names the key as written
                 self._validate_section(names[0], path=path)
+            except ConfigError as e:
+                if e.key == key:  # about this key: the struct's words; else about another one
+                    raise
             finally:
                 setattr(owner, field.name, previous)
-        canonical = ".".join(names)
-        key = written if written == canonical else f"{written} ({names[-1]})"
         raise ConfigError(
             f"must be in {range_text(limits)} (gtsom_nav.config.ranges), got {value!r}",
             key=key,
