@@ -1,14 +1,19 @@
 // World: Box2D physics, sensors, odometry, task semantics, determinism.
 #include <gtest/gtest.h>
 
+#include <box2d/box2d.h>
+
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "gtsom_nav/world.hpp"
+#include "test_world_mazes.hpp"
 
 using namespace gtsom_nav;
 
@@ -397,4 +402,173 @@ TEST(World, CollisionsAgreeWithGeometryOverARandomRun) {
     if (s.outcome != Outcome::running) w.reset();
   }
   EXPECT_GT(collisions, 500);
+}
+
+// ---- large mazes (issue 15): the static wall index must not change a bit ---------------------
+
+namespace {
+
+// FNV-1a over the exact bytes of a rollout (as test_golden.cpp).
+struct RolloutHash {
+  std::uint64_t h = 14695981039346656037ULL;
+  void add(double v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    for (std::size_t i = 0; i < sizeof v; ++i) {
+      h ^= p[i];
+      h *= 1099511628211ULL;
+    }
+  }
+  void add(const WorldStep& s) {
+    for (double r : s.scan.ranges) add(r);
+    add(s.odometry.dx);
+    add(s.odometry.dy);
+    add(s.odometry.dtheta);
+    add(s.reward);
+    add(double(s.outcome));
+    add(s.true_pose.x);
+    add(s.true_pose.y);
+    add(s.true_pose.theta);
+    add(double(s.episode_step));
+  }
+};
+
+// `steps` actions of a fixed linear congruential sequence (forward twice as often as each turn),
+// a new episode after each one ends; returns the hash and counts the episodes.
+std::uint64_t rollout_hash(World& w, int steps, int* episodes = nullptr) {
+  RolloutHash h;
+  h.add(w.reset(11));
+  std::uint64_t lcg = 12345;
+  int n = 0;
+  for (int i = 0; i < steps; ++i) {
+    lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+    const int pick = static_cast<int>((lcg >> 33) % 4);
+    h.add(w.step(pick == 0 ? Action::turn_left : pick == 1 ? Action::turn_right : Action::forward));
+    if (w.episode_over()) {
+      h.add(w.reset());
+      ++n;
+    }
+  }
+  if (episodes) *episodes = n;
+  return h.h;
+}
+
+// Ranges as the World computed them before its wall index: b2World::RayCast over every wall
+// fixture of one static body, keeping the closest hit.
+struct Box2DReference : b2RayCastCallback {
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  float fraction = 1.0f;
+  bool hit = false;
+  explicit Box2DReference(const Maze& m) {
+    b2BodyDef def;
+    b2Body* walls = world.CreateBody(&def);
+    for (const Segment& s : m.walls()) {
+      b2EdgeShape e;
+      e.SetTwoSided(b2Vec2(float(s.a.x()), float(s.a.y())), b2Vec2(float(s.b.x()), float(s.b.y())));
+      b2FixtureDef fd;
+      fd.shape = &e;
+      walls->CreateFixture(&fd);
+    }
+  }
+  float ReportFixture(b2Fixture*, const b2Vec2&, const b2Vec2&, float f) override {
+    hit = true;
+    fraction = f;
+    return f;
+  }
+  // The World's ray arithmetic, verbatim (world.cpp, Impl::cast and scan_into).
+  std::vector<double> scan(const WorldParams& p, const Pose2D& pose) {
+    const RayLayout l = ray_layout(p.n_rays, p.fov);
+    const b2Vec2 from(float(pose.x), float(pose.y));
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    std::vector<double> out;
+    for (int i = 0; i < p.n_rays; ++i) {
+      const double a = l.angle_min + i * l.angle_increment;
+      const double rc = std::cos(a), rs = std::sin(a);
+      const double dx = c * rc - s * rs, dy = s * rc + c * rs;
+      const float r = float(p.range_max);
+      const b2Vec2 to(from.x + r * float(dx), from.y + r * float(dy));
+      hit = false;
+      fraction = 1.0f;
+      world.RayCast(this, from, to);
+      out.push_back(hit ? double(fraction) * p.range_max : p.range_max);
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
+// Pinned with the code before the static wall index (a fresh b2World every episode, rays by
+// b2World::RayCast): the index and the long-lived static body must give the same rollouts bit
+// for bit, on mazes of hundreds and thousands of walls, at right angles and at 45 degrees.
+TEST(WorldLarge, RolloutsOnLargeMazesAreThoseOfTheFreshWorldCode) {
+  const Maze maze41 = gtsom_nav::testing::ascii_maze(20, 1);
+  const Maze building = gtsom_nav::testing::building_map(60.0, 40.0, 1);
+  ASSERT_GT(maze41.walls().size(), 500u);
+  ASSERT_GT(building.walls().size(), 3000u);
+  int episodes = 0;
+  World a(maze41, WorldParams{}, 11);
+  EXPECT_EQ(rollout_hash(a, 4000, &episodes), 0x43db3607dddf218fULL) << std::hex << "0x" << rollout_hash(a, 4000);
+  EXPECT_GT(episodes, 100);
+  WorldParams diag;
+  diag.turn_angle = kPi / 4;  // into corners: two contacts at once, where order would show
+  World b(maze41, diag, 11);
+  EXPECT_EQ(rollout_hash(b, 4000), 0x907260a518b72b1cULL) << std::hex << "0x" << rollout_hash(b, 4000);
+  World c(building, diag, 11);
+  EXPECT_EQ(rollout_hash(c, 4000), 0xff6c6200ac5e210aULL) << std::hex << "0x" << rollout_hash(c, 4000);
+}
+
+// Property: at random poses (free space and inside walls alike) in three mazes, every range
+// equals b2World::RayCast over all wall fixtures (the World's rays before its index), bit for bit.
+TEST(WorldLarge, RangesEqualBox2DRayCastOverAllWalls) {
+  std::mt19937_64 rng(21);
+  for (const Maze& m : std::vector<Maze>{Maze::builtin("cross"), gtsom_nav::testing::ascii_maze(20, 2, 40),
+                        gtsom_nav::testing::building_map(60.0, 40.0, 2)}) {
+    WorldParams p = noiseless();
+    p.n_rays = 61;
+    p.range_max = 7.5;
+    World w(m, p, 1);
+    Box2DReference ref(m);
+    const Bounds& b = m.bounds();
+    std::uniform_real_distribution<double> ux(b.min_x - 1.0, b.max_x + 1.0),
+        uy(b.min_y - 1.0, b.max_y + 1.0), ut(-kPi, kPi);
+    int echoes = 0;
+    for (int k = 0; k < 3000; ++k) {
+      Pose2D pose{ux(rng), uy(rng), ut(rng)};
+      if (k % 10 == 0) pose = m.starts()[k % m.starts().size()];  // exact grid points too
+      if (k % 10 == 1) pose = {std::round(pose.x), std::round(pose.y), kPi / 2 * (k % 4)};
+      const std::vector<double> got = w.cast_rays(pose).ranges;
+      const std::vector<double> want = ref.scan(p, pose);
+      for (int i = 0; i < p.n_rays; ++i) {
+        ASSERT_EQ(got[i], want[i]) << m.name() << " pose (" << pose.x << ", " << pose.y << ", "
+                                   << pose.theta << ") ray " << i;
+        echoes += got[i] < p.range_max;
+      }
+    }
+    EXPECT_GT(echoes, 3000 * p.n_rays / 4) << m.name();
+  }
+}
+
+// The world keeps its walls across episodes now: a world that has run hundreds of episodes
+// must continue exactly like a brand-new World given the same state (checkpoint), episode by
+// episode, so that nothing of the Box2D history (broad-phase tree, contact lists, allocators)
+// leaks into the physics.
+TEST(WorldLarge, ALongLivedWorldEqualsAFreshWorldEveryEpisode) {
+  const Maze maze = gtsom_nav::testing::ascii_maze(20, 3, 40);
+  WorldParams p;
+  p.turn_angle = kPi / 4;
+  World a(maze, p, 5);
+  std::mt19937 pick(9);
+  for (int episode = 0; episode < 150; ++episode) {
+    std::stringstream state;
+    a.save(state);
+    World fresh(maze, p, 77);
+    fresh.load_state(state);
+    expect_same(a.last_step(), fresh.last_step());
+    while (!a.episode_over()) {
+      const Action act = static_cast<Action>(pick() % 3);
+      expect_same(a.step(act), fresh.step(act));
+      if (::testing::Test::HasFailure()) return;
+    }
+    a.reset();
+  }
 }
