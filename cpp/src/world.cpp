@@ -174,6 +174,10 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
     fd.friction = 0.0f;
     fd.restitution = 0.0f;
     robot_fixture = robot->CreateFixture(&fd);
+    // Pair the new proxy with the walls now, as the next Step would do first (nothing moves in
+    // between): Box2D's move buffer is emptied only there, and DestroyProxy scans it, so resets
+    // without a Step in between (turns-only episodes) would otherwise grow it without bound.
+    const_cast<b2ContactManager&>(world->GetContactManager()).FindNewContacts();
     theta = wrap_angle(start.theta);
     contact = false;
   }
@@ -252,10 +256,7 @@ struct World::Impl : public b2ContactListener, public b2RayCastCallback {
   }
 
   WorldStep& begin_episode_at(const Pose2D start) {
-    // A fresh b2World every episode: an episode's physics depends on its start and actions
-    // alone, not on the Box2D history (broad-phase tree, contact lists) of earlier ones, so a
-    // world loaded from a checkpoint continues exactly (save/load).
-    build();
+    // The walls stay; the robot's body is new (place_robot).
     place_robot(start);
     ++episodes;
     over = false;
@@ -360,7 +361,6 @@ const WorldStep& World::reset(std::uint64_t seed) {
   impl_->rng.seed(seed);
   impl_->normal.reset();
   impl_->episodes = 0;
-  impl_->build();
   return impl_->begin_episode();
 }
 
@@ -459,7 +459,6 @@ void World::load_state(std::istream& stream) {
   m.rng = rng;
   m.normal = normal;
   m.episodes = episodes;
-  m.build();
   m.place_robot(last.true_pose);
   m.over = over;
   m.last = std::move(last);
