@@ -299,7 +299,8 @@ struct World::Impl : public b2ContactListener {
 
   ~Impl() override = default;
 
-  // A fresh b2World: walls on one static body, the robot out of the way until reset places it.
+  // The b2World, once per World: walls on one static body (and their ray index), the robot out
+  // of the way until reset places it.
   void build() {
     world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
     world->SetContactListener(this);

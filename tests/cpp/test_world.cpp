@@ -1,7 +1,6 @@
 // World: Box2D physics, sensors, odometry, task semantics, determinism.
-#include <gtest/gtest.h>
-
 #include <box2d/box2d.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
@@ -507,22 +506,26 @@ TEST(WorldLarge, RolloutsOnLargeMazesAreThoseOfTheFreshWorldCode) {
   ASSERT_GT(building.walls().size(), 3000u);
   int episodes = 0;
   World a(maze41, WorldParams{}, 11);
-  EXPECT_EQ(rollout_hash(a, 4000, &episodes), 0x43db3607dddf218fULL) << std::hex << "0x" << rollout_hash(a, 4000);
+  EXPECT_EQ(rollout_hash(a, 4000, &episodes), 0x43db3607dddf218fULL)
+      << std::hex << "0x" << rollout_hash(a, 4000);
   EXPECT_GT(episodes, 100);
   WorldParams diag;
   diag.turn_angle = kPi / 4;  // into corners: two contacts at once, where order would show
   World b(maze41, diag, 11);
-  EXPECT_EQ(rollout_hash(b, 4000), 0x907260a518b72b1cULL) << std::hex << "0x" << rollout_hash(b, 4000);
+  EXPECT_EQ(rollout_hash(b, 4000), 0x907260a518b72b1cULL)
+      << std::hex << "0x" << rollout_hash(b, 4000);
   World c(building, diag, 11);
-  EXPECT_EQ(rollout_hash(c, 4000), 0xff6c6200ac5e210aULL) << std::hex << "0x" << rollout_hash(c, 4000);
+  EXPECT_EQ(rollout_hash(c, 4000), 0xff6c6200ac5e210aULL)
+      << std::hex << "0x" << rollout_hash(c, 4000);
 }
 
 // Property: at random poses (free space and inside walls alike) in three mazes, every range
 // equals b2World::RayCast over all wall fixtures (the World's rays before its index), bit for bit.
 TEST(WorldLarge, RangesEqualBox2DRayCastOverAllWalls) {
   std::mt19937_64 rng(21);
-  for (const Maze& m : std::vector<Maze>{Maze::builtin("cross"), gtsom_nav::testing::ascii_maze(20, 2, 40),
-                        gtsom_nav::testing::building_map(60.0, 40.0, 2)}) {
+  for (const Maze& m :
+       std::vector<Maze>{Maze::builtin("cross"), gtsom_nav::testing::ascii_maze(20, 2, 40),
+                         gtsom_nav::testing::building_map(60.0, 40.0, 2)}) {
     WorldParams p = noiseless();
     p.n_rays = 61;
     p.range_max = 7.5;

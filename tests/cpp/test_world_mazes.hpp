@@ -73,7 +73,7 @@ inline Maze building_map(double width_m, double height_m, std::uint64_t seed, do
   auto at = [&](int x, int y) -> std::uint8_t& { return occ[std::size_t(h - 1 - y) * w + x]; };
   for (int x = 0; x < w; ++x) at(x, 0) = at(x, 1) = at(x, h - 1) = at(x, h - 2) = 1;
   for (int y = 0; y < h; ++y) at(0, y) = at(1, y) = at(w - 1, y) = at(w - 2, y) = 1;
-  const int min_room = 35, door = 10;  // cells
+  const int min_room = 35, door = 10;   // cells
   std::vector<std::vector<int>> rooms;  // x0, y0, x1, y1 (free, half-open)
   std::vector<std::vector<int>> todo = {{2, 2, w - 2, h - 2}};
   while (!todo.empty()) {
@@ -98,8 +98,8 @@ inline Maze building_map(double width_m, double height_m, std::uint64_t seed, do
     };
     int at_ = -1;
     for (int tries = 0; tries < 100 && at_ < 0; ++tries) {
-      const int p = (split_x ? r[0] : r[1]) + min_room +
-                    int(rng() % std::uint64_t(len - 2 * min_room - 1));
+      const int p =
+          (split_x ? r[0] : r[1]) + min_room + int(rng() % std::uint64_t(len - 2 * min_room - 1));
       if (closed(p)) at_ = p;
     }
     if (at_ < 0) {

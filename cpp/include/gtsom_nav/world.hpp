@@ -24,13 +24,15 @@
 ///   sub-step wins over the goal; ending within the skin of a wall inside the goal radius is a
 ///   goal. Turns never reach the goal (a start within the goal radius is refused).
 ///
-/// Sensors. n_rays rays from the robot's centre, by b2World::RayCast keeping the closest hit and
-/// skipping the robot's own fixture. Ray i points at angle_min + i * angle_increment from the
-/// heading: over a full circle (fov = 2 pi) angle_min = -pi and angle_increment = 2 pi / n, so
-/// with 16 rays ray 8 looks straight ahead, ray 0 straight back, ray 12 left; over a smaller
-/// fov, angle_min = -fov / 2 and angle_increment = fov / (n - 1) (both ends included). An echo
-/// reads the true distance plus N(0, range_noise_sigma²), clamped to [0, range_max]; a ray that
-/// hits nothing reads exactly range_max.
+/// Sensors. n_rays rays from the robot's centre, each reading the closest wall hit, the ranges bit
+/// for bit those of b2World::RayCast over the wall fixtures (the robot's own skipped): the walls
+/// are tested with Box2D's b2EdgeShape::RayCast, found through a uniform grid of the walls built
+/// once per World, so a ray costs the same in a maze of 10 walls or of 10,000. Ray i points at
+/// angle_min + i * angle_increment from the heading: over a full circle (fov = 2 pi) angle_min =
+/// -pi and angle_increment = 2 pi / n, so with 16 rays ray 8 looks straight ahead, ray 0 straight
+/// back, ray 12 left; over a smaller fov, angle_min = -fov / 2 and angle_increment = fov / (n - 1)
+/// (both ends included). An echo reads the true distance plus N(0, range_noise_sigma²), clamped to
+/// [0, range_max]; a ray that hits nothing reads exactly range_max.
 ///
 /// Odometry. The standard odometry motion model (Thrun, Burgard & Fox, Probabilistic Robotics,
 /// table 5.6): the true motion is split into rot1, trans, rot2, each gets zero-mean Gaussian
@@ -40,11 +42,15 @@
 /// A motion shorter than 1e-9 m has rot1 = 0 (a pure turn).
 ///
 /// Randomness. Every random draw (start choice, range noise, odometry noise) comes from the
-/// world's std::mt19937_64, seeded by the caller. reset(seed) rebuilds the Box2D world and
-/// reseeds, so it returns the world to the state of a freshly built World(maze, params, seed):
-/// the same seed and the same actions give the same observations, bit for bit (same build:
-/// std::normal_distribution is the standard library's). reset() without a seed replaces the
-/// robot's body (no contact or solver state survives an episode) and keeps the walls.
+/// world's std::mt19937_64, seeded by the caller. reset(seed) reseeds, so it returns the world to
+/// the state of a freshly built World(maze, params, seed): the same seed and the same actions
+/// give the same observations, bit for bit (same build: std::normal_distribution is the standard
+/// library's). Every reset replaces the robot's body (no contact or solver state survives an
+/// episode); the walls' static body is built once per World. What Box2D keeps of earlier
+/// episodes (its broad-phase tree, allocators) does not reach the physics: the robot's contacts
+/// are created in the walls' creation order and carry no impulse from before, so an episode
+/// depends on its start, actions and generator state alone (a long-lived World and a new one
+/// loaded from its checkpoint step alike: tests/cpp/test_world.cpp, WorldLarge).
 ///
 /// Precision. Box2D computes in single precision: positions and ranges carry float rounding
 /// (~1e-7 relative); mazes must lie within kMaxCoordinate of the origin.
@@ -175,7 +181,7 @@ class World {
   /// The returned reference is last_step(): valid, and overwritten, until the next reset or
   /// step (copy it to keep it; returning a reference spares an allocation per step).
   const WorldStep& reset();
-  /// Reseed the generator with seed, rebuild the Box2D world, then reset().
+  /// Reseed the generator with seed and restart the episode counter, then reset().
   const WorldStep& reset(std::uint64_t seed);
   /// Start a new episode at maze().starts()[start_index] instead of a random start: no draw
   /// from the generator for the start (the noise of the episode still comes from it). For
