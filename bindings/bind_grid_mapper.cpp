@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "checkpoint_pickle.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
 #include "gtsom_nav/world.hpp"
 #include "hints.hpp"
@@ -367,13 +368,14 @@ others build their own. Not thread-safe: one mapper per thread.
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "A mapper from to_bytes(); RuntimeError on a foreign, newer, truncated or "
                   "corrupt buffer")
-      .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
+      .def("__getstate__", &save_bytes)
       .def("__repr__", [](const GridMapper& g) {
         std::ostringstream s;
         s << "GridMapper(mode=" << to_string(g.params().mode) << ", steps=" << g.steps()
           << ", episodes=" << g.episode_records().size() << ", pose=" << repr_pose(g.pose()) << ")";
         return s.str();
       });
+  def_checkpoint_setstate<GridMapper>(m.attr("GridMapper"), &load_bytes);
 }
 
 }  // namespace gtsom_nav::bindings

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "checkpoint_pickle.hpp"
 #include "gtsom_nav/gtsom.hpp"
 #include "hints.hpp"
 #include "numpy_util.hpp"
@@ -228,7 +229,7 @@ Every array property returns a new array (a copy): it does not change as the net
       .def("to_bytes", &save_bytes, "the whole network in the versioned binary format")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "a network from to_bytes(); RuntimeError on a wrong or corrupt buffer")
-      .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
+      .def("__getstate__", &save_bytes)
       .def("__repr__", [](const Gtsom& g) {
         std::ostringstream os;
         os << "Gtsom(input_dim=" << g.input_dim() << ", n_units=" << g.n_units()
@@ -236,6 +237,7 @@ Every array property returns a new array (a copy): it does not change as the net
            << ", steps=" << g.steps() << ")";
         return os.str();
       });
+  def_checkpoint_setstate<Gtsom>(m.attr("Gtsom"), &load_bytes);
 }
 
 }  // namespace gtsom_nav::bindings

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "checkpoint_pickle.hpp"
 #include "gtsom_nav/q_learner.hpp"
 #include "hints.hpp"
 #include "numpy_util.hpp"
@@ -171,13 +172,14 @@ Every array returned is a copy.
       .def("to_bytes", &save_bytes, "the whole learner (generator state included), versioned")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "a learner from to_bytes(); RuntimeError on a wrong or corrupt buffer")
-      .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
+      .def("__getstate__", &save_bytes)
       .def("__repr__", [](const QLearner& q) {
         std::ostringstream os;
         os << "QLearner(n_states=" << q.n_states() << ", n_actions=" << q.params().n_actions
            << ", n_updates=" << q.n_updates() << ", seed=" << q.seed() << ")";
         return os.str();
       });
+  def_checkpoint_setstate<QLearner>(m.attr("QLearner"), &load_bytes);
 }
 
 }  // namespace gtsom_nav::bindings

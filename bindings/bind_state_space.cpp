@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "checkpoint_pickle.hpp"
 #include "gtsom_nav/state_space.hpp"
 #include "params_util.hpp"
 #include "repr.hpp"
@@ -198,10 +199,7 @@ anchored at the pose. Different units never share a state.
           "states_of_unit",
           [](const GtsomStateSpace& s, UnitId unit) { return to_array(s.states_of_unit(unit)); },
           py::arg("unit"), "ids of a unit's states in creation order (empty if none); a copy")
-      .def(py::pickle(
-               &save_bytes,
-               [](const py::bytes& d) { return load_as<GtsomStateSpace>(d, "GtsomStateSpace"); }),
-           py::arg("state"))
+      .def("__getstate__", &save_bytes)
       .def("__repr__", [](const GtsomStateSpace& s) {
         const auto& p = s.params();
         std::ostringstream os;
@@ -211,6 +209,9 @@ anchored at the pose. Different units never share a state.
            << ", inherit_values=" << (p.inherit_values ? "True" : "False") << ")";
         return os.str();
       });
+  def_checkpoint_setstate<GtsomStateSpace>(m.attr("GtsomStateSpace"), [](const py::bytes& d) {
+    return load_as<GtsomStateSpace>(d, "GtsomStateSpace");
+  });
 
   py::class_<GridStateSpace, StateSpace>(m, "GridStateSpace", R"doc(
 Fixed (x, y, heading) grid cells from the pose estimate alone; the winner is ignored. Cells are
@@ -224,10 +225,7 @@ numbered in the order first visited. The baseline that tests the planning level 
             return py::make_tuple(c.i, c.j, c.heading);
           },
           py::arg("pose"), "the cell (i, j, heading_bin) of a pose")
-      .def(py::pickle(
-               &save_bytes,
-               [](const py::bytes& d) { return load_as<GridStateSpace>(d, "GridStateSpace"); }),
-           py::arg("state"))
+      .def("__getstate__", &save_bytes)
       .def("__repr__", [](const GridStateSpace& s) {
         const auto& p = s.params();
         std::ostringstream os;
@@ -235,6 +233,9 @@ numbered in the order first visited. The baseline that tests the planning level 
            << ", heading_bins=" << p.heading_bins << ")";
         return os.str();
       });
+  def_checkpoint_setstate<GridStateSpace>(m.attr("GridStateSpace"), [](const py::bytes& d) {
+    return load_as<GridStateSpace>(d, "GridStateSpace");
+  });
 
   m.def("make_state_space", &make_state_space, py::arg("params"),
         "Build the identifier params.kind names (GtsomStateSpace or GridStateSpace).");

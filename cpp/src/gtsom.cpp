@@ -489,6 +489,8 @@ namespace io = detail::io;
 constexpr const char* kTag = "GTSOM";
 // 2: one frame (tag, version, length, payload, checksum over the whole frame).
 constexpr std::uint32_t kVersion = 2;
+// The most unit ids (units inserted over the network's life) a checkpoint may claim.
+constexpr std::int64_t kMaxLoadedUnitIds = std::int64_t{1} << 26;
 
 void write_vec(std::ostream& os, const Eigen::VectorXd& v) {
   io::write_vector(os, std::vector<double>(v.data(), v.data() + v.size()));
@@ -527,9 +529,15 @@ void Gtsom::save(std::ostream& stream) const {
   if (!stream) throw std::runtime_error("Gtsom.save: write failed");
 }
 
-Gtsom Gtsom::load(std::istream& stream) {
-  std::istringstream is(io::read_frame(stream, kTag, kVersion), std::ios::binary);
+Gtsom Gtsom::load(std::istream& stream) try {
+  const std::string payload = io::read_frame(stream, kTag, kVersion);
+  std::istringstream is(payload, std::ios::binary);
   const int input_dim = io::read_pod<int>(is, "input_dim");
+  // The payload holds three vectors of input_dim doubles at least: a larger input_dim is
+  // corrupt, refused before the constructor allocates for it.
+  if (input_dim < 1 || static_cast<std::uint64_t>(input_dim) > payload.size() / 24) {
+    throw std::runtime_error("GTSOM checkpoint corrupt: input_dim " + std::to_string(input_dim));
+  }
   GtsomParams params;
   detail::read_fields(is, params);
   Gtsom g(input_dim, params);  // validates both
@@ -547,29 +555,53 @@ Gtsom Gtsom::load(std::istream& stream) {
     g.born_[i] = io::read_pod<std::int64_t>(is, "birth step");
     g.ids_[i] = io::read_pod<UnitId>(is, "id");
     adj.push_back(io::read_vector<Edge>(is, "edges", static_cast<std::uint64_t>(n)));
+    // Finite, and the lowest habituation so far is at most the current one.
+    if (!(std::isfinite(g.hab_[i]) && std::isfinite(g.min_hab_[i]) && g.min_hab_[i] <= g.hab_[i])) {
+      throw std::runtime_error("GTSOM checkpoint corrupt: habituation");
+    }
   }
   g.next_id_ = io::read_pod<UnitId>(is, "next_id");
   g.p_ = io::read_pod<double>(is, "p");
   g.steps_ = io::read_pod<std::int64_t>(is, "steps");
-  if (g.next_id_ < 0 || g.next_id_ > (std::int64_t{1} << 40)) {
+  // A step inserts one unit at most, so next_id <= steps; the id index (next_id ints, not in
+  // the checkpoint) is capped at kMaxLoadedUnitIds so a corrupt pair cannot allocate gigabytes.
+  if (g.next_id_ < n || g.next_id_ > g.steps_ || g.next_id_ > kMaxLoadedUnitIds) {
     throw std::runtime_error("GTSOM checkpoint corrupt: next_id");
+  }
+  if (!(g.p_ >= 0.0 && std::isfinite(g.p_))) {
+    throw std::runtime_error("GTSOM checkpoint corrupt: p");
   }
   g.index_of_id_.assign(static_cast<std::size_t>(g.next_id_), -1);
   for (int i = 0; i < n; ++i) {
     const UnitId id = g.ids_[i];
-    if (id < 0 || id >= g.next_id_ || g.index_of_id_[id] != -1) {
+    if (id < 0 || id >= g.next_id_ || g.index_of_id_[id] != -1 || g.born_[i] < 0 ||
+        g.born_[i] > g.steps_) {
       throw std::runtime_error("GTSOM checkpoint corrupt: unit ids");
     }
     g.index_of_id_[id] = i;
-    for (const Edge& e : adj[i]) {
-      if (e.to < 0 || e.to >= n || e.to == i) {
+    // Edges are undirected: each is stored at both ends with one age (step() relies on the
+    // other end's copy: find_edge(e.to, v) is dereferenced), and a pair is linked once.
+    for (std::size_t k = 0; k < adj[i].size(); ++k) {
+      const Edge& e = adj[i][k];
+      if (e.to < 0 || e.to >= n || e.to == i || e.age < 0) {
         throw std::runtime_error("GTSOM checkpoint corrupt: edges");
+      }
+      const auto& other = adj[e.to];
+      const auto back = std::count_if(other.begin(), other.end(),
+                                      [&](const Edge& b) { return b.to == i && b.age == e.age; });
+      const auto twins =
+          std::count_if(adj[i].begin(), adj[i].end(), [&](const Edge& b) { return b.to == e.to; });
+      if (back != 1 || twins != 1) {
+        throw std::runtime_error("GTSOM checkpoint corrupt: edges are not symmetric");
       }
     }
   }
   g.adj_ = std::move(adj);
   io::expect_end(is, kTag);
   return g;
+} catch (const std::logic_error& e) {
+  // A value the constructor refuses (a parameter, input_dim): corrupt, as every other field.
+  io::corrupt(std::string(kTag) + ": " + e.what());
 }
 
 }  // namespace gtsom_nav

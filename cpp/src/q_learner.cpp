@@ -22,6 +22,9 @@ constexpr const char* kTag = "QLEARNER";
 // versions are refused.
 constexpr std::uint32_t kVersion = 3;
 
+// The most actions a checkpoint may claim.
+constexpr int kMaxLoadedActions = 1 << 16;
+
 QLearnerParams read_params(std::istream& is) {
   QLearnerParams p;
   detail::read_fields(is, p);
@@ -29,6 +32,13 @@ QLearnerParams read_params(std::istream& is) {
     p.validate();
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("QLEARNER checkpoint corrupt: ") + e.what());
+  }
+  // The learner allocates per action before any state row is read (a row holds 24 bytes per
+  // action): a corrupt count is refused here, not allocated.
+  if (p.n_actions > kMaxLoadedActions) {
+    throw std::runtime_error("QLEARNER checkpoint corrupt: n_actions " +
+                             std::to_string(p.n_actions) + " (at most " +
+                             std::to_string(kMaxLoadedActions) + ")");
   }
   return p;
 }
@@ -399,15 +409,12 @@ void QLearner::save(std::ostream& stream) const {
   if (!stream) throw std::runtime_error("QLearner.save: write failed");
 }
 
-QLearner QLearner::load(std::istream& stream) {
+QLearner QLearner::load(std::istream& stream) try {
   std::istringstream is(io::read_frame(stream, kTag, kVersion), std::ios::binary);
   const QLearnerParams params = read_params(is);
   const auto seed = io::read_pod<std::uint64_t>(is, "seed");
   QLearner q(params, seed);
-  const auto rng_chars = io::read_vector<char>(is, "generator state", 1u << 16);
-  std::istringstream rng_text(std::string(rng_chars.begin(), rng_chars.end()));
-  rng_text >> q.rng_;
-  if (!rng_text) throw std::runtime_error("QLEARNER checkpoint corrupt: generator state");
+  io::read_text_state(is, "QLEARNER generator state", q.rng_);
   const auto n = io::read_pod<std::uint64_t>(is, "number of states");
   if (n > (std::uint64_t{1} << 32)) throw std::runtime_error("QLEARNER checkpoint corrupt");
   std::vector<double> values(q.n_actions_), traces(q.n_actions_, 0.0);
@@ -433,7 +440,7 @@ QLearner QLearner::load(std::istream& stream) {
   q.pending_steps_ = io::read_pod<int>(is, "pending steps");
   q.pending_return_ = io::read_pod<double>(is, "pending return");
   q.pending_discount_ = io::read_pod<double>(is, "pending discount");
-  q.in_episode_ = io::read_pod<std::uint8_t>(is, "in episode") != 0;
+  q.in_episode_ = io::read_bool(is, "in episode");
   q.n_updates_ = io::read_pod<std::int64_t>(is, "update count");
   q.n_decisions_ = io::read_pod<std::int64_t>(is, "decision count");
   q.n_explorations_ = io::read_pod<std::int64_t>(is, "exploration count");
@@ -446,6 +453,8 @@ QLearner QLearner::load(std::istream& stream) {
   }
   io::expect_end(is, kTag);
   return q;
+} catch (const std::logic_error& e) {
+  io::corrupt(std::string(kTag) + ": " + e.what());
 }
 
 }  // namespace gtsom_nav

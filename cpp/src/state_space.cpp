@@ -39,9 +39,11 @@ void require_finite_pose(const Pose2D& p, const char* who) {
                   ": pose must be finite, got (", p.x, ", ", p.y, ", ", p.theta, ")");
 }
 
-StateSpaceParams read_params(std::istream& is) {
+StateSpaceParams read_params(std::istream& is, StateSpaceKind kind) {
   StateSpaceParams p;
   detail::read_fields(is, p);
+  // The constructor would overwrite it: a kind other than the frame's is corrupt, not fixed.
+  if (p.kind != kind) throw std::runtime_error("state space checkpoint corrupt: params.kind");
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {
@@ -96,7 +98,7 @@ std::unique_ptr<StateSpace> make_state_space(const StateSpaceParams& params) {
   throw std::invalid_argument("StateSpaceParams.kind is not a StateSpaceKind");
 }
 
-std::unique_ptr<StateSpace> load_state_space(std::istream& stream) {
+std::unique_ptr<StateSpace> load_state_space(std::istream& stream) try {
   std::istringstream is(io::read_frame(stream, kTag, kVersion), std::ios::binary);
   const auto kind = static_cast<StateSpaceKind>(io::read_pod<std::uint8_t>(is, "identifier kind"));
   std::unique_ptr<StateSpace> space;
@@ -113,6 +115,8 @@ std::unique_ptr<StateSpace> load_state_space(std::istream& stream) {
   }
   io::expect_end(is, kTag);
   return space;
+} catch (const std::logic_error& e) {
+  io::corrupt(std::string(kTag) + ": " + e.what());
 }
 
 // ---- GtsomStateSpace ----------------------------------------------------------------------
@@ -267,7 +271,7 @@ void GtsomStateSpace::save(std::ostream& stream) const {
 }
 
 std::unique_ptr<GtsomStateSpace> GtsomStateSpace::load_body(std::istream& is) {
-  auto space = std::make_unique<GtsomStateSpace>(read_params(is));
+  auto space = std::make_unique<GtsomStateSpace>(read_params(is, StateSpaceKind::gtsom));
   space->next_id_ = io::read_pod<StateId>(is, "next state id");
   const auto n = io::read_pod<std::uint64_t>(is, "number of states");
   if (space->next_id_ < 0 || n > static_cast<std::uint64_t>(space->next_id_)) {
@@ -381,7 +385,7 @@ void GridStateSpace::save(std::ostream& stream) const {
 }
 
 std::unique_ptr<GridStateSpace> GridStateSpace::load_body(std::istream& is) {
-  auto space = std::make_unique<GridStateSpace>(read_params(is));
+  auto space = std::make_unique<GridStateSpace>(read_params(is, StateSpaceKind::grid));
   const auto n = io::read_pod<std::uint64_t>(is, "number of cells");
   if (n > (std::uint64_t{1} << 40)) throw std::runtime_error("state space checkpoint corrupt");
   for (std::uint64_t k = 0; k < n; ++k) {

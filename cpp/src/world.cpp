@@ -425,15 +425,14 @@ void World::save_payload(const Impl& m, std::ostream& os) {
   io::write_pod<std::int32_t>(os, m.last.episode_step);
 }
 
-void World::load_state(std::istream& stream) {
+void World::load_state(std::istream& stream) try {
   Impl& m = *impl_;
   std::istringstream is(io::read_frame(stream, kWorldTag, kWorldVersion), std::ios::binary);
-  std::istringstream gen(io::read_string(is, "generator state"));
   std::mt19937_64 rng;
   std::normal_distribution<double> normal{0.0, 1.0};
-  if (!(gen >> rng >> normal)) throw std::runtime_error("WORLD checkpoint corrupt: generator");
+  io::read_text_state(is, "WORLD generator", rng, normal);
   const auto episodes = io::read_pod<std::int64_t>(is, "episodes");
-  const bool over = io::read_pod<std::uint8_t>(is, "over") != 0;
+  const bool over = io::read_bool(is, "over");
   WorldStep last;
   last.true_pose = io::read_pose(is, "pose");
   last.scan = m.last.scan;
@@ -449,8 +448,8 @@ void World::load_state(std::istream& stream) {
   const auto outcome = io::read_pod<std::int32_t>(is, "outcome");
   last.episode_step = io::read_pod<std::int32_t>(is, "episode step");
   if (outcome < 0 || outcome > 3 || last.episode_step < 0 || episodes < 0 ||
-      !std::isfinite(last.true_pose.x) || !std::isfinite(last.true_pose.y) ||
-      !std::isfinite(last.true_pose.theta)) {
+      !(std::abs(last.true_pose.x) <= kMaxCoordinate) ||
+      !(std::abs(last.true_pose.y) <= kMaxCoordinate) || !std::isfinite(last.true_pose.theta)) {
     throw std::runtime_error("WORLD checkpoint corrupt: episode state");
   }
   last.outcome = static_cast<Outcome>(outcome);
@@ -463,6 +462,8 @@ void World::load_state(std::istream& stream) {
   m.place_robot(last.true_pose);
   m.over = over;
   m.last = std::move(last);
+} catch (const std::logic_error& e) {
+  io::corrupt(std::string(kWorldTag) + ": " + e.what());
 }
 
 RangeScan World::cast_rays(const Pose2D& pose) const {

@@ -2,9 +2,27 @@
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
+from hypothesis import HealthCheck, settings
 
 from gtsom_nav import Config
+
+# Hypothesis profiles of the fuzz tests (tests/python/test_fuzz_*.py). "ci", the default, keeps
+# them to a few seconds each; "fuzz" (HYPOTHESIS_PROFILE=fuzz, `make fuzz`) searches far longer.
+# No deadline: a C++ call's time varies with the shared machine's load, and a slow example is no
+# bug here (a hang is: the fuzz targets bound their own input sizes).
+settings.register_profile(
+    "ci", max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow]
+)
+settings.register_profile(
+    "fuzz",
+    max_examples=5000,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 #: Ground-truth localization: a run of a few episodes takes milliseconds (for the tests where
 #: the mapper is not what is tested).

@@ -13,7 +13,12 @@
 // frame's bytes, so frames nest (an Agent's payload holds its components' frames). FNV-1a
 // detects every single-byte change of the frame (each step of the hash is a bijection of
 // the state for a fixed prefix), hence every single-bit flip; it is no defence against an
-// adversary. Errors are std::runtime_error naming the tag and what was wrong.
+// adversary. Errors are std::runtime_error naming the tag and what was wrong: every load()
+// turns a value its constructors refuse (std::invalid_argument and the other
+// std::logic_errors) into "checkpoint corrupt" too, so a corrupt checkpoint raises one
+// exception (RuntimeError in Python), whichever field is wrong. Counts are checked before
+// anything is allocated for them: memory grows with the bytes actually read (read_n), or with
+// a count bounded by them.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -109,6 +114,23 @@ inline std::string read_string(std::istream& is, const char* what,
                                std::uint64_t max_size = std::uint64_t{1} << 20) {
   const auto v = read_vector<char>(is, what, max_size);
   return std::string(v.begin(), v.end());
+}
+
+/// Reads standard-library objects (a random engine, a distribution) from the string that
+/// write_string(os, text) stored, where text is `x0 << ' ' << x1 ...` on a fresh stream: their
+/// exact text form. Refused ("corrupt") unless writing them back gives that very text, so that
+/// a loaded checkpoint saves back to its own bytes (stray spaces, signs or digits that
+/// operator>> skips are no longer ignored).
+template <class... T>
+void read_text_state(std::istream& is, const char* what, T&... xs) {
+  const std::string text = read_string(is, what, std::uint64_t{1} << 16);
+  std::istringstream in(text);
+  bool ok = true;
+  ((ok = ok && static_cast<bool>(in >> xs)), ...);
+  std::ostringstream back;
+  const char* sep = "";
+  ((back << sep << xs, sep = " "), ...);
+  if (!ok || back.str() != text) corrupt(what);
 }
 
 /// A pose as three doubles (x, y, theta), exactly.

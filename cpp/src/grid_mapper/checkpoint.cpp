@@ -202,11 +202,7 @@ GridMapper GridMapper::load(std::istream& is) {
     }
     auto impl = std::make_unique<Impl>(params, 0);
     Impl& m = *impl;
-    {
-      std::istringstream text(io::read_string(in, "generator state", 1 << 16));
-      text >> m.rng;
-      if (text.fail()) io::corrupt("generator state");
-    }
+    io::read_text_state(in, "generator state", m.rng);
     m.configure_grid(Pose2D{});
     switch (params.mode) {
       case LocalizationMode::icp_slam:

@@ -1,0 +1,49 @@
+#pragma once
+// Pickling of the classes whose state is a byte checkpoint (to_bytes / from_bytes): Gtsom,
+// QLearner, GridMapper and the state spaces.
+//
+// py::pickle's __setstate__ is a pybind11 constructor, and pybind11 silently skips a
+// constructor called on an instance that is already constructed: Gtsom().__setstate__(data)
+// returned None and changed nothing, whatever the data (issue 14 item 10). This __setstate__ is
+// a plain method instead: on the new, unconstructed instance that unpickling makes it
+// constructs the object (what py::pickle did); on a live one it replaces the object's state.
+// Either way it first loads the bytes whole, so a wrong or corrupt state raises what
+// from_bytes raises (RuntimeError) and leaves the object as it was.
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace gtsom_nav::bindings {
+
+/// Defines `cls.__setstate__` for class T (bound as pybind11::class_<T, ...>) from `load`
+/// (bytes -> T or std::unique_ptr<T>), beside `.def("__getstate__", save)`. Its function is
+/// named "set_state": pybind11 makes any function named __setstate__ a constructor, skipped on
+/// a live object (see the top of this file).
+template <class T, class Load>
+void def_checkpoint_setstate(const pybind11::object& cls, Load load) {
+  namespace py = pybind11;
+  auto set_state = [load](const py::handle& self, const py::bytes& state) {
+    const py::detail::type_info* type = py::detail::get_type_info(typeid(T));
+    if (!py::isinstance<T>(self))
+      throw py::type_error(std::string("__setstate__: expected a ") + type->type->tp_name);
+    auto loaded = load(state);  // first: a refused state changes nothing
+    auto* inst = reinterpret_cast<py::detail::instance*>(self.ptr());
+    py::detail::value_and_holder v_h = inst->get_value_and_holder(type);
+    if (!v_h.holder_constructed()) {  // unpickling: a new instance, constructed here
+      py::detail::initimpl::setstate<py::class_<T>>(v_h, std::move(loaded),
+                                                    Py_TYPE(self.ptr()) != type->type);
+    } else if constexpr (std::is_same_v<decltype(loaded), T>) {
+      *v_h.value_ptr<T>() = std::move(loaded);
+    } else {
+      *v_h.value_ptr<T>() = std::move(*loaded);
+    }
+  };
+  cls.attr("__setstate__") = py::cpp_function(
+      set_state, py::name("set_state"), py::is_method(cls), py::arg("state"),
+      "Load a to_bytes() checkpoint into this object (unpickling calls it); RuntimeError on a "
+      "wrong or corrupt state, which leaves the object unchanged.");
+}
+
+}  // namespace gtsom_nav::bindings
