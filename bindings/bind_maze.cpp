@@ -178,6 +178,8 @@ void bind_maze(py::module_& m) {
 
   m.attr("DEFAULT_ROBOT_RADIUS") = kDefaultRobotRadius;
   m.attr("DEFAULT_GOAL_RADIUS") = kDefaultGoalRadius;
+  // The most cells of an ASCII maze or pixels of an occupancy map (kMaxGridCells).
+  m.attr("MAX_GRID_CELLS") = kMaxGridCells;
 
   py::class_<Maze>(m, "Maze", R"doc(
 Walls (segments), start poses and a goal, in metres in the world frame (x right, y up,

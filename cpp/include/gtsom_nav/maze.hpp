@@ -32,6 +32,11 @@ inline constexpr double kContactSkin = 0.01;
 /// Largest coordinate, metres, that a maze may use (|x|, |y| <= this). Box2D computes in single
 /// precision: at 1e5 m a float still resolves 8 mm.
 inline constexpr double kMaxCoordinate = 1.0e5;
+/// Most cells a grid maze may have: an ASCII maze's lines x longest line (from_ascii) and an
+/// occupancy image's pixels (from_occupancy, and the ROS map reader before it decodes the
+/// image). 2^24: 4096 x 4096, a map_server map of 200 m at 5 cm. Larger inputs are refused
+/// (std::invalid_argument naming the source and this limit) before anything is allocated.
+inline constexpr std::int64_t kMaxGridCells = std::int64_t{1} << 24;
 /// Default side of an ASCII maze's cell, metres (from_ascii).
 inline constexpr double kDefaultCellSize = 1.0;
 /// The cross of docs/design.md §6 by default (cross()): corridor width, arm length (centre to the

@@ -68,11 +68,14 @@ NavResult check_nav(const Maze& m, double radius, double goal_radius) {
     if (c < need) return {NavResult::StartBlocked, i, c};
   }
   // Grid over everything that matters, one cell of margin beyond the robot's reach.
+  // A goal radius beyond the coordinate range reaches no farther than 2 kMaxCoordinate does
+  // (everything lies within kMaxCoordinate): capped, so that the grid's extent stays finite.
   const Goal& g = m.goal();
-  double x0 = std::min({m.bounds().min_x, g.x - goal_radius});
-  double y0 = std::min({m.bounds().min_y, g.y - goal_radius});
-  double x1 = std::max({m.bounds().max_x, g.x + goal_radius});
-  double y1 = std::max({m.bounds().max_y, g.y + goal_radius});
+  const double reach = std::min(goal_radius, 2.0 * kMaxCoordinate);
+  double x0 = std::min({m.bounds().min_x, g.x - reach});
+  double y0 = std::min({m.bounds().min_y, g.y - reach});
+  double x1 = std::max({m.bounds().max_x, g.x + reach});
+  double y1 = std::max({m.bounds().max_y, g.y + reach});
   double cell = std::min(radius / 2.0, 0.05);
   if (cell <= 0.0) cell = 0.05;
   x0 -= need + cell;

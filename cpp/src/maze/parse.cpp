@@ -67,9 +67,17 @@ Maze Maze::from_ascii(const std::string& text, double cell_size, const std::stri
   while (first < last && blank(lines[first])) ++first;
   while (last > first && blank(lines[last - 1])) --last;
   if (first == last) throw std::invalid_argument(src + ": empty maze (no line with a cell)");
+  std::size_t longest = 0;
+  for (std::size_t i = first; i < last; ++i) longest = std::max(longest, lines[i].size());
+  // A short text can span a huge grid (one long line, many empty ones): refused before the
+  // grid is allocated.
+  if (static_cast<double>(longest) * static_cast<double>(last - first) >
+      static_cast<double>(kMaxGridCells))
+    throw std::invalid_argument(
+        src + ": the maze is " + std::to_string(longest) + " x " + std::to_string(last - first) +
+        " cells, more than MAX_GRID_CELLS (" + std::to_string(kMaxGridCells) + ")");
   const int height = static_cast<int>(last - first);
-  int width = 0;
-  for (std::size_t i = first; i < last; ++i) width = std::max(width, int(lines[i].size()));
+  const int width = static_cast<int>(longest);
 
   auto where = [&](int row, int col) {
     return src + ":" + std::to_string(first + row + 1) + ":" + std::to_string(col + 1);
@@ -214,6 +222,10 @@ Maze Maze::from_occupancy(const std::vector<std::uint8_t>& occupied, int width, 
   if (width <= 0 || height <= 0)
     throw std::invalid_argument(src + ": image size must be positive, got " +
                                 std::to_string(width) + " x " + std::to_string(height));
+  if (std::int64_t{width} * height > kMaxGridCells)
+    throw std::invalid_argument(src + ": the map is " + std::to_string(width) + " x " +
+                                std::to_string(height) + " pixels, more than MAX_GRID_CELLS (" +
+                                std::to_string(kMaxGridCells) + ")");
   if (occupied.size() != static_cast<std::size_t>(width) * height)
     throw std::invalid_argument(src + ": occupancy has " + std::to_string(occupied.size()) +
                                 " cells, expected " + std::to_string(width) + " x " +

@@ -37,7 +37,9 @@ def load_maze(spec: MazeSpec) -> Maze:
     if path.suffix.lower() in (".yaml", ".yml"):
         return maze_from_ros_map(text)
     if path.is_file():
-        return Maze.from_ascii(path.read_text(encoding="utf-8"), name=path.stem, source=text)
+        # The C++ file reader: errors name the file (bytes that are not UTF-8 included: they
+        # are refused as unknown characters), and the maze is named after its stem.
+        return Maze.from_ascii(path)
     raise ValueError(
         f"maze {text!r}: not a built-in ({', '.join(Maze.builtin_names())}) nor an existing "
         "file (.txt ASCII maze or .yaml ROS map)"
