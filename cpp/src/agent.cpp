@@ -310,13 +310,13 @@ Agent Agent::load(Maze maze, AgentParams params, std::istream& stream,
   std::istringstream is(io::read_frame(stream, kAgentTag, kAgentVersion), std::ios::binary);
   const std::string tag = io::read_string(is, "tag");
   if (tag != expected_tag) {
-    throw std::runtime_error("checkpoint was written for another configuration (tag '" + tag +
-                             "', expected '" + expected_tag + "')");
+    throw std::runtime_error("checkpoint was written for another configuration (tag '" +
+                             io::quoted(tag) + "', expected '" + io::quoted(expected_tag) + "')");
   }
   const std::string maze_name = io::read_string(is, "maze name");
   if (maze_name != maze.name()) {
-    throw std::runtime_error("checkpoint is of maze '" + maze_name + "', not '" + maze.name() +
-                             "'");
+    throw std::runtime_error("checkpoint is of maze '" + io::quoted(maze_name) + "', not '" +
+                             io::quoted(maze.name()) + "'");
   }
   const auto seed = io::read_pod<std::uint64_t>(is, "seed");
   if (seed != params.seed) {

@@ -538,3 +538,14 @@ def test_a_flag_byte_other_than_0_or_1_is_refused():
     tree.parts = [payload[:flag] + b"\x02" + payload[flag + 1 :]]
     with pytest.raises(RuntimeError, match="in episode is not a boolean"):
         gn.QLearner.from_bytes(tree.serialize())
+
+
+def test_a_maze_name_that_is_not_utf8_is_quoted_in_the_error():
+    """Was UnicodeDecodeError: the message quoted the checkpoint's bytes, and pybind11 could not
+    make a str of them."""
+    tree = parse_frame(agent_blob())
+    payload = tree.payload()
+    at = payload.index(b"cross")  # the maze name, after the tag
+    tree.parts = [payload[:at] + b"cr\xffss" + payload[at + 5 :]]
+    with pytest.raises(RuntimeError, match=r"checkpoint is of maze 'cr\\xffss', not 'cross'"):
+        load_agent(tree.serialize())

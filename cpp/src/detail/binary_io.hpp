@@ -133,6 +133,25 @@ void read_text_state(std::istream& is, const char* what, T&... xs) {
   if (!ok || back.str() != text) corrupt(what);
 }
 
+/// A string read from a checkpoint, fit to quote in an error: bytes outside printable ASCII as
+/// \xNN, cut after 80 characters (an error message must stay valid UTF-8 for Python).
+inline std::string quoted(const std::string& s) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  std::size_t i = 0;
+  for (; i < s.size() && out.size() < 80; ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f && c != '\\') {
+      out.push_back(static_cast<char>(c));
+    } else {
+      out += "\\x";
+      out.push_back(hex[c >> 4]);
+      out.push_back(hex[c & 15]);
+    }
+  }
+  return i < s.size() ? out + "..." : out;
+}
+
 /// A pose as three doubles (x, y, theta), exactly.
 inline void write_pose(std::ostream& os, const Pose2D& p) {
   write_pod(os, p.x);
