@@ -32,7 +32,8 @@ are None, from two extra YAML keys that map_server ignores::
 Walls are the outline of the wall pixels, merged into maximal straight segments (see
 ``Maze.from_occupancy``). Every problem raises before anything is built: ``FileNotFoundError``
 for a missing YAML or image file, ``ValueError`` naming the file and the key (or the YAML line)
-for everything else.
+for everything else, an image larger than :data:`MAX_MAP_PIXELS` (``MAX_GRID_CELLS``, 2^24:
+4096 x 4096) included, refused from its header before its pixels are decoded.
 
 As an occupancy grid (:func:`read_ros_map`), for instance to give a map saved by an earlier
 run (:meth:`GridMapper.save_ros_map`, C++) to the ``mcl`` mode::
@@ -52,15 +53,23 @@ from __future__ import annotations
 
 import math
 import os
+import reprlib
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from gtsom_nav._core import DEFAULT_GOAL_RADIUS, DEFAULT_ROBOT_RADIUS, Maze, OccupancyGrid
+from gtsom_nav._core import (
+    DEFAULT_GOAL_RADIUS,
+    DEFAULT_ROBOT_RADIUS,
+    MAX_GRID_CELLS,
+    Maze,
+    OccupancyGrid,
+)
 
 __all__ = [
+    "MAX_MAP_PIXELS",
     "maze_from_ros_map",
     "read_ros_map",
     "read_ros_map_layers",
@@ -68,13 +77,32 @@ __all__ = [
     "read_ros_map_yaml",
 ]
 
+#: The largest image (width x height, pixels) the reader accepts: Maze.from_occupancy's limit,
+#: MAX_GRID_CELLS. Larger images are refused with a ValueError naming the file and this limit.
+MAX_MAP_PIXELS: int = MAX_GRID_CELLS
+
 _DEFAULT_OCCUPIED = 0.65
 _DEFAULT_FREE = 0.196
 _MODES = ("trinary", "scale", "raw")
 
+# Values quoted in errors are cut short: YAML aliases can make a tiny file's value huge (a
+# 400-byte file, a list of 10^7 items), and repr() of it whole takes seconds and gigabytes.
+_short = reprlib.Repr()
+_short.maxlevel, _short.maxlist, _short.maxdict, _short.maxstring, _short.maxother = 2, 6, 6, 60, 60
+
+
+def _show(v: Any) -> str:
+    r = _short.repr(v)
+    return r if len(r) <= 200 else r[:197] + "..."
+
 
 def _is_number(v: Any) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+    if not isinstance(v, (int, float)) or isinstance(v, bool):
+        return False
+    try:
+        return math.isfinite(v)
+    except OverflowError:  # an int beyond the float range
+        return False
 
 
 def _number(doc: dict, key: str, src: str, default: float | None = None) -> float:
@@ -84,7 +112,7 @@ def _number(doc: dict, key: str, src: str, default: float | None = None) -> floa
         return default
     v = doc[key]
     if not _is_number(v):
-        raise ValueError(f"{src}: key '{key}' must be a finite number, got {v!r}")
+        raise ValueError(f"{src}: key '{key}' must be a finite number, got {_show(v)}")
     return float(v)
 
 
@@ -95,7 +123,7 @@ def _numbers(v: Any, lengths: Sequence[int], what: str, src: str) -> list[float]
         or not all(_is_number(x) for x in v)
     ):
         want = " or ".join(str(n) for n in lengths)
-        raise ValueError(f"{src}: {what} must be a list of {want} finite numbers, got {v!r}")
+        raise ValueError(f"{src}: {what} must be a list of {want} finite numbers, got {_show(v)}")
     return [float(x) for x in v]
 
 
@@ -122,7 +150,7 @@ def read_ros_map_layers(yaml_path: str | os.PathLike) -> dict:
     YAML key) and ``source`` (the YAML path as given).
     """
     import yaml
-    from PIL import Image, UnidentifiedImageError
+    from PIL import Image
 
     src = os.fspath(yaml_path)
     path = Path(src)
@@ -139,13 +167,15 @@ def read_ros_map_layers(yaml_path: str | os.PathLike) -> dict:
         where = f"{src}:{mark.line + 1}:{mark.column + 1}" if mark is not None else src
         problem = getattr(e, "problem", None) or str(e)
         raise ValueError(f"{where}: malformed YAML: {problem}") from None
+    except RecursionError:  # PyYAML composes nested collections recursively
+        raise ValueError(f"{src}: malformed YAML: collections nested too deeply") from None
     if not isinstance(doc, dict):
-        raise ValueError(f"{src}: expected a YAML mapping of map_server keys, got {doc!r}")
+        raise ValueError(f"{src}: expected a YAML mapping of map_server keys, got {_show(doc)}")
 
     if "image" not in doc:
         raise ValueError(f"{src}: missing required key 'image'")
     if not isinstance(doc["image"], str) or not doc["image"]:
-        raise ValueError(f"{src}: key 'image' must be a file name, got {doc['image']!r}")
+        raise ValueError(f"{src}: key 'image' must be a file name, got {_show(doc['image'])}")
     resolution = _number(doc, "resolution", src)
     if resolution <= 0:
         raise ValueError(
@@ -156,7 +186,7 @@ def read_ros_map_layers(yaml_path: str | os.PathLike) -> dict:
     origin = _numbers(doc["origin"], (3,), "key 'origin' ([x, y, yaw])", src)
     negate = doc.get("negate", 0)
     if negate not in (0, 1) or isinstance(negate, float):
-        raise ValueError(f"{src}: key 'negate' must be 0 or 1, got {negate!r}")
+        raise ValueError(f"{src}: key 'negate' must be 0 or 1, got {_show(negate)}")
     occ_th = _number(doc, "occupied_thresh", src, _DEFAULT_OCCUPIED)
     free_th = _number(doc, "free_thresh", src, _DEFAULT_FREE)
     for key, v in (("occupied_thresh", occ_th), ("free_thresh", free_th)):
@@ -168,19 +198,41 @@ def read_ros_map_layers(yaml_path: str | os.PathLike) -> dict:
         )
     mode = doc.get("mode", "trinary")
     if mode not in _MODES:
-        raise ValueError(f"{src}: key 'mode' must be one of {', '.join(_MODES)}, got {mode!r}")
+        raise ValueError(f"{src}: key 'mode' must be one of {', '.join(_MODES)}, got {_show(mode)}")
 
     image_path = Path(doc["image"])
     if not image_path.is_absolute():
         image_path = path.parent / image_path
-    if not image_path.is_file():
-        raise FileNotFoundError(2, f"{src}: key 'image': image file not found", str(image_path))
     try:
+        found = image_path.is_file()
+    except (OSError, ValueError) as e:  # a name too long, a NUL byte
+        raise ValueError(f"{src}: key 'image': cannot read {_show(str(image_path))}: {e}") from None
+    if not found:
+        raise FileNotFoundError(2, f"{src}: key 'image': image file not found", str(image_path))
+    too_big = (
+        f"{src}: key 'image': {str(image_path)!r} is larger than MAX_MAP_PIXELS "
+        f"({MAX_MAP_PIXELS} pixels, 4096 x 4096)"
+    )
+    claimed = None  # the header's size, when too big to decode
+    try:
+        # Image.open reads the header only. PIL's own guard against decompression bombs (a
+        # warning, an error beyond twice its limit) sits far above ours and names no file.
         with Image.open(image_path) as img:
-            img.load()
-            value, alpha = _pixel_values(img)
-    except (UnidentifiedImageError, OSError, ValueError) as e:
+            if img.width * img.height > MAX_MAP_PIXELS:
+                claimed = img.size
+            else:
+                img.load()
+                value, alpha = _pixel_values(img)
+    except (Image.DecompressionBombError, Image.DecompressionBombWarning) as e:
+        raise ValueError(f"{too_big}: {e}") from None
+    except MemoryError:
+        raise
+    except Exception as e:
+        # A broken file: Pillow raises UnidentifiedImageError or OSError mostly, but also
+        # SyntaxError (a broken PNG chunk), EOFError, ValueError and struct.error.
         raise ValueError(f"{src}: key 'image': cannot read {str(image_path)!r}: {e}") from None
+    if claimed is not None:
+        raise ValueError(f"{too_big}: its header says {claimed[0]} x {claimed[1]}")
     if value.size == 0:
         raise ValueError(f"{src}: key 'image': {str(image_path)!r} has no pixel")
 
