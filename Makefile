@@ -11,7 +11,7 @@ EXTRAS ?= test
 # Warnings are errors under CI (CI=true) and wherever WERROR=ON is given.
 WERROR ?= $(if $(CI),ON,OFF)
 
-.PHONY: help deps venv install build test test-cpp test-py test-asan run bench dev-tools format lint typecheck stubs stubs-check clean
+.PHONY: help deps venv install build test test-cpp test-py test-asan fuzz run bench dev-tools format lint typecheck stubs stubs-check clean
 
 help:
 	@echo "make run          the main job: the paper's experiment (installs what is missing first)"
@@ -22,6 +22,7 @@ help:
 	@echo "make test-cpp     ctest on the Release build"
 	@echo "make test-py      pytest on the installed package"
 	@echo "make test-asan    ctest under AddressSanitizer + UndefinedBehaviorSanitizer"
+	@echo "make fuzz         the parsers' fuzz tests with the long hypothesis profile (minutes)"
 	@echo "make lint         ruff check, ruff format --check, clang-format --dry-run"
 	@echo "make typecheck    mypy on the package ([tool.mypy] in pyproject.toml)"
 	@echo "make stubs        regenerate python/gtsom_nav/_core.pyi from the built module"
@@ -60,6 +61,12 @@ test-asan: deps
 
 test-py: install
 	$(PY) -m pytest
+
+# The fuzz tests (tests/python/test_fuzz_*.py) with HYPOTHESIS_PROFILE=fuzz: many more examples
+# than CI's default profile (tests/python/conftest.py). A crash kills pytest: faulthandler prints
+# the test, and hypothesis's database (.hypothesis/) replays the failing input on the next run.
+fuzz: install
+	HYPOTHESIS_PROFILE=fuzz $(PY) -m pytest -q tests/python/test_fuzz_*.py
 
 test: lint typecheck stubs-check test-cpp test-py test-asan
 
