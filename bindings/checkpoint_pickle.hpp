@@ -40,10 +40,19 @@ void def_checkpoint_setstate(const pybind11::object& cls, Load load) {
       *v_h.value_ptr<T>() = std::move(*loaded);
     }
   };
+  // The signature line pybind11 would write names the function "set_state": written here
+  // instead, under its Python name, for the stubs.
+  const std::string signature =
+      "__setstate__(self: " + py::str(cls.attr("__module__")).cast<std::string>() + "." +
+      py::str(cls.attr("__qualname__")).cast<std::string>() + ", state: bytes) -> None\n\n";
+  py::options options;
+  options.disable_function_signatures();
   cls.attr("__setstate__") = py::cpp_function(
       set_state, py::name("set_state"), py::is_method(cls), py::arg("state"),
-      "Load a to_bytes() checkpoint into this object (unpickling calls it); RuntimeError on a "
-      "wrong or corrupt state, which leaves the object unchanged.");
+      py::doc((signature +
+               "Load a to_bytes() checkpoint into this object (unpickling calls it); "
+               "RuntimeError on a wrong or corrupt state, which leaves the object unchanged.")
+                  .c_str()));
 }
 
 }  // namespace gtsom_nav::bindings

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'ray_layout']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'ray_layout']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -407,7 +407,9 @@ class Gtsom:
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: bytes) -> None:
-        ...
+        """
+        Load a to_bytes() checkpoint into this object (unpickling calls it); RuntimeError on a wrong or corrupt state, which leaves the object unchanged.
+        """
     def group_labels(self) -> numpy.typing.NDArray[numpy.int64]:
         """
         index into groups() of every unit, in ids order
@@ -1019,7 +1021,9 @@ class GridMapper:
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: bytes) -> None:
-        ...
+        """
+        Load a to_bytes() checkpoint into this object (unpickling calls it); RuntimeError on a wrong or corrupt state, which leaves the object unchanged.
+        """
     def count_cells(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex) -> CellCount:
         """
         The cells whose centre lies within radius metres of (x, y), and how many are still unknown (off the grid counts as unknown); reads only that window. ValueError for a non-finite point or a radius outside (0, 100].
@@ -1524,7 +1528,9 @@ class GtsomStateSpace(StateSpace):
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: bytes) -> None:
-        ...
+        """
+        Load a to_bytes() checkpoint into this object (unpickling calls it); RuntimeError on a wrong or corrupt state, which leaves the object unchanged.
+        """
     def states_of_unit(self, unit: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.int64]:
         """
         ids of a unit's states in creation order (empty if none); a copy
@@ -1546,7 +1552,9 @@ class GridStateSpace(StateSpace):
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: bytes) -> None:
-        ...
+        """
+        Load a to_bytes() checkpoint into this object (unpickling calls it); RuntimeError on a wrong or corrupt state, which leaves the object unchanged.
+        """
     def cell_of(self, pose: Pose2D) -> tuple[int, int, int]:
         """
         the cell (i, j, heading_bin) of a pose
@@ -1734,7 +1742,9 @@ class QLearner:
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: bytes) -> None:
-        ...
+        """
+        Load a to_bytes() checkpoint into this object (unpickling calls it); RuntimeError on a wrong or corrupt state, which leaves the object unchanged.
+        """
     @typing.overload
     def act(self, observation: StateObservation) -> int:
         """
@@ -3031,5 +3041,6 @@ def ray_layout(n_rays: typing.SupportsInt | typing.SupportsIndex, fov: typing.Su
     """
 DEFAULT_GOAL_RADIUS: float = 0.3
 DEFAULT_ROBOT_RADIUS: float = 0.15
+MAX_GRID_CELLS: int = 16777216
 NO_STATE: int = -1
 __version__: str = '0.1.0'
