@@ -533,8 +533,7 @@ Gtsom Gtsom::load(std::istream& stream) try {
   const std::string payload = io::read_frame(stream, kTag, kVersion);
   std::istringstream is(payload, std::ios::binary);
   const int input_dim = io::read_pod<int>(is, "input_dim");
-  // The payload holds three vectors of input_dim doubles at least: a larger input_dim is
-  // corrupt, refused before the constructor allocates for it.
+  // The payload holds 3 vectors of input_dim doubles: refused before the constructor allocates.
   if (input_dim < 1 || static_cast<std::uint64_t>(input_dim) > payload.size() / 24) {
     throw std::runtime_error("GTSOM checkpoint corrupt: input_dim " + std::to_string(input_dim));
   }
@@ -565,11 +564,9 @@ Gtsom Gtsom::load(std::istream& stream) try {
   g.steps_ = io::read_pod<std::int64_t>(is, "steps");
   // A step inserts one unit at most, so next_id <= steps; the id index (next_id ints, not in
   // the checkpoint) is capped at kMaxLoadedUnitIds so a corrupt pair cannot allocate gigabytes.
-  if (g.next_id_ < n || g.next_id_ > g.steps_ || g.next_id_ > kMaxLoadedUnitIds) {
-    throw std::runtime_error("GTSOM checkpoint corrupt: next_id");
-  }
-  if (!(g.p_ >= 0.0 && std::isfinite(g.p_))) {
-    throw std::runtime_error("GTSOM checkpoint corrupt: p");
+  if (g.next_id_ < n || g.next_id_ > g.steps_ || g.next_id_ > kMaxLoadedUnitIds ||
+      !(g.p_ >= 0.0 && std::isfinite(g.p_))) {
+    throw std::runtime_error("GTSOM checkpoint corrupt: next_id, steps or p");
   }
   g.index_of_id_.assign(static_cast<std::size_t>(g.next_id_), -1);
   for (int i = 0; i < n; ++i) {
@@ -579,21 +576,16 @@ Gtsom Gtsom::load(std::istream& stream) try {
       throw std::runtime_error("GTSOM checkpoint corrupt: unit ids");
     }
     g.index_of_id_[id] = i;
-    // Edges are undirected: each is stored at both ends with one age (step() relies on the
-    // other end's copy: find_edge(e.to, v) is dereferenced), and a pair is linked once.
-    for (std::size_t k = 0; k < adj[i].size(); ++k) {
-      const Edge& e = adj[i][k];
-      if (e.to < 0 || e.to >= n || e.to == i || e.age < 0) {
+    // Each edge is stored once at both ends with one age: step() dereferences the other end's
+    // copy (find_edge(e.to, v)->age).
+    for (const Edge& e : adj[i]) {
+      if (e.to < 0 || e.to >= n || e.to == i || e.age < 0 ||
+          std::count_if(
+              adj[e.to].begin(), adj[e.to].end(),
+              [&](const Edge& b) { return b.to == i && b.age == e.age; }) != 1 ||
+          std::count_if(
+              adj[i].begin(), adj[i].end(), [&](const Edge& b) { return b.to == e.to; }) != 1)
         throw std::runtime_error("GTSOM checkpoint corrupt: edges");
-      }
-      const auto& other = adj[e.to];
-      const auto back = std::count_if(other.begin(), other.end(),
-                                      [&](const Edge& b) { return b.to == i && b.age == e.age; });
-      const auto twins =
-          std::count_if(adj[i].begin(), adj[i].end(), [&](const Edge& b) { return b.to == e.to; });
-      if (back != 1 || twins != 1) {
-        throw std::runtime_error("GTSOM checkpoint corrupt: edges are not symmetric");
-      }
     }
   }
   g.adj_ = std::move(adj);
