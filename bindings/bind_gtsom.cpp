@@ -7,6 +7,7 @@
 
 #include "bindings.hpp"
 #include "busy.hpp"
+#include "checkpoint_pickle.hpp"
 #include "gtsom_nav/gtsom.hpp"
 #include "hints.hpp"
 #include "numpy_util.hpp"
@@ -237,7 +238,7 @@ step_many() on another thread"); it does not wait.
       .def("to_bytes", &save_bytes, "the whole network in the versioned binary format")
       .def_static("from_bytes", &load_bytes, py::arg("data"),
                   "a network from to_bytes(); RuntimeError on a wrong or corrupt buffer")
-      .def(py::pickle(&save_bytes, &load_bytes), py::arg("state"))
+      .def("__getstate__", &save_bytes)
       .def("__repr__", [](const Gtsom& g) {
         std::ostringstream os;
         os << "Gtsom(input_dim=" << idle(g).input_dim() << ", n_units=" << g.n_units()
@@ -245,6 +246,7 @@ step_many() on another thread"); it does not wait.
            << ", steps=" << g.steps() << ")";
         return os.str();
       });
+  def_checkpoint_setstate<Gtsom>(m.attr("Gtsom"), &load_bytes);
 }
 
 }  // namespace gtsom_nav::bindings

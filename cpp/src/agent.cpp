@@ -313,16 +313,17 @@ Agent Agent::load(Maze maze, AgentParams params, std::istream& stream,
   std::istringstream is(io::read_frame(stream, kAgentTag, kAgentVersion), std::ios::binary);
   const std::string tag = io::read_string(is, "tag");
   if (tag != expected_tag) {
-    throw std::runtime_error("checkpoint was written for another configuration (tag '" + tag +
-                             "', expected '" + expected_tag + "')");
+    throw std::runtime_error("checkpoint was written for another configuration (tag '" +
+                             io::quoted(tag) + "', expected '" + io::quoted(expected_tag) + "')");
   }
   const std::string maze_name = io::read_string(is, "maze name");
   const auto maze_hash = io::read_pod<std::uint64_t>(is, "maze content hash");
   if (maze_hash != maze.content_hash()) {
     const bool same_name = maze_name == maze.name();
     throw std::runtime_error(
-        "checkpoint is of maze '" + maze_name + "' (content hash " + io::hex(maze_hash) +
-        "), not of this maze '" + maze.name() + "' (" + io::hex(maze.content_hash()) + ")" +
+        "checkpoint is of maze '" + io::quoted(maze_name) + "' (content hash " +
+        io::hex(maze_hash) + "), not of this maze '" + io::quoted(maze.name()) + "' (" +
+        io::hex(maze.content_hash()) + ")" +
         (same_name ? ": same name, but its walls, starts or goal differ" : ""));
   }
   const auto seed = io::read_pod<std::uint64_t>(is, "seed");
