@@ -72,7 +72,7 @@ def bad_inputs(tmp_path):
         (["run", "--config", str(not_utf8), "--out", out], "latin1.toml"),
         (["run", "--config", str(unknown_key), "--out", out], "gtsom.nonsense"),
         (["run", *QUICK, "--maze", str(folder), "--out", out], "a_folder"),
-        (["run", *QUICK, "--maze", str(huge_map), "--out", out], "map image too large"),
+        (["run", *QUICK, "--maze", str(huge_map), "--out", out], "is larger than MAX_MAP_PIXELS"),
         (["run", *QUICK, "--maze", str(tmp_path / "no.yaml"), "--out", out], "no.yaml"),
         (["run", *QUICK, "--maze", "no_such_maze", "--out", out], "no_such_maze"),
         (["run", *QUICK, "--set", "run.episodes=99999999999999999999999"], "run.episodes"),
@@ -109,8 +109,8 @@ def test_a_pgm_claiming_a_huge_image_is_one_line(tmp_path, capsys):
     write_pgm(tmp_path / "huge.pgm", 100_000, 100_000)
     argv = ["run", *QUICK, "--maze", str(map_yaml(tmp_path, "huge.pgm"))]
     assert main([*argv, "--out", str(tmp_path / "out")]) == 2
-    # PIL's message names no file; gtsom_nav.io.ros_map does not add it (yet).
-    assert "map image too large" in one_error_line(capsys.readouterr().err, "run")
+    line = one_error_line(capsys.readouterr().err, "run")
+    assert "huge.pgm" in line and "is larger than MAX_MAP_PIXELS" in line
 
 
 def test_a_maze_that_is_a_folder_is_one_line(tmp_path, capsys):

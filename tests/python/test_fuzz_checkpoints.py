@@ -547,5 +547,9 @@ def test_a_maze_name_that_is_not_utf8_is_quoted_in_the_error():
     payload = tree.payload()
     at = payload.index(b"cross")  # the maze name, after the tag
     tree.parts = [payload[:at] + b"cr\xffss" + payload[at + 5 :]]
-    with pytest.raises(RuntimeError, match=r"checkpoint is of maze 'cr\\xffss', not 'cross'"):
-        load_agent(tree.serialize())
+    # The maze is identified by its content hash: the name is quoted when the hash differs.
+    cross, params = agent_setup()
+    g = cross.goal
+    moved = gn.Maze(cross.walls, cross.starts, gn.Goal(g.x, g.y - 0.25, g.radius), name="cross")
+    with pytest.raises(RuntimeError, match=r"checkpoint is of maze 'cr\\xffss' \(content hash"):
+        gn.Agent.from_bytes(moved, params, tree.serialize(), "fuzz")
