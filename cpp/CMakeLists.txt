@@ -8,6 +8,7 @@ add_library(gtsom_nav_core STATIC
   src/maze/builtin.cpp
   src/maze/parse.cpp
   src/world.cpp
+  src/world_batch.cpp
   src/grid_mapper/params.cpp
   src/grid_mapper/grid.cpp
   src/grid_mapper/scan_to_map.cpp
@@ -33,6 +34,8 @@ target_include_directories(gtsom_nav_core
 # sources, and for the bindings and tests that check the framing from outside.
 add_library(gtsom_nav_detail INTERFACE)
 target_include_directories(gtsom_nav_detail INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# WorldBatch's thread pool.
+find_package(Threads REQUIRED)
 target_link_libraries(gtsom_nav_core
   PUBLIC Eigen3::Eigen
-  PRIVATE gtsom_nav_warnings box2d::box2d mrpt::maps mrpt::slam)
+  PRIVATE gtsom_nav_warnings box2d::box2d mrpt::maps mrpt::slam Threads::Threads)

@@ -6,6 +6,7 @@ add_executable(gtsom_nav_tests
   test_maze.cpp
   test_world.cpp
   test_world_checkpoint.cpp
+  test_world_batch.cpp
   test_state_space.cpp
   test_q_learner.cpp
   test_q_lambda.cpp
