@@ -28,6 +28,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d REQUIRED)
 find_package(mrpt-maps REQUIRED)
 find_package(mrpt-slam REQUIRED)
+find_package(Threads REQUIRED)                # Threads::Threads (WorldBatch's pool)
 
 add_library(gtsom_nav_warnings INTERFACE)
 target_compile_options(gtsom_nav_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -19,6 +19,7 @@ pybind11_add_module(_core
   bind_q_learner.cpp
   bind_maze.cpp
   bind_world.cpp
+  bind_world_batch.cpp
   bind_agent.cpp
   bind_evaluation.cpp
 )

@@ -11,6 +11,7 @@ void bind_state_space(pybind11::module_& m);
 void bind_q_learner(pybind11::module_& m);
 void bind_maze(pybind11::module_& m);
 void bind_world(pybind11::module_& m);
+void bind_world_batch(pybind11::module_& m);
 void bind_agent(pybind11::module_& m);
 void bind_evaluation(pybind11::module_& m);
 

@@ -19,6 +19,7 @@ PYBIND11_MODULE(_core, m) {
   bindings::bind_q_learner(m);
   bindings::bind_maze(m);
   bindings::bind_world(m);
+  bindings::bind_world_batch(m);
   bindings::bind_agent(m);
   bindings::bind_evaluation(m);
 

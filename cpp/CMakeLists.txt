@@ -34,8 +34,6 @@ target_include_directories(gtsom_nav_core
 # sources, and for the bindings and tests that check the framing from outside.
 add_library(gtsom_nav_detail INTERFACE)
 target_include_directories(gtsom_nav_detail INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# WorldBatch's thread pool.
-find_package(Threads REQUIRED)
 target_link_libraries(gtsom_nav_core
   PUBLIC Eigen3::Eigen
   PRIVATE gtsom_nav_warnings box2d::box2d mrpt::maps mrpt::slam Threads::Threads)

@@ -12,3 +12,6 @@ add_executable(bench_agent bench_agent.cpp)
 target_link_libraries(bench_agent PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)
 add_executable(bench_state_spaces bench_state_spaces.cpp)
 target_link_libraries(bench_state_spaces PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)
+# WorldBatch's thread pool against a std::thread per chunk per step (issue 15, bar 5).
+add_executable(bench_world_batch bench_world_batch.cpp)
+target_link_libraries(bench_world_batch PRIVATE gtsom_nav::core gtsom_nav_warnings Threads::Threads)
