@@ -25,8 +25,14 @@ struct BatchArrays {
   BatchOutput out;
 
   BatchArrays(py::ssize_t n, py::ssize_t rays)
-      : observation({n, rays}), reward(n), terminated(n), truncated(n), outcome(n),
-        episode_step(n), true_pose({n, py::ssize_t(3)}), odometry({n, py::ssize_t(3)}),
+      : observation({n, rays}),
+        reward(n),
+        terminated(n),
+        truncated(n),
+        outcome(n),
+        episode_step(n),
+        true_pose({n, py::ssize_t(3)}),
+        odometry({n, py::ssize_t(3)}),
         ranges({n, rays}) {
     out.observation = observation.mutable_data();
     out.reward = reward.mutable_data();
@@ -86,7 +92,7 @@ RuntimeError ("WorldBatch: busy in step() on another thread").
            }),
            py::arg("maze"), py::arg("num_worlds"), py::arg("params") = WorldParams{},
            py::arg("threads") = 0, py::arg("seed") = kDefaultSeed)
-      .def_property_readonly("num_worlds", guarded(&WorldBatch::size))
+      .def_property_readonly("num_worlds", guarded(&WorldBatch::size), "number of worlds")
       .def_property_readonly("num_threads", guarded(&WorldBatch::num_threads),
                              "threads a call runs on, the caller's included")
       // Copies: through a reference Python could change n_rays under the batch's feet.
@@ -107,7 +113,8 @@ RuntimeError ("WorldBatch: busy in step() on another thread").
               if (!s || s.dtype().kind() != 'u' || s.ndim() != 1 || s.shape(0) != n)
                 throw py::value_error("seeds: expected an unsigned integer array of shape (" +
                                       std::to_string(n) + ",)");
-              seeds = py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>::ensure(s);
+              seeds =
+                  py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>::ensure(s);
             }
             std::vector<BatchReset> k(static_cast<std::size_t>(n));
             for (py::ssize_t i = 0; i < n; ++i) {

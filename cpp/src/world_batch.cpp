@@ -32,89 +32,104 @@ using Clock = std::chrono::steady_clock;
 // spinning one ~0.1 us. Spinning longer than the gap between steps only burns a shared core.
 constexpr auto kSpin = std::chrono::microseconds(50);
 
-// run(f) calls f(c) for every chunk c in [0, chunks): chunk 0 on the calling thread, the others on
-// chunks - 1 persistent workers, and returns when all are done. One run at a time.
-class ChunkPool {
+// run(f) calls f(i) for every item i in [0, items) on the calling thread and threads - 1
+// persistent workers, and returns when all are done. Items are claimed one at a time from a
+// shared ticket, so a worker the kernel has not scheduled yet (the machine is shared) leaves its
+// items to the others instead of stalling the call. One run at a time.
+class WorkPool {
  public:
-  explicit ChunkPool(int chunks) : chunks_(chunks) {
-    for (int c = 1; c < chunks; ++c) workers_.emplace_back([this, c] { work(c); });
+  WorkPool(int threads, int items) : threads_(threads), items_(std::uint32_t(items)) {
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { work(); });
   }
-  ~ChunkPool() {
+  ~WorkPool() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stop_.store(true);
-      generation_.fetch_add(1);
+      ticket_.store(ticket_.load() + (std::uint64_t(1) << 32));  // a new generation wakes them
     }
     wake_.notify_all();
     for (std::thread& t : workers_) t.join();
   }
-  ChunkPool(const ChunkPool&) = delete;
-  ChunkPool& operator=(const ChunkPool&) = delete;
+  WorkPool(const WorkPool&) = delete;
+  WorkPool& operator=(const WorkPool&) = delete;
 
-  int chunks() const { return chunks_; }
+  int threads() const { return threads_; }
 
   void run(const std::function<void(int)>& f) {
-    if (chunks_ == 1) {
-      f(0);
+    if (threads_ == 1) {
+      for (std::uint32_t i = 0; i < items_; ++i) f(int(i));
       return;
     }
     job_ = &f;
-    remaining_.store(chunks_ - 1);
-    generation_.fetch_add(1);  // seq_cst: ordered against a worker's sleeping_ increment
+    done_.store(0);
+    // The ticket: generation in the high 32 bits, next unclaimed item in the low 32 bits.
+    const std::uint64_t gen = (ticket_.load() >> 32) + 1;
+    ticket_.store(gen << 32);  // seq_cst: ordered against a worker's sleeping_ increment
     if (sleeping_.load() > 0) {
       // Taking the lock first: a worker between its check and its wait holds it.
       std::lock_guard<std::mutex> lock(mutex_);
       wake_.notify_all();
     }
-    f(0);
-    // Wait for the workers: spin first (they usually finish with us), then sleep.
+    claim(gen);
+    // Wait for the items the workers hold: spin first (they end with us), then sleep.
     const Clock::time_point t0 = Clock::now();
-    for (int k = 0; remaining_.load() != 0; ++k) {
+    for (int k = 0; done_.load() != items_; ++k) {
       if ((k & 63) == 63 && Clock::now() - t0 > kSpin) {
         std::unique_lock<std::mutex> lock(mutex_);
         caller_sleeping_.store(true);
-        done_.wait(lock, [this] { return remaining_.load() == 0; });
+        done_cv_.wait(lock, [this] { return done_.load() == items_; });
         caller_sleeping_.store(false);
         break;
       }
       GTSOM_NAV_PAUSE();
     }
-    job_ = nullptr;
   }
 
  private:
-  void work(int chunk) {
+  // Claim and run items of generation gen until none is left.
+  void claim(std::uint64_t gen) {
+    std::uint64_t t = ticket_.load();
+    while ((t >> 32) == gen && std::uint32_t(t) < items_) {
+      if (!ticket_.compare_exchange_weak(t, t + 1)) continue;  // t reloaded
+      // Claimed: the caller waits for this item, so job_ is this generation's.
+      (*job_)(int(std::uint32_t(t)));
+      if (done_.fetch_add(1) + 1 == items_ && caller_sleeping_.load()) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        done_cv_.notify_one();
+      }
+      t = ticket_.load();
+    }
+  }
+
+  void work() {
     std::uint64_t seen = 0;
     for (;;) {
-      std::uint64_t g = generation_.load();
+      std::uint64_t gen = ticket_.load() >> 32;
       const Clock::time_point t0 = Clock::now();
-      for (int k = 0; g == seen; ++k, g = generation_.load()) {
+      for (int k = 0; gen == seen; ++k, gen = ticket_.load() >> 32) {
         if ((k & 63) == 63 && Clock::now() - t0 > kSpin) {
           std::unique_lock<std::mutex> lock(mutex_);
           sleeping_.fetch_add(1);
-          wake_.wait(lock, [&] { return generation_.load() != seen; });
+          wake_.wait(lock, [&] { return (ticket_.load() >> 32) != seen; });
           sleeping_.fetch_sub(1);
-          g = generation_.load();
+          gen = ticket_.load() >> 32;
           break;
         }
         GTSOM_NAV_PAUSE();
       }
       if (stop_.load()) return;
-      seen = g;
-      (*job_)(chunk);
-      if (remaining_.fetch_sub(1) == 1 && caller_sleeping_.load()) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        done_.notify_one();
-      }
+      seen = gen;
+      claim(gen);
     }
   }
 
-  int chunks_;
+  int threads_;
+  std::uint32_t items_;
   std::vector<std::thread> workers_;
   std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  std::atomic<std::uint64_t> generation_{0};
-  std::atomic<int> remaining_{0};
+  std::condition_variable wake_, done_cv_;
+  std::atomic<std::uint64_t> ticket_{0};
+  std::atomic<std::uint32_t> done_{0};
   std::atomic<int> sleeping_{0};
   std::atomic<bool> caller_sleeping_{false};
   std::atomic<bool> stop_{false};
@@ -127,11 +142,13 @@ struct WorldBatch::Impl {
   std::vector<World> worlds;
   WorldParams params;
   Maze maze;
-  ChunkPool pool;
+  WorkPool pool;
 
   Impl(std::vector<World> w, int threads)
-      : worlds(std::move(w)), params(worlds.front().params()), maze(worlds.front().maze()),
-        pool(threads) {}
+      : worlds(std::move(w)),
+        params(worlds.front().params()),
+        maze(worlds.front().maze()),
+        pool(threads, int(worlds.size())) {}
 
   // Row i of out from world i's step s.
   void write(int i, const WorldStep& s, const BatchOutput& out) const {
@@ -142,7 +159,8 @@ struct WorldBatch::Impl {
       for (std::size_t k = 0; k < n; ++k)
         out.observation[row + k] = static_cast<float>(s.scan.ranges[k] / params.range_max);
     }
-    if (out.ranges != nullptr) std::copy(s.scan.ranges.begin(), s.scan.ranges.end(), out.ranges + row);
+    if (out.ranges != nullptr)
+      std::copy(s.scan.ranges.begin(), s.scan.ranges.end(), out.ranges + row);
     if (out.reward != nullptr) out.reward[i] = s.reward;
     if (out.terminated != nullptr)
       out.terminated[i] = s.outcome == Outcome::goal || s.outcome == Outcome::collision;
@@ -161,17 +179,15 @@ struct WorldBatch::Impl {
     }
   }
 
-  // f(i) for every world, chunked over the pool; the first exception is rethrown here.
+  // f(i) for every world, spread over the pool; the first world's exception is rethrown here.
   template <class F>
   void for_each_world(F&& f) {
-    const int n = int(worlds.size()), chunks = pool.chunks();
-    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(chunks));
-    const std::function<void(int)> job = [&](int c) {
+    std::vector<std::exception_ptr> errors(worlds.size());
+    const std::function<void(int)> job = [&](int i) {
       try {
-        const int lo = int(std::int64_t(n) * c / chunks), hi = int(std::int64_t(n) * (c + 1) / chunks);
-        for (int i = lo; i < hi; ++i) f(i);
+        f(i);
       } catch (...) {
-        errors[std::size_t(c)] = std::current_exception();
+        errors[std::size_t(i)] = std::current_exception();
       }
     };
     pool.run(job);
@@ -204,8 +220,9 @@ std::vector<World> make_worlds(const Maze& maze, const WorldParams& params, int 
 WorldBatch::WorldBatch(const Maze& maze, const WorldParams& params, int num_worlds, int threads,
                        std::uint64_t seed) {
   if (threads < 0 || threads > kMaxThreads)
-    throw std::invalid_argument("WorldBatch: threads must be in [0, " + std::to_string(kMaxThreads) +
-                                "] (0: automatic), got " + std::to_string(threads));
+    throw std::invalid_argument("WorldBatch: threads must be in [0, " +
+                                std::to_string(kMaxThreads) + "] (0: automatic), got " +
+                                std::to_string(threads));
   std::vector<World> worlds = make_worlds(maze, params, num_worlds, seed);
   // More threads than worlds would leave some without work.
   const int t = std::min(threads == 0 ? default_threads(num_worlds) : threads, num_worlds);
@@ -217,7 +234,7 @@ WorldBatch::WorldBatch(WorldBatch&&) noexcept = default;
 WorldBatch& WorldBatch::operator=(WorldBatch&&) noexcept = default;
 
 int WorldBatch::size() const { return int(impl_->worlds.size()); }
-int WorldBatch::num_threads() const { return impl_->pool.chunks(); }
+int WorldBatch::num_threads() const { return impl_->pool.threads(); }
 const WorldParams& WorldBatch::params() const { return impl_->params; }
 const Maze& WorldBatch::maze() const { return impl_->maze; }
 

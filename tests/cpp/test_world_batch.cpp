@@ -24,9 +24,15 @@ struct Rows {
   BatchOutput out;
 
   Rows(int n, int rays)
-      : observation(std::size_t(n * rays)), ranges(std::size_t(n * rays)), reward(std::size_t(n)),
-        true_pose(std::size_t(3 * n)), odometry(std::size_t(3 * n)), terminated(std::size_t(n)),
-        truncated(std::size_t(n)), outcome(std::size_t(n)), episode_step(std::size_t(n)) {
+      : observation(std::size_t(n * rays)),
+        ranges(std::size_t(n * rays)),
+        reward(std::size_t(n)),
+        true_pose(std::size_t(3 * n)),
+        odometry(std::size_t(3 * n)),
+        terminated(std::size_t(n)),
+        truncated(std::size_t(n)),
+        outcome(std::size_t(n)),
+        episode_step(std::size_t(n)) {
     out.observation = observation.data();
     out.ranges = ranges.data();
     out.reward = reward.data();

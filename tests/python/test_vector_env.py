@@ -26,7 +26,15 @@ def actions(n, steps, seed=0):
 def trace(env, seed, acts):
     """Every (obs, reward, terminated, truncated, info) of a reset(seed) and the steps."""
     obs, info = env.reset(seed=seed)
-    out = [(obs, np.zeros(env.num_envs), np.zeros(env.num_envs, bool), np.zeros(env.num_envs, bool), info)]
+    out = [
+        (
+            obs,
+            np.zeros(env.num_envs),
+            np.zeros(env.num_envs, bool),
+            np.zeros(env.num_envs, bool),
+            info,
+        )
+    ]
     for a in acts:
         out.append(env.step(a))
     return out
@@ -168,7 +176,7 @@ def test_arrays_are_fresh_each_call():
 )
 def test_bad_actions_raise_value_error_naming_them(bad, match):
     env = MazeVectorEnv(num_envs=3)
-    obs, _ = env.reset(seed=0)
+    env.reset(seed=0)
     with pytest.raises(ValueError, match=match):
         env.step(bad)
     # Nothing moved: the next good step is the first step of every episode.
@@ -258,7 +266,9 @@ def test_stable_baselines3_vec_env_api():
         assert r.dtype == rr.dtype
         for i in np.flatnonzero(d):
             dones_seen += 1
-            assert np.array_equal(infos[i]["terminal_observation"], rinfos[i]["terminal_observation"])
+            assert np.array_equal(
+                infos[i]["terminal_observation"], rinfos[i]["terminal_observation"]
+            )
             assert infos[i]["TimeLimit.truncated"] == rinfos[i]["TimeLimit.truncated"]
             truncations += infos[i]["TimeLimit.truncated"]
     assert dones_seen > 10 and truncations > 0

@@ -89,7 +89,14 @@ def run_envpool(args) -> dict | None:
         if python is None:
             return None
         cmd = [python]
-    cmd += ["-c", ENVPOOL_SCRIPT, ENVPOOL_TASK, str(args.num_envs), str(args.seconds), str(args.rounds)]
+    cmd += [
+        "-c",
+        ENVPOOL_SCRIPT,
+        ENVPOOL_TASK,
+        str(args.num_envs),
+        str(args.seconds),
+        str(args.rounds),
+    ]
     res = subprocess.run(cmd, capture_output=True, text=True, check=False)
     if res.returncode != 0:
         print(f"  EnvPool failed to run ({cmd[0]}):\n{res.stderr.strip()[-800:]}")
@@ -98,7 +105,9 @@ def run_envpool(args) -> dict | None:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("--num-envs", type=int, default=16)
     ap.add_argument("--seconds", type=float, default=2.0)
     ap.add_argument("--rounds", type=int, default=5)
@@ -114,8 +123,10 @@ def main() -> None:
 
     acts = np.random.default_rng(7).integers(0, 3, size=(1024, n))
     print(f"load average: {os.getloadavg()[0]:.2f} (1 min), {os.cpu_count()} cores")
-    print(f"{n} envs, cross maze, 'ranges' observation, uniform random actions; "
-          f"best of {args.rounds} x {args.seconds:g} s")
+    print(
+        f"{n} envs, cross maze, 'ranges' observation, uniform random actions; "
+        f"best of {args.rounds} x {args.seconds:g} s"
+    )
     figures = {}
     for threads in (1, 2, 0):
         env = MazeVectorEnv(num_envs=n, threads=threads)
@@ -132,16 +143,20 @@ def main() -> None:
         sync = gymnasium.make_vec("gtsom_nav/Maze-v0", num_envs=n, vectorization_mode="sync")
         sync.reset(seed=0)
         rate = timed(sync.step, acts, n, args.seconds / 2, max(1, args.rounds // 2))
-        print(f"  {'SyncVectorEnv of MazeEnv':<44} {rate:>12,.0f} env-steps/s  "
-              f"(batched: {best_gtsom / rate:.1f}x)")
+        print(
+            f"  {'SyncVectorEnv of MazeEnv':<44} {rate:>12,.0f} env-steps/s  "
+            f"(batched: {best_gtsom / rate:.1f}x)"
+        )
 
     ep = run_envpool(args)
     if ep is None:
         print("  EnvPool: not importable here and no --envpool-python: not measured")
         return
     for threads, rate in ep["runs"].items():
-        print(f"  {'EnvPool ' + ep['version'] + ' ' + ep['task'] + ' threads=' + str(threads):<44} "
-              f"{rate:>12,.0f} env-steps/s")
+        print(
+            f"  {'EnvPool ' + ep['version'] + ' ' + ep['task'] + ' threads=' + str(threads):<44} "
+            f"{rate:>12,.0f} env-steps/s"
+        )
     best_ep = max(ep["runs"].values())
     print(f"  gtsom best / EnvPool best: {best_gtsom / best_ep:.2f}x")
 

@@ -52,8 +52,8 @@ int main(int argc, char** argv) {
   std::vector<std::int64_t> actions(std::size_t(1024) * n);
   for (auto& a : actions) a = pick(rng);
   std::vector<float> obs(std::size_t(n) * 16);
-  std::vector<double> reward(std::size_t(n));
-  std::vector<char> term(std::size_t(n)), trunc(std::size_t(n));
+  std::vector<double> reward(static_cast<std::size_t>(n));
+  std::vector<char> term(static_cast<std::size_t>(n)), trunc(static_cast<std::size_t>(n));
   BatchOutput out;
   out.observation = obs.data();
   out.reward = reward.data();
@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
               n, rounds, seconds);
   for (int threads : {1, 2}) {
     WorldBatch batch(maze, WorldParams{}, n, threads);
-    const double rate = best_rate([&](const std::int64_t* a) { batch.step(a, out); }, actions, n,
-                                  rounds, seconds);
+    const double rate =
+        best_rate([&](const std::int64_t* a) { batch.step(a, out); }, actions, n, rounds, seconds);
     std::printf("  WorldBatch, persistent pool, %d thread(s)   %12.0f env-steps/s  %6.2f us/step\n",
                 threads, rate, 1e6 * n / rate);
   }

@@ -14,12 +14,13 @@
 /// however the worlds are split between them (tests/cpp/test_world_batch.cpp). World i built in
 /// a batch and a lone World with the same seeds and actions give the same observations.
 ///
-/// Threads. The worlds are cut into num_threads() contiguous chunks; the calling thread steps the
-/// first and the pool's workers the others. A worker spins for a few microseconds after its chunk
-/// (the next step usually comes that soon) and then sleeps on a condition variable, so an idle
-/// batch costs no CPU. Box2D's global profiling counters (b2_toiCalls, b2_gjkCalls, ...) are
-/// written by every b2World without synchronisation; nothing reads them, and every other piece of
-/// state a step touches belongs to its world.
+/// Threads. The calling thread and num_threads() - 1 persistent workers claim the worlds one at
+/// a time from a shared counter, so a worker that the kernel has not scheduled yet (the machine
+/// is shared) leaves its worlds to the others instead of stalling the step. A worker spins for
+/// ~50 us after a step (the next one usually comes that soon) and then sleeps on a condition
+/// variable, so an idle batch costs no CPU. Box2D's global profiling counters (b2_toiCalls,
+/// b2_gjkCalls, ...) are written by every b2World without synchronisation; nothing reads them,
+/// and every other piece of state a step touches belongs to its world.
 
 #include <cstdint>
 #include <memory>
@@ -33,15 +34,15 @@ namespace gtsom_nav {
 /// Where a WorldBatch call writes its results: caller-owned C-contiguous arrays of size() rows,
 /// any of them nullptr when not wanted.
 struct BatchOutput {
-  float* observation = nullptr;         ///< [n, n_rays]: float(range / range_max), in [0, 1]
-  double* ranges = nullptr;             ///< [n, n_rays]: ranges, metres
-  double* reward = nullptr;             ///< [n]: the step's reward (0 for a reset row)
-  bool* terminated = nullptr;           ///< [n]: goal or collision
-  bool* truncated = nullptr;            ///< [n]: timeout
-  std::int32_t* outcome = nullptr;      ///< [n]: Outcome values
+  float* observation = nullptr;          ///< [n, n_rays]: float(range / range_max), in [0, 1]
+  double* ranges = nullptr;              ///< [n, n_rays]: ranges, metres
+  double* reward = nullptr;              ///< [n]: the step's reward (0 for a reset row)
+  bool* terminated = nullptr;            ///< [n]: goal or collision
+  bool* truncated = nullptr;             ///< [n]: timeout
+  std::int32_t* outcome = nullptr;       ///< [n]: Outcome values
   std::int64_t* episode_step = nullptr;  ///< [n]: steps since the world's reset
-  double* true_pose = nullptr;          ///< [n, 3]: x, y (metres), theta (radians), ground truth
-  double* odometry = nullptr;           ///< [n, 3]: noisy dx, dy (metres), dtheta (radians)
+  double* true_pose = nullptr;           ///< [n, 3]: x, y (metres), theta (radians), ground truth
+  double* odometry = nullptr;            ///< [n, 3]: noisy dx, dy (metres), dtheta (radians)
 };
 
 /// What reset() does to one world.

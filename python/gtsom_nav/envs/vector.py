@@ -28,6 +28,7 @@ MAX_ENVS = 4096
 
 _KEEP, _RESET, _RESEED = 0, 1, 2  # WorldBatch.reset's kinds
 _INFO_KEYS = ("outcome", "is_success", "true_pose", "odometry", "ranges", "episode_step")
+_GOAL = int(Outcome.goal)
 
 
 def _is_int(x: object) -> bool:
@@ -102,7 +103,9 @@ class MazeVectorEnv(gym.vector.VectorEnv):
                 f"(the mapper is not batched), got pose_source={pose_source!r}"
             )
         if render_mode is not None:
-            raise ValueError(f"MazeVectorEnv renders nothing: render_mode must be None, got {render_mode!r}")
+            raise ValueError(
+                f"MazeVectorEnv renders nothing: render_mode must be None, got {render_mode!r}"
+            )
         if AutoresetMode(autoreset_mode) != AutoresetMode.NEXT_STEP:
             raise ValueError(
                 f"MazeVectorEnv implements AutoresetMode.NEXT_STEP only, got {autoreset_mode!r}"
@@ -168,7 +171,7 @@ class MazeVectorEnv(gym.vector.VectorEnv):
                 raise ValueError("options['reset_mask'] must have at least one True entry")
         if seed is None:
             seeds: list = [None] * n
-        elif _is_int(seed):
+        elif isinstance(seed, (int, np.integer)) and not isinstance(seed, (bool, np.bool_)):
             if not 0 <= seed <= 2**64 - n:
                 raise ValueError(f"seed must be an int in [0, 2**64 - num_envs], got {seed!r}")
             seeds = [int(seed) + i for i in range(n)]
@@ -223,20 +226,25 @@ class MazeVectorEnv(gym.vector.VectorEnv):
         return np.concatenate([obs, feats.astype(np.float32)], axis=1)
 
     def _info(self, rows: tuple, mask: np.ndarray | None) -> dict[str, Any]:
-        outcome = rows[4]
-        values = {
-            "outcome": outcome,
-            "is_success": outcome == int(Outcome.goal),
+        # One allocation for the six masks (each key its own row: changing one changes no other).
+        masks = np.ones((len(_INFO_KEYS), self.num_envs), dtype=np.bool_)
+        if mask is not None:
+            masks[:] = mask
+        m = iter(masks)
+        return {
+            "outcome": rows[4],
+            "_outcome": next(m),
+            "is_success": rows[4] == _GOAL,
+            "_is_success": next(m),
             "true_pose": rows[6],
+            "_true_pose": next(m),
             "odometry": rows[7],
+            "_odometry": next(m),
             "ranges": rows[8],
+            "_ranges": next(m),
             "episode_step": rows[5],
+            "_episode_step": next(m),
         }
-        info: dict[str, Any] = {}
-        for key in _INFO_KEYS:
-            info[key] = values[key]
-            info["_" + key] = np.ones(self.num_envs, dtype=np.bool_) if mask is None else mask.copy()
-        return info
 
     def render(self) -> None:
         return None
@@ -308,7 +316,9 @@ def _sb3_adapter() -> type:
             setattr(self.env, attr_name, value)
 
         def env_method(self, method_name: str, *args, indices=None, **kwargs) -> list[Any]:
-            return [getattr(self.env, method_name)(*args, **kwargs) for _ in self._get_indices(indices)]
+            return [
+                getattr(self.env, method_name)(*args, **kwargs) for _ in self._get_indices(indices)
+            ]
 
         def env_is_wrapped(self, wrapper_class: type, indices=None) -> list[bool]:
             return [False for _ in self._get_indices(indices)]
