@@ -45,9 +45,14 @@ struct BatchArrays {
     out.ranges = ranges.mutable_data();
   }
 
+  // The tuple, with is_success (outcome == goal) appended: cheaper here than in numpy.
   py::tuple result() const {
+    const py::ssize_t n = reward.size();
+    py::array_t<bool> success(n);
+    for (py::ssize_t i = 0; i < n; ++i)
+      success.mutable_data()[i] = outcome.data()[i] == static_cast<std::int32_t>(Outcome::goal);
     return py::make_tuple(observation, reward, terminated, truncated, outcome, episode_step,
-                          true_pose, odometry, ranges);
+                          true_pose, odometry, ranges, success);
   }
 };
 
@@ -69,7 +74,9 @@ py::array_t<std::int64_t, py::array::c_style> int_vector(const py::handle& obj, 
 const char* const kResultDoc =
     "(observation float32 (n, n_rays), reward float64 (n,), terminated bool (n,), truncated bool "
     "(n,), outcome int32 (n,) as Outcome values, episode_step int64 (n,), true_pose float64 (n, "
-    "3), odometry float64 (n, 3), ranges float64 (n, n_rays) in metres): fresh arrays";
+    "3), odometry float64 (n, 3), ranges float64 (n, n_rays) in metres, is_success bool (n,)): "
+    "fresh "
+    "arrays";
 
 }  // namespace
 

@@ -17,7 +17,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
-from gtsom_nav._core import Outcome, WorldBatch, WorldParams
+from gtsom_nav._core import WorldBatch, WorldParams
 from gtsom_nav.envs.maze import check_observation
 from gtsom_nav.io.mazes import MazeSpec, load_maze
 
@@ -28,7 +28,6 @@ MAX_ENVS = 4096
 
 _KEEP, _RESET, _RESEED = 0, 1, 2  # WorldBatch.reset's kinds
 _INFO_KEYS = ("outcome", "is_success", "true_pose", "odometry", "ranges", "episode_step")
-_GOAL = int(Outcome.goal)
 
 
 def _is_int(x: object) -> bool:
@@ -227,14 +226,13 @@ class MazeVectorEnv(gym.vector.VectorEnv):
 
     def _info(self, rows: tuple, mask: np.ndarray | None) -> dict[str, Any]:
         # One allocation for the six masks (each key its own row: changing one changes no other).
-        masks = np.ones((len(_INFO_KEYS), self.num_envs), dtype=np.bool_)
-        if mask is not None:
-            masks[:] = mask
+        masks = np.empty((len(_INFO_KEYS), self.num_envs), dtype=np.bool_)
+        masks[:] = True if mask is None else mask
         m = iter(masks)
         return {
             "outcome": rows[4],
             "_outcome": next(m),
-            "is_success": rows[4] == _GOAL,
+            "is_success": rows[9],
             "_is_success": next(m),
             "true_pose": rows[6],
             "_true_pose": next(m),
