@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'ray_layout']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'ray_layout']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -2565,6 +2565,53 @@ class World:
     def true_pose(self) -> Pose2D:
         """
         same as pose
+        """
+class WorldBatch:
+    """
+    N independent Worlds of one maze, stepped together in one C++ call with the GIL released, on a
+    small persistent pool of threads: the engine of gtsom_nav.envs.vector.MazeVectorEnv.
+    
+    ``WorldBatch(maze, num_worlds, params=WorldParams(), threads=0, seed=0)``: threads 0 picks
+    min(cores, ceil(num_worlds / 4)). ``step(actions)`` steps world i with actions[i], except that a
+    world whose episode ended on the previous step is reset instead (Gymnasium's NEXT_STEP autoreset;
+    its action is ignored, its row reports the reset). ``reset(kinds, seeds)`` resets worlds by kind
+    (0 keep, 1 reset, 2 reseed with seeds[i]). The results do not depend on the number of threads,
+    bit for bit. While a call runs, any other call on the batch from another thread raises
+    RuntimeError ("WorldBatch: busy in step() on another thread").
+    """
+    def __init__(self, maze: Maze, num_worlds: typing.SupportsInt | typing.SupportsIndex, params: WorldParams = ..., threads: typing.SupportsInt | typing.SupportsIndex = 0, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def reset(self, kinds: typing.Any, seeds: typing.Any = None) -> tuple:
+        """
+        Reset world i as kinds[i] says: 0 keep, 1 reset (World.reset()), 2 reseed (World.reset(seeds[i])); seeds: uint64 (n,) or None. Returns (observation float32 (n, n_rays), reward float64 (n,), terminated bool (n,), truncated bool (n,), outcome int32 (n,) as Outcome values, episode_step int64 (n,), true_pose float64 (n, 3), odometry float64 (n, 3), ranges float64 (n, n_rays) in metres, is_success bool (n,)): fresh arrays, a kept world's row its latest observation.
+        """
+    def step(self, actions: typing.Any) -> tuple:
+        """
+        One step of every world (NEXT_STEP autoreset: a world whose episode ended on the previous step is reset instead). actions: integers (n,) in {0, 1, 2}; ValueError names the first bad one. Returns (observation float32 (n, n_rays), reward float64 (n,), terminated bool (n,), truncated bool (n,), outcome int32 (n,) as Outcome values, episode_step int64 (n,), true_pose float64 (n, 3), odometry float64 (n, 3), ranges float64 (n, n_rays) in metres, is_success bool (n,)): fresh arrays.
+        """
+    @property
+    def maze(self) -> Maze:
+        """
+        the Maze (a copy)
+        """
+    @property
+    def num_threads(self) -> int:
+        """
+        threads a call runs on, the caller's included
+        """
+    @property
+    def num_worlds(self) -> int:
+        """
+        number of worlds
+        """
+    @property
+    def params(self) -> WorldParams:
+        """
+        the WorldParams of every world (a copy)
         """
 class ExplorationParams:
     """
