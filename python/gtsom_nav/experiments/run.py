@@ -14,12 +14,18 @@ A run folder holds (file names and columns: :mod:`gtsom_nav.io.run_folder`)::
     groups.png      the paper's figure 4: where each GTSOM group wins, and the unit graph
     map.png         the occupancy grid with the walls and the last episodes' paths
 
-Every file is written atomically (a temporary file in the same folder, then ``os.replace``),
-so a kill at any moment leaves each file either as it was or complete (a power cut is another
-matter: see ``atomic_write(durable=True)``). The checkpoint and
-episodes.csv are written at every episode boundary (``checkpoint_every``); a resumed run
-(``resume=True``) reloads the checkpoint and continues, and its episodes.csv equals that of
-the same run never stopped.
+Every file but episodes.csv is written atomically (a temporary file in the same folder, then
+``os.replace``), so a kill at any moment leaves each either as it was or complete (a power cut
+is another matter: see ``atomic_write(durable=True)``). episodes.csv is appended to, a line per
+episode as it ends (flushed to the OS, not fsynced: :class:`~gtsom_nav.io.files.LineAppender`),
+so that an episode costs one short write, not a rewrite of the run. The checkpoint is written
+when the run starts, every ``checkpoint_every`` episodes (CHECKPOINT_EVERY) and after the last
+one; episodes.csv may run ahead of it, never behind. A resumed run (``resume=True``) reloads the
+checkpoint, writes episodes.csv again from the checkpoint's episodes (dropping the rows after
+it, and a torn last line a kill inside a write left), and runs on: the episodes after the
+checkpoint are run again, and come out the same (the agent is deterministic, its checkpoint
+exact). So a run killed anywhere and resumed, any number of times, ends with the episodes.csv,
+checkpoint.bin and summary.json (timing aside) of the same run never stopped.
 
 Greedy evaluation (``gtsom_nav.evaluate``, C++ evaluation.hpp) runs on copies of the agent, so
 it never changes the learning run: episodes.csv is the same with or without it. Each
@@ -52,7 +58,7 @@ from typing import Any
 from gtsom_nav._core import Agent, AgentParams, EvaluationParams, evaluate
 from gtsom_nav.analysis.runs import summarize, summarize_evaluation
 from gtsom_nav.config import Config
-from gtsom_nav.io.files import atomic_write, read_csv_rows
+from gtsom_nav.io.files import LineAppender, atomic_write, read_csv_rows
 from gtsom_nav.io.mazes import load_maze
 from gtsom_nav.io.run_folder import (
     CHECKPOINT_FILE,
@@ -61,6 +67,7 @@ from gtsom_nav.io.run_folder import (
     EVALUATION_FILE,
     SUMMARY_FILE,
     claim_folder,
+    episode_lines,
     episode_row,
     episodes_csv,
     evaluation_csv,
@@ -70,6 +77,7 @@ from gtsom_nav.io.run_folder import (
 )
 
 __all__ = [
+    "CHECKPOINT_EVERY",
     "FIGURE_FILES",
     "CheckpointError",
     "Progress",
@@ -105,6 +113,11 @@ def new_agent(config: Config) -> Agent:
     """A fresh agent of ``config`` on its ``run.maze``."""
     return Agent(load_maze(config.run.maze), agent_params(config))
 
+
+#: Episodes between a run's checkpoints by default. A checkpoint holds the whole agent (~200 KB
+#: after the default run's 150 episodes, ~3 ms to write); a resume runs again at most this many
+#: episodes minus one (~2 ms each in the default run).
+CHECKPOINT_EVERY = 25
 
 #: The figures a run draws into its folder (``figures=True``).
 FIGURE_FILES = ("reward.png", "groups.png", "map.png")
@@ -227,13 +240,15 @@ def run_experiment(
     resume: bool = False,
     progress: Progress | None = None,
     figures: bool = True,
-    checkpoint_every: int = 1,
+    checkpoint_every: int = CHECKPOINT_EVERY,
 ) -> RunResult:
     """Run ``config.run.episodes`` episodes of the agent on ``maze`` into ``out_dir``.
 
     With ``resume``, ``out_dir`` must hold a run: its config.toml is the config (the
     ``config`` argument is ignored) and its checkpoint the starting point. ``progress`` is
-    called after each episode with (episodes done, episodes in all, the episode's row).
+    called after each episode with (episodes done, episodes in all, the episode's row); on a
+    resume, also for the episodes after the checkpoint that are run again. A checkpoint is
+    written every ``checkpoint_every`` episodes.
     """
     out = Path(out_dir)
     if checkpoint_every < 1:
@@ -266,6 +281,11 @@ def run_experiment(
     fingerprint = config_fingerprint(config)
     agent.recording = figures
     rows = [_record_row(r) for r in agent.history]
+    # episodes.csv as of the checkpoint: the rows a kill left after it (and a torn last line)
+    # go, and are run again below. Once per session; each episode then appends its line.
+    atomic_write(out / EPISODES_FILE, episodes_csv(rows))
+    if not rows:  # a kill before the first periodic checkpoint resumes from this one
+        atomic_write(out / CHECKPOINT_FILE, agent.to_bytes(fingerprint))
     # Evaluations after the checkpoint's episodes are redone (deterministically) below.
     eval_path = out / EVALUATION_FILE
     eval_rows = [
@@ -276,25 +296,27 @@ def run_experiment(
     started = time.perf_counter()
     eval_wall = 0.0
     steps_before = agent.total_steps
-    while len(rows) < total:
-        record = agent.run_episode()
-        rows.append(_record_row(record))
-        done = len(rows)
-        if eval_every > 0 and (done % eval_every == 0 or done == total):
-            eval_started = time.perf_counter()
-            eval_params.index = done
-            eval_rows += [_evaluation_row(done, e) for e in evaluate(agent, eval_params)]
-            eval_wall += time.perf_counter() - eval_started
-        if done % checkpoint_every == 0 or done == total:
-            # evaluation.csv before the checkpoint: it may run ahead of the checkpoint (a resume
-            # drops those rows and redoes them), never behind (evaluations of past agents
-            # cannot be redone). Then the checkpoint: episodes.csv never runs ahead of it.
-            if eval_every > 0:
-                atomic_write(eval_path, evaluation_csv(eval_rows))
-            atomic_write(out / CHECKPOINT_FILE, agent.to_bytes(fingerprint))
-            atomic_write(out / EPISODES_FILE, episodes_csv(rows))
-        if progress is not None:
-            progress(done, total, rows[-1])
+    with LineAppender(out / EPISODES_FILE) as episodes_file:
+        while len(rows) < total:
+            record = agent.run_episode()
+            rows.append(_record_row(record))
+            episodes_file.append(episode_lines(rows[-1:]))
+            done = len(rows)
+            if eval_every > 0 and (done % eval_every == 0 or done == total):
+                eval_started = time.perf_counter()
+                eval_params.index = done
+                eval_rows += [_evaluation_row(done, e) for e in evaluate(agent, eval_params)]
+                eval_wall += time.perf_counter() - eval_started
+            if done % checkpoint_every == 0 or done == total:
+                # After the episode's line: episodes.csv never falls behind the checkpoint.
+                # evaluation.csv before it: it may run ahead of the checkpoint (a resume drops
+                # those rows and redoes them), never behind (past agents' evaluations cannot
+                # be redone).
+                if eval_every > 0:
+                    atomic_write(eval_path, evaluation_csv(eval_rows))
+                atomic_write(out / CHECKPOINT_FILE, agent.to_bytes(fingerprint))
+            if progress is not None:
+                progress(done, total, rows[-1])
     wall = time.perf_counter() - started
     typed = read_episodes(out / EPISODES_FILE)
     summary = summarize(typed)

@@ -11,7 +11,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["atomic_write", "csv_text", "read_csv_rows"]
+__all__ = ["LineAppender", "atomic_write", "csv_text", "read_csv_rows"]
 
 
 def atomic_write(path: str | os.PathLike[str], data: str | bytes, *, durable: bool = False) -> None:
@@ -46,12 +46,15 @@ def csv_text(
     rows: Iterable[Mapping[str, Any]] = (),
     *,
     values: Iterable[Sequence[Any]] = (),
+    header: bool = True,
 ) -> str:
-    """The text of a CSV file: a header of ``columns``, then ``rows`` (dicts keyed by column)
-    and ``values`` (sequences in column order). Lines end in ``\\n``."""
+    """The text of a CSV file: a header of ``columns`` (unless not ``header``: lines to
+    append to one), then ``rows`` (dicts keyed by column) and ``values`` (sequences in column
+    order). Lines end in ``\\n``."""
     out = io.StringIO()
     writer = csv.DictWriter(out, fieldnames=list(columns), lineterminator="\n")
-    writer.writeheader()
+    if header:
+        writer.writeheader()
     writer.writerows(rows)
     csv.writer(out, lineterminator="\n").writerows(values)
     return out.getvalue()
@@ -65,3 +68,30 @@ def read_csv_rows(path: str | os.PathLike[str]) -> list[dict[str, str]]:
             return list(csv.DictReader(f))
         except (csv.Error, UnicodeDecodeError) as e:
             raise ValueError(f"{os.fspath(path)}: not a readable CSV file ({e})") from None
+
+
+class LineAppender:
+    """A text file open for appending whole lines: each :meth:`append` is one ``write`` of
+    complete lines, then a flush, so that a killed process leaves every line it appended in
+    the file (the kernel has it) and at most one torn line at the end, if the kill came inside
+    that ``write``. No fsync: after a power cut the file may lack its last lines (a reader
+    must be able to redo them; a run's resume does, from its checkpoint). A context manager;
+    the folder must exist."""
+
+    def __init__(self, path: str | os.PathLike[str]):
+        self.path = Path(path)
+        self._file = open(self.path, "a", encoding="utf-8", newline="")
+
+    def append(self, text: str) -> None:
+        """Append ``text`` (whole lines, each ending in ``\\n``) and flush it to the OS."""
+        self._file.write(text)
+        self._file.flush()
+
+    def close(self) -> None:
+        self._file.close()
+
+    def __enter__(self) -> LineAppender:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -40,6 +40,7 @@ __all__ = [
     "OUTCOME_NAMES",
     "SUMMARY_FILE",
     "claim_folder",
+    "episode_lines",
     "episode_row",
     "episodes_csv",
     "evaluation_csv",
@@ -153,6 +154,11 @@ def evaluation_row(
 def episodes_csv(rows: Sequence[dict[str, Any]]) -> str:
     """The text of an episodes.csv holding ``rows`` (dicts of EPISODE_COLUMNS)."""
     return csv_text(EPISODE_COLUMNS, rows)
+
+
+def episode_lines(rows: Sequence[dict[str, Any]]) -> str:
+    """The lines of ``rows`` to append to an episodes.csv (its text without the header)."""
+    return csv_text(EPISODE_COLUMNS, rows, header=False)
 
 
 def evaluation_csv(rows: Sequence[dict[str, Any]]) -> str:
