@@ -19,9 +19,10 @@ The package is layered; a module imports only from its own layer or the ones bel
 7. ``cli``: the ``gtsom-nav`` command line.
 
 This facade sits above them all. Importing it loads the C++ module, the config and the io
-layer, and registers the environment; sweep, report and plotting machinery (and matplotlib)
-load on first use: ``gtsom_nav.run_sweep`` and ``gtsom_nav.run_experiment`` are resolved
-lazily.
+layer, and registers the environment (at once if Gymnasium is loaded, else when it is
+imported); numpy, Gymnasium, the sweep, report and plotting machinery (and matplotlib) load
+on first use: ``gtsom_nav.run_sweep``, ``gtsom_nav.run_experiment`` and the ROS map readers
+are resolved lazily.
 """
 
 from __future__ import annotations
@@ -79,19 +80,22 @@ from gtsom_nav._core import (
     make_state_space,
 )
 from gtsom_nav.config import Config, ConfigError
-from gtsom_nav.envs import register_envs
+from gtsom_nav.envs import register_envs_when_imported
 from gtsom_nav.io.mazes import load_maze
-from gtsom_nav.io.ros_map import maze_from_ros_map, read_ros_map
 
 if TYPE_CHECKING:
     from gtsom_nav.experiments.run import run_experiment
     from gtsom_nav.experiments.sweep import run_sweep
+    from gtsom_nav.io.ros_map import maze_from_ros_map, read_ros_map
 
-# Gymnasium >= 1.0 does not auto-load plugins: importing gtsom_nav registers the env.
-register_envs()
+# Gymnasium >= 1.0 does not auto-load plugins: importing gtsom_nav registers the env, now if
+# Gymnasium is loaded, else when it is imported (it and numpy cost ~0.15 s: a run needs neither).
+register_envs_when_imported()
 
 #: Names resolved on first use (module __getattr__), with the module that defines each.
 _LAZY = {
+    "maze_from_ros_map": "gtsom_nav.io.ros_map",
+    "read_ros_map": "gtsom_nav.io.ros_map",
     "run_experiment": "gtsom_nav.experiments.run",
     "run_sweep": "gtsom_nav.experiments.sweep",
 }

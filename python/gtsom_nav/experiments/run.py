@@ -31,8 +31,12 @@ Greedy evaluation (``gtsom_nav.evaluate``, C++ evaluation.hpp) runs on copies of
 it never changes the learning run: episodes.csv is the same with or without it. Each
 evaluation covers every start pose of the maze ``run.eval_episodes_per_start`` times, with
 epsilon 0 and no Q-updates; its noise comes from ``evaluation_seed(run seed, after_episode,
-eval_episode)``. evaluation.csv is written with the checkpoint, and a resumed run drops the rows
-of evaluations after its checkpoint before redoing them, so it equals an uninterrupted run's.
+eval_episode)``. An evaluation runs on a worker thread, on a snapshot of the agent taken at its
+episode boundary (``to_bytes``; the copy is rebuilt on the worker), while the learning episodes
+go on (both in C++ with the GIL released: on two cores the evaluations cost the run little wall
+time). Its rows are collected, in order, before the next checkpoint. evaluation.csv is written
+with the checkpoint, and a resumed run drops the rows of evaluations after its checkpoint
+before redoing them, so it equals an uninterrupted run's.
 
 The folder is marked as a run folder (``gtsom-nav.json``,
 :func:`~gtsom_nav.io.run_folder.claim_folder`) before anything else is written, and a new run
@@ -49,8 +53,10 @@ import hashlib
 import json
 import os
 import stat
+import threading
 import time
 from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -183,6 +189,66 @@ def load_agent(run_dir: str | os.PathLike[str], *, missing_ok: bool = False) -> 
         ) from None
 
 
+def _preload_figures() -> threading.Thread:
+    """Start importing matplotlib and the figure code on a thread, while the episodes run
+    with the GIL released (C++): the import (~0.3 s cold) then overlaps them instead of
+    following them. Errors are left for the main thread's own import to raise."""
+
+    def work() -> None:
+        try:
+            from gtsom_nav.plots.figures import preload
+
+            preload()
+            import gtsom_nav.plots.run  # noqa: F401
+        except Exception:  # the main thread's import raises it again, where it is seen
+            pass
+
+    thread = threading.Thread(target=work, name="gtsom-nav-preload-figures", daemon=True)
+    thread.start()
+    return thread
+
+
+class _Evaluations:
+    """Greedy evaluations of snapshots of a learning agent on one worker thread, their rows
+    handed back in order by :meth:`collect`."""
+
+    def __init__(self, agent: Agent, config: Config):
+        self._maze = agent.maze
+        self._params = agent_params(config)
+        self._per_start = config.run.eval_episodes_per_start
+        self._pool: ThreadPoolExecutor | None = None
+        self._pending: list[Future[list[dict[str, Any]]]] = []
+        #: Seconds the evaluations took on the worker (overlapping the episodes).
+        self.wall = 0.0
+
+    def submit(self, agent: Agent, after_episode: int) -> None:
+        """Evaluate ``agent`` as it is now (between episodes), after ``after_episode``."""
+        data = agent.to_bytes()  # the snapshot; the agent runs on meanwhile
+        if self._pool is None:
+            self._pool = ThreadPoolExecutor(1, thread_name_prefix="gtsom-nav-evaluate")
+        self._pending.append(self._pool.submit(self._evaluate, data, after_episode))
+
+    def _evaluate(self, data: bytes, after_episode: int) -> list[dict[str, Any]]:
+        started = time.perf_counter()
+        snapshot = Agent.from_bytes(self._maze, self._params, data)
+        params = EvaluationParams(episodes_per_start=self._per_start)
+        params.index = after_episode
+        rows = [_evaluation_row(after_episode, e) for e in evaluate(snapshot, params)]
+        self.wall += time.perf_counter() - started
+        return rows
+
+    def collect(self) -> list[dict[str, Any]]:
+        """The rows of every evaluation submitted since the last call, in order (waits)."""
+        rows = [row for future in self._pending for row in future.result()]
+        self._pending.clear()
+        return rows
+
+    def close(self) -> None:
+        """Drop what has not run (a run stopped by an exception); the running one ends."""
+        if self._pool is not None:
+            self._pool.shutdown(wait=False, cancel_futures=True)
+
+
 def _check_regular_files(out: Path, names: tuple[str, ...]) -> None:
     """Each of ``names`` in ``out`` is absent or a regular file (a resume rewrites them; a
     folder or a link loop in their place would fail after the first episode)."""
@@ -277,9 +343,9 @@ def run_experiment(
 
     total = config.run.episodes
     eval_every = config.run.eval_every
-    eval_params = EvaluationParams(episodes_per_start=config.run.eval_episodes_per_start)
     fingerprint = config_fingerprint(config)
     agent.recording = figures
+    preloading = _preload_figures() if figures else None
     rows = [_record_row(r) for r in agent.history]
     # episodes.csv as of the checkpoint: the rows a kill left after it (and a torn last line)
     # go, and are run again below. Once per session; each episode then appends its line.
@@ -294,35 +360,36 @@ def run_experiment(
         if int(r["after_episode"]) <= len(rows)
     ]
     started = time.perf_counter()
-    eval_wall = 0.0
     steps_before = agent.total_steps
+    evaluations = _Evaluations(agent, config)
     with LineAppender(out / EPISODES_FILE) as episodes_file:
-        while len(rows) < total:
-            record = agent.run_episode()
-            rows.append(_record_row(record))
-            episodes_file.append(episode_lines(rows[-1:]))
-            done = len(rows)
-            if eval_every > 0 and (done % eval_every == 0 or done == total):
-                eval_started = time.perf_counter()
-                eval_params.index = done
-                eval_rows += [_evaluation_row(done, e) for e in evaluate(agent, eval_params)]
-                eval_wall += time.perf_counter() - eval_started
-            if done % checkpoint_every == 0 or done == total:
-                # After the episode's line: episodes.csv never falls behind the checkpoint.
-                # evaluation.csv before it: it may run ahead of the checkpoint (a resume drops
-                # those rows and redoes them), never behind (past agents' evaluations cannot
-                # be redone).
-                if eval_every > 0:
-                    atomic_write(eval_path, evaluation_csv(eval_rows))
-                atomic_write(out / CHECKPOINT_FILE, agent.to_bytes(fingerprint))
-            if progress is not None:
-                progress(done, total, rows[-1])
+        try:
+            while len(rows) < total:
+                record = agent.run_episode()
+                rows.append(_record_row(record))
+                episodes_file.append(episode_lines(rows[-1:]))
+                done = len(rows)
+                if eval_every > 0 and (done % eval_every == 0 or done == total):
+                    evaluations.submit(agent, done)
+                if done % checkpoint_every == 0 or done == total:
+                    # After the episode's line: episodes.csv never falls behind the
+                    # checkpoint. evaluation.csv before it: it may run ahead of the checkpoint
+                    # (a resume drops those rows and redoes them), never behind (past agents'
+                    # evaluations cannot be redone).
+                    if eval_every > 0:
+                        eval_rows += evaluations.collect()
+                        atomic_write(eval_path, evaluation_csv(eval_rows))
+                    atomic_write(out / CHECKPOINT_FILE, agent.to_bytes(fingerprint))
+                if progress is not None:
+                    progress(done, total, rows[-1])
+        finally:
+            evaluations.close()
     wall = time.perf_counter() - started
     typed = read_episodes(out / EPISODES_FILE)
     summary = summarize(typed)
     if eval_every > 0:
         summary.update(summarize_evaluation(read_evaluation(eval_path)))
-        summary["eval_wall_time_s"] = eval_wall
+        summary["eval_wall_time_s"] = evaluations.wall
     steps = agent.total_steps - steps_before
     summary.update(
         {
@@ -336,6 +403,8 @@ def run_experiment(
     )
     atomic_write(out / SUMMARY_FILE, json.dumps(summary, indent=2) + "\n")
     if figures:
+        if preloading is not None:
+            preloading.join()
         from gtsom_nav.plots.run import groups_figure, map_figure, reward_figure
 
         reward_png, groups_png, map_png = (out / name for name in FIGURE_FILES)

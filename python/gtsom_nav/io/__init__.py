@@ -3,13 +3,34 @@
 map_server maps (:mod:`~gtsom_nav.io.ros_map`).
 
 The io layer sits just above :mod:`gtsom_nav._core` and imports nothing else of gtsom_nav.
+The ROS map readers (numpy, yaml) load on first use.
 """
 
-from gtsom_nav.io.files import atomic_write, csv_text, read_csv_rows
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from gtsom_nav.io.files import LineAppender, atomic_write, csv_text, read_csv_rows
 from gtsom_nav.io.mazes import load_maze
-from gtsom_nav.io.ros_map import maze_from_ros_map, read_ros_map, read_ros_map_layers
+
+if TYPE_CHECKING:
+    from gtsom_nav.io.ros_map import maze_from_ros_map, read_ros_map, read_ros_map_layers
+
+_LAZY = ("maze_from_ros_map", "read_ros_map", "read_ros_map_layers")
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        from gtsom_nav.io import ros_map
+
+        value = getattr(ros_map, name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'gtsom_nav.io' has no attribute {name!r}")
+
 
 __all__ = [
+    "LineAppender",
     "atomic_write",
     "csv_text",
     "load_maze",

@@ -7,7 +7,6 @@ from pathlib import Path
 from typing import Union
 
 from gtsom_nav._core import Maze
-from gtsom_nav.io.ros_map import maze_from_ros_map
 
 __all__ = ["MazeSpec", "load_maze"]
 
@@ -35,6 +34,8 @@ def load_maze(spec: MazeSpec) -> Maze:
         return Maze.from_ascii(text)
     path = Path(text)
     if path.suffix.lower() in (".yaml", ".yml"):
+        from gtsom_nav.io.ros_map import maze_from_ros_map  # numpy, yaml: on first use
+
         return maze_from_ros_map(text)
     if path.is_file():
         # The C++ file reader: errors name the file (bytes that are not UTF-8 included: they

@@ -1,16 +1,32 @@
-"""What every figure shares: matplotlib's Agg backend (no display needed), saving a figure
-atomically as PNG, the maze's walls and goal on an axes."""
+"""What every figure shares: matplotlib's Agg backend (no display needed), a Figure without
+pyplot, saving a figure atomically as PNG, the maze's walls and goal on an axes.
+
+:func:`new_figure` makes a ``matplotlib.figure.Figure`` on an Agg canvas: no pyplot (whose
+import costs ~0.1 s more than the Figure's, and which keeps a registry of open figures to
+close). :func:`preload` imports what drawing a figure needs, to be called on a thread while
+something else runs with the GIL released (a run's episodes).
+"""
 
 from __future__ import annotations
 
 import io
 import os
+import sys
 from typing import Any
 
 from gtsom_nav.analysis.stats import CONFIDENCE, CURVE_PERIOD
 from gtsom_nav.io.files import atomic_write
 
-__all__ = ["OUTCOME_COLOURS", "draw_walls", "pyplot", "save_figure", "style_reward_axes"]
+__all__ = [
+    "OUTCOME_COLOURS",
+    "colormap",
+    "draw_walls",
+    "new_figure",
+    "preload",
+    "pyplot",
+    "save_figure",
+    "style_reward_axes",
+]
 
 #: The colour of each episode outcome in every figure.
 OUTCOME_COLOURS = {"goal": "#2a9d4b", "collision": "#d1495b", "timeout": "#8d99ae"}
@@ -26,22 +42,64 @@ def pyplot() -> Any:
     return plt
 
 
+def new_figure(figsize: tuple[float, float], dpi: float) -> Any:
+    """A ``matplotlib.figure.Figure`` of ``figsize`` inches at ``dpi`` on an Agg canvas, not
+    known to pyplot (nothing to close)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=figsize, dpi=dpi)
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def colormap(name: str) -> Any:
+    """The matplotlib colormap ``name`` (without pyplot)."""
+    import matplotlib
+
+    return matplotlib.colormaps[name]
+
+
+def preload() -> None:
+    """Import what :func:`new_figure`, :func:`draw_walls` and a PNG save need, and load the
+    default font: the first figure then draws at once. Safe on another thread."""
+    import matplotlib.backends.backend_agg
+    import matplotlib.collections
+    import matplotlib.figure
+    import matplotlib.patches
+    import matplotlib.quiver  # noqa: F401
+    from matplotlib import font_manager
+
+    font_manager.get_font(font_manager.findfont(font_manager.FontProperties()))
+    import PIL.PngImagePlugin  # noqa: F401  (savefig's PNG writer)
+
+
 def save_figure(fig: Any, path: str | os.PathLike[str]) -> None:
-    """Write ``fig`` as a PNG at ``path`` atomically, and close it."""
+    """Write ``fig`` as a PNG at ``path`` atomically, and close it (a pyplot figure)."""
     buf = io.BytesIO()
     fig.savefig(buf, format="png")
-    pyplot().close(fig)
+    if "matplotlib.pyplot" in sys.modules:  # a pyplot figure: drop it from pyplot's registry
+        sys.modules["matplotlib.pyplot"].close(fig)
     atomic_write(path, buf.getvalue())
 
 
 def draw_walls(ax: Any, maze: Any, **kw: Any) -> None:
-    """The walls of ``maze`` (a :class:`gtsom_nav.Maze`) and its goal disc on ``ax``, framed
-    to the maze's bounds, without ticks."""
+    """The walls of ``maze`` (a :class:`gtsom_nav.Maze`, one line collection) and its goal
+    disc on ``ax``, framed to the maze's bounds, without ticks. ``kw``: line style (color,
+    lw, alpha)."""
+    from matplotlib.collections import LineCollection
     from matplotlib.patches import Circle
 
     style = {"color": "black", "lw": 1.5, **kw}
-    for w in maze.walls:
-        ax.plot([w.a[0], w.b[0]], [w.a[1], w.b[1]], **style)
+    segments = [[tuple(w.a), tuple(w.b)] for w in maze.walls]
+    ax.add_collection(
+        LineCollection(
+            segments,
+            colors=style.pop("color"),
+            linewidths=style.pop("lw"),
+            **style,
+        )
+    )
     g = maze.goal
     ax.add_patch(Circle((g.x, g.y), g.radius, color=OUTCOME_COLOURS["goal"], alpha=0.35))
     ax.set_aspect("equal")

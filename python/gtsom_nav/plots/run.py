@@ -7,6 +7,10 @@
   weights), coloured by group.
 - :func:`map_figure`: the occupancy grid the mapper built, the true walls, and the true and
   estimated paths of the last episodes.
+
+They draw on a plain Figure (no pyplot) with fixed margins rather than ``tight_layout`` (which
+lays every text out once more: a third of the drawing time), one line collection per set of
+lines, and group panels without axes (ticks and spines are most of an axes' cost).
 """
 
 from __future__ import annotations
@@ -19,7 +23,13 @@ import numpy as np
 
 from gtsom_nav.analysis.gtsom import group_of_units
 from gtsom_nav.analysis.stats import CURVE_PERIOD, moving_average
-from gtsom_nav.plots.figures import OUTCOME_COLOURS, draw_walls, pyplot, save_figure
+from gtsom_nav.plots.figures import (
+    OUTCOME_COLOURS,
+    colormap,
+    draw_walls,
+    new_figure,
+    save_figure,
+)
 
 __all__ = ["groups_figure", "map_figure", "reward_figure"]
 
@@ -28,10 +38,11 @@ def reward_figure(
     rows: Sequence[dict[str, Any]], path: str | os.PathLike[str], period: int = CURVE_PERIOD
 ) -> None:
     """Figure 3 of the paper from episodes.csv rows."""
-    plt = pyplot()
     episodes = [r["episode"] for r in rows]
     rewards = [r["total_reward"] for r in rows]
-    fig, ax = plt.subplots(figsize=(7.5, 4.0), dpi=110)
+    fig = new_figure((7.5, 4.0), 110)
+    fig.subplots_adjust(left=0.1, right=0.98, bottom=0.12, top=0.92)
+    ax = fig.add_subplot()
     for outcome, colour in OUTCOME_COLOURS.items():
         xs = [e for e, r in zip(episodes, rows) if r["outcome"] == outcome]
         ys = [t for t, r in zip(rewards, rows) if r["outcome"] == outcome]
@@ -50,7 +61,6 @@ def reward_figure(
     ax.set_title("Reward per episode (the paper's figure 3)")
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=8)
-    fig.tight_layout()
     save_figure(fig, path)
 
 
@@ -58,7 +68,8 @@ def groups_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int =
     """Figure 4 of the paper: where each group of the final network wins (over the trace of
     the last ``last_episodes`` episodes, true positions, arrows for the heading) and the
     unit graph projected onto the first two principal components of the weights."""
-    plt = pyplot()
+    from matplotlib.collections import LineCollection
+
     gtsom = agent.gtsom
     groups = gtsom.groups()
     label = group_of_units(gtsom)
@@ -66,11 +77,11 @@ def groups_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int =
     n_groups = max(1, len(groups))
     cols = min(4, n_groups) + 1
     rows_n = int(np.ceil((n_groups + 1) / cols))
-    fig, axes = plt.subplots(
-        rows_n, cols, figsize=(3.0 * cols, 3.0 * rows_n), dpi=100, squeeze=False
-    )
-    axes = axes.ravel()
-    cmap = plt.get_cmap("tab10" if n_groups <= 10 else "tab20")
+    fig = new_figure((3.0 * cols, 3.0 * rows_n), 100)
+    top = 1.0 - 0.45 / (3.0 * rows_n)  # room for the suptitle
+    fig.subplots_adjust(left=0.02, right=0.98, bottom=0.02, top=top, wspace=0.08, hspace=0.2)
+    axes = fig.subplots(rows_n, cols, squeeze=False).ravel()
+    cmap = colormap("tab10" if n_groups <= 10 else "tab20")
     if len(trace["episode"]):
         keep = trace["episode"] >= trace["episode"].max() - last_episodes + 1
         winners = trace["winner"][keep]
@@ -82,6 +93,7 @@ def groups_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int =
     for g in range(n_groups):
         ax = axes[g]
         draw_walls(ax, agent.maze, lw=1.0)
+        ax.set_axis_off()  # the walls frame the panel
         sel = wins == g
         if sel.any():
             ax.quiver(
@@ -103,8 +115,8 @@ def groups_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int =
         _, _, vt = np.linalg.svd(centred, full_matrices=False)
         xy = centred @ vt[:2].T
         index = {int(i): k for k, i in enumerate(gtsom.ids.tolist())}
-        for a, b in gtsom.edges.tolist():
-            ax.plot(*xy[[index[a], index[b]]].T, color="#bbbbbb", lw=0.6, zorder=1)
+        edges = [xy[[index[a], index[b]]] for a, b in gtsom.edges.tolist()]
+        ax.add_collection(LineCollection(edges, colors="#bbbbbb", linewidths=0.6, zorder=1))
         labels = gtsom.group_labels()
         ax.scatter(xy[:, 0], xy[:, 1], c=[cmap(int(k) % 20) for k in labels], s=18, zorder=2)
     ax.set_title("unit graph (PCA of weights)", fontsize=8)
@@ -113,14 +125,12 @@ def groups_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int =
     for extra in axes[n_groups + 1 :]:
         extra.axis("off")
     fig.suptitle(f"GTSOM groups: {len(groups)} (the paper's figure 4 found 5)", fontsize=10)
-    fig.tight_layout()
     save_figure(fig, path)
 
 
 def map_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int = 3) -> None:
     """The occupancy grid, the true walls, and the true (solid) and estimated (dashed) paths
     of the last ``last_episodes`` episodes."""
-    plt = pyplot()
     grid = agent.mapper.occupancy_grid()
     prob = np.asarray(grid.probability, dtype=float).reshape(grid.height, grid.width)
     extent = (
@@ -129,7 +139,9 @@ def map_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int = 3)
         grid.origin_y,
         grid.origin_y + grid.height * grid.resolution,
     )
-    fig, ax = plt.subplots(figsize=(5.5, 5.5), dpi=110)
+    fig = new_figure((5.5, 5.5), 110)
+    fig.subplots_adjust(left=0.03, right=0.97, bottom=0.03, top=0.94)
+    ax = fig.add_subplot()
     ax.imshow(
         1.0 - prob,
         origin="lower",
@@ -147,7 +159,7 @@ def map_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int = 3)
             sel = trace["episode"] == e
             if not sel.any():
                 continue
-            colour = plt.get_cmap("viridis")(k / max(1, last_episodes - 1))
+            colour = colormap("viridis")(k / max(1, last_episodes - 1))
             ax.plot(
                 trace["true_x"][sel],
                 trace["true_y"][sel],
@@ -159,5 +171,4 @@ def map_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int = 3)
             ax.plot(trace["est_x"][sel], trace["est_y"][sel], "--", color=colour, lw=1.0)
         ax.legend(loc="upper right", fontsize=7)
     ax.set_title(f"Occupancy grid ({grid.resolution:.2f} m cells), walls, paths", fontsize=9)
-    fig.tight_layout()
     save_figure(fig, path)
