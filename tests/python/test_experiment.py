@@ -152,7 +152,8 @@ def test_killed_run_resumes_to_the_same_episodes(tmp_path):
     done = len(read_episodes(cut / "episodes.csv")) if (cut / "episodes.csv").exists() else 0
     assert done < 40, "the run finished before it was killed"
     assert main(["run", "--resume", str(cut), "--quiet"]) == 0
-    assert (cut / "episodes.csv").read_bytes() == (tmp_path / "whole" / "episodes.csv").read_bytes()
+    for name in ("episodes.csv", "evaluation.csv", "checkpoint.bin"):
+        assert (cut / name).read_bytes() == (tmp_path / "whole" / name).read_bytes(), name
 
 
 def test_checkpoint_is_refused_under_another_config(tmp_path):

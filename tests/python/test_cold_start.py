@@ -1,0 +1,63 @@
+"""What ``import gtsom_nav`` and a run load: no pyplot, no numpy or Gymnasium at import (the
+env is registered when Gymnasium is imported), figures drawn without pyplot. Behaviour only:
+the timings are tools/bench/bench_cold_start.py's."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+
+def modules_after(code: str) -> dict:
+    """Run ``code`` in a fresh interpreter; it prints a JSON value, returned."""
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def test_import_gtsom_nav_loads_no_pyplot_numpy_or_gymnasium():
+    loaded = modules_after(
+        "import json, sys, gtsom_nav\n"
+        "heavy = ('matplotlib', 'matplotlib.pyplot', 'numpy', 'gymnasium', 'yaml', 'PIL')\n"
+        "print(json.dumps([m for m in heavy if m in sys.modules]))\n"
+    )
+    assert loaded == []
+
+
+def test_the_env_is_registered_when_gymnasium_is_imported_after_gtsom_nav():
+    result = modules_after(
+        "import json, sys, gtsom_nav\n"
+        "before = 'gymnasium' in sys.modules\n"
+        "import gymnasium\n"
+        "env = gymnasium.make('gtsom_nav/Maze-v0')\n"
+        "obs, _ = env.reset(seed=0)\n"
+        "hooks = [type(f).__name__ for f in sys.meta_path if 'Register' in type(f).__name__]\n"
+        "print(json.dumps([before, 'gtsom_nav/Maze-v0' in gymnasium.registry, len(obs), hooks]))\n"
+    )
+    assert result == [False, True, 16, []]  # registered; the import hook has left
+
+
+def test_the_env_is_registered_when_gymnasium_was_imported_first():
+    result = modules_after(
+        "import json, gymnasium.spaces, gtsom_nav\n"
+        "print(json.dumps('gtsom_nav/Maze-v0' in gymnasium.registry))\n"
+    )
+    assert result is True
+
+
+def test_a_run_draws_its_figures_without_pyplot(tmp_path):
+    out = tmp_path / "run"
+    result = modules_after(
+        "import json, sys\n"
+        "from gtsom_nav import Config\n"
+        "from gtsom_nav.experiments.run import FIGURE_FILES, run_experiment\n"
+        "config = Config.preset('default').set('run.episodes', 6).set('run.eval_every', 3)\n"
+        f"run_experiment(config, {str(out)!r})\n"
+        "print(json.dumps(['matplotlib.pyplot' in sys.modules, 'matplotlib' in sys.modules]))\n"
+    )
+    assert result == [False, True]
+    for name in ("reward.png", "groups.png", "map.png"):
+        data = (out / name).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000, name
