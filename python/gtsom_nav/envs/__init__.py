@@ -58,7 +58,7 @@ class _RegisterOnImport(importlib.abc.MetaPathFinder):
             _remove_hook()
             register_envs()
 
-        loader.exec_module = exec_then_register  # type: ignore[method-assign]
+        loader.exec_module = exec_then_register
         return spec
 
 
