@@ -10,7 +10,7 @@
 
 They draw on a plain Figure (no pyplot) with fixed margins rather than ``tight_layout`` (which
 lays every text out once more: a third of the drawing time), one line collection per set of
-lines, and group panels without axes (ticks and spines are most of an axes' cost).
+lines, and the group panels on one axes (ticks and spines are most of an axes' cost).
 """
 
 from __future__ import annotations
@@ -67,20 +67,26 @@ def reward_figure(
 def groups_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int = 30) -> None:
     """Figure 4 of the paper: where each group of the final network wins (over the trace of
     the last ``last_episodes`` episodes, true positions, arrows for the heading) and the
-    unit graph projected onto the first two principal components of the weights."""
+    unit graph projected onto the first two principal components of the weights.
+
+    The group panels are copies of the maze side by side on one axes (an axes apiece, with
+    its ticks, cost more than the rest of the figure), the unit graph an inset axes."""
     from matplotlib.collections import LineCollection
+    from matplotlib.patches import Circle
 
     gtsom = agent.gtsom
     groups = gtsom.groups()
     label = group_of_units(gtsom)
     trace = agent.trace()
+    maze = agent.maze
     n_groups = max(1, len(groups))
     cols = min(4, n_groups) + 1
     rows_n = int(np.ceil((n_groups + 1) / cols))
     fig = new_figure((3.0 * cols, 3.0 * rows_n), 100)
     top = 1.0 - 0.45 / (3.0 * rows_n)  # room for the suptitle
-    fig.subplots_adjust(left=0.02, right=0.98, bottom=0.02, top=top, wspace=0.08, hspace=0.2)
-    axes = fig.subplots(rows_n, cols, squeeze=False).ravel()
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=top)
+    ax = fig.add_subplot()
+    ax.set_axis_off()
     cmap = colormap("tab10" if n_groups <= 10 else "tab20")
     if len(trace["episode"]):
         keep = trace["episode"] >= trace["episode"].max() - last_episodes + 1
@@ -90,40 +96,83 @@ def groups_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int =
     else:
         wins = np.array([], dtype=int)
         gx = gy = gt = np.array([])
+    # A square cell per panel: the maze (padded) centred below a line for the title.
+    b, pad = maze.bounds, 0.2
+    mw, mh = b.max_x - b.min_x + 2 * pad, b.max_y - b.min_y + 2 * pad
+    cell = max(mw, mh) * 1.15
+    title = 0.1 * cell
+
+    def corner(k: int) -> tuple[float, float]:
+        """The lower-left corner of panel k's cell."""
+        r, c = divmod(k, cols)
+        return c * cell, (rows_n - 1 - r) * cell
+
+    def shift(k: int) -> tuple[float, float]:
+        """What moves the maze's coordinates into panel k."""
+        x0, y0 = corner(k)
+        return (
+            x0 + (cell - mw) / 2 + pad - b.min_x,
+            y0 + (cell - title - mh) / 2 + pad - b.min_y,
+        )
+
+    walls = [(tuple(w.a), tuple(w.b)) for w in maze.walls]
+    segments = []
+    goal = maze.goal
     for g in range(n_groups):
-        ax = axes[g]
-        draw_walls(ax, agent.maze, lw=1.0)
-        ax.set_axis_off()  # the walls frame the panel
+        dx, dy = shift(g)
+        segments += [[(a[0] + dx, a[1] + dy), (e[0] + dx, e[1] + dy)] for a, e in walls]
+        ax.add_patch(
+            Circle(
+                (goal.x + dx, goal.y + dy), goal.radius, color=OUTCOME_COLOURS["goal"], alpha=0.35
+            )
+        )
         sel = wins == g
         if sel.any():
             ax.quiver(
-                gx[sel],
-                gy[sel],
+                gx[sel] + dx,
+                gy[sel] + dy,
                 np.cos(gt[sel]),
                 np.sin(gt[sel]),
                 color=cmap(g % 20),
-                scale=18,
-                width=0.012,
+                angles="xy",
+                scale_units="xy",
+                scale=18 / mw,  # an arrow 1/18 of the maze's width long
+                units="xy",
+                width=0.012 * mw,
                 alpha=0.6,
             )
         size = len(groups[g]) if g < len(groups) else 0
-        ax.set_title(f"group {g + 1}: {size} units, {int(sel.sum())} wins", fontsize=8)
-    ax = axes[n_groups]
+        x0, y0 = corner(g)
+        ax.text(
+            x0 + cell / 2,
+            y0 + cell - title / 2,
+            f"group {g + 1}: {size} units, {int(sel.sum())} wins",
+            ha="center",
+            va="center",
+            fontsize=8,
+        )
+    ax.add_collection(LineCollection(segments, colors="black", linewidths=1.0))
+    ax.set_xlim(0, cols * cell)
+    ax.set_ylim(0, rows_n * cell)
+    ax.set_aspect("equal")
+    x0, y0 = corner(n_groups)
+    inset = ax.inset_axes(
+        (x0 + 0.05 * cell, y0 + 0.03 * cell, 0.9 * cell, cell - title - 0.06 * cell),
+        transform=ax.transData,
+    )
     w = gtsom.weights
     if len(w) >= 2:
         centred = w - w.mean(axis=0)
         _, _, vt = np.linalg.svd(centred, full_matrices=False)
         xy = centred @ vt[:2].T
         index = {int(i): k for k, i in enumerate(gtsom.ids.tolist())}
-        edges = [xy[[index[a], index[b]]] for a, b in gtsom.edges.tolist()]
-        ax.add_collection(LineCollection(edges, colors="#bbbbbb", linewidths=0.6, zorder=1))
+        edges = [xy[[index[a], index[e]]] for a, e in gtsom.edges.tolist()]
+        inset.add_collection(LineCollection(edges, colors="#bbbbbb", linewidths=0.6, zorder=1))
         labels = gtsom.group_labels()
-        ax.scatter(xy[:, 0], xy[:, 1], c=[cmap(int(k) % 20) for k in labels], s=18, zorder=2)
-    ax.set_title("unit graph (PCA of weights)", fontsize=8)
-    ax.set_xticks([])
-    ax.set_yticks([])
-    for extra in axes[n_groups + 1 :]:
-        extra.axis("off")
+        inset.scatter(xy[:, 0], xy[:, 1], c=[cmap(int(k) % 20) for k in labels], s=18, zorder=2)
+    inset.set_title("unit graph (PCA of weights)", fontsize=8)
+    inset.set_xticks([])
+    inset.set_yticks([])
     fig.suptitle(f"GTSOM groups: {len(groups)} (the paper's figure 4 found 5)", fontsize=10)
     save_figure(fig, path)
 
