@@ -53,13 +53,16 @@ gtsom_nav.Agent.run_episode = timed("episodes", gtsom_nav.Agent.run_episode)
 gtsom_nav.Agent.to_bytes = timed("checkpoint_bytes", gtsom_nav.Agent.to_bytes)
 run_mod.evaluate = timed("evaluations", run_mod.evaluate)
 run_mod.atomic_write = timed("atomic_writes", run_mod.atomic_write)
-files.LineAppender.append = timed("csv_appends", files.LineAppender.append)
-preload = run_mod._preload_figures
-def preload_timed():
-    thread = preload()
-    thread.join = timed("figure_import_wait", thread.join)
-    return thread
-run_mod._preload_figures = preload_timed
+# (Guarded: the code before issue 15, measured with this script too, has neither.)
+if hasattr(files, "LineAppender"):
+    files.LineAppender.append = timed("csv_appends", files.LineAppender.append)
+if hasattr(run_mod, "_preload_figures"):
+    preload = run_mod._preload_figures
+    def preload_timed():
+        thread = preload()
+        thread.join = timed("figure_import_wait", thread.join)
+        return thread
+    run_mod._preload_figures = preload_timed
 
 t = time.perf_counter()
 result = run_mod.run_experiment(gtsom_nav.Config(), sys.argv[1])
@@ -138,7 +141,7 @@ def main() -> None:
         ("run_experiment, in all", b["run_experiment"]),
         ("  the episode loop (wall)", b["loop_wall"]),
         ("    episodes (C++, Agent.run_episode)", b["episodes"]),
-        ("    greedy evaluations (C++, evaluate)", b["evaluations"]),
+        ("    greedy evaluations (C++, evaluate; on a thread since issue 15)", b["evaluations"]),
         ("    persistence: csv appends + checkpoints + atomic writes", persistence),
         ("      of which Agent.to_bytes", b["checkpoint_bytes"]),
         ("      of which csv appends (a line per episode)", b["csv_appends"]),
