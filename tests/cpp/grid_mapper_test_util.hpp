@@ -16,6 +16,7 @@
 
 #include "cross_maze_fixture.hpp"
 #include "detail/binary_io.hpp"
+#include "error_message.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
 #include "gtsom_nav/gtsom.hpp"
 #include "gtsom_nav/maze.hpp"
@@ -96,15 +97,7 @@ inline void expect_same(const RunResult& a, const RunResult& b) {
   EXPECT_EQ(a.grid.probability, b.grid.probability);
 }
 
-template <class F>
-std::string invalid_argument_message(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "<no std::invalid_argument thrown>";
-}
+using gtsom_nav::testing::invalid_argument_message;
 
 }  // namespace gtsom_nav::mapper_test
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "error_message.hpp"
 #include "gtsom_nav/q_learner.hpp"
 
 namespace gtsom_nav {
@@ -22,15 +23,7 @@ QLearnerParams greedy(double lr = 0.5, double discount = 0.9, RewardMode mode = 
   return p;
 }
 
-template <class F>
-std::string invalid_argument_message(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no std::invalid_argument)";
-}
+using testing::invalid_argument_message;
 
 TEST(QLearnerParams, DefaultsAreThePapersValues) {
   const QLearnerParams p;

@@ -11,12 +11,27 @@ from gymnasium import spaces
 from gtsom_nav._core import GridMapper, GridMapperParams, Outcome, World, WorldParams
 from gtsom_nav.io.mazes import MazeSpec, load_maze
 
-__all__ = ["OBSERVATIONS", "POSE_SOURCES", "MazeEnv", "check_observation"]
+__all__ = ["OBSERVATIONS", "POSE_SOURCES", "MazeEnv", "check_observation", "world_params_from"]
 
 #: The observation modes of MazeEnv (see its docstring).
 OBSERVATIONS = ("ranges", "ranges_pose")
 #: Where ``observation="ranges_pose"`` takes the pose from.
 POSE_SOURCES = ("mapper", "ground_truth")
+
+
+def world_params_from(params: WorldParams | dict | None, overrides: dict) -> WorldParams:
+    """The WorldParams of an environment: ``params`` (WorldParams, a dict of fields or None for
+    the defaults) with the keyword ``overrides`` on top; TypeError for another type."""
+    if params is None:
+        fields: dict = {}
+    elif isinstance(params, WorldParams):
+        fields = params.to_dict()
+    elif isinstance(params, dict):
+        fields = dict(params)
+    else:
+        raise TypeError(f"params: expected WorldParams or dict, got {type(params).__name__}")
+    fields.update(overrides)
+    return WorldParams(**fields)
 
 
 def check_observation(observation: str, pose_source: str) -> None:
@@ -140,16 +155,7 @@ class MazeEnv(gym.Env):
                 f"render_mode must be None or one of {self.metadata['render_modes']}, "
                 f"got {render_mode!r}"
             )
-        if params is None:
-            fields: dict = {}
-        elif isinstance(params, WorldParams):
-            fields = params.to_dict()
-        elif isinstance(params, dict):
-            fields = dict(params)
-        else:
-            raise TypeError(f"params: expected WorldParams or dict, got {type(params).__name__}")
-        fields.update(overrides)
-        self.world_params = WorldParams(**fields)
+        self.world_params = world_params_from(params, overrides)
         self.maze = load_maze(maze)
         self.render_mode = render_mode
         self.render_width = int(render_width)

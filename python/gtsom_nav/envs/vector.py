@@ -18,7 +18,7 @@ from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
 from gtsom_nav._core import WorldBatch, WorldParams
-from gtsom_nav.envs.maze import check_observation
+from gtsom_nav.envs.maze import check_observation, world_params_from
 from gtsom_nav.io.mazes import MazeSpec, load_maze
 
 __all__ = ["MAX_ENVS", "MazeVectorEnv", "sb3_vec_env"]
@@ -109,16 +109,7 @@ class MazeVectorEnv(gym.vector.VectorEnv):
             raise ValueError(
                 f"MazeVectorEnv implements AutoresetMode.NEXT_STEP only, got {autoreset_mode!r}"
             )
-        if params is None:
-            fields: dict = {}
-        elif isinstance(params, WorldParams):
-            fields = params.to_dict()
-        elif isinstance(params, dict):
-            fields = dict(params)
-        else:
-            raise TypeError(f"params: expected WorldParams or dict, got {type(params).__name__}")
-        fields.update(overrides)
-        self.world_params = WorldParams(**fields)
+        self.world_params = world_params_from(params, overrides)
         self.maze = load_maze(maze)
         self.num_envs = int(num_envs)
         self.render_mode = None
