@@ -11,12 +11,46 @@ from gymnasium import spaces
 from gtsom_nav._core import GridMapper, GridMapperParams, Outcome, World, WorldParams
 from gtsom_nav.io.mazes import MazeSpec, load_maze
 
-__all__ = ["OBSERVATIONS", "POSE_SOURCES", "MazeEnv", "check_observation", "world_params_from"]
+__all__ = [
+    "OBSERVATIONS",
+    "POSE_SOURCES",
+    "MazeEnv",
+    "PoseFeatures",
+    "check_observation",
+    "observation_box",
+    "world_params_from",
+]
 
 #: The observation modes of MazeEnv (see its docstring).
 OBSERVATIONS = ("ranges", "ranges_pose")
 #: Where ``observation="ranges_pose"`` takes the pose from.
 POSE_SOURCES = ("mapper", "ground_truth")
+
+
+class PoseFeatures:
+    """The pose part of the ``ranges_pose`` observation, one definition for MazeEnv and
+    MazeVectorEnv: x and y centred on the maze's bounding box and divided by half its larger
+    side (clipped to [-2, 2]), then cos and sin of the heading; float64 arithmetic, rounded to
+    float32 at the end. Takes floats (4 features) or arrays of N poses (N x 4)."""
+
+    def __init__(self, maze):
+        b = maze.bounds
+        self.centre = ((b.min_x + b.max_x) / 2, (b.min_y + b.max_y) / 2)
+        self.half = max(b.max_x - b.min_x, b.max_y - b.min_y) / 2
+
+    def __call__(self, x, y, theta) -> np.ndarray:
+        cx, cy = self.centre
+        fx = np.clip((x - cx) / self.half, -2.0, 2.0)
+        fy = np.clip((y - cy) / self.half, -2.0, 2.0)
+        return np.stack([fx, fy, np.cos(theta), np.sin(theta)], axis=-1).astype(np.float32)
+
+
+def observation_box(observation: str, n_rays: int) -> spaces.Box:
+    """One env's observation space: ``ranges`` in [0, 1], or ``ranges_pose`` with the four
+    PoseFeatures in [-2, 2]."""
+    if observation == "ranges":
+        return spaces.Box(0.0, 1.0, shape=(n_rays,), dtype=np.float32)
+    return spaces.Box(-2.0, 2.0, shape=(n_rays + 4,), dtype=np.float32)
 
 
 def world_params_from(params: WorldParams | dict | None, overrides: dict) -> WorldParams:
@@ -176,15 +210,10 @@ class MazeEnv(gym.Env):
                 f"{type(mapper_params).__name__}"
             )
         self.mapper_params = mapper_params or GridMapperParams()
-        if observation == "ranges":
-            self.observation_space = spaces.Box(0.0, 1.0, shape=(n,), dtype=np.float32)
-        else:
-            b = self.maze.bounds
-            self._centre = ((b.min_x + b.max_x) / 2, (b.min_y + b.max_y) / 2)
-            self._half = max(b.max_x - b.min_x, b.max_y - b.min_y) / 2
-            self.observation_space = spaces.Box(-2.0, 2.0, shape=(n + 4,), dtype=np.float32)
-            if pose_source == "mapper":
-                self.mapper = GridMapper(self.mapper_params, 0)
+        self.observation_space = observation_box(observation, n)
+        self._pose_features_of = PoseFeatures(self.maze)
+        if observation == "ranges_pose" and pose_source == "mapper":
+            self.mapper = GridMapper(self.mapper_params, 0)
         self.action_space = spaces.Discrete(3)
 
     def _pose_features(self, s, *, start: bool) -> np.ndarray:
@@ -197,10 +226,7 @@ class MazeEnv(gym.Env):
             else:
                 self.mapper.update(s.scan, s.odometry, s.true_pose)
             p = self.mapper.pose
-        cx, cy = self._centre
-        x = np.clip((p.x - cx) / self._half, -2.0, 2.0)
-        y = np.clip((p.y - cy) / self._half, -2.0, 2.0)
-        return np.array([x, y, np.cos(p.theta), np.sin(p.theta)], dtype=np.float32)
+        return self._pose_features_of(p.x, p.y, p.theta)
 
     def _observe(self, s, *, start: bool = False) -> tuple[np.ndarray, dict]:
         ranges = s.ranges

@@ -18,7 +18,12 @@ from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
 from gtsom_nav._core import WorldBatch, WorldParams
-from gtsom_nav.envs.maze import check_observation, world_params_from
+from gtsom_nav.envs.maze import (
+    PoseFeatures,
+    check_observation,
+    observation_box,
+    world_params_from,
+)
 from gtsom_nav.io.mazes import MazeSpec, load_maze
 
 __all__ = ["MAX_ENVS", "MazeVectorEnv", "sb3_vec_env"]
@@ -119,13 +124,8 @@ class MazeVectorEnv(gym.vector.VectorEnv):
             self.maze, self.num_envs, self.world_params, int(threads)
         )
         n = self.world_params.n_rays
-        if observation == "ranges":
-            self.single_observation_space = spaces.Box(0.0, 1.0, shape=(n,), dtype=np.float32)
-        else:
-            b = self.maze.bounds
-            self._centre = ((b.min_x + b.max_x) / 2, (b.min_y + b.max_y) / 2)
-            self._half = max(b.max_x - b.min_x, b.max_y - b.min_y) / 2
-            self.single_observation_space = spaces.Box(-2.0, 2.0, shape=(n + 4,), dtype=np.float32)
+        self.single_observation_space = observation_box(observation, n)
+        self._pose_features = PoseFeatures(self.maze)
         self.single_action_space = spaces.Discrete(3)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
@@ -208,12 +208,8 @@ class MazeVectorEnv(gym.vector.VectorEnv):
         if self.observation == "ranges":
             return obs
         pose = rows[6]
-        cx, cy = self._centre
-        # MazeEnv's features, elementwise on the batch (float64, then rounded to float32).
-        x = np.clip((pose[:, 0] - cx) / self._half, -2.0, 2.0)
-        y = np.clip((pose[:, 1] - cy) / self._half, -2.0, 2.0)
-        feats = np.stack([x, y, np.cos(pose[:, 2]), np.sin(pose[:, 2])], axis=1)
-        return np.concatenate([obs, feats.astype(np.float32)], axis=1)
+        feats = self._pose_features(pose[:, 0], pose[:, 1], pose[:, 2])  # MazeEnv's, per row
+        return np.concatenate([obs, feats], axis=1)
 
     def _info(self, rows: tuple, mask: np.ndarray | None) -> dict[str, Any]:
         # One allocation for the six masks (each key its own row: changing one changes no other).
