@@ -238,7 +238,8 @@ GtsomStep Gtsom::step_impl(const double* x) {
   }
 
   // Edges of v older than I_max go; their other ends may be left isolated.
-  std::vector<int> maybe_isolated;
+  std::vector<int>& maybe_isolated = isolated_scratch_;
+  maybe_isolated.clear();
   for (std::size_t k = 0; k < adj_[v].size();) {
     if (adj_[v][k].age > params_.max_edge_age) {
       const int other = adj_[v][k].to;
@@ -251,7 +252,8 @@ GtsomStep Gtsom::step_impl(const double* x) {
 
   // Unused units (habituation recovered close to 1), guarded, and isolated units. The winner
   // stays: it has just been matched to the input.
-  std::vector<UnitId> doomed;
+  std::vector<UnitId>& doomed = doomed_scratch_;
+  doomed.clear();
   const double h_T = params_.habituation_threshold;
   // Any unit above the removal threshold at all? (Rare: the per-unit guard checks run only then.)
   if ((hab_.head(n).array() > params_.removal_habituation).any()) {

@@ -25,3 +25,9 @@ add_executable(gtsom_nav_mapper_tests test_grid_mapper.cpp test_grid_mapper_loca
 target_link_libraries(gtsom_nav_mapper_tests PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings
   GTest::gtest_main)
 gtest_discover_tests(gtsom_nav_mapper_tests DISCOVERY_TIMEOUT 60)
+
+# Allocation counts on the hot paths: replaces the global operator new, hence its own executable.
+add_executable(gtsom_nav_hot_path_tests test_hot_path.cpp)
+target_link_libraries(gtsom_nav_hot_path_tests PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings
+  GTest::gtest_main)
+gtest_discover_tests(gtsom_nav_hot_path_tests DISCOVERY_TIMEOUT 60)

@@ -230,6 +230,8 @@ class Gtsom {
   // Scratch buffers reused every step (no allocation in the hot path).
   Eigen::ArrayXd dist_, stim_;
   Eigen::VectorXd x_scratch_;
+  std::vector<int> isolated_scratch_;   // ends of the winner's aged-out edges
+  std::vector<UnitId> doomed_scratch_;  // units to remove this step
 };
 
 }  // namespace gtsom_nav
