@@ -208,9 +208,16 @@ def _preload_figures() -> threading.Thread:
     return thread
 
 
+#: Threads the greedy evaluations of a run share. The evaluations (early ones time out at
+#: max_steps) cost more than the training episodes: with one thread the last ones finish
+#: well after training; two keep both cores busy once training ends.
+EVALUATION_THREADS = max(1, min(2, os.cpu_count() or 1))
+
+
 class _Evaluations:
-    """Greedy evaluations of snapshots of a learning agent on one worker thread, their rows
-    handed back in order by :meth:`collect`."""
+    """Greedy evaluations of snapshots of a learning agent on :data:`EVALUATION_THREADS`
+    worker threads (each evaluation is independent of the others: its own snapshot, its own
+    seeds), their rows handed back in order by :meth:`collect`."""
 
     def __init__(self, agent: Agent, config: Config):
         self._maze = agent.maze
@@ -218,6 +225,7 @@ class _Evaluations:
         self._per_start = config.run.eval_episodes_per_start
         self._pool: ThreadPoolExecutor | None = None
         self._pending: list[Future[list[dict[str, Any]]]] = []
+        self._lock = threading.Lock()
         #: Seconds the evaluations took on the worker (overlapping the episodes).
         self.wall = 0.0
 
@@ -225,7 +233,9 @@ class _Evaluations:
         """Evaluate ``agent`` as it is now (between episodes), after ``after_episode``."""
         data = agent.to_bytes()  # the snapshot; the agent runs on meanwhile
         if self._pool is None:
-            self._pool = ThreadPoolExecutor(1, thread_name_prefix="gtsom-nav-evaluate")
+            self._pool = ThreadPoolExecutor(
+                EVALUATION_THREADS, thread_name_prefix="gtsom-nav-evaluate"
+            )
         self._pending.append(self._pool.submit(self._evaluate, data, after_episode))
 
     def _evaluate(self, data: bytes, after_episode: int) -> list[dict[str, Any]]:
@@ -234,7 +244,8 @@ class _Evaluations:
         params = EvaluationParams(episodes_per_start=self._per_start)
         params.index = after_episode
         rows = [_evaluation_row(after_episode, e) for e in evaluate(snapshot, params)]
-        self.wall += time.perf_counter() - started
+        with self._lock:
+            self.wall += time.perf_counter() - started
         return rows
 
     def collect(self) -> list[dict[str, Any]]:
