@@ -3,6 +3,7 @@ paper's open problems, baselines), from run folders it writes under runs/report/
 
     .venv/bin/python tools/report.py                 # seeds 1000-1019, every study
     .venv/bin/python tools/report.py --seeds 1000-1004 --out /tmp/results.md   # a quick look
+    .venv/bin/python tools/report.py --rerun-baselines   # the DQN runs too (else: the cache)
 
 Rerunning skips complete runs and resumes half-done ones, so an interrupted report continues.
 The studies of the report are defined here and its prose is docs/results.template.md; the
@@ -36,6 +37,9 @@ PAPER_NETWORK = (
     "removal_guard=once_habituated",
     "max_edge_age=100",
 )
+#: The DQN runs' cache (gtsom_nav.experiments.report.baseline_cache): under version control,
+#: so that a report regenerates without the 120k-step runs (~4 min of a core each).
+BASELINE_CACHE = Path(__file__).resolve().parent.parent / "docs" / "results" / "baseline_runs"
 #: The report's prose, with the placeholders gtsom_nav.experiments.report.writer fills.
 TEMPLATE = Path(__file__).resolve().parent.parent / "docs" / "results.template.md"
 
@@ -240,6 +244,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--seeds", default=REPORT_SEEDS, help="seeds for every method")
     parser.add_argument("--workers", type=int, default=None, help="runs at once (every core)")
     parser.add_argument("--template", default=str(TEMPLATE), help="the report's markdown template")
+    parser.add_argument(
+        "--baseline-cache",
+        default=str(BASELINE_CACHE),
+        help="finished DQN run folders, reused instead of running them again ('' for none)",
+    )
+    parser.add_argument(
+        "--rerun-baselines",
+        action="store_true",
+        help="run the DQN baselines again (ignore the cache; store the new runs in it)",
+    )
     args = parser.parse_args(argv)
     build_report(
         Path(args.out),
@@ -248,6 +262,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         studies=default_studies(),
         workers=args.workers,
         template=Path(args.template).read_text(encoding="utf-8"),
+        baseline_cache=Path(args.baseline_cache) if args.baseline_cache else None,
+        rerun_baselines=args.rerun_baselines,
     )
     return 0
 

@@ -4,6 +4,8 @@ the markdown."""
 from __future__ import annotations
 
 import csv
+import dataclasses
+import json
 import math
 from pathlib import Path
 
@@ -13,6 +15,7 @@ import pytest
 import gtsom_nav as gn
 from gtsom_nav import ConfigError
 from gtsom_nav.experiments import report as rp
+from gtsom_nav.experiments.report.baseline_cache import CACHED_FILES
 
 
 def runs(*firsts, groups=5, auc=-50.0):
@@ -188,3 +191,55 @@ def test_the_report_of_docs_results_md_is_well_formed():
         rp.check_template("{{nope}}", studies)
     with pytest.raises(ValueError, match="has no method 'grid'"):
         rp.check_template("{{typical grid}}", studies)
+
+
+def test_dqn_runs_come_from_the_baseline_cache_unless_rerun(tmp_path):
+    """A report stores its DQN runs in the cache; a report from scratch (a new work folder)
+    reuses them instead of running DQN (the same numbers, no new run); a changed budget misses
+    the cache; --rerun-baselines runs them again and refreshes the cache."""
+    dqn = rp.Method("dqn", "DQN", kind="dqn", dqn_steps=120, seeds="0")
+    study = rp.Study(
+        "reproduce", "tiny", "DQN", (rp.Method("default", "default"), dqn), episodes={"cross": 4}
+    )
+    cache = tmp_path / "cache"
+    logs: list[str] = []
+
+    def build(work: str, method: rp.Method = dqn, **kwargs: object):
+        s = dataclasses.replace(study, methods=(study.methods[0], method))
+        return rp.build_report(
+            tmp_path / f"{work}.md",
+            tmp_path / work,
+            seeds="0",
+            studies=[s],
+            log=logs.append,
+            baseline_cache=cache,
+            **kwargs,
+        )
+
+    first = build("w1")
+    cached = cache / "dqn" / "cross" / "dqn__cross__seed=000"
+    assert sorted(p.name for p in cached.iterdir()) == sorted(CACHED_FILES)
+    summary = (cached / "summary.json").read_bytes()
+
+    logs.clear()
+    second = build("w2")  # from scratch: a new work folder
+    assert any("1 of 1 runs from" in line for line in logs), logs
+    run = tmp_path / "w2" / "dqn" / "cross" / "dqn__cross__seed=000"
+    assert (run / "summary.json").read_bytes() == summary  # copied, not run again
+    assert [r.rewards.tolist() for r in second["reproduce"][1].runs] == [
+        r.rewards.tolist() for r in first["reproduce"][1].runs
+    ]
+    assert "The DQN runs are kept in a cache" in (tmp_path / "w2.md").read_text()
+
+    logs.clear()
+    build("w3", dataclasses.replace(dqn, dqn_steps=130))  # another budget: a miss
+    assert not any("runs from" in line for line in logs), logs
+    assert json.loads((cached / "summary.json").read_text())["steps"] == 130  # refreshed
+
+    logs.clear()
+    before = json.loads((run / "summary.json").read_text())["wall_time_s"]
+    build("w2", rerun_baselines=True)  # the same work folder, run again
+    assert not any("runs from" in line for line in logs), logs
+    again = json.loads((run / "summary.json").read_text())
+    assert again["wall_time_s"] != before  # a new run, not the copy left in w2
+    assert json.loads((cached / "summary.json").read_text()) == again  # the cache refreshed

@@ -11,6 +11,8 @@ The template is markdown with placeholders, each ``{{name}}`` or ``{{name ARG}}`
     today's date, the run folders' root, the seeds, the measures' constants;
 ``{{bars}}``
     the issue's bars, each checked against the numbers (a line per bar);
+``{{timing}}``
+    the DQN runs' own times (from their summaries; the report's wall time is logged);
 ``{{typical}}``, ``{{typical KEY}}``
     the typical run (the seed of the median AUC, run again with its figures) of the first
     study's first method, or of its method KEY;
@@ -25,15 +27,19 @@ from __future__ import annotations
 
 import dataclasses
 import datetime as _dt
+import json
 import math
+import os
 import re
 import shutil
+import time
 from collections.abc import Callable, Mapping, Sequence
 from importlib import resources
 from pathlib import Path
 
 from gtsom_nav.analysis.stats import SUCCESS_WINDOW
 from gtsom_nav.experiments.plan import parse_seeds
+from gtsom_nav.experiments.report.baseline_cache import restore_runs, store_runs
 from gtsom_nav.experiments.report.measures import (
     GROUP_RANGE,
     Method,
@@ -68,8 +74,13 @@ def run_study(
     *,
     workers: int | None = None,
     log: Callable[[str], None] = print,
+    baseline_cache: Path | None = None,
+    rerun_baselines: bool = False,
 ) -> list[MethodSummary]:
-    """Run (or resume, or skip when complete) every method of a study; its summaries."""
+    """Run (or resume, or skip when complete) every method of a study; its summaries. DQN
+    runs come from ``baseline_cache`` when it holds them
+    (:mod:`~gtsom_nav.experiments.report.baseline_cache`), unless ``rerun_baselines``; the
+    runs made are stored there."""
     summaries: list[MethodSummary] = []
     for method in study.methods:
         seed_list = parse_seeds(method.seeds or seeds)
@@ -78,7 +89,10 @@ def run_study(
             episodes = study.episodes_on(maze)
             if method.kind == "dqn":
                 steps = dqn_budget(method, study, maze, summaries)
-                runs = _run_dqn(method, maze, seed_list, steps, out, workers)
+                cache = None if baseline_cache is None else baseline_cache / method.key / maze
+                runs = _run_dqn(
+                    method, maze, seed_list, steps, out, workers, cache, rerun_baselines, log
+                )
                 done = MethodSummary(method, maze, runs, steps=steps)
                 summaries.append(done)
                 log(
@@ -105,11 +119,29 @@ def run_study(
 
 
 def _run_dqn(
-    method: Method, maze: str, seeds: list[int], steps: int, out: Path, workers: int | None
+    method: Method,
+    maze: str,
+    seeds: list[int],
+    steps: int,
+    out: Path,
+    workers: int | None,
+    cache: Path | None,
+    rerun: bool,
+    log: Callable[[str], None],
 ) -> list[RunMeasures]:
     from gtsom_nav.experiments.baselines.dqn import dqn_run_dir, run_dqn_seeds
 
     every = method.dqn_eval_every_steps
+    names = [dqn_run_dir(out, maze, s).name for s in seeds]
+    if cache is not None and not rerun:
+        expected = {"steps": steps, "eval_every_steps": every, "eval_every": 0 if every else 10}
+        restored = restore_runs(cache, out, names, expected)
+        if restored:
+            log(f"{method.key}/{maze}: {len(restored)} of {len(seeds)} runs from {cache}")
+    elif rerun:
+        for name in names:  # run again: drop what an earlier report left in the work folder
+            if (out / name).is_dir():
+                shutil.rmtree(out / name)
     run_dqn_seeds(
         maze,
         seeds,
@@ -119,6 +151,10 @@ def _run_dqn(
         eval_every=0 if every else 10,
         eval_every_steps=every,
     )
+    if cache is not None:
+        stored = store_runs(out, cache, names)
+        if stored:
+            log(f"{method.key}/{maze}: {len(stored)} runs stored in {cache}")
     return [measure_run(dqn_run_dir(out, maze, s), s) for s in seeds]
 
 
@@ -255,7 +291,16 @@ def _commands(study: Study, seeds: str, work: str, summaries: Sequence[MethodSum
 
 #: A placeholder of a report template: ``{{name}}`` or ``{{name ARG}}``.
 _PLACEHOLDER = re.compile(r"\{\{\s*(\w+)(?:\s+(\S+?))?\s*\}\}")
-_NAMES = ("date", "work", "seeds", "success_window", "group_low", "group_high", "bars")
+_NAMES = (
+    "date",
+    "work",
+    "seeds",
+    "success_window",
+    "group_low",
+    "group_high",
+    "bars",
+    "timing",
+)
 _BLOCKS = ("typical", "studies")
 
 
@@ -328,6 +373,7 @@ def write_markdown(
     figures: dict[str, str],
     typical: Mapping[str, Sequence[str]] | None = None,
     template: str | None = None,
+    timing: str = "",
 ) -> None:
     """The report from the studies' summaries: ``template`` (default
     :func:`default_template`) with its placeholders filled. ``figures`` is each study's figure
@@ -342,6 +388,7 @@ def write_markdown(
         "group_low": str(GROUP_RANGE[0]),
         "group_high": str(GROUP_RANGE[1]),
         "bars": "\n".join(bars(results)),
+        "timing": timing,
         "studies": "\n\n".join(
             "\n".join(
                 _study_lines(
@@ -376,9 +423,12 @@ def build_report(
     workers: int | None = None,
     log: Callable[[str], None] = print,
     template: str | None = None,
+    baseline_cache: Path | None = None,
+    rerun_baselines: bool = False,
 ) -> dict[str, list[MethodSummary]]:
     """Run every study into ``work`` and write the report to ``out`` (a .md file, its figures
-    in the folder of its stem beside it) from ``template`` (default: the package's)."""
+    in the folder of its stem beside it) from ``template`` (default: the package's). DQN runs
+    are reused from ``baseline_cache`` unless ``rerun_baselines`` (:func:`run_study`)."""
     studies = list(studies)
     keys = [s.key for s in studies]
     if len(set(keys)) != len(keys):
@@ -401,9 +451,21 @@ def build_report(
                     f"{other.preset} {list(other.overrides)} and "
                     f"{method.preset} {list(method.overrides)}"
                 )
+    started = time.perf_counter()
     text = default_template() if template is None else template
     typical_keys = check_template(text, studies)
-    results = {s.key: run_study(s, work, seeds, workers=workers, log=log) for s in studies}
+    results = {
+        s.key: run_study(
+            s,
+            work,
+            seeds,
+            workers=workers,
+            log=log,
+            baseline_cache=baseline_cache,
+            rerun_baselines=rerun_baselines,
+        )
+        for s in studies
+    }
     fig_dir = out.parent / out.stem
     fig_dir.mkdir(parents=True, exist_ok=True)
     figures = {}
@@ -423,8 +485,40 @@ def build_report(
         figures=figures,
         typical=typical,
         template=text,
+        timing=_timing_line(work, studies, seeds),
     )
+    log(f"report: {time.perf_counter() - started:.1f} s of wall time on {os.cpu_count()} cores")
     return results
+
+
+def _timing_line(work: Path, studies: Sequence[Study], seeds: str) -> str:
+    """The DQN runs' own times, from their summaries (stable: a report reuses the runs from
+    the cache). The report's own wall time varies from machine to machine and is logged
+    instead, so that a rebuilt report is the same text."""
+    from gtsom_nav.experiments.baselines.dqn import dqn_run_dir
+
+    parts = []
+    for study in studies:
+        for method in study.methods:
+            if method.kind != "dqn":
+                continue
+            for maze in study.mazes:
+                walls = []
+                for seed in parse_seeds(method.seeds or seeds):
+                    path = dqn_run_dir(work / method.key / maze, maze, seed) / "summary.json"
+                    if path.is_file():
+                        walls.append(float(json.loads(path.read_text())["wall_time_s"]))
+                if walls:
+                    parts.append(
+                        f"{method.label} on {maze}: {len(walls)} runs, {sum(walls) / 60:.1f} "
+                        f"min of one core in all (median {sorted(walls)[len(walls) // 2]:.0f} s)"
+                    )
+    if not parts:
+        return ""
+    return (
+        "The DQN runs are kept in a cache (docs/results/baseline_runs) and reused unless "
+        "`--rerun-baselines`; when they ran: " + "; ".join(parts) + "."
+    )
 
 
 def _study_figure(study: Study, summaries: Sequence[MethodSummary], path: Path) -> Path:
