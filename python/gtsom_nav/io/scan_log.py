@@ -33,6 +33,9 @@ constructor checks.
 
 Every problem raises ``ValueError`` naming the log's source, the field and, where there is
 one, the scan index.
+
+:meth:`ScanLog.range_scan` is the one place a scan of a log becomes the core's
+:class:`~gtsom_nav.RangeScan` (NaN rays as ``valid=False``, the sensor pose as ``sensor_pose=``).
 """
 
 from __future__ import annotations
@@ -90,6 +93,22 @@ def _float32(value: float) -> float:
     return float(np.float32(value))
 
 
+_FLAGS: list[bool] = []
+
+
+def _range_scan_takes_flags() -> bool:
+    """Whether the core's RangeScan takes ``valid=`` and ``sensor_pose=`` (asked once)."""
+    if not _FLAGS:
+        from gtsom_nav._core import Pose2D, RangeScan
+
+        try:
+            RangeScan([1.0, 1.0], 0.0, 0.1, 4.0, valid=np.ones(2, bool), sensor_pose=Pose2D())
+            _FLAGS.append(True)
+        except TypeError:
+            _FLAGS.append(False)
+    return _FLAGS[0]
+
+
 @dataclass(frozen=True, eq=False)
 class ScanLog:
     """N laser scans with their times and odometry poses (the module docstring defines every
@@ -107,6 +126,9 @@ class ScanLog:
     frames: dict[str, str] = field(
         default_factory=lambda: {"odom": "odom", "base": "base_link", "laser": "laser"}
     )  #: the ROS frame ids (REP 105): the odometry, robot base and laser frames
+    #: what a reader assumed or dropped (e.g. no /tf_static transform: sensor pose taken as
+    #: zero; scans skipped in odometry gaps), one sentence each
+    notes: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         self._check()
@@ -128,6 +150,7 @@ class ScanLog:
         odometry: Any,
         sensor_pose: tuple[float, float, float] = (0.0, 0.0, 0.0),
         frames: dict[str, str] | None = None,
+        notes: tuple[str, ...] = (),
     ) -> ScanLog:
         """A log from raw arrays, canonicalised (module docstring): ranges rounded to float32,
         non-finite ones and those outside [range_min, range_max] made NaN; headings through
@@ -163,6 +186,7 @@ class ScanLog:
             frames=dict(frames)
             if frames is not None
             else {"odom": "odom", "base": "base_link", "laser": "laser"},
+            notes=tuple(notes),
         )
 
     def _check(self) -> None:
@@ -234,6 +258,8 @@ class ScanLog:
             fail(f"sensor_pose must be three finite numbers, got {self.sensor_pose!r}")
         if canonical_yaw(self.sensor_pose[2]) != self.sensor_pose[2]:
             fail(f"sensor_pose yaw {self.sensor_pose[2]!r} is not canonical")
+        if not all(isinstance(note, str) for note in self.notes):
+            fail(f"notes must be strings, got {self.notes!r}")
         if set(self.frames) != {"odom", "base", "laser"} or not all(
             isinstance(v, str) and v for v in self.frames.values()
         ):
@@ -255,6 +281,40 @@ class ScanLog:
     def stamps(self) -> npt.NDArray[np.float64]:
         """(N,) seconds since the first scan."""
         return (self.stamps_ns - self.stamps_ns[0]).astype(np.float64) * 1e-9
+
+    @property
+    def angle_max(self) -> float:
+        """The angle of the last ray, radians (LaserScan's ``angle_max``; a float32 value)."""
+        return _float32(self.angle_min + (self.n_rays - 1) * self.angle_increment)
+
+    @property
+    def needs_valid_flags(self) -> bool:
+        """Whether some ray is a no return (NaN), which only ``RangeScan(valid=...)`` conveys."""
+        return bool(np.isnan(self.ranges).any())
+
+    def range_scan(self, i: int) -> Any:
+        """Scan ``i`` as the core's :class:`~gtsom_nav.RangeScan`: the ranges with every NaN
+        (no return) flagged ``valid=False`` (its value, range_max, is ignored), the scan
+        geometry, and the laser's pose on the robot as ``sensor_pose``."""
+        from gtsom_nav._core import Pose2D, RangeScan
+
+        if not -len(self) <= i < len(self):
+            raise IndexError(f"{self.source}: scan {i} out of range (the log has {len(self)})")
+        ranges = self.ranges[i]
+        valid = ~np.isnan(ranges)
+        filled = np.where(valid, ranges, self.range_max)
+        geometry = (self.angle_min, self.angle_increment, self.range_max)
+        if _range_scan_takes_flags():
+            return RangeScan(filled, *geometry, valid=valid, sensor_pose=Pose2D(*self.sensor_pose))
+        # FALLBACK until the core's RangeScan takes valid= and sensor_pose= (issue 13, C++
+        # side); the lead removes it at merge. Exact only for logs that need neither.
+        if not valid.all() or any(v != 0.0 for v in self.sensor_pose):
+            raise ValueError(
+                f"{self.source}: scan {i} has no-return rays or the laser is off the robot's "
+                f"centre (sensor pose {self.sensor_pose}), and this build's RangeScan takes no "
+                "valid= or sensor_pose= yet: update gtsom_nav's compiled core"
+            )
+        return RangeScan(filled, *geometry)
 
     def odometry_increments(self) -> npt.NDArray[np.float64]:
         """(N, 3): the odometry motion since the previous scan, in the robot frame of the

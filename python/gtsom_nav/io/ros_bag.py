@@ -1,0 +1,578 @@
+"""ROS 1 and ROS 2 bags as :class:`~gtsom_nav.io.scan_log.ScanLog`: :func:`read_bag` and
+:func:`write_ros2_bag`, through the ``rosbags`` package (pure Python, no ROS install; the
+``ros`` extra: ``pip install 'gtsom-nav[ros]'``), imported on first use.
+
+Reading (docs/design.md, "Reading bags"):
+
+- Scans: one ``sensor_msgs/LaserScan`` topic (``scan_topic``, or the only one in the bag).
+  A scan's time is its header stamp (the bag's receive time when the stamp is zero). Rays
+  run counter-clockwise from ``angle_min`` (a clockwise scan, ``angle_increment < 0``, is
+  reversed). inf, NaN and readings outside [range_min, range_max] become NaN, "no return".
+- Odometry: one ``nav_msgs/Odometry`` topic (``odom_topic``, or the only one), its
+  ``pose.pose`` of ``child_frame_id`` in ``header.frame_id``; without one, the
+  ``odom`` -> ``base_link`` transforms of /tf (REP 105). The pose at a scan's time is
+  interpolated linearly (x, y; the heading along the shorter arc) between the two odometry
+  messages around it; a scan at a message's own stamp takes that pose exactly. A scan before
+  the first or after the last odometry message, or between two that are more than
+  ``max_odom_gap`` seconds apart (0.5 s by default: a lost stretch), is an error naming the
+  scan topic and message index, or dropped with ``skip_gaps=True`` (counted in ``notes``).
+- Laser offset: the ``base_link`` -> laser-frame transform from /tf_static (the chain
+  composed, planar: x, y, yaw; a tilted mount is an error). Without one the offset is zero
+  and the log's ``notes`` say so.
+
+Bad input is a ``ValueError`` naming the file, the topic and the message index: no scans,
+ray count or geometry changing mid-log, stamps going backwards, a topic of an unexpected
+type, a truncated or corrupt file.
+
+Writing: :func:`write_ros2_bag` writes /scan, /odom, /tf (odom -> base) at every scan's stamp
+and /tf_static (base -> laser) once, with the log's frame ids; reading it back gives the same
+log bit for bit (the canonical numbers of ScanLog).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gtsom_nav.io.scan_log import ScanLog, quaternion_from_yaw, yaw_from_quaternion
+
+__all__ = [
+    "LASER_SCAN",
+    "ODOMETRY",
+    "STORAGES",
+    "TF_MESSAGE",
+    "is_bag",
+    "read_bag",
+    "rosbags_modules",
+    "write_ros2_bag",
+]
+
+LASER_SCAN = "sensor_msgs/msg/LaserScan"
+ODOMETRY = "nav_msgs/msg/Odometry"
+TF_MESSAGE = "tf2_msgs/msg/TFMessage"
+#: The storages :func:`write_ros2_bag` writes.
+STORAGES = ("mcap", "sqlite3")
+#: The longest stretch between two odometry messages a scan may fall in, seconds.
+MAX_ODOM_GAP = 0.5
+#: The tilt of the laser's mount beyond which it is not a planar scanner, radians.
+MAX_TILT = 0.05
+
+
+def rosbags_modules() -> Any:
+    """The ``rosbags`` package, or ImportError naming the extra that installs it."""
+    try:
+        import rosbags.highlevel
+        import rosbags.rosbag1
+        import rosbags.rosbag2
+        import rosbags.typesys
+    except ImportError as e:
+        raise ImportError(
+            "reading and writing ROS bags needs the rosbags package: pip install 'gtsom-nav[ros]'"
+        ) from e
+    return rosbags
+
+
+def is_bag(path: str | os.PathLike[str]) -> bool:
+    """Whether ``path`` looks like a bag: a ``.bag`` (ROS 1), a ``.mcap`` or ``.db3`` file, or a
+    folder holding a ROS 2 bag's ``metadata.yaml``."""
+    p = Path(path)
+    return p.suffix in (".bag", ".mcap", ".db3") or (p / "metadata.yaml").is_file()
+
+
+def _stamp_ns(stamp: Any) -> int:
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
+
+
+def _frame(name: str) -> str:
+    """A frame id without ROS 1's leading slash (tf2 ignores it too)."""
+    return name.lstrip("/")
+
+
+class _Bag:
+    """An open bag whose every rosbags failure becomes a ValueError naming the file."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        rosbags = rosbags_modules()
+        self.rosbags = rosbags
+        store = rosbags.typesys.get_typestore(rosbags.typesys.Stores.ROS2_HUMBLE)
+        if not path.exists():
+            raise FileNotFoundError(2, "No such file or directory", str(path))
+        try:
+            self.reader = rosbags.highlevel.AnyReader([path], default_typestore=store)
+            self.reader.open()
+        except Exception as e:  # rosbags raises many kinds on a damaged file
+            raise self.error(f"not a readable ROS bag ({type(e).__name__}: {e})") from None
+
+    def error(self, what: str) -> ValueError:
+        return ValueError(f"{self.path}: {what}")
+
+    def close(self) -> None:
+        try:
+            self.reader.close()
+        except Exception:  # closing a damaged bag may fail again; the first error counts
+            pass
+
+    def topics(self) -> dict[str, str]:
+        return {c.topic: c.msgtype for c in self.reader.connections}
+
+    def messages(self, topic: str) -> Iterator[tuple[int, int, Any]]:
+        """(index on the topic, bag time ns, message) of every message of ``topic``."""
+        connections = [c for c in self.reader.connections if c.topic == topic]
+        index = 0
+        try:
+            for connection, time_ns, raw in self.reader.messages(connections=connections):
+                try:
+                    message = self.reader.deserialize(raw, connection.msgtype)
+                except Exception as e:
+                    raise self.error(
+                        f"{topic} message {index}: cannot decode it as {connection.msgtype} "
+                        f"({type(e).__name__}: {e})"
+                    ) from None
+                yield index, int(time_ns), message
+                index += 1
+        except ValueError:
+            raise
+        except Exception as e:  # truncated chunk, bad compression, damaged database...
+            raise self.error(
+                f"{topic} message {index}: the file is damaged or truncated "
+                f"({type(e).__name__}: {e})"
+            ) from None
+
+
+def _pick_topic(bag: _Bag, wanted: str | None, msgtype: str, option: str) -> str | None:
+    """The topic of ``msgtype``: ``wanted`` (checked), else the only one; None when there is
+    none; ValueError when several could be it."""
+    topics = bag.topics()
+    if wanted is not None:
+        if wanted not in topics:
+            listed = ", ".join(f"{t} ({m})" for t, m in sorted(topics.items())) or "none"
+            raise bag.error(f"no topic {wanted} ({option}); the bag's topics: {listed}")
+        if topics[wanted] != msgtype:
+            raise bag.error(f"topic {wanted} has type {topics[wanted]}, not {msgtype}")
+        return wanted
+    candidates = sorted(t for t, m in topics.items() if m == msgtype)
+    if len(candidates) > 1:
+        raise bag.error(
+            f"{len(candidates)} {msgtype} topics ({', '.join(candidates)}): choose one with "
+            f"{option}"
+        )
+    return candidates[0] if candidates else None
+
+
+def _scans(bag: _Bag, topic: str) -> dict[str, Any]:
+    stamps: list[int] = []
+    rows: list[np.ndarray] = []
+    geometry: tuple[float, ...] | None = None
+    frame = ""
+    for i, time_ns, msg in bag.messages(topic):
+        where = f"{topic} message {i}"
+        ranges = np.asarray(msg.ranges, dtype=np.float32)
+        if ranges.size < 2:
+            raise bag.error(f"{where}: {ranges.size} rays; a scan needs at least 2")
+        g = (
+            float(msg.angle_min),
+            float(msg.angle_increment),
+            float(msg.range_min),
+            float(msg.range_max),
+            ranges.size,
+        )
+        if geometry is None:
+            geometry, frame = g, _frame(msg.header.frame_id)
+            if not all(math.isfinite(v) for v in g) or g[1] == 0.0:
+                raise bag.error(
+                    f"{where}: angle_min, angle_increment and the range limits "
+                    f"must be finite and angle_increment non-zero, got {g[:4]}"
+                )
+        elif g[4] != geometry[4]:
+            raise bag.error(f"{where}: {g[4]} rays, but the scans before it have {geometry[4]}")
+        elif g != geometry:
+            raise bag.error(
+                f"{where}: scan geometry (angle_min, angle_increment, range_min, range_max) "
+                f"{g[:4]} differs from the first scan's {geometry[:4]}"
+            )
+        stamp = _stamp_ns(msg.header.stamp) or time_ns
+        if stamps and stamp <= stamps[-1]:
+            raise bag.error(
+                f"{where}: header stamp {stamp} ns is not after the previous scan's "
+                f"{stamps[-1]} ns (timestamps going backwards)"
+            )
+        stamps.append(stamp)
+        rows.append(ranges)
+    if geometry is None:
+        raise bag.error(f"{topic}: the topic holds no scans")
+    angle_min, increment, range_min, range_max, n = geometry
+    ranges = np.vstack(rows)
+    if increment < 0.0:  # clockwise: reverse, so that rays run counter-clockwise
+        ranges = ranges[:, ::-1]
+        angle_min, increment = angle_min + (n - 1) * increment, -increment
+    return {
+        "stamps": np.array(stamps, dtype=np.int64),
+        "ranges": ranges,
+        "angle_min": angle_min,
+        "angle_increment": increment,
+        "range_min": range_min,
+        "range_max": range_max,
+        "frame": frame,
+    }
+
+
+def _planar(bag: _Bag, where: str, q: Any) -> float:
+    tilt = 2.0 * math.asin(min(1.0, math.hypot(float(q.x), float(q.y))))
+    if tilt > MAX_TILT:
+        raise bag.error(
+            f"{where}: the rotation tilts {tilt:.3f} rad out of the plane; "
+            "only planar (x, y, yaw) poses are supported"
+        )
+    return yaw_from_quaternion(float(q.x), float(q.y), float(q.z), float(q.w))
+
+
+def _odometry_topic(bag: _Bag, topic: str) -> tuple[np.ndarray, np.ndarray, str, str]:
+    """(stamps ns, poses (x, y, yaw), odom frame, base frame) of an Odometry topic."""
+    stamps, poses = [], []
+    frames = ("odom", "base_link")
+    for i, time_ns, msg in bag.messages(topic):
+        where = f"{topic} message {i}"
+        stamp = _stamp_ns(msg.header.stamp) or time_ns
+        if stamps and stamp < stamps[-1]:
+            raise bag.error(
+                f"{where}: header stamp {stamp} ns is before the previous "
+                f"message's {stamps[-1]} ns (timestamps going backwards)"
+            )
+        p = msg.pose.pose
+        pose = (float(p.position.x), float(p.position.y), _planar(bag, where, p.orientation))
+        if not all(math.isfinite(v) for v in pose):
+            raise bag.error(f"{where}: the pose is not finite")
+        if not stamps:
+            frames = (
+                _frame(msg.header.frame_id) or "odom",
+                _frame(msg.child_frame_id) or "base_link",
+            )
+        stamps.append(stamp)
+        poses.append(pose)
+    if not stamps:
+        raise bag.error(f"{topic}: the odometry topic holds no messages")
+    return np.array(stamps, dtype=np.int64), np.array(poses), frames[0], frames[1]
+
+
+def _transforms(bag: _Bag, topic: str) -> Iterator[tuple[int, int, Any]]:
+    """(message index, stamp ns, TransformStamped) of every transform on a TFMessage topic."""
+    for i, time_ns, msg in bag.messages(topic):
+        for t in msg.transforms:
+            yield i, _stamp_ns(t.header.stamp) or time_ns, t
+
+
+def _tf_odometry(
+    bag: _Bag, topic: str, odom_frame: str, base_frame: str
+) -> tuple[np.ndarray, np.ndarray]:
+    stamps, poses = [], []
+    for i, stamp, t in _transforms(bag, topic):
+        if _frame(t.header.frame_id) != odom_frame or _frame(t.child_frame_id) != base_frame:
+            continue
+        where = f"{topic} message {i}"
+        if stamps and stamp < stamps[-1]:
+            raise bag.error(
+                f"{where}: {odom_frame} -> {base_frame} stamp {stamp} ns is before "
+                f"the previous one's {stamps[-1]} ns (timestamps going backwards)"
+            )
+        tr = t.transform
+        stamps.append(stamp)
+        poses.append(
+            (float(tr.translation.x), float(tr.translation.y), _planar(bag, where, tr.rotation))
+        )
+    if not stamps:
+        raise bag.error(
+            f"{topic}: no {odom_frame} -> {base_frame} transform (and no "
+            "nav_msgs/Odometry topic): no odometry to read"
+        )
+    return np.array(stamps, dtype=np.int64), np.array(poses)
+
+
+def _sensor_pose(bag: _Bag, topic: str | None, base: str, laser: str) -> tuple[tuple, str | None]:
+    """The laser's (x, y, yaw) on the robot from the static transforms, and a note when there
+    is none."""
+    if laser == base:
+        return (0.0, 0.0, 0.0), None
+    parent: dict[str, tuple[str, Any, str]] = {}
+    if topic is not None:
+        for i, _, t in _transforms(bag, topic):
+            parent[_frame(t.child_frame_id)] = (
+                _frame(t.header.frame_id),
+                t.transform,
+                f"{topic} message {i}",
+            )
+    chain, frame = [], laser
+    while frame != base and frame in parent and len(chain) <= len(parent):
+        up, transform, where = parent[frame]
+        chain.append((transform, where))
+        frame = up
+    if frame != base:
+        return (0.0, 0.0, 0.0), (
+            f"no static transform {base} -> {laser} (/tf_static): the laser's pose on the robot "
+            "is taken as (0, 0, 0)"
+        )
+    x = y = yaw = 0.0
+    for transform, where in reversed(chain):  # base first: pose = pose (+) link
+        lx, ly = float(transform.translation.x), float(transform.translation.y)
+        lyaw = _planar(bag, where, transform.rotation)
+        c, s = math.cos(yaw), math.sin(yaw)
+        x, y, yaw = x + c * lx - s * ly, y + s * lx + c * ly, yaw + lyaw
+    return (x, y, math.remainder(yaw, 2.0 * math.pi)), None
+
+
+def _interpolate(
+    bag: _Bag,
+    scans: dict[str, Any],
+    scan_topic: str,
+    odom_stamps: np.ndarray,
+    odom_poses: np.ndarray,
+    odom_topic: str,
+    max_gap_ns: int,
+    skip_gaps: bool,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The odometry pose at every scan's stamp (module docstring), and which scans keep."""
+    out = np.empty((len(scans["stamps"]), 3))
+    keep = np.ones(len(scans["stamps"]), dtype=bool)
+    for k, t in enumerate(scans["stamps"].tolist()):
+        j = int(np.searchsorted(odom_stamps, t, side="right")) - 1  # last message at or before t
+        if j >= 0 and odom_stamps[j] == t:
+            out[k] = odom_poses[j]
+            continue
+        problem = None
+        if j < 0 or j + 1 >= len(odom_stamps):
+            problem = (
+                f"no odometry on {odom_topic} around it (odometry from "
+                f"{odom_stamps[0]} to {odom_stamps[-1]} ns)"
+            )
+        elif odom_stamps[j + 1] - odom_stamps[j] > max_gap_ns:
+            gap = (odom_stamps[j + 1] - odom_stamps[j]) * 1e-9
+            problem = (
+                f"{odom_topic} messages {j} and {j + 1} around it are {gap:.3f} s apart, "
+                f"more than max_odom_gap = {max_gap_ns * 1e-9:g} s (odometry missing)"
+            )
+        if problem is not None:
+            if skip_gaps:
+                keep[k] = False
+                continue
+            raise bag.error(
+                f"{scan_topic} message {k} (stamp {t} ns): {problem}; "
+                "skip such scans with skip_gaps=True (--skip-gaps)"
+            )
+        a, b = odom_poses[j], odom_poses[j + 1]
+        w = (t - odom_stamps[j]) / (odom_stamps[j + 1] - odom_stamps[j])
+        dyaw = math.remainder(b[2] - a[2], 2.0 * math.pi)
+        out[k] = (
+            a[0] + w * (b[0] - a[0]),
+            a[1] + w * (b[1] - a[1]),
+            math.remainder(a[2] + w * dyaw, 2.0 * math.pi),
+        )
+    return out, keep
+
+
+def read_bag(
+    path: str | os.PathLike[str],
+    *,
+    scan_topic: str | None = None,
+    odom_topic: str | None = None,
+    tf_topic: str = "/tf",
+    tf_static_topic: str = "/tf_static",
+    odom_frame: str = "odom",
+    base_frame: str = "base_link",
+    max_odom_gap: float = MAX_ODOM_GAP,
+    skip_gaps: bool = False,
+) -> ScanLog:
+    """A ROS 1 bag (``.bag``) or ROS 2 bag (a folder, sqlite3 or MCAP) as a ScanLog (the module
+    docstring gives the conventions). ``scan_topic`` and ``odom_topic`` default to the only
+    LaserScan and Odometry topics; without an Odometry topic the ``odom_frame`` ->
+    ``base_frame`` transforms on ``tf_topic`` are the odometry (with one, its own frame ids
+    are used). ``max_odom_gap``: seconds; ``skip_gaps``: drop the scans without odometry
+    instead of raising."""
+    if not max_odom_gap > 0.0:
+        raise ValueError(f"max_odom_gap must be > 0 seconds, got {max_odom_gap}")
+    bag = _Bag(Path(path))
+    try:
+        topic = _pick_topic(bag, scan_topic, LASER_SCAN, "scan_topic")
+        if topic is None:
+            listed = ", ".join(f"{t} ({m})" for t, m in sorted(bag.topics().items())) or "none"
+            raise bag.error(f"no {LASER_SCAN} topic (no scans); the bag's topics: {listed}")
+        odom = _pick_topic(bag, odom_topic, ODOMETRY, "odom_topic")
+        topics = bag.topics()
+        for name in (tf_topic, tf_static_topic):
+            if name in topics and topics[name] != TF_MESSAGE:
+                raise bag.error(f"topic {name} has type {topics[name]}, not {TF_MESSAGE}")
+        scans = _scans(bag, topic)
+        if odom is not None:
+            odom_stamps, odom_poses, odom_frame, base_frame = _odometry_topic(bag, odom)
+            source = odom
+        elif tf_topic in topics:
+            odom_stamps, odom_poses = _tf_odometry(bag, tf_topic, odom_frame, base_frame)
+            source = f"{tf_topic} ({odom_frame} -> {base_frame})"
+        else:
+            raise bag.error(f"no {ODOMETRY} topic and no {tf_topic}: no odometry to read")
+        static = tf_static_topic if tf_static_topic in topics else None
+        laser = scans["frame"] or "laser"
+        sensor_pose, note = _sensor_pose(bag, static, base_frame, laser)
+        poses, keep = _interpolate(
+            bag, scans, topic, odom_stamps, odom_poses, source, round(max_odom_gap * 1e9), skip_gaps
+        )
+    finally:
+        bag.close()
+    notes = [note] if note else []
+    if not keep.all():
+        notes.append(
+            f"{int((~keep).sum())} of {keep.size} scans on {topic} skipped: no "
+            f"odometry around them (skip_gaps)"
+        )
+        if not keep.any():
+            raise bag.error(f"{topic}: every scan falls outside the odometry ({source})")
+    return ScanLog.from_arrays(
+        str(path),
+        scans["stamps"][keep],
+        scans["ranges"][keep],
+        angle_min=scans["angle_min"],
+        angle_increment=scans["angle_increment"],
+        range_min=scans["range_min"],
+        range_max=scans["range_max"],
+        odometry=poses[keep],
+        sensor_pose=sensor_pose,
+        frames={"odom": odom_frame, "base": base_frame, "laser": laser},
+        notes=tuple(notes),
+    )
+
+
+# ---- writing ---------------------------------------------------------------------------------
+
+
+def ros_messages(typestore: Any) -> dict[str, Any]:
+    """Builders of the messages a bag of ours holds, for ``typestore`` (ROS 1 or ROS 2)."""
+    T = typestore.types
+    ros1 = "seq" in T["std_msgs/msg/Header"].__dataclass_fields__
+    Time = T["builtin_interfaces/msg/Time"]
+    Vector3, Quaternion = T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Quaternion"]
+
+    def header(stamp_ns: int, frame: str) -> Any:
+        stamp = Time(sec=stamp_ns // 1_000_000_000, nanosec=stamp_ns % 1_000_000_000)
+        if ros1:
+            return T["std_msgs/msg/Header"](seq=0, stamp=stamp, frame_id=frame)
+        return T["std_msgs/msg/Header"](stamp=stamp, frame_id=frame)
+
+    def quaternion(yaw: float) -> Any:
+        x, y, z, w = quaternion_from_yaw(yaw)
+        return Quaternion(x=x, y=y, z=z, w=w)
+
+    def pose(x: float, y: float, yaw: float) -> Any:
+        return T["geometry_msgs/msg/Pose"](
+            position=T["geometry_msgs/msg/Point"](x=x, y=y, z=0.0), orientation=quaternion(yaw)
+        )
+
+    def transform(stamp_ns: int, parent: str, child: str, x: float, y: float, yaw: float) -> Any:
+        return T["geometry_msgs/msg/TransformStamped"](
+            header=header(stamp_ns, parent),
+            child_frame_id=child,
+            transform=T["geometry_msgs/msg/Transform"](
+                translation=Vector3(x=x, y=y, z=0.0), rotation=quaternion(yaw)
+            ),
+        )
+
+    def odometry(stamp_ns: int, parent: str, child: str, x: float, y: float, yaw: float) -> Any:
+        zeros = np.zeros(36)
+        twist = T["geometry_msgs/msg/Twist"](
+            linear=Vector3(x=0.0, y=0.0, z=0.0), angular=Vector3(x=0.0, y=0.0, z=0.0)
+        )
+        return T[ODOMETRY](
+            header=header(stamp_ns, parent),
+            child_frame_id=child,
+            pose=T["geometry_msgs/msg/PoseWithCovariance"](pose=pose(x, y, yaw), covariance=zeros),
+            twist=T["geometry_msgs/msg/TwistWithCovariance"](twist=twist, covariance=zeros),
+        )
+
+    def scan(stamp_ns: int, frame: str, log: ScanLog, ranges: np.ndarray) -> Any:
+        return T[LASER_SCAN](
+            header=header(stamp_ns, frame),
+            angle_min=log.angle_min,
+            angle_max=log.angle_max,
+            angle_increment=log.angle_increment,
+            time_increment=0.0,
+            scan_time=0.0,
+            range_min=log.range_min,
+            range_max=log.range_max,
+            ranges=ranges.astype(np.float32),  # NaN: no return (REP 117's invalid reading)
+            intensities=np.zeros(0, dtype=np.float32),
+        )
+
+    return {
+        "header": header,
+        "pose": pose,
+        "transform": transform,
+        "odometry": odometry,
+        "scan": scan,
+        "tf": lambda ts: T[TF_MESSAGE](transforms=list(ts)),
+    }
+
+
+class Ros2BagWriter:
+    """A ROS 2 bag being written (``storage`` "mcap" or "sqlite3"): ``add(topic, msgtype)``,
+    then ``write(topic, stamp_ns, message)``; a context manager. Used by :func:`write_ros2_bag`
+    and ``gtsom-nav run --record``."""
+
+    def __init__(self, path: str | os.PathLike[str], storage: str = "mcap"):
+        if storage not in STORAGES:
+            raise ValueError(f"storage must be one of {', '.join(STORAGES)}, got {storage!r}")
+        rosbags = rosbags_modules()
+        from rosbags.rosbag2 import StoragePlugin, Writer
+
+        self.path = Path(path)
+        if os.path.lexists(self.path):
+            raise FileExistsError(f"{self.path}: exists; a bag is written into a new folder")
+        self.typestore = rosbags.typesys.get_typestore(rosbags.typesys.Stores.ROS2_HUMBLE)
+        self.build = ros_messages(self.typestore)
+        plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
+        self.writer = Writer(self.path, version=9, storage_plugin=plugin)
+        self.connections: dict[str, tuple[Any, str]] = {}
+
+    def __enter__(self) -> Ros2BagWriter:
+        self.writer.open()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.writer.close()
+
+    def add(self, topic: str, msgtype: str) -> None:
+        connection = self.writer.add_connection(topic, msgtype, typestore=self.typestore)
+        self.connections[topic] = (connection, msgtype)
+
+    def write(self, topic: str, stamp_ns: int, message: Any) -> None:
+        connection, msgtype = self.connections[topic]
+        self.writer.write(connection, stamp_ns, self.typestore.serialize_cdr(message, msgtype))
+
+
+def write_ros2_bag(log: ScanLog, path: str | os.PathLike[str], *, storage: str = "mcap") -> Path:
+    """Write ``log`` as a ROS 2 bag folder at ``path`` (which must not exist): /scan
+    (LaserScan), /odom (Odometry) and /tf (odom -> base) at every scan's stamp, and /tf_static
+    (base -> laser, once, at the first stamp), with the frame ids of ``log.frames``. NaN rays
+    are written as NaN. Returns the folder."""
+    odom, base, laser = log.frames["odom"], log.frames["base"], log.frames["laser"]
+    with Ros2BagWriter(path, storage) as bag:
+        b = bag.build
+        for topic, msgtype in (
+            ("/scan", LASER_SCAN),
+            ("/odom", ODOMETRY),
+            ("/tf", TF_MESSAGE),
+            ("/tf_static", TF_MESSAGE),
+        ):
+            bag.add(topic, msgtype)
+        first = int(log.stamps_ns[0])
+        bag.write(
+            "/tf_static", first, b["tf"]([b["transform"](first, base, laser, *log.sensor_pose)])
+        )
+        for i, stamp in enumerate(log.stamps_ns.tolist()):
+            x, y, yaw = (float(v) for v in log.odometry[i])
+            bag.write("/scan", stamp, b["scan"](stamp, laser, log, log.ranges[i]))
+            bag.write("/odom", stamp, b["odometry"](stamp, odom, base, x, y, yaw))
+            bag.write("/tf", stamp, b["tf"]([b["transform"](stamp, odom, base, x, y, yaw)]))
+    return Path(path)
