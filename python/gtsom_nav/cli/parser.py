@@ -14,6 +14,7 @@ from gtsom_nav.cli.args import (
     positive_float,
     positive_int,
 )
+from gtsom_nav.cli.logs import add_log_parsers
 from gtsom_nav.experiments.backends import BACKENDS
 from gtsom_nav.experiments.demo import NETWORKS
 from gtsom_nav.experiments.plan import DEFAULT_SEEDS
@@ -130,6 +131,7 @@ def build_parser() -> argparse.ArgumentParser:
     mazes.set_defaults(func=commands.cmd_mazes)
 
     add_demo_parser(sub)
+    add_log_parsers(sub)
     return parser
 
 

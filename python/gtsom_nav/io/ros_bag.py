@@ -46,7 +46,6 @@ __all__ = [
     "ODOMETRY",
     "STORAGES",
     "TF_MESSAGE",
-    "is_bag",
     "read_bag",
     "rosbags_modules",
     "write_ros2_bag",
@@ -75,13 +74,6 @@ def rosbags_modules() -> Any:
             "reading and writing ROS bags needs the rosbags package: pip install 'gtsom-nav[ros]'"
         ) from e
     return rosbags
-
-
-def is_bag(path: str | os.PathLike[str]) -> bool:
-    """Whether ``path`` looks like a bag: a ``.bag`` (ROS 1), a ``.mcap`` or ``.db3`` file, or a
-    folder holding a ROS 2 bag's ``metadata.yaml``."""
-    p = Path(path)
-    return p.suffix in (".bag", ".mcap", ".db3") or (p / "metadata.yaml").is_file()
 
 
 def _stamp_ns(stamp: Any) -> int:

@@ -64,6 +64,7 @@ FOLDER_KINDS = {
     "demo": "a demo (gtsom-nav demo)",
     "dqn-run": "a DQN baseline run (gtsom-nav baseline dqn)",
     "dqn-seeds": "DQN baseline runs of several seeds (gtsom-nav baseline dqn --seeds)",
+    "replay": "a replay of a laser log (gtsom-nav replay)",
 }
 
 #: The columns of episodes.csv. ``episode`` is 1-based, as in the paper's figure 3.

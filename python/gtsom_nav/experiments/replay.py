@@ -1,0 +1,257 @@
+"""Replaying a recorded laser log through the mapper and the GTSOM (``gtsom-nav replay``).
+
+:func:`replay` runs a :class:`~gtsom_nav.GridMapper` (``scan_to_map``, ``icp_slam`` or
+``odometry``) over every scan of a :class:`~gtsom_nav.io.scan_log.ScanLog` with the log's
+odometry increments, and a :class:`~gtsom_nav.Gtsom` over the scans reduced by
+:func:`reduce_scans`, and writes into a run folder (marked ``replay``)::
+
+    map.yaml, map.pgm   the grid as a ROS map_server map (GridMapper.save_ros_map)
+    trajectory.tum      the mapper's pose at every scan, TUM format (evo_traj tum ...):
+                        ``timestamp x y z qx qy qz qw``, seconds with 9 decimals, z = 0
+    situations.csv      per scan: time_s, x, y, theta (the mapper's pose), winner (the GTSOM
+                        unit), group (the winner's group in the final network, 1-based; 0 when
+                        the unit was pruned before the end)
+    replay.json         the log, the settings, the network's size, the log's notes
+    map.png             the grid with the mapper's and the odometry's trajectories
+    groups.png          the paper's figure 4 on the log: a panel per group, its winning poses
+                        drawn on the map
+
+The GTSOM input (:func:`reduce_scans`): the scan's aperture is cut into ``sectors`` equal
+angular sectors (ray i of R is in sector floor(i * sectors / R)); a sector reads its shortest
+valid range, clipped at ``clip`` metres and divided by ``clip``, so in [0, 1]; a sector with
+no valid return (every ray NaN, or no ray) reads 1, like a sector that sees nothing closer
+than ``clip``. Same log and seed: the same files, bit for bit (no timing is written).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gtsom_nav._core import (
+    GridMapper,
+    GridMapperParams,
+    Gtsom,
+    GtsomParams,
+    LocalizationMode,
+    Maze,
+    Odometry,
+    Pose2D,
+    World,
+    WorldParams,
+)
+from gtsom_nav.analysis.gtsom import group_of_units
+from gtsom_nav.io.files import atomic_write, csv_text
+from gtsom_nav.io.run_folder import claim_folder
+from gtsom_nav.io.scan_log import ScanLog, quaternion_from_yaw
+
+__all__ = [
+    "MAPPERS",
+    "SITUATION_COLUMNS",
+    "ReplayResult",
+    "mapper_params_for",
+    "reduce_scans",
+    "replay",
+    "simulated_log",
+    "tum_lines",
+]
+
+#: The mapper modes a replay runs (the ones that need nothing but scans and odometry).
+MAPPERS = ("scan_to_map", "icp_slam", "odometry")
+#: The columns of situations.csv.
+SITUATION_COLUMNS = ("scan", "time_s", "x", "y", "theta", "winner", "group")
+#: GTSOM input defaults: sectors, and the clipping distance in metres (the simulator's range).
+SECTORS = 16
+CLIP = 4.0
+
+Progress = Callable[[int, int], None]
+
+
+def reduce_scans(log: ScanLog, sectors: int = SECTORS, clip: float = CLIP) -> np.ndarray:
+    """(N, sectors) GTSOM inputs in [0, 1], one row per scan (module docstring)."""
+    if not 1 <= sectors <= 4096:
+        raise ValueError(f"sectors must be in [1, 4096], got {sectors}")
+    if not (math.isfinite(clip) and clip > 0.0):
+        raise ValueError(f"clip must be a distance > 0 metres, got {clip}")
+    sector_of = (np.arange(log.n_rays) * sectors) // log.n_rays
+    ranges = np.where(np.isnan(log.ranges), np.inf, log.ranges)
+    out = np.ones((len(log), sectors))
+    for k in range(sectors):
+        cols = sector_of == k
+        if cols.any():
+            out[:, k] = np.minimum(ranges[:, cols].min(axis=1), clip) / clip
+    return out
+
+
+def mapper_params_for(log: ScanLog, mode: str = "scan_to_map") -> GridMapperParams:
+    """GridMapperParams for ``log``'s scanner: the mode, and a first grid as large as the
+    scanner sees (its range_max, within [5, 40] m half-extent); the rest the defaults."""
+    if mode not in MAPPERS:
+        raise ValueError(f"mapper must be one of {', '.join(MAPPERS)}, got {mode!r}")
+    params = GridMapperParams()
+    params.mode = getattr(LocalizationMode, mode)
+    params.initial_half_extent = float(min(max(log.range_max, 5.0), 40.0))
+    return params
+
+
+def tum_lines(stamps_ns: np.ndarray, poses: np.ndarray) -> str:
+    """TUM trajectory text: ``timestamp x y z qx qy qz qw`` per pose, the stamp in seconds
+    with 9 decimals (exact from the integer nanoseconds), z = 0."""
+    lines = []
+    for ns, (x, y, theta) in zip(stamps_ns.tolist(), poses.tolist()):
+        qx, qy, qz, qw = quaternion_from_yaw(theta)
+        sec, frac = divmod(int(ns), 1_000_000_000)
+        lines.append(f"{sec}.{frac:09d} {x!r} {y!r} 0.0 {qx!r} {qy!r} {qz!r} {qw!r}\n")
+    return "".join(lines)
+
+
+@dataclass
+class ReplayResult:
+    """What :func:`replay` computed and where it wrote it."""
+
+    out_dir: Path
+    poses: np.ndarray  #: (N, 3) the mapper's pose at each scan
+    winners: np.ndarray  #: (N,) the GTSOM winner at each scan
+    groups: np.ndarray  #: (N,) the winner's group in the final network, 1-based (0: pruned)
+    gtsom: Any  #: the final network
+    mapper: Any  #: the mapper
+
+
+def replay(
+    log: ScanLog,
+    out_dir: str | os.PathLike[str],
+    *,
+    mapper: str = "scan_to_map",
+    sectors: int = SECTORS,
+    clip: float = CLIP,
+    gtsom_params: GtsomParams | None = None,
+    seed: int = 0,
+    figures: bool = True,
+    progress: Progress | None = None,
+) -> ReplayResult:
+    """Run the mapper and the GTSOM over ``log`` into ``out_dir`` (module docstring).
+    ``progress(done, total)`` is called after each scan."""
+    params = mapper_params_for(log, mapper)
+    inputs = reduce_scans(log, sectors, clip)
+    out = claim_folder(out_dir, "replay")
+    grid_mapper = GridMapper(params, seed=seed)
+    increments = log.odometry_increments()
+    poses = np.empty((len(log), 3))
+    grid_mapper.reset_episode(Pose2D(*log.odometry[0]), log.range_scan(0))
+    poses[0] = tuple(grid_mapper.pose)
+    total = len(log)
+    if progress is not None:
+        progress(1, total)
+    for i in range(1, total):
+        grid_mapper.update(log.range_scan(i), Odometry(*increments[i]))
+        poses[i] = tuple(grid_mapper.pose)
+        if progress is not None:
+            progress(i + 1, total)
+    net = Gtsom(sectors, gtsom_params if gtsom_params is not None else GtsomParams())
+    winners = np.asarray(net.step_many(inputs), dtype=np.int64)
+    label = group_of_units(net)
+    groups = np.array([label.get(int(w), -1) + 1 for w in winners], dtype=np.int64)
+
+    grid_mapper.save_ros_map(out / "map.yaml")
+    atomic_write(out / "trajectory.tum", tum_lines(log.stamps_ns, poses))
+    times = log.stamps
+    rows = [
+        {
+            "scan": i,
+            "time_s": f"{times[i]:.9f}",
+            "x": repr(float(poses[i, 0])),
+            "y": repr(float(poses[i, 1])),
+            "theta": repr(float(poses[i, 2])),
+            "winner": int(winners[i]),
+            "group": int(groups[i]),
+        }
+        for i in range(total)
+    ]
+    atomic_write(out / "situations.csv", csv_text(SITUATION_COLUMNS, rows))
+    summary = {
+        "log": log.source,
+        "scans": total,
+        "rays": log.n_rays,
+        "range_max": log.range_max,
+        "sensor_pose": list(log.sensor_pose),
+        "frames": log.frames,
+        "notes": list(log.notes),
+        "mapper": mapper,
+        "seed": seed,
+        "reduction": {"sectors": sectors, "clip_m": clip},
+        "units": net.n_units,
+        "groups": len(net.groups()),
+        "path_length_m": float(np.hypot(*np.diff(poses[:, :2], axis=0).T).sum()),
+    }
+    atomic_write(out / "replay.json", json.dumps(summary, indent=2) + "\n")
+    if figures:
+        from gtsom_nav.plots.replay import replay_groups_figure, replay_map_figure
+
+        grid = grid_mapper.occupancy_grid()
+        replay_map_figure(grid, poses, log.odometry, out / "map.png")
+        replay_groups_figure(grid, poses, groups, net, out / "groups.png")
+    return ReplayResult(out, poses, winners, groups, net, grid_mapper)
+
+
+def simulated_log(
+    maze: str = "cross",
+    steps: int = 200,
+    *,
+    seed: int = 0,
+    world: WorldParams | None = None,
+    exact_odometry: bool = False,
+    period_ns: int = 1_000_000_000,
+    start_ns: int = 1_700_000_000_000_000_000,
+) -> tuple[ScanLog, np.ndarray]:
+    """A log recorded in the simulator, and the true poses (N, 3): the robot walks the maze
+    (forward while the way ahead is clear, else a turn drawn from ``seed``), a scan every
+    ``period_ns``. The odometry is the world's noisy odometry (``exact_odometry``: the true
+    motion), composed from the true start pose. For tests and trying replay without data."""
+    params = world.copy() if world is not None else WorldParams()
+    params.max_steps = steps + 1
+    sim = World(Maze.builtin(maze), params, seed=seed)
+    step = sim.reset_at(0)
+    rng = np.random.default_rng(seed)
+    scan = step.scan
+    ahead = int(np.argmin(np.abs(np.remainder(scan.angles() + np.pi, 2 * np.pi) - np.pi)))
+    ranges, truth, odom = [step.ranges], [tuple(step.true_pose)], [tuple(step.true_pose)]
+    for _ in range(steps - 1):
+        clear = step.ranges[ahead] > params.forward_step + 2.5 * params.robot_radius
+        action = 2 if clear and rng.random() < 0.85 else int(rng.integers(0, 2))
+        if action == 2 and not clear:
+            action = 0
+        step = sim.step(action)
+        if step.terminated or step.truncated:
+            break
+        ranges.append(step.ranges)
+        truth.append(tuple(step.true_pose))
+        x, y, t = odom[-1]
+        if exact_odometry:
+            odom.append(truth[-1])
+        else:
+            dx, dy, dt = tuple(step.odometry)
+            odom.append(
+                (
+                    x + math.cos(t) * dx - math.sin(t) * dy,
+                    y + math.sin(t) * dx + math.cos(t) * dy,
+                    t + dt,
+                )
+            )
+    log = ScanLog.from_arrays(
+        f"simulated:{maze}:seed={seed}",
+        start_ns + np.arange(len(ranges), dtype=np.int64) * period_ns,
+        np.array(ranges),
+        angle_min=scan.angle_min,
+        angle_increment=scan.angle_increment,
+        range_min=0.0,
+        range_max=scan.range_max,
+        odometry=np.array(odom),
+    )
+    return log, np.array(truth)

@@ -1,0 +1,116 @@
+"""``gtsom-nav convert IN OUT``: data between MRPT's and ROS's formats, chosen by the names.
+
+==========================================  ==========================================
+IN                                          OUT
+==========================================  ==========================================
+``FILE.rawlog`` (MRPT rawlog)               a ROS 2 bag folder (``DIR``, no suffix)
+a ROS bag (``.bag``, ``.mcap``, ``.db3``,   a ROS 2 bag folder (``DIR``, no suffix)
+a ROS 2 bag folder)
+``FILE.simplemap`` / ``FILE.simplemap.gz``  a ROS map: ``MAP.yaml`` and ``MAP.pgm`` beside it
+==========================================  ==========================================
+
+A log goes through :class:`~gtsom_nav.io.scan_log.ScanLog` (so rawlog -> bag and bag -> bag
+are exact: reading OUT gives the log read from IN, bit for bit); a simplemap through MRPT's
+occupancy grid (:func:`gtsom_nav.io.rawlog.simplemap_to_occupancy_grid`,
+:func:`gtsom_nav.io.ros_map.write_ros_map`). An existing OUT is refused unless ``force``, and
+then only a file, or a folder that holds a ROS 2 bag and nothing else, is replaced.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+from typing import Any
+
+from gtsom_nav.io.logs import log_kind, read_log
+
+__all__ = ["CONVERSIONS", "convert"]
+
+#: The conversions, as ``gtsom-nav convert --help`` lists them.
+CONVERSIONS = (
+    "FILE.rawlog -> DIR (a ROS 2 bag: /scan, /odom, /tf, /tf_static)",
+    "a ROS 1 or ROS 2 bag (FILE.bag, FILE.mcap, FILE.db3, a bag folder) -> DIR (a ROS 2 bag)",
+    "FILE.simplemap[.gz] -> MAP.yaml (+ MAP.pgm: a ROS map_server map)",
+)
+
+
+def _is_simplemap(path: Path) -> bool:
+    return path.name.endswith((".simplemap", ".simplemap.gz"))
+
+
+def _clear(out: Path, force: bool) -> None:
+    """Refuse an existing ``out`` without ``force``; with it, remove a file or a bag folder."""
+    if not os.path.lexists(out):
+        return
+    if not force:
+        raise FileExistsError(f"{out}: exists; give --force to replace it")
+    if out.is_dir() and not out.is_symlink():
+        names = {p.name for p in out.iterdir()}
+        bag_files = {n for n in names if n.endswith((".mcap", ".db3", ".db3-shm", ".db3-wal"))}
+        if "metadata.yaml" not in names or names - bag_files - {"metadata.yaml"}:
+            raise FileExistsError(
+                f"{out}: a folder that is not a ROS 2 bag; --force replaces only files and bags"
+            )
+        shutil.rmtree(out)
+    else:
+        out.unlink()
+
+
+def convert(
+    src: str | os.PathLike[str],
+    out: str | os.PathLike[str],
+    *,
+    force: bool = False,
+    storage: str = "mcap",
+    resolution: float = 0.05,
+    **bag_options: Any,
+) -> str:
+    """Convert ``src`` into ``out`` (the module docstring's table). Returns a one-line
+    description of what was written. ValueError for a pair of names it does not convert."""
+    src, out = Path(src), Path(out)
+    kind = "simplemap" if _is_simplemap(src) else log_kind(src)
+    if kind is None:
+        raise ValueError(
+            f"{src}: not a format gtsom-nav converts; it converts: " + "; ".join(CONVERSIONS)
+        )
+    if not os.path.exists(src):
+        raise FileNotFoundError(2, "No such file or directory", str(src))
+    if kind == "simplemap":
+        if out.suffix != ".yaml":
+            raise ValueError(f"{out}: a simplemap converts into a ROS map: give OUT as MAP.yaml")
+        from gtsom_nav.io import ros_map
+
+        try:
+            from gtsom_nav.io.rawlog import simplemap_to_occupancy_grid
+        except ImportError as e:
+            raise ImportError(
+                f"{src}: reading MRPT simplemaps needs gtsom_nav.io.rawlog, which "
+                "this build of gtsom-nav lacks"
+            ) from e
+        pgm = out.with_suffix(".pgm")
+        if not force:
+            for p in (out, pgm):
+                if os.path.lexists(p):
+                    raise FileExistsError(f"{p}: exists; give --force to replace it")
+        write_ros_map = getattr(ros_map, "write_ros_map", None)
+        if write_ros_map is None:
+            raise ImportError(
+                f"{out}: writing ROS maps from a grid needs "
+                "gtsom_nav.io.ros_map.write_ros_map, which this build lacks"
+            )
+        grid = simplemap_to_occupancy_grid(src, resolution=resolution)
+        write_ros_map(grid, out)
+        return f"{out} (+ {pgm.name}): {grid.width} x {grid.height} cells of {resolution:g} m"
+    if out.suffix:
+        raise ValueError(
+            f"{out}: a log converts into a ROS 2 bag, a folder: give OUT without a suffix "
+            "(writing ROS 1 bags or single files is not supported)"
+        )
+    from gtsom_nav.io.ros_bag import write_ros2_bag
+
+    log = read_log(src, **bag_options)
+    _clear(out, force)
+    write_ros2_bag(log, out, storage=storage)
+    notes = "".join(f"; note: {n}" for n in log.notes)
+    return f"{out}: a ROS 2 bag ({storage}) of {len(log)} scans of {log.n_rays} rays{notes}"

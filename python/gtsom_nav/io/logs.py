@@ -1,0 +1,62 @@
+"""Any laser log by its name: :func:`read_log` reads an MRPT rawlog (``.rawlog``, through
+:func:`gtsom_nav.io.rawlog.read_rawlog`, C++) or a ROS bag (a ``.bag`` file, a ``.mcap`` or
+``.db3`` file, or a ROS 2 bag folder, through :func:`gtsom_nav.io.ros_bag.read_bag`) into a
+:class:`~gtsom_nav.io.scan_log.ScanLog`; :func:`log_kind` tells which a path is."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+from gtsom_nav.io.scan_log import ScanLog
+
+__all__ = ["LOG_KINDS", "log_kind", "read_log", "read_rawlog"]
+
+#: What :func:`log_kind` recognises, and by what.
+LOG_KINDS = {
+    "rawlog": "an MRPT rawlog: FILE.rawlog",
+    "bag": "a ROS bag: FILE.bag (ROS 1), FILE.mcap or FILE.db3, or a ROS 2 bag folder "
+    "(holding metadata.yaml)",
+}
+
+
+def log_kind(path: str | os.PathLike[str]) -> str | None:
+    """ "rawlog", "bag" or None (not a log by its name)."""
+    p = Path(path)
+    if p.name.endswith((".rawlog", ".rawlog.gz")):
+        return "rawlog"
+    if p.suffix in (".bag", ".mcap", ".db3") or (p / "metadata.yaml").is_file():
+        return "bag"
+    return None
+
+
+def read_rawlog(path: str | os.PathLike[str], **options: Any) -> ScanLog:
+    """:func:`gtsom_nav.io.rawlog.read_rawlog`, or ImportError when this build has no rawlog
+    reader (it is MRPT's, compiled into the core)."""
+    try:
+        from gtsom_nav.io import rawlog
+    except ImportError as e:
+        raise ImportError(
+            f"{os.fspath(path)}: reading MRPT rawlogs needs gtsom_nav.io.rawlog, which this "
+            "build of gtsom-nav lacks"
+        ) from e
+    return rawlog.read_rawlog(path, **options)  # type: ignore[no-any-return]
+
+
+def read_log(path: str | os.PathLike[str], **bag_options: Any) -> ScanLog:
+    """The log at ``path`` (:func:`log_kind`); ``bag_options`` go to ``read_bag`` (topics,
+    ``skip_gaps``, ...). A missing path is FileNotFoundError; an unknown kind a ValueError."""
+    kind = log_kind(path)
+    if kind is None:
+        known = "; ".join(LOG_KINDS.values())
+        raise ValueError(f"{os.fspath(path)}: not a laser log by its name (known: {known})")
+    if not os.path.exists(path):
+        raise FileNotFoundError(2, "No such file or directory", os.fspath(path))
+    if kind == "rawlog":
+        if bag_options:
+            raise ValueError(f"{', '.join(bag_options)}: options of ROS bags, not of rawlogs")
+        return read_rawlog(path)
+    from gtsom_nav.io.ros_bag import read_bag
+
+    return read_bag(path, **bag_options)
