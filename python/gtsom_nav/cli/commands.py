@@ -25,6 +25,7 @@ from gtsom_nav.cli.args import config_from_args
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.backends import RunOutcome
 from gtsom_nav.experiments.plan import PlannedRun, SweepError, parse_grid, parse_seeds
+from gtsom_nav.experiments.record import recorded
 from gtsom_nav.experiments.run import load_agent, new_agent, run_experiment
 from gtsom_nav.experiments.sweep import SUMMARY_CSV, SUMMARY_JSON, SWEEP_CSV, run_sweep
 
@@ -69,11 +70,22 @@ class ProgressBar:
 def cmd_run(args: argparse.Namespace) -> int:
     progress = None if args.quiet else ProgressBar()
     if args.resume:
+        if args.record is not None:
+            raise ValueError("--record: not with --resume (record the episodes in a new run)")
         result = run_experiment(Config(), args.resume, resume=True, progress=progress)
     else:
         config = config_from_args(args)
+        record: list[int] = []
+        if args.record is not None:
+            from gtsom_nav.experiments.record import parse_episodes
+            from gtsom_nav.io.ros_bag import rosbags_modules
+
+            record = parse_episodes(args.record, config.run.episodes)
+            rosbags_modules()  # the extra missing: say so before any episode runs
         out = args.out or str(Path("runs") / _dt.datetime.now().strftime("%Y%m%d-%H%M%S"))
-        result = run_experiment(config, out, maze=config.run.maze, progress=progress)
+        result = run_experiment(config, out, maze=config.run.maze, progress=progress, record=record)
+        if record:
+            args.recorded = f"recorded episodes {recorded(record)}: {result.out_dir / 'record'}"
     s = result.summary
     first = s["first_goal_episode"]
     print(
@@ -84,6 +96,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         f"{s['wall_time_s']:.2f} s ({s['steps_per_second']:.0f} steps/s)"
     )
     print(f"figures: {result.out_dir / 'reward.png'}, groups.png, map.png")
+    if getattr(args, "recorded", None):
+        print(args.recorded)
     return 0
 
 

@@ -39,6 +39,13 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", metavar="DIR", help="run folder (default runs/<date-time>/)")
     run.add_argument("--resume", metavar="DIR", help="continue the run in DIR from its checkpoint")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument(
+        "--record",
+        metavar="EPISODES",
+        help="write these episodes (1,5,100-110) into a ROS 2 bag (MCAP), record/ in the run "
+        "folder: /scan, /odom, /tf, /tf_static, /ground_truth, /estimated_pose, /gtsom/winner, "
+        "/gtsom/group, /map at each one's end (the [ros] extra)",
+    )
     run.set_defaults(func=commands.cmd_run)
 
     render = sub.add_parser("render", help="an animated GIF of one episode")

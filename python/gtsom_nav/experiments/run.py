@@ -55,7 +55,7 @@ import os
 import stat
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -307,6 +307,7 @@ def run_experiment(
     progress: Progress | None = None,
     figures: bool = True,
     checkpoint_every: int = CHECKPOINT_EVERY,
+    record: Collection[int] = (),
 ) -> RunResult:
     """Run ``config.run.episodes`` episodes of the agent on ``maze`` into ``out_dir``.
 
@@ -314,11 +315,16 @@ def run_experiment(
     ``config`` argument is ignored) and its checkpoint the starting point. ``progress`` is
     called after each episode with (episodes done, episodes in all, the episode's row); on a
     resume, also for the episodes after the checkpoint that are run again. A checkpoint is
-    written every ``checkpoint_every`` episodes.
+    written every ``checkpoint_every`` episodes. ``record``: the 1-based episodes to write
+    into the ROS 2 bag ``record/`` of the run folder (:mod:`gtsom_nav.experiments.record`;
+    not with ``resume``).
     """
     out = Path(out_dir)
     if checkpoint_every < 1:
         raise ValueError(f"checkpoint_every must be >= 1, got {checkpoint_every}")
+    record = frozenset(record)
+    if record and resume:
+        raise ValueError("--record: not with --resume (record the episodes in a new run)")
     if resume:
         config_path = out / CONFIG_FILE
         if not config_path.is_file():
@@ -344,7 +350,13 @@ def run_experiment(
     total = config.run.episodes
     eval_every = config.run.eval_every
     fingerprint = config_fingerprint(config)
-    agent.recording = figures
+    agent.recording = figures or bool(record)
+    if record:
+        if max(record) > total or min(record) < 1:
+            raise ValueError(f"--record: episodes 1 to {total} only, got {sorted(record)}")
+        from gtsom_nav.experiments.record import EpisodeRecorder
+
+        recorder = EpisodeRecorder(out, agent)
     preloading = _preload_figures() if figures else None
     rows = [_record_row(r) for r in agent.history]
     # episodes.csv as of the checkpoint: the rows a kill left after it (and a torn last line)
@@ -365,8 +377,11 @@ def run_experiment(
     with LineAppender(out / EPISODES_FILE) as episodes_file:
         try:
             while len(rows) < total:
-                record = agent.run_episode()
-                rows.append(_record_row(record))
+                if len(rows) + 1 in record:
+                    episode = recorder.run_episode(agent)
+                else:
+                    episode = agent.run_episode()
+                rows.append(_record_row(episode))
                 episodes_file.append(episode_lines(rows[-1:]))
                 done = len(rows)
                 if eval_every > 0 and (done % eval_every == 0 or done == total):
@@ -384,6 +399,8 @@ def run_experiment(
                     progress(done, total, rows[-1])
         finally:
             evaluations.close()
+            if record:
+                recorder.close()
     wall = time.perf_counter() - started
     typed = read_episodes(out / EPISODES_FILE)
     summary = summarize(typed)

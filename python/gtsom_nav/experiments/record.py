@@ -1,0 +1,246 @@
+"""``gtsom-nav run --record EPISODES``: chosen episodes of a run as a ROS 2 bag (MCAP), to open
+in RViz or Foxglove, or to replay (``gtsom-nav replay``).
+
+The bag, ``record/`` in the run folder, holds for every observation of a recorded episode
+(its start and each step after), stamped ``1 s + (agent steps so far + episode index) *
+forward_step / forward_speed`` (the simulator has no clock; one observation per step's time,
+strictly increasing across episodes)::
+
+    /scan            sensor_msgs/LaserScan, frame laser; a ray with no echo (the simulator
+                     reads exactly range_max) is +inf (REP 117: nothing within range)
+    /odom            nav_msgs/Odometry odom -> base_link: the world's noisy odometry
+                     increments composed from the episode's start pose (the pose the robot
+                     is put at and the mapper told: REP 105's odom restarts each episode)
+    /tf              odom -> base_link (the same pose) and map -> odom (the mapper's
+                     estimate: map -> base_link = map -> odom * odom -> base_link)
+    /tf_static       base_link -> laser: zero (the simulated laser is at the robot's centre)
+    /ground_truth    geometry_msgs/PoseStamped, frame map: the simulator's true pose
+    /estimated_pose  geometry_msgs/PoseStamped, frame map: the mapper's estimate
+    /gtsom/winner    std_msgs/Int32: the GTSOM's winning unit id after the observation
+    /gtsom/group     std_msgs/Int32: the winner's group, 1-based, as Gtsom.group_labels()
+                     numbers them at that moment (groups are renumbered as the network grows)
+    /map             nav_msgs/OccupancyGrid, frame map, at each recorded episode's end: the
+                     learnt grid (0-100; -1 unknown: probability exactly 0.5)
+
+The map frame is the maze's frame (the simulator's world). Recording steps the agent one
+primitive step at a time (``Agent.step``) instead of ``run_episode``: the same episode, bit
+for bit (a test compares the runs' episodes.csv and checkpoints).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from collections.abc import Collection
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gtsom_nav._core import Outcome
+from gtsom_nav.analysis.gtsom import group_of_units
+from gtsom_nav.io.ros_bag import LASER_SCAN, ODOMETRY, TF_MESSAGE, Ros2BagWriter
+
+__all__ = ["RECORD_FOLDER", "EpisodeRecorder", "parse_episodes"]
+
+#: The bag's folder in the run folder.
+RECORD_FOLDER = "record"
+START_NS = 1_000_000_000
+POSE_STAMPED = "geometry_msgs/msg/PoseStamped"
+INT32 = "std_msgs/msg/Int32"
+OCCUPANCY_GRID = "nav_msgs/msg/OccupancyGrid"
+
+
+def parse_episodes(spec: str, total: int) -> list[int]:
+    """The 1-based episodes of a spec like ``1,5,100-110`` (sorted, each once). ValueError
+    for a malformed spec, an empty range, episode 0 or one beyond the run's ``total``."""
+    episodes: set[int] = set()
+    for part in spec.split(","):
+        m = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", part)
+        if m is None:
+            raise ValueError(
+                f"--record {spec!r}: {part.strip()!r} is not an episode or a range "
+                "(e.g. 1,5,100-110)"
+            )
+        lo = int(m.group(1))
+        hi = int(m.group(2)) if m.group(2) is not None else lo
+        if lo < 1 or hi < lo:
+            raise ValueError(
+                f"--record {spec!r}: {part.strip()!r}: episodes are numbered from "
+                "1 and a range runs upwards"
+            )
+        if hi > total:
+            raise ValueError(
+                f"--record {spec!r}: episode {hi} is beyond the run's {total} episodes"
+            )
+        episodes.update(range(lo, hi + 1))
+    return sorted(episodes)
+
+
+def _compose(a: tuple[float, float, float], b: tuple[float, float, float]) -> tuple:
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (
+        a[0] + c * b[0] - s * b[1],
+        a[1] + s * b[0] + c * b[1],
+        math.remainder(a[2] + b[2], 2 * math.pi),
+    )
+
+
+def _inverse(a: tuple[float, float, float]) -> tuple:
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (-c * a[0] - s * a[1], s * a[0] - c * a[1], -a[2])
+
+
+class EpisodeRecorder:
+    """The recorded episodes' bag: :meth:`run_episode` runs one episode of the agent and writes
+    it; :meth:`close` ends the bag. Frames: map, odom, base_link, laser."""
+
+    def __init__(self, run_dir: str | os.PathLike[str], agent: Any):
+        self.path = Path(run_dir) / RECORD_FOLDER
+        if os.path.lexists(self.path):  # a run folder of ours: an earlier session's bag
+            raise FileExistsError(f"{self.path}: exists; record into a new run folder")
+        self.bag = Ros2BagWriter(self.path, "mcap").__enter__()
+        for topic, msgtype in (
+            ("/scan", LASER_SCAN),
+            ("/odom", ODOMETRY),
+            ("/tf", TF_MESSAGE),
+            ("/tf_static", TF_MESSAGE),
+            ("/ground_truth", POSE_STAMPED),
+            ("/estimated_pose", POSE_STAMPED),
+            ("/gtsom/winner", INT32),
+            ("/gtsom/group", INT32),
+            ("/map", OCCUPANCY_GRID),
+        ):
+            self.bag.add(topic, msgtype)
+        params = agent.world.params
+        self.period_ns = round(1e9 * params.forward_step / params.forward_speed)
+        self.static_written = False
+        self.types = self.bag.typestore.types
+
+    def close(self) -> None:
+        self.bag.__exit__(None, None, None)
+
+    def _write(
+        self, stamp: int, step: Any, odom: tuple, estimate: tuple, winner: int, group: int
+    ) -> None:
+        b, T = self.bag.build, self.types
+        if not self.static_written:
+            self.bag.write(
+                "/tf_static",
+                stamp,
+                b["tf"]([b["transform"](stamp, "base_link", "laser", 0.0, 0.0, 0.0)]),
+            )
+            self.static_written = True
+        scan = step.scan
+        ranges = np.asarray(scan.ranges, dtype=np.float64)
+        ranges = np.where(ranges >= scan.range_max, np.inf, ranges).astype(np.float32)
+        n = ranges.size
+        self.bag.write(
+            "/scan",
+            stamp,
+            T[LASER_SCAN](
+                header=b["header"](stamp, "laser"),
+                angle_min=float(scan.angle_min),
+                angle_max=float(scan.angle_min + (n - 1) * scan.angle_increment),
+                angle_increment=float(scan.angle_increment),
+                time_increment=0.0,
+                scan_time=0.0,
+                range_min=0.0,
+                range_max=float(scan.range_max),
+                ranges=ranges,
+                intensities=np.zeros(0, dtype=np.float32),
+            ),
+        )
+        self.bag.write("/odom", stamp, b["odometry"](stamp, "odom", "base_link", *odom))
+        map_odom = _compose(estimate, _inverse(odom))
+        self.bag.write(
+            "/tf",
+            stamp,
+            b["tf"](
+                [
+                    b["transform"](stamp, "odom", "base_link", *odom),
+                    b["transform"](stamp, "map", "odom", *map_odom),
+                ]
+            ),
+        )
+        truth = tuple(step.true_pose)
+        for topic, pose in (("/ground_truth", truth), ("/estimated_pose", estimate)):
+            self.bag.write(
+                topic,
+                stamp,
+                T[POSE_STAMPED](header=b["header"](stamp, "map"), pose=b["pose"](*pose)),
+            )
+        self.bag.write("/gtsom/winner", stamp, T[INT32](data=int(winner)))
+        self.bag.write("/gtsom/group", stamp, T[INT32](data=int(group)))
+
+    def _write_map(self, stamp: int, agent: Any) -> None:
+        b, T = self.bag.build, self.types
+        grid = agent.mapper.occupancy_grid()
+        p = np.asarray(grid.probability, dtype=np.float64).reshape(grid.height, grid.width)
+        data = np.where(p == 0.5, -1, np.rint(100.0 * p)).astype(np.int8).ravel()
+        stamp_msg = b["header"](stamp, "map").stamp
+        info = T["nav_msgs/msg/MapMetaData"](
+            map_load_time=stamp_msg,
+            resolution=float(grid.resolution),
+            width=grid.width,
+            height=grid.height,
+            origin=b["pose"](float(grid.origin_x), float(grid.origin_y), 0.0),
+        )
+        self.bag.write(
+            "/map", stamp, T[OCCUPANCY_GRID](header=b["header"](stamp, "map"), info=info, data=data)
+        )
+
+    def run_episode(self, agent: Any) -> Any:
+        """One episode of ``agent`` (as ``agent.run_episode()`` would run it), written to the
+        bag; returns its EpisodeRecord."""
+        base = agent.total_steps + len(agent.history)  # observation k of it: base + k
+
+        def stamp_of(k: int) -> int:
+            return START_NS + (base + k) * self.period_ns
+
+        agent.begin_episode()
+        start_labels = group_of_units(agent.gtsom)
+        step = agent.world.last_step
+        start = tuple(step.true_pose)
+        odom = start
+        pending = (stamp_of(0), step, odom, tuple(agent.mapper.pose))
+        first, k = True, 0
+        while True:
+            s = agent.step()
+            if first:  # the start observation's winner: the trace's row before this step
+                trace = agent.trace()
+                row = len(trace["episode"]) - 2
+                winner = int(trace["winner"][row])
+                self._write(*pending, winner, start_labels.get(winner, -1) + 1)
+                first = False
+            step = agent.world.last_step
+            odom = _compose(odom, tuple(step.odometry))
+            labels = group_of_units(agent.gtsom)
+            k += 1
+            stamp = stamp_of(k)
+            self._write(
+                stamp,
+                step,
+                odom,
+                tuple(s.estimated_pose),
+                s.winner,
+                labels.get(int(s.winner), -1) + 1,
+            )
+            if s.outcome != Outcome.running:
+                break
+        self._write_map(stamp, agent)
+        return agent.history[-1]
+
+
+def recorded(episodes: Collection[int]) -> str:
+    """How a list of episodes reads in a message (``1, 3, 5-9``)."""
+    out, items = [], sorted(episodes)
+    i = 0
+    while i < len(items):
+        j = i
+        while j + 1 < len(items) and items[j + 1] == items[j] + 1:
+            j += 1
+        out.append(str(items[i]) if i == j else f"{items[i]}-{items[j]}")
+        i = j + 1
+    return ", ".join(out)
