@@ -4,13 +4,16 @@ on logs recorded in the simulator, which also give the ground truth."""
 from __future__ import annotations
 
 import csv
+import io
 import math
+import sys
 
 import numpy as np
 import pytest
 
 from gtsom_nav import WorldParams
 from gtsom_nav.cli import main
+from gtsom_nav.cli.logs import ScanProgress
 from gtsom_nav.experiments.replay import (
     mapper_params_for,
     reduce_scans,
@@ -18,6 +21,7 @@ from gtsom_nav.experiments.replay import (
     simulated_log,
     tum_lines,
 )
+from gtsom_nav.io.logs import read_log
 from gtsom_nav.io.ros_bag import read_bag, write_ros2_bag
 from gtsom_nav.io.scan_log import ScanLog, yaw_from_quaternion
 
@@ -239,3 +243,30 @@ def test_cli_convert_bag_to_bag_is_exact_and_refuses_what_it_cannot(sim, tmp_pat
 def test_tum_lines_are_exact_seconds():
     text = tum_lines(np.array([1_000_000_000_000_000_001]), np.array([[1.5, -2.0, 0.0]]))
     assert text == "1000000000.000000001 1.5 -2.0 0.0 0.0 0.0 0.0 1.0\n"
+
+
+def test_without_the_rawlog_reader_a_rawlog_is_a_one_line_import_error(
+    tmp_path, monkeypatch, capsys
+):
+    monkeypatch.setitem(sys.modules, "gtsom_nav.io.rawlog", None)
+    (tmp_path / "a.rawlog").write_bytes(b"")
+    (tmp_path / "m.simplemap.gz").write_bytes(b"")
+    with pytest.raises(
+        ImportError, match=r"a\.rawlog: reading MRPT rawlogs needs gtsom_nav\.io\.rawlog"
+    ):
+        read_log(tmp_path / "a.rawlog")
+    assert main(["convert", str(tmp_path / "a.rawlog"), str(tmp_path / "bag")]) == 2
+    assert main(["convert", str(tmp_path / "m.simplemap.gz"), str(tmp_path / "m.yaml")]) == 2
+    assert main(["replay", str(tmp_path / "a.rawlog"), "--out", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 3 and all("needs gtsom_nav.io.rawlog" in line for line in err)
+    assert not (tmp_path / "bag").exists() and not (tmp_path / "r").exists()
+
+
+def test_the_progress_bar_draws_scans_and_ends_the_line():
+    stream = io.StringIO()
+    bar = ScanProgress(stream, width=10)
+    for done in range(1, 6):
+        bar(done, 5)
+    text = stream.getvalue()
+    assert text.startswith("\r[##........] scan 1/5") and text.endswith("[##########] scan 5/5\n")

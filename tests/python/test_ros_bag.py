@@ -316,3 +316,30 @@ def test_without_rosbags_the_error_names_the_extra(monkeypatch):
         monkeypatch.setitem(sys.modules, name, None)
     with pytest.raises(ImportError, match=r"gtsom-nav\[ros\]"):
         rosbags_modules()
+
+
+@pytest.mark.parametrize("kind", ["mcap", "sqlite3", "ros1"])
+def test_flipped_bytes_give_a_log_or_a_value_error_never_another_exception(tmp_path, kind):
+    log = a_log(n=15, rays=20, nan=False)
+    if kind == "ros1":
+        path = tmp_path / "b.bag"
+        fill(Bag(path, ros1=True), log)
+        target = path
+    else:
+        path = tmp_path / "b"
+        write_ros2_bag(log, path, storage=kind)
+        target = next(p for p in path.iterdir() if p.suffix in (".mcap", ".db3"))
+    data = target.read_bytes()
+    rng = np.random.default_rng(7)
+    refused = 0
+    for _ in range(40):
+        damaged = bytearray(data)
+        for at in rng.integers(len(data), size=3):
+            damaged[at] = int(rng.integers(256))
+        target.write_bytes(bytes(damaged))
+        try:
+            assert isinstance(read_bag(path), ScanLog)
+        except ValueError as e:
+            assert str(path) in str(e)
+            refused += 1
+    assert refused > 0

@@ -18,6 +18,7 @@ then only a file, or a folder that holds a ROS 2 bag and nothing else, is replac
 
 from __future__ import annotations
 
+import importlib
 import os
 import shutil
 from pathlib import Path
@@ -81,8 +82,8 @@ def convert(
             raise ValueError(f"{out}: a simplemap converts into a ROS map: give OUT as MAP.yaml")
         from gtsom_nav.io import ros_map
 
-        try:
-            from gtsom_nav.io.rawlog import simplemap_to_occupancy_grid
+        try:  # by name: the module comes with the C++ side of issue 13
+            rawlog = importlib.import_module("gtsom_nav.io.rawlog")
         except ImportError as e:
             raise ImportError(
                 f"{src}: reading MRPT simplemaps needs gtsom_nav.io.rawlog, which "
@@ -99,7 +100,7 @@ def convert(
                 f"{out}: writing ROS maps from a grid needs "
                 "gtsom_nav.io.ros_map.write_ros_map, which this build lacks"
             )
-        grid = simplemap_to_occupancy_grid(src, resolution=resolution)
+        grid = rawlog.simplemap_to_occupancy_grid(src, resolution=resolution)
         write_ros_map(grid, out)
         return f"{out} (+ {pgm.name}): {grid.width} x {grid.height} cells of {resolution:g} m"
     if out.suffix:

@@ -46,7 +46,10 @@ __all__ = [
     "ODOMETRY",
     "STORAGES",
     "TF_MESSAGE",
+    "BagError",
+    "Ros2BagWriter",
     "read_bag",
+    "ros_messages",
     "rosbags_modules",
     "write_ros2_bag",
 ]
@@ -85,6 +88,11 @@ def _frame(name: str) -> str:
     return name.lstrip("/")
 
 
+class BagError(ValueError):
+    """A bag that cannot be read as a log: the message names the file, and where there is one,
+    the topic and the message index."""
+
+
 class _Bag:
     """An open bag whose every rosbags failure becomes a ValueError naming the file."""
 
@@ -101,8 +109,8 @@ class _Bag:
         except Exception as e:  # rosbags raises many kinds on a damaged file
             raise self.error(f"not a readable ROS bag ({type(e).__name__}: {e})") from None
 
-    def error(self, what: str) -> ValueError:
-        return ValueError(f"{self.path}: {what}")
+    def error(self, what: str) -> BagError:
+        return BagError(f"{self.path}: {what}")
 
     def close(self) -> None:
         try:
@@ -128,7 +136,7 @@ class _Bag:
                     ) from None
                 yield index, int(time_ns), message
                 index += 1
-        except ValueError:
+        except BagError:
             raise
         except Exception as e:  # truncated chunk, bad compression, damaged database...
             raise self.error(
@@ -226,7 +234,8 @@ def _planar(bag: _Bag, where: str, q: Any) -> float:
 
 def _odometry_topic(bag: _Bag, topic: str) -> tuple[np.ndarray, np.ndarray, str, str]:
     """(stamps ns, poses (x, y, yaw), odom frame, base frame) of an Odometry topic."""
-    stamps, poses = [], []
+    stamps: list[int] = []
+    poses: list[tuple[float, float, float]] = []
     frames = ("odom", "base_link")
     for i, time_ns, msg in bag.messages(topic):
         where = f"{topic} message {i}"
@@ -262,7 +271,8 @@ def _transforms(bag: _Bag, topic: str) -> Iterator[tuple[int, int, Any]]:
 def _tf_odometry(
     bag: _Bag, topic: str, odom_frame: str, base_frame: str
 ) -> tuple[np.ndarray, np.ndarray]:
-    stamps, poses = [], []
+    stamps: list[int] = []
+    poses: list[tuple[float, float, float]] = []
     for i, stamp, t in _transforms(bag, topic):
         if _frame(t.header.frame_id) != odom_frame or _frame(t.child_frame_id) != base_frame:
             continue
@@ -298,7 +308,8 @@ def _sensor_pose(bag: _Bag, topic: str | None, base: str, laser: str) -> tuple[t
                 t.transform,
                 f"{topic} message {i}",
             )
-    chain, frame = [], laser
+    chain: list[tuple[Any, str]] = []
+    frame = laser
     while frame != base and frame in parent and len(chain) <= len(parent):
         up, transform, where = parent[frame]
         chain.append((transform, where))

@@ -102,7 +102,8 @@ def _range_scan_takes_flags() -> bool:
         from gtsom_nav._core import Pose2D, RangeScan
 
         try:
-            RangeScan([1.0, 1.0], 0.0, 0.1, 4.0, valid=np.ones(2, bool), sensor_pose=Pose2D())
+            flags: dict[str, Any] = {"valid": np.ones(2, bool), "sensor_pose": Pose2D()}
+            RangeScan([1.0, 1.0], 0.0, 0.1, 4.0, **flags)
             _FLAGS.append(True)
         except TypeError:
             _FLAGS.append(False)
@@ -305,7 +306,8 @@ class ScanLog:
         filled = np.where(valid, ranges, self.range_max)
         geometry = (self.angle_min, self.angle_increment, self.range_max)
         if _range_scan_takes_flags():
-            return RangeScan(filled, *geometry, valid=valid, sensor_pose=Pose2D(*self.sensor_pose))
+            flags: dict[str, Any] = {"valid": valid, "sensor_pose": Pose2D(*self.sensor_pose)}
+            return RangeScan(filled, *geometry, **flags)
         # FALLBACK until the core's RangeScan takes valid= and sensor_pose= (issue 13, C++
         # side); the lead removes it at merge. Exact only for logs that need neither.
         if not valid.all() or any(v != 0.0 for v in self.sensor_pose):
