@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 import math
 import sys
 
@@ -270,3 +271,27 @@ def test_the_progress_bar_draws_scans_and_ends_the_line():
         bar(done, 5)
     text = stream.getvalue()
     assert text.startswith("\r[##........] scan 1/5") and text.endswith("[##########] scan 5/5\n")
+
+
+def test_cli_replay_takes_gtsom_and_mapper_keys(sim, tmp_path, capsys):
+    log, _ = sim
+    write_ros2_bag(log, tmp_path / "bag")
+    argv = ["replay", str(tmp_path / "bag"), "--no-figures", "--out"]
+    assert (
+        main(
+            [*argv, str(tmp_path / "a"), "--set", "gtsom.tau=0.1", "--set", "mapper.resolution=0.1"]
+        )
+        == 0
+    )
+    settings = json.loads((tmp_path / "a" / "replay.json").read_text())
+    assert settings["gtsom_params"]["tau"] == 0.1
+    assert settings["mapper_params"]["resolution"] == 0.1
+    assert settings["mapper_params"]["mode"] == "scan_to_map"
+    assert settings["units"] > 2  # faster habituation grows the network on a short log
+    for key, message in (
+        ("run.seed=1", "gtsom.* and mapper.* keys only"),
+        ("mapper.mode=odometry", "--mapper"),
+        ("mapper.resolution=-1", "mapper.resolution"),
+    ):
+        assert main([*argv, str(tmp_path / "b"), "--set", key]) == 2
+        assert message in capsys.readouterr().err

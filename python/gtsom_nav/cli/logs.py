@@ -100,6 +100,20 @@ def add_log_parsers(sub: Any) -> None:
         help=f"GTSOM input: ranges clipped at M metres, scaled by it ({CLIP:g})",
     )
     replay.add_argument("--seed", type=non_negative_int, default=0, help="the mapper's seed (0)")
+    replay.add_argument(
+        "--preset",
+        metavar="NAME",
+        help="the config preset whose [gtsom] section is the network (default)",
+    )
+    replay.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a gtsom.* or mapper.* key, e.g. gtsom.tau=0.1 (a short log needs "
+        "faster habituation to grow the network) or mapper.resolution=0.1",
+    )
     replay.add_argument("--no-figures", action="store_true", help="no map.png, groups.png")
     replay.add_argument("--quiet", action="store_true", help="no progress bar")
     _bag_options(replay)
@@ -152,9 +166,20 @@ class ScanProgress:
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
+    from gtsom_nav.config import Config
     from gtsom_nav.experiments.replay import replay
     from gtsom_nav.io.logs import read_log
 
+    keys = [o.partition("=")[0].strip() for o in args.overrides]
+    foreign = [k for k in keys if k.split(".")[0] not in ("gtsom", "mapper")]
+    if foreign:
+        raise ValueError(f"--set {foreign[0]}: replay takes gtsom.* and mapper.* keys only")
+    config = Config.preset(args.preset or "default").apply(args.overrides)
+    mapper_overrides = {
+        k.split(".", 1)[1]: getattr(config.mapper, k.split(".", 1)[1])
+        for k in keys
+        if k.startswith("mapper.")
+    }
     log = read_log(args.log, **bag_options(args, args.log))
     for note in log.notes:
         print(f"gtsom-nav replay: note: {note}", file=sys.stderr)
@@ -167,6 +192,8 @@ def cmd_replay(args: argparse.Namespace) -> int:
         mapper=args.mapper,
         sectors=args.sectors,
         clip=args.clip,
+        gtsom_params=config.gtsom,
+        mapper_overrides=mapper_overrides,
         seed=args.seed,
         figures=not args.no_figures,
         progress=None if quiet else ScanProgress(),

@@ -101,6 +101,13 @@ def mapper_params_for(log: ScanLog, mode: str = "scan_to_map") -> GridMapperPara
     return params
 
 
+def _plain(value: Any) -> Any:
+    """A parameter's value as JSON writes it (enums by name)."""
+    return (
+        value if isinstance(value, (bool, int, float, str)) else str(getattr(value, "name", value))
+    )
+
+
 def tum_lines(stamps_ns: np.ndarray, poses: np.ndarray) -> str:
     """TUM trajectory text: ``timestamp x y z qx qy qz qw`` per pose, the stamp in seconds
     with 9 decimals (exact from the integer nanoseconds), z = 0."""
@@ -132,13 +139,22 @@ def replay(
     sectors: int = SECTORS,
     clip: float = CLIP,
     gtsom_params: GtsomParams | None = None,
+    mapper_overrides: dict[str, Any] | None = None,
     seed: int = 0,
     figures: bool = True,
     progress: Progress | None = None,
 ) -> ReplayResult:
     """Run the mapper and the GTSOM over ``log`` into ``out_dir`` (module docstring).
-    ``progress(done, total)`` is called after each scan."""
+    ``gtsom_params``: the network's (default ``GtsomParams()``); ``mapper_overrides``: fields
+    of GridMapperParams set over :func:`mapper_params_for`'s; ``progress(done, total)`` is
+    called after each scan."""
     params = mapper_params_for(log, mapper)
+    for name, value in (mapper_overrides or {}).items():
+        if name == "mode":
+            raise ValueError("mapper.mode: choose the mapper with mapper= (--mapper)")
+        setattr(params, name, value)
+    params.validate()
+    gtsom_params = gtsom_params if gtsom_params is not None else GtsomParams()
     inputs = reduce_scans(log, sectors, clip)
     out = claim_folder(out_dir, "replay")
     grid_mapper = GridMapper(params, seed=seed)
@@ -154,7 +170,7 @@ def replay(
         poses[i] = tuple(grid_mapper.pose)
         if progress is not None:
             progress(i + 1, total)
-    net = Gtsom(sectors, gtsom_params if gtsom_params is not None else GtsomParams())
+    net = Gtsom(sectors, gtsom_params)
     winners = np.asarray(net.step_many(inputs), dtype=np.int64)
     label = group_of_units(net)
     groups = np.array([label.get(int(w), -1) + 1 for w in winners], dtype=np.int64)
@@ -186,6 +202,8 @@ def replay(
         "mapper": mapper,
         "seed": seed,
         "reduction": {"sectors": sectors, "clip_m": clip},
+        "mapper_params": {k: _plain(v) for k, v in params.to_dict().items()},
+        "gtsom_params": {k: _plain(v) for k, v in gtsom_params.to_dict().items()},
         "units": net.n_units,
         "groups": len(net.groups()),
         "path_length_m": float(np.hypot(*np.diff(poses[:, :2], axis=0).T).sum()),
@@ -220,10 +238,10 @@ def simulated_log(
     step = sim.reset_at(0)
     rng = np.random.default_rng(seed)
     scan = step.scan
-    ahead = int(np.argmin(np.abs(np.remainder(scan.angles() + np.pi, 2 * np.pi) - np.pi)))
+    ahead = np.abs(np.remainder(scan.angles() + np.pi, 2 * np.pi) - np.pi) < 0.45
     ranges, truth, odom = [step.ranges], [tuple(step.true_pose)], [tuple(step.true_pose)]
     for _ in range(steps - 1):
-        clear = step.ranges[ahead] > params.forward_step + 2.5 * params.robot_radius
+        clear = step.ranges[ahead].min() > params.forward_step + 2.5 * params.robot_radius
         action = 2 if clear and rng.random() < 0.85 else int(rng.integers(0, 2))
         if action == 2 and not clear:
             action = 0
