@@ -124,3 +124,15 @@ def test_cli_record_refuses_bad_specs_before_running(tmp_path, capsys):
         assert not out.exists()
     assert main(["run", "--resume", str(out), "--record", "1"]) == 2
     assert "not with --resume" in capsys.readouterr().err
+
+
+def test_cli_record_without_rosbags_says_which_extra_before_running(tmp_path, capsys, monkeypatch):
+    import sys
+
+    for name in [m for m in sys.modules if m == "rosbags" or m.startswith("rosbags.")]:
+        monkeypatch.setitem(sys.modules, name, None)
+    monkeypatch.setitem(sys.modules, "rosbags", None)
+    out = tmp_path / "run"
+    assert main(["run", "--episodes", "2", "--record", "1", "--out", str(out), "--quiet"]) == 2
+    assert "pip install 'gtsom-nav[ros]'" in capsys.readouterr().err
+    assert not out.exists()

@@ -343,3 +343,15 @@ def test_flipped_bytes_give_a_log_or_a_value_error_never_another_exception(tmp_p
             assert str(path) in str(e)
             refused += 1
     assert refused > 0
+
+
+def test_cli_convert_a_ros1_bag_into_a_ros2_bag_exactly(tmp_path, capsys):
+    from gtsom_nav.cli import main
+
+    log = a_log()
+    fill(Bag(tmp_path / "in.bag", ros1=True), log)
+    assert main(["convert", str(tmp_path / "in.bag"), str(tmp_path / "out")]) == 0
+    assert "a ROS 2 bag (mcap) of 20 scans of 31 rays" in capsys.readouterr().out
+    same(read_bag(tmp_path / "in.bag"), read_bag(tmp_path / "out"))
+    a, b = read_bag(tmp_path / "in.bag"), read_bag(tmp_path / "out")
+    assert a.sensor_pose == log.sensor_pose and b.ranges.tobytes() == log.ranges.tobytes()
