@@ -355,3 +355,33 @@ def test_cli_convert_a_ros1_bag_into_a_ros2_bag_exactly(tmp_path, capsys):
     same(read_bag(tmp_path / "in.bag"), read_bag(tmp_path / "out"))
     a, b = read_bag(tmp_path / "in.bag"), read_bag(tmp_path / "out")
     assert a.sensor_pose == log.sensor_pose and b.ranges.tobytes() == log.ranges.tobytes()
+
+
+def test_a_gap_in_tf_odometry_names_the_tf_messages_around_it(tmp_path):
+    log = a_log(nan=False)
+    bag = Bag(tmp_path / "b")
+    b, f = bag.b, log.frames
+    for i, stamp in enumerate(log.stamps_ns.tolist()):
+        bag.write("/scan", LASER_SCAN, stamp, b["scan"](stamp, f["laser"], log, log.ranges[i]))
+        other = b["tf"]([b["transform"](stamp, "map", f["odom"], 1.0, 2.0, 0.5)])
+        bag.write("/tf", TF_MESSAGE, stamp, other)  # /tf message 2i: not odometry
+        if not 5 <= i < 13:
+            pose = [float(v) for v in log.odometry[i]]
+            bag.write(
+                "/tf",
+                TF_MESSAGE,
+                stamp,
+                b["tf"]([b["transform"](stamp, f["odom"], f["base"], *pose)]),
+            )
+    bag.close()
+    expect(
+        tmp_path,
+        r"/scan message 5 .*/tf \(odom -> base_footprint\) messages 9 and 19 around",
+        base_frame="base_footprint",
+    )
+    back = read_bag(tmp_path / "b", base_frame="base_footprint", skip_gaps=True)
+    assert (
+        len(back) == 12
+        and back.odometry.tobytes()
+        == log.odometry[[i for i in range(20) if not 5 <= i < 13]].tobytes()
+    )

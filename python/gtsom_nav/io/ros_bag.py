@@ -270,9 +270,11 @@ def _transforms(bag: _Bag, topic: str) -> Iterator[tuple[int, int, Any]]:
 
 def _tf_odometry(
     bag: _Bag, topic: str, odom_frame: str, base_frame: str
-) -> tuple[np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(stamps ns, poses, the /tf message index of each) of the odom -> base transforms."""
     stamps: list[int] = []
     poses: list[tuple[float, float, float]] = []
+    indices: list[int] = []
     for i, stamp, t in _transforms(bag, topic):
         if _frame(t.header.frame_id) != odom_frame or _frame(t.child_frame_id) != base_frame:
             continue
@@ -284,6 +286,7 @@ def _tf_odometry(
             )
         tr = t.transform
         stamps.append(stamp)
+        indices.append(i)
         poses.append(
             (float(tr.translation.x), float(tr.translation.y), _planar(bag, where, tr.rotation))
         )
@@ -292,7 +295,7 @@ def _tf_odometry(
             f"{topic}: no {odom_frame} -> {base_frame} transform (and no "
             "nav_msgs/Odometry topic): no odometry to read"
         )
-    return np.array(stamps, dtype=np.int64), np.array(poses)
+    return np.array(stamps, dtype=np.int64), np.array(poses), np.array(indices)
 
 
 def _sensor_pose(bag: _Bag, topic: str | None, base: str, laser: str) -> tuple[tuple, str | None]:
@@ -335,6 +338,7 @@ def _interpolate(
     odom_stamps: np.ndarray,
     odom_poses: np.ndarray,
     odom_topic: str,
+    odom_index: np.ndarray,
     max_gap_ns: int,
     skip_gaps: bool,
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -355,7 +359,8 @@ def _interpolate(
         elif odom_stamps[j + 1] - odom_stamps[j] > max_gap_ns:
             gap = (odom_stamps[j + 1] - odom_stamps[j]) * 1e-9
             problem = (
-                f"{odom_topic} messages {j} and {j + 1} around it are {gap:.3f} s apart, "
+                f"{odom_topic} messages {odom_index[j]} and {odom_index[j + 1]} around it are "
+                f"{gap:.3f} s apart, "
                 f"more than max_odom_gap = {max_gap_ns * 1e-9:g} s (odometry missing)"
             )
         if problem is not None:
@@ -411,9 +416,12 @@ def read_bag(
         scans = _scans(bag, topic)
         if odom is not None:
             odom_stamps, odom_poses, odom_frame, base_frame = _odometry_topic(bag, odom)
+            odom_index = np.arange(len(odom_stamps))
             source = odom
         elif tf_topic in topics:
-            odom_stamps, odom_poses = _tf_odometry(bag, tf_topic, odom_frame, base_frame)
+            odom_stamps, odom_poses, odom_index = _tf_odometry(
+                bag, tf_topic, odom_frame, base_frame
+            )
             source = f"{tf_topic} ({odom_frame} -> {base_frame})"
         else:
             raise bag.error(f"no {ODOMETRY} topic and no {tf_topic}: no odometry to read")
@@ -421,7 +429,15 @@ def read_bag(
         laser = scans["frame"] or "laser"
         sensor_pose, note = _sensor_pose(bag, static, base_frame, laser)
         poses, keep = _interpolate(
-            bag, scans, topic, odom_stamps, odom_poses, source, round(max_odom_gap * 1e9), skip_gaps
+            bag,
+            scans,
+            topic,
+            odom_stamps,
+            odom_poses,
+            source,
+            odom_index,
+            round(max_odom_gap * 1e9),
+            skip_gaps,
         )
     finally:
         bag.close()
