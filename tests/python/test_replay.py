@@ -155,13 +155,16 @@ def test_a_log_needing_valid_flags_is_refused_clearly_by_the_fallback(tmp_path):
         range_max=log.range_max,
         odometry=log.odometry,
     )
+    assert len(holed.range_scan(2)) == 16
     try:
         scan = holed.range_scan(3)
-    except ValueError as e:  # this build's RangeScan takes no valid= yet
+    except ValueError as e:  # the fallback: this build's RangeScan takes no valid= yet
         assert "scan 3" in str(e) and "valid=" in str(e)
+        with pytest.raises(ValueError, match="scan 3"):
+            replay(holed, tmp_path / "r")
+        assert not (tmp_path / "r").exists()  # refused before the folder is made
     else:
         assert len(scan) == 16
-    assert len(holed.range_scan(2)) == 16
 
 
 def test_cli_replay_of_a_bag_and_its_errors(sim, tmp_path, capsys):

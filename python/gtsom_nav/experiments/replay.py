@@ -156,17 +156,18 @@ def replay(
     params.validate()
     gtsom_params = gtsom_params if gtsom_params is not None else GtsomParams()
     inputs = reduce_scans(log, sectors, clip)
+    scans = [log.range_scan(i) for i in range(len(log))]  # any refusal before the folder
     out = claim_folder(out_dir, "replay")
     grid_mapper = GridMapper(params, seed=seed)
     increments = log.odometry_increments()
     poses = np.empty((len(log), 3))
-    grid_mapper.reset_episode(Pose2D(*log.odometry[0]), log.range_scan(0))
+    grid_mapper.reset_episode(Pose2D(*log.odometry[0]), scans[0])
     poses[0] = tuple(grid_mapper.pose)
     total = len(log)
     if progress is not None:
         progress(1, total)
     for i in range(1, total):
-        grid_mapper.update(log.range_scan(i), Odometry(*increments[i]))
+        grid_mapper.update(scans[i], Odometry(*increments[i]))
         poses[i] = tuple(grid_mapper.pose)
         if progress is not None:
             progress(i + 1, total)
