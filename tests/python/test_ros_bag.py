@@ -385,3 +385,30 @@ def test_a_gap_in_tf_odometry_names_the_tf_messages_around_it(tmp_path):
         and back.odometry.tobytes()
         == log.odometry[[i for i in range(20) if not 5 <= i < 13]].tobytes()
     )
+
+
+def test_invalid_returns_in_a_bag_become_nan(tmp_path):
+    log = a_log(n=4, nan=False)
+    bad = {0: np.inf, 1: -np.inf, 2: 0.01, 3: 11.0, 4: np.nan}  # range is [0.1, 10]
+
+    def spoil(i, msg):
+        if i == 2:
+            msg.ranges = msg.ranges.copy()
+            for ray, value in bad.items():
+                msg.ranges[ray] = value
+
+    fill(Bag(tmp_path / "b"), log, scan_edit=spoil)
+    back = read_bag(tmp_path / "b")
+    assert np.isnan(back.ranges[2, :5]).all()
+    keep = np.ones(log.ranges.shape, bool)
+    keep[2, :5] = False
+    assert np.array_equal(back.ranges[keep], log.ranges[keep], equal_nan=True)
+    assert back.needs_valid_flags
+
+
+def test_a_scan_topic_without_messages_is_no_scans(tmp_path):
+    bag = Bag(tmp_path / "b")
+    bag.writer.add_connection("/scan", LASER_SCAN, typestore=bag.store)
+    bag.write("/odom", ODOMETRY, T0, bag.b["odometry"](T0, "odom", "base_link", 0.0, 0.0, 0.0))
+    bag.close()
+    expect(tmp_path, r"/scan: the topic holds no scans")

@@ -1,9 +1,13 @@
 """Files on disk: run folders (:mod:`~gtsom_nav.io.run_folder`), atomic writes and CSV text
-(:mod:`~gtsom_nav.io.files`), mazes by name or file (:mod:`~gtsom_nav.io.mazes`) and ROS
-map_server maps (:mod:`~gtsom_nav.io.ros_map`).
+(:mod:`~gtsom_nav.io.files`), mazes by name or file (:mod:`~gtsom_nav.io.mazes`), ROS
+map_server maps (:mod:`~gtsom_nav.io.ros_map`), recorded laser logs
+(:mod:`~gtsom_nav.io.scan_log`: the ScanLog type; :mod:`~gtsom_nav.io.ros_bag`: ROS 1 and
+ROS 2 bags through rosbags, the ``ros`` extra; :mod:`~gtsom_nav.io.logs`: any log by its
+name) and the converter between MRPT's and ROS's formats (:mod:`~gtsom_nav.io.convert`).
 
 The io layer sits just above :mod:`gtsom_nav._core` and imports nothing else of gtsom_nav.
-The ROS map readers (numpy, yaml) load on first use.
+The ROS map readers (numpy, yaml) load on first use; rosbags loads only when a bag is read
+or written.
 """
 
 from __future__ import annotations
