@@ -78,7 +78,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         record: list[int] = []
         if args.record is not None:
             from gtsom_nav.experiments.record import parse_episodes
-            from gtsom_nav.io.ros_bag import rosbags_modules
+            from gtsom_nav.io.ros_msgs import rosbags_modules
 
             record = parse_episodes(args.record, config.run.episodes)
             rosbags_modules()  # the extra missing: say so before any episode runs

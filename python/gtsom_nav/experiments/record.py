@@ -40,7 +40,7 @@ import numpy as np
 
 from gtsom_nav._core import Outcome
 from gtsom_nav.analysis.gtsom import group_of_units
-from gtsom_nav.io.ros_bag import LASER_SCAN, ODOMETRY, TF_MESSAGE, Ros2BagWriter
+from gtsom_nav.io.ros_msgs import LASER_SCAN, ODOMETRY, TF_MESSAGE, Ros2BagWriter
 
 __all__ = ["RECORD_FOLDER", "EpisodeRecorder", "parse_episodes"]
 

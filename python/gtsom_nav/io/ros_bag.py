@@ -26,7 +26,8 @@ type, a truncated or corrupt file.
 
 Writing: :func:`write_ros2_bag` writes /scan, /odom, /tf (odom -> base) at every scan's stamp
 and /tf_static (base -> laser) once, with the log's frame ids; reading it back gives the same
-log bit for bit (the canonical numbers of ScanLog).
+log bit for bit (the canonical numbers of ScanLog). The messages are built in
+:mod:`gtsom_nav.io.ros_msgs`.
 """
 
 from __future__ import annotations
@@ -39,7 +40,16 @@ from typing import Any
 
 import numpy as np
 
-from gtsom_nav.io.scan_log import ScanLog, quaternion_from_yaw, yaw_from_quaternion
+from gtsom_nav.io.ros_msgs import (
+    LASER_SCAN,
+    ODOMETRY,
+    STORAGES,
+    TF_MESSAGE,
+    Ros2BagWriter,
+    ros_messages,
+    rosbags_modules,
+)
+from gtsom_nav.io.scan_log import ScanLog, yaw_from_quaternion
 
 __all__ = [
     "LASER_SCAN",
@@ -54,29 +64,10 @@ __all__ = [
     "write_ros2_bag",
 ]
 
-LASER_SCAN = "sensor_msgs/msg/LaserScan"
-ODOMETRY = "nav_msgs/msg/Odometry"
-TF_MESSAGE = "tf2_msgs/msg/TFMessage"
-#: The storages :func:`write_ros2_bag` writes.
-STORAGES = ("mcap", "sqlite3")
 #: The longest stretch between two odometry messages a scan may fall in, seconds.
 MAX_ODOM_GAP = 0.5
 #: The tilt of the laser's mount beyond which it is not a planar scanner, radians.
 MAX_TILT = 0.05
-
-
-def rosbags_modules() -> Any:
-    """The ``rosbags`` package, or ImportError naming the extra that installs it."""
-    try:
-        import rosbags.highlevel
-        import rosbags.rosbag1
-        import rosbags.rosbag2
-        import rosbags.typesys
-    except ImportError as e:
-        raise ImportError(
-            "reading and writing ROS bags needs the rosbags package: pip install 'gtsom-nav[ros]'"
-        ) from e
-    return rosbags
 
 
 def _stamp_ns(stamp: Any) -> int:
@@ -465,109 +456,6 @@ def read_bag(
 
 
 # ---- writing ---------------------------------------------------------------------------------
-
-
-def ros_messages(typestore: Any) -> dict[str, Any]:
-    """Builders of the messages a bag of ours holds, for ``typestore`` (ROS 1 or ROS 2)."""
-    T = typestore.types
-    ros1 = "seq" in T["std_msgs/msg/Header"].__dataclass_fields__
-    Time = T["builtin_interfaces/msg/Time"]
-    Vector3, Quaternion = T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Quaternion"]
-
-    def header(stamp_ns: int, frame: str) -> Any:
-        stamp = Time(sec=stamp_ns // 1_000_000_000, nanosec=stamp_ns % 1_000_000_000)
-        if ros1:
-            return T["std_msgs/msg/Header"](seq=0, stamp=stamp, frame_id=frame)
-        return T["std_msgs/msg/Header"](stamp=stamp, frame_id=frame)
-
-    def quaternion(yaw: float) -> Any:
-        x, y, z, w = quaternion_from_yaw(yaw)
-        return Quaternion(x=x, y=y, z=z, w=w)
-
-    def pose(x: float, y: float, yaw: float) -> Any:
-        return T["geometry_msgs/msg/Pose"](
-            position=T["geometry_msgs/msg/Point"](x=x, y=y, z=0.0), orientation=quaternion(yaw)
-        )
-
-    def transform(stamp_ns: int, parent: str, child: str, x: float, y: float, yaw: float) -> Any:
-        return T["geometry_msgs/msg/TransformStamped"](
-            header=header(stamp_ns, parent),
-            child_frame_id=child,
-            transform=T["geometry_msgs/msg/Transform"](
-                translation=Vector3(x=x, y=y, z=0.0), rotation=quaternion(yaw)
-            ),
-        )
-
-    def odometry(stamp_ns: int, parent: str, child: str, x: float, y: float, yaw: float) -> Any:
-        zeros = np.zeros(36)
-        twist = T["geometry_msgs/msg/Twist"](
-            linear=Vector3(x=0.0, y=0.0, z=0.0), angular=Vector3(x=0.0, y=0.0, z=0.0)
-        )
-        return T[ODOMETRY](
-            header=header(stamp_ns, parent),
-            child_frame_id=child,
-            pose=T["geometry_msgs/msg/PoseWithCovariance"](pose=pose(x, y, yaw), covariance=zeros),
-            twist=T["geometry_msgs/msg/TwistWithCovariance"](twist=twist, covariance=zeros),
-        )
-
-    def scan(stamp_ns: int, frame: str, log: ScanLog, ranges: np.ndarray) -> Any:
-        return T[LASER_SCAN](
-            header=header(stamp_ns, frame),
-            angle_min=log.angle_min,
-            angle_max=log.angle_max,
-            angle_increment=log.angle_increment,
-            time_increment=0.0,
-            scan_time=0.0,
-            range_min=log.range_min,
-            range_max=log.range_max,
-            ranges=ranges.astype(np.float32),  # NaN: no return (REP 117's invalid reading)
-            intensities=np.zeros(0, dtype=np.float32),
-        )
-
-    return {
-        "header": header,
-        "pose": pose,
-        "transform": transform,
-        "odometry": odometry,
-        "scan": scan,
-        "tf": lambda ts: T[TF_MESSAGE](transforms=list(ts)),
-    }
-
-
-class Ros2BagWriter:
-    """A ROS 2 bag being written (``storage`` "mcap" or "sqlite3"): ``add(topic, msgtype)``,
-    then ``write(topic, stamp_ns, message)``; a context manager. Used by :func:`write_ros2_bag`
-    and ``gtsom-nav run --record``."""
-
-    def __init__(self, path: str | os.PathLike[str], storage: str = "mcap"):
-        if storage not in STORAGES:
-            raise ValueError(f"storage must be one of {', '.join(STORAGES)}, got {storage!r}")
-        rosbags = rosbags_modules()
-        from rosbags.rosbag2 import StoragePlugin, Writer
-
-        self.path = Path(path)
-        if os.path.lexists(self.path):
-            raise FileExistsError(f"{self.path}: exists; a bag is written into a new folder")
-        self.typestore = rosbags.typesys.get_typestore(rosbags.typesys.Stores.ROS2_HUMBLE)
-        self.build = ros_messages(self.typestore)
-        plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
-        self.writer = Writer(self.path, version=9, storage_plugin=plugin)
-        self.connections: dict[str, tuple[Any, str]] = {}
-
-    def __enter__(self) -> Ros2BagWriter:
-        self.writer.open()
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.writer.close()
-
-    def add(self, topic: str, msgtype: str) -> None:
-        connection = self.writer.add_connection(topic, msgtype, typestore=self.typestore)
-        self.connections[topic] = (connection, msgtype)
-
-    def write(self, topic: str, stamp_ns: int, message: Any) -> None:
-        connection, msgtype = self.connections[topic]
-        self.writer.write(connection, stamp_ns, self.typestore.serialize_cdr(message, msgtype))
 
 
 def write_ros2_bag(log: ScanLog, path: str | os.PathLike[str], *, storage: str = "mcap") -> Path:
