@@ -47,7 +47,7 @@ def mrpt(monkeypatch):
     return log, calls
 
 
-def test_rawlog_to_ros2_bag_reads_back_bit_for_bit(mrpt, tmp_path):
+def test_rawlog_to_ros2_bag_reads_back_bit_for_bit(mrpt, tmp_path, capsys):
     log, calls = mrpt
     (tmp_path / "a.rawlog").write_bytes(b"")
     assert main(["convert", str(tmp_path / "a.rawlog"), str(tmp_path / "bag")]) == 0
@@ -62,6 +62,11 @@ def test_rawlog_to_ros2_bag_reads_back_bit_for_bit(mrpt, tmp_path):
         == 0
     )
     assert len((tmp_path / "r" / "trajectory.tum").read_text().splitlines()) == len(log)
+    # Options of bags are refused for a rawlog, not ignored.
+    argv = ["convert", str(tmp_path / "a.rawlog"), str(tmp_path / "bag2"), "--skip-gaps"]
+    assert main([*argv, "--scan-topic", "/scan"]) == 2
+    err = capsys.readouterr().err
+    assert "--scan-topic, --skip-gaps: options of ROS bags" in err and err.count("\n") == 1
 
 
 def test_simplemap_to_ros_map_and_force(mrpt, tmp_path, capsys):

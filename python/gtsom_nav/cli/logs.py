@@ -29,7 +29,6 @@ def _bag_options(parser: argparse.ArgumentParser) -> None:
     bag.add_argument(
         "--max-odom-gap",
         type=positive_float,
-        default=0.5,
         metavar="S",
         help="longest odometry gap a scan may fall in, seconds (0.5)",
     )
@@ -43,13 +42,23 @@ def _bag_options(parser: argparse.ArgumentParser) -> None:
 def bag_options(args: argparse.Namespace, src: Any) -> dict[str, Any]:
     """The read_bag options the command line gave (none for a rawlog)."""
     from gtsom_nav.io.logs import log_kind
+    from gtsom_nav.io.ros_bag import MAX_ODOM_GAP
 
+    given = {
+        "--scan-topic": args.scan_topic is not None,
+        "--odom-topic": args.odom_topic is not None,
+        "--max-odom-gap": args.max_odom_gap is not None,
+        "--skip-gaps": args.skip_gaps,
+    }
     if log_kind(src) != "bag":
+        if any(given.values()):
+            options = ", ".join(k for k, v in given.items() if v)
+            raise ValueError(f"{options}: options of ROS bags; {src} is not one")
         return {}
     return {
         "scan_topic": args.scan_topic,
         "odom_topic": args.odom_topic,
-        "max_odom_gap": args.max_odom_gap,
+        "max_odom_gap": MAX_ODOM_GAP if args.max_odom_gap is None else args.max_odom_gap,
         "skip_gaps": args.skip_gaps,
     }
 
