@@ -14,6 +14,7 @@ from gtsom_nav.cli.args import (
     positive_float,
     positive_int,
 )
+from gtsom_nav.cli.logs import add_log_parsers
 from gtsom_nav.experiments.backends import BACKENDS
 from gtsom_nav.experiments.demo import NETWORKS
 from gtsom_nav.experiments.plan import DEFAULT_SEEDS
@@ -38,6 +39,13 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", metavar="DIR", help="run folder (default runs/<date-time>/)")
     run.add_argument("--resume", metavar="DIR", help="continue the run in DIR from its checkpoint")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument(
+        "--record",
+        metavar="EPISODES",
+        help="write these episodes (1,5,100-110) into a ROS 2 bag (MCAP), record/ in the run "
+        "folder: /scan, /odom, /tf, /tf_static, /ground_truth, /estimated_pose, /gtsom/winner, "
+        "/gtsom/group, /map at each one's end (the [ros] extra)",
+    )
     run.set_defaults(func=commands.cmd_run)
 
     render = sub.add_parser("render", help="an animated GIF of one episode")
@@ -130,6 +138,7 @@ def build_parser() -> argparse.ArgumentParser:
     mazes.set_defaults(func=commands.cmd_mazes)
 
     add_demo_parser(sub)
+    add_log_parsers(sub)
     return parser
 
 
