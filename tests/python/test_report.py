@@ -15,7 +15,7 @@ import pytest
 import gtsom_nav as gn
 from gtsom_nav import ConfigError
 from gtsom_nav.experiments import report as rp
-from gtsom_nav.experiments.report.baseline_cache import CACHED_FILES
+from gtsom_nav.experiments.report.baseline_cache import CACHED_FILES, GZIPPED
 
 
 def runs(*firsts, groups=5, auc=-50.0):
@@ -218,7 +218,9 @@ def test_dqn_runs_come_from_the_baseline_cache_unless_rerun(tmp_path):
 
     first = build("w1")
     cached = cache / "dqn" / "cross" / "dqn__cross__seed=000"
-    assert sorted(p.name for p in cached.iterdir()) == sorted(CACHED_FILES)
+    assert sorted(p.name for p in cached.iterdir()) == sorted(
+        f"{f}.gz" if f in GZIPPED else f for f in CACHED_FILES
+    )
     summary = (cached / "summary.json").read_bytes()
 
     logs.clear()
@@ -226,6 +228,9 @@ def test_dqn_runs_come_from_the_baseline_cache_unless_rerun(tmp_path):
     assert any("1 of 1 runs from" in line for line in logs), logs
     run = tmp_path / "w2" / "dqn" / "cross" / "dqn__cross__seed=000"
     assert (run / "summary.json").read_bytes() == summary  # copied, not run again
+    for name in CACHED_FILES:  # restored byte for byte
+        first_run = tmp_path / "w1" / "dqn" / "cross" / "dqn__cross__seed=000"
+        assert (run / name).read_bytes() == (first_run / name).read_bytes(), name
     assert [r.rewards.tolist() for r in second["reproduce"][1].runs] == [
         r.rewards.tolist() for r in first["reproduce"][1].runs
     ]

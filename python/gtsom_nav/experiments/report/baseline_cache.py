@@ -5,14 +5,17 @@ their finished run folders are kept in a folder under version control (tools/rep
 ``--rerun-baselines`` is given.
 
 Layout: ``<cache>/<method key>/<maze>/dqn__<maze>__seed=NNN/`` holding the run's
-:data:`CACHED_FILES` exactly as :func:`~gtsom_nav.experiments.baselines.dqn.run_dqn` wrote
-them. A cached run is reused only when its summary.json says it was run with the budget and
-the evaluation schedule asked for now (a DQN budget taken from the default's median steps
-changes whenever the default does: the cache then misses and the runs are redone).
+:data:`CACHED_FILES` as :func:`~gtsom_nav.experiments.baselines.dqn.run_dqn` wrote them, the
+CSVs gzipped (:data:`GZIPPED`: a 120k-step run's episodes.csv is ~270 KB, ~75 KB gzipped;
+restored byte for byte). A cached run is reused only when its summary.json says it was run
+with the budget and the evaluation schedule asked for now (a DQN budget taken from the
+default's median steps changes whenever the default does: the cache then misses and the runs
+are redone).
 """
 
 from __future__ import annotations
 
+import gzip
 import json
 import shutil
 from collections.abc import Mapping, Sequence
@@ -21,10 +24,31 @@ from typing import Any
 
 from gtsom_nav.io.run_folder import EPISODES_FILE, EVALUATION_FILE, SUMMARY_FILE, claim_folder
 
-__all__ = ["CACHED_FILES", "restore_runs", "store_runs"]
+__all__ = ["CACHED_FILES", "GZIPPED", "restore_runs", "store_runs"]
 
 #: The files of a DQN run folder the cache keeps (the marker makes the copy a run folder).
 CACHED_FILES = ("gtsom-nav.json", EPISODES_FILE, EVALUATION_FILE, SUMMARY_FILE)
+#: The files kept gzipped in the cache, as ``<name>.gz``.
+GZIPPED = (EPISODES_FILE, EVALUATION_FILE)
+
+
+def _cached_name(name: str) -> str:
+    return f"{name}.gz" if name in GZIPPED else name
+
+
+def _read_cached(folder: Path, name: str) -> bytes:
+    data = (folder / _cached_name(name)).read_bytes()
+    return gzip.decompress(data) if name in GZIPPED else data
+
+
+def _write_cached(folder: Path, name: str, data: bytes) -> None:
+    if name in GZIPPED:  # mtime 0: the same run gives the same bytes (no churn in git)
+        data = gzip.compress(data, compresslevel=9, mtime=0)
+    (folder / _cached_name(name)).write_bytes(data)
+
+
+def _complete(folder: Path) -> bool:
+    return all((folder / _cached_name(f)).is_file() for f in CACHED_FILES)
 
 
 def _matches(summary_path: Path, expected: Mapping[str, Any]) -> bool:
@@ -46,17 +70,15 @@ def restore_runs(
         source, target = cache / name, out / name
         if (target / SUMMARY_FILE).is_file():
             continue
-        if not all((source / f).is_file() for f in CACHED_FILES):
-            continue
-        if not _matches(source / SUMMARY_FILE, expected):
+        if not _complete(source) or not _matches(source / SUMMARY_FILE, expected):
             continue
         if not restored:
             claim_folder(out, "dqn-seeds", reuse=True)
         if target.exists():
             shutil.rmtree(target)  # a half-done run of ours (claimed above): redone by copy
         target.mkdir(parents=True)
-        for f in CACHED_FILES:
-            shutil.copy2(source / f, target / f)
+        for f in (*[f for f in CACHED_FILES if f != SUMMARY_FILE], SUMMARY_FILE):
+            (target / f).write_bytes(_read_cached(source, f))  # the summary last: complete
         restored.append(name)
     return restored
 
@@ -70,14 +92,14 @@ def store_runs(out: Path, cache: Path, folders: Sequence[str]) -> list[str]:
         source, target = out / name, cache / name
         if not all((source / f).is_file() for f in CACHED_FILES):
             continue
-        if all((target / f).is_file() for f in CACHED_FILES) and all(
-            (target / f).read_bytes() == (source / f).read_bytes() for f in CACHED_FILES
+        if _complete(target) and all(
+            _read_cached(target, f) == (source / f).read_bytes() for f in CACHED_FILES
         ):
             continue
         if target.exists():
             shutil.rmtree(target)
         target.mkdir(parents=True)
         for f in (*[f for f in CACHED_FILES if f != SUMMARY_FILE], SUMMARY_FILE):
-            shutil.copy2(source / f, target / f)
+            _write_cached(target, f, (source / f).read_bytes())
         stored.append(name)
     return stored
