@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <istream>
 #include <limits>
 #include <ostream>
-#include <queue>
 #include <sstream>
 #include <stdexcept>
 #include <string>
