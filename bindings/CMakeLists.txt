@@ -22,6 +22,7 @@ pybind11_add_module(_core
   bind_world_batch.cpp
   bind_agent.cpp
   bind_evaluation.cpp
+  bind_real_data.cpp
 )
 target_include_directories(_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(_core PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)

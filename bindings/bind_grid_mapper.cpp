@@ -69,6 +69,8 @@ Odometry to_odometry(const py::handle& obj) {
 RangeScan to_scan(const py::handle& obj, const py::object& angle_min,
                   const py::object& angle_increment, const py::object& range_max) {
   RangeScan s;
+  // A RangeScan keeps its validity flags and sensor pose.
+  if (py::isinstance<RangeScan>(obj)) s = obj.cast<RangeScan>();
   py::object ranges = py::reinterpret_borrow<py::object>(obj);
   const bool structured = py::hasattr(obj, "ranges");
   if (structured) ranges = obj.attr("ranges");

@@ -44,6 +44,38 @@ py::array_t<double> ranges_array(const std::vector<double>& r) {
   return out;
 }
 
+// One flag per ray (bool or 0/1 numbers) for a scan of n rays; ValueError naming `valid`.
+std::vector<std::uint8_t> valid_flags(const py::handle& obj, std::size_t n) {
+  py::array arr = py::array::ensure(obj);
+  if (!arr || arr.ndim() != 1) throw py::value_error("valid: expected a 1-D array of flags");
+  const char kind = arr.dtype().kind();
+  if (kind != 'b' && kind != 'i' && kind != 'u')
+    throw py::type_error("valid: expected bools or 0/1 integers, got " +
+                         std::string(py::str(arr.dtype())));
+  if (static_cast<std::size_t>(arr.size()) != n)
+    throw py::value_error("valid: " + std::to_string(arr.size()) + " flags for " +
+                          std::to_string(n) + " rays (one per ray)");
+  auto a = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(arr);
+  std::vector<std::uint8_t> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t v = a.data()[i];
+    if (v != 0 && v != 1)
+      throw py::value_error("valid[" + std::to_string(i) + "] = " + std::to_string(v) +
+                            ": each flag must be 0 or 1");
+    out[i] = static_cast<std::uint8_t>(v);
+  }
+  return out;
+}
+
+// A Pose2D or (x, y, theta).
+Pose2D pose_of(const py::handle& obj, const char* name) {
+  if (py::isinstance<Pose2D>(obj)) return obj.cast<Pose2D>();
+  auto a = as_real_array(obj, name, 1);
+  if (a.size() != 3)
+    throw py::value_error(std::string(name) + ": expected a Pose2D or (x, y, theta)");
+  return {a.data()[0], a.data()[1], a.data()[2]};
+}
+
 Action to_action(const py::handle& a) {
   if (py::isinstance<Action>(a)) return a.cast<Action>();
   if (py::isinstance<py::bool_>(a) || py::isinstance<py::float_>(a))
@@ -71,17 +103,27 @@ void bind_world(py::module_& m) {
   if (!py::detail::get_type_info(typeid(RangeScan))) {
     py::class_<RangeScan>(m, "RangeScan",
                           "One sweep of range sensors (ROS LaserScan convention): ray i points "
-                          "at angle_min + i * angle_increment from the heading; a ray with no "
-                          "echo reads exactly range_max.")
+                          "at angle_min + i * angle_increment from the sensor's heading; a valid "
+                          "ray with no echo reads exactly range_max. `valid` (per ray, empty = "
+                          "all) flags real scanners' no returns: neither a wall nor free space. "
+                          "`sensor_pose` is the sensor on the robot (x forward, y left, theta).")
         .def(py::init([](const ArrayLike& ranges, double angle_min, double angle_increment,
-                         double range_max) {
+                         double range_max, const Hinted<hint::Optional<hint::ArrayLike>>& valid,
+                         const Hinted<hint::Optional<PoseLike::Hint>>& sensor_pose) {
                auto a = as_real_array(ranges, "ranges", 1);
-               return RangeScan{std::vector<double>(a.data(), a.data() + a.size()), angle_min,
-                                angle_increment, range_max};
+               RangeScan s;
+               s.ranges.assign(a.data(), a.data() + a.size());
+               s.angle_min = angle_min;
+               s.angle_increment = angle_increment;
+               s.range_max = range_max;
+               if (!valid.is_none()) s.valid = valid_flags(valid, s.ranges.size());
+               if (!sensor_pose.is_none()) s.sensor_pose = pose_of(sensor_pose, "sensor_pose");
+               return s;
              }),
              py::arg("ranges"), py::arg("angle_min") = RangeScan{}.angle_min,
              py::arg("angle_increment") = RangeScan{}.angle_increment,
-             py::arg("range_max") = RangeScan{}.range_max)
+             py::arg("range_max") = RangeScan{}.range_max, py::kw_only(),
+             py::arg("valid") = py::none(), py::arg("sensor_pose") = py::none())
         .def_property(
             "ranges", [](const RangeScan& s) { return ranges_array(s.ranges); },
             py::cpp_function(
@@ -91,6 +133,28 @@ void bind_world(py::module_& m) {
                 },
                 py::arg("self"), py::arg("value")),
             "distances, metres (a float64 copy)")
+        .def_property(
+            "valid",
+            [](const RangeScan& s) {
+              py::array_t<bool> out(static_cast<py::ssize_t>(s.ranges.size()));
+              for (std::size_t i = 0; i < s.ranges.size(); ++i)
+                out.mutable_data()[i] = s.valid.empty() || s.valid[i] != 0;
+              return out;
+            },
+            py::cpp_function(
+                [](RangeScan& s, const Hinted<hint::Optional<hint::ArrayLike>>& v) {
+                  s.valid =
+                      v.is_none() ? std::vector<std::uint8_t>{} : valid_flags(v, s.ranges.size());
+                },
+                py::arg("self"), py::arg("value")),
+            "per ray, True = a return, False = no return (a bool copy; all True when every "
+            "ray is valid). Set None for every ray valid.")
+        .def_property(
+            "sensor_pose", [](const RangeScan& s) { return s.sensor_pose; },
+            py::cpp_function(
+                [](RangeScan& s, const PoseLike& p) { s.sensor_pose = pose_of(p, "sensor_pose"); },
+                py::arg("self"), py::arg("value")),
+            "the sensor on the robot: x forward, y left (metres), theta (radians)")
         .def_property("angle_min", field_getter(&RangeScan::angle_min),
                       field_setter(&RangeScan::angle_min), "radians, relative to the heading")
         .def_property("angle_increment", field_getter(&RangeScan::angle_increment),

@@ -14,5 +14,6 @@ void bind_world(pybind11::module_& m);
 void bind_world_batch(pybind11::module_& m);
 void bind_agent(pybind11::module_& m);
 void bind_evaluation(pybind11::module_& m);
+void bind_real_data(pybind11::module_& m);
 
 }  // namespace gtsom_nav::bindings

@@ -22,6 +22,7 @@ PYBIND11_MODULE(_core, m) {
   bindings::bind_world_batch(m);
   bindings::bind_agent(m);
   bindings::bind_evaluation(m);
+  bindings::bind_real_data(m);
 
   // QLearner and the state spaces have no GIL-free call of their own, so nothing marks them
   // busy: this does, for the tests of their busy checks (tests/python/test_threads.py).

@@ -21,6 +21,8 @@ add_library(gtsom_nav_core STATIC
   src/q_learner.cpp
   src/agent.cpp
   src/evaluation.cpp
+  src/io/rawlog.cpp
+  src/io/replay.cpp
 )
 # The AVX2 build of the winner-search kernel; chosen at run time only where the CPU has it.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")

@@ -35,13 +35,23 @@ struct Odometry {
 };
 
 /// One sweep of the range sensors, in the ROS LaserScan convention: ray i points at
-/// angle_min + i * angle_increment relative to the robot's heading (counter-clockwise).
-/// A ray that hits nothing within range_max reads exactly range_max ("no echo").
+/// angle_min + i * angle_increment relative to the sensor's heading (counter-clockwise).
+/// A valid ray that hits nothing within range_max reads exactly range_max ("no echo": free
+/// space up to range_max, the simulator's convention). A ray whose `valid` flag is 0 is a
+/// "no return" (docs/design.md, "Real scans"): neither a wall nor free space.
 struct RangeScan {
   std::vector<double> ranges;    ///< one distance per ray, metres, in [0, range_max]
-  double angle_min = 0.0;        ///< angle of ray 0 relative to the heading, radians
+  double angle_min = 0.0;        ///< angle of ray 0 relative to the sensor's heading, radians
   double angle_increment = 0.0;  ///< angle between consecutive rays, radians
   double range_max = 4.0;        ///< sensor range, metres
+  /// per ray: 1 = a return, 0 = no return (real scanners: inf, NaN, out of [range_min,
+  /// range_max], MRPT's validity flag). Empty = every ray valid. A no return is neither a wall
+  /// nor free space: the mapper inserts nothing along that ray and ICP ignores it. An invalid
+  /// ray's range is ignored (it must still lie in [0, range_max]).
+  std::vector<std::uint8_t> valid;
+  /// the sensor on the robot: x forward, y left (metres), theta (radians); default zero (the
+  /// simulator's sensors sit at the robot's centre).
+  Pose2D sensor_pose;
 };
 
 /// A wall (of a Maze; the true walls of GridMapper::map_accuracy): the segment from a to b,

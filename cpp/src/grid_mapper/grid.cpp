@@ -146,6 +146,16 @@ void GridMapper::Impl::check_scan(const RangeScan& s) const {
     require(std::isfinite(r) && r >= 0.0 && r <= s.range_max, "RangeScan.ranges[", i, "] = ", r,
             " must be finite and in [0, range_max = ", s.range_max, "]");
   }
+  require(s.valid.empty() || s.valid.size() == n, "RangeScan.valid has ", s.valid.size(),
+          " flags for ", n, " rays (one per ray, or empty: every ray valid)");
+  for (std::size_t i = 0; i < s.valid.size(); ++i) {
+    require(s.valid[i] <= 1, "RangeScan.valid[", i, "] = ", int{s.valid[i]}, " must be 0 or 1");
+  }
+  require(finite_pose(s.sensor_pose) && std::abs(s.sensor_pose.x) <= kMaxCoordinate &&
+              std::abs(s.sensor_pose.y) <= kMaxCoordinate,
+          "RangeScan.sensor_pose must be finite and within kMaxCoordinate, got (",
+          detail::g(s.sensor_pose.x), ", ", detail::g(s.sensor_pose.y), ", ",
+          detail::g(s.sensor_pose.theta), ")");
   if (!have_geometry) return;
   require(n == n_rays, "RangeScan.ranges has ", n, " rays; this mapper's first scan had ", n_rays);
   require(
@@ -186,7 +196,9 @@ void GridMapper::Impl::check_reach(const Pose2D& p, double sensor_range, bool fr
 }
 
 // Fills `o` with the scan in MRPT's convention: ray i at -aperture/2 + i*aperture/(n-1) from
-// the sensor's yaw. `grid_fix` applies the grid's aperture/n spacing work-around.
+// the sensor's yaw, the sensor at s.sensor_pose on the robot. `grid_fix` applies the grid's
+// aperture/n spacing work-around. A ray is valid for MRPT when it is a return (s.valid) with
+// an echo within range (0 < r < range_max; range_max means no echo).
 void GridMapper::Impl::fill_scan(const RangeScan& s, mrpt::obs::CObservation2DRangeScan& o,
                                  bool grid_fix) const {
   const std::size_t n = n_rays;
@@ -203,19 +215,42 @@ void GridMapper::Impl::fill_scan(const RangeScan& s, mrpt::obs::CObservation2DRa
   o.aperture = static_cast<float>(aperture);
   o.rightToLeft = true;
   o.maxRange = static_cast<float>(range_max);
-  o.sensorPose = mrpt::poses::CPose3D(0, 0, 0, yaw, 0, 0);
+  // The sensor on the robot, then the ray layout's yaw within the sensor frame. With the
+  // simulator's zero sensor pose this is exactly (0, 0, yaw).
+  const Pose2D& sp = s.sensor_pose;
+  o.sensorPose = mrpt::poses::CPose3D(sp.x, sp.y, 0, sp.theta + yaw, 0, 0);
   o.sensorLabel = "RANGES";
   for (std::size_t i = 0; i < n; ++i) {
-    const double r = s.ranges[reversed ? n - 1 - i : i];
+    const std::size_t k = reversed ? n - 1 - i : i;
+    const double r = s.ranges[k];
     o.setScanRange(i, static_cast<float>(r));
-    o.setScanRangeValidity(i, r < range_max && r > 0.0);  // range_max means no echo
+    o.setScanRangeValidity(i, ray_is_echo(s, k));  // range_max means no echo
   }
+}
+
+bool GridMapper::Impl::ray_is_echo(const RangeScan& s, std::size_t i) const {
+  const double r = s.ranges[i];
+  return (s.valid.empty() || s.valid[i] != 0) && r < range_max && r > 0.0;
+}
+
+bool GridMapper::Impl::has_no_return(const RangeScan& s) {
+  for (const std::uint8_t v : s.valid)
+    if (v == 0) return true;
+  return false;
 }
 
 void GridMapper::Impl::insert_into_grid(const RangeScan& s, const Pose2D& at) {
   fill_scan(s, grid_scan, true);
   const mrpt::poses::CPose3D robot(at.x, at.y, 0.0, at.theta, 0.0, 0.0);
+  // MRPT clears free space along every ray it marks invalid (the simulator's "no echo
+  // within range_max"). A scan with no-return rays must not clear along those: it goes in
+  // with that option off, so that only its echoes (free space up to each, a hit at its end)
+  // are inserted; its valid rays that read range_max add nothing either (docs/design.md,
+  // "Real scans").
+  const bool no_return = has_no_return(s);
+  if (no_return) grid.insertionOptions.considerInvalidRangesAsFreeSpace = false;
   grid.insertObservation(grid_scan, robot);
+  if (no_return) grid.insertionOptions.considerInvalidRangesAsFreeSpace = true;
 }
 
 }  // namespace gtsom_nav

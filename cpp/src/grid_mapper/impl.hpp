@@ -215,6 +215,12 @@ struct GridMapper::Impl {
     return have_geometry ? range_max : (s != nullptr ? s->range_max : 0.0);
   }
   void fill_scan(const RangeScan& s, mrpt::obs::CObservation2DRangeScan& o, bool grid_fix) const;
+  /// Ray i of `s` is a return (s.valid) with an echo within range (0 < r < range_max).
+  bool ray_is_echo(const RangeScan& s, std::size_t i) const;
+  /// Some ray of `s` is flagged a no return (s.valid[i] == 0).
+  static bool has_no_return(const RangeScan& s);
+  /// The echo of ray i of `s` (which must be ray_is_echo) in the robot frame, metres.
+  Eigen::Vector2d echo_in_robot(const RangeScan& s, std::size_t i) const;
   void insert_into_grid(const RangeScan& s, const Pose2D& at);
   const mrpt::maps::COccupancyGridMap2D& current_map() const;
 

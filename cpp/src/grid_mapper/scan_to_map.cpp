@@ -56,11 +56,16 @@ GridMapper::Impl::CellHits& GridMapper::Impl::hits_of(std::int64_t key) {
 // (not the cell centre, which would put every wall up to half a cell off).
 void GridMapper::Impl::update_reference(const RangeScan& s, const Pose2D& at) {
   bool added = false;
+  const Pose2D& sp = s.sensor_pose;
+  const double c = std::cos(at.theta), sn = std::sin(at.theta);
+  // The sensor's origin and heading in the world (exactly `at` for a zero sensor pose).
+  const double ox = at.x + (c * sp.x - sn * sp.y), oy = at.y + (sn * sp.x + c * sp.y);
+  const double heading = at.theta + sp.theta;
   for (std::size_t i = 0; i < n_rays; ++i) {
+    if (!ray_is_echo(s, i)) continue;
     const double r = s.ranges[i];
-    if (!(r > 0.0 && r < range_max)) continue;
-    const double a = at.theta + angle_min + static_cast<double>(i) * angle_increment;
-    const double hx = at.x + r * std::cos(a), hy = at.y + r * std::sin(a);
+    const double a = heading + angle_min + static_cast<double>(i) * angle_increment;
+    const double hx = ox + r * std::cos(a), hy = oy + r * std::sin(a);
     const int cx = grid.x2idx(hx), cy = grid.y2idx(hy);
     CellHits& h = hits_of(cell_key(cx, cy));
     h.sx += hx;
@@ -88,6 +93,17 @@ void GridMapper::Impl::update_reference(const RangeScan& s, const Pose2D& at) {
   if (added) reference.mark_as_modified();
 }
 
+Eigen::Vector2d GridMapper::Impl::echo_in_robot(const RangeScan& s, std::size_t i) const {
+  const double r = s.ranges[i];
+  const Pose2D& sp = s.sensor_pose;
+  if (sp.x == 0.0 && sp.y == 0.0 && sp.theta == 0.0) {  // the simulator's sensor, as always
+    const double a = angle_min + static_cast<double>(i) * angle_increment;
+    return {r * std::cos(a), r * std::sin(a)};
+  }
+  const double a = sp.theta + angle_min + static_cast<double>(i) * angle_increment;
+  return {sp.x + r * std::cos(a), sp.y + r * std::sin(a)};
+}
+
 // Returns the pose after matching `s` from the prediction, and whether a match was accepted.
 bool GridMapper::Impl::scan_to_map_step(const RangeScan& s, Pose2D& pose,
                                         const Eigen::Matrix3d& predicted_cov,
@@ -95,11 +111,9 @@ bool GridMapper::Impl::scan_to_map_step(const RangeScan& s, Pose2D& pose,
   if (reference.size() < 3) return false;
   scan_points.clear();
   for (std::size_t i = 0; i < n_rays; ++i) {
-    const double r = s.ranges[i];
-    if (!(r > 0.0 && r < range_max)) continue;
-    const double a = angle_min + static_cast<double>(i) * angle_increment;
-    scan_points.insertPointFast(static_cast<float>(r * std::cos(a)),
-                                static_cast<float>(r * std::sin(a)), 0.0f);
+    if (!ray_is_echo(s, i)) continue;  // no returns and no echoes: nothing to match
+    const Eigen::Vector2d p = echo_in_robot(s, i);
+    scan_points.insertPointFast(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f);
   }
   scan_points.mark_as_modified();
   if (scan_points.size() < 3) return false;

@@ -75,6 +75,7 @@ __all__ = [
     "read_ros_map_layers",
     "read_ros_map_walls",
     "read_ros_map_yaml",
+    "write_ros_map",
 ]
 
 #: The largest image (width x height, pixels) the reader accepts: Maze.from_occupancy's limit,
@@ -363,3 +364,62 @@ def read_ros_map(yaml_path: str | os.PathLike) -> OccupancyGrid:
     return OccupancyGrid(
         np.ascontiguousarray(prob[::-1], dtype=np.float64), m["resolution"], (x, y)
     )
+
+
+def write_ros_map(
+    grid: OccupancyGrid,
+    yaml_path: str | os.PathLike,
+    *,
+    starts: Sequence[Sequence[float]] | None = None,
+    goal: Sequence[float] | None = None,
+) -> Path:
+    """Write ``grid`` as a map_server map: ``yaml_path`` and, beside it, an 8-bit binary PGM
+    with the same stem, as :meth:`GridMapper.save_ros_map` writes them. Trinary: occupied
+    (p > 0.5) 0, free (p < 0.5) 254, unknown (exactly 0.5) 205; the image's top row is the
+    grid's highest y; YAML ``negate: 0``, ``occupied_thresh: 0.65``, ``free_thresh: 0.196``,
+    ``origin`` the grid's lower-left corner with yaw 0. ``starts`` (``[[x, y, theta], ...]``)
+    and ``goal`` (``[x, y]`` or ``[x, y, radius]``), when given, are written as the extra keys
+    :func:`maze_from_ros_map` reads. :func:`read_ros_map` reads the grid back with each cell
+    1.0, 0.0 or 0.5. Returns the PGM's path. ValueError for an empty grid or non-finite
+    starts or goal."""
+    from gtsom_nav.io.files import atomic_write
+
+    prob = np.asarray(grid.probability, dtype=np.float64)
+    if prob.ndim != 2 or prob.size == 0:
+        raise ValueError(f"{yaml_path}: the grid is empty")
+    pixels = np.full(prob.shape, 205, dtype=np.uint8)
+    pixels[prob > 0.5] = 0
+    pixels[prob < 0.5] = 254
+    pixels = pixels[::-1]  # image rows from the top (highest y) down
+    yaml_file = Path(yaml_path)
+    pgm_file = yaml_file.with_suffix(".pgm")
+    height, width = pixels.shape
+    header = f"P5\n# gtsom-nav write_ros_map\n{width} {height}\n255\n".encode("ascii")
+    atomic_write(pgm_file, header + pixels.tobytes())
+
+    def number(v: float) -> str:
+        return repr(float(v))
+
+    lines = [
+        f"image: {pgm_file.name}",
+        "mode: trinary",
+        f"resolution: {number(grid.resolution)}",
+        f"origin: [{number(grid.origin_x)}, {number(grid.origin_y)}, 0.0]",
+        "negate: 0",
+        "occupied_thresh: 0.65",
+        "free_thresh: 0.196",
+    ]
+    if starts is not None:
+        rows = [_numbers(list(s), (3,), "starts", str(yaml_file)) for s in starts]
+        if not all(math.isfinite(v) for r in rows for v in r):
+            raise ValueError(f"{yaml_file}: starts must be finite")
+        lines.append(
+            "starts: [" + ", ".join("[" + ", ".join(map(number, r)) + "]" for r in rows) + "]"
+        )
+    if goal is not None:
+        g = _numbers(list(goal), (2, 3), "goal", str(yaml_file))
+        if not all(math.isfinite(v) for v in g):
+            raise ValueError(f"{yaml_file}: goal must be finite")
+        lines.append("goal: [" + ", ".join(map(number, g)) + "]")
+    atomic_write(yaml_file, "\n".join(lines) + "\n")
+    return pgm_file

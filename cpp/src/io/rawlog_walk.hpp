@@ -1,0 +1,40 @@
+#pragma once
+// io/rawlog_walk.hpp: a rawlog loaded whole (every entry checked, a truncated file refused
+// with the entry and byte offset) and walked by entry type; shared by rawlog.cpp and
+// replay.cpp (MRPT's reference ICP-SLAM over the same entries).
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CObservation.h>
+#include <mrpt/obs/CRawlog.h>
+#include <mrpt/obs/CSensoryFrame.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace gtsom_nav::rawlog {
+
+/// Reads every object of the rawlog at `path` into `out`; std::invalid_argument naming the
+/// file (and the entry and byte offset) on failure.
+void load(const std::string& path, mrpt::obs::CRawlog& out);
+
+/// The sensorLabel of the 2D scans to keep: `wanted`, or the only one when empty.
+std::string choose_label(const std::string& path, const mrpt::obs::CRawlog& log,
+                         const std::string& wanted);
+
+/// MRPT's TTimeStamp as integer nanoseconds since the Unix epoch.
+std::int64_t unix_ns(const mrpt::Clock::time_point& t);
+
+struct Visitor {
+  std::function<void(std::size_t, const mrpt::obs::CActionCollection&)> action;
+  /// An observation, standalone (frame null) or inside a sensory frame.
+  std::function<void(std::size_t, const mrpt::obs::CObservation::Ptr&,
+                     const mrpt::obs::CSensoryFrame*)>
+      observation;
+  std::function<void(std::size_t, const mrpt::obs::CSensoryFrame&)> frame_done;
+};
+
+/// Calls `visit` for every entry in order.
+void walk(const std::string& path, const mrpt::obs::CRawlog& log, const std::string& label,
+          const Visitor& visit);
+
+}  // namespace gtsom_nav::rawlog
