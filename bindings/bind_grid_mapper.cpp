@@ -155,6 +155,11 @@ void bind_grid_mapper(py::module_& m) {
           "how poses are estimated (LocalizationMode or its name)");
   bind_fields(params, {"mode"});
   add_params_protocol(params);
+  params.def_static("real_scanner", &real_scanner_params,
+                    "The parameters for a real laser scanner and a real robot's odometry "
+                    "(e.g. a SICK LMS: 361 rays over 180 degrees, 80 m): the defaults with a "
+                    "wider odometry noise model (odom_alpha1..4 = 0.01). Tuned on MRPT's SENA "
+                    "log against MRPT's ICP-SLAM (docs/design.md, \"Real scans\").");
 
   py::class_<MapperUpdate>(m, "MapperUpdate", "What one GridMapper.update estimated.")
       .def_readonly("pose", &MapperUpdate::pose, "estimated pose after the step, world frame")

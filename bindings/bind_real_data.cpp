@@ -80,6 +80,26 @@ void bind_real_data(py::module_& m) {
       "the file and the entry index on bad input. Use gtsom_nav.io.rawlog.read_rawlog.");
 
   m.def(
+      "write_rawlog",
+      [](const PathLike& path, const std::string& layout, const std::vector<RangeScan>& scans,
+         const std::vector<std::int64_t>& stamps_ns, const ArrayLike& odometry,
+         const std::vector<std::uint8_t>& with_odometry, const std::string& label) {
+        auto o = as_real_array(odometry, "odometry", 2);
+        if (o.shape(1) != 3) throw py::value_error("odometry: expected shape (scans, 3)");
+        std::vector<Pose2D> poses(static_cast<std::size_t>(o.shape(0)));
+        for (std::size_t i = 0; i < poses.size(); ++i)
+          poses[i] = {o.data()[3 * i], o.data()[3 * i + 1], o.data()[3 * i + 2]};
+        write_rawlog(path_str(path), layout, scans, stamps_ns, poses, with_odometry, label);
+      },
+      py::arg("path"), py::arg("layout"), py::arg("scans"), py::arg("stamps_ns"),
+      py::arg("odometry"), py::arg("with_odometry") = std::vector<std::uint8_t>{},
+      py::arg("label") = "LASER",
+      "Writes RangeScans as an MRPT rawlog in the 'actions' or 'observations' layout, with "
+      "their stamps (ns since the Unix epoch) and absolute odometry poses (scans x 3); "
+      "with_odometry[i] = 0 leaves scan i's odometry entry out. Scans may differ in geometry. "
+      "Use gtsom_nav.io.rawlog.write_rawlog for a ScanLog.");
+
+  m.def(
       "simplemap_to_occupancy_grid",
       [](const PathLike& path, double resolution) {
         const std::string p = path_str(path);

@@ -147,6 +147,18 @@ struct GridMapperParams {
   void validate() const;
 };
 
+/// The parameters for a real laser scanner on a real robot (docs/design.md, "Real scans"):
+/// the defaults with odom_alpha1..4 = 0.01. The defaults' noise model is the simulator's
+/// (variances of 4e-4 per unit of motion); a real robot's odometry drifts far more (on MRPT's
+/// SENA log 9.5 m over a 77 m loop), so the gate of scan_to_map refused the corrections it
+/// needed. Tuned on the SENA log against MRPT's ICP-SLAM (RMS difference 0.53 m with the
+/// defaults, 0.15 m with these; 0.003 and 0.03 gave 0.16 and 0.14 m, 0.1 failed);
+/// localization_demo.rawlog was held out (tools/bench/bench_real_mapper.py). The geometry
+/// (ray count, aperture, range) comes from the scans; the map bounds fit buildings: a pose
+/// must keep its sensor range plus 2 m inside max_map_size (400 m: with an 80 m scanner, a
+/// trajectory spanning up to ~236 m).
+GridMapperParams real_scanner_params();
+
 /// What update() returns: the pose estimate after this step.
 struct MapperUpdate {
   Pose2D pose;  ///< estimated pose after the step, world frame (theta in (-pi, pi])

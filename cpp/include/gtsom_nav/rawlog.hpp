@@ -49,6 +49,23 @@ struct RawlogScans {
 /// before the first scan), a sensor pose that is not planar.
 RawlogScans read_rawlog_scans(const std::string& path, const std::string& scan_label = "");
 
+/// Writes scans as an MRPT rawlog (plain, not gzip) that read_rawlog_scans reads back: in
+/// the "actions" layout a sensory frame per scan with a CActionCollection (the odometry
+/// increment from the previous scan's pose, as a CActionRobotMovement2D) before every scan
+/// but the first; in the "observations" layout a CObservationOdometry (the absolute pose)
+/// before each scan. Each scan becomes a CObservation2DRangeScan labelled `label`: aperture
+/// |angle_increment| (n - 1), counter-clockwise, maxRange range_max, no returns (valid = 0)
+/// flagged invalid, the sensor at sensor_pose turned by the layout's centre angle. Scans may
+/// differ in geometry (the reader refuses that). `with_odometry[i] == 0` leaves scan i's
+/// odometry entry out (empty: all in). `stamps_ns` and `odometry` hold one per scan. Throws
+/// std::invalid_argument on mismatched sizes or an unknown layout, std::runtime_error when the
+/// file cannot be written.
+void write_rawlog(const std::string& path, const std::string& layout,
+                  const std::vector<RangeScan>& scans, const std::vector<std::int64_t>& stamps_ns,
+                  const std::vector<Pose2D>& odometry,
+                  const std::vector<std::uint8_t>& with_odometry = {},
+                  const std::string& label = "LASER");
+
 /// The (pose, scan) pairs of an MRPT simplemap (.simplemap or .simplemap.gz) inserted into an
 /// MRPT occupancy grid of `resolution` metres, each scan at its pose (through the grid's
 /// aperture/(n-1) spacing work-around, docs/design.md §9.4), no returns inserting nothing and

@@ -51,6 +51,12 @@ LocalizationMode localization_mode_from_string(const std::string& name) {
                "'; expected one of icp_slam, scan_to_map, odometry, ground_truth, mcl");
 }
 
+GridMapperParams real_scanner_params() {
+  GridMapperParams p;
+  p.odom_alpha1 = p.odom_alpha2 = p.odom_alpha3 = p.odom_alpha4 = 0.01;
+  return p;
+}
+
 void GridMapperParams::validate() const {
   try {
     (void)to_string(mode);  // throws on a value outside the enum

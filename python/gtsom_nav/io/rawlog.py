@@ -60,6 +60,7 @@ __all__ = [
     "read_rawlog",
     "replay",
     "simplemap_to_occupancy_grid",
+    "write_rawlog",
 ]
 
 
@@ -139,4 +140,21 @@ def replay(log: ScanLog, params: GridMapperParams | None = None) -> dict[str, An
         log.odometry_increments(),
         sensor_pose=list(log.sensor_pose),
         start=list(start),
+    )
+
+
+def write_rawlog(
+    log: ScanLog, path: str | os.PathLike[str], *, layout: str = "actions", label: str = "LASER"
+) -> None:
+    """Write ``log`` as an MRPT rawlog that :func:`read_rawlog` reads back: the ``actions``
+    layout (a sensory frame per scan, the odometry increments as CActionRobotMovement2D
+    between them) or the ``observations`` layout (a CObservationOdometry with the absolute
+    pose before each scan). Stamps are kept to MRPT's 100 ns resolution."""
+    _core.write_rawlog(
+        os.fspath(path),
+        layout,
+        list(range_scans(log)),
+        [int(t) for t in log.stamps_ns],
+        log.odometry,
+        label=label,
     )
