@@ -158,8 +158,9 @@ void bind_grid_mapper(py::module_& m) {
   params.def_static("real_scanner", &real_scanner_params,
                     "The parameters for a real laser scanner and a real robot's odometry "
                     "(e.g. a SICK LMS: 361 rays over 180 degrees, 80 m): the defaults with a "
-                    "wider odometry noise model (odom_alpha1..4 = 0.01). Tuned on MRPT's SENA "
-                    "log against MRPT's ICP-SLAM (docs/design.md, \"Real scans\").");
+                    "real robot's odometry noise (odom_alpha1..4 = 0.01) and the ICP settings "
+                    "of MRPT's icp-slam_demo_classic.ini. Tuned on MRPT's SENA log against "
+                    "MRPT's ICP-SLAM (docs/design.md, \"Real scans\").");
 
   py::class_<MapperUpdate>(m, "MapperUpdate", "What one GridMapper.update estimated.")
       .def_readonly("pose", &MapperUpdate::pose, "estimated pose after the step, world frame")

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'ray_layout']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'mrpt_icp_slam_trajectory', 'ray_layout', 'read_rawlog_arrays', 'replay_scans', 'simplemap_to_occupancy_grid', 'write_rawlog']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -574,6 +574,11 @@ class GridMapperParams:
     Parameters of a GridMapper; keyword-constructible and validated. `mode` takes a LocalizationMode or a member's name (e.g. 'scan_to_map').
     """
     __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def real_scanner() -> GridMapperParams:
+        """
+        The parameters for a real laser scanner and a real robot's odometry (e.g. a SICK LMS: 361 rays over 180 degrees, 80 m): the defaults with a real robot's odometry noise (odom_alpha1..4 = 0.01) and the ICP settings of MRPT's icp-slam_demo_classic.ini. Tuned on MRPT's SENA log against MRPT's ICP-SLAM (docs/design.md, "Real scans").
+        """
     def __copy__(self) -> GridMapperParams:
         ...
     def __deepcopy__(self, memo: dict) -> GridMapperParams:
@@ -2081,9 +2086,9 @@ class Maze:
         """
 class RangeScan:
     """
-    One sweep of range sensors (ROS LaserScan convention): ray i points at angle_min + i * angle_increment from the heading; a ray with no echo reads exactly range_max.
+    One sweep of range sensors (ROS LaserScan convention): ray i points at angle_min + i * angle_increment from the sensor's heading; a valid ray with no echo reads exactly range_max. `valid` (per ray, empty = all) flags real scanners' no returns: neither a wall nor free space. `sensor_pose` is the sensor on the robot (x forward, y left, theta).
     """
-    def __init__(self, ranges: numpy.typing.ArrayLike, angle_min: typing.SupportsFloat | typing.SupportsIndex = 0.0, angle_increment: typing.SupportsFloat | typing.SupportsIndex = 0.0, range_max: typing.SupportsFloat | typing.SupportsIndex = 4.0) -> None:
+    def __init__(self, ranges: numpy.typing.ArrayLike, angle_min: typing.SupportsFloat | typing.SupportsIndex = 0.0, angle_increment: typing.SupportsFloat | typing.SupportsIndex = 0.0, range_max: typing.SupportsFloat | typing.SupportsIndex = 4.0, *, valid: numpy.typing.ArrayLike | None = None, sensor_pose: Pose2D | numpy.typing.ArrayLike | None = None) -> None:
         ...
     def __len__(self) -> int:
         ...
@@ -2124,6 +2129,22 @@ class RangeScan:
         """
     @ranges.setter
     def ranges(self, value: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def sensor_pose(self) -> Pose2D:
+        """
+        the sensor on the robot: x forward, y left (metres), theta (radians)
+        """
+    @sensor_pose.setter
+    def sensor_pose(self, value: Pose2D | numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def valid(self) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        per ray, True = a return, False = no return (a bool copy; all True when every ray is valid). Set None for every ray valid.
+        """
+    @valid.setter
+    def valid(self, value: numpy.typing.ArrayLike | None) -> None:
         ...
 class Action:
     """
@@ -3119,9 +3140,29 @@ def make_state_space(params: StateSpaceParams) -> StateSpace:
     """
     Build the identifier params.kind names (GtsomStateSpace or GridStateSpace).
     """
+def mrpt_icp_slam_trajectory(path: str | os.PathLike[str], ini_path: str | os.PathLike[str], scan_label: str = '') -> dict:
+    """
+    MRPT's own ICP-SLAM (CMetricMapBuilderICP) over a rawlog, configured from an icp-slam ini file (ICP_options from [MappingApplication], ICP_params from [ICP]): a dict with poses (one (x, y, theta) per scan) and seconds (the builder's time per scan).
+    """
 def ray_layout(n_rays: typing.SupportsInt | typing.SupportsIndex, fov: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
     """
     (angle_min, angle_increment) of the rays of a sensor, radians.
+    """
+def read_rawlog_arrays(path: str | os.PathLike[str], scan_label: str = '') -> dict:
+    """
+    The 2D laser scans of an MRPT rawlog (through MRPT's CRawlog) as plain arrays: a dict with layout ('actions' or 'observations'), scan_label, entries (rawlog entry index per scan), stamps_ns (int64, ns since the Unix epoch), ranges (scans x rays, metres, counter-clockwise, NaN = no return), odometry (scans x 3, absolute x, y, theta), angle_min, angle_increment, range_max and sensor_pose (x, y, yaw). ValueError naming the file and the entry index on bad input. Use gtsom_nav.io.rawlog.read_rawlog.
+    """
+def replay_scans(params: GridMapperParams, ranges: numpy.typing.ArrayLike, angle_min: typing.SupportsFloat | typing.SupportsIndex, angle_increment: typing.SupportsFloat | typing.SupportsIndex, range_max: typing.SupportsFloat | typing.SupportsIndex, increments: numpy.typing.ArrayLike, *, sensor_pose: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [0.0, 0.0, 0.0], start: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [0.0, 0.0, 0.0]) -> dict:
+    """
+    Replays scans (scans x rays, NaN = no return, given 0 and valid = 0 as a RangeScan) through a fresh GridMapper(params): reset_episode(start, scan 0), then update(scan i, increments[i]) for every later scan. A dict with poses (one per scan) and seconds per scan. Use gtsom_nav.io.rawlog.replay.
+    """
+def simplemap_to_occupancy_grid(path: str | os.PathLike[str], resolution: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> OccupancyGrid:
+    """
+    An MRPT simplemap (.simplemap or .simplemap.gz) inserted into an MRPT occupancy grid (the grid's ray-spacing work-around applied, no returns insert nothing), as an OccupancyGrid.
+    """
+def write_rawlog(path: str | os.PathLike[str], layout: str, scans: collections.abc.Sequence[RangeScan], stamps_ns: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], odometry: numpy.typing.ArrayLike, with_odometry: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = [], label: str = 'LASER') -> None:
+    """
+    Writes RangeScans as an MRPT rawlog in the 'actions' or 'observations' layout, with their stamps (ns since the Unix epoch) and absolute odometry poses (scans x 3); with_odometry[i] = 0 leaves scan i's odometry entry out. Scans may differ in geometry. Use gtsom_nav.io.rawlog.write_rawlog for a ScanLog.
     """
 DEFAULT_GOAL_RADIUS: float = 0.3
 DEFAULT_ROBOT_RADIUS: float = 0.15

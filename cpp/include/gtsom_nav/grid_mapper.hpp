@@ -148,15 +148,17 @@ struct GridMapperParams {
 };
 
 /// The parameters for a real laser scanner on a real robot (docs/design.md, "Real scans"):
-/// the defaults with odom_alpha1..4 = 0.01. The defaults' noise model is the simulator's
-/// (variances of 4e-4 per unit of motion); a real robot's odometry drifts far more (on MRPT's
-/// SENA log 9.5 m over a 77 m loop), so the gate of scan_to_map refused the corrections it
-/// needed. Tuned on the SENA log against MRPT's ICP-SLAM (RMS difference 0.53 m with the
-/// defaults, 0.15 m with these; 0.003 and 0.03 gave 0.16 and 0.14 m, 0.1 failed);
-/// localization_demo.rawlog was held out (tools/bench/bench_real_mapper.py). The geometry
-/// (ray count, aperture, range) comes from the scans; the map bounds fit buildings: a pose
-/// must keep its sensor range plus 2 m inside max_map_size (400 m: with an 80 m scanner, a
-/// trajectory spanning up to ~236 m).
+/// the defaults with a real robot's odometry noise (odom_alpha1..4 = 0.01) and the ICP
+/// settings of MRPT's own icp-slam_demo_classic.ini for its SICK logs (icp_threshold_dist
+/// 0.3 m, icp_alpha 0.8, icp_threshold_ang 5 deg, icp_max_iterations 80, icp_min_goodness
+/// 0.4; icp_slam: localization every 0.2 m / 5 deg, insertion every 1.2 m / 45 deg). The
+/// defaults' noise model is the simulator's; a real robot's odometry drifts far more (on
+/// MRPT's SENA log 9.5 m over a 77 m loop), so scan_to_map's gate refused the corrections it
+/// needed, and the defaults' 0.15 deg angular threshold keeps far points (80 m rays) from
+/// pairing. Tuned on the SENA log against MRPT's ICP-SLAM; localization_demo.rawlog held out
+/// (numbers: docs/design.md, tools/bench/bench_real_mapper.py). The geometry (ray count,
+/// aperture, range) comes from the scans. Map bounds: a pose must keep its sensor range plus
+/// 2 m inside max_map_size (400 m: with an 80 m scanner, a trajectory spanning up to ~236 m).
 GridMapperParams real_scanner_params();
 
 /// What update() returns: the pose estimate after this step.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "detail/angles.hpp"
 #include "detail/fields.hpp"
 #include "detail/require.hpp"
 #include "gtsom_nav/grid_mapper.hpp"
@@ -54,6 +55,17 @@ LocalizationMode localization_mode_from_string(const std::string& name) {
 GridMapperParams real_scanner_params() {
   GridMapperParams p;
   p.odom_alpha1 = p.odom_alpha2 = p.odom_alpha3 = p.odom_alpha4 = 0.01;
+  // MRPT's icp-slam_demo_classic.ini, [ICP] and [MappingApplication].
+  p.icp_threshold_dist = 0.3;
+  p.icp_alpha = 0.8;
+  constexpr double deg = detail::kPi / 180.0;
+  p.icp_threshold_ang = 5.0 * deg;
+  p.icp_max_iterations = 80;
+  p.icp_min_goodness = 0.4;
+  p.icp_localization_lin_distance = 0.2;
+  p.icp_localization_ang_distance = 5.0 * deg;
+  p.icp_insertion_lin_distance = 1.2;
+  p.icp_insertion_ang_distance = 45.0 * deg;
   return p;
 }
 

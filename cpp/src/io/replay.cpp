@@ -1,6 +1,7 @@
 // The accuracy reference and our side of it (rawlog.hpp): MRPT's CMetricMapBuilderICP over a
 // rawlog as MRPT's icp-slam application runs it, and a scan log replayed through a GridMapper.
 #include <mrpt/config/CConfigFile.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DPDF.h>
@@ -68,10 +69,18 @@ TimedTrajectory mrpt_icp_slam_trajectory(const std::string& path, const std::str
   for (std::size_t i = 0; i < log.size(); ++i) {
     switch (log.getType(i)) {
       case mrpt::obs::CRawlog::etActionCollection:
-        pending = *log.getAsAction(i);
+        pending = *log.getAsAction(i);  // a copy (its objects deep-copied): stamps are set
+
         break;
       case mrpt::obs::CRawlog::etSensoryFrame: {
         const auto sf = log.getAsObservations(i);
+        // MRPT's builder asserts that every odometry action has a timestamp (FIELD_NOTES);
+        // localization_demo.rawlog's have none: they get the time of the frame they precede.
+        for (std::size_t k = 0; k < pending.size(); ++k) {
+          auto* mov = dynamic_cast<mrpt::obs::CActionRobotMovement2D*>(pending.get(k).get());
+          if (mov != nullptr && mov->timestamp == INVALID_TIMESTAMP && !sf->empty())
+            mov->timestamp = (*sf->begin())->timestamp;
+        }
         const auto t0 = std::chrono::steady_clock::now();
         builder.processActionObservation(pending, *sf);
         const double dt = seconds_since(t0);
