@@ -393,7 +393,7 @@ def write_ros_map(
     pixels = pixels[::-1]  # image rows from the top (highest y) down
     yaml_file = Path(yaml_path)
     pgm_file = yaml_file.with_suffix(".pgm")
-    height, width = pixels.shape
+    height, width = (int(v) for v in np.shape(pixels))
     header = f"P5\n# gtsom-nav write_ros_map\n{width} {height}\n255\n".encode("ascii")
     atomic_write(pgm_file, header + pixels.tobytes())
 
