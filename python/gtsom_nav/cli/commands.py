@@ -88,8 +88,10 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_mazes(_: argparse.Namespace) -> int:
-    for name in Maze.builtin_names():
-        maze = Maze.builtin(name)
+    from gtsom_nav.io.mazes import building_names, load_maze
+
+    for name in Maze.builtin_names() + building_names():
+        maze = load_maze(name)
         b = maze.bounds
         print(
             f"{name:<12} {b.max_x - b.min_x:4.1f} x {b.max_y - b.min_y:4.1f} m, "

@@ -120,7 +120,9 @@ def _safe(text: str) -> str:
 
 def maze_label(maze: str) -> str:
     """A maze spec as a name part: a built-in's name, a file's stem and a hash of the spec."""
-    if maze in Maze.builtin_names():
+    from gtsom_nav.io.mazes import building_names
+
+    if maze in Maze.builtin_names() or maze in building_names():
         return maze
     return f"{_UNSAFE.sub('_', Path(maze).stem)}-{_short_hash(maze)}"
 

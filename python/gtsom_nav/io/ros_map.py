@@ -128,14 +128,24 @@ def _numbers(v: Any, lengths: Sequence[int], what: str, src: str) -> list[float]
     return [float(x) for x in v]
 
 
-def read_ros_map_walls(yaml_path: str | os.PathLike, unknown_is_wall: bool = False) -> dict:
+def read_ros_map_walls(yaml_path: str | os.PathLike, unknown_is_wall: bool | None = False) -> dict:
     """Read and check a map_server YAML and its image.
 
     Returns a dict with ``walls`` (a bool array, rows top to bottom, True = wall),
     ``resolution``, ``origin`` (x, y, yaw), ``starts`` and ``goal`` (from the YAML, or None),
-    and ``source`` (the YAML path as given).
+    and ``source`` (the YAML path as given). ``unknown_is_wall`` None takes the YAML's optional
+    key ``unknown_is_wall`` (true or false; default false): maps of real buildings, whose
+    unknown space lies beyond the walls and in thin spikes where the laser saw through glass,
+    set it true.
     """
     m = read_ros_map_layers(yaml_path)
+    if unknown_is_wall is None:
+        flag = m["doc"].get("unknown_is_wall", False)
+        if not isinstance(flag, bool):
+            raise ValueError(
+                f"{m['source']}: key 'unknown_is_wall' must be true or false, got {_show(flag)}"
+            )
+        unknown_is_wall = flag
     m["walls"] = m["occupied"] | m["unknown"] if unknown_is_wall else m["occupied"]
     return m
 
@@ -299,7 +309,7 @@ def maze_from_ros_map(
     goal: Sequence[float] | None = None,
     robot_radius: float | None = None,
     goal_radius: float | None = None,
-    unknown_is_wall: bool = False,
+    unknown_is_wall: bool | None = None,
     name: str | None = None,
 ) -> Maze:
     """A Maze from a ROS map_server map (YAML + PGM/PNG); see this module's docstring.
@@ -308,6 +318,8 @@ def maze_from_ros_map(
     ``(x, y)`` or ``(x, y, radius)``. When None they come from the YAML keys ``starts`` and
     ``goal``. ``goal_radius`` (metres) applies to a goal given without a radius (default
     0.3 m). ``robot_radius`` (default 0.15 m) is the robot the navigability check uses.
+    ``unknown_is_wall``: unknown pixels are walls (True) or free (False); None (the default)
+    takes the YAML key ``unknown_is_wall`` (default false), see :func:`read_ros_map_walls`.
     """
     m = read_ros_map_walls(yaml_path, unknown_is_wall=unknown_is_wall)
     src = m["source"]
@@ -372,6 +384,8 @@ def write_ros_map(
     *,
     starts: Sequence[Sequence[float]] | None = None,
     goal: Sequence[float] | None = None,
+    image_format: str = "pgm",
+    unknown_is_wall: bool | None = None,
 ) -> Path:
     """Write ``grid`` as a map_server map: ``yaml_path`` and, beside it, an 8-bit binary PGM
     with the same stem, as :meth:`GridMapper.save_ros_map` writes them. Trinary: occupied
@@ -380,8 +394,12 @@ def write_ros_map(
     ``origin`` the grid's lower-left corner with yaw 0. ``starts`` (``[[x, y, theta], ...]``)
     and ``goal`` (``[x, y]`` or ``[x, y, radius]``), when given, are written as the extra keys
     :func:`maze_from_ros_map` reads. :func:`read_ros_map` reads the grid back with each cell
-    1.0, 0.0 or 0.5. Returns the PGM's path. ValueError for an empty grid or non-finite
-    starts or goal."""
+    1.0, 0.0 or 0.5. ``image_format`` ``"png"`` writes an 8-bit grey PNG instead (much
+    smaller for large maps); ``unknown_is_wall``, when given, is written as that YAML key
+    (:func:`maze_from_ros_map`). Returns the image's path. ValueError for an empty grid, an
+    unknown image format or non-finite starts or goal."""
+    if image_format not in ("pgm", "png"):
+        raise ValueError(f"image_format must be 'pgm' or 'png', got {image_format!r}")
     from gtsom_nav.io.files import atomic_write
 
     prob = np.asarray(grid.probability, dtype=np.float64)
@@ -392,10 +410,19 @@ def write_ros_map(
     pixels[prob < 0.5] = 254
     pixels = pixels[::-1]  # image rows from the top (highest y) down
     yaml_file = Path(yaml_path)
-    pgm_file = yaml_file.with_suffix(".pgm")
+    pgm_file = yaml_file.with_suffix("." + image_format)
     height, width = (int(v) for v in np.shape(pixels))
-    header = f"P5\n# gtsom-nav write_ros_map\n{width} {height}\n255\n".encode("ascii")
-    atomic_write(pgm_file, header + pixels.tobytes())
+    if image_format == "png":
+        import io
+
+        from PIL import Image
+
+        buf = io.BytesIO()
+        Image.fromarray(np.ascontiguousarray(pixels), mode="L").save(buf, format="PNG")
+        atomic_write(pgm_file, buf.getvalue())
+    else:
+        header = f"P5\n# gtsom-nav write_ros_map\n{width} {height}\n255\n".encode("ascii")
+        atomic_write(pgm_file, header + pixels.tobytes())
 
     def number(v: float) -> str:
         return repr(float(v))
@@ -409,6 +436,8 @@ def write_ros_map(
         "occupied_thresh: 0.65",
         "free_thresh: 0.196",
     ]
+    if unknown_is_wall is not None:
+        lines.append(f"unknown_is_wall: {'true' if unknown_is_wall else 'false'}")
     if starts is not None:
         rows = [_numbers(list(s), (3,), "starts", str(yaml_file)) for s in starts]
         if not all(math.isfinite(v) for r in rows for v in r):
