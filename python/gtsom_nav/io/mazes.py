@@ -29,9 +29,9 @@ MazeSpec = Union[Maze, str, "os.PathLike[str]"]
 def load_maze(spec: MazeSpec) -> Maze:
     """A maze from a :class:`Maze` (returned as is), a built-in name
     (``Maze.builtin_names()``, or a building of :data:`BUILDING_MAPS`), ASCII maze text (a
-    str with newlines), an ASCII maze file (named after its stem) or a ROS map_server YAML (``.yaml``/``.yml``, see
-    :func:`~gtsom_nav.io.ros_map.maze_from_ros_map`). Raises ValueError naming the spec,
-    TypeError for something else."""
+    str with newlines), an ASCII maze file (named after its stem) or a ROS map_server YAML
+    (``.yaml``/``.yml``, see :func:`~gtsom_nav.io.ros_map.maze_from_ros_map`). Raises
+    ValueError naming the spec, TypeError for something else."""
     if isinstance(spec, Maze):
         return spec
     if not isinstance(spec, (str, os.PathLike)):
