@@ -29,6 +29,7 @@ find_package(box2d REQUIRED)
 find_package(mrpt-maps REQUIRED)
 find_package(mrpt-slam REQUIRED)
 find_package(Threads REQUIRED)                # Threads::Threads (WorldBatch's pool)
+find_package(ZLIB REQUIRED)                   # ZLIB::ZLIB (gzip rawlogs, io/rawlog.cpp)
 
 add_library(gtsom_nav_warnings INTERFACE)
 target_compile_options(gtsom_nav_warnings INTERFACE -Wall -Wextra -Wpedantic)

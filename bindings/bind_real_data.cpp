@@ -54,7 +54,7 @@ void bind_real_data(py::module_& m) {
         const std::size_t n = s.stamps_ns.size();
         py::dict d;
         d["layout"] = s.layout;
-        d["scan_label"] = s.scan_label;
+        d["scan_label"] = py::bytes(s.scan_label).attr("decode")("utf-8", "replace");
         d["entries"] = py::array_t<std::int64_t>(static_cast<py::ssize_t>(n));
         d["stamps_ns"] = py::array_t<std::int64_t>(static_cast<py::ssize_t>(n));
         auto entries = d["entries"].cast<py::array_t<std::int64_t>>();

@@ -38,4 +38,4 @@ add_library(gtsom_nav_detail INTERFACE)
 target_include_directories(gtsom_nav_detail INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gtsom_nav_core
   PUBLIC Eigen3::Eigen
-  PRIVATE gtsom_nav_warnings box2d::box2d mrpt::maps mrpt::slam Threads::Threads)
+  PRIVATE gtsom_nav_warnings box2d::box2d mrpt::maps mrpt::slam Threads::Threads ZLIB::ZLIB)

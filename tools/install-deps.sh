@@ -11,6 +11,7 @@ packages=(
   libmrpt-maps-dev     # occupancy grids (MRPT 2.5)
   libmrpt-slam-dev     # ICP-SLAM, particle-filter localization (MRPT 2.5)
   libgtest-dev         # C++ tests
+  zlib1g-dev           # gzip rawlogs (io/rawlog.cpp)
   mrpt-common          # real robot logs and maps (share/mrpt/datasets) and MRPT's icp-slam configs: the real-data tests
 )
 

@@ -115,14 +115,41 @@ def test_not_a_rawlog_is_refused_naming_the_file(tmp_path):
         read_rawlog(tmp_path / "empty.rawlog")
 
 
-def test_a_truncated_rawlog_is_refused_naming_the_entry(tmp_path):
-    data = SENA.read_bytes()
+def test_a_truncated_gzip_rawlog_is_refused_naming_the_entry(tmp_path):
+    data = SENA.read_bytes()  # a gzip stream: zlib sees it end early
     p = tmp_path / "cut.rawlog"
     p.write_bytes(data[: len(data) // 2])
     with pytest.raises(
-        ValueError, match=r"cut\.rawlog: truncated or corrupt: entry \d+ \(byte offset"
+        ValueError,
+        match=r"cut\.rawlog: corrupt or truncated gzip data: entry \d+ \(uncompressed byte offset",
     ):
         read_rawlog(p)
+
+
+def test_corrupt_gzip_data_is_refused_naming_the_entry(tmp_path):
+    data = bytearray(SENA.read_bytes())  # MRPT's rawlogs are gzip streams
+    assert data[:2] == b"\x1f\x8b"
+    data[len(data) // 2] ^= 0xFF
+    p = tmp_path / "flip.rawlog"
+    p.write_bytes(bytes(data))
+    with pytest.raises(
+        ValueError, match=r"flip\.rawlog: corrupt or truncated gzip data: entry \d+ \(uncompressed"
+    ):
+        read_rawlog(p)
+
+
+def test_a_truncated_plain_rawlog_is_refused_naming_the_entry(tmp_path):
+    import gzip
+
+    data = gzip.decompress(SENA.read_bytes())
+    p = tmp_path / "plain.rawlog"
+    p.write_bytes(data[: len(data) // 3])
+    with pytest.raises(
+        ValueError, match=r"plain\.rawlog: truncated or corrupt: entry \d+ \(byte offset \d+ of"
+    ):
+        read_rawlog(p)
+    p.write_bytes(data)  # the whole stream, uncompressed, reads as the original
+    assert len(read_rawlog(p)) == 225
 
 
 def test_no_scans_is_refused(tmp_path):
@@ -217,3 +244,38 @@ def test_replay_is_bit_for_bit_and_equals_calling_update_per_scan(sena):
     for scan, inc in zip(scans[1:], sena.odometry_increments()[1:]):
         poses.append(tuple(m.update(scan, Odometry(*inc)).pose))
     assert np.array_equal(np.array(poses), a)
+
+
+def test_corrupt_rawlogs_are_refused_never_a_crash(tmp_path):
+    # Seeded corruptions of the SENA log (plain and gzip). Before the reader's forked dry run,
+    # a corrupt ray count made MRPT's deserializer allocate gigabytes (the OOM killer ended
+    # the process) or write through a null pointer (a segfault): corruption 72 here was one.
+    import gzip
+    import random
+
+    plain = gzip.decompress(SENA.read_bytes())
+    rng = random.Random(2)
+    p = tmp_path / "fuzz.rawlog"
+    refused = 0
+    for _ in range(80):
+        b = bytearray(plain)
+        mode = rng.choice(["flip", "cut", "zero", "gz"])
+        if mode == "flip":
+            for _ in range(rng.randint(1, 8)):
+                b[rng.randrange(len(b))] = rng.randrange(256)
+        elif mode == "cut":
+            b = b[: rng.randrange(len(b))]
+        elif mode == "zero":
+            i = rng.randrange(len(b))
+            b[i : i + 64] = bytes(len(b[i : i + 64]))
+        else:
+            z = bytearray(gzip.compress(bytes(b)))
+            z[rng.randrange(10, len(z))] ^= 1 + rng.randrange(255)
+            b = z
+        p.write_bytes(bytes(b))
+        try:
+            read_rawlog(p)
+        except ValueError as e:
+            assert str(e).startswith(f"{p}: ")  # names the file
+            refused += 1
+    assert refused > 40

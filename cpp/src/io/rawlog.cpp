@@ -4,7 +4,6 @@
 // objects go into a CRawlog here and a failure names the entry and byte offset.
 #include "gtsom_nav/rawlog.hpp"
 
-#include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
@@ -19,9 +18,16 @@
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/serialization/CArchive.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <zlib.h>
 
+#include <cerrno>
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <iterator>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -44,41 +50,166 @@ std::int64_t unix_ns(const mrpt::Clock::time_point& t) {
   return (t.time_since_epoch().count() - kUnixEpochTicks) * 100;
 }
 
-void load(const std::string& path, mrpt::obs::CRawlog& out) {
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) fail(path, ": cannot open the file");
+std::string printable(const std::string& text) {
+  std::string out = text.substr(0, 300);
+  for (char& c : out) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u > 0x7e) c = u == '\n' ? ' ' : '?';  // bytes of a corrupt file: ASCII
   }
-  std::vector<unsigned char> bytes;
-  try {
-    mrpt::io::CFileGZInputStream in(path);
-    if (!in.fileOpenCorrectly()) fail(path, ": cannot open the file");
-    unsigned char chunk[1 << 16];
-    for (;;) {
-      const std::size_t n = in.Read(chunk, sizeof chunk);
-      if (n == 0) break;
-      bytes.insert(bytes.end(), chunk, chunk + n);
+  return text.size() > 300 ? out + "..." : out;
+}
+
+// The whole file, decompressed when it is gzip (MRPT's rawlogs usually are). `gzip_error`:
+// the compressed stream broke off (CRC or stream error) after the bytes returned.
+std::vector<unsigned char> read_bytes(const std::string& path, bool& gzip_error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, ": cannot open the file");
+  std::vector<unsigned char> raw((std::istreambuf_iterator<char>(in)),
+                                 std::istreambuf_iterator<char>());
+  gzip_error = false;
+  if (raw.size() < 2 || raw[0] != 0x1f || raw[1] != 0x8b) return raw;  // not gzip: as is
+  // zlib directly (MRPT's CFileGZInputStream took a minute on some corrupt streams).
+  z_stream z{};
+  if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK) fail(path, ": zlib failed to initialize");
+  std::vector<unsigned char> out;
+  unsigned char chunk[1 << 16];
+  z.next_in = raw.data();
+  z.avail_in = static_cast<uInt>(raw.size());
+  int rc = Z_OK;
+  while (rc != Z_STREAM_END) {
+    z.next_out = chunk;
+    z.avail_out = sizeof chunk;
+    rc = inflate(&z, Z_NO_FLUSH);
+    out.insert(out.end(), chunk, chunk + (sizeof chunk - z.avail_out));
+    if (rc == Z_STREAM_END && z.avail_in > 0) {  // concatenated gzip members
+      if (inflateReset(&z) != Z_OK) break;
+      rc = Z_OK;
+      continue;
     }
-  } catch (const std::invalid_argument&) {
-    throw;
-  } catch (const std::exception& e) {
-    fail(path, ": cannot read the file (", e.what(), ")");
+    if (rc != Z_OK && rc != Z_STREAM_END) {
+      gzip_error = true;  // a CRC or stream error, or the data ends mid-stream
+      break;
+    }
+    if (rc == Z_OK && z.avail_in == 0 && z.avail_out != 0) {
+      gzip_error = true;  // truncated
+      break;
+    }
   }
+  inflateEnd(&z);
+  return out;
+}
+
+// MRPT's deserializers trust the sizes they read: a corrupt ray count makes
+// CObservation2DRangeScan allocate gigabytes (the OOM killer ends the process) or, when the
+// allocation fails, write through a null pointer (MRPT's aligned allocator does not throw);
+// a corrupt action count makes CActionCollection allocate for a minute. So `work` runs first
+// in a forked child whose address space is capped: its progress and any exception's message
+// come back through a pipe. The parent runs `work` itself only when the child finished;
+// otherwise it throws the child's message, or, when the child died, names the entry it was
+// reading, and never runs the input that would kill it.
+Guarded run_guarded(const std::function<void(const Report&)>& work, std::size_t input_bytes,
+                    std::uint64_t& entry, std::uint64_t& offset, std::string& message) {
+  entry = offset = 0;
+  message.clear();
+  int fds[2];
+  if (pipe(fds) != 0) return Guarded::finished;  // no pipe: no guard
+  std::uint64_t vm_pages = 0;
+  {
+    std::ifstream statm("/proc/self/statm");
+    statm >> vm_pages;
+  }
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    return Guarded::finished;
+  }
+  if (pid == 0) {  // the child: parse, report, never return
+    close(fds[0]);
+    const auto page = static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+    const std::uint64_t budget =
+        vm_pages * page + (std::uint64_t{128} << 20) + 16 * static_cast<std::uint64_t>(input_bytes);
+    const rlimit cap{budget, budget};
+    setrlimit(RLIMIT_AS, &cap);
+    auto send = [&](const void* data, std::size_t n) {
+      const auto* p = static_cast<const char*>(data);
+      while (n > 0) {
+        const ssize_t w = write(fds[1], p, n);
+        if (w <= 0) return;
+        p += w;
+        n -= static_cast<std::size_t>(w);
+      }
+    };
+    const Report report = [&](std::uint64_t i, std::uint64_t off) {
+      const std::uint64_t rec[3] = {1, i, off};
+      send(rec, sizeof rec);
+    };
+    try {
+      work(report);
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      const std::uint64_t rec[3] = {2, what.size(), 0};
+      send(rec, sizeof rec);
+      send(what.data(), what.size());
+      _exit(3);
+    } catch (...) {
+      _exit(4);
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  auto receive = [&](void* data, std::size_t n) {
+    auto* p = static_cast<char*>(data);
+    while (n > 0) {
+      const ssize_t r = read(fds[0], p, n);
+      if (r <= 0) return false;
+      p += r;
+      n -= static_cast<std::size_t>(r);
+    }
+    return true;
+  };
+  std::uint64_t rec[3];
+  while (receive(rec, sizeof rec)) {
+    if (rec[0] == 1) {
+      entry = rec[1];
+      offset = rec[2];
+    } else if (rec[0] == 2 && rec[1] < (std::uint64_t{1} << 20)) {
+      message.resize(rec[1]);
+      if (!receive(message.data(), message.size())) message.clear();
+    }
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return Guarded::finished;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 3) return Guarded::threw;
+  return Guarded::died;
+}
+
+namespace {
+
+// The objects of `bytes` into `out`, refusing (std::invalid_argument) what is not a rawlog.
+void parse_objects(const std::string& path, const std::vector<unsigned char>& bytes,
+                   bool gzip_error, mrpt::obs::CRawlog& out, const Report& report) {
   mrpt::io::CMemoryStream mem;
   mem.assignMemoryNotOwn(bytes.data(), bytes.size());
   auto archive = mrpt::serialization::archiveFrom(mem);
   out.clear();
   std::size_t index = 0;
+  auto gzip_fail = [&](std::size_t index, std::uint64_t offset) {
+    fail(path, ": corrupt or truncated gzip data: entry ", index, " (uncompressed byte offset ",
+         offset, ") and the rest cannot be read");
+  };
   while (mem.getPosition() < bytes.size()) {
     const auto offset = mem.getPosition();
+    report(index, offset);
     mrpt::serialization::CSerializable::Ptr obj;
     try {
       obj = archive.ReadObject();
     } catch (const std::exception& e) {
-      std::string what = e.what();
-      if (what.size() > 300) what = what.substr(0, 300) + "...";
-      for (char& c : what)
-        if (c == '\n') c = ' ';
+      if (gzip_error) gzip_fail(index, offset);
+      const std::string what = printable(e.what());
       if (index == 0) {
         fail(path, ": not an MRPT rawlog (entry 0, byte 0 cannot be read as an MRPT object: ", what,
              ")");
@@ -91,12 +222,35 @@ void load(const std::string& path, mrpt::obs::CRawlog& out) {
                        IS_CLASS(*obj, mrpt::obs::CActionCollection) ||
                        IS_DERIVED(*obj, mrpt::obs::CObservation);
     if (!known) {
-      fail(path, ": entry ", index, " is a ", obj->GetRuntimeClass()->className,
+      fail(path, ": entry ", index, " is a ", printable(obj->GetRuntimeClass()->className),
            ", not a rawlog entry (a CSensoryFrame, a CActionCollection or an observation)");
     }
     out.insert(obj);
     ++index;
   }
+  if (gzip_error) gzip_fail(index, mem.getPosition());
+}
+
+}  // namespace
+
+void load(const std::string& path, mrpt::obs::CRawlog& out) {
+  bool gzip_error = false;
+  const std::vector<unsigned char> bytes = read_bytes(path, gzip_error);
+  std::uint64_t entry = 0, offset = 0;
+  std::string message;
+  const Guarded g = run_guarded(
+      [&](const Report& report) {
+        mrpt::obs::CRawlog scratch;
+        parse_objects(path, bytes, gzip_error, scratch, report);
+      },
+      bytes.size(), entry, offset, message);
+  if (g == Guarded::threw) throw std::invalid_argument(message);
+  if (g == Guarded::died) {
+    fail(path, entry == 0 ? ": not an MRPT rawlog or corrupt: entry " : ": corrupt: entry ", entry,
+         " (byte offset ", offset, " of ", bytes.size(),
+         ") cannot be read (its sizes are corrupt: MRPT's deserializer would crash on it)");
+  }
+  parse_objects(path, bytes, gzip_error, out, [](std::uint64_t, std::uint64_t) {});
 }
 
 namespace {
@@ -162,14 +316,14 @@ std::string choose_label(const std::string& path, const mrpt::obs::CRawlog& log,
   }
   if (labels.empty()) fail(path, ": no 2D laser scan (CObservation2DRangeScan) in the log");
   std::string names;
-  for (const auto& l : labels) names += (names.empty() ? "'" : ", '") + l + "'";
+  for (const auto& l : labels) names += (names.empty() ? "'" : ", '") + printable(l) + "'";
   if (wanted.empty()) {
     if (labels.size() > 1)
       fail(path, ": scans of several sensors (", names, "): choose one with scan_label");
     return *labels.begin();
   }
   if (labels.count(wanted) == 0)
-    fail(path, ": no scan with the label '", wanted, "' (the log's: ", names, ")");
+    fail(path, ": no scan with the label '", printable(wanted), "' (the log's: ", names, ")");
   return wanted;
 }
 
@@ -274,7 +428,8 @@ RawlogScans read_rawlog_scans(const std::string& path, const std::string& scan_l
   };
   v.frame_done = [](std::size_t, const mrpt::obs::CSensoryFrame&) {};
   rawlog::walk(path, log, out.scan_label, v);
-  if (out.stamps_ns.empty()) fail(path, ": no scans labelled '", out.scan_label, "'");
+  if (out.stamps_ns.empty())
+    fail(path, ": no scans labelled '", rawlog::printable(out.scan_label), "'");
   return out;
 }
 
@@ -355,14 +510,33 @@ OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolu
     std::ifstream probe(path, std::ios::binary);
     if (!probe) fail(path, ": cannot open the file");
   }
+  bool gzip_error = false;
+  const std::vector<unsigned char> bytes = rawlog::read_bytes(path, gzip_error);
+  if (gzip_error) fail(path, ": corrupt or truncated gzip data");
+  auto parse = [&](mrpt::maps::CSimpleMap& sm) {
+    mrpt::io::CMemoryStream mem;
+    mem.assignMemoryNotOwn(bytes.data(), bytes.size());
+    auto archive = mrpt::serialization::archiveFrom(mem);
+    archive >> sm;
+  };
+  std::uint64_t entry = 0, offset = 0;
+  std::string message;
+  const rawlog::Guarded g = rawlog::run_guarded(
+      [&](const rawlog::Report&) {
+        mrpt::maps::CSimpleMap sm;
+        parse(sm);
+      },
+      bytes.size(), entry, offset, message);
+  if (g == rawlog::Guarded::threw)
+    fail(path, ": not an MRPT simplemap (", rawlog::printable(message), ")");
+  if (g == rawlog::Guarded::died)
+    fail(path, ": not an MRPT simplemap, or corrupt (MRPT's deserializer would crash on it)");
   mrpt::maps::CSimpleMap sm;
-  bool ok = false;
   try {
-    ok = sm.loadFromFile(path);
+    parse(sm);
   } catch (const std::exception& e) {
-    fail(path, ": not an MRPT simplemap (", std::string(e.what()).substr(0, 300), ")");
+    fail(path, ": not an MRPT simplemap (", rawlog::printable(e.what()), ")");
   }
-  if (!ok) fail(path, ": not an MRPT simplemap (MRPT could not load it)");
   mrpt::maps::COccupancyGridMap2D grid(-10.0f, 10.0f, -10.0f, 10.0f,
                                        static_cast<float>(resolution));
   auto& o = grid.insertionOptions;

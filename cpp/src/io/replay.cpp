@@ -66,10 +66,10 @@ TimedTrajectory mrpt_icp_slam_trajectory(const std::string& path, const std::str
   out.poses.reserve(scans.stamps_ns.size());
   const std::string& label = scans.scan_label;
   mrpt::obs::CActionCollection pending;  // the actions since the last sensory frame
-  for (std::size_t i = 0; i < log.size(); ++i) {
+  auto reference_step = [&](std::size_t i) {
     switch (log.getType(i)) {
       case mrpt::obs::CRawlog::etActionCollection:
-        pending = *log.getAsAction(i);  // a copy (its objects deep-copied): stamps are set
+        pending = *log.getAsAction(i);  // a copy: the stamps below are set on it
 
         break;
       case mrpt::obs::CRawlog::etSensoryFrame: {
@@ -105,6 +105,15 @@ TimedTrajectory mrpt_icp_slam_trajectory(const std::string& path, const std::str
       }
       default:
         break;
+    }
+  };
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    try {
+      reference_step(i);
+    } catch (const std::invalid_argument&) {
+      throw;
+    } catch (const std::exception& e) {
+      fail(path, ": entry ", i, ": MRPT's ICP-SLAM failed (", rawlog::printable(e.what()), ")");
     }
   }
   if (out.poses.size() != scans.stamps_ns.size())
