@@ -18,6 +18,7 @@
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/serialization/CArchive.h>
+#include <poll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,6 +26,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -158,9 +160,18 @@ Guarded run_guarded(const std::function<void(const Report&)>& work, std::size_t 
     _exit(0);
   }
   close(fds[1]);
+  // A child silent for a minute (stuck on an allocation, or on a lock another thread held
+  // at the fork) is killed: the input counts as one that would have crashed the parse.
+  bool stalled = false;
   auto receive = [&](void* data, std::size_t n) {
     auto* p = static_cast<char*>(data);
     while (n > 0) {
+      pollfd pfd{fds[0], POLLIN, 0};
+      if (poll(&pfd, 1, 60000) == 0) {
+        stalled = true;
+        kill(pid, SIGKILL);
+        return false;
+      }
       const ssize_t r = read(fds[0], p, n);
       if (r <= 0) return false;
       p += r;
@@ -182,6 +193,7 @@ Guarded run_guarded(const std::function<void(const Report&)>& work, std::size_t 
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (stalled) return Guarded::died;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return Guarded::finished;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 3) return Guarded::threw;
   return Guarded::died;
