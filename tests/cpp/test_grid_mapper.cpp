@@ -316,3 +316,49 @@ TEST(GridMapper, EpisodeResetKeepsTheMapAndSetsThePose) {
   EXPECT_EQ(m.episode_records().back().steps, 0u);
   EXPECT_TRUE(std::isnan(m.episode_records().back().ate));
 }
+
+// ---- real scans: no returns and the sensor's pose (issue 13; more in test_real_scans.py) ----
+
+TEST(GridMapper, ScansOfNoReturnsInsertNothingInEveryMode) {
+  for (const LocalizationMode mode : {LocalizationMode::scan_to_map, LocalizationMode::icp_slam,
+                                      LocalizationMode::odometry, LocalizationMode::ground_truth}) {
+    GridMapperParams p;
+    p.mode = mode;
+    GridMapper m(p, 0);
+    RangeScan s;
+    s.ranges.assign(16, 1.0);
+    s.angle_min = -kPi;
+    s.angle_increment = 2.0 * kPi / 16.0;
+    s.valid.assign(16, 0);
+    s.sensor_pose = {0.3, 0.1, 0.5};
+    m.reset_episode({0.0, 0.0, 0.0}, &s);
+    const Pose2D truth{0.1, 0.0, 0.0};
+    m.update(s, {0.1, 0.0, 0.0}, &truth);
+    for (const float v : m.occupancy_grid().probability) ASSERT_EQ(v, 0.5f) << to_string(mode);
+  }
+}
+
+TEST(GridMapper, ValidFlagsOfTheWrongLengthOrValueAreRefusedNamingThem) {
+  GridMapper m(GridMapperParams{}, 0);
+  RangeScan s;
+  s.ranges.assign(16, 1.0);
+  s.angle_min = -kPi;
+  s.angle_increment = 2.0 * kPi / 16.0;
+  s.valid.assign(15, 1);
+  EXPECT_NE(invalid_argument_message([&] {
+              m.reset_episode({0, 0, 0}, &s);
+            }).find("RangeScan.valid has 15 flags for 16 rays"),
+            std::string::npos);
+  s.valid.assign(16, 1);
+  s.valid[3] = 2;
+  EXPECT_NE(invalid_argument_message([&] {
+              m.reset_episode({0, 0, 0}, &s);
+            }).find("RangeScan.valid[3] = 2"),
+            std::string::npos);
+  s.valid.clear();
+  s.sensor_pose.theta = std::nan("");
+  EXPECT_NE(invalid_argument_message([&] {
+              m.reset_episode({0, 0, 0}, &s);
+            }).find("RangeScan.sensor_pose must be finite"),
+            std::string::npos);
+}
