@@ -69,6 +69,8 @@ Odometry to_odometry(const py::handle& obj) {
 RangeScan to_scan(const py::handle& obj, const py::object& angle_min,
                   const py::object& angle_increment, const py::object& range_max) {
   RangeScan s;
+  // A RangeScan keeps its validity flags and sensor pose.
+  if (py::isinstance<RangeScan>(obj)) s = obj.cast<RangeScan>();
   py::object ranges = py::reinterpret_borrow<py::object>(obj);
   const bool structured = py::hasattr(obj, "ranges");
   if (structured) ranges = obj.attr("ranges");
@@ -153,6 +155,12 @@ void bind_grid_mapper(py::module_& m) {
           "how poses are estimated (LocalizationMode or its name)");
   bind_fields(params, {"mode"});
   add_params_protocol(params);
+  params.def_static("real_scanner", &real_scanner_params,
+                    "The parameters for a real laser scanner and a real robot's odometry "
+                    "(e.g. a SICK LMS: 361 rays over 180 degrees, 80 m): the defaults with a "
+                    "real robot's odometry noise (odom_alpha1..4 = 0.01) and the ICP settings "
+                    "of MRPT's icp-slam_demo_classic.ini. Tuned on MRPT's SENA log against "
+                    "MRPT's ICP-SLAM (docs/design.md, \"Real scans\").");
 
   py::class_<MapperUpdate>(m, "MapperUpdate", "What one GridMapper.update estimated.")
       .def_readonly("pose", &MapperUpdate::pose, "estimated pose after the step, world frame")

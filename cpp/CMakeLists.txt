@@ -21,6 +21,8 @@ add_library(gtsom_nav_core STATIC
   src/q_learner.cpp
   src/agent.cpp
   src/evaluation.cpp
+  src/io/rawlog.cpp
+  src/io/replay.cpp
 )
 # The AVX2 build of the winner-search kernel; chosen at run time only where the CPU has it.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
@@ -36,4 +38,4 @@ add_library(gtsom_nav_detail INTERFACE)
 target_include_directories(gtsom_nav_detail INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gtsom_nav_core
   PUBLIC Eigen3::Eigen
-  PRIVATE gtsom_nav_warnings box2d::box2d mrpt::maps mrpt::slam Threads::Threads)
+  PRIVATE gtsom_nav_warnings box2d::box2d mrpt::maps mrpt::slam Threads::Threads ZLIB::ZLIB)

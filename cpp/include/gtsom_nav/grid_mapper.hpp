@@ -147,6 +147,20 @@ struct GridMapperParams {
   void validate() const;
 };
 
+/// The parameters for a real laser scanner on a real robot (docs/design.md, "Real scans"):
+/// the defaults with a real robot's odometry noise (odom_alpha1..4 = 0.01) and the ICP
+/// settings of MRPT's own icp-slam_demo_classic.ini for its SICK logs (icp_threshold_dist
+/// 0.3 m, icp_alpha 0.8, icp_threshold_ang 5 deg, icp_max_iterations 80, icp_min_goodness
+/// 0.4; icp_slam: localization every 0.2 m / 5 deg, insertion every 1.2 m / 45 deg). The
+/// defaults' noise model is the simulator's; a real robot's odometry drifts far more (on
+/// MRPT's SENA log 9.5 m over a 77 m loop), so scan_to_map's gate refused the corrections it
+/// needed, and the defaults' 0.15 deg angular threshold keeps far points (80 m rays) from
+/// pairing. Tuned on the SENA log against MRPT's ICP-SLAM; localization_demo.rawlog held out
+/// (numbers: docs/design.md, tools/bench/bench_real_mapper.py). The geometry (ray count,
+/// aperture, range) comes from the scans. Map bounds: a pose must keep its sensor range plus
+/// 2 m inside max_map_size (400 m: with an 80 m scanner, a trajectory spanning up to ~236 m).
+GridMapperParams real_scanner_params();
+
 /// What update() returns: the pose estimate after this step.
 struct MapperUpdate {
   Pose2D pose;  ///< estimated pose after the step, world frame (theta in (-pi, pi])
