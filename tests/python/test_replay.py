@@ -141,7 +141,9 @@ def test_replay_refuses_a_foreign_folder(sim, tmp_path):
         replay(sim[0], tmp_path / "mine")
 
 
-def test_a_log_needing_valid_flags_is_refused_clearly_by_the_fallback(tmp_path):
+def test_no_return_rays_are_flagged_not_walls(tmp_path):
+    """A NaN (no return) becomes valid=False on its ray only; a scan without one carries no
+    flags (the simulator's path); the replay inserts nothing along the flagged ray."""
     log, _ = simulated_log("cross", 10, seed=0)
     ranges = log.ranges.copy()
     ranges[3, 2] = np.nan
@@ -155,16 +157,10 @@ def test_a_log_needing_valid_flags_is_refused_clearly_by_the_fallback(tmp_path):
         range_max=log.range_max,
         odometry=log.odometry,
     )
-    assert len(holed.range_scan(2)) == 16
-    try:
-        scan = holed.range_scan(3)
-    except ValueError as e:  # the fallback: this build's RangeScan takes no valid= yet
-        assert "scan 3" in str(e) and "valid=" in str(e)
-        with pytest.raises(ValueError, match="scan 3"):
-            replay(holed, tmp_path / "r")
-        assert not (tmp_path / "r").exists()  # refused before the folder is made
-    else:
-        assert len(scan) == 16
+    assert holed.range_scan(2).valid.all()  # no flags: every ray a return
+    flags = holed.range_scan(3).valid
+    assert flags.tolist() == [i != 2 for i in range(16)]
+    assert replay(holed, tmp_path / "r").out_dir.is_dir()
 
 
 def test_cli_replay_of_a_bag_and_its_errors(sim, tmp_path, capsys):

@@ -111,18 +111,9 @@ def mrpt_icp_slam_trajectory(
 
 
 def range_scans(log: ScanLog) -> Iterator[RangeScan]:
-    """Each scan of ``log`` as a RangeScan for ``GridMapper.update``: NaN rays become
-    ``valid = False`` with range 0 (ignored), the log's geometry and sensor pose."""
-    for row in log.ranges:
-        invalid = np.isnan(row)
-        yield RangeScan(
-            np.where(invalid, 0.0, row),
-            log.angle_min,
-            log.angle_increment,
-            log.range_max,
-            valid=None if not invalid.any() else ~invalid,
-            sensor_pose=log.sensor_pose,
-        )
+    """Each scan of ``log`` as a RangeScan for ``GridMapper.update``
+    (:meth:`ScanLog.range_scan`)."""
+    return (log.range_scan(i) for i in range(len(log)))
 
 
 def replay(log: ScanLog, params: GridMapperParams | None = None) -> dict[str, Any]:

@@ -93,23 +93,6 @@ def _float32(value: float) -> float:
     return float(np.float32(value))
 
 
-_FLAGS: list[bool] = []
-
-
-def _range_scan_takes_flags() -> bool:
-    """Whether the core's RangeScan takes ``valid=`` and ``sensor_pose=`` (asked once)."""
-    if not _FLAGS:
-        from gtsom_nav._core import Pose2D, RangeScan
-
-        try:
-            flags: dict[str, Any] = {"valid": np.ones(2, bool), "sensor_pose": Pose2D()}
-            RangeScan([1.0, 1.0], 0.0, 0.1, 4.0, **flags)
-            _FLAGS.append(True)
-        except TypeError:
-            _FLAGS.append(False)
-    return _FLAGS[0]
-
-
 @dataclass(frozen=True, eq=False)
 class ScanLog:
     """N laser scans with their times and odometry poses (the module docstring defines every
@@ -294,29 +277,24 @@ class ScanLog:
         return bool(np.isnan(self.ranges).any())
 
     def range_scan(self, i: int) -> Any:
-        """Scan ``i`` as the core's :class:`~gtsom_nav.RangeScan`: the ranges with every NaN
-        (no return) flagged ``valid=False`` (its value, range_max, is ignored), the scan
-        geometry, and the laser's pose on the robot as ``sensor_pose``."""
+        """Scan ``i`` as the core's :class:`~gtsom_nav.RangeScan`, as ``GridMapper.update``
+        takes it: every NaN (no return) flagged ``valid=False`` with range 0 (ignored; a scan
+        without one has no flags, exactly as the simulator's), the scan geometry, and the
+        laser's pose on the robot as ``sensor_pose``."""
         from gtsom_nav._core import Pose2D, RangeScan
 
         if not -len(self) <= i < len(self):
             raise IndexError(f"{self.source}: scan {i} out of range (the log has {len(self)})")
         ranges = self.ranges[i]
-        valid = ~np.isnan(ranges)
-        filled = np.where(valid, ranges, self.range_max)
-        geometry = (self.angle_min, self.angle_increment, self.range_max)
-        if _range_scan_takes_flags():
-            flags: dict[str, Any] = {"valid": valid, "sensor_pose": Pose2D(*self.sensor_pose)}
-            return RangeScan(filled, *geometry, **flags)
-        # FALLBACK until the core's RangeScan takes valid= and sensor_pose= (issue 13, C++
-        # side); the lead removes it at merge. Exact only for logs that need neither.
-        if not valid.all() or any(v != 0.0 for v in self.sensor_pose):
-            raise ValueError(
-                f"{self.source}: scan {i} has no-return rays or the laser is off the robot's "
-                f"centre (sensor pose {self.sensor_pose}), and this build's RangeScan takes no "
-                "valid= or sensor_pose= yet: update gtsom_nav's compiled core"
-            )
-        return RangeScan(filled, *geometry)
+        invalid = np.isnan(ranges)
+        return RangeScan(
+            np.where(invalid, 0.0, ranges),
+            self.angle_min,
+            self.angle_increment,
+            self.range_max,
+            valid=~invalid if invalid.any() else None,
+            sensor_pose=Pose2D(*self.sensor_pose),
+        )
 
     def odometry_increments(self) -> npt.NDArray[np.float64]:
         """(N, 3): the odometry motion since the previous scan, in the robot frame of the
