@@ -1,84 +1,83 @@
-"""gtsom-nav convert and replay of MRPT files, wired to the C++ side's functions by name
-(gtsom_nav.io.rawlog.read_rawlog, simplemap_to_occupancy_grid, gtsom_nav.io.ros_map.
-write_ros_map): stand-ins here, so that the wiring is tested whether or not the build has them."""
+"""gtsom-nav convert and replay of MRPT's own files (Debian's mrpt-common data): the SENA
+rawlog into ROS 2 bags that read back bit for bit and give the mapper the same trajectory bit
+for bit (issue 13), and the faculty simplemap into a ROS map."""
 
 from __future__ import annotations
 
-import sys
-import types
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from gtsom_nav import OccupancyGrid
+from gtsom_nav import GridMapperParams
 from gtsom_nav.cli import main
-from gtsom_nav.experiments.replay import simulated_log
-from gtsom_nav.io import ros_map
+from gtsom_nav.io.rawlog import read_rawlog, replay
 from gtsom_nav.io.ros_bag import read_bag
+from gtsom_nav.io.ros_map import read_ros_map
+
+DATA = Path("/usr/share/mrpt/datasets")
+SENA = DATA / "2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog"
+FACULTY = DATA / "malaga-cs-fac-building.simplemap.gz"
 
 
-@pytest.fixture
-def mrpt(monkeypatch):
-    """Stand-ins of the rawlog reader and the ROS map writer; returns what they were called
-    with."""
-    calls = []
-    log, _ = simulated_log("cross", 40, seed=4)
-
-    def read_rawlog(path, *, scan_label=None):
-        calls.append(("read_rawlog", str(path), scan_label))
-        return log
-
-    def simplemap_to_occupancy_grid(path, resolution=0.05):
-        calls.append(("simplemap", str(path), resolution))
-        return OccupancyGrid(np.full((4, 6), 0.5, np.float32), resolution, (0.0, 0.0))
-
-    def write_ros_map(grid, yaml_path):
-        calls.append(("write_ros_map", str(yaml_path), grid.width))
-        yaml_path = Path(yaml_path)
-        yaml_path.write_text("image: m.pgm\n")
-        yaml_path.with_suffix(".pgm").write_bytes(b"P5\n")
-
-    fake = types.ModuleType("gtsom_nav.io.rawlog")
-    fake.read_rawlog = read_rawlog
-    fake.simplemap_to_occupancy_grid = simplemap_to_occupancy_grid
-    monkeypatch.setitem(sys.modules, "gtsom_nav.io.rawlog", fake)
-    monkeypatch.setattr(ros_map, "write_ros_map", write_ros_map, raising=False)
-    return log, calls
+@pytest.fixture(scope="module")
+def sena():
+    return read_rawlog(SENA)
 
 
-def test_rawlog_to_ros2_bag_reads_back_bit_for_bit(mrpt, tmp_path, capsys):
-    log, calls = mrpt
-    (tmp_path / "a.rawlog").write_bytes(b"")
-    assert main(["convert", str(tmp_path / "a.rawlog"), str(tmp_path / "bag")]) == 0
-    assert calls == [("read_rawlog", str(tmp_path / "a.rawlog"), None)]
-    back = read_bag(tmp_path / "bag")
+def _same_log(a, b) -> None:
     for name in ("stamps_ns", "ranges", "odometry"):
-        assert getattr(back, name).tobytes() == getattr(log, name).tobytes()
-    assert (back.sensor_pose, back.frames) == (log.sensor_pose, log.frames)
-    # replay reads the rawlog through the same function.
-    assert (
-        main(["replay", str(tmp_path / "a.rawlog"), "--out", str(tmp_path / "r"), "--no-figures"])
-        == 0
-    )
-    assert len((tmp_path / "r" / "trajectory.tum").read_text().splitlines()) == len(log)
-    # Options of bags are refused for a rawlog, not ignored.
-    argv = ["convert", str(tmp_path / "a.rawlog"), str(tmp_path / "bag2"), "--skip-gaps"]
-    assert main([*argv, "--scan-topic", "/scan"]) == 2
+        assert getattr(a, name).tobytes() == getattr(b, name).tobytes(), name
+    geometry = ("angle_min", "angle_increment", "range_min", "range_max", "sensor_pose")
+    assert [getattr(a, g) for g in geometry] == [getattr(b, g) for g in geometry]
+
+
+@pytest.mark.parametrize("storage", ["mcap", "sqlite3"])
+def test_the_sena_rawlog_and_its_ros2_bag_give_one_trajectory_bit_for_bit(sena, storage, tmp_path):
+    bag = tmp_path / "sena"
+    assert main(["convert", str(SENA), str(bag), "--storage", storage]) == 0
+    back = read_bag(bag)
+    _same_log(back, sena)
+    assert np.isnan(sena.ranges).any()  # the log's no returns survive the round trip as NaN
+    params = GridMapperParams.real_scanner()
+    ours, theirs = replay(sena, params)["poses"], replay(back, params)["poses"]
+    assert ours.tobytes() == theirs.tobytes()
+
+
+def test_replay_reads_the_rawlog_and_its_bag_alike(sena, tmp_path):
+    bag = tmp_path / "sena"
+    assert main(["convert", str(SENA), str(bag)]) == 0
+    for src, out in ((SENA, tmp_path / "r1"), (bag, tmp_path / "r2")):
+        assert main(["replay", str(src), "--out", str(out), "--no-figures", "--quiet"]) == 0
+    one, two = ((tmp_path / r / "trajectory.tum").read_text() for r in ("r1", "r2"))
+    assert one == two and len(one.splitlines()) == len(sena)
+
+
+def test_convert_refuses_what_it_cannot_do(tmp_path, capsys):
+    bag = tmp_path / "bag"
+    assert main(["convert", str(SENA), str(bag)]) == 0
+    capsys.readouterr()
+    assert main(["convert", str(SENA), str(bag)]) == 2  # an existing OUT
+    assert "give --force" in capsys.readouterr().err
+    assert main(["convert", str(SENA), str(bag), "--force"]) == 0
+    argv = ["convert", str(SENA), str(tmp_path / "bag2"), "--skip-gaps"]
+    assert main([*argv, "--scan-topic", "/scan"]) == 2  # options of bags, for a rawlog
     err = capsys.readouterr().err
     assert "--scan-topic, --skip-gaps: options of ROS bags" in err and err.count("\n") == 1
+    assert main(["convert", str(tmp_path / "x.txt"), str(tmp_path / "y")]) == 2
+    assert "not a format gtsom-nav converts" in capsys.readouterr().err
 
 
-def test_simplemap_to_ros_map_and_force(mrpt, tmp_path, capsys):
-    _, calls = mrpt
-    src = tmp_path / "m.simplemap.gz"
-    src.write_bytes(b"")
-    out = tmp_path / "m.yaml"
-    assert main(["convert", str(src), str(out), "--resolution", "0.1"]) == 0
-    assert calls == [("simplemap", str(src), 0.1), ("write_ros_map", str(out), 6)]
-    assert "6 x 4 cells of 0.1 m" in capsys.readouterr().out
-    out.unlink()  # the PGM beside it still there: refused as well
-    assert main(["convert", str(src), str(out)]) == 2
-    assert "m.pgm: exists; give --force" in capsys.readouterr().err
-    assert main(["convert", str(src), str(out), "--force"]) == 0
-    assert out.is_file()
+def test_the_faculty_simplemap_becomes_a_ros_map(tmp_path, capsys):
+    out = tmp_path / "faculty.yaml"
+    assert main(["convert", str(FACULTY), str(out), "--resolution", "0.1"]) == 0
+    assert "cells of 0.1 m" in capsys.readouterr().out
+    grid = read_ros_map(out)
+    assert grid.resolution == pytest.approx(0.1)
+    probability = np.asarray(grid.probability)
+    occupied, free = (probability > 0.65).sum(), (probability < 0.196).sum()
+    assert occupied > 2000 and free > 10 * occupied  # a building: thousands of wall cells
+    out.unlink()  # the image beside it is still there: refused as well
+    assert main(["convert", str(FACULTY), str(out)]) == 2
+    assert "exists; give --force" in capsys.readouterr().err
+    assert main(["convert", str(FACULTY), str(out), "--force"]) == 0

@@ -7,27 +7,13 @@
 #include <string>
 
 #include "grid_mapper/impl.hpp"
+#include "grid_mapper/occupancy_export.hpp"
 
 namespace gtsom_nav {
 
 using namespace grid_mapper;
 
-OccupancyGrid GridMapper::occupancy_grid() const {
-  const mrpt::maps::COccupancyGridMap2D& g = impl_->current_map();
-  OccupancyGrid out;
-  out.resolution = g.getResolution();
-  out.origin_x = g.getXMin();
-  out.origin_y = g.getYMin();
-  out.width = g.getSizeX();
-  out.height = g.getSizeY();
-  out.probability.resize(out.width * out.height);
-  // Row-major, row 0 at y_min: the same layout. MRPT stores the probability of being free
-  // (1 = free, as in an image), hence 1 - value.
-  const auto& raw = g.getRawMap();
-  for (std::size_t i = 0; i < raw.size() && i < out.probability.size(); ++i)
-    out.probability[i] = 1.0f - mrpt::maps::COccupancyGridMap2D::l2p(raw[i]);
-  return out;
-}
+OccupancyGrid GridMapper::occupancy_grid() const { return to_occupancy_grid(impl_->current_map()); }
 
 CellCount GridMapper::count_cells(double x, double y, double radius) const {
   require(std::isfinite(x) && std::isfinite(y), "GridMapper.count_cells: the point must be finite");

@@ -37,6 +37,7 @@
 
 #include "detail/angles.hpp"
 #include "detail/require.hpp"
+#include "grid_mapper/occupancy_export.hpp"
 #include "io/rawlog_walk.hpp"
 
 namespace gtsom_nav {
@@ -583,17 +584,7 @@ OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolu
     }
   }
   if (scans == 0) fail(path, ": the simplemap holds no 2D laser scan");
-  OccupancyGrid out;
-  out.resolution = grid.getResolution();
-  out.origin_x = grid.getXMin();
-  out.origin_y = grid.getYMin();
-  out.width = grid.getSizeX();
-  out.height = grid.getSizeY();
-  out.probability.resize(out.width * out.height);
-  const auto& raw = grid.getRawMap();
-  for (std::size_t i = 0; i < raw.size() && i < out.probability.size(); ++i)
-    out.probability[i] = 1.0f - mrpt::maps::COccupancyGridMap2D::l2p(raw[i]);
-  return out;
+  return grid_mapper::to_occupancy_grid(grid);
 }
 
 }  // namespace gtsom_nav

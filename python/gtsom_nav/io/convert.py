@@ -18,7 +18,6 @@ then only a file, or a folder that holds a ROS 2 bag and nothing else, is replac
 
 from __future__ import annotations
 
-import importlib
 import os
 import shutil
 from pathlib import Path
@@ -80,28 +79,15 @@ def convert(
     if kind == "simplemap":
         if out.suffix != ".yaml":
             raise ValueError(f"{out}: a simplemap converts into a ROS map: give OUT as MAP.yaml")
-        from gtsom_nav.io import ros_map
+        from gtsom_nav.io import rawlog, ros_map
 
-        try:  # by name: the module comes with the C++ side of issue 13
-            rawlog = importlib.import_module("gtsom_nav.io.rawlog")
-        except ImportError as e:
-            raise ImportError(
-                f"{src}: reading MRPT simplemaps needs gtsom_nav.io.rawlog, which "
-                "this build of gtsom-nav lacks"
-            ) from e
         pgm = out.with_suffix(".pgm")
         if not force:
             for p in (out, pgm):
                 if os.path.lexists(p):
                     raise FileExistsError(f"{p}: exists; give --force to replace it")
-        write_ros_map = getattr(ros_map, "write_ros_map", None)
-        if write_ros_map is None:
-            raise ImportError(
-                f"{out}: writing ROS maps from a grid needs "
-                "gtsom_nav.io.ros_map.write_ros_map, which this build lacks"
-            )
         grid = rawlog.simplemap_to_occupancy_grid(src, resolution=resolution)
-        write_ros_map(grid, out)
+        ros_map.write_ros_map(grid, out)
         return f"{out} (+ {pgm.name}): {grid.width} x {grid.height} cells of {resolution:g} m"
     if out.suffix:
         raise ValueError(

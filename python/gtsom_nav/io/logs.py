@@ -5,7 +5,6 @@
 
 from __future__ import annotations
 
-import importlib
 import os
 from pathlib import Path
 from typing import Any
@@ -33,15 +32,10 @@ def log_kind(path: str | os.PathLike[str]) -> str | None:
 
 
 def read_rawlog(path: str | os.PathLike[str], **options: Any) -> ScanLog:
-    """:func:`gtsom_nav.io.rawlog.read_rawlog`, or ImportError when this build has no rawlog
-    reader (it is MRPT's, compiled into the core)."""
-    try:  # by name: the module comes with the C++ side of issue 13
-        rawlog = importlib.import_module("gtsom_nav.io.rawlog")
-    except ImportError as e:
-        raise ImportError(
-            f"{os.fspath(path)}: reading MRPT rawlogs needs gtsom_nav.io.rawlog, which this "
-            "build of gtsom-nav lacks"
-        ) from e
+    """:func:`gtsom_nav.io.rawlog.read_rawlog` (MRPT's CRawlog, in the core), imported on
+    first use."""
+    from gtsom_nav.io import rawlog
+
     return rawlog.read_rawlog(path, **options)
 
 

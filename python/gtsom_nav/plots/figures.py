@@ -20,6 +20,7 @@ from gtsom_nav.io.files import atomic_write
 __all__ = [
     "OUTCOME_COLOURS",
     "colormap",
+    "draw_grid",
     "draw_walls",
     "new_figure",
     "preload",
@@ -81,6 +82,34 @@ def save_figure(fig: Any, path: str | os.PathLike[str]) -> None:
     if "matplotlib.pyplot" in sys.modules:  # a pyplot figure: drop it from pyplot's registry
         sys.modules["matplotlib.pyplot"].close(fig)
     atomic_write(path, buf.getvalue())
+
+
+def draw_grid(ax: Any, grid: Any) -> tuple[float, float, float, float]:
+    """An occupancy grid (:class:`gtsom_nav.OccupancyGrid`) on ``ax`` in grey (black:
+    occupied, white: free), in world coordinates, without ticks. Returns its extent (x_min,
+    x_max, y_min, y_max), metres."""
+    import numpy as np
+
+    prob = np.asarray(grid.probability, dtype=float).reshape(grid.height, grid.width)
+    extent = (
+        grid.origin_x,
+        grid.origin_x + grid.width * grid.resolution,
+        grid.origin_y,
+        grid.origin_y + grid.height * grid.resolution,
+    )
+    ax.imshow(
+        1.0 - prob,
+        origin="lower",
+        extent=extent,
+        cmap="gray",
+        vmin=0,
+        vmax=1,
+        interpolation="nearest",
+    )
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    return extent
 
 
 def draw_walls(ax: Any, maze: Any, **kw: Any) -> None:

@@ -10,35 +10,12 @@ from typing import Any
 
 import numpy as np
 
-from gtsom_nav.plots.figures import colormap, new_figure, save_figure
+from gtsom_nav.plots.figures import colormap, draw_grid, new_figure, save_figure
 
 __all__ = ["replay_groups_figure", "replay_map_figure"]
 
 #: At most this many group panels (the groups with the most wins); the rest are counted.
 MAX_PANELS = 12
-
-
-def _show_grid(ax: Any, grid: Any) -> tuple[float, float, float, float]:
-    prob = np.asarray(grid.probability, dtype=float).reshape(grid.height, grid.width)
-    extent = (
-        grid.origin_x,
-        grid.origin_x + grid.width * grid.resolution,
-        grid.origin_y,
-        grid.origin_y + grid.height * grid.resolution,
-    )
-    ax.imshow(
-        1.0 - prob,
-        origin="lower",
-        extent=extent,
-        cmap="gray",
-        vmin=0,
-        vmax=1,
-        interpolation="nearest",
-    )
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
-    return extent
 
 
 def _frame(ax: Any, poses: np.ndarray, pad: float = 2.0) -> None:
@@ -57,7 +34,7 @@ def replay_map_figure(
     fig = new_figure((6.0, 6.0), 110)
     fig.subplots_adjust(left=0.03, right=0.97, bottom=0.03, top=0.94)
     ax = fig.add_subplot()
-    _show_grid(ax, grid)
+    draw_grid(ax, grid)
     ax.plot(odometry[:, 0], odometry[:, 1], "--", color="#8d99ae", lw=1.0, label="odometry")
     ax.plot(poses[:, 0], poses[:, 1], "-", color="#d1495b", lw=1.4, label="mapper")
     ax.plot(poses[:1, 0], poses[:1, 1], "o", color="#2a9d4b", ms=5, label="start")
@@ -88,7 +65,7 @@ def replay_groups_figure(
     sizes = {g + 1: len(units) for g, units in enumerate(gtsom.groups())}
     for k in range(n):
         ax = fig.add_subplot(rows, cols, k + 1)
-        _show_grid(ax, grid)
+        draw_grid(ax, grid)
         ax.plot(poses[:, 0], poses[:, 1], "-", color="#cccccc", lw=0.6)
         if k < len(order):
             g = int(order[k])

@@ -26,6 +26,7 @@ from gtsom_nav.analysis.stats import CURVE_PERIOD, moving_average
 from gtsom_nav.plots.figures import (
     OUTCOME_COLOURS,
     colormap,
+    draw_grid,
     draw_walls,
     new_figure,
     save_figure,
@@ -180,26 +181,11 @@ def groups_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int =
 def map_figure(agent: Any, path: str | os.PathLike[str], last_episodes: int = 3) -> None:
     """The occupancy grid, the true walls, and the true (solid) and estimated (dashed) paths
     of the last ``last_episodes`` episodes."""
-    grid = agent.mapper.occupancy_grid()
-    prob = np.asarray(grid.probability, dtype=float).reshape(grid.height, grid.width)
-    extent = (
-        grid.origin_x,
-        grid.origin_x + grid.width * grid.resolution,
-        grid.origin_y,
-        grid.origin_y + grid.height * grid.resolution,
-    )
     fig = new_figure((5.5, 5.5), 110)
     fig.subplots_adjust(left=0.03, right=0.97, bottom=0.03, top=0.94)
     ax = fig.add_subplot()
-    ax.imshow(
-        1.0 - prob,
-        origin="lower",
-        extent=extent,
-        cmap="gray",
-        vmin=0,
-        vmax=1,
-        interpolation="nearest",
-    )
+    grid = agent.mapper.occupancy_grid()
+    draw_grid(ax, grid)
     draw_walls(ax, agent.maze, color="#e76f51", lw=0.8, alpha=0.8)
     trace = agent.trace()
     if len(trace["episode"]):
