@@ -7,7 +7,6 @@ import csv
 import io
 import json
 import math
-import sys
 
 import numpy as np
 import pytest
@@ -22,7 +21,6 @@ from gtsom_nav.experiments.replay import (
     simulated_log,
     tum_lines,
 )
-from gtsom_nav.io.logs import read_log
 from gtsom_nav.io.ros_bag import read_bag, write_ros2_bag
 from gtsom_nav.io.scan_log import ScanLog, yaw_from_quaternion
 
@@ -245,22 +243,17 @@ def test_tum_lines_are_exact_seconds():
     assert text == "1000000000.000000001 1.5 -2.0 0.0 0.0 0.0 0.0 1.0\n"
 
 
-def test_without_the_rawlog_reader_a_rawlog_is_a_one_line_import_error(
-    tmp_path, monkeypatch, capsys
-):
-    monkeypatch.setitem(sys.modules, "gtsom_nav.io.rawlog", None)
+def test_a_broken_rawlog_or_simplemap_is_a_one_line_error_and_leaves_nothing(tmp_path, capsys):
     (tmp_path / "a.rawlog").write_bytes(b"")
-    (tmp_path / "m.simplemap.gz").write_bytes(b"")
-    with pytest.raises(
-        ImportError, match=r"a\.rawlog: reading MRPT rawlogs needs gtsom_nav\.io\.rawlog"
-    ):
-        read_log(tmp_path / "a.rawlog")
+    (tmp_path / "m.simplemap.gz").write_bytes(b"not a simplemap")
     assert main(["convert", str(tmp_path / "a.rawlog"), str(tmp_path / "bag")]) == 2
     assert main(["convert", str(tmp_path / "m.simplemap.gz"), str(tmp_path / "m.yaml")]) == 2
     assert main(["replay", str(tmp_path / "a.rawlog"), "--out", str(tmp_path / "r")]) == 2
     err = capsys.readouterr().err.splitlines()
-    assert len(err) == 3 and all("needs gtsom_nav.io.rawlog" in line for line in err)
+    assert len(err) == 3, err
+    assert "a.rawlog" in err[0] and "m.simplemap.gz" in err[1] and "a.rawlog" in err[2]
     assert not (tmp_path / "bag").exists() and not (tmp_path / "r").exists()
+    assert not (tmp_path / "m.yaml").exists() and not (tmp_path / "m.pgm").exists()
 
 
 def test_the_progress_bar_draws_scans_and_ends_the_line():

@@ -90,12 +90,22 @@ def reduce_scans(log: ScanLog, sectors: int = SECTORS, clip: float = CLIP) -> np
     return out
 
 
+#: Scans with at least this many rays take GridMapperParams.real_scanner() (mapper_params_for).
+DENSE_SCAN_RAYS = 90
+
+
 def mapper_params_for(log: ScanLog, mode: str = "scan_to_map") -> GridMapperParams:
-    """GridMapperParams for ``log``'s scanner: the mode, and a first grid as large as the
-    scanner sees (its range_max, within [5, 40] m half-extent); the rest the defaults."""
+    """GridMapperParams for ``log``'s scanner: for a dense scanner (at least
+    :data:`DENSE_SCAN_RAYS` rays, as a SICK's 181 or 361) :meth:`GridMapperParams.real_scanner`
+    (a real robot's odometry noise and MRPT's ICP settings for its SICK logs: on MRPT's SENA
+    loop 0.137 m RMS from MRPT's ICP-SLAM, where the defaults give 0.53 m), for a sparse one
+    the defaults (made for the simulator's 16 rays, where real_scanner's wide ICP thresholds
+    slide along corridors); then the mode, and a first grid as large as the scanner sees (its
+    range_max, within [5, 40] m half-extent)."""
     if mode not in MAPPERS:
         raise ValueError(f"mapper must be one of {', '.join(MAPPERS)}, got {mode!r}")
-    params = GridMapperParams()
+    dense = log.n_rays >= DENSE_SCAN_RAYS
+    params = GridMapperParams.real_scanner() if dense else GridMapperParams()
     params.mode = getattr(LocalizationMode, mode)
     params.initial_half_extent = float(min(max(log.range_max, 5.0), 40.0))
     return params
