@@ -2,11 +2,13 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <sstream>
 
 #include "bindings.hpp"
 #include "busy_agent.hpp"
 #include "gtsom_nav/agent.hpp"
+#include "gtsom_nav/scan_reduction.hpp"
 #include "params_util.hpp"
 
 namespace py = pybind11;
@@ -40,6 +42,46 @@ void bind_agent(py::module_& m) {
   bind_fields(exploration);
   add_params_protocol(exploration);
 
+  py::class_<GtsomInputParams> gtsom_input(
+      m, "GtsomInputParams",
+      "What the GTSOM is fed: the raw scan (sectors = 0, the paper's) or the scan reduced to "
+      "sectors (reduce_scans).");
+  gtsom_input.def(py::init<>());
+  bind_fields(gtsom_input);
+  add_params_protocol(gtsom_input);
+
+  m.def(
+      "reduce_scans",
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& ranges, int sectors,
+         double clip) {
+        check_reduction(sectors, clip);
+        if (ranges.ndim() != 2) {
+          throw py::value_error("reduce_scans: ranges must be 2-D (scans, rays), got " +
+                                std::to_string(ranges.ndim()) + "-D");
+        }
+        const auto n = ranges.shape(0);
+        const auto rays = ranges.shape(1);
+        if (rays > std::numeric_limits<int>::max()) {
+          throw py::value_error("reduce_scans: too many rays");
+        }
+        py::array_t<double> out({n, static_cast<py::ssize_t>(sectors)});
+        const double* in = ranges.data();
+        double* o = out.mutable_data();
+        {
+          py::gil_scoped_release release;
+          for (py::ssize_t i = 0; i < n; ++i) {
+            reduce_ranges(in + i * rays, static_cast<int>(rays), sectors, clip, o + i * sectors);
+          }
+        }
+        return out;
+      },
+      py::arg("ranges"), py::arg("sectors"), py::arg("clip"),
+      "(N, sectors) GTSOM inputs in [0, 1] from (N, rays) ranges in metres (NaN: no return): "
+      "ray i of R in sector floor(i * sectors / R), a sector's shortest valid range clipped at "
+      "clip and divided by it, 1 for a sector without a valid return (scan_reduction.hpp). The "
+      "agent's reduction (GtsomInputParams) and replay's. ValueError for sectors outside [1, "
+      "4096] or clip not a distance > 0.");
+
   py::class_<AgentParams> params(m, "AgentParams",
                                  "Every parameter of every level, and the run's seed. Each "
                                  "section is the bound params struct of its level.");
@@ -58,6 +100,9 @@ void bind_agent(py::module_& m) {
       .def_property("exploration", field_getter(&AgentParams::exploration),
                     field_setter(&AgentParams::exploration),
                     "ExplorationParams: learning-only bonuses from the map")
+      .def_property("gtsom_input", field_getter(&AgentParams::gtsom_input),
+                    field_setter(&AgentParams::gtsom_input),
+                    "GtsomInputParams: the raw or a reduced scan into the network")
       .def_property("seed", field_getter(&AgentParams::seed), field_setter(&AgentParams::seed),
                     "the run's seed (every component's generator is derived from it)");
   add_params_protocol(params);

@@ -8,7 +8,7 @@ import re
 import sys
 
 STRUCTS = {"WorldParams", "GtsomParams", "QLearnerParams", "StateSpaceParams",
-           "GridMapperParams", "ExplorationParams", "EvaluationParams"}
+           "GridMapperParams", "ExplorationParams", "EvaluationParams", "GtsomInputParams"}
 MEMBER = re.compile(r"^\s*(?:[\w:<>]+\s+)+(\w+)\s*(=[^;]*)?;\s*(///<\s*(.*))?$")
 
 

@@ -19,6 +19,7 @@ add_library(gtsom_nav_core STATIC
   src/grid_mapper/checkpoint.cpp
   src/state_space.cpp
   src/q_learner.cpp
+  src/scan_reduction.cpp
   src/agent.cpp
   src/evaluation.cpp
 )

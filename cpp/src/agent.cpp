@@ -9,6 +9,7 @@
 
 #include "detail/binary_io.hpp"
 #include "detail/fields.hpp"
+#include "gtsom_nav/scan_reduction.hpp"
 
 namespace gtsom_nav {
 
@@ -49,6 +50,14 @@ void ExplorationParams::validate() const {
                 frontier_radius);
 }
 
+void GtsomInputParams::validate() const {
+  detail::check(&GtsomInputParams::sectors, sectors >= 0 && sectors <= kMaxSectors,
+                "must be in [0, 4096] (0: the raw scan), got ", sectors);
+  detail::check(&GtsomInputParams::clip_range,
+                std::isfinite(clip_range) && clip_range >= 0.0 && clip_range <= 10000.0,
+                "must be in [0, 10000] metres (0: the world's range_max), got ", clip_range);
+}
+
 void AgentParams::validate() const {
   validate_section(world, "world");
   validate_section(gtsom, "gtsom");
@@ -56,6 +65,12 @@ void AgentParams::validate() const {
   validate_section(state_space, "state_space");
   validate_section(q_learning, "q_learning");
   validate_section(exploration, "exploration");
+  validate_section(gtsom_input, "gtsom_input");
+  if (gtsom_input.sectors > world.n_rays) {
+    throw std::invalid_argument("AgentParams.gtsom_input.sectors must be <= world.n_rays (" +
+                                std::to_string(world.n_rays) + "), got " +
+                                std::to_string(gtsom_input.sectors));
+  }
   if (q_learning.n_actions != 3) {
     throw std::invalid_argument(
         "AgentParams.q_learning.n_actions must be 3 (turn left, turn right, forward), got " +
@@ -67,17 +82,23 @@ struct Agent::Impl {
   Impl(Maze maze_in, const AgentParams& p)
       : params(p),
         world(std::move(maze_in), p.world, component_seed(p.seed, kWorldSeedTag)),
-        gtsom(p.world.n_rays, p.gtsom),
+        gtsom(p.gtsom_input.input_dim(p.world.n_rays), p.gtsom),
         mapper(p.mapper, component_seed(p.seed, kMapperSeedTag)),
         space(make_state_space(p.state_space)),
         learner(p.q_learning, component_seed(p.seed, kLearnerSeedTag)),
-        inputs(static_cast<std::size_t>(p.world.n_rays)) {}
+        inputs(static_cast<std::size_t>(p.gtsom_input.input_dim(p.world.n_rays))),
+        clip(p.gtsom_input.clip_range > 0.0 ? p.gtsom_input.clip_range : p.world.range_max) {}
 
   // Clustering level on one observation: winner, pose, state (created and given Q-values
   // when new). At an episode start the mapper is told the start pose instead of an update.
   void observe(const WorldStep& ws, bool episode_start) {
-    const double inv_range = 1.0 / ws.scan.range_max;
-    for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i] = ws.scan.ranges[i] * inv_range;
+    if (params.gtsom_input.sectors > 0) {
+      reduce_ranges(ws.scan.ranges.data(), static_cast<int>(ws.scan.ranges.size()),
+                    params.gtsom_input.sectors, clip, inputs.data());
+    } else {
+      const double inv_range = 1.0 / ws.scan.range_max;
+      for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i] = ws.scan.ranges[i] * inv_range;
+    }
     const GtsomStep g = gtsom.step(inputs.data());
     for (UnitId unit : g.removed) learner.remove_states(space->remove_unit(unit));
     bonus = 0.0;
@@ -133,7 +154,8 @@ struct Agent::Impl {
   std::unique_ptr<StateSpace> space;
   QLearner learner;
 
-  std::vector<double> inputs;  // normalised ranges, reused every step
+  std::vector<double> inputs;  // the network's input (normalised or reduced scan), reused
+  double clip = 0.0;           // the reduction's clipping distance, metres (sectors > 0)
   StateObservation obs;
   StateQuery query;  // reused every step (its winner_group keeps its capacity)
   UnitId winner = -1;
@@ -340,10 +362,12 @@ Agent Agent::load(Maze maze, AgentParams params, std::istream& stream,
   for (std::uint64_t e = 0; e < n_records; ++e) m.history.push_back(read_record(is));
   m.world.load_state(is);
   Gtsom gtsom = Gtsom::load(is);
-  if (gtsom.input_dim() != m.params.world.n_rays) {
+  const int want = m.params.gtsom_input.input_dim(m.params.world.n_rays);
+  if (gtsom.input_dim() != want) {
     throw std::runtime_error("checkpoint network has " + std::to_string(gtsom.input_dim()) +
-                             " inputs; the world has " + std::to_string(m.params.world.n_rays) +
-                             " rays");
+                             " inputs; these params feed it " + std::to_string(want) + " (" +
+                             std::to_string(m.params.world.n_rays) + " rays, gtsom_input.sectors " +
+                             std::to_string(m.params.gtsom_input.sectors) + ")");
   }
   m.gtsom = std::move(gtsom);
   m.mapper = GridMapper::load(is);

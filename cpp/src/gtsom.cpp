@@ -16,7 +16,6 @@
 #include "distance_kernel.hpp"
 
 namespace gtsom_nav {
-
 namespace {
 
 bool in_unit_interval_open_left(double v) { return v > 0.0 && v <= 1.0; }

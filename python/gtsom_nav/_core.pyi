@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'ray_layout']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomInputParams', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'ray_layout', 'reduce_scans']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -2664,6 +2664,57 @@ class ExplorationParams:
     @frontier_radius.setter
     def frontier_radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class GtsomInputParams:
+    """
+    What the GTSOM is fed: the raw scan (sectors = 0, the paper's) or the scan reduced to sectors (reduce_scans).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> GtsomInputParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> GtsomInputParams:
+        ...
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword constructor: every field has a default; unknown keys and bad values raise.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: dict) -> None:
+        ...
+    def copy(self) -> GtsomInputParams:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (name -> value).
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first bad field.
+        """
+    @property
+    def clip_range(self) -> float:
+        """
+        Clipping distance of the reduction, metres, in [0, 10000]; 0 = the world's range_max. Ignored when sectors = 0.
+        """
+    @clip_range.setter
+    def clip_range(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sectors(self) -> int:
+        """
+        Sectors of the reduced scan, the network's input size, in [0, world.n_rays]; 0 = the raw scan (n_rays inputs, range / range_max).
+        """
+    @sectors.setter
+    def sectors(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class AgentParams:
     """
     Every parameter of every level, and the run's seed. Each section is the bound params struct of its level.
@@ -2714,6 +2765,14 @@ class AgentParams:
         """
     @gtsom.setter
     def gtsom(self, value: GtsomParams) -> None:
+        ...
+    @property
+    def gtsom_input(self) -> GtsomInputParams:
+        """
+        GtsomInputParams: the raw or a reduced scan into the network
+        """
+    @gtsom_input.setter
+    def gtsom_input(self, value: GtsomInputParams) -> None:
         ...
     @property
     def mapper(self) -> GridMapperParams:
@@ -3122,6 +3181,10 @@ def make_state_space(params: StateSpaceParams) -> StateSpace:
 def ray_layout(n_rays: typing.SupportsInt | typing.SupportsIndex, fov: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
     """
     (angle_min, angle_increment) of the rays of a sensor, radians.
+    """
+def reduce_scans(ranges: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], sectors: typing.SupportsInt | typing.SupportsIndex, clip: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    (N, sectors) GTSOM inputs in [0, 1] from (N, rays) ranges in metres (NaN: no return): ray i of R in sector floor(i * sectors / R), a sector's shortest valid range clipped at clip and divided by it, 1 for a sector without a valid return (scan_reduction.hpp). The agent's reduction (GtsomInputParams) and replay's. ValueError for sectors outside [1, 4096] or clip not a distance > 0.
     """
 DEFAULT_GOAL_RADIUS: float = 0.3
 DEFAULT_ROBOT_RADIUS: float = 0.15

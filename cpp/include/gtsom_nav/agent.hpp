@@ -6,7 +6,8 @@
 ///           --(StateQuery)--> StateSpace --(StateObservation)--> QLearner --> Action
 ///
 /// Each level sees the one below only through those small structs. Per primitive step the
-/// Agent: normalises the ranges by range_max and steps the GTSOM (the removed units take
+/// Agent: normalises the ranges by range_max (or reduces the scan: GtsomInputParams) and steps
+/// the GTSOM (the removed units take
 /// their states and Q-values with them); updates the mapper with the scan and odometry;
 /// identifies the state from (winner, estimated pose); lets the learner act; steps the world;
 /// hands the reward to the learner. An episode starts with a reset of the world (a random
@@ -64,6 +65,25 @@ struct ExplorationParams {
   void validate() const;
 };
 
+/// What the GTSOM is fed (issue 13). The paper's robot feeds the network its raw scan, each
+/// range divided by range_max (sectors = 0, the default: bit for bit as before). A real scanner's
+/// 181 or 361 rays are reduced instead (scan_reduction.hpp, the same reduction as `gtsom-nav
+/// replay`): `sectors` equal angular sectors, each its shortest valid range clipped at
+/// clip_range and divided by it, a sector with no valid return reading 1.
+struct GtsomInputParams {
+  /// Sectors of the reduced scan, the network's input size, in [0, world.n_rays]; 0 = the raw
+  /// scan (n_rays inputs, range / range_max).
+  int sectors = 0;
+  /// Clipping distance of the reduction, metres, in [0, 10000]; 0 = the world's range_max.
+  /// Ignored when sectors = 0.
+  double clip_range = 0.0;
+
+  /// Throws std::invalid_argument naming the first bad field ("GtsomInputParams.<field> ...").
+  void validate() const;
+  /// The network's input size for a sensor of n_rays rays: sectors, or n_rays when 0.
+  int input_dim(int n_rays) const { return sectors > 0 ? sectors : n_rays; }
+};
+
 /// Every parameter of every level, and the run's seed.
 struct AgentParams {
   WorldParams world;              ///< execution level: robot, sensors, odometry noise, task
@@ -72,6 +92,7 @@ struct AgentParams {
   StateSpaceParams state_space;   ///< clustering: state identification
   QLearnerParams q_learning;      ///< planning
   ExplorationParams exploration;  ///< learning-only exploration bonuses that need the map
+  GtsomInputParams gtsom_input;   ///< what the network is fed: the raw or a reduced scan
   std::uint64_t seed = 0;         ///< the run's seed; every generator is derived from it
 
   /// Throws std::invalid_argument naming the first bad field ("AgentParams.world.n_rays...").

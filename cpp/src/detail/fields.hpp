@@ -124,6 +124,13 @@ struct ParamFields<ExplorationParams> {
 };
 
 template <>
+struct ParamFields<GtsomInputParams> {
+  using P = GtsomInputParams;
+  static constexpr const char* name = "GtsomInputParams";
+  static constexpr auto list = std::make_tuple(GTSOM_NAV_F(P, sectors), GTSOM_NAV_F(P, clip_range));
+};
+
+template <>
 struct ParamFields<EvaluationParams> {
   using P = EvaluationParams;
   static constexpr const char* name = "EvaluationParams";
@@ -233,6 +240,7 @@ static_assert(lists_every_member<QLearnerParams>(), "a QLearnerParams field is m
 static_assert(lists_every_member<StateSpaceParams>(), "a StateSpaceParams field is missing");
 static_assert(lists_every_member<GridMapperParams>(), "a GridMapperParams field is missing");
 static_assert(lists_every_member<ExplorationParams>(), "an ExplorationParams field is missing");
+static_assert(lists_every_member<GtsomInputParams>(), "a GtsomInputParams field is missing");
 static_assert(lists_every_member<EvaluationParams>(), "an EvaluationParams field is missing");
 
 }  // namespace gtsom_nav::detail

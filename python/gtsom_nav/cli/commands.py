@@ -19,7 +19,6 @@ import sys
 from pathlib import Path
 from typing import IO, Any
 
-from gtsom_nav._core import Maze
 from gtsom_nav.analysis.stats import CURVE_PERIOD, SUCCESS_WINDOW
 from gtsom_nav.cli.args import config_from_args
 from gtsom_nav.config import Config
@@ -28,6 +27,7 @@ from gtsom_nav.experiments.plan import PlannedRun, SweepError, parse_grid, parse
 from gtsom_nav.experiments.record import recorded
 from gtsom_nav.experiments.run import load_agent, new_agent, run_experiment
 from gtsom_nav.experiments.sweep import SUMMARY_CSV, SUMMARY_JSON, SWEEP_CSV, run_sweep
+from gtsom_nav.io.mazes import builtin_names, load_maze
 
 __all__ = [
     "ProgressBar",
@@ -102,8 +102,8 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_mazes(_: argparse.Namespace) -> int:
-    for name in Maze.builtin_names():
-        maze = Maze.builtin(name)
+    for name in builtin_names():
+        maze = load_maze(name)
         b = maze.bounds
         print(
             f"{name:<12} {b.max_x - b.min_x:4.1f} x {b.max_y - b.min_y:4.1f} m, "

@@ -9,6 +9,7 @@ A config has one section per level, each backed by a params struct::
     [state_space]  StateSpaceParams   state identification (docs/design.md §4)
     [q_learning]   QLearnerParams     Q-learning (docs/design.md §5), Q(lambda), the count bonus
     [exploration]  ExplorationParams  learning-only exploration bonuses from the map (frontier)
+    [gtsom_input]  GtsomInputParams   the GTSOM's input: the raw scan or a reduced one (issue 13)
     [run]          RunParams          the experiment around the agent: episodes, seed
 
 Defaults live in one place, the structs: a section's keys, types, documentation and built-in
@@ -24,7 +25,9 @@ Presets are TOML files in ``gtsom_nav/presets/``; each may start from another wi
 - ``paper``: the literal reading of docs/design.md §2-6, every value of §3 written out;
 - ``default``: ``paper`` plus the working choices of docs/design.md §8 implemented so far (a heading
   in the state's anchor; new states inherit the Q-values of the nearest state within R);
-- ``grid``: ``default`` with the fixed (x, y, heading) grid states, the planning baseline.
+- ``grid``: ``default`` with the fixed (x, y, heading) grid states, the planning baseline;
+- ``faculty``: ``default`` for the ``faculty`` building: a real scanner's 181 rays over 180
+  degrees to 20 m, the GTSOM fed 16 sectors clipped at 4 m, longer episodes.
 
 A config file has the same form. The keys it leaves out come from its preset, ``default``
 unless it says otherwise. ``Config.to_toml()`` writes every key, so a saved config repeats a

@@ -115,6 +115,9 @@ RANGES: dict[str, tuple[Number, Number]] = {
     # [exploration]
     "exploration.frontier_bonus": (0.0, _BIG_REWARD),  # reward per m²
     "exploration.frontier_radius": (0.0, 10.0),  # metres; validate(): > 0
+    # [gtsom_input]
+    "gtsom_input.sectors": (0, 4096),  # 0 = the raw scan; validate(): <= world.n_rays
+    "gtsom_input.clip_range": (0.0, 10_000.0),  # metres; 0 = world.range_max
     # [run]
     "run.episodes": (1, 1_000_000),
     "run.seed": (0, 2**64 - 1),

@@ -141,6 +141,11 @@ SECTIONS: tuple[Section, ...] = (
         "ExplorationParams",
         "learning-only exploration bonuses from the map (issue 6); never in a recorded reward",
     ),
+    Section(
+        "gtsom_input",
+        "GtsomInputParams",
+        "what the GTSOM is fed: the raw scan (sectors = 0) or the scan reduced to sectors",
+    ),
     Section("run", RunParams, "the experiment: episodes and seed"),
 )
 

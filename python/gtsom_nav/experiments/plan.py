@@ -17,11 +17,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from gtsom_nav._core import Maze
 from gtsom_nav.config import Config, canonical_key
 from gtsom_nav.config.fields import value_text
 from gtsom_nav.io.files import read_csv_rows
-from gtsom_nav.io.mazes import load_maze
+from gtsom_nav.io.mazes import builtin_names, load_maze
 from gtsom_nav.io.run_folder import CONFIG_FILE, EPISODES_FILE, SUMMARY_FILE
 
 __all__ = [
@@ -120,7 +119,7 @@ def _safe(text: str) -> str:
 
 def maze_label(maze: str) -> str:
     """A maze spec as a name part: a built-in's name, a file's stem and a hash of the spec."""
-    if maze in Maze.builtin_names():
+    if maze in builtin_names():
         return maze
     return f"{_UNSAFE.sub('_', Path(maze).stem)}-{_short_hash(maze)}"
 

@@ -20,7 +20,9 @@ The GTSOM input (:func:`reduce_scans`): the scan's aperture is cut into ``sector
 angular sectors (ray i of R is in sector floor(i * sectors / R)); a sector reads its shortest
 valid range, clipped at ``clip`` metres and divided by ``clip``, so in [0, 1]; a sector with
 no valid return (every ray NaN, or no ray) reads 1, like a sector that sees nothing closer
-than ``clip``. Same log and seed: the same files, bit for bit (no timing is written).
+than ``clip``. It is the C++ reduction (``gtsom_nav._core.reduce_scans``, scan_reduction.hpp)
+that the agent feeds its network with (``[gtsom_input]``, GtsomInputParams): one definition.
+Same log and seed: the same files, bit for bit (no timing is written).
 """
 
 from __future__ import annotations
@@ -47,6 +49,7 @@ from gtsom_nav._core import (
     World,
     WorldParams,
 )
+from gtsom_nav._core import reduce_scans as _reduce_scans
 from gtsom_nav.analysis.gtsom import group_of_units
 from gtsom_nav.io.files import atomic_write, csv_text
 from gtsom_nav.io.run_folder import claim_folder
@@ -80,14 +83,7 @@ def reduce_scans(log: ScanLog, sectors: int = SECTORS, clip: float = CLIP) -> np
         raise ValueError(f"sectors must be in [1, 4096], got {sectors}")
     if not (math.isfinite(clip) and clip > 0.0):
         raise ValueError(f"clip must be a distance > 0 metres, got {clip}")
-    sector_of = (np.arange(log.n_rays) * sectors) // log.n_rays
-    ranges = np.where(np.isnan(log.ranges), np.inf, log.ranges)
-    out = np.ones((len(log), sectors))
-    for k in range(sectors):
-        cols = sector_of == k
-        if cols.any():
-            out[:, k] = np.minimum(ranges[:, cols].min(axis=1), clip) / clip
-    return out
+    return _reduce_scans(np.asarray(log.ranges, dtype=np.float64), sectors, float(clip))
 
 
 def mapper_params_for(log: ScanLog, mode: str = "scan_to_map") -> GridMapperParams:

@@ -105,6 +105,7 @@ def agent_params(config: Config) -> AgentParams:
         state_space=config.state_space,
         q_learning=config.q_learning,
         exploration=config.exploration,
+        gtsom_input=config.gtsom_input,
         seed=config.run.seed,
     )
 

@@ -29,6 +29,30 @@ are None, from two extra YAML keys that map_server ignores::
     starts: [[x, y, theta], ...]     # one or more
     goal: [x, y]                     # or [x, y, radius]
 
+Maps of real buildings (issue 13) take three more keys, each also an argument of
+:func:`maze_from_ros_map` (an argument that is not None wins over the key)::
+
+    unknown_is_wall: true    # unknown pixels are walls (default false: free)
+    free_opening: 0.15       # metres: close free space a disc of this radius cannot enter
+    reachable_only: true     # keep only the free space connected to a start
+
+A map made from laser scans (``gtsom-nav convert`` of a simplemap, a SLAM run) holds much
+unknown space: outside the building, behind walls, in rooms the robot never looked into. For a
+building it must be a wall (``unknown_is_wall``), or the robot would drive out of the map
+through every unseen gap; the image's border pixels are then walls too (outside the image is
+unknown), so the walls enclose every start and the goal. Where the laser saw through glass,
+the map has thin spikes of free space: one pixel-wide free rays out into the unknown, and free
+cells beyond a wall. With unknown as wall such a spike is a corridor one pixel wide: the robot
+cannot enter it, but it costs hundreds of wall segments (its staircase outline) and lets the
+simulated rays see through the glass. ``free_opening`` (metres, > 0; 0 or absent: off) removes
+them: a morphological opening of the navigable pixels by a disc of that radius
+(:func:`gtsom_nav.io.map_cleanup.open_free`): with the robot's radius, every place the robot's
+body can be stays free and every spike narrower than the robot becomes wall. ``reachable_only``
+then turns into wall every free pixel not 4-connected to a start (the islands the opening
+leaves, the free space behind walls; :func:`gtsom_nav.io.map_cleanup.reachable`). A start on a
+pixel those steps closed is refused, naming the key. The packaged ``faculty`` map sets all
+three (``gtsom_nav/data/mazes/faculty.yaml``).
+
 Walls are the outline of the wall pixels, merged into maximal straight segments (see
 ``Maze.from_occupancy``). Every problem raises before anything is built: ``FileNotFoundError``
 for a missing YAML or image file, ``ValueError`` naming the file and the key (or the YAML line)
@@ -127,16 +151,99 @@ def _numbers(v: Any, lengths: Sequence[int], what: str, src: str) -> list[float]
     return [float(x) for x in v]
 
 
-def read_ros_map_walls(yaml_path: str | os.PathLike, unknown_is_wall: bool = False) -> dict:
+def _flag(doc: dict, key: str, src: str, given: bool | None) -> bool:
+    if given is not None:
+        return bool(given)
+    v = doc.get(key, False)
+    if not isinstance(v, bool):
+        raise ValueError(f"{src}: key '{key}' must be true or false, got {_show(v)}")
+    return v
+
+
+def read_ros_map_walls(
+    yaml_path: str | os.PathLike,
+    unknown_is_wall: bool | None = None,
+    free_opening: float | None = None,
+) -> dict:
     """Read and check a map_server YAML and its image.
 
     Returns a dict with ``walls`` (a bool array, rows top to bottom, True = wall),
     ``resolution``, ``origin`` (x, y, yaw), ``starts`` and ``goal`` (from the YAML, or None),
-    and ``source`` (the YAML path as given).
+    ``reachable_only`` (the YAML key, default False), and ``source`` (the YAML path as given).
+    ``unknown_is_wall`` and ``free_opening`` (metres): None takes the YAML key (module
+    docstring), default false and 0.
     """
     m = read_ros_map_layers(yaml_path)
-    m["walls"] = m["occupied"] | m["unknown"] if unknown_is_wall else m["occupied"]
+    src, doc = m["source"], m["doc"]
+    unknown_is_wall = _flag(doc, "unknown_is_wall", src, unknown_is_wall)
+    if free_opening is None:
+        free_opening = _number(doc, "free_opening", src, 0.0)
+        where = "key 'free_opening'"
+    else:
+        where = "free_opening"
+        if not _is_number(free_opening):
+            raise ValueError(f"{src}: {where} must be a finite number, got {_show(free_opening)}")
+    if free_opening < 0:
+        raise ValueError(f"{src}: {where} must be >= 0 metres (0: off), got {free_opening}")
+    m["reachable_only"] = _flag(doc, "reachable_only", src, None)
+    navigable = m["free"] if unknown_is_wall else ~m["occupied"]
+    if unknown_is_wall:
+        # Outside the image is unknown: a wall, so that the walls enclose every free pixel.
+        navigable = navigable.copy()
+        navigable[[0, -1], :] = False
+        navigable[:, [0, -1]] = False
+    if free_opening > 0:
+        from gtsom_nav.io.map_cleanup import open_free
+
+        navigable = open_free(navigable, float(free_opening) / m["resolution"])
+    m["free_opening"] = float(free_opening)
+    m["navigable"] = navigable
+    m["walls"] = ~navigable
     return m
+
+
+def _pixel_of(m: dict, x: float, y: float) -> tuple[int, int]:
+    """The (row, column) of the image pixel holding world point (x, y) (may be outside)."""
+    ox, oy, yaw = m["origin"]
+    c, s = math.cos(yaw), math.sin(yaw)
+    u, v = c * (x - ox) + s * (y - oy), -s * (x - ox) + c * (y - oy)
+    res = m["resolution"]
+    height = m["walls"].shape[0]
+    return height - 1 - math.floor(v / res), math.floor(u / res)
+
+
+def _clean_for_starts(
+    m: dict, starts: Sequence[Sequence[float]], goal: Sequence[float], from_yaml: tuple[bool, bool]
+) -> None:
+    """Refuse a start on a pixel the cleaning closed (naming the key); with reachable_only,
+    keep only the free space 4-connected to a start, and refuse a goal left outside it."""
+    src = m["source"]
+    key = "key 'starts' item" if from_yaml[0] else "start"
+    nav = m["navigable"]
+    seeds = []
+    for i, s in enumerate(starts):
+        row, col = _pixel_of(m, s[0], s[1])
+        inside = 0 <= row < nav.shape[0] and 0 <= col < nav.shape[1]
+        if inside and not nav[row, col] and m["free_opening"] > 0 and m["free"][row, col]:
+            raise ValueError(
+                f"{src}: {key} {i} ({s[0]:g}, {s[1]:g}) is in free space that free_opening "
+                f"({m['free_opening']:g} m) closed: too narrow for the robot"
+            )
+        seeds.append((row, col))
+    if m["reachable_only"]:
+        from gtsom_nav.io.map_cleanup import reachable
+
+        m["navigable"] = reachable(nav, seeds)
+        m["walls"] = ~m["navigable"]
+        row, col = _pixel_of(m, goal[0], goal[1])
+        # (When no start is on a free pixel, Maze.from_occupancy names the start.)
+        if m["navigable"].any() and 0 <= row < nav.shape[0] and 0 <= col < nav.shape[1]:
+            if nav[row, col] and not m["navigable"][row, col]:
+                gkey = "key 'goal'" if from_yaml[1] else "goal"
+                raise ValueError(
+                    f"{src}: {gkey} ({goal[0]:g}, {goal[1]:g}) is unreachable from start 0: its "
+                    "free space is not connected to any start (reachable_only)"
+                )
 
 
 def read_ros_map_layers(yaml_path: str | os.PathLike) -> dict:
@@ -282,6 +389,8 @@ def read_ros_map_layers(yaml_path: str | os.PathLike) -> dict:
 def _pixel_values(img) -> tuple[np.ndarray, np.ndarray | None]:
     """The mean colour value (0..255, float) of every pixel, and its alpha (or None)."""
     mode = img.mode
+    if mode == "L":  # 8-bit grey (a PGM): its values as they are, no colour conversion
+        return np.asarray(img, dtype=np.float64), None
     if mode in ("I;16", "I;16B", "I;16L", "I"):
         a = np.asarray(img, dtype=np.float64)
         scale = 65535.0 if a.max(initial=0) > 255 else 255.0
@@ -298,8 +407,9 @@ def maze_from_ros_map(
     goal: Sequence[float] | None = None,
     robot_radius: float | None = None,
     goal_radius: float | None = None,
-    unknown_is_wall: bool = False,
+    unknown_is_wall: bool | None = None,
     name: str | None = None,
+    free_opening: float | None = None,
 ) -> Maze:
     """A Maze from a ROS map_server map (YAML + PGM/PNG); see this module's docstring.
 
@@ -307,9 +417,12 @@ def maze_from_ros_map(
     ``(x, y)`` or ``(x, y, radius)``. When None they come from the YAML keys ``starts`` and
     ``goal``. ``goal_radius`` (metres) applies to a goal given without a radius (default
     0.3 m). ``robot_radius`` (default 0.15 m) is the robot the navigability check uses.
+    ``unknown_is_wall``, ``free_opening``: None takes the YAML key (module docstring).
+    Errors about starts or goal taken from the YAML name its key.
     """
-    m = read_ros_map_walls(yaml_path, unknown_is_wall=unknown_is_wall)
+    m = read_ros_map_walls(yaml_path, unknown_is_wall=unknown_is_wall, free_opening=free_opening)
     src = m["source"]
+    starts_from_yaml, goal_from_yaml = starts is None, goal is None
     if starts is None:
         starts = m["starts"]
         if starts is None:
@@ -324,16 +437,27 @@ def maze_from_ros_map(
     goal = list(goal)
     if len(goal) == 2:
         goal.append(DEFAULT_GOAL_RADIUS if goal_radius is None else float(goal_radius))
-    return Maze.from_occupancy(
-        m["walls"],
-        m["resolution"],
-        m["origin"],
-        [list(s) for s in starts],
-        goal,
-        source=src,
-        robot_radius=DEFAULT_ROBOT_RADIUS if robot_radius is None else float(robot_radius),
-        name=name if name is not None else Path(src).stem,
-    )
+    _clean_for_starts(m, starts, goal, (starts_from_yaml, goal_from_yaml))
+    try:
+        return Maze.from_occupancy(
+            m["walls"],
+            m["resolution"],
+            m["origin"],
+            [list(s) for s in starts],
+            goal,
+            source=src,
+            robot_radius=DEFAULT_ROBOT_RADIUS if robot_radius is None else float(robot_radius),
+            name=name if name is not None else Path(src).stem,
+        )
+    except ValueError as e:
+        # Name the YAML key the bad start or goal came from ("...: start 0 (x, y) is ...").
+        text = str(e)
+        rest = text[len(src) + 2 :] if text.startswith(src + ": ") else ""
+        if starts_from_yaml and rest.startswith("start "):
+            raise ValueError(f"{src}: key 'starts' item {rest[len('start ') :]}") from None
+        if goal_from_yaml and rest.startswith("goal "):
+            raise ValueError(f"{src}: key 'goal' {rest[len('goal ') :]}") from None
+        raise
 
 
 # ---- occupancy grids ----------------------------------------------------------------------
