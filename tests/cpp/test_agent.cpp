@@ -2,9 +2,12 @@
 // states with ground-truth poses (the baseline the prototype of docs/design.md §8 learnt with).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include "gtsom_nav/agent.hpp"
+#include "gtsom_nav/scan_reduction.hpp"
 
 using namespace gtsom_nav;
 
@@ -104,4 +107,32 @@ TEST(Agent, GridStateAgentLearnsTheCrossMaze) {
   }
   EXPECT_GT(last, 0.8);
   EXPECT_GT(last, first + 0.4);
+}
+
+TEST(ScanReduction, SectorMinimumClippedScaledAndNoReturnReadsOne) {
+  const double nan = std::nan("");
+  const std::vector<double> ranges{1.0, 2.0, nan, nan, 9.0, 0.5, 3.0, 3.0};
+  EXPECT_EQ(reduce_ranges(ranges, 4, 4.0), (std::vector<double>{0.25, 1.0, 0.125, 0.75}));
+  // More sectors than rays: the empty sectors read 1 (ray i in sector floor(i * 16 / 8)).
+  const std::vector<double> many = reduce_ranges(ranges, 16, 4.0);
+  EXPECT_EQ(many[0], 0.25);
+  EXPECT_EQ(many[1], 1.0);
+  EXPECT_EQ(many[2], 0.5);
+  EXPECT_THROW(reduce_ranges(ranges, 0, 4.0), std::invalid_argument);
+  EXPECT_THROW(reduce_ranges(ranges, 4, 0.0), std::invalid_argument);
+}
+
+TEST(Agent, GtsomInputSectorsSetTheNetworkInputAndAreChecked) {
+  AgentParams p;
+  EXPECT_EQ(Agent(Maze::cross(), p).gtsom().input_dim(), 16);  // 0: the raw scan
+  p.world.n_rays = 181;
+  p.world.fov = 3.14159265358979323846;
+  p.world.range_max = 20.0;
+  p.gtsom_input.sectors = 16;
+  p.gtsom_input.clip_range = 8.0;
+  Agent agent(Maze::cross(), p);
+  EXPECT_EQ(agent.gtsom().input_dim(), 16);
+  agent.run(2);
+  p.gtsom_input.sectors = 182;
+  EXPECT_THROW(Agent(Maze::cross(), p), std::invalid_argument);
 }
