@@ -202,7 +202,8 @@ def test_faculty_in_the_cli_and_the_env(tmp_path, capsys):
     assert main(["mazes"]) == 0
     assert "faculty" in capsys.readouterr().out
     out = tmp_path / "run"
-    argv = ["run", "--preset", "faculty", "--episodes", "1", "--set", "world.max_steps=3"]
+    argv = ["run", "--preset", "faculty", "--maze", "faculty", "--episodes", "1"]
+    argv += ["--set", "world.max_steps=3"]
     assert main([*argv, "--quiet", "--out", str(out)]) == 0
     assert 'maze = "faculty"' in (out / "config.toml").read_text()
     import gymnasium
