@@ -1,4 +1,4 @@
-image: faculty.pgm
+image: faculty.png
 mode: trinary
 resolution: 0.10000000149011612
 origin: [-49.09999994188547, -48.69999995082617, 0.0]
