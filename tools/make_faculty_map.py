@@ -8,11 +8,11 @@ that it gives the shipped files byte for byte.
 Through ``gtsom_nav.io.rawlog.simplemap_to_occupancy_grid`` and ``gtsom_nav.io.ros_map.
 write_ros_map``. Steps: every scan
 inserted at its pose into MRPT's occupancy grid at 0.1 m per cell (RESOLUTION: a door of 0.8 m
-is 8 cells, the robot's 0.15 m radius 1.5; 0.05 m quadruples the PGM for nothing the 0.5 m
+is 8 cells, the robot's 0.15 m radius 1.5; 0.05 m quadruples the image for nothing the 0.5 m
 steps of the robot resolve); the grid cropped to its observed cells plus a 1 m margin of
-unknown; written as a trinary map_server map (a PNG: 23 KB where the PGM is 860 KB); then the task and the building keys appended to
-the YAML (ros_map's docstring): unknown is wall, a free-space opening of the robot's radius,
-only the free space connected to a start.
+unknown; written as a trinary map_server map (a PNG: 22 KB where a PGM is 860 KB); then the
+task and the building keys appended to the YAML (ros_map's docstring): unknown is wall, a
+free-space opening of the robot's radius, only the free space connected to a start.
 """
 
 from __future__ import annotations

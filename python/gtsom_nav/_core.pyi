@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomInputParams', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'ray_layout', 'reduce_scans']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomInputParams', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'mrpt_icp_slam_trajectory', 'ray_layout', 'read_rawlog_arrays', 'reduce_scans', 'replay_scans', 'simplemap_to_occupancy_grid', 'write_rawlog']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -3207,9 +3207,25 @@ def ray_layout(n_rays: typing.SupportsInt | typing.SupportsIndex, fov: typing.Su
     """
     (angle_min, angle_increment) of the rays of a sensor, radians.
     """
+def read_rawlog_arrays(path: str | os.PathLike[str], scan_label: str = '') -> dict:
+    """
+    The 2D laser scans of an MRPT rawlog (through MRPT's CRawlog) as plain arrays: a dict with layout ('actions' or 'observations'), scan_label, entries (rawlog entry index per scan), stamps_ns (int64, ns since the Unix epoch), ranges (scans x rays, metres, counter-clockwise, NaN = no return), odometry (scans x 3, absolute x, y, theta), angle_min, angle_increment, range_max and sensor_pose (x, y, yaw). ValueError naming the file and the entry index on bad input. Use gtsom_nav.io.rawlog.read_rawlog.
+    """
 def reduce_scans(ranges: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], sectors: typing.SupportsInt | typing.SupportsIndex, clip: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
     """
     (N, sectors) GTSOM inputs in [0, 1] from (N, rays) ranges in metres (NaN: no return): ray i of R in sector floor(i * sectors / R), a sector's shortest valid range clipped at clip and divided by it, 1 for a sector without a valid return (scan_reduction.hpp). The agent's reduction (GtsomInputParams) and replay's. ValueError for sectors outside [1, 4096] or clip not a distance > 0.
+    """
+def replay_scans(params: GridMapperParams, ranges: numpy.typing.ArrayLike, angle_min: typing.SupportsFloat | typing.SupportsIndex, angle_increment: typing.SupportsFloat | typing.SupportsIndex, range_max: typing.SupportsFloat | typing.SupportsIndex, increments: numpy.typing.ArrayLike, *, sensor_pose: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [0.0, 0.0, 0.0], start: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [0.0, 0.0, 0.0]) -> dict:
+    """
+    Replays scans (scans x rays, NaN = no return, given 0 and valid = 0 as a RangeScan) through a fresh GridMapper(params): reset_episode(start, scan 0), then update(scan i, increments[i]) for every later scan. A dict with poses (one per scan) and seconds per scan. Use gtsom_nav.io.rawlog.replay.
+    """
+def simplemap_to_occupancy_grid(path: str | os.PathLike[str], resolution: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> OccupancyGrid:
+    """
+    An MRPT simplemap (.simplemap or .simplemap.gz) inserted into an MRPT occupancy grid (the grid's ray-spacing work-around applied, no returns insert nothing), as an OccupancyGrid.
+    """
+def write_rawlog(path: str | os.PathLike[str], layout: str, scans: collections.abc.Sequence[RangeScan], stamps_ns: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], odometry: numpy.typing.ArrayLike, with_odometry: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = [], label: str = 'LASER') -> None:
+    """
+    Writes RangeScans as an MRPT rawlog in the 'actions' or 'observations' layout, with their stamps (ns since the Unix epoch) and absolute odometry poses (scans x 3); with_odometry[i] = 0 leaves scan i's odometry entry out. Scans may differ in geometry. Use gtsom_nav.io.rawlog.write_rawlog for a ScanLog.
     """
 DEFAULT_GOAL_RADIUS: float = 0.3
 DEFAULT_ROBOT_RADIUS: float = 0.15
