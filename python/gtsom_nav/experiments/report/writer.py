@@ -510,8 +510,10 @@ def _timing_line(work: Path, studies: Sequence[Study], seeds: str) -> str:
                         walls.append(float(json.loads(path.read_text())["wall_time_s"]))
                 if walls:
                     parts.append(
-                        f"{method.label} on {maze}: {len(walls)} runs, {sum(walls) / 60:.1f} "
-                        f"min of one core in all (median {sorted(walls)[len(walls) // 2]:.0f} s)"
+                        f"{method.label} on {maze}: {len(walls)} runs of one core each, "
+                        f"{sum(walls) / 60:.1f} min of wall time in all (median "
+                        f"{sorted(walls)[len(walls) // 2]:.0f} s a run, as their summaries "
+                        "recorded it)"
                     )
     if not parts:
         return ""
