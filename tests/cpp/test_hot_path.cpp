@@ -20,6 +20,10 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// GCC pairs the `new` expressions it inlines with the std::free below and warns (a false
+// positive: the replaced new and delete are malloc and free).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 // Every allocating form of operator new funnels into these two (the nothrow and aligned
 // forms of libstdc++ call them or are not used by the code under test).
 void* operator new(std::size_t n) {
