@@ -282,17 +282,22 @@ def test_bad_input_no_odometry_at_all(tmp_path):
     expect(tmp_path, r"no nav_msgs/msg/Odometry topic and no /tf")
 
 
-@pytest.mark.parametrize("kind", ["mcap", "sqlite3", "ros1"])
-def test_bad_input_truncated_or_corrupt_files(tmp_path, kind):
-    log = a_log(n=40)
+def bag_of_kind(tmp_path, kind, log):
+    """``log`` as a ROS 1 bag or a ROS 2 bag of that storage: (what read_bag takes, the file
+    holding the messages)."""
     if kind == "ros1":
         path = tmp_path / "b.bag"
         fill(Bag(path, ros1=True), log)
-        target = path
-    else:
-        path = tmp_path / "b"
-        write_ros2_bag(log, path, storage=kind)
-        target = next(p for p in path.iterdir() if p.suffix in (".mcap", ".db3"))
+        return path, path
+    path = tmp_path / "b"
+    write_ros2_bag(log, path, storage=kind)
+    return path, next(p for p in path.iterdir() if p.suffix in (".mcap", ".db3"))
+
+
+@pytest.mark.parametrize("kind", ["mcap", "sqlite3", "ros1"])
+def test_bad_input_truncated_or_corrupt_files(tmp_path, kind):
+    log = a_log(n=40)
+    path, target = bag_of_kind(tmp_path, kind, log)
     data = target.read_bytes()
     for cut in (len(data) // 2, 40):
         target.write_bytes(data[:cut])
@@ -321,14 +326,7 @@ def test_without_rosbags_the_error_names_the_extra(monkeypatch):
 @pytest.mark.parametrize("kind", ["mcap", "sqlite3", "ros1"])
 def test_flipped_bytes_give_a_log_or_a_value_error_never_another_exception(tmp_path, kind):
     log = a_log(n=15, rays=20, nan=False)
-    if kind == "ros1":
-        path = tmp_path / "b.bag"
-        fill(Bag(path, ros1=True), log)
-        target = path
-    else:
-        path = tmp_path / "b"
-        write_ros2_bag(log, path, storage=kind)
-        target = next(p for p in path.iterdir() if p.suffix in (".mcap", ".db3"))
+    path, target = bag_of_kind(tmp_path, kind, log)
     data = target.read_bytes()
     rng = np.random.default_rng(7)
     refused = 0
