@@ -339,8 +339,50 @@ GridStateSpace::Cell GridStateSpace::cell_of(const Pose2D& pose) const {
 StateObservation GridStateSpace::identify(const StateQuery& query) {
   const Cell c = cell_of(query.pose);
   auto [it, inserted] = state_of_cell_.emplace(c, static_cast<StateId>(cells_.size()));
-  if (inserted) cells_.push_back(c);
-  return {it->second, inserted, kNoState};
+  if (!inserted) return {it->second, false, kNoState};
+  const StateId inherit = params_.inherit_values ? nearest_visited(c) : kNoState;
+  cells_.push_back(c);
+  return {it->second, true, inherit};
+}
+
+StateId GridStateSpace::nearest_visited(const Cell& c) const {
+  // Centres k cells apart are k * cell_size apart: compare in cell units, squared.
+  const double reach = params_.inherit_radius / params_.cell_size;
+  const double reach2 = reach * reach;
+  StateId best = kNoState;
+  std::int64_t best_d2 = 0;
+  const auto consider = [&](std::int64_t di, std::int64_t dj, StateId id) {
+    const std::int64_t d2 = di * di + dj * dj;
+    if (d2 == 0 || static_cast<double>(d2) > reach2) return;
+    if (best == kNoState || d2 < best_d2 || (d2 == best_d2 && id < best)) {
+      best = id;
+      best_d2 = d2;
+    }
+  };
+  const double side = 2.0 * std::floor(reach) + 1.0;
+  if (side * side <= static_cast<double>(cells_.size())) {  // look up the neighbourhood
+    const auto r = static_cast<std::int64_t>(std::floor(reach));
+    for (std::int64_t di = -r; di <= r; ++di) {
+      for (std::int64_t dj = -r; dj <= r; ++dj) {
+        const std::int64_t i = c.i + di, j = c.j + dj;
+        if (i < std::numeric_limits<std::int32_t>::min() ||
+            i > std::numeric_limits<std::int32_t>::max() ||
+            j < std::numeric_limits<std::int32_t>::min() ||
+            j > std::numeric_limits<std::int32_t>::max())
+          continue;
+        const auto found = state_of_cell_.find(
+            Cell{static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), c.heading});
+        if (found != state_of_cell_.end()) consider(di, dj, found->second);
+      }
+    }
+  } else {  // a reach wider than the cells visited: scan them
+    for (std::size_t id = 0; id < cells_.size(); ++id) {
+      const Cell& o = cells_[id];
+      if (o.heading == c.heading)
+        consider(std::int64_t{o.i} - c.i, std::int64_t{o.j} - c.j, static_cast<StateId>(id));
+    }
+  }
+  return best;
 }
 
 std::vector<StateId> GridStateSpace::remove_unit(UnitId /*unit*/) { return {}; }

@@ -320,6 +320,58 @@ TEST(GridStateSpace, HeadingBinsAreCentredOnTheAxes) {
   EXPECT_NEAR(info.anchor.theta, -kPi / 2, 1e-12);
 }
 
+TEST(GridStateSpace, InheritanceNamesTheNearestVisitedCellOfTheSameHeadingBin) {
+  StateSpaceParams p;
+  p.inherit_values = true;
+  p.inherit_radius = 0.60;  // 0.40 m cells: the 8 neighbours (0.40, 0.57 m), not 0.80 m
+  GridStateSpace grid(p);
+  const StateId a = grid.identify(at(-1, 0.2, 0.2, 0.0)).state;  // cell (0, 0), bin 0
+  EXPECT_EQ(grid.identify(at(-1, 0.2, 0.2, kPi)).inherit_from, kNoState);  // other bin
+  const auto diag = grid.identify(at(-1, 0.6, 0.6, 0.0));  // cell (1, 1): 0.57 m away
+  EXPECT_TRUE(diag.is_new);
+  EXPECT_EQ(diag.inherit_from, a);
+  // Cell (1, 0): (0, 0) and (1, 1) are both 0.40 m away; the older wins the tie.
+  EXPECT_EQ(grid.identify(at(-1, 0.6, 0.2, 0.0)).inherit_from, a);
+  // Cell (3, 0): 0.80 m from (1, 0) and more from the rest: beyond the radius.
+  EXPECT_EQ(grid.identify(at(-1, 1.4, 0.2, 0.0)).inherit_from, kNoState);
+  // Cell (2, 0): (1, 0) and (3, 0) at 0.40 m, (1, 1) at 0.57 m: the older of the two nearest.
+  const StateId c10 = grid.identify(at(-1, 0.6, 0.2, 0.0)).state;
+  EXPECT_EQ(grid.identify(at(-1, 1.0, 0.2, 0.0)).inherit_from, c10);
+  // A visited cell inherits nothing (it is not new).
+  EXPECT_EQ(grid.identify(at(-1, 0.6, 0.6, 0.0)).inherit_from, kNoState);
+}
+
+TEST(GridStateSpace, InheritanceMatchesABruteForceSearchWhetherItLooksUpOrScans) {
+  // Few cells visited: identify scans them; many: it looks up the neighbourhood. Either way
+  // the answer is the brute-force nearest visited cell of the bin within the radius.
+  StateSpaceParams p;
+  p.inherit_values = true;
+  p.inherit_radius = 1.0;  // 2.5 cells: a 5 x 5 neighbourhood
+  GridStateSpace grid(p);
+  std::vector<GridStateSpace::Cell> visited;  // by state id
+  for (int k = 0; k < 400; ++k) {
+    const auto q = at(-1, 0.37 * ((k * 7) % 23) - 3.0, 0.41 * ((k * 5) % 19) - 2.0, 1.3 * k);
+    const GridStateSpace::Cell c = grid.cell_of(q.pose);
+    StateId expected = kNoState;
+    std::int64_t best = 0;
+    bool seen = false;
+    for (std::size_t id = 0; id < visited.size(); ++id) {
+      const auto& o = visited[id];
+      if (o == c) seen = true;
+      if (o.heading != c.heading) continue;
+      const std::int64_t d2 =
+          std::int64_t{o.i - c.i} * (o.i - c.i) + std::int64_t{o.j - c.j} * (o.j - c.j);
+      if (d2 == 0 || d2 * 0.16 > 1.0 + 1e-12) continue;
+      if (expected == kNoState || d2 < best) expected = static_cast<StateId>(id), best = d2;
+    }
+    const auto r = grid.identify(q);
+    EXPECT_EQ(r.is_new, !seen);
+    EXPECT_EQ(r.inherit_from, seen ? kNoState : expected) << "query " << k;
+    if (!seen) visited.push_back(c);
+  }
+  EXPECT_GT(visited.size(), 100u);  // the look-up branch ran
+}
+
 TEST(GridStateSpace, SaveLoadAndFactory) {
   StateSpaceParams p;
   p.kind = StateSpaceKind::grid;

@@ -61,3 +61,21 @@ def test_a_run_draws_its_figures_without_pyplot(tmp_path):
     for name in ("reward.png", "groups.png", "map.png"):
         data = (out / name).read_bytes()
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000, name
+
+
+def test_the_command_line_and_a_run_without_figures_load_no_numpy(tmp_path):
+    # numpy loads on the figure thread, overlapped with the episodes: nothing before them
+    # (the parser, the constants, the run's loop and summaries) may import it.
+    out = tmp_path / "run"
+    loaded = modules_after(
+        "import json, sys\n"
+        "from gtsom_nav.cli import build_parser\n"
+        "build_parser()\n"
+        "from gtsom_nav import Config\n"
+        "from gtsom_nav.experiments.run import run_experiment\n"
+        "config = Config.preset('default').set('run.episodes', 4).set('run.eval_every', 2)\n"
+        f"run_experiment(config, {str(out)!r}, figures=False)\n"
+        "print(json.dumps([m for m in ('numpy', 'matplotlib') if m in sys.modules]))\n"
+    )
+    assert loaded == []
+    assert (out / "summary.json").is_file()

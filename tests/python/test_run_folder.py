@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import stat
 
 import pytest
 
@@ -219,3 +220,16 @@ def test_a_run_folder_from_before_the_marker_resumes_and_is_marked(three_episode
     result = run_experiment(Config(), three_episodes, resume=True, figures=False)
     assert len(result.rows) == 6
     assert json.loads((three_episodes / MARKER_FILE).read_text())["kind"] == "run"
+
+
+def test_files_written_atomically_get_the_umask_s_mode_not_mkstemp_s(tmp_path, monkeypatch):
+    # mkstemp makes 0600 files; a run folder shared on a cluster must read like any file.
+    import gtsom_nav.io.files as files
+
+    files.atomic_write(tmp_path / "a.txt", "x")
+    umask = os.umask(0)
+    os.umask(umask)
+    assert stat.S_IMODE((tmp_path / "a.txt").stat().st_mode) == 0o666 & ~umask
+    monkeypatch.setattr(files, "_UMASK", 0o027)
+    files.atomic_write(tmp_path / "b.bin", b"y")
+    assert stat.S_IMODE((tmp_path / "b.bin").stat().st_mode) == 0o640

@@ -79,10 +79,12 @@ struct StateSpaceParams {
   double heading_tolerance = 0.7853981633974483;
   /// A new state inherits the Q-values of the nearest existing state (of any unit) within
   /// inherit_radius (and, with a heading anchor, within heading_tolerance). docs/design.md §8:
-  /// makes up for the network's instability. Off in the paper.
+  /// makes up for the network's instability. Off in the paper. Both kinds: a new grid cell
+  /// inherits from the nearest visited cell of its heading bin (GridStateSpace::identify).
   bool inherit_values = false;
   /// With inherit_values: how far an existing state may be from the new state's anchor to be
-  /// inherited from (inclusive). Metres, >= 0. §8 measured R and 0.6 m.
+  /// inherited from (inclusive; for grid cells, centre to centre). Metres, >= 0. §8 measured
+  /// R and 0.6 m.
   double inherit_radius = 0.40;
   /// With inherit_values: whose states may be inherited from (see InheritScope).
   InheritScope inherit_scope = InheritScope::any_unit;
@@ -225,8 +227,10 @@ class GridStateSpace final : public StateSpace {
   explicit GridStateSpace(StateSpaceParams params = {});
 
   /// The state of the cell (floor((x - origin_x) / cell_size), floor((y - origin_y) /
-  /// cell_size), heading bin); is_new on the first visit of that cell. inherit_from is always
-  /// kNoState.
+  /// cell_size), heading bin); is_new on the first visit of that cell. With inherit_values, a
+  /// new cell's inherit_from is the visited cell of the same heading bin whose centre is
+  /// nearest the new one's, within inherit_radius (inclusive; ties: the older), else kNoState:
+  /// the grid baseline with the Q inheritance the GTSOM states get (the `grid_inherit` preset).
   StateObservation identify(const StateQuery& query) override;
   /// Grid states belong to no unit: always empty.
   std::vector<StateId> remove_unit(UnitId unit) override;
@@ -256,6 +260,8 @@ class GridStateSpace final : public StateSpace {
     std::size_t operator()(const Cell& c) const;
   };
   StateInfo info_of(StateId id) const;
+  /// inherit_from for the cell just created (identify).
+  StateId nearest_visited(const Cell& c) const;
 
   StateSpaceParams params_;
   std::unordered_map<Cell, StateId, CellHash> state_of_cell_;

@@ -3,23 +3,46 @@ the summaries of one run's rows (:mod:`~gtsom_nav.analysis.runs`), what a GTSOM 
 learnt and a recorder of it over a stream (:mod:`~gtsom_nav.analysis.gtsom`), and the input
 streams the GTSOM is judged on (:mod:`~gtsom_nav.analysis.streams`).
 
-Pure numpy over plain values: imports nothing of gtsom_nav.
+Pure numpy over plain values: imports nothing of gtsom_nav. The constants live in
+:mod:`~gtsom_nav.analysis.constants`, without numpy.
 """
 
-from gtsom_nav.analysis.runs import greedy_rates, summarize, summarize_evaluation
-from gtsom_nav.analysis.stats import (
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+from gtsom_nav.analysis.constants import (
     BOOTSTRAP_REPS,
     BOOTSTRAP_SEED,
     CONFIDENCE,
     CURVE_PERIOD,
     EVAL_AVERAGE_LAST,
     SUCCESS_WINDOW,
-    bootstrap_band,
-    interquartile_mean,
-    median,
-    moving_average,
-    stratified_bootstrap_ci,
 )
+
+#: The functions, by the module that defines them: imported on first use (PEP 562), so that
+#: ``import gtsom_nav.analysis`` costs no numpy until a statistic is asked for.
+_LAZY = {
+    "greedy_rates": "runs",
+    "summarize": "runs",
+    "summarize_evaluation": "runs",
+    "bootstrap_band": "stats",
+    "interquartile_mean": "stats",
+    "median": "stats",
+    "moving_average": "stats",
+    "stratified_bootstrap_ci": "stats",
+}
+
+
+def __getattr__(name: str) -> Any:
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'gtsom_nav.analysis' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"gtsom_nav.analysis.{module}"), name)
+    globals()[name] = value
+    return value
+
 
 __all__ = [
     "BOOTSTRAP_REPS",

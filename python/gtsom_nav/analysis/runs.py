@@ -7,7 +7,7 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-from gtsom_nav.analysis.stats import EVAL_AVERAGE_LAST, SUCCESS_WINDOW
+from gtsom_nav.analysis.constants import EVAL_AVERAGE_LAST, SUCCESS_WINDOW
 
 __all__ = ["greedy_rates", "summarize", "summarize_evaluation"]
 

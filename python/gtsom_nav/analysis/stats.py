@@ -12,6 +12,15 @@ from typing import Any
 
 import numpy as np
 
+from gtsom_nav.analysis.constants import (
+    BOOTSTRAP_REPS,
+    BOOTSTRAP_SEED,
+    CONFIDENCE,
+    CURVE_PERIOD,
+    EVAL_AVERAGE_LAST,
+    SUCCESS_WINDOW,
+)
+
 __all__ = [
     "BOOTSTRAP_REPS",
     "BOOTSTRAP_SEED",
@@ -26,16 +35,6 @@ __all__ = [
     "stratified_bootstrap_ci",
 ]
 
-#: Episodes at the end of a run over which success is measured (summary.json, sweeps, report).
-SUCCESS_WINDOW = 50
-#: The moving average of the learning curves, in episodes (the paper's figure 3).
-CURVE_PERIOD = 12
-#: Evaluations at the end of a run averaged by the greedy_success_last_N values.
-EVAL_AVERAGE_LAST = 3
-#: Bootstrap resamples, confidence level and the generator's seed of every interval.
-BOOTSTRAP_REPS = 2000
-CONFIDENCE = 0.95
-BOOTSTRAP_SEED = 0
 
 
 def interquartile_mean(values: Any, axis: int = -1) -> Any:

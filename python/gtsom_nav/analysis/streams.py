@@ -20,6 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gtsom_nav.analysis.constants import STREAMS
+
 __all__ = [
     "DIM",
     "LENGTHS",
@@ -189,15 +191,6 @@ class Scenario:
         return sum(len(p.X) for p in self.phases)
 
 
-#: The streams of ``gtsom-nav demo --stream`` and the scenarios each runs.
-STREAMS: dict[str, tuple[str, ...]] = {
-    "dwell": ("dwell",),
-    "settle": ("settle",),
-    "forget": ("forget_drop", "forget_swap"),
-    "switch": ("switch",),
-    "blobs": ("blobs",),
-    "moons": ("moons",),
-}
 
 #: Every scenario, in the order the demo runs them.
 SCENARIOS: tuple[str, ...] = tuple(s for group in STREAMS.values() for s in group)

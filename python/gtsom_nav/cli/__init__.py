@@ -51,7 +51,15 @@ def _one_line(text: str) -> str:
     return "; ".join(line.strip() for line in text.splitlines() if line.strip())
 
 
+#: OpenBLAS threads for the command's numpy, unless the user set them: its linear algebra is
+#: tiny (a 16-D PCA in a figure), and OpenBLAS's threads spin at start-up on the cores the
+#: episodes run on (~0.08 s of a 2-core machine's run, measured with perf).
+BLAS_THREADS = "1"
+
+
 def main(argv: list[str] | None = None) -> int:
+    if "numpy" not in sys.modules:  # read when numpy loads: too late after that
+        os.environ.setdefault("OPENBLAS_NUM_THREADS", BLAS_THREADS)
     parser = build_parser()
     args = parser.parse_args(argv)
     name = f"gtsom-nav {args.command}"

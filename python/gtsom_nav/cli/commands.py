@@ -19,14 +19,12 @@ import sys
 from pathlib import Path
 from typing import IO, Any
 
-from gtsom_nav.analysis.stats import CURVE_PERIOD, SUCCESS_WINDOW
+from gtsom_nav.analysis.constants import CURVE_PERIOD, NETWORKS, SUCCESS_WINDOW
 from gtsom_nav.cli.args import config_from_args
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.backends import RunOutcome
 from gtsom_nav.experiments.plan import PlannedRun, SweepError, parse_grid, parse_seeds
-from gtsom_nav.experiments.record import recorded
 from gtsom_nav.experiments.run import load_agent, new_agent, run_experiment
-from gtsom_nav.experiments.sweep import SUMMARY_CSV, SUMMARY_JSON, SWEEP_CSV, run_sweep
 from gtsom_nav.io.mazes import builtin_names, load_maze
 
 __all__ = [
@@ -77,7 +75,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         config = config_from_args(args)
         record: list[int] = []
         if args.record is not None:
-            from gtsom_nav.experiments.record import parse_episodes
+            from gtsom_nav.experiments.record import parse_episodes, recorded
             from gtsom_nav.io.ros_msgs import rosbags_modules
 
             record = parse_episodes(args.record, config.run.episodes)
@@ -133,7 +131,7 @@ def cmd_render(args: argparse.Namespace) -> int:
 def cmd_demo(args: argparse.Namespace) -> int:
     """``gtsom-nav demo``: the test streams into a folder, and a table of what the networks
     learnt; ``--stream corridor``: the corridor demo (prints only)."""
-    from gtsom_nav.experiments.demo import NETWORKS, network_params, run_streams, summary_table
+    from gtsom_nav.experiments.demo import network_params, run_streams, summary_table
     from gtsom_nav.experiments.demo import main as corridor_demo
 
     if args.stream == "corridor":
@@ -203,6 +201,9 @@ def cmd_baseline(args: argparse.Namespace) -> int:
 
 def cmd_sweep(args: argparse.Namespace) -> int:
     """``gtsom-nav sweep``: parse, check everything, run, report."""
+    # Here, not at the top: the sweep's statistics import numpy, which a plain run loads later.
+    from gtsom_nav.experiments.sweep import SUMMARY_CSV, SUMMARY_JSON, SWEEP_CSV, run_sweep
+
     seeds = parse_seeds(args.seeds)
     grid = [parse_grid(g) for g in args.grid]
     if args.backend == "local" and args.address is not None:

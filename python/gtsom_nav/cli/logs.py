@@ -11,7 +11,10 @@ from pathlib import Path
 from typing import IO, Any
 
 from gtsom_nav.cli.args import folder_path, non_negative_int, positive_float, positive_int
-from gtsom_nav.experiments.replay import CLIP, MAPPERS, SECTORS
+from gtsom_nav.analysis.constants import CONVERSIONS
+from gtsom_nav.analysis.constants import REPLAY_CLIP as CLIP
+from gtsom_nav.analysis.constants import REPLAY_MAPPERS as MAPPERS
+from gtsom_nav.analysis.constants import REPLAY_SECTORS as SECTORS
 
 __all__ = ["ScanProgress", "add_log_parsers", "cmd_convert", "cmd_replay"]
 
@@ -65,8 +68,6 @@ def bag_options(args: argparse.Namespace, src: Any) -> dict[str, Any]:
 
 def add_log_parsers(sub: Any) -> None:
     """Add ``replay`` and ``convert`` to the command's subparsers."""
-    from gtsom_nav.io.convert import CONVERSIONS
-
     replay = sub.add_parser(
         "replay",
         help="a recorded laser log (MRPT rawlog, ROS bag) through the mapper and the GTSOM",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from gtsom_nav.analysis.streams import STREAMS
+from gtsom_nav.analysis.constants import NETWORKS, STREAMS
 from gtsom_nav.cli import commands
 from gtsom_nav.cli.args import (
     add_config_arguments,
@@ -16,7 +16,6 @@ from gtsom_nav.cli.args import (
 )
 from gtsom_nav.cli.logs import add_log_parsers
 from gtsom_nav.experiments.backends import BACKENDS
-from gtsom_nav.experiments.demo import NETWORKS
 from gtsom_nav.experiments.plan import DEFAULT_SEEDS
 
 __all__ = ["add_demo_parser", "add_sweep_parser", "build_parser"]

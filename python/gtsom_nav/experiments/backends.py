@@ -14,18 +14,20 @@ never changes a result.
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 import platform
 import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, Future, wait
 from dataclasses import dataclass, field
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.run import run_experiment
+
+if TYPE_CHECKING:
+    from concurrent.futures import ProcessPoolExecutor
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -185,6 +187,10 @@ def process_pool_map(
         return
     # No more processes than items: each spawn costs an interpreter and the C++ module.
     n = min(workers, len(items))
+    # Here, not at the top: multiprocessing costs a plain run's start ~15 ms it never uses.
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
     context = multiprocessing.get_context("spawn")
     pool = ProcessPoolExecutor(max_workers=n, mp_context=context)
     try:

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from gtsom_nav._core import Gtsom, GtsomParams
+from gtsom_nav.analysis.constants import NETWORKS
 from gtsom_nav.analysis.gtsom import RECORD_CHUNK, Recording, group_of_units, record
 from gtsom_nav.analysis.streams import DIM, Scenario, phase_ends, scenario, scenarios_of
 from gtsom_nav.io.files import atomic_write, csv_text
@@ -39,12 +40,6 @@ __all__ = [
     "run_streams",
     "summary_table",
 ]
-
-#: ``--network``: the parameters of each choice.
-NETWORKS = {
-    "default": "GtsomParams(): the library's reading",
-    "paper": "GtsomParams.paper(): the paper's literal reading",
-}
 
 #: The figure with every stream of a demo folder.
 OVERVIEW_FILE = "overview.png"

@@ -50,6 +50,9 @@ from gtsom_nav._core import (
     WorldParams,
 )
 from gtsom_nav._core import reduce_scans as _reduce_scans
+from gtsom_nav.analysis.constants import REPLAY_CLIP as CLIP
+from gtsom_nav.analysis.constants import REPLAY_MAPPERS as MAPPERS
+from gtsom_nav.analysis.constants import REPLAY_SECTORS as SECTORS
 from gtsom_nav.analysis.gtsom import group_of_units
 from gtsom_nav.io.files import atomic_write, csv_text
 from gtsom_nav.io.run_folder import claim_folder
@@ -66,13 +69,8 @@ __all__ = [
     "tum_lines",
 ]
 
-#: The mapper modes a replay runs (the ones that need nothing but scans and odometry).
-MAPPERS = ("scan_to_map", "icp_slam", "odometry")
 #: The columns of situations.csv.
 SITUATION_COLUMNS = ("scan", "time_s", "x", "y", "theta", "winner", "group")
-#: GTSOM input defaults: sectors, and the clipping distance in metres (the simulator's range).
-SECTORS = 16
-CLIP = 4.0
 
 Progress = Callable[[int, int], None]
 
@@ -217,11 +215,16 @@ def replay(
     }
     atomic_write(out / "replay.json", json.dumps(summary, indent=2) + "\n")
     if figures:
+        from gtsom_nav.plots.figures import draw_figures
         from gtsom_nav.plots.replay import replay_groups_figure, replay_map_figure
 
         grid = grid_mapper.occupancy_grid()
-        replay_map_figure(grid, poses, log.odometry, out / "map.png")
-        replay_groups_figure(grid, poses, groups, net, out / "groups.png")
+        draw_figures(
+            [
+                (replay_groups_figure, (grid, poses, groups, net, out / "groups.png")),
+                (replay_map_figure, (grid, poses, log.odometry, out / "map.png")),
+            ]
+        )
     return ReplayResult(out, poses, winners, groups, net, grid_mapper)
 
 

@@ -256,9 +256,11 @@ class _Evaluations:
         return rows
 
     def close(self) -> None:
-        """Drop what has not run (a run stopped by an exception); the running one ends."""
+        """Drop what has not run (a run stopped by an exception: the running one ends on its
+        own); after a whole run, wait for the idle workers to exit (at once), so that no
+        thread outlives the run (the figures fork only a process without other threads)."""
         if self._pool is not None:
-            self._pool.shutdown(wait=False, cancel_futures=True)
+            self._pool.shutdown(wait=not self._pending, cancel_futures=True)
 
 
 def _check_regular_files(out: Path, names: tuple[str, ...]) -> None:
@@ -434,10 +436,16 @@ def run_experiment(
     if figures:
         if preloading is not None:
             preloading.join()
+        from gtsom_nav.plots.figures import draw_figures
         from gtsom_nav.plots.run import groups_figure, map_figure, reward_figure
 
         reward_png, groups_png, map_png = (out / name for name in FIGURE_FILES)
-        reward_figure(typed, reward_png)
-        groups_figure(agent, groups_png)
-        map_figure(agent, map_png)
+        # The longest first: it is the one drawn here while the others draw in children.
+        draw_figures(
+            [
+                (groups_figure, (agent, groups_png)),
+                (reward_figure, (typed, reward_png)),
+                (map_figure, (agent, map_png)),
+            ]
+        )
     return RunResult(out, typed, summary, agent)

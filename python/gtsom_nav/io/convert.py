@@ -23,16 +23,11 @@ import shutil
 from pathlib import Path
 from typing import Any
 
+from gtsom_nav.analysis.constants import CONVERSIONS
 from gtsom_nav.io.logs import log_kind, read_log
 
 __all__ = ["CONVERSIONS", "convert"]
 
-#: The conversions, as ``gtsom-nav convert --help`` lists them.
-CONVERSIONS = (
-    "FILE.rawlog -> DIR (a ROS 2 bag: /scan, /odom, /tf, /tf_static)",
-    "a ROS 1 or ROS 2 bag (FILE.bag, FILE.mcap, FILE.db3, a bag folder) -> DIR (a ROS 2 bag)",
-    "FILE.simplemap[.gz] -> MAP.yaml (+ MAP.pgm: a ROS map_server map)",
-)
 
 
 def _is_simplemap(path: Path) -> bool:

@@ -14,6 +14,11 @@ from typing import Any
 __all__ = ["LineAppender", "atomic_write", "csv_text", "read_csv_rows"]
 
 
+#: The process's umask, read once at import (reading it means setting it: not thread-safe).
+_UMASK = os.umask(0o022)
+os.umask(_UMASK)
+
+
 def atomic_write(path: str | os.PathLike[str], data: str | bytes, *, durable: bool = False) -> None:
     """Write ``data`` to ``path`` atomically: a temporary file beside it, then a rename, so a
     killed process leaves the old file or the new one, never a part. ``durable`` also fsyncs
@@ -23,6 +28,7 @@ def atomic_write(path: str | os.PathLike[str], data: str | bytes, *, durable: bo
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:
+        os.fchmod(fd, 0o666 & ~_UMASK)  # mkstemp's 0600 -> what open() would have given
         if isinstance(data, bytes):
             with os.fdopen(fd, "wb") as fb:
                 fb.write(data)

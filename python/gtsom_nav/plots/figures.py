@@ -12,14 +12,17 @@ from __future__ import annotations
 import io
 import os
 import sys
+import threading
+from collections.abc import Callable, Sequence
 from typing import Any
 
-from gtsom_nav.analysis.stats import CONFIDENCE, CURVE_PERIOD
+from gtsom_nav.analysis.constants import CONFIDENCE, CURVE_PERIOD
 from gtsom_nav.io.files import atomic_write
 
 __all__ = [
     "OUTCOME_COLOURS",
     "colormap",
+    "draw_figures",
     "draw_grid",
     "draw_walls",
     "new_figure",
@@ -82,6 +85,63 @@ def save_figure(fig: Any, path: str | os.PathLike[str]) -> None:
     if "matplotlib.pyplot" in sys.modules:  # a pyplot figure: drop it from pyplot's registry
         sys.modules["matplotlib.pyplot"].close(fig)
     atomic_write(path, buf.getvalue())
+
+
+#: A figure to draw: a function and its arguments; it writes its file (save_figure: atomically).
+FigureJob = tuple[Callable[..., None], tuple[Any, ...]]
+
+
+def _cores() -> int:
+    """The cores this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        return os.cpu_count() or 1
+
+
+def draw_figures(jobs: Sequence[FigureJob]) -> None:
+    """Draw each figure ``f(*args)``, several at once where the machine allows.
+
+    matplotlib draws under the GIL, so threads would take turns: instead, on a POSIX machine
+    with more than one core and no other thread running (a fork copies only the calling
+    thread; with others alive it could copy a held lock), every figure but the first is drawn
+    in a forked child while this process draws the first. The children inherit everything
+    already imported and drawn once (the fonts), so a fork costs a few milliseconds. A child
+    that fails is drawn again here, so that its error is raised with its own traceback; a
+    figure's file is written atomically, so a failed child leaves none of it. Same figures,
+    same bytes, forked or not (a test)."""
+    jobs = list(jobs)
+    forked: list[tuple[int, FigureJob]] = []
+    if (
+        len(jobs) > 1
+        and hasattr(os, "fork")
+        and _cores() > 1
+        and threading.active_count() == 1
+    ):
+        for job in jobs[1:]:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            pid = os.fork()
+            if pid == 0:  # the child: draw, and leave without running the parent's exit code
+                code = 1
+                try:
+                    job[0](*job[1])
+                    code = 0
+                finally:
+                    os._exit(code)
+            forked.append((pid, job))
+        jobs = jobs[:1]
+    failed: list[FigureJob] = []
+    try:
+        for f, args in jobs:
+            f(*args)
+    finally:
+        for pid, job in forked:
+            _, status = os.waitpid(pid, 0)
+            if os.waitstatus_to_exitcode(status) != 0:
+                failed.append(job)
+    for f, args in failed:
+        f(*args)
 
 
 def draw_grid(ax: Any, grid: Any) -> tuple[float, float, float, float]:
