@@ -206,6 +206,12 @@ agent also raises while its world or mapper is busy in a call of its own.
           "(ties broken at random by the learner's generator, "
           "QLearner.sample_greedy_action), no reward reaches the learner; the network and "
           "mapper still adapt. Not saved. Switch between episodes only")
+      .def("set_maze", guarded(&Agent::set_maze), py::arg("maze"), py::arg("new_place") = false,
+           "keep what was learnt and change the world, between episodes. new_place False (a "
+           "moved goal, a closed door): the map, states and Q-values stay. True (another "
+           "building): the map starts empty and the states go with their Q-values; the network "
+           "stays, and with state_space.unit_prior each unit's mean Q-values seed its new "
+           "states. ValueError for a maze the robot does not fit (nothing changes)")
       .def("reseed_world", guarded(&Agent::reseed_world), py::arg("seed"),
            "reseed the world's generator (noise, start draws), between episodes")
       .def("set_q_values", guarded(&Agent::set_q_values), py::arg("state"), py::arg("values"),

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <istream>
+#include <map>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -100,7 +101,10 @@ struct Agent::Impl {
       for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i] = ws.scan.ranges[i] * inv_range;
     }
     const GtsomStep g = gtsom.step(inputs.data());
-    for (UnitId unit : g.removed) learner.remove_states(space->remove_unit(unit));
+    for (UnitId unit : g.removed) {
+      learner.remove_states(space->remove_unit(unit));
+      if (!moved_priors.empty()) moved_priors.erase(unit);
+    }
     bonus = 0.0;
     if (episode_start) {
       mapper.reset_episode(ws.true_pose, &ws.scan);
@@ -128,7 +132,31 @@ struct Agent::Impl {
       gtsom.group_of(g.winner, query.winner_group);
     }
     obs = space->identify(query);
-    if (obs.is_new) learner.add_state(obs.state, obs.inherit_from);
+    if (obs.is_new) {
+      learner.add_state(obs.state, obs.inherit_from);
+      if (obs.inherit_from == kNoState && sp.unit_prior && sp.kind == StateSpaceKind::gtsom)
+        start_from_unit_prior(obs.state, g.winner);
+    }
+  }
+
+  // StateSpaceParams::unit_prior: the mean Q-values of the unit's other states, else those
+  // it had before set_maze moved it (else the learner's initial value stays).
+  void start_from_unit_prior(StateId state, UnitId unit) {
+    const auto& states = static_cast<const GtsomStateSpace&>(*space).states_of_unit(unit);
+    std::vector<double> mean(static_cast<std::size_t>(params.q_learning.n_actions), 0.0);
+    int n = 0;
+    for (StateId other : states) {
+      if (other == state) continue;
+      const std::vector<double> q = learner.q_values(other);
+      for (std::size_t a = 0; a < mean.size(); ++a) mean[a] += q[a];
+      ++n;
+    }
+    if (n > 0) {
+      for (double& v : mean) v /= n;
+      learner.set_q_values(state, mean);
+    } else if (const auto it = moved_priors.find(unit); it != moved_priors.end()) {
+      learner.set_q_values(state, it->second);
+    }
   }
 
   void finish_episode(Outcome outcome) {
@@ -169,6 +197,9 @@ struct Agent::Impl {
   bool recording = false;
   std::vector<AgentStep> trace;
   bool learning = true;  // off: greedy evaluation (set_learning)
+  // Per unit, the mean Q-values of the states it had when set_maze(new_place) dropped them
+  // (StateSpaceParams::unit_prior); ordered, so that a checkpoint is the same bytes.
+  std::map<UnitId, std::vector<double>> moved_priors;
 };
 
 Agent::Agent(Maze maze, AgentParams params) {
@@ -274,7 +305,8 @@ namespace io = detail::io;
 // holds the components' own frames.
 // 3: the maze's content hash after its name (a maze is identified by its walls, starts and
 // goal, not its name).
-constexpr std::uint32_t kAgentVersion = 3;
+// 4: the units' priors from set_maze(new_place) after the learner.
+constexpr std::uint32_t kAgentVersion = 4;
 
 void write_record(std::ostream& os, const EpisodeRecord& r) {
   io::write_pod<std::int64_t>(os, r.episode);
@@ -321,6 +353,11 @@ void Agent::save(std::ostream& stream, const std::string& tag) const {
   m.mapper.save(os);
   m.space->save(os);
   m.learner.save(os);
+  io::write_pod<std::uint64_t>(os, m.moved_priors.size());
+  for (const auto& [unit, values] : m.moved_priors) {
+    io::write_pod<std::int64_t>(os, unit);
+    io::write_vector(os, values);
+  }
   io::write_frame(stream, kAgentTag, kAgentVersion, os.str());
   if (!stream) throw std::runtime_error("Agent.save: write failed");
 }
@@ -373,8 +410,52 @@ Agent Agent::load(Maze maze, AgentParams params, std::istream& stream,
   m.mapper = GridMapper::load(is);
   m.space = load_state_space(is);
   m.learner = QLearner::load(is);
+  const auto n_priors = io::read_pod<std::uint64_t>(is, "unit priors");
+  if (n_priors > (std::uint64_t{1} << 32)) throw std::runtime_error("AGENT checkpoint corrupt");
+  for (std::uint64_t k = 0; k < n_priors; ++k) {
+    const auto unit = io::read_pod<std::int64_t>(is, "unit prior");
+    std::vector<double> values = io::read_vector<double>(is, "unit prior", 1u << 10);
+    if (unit < 0 || values.size() != static_cast<std::size_t>(m.params.q_learning.n_actions) ||
+        !m.moved_priors.emplace(static_cast<UnitId>(unit), std::move(values)).second) {
+      throw std::runtime_error("AGENT checkpoint corrupt: unit prior " + std::to_string(k));
+    }
+  }
   io::expect_end(is, kAgentTag);
   return agent;
+}
+
+void Agent::set_maze(Maze maze, bool new_place) {
+  Impl& m = *impl_;
+  if (m.in_episode) throw std::logic_error("Agent.set_maze: only between episodes");
+  // Everything is built first (the new world validates the maze), then swapped in: a refused
+  // maze changes nothing.
+  std::stringstream world_state(std::ios::in | std::ios::out | std::ios::binary);
+  m.world.save(world_state);
+  World world(std::move(maze), m.params.world, component_seed(m.params.seed, kWorldSeedTag));
+  world.load_state(world_state);
+  if (!new_place) {
+    m.world = std::move(world);
+    return;
+  }
+  GridMapper mapper(m.params.mapper, component_seed(m.params.seed, kMapperSeedTag));
+  std::map<UnitId, std::vector<double>> priors = m.moved_priors;
+  std::map<UnitId, std::pair<std::vector<double>, int>> sums;
+  for (const StateInfo& info : m.space->states()) {
+    if (info.unit < 0) continue;  // a grid cell
+    auto& [sum, n] = sums[info.unit];
+    const std::vector<double> q = m.learner.q_values(info.id);
+    if (sum.empty()) sum.assign(q.size(), 0.0);
+    for (std::size_t a = 0; a < q.size(); ++a) sum[a] += q[a];
+    ++n;
+  }
+  for (auto& [unit, acc] : sums) {
+    for (double& v : acc.first) v /= acc.second;
+    priors[unit] = std::move(acc.first);  // newer than a prior of an earlier move
+  }
+  m.learner.remove_states(m.space->clear());
+  m.world = std::move(world);
+  m.mapper = std::move(mapper);
+  m.moved_priors = std::move(priors);
 }
 
 void Agent::set_learning(bool on) {

@@ -21,7 +21,8 @@ using detail::kPi;
 namespace io = detail::io;
 constexpr const char* kTag = "STATE_SPACE";
 // 3: one frame (tag, version, length, payload, checksum over the whole frame).
-constexpr std::uint32_t kVersion = 3;
+// 4: StateSpaceParams.unit_prior; a grid's first id (GridStateSpace::clear).
+constexpr std::uint32_t kVersion = 4;
 
 std::string num(double v) {
   std::string s = std::to_string(v);
@@ -224,6 +225,16 @@ std::vector<StateId> GtsomStateSpace::remove_unit(UnitId unit) {
   return removed;
 }
 
+std::vector<StateId> GtsomStateSpace::clear() {
+  std::vector<StateId> removed;
+  removed.reserve(unit_of_state_.size());
+  for (const auto& [id, unit] : unit_of_state_) removed.push_back(id);
+  std::sort(removed.begin(), removed.end());
+  states_of_unit_.clear();
+  unit_of_state_.clear();
+  return removed;
+}
+
 bool GtsomStateSpace::has_state(StateId state) const { return unit_of_state_.count(state) > 0; }
 
 StateInfo GtsomStateSpace::state_info(StateId state) const {
@@ -338,7 +349,8 @@ GridStateSpace::Cell GridStateSpace::cell_of(const Pose2D& pose) const {
 
 StateObservation GridStateSpace::identify(const StateQuery& query) {
   const Cell c = cell_of(query.pose);
-  auto [it, inserted] = state_of_cell_.emplace(c, static_cast<StateId>(cells_.size()));
+  auto [it, inserted] =
+      state_of_cell_.emplace(c, first_id_ + static_cast<StateId>(cells_.size()));
   if (!inserted) return {it->second, false, kNoState};
   const StateId inherit = params_.inherit_values ? nearest_visited(c) : kNoState;
   cells_.push_back(c);
@@ -379,7 +391,8 @@ StateId GridStateSpace::nearest_visited(const Cell& c) const {
     for (std::size_t id = 0; id < cells_.size(); ++id) {
       const Cell& o = cells_[id];
       if (o.heading == c.heading)
-        consider(std::int64_t{o.i} - c.i, std::int64_t{o.j} - c.j, static_cast<StateId>(id));
+        consider(std::int64_t{o.i} - c.i, std::int64_t{o.j} - c.j,
+                 first_id_ + static_cast<StateId>(id));
     }
   }
   return best;
@@ -387,12 +400,21 @@ StateId GridStateSpace::nearest_visited(const Cell& c) const {
 
 std::vector<StateId> GridStateSpace::remove_unit(UnitId /*unit*/) { return {}; }
 
+std::vector<StateId> GridStateSpace::clear() {
+  std::vector<StateId> removed(cells_.size());
+  for (std::size_t k = 0; k < cells_.size(); ++k) removed[k] = first_id_ + static_cast<StateId>(k);
+  first_id_ += static_cast<StateId>(cells_.size());
+  cells_.clear();
+  state_of_cell_.clear();
+  return removed;
+}
+
 bool GridStateSpace::has_state(StateId state) const {
-  return state >= 0 && state < static_cast<StateId>(cells_.size());
+  return state >= first_id_ && state - first_id_ < static_cast<StateId>(cells_.size());
 }
 
 StateInfo GridStateSpace::info_of(StateId id) const {
-  const Cell& c = cells_[static_cast<std::size_t>(id)];
+  const Cell& c = cells_[static_cast<std::size_t>(id - first_id_)];
   const double width = 2.0 * kPi / params_.heading_bins;
   double theta = c.heading * width;
   if (theta > kPi) theta -= 2.0 * kPi;  // keep (-pi, pi]
@@ -411,8 +433,8 @@ StateInfo GridStateSpace::state_info(StateId state) const {
 std::vector<StateInfo> GridStateSpace::states() const {
   std::vector<StateInfo> out;
   out.reserve(cells_.size());
-  for (std::size_t id = 0; id < cells_.size(); ++id)
-    out.push_back(info_of(static_cast<StateId>(id)));
+  for (std::size_t k = 0; k < cells_.size(); ++k)
+    out.push_back(info_of(first_id_ + static_cast<StateId>(k)));
   return out;
 }
 
@@ -420,6 +442,7 @@ void GridStateSpace::save(std::ostream& stream) const {
   std::ostringstream os(std::ios::binary);
   io::write_pod(os, static_cast<std::uint8_t>(StateSpaceKind::grid));
   detail::write_fields(os, params_);
+  io::write_pod<std::int64_t>(os, first_id_);
   io::write_pod<std::uint64_t>(os, cells_.size());
   for (const Cell& c : cells_) {
     io::write_pod(os, c.i);
@@ -432,15 +455,18 @@ void GridStateSpace::save(std::ostream& stream) const {
 
 std::unique_ptr<GridStateSpace> GridStateSpace::load_body(std::istream& is) {
   auto space = std::make_unique<GridStateSpace>(read_params(is, StateSpaceKind::grid));
+  space->first_id_ = io::read_pod<std::int64_t>(is, "first id");
   const auto n = io::read_pod<std::uint64_t>(is, "number of cells");
-  if (n > (std::uint64_t{1} << 40)) throw std::runtime_error("state space checkpoint corrupt");
+  if (n > (std::uint64_t{1} << 40) || space->first_id_ < 0 ||
+      space->first_id_ > (std::int64_t{1} << 62))
+    throw std::runtime_error("state space checkpoint corrupt");
   for (std::uint64_t k = 0; k < n; ++k) {
     Cell c;
     c.i = io::read_pod<std::int32_t>(is, "cell i");
     c.j = io::read_pod<std::int32_t>(is, "cell j");
     c.heading = io::read_pod<std::int32_t>(is, "cell heading");
     if (c.heading < 0 || c.heading >= space->params_.heading_bins ||
-        !space->state_of_cell_.emplace(c, static_cast<StateId>(k)).second) {
+        !space->state_of_cell_.emplace(c, space->first_id_ + static_cast<StateId>(k)).second) {
       throw std::runtime_error("state space checkpoint corrupt: cell " + std::to_string(k));
     }
     space->cells_.push_back(c);

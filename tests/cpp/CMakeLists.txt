@@ -11,6 +11,7 @@ add_executable(gtsom_nav_tests
   test_q_learner.cpp
   test_q_lambda.cpp
   test_agent.cpp
+  test_agent_set_maze.cpp
   test_exploration.cpp
   test_evaluation.cpp
   test_golden.cpp

@@ -372,6 +372,30 @@ TEST(GridStateSpace, InheritanceMatchesABruteForceSearchWhetherItLooksUpOrScans)
   EXPECT_GT(visited.size(), 100u);  // the look-up branch ran
 }
 
+TEST(StateSpaces, ClearDropsEveryStateAndTheIdsGoOnThroughACheckpoint) {
+  for (const StateSpaceKind kind : {StateSpaceKind::gtsom, StateSpaceKind::grid}) {
+    StateSpaceParams p;
+    p.kind = kind;
+    auto space = make_state_space(p);
+    for (int k = 0; k < 5; ++k) space->identify(at(k % 2, 1.0 * k, 0.0));
+    const std::vector<StateId> dropped = space->clear();
+    EXPECT_EQ(dropped, (std::vector<StateId>{0, 1, 2, 3, 4}));
+    EXPECT_EQ(space->n_states(), 0);
+    EXPECT_FALSE(space->has_state(0));
+    EXPECT_EQ(space->n_created(), 5);
+    std::stringstream buf;
+    space->save(buf);
+    auto loaded = load_state_space(buf);
+    // The same place as before the clear is a new state, with the next id, in both copies.
+    const auto a = space->identify(at(0, 0.0, 0.0)), b = loaded->identify(at(0, 0.0, 0.0));
+    EXPECT_TRUE(a.is_new);
+    EXPECT_EQ(a.state, 5);
+    EXPECT_EQ(b.state, 5);
+    EXPECT_TRUE(space->has_state(5));
+    EXPECT_EQ(space->state_info(5).anchor.x, loaded->state_info(5).anchor.x);
+  }
+}
+
 TEST(GridStateSpace, SaveLoadAndFactory) {
   StateSpaceParams p;
   p.kind = StateSpaceKind::grid;

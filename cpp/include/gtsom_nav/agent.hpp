@@ -194,6 +194,18 @@ class Agent {
   /// errors.
   void set_q_values(StateId state, const std::vector<double>& values);
 
+  /// Keep what the agent learnt and change its world: `maze` replaces the maze (the world is
+  /// rebuilt on it; its generator goes on). With new_place false (a moved goal, a closed door:
+  /// the same place), the map, the states and their Q-values stay, and the map updates as the
+  /// robot sees the change. With new_place true (another building), what is bound to the old
+  /// place goes: the map starts empty and every state is dropped with its Q-values; what holds
+  /// anywhere stays: the network (its units and groups), the learner's generator and
+  /// counters, and, for StateSpaceParams::unit_prior, each unit's mean Q-values over the
+  /// states it had, which its new states then start from. Only between episodes
+  /// (std::logic_error); a maze the robot does not fit is refused (std::invalid_argument)
+  /// and nothing changes. A checkpoint written after it names the new maze.
+  void set_maze(Maze maze, bool new_place = false);
+
   /// Write the whole agent exactly (network, state table, Q-values, map and localization,
   /// every generator's state, counters, episode records) in a versioned binary format, so
   /// that a loaded agent continues bit for bit. Only between episodes (std::logic_error

@@ -88,6 +88,13 @@ struct StateSpaceParams {
   double inherit_radius = 0.40;
   /// With inherit_values: whose states may be inherited from (see InheritScope).
   InheritScope inherit_scope = InheritScope::any_unit;
+  /// A new GTSOM state that has no state to inherit from (inherit_values off, or none within
+  /// inherit_radius) starts from the mean Q-values of its unit's other states, wherever they
+  /// are, or else of the states the unit had before Agent::set_maze moved it to a new place:
+  /// what was learnt in a situation (a wall ahead, a junction) then holds where it recurs, in
+  /// this maze or the next (issue 12's situation-level prior). Off in the paper. Grid states
+  /// belong to no unit: ignored there.
+  bool unit_prior = false;
 
   // ---- GridStateSpace --------------------------------------------------------------------
   /// Side of a square grid cell. Metres, > 0.
@@ -149,6 +156,9 @@ class StateSpace {
   /// order) so that per-state tables elsewhere can drop them too. An unknown unit (one that
   /// never won) owns nothing: returns an empty list. Grid states belong to no unit.
   virtual std::vector<StateId> remove_unit(UnitId unit) = 0;
+  /// Drop every state (Agent::set_maze to a new place) and return their ids, sorted. The ids
+  /// go on from where they were: never reused.
+  virtual std::vector<StateId> clear() = 0;
 
   /// Number of live states.
   virtual int n_states() const = 0;
@@ -189,6 +199,7 @@ class GtsomStateSpace final : public StateSpace {
   /// contain the winner.
   StateObservation identify(const StateQuery& query) override;
   std::vector<StateId> remove_unit(UnitId unit) override;
+  std::vector<StateId> clear() override;
 
   int n_states() const override { return static_cast<int>(unit_of_state_.size()); }
   std::int64_t n_created() const override { return next_id_; }
@@ -234,9 +245,13 @@ class GridStateSpace final : public StateSpace {
   StateObservation identify(const StateQuery& query) override;
   /// Grid states belong to no unit: always empty.
   std::vector<StateId> remove_unit(UnitId unit) override;
+  /// Forget every visited cell; the next cell visited gets the next id (ids go on).
+  std::vector<StateId> clear() override;
 
   int n_states() const override { return static_cast<int>(cells_.size()); }
-  std::int64_t n_created() const override { return static_cast<std::int64_t>(cells_.size()); }
+  std::int64_t n_created() const override {
+    return first_id_ + static_cast<std::int64_t>(cells_.size());
+  }
   bool has_state(StateId state) const override;
   StateInfo state_info(StateId state) const override;
   std::vector<StateInfo> states() const override;
@@ -265,7 +280,8 @@ class GridStateSpace final : public StateSpace {
 
   StateSpaceParams params_;
   std::unordered_map<Cell, StateId, CellHash> state_of_cell_;
-  std::vector<Cell> cells_;  // cells_[id]: ids are dense, grid states are never removed
+  std::vector<Cell> cells_;  // cells_[id - first_id_]: dense, removed only all at once (clear)
+  StateId first_id_ = 0;     // the id of cells_[0]: the states cleared before it
 };
 
 }  // namespace gtsom_nav
