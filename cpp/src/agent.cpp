@@ -1,5 +1,6 @@
 #include "gtsom_nav/agent.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <istream>
 #include <map>
@@ -140,7 +141,10 @@ struct Agent::Impl {
   }
 
   // StateSpaceParams::unit_prior: the mean Q-values of the unit's other states, else those
-  // it had before set_maze moved it (else the learner's initial value stays).
+  // it had before set_maze moved it (else the learner's initial value stays), shifted so that
+  // the best action starts at the initial value: what transfers is how much worse each action
+  // is in the situation (forward, facing a wall), not the value of the place (how far the
+  // goal was), and a new state stays as optimistic as any other.
   void start_from_unit_prior(StateId state, UnitId unit) {
     const auto& states = static_cast<const GtsomStateSpace&>(*space).states_of_unit(unit);
     std::vector<double> mean(static_cast<std::size_t>(params.q_learning.n_actions), 0.0);
@@ -153,10 +157,14 @@ struct Agent::Impl {
     }
     if (n > 0) {
       for (double& v : mean) v /= n;
-      learner.set_q_values(state, mean);
     } else if (const auto it = moved_priors.find(unit); it != moved_priors.end()) {
-      learner.set_q_values(state, it->second);
+      mean = it->second;
+    } else {
+      return;
     }
+    const double shift = params.q_learning.initial_value - *std::max_element(mean.begin(), mean.end());
+    for (double& v : mean) v += shift;
+    learner.set_q_values(state, mean);
   }
 
   void finish_episode(Outcome outcome) {

@@ -2,6 +2,7 @@
 // maze: a new place), the unit prior its new states start from, and the refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -100,9 +101,12 @@ TEST(AgentSetMaze, ANewPlaceDropsStatesAndMapKeepsTheNetworkAndSeedsNewStatesFro
   EXPECT_EQ(now[0].id, created);  // ids go on: never reused within the agent's learner
   const auto it = mean.find(now[0].unit);
   ASSERT_NE(it, mean.end()) << "the first winner owned no state before the move";
+  // Shifted so that the best action starts at the initial value.
   const auto q = a.learner().q_values(now[0].id);
   ASSERT_EQ(q.size(), it->second.size());
-  for (std::size_t k = 0; k < q.size(); ++k) EXPECT_DOUBLE_EQ(q[k], it->second[k]);
+  const double best = *std::max_element(it->second.begin(), it->second.end());
+  for (std::size_t k = 0; k < q.size(); ++k)
+    EXPECT_DOUBLE_EQ(q[k], it->second[k] - best + prior_params(5).q_learning.initial_value);
   while (a.in_episode()) a.step();
   // The priors survive a checkpoint.
   const std::string data = bytes_of(a);

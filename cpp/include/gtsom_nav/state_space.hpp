@@ -90,10 +90,12 @@ struct StateSpaceParams {
   InheritScope inherit_scope = InheritScope::any_unit;
   /// A new GTSOM state that has no state to inherit from (inherit_values off, or none within
   /// inherit_radius) starts from the mean Q-values of its unit's other states, wherever they
-  /// are, or else of the states the unit had before Agent::set_maze moved it to a new place:
-  /// what was learnt in a situation (a wall ahead, a junction) then holds where it recurs, in
-  /// this maze or the next (issue 12's situation-level prior). Off in the paper. Grid states
-  /// belong to no unit: ignored there.
+  /// are, or else of the states the unit had before Agent::set_maze moved it to a new place,
+  /// shifted so that the best action starts at the learner's initial value: how much worse
+  /// each action is in a situation (forward, facing a wall) then holds where the situation
+  /// recurs, in this maze or the next, while the place's value (how far the goal was) does not
+  /// carry over (docs/design.md §4.1). Off in the paper. Grid states belong to no
+  /// unit: ignored there.
   bool unit_prior = false;
 
   // ---- GridStateSpace --------------------------------------------------------------------

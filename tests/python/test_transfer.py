@@ -1,0 +1,90 @@
+"""Agent.set_maze from Python and the change-and-transfer studies (experiments/transfer.py):
+refusals that change nothing, the moved and closed crosses, hand-computed windows, and rows
+that are the same for the same seed, in a process pool or not."""
+
+from __future__ import annotations
+
+import pytest
+
+import gtsom_nav
+from gtsom_nav import Config, Maze
+from gtsom_nav.experiments import transfer
+from gtsom_nav.experiments.run import agent_params
+
+
+def small() -> Config:
+    return Config.preset("default").set("world.max_steps", 120)
+
+
+def test_set_maze_refuses_a_maze_the_robot_does_not_fit_and_changes_nothing():
+    config = small().set("world.robot_radius", 0.3)
+    agent = gtsom_nav.Agent(Maze.builtin("cross"), agent_params(config))
+    agent.run(2)
+    before = agent.to_bytes()
+    narrow = Maze.from_ascii("#######\n#S...G#\n#######\n", 0.5)  # 0.5 m corridor
+    with pytest.raises(ValueError, match="radius"):
+        agent.set_maze(narrow)
+    assert agent.to_bytes() == before
+    assert agent.maze.name == "cross"
+    agent.begin_episode()
+    with pytest.raises(RuntimeError, match="between episodes"):
+        agent.set_maze(Maze.builtin("t_maze"))
+
+
+def test_set_maze_to_a_new_place_keeps_the_network_and_drops_states():
+    agent = gtsom_nav.Agent(Maze.builtin("cross"), agent_params(small()))
+    agent.run(3)
+    units = agent.gtsom.n_units
+    assert agent.state_space.n_states > 0
+    agent.set_maze(Maze.builtin("corridor"), new_place=True)
+    assert agent.maze.name == "corridor"
+    assert agent.state_space.n_states == 0 and agent.gtsom.n_units == units
+    record = agent.run_episode()
+    assert record.n_states > 0
+    # A checkpoint after the move is of the new maze.
+    data = agent.to_bytes()
+    with pytest.raises(RuntimeError, match="maze"):
+        gtsom_nav.Agent.from_bytes(Maze.builtin("cross"), agent.params, data)
+    assert gtsom_nav.Agent.from_bytes(Maze.builtin("corridor"), agent.params, data).to_bytes() == data
+
+
+def test_the_moved_goal_and_the_closed_door_are_the_cross_changed():
+    cross = Maze.builtin("cross")
+    moved, closed = transfer.cross_goal_west(), transfer.cross_south_closed()
+    assert [(w.a, w.b) for w in moved.walls] == [(w.a, w.b) for w in cross.walls]
+    assert moved.name == "cross" and moved.content_hash != cross.content_hash
+    assert (moved.goal.x, moved.goal.y) == (-cross.goal.y, 0.0)
+    assert len(closed.walls) == len(cross.walls) + 1
+    # No start in the closed (south) arm, none in the goal.
+    assert all(not transfer._in_south_arm(s.x, s.y) for s in closed.starts)
+    assert all(abs(s.x - moved.goal.x) + abs(s.y - moved.goal.y) > 1.0 for s in moved.starts)
+
+
+def test_episodes_to_rate_by_hand():
+    g, c = "goal", "collision"
+    assert transfer.episodes_to_rate([c, g, g, g, c], window=4, rate=0.75) == 4
+    assert transfer.episodes_to_rate([c, g, c, g, g], window=4, rate=0.75) == 5
+    assert transfer.episodes_to_rate([g, g, g], window=4, rate=0.75) is None  # never a window
+    assert transfer.episodes_to_rate([c] * 30) is None
+
+
+def test_a_study_row_is_the_same_for_the_same_seed_in_a_pool_or_not():
+    config = small()
+    direct = transfer.goal_moved(config, 4, train=4, after=6)
+    assert set(direct) == {
+        "seed", "trained_first_goal", "trained_to_80", "trained_collisions_50",
+        "fresh_first_goal", "fresh_to_80", "fresh_collisions_50",
+    }  # fmt: skip
+    assert direct == transfer.goal_moved(config, 4, train=4, after=6)
+    pooled = transfer.run_study("goal_moved", config, [4, 5], workers=2, train=4, after=6)
+    assert pooled[0] == direct and pooled[1]["seed"] == 5
+    with pytest.raises(ValueError, match="unknown study"):
+        transfer.run_study("nope", config, [1])
+
+
+def test_the_door_and_new_maze_studies_report_what_they_measure():
+    config = small()
+    door = transfer.door_closed(config, 2, train=6, after=4)
+    assert door["units_only_south"] >= 0 and door["states_south_before"] >= door["states_south_after"] >= 0
+    new = transfer.new_maze(config, 2, maze="corridor", train=4, after=5)
+    assert 0 <= new["trained_collisions_20"] <= 5 and 0 <= new["fresh_collisions_20"] <= 5
