@@ -168,7 +168,7 @@ def test_faculty_is_a_builtin_name(faculty):
     assert "faculty" in builtin_names() and "cross" in builtin_names()
     assert builtin_names() == sorted(builtin_names())
     assert faculty.name == "faculty"
-    assert packaged_maze_path("faculty").is_file() and set(PACKAGED_MAZES) == {"faculty"}
+    assert packaged_maze_path("faculty").is_file() and PACKAGED_MAZES["faculty"] == "faculty.yaml"
     # The same maze as the YAML file given by path (the file's own keys say how).
     assert load_maze(str(packaged_maze_path("faculty"))).content_hash == faculty.content_hash
 
