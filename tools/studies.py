@@ -12,7 +12,6 @@ import argparse
 import math
 import sys
 from collections.abc import Sequence
-from pathlib import Path
 from typing import Any
 
 from gtsom_nav import Config
@@ -76,7 +75,7 @@ def section(
         out += ["", f"<details><summary>{name}: every seed</summary>", ""]
         out += seed_table(rows, keys)
         out += ["", "</details>"]
-    return out + [""]
+    return [*out, ""]
 
 
 def main() -> int:
@@ -103,11 +102,11 @@ def main() -> int:
     moved = {n: run("goal_moved", o) for n, o in VARIANTS.items()}
     lines += section(
         "The goal moves after 150 episodes on the cross",
-        "The goal moves from the north arm's end to the west arm's (`cross_goal_west`); the trained "
-        "agent goes on (`Agent.set_maze`, the same place); a fresh agent of the same seed learns "
-        "the moved cross. Episodes counted after the move. Bar: the trained agent finds the new "
-        "goal no later than the fresh one (median) and reaches 80% success over 20 episodes "
-        "sooner.",
+        "The goal moves from the north arm's end to the west arm's (`cross_goal_west`); the "
+        "trained agent goes on (`Agent.set_maze`, the same place); a fresh agent of the same "
+        "seed learns the moved cross. Episodes counted after the move. Bar: the trained agent "
+        "finds the new goal no later than the fresh one (median) and reaches 80% success over "
+        "20 episodes sooner.",
         {f"{n}, {who}": [{"seed": r["seed"], **{k.split("_", 1)[1]: v for k, v in r.items()
                                                  if k.startswith(who)}} for r in rows]
          for n, rows in moved.items() for who in ("trained", "fresh")},

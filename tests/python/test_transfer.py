@@ -45,7 +45,9 @@ def test_set_maze_to_a_new_place_keeps_the_network_and_drops_states():
     data = agent.to_bytes()
     with pytest.raises(RuntimeError, match="maze"):
         gtsom_nav.Agent.from_bytes(Maze.builtin("cross"), agent.params, data)
-    assert gtsom_nav.Agent.from_bytes(Maze.builtin("corridor"), agent.params, data).to_bytes() == data
+    assert (
+        gtsom_nav.Agent.from_bytes(Maze.builtin("corridor"), agent.params, data).to_bytes() == data
+    )
 
 
 def test_the_moved_goal_and_the_closed_door_are_the_cross_changed():
@@ -85,6 +87,9 @@ def test_a_study_row_is_the_same_for_the_same_seed_in_a_pool_or_not():
 def test_the_door_and_new_maze_studies_report_what_they_measure():
     config = small()
     door = transfer.door_closed(config, 2, train=6, after=4)
-    assert door["units_only_south"] >= 0 and door["states_south_before"] >= door["states_south_after"] >= 0
+    assert (
+        door["units_only_south"] >= 0
+        and door["states_south_before"] >= door["states_south_after"] >= 0
+    )
     new = transfer.new_maze(config, 2, maze="corridor", train=4, after=5)
     assert 0 <= new["trained_collisions_20"] <= 5 and 0 <= new["fresh_collisions_20"] <= 5

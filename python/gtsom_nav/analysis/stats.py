@@ -36,7 +36,6 @@ __all__ = [
 ]
 
 
-
 def interquartile_mean(values: Any, axis: int = -1) -> Any:
     """The interquartile mean: the mean of what remains after cutting ``floor(n/4)`` of the
     sorted values from each end (``scipy.stats.trim_mean(x, 0.25)``, rliable's IQM), along

@@ -191,7 +191,6 @@ class Scenario:
         return sum(len(p.X) for p in self.phases)
 
 
-
 #: Every scenario, in the order the demo runs them.
 SCENARIOS: tuple[str, ...] = tuple(s for group in STREAMS.values() for s in group)
 

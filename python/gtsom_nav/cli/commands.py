@@ -131,8 +131,8 @@ def cmd_render(args: argparse.Namespace) -> int:
 def cmd_demo(args: argparse.Namespace) -> int:
     """``gtsom-nav demo``: the test streams into a folder, and a table of what the networks
     learnt; ``--stream corridor``: the corridor demo (prints only)."""
-    from gtsom_nav.experiments.demo import network_params, run_streams, summary_table
     from gtsom_nav.experiments.demo import main as corridor_demo
+    from gtsom_nav.experiments.demo import network_params, run_streams, summary_table
 
     if args.stream == "corridor":
         if args.out is not None:

@@ -10,11 +10,11 @@ import time
 from pathlib import Path
 from typing import IO, Any
 
-from gtsom_nav.cli.args import folder_path, non_negative_int, positive_float, positive_int
 from gtsom_nav.analysis.constants import CONVERSIONS
 from gtsom_nav.analysis.constants import REPLAY_CLIP as CLIP
 from gtsom_nav.analysis.constants import REPLAY_MAPPERS as MAPPERS
 from gtsom_nav.analysis.constants import REPLAY_SECTORS as SECTORS
+from gtsom_nav.cli.args import folder_path, non_negative_int, positive_float, positive_int
 
 __all__ = ["ScanProgress", "add_log_parsers", "cmd_convert", "cmd_replay"]
 

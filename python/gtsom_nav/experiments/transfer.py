@@ -80,7 +80,9 @@ def _outcomes(records: Sequence[Any]) -> list[str]:
     return [str(r.outcome).rsplit(".", 1)[-1] for r in records]
 
 
-def episodes_to_rate(outcomes: Sequence[str], window: int = RATE_WINDOW, rate: float = RATE) -> int | None:
+def episodes_to_rate(
+    outcomes: Sequence[str], window: int = RATE_WINDOW, rate: float = RATE
+) -> int | None:
     """The first episode (1-based) that ends a ``window``-episode window with at least
     ``rate`` goals, or None."""
     need = math.ceil(rate * window - 1e-9)

@@ -29,7 +29,6 @@ from gtsom_nav.io.logs import log_kind, read_log
 __all__ = ["CONVERSIONS", "convert"]
 
 
-
 def _is_simplemap(path: Path) -> bool:
     return path.name.endswith((".simplemap", ".simplemap.gz"))
 

@@ -112,12 +112,7 @@ def draw_figures(jobs: Sequence[FigureJob]) -> None:
     same bytes, forked or not (a test)."""
     jobs = list(jobs)
     forked: list[tuple[int, FigureJob]] = []
-    if (
-        len(jobs) > 1
-        and hasattr(os, "fork")
-        and _cores() > 1
-        and threading.active_count() == 1
-    ):
+    if len(jobs) > 1 and hasattr(os, "fork") and _cores() > 1 and threading.active_count() == 1:
         for job in jobs[1:]:
             sys.stdout.flush()
             sys.stderr.flush()
