@@ -9,7 +9,6 @@ Usage: .venv/bin/python tools/studies.py [--seeds 1000-1019] [--out docs/results
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from collections.abc import Sequence
 from typing import Any
@@ -36,13 +35,18 @@ def config_of(overrides: Sequence[str]) -> Config:
     return c
 
 
+#: What "never" counts as: later than any episode (finite, so that bootstrap percentiles
+#: interpolate between numbers).
+NEVER = 1e9
+
+
 def number(v: Any) -> float:
-    """A cell as a number: None (never) counts as infinity (later than any episode)."""
-    return math.inf if v is None else float(v)
+    """A cell as a number: None (never) counts as NEVER."""
+    return NEVER if v is None else float(v)
 
 
 def show(v: float) -> str:
-    if math.isinf(v):
+    if v >= NEVER:
         return "never"
     return f"{v:g}" if v == int(v) else f"{v:.2f}"
 
@@ -52,7 +56,7 @@ def summary(rows: list[dict[str, Any]], key: str) -> str:
     values = [number(r[key]) for r in rows]
     m = float(median(values))
     low, high = stratified_bootstrap_ci([values], statistic=median)
-    never = sum(math.isinf(v) for v in values)
+    never = sum(v >= NEVER for v in values)
     tail = f", never in {never}" if never else ""
     return f"{show(m)} [{show(low)}, {show(high)}]{tail}"
 

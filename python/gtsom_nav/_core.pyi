@@ -1329,7 +1329,7 @@ class StateSpaceParams:
     @property
     def inherit_radius(self) -> float:
         """
-        With inherit_values: how far an existing state may be from the new state's anchor to be inherited from (inclusive). Metres, >= 0. §8 measured R and 0.6 m.
+        With inherit_values: how far an existing state may be from the new state's anchor to be inherited from (inclusive; for grid cells, centre to centre). Metres, >= 0. §8 measured R and 0.6 m.
         """
     @inherit_radius.setter
     def inherit_radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1345,7 +1345,7 @@ class StateSpaceParams:
     @property
     def inherit_values(self) -> bool:
         """
-        A new state inherits the Q-values of the nearest existing state (of any unit) within inherit_radius (and, with a heading anchor, within heading_tolerance). docs/design.md §8: makes up for the network's instability. Off in the paper.
+        A new state inherits the Q-values of the nearest existing state (of any unit) within inherit_radius (and, with a heading anchor, within heading_tolerance). docs/design.md §8: makes up for the network's instability. Off in the paper. Both kinds: a new grid cell inherits from the nearest visited cell of its heading bin (GridStateSpace::identify).
         """
     @inherit_values.setter
     def inherit_values(self, value: bool) -> None:
@@ -1381,6 +1381,14 @@ class StateSpaceParams:
         """
     @radius.setter
     def radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unit_prior(self) -> bool:
+        """
+        A new GTSOM state that has no state to inherit from (inherit_values off, or none within inherit_radius) starts from the mean Q-values of its unit's other states, wherever they are, or else of the states the unit had before Agent::set_maze moved it to a new place, shifted so that the best action starts at the learner's initial value: how much worse each action is in a situation (forward, facing a wall) then holds where the situation recurs, in this maze or the next, while the place's value (how far the goal was) does not carry over (docs/design.md §4.1). Off in the paper. Grid states belong to no unit: ignored there.
+        """
+    @unit_prior.setter
+    def unit_prior(self, value: bool) -> None:
         ...
 class StateQuery:
     """
@@ -2995,6 +3003,10 @@ class Agent:
     def run_episode(self) -> EpisodeRecord:
         """
         a whole episode, GIL released; returns its EpisodeRecord
+        """
+    def set_maze(self, maze: Maze, new_place: bool = False) -> None:
+        """
+        keep what was learnt and change the world, between episodes. new_place False (a moved goal, a closed door): the map, states and Q-values stay. True (another building): the map starts empty and the states go with their Q-values; the network stays, and with state_space.unit_prior each unit's mean Q-values seed its new states. ValueError for a maze the robot does not fit (nothing changes)
         """
     def set_q_values(self, state: typing.SupportsInt | typing.SupportsIndex, values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         """

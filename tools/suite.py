@@ -1,0 +1,155 @@
+"""The maze suite (issue 12): the `default` preset against the two fixed-grid baselines, `grid`
+and `grid_inherit` (the grid with the default's Q inheritance), on every maze of
+``gtsom_nav.io.mazes.SUITE``; writes docs/results/suite.md.
+
+Each (maze, preset) is one sweep folder under --work (``gtsom-nav sweep`` semantics: run the
+same command again to continue; complete runs are skipped), so the suite can be run in parts
+(``--mazes``) and resumed. The table: median first goal over every seed (a seed that never
+reached it counts as the episode budget + 1) with its 95% bootstrap interval and how many
+reached it, the median success over the last 50 episodes, the median number of states at the
+end; the verdict column applies issue 12's bar against the stronger grid (the one with the
+higher median success, ties to the sooner first goal).
+
+Usage: .venv/bin/python tools/suite.py [--mazes cross,t_maze,...] [--seeds 1000-1019]
+[--work sweeps/suite] [--out docs/results/suite.md] [--workers N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+from pathlib import Path
+from typing import Any
+
+from gtsom_nav import Config
+from gtsom_nav.experiments.sweep import run_sweep
+from gtsom_nav.io.files import atomic_write
+from gtsom_nav.io.mazes import SUITE
+
+#: Episodes per run, by maze: enough for the grid baseline to learn on tuning seeds 0-2
+#: (the suite's design notes: docs/design.md §6).
+EPISODES = {
+    "cross": 150,
+    "t_maze": 300,
+    "corridor": 300,
+    "labyrinth": 500,
+    "zigzag": 500,
+    "office": 600,
+    "four_rooms": 600,
+    "large": 800,
+    "faculty": 300,
+}
+PRESETS = ("default", "grid", "grid_inherit")
+
+
+def sweep_rows(folder: Path) -> list[dict[str, Any]]:
+    """Per run of a sweep folder: seed, first goal (None: never), success, final states."""
+    rows = []
+    for run in sorted((folder / "runs").iterdir()):
+        summary = json.loads((run / "summary.json").read_text())
+        rows.append(
+            {
+                "first_goal": summary["first_goal_episode"],
+                "success": summary["success_rate_last_50"],
+                "states": summary["final_states"],
+            }
+        )
+    return rows
+
+
+def cell(rows: list[dict[str, Any]], budget: int) -> dict[str, Any]:
+    from gtsom_nav.analysis.stats import median, stratified_bootstrap_ci
+
+    first = [budget + 1 if r["first_goal"] is None else r["first_goal"] for r in rows]
+    low, high = stratified_bootstrap_ci([first], statistic=median)
+    return {
+        "first": float(statistics.median(first)),
+        "first_ci": (low, high),
+        "reached": sum(r["first_goal"] is not None for r in rows),
+        "n": len(rows),
+        "success": float(statistics.median(r["success"] for r in rows)),
+        "states": float(statistics.median(r["states"] for r in rows)),
+    }
+
+
+def show(c: dict[str, Any], budget: int) -> str:
+    def ep(v: float) -> str:
+        return "never" if v > budget else f"{v:g}"
+
+    low, high = c["first_ci"]
+    return (
+        f"{ep(c['first'])} [{ep(low)}, {ep(high)}] ({c['reached']}/{c['n']}) / "
+        f"{c['success']:.2f} / {c['states']:g}"
+    )
+
+
+def verdict(d: dict[str, Any], g: dict[str, Any], large: bool) -> str:
+    """Issue 12's bar: first goal no later and success no lower (minus 0.02) than the stronger
+    grid; on the large mazes also 30% sooner or 30% fewer states at equal success."""
+    ok = d["first"] <= g["first"] and d["success"] >= g["success"] - 0.02
+    if large and ok:
+        ok = d["first"] <= 0.7 * g["first"] or (d["states"] <= 0.7 * g["states"])
+    return "met" if ok else "not met"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--mazes", default=",".join(m for m in SUITE if m != "faculty"))
+    ap.add_argument("--seeds", default="1000-1019")
+    ap.add_argument("--work", default="sweeps/suite")
+    ap.add_argument("--out", default="docs/results/suite.md")
+    ap.add_argument("--workers", type=int, default=None)
+    args = ap.parse_args()
+    mazes = [m for m in args.mazes.split(",") if m]
+    unknown = [m for m in mazes if m not in EPISODES]
+    if unknown:
+        ap.error(f"--mazes: not in the suite: {', '.join(unknown)} (known: {', '.join(EPISODES)})")
+    work = Path(args.work)
+    cells: dict[str, dict[str, dict[str, Any]]] = {}
+    for maze in mazes:
+        for preset in PRESETS:
+            folder = work / maze / preset
+            config = Config.preset(preset).set("run.episodes", EPISODES[maze])
+            run_sweep(
+                config,
+                folder,
+                mazes=[maze],
+                seeds=args.seeds,
+                workers=args.workers,
+                figures=False,
+                checkpoint_every=25,
+            )
+            cells.setdefault(maze, {})[preset] = cell(sweep_rows(folder), EPISODES[maze])
+            print(f"{maze} {preset}: {show(cells[maze][preset], EPISODES[maze])}", flush=True)
+    largest = {"labyrinth", "office", "four_rooms", "large", "faculty"} & set(mazes)
+    lines = [
+        "# The maze suite (issue 12)",
+        "",
+        f"Generated by `.venv/bin/python tools/suite.py --mazes {args.mazes} --seeds "
+        f"{args.seeds}`. Seeds nobody tuned on. Each cell: median first goal [95% bootstrap "
+        "interval] (seeds that reached the goal / seeds; a seed that never did counts as the "
+        "budget + 1, shown as never) / median success over the last 50 episodes / median "
+        "states at the end. The verdict is issue 12's bar for the default preset against the "
+        "stronger grid (higher median success; ties to the sooner first goal); on the largest "
+        "mazes also 30% sooner to the first goal or 30% fewer states.",
+        "",
+        "| maze (episodes) | default | grid | grid_inherit | bar |",
+        "| --- | --- | --- | --- | --- |",
+    ]
+    for maze, by in cells.items():
+        b = EPISODES[maze]
+        stronger = max(("grid", "grid_inherit"), key=lambda p: (by[p]["success"], -by[p]["first"]))
+        v = verdict(by["default"], by[stronger], maze in largest)
+        lines.append(
+            f"| {maze} ({b}) | {show(by['default'], b)} | {show(by['grid'], b)} | "
+            f"{show(by['grid_inherit'], b)} | {v} (vs {stronger}) |"
+        )
+    atomic_write(args.out, "\n".join(lines) + "\n")
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
