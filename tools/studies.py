@@ -35,51 +35,66 @@ def config_of(overrides: Sequence[str]) -> Config:
     return c
 
 
-#: What "never" counts as: later than any episode (finite, so that bootstrap percentiles
-#: interpolate between numbers).
-NEVER = 1e9
+def number(v: Any, budget: int) -> float:
+    """A cell as a number: None (never, within the study's ``budget`` episodes) counts as
+    budget + 1, as the sweeps' censored first-goal medians do."""
+    return budget + 1.0 if v is None else float(v)
 
 
-def number(v: Any) -> float:
-    """A cell as a number: None (never) counts as NEVER."""
-    return NEVER if v is None else float(v)
-
-
-def show(v: float) -> str:
-    if v >= NEVER:
+def show(v: float, budget: int) -> str:
+    if v > budget:
         return "never"
     return f"{v:g}" if v == int(v) else f"{v:.2f}"
 
 
-def summary(rows: list[dict[str, Any]], key: str) -> str:
+def summary(rows: list[dict[str, Any]], key: str, budget: int) -> str:
     """Median [95% interval] of a column over seeds, and how many seeds never got there."""
-    values = [number(r[key]) for r in rows]
+    values = [number(r[key], budget) for r in rows]
     m = float(median(values))
     low, high = stratified_bootstrap_ci([values], statistic=median)
-    never = sum(v >= NEVER for v in values)
+    never = sum(r[key] is None for r in rows)
     tail = f", never in {never}" if never else ""
-    return f"{show(m)} [{show(low)}, {show(high)}]{tail}"
+    return f"{show(m, budget)} [{show(low, budget)}, {show(high, budget)}]{tail}"
 
 
-def seed_table(rows: list[dict[str, Any]], keys: Sequence[str]) -> list[str]:
+def seed_table(rows: list[dict[str, Any]], keys: Sequence[str], budget: int) -> list[str]:
     lines = ["| seed | " + " | ".join(keys) + " |", "|" + " --- |" * (len(keys) + 1)]
     for r in rows:
-        lines.append(f"| {r['seed']} | " + " | ".join(show(number(r[k])) for k in keys) + " |")
+        cells = " | ".join(show(number(r[k], budget), budget) for k in keys)
+        lines.append(f"| {r['seed']} | {cells} |")
     return lines
 
 
 def section(
-    title: str, intro: str, results: dict[str, list[dict[str, Any]]], keys: Sequence[str]
+    title: str,
+    intro: str,
+    results: dict[str, list[dict[str, Any]]],
+    keys: Sequence[str],
+    budget: int,
 ) -> list[str]:
+    """A study's table (medians per agent) and every seed's values. ``budget``: the episodes
+    the study counts in (a value beyond it reads never)."""
     out = [f"## {title}", "", intro, "", "| agent | " + " | ".join(keys) + " |"]
     out.append("|" + " --- |" * (len(keys) + 1))
     for name, rows in results.items():
-        out.append(f"| {name} | " + " | ".join(summary(rows, k) for k in keys) + " |")
+        out.append(f"| {name} | " + " | ".join(summary(rows, k, budget) for k in keys) + " |")
     for name, rows in results.items():
         out += ["", f"<details><summary>{name}: every seed</summary>", ""]
-        out += seed_table(rows, keys)
+        out += seed_table(rows, keys, budget)
         out += ["", "</details>"]
     return [*out, ""]
+
+
+def split(results: dict[str, list[dict[str, Any]]]) -> dict[str, list[dict[str, Any]]]:
+    """A trained and a fresh row per agent variant, from a study's trained_*/fresh_* columns."""
+    return {
+        f"{name}, {who}": [
+            {"seed": r["seed"], **{k[len(who) + 1 :]: v for k, v in r.items() if k.startswith(who)}}
+            for r in rows
+        ]
+        for name, rows in results.items()
+        for who in ("trained", "fresh")
+    }
 
 
 def main() -> int:
@@ -108,14 +123,13 @@ def main() -> int:
         "The goal moves after 150 episodes on the cross",
         "The goal moves from the north arm's end to the west arm's (`cross_goal_west`); the "
         "trained agent goes on (`Agent.set_maze`, the same place); a fresh agent of the same "
-        "seed learns the moved cross. Episodes counted after the move. Bar: the trained agent "
-        "finds the new goal no later than the fresh one (median) and reaches 80% success over "
-        "20 episodes sooner.",
-        {f"{n}, {who}": [{"seed": r["seed"], **{k.split("_", 1)[1]: v for k, v in r.items()
-                                                 if k.startswith(who)}} for r in rows]
-         for n, rows in moved.items() for who in ("trained", "fresh")},
+        "seed learns the moved cross. 150 episodes counted after the move. Bar: the trained "
+        "agent finds the new goal no later than the fresh one (median) and reaches 80% success "
+        "over 20 episodes sooner.",
+        split(moved),
         ["first_goal", "to_80", "collisions_50"],
-    )  # fmt: skip
+        150,
+    )
     for maze, after in TARGETS.items():
         results = {n: run("new_maze", o, maze=maze, after=after) for n, o in VARIANTS.items()}
         lines += section(
@@ -124,11 +138,10 @@ def main() -> int:
             f"new_place=True)`: the map and states go, the network stays), {after} episodes; a "
             "fresh agent of the same seed learns it. Bar: collisions in the first 20 episodes "
             "at most half of the fresh agent's.",
-            {f"{n}, {who}": [{"seed": r["seed"], **{k.split("_", 1)[1]: v for k, v in r.items()
-                                                     if k.startswith(who)}} for r in rows]
-             for n, rows in results.items() for who in ("trained", "fresh")},
+            split(results),
             ["collisions_20", "first_goal", "success_last_50"],
-        )  # fmt: skip
+            after,
+        )
     door = {"default": run("door_closed", [])}
     lines += section(
         "A door closes: the cross's south arm walled off after 150 episodes",
@@ -147,6 +160,7 @@ def main() -> int:
             "success_last_50_after",
             "to_80_after",
         ],
+        300,
     )
     long = {"default": run("long_run", [])}
     lines += section(
@@ -154,6 +168,7 @@ def main() -> int:
         "Bar: the median number of groups at episode 1500 within 4-8.",
         long,
         ["groups_150", "groups_500", "groups_1500", "units_1500", "states_1500", "success_last_50"],
+        10**9,
     )
     atomic_write(args.out, "\n".join(lines).rstrip("\n") + "\n")
     print(f"wrote {args.out}")

@@ -135,36 +135,25 @@ struct Agent::Impl {
     obs = space->identify(query);
     if (obs.is_new) {
       learner.add_state(obs.state, obs.inherit_from);
-      if (obs.inherit_from == kNoState && sp.unit_prior && sp.kind == StateSpaceKind::gtsom)
+      if (obs.inherit_from == kNoState && sp.unit_prior && !moved_priors.empty())
         start_from_unit_prior(obs.state, g.winner);
     }
   }
 
-  // StateSpaceParams::unit_prior: the mean Q-values of the unit's other states, else those
-  // it had before set_maze moved it (else the learner's initial value stays), shifted so that
-  // the best action starts at the initial value: what transfers is how much worse each action
-  // is in the situation (forward, facing a wall), not the value of the place (how far the
-  // goal was), and a new state stays as optimistic as any other.
+  // StateSpaceParams::unit_prior: the mean Q-values the unit's states had when set_maze moved
+  // the agent to a new place, shifted so that the best action starts at the initial value:
+  // what transfers is how much worse each action is in the situation (forward, facing a wall),
+  // not the value of the old place (how far its goal was), and a new state stays as
+  // optimistic as any other. Within one place the prior is not used: there, early Q-values
+  // are noise, and spread to every new state of a unit they made fresh agents worse
+  // (docs/design.md §4.1).
   void start_from_unit_prior(StateId state, UnitId unit) {
-    const auto& states = static_cast<const GtsomStateSpace&>(*space).states_of_unit(unit);
-    std::vector<double> mean(static_cast<std::size_t>(params.q_learning.n_actions), 0.0);
-    int n = 0;
-    for (StateId other : states) {
-      if (other == state) continue;
-      const std::vector<double> q = learner.q_values(other);
-      for (std::size_t a = 0; a < mean.size(); ++a) mean[a] += q[a];
-      ++n;
-    }
-    if (n > 0) {
-      for (double& v : mean) v /= n;
-    } else if (const auto it = moved_priors.find(unit); it != moved_priors.end()) {
-      mean = it->second;
-    } else {
-      return;
-    }
-    const double shift = params.q_learning.initial_value - *std::max_element(mean.begin(), mean.end());
-    for (double& v : mean) v += shift;
-    learner.set_q_values(state, mean);
+    const auto it = moved_priors.find(unit);
+    if (it == moved_priors.end()) return;
+    std::vector<double> q = it->second;
+    const double shift = params.q_learning.initial_value - *std::max_element(q.begin(), q.end());
+    for (double& v : q) v += shift;
+    learner.set_q_values(state, q);
   }
 
   void finish_episode(Outcome outcome) {

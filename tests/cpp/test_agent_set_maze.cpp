@@ -126,6 +126,21 @@ TEST(AgentSetMaze, WithoutTheUnitPriorNewStatesStartFromTheInitialValue) {
   for (double v : q) EXPECT_EQ(v, p.q_learning.initial_value);
 }
 
+TEST(AgentSetMaze, TheUnitPriorChangesNothingBeforeAMove) {
+  AgentParams with = prior_params(4), without = prior_params(4);
+  without.state_space.unit_prior = false;
+  Agent a(Maze::builtin("cross"), with), b(Maze::builtin("cross"), without);
+  const auto ra = a.run(8), rb = b.run(8);
+  for (std::size_t e = 0; e < ra.size(); ++e) {
+    EXPECT_EQ(ra[e].total_reward, rb[e].total_reward);
+    EXPECT_EQ(ra[e].n_states, rb[e].n_states);
+  }
+  // The same place (a moved goal) is not a move to a new place: still nothing changes.
+  a.set_maze(Maze::builtin("cross"));
+  b.set_maze(Maze::builtin("cross"));
+  EXPECT_EQ(a.run(3)[2].total_reward, b.run(3)[2].total_reward);
+}
+
 TEST(AgentSetMaze, RefusalsChangeNothing) {
   AgentParams p = prior_params(2);
   p.world.robot_radius = 0.3;  // fits the cross's 1 m corridors

@@ -203,9 +203,10 @@ def process_pool_map(
     except BaseException:  # Ctrl-C, a crashed worker, the consumer stopped, fn raised
         _stop_now(pool)
         raise
-    # Every result is in: the workers exit while the caller goes on (the interpreter joins
-    # them at exit at the latest).
-    pool.shutdown(wait=False)
+    # Every result is in: the idle workers exit at once. Waited for: a pool left to the
+    # interpreter's exit (shutdown without wait) raised "Bad file descriptor" from its wake-up
+    # pipe at exit once several pools had come and gone in one process (tools/studies.py).
+    pool.shutdown(wait=True)
 
 
 def _stop_now(pool: ProcessPoolExecutor) -> None:
