@@ -423,6 +423,7 @@ def agent_calls(a: gn.Agent) -> dict[str, Call]:
         "learning": lambda: a.learning,
         "learning=": set_learning,
         "reseed_world": lambda: a.reseed_world(1),
+        "set_maze": lambda: a.set_maze(a.maze),
         "set_q_values": lambda: a.set_q_values(0, [0.0, 0.0, 0.0]),
         "trace": a.trace,
         "params": lambda: a.params,

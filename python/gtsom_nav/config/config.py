@@ -263,16 +263,24 @@ class Config:
                 if f.kind == "enum":
                     assert f.type is not None
                     note += f" (one of {', '.join(enum_names(f.type))})"
+                # The bracketed notes stay on one line each ("\0": a space not to break at).
                 if f.name in aliases:
-                    note += f" [alias {aliases[f.name]}]"
+                    note += " " + f"[alias {aliases[f.name]}]".replace(" ", "\0")
                 limits = range_of(f"{label}.{f.name}") if f.kind in ("int", "float") else None
                 if limits is not None:
-                    note += f" [range {range_text(limits)}]"
+                    note += " " + f"[range {range_text(limits)}]".replace(" ", "\0")
                 if value != f.default:
-                    note += f" [built-in default: {to_toml_value(f.default)}]"
-                lines += textwrap.wrap(
-                    note, width=98, initial_indent="# ", subsequent_indent="#   "
+                    default = f"[built-in default: {to_toml_value(f.default)}]"
+                    note += " " + default.replace(" ", "\0")
+                wrapped = textwrap.wrap(
+                    note,
+                    width=98,
+                    initial_indent="# ",
+                    subsequent_indent="#   ",
+                    break_long_words=False,
+                    break_on_hyphens=False,
                 )
+                lines += [line.replace("\0", " ") for line in wrapped]
             lines.append(f"{f.name} = {to_toml_value(value)}")
         for f in fields:  # sub-tables after every scalar key of this table
             if f.kind == "struct":
