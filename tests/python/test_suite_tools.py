@@ -1,0 +1,70 @@
+"""tools/suite.py and tools/studies.py: the suite's cells and verdicts computed by hand, a tiny
+suite run end to end (two seeds, one maze), and the studies' censoring."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+from types import ModuleType
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def tool(name: str) -> ModuleType:
+    spec = importlib.util.spec_from_file_location(f"{name}_tool", ROOT / "tools" / f"{name}.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_a_suite_cell_censors_never_at_the_budget_and_reports_the_medians():
+    suite = tool("suite")
+    rows = [
+        {"first_goal": 10, "success": 0.5, "states": 100},
+        {"first_goal": None, "success": 0.0, "states": 300},
+        {"first_goal": 30, "success": 1.0, "states": 200},
+    ]
+    c = suite.cell(rows, budget=50)
+    assert c["first"] == 30.0  # median of 10, 30, 51
+    assert (c["reached"], c["n"]) == (2, 3)
+    assert c["success"] == 0.5 and c["states"] == 200.0
+    assert suite.show({**c, "first": 51.0}, 50).startswith("never")
+
+
+def test_the_verdict_is_issue_12s_bar():
+    suite = tool("suite")
+    grid = {"first": 100.0, "success": 0.90, "states": 1000.0}
+    assert suite.verdict({"first": 100.0, "success": 0.88, "states": 5000.0}, grid, False) == "met"
+    assert suite.verdict({"first": 101.0, "success": 1.0, "states": 10.0}, grid, False) == "not met"
+    assert suite.verdict({"first": 50.0, "success": 0.87, "states": 10.0}, grid, False) == "not met"
+    # Largest mazes: also 30% sooner, or 30% fewer states.
+    assert suite.verdict({"first": 80.0, "success": 0.9, "states": 900.0}, grid, True) == "not met"
+    assert suite.verdict({"first": 70.0, "success": 0.9, "states": 900.0}, grid, True) == "met"
+    assert suite.verdict({"first": 90.0, "success": 0.9, "states": 700.0}, grid, True) == "met"
+
+
+def test_a_tiny_suite_runs_and_writes_its_table(tmp_path, monkeypatch):
+    suite = tool("suite")
+    monkeypatch.setattr(suite, "EPISODES", {**suite.EPISODES, "corridor": 3})
+    out = tmp_path / "suite.md"
+    argv = ["suite.py", "--mazes", "corridor", "--seeds", "1-2", "--work", str(tmp_path / "w")]
+    monkeypatch.setattr("sys.argv", [*argv, "--out", str(out), "--workers", "1"])
+    assert suite.main() == 0
+    text = out.read_text()
+    assert "| corridor (3) |" in text and "(vs grid" in text
+    assert len(list((tmp_path / "w" / "corridor" / "grid_inherit" / "runs").iterdir())) == 2
+    with pytest.raises(SystemExit):
+        monkeypatch.setattr("sys.argv", ["suite.py", "--mazes", "nowhere"])
+        suite.main()
+
+
+def test_the_studies_count_never_as_the_budget_plus_one():
+    studies = tool("studies")
+    assert studies.number(None, 100) == 101.0 and studies.number(7, 100) == 7.0
+    assert studies.show(101.0, 100) == "never" and studies.show(7.5, 100) == "7.50"
+    rows = [{"seed": 1, "x": None}, {"seed": 2, "x": 4}, {"seed": 3, "x": None}]
+    assert studies.summary(rows, "x", 10).startswith("never [")  # the median is censored
+    assert studies.summary(rows, "x", 10).endswith("never in 2")
