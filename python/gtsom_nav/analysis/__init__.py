@@ -12,18 +12,15 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-from gtsom_nav.analysis.constants import (
-    BOOTSTRAP_REPS,
-    BOOTSTRAP_SEED,
-    CONFIDENCE,
-    CURVE_PERIOD,
-    EVAL_AVERAGE_LAST,
-    SUCCESS_WINDOW,
-)
-
-#: The functions, by the module that defines them: imported on first use (PEP 562), so that
+#: The names, by the module that defines them: imported on first use (PEP 562), so that
 #: ``import gtsom_nav.analysis`` costs no numpy until a statistic is asked for.
 _LAZY = {
+    "BOOTSTRAP_REPS": "constants",
+    "BOOTSTRAP_SEED": "constants",
+    "CONFIDENCE": "constants",
+    "CURVE_PERIOD": "constants",
+    "EVAL_AVERAGE_LAST": "constants",
+    "SUCCESS_WINDOW": "constants",
     "greedy_rates": "runs",
     "summarize": "runs",
     "summarize_evaluation": "runs",

@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+# Re-exported: they were defined here before analysis.constants.
 from gtsom_nav.analysis.constants import (
     BOOTSTRAP_REPS,
     BOOTSTRAP_SEED,
