@@ -349,8 +349,7 @@ GridStateSpace::Cell GridStateSpace::cell_of(const Pose2D& pose) const {
 
 StateObservation GridStateSpace::identify(const StateQuery& query) {
   const Cell c = cell_of(query.pose);
-  auto [it, inserted] =
-      state_of_cell_.emplace(c, first_id_ + static_cast<StateId>(cells_.size()));
+  auto [it, inserted] = state_of_cell_.emplace(c, first_id_ + static_cast<StateId>(cells_.size()));
   if (!inserted) return {it->second, false, kNoState};
   const StateId inherit = params_.inherit_values ? nearest_visited(c) : kNoState;
   cells_.push_back(c);

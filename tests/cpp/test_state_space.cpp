@@ -325,7 +325,7 @@ TEST(GridStateSpace, InheritanceNamesTheNearestVisitedCellOfTheSameHeadingBin) {
   p.inherit_values = true;
   p.inherit_radius = 0.60;  // 0.40 m cells: the 8 neighbours (0.40, 0.57 m), not 0.80 m
   GridStateSpace grid(p);
-  const StateId a = grid.identify(at(-1, 0.2, 0.2, 0.0)).state;  // cell (0, 0), bin 0
+  const StateId a = grid.identify(at(-1, 0.2, 0.2, 0.0)).state;            // cell (0, 0), bin 0
   EXPECT_EQ(grid.identify(at(-1, 0.2, 0.2, kPi)).inherit_from, kNoState);  // other bin
   const auto diag = grid.identify(at(-1, 0.6, 0.6, 0.0));  // cell (1, 1): 0.57 m away
   EXPECT_TRUE(diag.is_new);
