@@ -1385,7 +1385,7 @@ class StateSpaceParams:
     @property
     def unit_prior(self) -> bool:
         """
-        A new GTSOM state that has no state to inherit from (inherit_values off, or none within inherit_radius) starts from the mean Q-values of its unit's other states, wherever they are, or else of the states the unit had before Agent::set_maze moved it to a new place, shifted so that the best action starts at the learner's initial value: how much worse each action is in a situation (forward, facing a wall) then holds where the situation recurs, in this maze or the next, while the place's value (how far the goal was) does not carry over (docs/design.md §4.1). Off in the paper. Grid states belong to no unit: ignored there.
+        After Agent::set_maze moved the agent to a new place, a new GTSOM state that has no state to inherit from (inherit_values off, or none within inherit_radius) starts from the mean Q-values its unit's states had in the old place, shifted so that the best action starts at the learner's initial value: how much worse each action is in a situation (forward, facing a wall) then holds where the situation recurs, while the old place's value (how far its goal was) does not carry over (docs/design.md §4.1). Changes nothing before a move. Off in the paper. Grid states belong to no unit: ignored there.
         """
     @unit_prior.setter
     def unit_prior(self, value: bool) -> None:
