@@ -95,10 +95,11 @@ void bind_state_space(py::module_& m) {
                     "winning GTSOM unit id (grid: ignored)")
       .def_property("pose", field_getter(&StateQuery::pose), field_setter(&StateQuery::pose),
                     "estimated pose (metres, radians)")
-      .def_property("winner_group", field_getter(&StateQuery::winner_group),
-                    field_setter(&StateQuery::winner_group),
-                    "units of the winner's group, sorted (Gtsom.group_of); read only with "
-                    "inherit_scope same_group (a list copy: assign, don't append)")
+      .def_property(
+          "winner_group", field_getter(&StateQuery::winner_group),
+          field_setter(&StateQuery::winner_group),
+          "units of the winner's group, sorted (Gtsom.group_of); read only with "
+          "inherit_scope same_group or share_in_group (a list copy: assign, don't append)")
       .def("__repr__", [](const StateQuery& q) {
         return "StateQuery(winner=" + std::to_string(q.winner) + ", pose=" + repr_pose(q.pose) +
                ")";

@@ -60,12 +60,11 @@ def sweep_rows(folder: Path) -> list[dict[str, Any]]:
 
 
 def cell(rows: list[dict[str, Any]], budget: int) -> dict[str, Any]:
-    from gtsom_nav.analysis.stats import median, stratified_bootstrap_ci
+    from gtsom_nav.analysis.stats import censored, median_with_ci
 
-    first = [budget + 1 if r["first_goal"] is None else r["first_goal"] for r in rows]
-    low, high = stratified_bootstrap_ci([first], statistic=median)
+    first, low, high = median_with_ci([censored([r["first_goal"] for r in rows], budget + 1)])
     return {
-        "first": float(statistics.median(first)),
+        "first": first,
         "first_ci": (low, high),
         "reached": sum(r["first_goal"] is not None for r in rows),
         "n": len(rows),

@@ -127,11 +127,9 @@ struct Agent::Impl {
     pose = mapper.pose();
     query.winner = g.winner;
     query.pose = pose;
-    // The winner's group only when inheritance asks for it (a graph walk per step).
+    // The winner's group only when the state space reads it (a graph walk per step).
     const StateSpaceParams& sp = space->params();
-    if (sp.inherit_values && sp.inherit_scope == InheritScope::same_group) {
-      gtsom.group_of(g.winner, query.winner_group);
-    }
+    if (needs_winner_group(sp)) gtsom.group_of(g.winner, query.winner_group);
     obs = space->identify(query);
     if (obs.is_new) {
       learner.add_state(obs.state, obs.inherit_from);

@@ -22,7 +22,8 @@ namespace io = detail::io;
 constexpr const char* kTag = "STATE_SPACE";
 // 3: one frame (tag, version, length, payload, checksum over the whole frame).
 // 4: StateSpaceParams.unit_prior; a grid's first id (GridStateSpace::clear).
-constexpr std::uint32_t kVersion = 4;
+// 5: StateSpaceParams.share_in_group.
+constexpr std::uint32_t kVersion = 5;
 
 std::string num(double v) {
   std::string s = std::to_string(v);
@@ -124,6 +125,12 @@ std::unique_ptr<StateSpace> load_state_space(std::istream& stream) try {
   io::corrupt(std::string(kTag) + ": " + e.what());
 }
 
+bool needs_winner_group(const StateSpaceParams& params) {
+  return params.kind == StateSpaceKind::gtsom &&
+         (params.share_in_group ||
+          (params.inherit_values && params.inherit_scope == InheritScope::same_group));
+}
+
 // ---- GtsomStateSpace ----------------------------------------------------------------------
 
 GtsomStateSpace::GtsomStateSpace(StateSpaceParams params) : params_(params) {
@@ -144,13 +151,12 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
                                 std::to_string(query.winner));
   }
   require_finite_pose(query.pose, "GtsomStateSpace.identify");
-  const bool same_group =
-      params_.inherit_values && params_.inherit_scope == InheritScope::same_group;
-  if (same_group &&
+  if (needs_winner_group(params_) &&
       !std::binary_search(query.winner_group.begin(), query.winner_group.end(), query.winner)) {
     throw std::invalid_argument(
-        "GtsomStateSpace.identify: inherit_scope same_group needs query.winner_group, the "
-        "sorted units of the winner's group (Gtsom.group_of), containing the winner " +
+        "GtsomStateSpace.identify: inherit_scope same_group and share_in_group need "
+        "query.winner_group, the sorted units of the winner's group (Gtsom.group_of), "
+        "containing the winner " +
         std::to_string(query.winner));
   }
   const Pose2D& p = query.pose;
@@ -174,6 +180,26 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
       }
     }
     if (best != nullptr) return {best->id, false, kNoState};
+  }
+
+  // Else the nearest matching state of another unit of the group (ties to the older id).
+  if (params_.share_in_group) {
+    StateId shared = kNoState;
+    double best_d2 = 0.0;
+    for (UnitId unit : query.winner_group) {
+      if (unit == query.winner) continue;
+      auto it = states_of_unit_.find(unit);
+      if (it == states_of_unit_.end()) continue;
+      for (const Anchor& a : it->second) {
+        if (!matches(a, p, params_.radius)) continue;
+        const double d2 = squared_distance(a);
+        if (shared == kNoState || d2 < best_d2 || (d2 == best_d2 && a.id < shared)) {
+          shared = a.id;
+          best_d2 = d2;
+        }
+      }
+    }
+    if (shared != kNoState) return {shared, false, kNoState};
   }
 
   // A new state: first find what it inherits from (before it exists, so never itself). The

@@ -1383,6 +1383,14 @@ class StateSpaceParams:
     def radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def share_in_group(self) -> bool:
+        """
+        When the winner has no state within R of the pose: take the nearest state of another unit of its group within R (and heading_tolerance) instead of making a new one, so that alike situations at one place share a state and the state space stays coarse where the situation does not change (docs/design.md §4.2). The state stays its creator's (it goes when that unit goes). Needs StateQuery::winner_group. Off in the paper (each unit its own states).
+        """
+    @share_in_group.setter
+    def share_in_group(self, value: bool) -> None:
+        ...
+    @property
     def unit_prior(self) -> bool:
         """
         After Agent::set_maze moved the agent to a new place, a new GTSOM state that has no state to inherit from (inherit_values off, or none within inherit_radius) starts from the mean Q-values its unit's states had in the old place, shifted so that the best action starts at the learner's initial value: how much worse each action is in a situation (forward, facing a wall) then holds where the situation recurs, while the old place's value (how far its goal was) does not carry over (docs/design.md §4.1). Changes nothing before a move. Off in the paper. Grid states belong to no unit: ignored there.
@@ -1417,7 +1425,7 @@ class StateQuery:
     @property
     def winner_group(self) -> list[int]:
         """
-        units of the winner's group, sorted (Gtsom.group_of); read only with inherit_scope same_group (a list copy: assign, don't append)
+        units of the winner's group, sorted (Gtsom.group_of); read only with inherit_scope same_group or share_in_group (a list copy: assign, don't append)
         """
     @winner_group.setter
     def winner_group(self, value: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:

@@ -226,6 +226,63 @@ TEST(GtsomStateSpace, SameGroupScopeRequiresTheWinnersGroupAndChangesNothingWith
   EXPECT_TRUE(plain.identify(at(4, 0.0, 0.0)).is_new);
 }
 
+TEST(GtsomStateSpace, ShareInGroupReusesTheNearestStateOfTheGroupWithinTheRadius) {
+  StateSpaceParams p;
+  p.share_in_group = true;
+  p.anchor = AnchorMode::position_heading;
+  const std::vector<UnitId> group12 = {1, 2, 5};
+  const std::vector<UnitId> group3 = {3};
+  auto query = [](UnitId unit, double x, const std::vector<UnitId>& group, double th = 0.0) {
+    return StateQuery{unit, Pose2D{x, 0.0, th}, group};
+  };
+  GtsomStateSpace space(p);
+  const StateId far1 = space.identify(query(1, 0.35, group12)).state;    // 0.35 m from 0
+  const StateId near2 = space.identify(query(2, -0.30, group12)).state;  // 0.30 m from 0
+  const StateId of3 = space.identify(query(3, 0.05, group3)).state;      // another group
+  EXPECT_EQ(space.n_states(), 3);
+  // Unit 5 has no state: at x = 0 it takes the group's nearest within R (unit 2's at 0.30 m),
+  // not unit 3's nearer one of another group, and makes none.
+  const StateObservation shared = space.identify(query(5, 0.0, group12));
+  EXPECT_FALSE(shared.is_new);
+  EXPECT_EQ(shared.state, near2);
+  EXPECT_EQ(space.n_states(), 3);
+  EXPECT_EQ(space.state_info(near2).unit, 2);  // it stays its creator's
+  // Beyond R of every state of the group, or facing another way: a new state of unit 5.
+  EXPECT_TRUE(space.identify(query(5, 0.80, group12)).is_new);
+  EXPECT_TRUE(space.identify(query(5, 0.0, group12, kPi / 2)).is_new);
+  // The winner's own state within R comes first, even when another unit's is nearer.
+  EXPECT_EQ(space.identify(query(1, 0.0, group12)).state, far1);
+  // Removing the creator removes the shared state: unit 5 then gets unit 1's.
+  space.remove_unit(2);
+  EXPECT_FALSE(space.has_state(near2));
+  EXPECT_TRUE(space.has_state(of3));
+  EXPECT_EQ(space.identify(query(5, 0.0, group12)).state, far1);
+  // Without share_in_group each unit keeps its own states (the paper).
+  GtsomStateSpace own;
+  own.identify(query(1, 0.0, group12));
+  EXPECT_TRUE(own.identify(query(2, 0.0, group12)).is_new);
+}
+
+TEST(GtsomStateSpace, ShareInGroupNeedsTheWinnersGroupAndKeepsItThroughACheckpoint) {
+  StateSpaceParams p;
+  p.share_in_group = true;
+  EXPECT_TRUE(needs_winner_group(p));
+  GtsomStateSpace space(p);
+  EXPECT_THROW(space.identify(at(4, 0.0, 0.0)), std::invalid_argument);  // no group given
+  EXPECT_EQ(space.n_states(), 0);
+  space.identify(StateQuery{4, Pose2D{0.0, 0.0, 0.0}, {4, 6}});
+  std::stringstream buf;
+  space.save(buf);
+  const auto loaded = load_state_space(buf);
+  EXPECT_TRUE(loaded->params().share_in_group);
+  EXPECT_EQ(loaded->identify(StateQuery{6, Pose2D{0.1, 0.0, 0.0}, {4, 6}}).state, 0);
+  // The grid ignores the group; without sharing or same-group inheritance nobody reads it.
+  StateSpaceParams grid = p;
+  grid.kind = StateSpaceKind::grid;
+  EXPECT_FALSE(needs_winner_group(grid));
+  EXPECT_FALSE(needs_winner_group(StateSpaceParams{}));
+}
+
 TEST(GtsomStateSpace, InheritScopeSurvivesACheckpoint) {
   StateSpaceParams p;
   p.inherit_values = true;

@@ -17,6 +17,7 @@ from gtsom_nav.experiments.run import new_agent
 from gtsom_nav.io import mazes
 from gtsom_nav.io.mazes import (
     PACKAGED_MAZES,
+    STUDY_MAZES,
     SUITE,
     builtin_names,
     load_packaged_maze,
@@ -100,8 +101,9 @@ def region_of(cell: Cell, parts: list[set[Cell]]) -> int:
 
 
 def test_suite_lists_built_in_names_in_order():
-    # Every built-in, once each: the C++ ones first (cross leads), the real building last.
-    assert sorted(SUITE) == builtin_names() and len(set(SUITE)) == len(SUITE)
+    # Every built-in but the study mazes, once each: the C++ ones first (cross leads), the
+    # real building last.
+    assert sorted(SUITE + STUDY_MAZES) == builtin_names() and len(set(SUITE)) == len(SUITE)
     assert SUITE[: len(Maze.builtin_names())] == (
         "cross",
         *sorted(set(Maze.builtin_names()) - {"cross"}, key=SUITE.index),

@@ -63,8 +63,12 @@ def test_a_tiny_suite_runs_and_writes_its_table(tmp_path, monkeypatch):
 
 def test_the_studies_count_never_as_the_budget_plus_one():
     studies = tool("studies")
-    assert studies.number(None, 100) == 101.0 and studies.number(7, 100) == 7.0
+    assert studies.cell(None, "x", 100) == "never" and studies.cell(7, "x", 100) == "7"
     assert studies.show(101.0, 100) == "never" and studies.show(7.5, 100) == "7.50"
     rows = [{"seed": 1, "x": None}, {"seed": 2, "x": 4}, {"seed": 3, "x": None}]
     assert studies.summary(rows, "x", 10).startswith("never [")  # the median is censored
     assert studies.summary(rows, "x", 10).endswith("never in 2")
+    # a measurement (not an episode count) has no budget: None is "not measured", left out
+    rows = [{"seed": 1, "states": None}, {"seed": 2, "states": 400}, {"seed": 3, "states": 500}]
+    assert studies.summary(rows, "states", 10) == "450 [400, 500] (2 of 3)"
+    assert studies.cell(None, "states", 10) == "-" and studies.cell(401, "states", 10) == "401"

@@ -15,7 +15,13 @@ import numpy as np
 import pytest
 
 from conftest import GROUND_TRUTH, small_config
-from gtsom_nav.analysis.stats import bootstrap_band, interquartile_mean, stratified_bootstrap_ci
+from gtsom_nav.analysis.stats import (
+    bootstrap_band,
+    censored,
+    interquartile_mean,
+    median_with_ci,
+    stratified_bootstrap_ci,
+)
 from gtsom_nav.cli import main
 from gtsom_nav.config import ConfigError
 from gtsom_nav.experiments.backends import Backend, LocalBackend, RunOutcome, RunTask
@@ -257,6 +263,19 @@ def test_stratified_bootstrap_by_hand():
     assert stratified_bootstrap_ci(data, seed=3) == stratified_bootstrap_ci(data, seed=3)
     with pytest.raises(ValueError):
         stratified_bootstrap_ci([[1.0], []])
+
+
+def test_censored_median_with_ci_by_hand():
+    # never (None) counts as the budget + 1: the median of 3, 7, 151 is 7
+    values = censored([3, None, 7], 151)
+    assert values == [3.0, 151.0, 7.0]
+    assert median_with_ci([values])[0] == 7.0
+    # constant strata: the interval is the value; the median pools the strata (1 2 | 4 4 4: 4)
+    assert median_with_ci([[5, 5]]) == (5.0, 5.0, 5.0)
+    m, low, high = median_with_ci([[1, 2], [4, 4, 4]])
+    assert m == 4.0 and low <= m <= high
+    with pytest.raises(ValueError):
+        median_with_ci([[]])
 
 
 def test_bootstrap_band_by_hand():

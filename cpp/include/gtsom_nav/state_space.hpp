@@ -88,6 +88,13 @@ struct StateSpaceParams {
   double inherit_radius = 0.40;
   /// With inherit_values: whose states may be inherited from (see InheritScope).
   InheritScope inherit_scope = InheritScope::any_unit;
+  /// When the winner has no state within R of the pose: take the nearest state of another
+  /// unit of its group within R (and heading_tolerance) instead of making a new one, so that
+  /// alike situations at one place share a state and the state space stays coarse where the
+  /// situation does not change (docs/design.md §4.2). The state stays its creator's (it goes
+  /// when that unit goes). Needs StateQuery::winner_group. Off in the paper (each unit its
+  /// own states).
+  bool share_in_group = false;
   /// After Agent::set_maze moved the agent to a new place, a new GTSOM state that has no
   /// state to inherit from (inherit_values off, or none within inherit_radius) starts from
   /// the mean Q-values its unit's states had in the old place, shifted so that the best action
@@ -119,9 +126,15 @@ struct StateQuery {
   /// Estimated pose from the mapper's localization (metres, radians).
   Pose2D pose;
   /// Units of the winner's group, sorted by id (Gtsom::group_of). Read only by a
-  /// GtsomStateSpace with InheritScope::same_group, which requires it to hold the winner.
+  /// GtsomStateSpace with InheritScope::same_group or share_in_group, which requires it to
+  /// hold the winner.
   std::vector<UnitId> winner_group;
 };
+
+/// Whether identify() with these params reads StateQuery::winner_group: a GtsomStateSpace with
+/// inherit_values and InheritScope::same_group, or with share_in_group. Callers fill the group
+/// only then (it is a graph walk per step).
+bool needs_winner_group(const StateSpaceParams& params);
 
 /// The answer: which state, whether it was just created, and what it should inherit.
 struct StateObservation {

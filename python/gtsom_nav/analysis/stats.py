@@ -30,8 +30,10 @@ __all__ = [
     "EVAL_AVERAGE_LAST",
     "SUCCESS_WINDOW",
     "bootstrap_band",
+    "censored",
     "interquartile_mean",
     "median",
+    "median_with_ci",
     "moving_average",
     "stratified_bootstrap_ci",
 ]
@@ -52,6 +54,20 @@ def interquartile_mean(values: Any, axis: int = -1) -> Any:
 def median(x: Any, axis: int = -1) -> Any:
     """The median along ``axis`` (a statistic for :func:`stratified_bootstrap_ci`)."""
     return np.median(x, axis=axis)
+
+
+def censored(values: Sequence[float | None], never: float) -> list[float]:
+    """``values`` with None (it never happened: no goal within the budget) counted as ``never``
+    (the budget + 1), so that a median over seeds ranks a seed that never got there last."""
+    return [never if v is None else float(v) for v in values]
+
+
+def median_with_ci(strata: Sequence[Sequence[float]]) -> tuple[float, float, float]:
+    """The median of every value of ``strata`` pooled, and its 95% stratified percentile
+    bootstrap interval (:func:`stratified_bootstrap_ci`): (median, low, high). The first-goal
+    summaries of the sweeps, the suite and the studies (with :func:`censored`)."""
+    low, high = stratified_bootstrap_ci(strata, median)
+    return float(np.median(np.concatenate([np.asarray(s, dtype=float) for s in strata]))), low, high
 
 
 def stratified_bootstrap_ci(

@@ -63,7 +63,7 @@ from gtsom_nav.analysis.stats import (
     EVAL_AVERAGE_LAST,
     SUCCESS_WINDOW,
     interquartile_mean,
-    median,
+    median_with_ci,
     moving_average,
     stratified_bootstrap_ci,
 )
@@ -233,9 +233,8 @@ def _summary_row(
     low, high = stratified_bootstrap_ci([[d.success for d in stratum] for stratum in strata])
     final_avg = [float(moving_average(d.rewards)[-1]) for d in members]
     extra = _iqm_columns("reward_auc", strata, lambda d: d.reward_auc)
-    censored = [d.first_goal_or_never for d in members]
-    fg_low, fg_high = stratified_bootstrap_ci(
-        [[d.first_goal_or_never for d in stratum] for stratum in strata], median
+    fg_median, fg_low, fg_high = median_with_ci(
+        [[d.first_goal_or_never for d in stratum] for stratum in strata]
     )
     if all(d.greedy is not None for d in members):
         extra.update(_iqm_columns("greedy_success_final", strata, lambda d: d.greedy_final))
@@ -258,7 +257,7 @@ def _summary_row(
         "first_goal_median": _median_or_none(reached),
         "runs_reaching_goal": len(reached),
         f"final_reward_avg{CURVE_PERIOD}_median": float(np.median(final_avg)),
-        "first_goal_median_all": float(np.median(censored)),
+        "first_goal_median_all": fg_median,
         "first_goal_all_ci_low": fg_low,
         "first_goal_all_ci_high": fg_high,
         **extra,

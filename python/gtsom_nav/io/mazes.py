@@ -46,6 +46,7 @@ PACKAGED_MAZES: dict[str, str] = {
     "zigzag": "zigzag.txt",
     "office": "office.txt",
     "large": "large.txt",
+    "twin_junctions": "twin_junctions.txt",
     "faculty": "faculty.yaml",
 }
 
@@ -66,6 +67,10 @@ SUITE: tuple[str, ...] = (
     "large",
     "faculty",
 )
+
+#: Packaged mazes made for one study, not in the suite: ``twin_junctions`` (the temporal-memory
+#: study, gtsom_nav.experiments.memory) is meant for sensors cut to 1.5 m.
+STUDY_MAZES: tuple[str, ...] = ("twin_junctions",)
 
 
 def packaged_maze_path(name: str) -> Path:
