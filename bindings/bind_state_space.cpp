@@ -166,6 +166,10 @@ another thread.
       .def("remove_unit", guarded(&StateSpace::remove_unit), py::arg("unit"),
            "Drop the states a removed GTSOM unit owned; returns their ids (a list), to drop "
            "their Q-values too. Empty for a unit that owns none, and always for the grid.")
+      .def("forget_idle", guarded(&StateSpace::forget_idle),
+           "Drop the states identify() has not returned for more than params.forget_after "
+           "calls; returns their ids, sorted (the Agent calls it at each episode's end). Empty "
+           "when forget_after is 0, and always for the grid.")
       .def_property_readonly("n_states", guarded(&StateSpace::n_states), "live states")
       .def_property_readonly("n_created", guarded(&StateSpace::n_created),
                              "states ever created (ids are never reused)")

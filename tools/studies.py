@@ -25,6 +25,15 @@ VARIANTS = {
     "default + unit_prior": ["state_space.unit_prior=true"],
 }
 
+#: Steps after which an unused state is forgotten in the door study's second variant.
+FORGET_AFTER = 2000
+
+#: The door study's agents: the default, and with states forgotten after FORGET_AFTER steps.
+DOOR_VARIANTS = {
+    "default": [],
+    f"default + forget_after {FORGET_AFTER}": [f"state_space.forget_after={FORGET_AFTER}"],
+}
+
 #: Columns that are measurements, not episode counts (the memory study's share of units and of
 #: right actions at a junction, and its states): no budget applies, and None is "not
 #: measured" (the robot never reached the junction), left out of the median and counted.
@@ -159,20 +168,23 @@ def main() -> int:
             ["collisions_20", "first_goal", "success_last_50"],
             after,
         )
-    door = {"default": run("door_closed", [])}
+    door = {name: run("door_closed", o) for name, o in DOOR_VARIANTS.items()}
     lines += section(
         "A door closes: the cross's south arm walled off after 150 episodes",
         "`cross_south_closed`: a wall across the south arm at the junction; the south start moves "
         "into the east arm. Units that won only in the south arm (over the 150 episodes), when "
         "the last of them is removed (episodes after the door closed; 0: there were none), the "
-        "states anchored in the arm before and 300 episodes after, and success. Bar: those "
-        "units and states removed within a bounded number of episodes, and success recovers.",
+        "states anchored in the arm before and 300 episodes after and when the last of them "
+        f"went, and success; with states forgotten after {FORGET_AFTER} steps unused "
+        "(`state_space.forget_after`, docs/design.md §4.3) and without. Bar: those units and "
+        "states removed within a bounded number of episodes, and success recovers.",
         door,
         [
             "units_only_south",
             "units_only_south_gone_by",
             "states_south_before",
             "states_south_after",
+            "states_south_gone_by",
             "success_last_50_before",
             "success_last_50_after",
             "to_80_after",

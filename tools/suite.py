@@ -1,14 +1,15 @@
-"""The maze suite (issue 12): the `default` preset against the two fixed-grid baselines, `grid`
-and `grid_inherit` (the grid with the default's Q inheritance), on every maze of
-``gtsom_nav.io.mazes.SUITE``; writes docs/results/suite.md.
+"""The maze suite (issue 12): the `default` preset and its extension `shared` (states shared
+within a group) against the two fixed-grid baselines, `grid` and `grid_inherit` (the grid with
+the default's Q inheritance), on every maze of ``gtsom_nav.io.mazes.SUITE``; writes
+docs/results/suite.md.
 
 Each (maze, preset) is one sweep folder under --work (``gtsom-nav sweep`` semantics: run the
 same command again to continue; complete runs are skipped), so the suite can be run in parts
 (``--mazes``) and resumed. The table: median first goal over every seed (a seed that never
 reached it counts as the episode budget + 1) with its 95% bootstrap interval and how many
 reached it, the median success over the last 50 episodes, the median number of states at the
-end; the verdict column applies issue 12's bar against the stronger grid (the one with the
-higher median success, ties to the sooner first goal).
+end; the verdict columns apply issue 12's bar to each GTSOM preset against the stronger grid
+(the one with the higher median success, ties to the sooner first goal).
 
 Usage: .venv/bin/python tools/suite.py [--mazes cross,t_maze,...] [--seeds 1000-1019]
 [--work sweeps/suite] [--out docs/results/suite.md] [--workers N]
@@ -41,7 +42,11 @@ EPISODES = {
     "large": 800,
     "faculty": 300,
 }
-PRESETS = ("default", "grid", "grid_inherit")
+#: The presets of the table: the default, its extension with states shared within a group
+#: (docs/design.md §4.2), and the two fixed grids.
+PRESETS = ("default", "shared", "grid", "grid_inherit")
+#: The GTSOM presets the bar is applied to (each against the stronger grid).
+JUDGED = ("default", "shared")
 
 
 def sweep_rows(folder: Path) -> list[dict[str, Any]]:
@@ -130,21 +135,22 @@ def main() -> int:
         f"{args.seeds}`. Seeds nobody tuned on. Each cell: median first goal [95% bootstrap "
         "interval] (seeds that reached the goal / seeds; a seed that never did counts as the "
         "budget + 1, shown as never) / median success over the last 50 episodes / median "
-        "states at the end. The verdict is issue 12's bar for the default preset against the "
+        "states at the end. `shared` is the default with states shared within a group "
+        "(docs/design.md §4.2). The verdicts are issue 12's bar for each against the "
         "stronger grid (higher median success; ties to the sooner first goal); on the largest "
         "mazes also 30% sooner to the first goal or 30% fewer states.",
         "",
-        "| maze (episodes) | default | grid | grid_inherit | bar |",
-        "| --- | --- | --- | --- | --- |",
+        "| maze (episodes) | " + " | ".join(PRESETS) + " | bar: default | bar: shared |",
+        "|" + " --- |" * (len(PRESETS) + 3),
     ]
     for maze, by in cells.items():
         b = EPISODES[maze]
         stronger = max(("grid", "grid_inherit"), key=lambda p: (by[p]["success"], -by[p]["first"]))
-        v = verdict(by["default"], by[stronger], maze in largest)
-        lines.append(
-            f"| {maze} ({b}) | {show(by['default'], b)} | {show(by['grid'], b)} | "
-            f"{show(by['grid_inherit'], b)} | {v} (vs {stronger}) |"
+        shown = " | ".join(show(by[p], b) for p in PRESETS)
+        bars = " | ".join(
+            f"{verdict(by[p], by[stronger], maze in largest)} (vs {stronger})" for p in JUDGED
         )
+        lines.append(f"| {maze} ({b}) | {shown} | {bars} |")
     atomic_write(args.out, "\n".join(lines) + "\n")
     print(f"wrote {args.out}")
     return 0

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <istream>
+#include <iterator>
 #include <limits>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "detail/angles.hpp"
 #include "detail/binary_io.hpp"
@@ -22,7 +24,7 @@ namespace io = detail::io;
 constexpr const char* kTag = "STATE_SPACE";
 // 3: one frame (tag, version, length, payload, checksum over the whole frame).
 // 4: StateSpaceParams.unit_prior; a grid's first id (GridStateSpace::clear).
-// 5: StateSpaceParams.share_in_group.
+// 5: StateSpaceParams.share_in_group and forget_after; each GTSOM state's last use.
 constexpr std::uint32_t kVersion = 5;
 
 std::string num(double v) {
@@ -76,6 +78,8 @@ void StateSpaceParams::validate() const {
   detail::check(&StateSpaceParams::inherit_radius,
                 inherit_radius >= 0.0 && std::isfinite(inherit_radius),
                 "must be finite and >= 0 (metres), got ", inherit_radius);
+  detail::check(&StateSpaceParams::forget_after, forget_after >= 0, "must be >= 0 (steps), got ",
+                forget_after);
   detail::check(&StateSpaceParams::inherit_scope,
                 inherit_scope == InheritScope::any_unit ||
                     inherit_scope == InheritScope::same_group ||
@@ -169,9 +173,9 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
   // unit's list is in creation order).
   auto own = states_of_unit_.find(query.winner);
   if (own != states_of_unit_.end()) {
-    const Anchor* best = nullptr;
+    Anchor* best = nullptr;
     double best_d2 = 0.0;
-    for (const Anchor& a : own->second) {
+    for (Anchor& a : own->second) {
       if (!matches(a, p, params_.radius)) continue;
       const double d2 = squared_distance(a);
       if (best == nullptr || d2 < best_d2) {
@@ -179,27 +183,33 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
         best_d2 = d2;
       }
     }
-    if (best != nullptr) return {best->id, false, kNoState};
+    if (best != nullptr) {
+      best->last_seen = ++calls_;
+      return {best->id, false, kNoState};
+    }
   }
 
   // Else the nearest matching state of another unit of the group (ties to the older id).
   if (params_.share_in_group) {
-    StateId shared = kNoState;
+    Anchor* shared = nullptr;
     double best_d2 = 0.0;
     for (UnitId unit : query.winner_group) {
       if (unit == query.winner) continue;
       auto it = states_of_unit_.find(unit);
       if (it == states_of_unit_.end()) continue;
-      for (const Anchor& a : it->second) {
+      for (Anchor& a : it->second) {
         if (!matches(a, p, params_.radius)) continue;
         const double d2 = squared_distance(a);
-        if (shared == kNoState || d2 < best_d2 || (d2 == best_d2 && a.id < shared)) {
-          shared = a.id;
+        if (shared == nullptr || d2 < best_d2 || (d2 == best_d2 && a.id < shared->id)) {
+          shared = &a;
           best_d2 = d2;
         }
       }
     }
-    if (shared != kNoState) return {shared, false, kNoState};
+    if (shared != nullptr) {
+      shared->last_seen = ++calls_;
+      return {shared->id, false, kNoState};
+    }
   }
 
   // A new state: first find what it inherits from (before it exists, so never itself). The
@@ -232,7 +242,7 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
       }
     }
   }
-  states_of_unit_[query.winner].push_back({next_id_, p});
+  states_of_unit_[query.winner].push_back({next_id_, p, ++calls_});
   unit_of_state_.emplace(next_id_, query.winner);
   ++next_id_;
   return obs;
@@ -258,6 +268,27 @@ std::vector<StateId> GtsomStateSpace::clear() {
   std::sort(removed.begin(), removed.end());
   states_of_unit_.clear();
   unit_of_state_.clear();
+  return removed;
+}
+
+std::vector<StateId> GtsomStateSpace::forget_idle() {
+  std::vector<StateId> removed;
+  if (params_.forget_after == 0) return removed;
+  for (auto it = states_of_unit_.begin(); it != states_of_unit_.end();) {
+    auto& anchors = it->second;
+    const auto idle = [this](const Anchor& a) {
+      return calls_ - a.last_seen > params_.forget_after;
+    };
+    for (const Anchor& a : anchors) {
+      if (!idle(a)) continue;
+      removed.push_back(a.id);
+      unit_of_state_.erase(a.id);
+    }
+    anchors.erase(std::remove_if(anchors.begin(), anchors.end(), idle), anchors.end());
+    // A unit left without states is dropped from the table, as if it had never won.
+    it = anchors.empty() ? states_of_unit_.erase(it) : std::next(it);
+  }
+  std::sort(removed.begin(), removed.end());
   return removed;
 }
 
@@ -299,13 +330,21 @@ void GtsomStateSpace::save(std::ostream& stream) const {
   io::write_pod(os, static_cast<std::uint8_t>(StateSpaceKind::gtsom));
   detail::write_fields(os, params_);
   io::write_pod(os, next_id_);
+  io::write_pod(os, calls_);
   // Written in id order, so the file does not depend on the hash map's iteration order.
-  const auto all = states();
+  std::vector<std::pair<const Anchor*, UnitId>> all;
+  all.reserve(unit_of_state_.size());
+  for (const auto& [unit, anchors] : states_of_unit_) {
+    for (const Anchor& a : anchors) all.emplace_back(&a, unit);
+  }
+  std::sort(all.begin(), all.end(),
+            [](const auto& a, const auto& b) { return a.first->id < b.first->id; });
   io::write_pod<std::uint64_t>(os, all.size());
-  for (const StateInfo& s : all) {
-    io::write_pod(os, s.id);
-    io::write_pod(os, s.unit);
-    io::write_pose(os, s.anchor);
+  for (const auto& [a, unit] : all) {
+    io::write_pod(os, a->id);
+    io::write_pod(os, unit);
+    io::write_pose(os, a->pose);
+    io::write_pod(os, a->last_seen);
   }
   io::write_frame(stream, kTag, kVersion, os.str());
   if (!stream) throw std::runtime_error("GtsomStateSpace.save: write failed");
@@ -314,8 +353,9 @@ void GtsomStateSpace::save(std::ostream& stream) const {
 std::unique_ptr<GtsomStateSpace> GtsomStateSpace::load_body(std::istream& is) {
   auto space = std::make_unique<GtsomStateSpace>(read_params(is, StateSpaceKind::gtsom));
   space->next_id_ = io::read_pod<StateId>(is, "next state id");
+  space->calls_ = io::read_pod<std::int64_t>(is, "identify calls");
   const auto n = io::read_pod<std::uint64_t>(is, "number of states");
-  if (space->next_id_ < 0 || n > static_cast<std::uint64_t>(space->next_id_)) {
+  if (space->next_id_ < 0 || space->calls_ < 0 || n > static_cast<std::uint64_t>(space->next_id_)) {
     throw std::runtime_error("state space checkpoint corrupt: state count");
   }
   StateId previous = kNoState;
@@ -323,12 +363,14 @@ std::unique_ptr<GtsomStateSpace> GtsomStateSpace::load_body(std::istream& is) {
     const auto id = io::read_pod<StateId>(is, "state id");
     const auto unit = io::read_pod<UnitId>(is, "state unit");
     const Pose2D anchor = io::read_pose(is, "anchor");
+    const auto last_seen = io::read_pod<std::int64_t>(is, "state last use");
     // Ids ascend, so each unit's list comes back in creation order.
-    if (id <= previous || id >= space->next_id_ || unit < 0) {
+    if (id <= previous || id >= space->next_id_ || unit < 0 || last_seen < 0 ||
+        last_seen > space->calls_) {
       throw std::runtime_error("state space checkpoint corrupt: state " + std::to_string(id));
     }
     previous = id;
-    space->states_of_unit_[unit].push_back({id, anchor});
+    space->states_of_unit_[unit].push_back({id, anchor, last_seen});
     space->unit_of_state_.emplace(id, unit);
   }
   return space;

@@ -1311,6 +1311,14 @@ class StateSpaceParams:
     def cell_size(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def forget_after(self) -> int:
+        """
+        A GTSOM state that identify() has not returned for more than this many calls (agent steps) is dropped by StateSpace::forget_idle, which the Agent calls at the end of each learning episode, with its Q-values: the places the robot no longer reaches (a door closed) stop holding states (docs/design.md §4.3). Steps, >= 0; 0 = never (the paper: states go only with their unit). Grid states are never forgotten: ignored there.
+        """
+    @forget_after.setter
+    def forget_after(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def heading_bins(self) -> int:
         """
         Number of heading bins (1 = position only). Bin 0 is centred on heading 0, bin k on k * 2 pi / heading_bins. >= 1.
@@ -1505,6 +1513,10 @@ class StateSpace:
         ...
     def __len__(self) -> int:
         ...
+    def forget_idle(self) -> list[int]:
+        """
+        Drop the states identify() has not returned for more than params.forget_after calls; returns their ids, sorted (the Agent calls it at each episode's end). Empty when forget_after is 0, and always for the grid.
+        """
     def has_state(self, state: typing.SupportsInt | typing.SupportsIndex) -> bool:
         ...
     @typing.overload

@@ -283,6 +283,53 @@ TEST(GtsomStateSpace, ShareInGroupNeedsTheWinnersGroupAndKeepsItThroughACheckpoi
   EXPECT_FALSE(needs_winner_group(StateSpaceParams{}));
 }
 
+TEST(GtsomStateSpace, ForgetIdleDropsTheStatesNotReturnedForForgetAfterCalls) {
+  StateSpaceParams p;
+  p.forget_after = 3;
+  GtsomStateSpace space(p);
+  const StateId a = space.identify(at(1, 0.0, 0.0)).state;      // call 1
+  const StateId b = space.identify(at(2, 5.0, 0.0)).state;      // call 2
+  for (int k = 0; k < 3; ++k) space.identify(at(2, 5.0, 0.0));  // calls 3-5: b again
+  // a was last returned by call 1: idle 4 > 3; b by call 5: idle 0.
+  EXPECT_EQ(space.forget_idle(), std::vector<StateId>{a});
+  EXPECT_FALSE(space.has_state(a));
+  EXPECT_TRUE(space.has_state(b));
+  EXPECT_EQ(space.n_units(), 1);  // unit 1 owns nothing now
+  EXPECT_TRUE(space.forget_idle().empty());
+  // At exactly forget_after calls idle a state stays; one more and it goes.
+  for (int k = 0; k < 3; ++k) space.identify(at(3, 9.0, 0.0));
+  EXPECT_TRUE(space.forget_idle().empty());
+  space.identify(at(3, 9.0, 0.0));
+  EXPECT_EQ(space.forget_idle(), std::vector<StateId>{b});
+  // Off (0, the paper): nothing is ever forgotten.
+  GtsomStateSpace keep;
+  keep.identify(at(1, 0.0, 0.0));
+  for (int k = 0; k < 100; ++k) keep.identify(at(2, 5.0, 0.0));
+  EXPECT_TRUE(keep.forget_idle().empty());
+  EXPECT_EQ(keep.n_states(), 2);
+  p.forget_after = -1;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+TEST(GtsomStateSpace, ForgetClockAndLastUsesSurviveACheckpoint) {
+  StateSpaceParams p;
+  p.forget_after = 2;
+  p.share_in_group = true;
+  GtsomStateSpace space(p);
+  space.identify(StateQuery{1, Pose2D{0.0, 0.0, 0.0}, {1, 2}});  // state 0, call 1
+  space.identify(StateQuery{2, Pose2D{4.0, 0.0, 0.0}, {1, 2}});  // state 1, call 2
+  space.identify(StateQuery{2, Pose2D{0.1, 0.0, 0.0}, {1, 2}});  // shares state 0: call 3
+  std::stringstream buf;
+  space.save(buf);
+  const auto loaded = load_state_space(buf);
+  for (StateSpace* s : {static_cast<StateSpace*>(&space), loaded.get()}) {
+    s->identify(StateQuery{2, Pose2D{9.0, 0.0, 0.0}, {1, 2}});  // state 2, call 4
+    s->identify(StateQuery{2, Pose2D{9.0, 0.0, 0.0}, {1, 2}});  // call 5
+    // state 1 (call 2) is 3 calls idle; state 0, refreshed by the sharing call 3, only 2
+    EXPECT_EQ(s->forget_idle(), std::vector<StateId>{1});
+  }
+}
+
 TEST(GtsomStateSpace, InheritScopeSurvivesACheckpoint) {
   StateSpaceParams p;
   p.inherit_values = true;

@@ -93,3 +93,22 @@ def test_the_door_and_new_maze_studies_report_what_they_measure():
     )
     new = transfer.new_maze(config, 2, maze="corridor", train=4, after=5)
     assert 0 <= new["trained_collisions_20"] <= 5 and 0 <= new["fresh_collisions_20"] <= 5
+
+
+def test_with_forget_after_the_closed_arms_states_go_and_the_learner_follows():
+    # 40 episodes on the cross, then the south arm walled off: with forget_after the states
+    # anchored in the arm go once the robot has taken that many steps elsewhere; without it
+    # they stay (states go only with their unit).
+    kept = transfer.door_closed(small(), 5, train=40, after=30)
+    assert kept["states_south_before"] > 0
+    assert kept["states_south_after"] == kept["states_south_before"]
+    assert kept["states_south_gone_by"] is None
+    config = small().set("state_space.forget_after", 300)
+    door = transfer.door_closed(config, 5, train=40, after=30)
+    assert door["states_south_before"] > 0 and door["states_south_after"] == 0
+    assert 1 <= door["states_south_gone_by"] <= 30
+    # Every state the learner holds is a live state of the space, and the reverse.
+    agent = gtsom_nav.Agent(Maze.builtin("cross"), agent_params(config))
+    agent.run(25)
+    ids = {s.id for s in agent.state_space.states()}
+    assert ids == set(agent.learner.q_table()[0].tolist())

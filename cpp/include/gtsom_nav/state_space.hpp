@@ -103,6 +103,12 @@ struct StateSpaceParams {
   /// value (how far its goal was) does not carry over (docs/design.md §4.1). Changes nothing
   /// before a move. Off in the paper. Grid states belong to no unit: ignored there.
   bool unit_prior = false;
+  /// A GTSOM state that identify() has not returned for more than this many calls (agent
+  /// steps) is dropped by StateSpace::forget_idle, which the Agent calls at the end of each
+  /// learning episode, with its Q-values: the places the robot no longer reaches (a door
+  /// closed) stop holding states (docs/design.md §4.3). Steps, >= 0; 0 = never (the paper:
+  /// states go only with their unit). Grid states are never forgotten: ignored there.
+  int forget_after = 0;
 
   // ---- GridStateSpace --------------------------------------------------------------------
   /// Side of a square grid cell. Metres, > 0.
@@ -173,6 +179,9 @@ class StateSpace {
   /// Drop every state (Agent::set_maze to a new place) and return their ids, sorted. The ids
   /// go on from where they were: never reused.
   virtual std::vector<StateId> clear() = 0;
+  /// Drop every state not returned by identify() for more than params().forget_after calls
+  /// and return their ids, sorted (nothing when forget_after is 0, or for grid states).
+  virtual std::vector<StateId> forget_idle() { return {}; }
 
   /// Number of live states.
   virtual int n_states() const = 0;
@@ -214,6 +223,7 @@ class GtsomStateSpace final : public StateSpace {
   StateObservation identify(const StateQuery& query) override;
   std::vector<StateId> remove_unit(UnitId unit) override;
   std::vector<StateId> clear() override;
+  std::vector<StateId> forget_idle() override;
 
   int n_states() const override { return static_cast<int>(unit_of_state_.size()); }
   std::int64_t n_created() const override { return next_id_; }
@@ -234,6 +244,7 @@ class GtsomStateSpace final : public StateSpace {
   struct Anchor {
     StateId id;
     Pose2D pose;
+    std::int64_t last_seen = 0;  // the identify() call that last returned it (calls_)
   };
   bool matches(const Anchor& a, const Pose2D& p, double radius) const;
 
@@ -242,6 +253,7 @@ class GtsomStateSpace final : public StateSpace {
   std::unordered_map<UnitId, std::vector<Anchor>> states_of_unit_;
   std::unordered_map<StateId, UnitId> unit_of_state_;
   StateId next_id_ = 0;
+  std::int64_t calls_ = 0;  // identify() calls that returned a state (the forget_after clock)
 };
 
 /// Fixed (x, y, heading) grid cells from the pose estimate alone; the winner is ignored.

@@ -15,7 +15,8 @@ Each study is one function of a config and a seed, returning a plain dict (a row
 - :func:`door_closed`: ``train`` episodes on the cross, then its south arm is walled off at
   the junction (:func:`cross_south_closed`; the south start moves to the east arm). Measured:
   when the units that won only in the closed arm are gone, the states anchored there that
-  remain, and success before and after.
+  remain and when the last of them went (with ``state_space.forget_after``), and success
+  before and after.
 - :func:`long_run`: the groups of the network over a long run on the cross.
 - ``twin_junctions``: the temporal-memory study (item 6), :mod:`gtsom_nav.experiments.memory`.
 
@@ -140,6 +141,10 @@ def _in_south_arm(x: float, y: float) -> bool:
     return y < -0.5 and abs(x) <= 0.5
 
 
+def _states_in_south_arm(agent: Agent) -> int:
+    return sum(_in_south_arm(s.anchor.x, s.anchor.y) for s in agent.state_space.states())
+
+
 def door_closed(config: Config, seed: int, train: int = 150, after: int = 300) -> dict[str, Any]:
     """One seed of the door study (module docstring): which units won only in the south arm
     over the training (the recorded trace), and the episode after the door closed by which
@@ -154,25 +159,27 @@ def door_closed(config: Config, seed: int, train: int = 150, after: int = 300) -
         (south if _in_south_arm(x, y) else elsewhere).add(int(w))
     alive = set(agent.gtsom.ids.tolist())
     only_south = (south - elsewhere) & alive
-    states_south = sum(_in_south_arm(s.anchor.x, s.anchor.y) for s in agent.state_space.states())
+    states_south = _states_in_south_arm(agent)
     agent.recording = False
     agent.clear_trace()
     before = _outcomes(agent.history[-50:])
     agent.set_maze(cross_south_closed())
     gone_by: int | None = 0 if not only_south else None
+    states_gone_by: int | None = 0 if not states_south else None
     after_outcomes: list[str] = []
     for e in range(after):
         after_outcomes += _outcomes([agent.run_episode()])
         if gone_by is None and not only_south & set(agent.gtsom.ids.tolist()):
             gone_by = e + 1
+        if states_gone_by is None and not _states_in_south_arm(agent):
+            states_gone_by = e + 1
     return {
         "seed": seed,
         "units_only_south": len(only_south),
         "units_only_south_gone_by": gone_by,
         "states_south_before": states_south,
-        "states_south_after": sum(
-            _in_south_arm(s.anchor.x, s.anchor.y) for s in agent.state_space.states()
-        ),
+        "states_south_after": _states_in_south_arm(agent),
+        "states_south_gone_by": states_gone_by,
         "success_last_50_before": before.count("goal") / len(before),
         "success_last_50_after": after_outcomes[-50:].count("goal") / 50,
         "to_80_after": episodes_to_rate(after_outcomes),
