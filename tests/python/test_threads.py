@@ -321,6 +321,7 @@ def test_state_space_held_busy_raises_then_is_unchanged(kind):
         "identify(query)": lambda: s.identify(gn.StateQuery(5, pose)),
         "identify(winner, pose)": lambda: s.identify(5, pose),
         "remove_unit": lambda: s.remove_unit(3),
+        "forget_idle": s.forget_idle,
         "n_states": lambda: s.n_states,
         "n_created": lambda: s.n_created,
         "has_state": lambda: s.has_state(0),

@@ -99,6 +99,7 @@ RANGES: dict[str, tuple[Number, Number]] = {
     "state_space.radius": (0.0, 10_000.0),  # metres; validate(): > 0
     "state_space.heading_tolerance": (0.0, _PI),  # radians; validate(): > 0
     "state_space.inherit_radius": (0.0, 10_000.0),  # metres
+    "state_space.forget_after": (0, 1_000_000_000),  # steps; 0 = never
     "state_space.cell_size": (0.0, 10_000.0),  # metres; validate(): > 0
     "state_space.heading_bins": (1, 3600),
     "state_space.origin_x": (-1e5, 1e5),  # metres; kMaxCoordinate
