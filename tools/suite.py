@@ -1,7 +1,7 @@
 """The maze suite (issue 12): the `default` preset and its extension `shared` (states shared
 within a group) against the two fixed-grid baselines, `grid` and `grid_inherit` (the grid with
 the default's Q inheritance), on every maze of ``gtsom_nav.io.mazes.SUITE``; writes
-docs/results/suite.md.
+docs/results/suite.md and its figure, docs/results/suite_curves.png.
 
 Each (maze, preset) is one sweep folder under --work (``gtsom-nav sweep`` semantics: run the
 same command again to continue; complete runs are skipped), so the suite can be run in parts
@@ -28,6 +28,7 @@ from gtsom_nav import Config
 from gtsom_nav.experiments.sweep import run_sweep
 from gtsom_nav.io.files import atomic_write
 from gtsom_nav.io.mazes import SUITE
+from gtsom_nav.plots.suite import SUCCESS_PERIOD, read_curves, suite_figure
 
 #: Episodes per run, by maze: enough for the grid baseline to learn on tuning seeds 0-2
 #: (the suite's design notes: docs/design.md §6).
@@ -45,6 +46,8 @@ EPISODES = {
 #: The presets of the table: the default, its extension with states shared within a group
 #: (docs/design.md §4.2), and the two fixed grids.
 PRESETS = ("default", "shared", "grid", "grid_inherit")
+#: The figure written next to --out: curves per maze and preset (gtsom_nav.plots.suite).
+FIGURE = "suite_curves.png"
 #: The GTSOM presets the bar is applied to (each against the stronger grid).
 JUDGED = ("default", "shared")
 
@@ -112,6 +115,7 @@ def main() -> int:
         ap.error(f"--mazes: not in the suite: {', '.join(unknown)} (known: {', '.join(EPISODES)})")
     work = Path(args.work)
     cells: dict[str, dict[str, dict[str, Any]]] = {}
+    curves: dict[str, dict[str, Any]] = {}
     for maze in mazes:
         for preset in PRESETS:
             folder = work / maze / preset
@@ -126,6 +130,7 @@ def main() -> int:
                 checkpoint_every=25,
             )
             cells.setdefault(maze, {})[preset] = cell(sweep_rows(folder), EPISODES[maze])
+            curves.setdefault(maze, {})[preset] = read_curves(folder)
             print(f"{maze} {preset}: {show(cells[maze][preset], EPISODES[maze])}", flush=True)
     largest = {"labyrinth", "office", "four_rooms", "large", "faculty"} & set(mazes)
     lines = [
@@ -151,6 +156,16 @@ def main() -> int:
             f"{verdict(by[p], by[stronger], maze in largest)} (vs {stronger})" for p in JUDGED
         )
         lines.append(f"| {maze} ({b}) | {shown} | {bars} |")
+    figure = Path(args.out).with_name(FIGURE)
+    suite_figure(curves, figure)
+    lines += [
+        "",
+        f"![Per maze: success, states and groups over the episodes]({FIGURE})",
+        "",
+        f"Per maze (`{FIGURE}`): the mean over seeds of the {SUCCESS_PERIOD}-episode moving "
+        "average of success with a 95% bootstrap band; the median number of states (log "
+        "scale); the median number of groups of the GTSOM presets.",
+    ]
     atomic_write(args.out, "\n".join(lines) + "\n")
     print(f"wrote {args.out}")
     return 0

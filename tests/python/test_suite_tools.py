@@ -7,7 +7,10 @@ import importlib.util
 from pathlib import Path
 from types import ModuleType
 
+import numpy as np
 import pytest
+
+from gtsom_nav.plots.suite import read_curves
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -56,6 +59,11 @@ def test_a_tiny_suite_runs_and_writes_its_table(tmp_path, monkeypatch):
     text = out.read_text()
     assert "| corridor (3) |" in text and "(vs grid" in text
     assert len(list((tmp_path / "w" / "corridor" / "grid_inherit" / "runs").iterdir())) == 2
+    # the figure beside the table, from the runs' episodes: 2 seeds x 3 episodes per preset
+    assert "(suite_curves.png)" in text and (tmp_path / "suite_curves.png").stat().st_size > 0
+    curves = read_curves(tmp_path / "w" / "corridor" / "shared")
+    assert {k: v.shape for k, v in curves.items()} == {k: (2, 3) for k in curves}
+    assert set(np.unique(curves["success"])) <= {0.0, 1.0} and (curves["states"] >= 1).all()
     with pytest.raises(SystemExit):
         monkeypatch.setattr("sys.argv", ["suite.py", "--mazes", "nowhere"])
         suite.main()
