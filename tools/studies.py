@@ -19,10 +19,12 @@ from gtsom_nav.experiments.memory import CONDITIONS
 from gtsom_nav.experiments.transfer import run_study
 from gtsom_nav.io.files import atomic_write
 
-#: The agents compared: the default preset, and with the situation-level prior.
+#: The agents compared: the default preset, with the situation-level prior, and the `shared`
+#: preset (states shared within a group) with it.
 VARIANTS = {
     "default": [],
     "default + unit_prior": ["state_space.unit_prior=true"],
+    "shared + unit_prior": ["state_space.share_in_group=true", "state_space.unit_prior=true"],
 }
 
 #: Steps after which an unused state is forgotten in the door study's second variant.
