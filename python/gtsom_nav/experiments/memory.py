@@ -2,12 +2,12 @@
 the current readings cannot, with the pose estimate kept out of the state or in it.
 
 The maze is ``twin_junctions`` (packaged, 1 m cells): a corridor east from the start passes
-junction J1, an opening on the right into a dead end (right action: forward); 5 m on, the
-corridor turns left (north), and 2 m after the turn junction J2 has the same opening on the
-right, now into the goal's branch (right action: turn right). With the range sensors cut to
-:data:`TWIN_RANGE` m the readings at the two junctions' centres are the same to 1e-7 m (a
-test), so only the recent past (the turn four steps before J2) tells them apart: the temporal
-memory's y(t) (eq. 1) still carries it.
+junction J1, an opening on the right into a dead end (the correct action: forward); 5 m on,
+the corridor turns left (north), and 2 m after the turn junction J2 has the same opening on
+the right, now into the goal's branch (the correct action: turn right). With the range
+sensors cut to :data:`TWIN_RANGE` m the readings at the two junctions' centres are the same to
+1e-7 m (a test), so only the recent past (the turn four steps before J2) tells them apart: the
+temporal memory's y(t) (eq. 1) still carries it.
 
 Conditions (:data:`CONDITIONS`, overrides on the ``default`` preset): the network with or
 without its temporal memory (``gtsom.temporal_memory``), and states that keep the pose (the
@@ -18,7 +18,7 @@ unless the network gives them different units.
 
 Measured per seed (:func:`twin_junctions`): first goal, success over the last 50 episodes, the
 share of the units that won at J1 or J2 that won at both (0: told apart; None until the robot
-has been at both), and how often it took the right action at each junction over the last 50
+has been at both), and how often it took the correct action at each junction over the last 50
 episodes.
 """
 
@@ -39,7 +39,7 @@ __all__ = ["CONDITIONS", "J1", "J2", "TWIN_RANGE", "junction_visits", "twin_junc
 TWIN_RANGE = 1.5
 
 #: The junctions' centres and the heading at which the robot arrives: (x m, y m, theta rad),
-#: and the action that is right there (Action values: 0 left, 1 right, 2 forward).
+#: and the correct action there (Action values: 0 turn left, 1 turn right, 2 forward).
 J1 = (4.5, 3.5, 0.0)
 J2 = (9.5, 5.5, math.pi / 2)
 RIGHT_AT_J1 = 2
