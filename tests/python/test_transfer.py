@@ -8,7 +8,7 @@ import pytest
 
 import gtsom_nav
 from gtsom_nav import Config, Maze
-from gtsom_nav.experiments import transfer
+from gtsom_nav.experiments import outcomes, transfer
 from gtsom_nav.experiments.run import agent_params
 
 
@@ -68,6 +68,16 @@ def test_episodes_to_rate_by_hand():
     assert transfer.episodes_to_rate([c, g, c, g, g], window=4, rate=0.75) == 5
     assert transfer.episodes_to_rate([g, g, g], window=4, rate=0.75) is None  # never a window
     assert transfer.episodes_to_rate([c] * 30) is None
+
+
+def test_outcome_names_and_first_goal_by_hand():
+    agent = gtsom_nav.Agent(Maze.builtin("cross"), agent_params(small()))
+    records = agent.run(3)
+    names = outcomes.outcome_names(records)
+    assert names == [str(r.outcome).split(".")[-1] for r in records]
+    assert set(names) <= {"goal", "collision", "timeout"}
+    assert outcomes.first_goal(["collision", "timeout", "goal", "goal"]) == 3
+    assert outcomes.first_goal(["collision"] * 4) is None
 
 
 def test_a_study_row_is_the_same_for_the_same_seed_in_a_pool_or_not():

@@ -29,6 +29,7 @@ from typing import Any
 
 from gtsom_nav._core import Agent
 from gtsom_nav.config import Config
+from gtsom_nav.experiments.outcomes import first_goal, outcome_names
 from gtsom_nav.experiments.run import agent_params
 from gtsom_nav.io.mazes import load_maze
 
@@ -96,17 +97,16 @@ def twin_junctions(config: Config, seed: int, episodes: int = 300) -> dict[str, 
     c = config.copy().set("run.seed", seed).set("world.range_max", TWIN_RANGE)
     agent = Agent(load_maze("twin_junctions"), agent_params(c))
     agent.recording = True
-    outcomes = [str(r.outcome).rsplit(".", 1)[-1] for r in agent.run(episodes)]
+    outcomes = outcome_names(agent.run(episodes))
     trace = agent.trace()
     last = max(1, episodes - 49)
     u1, _ = junction_visits(trace, J1)
     u2, _ = junction_visits(trace, J2)
     _, late1 = junction_visits(trace, J1, last)
     _, late2 = junction_visits(trace, J2, last)
-    first = next((i + 1 for i, o in enumerate(outcomes) if o == "goal"), None)
     return {
         "seed": seed,
-        "first_goal": first,
+        "first_goal": first_goal(outcomes),
         "success_last_50": outcomes[-50:].count("goal") / len(outcomes[-50:]),
         "shared_units": len(u1 & u2) / len(u1 | u2) if u1 and u2 else None,
         "right_at_j1": late1.count(RIGHT_AT_J1) / len(late1) if late1 else None,

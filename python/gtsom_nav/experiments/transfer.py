@@ -34,6 +34,7 @@ from gtsom_nav._core import Agent, Goal, Maze, Pose2D, Segment
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.backends import available_cpus, process_pool_map
 from gtsom_nav.experiments.memory import twin_junctions
+from gtsom_nav.experiments.outcomes import first_goal, outcome_names
 from gtsom_nav.experiments.run import agent_params
 from gtsom_nav.io.mazes import load_maze
 
@@ -79,10 +80,6 @@ def _agent(config: Config, maze: Maze, seed: int) -> Agent:
     return Agent(maze, agent_params(config.copy().set("run.seed", seed)))
 
 
-def _outcomes(records: Sequence[Any]) -> list[str]:
-    return [str(r.outcome).rsplit(".", 1)[-1] for r in records]
-
-
 def episodes_to_rate(
     outcomes: Sequence[str], window: int = RATE_WINDOW, rate: float = RATE
 ) -> int | None:
@@ -99,10 +96,6 @@ def episodes_to_rate(
     return None
 
 
-def _first_goal(outcomes: Sequence[str]) -> int | None:
-    return next((i + 1 for i, o in enumerate(outcomes) if o == "goal"), None)
-
-
 def goal_moved(config: Config, seed: int, train: int = 150, after: int = 150) -> dict[str, Any]:
     """One seed of the goal-moved study (module docstring)."""
     moved = cross_goal_west()
@@ -112,8 +105,8 @@ def goal_moved(config: Config, seed: int, train: int = 150, after: int = 150) ->
     fresh = _agent(config, moved, seed)
     row: dict[str, Any] = {"seed": seed}
     for name, agent in (("trained", trained), ("fresh", fresh)):
-        o = _outcomes(agent.run(after))
-        row[f"{name}_first_goal"] = _first_goal(o)
+        o = outcome_names(agent.run(after))
+        row[f"{name}_first_goal"] = first_goal(o)
         row[f"{name}_to_80"] = episodes_to_rate(o)
         row[f"{name}_collisions_50"] = o[:50].count("collision")
     return row
@@ -130,9 +123,9 @@ def new_maze(
     fresh = _agent(config, target, seed)
     row: dict[str, Any] = {"seed": seed, "maze": maze}
     for name, agent in (("trained", trained), ("fresh", fresh)):
-        o = _outcomes(agent.run(after))
+        o = outcome_names(agent.run(after))
         row[f"{name}_collisions_20"] = o[:20].count("collision")
-        row[f"{name}_first_goal"] = _first_goal(o)
+        row[f"{name}_first_goal"] = first_goal(o)
         row[f"{name}_success_last_50"] = o[-50:].count("goal") / len(o[-50:])
     return row
 
@@ -162,13 +155,13 @@ def door_closed(config: Config, seed: int, train: int = 150, after: int = 300) -
     states_south = _states_in_south_arm(agent)
     agent.recording = False
     agent.clear_trace()
-    before = _outcomes(agent.history[-50:])
+    before = outcome_names(agent.history[-50:])
     agent.set_maze(cross_south_closed())
     gone_by: int | None = 0 if not only_south else None
     states_gone_by: int | None = 0 if not states_south else None
     after_outcomes: list[str] = []
     for e in range(after):
-        after_outcomes += _outcomes([agent.run_episode()])
+        after_outcomes += outcome_names([agent.run_episode()])
         if gone_by is None and not only_south & set(agent.gtsom.ids.tolist()):
             gone_by = e + 1
         if states_gone_by is None and not _states_in_south_arm(agent):
@@ -196,7 +189,7 @@ def long_run(config: Config, seed: int, episodes: int = 1500) -> dict[str, Any]:
             row[f"groups_{e}"] = records[e - 1].n_groups
             row[f"units_{e}"] = records[e - 1].n_units
             row[f"states_{e}"] = records[e - 1].n_states
-    o = _outcomes(records)
+    o = outcome_names(records)
     row["success_last_50"] = o[-50:].count("goal") / 50
     return row
 

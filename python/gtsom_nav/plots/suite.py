@@ -70,7 +70,8 @@ def suite_figure(
             ax_n.plot(x, np.median(c["states"], axis=0), color=colour, lw=1.4)
             if preset in groups_of:
                 ax_g.plot(x, np.median(c["groups"], axis=0), color=colour, lw=1.4)
-        ax_s.set_title(f"{maze} ({len(c['success'])} seeds)", fontsize=10)
+        seeds = max(len(c["success"]) for c in curves[maze].values())
+        ax_s.set_title(f"{maze} ({seeds} seeds)", fontsize=10)
         ax_s.set_ylim(-0.02, 1.02)
         ax_n.set_yscale("log")
         ax_g.set_xlabel("episode")
