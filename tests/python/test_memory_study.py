@@ -64,13 +64,12 @@ def test_junction_visits_by_hand():
 
 
 def test_a_row_is_the_same_for_the_same_seed_and_names_its_columns():
-    config = Config.preset("default").set("world.max_steps", 80)
     for overrides in memory.CONDITIONS.values():
+        config = Config.preset("default").set("world.max_steps", 80)
         for o in overrides:
             config.override(o)  # every condition's overrides are valid keys
-    a = memory.twin_junctions(Config.preset("default"), 3, episodes=6)
-    b = memory.twin_junctions(Config.preset("default"), 3, episodes=6)
-    assert a == b
+        a = memory.twin_junctions(config, 3, episodes=6)
+        assert memory.twin_junctions(config, 3, episodes=6) == a
     assert set(a) == {
         "seed",
         "first_goal",
