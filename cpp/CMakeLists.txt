@@ -1,7 +1,8 @@
 # The C++ core: one .cpp per public header (the mapper and the maze: one folder each, a file
-# per job).
+# per job; the GTSOM's checkpoint apart from its dynamics).
 add_library(gtsom_nav_core STATIC
   src/gtsom.cpp
+  src/gtsom_checkpoint.cpp
   src/distance_kernel_sse2.cpp
   src/distance_kernel_avx2.cpp
   src/maze/geometry.cpp

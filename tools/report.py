@@ -36,6 +36,8 @@ PAPER_NETWORK = (
     "removal_habituation=0.99",
     "removal_guard=once_habituated",
     "max_edge_age=100",
+    "keep_last_edge=false",
+    "novelty_steps=1",
 )
 #: The DQN runs' cache (gtsom_nav.experiments.report.baseline_cache): under version control,
 #: so that a report regenerates without the 120k-step runs (~4 min of a core each).
@@ -114,6 +116,18 @@ def default_studies() -> list[Study]:
                 "edges age out after 100",
                 overrides=("gtsom.max_edge_age=100",),
                 note="I_max = 100 (the paper)",
+            ),
+            Method(
+                "prune_last_edge",
+                "a unit's last edge ages out",
+                overrides=("gtsom.keep_last_edge=false",),
+                note="GNG's pruning: a unit left without edges goes at once (the paper)",
+            ),
+            Method(
+                "novelty_1",
+                "insert on the first novel step",
+                overrides=("gtsom.novelty_steps=1",),
+                note="eq. 6 on one step past a_T (the paper)",
             ),
             Method(
                 "paper_network",

@@ -268,6 +268,14 @@ class GtsomParams:
     def kappa(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def keep_last_edge(self) -> bool:
+        """
+        An edge that is its other end's last edge does not age out (the paper: false, GNG's pruning, where a unit left without edges goes at once). With true a unit goes only as unused (removal_habituation): a unit that wins rarely but regularly, such as one covering the temporal memory's transient after a jump, stays instead of being removed and inserted again (docs/design.md §2.3).
+        """
+    @keep_last_edge.setter
+    def keep_last_edge(self, value: bool) -> None:
+        ...
+    @property
     def max_edge_age(self) -> int:
         """
         I_max: an edge whose age exceeds this many steps is removed. >= 1. (The paper: 100; at 50 the agent's network falls into the paper's kind of groups, docs/design.md §2.3.)
@@ -298,6 +306,14 @@ class GtsomParams:
         """
     @neighbour_rate_divisor.setter
     def neighbour_rate_divisor(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def novelty_steps(self) -> int:
+        """
+        Insert (eq. 6) only once the activity has stayed below a_T for this many consecutive steps. >= 1 (the paper: 1, the first such step). At 2 a lone noise sample past the threshold no longer makes a unit; a new situation, which lasts, still does (docs/design.md §2.3).
+        """
+    @novelty_steps.setter
+    def novelty_steps(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def removal_guard(self) -> RemovalGuard:

@@ -93,6 +93,7 @@ TEST(Golden, AgentRunOnTheCrossMaze) {
   const Eigen::MatrixXd w = agent.gtsom().weights();
   h.add(static_cast<std::int64_t>(w.rows()));
   for (Eigen::Index i = 0; i < w.size(); ++i) h.add(w.data()[i]);
-  // Re-pinned when the GTSOM defaults became the winner-only reading (CHANGELOG, Unreleased).
-  EXPECT_EQ(h.value(), 0x8e549f9ccd0ab1f6ULL) << std::hex << "0x" << h.value();
+  // Re-pinned when the GTSOM defaults became the winner-only reading, and again when they
+  // kept a unit's last edge and asked two novel steps for an insertion (CHANGELOG, Unreleased).
+  EXPECT_EQ(h.value(), 0x7dcd8b1a364846e0ULL) << std::hex << "0x" << h.value();
 }

@@ -172,6 +172,8 @@ TEST(GtsomParamsTest, PaperIsTheLiteralReading) {
   EXPECT_EQ(p.beta, 0.30);
   EXPECT_EQ(p.removal_habituation, 0.99);
   EXPECT_EQ(p.removal_guard, gtsom_nav::RemovalGuard::once_habituated);
+  EXPECT_FALSE(p.keep_last_edge);
+  EXPECT_EQ(p.novelty_steps, 1);
   EXPECT_NO_THROW(p.validate());
 }
 
@@ -256,6 +258,78 @@ TEST(GtsomEquations, EdgeRemovedOncePastMaxAgeAndIsolatedUnitRemoved) {
   EXPECT_NEAR(g.weight(2)[0], 2.5, 1e-9);
 }
 
+// The same network with keep_last_edge: the edge u2-u1 is u1's only one, so it outlives
+// I_max (its age keeps counting) and u1 stays until habituation calls it unused; an edge that
+// is not an end's last one still goes.
+TEST(GtsomEquations, KeepLastEdgeSparesAUnitsOnlyEdge) {
+  GtsomParams p = no_memory();
+  p.habituation_threshold = 1.0;
+  p.activity_threshold = 0.1;
+  p.max_winner_rate = 1e-12;
+  p.removal_habituation = 1.0;
+  p.max_edge_age = 3;
+  p.keep_last_edge = true;
+  Gtsom g(1, p);
+  g.step(vec({0.0}));
+  g.step(vec({10.0}));
+  g.step(vec({0.0}));
+  ASSERT_EQ(g.step(vec({5.0})).inserted, 2);
+  for (int k = 1; k <= 6; ++k) {
+    const GtsomStep s = g.step(vec({4.0}));
+    EXPECT_TRUE(s.removed.empty()) << k;
+    const auto edges = g.edges();
+    ASSERT_EQ(edges.endpoints.size(), 2u);
+    EXPECT_EQ(edges.endpoints[1], std::make_pair(UnitId{1}, UnitId{2}));
+    EXPECT_EQ(edges.ages[1], k);
+  }
+  EXPECT_TRUE(g.has_unit(1));
+  // u1 wins (x = 9) and links to u2 again (age 0): the edge is refreshed, not duplicated.
+  const GtsomStep back = g.step(vec({9.0}));
+  EXPECT_EQ(back.winner, 1);
+  EXPECT_EQ(g.edges().ages[1], 0);
+
+  // An insertion still takes the edge v-s away (eq. 6): winner u1 (h < 1), second u2; the new
+  // u3 links to both, and u1 keeps only its edge to u3.
+  ASSERT_EQ(g.step(vec({20.0})).inserted, 3);
+  ASSERT_EQ(g.neighbours(1).size(), 1u);
+  EXPECT_EQ(g.neighbours(1)[0], 3);
+}
+
+// novelty_steps = 2: an input past a_T inserts only if the step before was past it too; a
+// step within a_T, or reset_memory, starts the count again; a checkpoint keeps it.
+TEST(GtsomEquations, NoveltyStepsAsksForConsecutiveNovelInputs) {
+  GtsomParams p = no_memory();
+  p.habituation_threshold = 1.0;
+  p.removal_habituation = 1.0;
+  p.max_winner_rate = 1e-12;  // the units stay put: every step below sees the same distances
+  p.novelty_steps = 2;
+  Gtsom g(1, p);
+  g.step(vec({0.0}));
+  g.step(vec({1.0}));
+  g.step(vec({0.0}));                           // h_0 < 1
+  EXPECT_EQ(g.step(vec({0.5})).inserted, -1);   // novel (activity exp(-0.5) < 0.9): the first
+  EXPECT_EQ(g.step(vec({0.05})).inserted, -1);  // within a_T: the run ends
+  EXPECT_EQ(g.step(vec({0.4})).inserted, -1);   // the first again
+  g.reset_memory();
+  EXPECT_EQ(g.step(vec({0.4})).inserted, -1);  // the cut ended the run: the first again
+  std::stringstream buf;
+  g.save(buf);
+  Gtsom h = Gtsom::load(buf);
+  const GtsomStep s = g.step(vec({0.4}));  // the second in a row
+  ASSERT_EQ(s.inserted, 2);
+  EXPECT_EQ(s.winner, 0);
+  EXPECT_NEAR(g.weight(2)[0], 0.5 * (g.weight(0)[0] + 0.4), 1e-12);
+  EXPECT_EQ(h.step(vec({0.4})).inserted, 2);  // the loaded copy counted the same run
+
+  GtsomParams one = p;
+  one.novelty_steps = 1;
+  Gtsom first(1, one);
+  first.step(vec({0.0}));
+  first.step(vec({1.0}));
+  first.step(vec({0.0}));
+  EXPECT_EQ(first.step(vec({0.5})).inserted, 2);  // the paper's: on the first novel step
+}
+
 // A fresh unit (h = 1) is never removed by habituation until it has once been habituated.
 TEST(GtsomRemoval, GuardKeepsFreshUnits) {
   GtsomParams guarded = no_memory();
@@ -333,19 +407,24 @@ Eigen::MatrixXd random_walk(int steps, unsigned seed) {
 
 TEST(GtsomDeterminism, SameStreamTwiceGivesIdenticalNetworks) {
   const Eigen::MatrixXd xs = random_walk(5000, 3);
-  Gtsom a(16), b(16);
-  int inserted = 0, removed = 0;
-  for (int t = 0; t < xs.cols(); ++t) {
-    const GtsomStep sa = a.step(xs.col(t)), sb = b.step(xs.col(t));
-    EXPECT_EQ(sa.winner, sb.winner);
-    EXPECT_EQ(sa.removed, sb.removed);
-    inserted += sa.inserted >= 0;
-    removed += static_cast<int>(sa.removed.size());
+  // The defaults, and GNG's pruning (keep_last_edge off), under which units also go often.
+  GtsomParams pruning;
+  pruning.keep_last_edge = false;
+  for (const GtsomParams& params : {GtsomParams{}, pruning}) {
+    Gtsom a(16, params), b(16, params);
+    int inserted = 0, removed = 0;
+    for (int t = 0; t < xs.cols(); ++t) {
+      const GtsomStep sa = a.step(xs.col(t)), sb = b.step(xs.col(t));
+      EXPECT_EQ(sa.winner, sb.winner);
+      EXPECT_EQ(sa.removed, sb.removed);
+      inserted += sa.inserted >= 0;
+      removed += static_cast<int>(sa.removed.size());
+    }
+    // Not a trivial run: the walk keeps moving, units come (and, pruning, go).
+    EXPECT_GT(inserted, 10);
+    if (!params.keep_last_edge) EXPECT_GT(removed, 5);
+    expect_identical(a, b);
   }
-  // Not a trivial run: the walk keeps moving, units come and go.
-  EXPECT_GT(inserted, 10);
-  EXPECT_GT(removed, 5);
-  expect_identical(a, b);
 }
 
 TEST(GtsomCheckpoint, SavedAndLoadedNetworkContinuesBitForBit) {
@@ -441,6 +520,7 @@ TEST(GtsomParamsTest, BadParametersAreRefusedAtConstruction) {
   refuses([](GtsomParams& p) { p.max_edge_age = 0; });
   refuses([](GtsomParams& p) { p.max_winner_rate = 0.0; });
   refuses([](GtsomParams& p) { p.neighbour_rate_divisor = 0.5; });
+  refuses([](GtsomParams& p) { p.novelty_steps = 0; });
   refuses([](GtsomParams& p) { p.max_units = 1; });
   try {
     GtsomParams p;

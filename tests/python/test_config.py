@@ -79,7 +79,15 @@ def test_presets_paper_default_grid():
     assert default.gtsom == gn.GtsomParams()
     assert paper.gtsom == gn.GtsomParams.paper()
     changed = {k for k, v in default.gtsom.to_dict().items() if paper.gtsom.to_dict()[k] != v}
-    assert changed == {"stimulus", "kappa", "removal_habituation", "removal_guard", "max_edge_age"}
+    assert changed == {
+        "stimulus",
+        "kappa",
+        "removal_habituation",
+        "removal_guard",
+        "max_edge_age",
+        "keep_last_edge",
+        "novelty_steps",
+    }
     assert default.q_learning == paper.q_learning
 
     grid = Config.preset("grid")

@@ -430,7 +430,7 @@ def _gtsom_with_edge_of_unit_0_to(to: int) -> bytes:
     tree = parse_frame(gtsom_blob())
     payload = bytearray(tree.payload())
     empty = parse_frame(gn.Gtsom(3, g.params).to_bytes()).payload()
-    unit0 = len(empty) - 24  # before next_id, p, steps
+    unit0 = len(empty) - 28  # before next_id, p, steps, the run of novel steps
     edge0 = unit0 + 8 + 8 * g.weight_dim + 32 + 8
     assert struct.unpack_from("=Q", payload, edge0 - 8)[0] >= 1  # unit 0 has an edge
     struct.pack_into("=i", payload, edge0, to)

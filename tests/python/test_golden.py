@@ -12,9 +12,10 @@ import hashlib
 from gtsom_nav import Config
 from gtsom_nav.experiments.run import run_experiment
 
-EPISODES_SHA256 = "933f3f606a526593617b5ad3c2ce1a9027cae0dd91458e4c5534fbf0d9cf3d60"
-EVALUATION_SHA256 = "a5156a46b83d63845db06b0c3e65d2e50840b6ab7188bb4bb00a4e386453d0b1"
-# Re-pinned when the GTSOM defaults became the winner-only reading (CHANGELOG, Unreleased).
+EPISODES_SHA256 = "32dadf4916fcf581ac0056ce7ed8236f9bcd90a2cf627eb48ec6de0f06276f06"
+EVALUATION_SHA256 = "77ffde2b4aaec3dd7cd3468c62781dad1eb7728d34652c93dc0986e454ec80eb"
+# Re-pinned when the GTSOM defaults became the winner-only reading, and when they kept a
+# unit's last edge and asked two novel steps for an insertion (CHANGELOG, Unreleased).
 
 
 def test_default_run_of_the_paper_experiment_is_pinned(tmp_path):

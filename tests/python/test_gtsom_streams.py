@@ -57,16 +57,29 @@ def test_dwell_grows_to_the_prototypes_as_well_as_gwr(seed):
     assert net.n_units <= 4 * gwr.n_units
 
 
-def test_settles_on_a_stationary_stream():
-    s = scenario("settle", seed=0)
-    net = fed(gn.GtsomParams(), s.phases[0].X)
+def _count_change_over_the_last_100k(params: gn.GtsomParams, seed: int) -> tuple[int, int]:
+    s = scenario("settle", seed=seed)
+    net = fed(params, s.phases[0].X)
     rest = s.phases[1].X
     net.step_many(rest[:100_000])
     before = net.n_units
     net.step_many(rest[100_000:])
-    # docs/design.md §2.3: the count drifts by at most a unit or two over the last 100k.
-    assert abs(net.n_units - before) <= 2
     assert quantization_error(net, s.phases[1].fresh) <= 0.05
+    return before, net.n_units
+
+
+@pytest.mark.parametrize("seed", [0, 9])
+def test_settles_on_a_stationary_stream(seed):
+    """Issue 11's bar: the count changes by at most 5% over the last 100k of 230k steps."""
+    before, after = _count_change_over_the_last_100k(gn.GtsomParams(), seed)
+    assert abs(after - before) <= 0.05 * before
+
+
+def test_without_keep_last_edge_and_novelty_steps_it_drifts():
+    """Seed 9 under the reading before them (docs/design.md §2.3): 18 -> 21 units."""
+    params = gn.GtsomParams(keep_last_edge=False, novelty_steps=1)
+    before, after = _count_change_over_the_last_100k(params, 9)
+    assert abs(after - before) > 0.05 * before
 
 
 @pytest.mark.parametrize("seed", [0, 1])

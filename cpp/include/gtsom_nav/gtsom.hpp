@@ -67,6 +67,17 @@ struct GtsomParams {
   /// I_max: an edge whose age exceeds this many steps is removed. >= 1. (The paper: 100; at
   /// 50 the agent's network falls into the paper's kind of groups, docs/design.md §2.3.)
   int max_edge_age = 50;
+  /// An edge that is its other end's last edge does not age out (the paper: false, GNG's
+  /// pruning, where a unit left without edges goes at once). With true a unit goes only as
+  /// unused (removal_habituation): a unit that wins rarely but regularly, such as one covering
+  /// the temporal memory's transient after a jump, stays instead of being removed and inserted
+  /// again (docs/design.md §2.3).
+  bool keep_last_edge = true;
+  /// Insert (eq. 6) only once the activity has stayed below a_T for this many consecutive
+  /// steps. >= 1 (the paper: 1, the first such step). At 2 a lone noise sample past the
+  /// threshold no longer makes a unit; a new situation, which lasts, still does
+  /// (docs/design.md §2.3).
+  int novelty_steps = 2;
   /// Neighbour learning rate e_n = e_v / neighbour_rate_divisor (eq. 5). >= 1.
   double neighbour_rate_divisor = 10.0;
   /// Upper bound on the winner's learning rate e_v (eq. 5 gives e_v = 1 whenever the
@@ -226,6 +237,7 @@ class Gtsom {
 
   double p_ = 0.0;  // running max of the quantisation error (eq. 5)
   std::int64_t steps_ = 0;
+  int novel_run_ = 0;  // consecutive steps with activity below a_T (novelty_steps)
 
   // Scratch buffers reused every step (no allocation in the hot path).
   Eigen::ArrayXd dist_, stim_;

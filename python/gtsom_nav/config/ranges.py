@@ -60,6 +60,7 @@ RANGES: dict[str, tuple[Number, Number]] = {
     "gtsom.habituation_threshold": (0.0, 1.0),  # validate(): > 0
     "gtsom.max_edge_age": (1, 1_000_000_000),  # steps
     "gtsom.neighbour_rate_divisor": (1.0, 1e9),
+    "gtsom.novelty_steps": (1, 1_000_000),  # steps
     "gtsom.max_winner_rate": (0.0, 1.0),  # validate(): > 0
     "gtsom.removal_habituation": (0.0, 1.0),  # validate(): > 0
     "gtsom.removal_min_age": (1, 1_000_000_000),  # steps
