@@ -83,7 +83,7 @@ def cell(rows: list[dict[str, Any]], budget: int) -> dict[str, Any]:
 
 def show(c: dict[str, Any], budget: int) -> str:
     def ep(v: float) -> str:
-        return "never" if v > budget else f"{v:g}"
+        return "never" if v > budget else f"{round(v, 1):g}"  # bounds interpolate
 
     low, high = c["first_ci"]
     return (

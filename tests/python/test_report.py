@@ -47,6 +47,18 @@ def test_first_goal_median_counts_never_as_latest():
     assert low <= 6.5 <= high and s.first_goal_ci() == (low, high)  # seeded: same interval
 
 
+def test_episode_counts_print_with_one_decimal_at_most():
+    from gtsom_nav.experiments.report.writer import _fmt_episode
+
+    assert [_fmt_episode(v) for v in (12.0, 18.5, 30.5125, 2.96, math.inf)] == [
+        "12",
+        "18.5",
+        "30.5",
+        "3",
+        "never",
+    ]
+
+
 def test_group_range_and_typical_seed():
     s = rp.MethodSummary(rp.Method("m", "m"), "cross", runs(1, 2, 3, 4, groups=5))
     s.runs[0].groups, s.runs[1].groups = 3, 8

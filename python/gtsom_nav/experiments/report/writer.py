@@ -162,7 +162,9 @@ def _run_dqn(
 
 
 def _fmt_episode(value: float) -> str:
-    return "never" if math.isinf(value) else f"{value:g}"
+    """An episode count, a median of them (a multiple of 0.5) or a bootstrap bound, which
+    interpolates between order statistics: one decimal at most (30.5125 -> 30.5)."""
+    return "never" if math.isinf(value) else f"{round(value, 1):g}"
 
 
 def _fmt_interval(value: float, low: float, high: float, digits: int = 2) -> str:
