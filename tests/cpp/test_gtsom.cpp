@@ -422,7 +422,9 @@ TEST(GtsomDeterminism, SameStreamTwiceGivesIdenticalNetworks) {
     }
     // Not a trivial run: the walk keeps moving, units come (and, pruning, go).
     EXPECT_GT(inserted, 10);
-    if (!params.keep_last_edge) EXPECT_GT(removed, 5);
+    if (!params.keep_last_edge) {
+      EXPECT_GT(removed, 5);
+    }
     expect_identical(a, b);
   }
 }
