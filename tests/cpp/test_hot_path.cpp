@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <new>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "gtsom_nav/agent.hpp"
@@ -111,7 +112,8 @@ TEST(HotPath, GtsomStepsThatChangeNoStructureAllocateNothing) {
 }
 
 // The whole agent with a mapper that runs no ICP (ground truth, odometry): a step that
-// creates no state, changes no unit or edge (the network's edge list) and does not end the episode
+// creates no state, changes no unit or edge (the network's edge list), does not extend the map
+// (odometry drifts the estimate into new cells now and then) and does not end the episode
 // allocates nothing (world, GTSOM, grid insertion, state identification, Q-learning). MRPT's CICP
 // allocates inside every match (its pair lists and Eigen temporaries), so the ICP modes are not
 // held to this; bench_agent prints their allocations per step.
@@ -126,14 +128,20 @@ TEST(HotPath, AgentStepsThatGrowNothingAllocateNothingWithoutIcp) {
     for (int e = 0; e < 80; ++e) {
       agent.begin_episode();
       while (agent.in_episode()) {
-        const auto edges_before = agent.gtsom().edges().endpoints;  // outside the count
+        // Outside the count: the edge list and the map's size before the step.
+        const auto edges_before = agent.gtsom().edges().endpoints;
+        const auto map_size = [&agent] {
+          const OccupancyGrid g = agent.mapper().occupancy_grid();
+          return std::make_pair(g.width, g.height);
+        };
+        const auto map_before = map_size();
         const long before = allocations();
         const AgentStep step = agent.step();
         const long used = allocations() - before;
-        // A new state, unit or edge may grow a container; the step that ends an episode also
-        // files its record (history, group count): per episode, not per step.
+        // A new state, unit or edge, or a larger map, may grow a container; the step that ends
+        // an episode also files its record (history, group count): per episode, not per step.
         if (step.new_state || step.outcome != Outcome::running ||
-            agent.gtsom().edges().endpoints != edges_before) {
+            agent.gtsom().edges().endpoints != edges_before || map_size() != map_before) {
           ++growth_steps;
         } else {
           ++steady_steps;
