@@ -162,8 +162,9 @@ struct Agent::Impl {
     rec.outcome = outcome;
     rec.n_units = gtsom.n_units();
     rec.n_groups = static_cast<int>(gtsom.groups().size());
-    // The states the robot no longer reaches go before the count (forget_after, §4.3).
-    if (space->params().forget_after > 0) learner.remove_states(space->forget_idle());
+    // The states the robot no longer reaches go before the count (forget_after, §4.3; none
+    // when it is 0).
+    learner.remove_states(space->forget_idle());
     rec.n_states = space->n_states();
     const auto& stats = mapper.episode_records();
     rec.ate = stats.empty() ? 0.0 : stats.back().ate;

@@ -274,11 +274,9 @@ std::vector<StateId> GtsomStateSpace::clear() {
 std::vector<StateId> GtsomStateSpace::forget_idle() {
   std::vector<StateId> removed;
   if (params_.forget_after == 0) return removed;
+  const auto idle = [this](const Anchor& a) { return calls_ - a.last_seen > params_.forget_after; };
   for (auto it = states_of_unit_.begin(); it != states_of_unit_.end();) {
     auto& anchors = it->second;
-    const auto idle = [this](const Anchor& a) {
-      return calls_ - a.last_seen > params_.forget_after;
-    };
     for (const Anchor& a : anchors) {
       if (!idle(a)) continue;
       removed.push_back(a.id);
