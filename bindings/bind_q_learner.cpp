@@ -135,6 +135,22 @@ finds it inside a GIL-free call on another thread.
           },
           py::arg("state"),
           "updates made of each action of one state (the n of the count bonus; a copy)")
+      .def(
+          "model",
+          [](const QLearner& q, StateId s, int action) -> py::object {
+            const auto t = idle(q).model(s, action);
+            if (!t) return py::none();
+            return py::make_tuple(t->return_value, t->bootstrap, t->next_state);
+          },
+          py::arg("state"), py::arg("action"),
+          "the planning model of (state, action): (return, bootstrap, next_state), the last "
+          "real outcome of that decision (bootstrap = discount^m, 0 and next_state -1 when "
+          "terminal), or None when there is none (planning off, never updated, or dropped "
+          "since its next state was removed); IndexError for an unknown state or action")
+      .def_property_readonly("n_modelled", guarded(&QLearner::n_modelled),
+                             "number of (state, action) pairs with a planning model")
+      .def_property_readonly("n_planning_updates", guarded(&QLearner::n_planning_updates),
+                             "Dyna-Q planning updates made so far")
       .def("value", guarded(&QLearner::value), py::arg("state"), "max_a Q(state, a)")
       .def("greedy_action", guarded(&QLearner::greedy_action), py::arg("state"),
            "argmax_a Q(state, a), the lowest index on ties (no random draw)")

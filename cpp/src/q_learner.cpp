@@ -18,9 +18,9 @@ namespace {
 
 namespace io = detail::io;
 constexpr const char* kTag = "QLEARNER";
-// 3: one frame (tag, version, length, payload, checksum over the whole frame). Older
-// versions are refused.
-constexpr std::uint32_t kVersion = 3;
+// 3: one frame (tag, version, length, payload, checksum over the whole frame).
+// 4: planning_steps and the planning model. Older versions are refused.
+constexpr std::uint32_t kVersion = 4;
 
 // The most actions a checkpoint may claim.
 constexpr int kMaxLoadedActions = 1 << 16;
@@ -69,6 +69,9 @@ void QLearnerParams::validate() const {
   detail::check(&QLearnerParams::count_bonus,
                 count_bonus >= 0.0 && count_bonus <= QLearner::kMaxAbsValue, "must be in [0, ",
                 detail::g(QLearner::kMaxAbsValue), "] (0: off), got ", detail::g(count_bonus));
+  detail::check(&QLearnerParams::planning_steps,
+                planning_steps >= 0 && planning_steps <= QLearner::kMaxPlanningSteps,
+                "must be in [0, ", QLearner::kMaxPlanningSteps, "] (0: off), got ", planning_steps);
 }
 
 QLearner::QLearner(QLearnerParams params, std::uint64_t seed)
@@ -96,6 +99,10 @@ void QLearner::add_state(StateId state, StateId inherit_from) {
   // Only the Q-values are inherited: a new state starts with no trace and no count.
   traces_.resize(traces_.size() + n_actions_, 0.0);
   counts_.resize(counts_.size() + n_actions_, 0);
+  if (params_.planning_steps > 0) {
+    models_.resize(models_.size() + n_actions_);
+    model_pos_.resize(model_pos_.size() + n_actions_, -1);
+  }
   active_pos_.push_back(-1);
   state_of_row_.push_back(state);
   row_of_.emplace(state, r);
@@ -107,10 +114,20 @@ bool QLearner::remove_state(StateId state) {
   const int r = it->second;
   const int last = static_cast<int>(state_of_row_.size()) - 1;
   deactivate_row(r);  // its trace leaves with it
-  if (r != last) {    // move the last row into the hole: every per-state array moves together
+  const bool planning = params_.planning_steps > 0;
+  if (planning) {  // and its models
+    for (std::size_t a = 0; a < n_actions_; ++a) forget_model(state, r, a);
+  }
+  if (r != last) {  // move the last row into the hole: every per-state array moves together
     std::copy_n(row_values(last), n_actions_, row_values(r));
     std::copy_n(row_traces(last), n_actions_, row_traces(r));
     std::copy_n(row_counts(last), n_actions_, row_counts(r));
+    if (planning) {
+      const auto from = static_cast<std::size_t>(last) * n_actions_;
+      const auto to = static_cast<std::size_t>(r) * n_actions_;
+      std::copy_n(models_.begin() + from, n_actions_, models_.begin() + to);
+      std::copy_n(model_pos_.begin() + from, n_actions_, model_pos_.begin() + to);
+    }
     active_pos_[r] = active_pos_[last];
     if (active_pos_[r] >= 0) active_rows_[static_cast<std::size_t>(active_pos_[r])] = r;
     state_of_row_[r] = state_of_row_[last];
@@ -120,6 +137,10 @@ bool QLearner::remove_state(StateId state) {
   values_.resize(values_.size() - n_actions_);
   traces_.resize(traces_.size() - n_actions_);
   counts_.resize(counts_.size() - n_actions_);
+  if (planning) {
+    models_.resize(models_.size() - n_actions_);
+    model_pos_.resize(model_pos_.size() - n_actions_);
+  }
   active_pos_.pop_back();
   row_of_.erase(state);
   if (state == current_state_) {
@@ -219,12 +240,14 @@ void QLearner::update_held(StateId next_state) {
     bootstrap = params_.reward_mode == RewardMode::sum ? params_.discount : pending_discount_;
     target += bootstrap * value(next_state);
   }
+  if (params_.planning_steps > 0) remember(r, a, {pending_return_, bootstrap, next_state});
   const std::int64_t n = ++row_counts(r)[a];
   if (params_.count_bonus > 0.0) target += params_.count_bonus / std::sqrt(static_cast<double>(n));
   ++n_updates_;
   double& q = row_values(r)[a];
   if (params_.trace_decay == 0.0) {  // one-step Q-learning: the code path of before
     q += params_.learning_rate * (target - q);
+    if (params_.planning_steps > 0) plan();
     return;
   }
   const double step = params_.learning_rate * (target - q);
@@ -247,6 +270,59 @@ void QLearner::update_held(StateId next_state) {
       live = std::max(live, ek[b]);
     }
     if (live == 0.0) deactivate_row(k);
+  }
+  if (params_.planning_steps > 0) plan();
+}
+
+// ---- planning (Dyna-Q) ----------------------------------------------------------------------
+
+void QLearner::remember(int r, std::size_t a, const Transition& t) {
+  const std::size_t k = static_cast<std::size_t>(r) * n_actions_ + a;
+  models_[k] = t;
+  if (model_pos_[k] < 0) {
+    model_pos_[k] = static_cast<int>(modelled_.size());
+    modelled_.emplace_back(state_of_row_[static_cast<std::size_t>(r)], static_cast<int>(a));
+  }
+}
+
+void QLearner::forget_model(StateId state, int r, std::size_t a) {
+  int& pos = model_pos_[static_cast<std::size_t>(r) * n_actions_ + a];
+  if (pos < 0) return;
+  const auto moved = modelled_.back();  // swap-remove: the last pair takes pos
+  modelled_[static_cast<std::size_t>(pos)] = moved;
+  if (moved.first != state || static_cast<std::size_t>(moved.second) != a) {
+    const auto m = static_cast<std::size_t>(row_of_.at(moved.first)) * n_actions_ +
+                   static_cast<std::size_t>(moved.second);
+    model_pos_[m] = pos;
+  }
+  modelled_.pop_back();
+  pos = -1;
+}
+
+void QLearner::plan() {
+  for (int i = 0; i < params_.planning_steps && !modelled_.empty(); ++i) {
+    const auto [state, action] =
+        modelled_[static_cast<std::size_t>(uniform_index(static_cast<int>(modelled_.size())))];
+    const int r = row_of_.at(state);  // a removed state takes its models with it
+    const auto a = static_cast<std::size_t>(action);
+    const Transition& t = models_[static_cast<std::size_t>(r) * n_actions_ + a];
+    double target = t.return_value;
+    if (t.next_state != kNoState) {
+      auto next = row_of_.find(t.next_state);
+      if (next == row_of_.end()) {  // s' is gone: so is what this model predicts
+        forget_model(state, r, a);
+        continue;
+      }
+      const double* qn = row_values(next->second);
+      target += t.bootstrap * *std::max_element(qn, qn + n_actions_);
+    }
+    if (params_.count_bonus > 0.0) {
+      const auto n = std::max<std::int64_t>(row_counts(r)[a], 1);
+      target += params_.count_bonus / std::sqrt(static_cast<double>(n));
+    }
+    double& q = row_values(r)[a];
+    q += params_.learning_rate * (target - q);
+    ++n_planning_updates_;
   }
 }
 
@@ -380,6 +456,18 @@ std::vector<std::int64_t> QLearner::update_counts(StateId state) const {
   return std::vector<std::int64_t>(c, c + n_actions_);
 }
 
+std::optional<Transition> QLearner::model(StateId state, int action) const {
+  const int r = row(state, "QLearner.model");
+  if (action < 0 || action >= params_.n_actions) {
+    throw std::out_of_range("QLearner.model: action " + std::to_string(action) + " not in [0, " +
+                            std::to_string(params_.n_actions) + ")");
+  }
+  if (params_.planning_steps == 0) return std::nullopt;
+  const auto k = static_cast<std::size_t>(r) * n_actions_ + static_cast<std::size_t>(action);
+  if (model_pos_[k] < 0) return std::nullopt;
+  return models_[k];
+}
+
 // ---- save / load --------------------------------------------------------------------------
 
 void QLearner::save(std::ostream& stream) const {
@@ -413,6 +501,18 @@ void QLearner::save(std::ostream& stream) const {
   io::write_pod(os, n_updates_);
   io::write_pod(os, n_decisions_);
   io::write_pod(os, n_explorations_);
+  // The planning model, in its draw order (the order is part of the generator's future).
+  io::write_pod<std::uint64_t>(os, modelled_.size());
+  for (const auto& [s, a] : modelled_) {
+    const Transition& t =
+        models_[static_cast<std::size_t>(row_of_.at(s)) * n_actions_ + static_cast<std::size_t>(a)];
+    io::write_pod(os, s);
+    io::write_pod(os, a);
+    io::write_pod(os, t.return_value);
+    io::write_pod(os, t.bootstrap);
+    io::write_pod(os, t.next_state);
+  }
+  io::write_pod(os, n_planning_updates_);
   io::write_frame(stream, kTag, kVersion, os.str());
   if (!stream) throw std::runtime_error("QLearner.save: write failed");
 }
@@ -459,6 +559,28 @@ QLearner QLearner::load(std::istream& stream) try {
   if (!held_ok || q.pending_steps_ < 0) {
     throw std::runtime_error("QLEARNER checkpoint corrupt: held decision");
   }
+  const auto n_models = io::read_pod<std::uint64_t>(is, "number of models");
+  if (n_models > (params.planning_steps > 0 ? n * q.n_actions_ : 0)) {
+    throw std::runtime_error("QLEARNER checkpoint corrupt: number of models");
+  }
+  for (std::uint64_t k = 0; k < n_models; ++k) {
+    const auto s = io::read_pod<StateId>(is, "model state");
+    const auto a = io::read_pod<int>(is, "model action");
+    Transition t;
+    t.return_value = io::read_pod<double>(is, "model return");
+    t.bootstrap = io::read_pod<double>(is, "model bootstrap");
+    t.next_state = io::read_pod<StateId>(is, "model next state");
+    const bool ok = q.has_state(s) && a >= 0 && a < params.n_actions &&
+                    std::abs(t.return_value) <= std::numeric_limits<double>::max() &&
+                    t.bootstrap >= 0.0 && t.bootstrap <= 1.0 && t.next_state >= kNoState &&
+                    q.model_pos_[static_cast<std::size_t>(q.row_of_.at(s)) * q.n_actions_ +
+                                 static_cast<std::size_t>(a)] < 0;
+    if (!ok) {
+      throw std::runtime_error("QLEARNER checkpoint corrupt: model " + std::to_string(k));
+    }
+    q.remember(q.row_of_.at(s), static_cast<std::size_t>(a), t);
+  }
+  q.n_planning_updates_ = io::read_pod<std::int64_t>(is, "planning update count");
   io::expect_end(is, kTag);
   return q;
 } catch (const std::logic_error& e) {

@@ -10,6 +10,7 @@ add_executable(gtsom_nav_tests
   test_state_space.cpp
   test_q_learner.cpp
   test_q_lambda.cpp
+  test_q_planning.cpp
   test_agent.cpp
   test_agent_set_maze.cpp
   test_exploration.cpp

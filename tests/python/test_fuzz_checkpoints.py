@@ -208,8 +208,8 @@ def gtsom_blob() -> bytes:
 
 
 @functools.cache
-def q_learner_blob() -> bytes:
-    q = gn.QLearner(seed=2)
+def q_learner_blob(planning_steps: int = 0) -> bytes:
+    q = gn.QLearner(gn.QLearnerParams(planning_steps=planning_steps), seed=2)
     for s in range(5):
         q.add_state(s)
     for s in range(5):
@@ -337,9 +337,10 @@ def test_gtsom_from_bytes_mutated(data):
     check_loads_or_refuses(gn.Gtsom.from_bytes, blob, use_gtsom)
 
 
-@given(st.data())
-def test_q_learner_from_bytes_mutated(data):
-    blob = data.draw(mutated_blob(q_learner_blob()))
+@pytest.mark.parametrize("planning_steps", [0, 3])
+@given(data=st.data())
+def test_q_learner_from_bytes_mutated(planning_steps, data):
+    blob = data.draw(mutated_blob(q_learner_blob(planning_steps)))
     check_loads_or_refuses(gn.QLearner.from_bytes, blob, use_q_learner)
 
 
@@ -529,15 +530,29 @@ def test_a_state_space_whose_params_name_another_kind_is_refused(load, blob, kin
 
 
 def test_a_flag_byte_other_than_0_or_1_is_refused():
-    """QLearner's in_episode (its payload's 9th byte from the end) read as 'not 0': 2 loaded
-    as True and saved back as 1."""
+    """QLearner's in_episode (the byte before its three counters and, without planning, the
+    empty model list and the planning count) read as 'not 0': 2 loaded as True and saved back
+    as 1."""
     tree = parse_frame(q_learner_blob())
     payload = tree.payload()
-    flag = len(payload) - 3 * 8 - 1
+    flag = len(payload) - 3 * 8 - 8 - 8 - 1
     assert payload[flag] in (0, 1)
     tree.parts = [payload[:flag] + b"\x02" + payload[flag + 1 :]]
     with pytest.raises(RuntimeError, match="in episode is not a boolean"):
         gn.QLearner.from_bytes(tree.serialize())
+
+
+def test_a_planning_model_of_an_unknown_state_or_action_is_refused():
+    """The last model's (state, action) in the payload's tail: state i64, action i32, return,
+    bootstrap, next state, then the planning count (i64)."""
+    tree = parse_frame(q_learner_blob(planning_steps=3))
+    payload = tree.payload()
+    assert gn.QLearner.from_bytes(tree.serialize()).n_modelled == 5
+    at = len(payload) - 8 - 8 - 8 - 8 - 4 - 8  # the last model's state id
+    for offset, value in ((0, (99).to_bytes(8, "little")), (8, (7).to_bytes(4, "little"))):
+        tree.parts = [payload[: at + offset] + value + payload[at + offset + len(value) :]]
+        with pytest.raises(RuntimeError, match="QLEARNER checkpoint corrupt: model 4"):
+            gn.QLearner.from_bytes(tree.serialize())
 
 
 def test_a_maze_name_that_is_not_utf8_is_quoted_in_the_error():

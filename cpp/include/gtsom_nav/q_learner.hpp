@@ -78,11 +78,30 @@
 /// unexplored arm) that should look better; a state count would raise every action alike.
 /// Learning-only: the bonus enters the TD error (and so travels along the traces), never the
 /// rewards anyone records.
+///
+/// Planning (planning_steps = n > 0): Dyna-Q (Sutton 1990; Sutton & Barto 2018, sec. 8.2) over
+/// the held decisions. Every real update of (s, a) also stores its outcome as the model of
+/// (s, a): the return G, the bootstrap factor (discount^m, 0 when terminal) and the next state
+/// s' (the last outcome seen: the world is deterministic up to its noise, and a changed world,
+/// a moved goal or a closed door, overwrites the model at the next visit). After each real
+/// update, n modelled pairs drawn uniformly at random by the learner's generator are updated as
+/// if taken again:
+///
+///     Q(s, a) += learning_rate * (G + bootstrap * max_a' Q(s', a') + bonus - Q(s, a))
+///
+/// (bonus: the count bonus at the pair's current count, not counted as an update). What the
+/// robot learns at a goal reaches the states it passed on the way there within a few
+/// decisions instead of one per visit, which is what a long maze needs. Models live in the
+/// state's row and leave with it; a model whose s' was removed is dropped when it is drawn
+/// (and that draw is one of the n). Planning updates bypass the traces and the counts.
+/// planning_steps = 0: no model is kept, the learner of before, bit for bit.
 
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <random>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "gtsom_nav/state_space.hpp"
@@ -126,9 +145,22 @@ struct QLearnerParams {
   /// beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see
   /// the file comment). Reward units, in [0, 1e100]; 0 = off.
   double count_bonus = 0.0;
+  /// Dyna-Q planning updates after every real update (see the file comment), in
+  /// [0, QLearner::kMaxPlanningSteps]; 0 = off (the paper's learner).
+  int planning_steps = 0;
 
   /// Throws std::invalid_argument naming the first bad field ("QLearnerParams.<field> ...").
   void validate() const;
+};
+
+/// The outcome of a held decision, as the planning model keeps it.
+struct Transition {
+  /// The return G of the decision (reward units, per reward_mode; no count bonus).
+  double return_value = 0.0;
+  /// The factor of max_a' Q(next_state, a') in the target: discount^m, 0 when terminal.
+  double bootstrap = 0.0;
+  /// The state the decision ended in; kNoState when terminal.
+  StateId next_state = kNoState;
 };
 
 /// Epsilon-greedy tabular Q-learning with held decisions over a changing state set.
@@ -143,6 +175,8 @@ class QLearner {
   static constexpr double kMaxAbsValue = 1e100;
   /// Largest n_actions: every state stores a value, a trace and a count per action (24 bytes).
   static constexpr int kMaxActions = 1024;
+  /// Largest planning_steps: each costs one draw and one max over n_actions values.
+  static constexpr int kMaxPlanningSteps = 100000;
 
   /// Validates params. seed: the generator's seed (every random draw of the learner).
   explicit QLearner(QLearnerParams params = {}, std::uint64_t seed = kDefaultSeed);
@@ -213,6 +247,14 @@ class QLearner {
   /// Updates made of each action of one state (n_actions counts, a copy; the n of the count
   /// bonus); throws std::out_of_range.
   std::vector<std::int64_t> update_counts(StateId state) const;
+  /// The planning model of one (state, action): its last real outcome, or nullopt when there
+  /// is none (never updated, planning off, or dropped since its next state was removed).
+  /// Throws std::out_of_range for an unknown state or action.
+  std::optional<Transition> model(StateId state, int action) const;
+  /// Number of (state, action) pairs with a model (what planning draws from).
+  int n_modelled() const { return static_cast<int>(modelled_.size()); }
+  /// Planning updates made so far.
+  std::int64_t n_planning_updates() const { return n_planning_updates_; }
 
   const QLearnerParams& params() const { return params_; }
   /// The seed the generator was created with.
@@ -251,7 +293,10 @@ class QLearner {
   std::int64_t* row_counts(int r) {
     return counts_.data() + static_cast<std::size_t>(r) * n_actions_;
   }
-  void update_held(StateId next_state);  // kNoState: terminal (bootstrap 0)
+  void update_held(StateId next_state);                      // kNoState: terminal (bootstrap 0)
+  void remember(int r, std::size_t a, const Transition& t);  // the model of (row r, a)
+  void forget_model(StateId state, int r, std::size_t a);    // drop it (if any), O(1)
+  void plan();                                               // planning_steps Dyna-Q updates
   void decide(StateId state);
   void clear_held();
   void clear_traces();
@@ -273,6 +318,11 @@ class QLearner {
   std::vector<std::int64_t> counts_;  // n_rows x n_actions: updates of (s, a)
   std::vector<int> active_pos_;       // per row: index in active_rows_, or -1
   std::vector<int> active_rows_;      // rows with a live trace, in no particular order
+  // Planning model (planning_steps > 0), n_rows x n_actions like values_:
+  std::vector<Transition> models_;
+  std::vector<int> model_pos_;  // index of (row's state, a) in modelled_, or -1: no model
+  std::vector<std::pair<StateId, int>> modelled_;  // pairs with a model, in the draw order
+  std::int64_t n_planning_updates_ = 0;
 
   // The held decision.
   StateId current_state_ = kNoState;

@@ -114,6 +114,7 @@ RANGES: dict[str, tuple[Number, Number]] = {
     "q_learning.max_hold_steps": (0, 10_000_000),  # steps; 0 = never
     "q_learning.trace_decay": (0.0, 1.0),
     "q_learning.count_bonus": (0.0, _BIG_REWARD),
+    "q_learning.planning_steps": (0, 100_000),  # QLearner::kMaxPlanningSteps
     # [exploration]
     "exploration.frontier_bonus": (0.0, _BIG_REWARD),  # reward per m²
     "exploration.frontier_radius": (0.0, 10.0),  # metres; validate(): > 0

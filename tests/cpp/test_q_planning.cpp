@@ -1,0 +1,202 @@
+// Dyna-Q planning of the learner (q_learner.hpp, planning_steps): the model, the planning
+// update by hand, value propagation, removals and checkpoints.
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gtsom_nav/q_learner.hpp"
+
+namespace gtsom_nav {
+namespace {
+
+QLearnerParams planning(int steps, double lr = 0.5, double discount = 0.9) {
+  QLearnerParams p;
+  p.learning_rate = lr;
+  p.discount = discount;
+  p.epsilon = 0.0;
+  p.planning_steps = steps;
+  return p;
+}
+
+std::string message_of(const QLearnerParams& p) {
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(QPlanning, PlanningStepsOutOfRangeIsRefusedNamingTheField) {
+  EXPECT_EQ(message_of(planning(0)), "no error");
+  EXPECT_EQ(message_of(planning(QLearner::kMaxPlanningSteps)), "no error");
+  for (int bad : {-1, QLearner::kMaxPlanningSteps + 1}) {
+    const std::string m = message_of(planning(bad));
+    EXPECT_NE(m.find("QLearnerParams.planning_steps must be in [0, 100000]"), std::string::npos)
+        << m;
+  }
+}
+
+TEST(QPlanning, OneTerminalDecisionIsReplayedByHand) {
+  QLearner q(planning(1));
+  q.add_state(0);
+  q.set_q_values(0, {0.0, 0.0, 1.0});
+  ASSERT_EQ(q.act(0), 2);
+  q.observe_reward(10.0);
+  q.end_episode(/*terminal=*/true);
+  // Real update: 1 + 0.5 * (10 - 1) = 5.5; the one planning update draws the only model,
+  // (0, 2) -> terminal with G = 10: 5.5 + 0.5 * (10 - 5.5) = 7.75.
+  EXPECT_DOUBLE_EQ(q.q_values(0)[2], 7.75);
+  EXPECT_EQ(q.n_updates(), 1);
+  EXPECT_EQ(q.n_planning_updates(), 1);
+  EXPECT_EQ(q.update_counts(0)[2], 1);  // planning does not count as an update
+  ASSERT_EQ(q.n_modelled(), 1);
+  const auto m = q.model(0, 2);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_DOUBLE_EQ(m->return_value, 10.0);
+  EXPECT_DOUBLE_EQ(m->bootstrap, 0.0);
+  EXPECT_EQ(m->next_state, kNoState);
+  EXPECT_FALSE(q.model(0, 0).has_value());
+  EXPECT_THROW((void)q.model(0, 3), std::out_of_range);
+  EXPECT_THROW((void)q.model(9, 0), std::out_of_range);
+}
+
+TEST(QPlanning, TheModelKeepsTheBootstrapAndTheLastOutcome) {
+  QLearnerParams p = planning(1);
+  p.reward_mode = RewardMode::semi_markov;
+  QLearner q(p);
+  q.add_state(0);
+  q.add_state(1);
+  q.set_q_values(0, {0.0, 0.0, 1.0});
+  ASSERT_EQ(q.act(0), 2);
+  q.observe_reward(-1.0);
+  q.observe_reward(-1.0);
+  q.act(1);
+  auto m = q.model(0, 2);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_DOUBLE_EQ(m->return_value, -1.0 - 0.9);  // semi-Markov: -1 + 0.9 * -1
+  EXPECT_DOUBLE_EQ(m->bootstrap, 0.9 * 0.9);      // discount^k, k = 2
+  EXPECT_EQ(m->next_state, 1);
+  q.end_episode(true);
+  // The same decision again, now ending in a goal: the model is overwritten, not added to.
+  q.set_q_values(0, {0.0, 0.0, 100.0});
+  ASSERT_EQ(q.act(0), 2);
+  q.observe_reward(50.0);
+  q.end_episode(true);
+  m = q.model(0, 2);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_DOUBLE_EQ(m->return_value, 50.0);
+  EXPECT_DOUBLE_EQ(m->bootstrap, 0.0);
+  EXPECT_EQ(q.n_modelled(), 1);  // (1, a) was never updated: no reward after its decision
+}
+
+// A corridor of four states; the goal's reward reaches the first state in the same episode
+// with planning, and only after a visit per state without it.
+TEST(QPlanning, TheGoalValueReachesTheStartWithinOneEpisode) {
+  auto run = [](int steps) {
+    QLearner q(planning(steps));
+    for (StateId s = 0; s < 4; ++s) {
+      q.add_state(s);
+      q.set_q_values(s, {-5.0, -5.0, 0.0});  // forward is greedy everywhere
+    }
+    for (StateId s = 0; s < 4; ++s) {
+      EXPECT_EQ(q.act(s), 2);
+      q.observe_reward(s == 3 ? 100.0 : -1.0);
+    }
+    q.end_episode(true);
+    return q.q_values(0)[2];
+  };
+  // Without planning, Q(0, 2) was updated once, from Q(1, 2) = 0: 0 + 0.5 * (-1 - 0) = -0.5.
+  EXPECT_DOUBLE_EQ(run(0), -0.5);
+  // With planning, the models (s, 2) -> s + 1 propagate the goal back: Q(3) -> 100,
+  // Q(2) -> -1 + 90, Q(1) -> -1 + 0.9 * 89, Q(0) -> -1 + 0.9 * 79.1 = 70.19.
+  EXPECT_NEAR(run(2000), 70.19, 1e-9);
+}
+
+TEST(QPlanning, RemovalsTakeTheirModelsAndModelsOfRemovedNextStatesAreDropped) {
+  QLearner q(planning(50));
+  for (StateId s = 0; s < 3; ++s) {
+    q.add_state(s);
+    q.set_q_values(s, {-5.0, -5.0, 0.0});
+  }
+  q.act(0);
+  q.observe_reward(-1.0);
+  q.act(1);
+  q.observe_reward(-1.0);
+  q.act(2);
+  q.observe_reward(-1.0);
+  q.end_episode(true);
+  ASSERT_EQ(q.n_modelled(), 3);  // (0,2)->1, (1,2)->2, (2,2)->terminal
+  EXPECT_TRUE(q.remove_state(1));
+  EXPECT_EQ(q.n_modelled(), 2);  // (1, 2) left with its state
+  EXPECT_TRUE(q.model(0, 2).has_value());
+  // (0, 2) predicts the removed state 1: the next planning draw of it drops it.
+  q.add_state(7);
+  q.act(7);
+  q.observe_reward(1.0);
+  q.end_episode(true);
+  EXPECT_FALSE(q.model(0, 2).has_value());
+  EXPECT_EQ(q.n_modelled(), 2);  // (2, 2) and (7, a)
+  EXPECT_TRUE(q.model(2, 2).has_value());
+  // The row moved by the removal (state 2 took row 1) kept its model.
+  EXPECT_DOUBLE_EQ(q.model(2, 2)->return_value, -1.0);
+}
+
+TEST(QPlanning, OffKeepsNoModel) {
+  QLearner q(planning(0));
+  q.add_state(0);
+  q.act(0);
+  q.observe_reward(1.0);
+  q.end_episode(true);
+  EXPECT_EQ(q.n_modelled(), 0);
+  EXPECT_FALSE(q.model(0, 0).has_value());
+  EXPECT_EQ(q.n_planning_updates(), 0);
+}
+
+TEST(QPlanning, SameSeedSameRunAndSaveLoadContinuesBitForBit) {
+  QLearnerParams p = planning(5, 0.9, 0.95);
+  p.epsilon = 0.25;
+  auto drive = [](QLearner& l, int from, int to, std::vector<int>& out) {
+    for (int k = from; k < to; ++k) {
+      const StateId s = (k * 7) % 13;
+      if (!l.has_state(s)) l.add_state(s);
+      out.push_back(l.act(s));
+      l.observe_reward(k % 5 == 0 ? 3.0 : -1.0);
+      if (k % 17 == 16) l.end_episode(true);
+      if (k % 41 == 40) l.remove_state((k * 3) % 13);  // models leave and go stale
+    }
+  };
+  QLearner q(p, 5), twin(p, 5);
+  std::vector<int> first, first_twin;
+  drive(q, 0, 100, first);
+  drive(twin, 0, 100, first_twin);
+  EXPECT_EQ(first, first_twin);
+  ASSERT_GT(q.n_modelled(), 0);
+  ASSERT_GT(q.n_planning_updates(), 0);
+  std::stringstream buf;
+  q.save(buf);
+  QLearner copy = QLearner::load(buf);
+  EXPECT_EQ(copy.n_modelled(), q.n_modelled());
+  EXPECT_EQ(copy.n_planning_updates(), q.n_planning_updates());
+  std::vector<int> a, b;
+  drive(q, 100, 400, a);
+  drive(copy, 100, 400, b);
+  EXPECT_EQ(a, b);
+  for (StateId s : q.states()) EXPECT_EQ(q.q_values(s), copy.q_values(s));
+  EXPECT_EQ(q.n_planning_updates(), copy.n_planning_updates());
+  // Planning changes the run: the learner without it acts otherwise.
+  QLearnerParams off = p;
+  off.planning_steps = 0;
+  QLearner plain(off, 5);
+  std::vector<int> c, d;
+  drive(plain, 0, 400, c);
+  drive(twin, 100, 400, d);
+  first_twin.insert(first_twin.end(), d.begin(), d.end());
+  EXPECT_NE(c, first_twin);
+}
+
+}  // namespace
+}  // namespace gtsom_nav
