@@ -8,9 +8,9 @@ from __future__ import annotations
 import pickle
 
 import pytest
-from conftest import small_config
 
 import gtsom_nav as gn
+from conftest import small_config
 from gtsom_nav import _core
 from gtsom_nav.config import Config, ConfigError
 from gtsom_nav.experiments.run import agent_params, config_fingerprint
@@ -19,7 +19,8 @@ from gtsom_nav.io.mazes import load_maze
 
 @pytest.mark.parametrize("bad", [-1, 100_001])
 def test_planning_steps_out_of_range_is_refused_naming_the_field(bad):
-    with pytest.raises(ValueError, match=r"QLearnerParams\.planning_steps must be in \[0, 100000\]"):
+    message = r"QLearnerParams\.planning_steps must be in \[0, 100000\]"
+    with pytest.raises(ValueError, match=message):
         _core.QLearnerParams(planning_steps=bad)
     with pytest.raises(ConfigError, match=r"q_learning\.planning_steps"):
         Config().set("q_learning.planning_steps", bad)
