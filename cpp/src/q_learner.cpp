@@ -69,6 +69,10 @@ void QLearnerParams::validate() const {
   detail::check(&QLearnerParams::count_bonus,
                 count_bonus >= 0.0 && count_bonus <= QLearner::kMaxAbsValue, "must be in [0, ",
                 detail::g(QLearner::kMaxAbsValue), "] (0: off), got ", detail::g(count_bonus));
+  detail::check(&QLearnerParams::planning_bonus,
+                planning_bonus >= 0.0 && planning_bonus <= QLearner::kMaxAbsValue,
+                "must be in [0, ", detail::g(QLearner::kMaxAbsValue), "] (0: off), got ",
+                detail::g(planning_bonus));
   detail::check(&QLearnerParams::planning_steps,
                 planning_steps >= 0 && planning_steps <= QLearner::kMaxPlanningSteps,
                 "must be in [0, ", QLearner::kMaxPlanningSteps, "] (0: off), got ", planning_steps);
@@ -240,10 +244,12 @@ void QLearner::update_held(StateId next_state) {
     bootstrap = params_.reward_mode == RewardMode::sum ? params_.discount : pending_discount_;
     target += bootstrap * value(next_state);
   }
-  if (params_.planning_steps > 0) remember(r, a, {pending_return_, bootstrap, next_state});
   const std::int64_t n = ++row_counts(r)[a];
   if (params_.count_bonus > 0.0) target += params_.count_bonus / std::sqrt(static_cast<double>(n));
   ++n_updates_;
+  if (params_.planning_steps > 0) {
+    remember(r, a, {pending_return_, bootstrap, next_state, n_updates_});
+  }
   double& q = row_values(r)[a];
   if (params_.trace_decay == 0.0) {  // one-step Q-learning: the code path of before
     q += params_.learning_rate * (target - q);
@@ -319,6 +325,9 @@ void QLearner::plan() {
     if (params_.count_bonus > 0.0) {
       const auto n = std::max<std::int64_t>(row_counts(r)[a], 1);
       target += params_.count_bonus / std::sqrt(static_cast<double>(n));
+    }
+    if (params_.planning_bonus > 0.0) {
+      target += params_.planning_bonus * std::sqrt(static_cast<double>(n_updates_ - t.updated_at));
     }
     double& q = row_values(r)[a];
     q += params_.learning_rate * (target - q);
@@ -511,6 +520,7 @@ void QLearner::save(std::ostream& stream) const {
     io::write_pod(os, t.return_value);
     io::write_pod(os, t.bootstrap);
     io::write_pod(os, t.next_state);
+    io::write_pod(os, t.updated_at);
   }
   io::write_pod(os, n_planning_updates_);
   io::write_frame(stream, kTag, kVersion, os.str());
@@ -570,9 +580,11 @@ QLearner QLearner::load(std::istream& stream) try {
     t.return_value = io::read_pod<double>(is, "model return");
     t.bootstrap = io::read_pod<double>(is, "model bootstrap");
     t.next_state = io::read_pod<StateId>(is, "model next state");
+    t.updated_at = io::read_pod<std::int64_t>(is, "model update time");
     const bool ok = q.has_state(s) && a >= 0 && a < params.n_actions &&
                     std::abs(t.return_value) <= std::numeric_limits<double>::max() &&
                     t.bootstrap >= 0.0 && t.bootstrap <= 1.0 && t.next_state >= kNoState &&
+                    t.updated_at >= 0 && t.updated_at <= q.n_updates_ &&
                     q.model_pos_[static_cast<std::size_t>(q.row_of_.at(s)) * q.n_actions_ +
                                  static_cast<std::size_t>(a)] < 0;
     if (!ok) {

@@ -2,6 +2,8 @@
 // update by hand, value propagation, removals and checkpoints.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -36,6 +38,13 @@ TEST(QPlanning, PlanningStepsOutOfRangeIsRefusedNamingTheField) {
   for (int bad : {-1, QLearner::kMaxPlanningSteps + 1}) {
     const std::string m = message_of(planning(bad));
     EXPECT_NE(m.find("QLearnerParams.planning_steps must be in [0, 100000]"), std::string::npos)
+        << m;
+  }
+  for (double bad : {-0.5, std::nan(""), 1e101}) {
+    QLearnerParams p = planning(1);
+    p.planning_bonus = bad;
+    const std::string m = message_of(p);
+    EXPECT_NE(m.find("QLearnerParams.planning_bonus must be in [0, 1e+100]"), std::string::npos)
         << m;
   }
 }
@@ -143,6 +152,39 @@ TEST(QPlanning, RemovalsTakeTheirModelsAndModelsOfRemovedNextStatesAreDropped) {
   EXPECT_TRUE(q.model(2, 2).has_value());
   // The row moved by the removal (state 2 took row 1) kept its model.
   EXPECT_DOUBLE_EQ(q.model(2, 2)->return_value, -1.0);
+}
+
+// Dyna-Q+: a pair drawn tau real updates after its last one gets kappa * sqrt(tau) on top.
+TEST(QPlanning, ThePlanningBonusGrowsWithTheTimeSinceThePairWasTried) {
+  QLearnerParams p = planning(1);
+  p.planning_bonus = 2.0;
+  int bonus_seen = 0;
+  for (std::uint64_t seed = 0; seed < 16; ++seed) {
+    QLearner q(p, seed);
+    for (StateId s = 0; s < 2; ++s) {
+      q.add_state(s);
+      q.set_q_values(s, {0.0, 0.0, 1.0});
+    }
+    q.act(0);  // (0, 2) -> terminal, G = 10, at update 1: planning draws it with tau = 0
+    q.observe_reward(10.0);
+    q.end_episode(true);
+    ASSERT_DOUBLE_EQ(q.q_values(0)[2], 7.75);  // as without the bonus (by hand above)
+    ASSERT_EQ(q.model(0, 2)->updated_at, 1);
+    q.act(1);  // (1, 2) -> terminal, G = 4, at update 2; then one draw of the two
+    q.observe_reward(4.0);
+    q.end_episode(true);
+    const double real = 1.0 + 0.5 * (4.0 - 1.0);  // 2.5
+    const double q0 = q.q_values(0)[2], q1 = q.q_values(1)[2];
+    if (q0 == 7.75) {  // (1, 2) drawn, tau = 0: no bonus
+      EXPECT_DOUBLE_EQ(q1, real + 0.5 * (4.0 - real));
+    } else {  // (0, 2) drawn, tau = 1: 7.75 + 0.5 * (10 + 2 * sqrt(1) - 7.75)
+      EXPECT_DOUBLE_EQ(q0, 7.75 + 0.5 * (12.0 - 7.75));
+      EXPECT_DOUBLE_EQ(q1, real);
+      ++bonus_seen;
+    }
+  }
+  EXPECT_GT(bonus_seen, 0);
+  EXPECT_LT(bonus_seen, 16);
 }
 
 TEST(QPlanning, OffKeepsNoModel) {

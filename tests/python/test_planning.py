@@ -28,11 +28,23 @@ def test_planning_steps_out_of_range_is_refused_naming_the_field(bad):
         Config().override("q_learning.planning_steps=2.5")
 
 
+@pytest.mark.parametrize("bad", [-0.5, float("nan"), 1e101])
+def test_a_bad_planning_bonus_is_refused_naming_the_field(bad):
+    with pytest.raises(
+        ValueError, match=r"QLearnerParams\.planning_bonus must be in \[0, 1e\+100\]"
+    ):
+        _core.QLearnerParams(planning_bonus=bad)
+    with pytest.raises(ConfigError, match=r"q_learning\.planning_bonus"):
+        Config().set("q_learning.planning_bonus", bad)
+
+
 def test_config_key_round_trips_and_changes_the_fingerprint():
     assert Config().q_learning.planning_steps == 0  # off in the default preset
-    cfg = Config().override("q_learning.planning_steps=10")
+    assert Config().q_learning.planning_bonus == 0.0
+    cfg = Config().apply(["q_learning.planning_steps=10", "q_learning.planning_bonus=0.1"])
     assert Config.from_toml(cfg.to_toml()) == cfg
     assert agent_params(cfg).q_learning.planning_steps == 10
+    assert agent_params(cfg).q_learning.planning_bonus == 0.1
     assert config_fingerprint(cfg) != config_fingerprint(Config())
 
 

@@ -89,7 +89,11 @@
 ///
 ///     Q(s, a) += learning_rate * (G + bootstrap * max_a' Q(s', a') + bonus - Q(s, a))
 ///
-/// (bonus: the count bonus at the pair's current count, not counted as an update). What the
+/// (bonus: the count bonus at the pair's current count, not counted as an update; plus, with
+/// planning_bonus = kappa > 0, Dyna-Q+'s kappa * sqrt(tau), tau the real updates made since
+/// this pair's last one, Sutton & Barto 2018, sec. 8.3: a pair not tried for long looks
+/// better and better in planning until the robot tries it again, which is how a trained agent
+/// finds out that its world changed). What the
 /// robot learns at a goal reaches the states it passed on the way there within a few
 /// decisions instead of one per visit, which is what a long maze needs. Models live in the
 /// state's row and leave with it; a model whose s' was removed is dropped when it is drawn
@@ -148,6 +152,9 @@ struct QLearnerParams {
   /// Dyna-Q planning updates after every real update (see the file comment), in
   /// [0, QLearner::kMaxPlanningSteps]; 0 = off (the paper's learner).
   int planning_steps = 0;
+  /// kappa of Dyna-Q+'s bonus kappa * sqrt(tau) in planning updates (see the file comment).
+  /// Reward units per sqrt(update), in [0, 1e100]; 0 = off (Dyna-Q).
+  double planning_bonus = 0.0;
 
   /// Throws std::invalid_argument naming the first bad field ("QLearnerParams.<field> ...").
   void validate() const;
@@ -161,6 +168,9 @@ struct Transition {
   double bootstrap = 0.0;
   /// The state the decision ended in; kNoState when terminal.
   StateId next_state = kNoState;
+  /// QLearner::n_updates() after this decision's last real update (the clock of
+  /// planning_bonus).
+  std::int64_t updated_at = 0;
 };
 
 /// Epsilon-greedy tabular Q-learning with held decisions over a changing state set.
