@@ -65,9 +65,10 @@ finds it inside a GIL-free call on another thread.
       .def(py::init<QLearnerParams, std::uint64_t>(), py::arg("params") = QLearnerParams{},
            py::arg("seed") = kDefaultSeed)
       .def("add_state", guarded(&QLearner::add_state), py::arg("state"),
-           py::arg("inherit_from") = kNoState,
-           "Create a state's Q-values: a copy of inherit_from's, or initial_value. ValueError "
-           "for a negative or existing id, IndexError for an unknown inherit_from.")
+           py::arg("inherit_from") = kNoState, py::arg("shifted") = false,
+           "Create a state's Q-values: a copy of inherit_from's (shifted=True: shifted so that "
+           "its best action is at initial_value), or initial_value. ValueError for a negative "
+           "or existing id, IndexError for an unknown inherit_from.")
       .def("remove_state", guarded(&QLearner::remove_state), py::arg("state"),
            "Drop a state and its per-state data; False if unknown. A decision held in it is "
            "dropped without an update.")
@@ -89,7 +90,8 @@ finds it inside a GIL-free call on another thread.
           "ids of every state with Q-values, sorted; a copy")
       .def("act", guarded(py::overload_cast<const StateObservation&>(&QLearner::act)),
            py::arg("observation"),
-           "add_state(obs.state, obs.inherit_from) if obs.is_new, then act(obs.state)")
+           "add_state(obs.state, obs.inherit_from, obs.frontier) if obs.is_new, then "
+           "act(obs.state)")
       .def("act", guarded(py::overload_cast<StateId>(&QLearner::act)), py::arg("state"),
            "The action for the current state (held while the state stays the same; on a "
            "change the held decision is updated first). IndexError for an unknown state.")

@@ -73,7 +73,8 @@ void bind_state_space(py::module_& m) {
   bind_enum<InheritScope>(m, "InheritScope",
                           {{"any_unit", InheritScope::any_unit},
                            {"same_group", InheritScope::same_group},
-                           {"same_unit", InheritScope::same_unit}});
+                           {"same_unit", InheritScope::same_unit},
+                           {"same_unit_first", InheritScope::same_unit_first}});
 
   py::class_<StateSpaceParams> params(
       m, "StateSpaceParams",
@@ -107,12 +108,13 @@ void bind_state_space(py::module_& m) {
 
   py::class_<StateObservation>(m, "StateObservation",
                                "Which state, whether it is new, and what it inherits (or -1).")
-      .def(py::init([](StateId state, bool is_new, StateId inherit_from) {
-             return StateObservation{state, is_new, inherit_from};
+      .def(py::init([](StateId state, bool is_new, StateId inherit_from, bool frontier) {
+             return StateObservation{state, is_new, inherit_from, frontier};
            }),
            py::arg("state") = StateObservation{}.state,
            py::arg("is_new") = StateObservation{}.is_new,
-           py::arg("inherit_from") = StateObservation{}.inherit_from)
+           py::arg("inherit_from") = StateObservation{}.inherit_from,
+           py::arg("frontier") = StateObservation{}.frontier)
       .def_property("state", field_getter(&StateObservation::state),
                     field_setter(&StateObservation::state), "the current state id")
       .def_property("is_new", field_getter(&StateObservation::is_new),
@@ -120,16 +122,22 @@ void bind_state_space(py::module_& m) {
       .def_property("inherit_from", field_getter(&StateObservation::inherit_from),
                     field_setter(&StateObservation::inherit_from),
                     "for a new state: the state whose Q-values it should copy, or -1")
+      .def_property("frontier", field_getter(&StateObservation::frontier),
+                    field_setter(&StateObservation::frontier),
+                    "for a new state, with frontier_optimism: no state covered the pose (its "
+                    "inherited values start shifted, their best at the initial value)")
       .def(
           "__eq__",
           [](const StateObservation& a, const StateObservation& b) {
-            return a.state == b.state && a.is_new == b.is_new && a.inherit_from == b.inherit_from;
+            return a.state == b.state && a.is_new == b.is_new &&
+                   a.inherit_from == b.inherit_from && a.frontier == b.frontier;
           },
           py::arg("other"))
       .def("__repr__", [](const StateObservation& o) {
         return "StateObservation(state=" + std::to_string(o.state) +
                ", is_new=" + (o.is_new ? "True" : "False") +
-               ", inherit_from=" + std::to_string(o.inherit_from) + ")";
+               ", inherit_from=" + std::to_string(o.inherit_from) +
+               (o.frontier ? ", frontier=True)" : ")");
       });
   m.attr("NO_STATE") = kNoState;
 

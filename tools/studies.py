@@ -27,6 +27,19 @@ VARIANTS = {
     "shared + unit_prior": ["state_space.share_in_group=true", "state_space.unit_prior=true"],
 }
 
+#: The goal-moved study's agents: VARIANTS, and the default with Dyna-Q planning (10 updates
+#: per real one, docs/design.md §5.1) without and with Dyna-Q+'s bonus (kappa 0.15). Both
+#: values chosen on tuning seeds 0-19 (kappa: 0.05, 0.1, 0.15 and 0.3 tried; 0.3 never reached
+#: 80% success).
+GOAL_VARIANTS = {
+    **VARIANTS,
+    "default + planning": ["q_learning.planning_steps=10"],
+    "default + planning + bonus": [
+        "q_learning.planning_steps=10",
+        "q_learning.planning_bonus=0.15",
+    ],
+}
+
 #: Steps after which an unused state is forgotten in the door study's second variant.
 FORGET_AFTER = 2000
 
@@ -146,7 +159,7 @@ def main() -> int:
         '"never" counts as later than any episode. Every seed is in the tables below each.',
         "",
     ]
-    moved = {n: run("goal_moved", o) for n, o in VARIANTS.items()}
+    moved = {n: run("goal_moved", o) for n, o in GOAL_VARIANTS.items()}
     lines += section(
         "The goal moves after 150 episodes on the cross",
         "The goal moves from the north arm's end to the west arm's (`cross_goal_west`); the "

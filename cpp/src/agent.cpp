@@ -132,7 +132,8 @@ struct Agent::Impl {
     if (needs_winner_group(sp)) gtsom.group_of(g.winner, query.winner_group);
     obs = space->identify(query);
     if (obs.is_new) {
-      learner.add_state(obs.state, obs.inherit_from);
+      // frontier is only ever set with StateSpaceParams::frontier_optimism.
+      learner.add_state(obs.state, obs.inherit_from, /*shifted=*/obs.frontier);
       if (obs.inherit_from == kNoState && sp.unit_prior && !moved_priors.empty())
         start_from_unit_prior(obs.state, g.winner);
     }

@@ -87,7 +87,7 @@ QLearner::QLearner(QLearnerParams params, std::uint64_t seed)
 
 // ---- the state set --------------------------------------------------------------------------
 
-void QLearner::add_state(StateId state, StateId inherit_from) {
+void QLearner::add_state(StateId state, StateId inherit_from, bool shifted) {
   if (state < 0) {
     throw std::invalid_argument("QLearner.add_state: state id must be >= 0, got " +
                                 std::to_string(state));
@@ -99,7 +99,14 @@ void QLearner::add_state(StateId state, StateId inherit_from) {
   const int source = inherit_from == kNoState ? -1 : row(inherit_from, "QLearner.add_state");
   const int r = static_cast<int>(state_of_row_.size());
   values_.resize(values_.size() + n_actions_, params_.initial_value);
-  if (source >= 0) std::copy_n(row_values(source), n_actions_, row_values(r));
+  if (source >= 0) {
+    double* q = row_values(r);
+    std::copy_n(row_values(source), n_actions_, q);
+    if (shifted) {
+      const double shift = params_.initial_value - *std::max_element(q, q + n_actions_);
+      for (std::size_t a = 0; a < n_actions_; ++a) q[a] += shift;
+    }
+  }
   // Only the Q-values are inherited: a new state starts with no trace and no count.
   traces_.resize(traces_.size() + n_actions_, 0.0);
   counts_.resize(counts_.size() + n_actions_, 0);
@@ -195,7 +202,7 @@ int QLearner::act(StateId state) {
 }
 
 int QLearner::act(const StateObservation& obs) {
-  if (obs.is_new) add_state(obs.state, obs.inherit_from);
+  if (obs.is_new) add_state(obs.state, obs.inherit_from, obs.frontier);
   return act(obs.state);
 }
 

@@ -25,7 +25,8 @@ constexpr const char* kTag = "STATE_SPACE";
 // 3: one frame (tag, version, length, payload, checksum over the whole frame).
 // 4: StateSpaceParams.unit_prior; a grid's first id (GridStateSpace::clear).
 // 5: StateSpaceParams.share_in_group and forget_after; each GTSOM state's last use.
-constexpr std::uint32_t kVersion = 5;
+// 6: StateSpaceParams.frontier_optimism.
+constexpr std::uint32_t kVersion = 6;
 
 std::string num(double v) {
   std::string s = std::to_string(v);
@@ -83,7 +84,8 @@ void StateSpaceParams::validate() const {
   detail::check(&StateSpaceParams::inherit_scope,
                 inherit_scope == InheritScope::any_unit ||
                     inherit_scope == InheritScope::same_group ||
-                    inherit_scope == InheritScope::same_unit,
+                    inherit_scope == InheritScope::same_unit ||
+                    inherit_scope == InheritScope::same_unit_first,
                 "is not an InheritScope");
   detail::check(&StateSpaceParams::cell_size, cell_size > 0.0 && std::isfinite(cell_size),
                 "must be finite and > 0 (metres), got ", cell_size);
@@ -132,7 +134,8 @@ std::unique_ptr<StateSpace> load_state_space(std::istream& stream) try {
 bool needs_winner_group(const StateSpaceParams& params) {
   return params.kind == StateSpaceKind::gtsom &&
          (params.share_in_group ||
-          (params.inherit_values && params.inherit_scope == InheritScope::same_group));
+          (params.inherit_values && (params.inherit_scope == InheritScope::same_group ||
+                                     params.inherit_scope == InheritScope::same_unit_first)));
 }
 
 // ---- GtsomStateSpace ----------------------------------------------------------------------
@@ -158,8 +161,8 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
   if (needs_winner_group(params_) &&
       !std::binary_search(query.winner_group.begin(), query.winner_group.end(), query.winner)) {
     throw std::invalid_argument(
-        "GtsomStateSpace.identify: inherit_scope same_group and share_in_group need "
-        "query.winner_group, the sorted units of the winner's group (Gtsom.group_of), "
+        "GtsomStateSpace.identify: inherit_scope same_group or same_unit_first, and "
+        "share_in_group, need query.winner_group, the sorted units of the winner's group (Gtsom.group_of), "
         "containing the winner " +
         std::to_string(query.winner));
   }
@@ -217,20 +220,24 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
   // whatever the map order.
   StateObservation obs{next_id_, true, kNoState};
   if (params_.inherit_values) {
+    auto in_group = [&](UnitId unit) {
+      return std::binary_search(query.winner_group.begin(), query.winner_group.end(), unit);
+    };
     auto allowed = [&](UnitId unit) {
       switch (params_.inherit_scope) {
         case InheritScope::any_unit:
           return true;
         case InheritScope::same_group:
-          return std::binary_search(query.winner_group.begin(), query.winner_group.end(), unit);
+          return in_group(unit);
         case InheritScope::same_unit:
           return unit == query.winner;
+        case InheritScope::same_unit_first:  // the winner's own states were searched first
+          return unit != query.winner && in_group(unit);
       }
       return false;
     };
     double best_d2 = 0.0;
-    for (const auto& [unit, anchors] : states_of_unit_) {
-      if (!allowed(unit)) continue;
+    auto consider = [&](const std::vector<Anchor>& anchors) {
       for (const Anchor& a : anchors) {
         if (!matches(a, p, params_.inherit_radius)) continue;
         const double d2 = squared_distance(a);
@@ -239,6 +246,25 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
           obs.inherit_from = a.id;
           best_d2 = d2;
         }
+      }
+    };
+    if (params_.inherit_scope == InheritScope::same_unit_first && own != states_of_unit_.end()) {
+      consider(own->second);
+    }
+    if (obs.inherit_from == kNoState) {
+      for (const auto& [unit, anchors] : states_of_unit_) {
+        if (allowed(unit)) consider(anchors);
+      }
+    }
+  }
+  if (params_.frontier_optimism) {
+    obs.frontier = true;  // unless some unit's state covers the pose
+    for (const auto& entry : states_of_unit_) {
+      const auto& anchors = entry.second;
+      if (std::any_of(anchors.begin(), anchors.end(),
+                      [&](const Anchor& a) { return matches(a, p, params_.radius); })) {
+        obs.frontier = false;
+        break;
       }
     }
   }
@@ -419,7 +445,7 @@ StateObservation GridStateSpace::identify(const StateQuery& query) {
   if (!inserted) return {it->second, false, kNoState};
   const StateId inherit = params_.inherit_values ? nearest_visited(c) : kNoState;
   cells_.push_back(c);
-  return {it->second, true, inherit};
+  return {it->second, true, inherit, /*frontier=*/params_.frontier_optimism};
 }
 
 StateId GridStateSpace::nearest_visited(const Cell& c) const {

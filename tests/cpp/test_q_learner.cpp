@@ -256,6 +256,23 @@ TEST(QLearner, InheritanceCopiesValuesOnce) {
   EXPECT_EQ(q.q_values(7), (std::vector<double>{1.0, -2.0, 3.0}));
 }
 
+TEST(QLearner, AShiftedCopyKeepsThePreferencesWithTheBestAtTheInitialValue) {
+  QLearnerParams p = greedy();
+  p.initial_value = 0.5;
+  QLearner q(p);
+  q.add_state(2);
+  q.set_q_values(2, {-12.0, -30.0, -2.0});
+  q.add_state(5, 2, /*shifted=*/true);  // shift = 0.5 - (-2) = 2.5
+  EXPECT_EQ(q.q_values(5), (std::vector<double>{-9.5, -27.5, 0.5}));
+  q.add_state(6, kNoState, /*shifted=*/true);  // nothing to shift: initial values
+  EXPECT_EQ(q.q_values(6), (std::vector<double>(3, 0.5)));
+  // Through a StateObservation marked a frontier (StateSpaceParams::frontier_optimism).
+  StateObservation obs{7, true, 2};
+  obs.frontier = true;
+  q.act(obs);
+  EXPECT_EQ(q.q_values(7), (std::vector<double>{-9.5, -27.5, 0.5}));
+}
+
 TEST(QLearner, EpisodeEndsTerminalTruncatedAndMisuse) {
   QLearner q(greedy(1.0, 0.5));
   q.add_state(0);

@@ -183,8 +183,8 @@ TEST(GtsomStateSpace, InheritScopeLimitsWhoseStatesAreCandidates) {
   auto query = [](UnitId unit, double x, const std::vector<UnitId>& group) {
     return StateQuery{unit, Pose2D{x, 0.0, 0.0}, group};
   };
-  for (InheritScope scope :
-       {InheritScope::any_unit, InheritScope::same_group, InheritScope::same_unit}) {
+  for (InheritScope scope : {InheritScope::any_unit, InheritScope::same_group,
+                             InheritScope::same_unit, InheritScope::same_unit_first}) {
     p.inherit_scope = scope;
     GtsomStateSpace space(p);
     const StateId of_unit1 = space.identify(query(1, 0.55, group12)).state;   // 0.55 m away
@@ -204,8 +204,73 @@ TEST(GtsomStateSpace, InheritScopeLimitsWhoseStatesAreCandidates) {
       case InheritScope::same_unit:
         EXPECT_EQ(fresh.inherit_from, of_unit1);  // only the winner's own states
         break;
+      case InheritScope::same_unit_first:
+        EXPECT_EQ(fresh.inherit_from, of_unit1);  // its own, though unit 2's is nearer
+        break;
     }
   }
+}
+
+TEST(GtsomStateSpace, SameUnitFirstFallsBackToTheGroupsNearest) {
+  StateSpaceParams p;
+  p.inherit_values = true;
+  p.inherit_radius = 0.6;
+  p.inherit_scope = InheritScope::same_unit_first;
+  GtsomStateSpace space(p);
+  const std::vector<UnitId> group12{1, 2}, group3{3};
+  auto query = [](UnitId unit, double x, const std::vector<UnitId>& group) {
+    return StateQuery{unit, Pose2D{x, 0.0, 0.0}, group};
+  };
+  const StateId of_unit2 = space.identify(query(2, -0.45, group12)).state;
+  space.identify(query(3, 0.10, group3));  // nearer, but of another group
+  const StateId far_of_unit1 = space.identify(query(1, 5.0, group12)).state;
+  // Unit 1 has a state, but not within inherit_radius: the group's nearest, unit 2's.
+  const StateObservation fresh = space.identify(query(1, 0.0, group12));
+  ASSERT_TRUE(fresh.is_new);
+  EXPECT_EQ(fresh.inherit_from, of_unit2);
+  EXPECT_NE(fresh.inherit_from, far_of_unit1);
+  // It needs the group, like same_group.
+  EXPECT_TRUE(needs_winner_group(p));
+  EXPECT_THROW(space.identify(StateQuery{4, Pose2D{0.0, 0.0, 0.0}, {1, 2}}),
+               std::invalid_argument);
+}
+
+TEST(StateSpaces, FrontierMarksANewStateAtAPlaceNoStateCovers) {
+  StateSpaceParams p;
+  p.inherit_values = true;
+  p.inherit_radius = 0.6;
+  p.frontier_optimism = true;
+  GtsomStateSpace space(p);
+  const StateObservation first = space.identify(at(1, 0.0, 0.0));
+  EXPECT_TRUE(first.is_new);
+  EXPECT_TRUE(first.frontier);  // nothing anywhere yet
+  // Unit 2 at 0.3 m: within R = 0.4 of unit 1's state, a known place.
+  const StateObservation known = space.identify(at(2, 0.3, 0.0));
+  EXPECT_TRUE(known.is_new);
+  EXPECT_FALSE(known.frontier);
+  EXPECT_EQ(known.inherit_from, first.state);
+  // Unit 1 at 0.5 m: its own state is 0.5 m away (a new state), unit 2's 0.2 m (within R):
+  // a known place, not a frontier.
+  EXPECT_FALSE(space.identify(at(1, 0.5, 0.0)).frontier);
+  // 0.95 m: 0.45 m from the nearest state (at 0.5): a frontier, inheriting from it (0.6 m).
+  const StateObservation ahead = space.identify(at(1, 0.95, 0.0));
+  EXPECT_TRUE(ahead.is_new);
+  EXPECT_TRUE(ahead.frontier);
+  EXPECT_NE(ahead.inherit_from, kNoState);
+  // An existing state is never a frontier; off, no new state is one.
+  EXPECT_FALSE(space.identify(at(1, 0.95, 0.0)).frontier);
+  StateSpaceParams off = p;
+  off.frontier_optimism = false;
+  GtsomStateSpace plain(off);
+  EXPECT_FALSE(plain.identify(at(1, 0.0, 0.0)).frontier);
+  // Every new grid cell is a place of its own (with the option on).
+  GridStateSpace grid(p);
+  EXPECT_TRUE(grid.identify(at(1, 0.0, 0.0)).frontier);
+  EXPECT_FALSE(grid.identify(at(2, 0.01, 0.0)).frontier);  // the same cell: not new
+  // The option survives a checkpoint.
+  std::stringstream buf;
+  space.save(buf);
+  EXPECT_TRUE(load_state_space(buf)->params().frontier_optimism);
 }
 
 TEST(GtsomStateSpace, SameGroupScopeRequiresTheWinnersGroupAndChangesNothingWithoutIt) {

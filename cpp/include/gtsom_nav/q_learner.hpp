@@ -193,9 +193,11 @@ class QLearner {
 
   // ---- the state set ---------------------------------------------------------------------
   /// Create the Q-values of a new state: a copy of inherit_from's (when it is not kNoState),
-  /// else initial_value. Throws std::invalid_argument if state < 0 or already present, and
-  /// std::out_of_range if inherit_from is not a known state.
-  void add_state(StateId state, StateId inherit_from = kNoState);
+  /// else initial_value. shifted (with inherit_from): the copy is shifted so that its best
+  /// action is at initial_value (the preferences without the cost-to-go; what
+  /// StateSpaceParams::frontier_optimism asks at a frontier). Throws std::invalid_argument if
+  /// state < 0 or already present, and std::out_of_range if inherit_from is not a known state.
+  void add_state(StateId state, StateId inherit_from = kNoState, bool shifted = false);
   /// Drop a state and all its per-state data; returns false for an unknown state. If the held
   /// decision was made in it, that decision is dropped without an update (there is nothing
   /// left to update) and the next act() decides afresh.
@@ -217,7 +219,7 @@ class QLearner {
   /// one observe_reward: updates the held decision (see the file comment), then decides.
   /// Throws std::out_of_range for a state without Q-values (add it first).
   int act(StateId state);
-  /// add_state(obs.state, obs.inherit_from) when obs.is_new, then act(obs.state).
+  /// add_state(obs.state, obs.inherit_from, obs.frontier) when obs.is_new, then act(obs.state).
   int act(const StateObservation& obs);
   /// The reward of the primitive step just taken with the held action (finite). Throws
   /// std::logic_error when no decision has been made this episode. Rewards that arrive after

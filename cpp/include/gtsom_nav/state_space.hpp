@@ -59,6 +59,11 @@ enum class InheritScope : std::uint8_t {
   same_group = 1,
   /// Only the winner's own states (same prototype, another place).
   same_unit = 2,
+  /// The winner's own nearest state within inherit_radius when it has one (the same situation
+  /// one step away), else the group's nearest (same_group). A group links situations the
+  /// robot passes through in a row, so its nearest state may face a wall where the new one
+  /// faces open space; the winner's own state never does.
+  same_unit_first = 3,
 };
 
 /// Parameters of state identification, for both kinds (each kind reads its own fields).
@@ -109,6 +114,15 @@ struct StateSpaceParams {
   /// closed) stop holding states (docs/design.md §4.3). Steps, >= 0; 0 = never (the paper:
   /// states go only with their unit). Grid states are never forgotten: ignored there.
   int forget_after = 0;
+  /// With inherit_values: a new state at a frontier (StateObservation::frontier: no state of
+  /// any unit within radius and heading_tolerance of the pose; every new grid cell) starts
+  /// from the inherited Q-values shifted so that the best action is at the learner's initial
+  /// value. What was learnt nearby about the actions (forward, facing a wall, is worse)
+  /// carries over, its cost-to-go does not, so an unexplored place stays as attractive as
+  /// the initial value makes it, and optimism still drives the robot down a long corridor
+  /// (docs/design.md §4.4). A new state at a known place (another unit's) copies as before.
+  /// Off in the paper.
+  bool frontier_optimism = false;
 
   // ---- GridStateSpace --------------------------------------------------------------------
   /// Side of a square grid cell. Metres, > 0.
@@ -151,6 +165,10 @@ struct StateObservation {
   /// For a new state: an existing state whose Q-values the new one should copy, or kNoState
   /// (start from the learner's initial value). Always kNoState when is_new is false.
   StateId inherit_from = kNoState;
+  /// For a new state, with StateSpaceParams::frontier_optimism: no state (of any unit) was
+  /// within radius and heading_tolerance of the pose, a place not seen before (a new grid
+  /// cell always is). False when is_new is false or the option is off.
+  bool frontier = false;
 };
 
 /// A state as the identifier stores it, for inspection and figures.
