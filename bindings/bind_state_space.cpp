@@ -129,8 +129,8 @@ void bind_state_space(py::module_& m) {
       .def(
           "__eq__",
           [](const StateObservation& a, const StateObservation& b) {
-            return a.state == b.state && a.is_new == b.is_new &&
-                   a.inherit_from == b.inherit_from && a.frontier == b.frontier;
+            return a.state == b.state && a.is_new == b.is_new && a.inherit_from == b.inherit_from &&
+                   a.frontier == b.frontier;
           },
           py::arg("other"))
       .def("__repr__", [](const StateObservation& o) {

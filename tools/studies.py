@@ -19,20 +19,30 @@ from gtsom_nav.experiments.memory import CONDITIONS
 from gtsom_nav.experiments.transfer import run_study
 from gtsom_nav.io.files import atomic_write
 
-#: The agents compared: the default preset, with the situation-level prior, and the `shared`
-#: preset (states shared within a group) with it.
+#: Frontier optimism with inheritance from the winner's own states first (docs/design.md
+#: §4.4; the suite's `frontier` column).
+FRONTIER = ["state_space.frontier_optimism=true", "state_space.inherit_scope=same_unit_first"]
+
+#: The agents compared: the default preset, with the situation-level prior, the `shared`
+#: preset (states shared within a group) with it, and `frontier` with it and with planning.
 VARIANTS = {
     "default": [],
     "default + unit_prior": ["state_space.unit_prior=true"],
     "shared + unit_prior": ["state_space.share_in_group=true", "state_space.unit_prior=true"],
+    "frontier + unit_prior": [*FRONTIER, "state_space.unit_prior=true"],
+    "default + unit_prior + planning": [
+        "state_space.unit_prior=true",
+        "q_learning.planning_steps=10",
+    ],
 }
 
-#: The goal-moved study's agents: VARIANTS, and the default with Dyna-Q planning (10 updates
+#: The goal-moved study's agents: VARIANTS without planning (unit_prior does nothing within
+#: one place), and the default with Dyna-Q planning (10 updates
 #: per real one, docs/design.md §5.1) without and with Dyna-Q+'s bonus (kappa 0.15). Both
 #: values chosen on tuning seeds 0-19 (kappa: 0.05, 0.1, 0.15 and 0.3 tried; 0.3 never reached
 #: 80% success).
 GOAL_VARIANTS = {
-    **VARIANTS,
+    **{name: o for name, o in VARIANTS.items() if "planning" not in name},
     "default + planning": ["q_learning.planning_steps=10"],
     "default + planning + bonus": [
         "q_learning.planning_steps=10",

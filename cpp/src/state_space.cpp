@@ -162,7 +162,8 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
       !std::binary_search(query.winner_group.begin(), query.winner_group.end(), query.winner)) {
     throw std::invalid_argument(
         "GtsomStateSpace.identify: inherit_scope same_group or same_unit_first, and "
-        "share_in_group, need query.winner_group, the sorted units of the winner's group (Gtsom.group_of), "
+        "share_in_group, need query.winner_group, the sorted units of the winner's group "
+        "(Gtsom.group_of), "
         "containing the winner " +
         std::to_string(query.winner));
   }

@@ -1236,11 +1236,14 @@ class InheritScope:
       same_group : Only states of units in the winner's group (its connected component in the GTSOM graph): nearby and perceptually alike, so the copied values were learnt in the same kind of situation (the paper's groups put to use).
     
       same_unit : Only the winner's own states (same prototype, another place).
+    
+      same_unit_first : The winner's own nearest state within inherit_radius when it has one (the same situation one step away), else the group's nearest (same_group). A group links situations the robot passes through in a row, so its nearest state may face a wall where the new one faces open space; the winner's own state never does.
     """
     __members__: typing.ClassVar[dict[str, InheritScope]]
     any_unit: typing.ClassVar[InheritScope]
     same_group: typing.ClassVar[InheritScope]
     same_unit: typing.ClassVar[InheritScope]
+    same_unit_first: typing.ClassVar[InheritScope]
     @typing.overload
     def __eq__(self, other: InheritScope) -> bool:
         ...
@@ -1333,6 +1336,14 @@ class StateSpaceParams:
         """
     @forget_after.setter
     def forget_after(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def frontier_optimism(self) -> bool:
+        """
+        With inherit_values: a new state at a frontier (StateObservation::frontier: no state of any unit within radius and heading_tolerance of the pose; every new grid cell) starts from the inherited Q-values shifted so that the best action is at the learner's initial value. What was learnt nearby about the actions (forward, facing a wall, is worse) carries over, its cost-to-go does not, so an unexplored place stays as attractive as the initial value makes it, and optimism still drives the robot down a long corridor (docs/design.md §4.4). A new state at a known place (another unit's) copies as before. Off in the paper.
+        """
+    @frontier_optimism.setter
+    def frontier_optimism(self, value: bool) -> None:
         ...
     @property
     def heading_bins(self) -> int:
@@ -1461,9 +1472,17 @@ class StateObservation:
     __hash__: typing.ClassVar[None] = None
     def __eq__(self, other: StateObservation) -> bool:
         ...
-    def __init__(self, state: typing.SupportsInt | typing.SupportsIndex = -1, is_new: bool = False, inherit_from: typing.SupportsInt | typing.SupportsIndex = -1) -> None:
+    def __init__(self, state: typing.SupportsInt | typing.SupportsIndex = -1, is_new: bool = False, inherit_from: typing.SupportsInt | typing.SupportsIndex = -1, frontier: bool = False) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    @property
+    def frontier(self) -> bool:
+        """
+        for a new state, with frontier_optimism: no state covered the pose (its inherited values start shifted, their best at the initial value)
+        """
+    @frontier.setter
+    def frontier(self, value: bool) -> None:
         ...
     @property
     def inherit_from(self) -> int:
@@ -1763,6 +1782,22 @@ class QLearnerParams:
     def n_actions(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def planning_bonus(self) -> float:
+        """
+        kappa of Dyna-Q+'s bonus kappa * sqrt(tau) in planning updates (see the file comment). Reward units per sqrt(update), in [0, 1e100]; 0 = off (Dyna-Q).
+        """
+    @planning_bonus.setter
+    def planning_bonus(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def planning_steps(self) -> int:
+        """
+        Dyna-Q planning updates after every real update (see the file comment), in [0, QLearner::kMaxPlanningSteps]; 0 = off (the paper's learner).
+        """
+    @planning_steps.setter
+    def planning_steps(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def reward_mode(self) -> RewardMode:
         """
         How the rewards of a held decision are turned into its return.
@@ -1815,16 +1850,16 @@ class QLearner:
     @typing.overload
     def act(self, observation: StateObservation) -> int:
         """
-        add_state(obs.state, obs.inherit_from) if obs.is_new, then act(obs.state)
+        add_state(obs.state, obs.inherit_from, obs.frontier) if obs.is_new, then act(obs.state)
         """
     @typing.overload
     def act(self, state: typing.SupportsInt | typing.SupportsIndex) -> int:
         """
         The action for the current state (held while the state stays the same; on a change the held decision is updated first). IndexError for an unknown state.
         """
-    def add_state(self, state: typing.SupportsInt | typing.SupportsIndex, inherit_from: typing.SupportsInt | typing.SupportsIndex = -1) -> None:
+    def add_state(self, state: typing.SupportsInt | typing.SupportsIndex, inherit_from: typing.SupportsInt | typing.SupportsIndex = -1, shifted: bool = False) -> None:
         """
-        Create a state's Q-values: a copy of inherit_from's, or initial_value. ValueError for a negative or existing id, IndexError for an unknown inherit_from.
+        Create a state's Q-values: a copy of inherit_from's (shifted=True: shifted so that its best action is at initial_value), or initial_value. ValueError for a negative or existing id, IndexError for an unknown inherit_from.
         """
     def end_episode(self, terminal: bool, next_state: typing.SupportsInt | typing.SupportsIndex = -1) -> None:
         """
@@ -1836,6 +1871,10 @@ class QLearner:
         """
     def has_state(self, state: typing.SupportsInt | typing.SupportsIndex) -> bool:
         ...
+    def model(self, state: typing.SupportsInt | typing.SupportsIndex, action: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        """
+        the planning model of (state, action): (return, bootstrap, next_state), the last real outcome of that decision (bootstrap = discount^m, 0 and next_state -1 when terminal), or None when there is none (planning off, never updated, or dropped since its next state was removed); IndexError for an unknown state or action
+        """
     def observe_reward(self, reward: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
         The reward of the primitive step just taken (finite). RuntimeError before the first act() of an episode.
@@ -1912,6 +1951,16 @@ class QLearner:
     def n_explorations(self) -> int:
         """
         decisions that took the random branch
+        """
+    @property
+    def n_modelled(self) -> int:
+        """
+        number of (state, action) pairs with a planning model
+        """
+    @property
+    def n_planning_updates(self) -> int:
+        """
+        Dyna-Q planning updates made so far
         """
     @property
     def n_states(self) -> int:

@@ -231,8 +231,7 @@ TEST(GtsomStateSpace, SameUnitFirstFallsBackToTheGroupsNearest) {
   EXPECT_NE(fresh.inherit_from, far_of_unit1);
   // It needs the group, like same_group.
   EXPECT_TRUE(needs_winner_group(p));
-  EXPECT_THROW(space.identify(StateQuery{4, Pose2D{0.0, 0.0, 0.0}, {1, 2}}),
-               std::invalid_argument);
+  EXPECT_THROW(space.identify(StateQuery{4, Pose2D{0.0, 0.0, 0.0}, {1, 2}}), std::invalid_argument);
 }
 
 TEST(StateSpaces, FrontierMarksANewStateAtAPlaceNoStateCovers) {

@@ -69,6 +69,30 @@ def test_a_tiny_suite_runs_and_writes_its_table(tmp_path, monkeypatch):
         suite.main()
 
 
+def test_suite_presets_choose_the_columns_and_the_figure_follows_the_table(tmp_path, monkeypatch):
+    suite = tool("suite")
+    monkeypatch.setattr(suite, "EPISODES", {**suite.EPISODES, "corridor": 2})
+    out = tmp_path / "suite_frontier.md"
+    argv = ["suite.py", "--mazes", "corridor", "--seeds", "1", "--work", str(tmp_path / "w")]
+    presets = ["--presets", "frontier,grid_inherit_frontier", "--workers", "1"]
+    monkeypatch.setattr("sys.argv", [*argv, "--out", str(out), *presets])
+    assert suite.main() == 0
+    text = out.read_text()
+    header = "| maze (episodes) | frontier | grid_inherit_frontier | bar: frontier |"
+    assert header in text
+    assert "(vs grid_inherit_frontier)" in text
+    assert "--presets frontier,grid_inherit_frontier" in text  # the command that made it
+    assert (tmp_path / "suite_frontier_curves.png").stat().st_size > 0
+    assert not (tmp_path / "suite_curves.png").exists()  # suite.md's figure is left alone
+    config = (tmp_path / "w" / "corridor" / "frontier" / "runs").iterdir().__next__()
+    text = (config / "config.toml").read_text()
+    assert "frontier_optimism = true" in text and 'inherit_scope = "same_unit_first"' in text
+    for bad in ("default,nowhere", "default", "grid"):  # unknown; no grid; nothing judged
+        monkeypatch.setattr("sys.argv", [*argv, "--presets", bad])
+        with pytest.raises(SystemExit):
+            suite.main()
+
+
 def test_the_studies_count_never_as_the_budget_plus_one():
     studies = tool("studies")
     assert studies.cell(None, "x", 100) == "never" and studies.cell(7, "x", 100) == "7"

@@ -92,9 +92,9 @@ struct ParamFields<StateSpaceParams> {
       GTSOM_NAV_F(P, kind), GTSOM_NAV_F(P, radius), GTSOM_NAV_F(P, anchor),
       GTSOM_NAV_F(P, heading_tolerance), GTSOM_NAV_F(P, inherit_values),
       GTSOM_NAV_F(P, inherit_radius), GTSOM_NAV_F(P, inherit_scope), GTSOM_NAV_F(P, share_in_group),
-      GTSOM_NAV_F(P, unit_prior), GTSOM_NAV_F(P, forget_after),
-      GTSOM_NAV_F(P, frontier_optimism), GTSOM_NAV_F(P, cell_size),
-      GTSOM_NAV_F(P, heading_bins), GTSOM_NAV_F(P, origin_x), GTSOM_NAV_F(P, origin_y));
+      GTSOM_NAV_F(P, unit_prior), GTSOM_NAV_F(P, forget_after), GTSOM_NAV_F(P, frontier_optimism),
+      GTSOM_NAV_F(P, cell_size), GTSOM_NAV_F(P, heading_bins), GTSOM_NAV_F(P, origin_x),
+      GTSOM_NAV_F(P, origin_y));
 };
 
 template <>
