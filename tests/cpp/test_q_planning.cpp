@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "error_message.hpp"
 #include "gtsom_nav/q_learner.hpp"
 
 namespace gtsom_nav {
@@ -24,17 +25,12 @@ QLearnerParams planning(int steps, double lr = 0.5, double discount = 0.9) {
 }
 
 std::string message_of(const QLearnerParams& p) {
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::invalid_argument_message([&] { p.validate(); });
 }
 
 TEST(QPlanning, PlanningStepsOutOfRangeIsRefusedNamingTheField) {
-  EXPECT_EQ(message_of(planning(0)), "no error");
-  EXPECT_EQ(message_of(planning(QLearner::kMaxPlanningSteps)), "no error");
+  EXPECT_NO_THROW(planning(0).validate());
+  EXPECT_NO_THROW(planning(QLearner::kMaxPlanningSteps).validate());
   for (int bad : {-1, QLearner::kMaxPlanningSteps + 1}) {
     const std::string m = message_of(planning(bad));
     EXPECT_NE(m.find("QLearnerParams.planning_steps must be in [0, 100000]"), std::string::npos)
@@ -201,14 +197,16 @@ TEST(QPlanning, OffKeepsNoModel) {
 TEST(QPlanning, SameSeedSameRunAndSaveLoadContinuesBitForBit) {
   QLearnerParams p = planning(5, 0.9, 0.95);
   p.epsilon = 0.25;
+  // A stream of 13 states visited out of order, episodes of 17 steps, and a state removed
+  // every 41 steps (its models leave, and those that predicted it go stale).
   auto drive = [](QLearner& l, int from, int to, std::vector<int>& out) {
     for (int k = from; k < to; ++k) {
-      const StateId s = (k * 7) % 13;
+      if (k % 41 == 40) l.remove_state((k * 3) % 13);
+      const StateId s = (k * 5) % 13;
       if (!l.has_state(s)) l.add_state(s);
       out.push_back(l.act(s));
-      l.observe_reward(k % 5 == 0 ? 3.0 : -1.0);
+      l.observe_reward(k % 3 == 0 ? 2.0 : -1.0);
       if (k % 17 == 16) l.end_episode(true);
-      if (k % 41 == 40) l.remove_state((k * 3) % 13);  // models leave and go stale
     }
   };
   QLearner q(p, 5), twin(p, 5);
