@@ -150,8 +150,7 @@ struct Agent::Impl {
     const auto it = moved_priors.find(unit);
     if (it == moved_priors.end()) return;
     std::vector<double> q = it->second;
-    const double shift = params.q_learning.initial_value - *std::max_element(q.begin(), q.end());
-    for (double& v : q) v += shift;
+    shift_best_to(q.data(), q.data() + q.size(), params.q_learning.initial_value);
     learner.set_q_values(state, q);
   }
 

@@ -102,15 +102,12 @@ void QLearner::add_state(StateId state, StateId inherit_from, bool shifted) {
   if (source >= 0) {
     double* q = row_values(r);
     std::copy_n(row_values(source), n_actions_, q);
-    if (shifted) {
-      const double shift = params_.initial_value - *std::max_element(q, q + n_actions_);
-      for (std::size_t a = 0; a < n_actions_; ++a) q[a] += shift;
-    }
+    if (shifted) shift_best_to(q, q + n_actions_, params_.initial_value);
   }
   // Only the Q-values are inherited: a new state starts with no trace and no count.
   traces_.resize(traces_.size() + n_actions_, 0.0);
   counts_.resize(counts_.size() + n_actions_, 0);
-  if (params_.planning_steps > 0) {
+  if (planning()) {
     models_.resize(models_.size() + n_actions_);
     model_pos_.resize(model_pos_.size() + n_actions_, -1);
   }
@@ -125,15 +122,14 @@ bool QLearner::remove_state(StateId state) {
   const int r = it->second;
   const int last = static_cast<int>(state_of_row_.size()) - 1;
   deactivate_row(r);  // its trace leaves with it
-  const bool planning = params_.planning_steps > 0;
-  if (planning) {  // and its models
+  if (planning()) {   // and its models
     for (std::size_t a = 0; a < n_actions_; ++a) forget_model(state, r, a);
   }
   if (r != last) {  // move the last row into the hole: every per-state array moves together
     std::copy_n(row_values(last), n_actions_, row_values(r));
     std::copy_n(row_traces(last), n_actions_, row_traces(r));
     std::copy_n(row_counts(last), n_actions_, row_counts(r));
-    if (planning) {
+    if (planning()) {
       const auto from = static_cast<std::size_t>(last) * n_actions_;
       const auto to = static_cast<std::size_t>(r) * n_actions_;
       std::copy_n(models_.begin() + from, n_actions_, models_.begin() + to);
@@ -148,7 +144,7 @@ bool QLearner::remove_state(StateId state) {
   values_.resize(values_.size() - n_actions_);
   traces_.resize(traces_.size() - n_actions_);
   counts_.resize(counts_.size() - n_actions_);
-  if (planning) {
+  if (planning()) {
     models_.resize(models_.size() - n_actions_);
     model_pos_.resize(model_pos_.size() - n_actions_);
   }
@@ -254,16 +250,17 @@ void QLearner::update_held(StateId next_state) {
   const std::int64_t n = ++row_counts(r)[a];
   if (params_.count_bonus > 0.0) target += params_.count_bonus / std::sqrt(static_cast<double>(n));
   ++n_updates_;
-  if (params_.planning_steps > 0) {
-    remember(r, a, {pending_return_, bootstrap, next_state, n_updates_});
-  }
+  if (planning()) remember(r, a, {pending_return_, bootstrap, next_state, n_updates_});
   double& q = row_values(r)[a];
   if (params_.trace_decay == 0.0) {  // one-step Q-learning: the code path of before
     q += params_.learning_rate * (target - q);
-    if (params_.planning_steps > 0) plan();
-    return;
+  } else {
+    update_along_traces(r, a, params_.learning_rate * (target - q), bootstrap);
   }
-  const double step = params_.learning_rate * (target - q);
+  if (planning()) plan();
+}
+
+void QLearner::update_along_traces(int r, std::size_t a, double step, double bootstrap) {
   // Replacing trace: (s, a) gets 1, s's other actions 0.
   double* e = row_traces(r);
   std::fill_n(e, n_actions_, 0.0);
@@ -284,7 +281,12 @@ void QLearner::update_held(StateId next_state) {
     }
     if (live == 0.0) deactivate_row(k);
   }
-  if (params_.planning_steps > 0) plan();
+}
+
+void shift_best_to(double* first, double* last, double best) {
+  if (first == last) return;
+  const double shift = best - *std::max_element(first, last);
+  for (double* v = first; v != last; ++v) *v += shift;
 }
 
 void QLearner::decide(StateId state) {

@@ -70,7 +70,7 @@ std::optional<Transition> QLearner::model(StateId state, int action) const {
     throw std::out_of_range("QLearner.model: action " + std::to_string(action) + " not in [0, " +
                             std::to_string(params_.n_actions) + ")");
   }
-  if (params_.planning_steps == 0) return std::nullopt;
+  if (!planning()) return std::nullopt;
   const auto k = static_cast<std::size_t>(r) * n_actions_ + static_cast<std::size_t>(action);
   if (model_pos_[k] < 0) return std::nullopt;
   return models_[k];

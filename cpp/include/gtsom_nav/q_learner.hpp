@@ -160,6 +160,11 @@ struct QLearnerParams {
   void validate() const;
 };
 
+/// Adds one constant to [first, last) so that its largest value becomes `best`: the learnt
+/// preferences between actions stay, their level goes (the shift of QLearner::add_state's
+/// shifted copy and of StateSpaceParams::unit_prior). Nothing for an empty range.
+void shift_best_to(double* first, double* last, double best);
+
 /// The outcome of a held decision, as the planning model keeps it.
 struct Transition {
   /// The return G of the decision (reward units, per reward_mode; no count bonus).
@@ -305,7 +310,9 @@ class QLearner {
   std::int64_t* row_counts(int r) {
     return counts_.data() + static_cast<std::size_t>(r) * n_actions_;
   }
-  void update_held(StateId next_state);                      // kNoState: terminal (bootstrap 0)
+  void update_held(StateId next_state);  // kNoState: terminal (bootstrap 0)
+  void update_along_traces(int r, std::size_t a, double step, double bootstrap);
+  bool planning() const { return params_.planning_steps > 0; }
   void remember(int r, std::size_t a, const Transition& t);  // the model of (row r, a)
   void forget_model(StateId state, int r, std::size_t a);    // drop it (if any), O(1)
   void plan();                                               // planning_steps Dyna-Q updates
