@@ -51,6 +51,9 @@ _PLAN = [f"q_learning.planning_steps={PLANNING_STEPS}"]
 #: Frontier optimism (docs/design.md §4.4); `frontier` also inherits from the winner's own
 #: states first (InheritScope::same_unit_first). Chosen on tuning seeds 0-19 (t_maze) and 0-9.
 _FRONTIER = ["state_space.frontier_optimism=true"]
+#: The map-based frontier bonus (docs/learning.md): its value chosen on the cross, seeds
+#: 100-119 (issue 6), not on the suite.
+_BONUS = ["exploration.frontier_bonus=30"]
 #: Every variant a column can show: a preset and overrides. The default, its extension with
 #: states shared within a group (docs/design.md §4.2), the two fixed grids, and each of the
 #: default and the grids with Dyna-Q planning, and with frontier optimism (the grids get each
@@ -65,6 +68,9 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
     "grid_inherit_planning": ("grid_inherit", _PLAN),
     "frontier": ("default", [*_FRONTIER, "state_space.inherit_scope=same_unit_first"]),
     "grid_inherit_frontier": ("grid_inherit", _FRONTIER),
+    "bonus": ("default", _BONUS),
+    "grid_bonus": ("grid", _BONUS),
+    "grid_inherit_bonus": ("grid_inherit", _BONUS),
 }
 #: The columns of the default table.
 PRESETS = ("default", "shared", "grid", "grid_inherit")
@@ -184,7 +190,8 @@ def main() -> int:
         "budget + 1, shown as never) / median success over the last 50 episodes / median "
         "states at the end. `shared` is the default with states shared within a group "
         "(docs/design.md §4.2); a `_planning` column (and `planning`, the default's) adds "
-        f"Dyna-Q planning, {PLANNING_STEPS} updates per real one (docs/design.md §5.1). The "
+        f"Dyna-Q planning, {PLANNING_STEPS} updates per real one (docs/design.md §5.1); a "
+        "`_bonus` column (and `bonus`) the map's frontier bonus, 30 per m² (docs/learning.md). The "
         "verdicts are issue 12's bar for each GTSOM column against the stronger grid column "
         "(higher median success; ties to the sooner first goal); on the largest mazes also "
         "30% sooner to the first goal or 30% fewer states.",

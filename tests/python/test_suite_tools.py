@@ -10,6 +10,7 @@ from types import ModuleType
 import numpy as np
 import pytest
 
+from gtsom_nav import Config
 from gtsom_nav.plots.suite import read_curves
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -91,6 +92,40 @@ def test_suite_presets_choose_the_columns_and_the_figure_follows_the_table(tmp_p
         monkeypatch.setattr("sys.argv", [*argv, "--presets", bad])
         with pytest.raises(SystemExit):
             suite.main()
+
+
+def test_every_suite_variant_is_its_preset_with_its_overrides():
+    suite = tool("suite")
+    for name, (base, overrides) in suite.VARIANTS.items():
+        config = Config.preset(base).apply(overrides)
+        for assignment in overrides:  # each takes effect, and none is a no-op on its preset
+            key = assignment.split("=")[0]
+            assert config.get(key) == Config.preset(base).override(assignment).get(key)
+            assert config.get(key) != Config.preset(base).get(key), (name, key)
+    bonus = Config.preset(suite.VARIANTS["grid_inherit_bonus"][0]).apply(
+        suite.VARIANTS["grid_inherit_bonus"][1]
+    )
+    assert bonus.get("exploration.frontier_bonus") == 30.0
+    assert bonus.get("state_space.kind").name == "grid" and bonus.get("state_space.inherit_values")
+
+
+def test_places_tool_measures_every_seed_and_refuses_a_grid(tmp_path, monkeypatch):
+    places = tool("places")
+    monkeypatch.setattr(places, "EPISODES", {**places.EPISODES, "corridor": 3})
+    out = tmp_path / "places.md"
+    argv = ["places.py", "--mazes", "corridor", "--seeds", "1-2", "--presets", "default"]
+    monkeypatch.setattr("sys.argv", [*argv, "--out", str(out), "--workers", "1"])
+    assert places.main() == 0
+    row = next(line for line in out.read_text().splitlines() if line.startswith("| corridor"))
+    assert row.count("; ") == 1 and "1: " in row and "2: " in row  # both seeds, each reported
+    # one run measured again equals its row: the runs are pure functions of config and seed
+    again = places.measure(("corridor", "default", 1))
+    assert f"1: {again['places']:g} / {again['winners_mean']:.1f} /" in row
+    assert again["winners_mean"] >= 1.0 and again["states_mean"] >= 1.0
+    for bad in ("grid", "nowhere"):
+        monkeypatch.setattr("sys.argv", [*argv[:-1], bad, "--out", str(out)])
+        with pytest.raises(SystemExit):
+            places.main()
 
 
 def test_the_studies_count_never_as_the_budget_plus_one():
