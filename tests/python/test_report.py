@@ -179,6 +179,22 @@ def test_report_numbers_come_from_the_run_folders_and_repeat(tmp_path):
     assert out.read_text(encoding="utf-8") == text
 
 
+def test_docs_results_md_holds_the_templates_fixed_prose_verbatim():
+    """The sections of docs/results.template.md without a placeholder (the faculty, the maze
+    suite) are written by hand: docs/results.md must hold each as the template has it, so that
+    tools/report.py regenerating it loses nothing, and the package's own template holds none
+    of them (it has no prose about any one result)."""
+    root = Path(__file__).resolve().parents[2]
+    template = (root / "docs" / "results.template.md").read_text(encoding="utf-8")
+    results = (root / "docs" / "results.md").read_text(encoding="utf-8")
+    fixed = [s for s in template.split("\n## ")[1:] if "{{" not in s]
+    assert len(fixed) >= 2  # the faculty and the maze suite
+    for section in fixed:
+        title = section.splitlines()[0]
+        assert "\n## " + section.rstrip("\n") in results, f"docs/results.md: section {title!r}"
+        assert title not in rp.default_template()
+
+
 def test_the_report_of_docs_results_md_is_well_formed():
     """tools/report.py's studies build their configs, and docs/results.template.md names only
     placeholders build_report fills (the typical runs of methods the first study has)."""
