@@ -69,6 +69,7 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
     "frontier": ("default", [*_FRONTIER, "state_space.inherit_scope=same_unit_first"]),
     "grid_inherit_frontier": ("grid_inherit", _FRONTIER),
     "bonus": ("default", _BONUS),
+    "shared_bonus": ("shared", _BONUS),
     "grid_bonus": ("grid", _BONUS),
     "grid_inherit_bonus": ("grid_inherit", _BONUS),
 }
