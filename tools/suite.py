@@ -51,9 +51,10 @@ _PLAN = [f"q_learning.planning_steps={PLANNING_STEPS}"]
 #: Frontier optimism (docs/design.md §4.4); `frontier` also inherits from the winner's own
 #: states first (InheritScope::same_unit_first). Chosen on tuning seeds 0-19 (t_maze) and 0-9.
 _FRONTIER = ["state_space.frontier_optimism=true"]
-#: The map-based frontier bonus (docs/learning.md): its value chosen on the cross, seeds
-#: 100-119 (issue 6), not on the suite.
-_BONUS = ["exploration.frontier_bonus=30"]
+#: The map-based frontier bonus of the `_bonus` variants (docs/learning.md), reward per m²
+#: newly seen: its value chosen on the cross, seeds 100-119 (issue 6), not on the suite.
+FRONTIER_BONUS = 30
+_BONUS = [f"exploration.frontier_bonus={FRONTIER_BONUS}"]
 #: Every variant a column can show: a preset and overrides. The default, its extension with
 #: states shared within a group (docs/design.md §4.2), the two fixed grids, and each of the
 #: default and the grids with Dyna-Q planning, and with frontier optimism (the grids get each
@@ -192,7 +193,8 @@ def main() -> int:
         "states at the end. `shared` is the default with states shared within a group "
         "(docs/design.md §4.2); a `_planning` column (and `planning`, the default's) adds "
         f"Dyna-Q planning, {PLANNING_STEPS} updates per real one (docs/design.md §5.1); a "
-        "`_bonus` column (and `bonus`) the map's frontier bonus, 30 per m² (docs/learning.md). The "
+        f"`_bonus` column (and `bonus`) the map's frontier bonus, {FRONTIER_BONUS} per m² "
+        "(docs/learning.md). The "
         "verdicts are issue 12's bar for each GTSOM column against the stronger grid column "
         "(higher median success; ties to the sooner first goal); on the largest mazes also "
         "30% sooner to the first goal or 30% fewer states.",
