@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from gtsom_nav import Config
-from gtsom_nav.analysis import place_aliasing
+from gtsom_nav.analysis import SUCCESS_WINDOW, place_aliasing
 from gtsom_nav.experiments.plan import parse_seeds
 from gtsom_nav.experiments.run import new_agent
 from gtsom_nav.io.files import atomic_write
@@ -37,7 +37,7 @@ def measure(job: tuple[str, str, int]) -> dict[str, Any]:
     agent = new_agent(config)
     agent.recording = True
     records = agent.run(EPISODES[maze])
-    last = records[-50:]
+    last = records[-SUCCESS_WINDOW:]  # the window of summarize's success_rate_last_50
     return {
         "maze": maze,
         "variant": variant,

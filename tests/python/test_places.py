@@ -48,8 +48,12 @@ def test_a_grid_agents_states_are_its_places_one_each():
     agent = new_agent(config)
     agent.recording = True
     agent.run(5)
-    a = place_aliasing(agent.trace())
+    trace = agent.trace()
+    a = place_aliasing(trace)
+    # place_cells is a second reading of GridStateSpace's cell rule: the two must agree, one
+    # state per place and one place per state
     assert a["places"] > 5 and a["states_mean"] == 1.0
+    assert a["places"] == len(np.unique(trace["state"]))
 
 
 @pytest.mark.parametrize(
