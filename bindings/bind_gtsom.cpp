@@ -62,6 +62,9 @@ void bind_gtsom(py::module_& m) {
                            {"once_habituated", RemovalGuard::once_habituated},
                            {"min_age", RemovalGuard::min_age}});
 
+  bind_enum<EdgeAging>(m, "EdgeAging",
+                       {{"every_win", EdgeAging::every_win}, {"novel_win", EdgeAging::novel_win}});
+
   py::class_<GtsomParams> params(
       m, "GtsomParams",
       "Parameters of the GTSOM network; the defaults are this library's reading of eqs. 1-6 "

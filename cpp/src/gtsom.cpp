@@ -65,6 +65,9 @@ void GtsomParams::validate() const {
                 "is not a RemovalGuard");
   detail::check(&GtsomParams::removal_min_age, removal_min_age >= 1, "must be >= 1, got ",
                 removal_min_age);
+  detail::check(&GtsomParams::edge_aging,
+                edge_aging == EdgeAging::every_win || edge_aging == EdgeAging::novel_win,
+                "is not an EdgeAging");
   detail::check(&GtsomParams::max_units, max_units == 0 || max_units >= 2,
                 "must be 0 (no cap) or >= 2, got ", max_units);
 }
@@ -181,10 +184,15 @@ GtsomStep Gtsom::step_impl(const double* x) {
   out.distance = dv;
   const UnitId winner_id = ids_[v];
 
-  // Edges: age v's edges, then (re)connect v-s with age 0.
-  for (Edge& e : adj_[v]) {
-    ++e.age;
-    find_edge(e.to, v)->age = e.age;
+  // Edges: age v's edges (with novel_win only when the input is new to v: eq. 6's activity
+  // test), then (re)connect v-s with age 0.
+  const double activity = kernels::exp_neg(dv);
+  const bool novel = activity < params_.activity_threshold;
+  if (params_.edge_aging == EdgeAging::every_win || novel) {
+    for (Edge& e : adj_[v]) {
+      ++e.age;
+      find_edge(e.to, v)->age = e.age;
+    }
   }
   if (Edge* vs = find_edge(v, s)) {
     vs->age = 0;
@@ -205,11 +213,9 @@ GtsomStep Gtsom::step_impl(const double* x) {
   }
 
   p_ = std::max(dv, p_);  // eq. 5
-  const double activity = kernels::exp_neg(dv);
   const bool room = params_.max_units == 0 || n < params_.max_units;
   // The run of novel steps, capped at novelty_steps (all that is asked of it).
-  novel_run_ =
-      activity < params_.activity_threshold ? std::min(novel_run_ + 1, params_.novelty_steps) : 0;
+  novel_run_ = novel ? std::min(novel_run_ + 1, params_.novelty_steps) : 0;
   if (novel_run_ >= params_.novelty_steps && hab_[v] < params_.habituation_threshold && room) {
     // Insertion (eq. 6). As in GWR, a step either inserts or adapts, never both.
     Eigen::VectorXd w_new = 0.5 * (weights_.row(v).transpose() + z_);

@@ -19,7 +19,8 @@ namespace io = detail::io;
 constexpr const char* kTag = "GTSOM";
 // 2: one frame (tag, version, length, payload, checksum over the whole frame).
 // 3: keep_last_edge and novelty_steps, and the run of novel steps.
-constexpr std::uint32_t kVersion = 3;
+// 4: edge_aging.
+constexpr std::uint32_t kVersion = 4;
 // The most unit ids (units inserted over the network's life) a checkpoint may claim.
 constexpr std::int64_t kMaxLoadedUnitIds = std::int64_t{1} << 26;
 

@@ -43,6 +43,17 @@ enum class RemovalGuard : std::uint8_t {
   min_age = 2,
 };
 
+/// When the edges of the winner age (the edges part of eq. 6's step; docs/design.md §2.4).
+enum class EdgeAging : std::uint8_t {
+  /// At every win (GNG's and GWR's rule, the paper's reading): an edge the two nearest units
+  /// no longer refresh goes after max_edge_age wins of one of its ends.
+  every_win = 0,
+  /// Only at a novel win, one whose activity exp(-||z - w_v||) is below a_T (the insertion
+  /// test of eq. 6): an input the winner already matches says nothing about the links
+  /// between units, so a route repeated exactly does not take the graph apart.
+  novel_win = 1,
+};
+
 /// Parameters of the network. The defaults are this library's reading of eqs. 1-6 (docs/design.md
 /// §2.3): the paper's values except where that reading stalls or never forgets; paper() is the
 /// paper's reading, literally (docs/design.md §3).
@@ -78,6 +89,9 @@ struct GtsomParams {
   /// threshold no longer makes a unit; a new situation, which lasts, still does
   /// (docs/design.md §2.3).
   int novelty_steps = 2;
+  /// When the winner's edges age (the paper: every_win). novel_win keeps the groups of a long
+  /// run on one route (docs/design.md §2.4); it is an option, off by default.
+  EdgeAging edge_aging = EdgeAging::every_win;
   /// Neighbour learning rate e_n = e_v / neighbour_rate_divisor (eq. 5). >= 1.
   double neighbour_rate_divisor = 10.0;
   /// Upper bound on the winner's learning rate e_v (eq. 5 gives e_v = 1 whenever the

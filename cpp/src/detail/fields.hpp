@@ -70,7 +70,8 @@ struct ParamFields<GtsomParams> {
       GTSOM_NAV_F(P, keep_last_edge), GTSOM_NAV_F(P, novelty_steps),
       GTSOM_NAV_F(P, neighbour_rate_divisor), GTSOM_NAV_F(P, max_winner_rate),
       GTSOM_NAV_F(P, stimulus), GTSOM_NAV_F(P, removal_habituation), GTSOM_NAV_F(P, removal_guard),
-      GTSOM_NAV_F(P, removal_min_age), GTSOM_NAV_F(P, temporal_memory), GTSOM_NAV_F(P, max_units));
+      GTSOM_NAV_F(P, removal_min_age), GTSOM_NAV_F(P, temporal_memory), GTSOM_NAV_F(P, max_units),
+      GTSOM_NAV_F(P, edge_aging));
 };
 
 template <>
