@@ -59,6 +59,19 @@ DOOR_VARIANTS = {
     f"default + forget_after {FORGET_AFTER}": [f"state_space.forget_after={FORGET_AFTER}"],
 }
 
+#: I_max with edges aged only at novel wins (docs/design.md §2.4), chosen on tuning seeds 0-19
+#: (10, 15, 20, 25, 30 and 50 tried: 15 kept 4-8 groups at episode 1500 in 18 of 20).
+NOVEL_EDGE_AGE = 15
+
+#: The long-run study's agents: the default, and with edges aged only at novel wins.
+LONG_VARIANTS = {
+    "default": [],
+    f"default + edge_aging novel_win, I_max {NOVEL_EDGE_AGE}": [
+        "gtsom.edge_aging=novel_win",
+        f"gtsom.max_edge_age={NOVEL_EDGE_AGE}",
+    ],
+}
+
 #: Columns that are measurements, not episode counts (the memory study's share of units and of
 #: right actions at a junction, and its states): no budget applies, and None is "not
 #: measured" (the robot never reached the junction), left out of the median and counted.
@@ -216,12 +229,24 @@ def main() -> int:
         ],
         300,
     )
-    long = {"default": run("long_run", [])}
+    long = {name: run("long_run", o) for name, o in LONG_VARIANTS.items()}
     lines += section(
         "Long runs on the cross: groups at episodes 150, 500 and 1500",
-        "Bar: the median number of groups at episode 1500 within 4-8.",
+        "1500 episodes; the default, and with the winner's edges aged only at novel wins "
+        f"(`gtsom.edge_aging=novel_win`, I_max {NOVEL_EDGE_AGE}; docs/design.md §2.4). "
+        "first_goal and success_101_150: the first 150 episodes, the paper's experiment. Bar: "
+        "the median number of groups at episode 1500 within 4-8.",
         long,
-        ["groups_150", "groups_500", "groups_1500", "units_1500", "states_1500", "success_last_50"],
+        [
+            "groups_150",
+            "groups_500",
+            "groups_1500",
+            "units_1500",
+            "states_1500",
+            "first_goal",
+            "success_101_150",
+            "success_last_50",
+        ],
         10**9,
     )
     twin = {n: run("twin_junctions", o, episodes=MEMORY_EPISODES) for n, o in CONDITIONS.items()}

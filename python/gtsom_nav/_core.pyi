@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomInputParams', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'mrpt_icp_slam_trajectory', 'ray_layout', 'read_rawlog_arrays', 'reduce_scans', 'replay_scans', 'simplemap_to_occupancy_grid', 'write_rawlog']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EdgeAging', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomInputParams', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'mrpt_icp_slam_trajectory', 'ray_layout', 'read_rawlog_arrays', 'reduce_scans', 'replay_scans', 'simplemap_to_occupancy_grid', 'write_rawlog']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -179,6 +179,53 @@ class RemovalGuard:
     @property
     def value(self) -> int:
         ...
+class EdgeAging:
+    """
+    When the winner's edges age (the graph's rule, docs/design.md §2.1 "Edges"; §2.4).
+    
+    Members:
+    
+      every_win : At every win (GNG's and GWR's rule, the paper's reading): an edge the two nearest units no longer refresh goes after max_edge_age wins of one of its ends.
+    
+      novel_win : Only at a novel win, one whose activity exp(-||z - w_v||) is below a_T (the insertion test of eq. 6): an input the winner already matches says nothing about the links between units, so a route repeated exactly does not take the graph apart.
+    """
+    __members__: typing.ClassVar[dict[str, EdgeAging]]
+    every_win: typing.ClassVar[EdgeAging]
+    novel_win: typing.ClassVar[EdgeAging]
+    @typing.overload
+    def __eq__(self, other: EdgeAging) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: EdgeAging) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class GtsomParams:
     """
     Parameters of the GTSOM network; the defaults are this library's reading of eqs. 1-6 (docs/design.md §2.3), GtsomParams.paper() the paper's, literally (docs/design.md §3). Keyword-constructible and validated.
@@ -242,6 +289,14 @@ class GtsomParams:
         """
     @beta.setter
     def beta(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def edge_aging(self) -> EdgeAging:
+        """
+        When the winner's edges age (the paper: every_win). novel_win keeps the groups of a long run on one route (docs/design.md §2.4); it is an option, off by default.
+        """
+    @edge_aging.setter
+    def edge_aging(self, value: EdgeAging) -> None:
         ...
     @property
     def gamma(self) -> float:

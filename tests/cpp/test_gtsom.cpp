@@ -174,6 +174,7 @@ TEST(GtsomParamsTest, PaperIsTheLiteralReading) {
   EXPECT_EQ(p.removal_guard, gtsom_nav::RemovalGuard::once_habituated);
   EXPECT_FALSE(p.keep_last_edge);
   EXPECT_EQ(p.novelty_steps, 1);
+  EXPECT_EQ(p.edge_aging, gtsom_nav::EdgeAging::every_win);
   EXPECT_NO_THROW(p.validate());
 }
 
@@ -293,6 +294,47 @@ TEST(GtsomEquations, KeepLastEdgeSparesAUnitsOnlyEdge) {
   ASSERT_EQ(g.step(vec({20.0})).inserted, 3);
   ASSERT_EQ(g.neighbours(1).size(), 1u);
   EXPECT_EQ(g.neighbours(1)[0], 3);
+}
+
+// edge_aging = novel_win: the same network, capped at its three units so that no step
+// inserts. Familiar inputs (activity within a_T) age no edge, however many; novel ones age the
+// winner's edges as every win does by default, and the edge past I_max goes with its unit.
+TEST(GtsomEquations, NovelWinAgingAgesEdgesOnlyAtNovelWins) {
+  GtsomParams p = no_memory();
+  p.habituation_threshold = 1.0;
+  p.activity_threshold = 0.1;  // novel for d > ln 10 = 2.303
+  p.max_winner_rate = 1e-12;
+  p.removal_habituation = 1.0;
+  p.max_edge_age = 3;
+  p.max_units = 3;
+  p.edge_aging = gtsom_nav::EdgeAging::novel_win;
+  Gtsom g(1, p);
+  g.step(vec({0.0}));
+  g.step(vec({10.0}));
+  g.step(vec({0.0}));
+  ASSERT_EQ(g.step(vec({5.0})).inserted, 2);
+  for (int k = 1; k <= 10; ++k) {  // d = 1.5 from u2: familiar
+    const GtsomStep s = g.step(vec({4.0}));
+    ASSERT_EQ(s.winner, 2);
+    EXPECT_TRUE(s.removed.empty()) << k;
+    EXPECT_EQ(g.edges().ages[1], 0) << k;  // u1-u2 does not age
+  }
+  for (int k = 1; k <= 3; ++k) {  // d = 2.4 from u2: novel (exp(-2.4) = 0.091 < 0.1)
+    const GtsomStep s = g.step(vec({4.9}));
+    ASSERT_EQ(s.winner, 2);
+    ASSERT_EQ(s.inserted, -1);  // at max_units
+    EXPECT_TRUE(s.removed.empty()) << k;
+    EXPECT_EQ(g.edges().endpoints[1], std::make_pair(UnitId{1}, UnitId{2}));
+    EXPECT_EQ(g.edges().ages[1], k);
+  }
+  std::stringstream buf;
+  g.save(buf);
+  Gtsom h = Gtsom::load(buf);
+  EXPECT_EQ(h.params().edge_aging, gtsom_nav::EdgeAging::novel_win);
+  const GtsomStep s = g.step(vec({4.9}));  // age 4 > I_max = 3
+  ASSERT_EQ(s.removed.size(), 1u);
+  EXPECT_EQ(s.removed[0], 1);
+  EXPECT_EQ(h.step(vec({4.9})).removed, s.removed);  // the loaded copy ages alike
 }
 
 // novelty_steps = 2: an input past a_T inserts only if the step before was past it too; a
@@ -524,6 +566,7 @@ TEST(GtsomParamsTest, BadParametersAreRefusedAtConstruction) {
   refuses([](GtsomParams& p) { p.neighbour_rate_divisor = 0.5; });
   refuses([](GtsomParams& p) { p.novelty_steps = 0; });
   refuses([](GtsomParams& p) { p.max_units = 1; });
+  refuses([](GtsomParams& p) { p.edge_aging = static_cast<gtsom_nav::EdgeAging>(7); });
   try {
     GtsomParams p;
     p.max_edge_age = 0;

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import gtsom_nav
-from gtsom_nav import Gtsom, GtsomParams, RemovalGuard, StimulusMode
+from gtsom_nav import EdgeAging, Gtsom, GtsomParams, RemovalGuard, StimulusMode
 
 
 def random_walk(steps: int, dim: int = 16, seed: int = 0) -> np.ndarray:
@@ -282,3 +282,40 @@ def test_params_property_is_a_copy():
     p = net.params
     p.max_units = 7
     assert net.params.max_units == 50
+
+
+@pytest.mark.parametrize("aging", [EdgeAging.every_win, EdgeAging.novel_win])
+def test_a_repeated_familiar_input_takes_edges_apart_only_when_every_win_ages(aging):
+    """A long run on one route shown to the network in miniature: after a uniform square, the
+    unit with the most edges sees its own weight 100 times (d = 0, activity 1 >= a_T). At every
+    win its edges but the one to the second best pass I_max = 50 and go; at novel wins only,
+    none ages, so none goes (docs/design.md §2.4)."""
+    p = GtsomParams(temporal_memory=False, edge_aging=aging)
+    net = Gtsom(2, p)
+    net.step_many(np.random.default_rng(3).uniform(0.0, 1.0, (3000, 2)))
+    hub = max((int(i) for i in net.ids), key=lambda i: len(net.neighbours(i)))
+    degree = len(net.neighbours(hub))
+    assert degree >= 3
+    before = {tuple(e) for e in net.edges}
+    net.step_many(np.tile(net.weight(hub), (100, 1)))
+    after = {tuple(e) for e in net.edges}
+    if aging == EdgeAging.novel_win:
+        assert after == before
+    else:
+        assert after < before and len(net.neighbours(hub)) == 1
+
+
+def test_edge_aging_is_a_config_key_and_a_checkpoint_keeps_it():
+    c = gtsom_nav.Config.preset("default").override("gtsom.edge_aging=novel_win")
+    assert c.gtsom.edge_aging == EdgeAging.novel_win
+    assert gtsom_nav.Config.preset("default").gtsom.edge_aging == EdgeAging.every_win
+    assert GtsomParams.paper().edge_aging == EdgeAging.every_win
+    net = Gtsom(2, c.gtsom)
+    net.step_many(np.random.default_rng(0).uniform(0.0, 1.0, (200, 2)))
+    back = Gtsom.from_bytes(net.to_bytes())
+    assert back.params.edge_aging == EdgeAging.novel_win
+    assert back.to_bytes() == net.to_bytes()
+    with pytest.raises(
+        gtsom_nav.ConfigError, match=r"gtsom\.edge_aging: expected one of every_win, novel_win"
+    ):
+        gtsom_nav.Config.preset("default").override("gtsom.edge_aging=novel")

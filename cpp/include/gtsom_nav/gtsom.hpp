@@ -43,7 +43,7 @@ enum class RemovalGuard : std::uint8_t {
   min_age = 2,
 };
 
-/// When the edges of the winner age (the edges part of eq. 6's step; docs/design.md §2.4).
+/// When the winner's edges age (the graph's rule, docs/design.md §2.1 "Edges"; §2.4).
 enum class EdgeAging : std::uint8_t {
   /// At every win (GNG's and GWR's rule, the paper's reading): an edge the two nearest units
   /// no longer refresh goes after max_edge_age wins of one of its ends.

@@ -180,7 +180,8 @@ def door_closed(config: Config, seed: int, train: int = 150, after: int = 300) -
 
 
 def long_run(config: Config, seed: int, episodes: int = 1500) -> dict[str, Any]:
-    """The groups of the network at episodes 150, 500 and ``episodes`` on the cross."""
+    """The groups of the network at episodes 150, 500 and ``episodes`` on the cross, the first
+    goal, and the success over episodes 101-150 and the last 50."""
     agent = _agent(config, Maze.builtin("cross"), seed)
     records = agent.run(episodes)
     row: dict[str, Any] = {"seed": seed}
@@ -190,6 +191,8 @@ def long_run(config: Config, seed: int, episodes: int = 1500) -> dict[str, Any]:
             row[f"units_{e}"] = records[e - 1].n_units
             row[f"states_{e}"] = records[e - 1].n_states
     o = outcome_names(records)
+    row["first_goal"] = first_goal(o)
+    row["success_101_150"] = o[100:150].count("goal") / 50
     row["success_last_50"] = o[-50:].count("goal") / 50
     return row
 
