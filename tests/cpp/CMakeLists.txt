@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(gtsom_nav_tests
   test_gtsom.cpp
+  test_gtsom_edges.cpp
   test_gtsom_growth.cpp
   test_maze.cpp
   test_world.cpp
