@@ -72,6 +72,9 @@ LONG_VARIANTS = {
     ],
 }
 
+#: Episodes of the long runs: the bar is at 1500; the run goes on to show what follows.
+LONG_EPISODES = 3000
+
 #: Columns that are measurements, not episode counts (the memory study's share of units and of
 #: right actions at a junction, and its states): no budget applies, and None is "not
 #: measured" (the robot never reached the junction), left out of the median and counted.
@@ -229,18 +232,20 @@ def main() -> int:
         ],
         300,
     )
-    long = {name: run("long_run", o) for name, o in LONG_VARIANTS.items()}
+    long = {name: run("long_run", o, episodes=LONG_EPISODES) for name, o in LONG_VARIANTS.items()}
     lines += section(
-        "Long runs on the cross: groups at episodes 150, 500 and 1500",
-        "1500 episodes; the default, and with the winner's edges aged only at novel wins "
-        f"(`gtsom.edge_aging=novel_win`, I_max {NOVEL_EDGE_AGE}; docs/design.md §2.4). "
-        "first_goal and success_101_150: the first 150 episodes, the paper's experiment. Bar: "
+        f"Long runs on the cross: groups at episodes 150, 500, 1500 and {LONG_EPISODES}",
+        f"{LONG_EPISODES} episodes; the default, and with the winner's edges aged only at "
+        f"novel wins (`gtsom.edge_aging=novel_win`, I_max {NOVEL_EDGE_AGE}; docs/design.md §2.4). "
+        "first_goal and success_101_150: the first 150 episodes, the paper's experiment; "
+        "success_last_50: the run's last 50. Bar: "
         "the median number of groups at episode 1500 within 4-8.",
         long,
         [
             "groups_150",
             "groups_500",
             "groups_1500",
+            f"groups_{LONG_EPISODES}",
             "units_1500",
             "states_1500",
             "first_goal",

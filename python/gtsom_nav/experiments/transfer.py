@@ -180,12 +180,13 @@ def door_closed(config: Config, seed: int, train: int = 150, after: int = 300) -
 
 
 def long_run(config: Config, seed: int, episodes: int = 1500) -> dict[str, Any]:
-    """The groups of the network at episodes 150, 500 and ``episodes`` on the cross, the first
-    goal, and the success over episodes 101-150 and the last 50."""
+    """The groups, units and states of the network at episodes 150, 500, 1500 and ``episodes``
+    (those within the run) on the cross, the first goal, and the success over episodes 101-150
+    and the last 50."""
     agent = _agent(config, Maze.builtin("cross"), seed)
     records = agent.run(episodes)
     row: dict[str, Any] = {"seed": seed}
-    for e in (150, 500, episodes):
+    for e in sorted({150, 500, 1500, episodes}):
         if e <= episodes:
             row[f"groups_{e}"] = records[e - 1].n_groups
             row[f"units_{e}"] = records[e - 1].n_units
