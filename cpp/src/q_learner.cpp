@@ -19,8 +19,9 @@ namespace {
 namespace io = detail::io;
 constexpr const char* kTag = "QLEARNER";
 // 3: one frame (tag, version, length, payload, checksum over the whole frame).
-// 4: planning_steps and the planning model. Older versions are refused.
-constexpr std::uint32_t kVersion = 4;
+// 4: planning_steps and the planning model. 5: random_action_margin. Older versions are
+// refused.
+constexpr std::uint32_t kVersion = 5;
 
 // The most actions a checkpoint may claim.
 constexpr int kMaxLoadedActions = 1 << 16;
@@ -73,6 +74,10 @@ void QLearnerParams::validate() const {
                 planning_bonus >= 0.0 && planning_bonus <= QLearner::kMaxAbsValue,
                 "must be in [0, ", detail::g(QLearner::kMaxAbsValue), "] (0: off), got ",
                 detail::g(planning_bonus));
+  detail::check(&QLearnerParams::random_action_margin,
+                random_action_margin >= 0.0 && random_action_margin <= QLearner::kMaxAbsValue,
+                "must be in [0, ", detail::g(QLearner::kMaxAbsValue), "] (0: off), got ",
+                detail::g(random_action_margin));
   detail::check(&QLearnerParams::planning_steps,
                 planning_steps >= 0 && planning_steps <= QLearner::kMaxPlanningSteps,
                 "must be in [0, ", QLearner::kMaxPlanningSteps, "] (0: off), got ", planning_steps);
@@ -296,7 +301,16 @@ void QLearner::decide(StateId state) {
   // One uniform draw per decision, then one index draw on either branch (never skipped), so
   // the number of draws does not depend on the Q-values.
   if (uniform01() < params_.epsilon) {
-    action = uniform_index(params_.n_actions);
+    if (params_.random_action_margin > 0.0) {
+      // Among the actions within the margin of the best (the best itself always is).
+      ties_.clear();
+      for (std::size_t a = 0; a < n_actions_; ++a) {
+        if (q[a] >= best - params_.random_action_margin) ties_.push_back(static_cast<int>(a));
+      }
+      action = ties_[static_cast<std::size_t>(uniform_index(static_cast<int>(ties_.size())))];
+    } else {
+      action = uniform_index(params_.n_actions);
+    }
     ++n_explorations_;
     // Watkins: after a non-greedy action the returns are no longer the greedy policy's. A
     // random action that happens to be among the argmax keeps the traces.

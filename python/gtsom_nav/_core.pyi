@@ -1853,6 +1853,14 @@ class QLearnerParams:
     def planning_steps(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def random_action_margin(self) -> float:
+        """
+        An epsilon-random action is drawn among the actions whose value is within this margin of the state's best, not among all: an action known to end in a wall (one collision puts it ~90 below the others) is not tried again by chance. Reward units, in [0, 1e100]; 0 = off (the paper's uniform draw). docs/design.md §5.2.
+        """
+    @random_action_margin.setter
+    def random_action_margin(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def reward_mode(self) -> RewardMode:
         """
         How the rewards of a held decision are turned into its return.

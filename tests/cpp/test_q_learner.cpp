@@ -33,6 +33,7 @@ TEST(QLearnerParams, DefaultsAreThePapersValues) {
   EXPECT_DOUBLE_EQ(p.epsilon, 0.05);
   EXPECT_EQ(p.reward_mode, RewardMode::sum);
   EXPECT_DOUBLE_EQ(p.initial_value, 0.0);
+  EXPECT_DOUBLE_EQ(p.random_action_margin, 0.0);  // off: the paper's uniform draw
   EXPECT_NO_THROW(p.validate());
 }
 
@@ -57,6 +58,10 @@ TEST(QLearnerParams, ValidateNamesTheField) {
   p = {};
   p.n_actions = 0;
   EXPECT_NE(message_of(p).find("n_actions"), std::string::npos);
+  p = {};
+  p.random_action_margin = -1.0;
+  EXPECT_NE(message_of(p).find("QLearnerParams.random_action_margin must be in [0, 1e+100]"),
+            std::string::npos);
   p = {};
   p.max_hold_steps = -1;
   EXPECT_THROW(QLearner{p}, std::invalid_argument);
@@ -203,6 +208,40 @@ TEST(QLearner, EpsilonIsTheExplorationRate) {
   // A random action is the greedy one a third of the time: P(not greedy) = 0.2 * 2/3.
   EXPECT_NEAR(static_cast<double>(q.n_explorations()) / q.n_decisions(), 0.2, 0.01);
   EXPECT_NEAR(not_greedy / 20000.0, 0.2 * 2.0 / 3.0, 0.01);
+}
+
+// random_action_margin: a random action is drawn among the actions within the margin of the
+// best. Q = {0, -10, -90} with margin 50: every decision random (epsilon 1), action 2 never,
+// the two others about half each. With every action within the margin the draws are the
+// uniform draw's, bit for bit (one index draw per decision either way).
+TEST(QLearner, ARandomActionSkipsTheActionsBelowTheMargin) {
+  QLearnerParams p;
+  p.epsilon = 1.0;
+  p.random_action_margin = 50.0;
+  QLearner q(p, 5);
+  q.add_state(0);
+  q.set_q_values(0, {0.0, -10.0, -90.0});
+  std::array<int, 3> counts{};
+  for (int k = 0; k < 4000; ++k) {
+    ++counts[static_cast<std::size_t>(q.act(0))];
+    q.reset_episode();
+  }
+  EXPECT_EQ(counts[2], 0);
+  EXPECT_NEAR(counts[0] / 4000.0, 0.5, 0.03);
+  EXPECT_EQ(q.n_explorations(), 4000);
+
+  QLearnerParams off = p;
+  off.random_action_margin = 0.0;
+  QLearner wide(p, 9), uniform(off, 9);
+  for (QLearner* l : {&wide, &uniform}) {
+    l->add_state(0);
+    l->set_q_values(0, {0.0, -10.0, -49.0});  // all within 50 of the best
+  }
+  for (int k = 0; k < 500; ++k) {
+    ASSERT_EQ(wide.act(0), uniform.act(0)) << k;
+    wide.reset_episode();
+    uniform.reset_episode();
+  }
 }
 
 TEST(QLearner, RemovedStatesTakeTheirValuesAndLeaveTheOthersIntact) {

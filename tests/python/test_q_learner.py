@@ -237,3 +237,30 @@ def test_rewards_and_values_beyond_the_limit_are_refused():
         gn.QLearnerParams(n_actions=10**9)
     with pytest.raises(ValueError, match="value 1 = 1e\\+200"):
         q.set_q_values(0, [0.0, 1e200, 0.0])
+
+
+def test_a_random_action_skips_an_action_known_to_end_in_a_wall():
+    """random_action_margin (docs/design.md §5.2): one collision puts forward ~90 below the
+    turns; with a margin of 50 the random draws keep to the turns, without it a third go
+    forward. Kept by a checkpoint; refused out of range by name; a config key."""
+    counts = {}
+    for margin in (0.0, 50.0):
+        q = gn.QLearner(gn.QLearnerParams(epsilon=1.0, random_action_margin=margin), 3)
+        q.add_state(0)
+        q.set_q_values(0, [-10.0, -12.0, -90.0])
+        back = gn.QLearner.from_bytes(q.to_bytes())
+        assert back.params.random_action_margin == margin
+        actions = []
+        for _ in range(3000):
+            actions.append(q.act(0))
+            q.reset_episode()
+        counts[margin] = np.bincount(actions, minlength=3)
+    assert counts[50.0][2] == 0 and min(counts[50.0][:2]) > 1300
+    assert abs(counts[0.0][2] / 3000 - 1 / 3) < 0.03
+    with pytest.raises(ValueError, match=r"QLearnerParams\.random_action_margin must be in \[0,"):
+        gn.QLearnerParams(random_action_margin=-1.0)
+    with pytest.raises(gn.ConfigError, match=r"q_learning\.random_action_margin"):
+        gn.Config().set("q_learning.random_action_margin", float("nan"))
+    cfg = gn.Config().override("q_learning.random_action_margin=50")
+    assert gn.Config.from_toml(cfg.to_toml()) == cfg
+    assert gn.Config().q_learning.random_action_margin == 0.0

@@ -82,7 +82,8 @@ struct ParamFields<QLearnerParams> {
       GTSOM_NAV_F(P, n_actions), GTSOM_NAV_F(P, learning_rate), GTSOM_NAV_F(P, discount),
       GTSOM_NAV_F(P, epsilon), GTSOM_NAV_F(P, reward_mode), GTSOM_NAV_F(P, initial_value),
       GTSOM_NAV_F(P, max_hold_steps), GTSOM_NAV_F(P, trace_decay), GTSOM_NAV_F(P, count_bonus),
-      GTSOM_NAV_F(P, planning_steps), GTSOM_NAV_F(P, planning_bonus));
+      GTSOM_NAV_F(P, planning_steps), GTSOM_NAV_F(P, planning_bonus),
+      GTSOM_NAV_F(P, random_action_margin));
 };
 
 template <>

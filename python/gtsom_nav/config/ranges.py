@@ -116,6 +116,7 @@ RANGES: dict[str, tuple[Number, Number]] = {
     "q_learning.count_bonus": (0.0, _BIG_REWARD),
     "q_learning.planning_steps": (0, 100_000),  # QLearner::kMaxPlanningSteps
     "q_learning.planning_bonus": (0.0, _BIG_REWARD),
+    "q_learning.random_action_margin": (0.0, _BIG_REWARD),
     # [exploration]
     "exploration.frontier_bonus": (0.0, _BIG_REWARD),  # reward per m²
     "exploration.frontier_radius": (0.0, 10.0),  # metres; validate(): > 0
