@@ -55,6 +55,11 @@ _FRONTIER = ["state_space.frontier_optimism=true"]
 #: newly seen: its value chosen on the cross, seeds 100-119 (issue 6), not on the suite.
 FRONTIER_BONUS = 30
 _BONUS = [f"exploration.frontier_bonus={FRONTIER_BONUS}"]
+#: The `_margin` variants' q_learning.random_action_margin (docs/design.md §5.2): half the
+#: collision penalty, so that an action that once ended in a wall is not drawn at random.
+#: Chosen for the transfer study on tuning seeds 0-19 (20, 50 and 90 tried), not on the suite.
+RANDOM_ACTION_MARGIN = 50
+_MARGIN = [f"q_learning.random_action_margin={RANDOM_ACTION_MARGIN}"]
 #: Every variant a column can show: a preset and overrides. The default, its extension with
 #: states shared within a group (docs/design.md §4.2), the two fixed grids, and each of the
 #: default and the grids with Dyna-Q planning, and with frontier optimism (the grids get each
@@ -73,6 +78,9 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
     "shared_bonus": ("shared", _BONUS),
     "grid_bonus": ("grid", _BONUS),
     "grid_inherit_bonus": ("grid_inherit", _BONUS),
+    "margin": ("default", _MARGIN),
+    "grid_margin": ("grid", _MARGIN),
+    "grid_inherit_margin": ("grid_inherit", _MARGIN),
 }
 #: The columns of the default table.
 PRESETS = ("default", "shared", "grid", "grid_inherit")
@@ -194,7 +202,8 @@ def main() -> int:
         "(docs/design.md §4.2); a `_planning` column (and `planning`, the default's) adds "
         f"Dyna-Q planning, {PLANNING_STEPS} updates per real one (docs/design.md §5.1); a "
         f"`_bonus` column (and `bonus`) the map's frontier bonus, {FRONTIER_BONUS} per m² "
-        "(docs/learning.md). The "
+        "(docs/learning.md); a `_margin` column (and `margin`) random actions only among "
+        f"those within {RANDOM_ACTION_MARGIN} of the best value (docs/design.md §5.2). The "
         "verdicts are issue 12's bar for each GTSOM column against the stronger grid column "
         "(higher median success; ties to the sooner first goal); on the largest mazes also "
         "30% sooner to the first goal or 30% fewer states.",
