@@ -24,19 +24,18 @@ from gtsom_nav.io.files import atomic_write
 FRONTIER = ["state_space.frontier_optimism=true", "state_space.inherit_scope=same_unit_first"]
 
 #: Random actions only among those within this margin of the best value (docs/design.md
-#: §5.2): half the collision penalty. Tried on tuning seeds 0-19 (t_maze): 20, 50, 90.
+#: §5.2): half the collision penalty. Tried on tuning seeds 0-19 (the t-maze transfer).
 RANDOM_ACTION_MARGIN = 50
 
 #: The agents compared: the default preset, with the situation-level prior, the `shared`
-#: preset (states shared within a group) with it, and `frontier` with it, also with random
-#: actions kept within RANDOM_ACTION_MARGIN of the best, and the default with planning.
+#: preset (states shared within a group) with it, `frontier` with it, the default with it and
+#: random actions kept within RANDOM_ACTION_MARGIN of the best, and with it and planning.
 VARIANTS = {
     "default": [],
     "default + unit_prior": ["state_space.unit_prior=true"],
     "shared + unit_prior": ["state_space.share_in_group=true", "state_space.unit_prior=true"],
     "frontier + unit_prior": [*FRONTIER, "state_space.unit_prior=true"],
-    "frontier + unit_prior + margin": [
-        *FRONTIER,
+    "default + unit_prior + margin": [
         "state_space.unit_prior=true",
         f"q_learning.random_action_margin={RANDOM_ACTION_MARGIN}",
     ],

@@ -57,7 +57,7 @@ FRONTIER_BONUS = 30
 _BONUS = [f"exploration.frontier_bonus={FRONTIER_BONUS}"]
 #: The `_margin` variants' q_learning.random_action_margin (docs/design.md §5.2): half the
 #: collision penalty, so that an action that once ended in a wall is not drawn at random.
-#: Chosen for the transfer study on tuning seeds 0-19 (20, 50 and 90 tried), not on the suite.
+#: Chosen for the transfer study on tuning seeds 0-19, not on the suite.
 RANDOM_ACTION_MARGIN = 50
 _MARGIN = [f"q_learning.random_action_margin={RANDOM_ACTION_MARGIN}"]
 #: Every variant a column can show: a preset and overrides. The default, its extension with
@@ -202,8 +202,9 @@ def main() -> int:
         "(docs/design.md §4.2); a `_planning` column (and `planning`, the default's) adds "
         f"Dyna-Q planning, {PLANNING_STEPS} updates per real one (docs/design.md §5.1); a "
         f"`_bonus` column (and `bonus`) the map's frontier bonus, {FRONTIER_BONUS} per m² "
-        "(docs/learning.md); a `_margin` column (and `margin`) random actions only among "
-        f"those within {RANDOM_ACTION_MARGIN} of the best value (docs/design.md §5.2). The "
+        "(docs/learning.md); a `_margin` column (and `margin`) random actions that skip an "
+        f"action tried in the state and found more than {RANDOM_ACTION_MARGIN} below the best "
+        "(docs/design.md §5.2). The "
         "verdicts are issue 12's bar for each GTSOM column against the stronger grid column "
         "(higher median success; ties to the sooner first goal); on the largest mazes also "
         "30% sooner to the first goal or 30% fewer states.",

@@ -295,17 +295,23 @@ void shift_best_to(double* first, double* last, double best) {
 }
 
 void QLearner::decide(StateId state) {
-  const double* q = row_values(row(state, "QLearner.act"));
+  const int r = row(state, "QLearner.act");
+  const double* q = row_values(r);
   const double best = *std::max_element(q, q + n_actions_);
   int action;
   // One uniform draw per decision, then one index draw on either branch (never skipped), so
   // the number of draws does not depend on the Q-values.
   if (uniform01() < params_.epsilon) {
     if (params_.random_action_margin > 0.0) {
-      // Among the actions within the margin of the best (the best itself always is).
+      // Not an action tried here and found worse than the best by more than the margin (the
+      // best itself always stays; an inherited value that was never tried here does not
+      // count: in this state it is a guess).
+      const std::int64_t* n = row_counts(r);
       ties_.clear();
       for (std::size_t a = 0; a < n_actions_; ++a) {
-        if (q[a] >= best - params_.random_action_margin) ties_.push_back(static_cast<int>(a));
+        if (n[a] == 0 || q[a] >= best - params_.random_action_margin) {
+          ties_.push_back(static_cast<int>(a));
+        }
       }
       action = ties_[static_cast<std::size_t>(uniform_index(static_cast<int>(ties_.size())))];
     } else {

@@ -210,25 +210,42 @@ TEST(QLearner, EpsilonIsTheExplorationRate) {
   EXPECT_NEAR(not_greedy / 20000.0, 0.2 * 2.0 / 3.0, 0.01);
 }
 
-// random_action_margin: a random action is drawn among the actions within the margin of the
-// best. Q = {0, -10, -90} with margin 50: every decision random (epsilon 1), action 2 never,
-// the two others about half each. With every action within the margin the draws are the
-// uniform draw's, bit for bit (one index draw per decision either way).
-TEST(QLearner, ARandomActionSkipsTheActionsBelowTheMargin) {
+// random_action_margin: a random action skips the actions tried in the state and found more
+// than the margin below the best. Forward (2) ends in a wall once: Q(0, 2) = 0.9 * -100 = -90,
+// tried; then every decision random (epsilon 1) with margin 50 never takes it, the two others
+// about half each. The same value set by hand, never tried there (as an inherited one), is
+// still drawn. With every action within the margin the draws are the uniform draw's, bit for
+// bit (one index draw per decision either way).
+TEST(QLearner, ARandomActionSkipsATriedActionBelowTheMargin) {
   QLearnerParams p;
   p.epsilon = 1.0;
   p.random_action_margin = 50.0;
-  QLearner q(p, 5);
-  q.add_state(0);
-  q.set_q_values(0, {0.0, -10.0, -90.0});
+  QLearner random(p, 5);
+  random.add_state(0);
+  random.set_q_values(0, {-10.0, -10.0, 0.0});
+  while (random.act(0) != 2) random.reset_episode();  // until forward is drawn
+  random.observe_reward(-100.0);
+  random.end_episode(/*terminal=*/true);
+  ASSERT_DOUBLE_EQ(random.q_values(0)[2], -90.0);
+  const auto before = random.n_explorations();
   std::array<int, 3> counts{};
   for (int k = 0; k < 4000; ++k) {
-    ++counts[static_cast<std::size_t>(q.act(0))];
-    q.reset_episode();
+    ++counts[static_cast<std::size_t>(random.act(0))];
+    random.reset_episode();
   }
   EXPECT_EQ(counts[2], 0);
   EXPECT_NEAR(counts[0] / 4000.0, 0.5, 0.03);
-  EXPECT_EQ(q.n_explorations(), 4000);
+  EXPECT_EQ(random.n_explorations() - before, 4000);
+
+  QLearner untried(p, 5);  // the same values, never tried in this state
+  untried.add_state(0);
+  untried.set_q_values(0, {-10.0, -10.0, -90.0});
+  int forward = 0;
+  for (int k = 0; k < 3000; ++k) {
+    forward += untried.act(0) == 2;
+    untried.reset_episode();
+  }
+  EXPECT_NEAR(forward / 3000.0, 1.0 / 3.0, 0.03);
 
   QLearnerParams off = p;
   off.random_action_margin = 0.0;

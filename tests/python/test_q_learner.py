@@ -240,23 +240,35 @@ def test_rewards_and_values_beyond_the_limit_are_refused():
 
 
 def test_a_random_action_skips_an_action_known_to_end_in_a_wall():
-    """random_action_margin (docs/design.md §5.2): one collision puts forward ~90 below the
-    turns; with a margin of 50 the random draws keep to the turns, without it a third go
-    forward. Kept by a checkpoint; refused out of range by name; a config key."""
-    counts = {}
-    for margin in (0.0, 50.0):
+    """random_action_margin (docs/design.md §5.2): once forward has ended in a wall here it is
+    0.9 * -100 = -90, far below the turns; with a margin of 50 the random draws keep to the
+    turns, without it a third go forward, and so do they with the margin when the -90 was
+    never tried here (set, as an inherited value is). Kept by a checkpoint; refused out of range
+    by name; a config key."""
+
+    def forward_share(margin: float, tried: bool) -> float:
         q = gn.QLearner(gn.QLearnerParams(epsilon=1.0, random_action_margin=margin), 3)
         q.add_state(0)
-        q.set_q_values(0, [-10.0, -12.0, -90.0])
-        back = gn.QLearner.from_bytes(q.to_bytes())
-        assert back.params.random_action_margin == margin
+        if tried:
+            q.set_q_values(0, [-10.0, -12.0, 0.0])
+            while q.act(0) != 2:
+                q.reset_episode()
+            q.observe_reward(-100.0)
+            q.end_episode(terminal=True)
+            assert q.q_values(0)[2] == pytest.approx(-90.0)
+        else:
+            q.set_q_values(0, [-10.0, -12.0, -90.0])
+        q = gn.QLearner.from_bytes(q.to_bytes())
+        assert q.params.random_action_margin == margin
         actions = []
         for _ in range(3000):
             actions.append(q.act(0))
             q.reset_episode()
-        counts[margin] = np.bincount(actions, minlength=3)
-    assert counts[50.0][2] == 0 and min(counts[50.0][:2]) > 1300
-    assert abs(counts[0.0][2] / 3000 - 1 / 3) < 0.03
+        return float(np.mean(np.asarray(actions) == 2))
+
+    assert forward_share(50.0, tried=True) == 0.0
+    assert abs(forward_share(0.0, tried=True) - 1 / 3) < 0.03
+    assert abs(forward_share(50.0, tried=False) - 1 / 3) < 0.03
     with pytest.raises(ValueError, match=r"QLearnerParams\.random_action_margin must be in \[0,"):
         gn.QLearnerParams(random_action_margin=-1.0)
     with pytest.raises(gn.ConfigError, match=r"q_learning\.random_action_margin"):

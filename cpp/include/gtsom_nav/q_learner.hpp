@@ -155,9 +155,10 @@ struct QLearnerParams {
   /// kappa of Dyna-Q+'s bonus kappa * sqrt(tau) in planning updates (see the file comment).
   /// Reward units per sqrt(update), in [0, 1e100]; 0 = off (Dyna-Q).
   double planning_bonus = 0.0;
-  /// An epsilon-random action is drawn among the actions whose value is within this margin of
-  /// the state's best, not among all: an action known to end in a wall (one collision puts it
-  /// ~90 below the others) is not tried again by chance. Reward units, in [0, 1e100]; 0 = off
+  /// An epsilon-random action is drawn among all actions but those tried in the state (updated
+  /// there at least once) whose value is more than this margin below the state's best: an
+  /// action known to end in a wall (one collision puts it ~90 below the others) is not tried
+  /// again by chance, an inherited value not yet tried is. Reward units, in [0, 1e100]; 0 = off
   /// (the paper's uniform draw). docs/design.md §5.2.
   double random_action_margin = 0.0;
 
