@@ -1855,7 +1855,7 @@ class QLearnerParams:
     @property
     def random_action_margin(self) -> float:
         """
-        An epsilon-random action is drawn among the actions whose value is within this margin of the state's best, not among all: an action known to end in a wall (one collision puts it ~90 below the others) is not tried again by chance. Reward units, in [0, 1e100]; 0 = off (the paper's uniform draw). docs/design.md §5.2.
+        An epsilon-random action is drawn among all actions but those tried in the state (updated there at least once) whose value is more than this margin below the state's best: an action known to end in a wall (one collision puts it ~90 below the others) is not tried again by chance, an inherited value not yet tried is. Reward units, in [0, 1e100]; 0 = off (the paper's uniform draw). docs/design.md §5.2.
         """
     @random_action_margin.setter
     def random_action_margin(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
