@@ -23,13 +23,15 @@ from gtsom_nav.io.files import atomic_write
 #: §4.4; the suite's `frontier` column).
 FRONTIER = ["state_space.frontier_optimism=true", "state_space.inherit_scope=same_unit_first"]
 
-#: Random actions only among those within this margin of the best value (docs/design.md
-#: §5.2): half the collision penalty. Tried on tuning seeds 0-19 (the t-maze transfer).
+#: q_learning.random_action_margin of the margin variant (docs/design.md §5.2): a random
+#: action skips an action tried in the state and found more than this below the best; half
+#: the collision penalty. Tried on tuning seeds 0-19 (the t-maze transfer). The suite's
+#: `_margin` columns use the same value (tools/suite.py).
 RANDOM_ACTION_MARGIN = 50
 
 #: The agents compared: the default preset, with the situation-level prior, the `shared`
 #: preset (states shared within a group) with it, `frontier` with it, the default with it and
-#: random actions kept within RANDOM_ACTION_MARGIN of the best, and with it and planning.
+#: random actions that skip a known wall (RANDOM_ACTION_MARGIN), and with it and planning.
 VARIANTS = {
     "default": [],
     "default + unit_prior": ["state_space.unit_prior=true"],
