@@ -62,8 +62,9 @@ RANDOM_ACTION_MARGIN = 50
 _MARGIN = [f"q_learning.random_action_margin={RANDOM_ACTION_MARGIN}"]
 #: Every variant a column can show: a preset and overrides. The default, its extension with
 #: states shared within a group (docs/design.md §4.2), the two fixed grids, and each of the
-#: default and the grids with Dyna-Q planning, and with frontier optimism (the grids get each
-#: too: the fair comparison).
+#: default and the grids with Dyna-Q planning, with frontier optimism, with the map's frontier
+#: bonus, with random actions that skip a known wall, and with the bonus and the margin
+#: together (the grids get each too: the fair comparison).
 VARIANTS: dict[str, tuple[str, list[str]]] = {
     "default": ("default", []),
     "shared": ("shared", []),
@@ -81,6 +82,11 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
     "margin": ("default", _MARGIN),
     "grid_margin": ("grid", _MARGIN),
     "grid_inherit_margin": ("grid_inherit", _MARGIN),
+    "shared_margin": ("shared", _MARGIN),
+    "shared_bonus_margin": ("shared", _BONUS + _MARGIN),
+    "bonus_margin": ("default", _BONUS + _MARGIN),
+    "grid_bonus_margin": ("grid", _BONUS + _MARGIN),
+    "grid_inherit_bonus_margin": ("grid_inherit", _BONUS + _MARGIN),
 }
 #: The columns of the default table.
 PRESETS = ("default", "shared", "grid", "grid_inherit")
