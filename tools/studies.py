@@ -15,35 +15,34 @@ from typing import Any
 
 from gtsom_nav import Config
 from gtsom_nav.analysis.stats import censored, median_with_ci
+from gtsom_nav.experiments import extensions as ext
 from gtsom_nav.experiments.memory import CONDITIONS
 from gtsom_nav.experiments.transfer import run_study
 from gtsom_nav.io.files import atomic_write
 
 #: Frontier optimism with inheritance from the winner's own states first (docs/design.md
-#: §4.4; the suite's `frontier` column).
-FRONTIER = ["state_space.frontier_optimism=true", "state_space.inherit_scope=same_unit_first"]
-
-#: q_learning.random_action_margin of the margin variant (docs/design.md §5.2): a random
-#: action skips an action tried in the state and found more than this below the best; half
-#: the collision penalty. Tried on tuning seeds 0-19 (the t-maze transfer). The suite's
-#: `_margin` columns use the same value (tools/suite.py).
-RANDOM_ACTION_MARGIN = 50
+#: §4.4; the suite's `frontier` column). Every extension's overrides, and the values they
+#: were chosen at on tuning seeds: gtsom_nav.experiments.extensions (shared with
+#: tools/suite.py).
+FRONTIER = [*ext.FRONTIER_OPTIMISM, *ext.OWN_STATES_FIRST]
 
 #: The agents compared: the default preset, with the situation-level prior, the `shared`
 #: preset (states shared within a group) with it, `frontier` with it, the default with it and
-#: random actions that skip a known wall (RANDOM_ACTION_MARGIN), and with it and planning.
+#: random actions that skip a known wall (ext.MARGIN), with it and planning, and `shared`
+#: with the prior, the map's frontier bonus and the margin (the suite's strongest column,
+#: `shared_bonus_margin`).
 VARIANTS = {
     "default": [],
-    "default + unit_prior": ["state_space.unit_prior=true"],
-    "shared + unit_prior": ["state_space.share_in_group=true", "state_space.unit_prior=true"],
-    "frontier + unit_prior": [*FRONTIER, "state_space.unit_prior=true"],
-    "default + unit_prior + margin": [
-        "state_space.unit_prior=true",
-        f"q_learning.random_action_margin={RANDOM_ACTION_MARGIN}",
-    ],
-    "default + unit_prior + planning": [
-        "state_space.unit_prior=true",
-        "q_learning.planning_steps=10",
+    "default + unit_prior": ext.UNIT_PRIOR,
+    "shared + unit_prior": [*ext.SHARED, *ext.UNIT_PRIOR],
+    "frontier + unit_prior": [*FRONTIER, *ext.UNIT_PRIOR],
+    "default + unit_prior + margin": [*ext.UNIT_PRIOR, *ext.MARGIN],
+    "default + unit_prior + planning": [*ext.UNIT_PRIOR, *ext.PLANNING],
+    "shared + unit_prior + bonus + margin": [
+        *ext.SHARED,
+        *ext.UNIT_PRIOR,
+        *ext.BONUS,
+        *ext.MARGIN,
     ],
 }
 
@@ -54,11 +53,17 @@ VARIANTS = {
 #: 80% success).
 GOAL_VARIANTS = {
     **{name: o for name, o in VARIANTS.items() if "planning" not in name},
-    "default + planning": ["q_learning.planning_steps=10"],
-    "default + planning + bonus": [
-        "q_learning.planning_steps=10",
-        "q_learning.planning_bonus=0.15",
-    ],
+    "default + planning": ext.PLANNING,
+    "default + planning + bonus": [*ext.PLANNING, "q_learning.planning_bonus=0.15"],
+}
+
+#: The goal-moved study's agents that meet the moved cross as a new place (``new_place``:
+#: the map and the states go, the network and its unit priors stay): the trained agent keeps
+#: what it learnt of the situations and forgets where the old goal was. Looked at on tuning
+#: seeds 0-19 (default + unit_prior: the new goal at 5 against 13.5, 80% at 30.5 against 80).
+GOAL_NEW_PLACE_VARIANTS = {
+    f"{name}, new place": VARIANTS[name]
+    for name in ("default + unit_prior", "shared + unit_prior + bonus + margin")
 }
 
 #: Steps after which an unused state is forgotten in the door study's second variant.
@@ -197,10 +202,13 @@ def main() -> int:
         "",
     ]
     moved = {n: run("goal_moved", o) for n, o in GOAL_VARIANTS.items()}
+    moved |= {n: run("goal_moved", o, new_place=True) for n, o in GOAL_NEW_PLACE_VARIANTS.items()}
     lines += section(
         "The goal moves after 150 episodes on the cross",
         "The goal moves from the north arm's end to the west arm's (`cross_goal_west`); the "
-        "trained agent goes on (`Agent.set_maze`, the same place); a fresh agent of the same "
+        "trained agent goes on (`Agent.set_maze`, the same place; the agents named `new place`: "
+        "`set_maze(moved, new_place=True)`, the map and states go, the network and its unit "
+        "priors stay); a fresh agent of the same "
         "seed learns the moved cross. 150 episodes counted after the move. Bar: the trained "
         "agent finds the new goal no later than the fresh one (median) and reaches 80% success "
         "over 20 episodes sooner.",

@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from gtsom_nav import Config
+from gtsom_nav.experiments import extensions as ext
 from gtsom_nav.experiments.sweep import run_sweep
 from gtsom_nav.io.files import atomic_write
 from gtsom_nav.io.mazes import SUITE
@@ -44,22 +45,9 @@ EPISODES = {
     "large": 800,
     "faculty": 300,
 }
-#: Dyna-Q planning updates per real update of the planning variants (docs/design.md §5.1),
-#: chosen on tuning seeds 0-19 (the cross's goal-moved study) and 0-9 (t_maze, zigzag: 5, 20).
-PLANNING_STEPS = 10
-_PLAN = [f"q_learning.planning_steps={PLANNING_STEPS}"]
-#: Frontier optimism (docs/design.md §4.4); `frontier` also inherits from the winner's own
-#: states first (InheritScope::same_unit_first). Chosen on tuning seeds 0-19 (t_maze) and 0-9.
-_FRONTIER = ["state_space.frontier_optimism=true"]
-#: The map-based frontier bonus of the `_bonus` variants (docs/learning.md), reward per m²
-#: newly seen: its value chosen on the cross, seeds 100-119 (issue 6), not on the suite.
-FRONTIER_BONUS = 30
-_BONUS = [f"exploration.frontier_bonus={FRONTIER_BONUS}"]
-#: The `_margin` variants' q_learning.random_action_margin (docs/design.md §5.2): half the
-#: collision penalty, so that an action that once ended in a wall is not drawn at random.
-#: Chosen for the transfer study on tuning seeds 0-19, not on the suite.
-RANDOM_ACTION_MARGIN = 50
-_MARGIN = [f"q_learning.random_action_margin={RANDOM_ACTION_MARGIN}"]
+#: The extensions' overrides (and the values each was chosen at, on tuning seeds, never on
+#: the suite): gtsom_nav.experiments.extensions, shared with tools/studies.py.
+_PLAN, _BONUS, _MARGIN = ext.PLANNING, ext.BONUS, ext.MARGIN
 #: Every variant a column can show: a preset and overrides. The default, its extension with
 #: states shared within a group (docs/design.md §4.2), the two fixed grids, and each of the
 #: default and the grids with Dyna-Q planning, with frontier optimism, with the map's frontier
@@ -73,8 +61,8 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
     "planning": ("default", _PLAN),
     "grid_planning": ("grid", _PLAN),
     "grid_inherit_planning": ("grid_inherit", _PLAN),
-    "frontier": ("default", [*_FRONTIER, "state_space.inherit_scope=same_unit_first"]),
-    "grid_inherit_frontier": ("grid_inherit", _FRONTIER),
+    "frontier": ("default", [*ext.FRONTIER_OPTIMISM, *ext.OWN_STATES_FIRST]),
+    "grid_inherit_frontier": ("grid_inherit", ext.FRONTIER_OPTIMISM),
     "bonus": ("default", _BONUS),
     "shared_bonus": ("shared", _BONUS),
     "grid_bonus": ("grid", _BONUS),
@@ -206,10 +194,10 @@ def main() -> int:
         "budget + 1, shown as never) / median success over the last 50 episodes / median "
         "states at the end. `shared` is the default with states shared within a group "
         "(docs/design.md §4.2); a `_planning` column (and `planning`, the default's) adds "
-        f"Dyna-Q planning, {PLANNING_STEPS} updates per real one (docs/design.md §5.1); a "
-        f"`_bonus` column (and `bonus`) the map's frontier bonus, {FRONTIER_BONUS} per m² "
+        f"Dyna-Q planning, {ext.PLANNING_STEPS} updates per real one (docs/design.md §5.1); a "
+        f"`_bonus` column (and `bonus`) the map's frontier bonus, {ext.FRONTIER_BONUS} per m² "
         "(docs/learning.md); a `_margin` column (and `margin`) random actions that skip an "
-        f"action tried in the state and found more than {RANDOM_ACTION_MARGIN} below the best "
+        f"action tried in the state and found more than {ext.RANDOM_ACTION_MARGIN} below the best "
         "(docs/design.md §5.2). The "
         "verdicts are issue 12's bar for each GTSOM column against the stronger grid column "
         "(higher median success; ties to the sooner first goal); on the largest mazes also "

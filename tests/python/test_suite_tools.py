@@ -139,3 +139,32 @@ def test_the_studies_count_never_as_the_budget_plus_one():
     rows = [{"seed": 1, "states": None}, {"seed": 2, "states": 400}, {"seed": 3, "states": 500}]
     assert studies.summary(rows, "states", 10) == "450 [400, 500] (2 of 3)"
     assert studies.cell(None, "states", 10) == "-" and studies.cell(401, "states", 10) == "401"
+
+
+def test_every_study_variant_applies_to_the_default_and_changes_what_it_names():
+    studies = tool("studies")
+    variants = {
+        **studies.VARIANTS,
+        **studies.GOAL_VARIANTS,
+        **studies.GOAL_NEW_PLACE_VARIANTS,
+        **studies.DOOR_VARIANTS,
+        **studies.LONG_VARIANTS,
+    }
+    default = Config.preset("default")
+    for name, overrides in variants.items():
+        config = Config.preset("default").apply(overrides)
+        for assignment in overrides:
+            key = assignment.split("=")[0]
+            assert config.get(key) != default.get(key), (name, key)
+    combined = Config.preset("default").apply(
+        studies.VARIANTS["shared + unit_prior + bonus + margin"]
+    )
+    assert combined.get("exploration.frontier_bonus") == 30.0
+    assert combined.get("q_learning.random_action_margin") == 50.0
+    assert combined.get("state_space.share_in_group") and combined.get("state_space.unit_prior")
+    # the suite's column of the same name is the same agent (but for the prior, which changes
+    # nothing before a move)
+    suite = tool("suite")
+    base, overrides = suite.VARIANTS["shared_bonus_margin"]
+    column = Config.preset(base).apply(overrides).set("state_space.unit_prior", True)
+    assert all(column.get(k) == combined.get(k) for k in combined.keys())

@@ -94,6 +94,24 @@ def test_a_study_row_is_the_same_for_the_same_seed_in_a_pool_or_not():
         transfer.run_study("nope", config, [1])
 
 
+def test_the_goal_moved_study_can_meet_the_moved_cross_as_a_new_place():
+    config = small().set("state_space.unit_prior", True)
+    row = transfer.goal_moved(config, 3, train=5, after=6, new_place=True)
+    # By hand: the same trained agent, moved with new_place, its first 6 episodes after.
+    agent = gtsom_nav.Agent(Maze.builtin("cross"), agent_params(config.copy().set("run.seed", 3)))
+    agent.run(5)
+    units = agent.gtsom.n_units
+    agent.set_maze(transfer.cross_goal_west(), new_place=True)
+    assert agent.state_space.n_states == 0 and agent.gtsom.n_units == units
+    names = outcomes.outcome_names(agent.run(6))
+    assert row["trained_first_goal"] == outcomes.first_goal(names)
+    assert row["trained_collisions_50"] == names.count("collision")
+    # The fresh agent does not depend on how the trained one met the change.
+    same = transfer.goal_moved(config, 3, train=5, after=6)
+    fresh = [k for k in row if k.startswith("fresh_")]
+    assert [row[k] for k in fresh] == [same[k] for k in fresh]
+
+
 def test_the_door_and_new_maze_studies_report_what_they_measure():
     config = small()
     door = transfer.door_closed(config, 2, train=6, after=4)

@@ -6,7 +6,8 @@ Each study is one function of a config and a seed, returning a plain dict (a row
 
 - :func:`goal_moved`: ``train`` episodes on the cross, then the goal moves from the north
   arm's end to the west one's (:func:`cross_goal_west`, the same walls) and the agent goes on
-  (``Agent.set_maze``, the same place); a fresh agent learns the moved cross from scratch.
+  (``Agent.set_maze``: the same place, or with ``new_place`` a new one that keeps only the
+  network and its unit priors); a fresh agent learns the moved cross from scratch.
   Measured after the move: the first goal, the first episode that ends a 20-episode window
   with >= 80% goals, and the collisions in the first 50 episodes.
 - :func:`new_maze`: ``train`` episodes on the cross, then another maze as a new place
@@ -96,12 +97,17 @@ def episodes_to_rate(
     return None
 
 
-def goal_moved(config: Config, seed: int, train: int = 150, after: int = 150) -> dict[str, Any]:
-    """One seed of the goal-moved study (module docstring)."""
+def goal_moved(
+    config: Config, seed: int, train: int = 150, after: int = 150, new_place: bool = False
+) -> dict[str, Any]:
+    """One seed of the goal-moved study (module docstring). new_place: the trained agent meets
+    the moved cross as a new place (``set_maze(moved, new_place=True)``: its map and states go,
+    its network stays, and with ``state_space.unit_prior`` what each unit learnt of the actions
+    starts its new states) instead of going on in the same place."""
     moved = cross_goal_west()
     trained = _agent(config, Maze.builtin("cross"), seed)
     trained.run(train)
-    trained.set_maze(moved)
+    trained.set_maze(moved, new_place=new_place)
     fresh = _agent(config, moved, seed)
     row: dict[str, Any] = {"seed": seed}
     for name, agent in (("trained", trained), ("fresh", fresh)):
