@@ -26,33 +26,32 @@ from gtsom_nav.io.files import atomic_write
 #: tools/suite.py).
 FRONTIER = [*ext.FRONTIER_OPTIMISM, *ext.OWN_STATES_FIRST]
 
-#: The agents compared: the default preset, with the situation-level prior, the `shared`
-#: preset (states shared within a group) with it, `frontier` with it, the default with it and
-#: random actions that skip a known wall (ext.MARGIN), with it and planning, and `shared`
-#: with the prior, the map's frontier bonus and the margin (the suite's strongest column,
-#: `shared_bonus_margin`).
+#: The agents compared: the default preset (whose unit prior acts after a move to a new
+#: place), the default without the prior, the `shared` preset (states shared within a group),
+#: `frontier`, the default with random actions that skip a known wall (ext.MARGIN), with
+#: planning, and `shared` with the map's frontier bonus and the margin (the suite's strongest
+#: column, `shared_bonus_margin`).
 VARIANTS = {
     "default": [],
-    "default + unit_prior": ext.UNIT_PRIOR,
-    "shared + unit_prior": [*ext.SHARED, *ext.UNIT_PRIOR],
-    "frontier + unit_prior": [*FRONTIER, *ext.UNIT_PRIOR],
-    "default + unit_prior + margin": [*ext.UNIT_PRIOR, *ext.MARGIN],
-    "default + unit_prior + planning": [*ext.UNIT_PRIOR, *ext.PLANNING],
-    "shared + unit_prior + bonus + margin": [
-        *ext.SHARED,
-        *ext.UNIT_PRIOR,
-        *ext.BONUS,
-        *ext.MARGIN,
-    ],
+    "default without unit_prior": ["state_space.unit_prior=false"],
+    "shared": ext.SHARED,
+    "frontier": FRONTIER,
+    "default + margin": ext.MARGIN,
+    "default + planning": ext.PLANNING,
+    "shared + bonus + margin": [*ext.SHARED, *ext.BONUS, *ext.MARGIN],
 }
 
-#: The goal-moved study's agents: VARIANTS without planning (unit_prior does nothing within
-#: one place), and the default with Dyna-Q planning (10 updates
-#: per real one, docs/design.md §5.1) without and with Dyna-Q+'s bonus (kappa 0.15). Both
+#: The goal-moved study's agents: VARIANTS without planning and without the default without
+#: its prior (unit_prior does nothing within one place), and the default with Dyna-Q planning
+#: (10 updates per real one, docs/design.md §5.1) without and with Dyna-Q+'s bonus (kappa 0.15). Both
 #: values chosen on tuning seeds 0-19 (kappa: 0.05, 0.1, 0.15 and 0.3 tried; 0.3 never reached
 #: 80% success).
 GOAL_VARIANTS = {
-    **{name: o for name, o in VARIANTS.items() if "planning" not in name},
+    **{
+        name: o
+        for name, o in VARIANTS.items()
+        if "planning" not in name and name != "default without unit_prior"
+    },
     "default + planning": ext.PLANNING,
     "default + planning + bonus": [*ext.PLANNING, "q_learning.planning_bonus=0.15"],
 }
@@ -60,10 +59,10 @@ GOAL_VARIANTS = {
 #: The goal-moved study's agents that meet the moved cross as a new place (``new_place``:
 #: the map and the states go, the network and its unit priors stay): the trained agent keeps
 #: what it learnt of the situations and forgets where the old goal was. Looked at on tuning
-#: seeds 0-19 (default + unit_prior: the new goal at 5 against 13.5, 80% at 30.5 against 80).
+#: seeds 0-19 (the default: the new goal at 5 against 13.5, 80% at 30.5 against 80).
 GOAL_NEW_PLACE_VARIANTS = {
     f"{name}, new place": VARIANTS[name]
-    for name in ("default + unit_prior", "shared + unit_prior + bonus + margin")
+    for name in ("default", "default without unit_prior", "shared + bonus + margin")
 }
 
 #: Steps after which an unused state is forgotten in the door study's second variant.

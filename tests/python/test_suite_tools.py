@@ -156,15 +156,12 @@ def test_every_study_variant_applies_to_the_default_and_changes_what_it_names():
         for assignment in overrides:
             key = assignment.split("=")[0]
             assert config.get(key) != default.get(key), (name, key)
-    combined = Config.preset("default").apply(
-        studies.VARIANTS["shared + unit_prior + bonus + margin"]
-    )
+    combined = Config.preset("default").apply(studies.VARIANTS["shared + bonus + margin"])
     assert combined.get("exploration.frontier_bonus") == 30.0
     assert combined.get("q_learning.random_action_margin") == 50.0
     assert combined.get("state_space.share_in_group") and combined.get("state_space.unit_prior")
-    # the suite's column of the same name is the same agent (but for the prior, which changes
-    # nothing before a move)
+    # the suite's column of the same name is the same agent
     suite = tool("suite")
     base, overrides = suite.VARIANTS["shared_bonus_margin"]
-    column = Config.preset(base).apply(overrides).set("state_space.unit_prior", True)
+    column = Config.preset(base).apply(overrides)
     assert all(column.get(k) == combined.get(k) for k in combined.keys())

@@ -16,7 +16,8 @@ results are reported on (docs/results.md, "The maze suite, change and transfer")
   penalty; chosen on the t-maze transfer's tuning seeds 0-19).
 - :data:`SHARED`: states shared within a group (docs/design.md §4.2; the ``shared`` preset).
 - :data:`UNIT_PRIOR`: after a move to a new place, new states start from their unit's mean
-  Q-values (docs/design.md §4.1); nothing changes before a move.
+  Q-values (docs/design.md §4.1); nothing changes before a move. On in the ``default`` preset
+  (and so in ``shared``); for agents built on another.
 """
 
 from __future__ import annotations
