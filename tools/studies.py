@@ -41,11 +41,11 @@ VARIANTS = {
     "shared + bonus + margin": [*ext.SHARED, *ext.BONUS, *ext.MARGIN],
 }
 
-#: The goal-moved study's agents: VARIANTS without planning and without the default without
-#: its prior (unit_prior does nothing within one place), and the default with Dyna-Q planning
-#: (10 updates per real one, docs/design.md §5.1) without and with Dyna-Q+'s bonus (kappa 0.15). Both
-#: values chosen on tuning seeds 0-19 (kappa: 0.05, 0.1, 0.15 and 0.3 tried; 0.3 never reached
-#: 80% success).
+#: The goal-moved study's agents: VARIANTS but for planning and for the default without its
+#: prior (unit_prior does nothing within one place), and the default with Dyna-Q planning (10
+#: updates per real one, docs/design.md §5.1) without and with Dyna-Q+'s bonus (kappa 0.15).
+#: Both values chosen on tuning seeds 0-19 (kappa: 0.05, 0.1, 0.15 and 0.3 tried; 0.3 never
+#: reached 80% success).
 GOAL_VARIANTS = {
     **{
         name: o
