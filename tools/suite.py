@@ -45,10 +45,9 @@ EPISODES = {
     "large": 800,
     "faculty": 300,
 }
-#: The extensions' overrides (and the values each was chosen at, on tuning seeds, never on
-#: the suite): gtsom_nav.experiments.extensions, shared with tools/studies.py.
-_PLAN, _BONUS, _MARGIN = ext.PLANNING, ext.BONUS, ext.MARGIN
-#: Every variant a column can show: a preset and overrides. The default, its extension with
+#: Every variant a column can show: a preset and overrides (each extension's, and the value it
+#: was chosen at on tuning seeds, never on the suite: gtsom_nav.experiments.extensions, shared
+#: with tools/studies.py). The default, its extension with
 #: states shared within a group (docs/design.md §4.2), the two fixed grids, and each of the
 #: default and the grids with Dyna-Q planning, with frontier optimism, with the map's frontier
 #: bonus, with random actions that skip a known wall, and with the bonus and the margin
@@ -58,23 +57,23 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
     "shared": ("shared", []),
     "grid": ("grid", []),
     "grid_inherit": ("grid_inherit", []),
-    "planning": ("default", _PLAN),
-    "grid_planning": ("grid", _PLAN),
-    "grid_inherit_planning": ("grid_inherit", _PLAN),
+    "planning": ("default", ext.PLANNING),
+    "grid_planning": ("grid", ext.PLANNING),
+    "grid_inherit_planning": ("grid_inherit", ext.PLANNING),
     "frontier": ("default", [*ext.FRONTIER_OPTIMISM, *ext.OWN_STATES_FIRST]),
     "grid_inherit_frontier": ("grid_inherit", ext.FRONTIER_OPTIMISM),
-    "bonus": ("default", _BONUS),
-    "shared_bonus": ("shared", _BONUS),
-    "grid_bonus": ("grid", _BONUS),
-    "grid_inherit_bonus": ("grid_inherit", _BONUS),
-    "margin": ("default", _MARGIN),
-    "grid_margin": ("grid", _MARGIN),
-    "grid_inherit_margin": ("grid_inherit", _MARGIN),
-    "shared_margin": ("shared", _MARGIN),
-    "shared_bonus_margin": ("shared", _BONUS + _MARGIN),
-    "bonus_margin": ("default", _BONUS + _MARGIN),
-    "grid_bonus_margin": ("grid", _BONUS + _MARGIN),
-    "grid_inherit_bonus_margin": ("grid_inherit", _BONUS + _MARGIN),
+    "bonus": ("default", ext.BONUS),
+    "shared_bonus": ("shared", ext.BONUS),
+    "grid_bonus": ("grid", ext.BONUS),
+    "grid_inherit_bonus": ("grid_inherit", ext.BONUS),
+    "margin": ("default", ext.MARGIN),
+    "grid_margin": ("grid", ext.MARGIN),
+    "grid_inherit_margin": ("grid_inherit", ext.MARGIN),
+    "shared_margin": ("shared", ext.MARGIN),
+    "shared_bonus_margin": ("shared", ext.BONUS + ext.MARGIN),
+    "bonus_margin": ("default", ext.BONUS + ext.MARGIN),
+    "grid_bonus_margin": ("grid", ext.BONUS + ext.MARGIN),
+    "grid_inherit_bonus_margin": ("grid_inherit", ext.BONUS + ext.MARGIN),
 }
 #: The columns of the default table.
 PRESETS = ("default", "shared", "grid", "grid_inherit")
@@ -197,8 +196,8 @@ def main() -> int:
         f"Dyna-Q planning, {ext.PLANNING_STEPS} updates per real one (docs/design.md §5.1); a "
         f"`_bonus` column (and `bonus`) the map's frontier bonus, {ext.FRONTIER_BONUS} per m² "
         "(docs/learning.md); a `_margin` column (and `margin`) random actions that skip an "
-        f"action tried in the state and found more than {ext.RANDOM_ACTION_MARGIN} below the best "
-        "(docs/design.md §5.2). The "
+        "action tried in the state and found more than "
+        f"{ext.RANDOM_ACTION_MARGIN} below the best (docs/design.md §5.2). The "
         "verdicts are issue 12's bar for each GTSOM column against the stronger grid column "
         "(higher median success; ties to the sooner first goal); on the largest mazes also "
         "30% sooner to the first goal or 30% fewer states.",

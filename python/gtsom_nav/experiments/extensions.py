@@ -5,10 +5,13 @@ each a list of config overrides (``Config.apply``), so that ``tools/suite.py``,
 Every value was chosen once, on tuning seeds, and never on the held-out seeds 1000-1019 the
 results are reported on (docs/results.md, "The maze suite, change and transfer"):
 
-- :data:`PLANNING`: Dyna-Q, :data:`PLANNING_STEPS` updates per real one (docs/design.md §5.1).
+- :data:`PLANNING`: Dyna-Q, :data:`PLANNING_STEPS` updates per real one (docs/design.md §5.1;
+  chosen on tuning seeds 0-19 of the cross's goal-moved study and 0-9 of the t-maze and the
+  zigzag, where 5 and 20 were tried).
 - :data:`FRONTIER_OPTIMISM`: a new state where no state is keeps the inherited preferences,
   not their cost-to-go (docs/design.md §4.4); the GTSOM agents add :data:`OWN_STATES_FIRST`
-  (inherit from the winner's own states first; a grid cell has no unit).
+  (inherit from the winner's own states first; a grid cell has no unit). Chosen on tuning
+  seeds 0-19 of the t-maze and 0-9 of the other small mazes.
 - :data:`BONUS`: the map's frontier bonus, :data:`FRONTIER_BONUS` per m² newly seen
   (docs/learning.md; issue 6 chose it on the cross's seeds 100-119).
 - :data:`MARGIN`: an epsilon-random action skips an action tried in the state and found more
