@@ -48,7 +48,18 @@ TEMPLATE = Path(__file__).resolve().parent.parent / "docs" / "results.template.m
 
 def default_studies() -> list[Study]:
     """The studies of docs/results.md."""
-    default = Method("default", "default", note="the working reading (presets/default.toml)")
+    default = Method(
+        "default",
+        "default",
+        note="the working reading with issue 12's extensions (presets/default.toml)",
+    )
+    #: The default without issue 12's extensions: the default of the report until then.
+    working = Method(
+        "working",
+        "`working` preset",
+        preset="working",
+        note="the default without the three below: states per unit, no bonus, no margin",
+    )
     reproduce = Study(
         "reproduce",
         "1. Reproduction: the default on the cross maze",
@@ -87,9 +98,29 @@ def default_studies() -> list[Study]:
         "Each row is the default with one choice put back to the paper's value (or, for the "
         "inheritance scope and radius, to the prototype's choice of docs/design.md §8); the "
         "network rows are the readings of docs/design.md §2.3, and the previous default's "
-        "network for comparison.",
+        "network for comparison; `working` is the default with its three extensions (sharing, "
+        "the frontier bonus, the margin) off at once, the default until issue 12.",
         (
             default,
+            Method(
+                "no_sharing",
+                "states not shared in a group",
+                overrides=("state_space.share_in_group=false",),
+                note="every unit its own states at a place (the paper; docs/design.md §4.2)",
+            ),
+            Method(
+                "no_frontier_bonus",
+                "no frontier bonus",
+                overrides=("exploration.frontier_bonus=0",),
+                note="no reward for newly seen map (the paper)",
+            ),
+            Method(
+                "no_margin",
+                "random actions from every action",
+                overrides=("q_learning.random_action_margin=0",),
+                note="ε-greedy draws any action (the paper; docs/design.md §5.2)",
+            ),
+            working,
             Method(
                 "stimulus_all_units",
                 "every unit stimulated",
@@ -176,38 +207,43 @@ def default_studies() -> list[Study]:
         "open_problems",
         "3. The paper's open problems: eligibility traces and exploration",
         "Watkins's Q(λ) and two exploration incentives (docs/learning.md), each on top of the "
-        "default. Each method's parameter was chosen from 4 values on seeds 100-119 of the "
-        "cross maze (the same budget for each; the rule, fixed beforehand: the lowest median "
-        "first goal among values whose success interval overlaps the default's): λ from "
+        "`working` preset (the default before issue 12 added the frontier bonus chosen here "
+        "to it, with sharing and the margin). Each method's parameter was chosen from 4 values "
+        "on seeds 100-119 of the cross maze (the same budget for each; the rule, fixed "
+        "beforehand: the lowest median first goal among values whose success interval overlaps "
+        "the then default's): λ from "
         "0.3/0.6/0.9 (0.3), the count bonus β from 0.5/1/2/4 (0.5), the frontier bonus from "
         "1/3/10/30 reward per m² (30). The issue's target: one of them reaches the goal first "
         "at least 30% sooner (median) on the cross without hurting final success. The "
         "labyrinth (13 x 11 m, several junctions and dead ends) gets "
         f"{LABYRINTH_EPISODES} episodes.",
         (
-            default,
+            working,
             Method(
                 "lambda_03",
                 "Q(λ), λ = 0.3",
+                preset="working",
                 overrides=("q_learning.lambda=0.3",),
                 note="Watkins's, replacing traces",
             ),
             Method(
                 "count_bonus_05",
                 "count bonus β = 0.5",
+                preset="working",
                 overrides=("q_learning.count_bonus=0.5",),
                 note="β/√n(s, a) added to each update's return",
             ),
             Method(
                 "frontier_30",
                 "frontier bonus 30",
+                preset="working",
                 overrides=("exploration.frontier_bonus=30",),
                 note="30 reward per m² newly seen within 1.5 m",
             ),
         ),
         mazes=("cross", "labyrinth"),
         episodes={"cross": 150, "labyrinth": LABYRINTH_EPISODES},
-        reference="default",
+        reference="working",
     )
     baselines = Study(
         "baselines",

@@ -26,66 +26,83 @@ from gtsom_nav.io.files import atomic_write
 #: tools/suite.py).
 FRONTIER = [*ext.FRONTIER_OPTIMISM, *ext.OWN_STATES_FIRST]
 
-#: The agents compared: the default preset (whose unit prior acts after a move to a new
-#: place), the default without the prior, the `shared` preset (states shared within a group),
-#: `frontier`, the default with random actions that skip a known wall (ext.MARGIN), with
-#: planning, and `shared` with the map's frontier bonus and the margin (the suite's strongest
-#: column, `shared_bonus_margin`).
-VARIANTS = {
-    "default": [],
-    "default without unit_prior": ["state_space.unit_prior=false"],
-    "shared": ext.SHARED,
-    "frontier": FRONTIER,
-    "default + margin": ext.MARGIN,
-    "default + planning": ext.PLANNING,
-    "shared + bonus + margin": [*ext.SHARED, *ext.BONUS, *ext.MARGIN],
+#: The agents compared, each a preset and overrides: the default preset (states shared within
+#: a group, the frontier bonus and the random-action margin; its unit prior acts after a move
+#: to a new place) and without its prior; the `working` preset (the default until issue 12
+#: added those three: its rows are the earlier studies' `default` rows, the same configs) and
+#: the extensions tried on it one at a time: states shared (`shared`), frontier optimism,
+#: random actions that skip a known wall (ext.MARGIN) and Dyna-Q planning.
+VARIANTS: dict[str, tuple[str, list[str]]] = {
+    "default": ("default", []),
+    "default without unit_prior": ("default", ["state_space.unit_prior=false"]),
+    "working": ("working", []),
+    "working without unit_prior": ("working", ["state_space.unit_prior=false"]),
+    "working + shared": ("working", ext.SHARED),
+    "working + frontier": ("working", FRONTIER),
+    "working + margin": ("working", ext.MARGIN),
+    "working + planning": ("working", ext.PLANNING),
 }
 
-#: The goal-moved study's agents: VARIANTS but for planning and for the default without its
-#: prior (unit_prior does nothing within one place), and the default with Dyna-Q planning (10
+#: The goal-moved study's agents: VARIANTS but for planning and for the agents without their
+#: prior (unit_prior does nothing within one place), and `working` with Dyna-Q planning (10
 #: updates per real one, docs/design.md §5.1) without and with Dyna-Q+'s bonus (kappa 0.15).
 #: Both values chosen on tuning seeds 0-19 (kappa: 0.05, 0.1, 0.15 and 0.3 tried; 0.3 never
 #: reached 80% success).
 GOAL_VARIANTS = {
     **{
-        name: o
-        for name, o in VARIANTS.items()
-        if "planning" not in name and name != "default without unit_prior"
+        name: v
+        for name, v in VARIANTS.items()
+        if "planning" not in name and "without unit_prior" not in name
     },
-    "default + planning": ext.PLANNING,
-    "default + planning + bonus": [*ext.PLANNING, "q_learning.planning_bonus=0.15"],
+    "working + planning": ("working", ext.PLANNING),
+    "working + planning + bonus": ("working", [*ext.PLANNING, "q_learning.planning_bonus=0.15"]),
 }
 
 #: The goal-moved study's agents that meet the moved cross as a new place (``new_place``:
 #: the map and the states go, the network and its unit priors stay): the trained agent keeps
 #: what it learnt of the situations and forgets where the old goal was. Looked at on tuning
-#: seeds 0-19 (the default: the new goal at 5 against 13.5, 80% at 30.5 against 80).
+#: seeds 0-19 (`working`: the new goal at 5 against 13.5, 80% at 30.5 against 80).
 GOAL_NEW_PLACE_VARIANTS = {
     f"{name}, new place": VARIANTS[name]
-    for name in ("default", "default without unit_prior", "shared + bonus + margin")
+    for name in ("default", "default without unit_prior", "working", "working without unit_prior")
 }
 
 #: Steps after which an unused state is forgotten in the door study's second variant.
 FORGET_AFTER = 2000
 
-#: The door study's agents: the default, and with states forgotten after FORGET_AFTER steps.
+#: The door study's agents: the default and `working`, each also with states forgotten after
+#: FORGET_AFTER steps.
 DOOR_VARIANTS = {
-    "default": [],
-    f"default + forget_after {FORGET_AFTER}": [f"state_space.forget_after={FORGET_AFTER}"],
+    f"{base}{extra}": (base, overrides)
+    for base in ("default", "working")
+    for extra, overrides in (
+        ("", []),
+        (f" + forget_after {FORGET_AFTER}", [f"state_space.forget_after={FORGET_AFTER}"]),
+    )
 }
 
 #: I_max with edges aged only at novel wins (docs/design.md §2.4), chosen on tuning seeds 0-19
 #: (10, 15, 20, 25, 30 and 50 tried: 15 kept 4-8 groups at episode 1500 in 18 of 20).
 NOVEL_EDGE_AGE = 15
 
-#: The long-run study's agents: the default, and with edges aged only at novel wins.
+#: The long-run study's agents: the default and `working`, each also with edges aged only at
+#: novel wins.
 LONG_VARIANTS = {
-    "default": [],
-    f"default + edge_aging novel_win, I_max {NOVEL_EDGE_AGE}": [
-        "gtsom.edge_aging=novel_win",
-        f"gtsom.max_edge_age={NOVEL_EDGE_AGE}",
-    ],
+    f"{base}{extra}": (base, overrides)
+    for base in ("default", "working")
+    for extra, overrides in (
+        ("", []),
+        (
+            f" + edge_aging novel_win, I_max {NOVEL_EDGE_AGE}",
+            ["gtsom.edge_aging=novel_win", f"gtsom.max_edge_age={NOVEL_EDGE_AGE}"],
+        ),
+    )
 }
+
+#: The preset the memory study's conditions (gtsom_nav.experiments.memory) start from:
+#: `working`, whose states are per unit, so that the condition with one state per unit is
+#: that (under the default's sharing, R = 1 km would make one state per group).
+MEMORY_BASE = "working"
 
 #: Episodes of the long runs: the bar is at 1500; the run goes on to show what follows.
 LONG_EPISODES = 3000
@@ -102,8 +119,10 @@ MEMORY_EPISODES = 300
 TARGETS = {"t_maze": 100, "corridor": 100, "labyrinth": 300}
 
 
-def config_of(overrides: Sequence[str]) -> Config:
-    c = Config.preset("default")
+def config_of(variant: tuple[str, Sequence[str]]) -> Config:
+    """A variant's config: its preset with its overrides applied in order."""
+    preset, overrides = variant
+    c = Config.preset(preset)
     for o in overrides:
         c.override(o)
     return c
@@ -187,8 +206,8 @@ def main() -> int:
     args = ap.parse_args()
     first, last = (int(x) for x in args.seeds.split("-"))
     seeds = list(range(first, last + 1))
-    run = lambda name, overrides, **kw: run_study(  # noqa: E731
-        name, config_of(overrides), seeds, workers=args.workers, **kw
+    run = lambda name, variant, **kw: run_study(  # noqa: E731
+        name, config_of(variant), seeds, workers=args.workers, **kw
     )
     lines = [
         "# Change and transfer, and temporal memory (issue 12, items 5 and 6)",
@@ -253,7 +272,8 @@ def main() -> int:
     long = {name: run("long_run", o, episodes=LONG_EPISODES) for name, o in LONG_VARIANTS.items()}
     lines += section(
         f"Long runs on the cross: groups at episodes 150, 500, 1500 and {LONG_EPISODES}",
-        f"{LONG_EPISODES} episodes; the default, and with the winner's edges aged only at "
+        f"{LONG_EPISODES} episodes; the default and `working`, each also with the winner's edges "
+        "aged only at "
         f"novel wins (`gtsom.edge_aging=novel_win`, I_max {NOVEL_EDGE_AGE}; docs/design.md §2.4). "
         "first_goal and success_101_150: the first 150 episodes, the paper's experiment; "
         "success_last_50: the run's last 50. Bar: "
@@ -272,14 +292,18 @@ def main() -> int:
         ],
         10**9,
     )
-    twin = {n: run("twin_junctions", o, episodes=MEMORY_EPISODES) for n, o in CONDITIONS.items()}
+    twin = {
+        n: run("twin_junctions", (MEMORY_BASE, o), episodes=MEMORY_EPISODES)
+        for n, o in CONDITIONS.items()
+    }
     lines += section(
         "Temporal memory: two junctions that look the same (issue 12, item 6)",
         "`twin_junctions` with the sensors cut to 1.5 m (`gtsom_nav.experiments.memory`): J1 "
         "(an opening on the right into a dead end: go on) and J2, 2 m after a left turn (the "
         "same opening into the goal's branch: turn right), read the same to 1e-7 m; only the "
         "recent past (the turn) tells them apart. The memory on or off (`gtsom.temporal_memory`), "
-        "with the pose in the state (the default) or without it (`state_space.anchor=position`, "
+        f"on the `{MEMORY_BASE}` preset (its states per unit), "
+        "with the pose in the state or without it (`state_space.anchor=position`, "
         f"R = 1 km: one state per unit). {MEMORY_EPISODES} episodes. shared_units: of the units "
         "that won at J1 or J2, the share that won at both (0: told apart); right_at_j1/j2: the "
         "share of visits in the last 50 episodes with the right action; these over the seeds "

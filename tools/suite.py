@@ -1,7 +1,7 @@
-"""The maze suite (issue 12): the `default` preset and its extension `shared` (states shared
-within a group) against the two fixed-grid baselines, `grid` and `grid_inherit` (the grid with
-the default's Q inheritance), on every maze of ``gtsom_nav.io.mazes.SUITE``; writes
-docs/results/suite.md and its figure, docs/results/suite_curves.png.
+"""The maze suite (issue 12): the `default` preset against the two fixed-grid baselines, `grid`
+and `grid_inherit` (the grid with the default's Q inheritance; both with the default's
+frontier bonus and random-action margin), on every maze of ``gtsom_nav.io.mazes.SUITE`` but
+the faculty; writes docs/results/suite.md and its figure, docs/results/suite_curves.png.
 
 Each (maze, preset) is one sweep folder under --work (``gtsom-nav sweep`` semantics: run the
 same command again to continue; complete runs are skipped), so the suite can be run in parts
@@ -13,7 +13,7 @@ end; the verdict columns apply issue 12's bar to each GTSOM preset against the s
 
 Usage: .venv/bin/python tools/suite.py [--mazes cross,t_maze,...] [--seeds 1000-1019]
 [--work sweeps/suite] [--out docs/results/suite.md] [--workers N]
-[--presets default,shared,grid,grid_inherit] (the columns; any of VARIANTS)
+[--presets default,grid,grid_inherit] (the columns; any of VARIANTS)
 """
 
 from __future__ import annotations
@@ -45,38 +45,35 @@ EPISODES = {
     "large": 800,
     "faculty": 300,
 }
+#: The grids' overrides that take the default's frontier bonus and random-action margin away:
+#: the `grid` and `grid_inherit` presets as they were before those joined the default (the
+#: grid baselines of the `working` preset).
+WORKING_GRID = ["exploration.frontier_bonus=0", "q_learning.random_action_margin=0"]
 #: Every variant a column can show: a preset and overrides (each extension's, and the value it
 #: was chosen at on tuning seeds, never on the suite: gtsom_nav.experiments.extensions, shared
-#: with tools/studies.py). The default, its extension with
-#: states shared within a group (docs/design.md §4.2), the two fixed grids, and each of the
-#: default and the grids with Dyna-Q planning, with frontier optimism, with the map's frontier
-#: bonus, with random actions that skip a known wall, and with the bonus and the margin
-#: together (the grids get each too: the fair comparison).
+#: with tools/studies.py). The default (states shared within a group, the map's frontier bonus,
+#: random actions that skip a known wall) and the two fixed grids, which get the bonus and the
+#: margin too; the `working` preset (the default before those three joined it), `shared`
+#: (working with sharing alone) and working's two grids; and the default and the grids with
+#: Dyna-Q planning and with frontier optimism (the grids get each too: the fair comparison).
+#: The suite files measured before the three joined the default name the variants of then
+#: (their headers say at which commit).
 VARIANTS: dict[str, tuple[str, list[str]]] = {
     "default": ("default", []),
-    "shared": ("shared", []),
     "grid": ("grid", []),
     "grid_inherit": ("grid_inherit", []),
+    "working": ("working", []),
+    "shared": ("shared", []),
+    "working_grid": ("grid", WORKING_GRID),
+    "working_grid_inherit": ("grid_inherit", WORKING_GRID),
     "planning": ("default", ext.PLANNING),
     "grid_planning": ("grid", ext.PLANNING),
     "grid_inherit_planning": ("grid_inherit", ext.PLANNING),
     "frontier": ("default", [*ext.FRONTIER_OPTIMISM, *ext.OWN_STATES_FIRST]),
     "grid_inherit_frontier": ("grid_inherit", ext.FRONTIER_OPTIMISM),
-    "bonus": ("default", ext.BONUS),
-    "shared_bonus": ("shared", ext.BONUS),
-    "grid_bonus": ("grid", ext.BONUS),
-    "grid_inherit_bonus": ("grid_inherit", ext.BONUS),
-    "margin": ("default", ext.MARGIN),
-    "grid_margin": ("grid", ext.MARGIN),
-    "grid_inherit_margin": ("grid_inherit", ext.MARGIN),
-    "shared_margin": ("shared", ext.MARGIN),
-    "shared_bonus_margin": ("shared", ext.BONUS + ext.MARGIN),
-    "bonus_margin": ("default", ext.BONUS + ext.MARGIN),
-    "grid_bonus_margin": ("grid", ext.BONUS + ext.MARGIN),
-    "grid_inherit_bonus_margin": ("grid_inherit", ext.BONUS + ext.MARGIN),
 }
 #: The columns of the default table.
-PRESETS = ("default", "shared", "grid", "grid_inherit")
+PRESETS = ("default", "grid", "grid_inherit")
 #: The figure written next to suite.md: curves per maze and preset (gtsom_nav.plots.suite).
 FIGURE = "suite_curves.png"
 
@@ -191,13 +188,14 @@ def main() -> int:
         + "`. Seeds nobody tuned on. Each cell: median first goal [95% bootstrap "
         "interval] (seeds that reached the goal / seeds; a seed that never did counts as the "
         "budget + 1, shown as never) / median success over the last 50 episodes / median "
-        "states at the end. `shared` is the default with states shared within a group "
-        "(docs/design.md §4.2); a `_planning` column (and `planning`, the default's) adds "
-        f"Dyna-Q planning, {ext.PLANNING_STEPS} updates per real one (docs/design.md §5.1); a "
-        f"`_bonus` column (and `bonus`) the map's frontier bonus, {ext.FRONTIER_BONUS} per m² "
-        "(docs/learning.md); a `_margin` column (and `margin`) random actions that skip an "
-        "action tried in the state and found more than "
-        f"{ext.RANDOM_ACTION_MARGIN} below the best (docs/design.md §5.2). The "
+        "states at the end. `default`: states shared within a group (docs/design.md §4.2), "
+        f"the map's frontier bonus ({ext.FRONTIER_BONUS} per m², docs/learning.md) and random "
+        "actions that skip an action tried in the state and found more than "
+        f"{ext.RANDOM_ACTION_MARGIN} below the best (docs/design.md §5.2); the grids get the "
+        "bonus and the margin too. `working` is the default without those three, `shared` "
+        "with sharing alone, `working_grid` and `working_grid_inherit` the grids without the "
+        "bonus and the margin; a `_planning` column (and `planning`, the default's) adds "
+        f"Dyna-Q planning, {ext.PLANNING_STEPS} updates per real one (docs/design.md §5.1). The "
         "verdicts are issue 12's bar for each GTSOM column against the stronger grid column "
         "(higher median success; ties to the sooner first goal); on the largest mazes also "
         "30% sooner to the first goal or 30% fewer states.",

@@ -13,6 +13,7 @@ import gtsom_nav as gn
 from gtsom_nav.config import Config, ConfigError
 from gtsom_nav.config import schema as config_module
 from gtsom_nav.config.config import tomllib  # tomllib, or tomli before Python 3.11
+from gtsom_nav.experiments import extensions as ext
 
 # ---- defaults and presets -----------------------------------------------------------------
 
@@ -88,11 +89,62 @@ def test_presets_paper_default_grid():
         "keep_last_edge",
         "novelty_steps",
     }
-    assert default.q_learning == paper.q_learning
+    # The learner is the paper's but for the random-action margin (issue 12's extension).
+    changed = {
+        k for k, v in default.q_learning.to_dict().items() if paper.q_learning.to_dict()[k] != v
+    }
+    assert changed == {"random_action_margin"}
 
     grid = Config.preset("grid")
     assert grid.state_space.kind == gn.StateSpaceKind.grid
     assert isinstance(gn.make_state_space(grid.state_space), gn.GridStateSpace)
+
+
+def differing(a: Config, b: Config) -> dict[str, tuple[object, object]]:
+    """The keys where two configs differ, with both values."""
+    return {k: (a.get(k), b.get(k)) for k in a.keys() if a.get(k) != b.get(k)}
+
+
+def test_default_is_working_with_the_extensions_at_the_values_they_were_chosen_at():
+    # The default is the working preset with issue 12's three extensions, at the values
+    # gtsom_nav.experiments.extensions names (what the suite and the studies measured them at).
+    default = Config.preset("default")
+    working = Config.preset("working")
+    assert differing(default, working.copy().apply([*ext.SHARED, *ext.BONUS, *ext.MARGIN])) == {}
+    assert set(differing(default, working)) == {
+        "state_space.share_in_group",
+        "exploration.frontier_bonus",
+        "q_learning.random_action_margin",
+    }
+    assert default.exploration.frontier_bonus == ext.FRONTIER_BONUS
+    assert default.q_learning.random_action_margin == ext.RANDOM_ACTION_MARGIN
+    # The grids start from the default: the same agent with grid cells (no group to share
+    # with), so they are working's grids with the bonus and the margin, key for key.
+    grid_cells = [
+        "state_space.kind=grid",
+        "state_space.cell_size=0.4",
+        "state_space.heading_bins=4",
+        "state_space.inherit_values=false",
+    ]
+    assert (
+        differing(
+            Config.preset("grid"), working.copy().apply([*grid_cells, *ext.BONUS, *ext.MARGIN])
+        )
+        == {}
+    )
+    inherit = ["state_space.inherit_values=true", "state_space.inherit_radius=0.6"]
+    assert (
+        differing(
+            Config.preset("grid_inherit"),
+            working.copy().apply([*grid_cells, *inherit, *ext.BONUS, *ext.MARGIN]),
+        )
+        == {}
+    )
+    # The presets measured before keep their meaning: shared is working with sharing alone,
+    # and faculty starts from working.
+    assert set(differing(Config.preset("shared"), working)) == {"state_space.share_in_group"}
+    assert Config.preset("faculty").exploration.frontier_bonus == 0.0
+    assert not Config.preset("faculty").state_space.share_in_group
 
 
 def test_unknown_preset_is_refused_with_a_hint():

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from gtsom_nav import Config
+from gtsom_nav.experiments import extensions as ext
 from gtsom_nav.plots.suite import read_curves
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -62,7 +63,7 @@ def test_a_tiny_suite_runs_and_writes_its_table(tmp_path, monkeypatch):
     assert len(list((tmp_path / "w" / "corridor" / "grid_inherit" / "runs").iterdir())) == 2
     # the figure beside the table, from the runs' episodes: 2 seeds x 3 episodes per preset
     assert "(suite_curves.png)" in text and (tmp_path / "suite_curves.png").stat().st_size > 0
-    curves = read_curves(tmp_path / "w" / "corridor" / "shared")
+    curves = read_curves(tmp_path / "w" / "corridor" / "default")
     assert {k: v.shape for k, v in curves.items()} == {k: (2, 3) for k in curves}
     assert set(np.unique(curves["success"])) <= {0.0, 1.0} and (curves["states"] >= 1).all()
     with pytest.raises(SystemExit):
@@ -102,11 +103,19 @@ def test_every_suite_variant_is_its_preset_with_its_overrides():
             key = assignment.split("=")[0]
             assert config.get(key) == Config.preset(base).override(assignment).get(key)
             assert config.get(key) != Config.preset(base).get(key), (name, key)
-    bonus = Config.preset(suite.VARIANTS["grid_inherit_bonus"][0]).apply(
-        suite.VARIANTS["grid_inherit_bonus"][1]
+    # the grids of the working preset are the grids without the default's bonus and margin
+    base, overrides = suite.VARIANTS["working_grid_inherit"]
+    working_grid = Config.preset(base).apply(overrides)
+    assert working_grid.get("exploration.frontier_bonus") == 0.0
+    assert working_grid.get("q_learning.random_action_margin") == 0.0
+    assert working_grid.get("state_space.kind").name == "grid"
+    assert working_grid.get("state_space.inherit_values")
+    working = Config.preset("working")
+    assert all(
+        working_grid.get(k) == working.get(k)
+        for k in working.keys()
+        if not k.startswith("state_space.") and k != "run.maze"
     )
-    assert bonus.get("exploration.frontier_bonus") == 30.0
-    assert bonus.get("state_space.kind").name == "grid" and bonus.get("state_space.inherit_values")
 
 
 def test_places_tool_measures_every_seed_and_refuses_a_grid(tmp_path, monkeypatch):
@@ -150,18 +159,19 @@ def test_every_study_variant_applies_to_the_default_and_changes_what_it_names():
         **studies.DOOR_VARIANTS,
         **studies.LONG_VARIANTS,
     }
-    default = Config.preset("default")
-    for name, overrides in variants.items():
-        config = Config.preset("default").apply(overrides)
+    for name, (base, overrides) in variants.items():
+        config = Config.preset(base).apply(overrides)
         for assignment in overrides:
             key = assignment.split("=")[0]
-            assert config.get(key) != default.get(key), (name, key)
-    combined = Config.preset("default").apply(studies.VARIANTS["shared + bonus + margin"])
-    assert combined.get("exploration.frontier_bonus") == 30.0
-    assert combined.get("q_learning.random_action_margin") == 50.0
-    assert combined.get("state_space.share_in_group") and combined.get("state_space.unit_prior")
-    # the suite's column of the same name is the same agent
+            assert config.get(key) != Config.preset(base).get(key), (name, key)
+    # the agents named after a preset are that preset, and the suite's columns of the same
+    # name the same agents
     suite = tool("suite")
-    base, overrides = suite.VARIANTS["shared_bonus_margin"]
-    column = Config.preset(base).apply(overrides)
-    assert all(column.get(k) == combined.get(k) for k in combined.keys())
+    for name in ("default", "working"):
+        assert studies.VARIANTS[name] == (name, [])
+        assert suite.VARIANTS[name] == (name, [])
+    assert studies.VARIANTS["working + shared"] == ("working", ext.SHARED)
+    assert suite.VARIANTS["shared"] == ("shared", [])
+    shared = Config.preset("shared")
+    by_hand = Config.preset("working").apply(ext.SHARED)
+    assert all(shared.get(k) == by_hand.get(k) for k in shared.keys())

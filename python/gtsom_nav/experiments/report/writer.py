@@ -189,8 +189,12 @@ def _overlaps(a: tuple[float, float, float], b: tuple[float, float, float]) -> b
     return a[1] <= b[2] and b[1] <= a[2]
 
 
-def bars(results: dict[str, list[MethodSummary]]) -> list[str]:
-    """The issue's bars, each checked against the measured numbers (a line per bar)."""
+def bars(
+    results: dict[str, list[MethodSummary]], open_problems_reference: str = "default"
+) -> list[str]:
+    """The issue's bars, each checked against the measured numbers (a line per bar); the open
+    problems' methods against the method keyed ``open_problems_reference`` (the study's
+    reference)."""
     lines = []
     reproduce = results.get("reproduce", [])
     lo, hi = GROUP_RANGE
@@ -206,7 +210,7 @@ def bars(results: dict[str, list[MethodSummary]]) -> list[str]:
             + ("**met**" if ok else "**not met**")
         )
     open_problems = results.get("open_problems", [])
-    default = {s.maze: s for s in open_problems if s.method.key == "default"}
+    default = {s.maze: s for s in open_problems if s.method.key == open_problems_reference}
     for s in open_problems:
         ref = default.get(s.maze)
         if s.maze != "cross" or ref is None or s is ref:
@@ -216,7 +220,8 @@ def bars(results: dict[str, list[MethodSummary]]) -> list[str]:
         kept = _overlaps(s.success(), ref.success()) or s.success()[0] >= ref.success()[0]
         lines.append(
             f"- {s.method.label}: median first goal {_fmt_episode(first)} "
-            f"{_fmt_ci(s.first_goal_ci())} against the default's {_fmt_episode(theirs)} "
+            f"{_fmt_ci(s.first_goal_ci())} against the {ref.method.label}'s "
+            f"{_fmt_episode(theirs)} "
             f"{_fmt_ci(ref.first_goal_ci())} ({_relative(s, ref)}; bar: at least 30% "
             f"sooner), success IQM {s.success()[0]:.2f} against {ref.success()[0]:.2f} "
             "(bar: not hurt, intervals overlapping): "
@@ -365,6 +370,11 @@ def _study_lines(
     return lines
 
 
+def _reference(studies: Sequence[Study], key: str) -> str:
+    """The reference method of the study keyed ``key`` ("default" when there is none)."""
+    return next((s.reference for s in studies if s.key == key and s.reference), "default")
+
+
 def write_markdown(
     path: Path,
     studies: Sequence[Study],
@@ -389,7 +399,7 @@ def write_markdown(
         "success_window": str(SUCCESS_WINDOW),
         "group_low": str(GROUP_RANGE[0]),
         "group_high": str(GROUP_RANGE[1]),
-        "bars": "\n".join(bars(results)),
+        "bars": "\n".join(bars(results, _reference(studies, "open_problems"))),
         "timing": timing,
         "studies": "\n\n".join(
             "\n".join(
