@@ -6,7 +6,7 @@ the grid preset's (x, y, heading) cell of the estimated pose. Writes a markdown 
 every seed.
 
 Usage: .venv/bin/python tools/places.py [--mazes cross,...] [--seeds 1000-1002]
-[--presets default,shared] [--out docs/results/places.md] [--workers 2]
+[--presets working,default] [--out docs/results/places.md] [--workers 2]
 """
 
 from __future__ import annotations
@@ -53,7 +53,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mazes", default=",".join(m for m in SUITE if m != "faculty"))
     ap.add_argument("--seeds", default="1000-1002")
-    ap.add_argument("--presets", default="default,shared")
+    ap.add_argument("--presets", default="working,default")
     ap.add_argument("--out", default="docs/results/places.md")
     ap.add_argument("--workers", type=int, default=2, help="processes (1: in this one)")
     args = ap.parse_args()

@@ -17,6 +17,7 @@ from gtsom_nav import Config
 from gtsom_nav.analysis.stats import censored, median_with_ci
 from gtsom_nav.experiments import extensions as ext
 from gtsom_nav.experiments.memory import CONDITIONS
+from gtsom_nav.experiments.memory import PRESET as MEMORY_PRESET
 from gtsom_nav.experiments.transfer import run_study
 from gtsom_nav.io.files import atomic_write
 
@@ -98,11 +99,6 @@ LONG_VARIANTS = {
         ),
     )
 }
-
-#: The preset the memory study's conditions (gtsom_nav.experiments.memory) start from:
-#: `working`, whose states are per unit, so that the condition with one state per unit is
-#: that (under the default's sharing, R = 1 km would make one state per group).
-MEMORY_BASE = "working"
 
 #: Episodes of the long runs: the bar is at 1500; the run goes on to show what follows.
 LONG_EPISODES = 3000
@@ -293,7 +289,7 @@ def main() -> int:
         10**9,
     )
     twin = {
-        n: run("twin_junctions", (MEMORY_BASE, o), episodes=MEMORY_EPISODES)
+        n: run("twin_junctions", (MEMORY_PRESET, o), episodes=MEMORY_EPISODES)
         for n, o in CONDITIONS.items()
     }
     lines += section(
@@ -302,7 +298,7 @@ def main() -> int:
         "(an opening on the right into a dead end: go on) and J2, 2 m after a left turn (the "
         "same opening into the goal's branch: turn right), read the same to 1e-7 m; only the "
         "recent past (the turn) tells them apart. The memory on or off (`gtsom.temporal_memory`), "
-        f"on the `{MEMORY_BASE}` preset (its states per unit), "
+        f"on the `{MEMORY_PRESET}` preset (its states per unit), "
         "with the pose in the state or without it (`state_space.anchor=position`, "
         f"R = 1 km: one state per unit). {MEMORY_EPISODES} episodes. shared_units: of the units "
         "that won at J1 or J2, the share that won at both (0: told apart); right_at_j1/j2: the "

@@ -78,9 +78,12 @@ def test_config_keys_alias_and_fingerprint():
         "exploration.frontier_bonus=1",
     ):
         assert config_fingerprint(Config().override(override)) != base
-    # Defaults: the default preset is unchanged by these features (all off).
+    # Defaults: traces and the count bonus off in the default preset; the frontier bonus on
+    # there (issue 12), off in the paper's reading.
     assert Config().q_learning.trace_decay == 0.0
-    assert Config().exploration.frontier_bonus == 0.0
+    assert Config().q_learning.count_bonus == 0.0
+    assert Config().exploration.frontier_bonus == 30.0
+    assert Config.preset("paper").exploration.frontier_bonus == 0.0
 
 
 def test_learner_exposes_traces_and_counts():

@@ -65,7 +65,7 @@ def test_junction_visits_by_hand():
 
 def test_a_row_is_the_same_for_the_same_seed_and_names_its_columns():
     for overrides in memory.CONDITIONS.values():
-        config = Config.preset("default").set("world.max_steps", 80)
+        config = Config.preset(memory.PRESET).set("world.max_steps", 80)
         for o in overrides:
             config.override(o)  # every condition's overrides are valid keys
         a = memory.twin_junctions(config, 3, episodes=6)

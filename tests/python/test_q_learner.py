@@ -275,4 +275,7 @@ def test_a_random_action_skips_an_action_known_to_end_in_a_wall():
         gn.Config().set("q_learning.random_action_margin", float("nan"))
     cfg = gn.Config().override("q_learning.random_action_margin=50")
     assert gn.Config.from_toml(cfg.to_toml()) == cfg
-    assert gn.Config().q_learning.random_action_margin == 0.0
+    # off in the struct and the paper's reading; 50 in the default preset (issue 12)
+    assert gn.QLearnerParams().random_action_margin == 0.0
+    assert gn.Config.preset("paper").q_learning.random_action_margin == 0.0
+    assert gn.Config().q_learning.random_action_margin == 50.0

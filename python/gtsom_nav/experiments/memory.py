@@ -9,9 +9,10 @@ sensors cut to :data:`TWIN_RANGE` m the readings at the two junctions' centres a
 1e-7 m (a test), so only the recent past (the turn four steps before J2) tells them apart: the
 temporal memory's y(t) (eq. 1) still carries it.
 
-Conditions (:data:`CONDITIONS`, overrides on the ``default`` preset): the network with or
-without its temporal memory (``gtsom.temporal_memory``), and states that keep the pose (the
-default: a state per unit and place) or one state per unit whatever the pose
+Conditions (:data:`CONDITIONS`, overrides on the ``working`` preset, whose states are per
+unit: under the default's sharing within a group, R = 1 km would make one state per group): the
+network with or without its temporal memory (``gtsom.temporal_memory``), and states that keep
+the pose (a state per unit and place) or one state per unit whatever the pose
 (``state_space.anchor = "position"`` with R = 1 km: "at equal pose estimates"). With the pose
 in the state the fixed-goal task is Markov without memory; without it, J1 and J2 share a state
 unless the network gives them different units.
@@ -33,7 +34,7 @@ from gtsom_nav.experiments.outcomes import first_goal, outcome_names
 from gtsom_nav.experiments.run import agent_params
 from gtsom_nav.io.mazes import load_maze
 
-__all__ = ["CONDITIONS", "J1", "J2", "TWIN_RANGE", "junction_visits", "twin_junctions"]
+__all__ = ["CONDITIONS", "J1", "J2", "PRESET", "TWIN_RANGE", "junction_visits", "twin_junctions"]
 
 #: Range of the sensors in the memory study, metres: short enough that the two junctions of
 #: ``twin_junctions`` look the same (the corner 2 m behind J2 is out of reach).
@@ -52,7 +53,10 @@ NEAR_HEADING = 0.4
 
 _POSE_FREE = ["state_space.anchor=position", "state_space.radius=1000"]
 
-#: The study's conditions: overrides on the default preset (plus world.range_max).
+#: The preset the conditions start from: states per unit (see the module docstring).
+PRESET = "working"
+
+#: The study's conditions: overrides on :data:`PRESET` (plus world.range_max).
 CONDITIONS: dict[str, list[str]] = {
     "pose in the state, memory on": [],
     "pose in the state, memory off": ["gtsom.temporal_memory=false"],
