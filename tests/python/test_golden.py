@@ -1,8 +1,8 @@
 """Golden run: the paper's experiment with the ``default`` and ``working`` presets (cross maze,
 150 episodes, seed 0, greedy evaluations on) hashes its episodes.csv and evaluation.csv to
-values pinned here, as Box2D pins a scene. Same-seed-twice tests cannot catch a refactor or a build change
-that alters every run alike; this can. A change *meant* to alter the run re-pins the values
-in the same commit and says why in CHANGELOG.md.
+values pinned here, as Box2D pins a scene. Same-seed-twice tests cannot catch a refactor or a
+build change that alters every run alike; this can. A change *meant* to alter the run re-pins
+the values in the same commit and says why in CHANGELOG.md.
 """
 
 from __future__ import annotations
