@@ -58,7 +58,7 @@ def default_studies() -> list[Study]:
         "working",
         "`working` preset",
         preset="working",
-        note="the default without the three below: states per unit, no bonus, no margin",
+        note="the default without sharing, the frontier bonus and the margin (until issue 12)",
     )
     reproduce = Study(
         "reproduce",
