@@ -249,7 +249,8 @@ def default_studies() -> list[Study]:
         "baselines",
         "4. Baselines on the same task",
         "Tabular Q-learning on fixed (x, y, heading) grid cells from the same localization "
-        "(preset `grid`); the agent with the GTSOM's temporal memory off (a plain growing "
+        "(preset `grid`, with the default's frontier bonus and random-action margin); the agent "
+        "with the GTSOM's temporal memory off (a plain growing "
         "network, z = x); stable-baselines3 DQN on the Gymnasium environment, at the same "
         "number of environment steps and at its usual budget. Greedy success: the last "
         "greedy evaluation (every start pose once, no exploration, no learning; every 10 "
