@@ -19,8 +19,12 @@ results are reported on (docs/results.md, "The maze suite, change and transfer")
   penalty; chosen on the t-maze transfer's tuning seeds 0-19).
 - :data:`SHARED`: states shared within a group (docs/design.md §4.2; the ``shared`` preset).
 - :data:`UNIT_PRIOR`: after a move to a new place, new states start from their unit's mean
-  Q-values (docs/design.md §4.1); nothing changes before a move. On in the ``default`` preset
-  (and so in ``shared``); for agents built on another.
+  Q-values (docs/design.md §4.1); nothing changes before a move. On in the ``working`` preset
+  (and so in ``default`` and ``shared``); for agents built on another.
+
+The ``default`` preset is ``working`` with :data:`SHARED`, :data:`BONUS` and :data:`MARGIN`
+(the three that together met the suite's bar on the most mazes; a test checks the presets
+agree with these values), so on the default those three are no-ops and the others add to it.
 """
 
 from __future__ import annotations
