@@ -23,11 +23,16 @@ Presets are TOML files in ``gtsom_nav/presets/``; each may start from another wi
 ``preset = "NAME"``:
 
 - ``paper``: the literal reading of docs/design.md §2-6, every value of §3 written out;
-- ``default``: ``paper`` plus the working choices of docs/design.md §8 implemented so far (a heading
-  in the state's anchor; new states inherit the Q-values of the nearest state within R);
-- ``grid``: ``default`` with the fixed (x, y, heading) grid states, the planning baseline;
-- ``faculty``: ``default`` for the ``faculty`` building: a real scanner's 181 rays over 180
-  degrees to 20 m, the GTSOM fed 16 sectors clipped at 4 m, longer episodes.
+- ``working``: ``paper`` plus the working choices of docs/design.md §8 (a heading in the
+  state's anchor; new states inherit the Q-values of the nearest state within R), the network
+  of docs/design.md §2.3 and the unit prior: the default until issue 12;
+- ``default``: ``working`` with states shared within a group, the map's frontier bonus and
+  random actions that skip a known wall (gtsom_nav.experiments.extensions);
+- ``grid``, ``grid_inherit``: ``default`` with the fixed (x, y, heading) grid states, without
+  and with the Q inheritance, the planning baselines;
+- ``shared``: ``working`` with states shared within a group;
+- ``faculty``: ``working`` for the ``faculty`` building: a real scanner's 181 rays over 180
+  degrees to 20 m, the GTSOM fed 16 sectors clipped at 8 m, longer episodes.
 
 A config file has the same form. The keys it leaves out come from its preset, ``default``
 unless it says otherwise. ``Config.to_toml()`` writes every key, so a saved config repeats a
