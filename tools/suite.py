@@ -1,7 +1,9 @@
 """The maze suite (issue 12): the `default` preset against the two fixed-grid baselines, `grid`
 and `grid_inherit` (the grid with the default's Q inheritance; both with the default's
 frontier bonus and random-action margin), on every maze of ``gtsom_nav.io.mazes.SUITE`` but
-the faculty; writes docs/results/suite.md and its figure, docs/results/suite_curves.png.
+the faculty; writes docs/results/suite_default.md and its figure beside it,
+docs/results/suite_default_curves.png (suite.md and the other suite files beside it were
+written before the default took issue 12's extensions: their headers say at which commit).
 
 Each (maze, preset) is one sweep folder under --work (``gtsom-nav sweep`` semantics: run the
 same command again to continue; complete runs are skipped), so the suite can be run in parts
@@ -11,8 +13,8 @@ reached it, the median success over the last 50 episodes, the median number of s
 end; the verdict columns apply issue 12's bar to each GTSOM preset against the stronger grid
 (the one with the higher median success, ties to the sooner first goal).
 
-Usage: .venv/bin/python tools/suite.py [--mazes cross,t_maze,...] [--seeds 1000-1019]
-[--work sweeps/suite] [--out docs/results/suite.md] [--workers N]
+Usage: .venv/bin/python tools/suite.py [--mazes cross,t_maze,...] [--seeds 2000-2019]
+[--work sweeps/suite] [--out docs/results/suite_default.md] [--workers N]
 [--presets default,grid,grid_inherit] (the columns; any of VARIANTS)
 """
 
@@ -95,6 +97,7 @@ def sweep_rows(folder: Path) -> list[dict[str, Any]]:
         summary = json.loads((run / "summary.json").read_text())
         rows.append(
             {
+                "seed": summary["seed"],
                 "first_goal": summary["first_goal_episode"],
                 "success": summary["success_rate_last_50"],
                 "states": summary["final_states"],
@@ -128,6 +131,31 @@ def show(c: dict[str, Any], budget: int) -> str:
     )
 
 
+def seed_lines(maze: str, rows_of: dict[str, list[dict[str, Any]]]) -> list[str]:
+    """Every seed of one maze, a column per variant: first goal (never: not reached) / success
+    over the last 50 episodes / states at the end."""
+    presets = list(rows_of)
+    by_seed = {p: {r["seed"]: r for r in rows} for p, rows in rows_of.items()}
+    seeds = sorted(set().union(*(set(b) for b in by_seed.values())))
+
+    def one(r: dict[str, Any] | None) -> str:
+        if r is None:
+            return "-"
+        first = "never" if r["first_goal"] is None else str(r["first_goal"])
+        return f"{first} / {r['success']:.2f} / {r['states']}"
+
+    lines = [
+        f"<details><summary>{maze}: every seed</summary>",
+        "",
+        "| seed | " + " | ".join(presets) + " |",
+        "|" + " --- |" * (len(presets) + 1),
+    ]
+    for seed in seeds:
+        cells = " | ".join(one(by_seed[p].get(seed)) for p in presets)
+        lines.append(f"| {seed} | {cells} |")
+    return [*lines, "", "</details>", ""]
+
+
 def verdict(d: dict[str, Any], g: dict[str, Any], large: bool) -> str:
     """Issue 12's bar: first goal no later and success no lower (minus 0.02) than the stronger
     grid; on the large mazes also 30% sooner or 30% fewer states at equal success."""
@@ -140,9 +168,10 @@ def verdict(d: dict[str, Any], g: dict[str, Any], large: bool) -> str:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mazes", default=",".join(m for m in SUITE if m != "faculty"))
-    ap.add_argument("--seeds", default="1000-1019")
+    # The default was chosen after seeing seeds 1000-1019 of the suite: it is judged on others.
+    ap.add_argument("--seeds", default="2000-2019")
     ap.add_argument("--work", default="sweeps/suite")
-    ap.add_argument("--out", default="docs/results/suite.md")
+    ap.add_argument("--out", default="docs/results/suite_default.md")
     ap.add_argument("--workers", type=int, default=None)
     ap.add_argument("--presets", default=",".join(PRESETS), help="columns: " + ", ".join(VARIANTS))
     args = ap.parse_args()
@@ -160,6 +189,7 @@ def main() -> int:
         ap.error("--presets: needs at least one grid baseline and one GTSOM variant")
     work = Path(args.work)
     cells: dict[str, dict[str, dict[str, Any]]] = {}
+    rows: dict[str, dict[str, list[dict[str, Any]]]] = {}
     curves: dict[str, dict[str, Any]] = {}
     for maze in mazes:
         for preset in presets:
@@ -175,7 +205,8 @@ def main() -> int:
                 figures=False,
                 checkpoint_every=25,
             )
-            cells.setdefault(maze, {})[preset] = cell(sweep_rows(folder), EPISODES[maze])
+            rows.setdefault(maze, {})[preset] = sweep_rows(folder)
+            cells.setdefault(maze, {})[preset] = cell(rows[maze][preset], EPISODES[maze])
             curves.setdefault(maze, {})[preset] = read_curves(folder)
             print(f"{maze} {preset}: {show(cells[maze][preset], EPISODES[maze])}", flush=True)
     largest = {"labyrinth", "office", "four_rooms", "large", "faculty"} & set(mazes)
@@ -224,7 +255,12 @@ def main() -> int:
         f"Per maze (`{figure.name}`): the mean over seeds of the {SUCCESS_PERIOD}-episode moving "
         "average of success with a 95% bootstrap band; the median number of states (log "
         "scale); the median number of groups of the GTSOM presets.",
+        "",
+        "Every seed (first goal / success over the last 50 episodes / states at the end):",
+        "",
     ]
+    for maze in cells:
+        lines += seed_lines(maze, rows[maze])
     atomic_write(args.out, "\n".join(lines) + "\n")
     print(f"wrote {args.out}")
     return 0

@@ -39,6 +39,25 @@ def test_a_suite_cell_censors_never_at_the_budget_and_reports_the_medians():
     assert suite.show({**c, "first": 51.0}, 50).startswith("never")
 
 
+def test_every_seed_of_a_maze_is_a_row_with_each_columns_run():
+    suite = tool("suite")
+    rows = {
+        "default": [
+            {"seed": 2, "first_goal": None, "success": 0.0, "states": 7},
+            {"seed": 1, "first_goal": 4, "success": 0.5, "states": 9},
+        ],
+        "grid": [{"seed": 1, "first_goal": 12, "success": 1.0, "states": 3}],
+    }
+    lines = suite.seed_lines("cross", rows)
+    assert lines[0] == "<details><summary>cross: every seed</summary>"
+    assert "| seed | default | grid |" in lines
+    assert "| 1 | 4 / 0.50 / 9 | 12 / 1.00 / 3 |" in lines
+    assert "| 2 | never / 0.00 / 7 | - |" in lines  # a seed one column lacks
+    assert lines.index("| 1 | 4 / 0.50 / 9 | 12 / 1.00 / 3 |") < lines.index(
+        "| 2 | never / 0.00 / 7 | - |"
+    )
+
+
 def test_the_verdict_is_issue_12s_bar():
     suite = tool("suite")
     grid = {"first": 100.0, "success": 0.90, "states": 1000.0}
@@ -60,6 +79,9 @@ def test_a_tiny_suite_runs_and_writes_its_table(tmp_path, monkeypatch):
     assert suite.main() == 0
     text = out.read_text()
     assert "| corridor (3) |" in text and "(vs grid" in text
+    assert "<details><summary>corridor: every seed</summary>" in text
+    every = [line for line in text.splitlines() if line.startswith(("| 1 |", "| 2 |"))]
+    assert len(every) == 2 and all(line.count(" / ") == 6 for line in every)  # 3 columns
     assert len(list((tmp_path / "w" / "corridor" / "grid_inherit" / "runs").iterdir())) == 2
     # the figure beside the table, from the runs' episodes: 2 seeds x 3 episodes per preset
     assert "(suite_curves.png)" in text and (tmp_path / "suite_curves.png").stat().st_size > 0
