@@ -76,13 +76,12 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
 }
 #: The columns of the default table.
 PRESETS = ("default", "grid", "grid_inherit")
-#: The figure written next to suite.md: curves per maze and preset (gtsom_nav.plots.suite).
-FIGURE = "suite_curves.png"
 
 
 def figure_name(out: Path) -> str:
-    """The figure beside a table: FIGURE beside suite.md, <stem>_curves.png beside another."""
-    return FIGURE if out.name == "suite.md" else f"{out.stem}_curves.png"
+    """The figure beside a table (curves per maze and preset, gtsom_nav.plots.suite):
+    <stem>_curves.png (suite_default.md: suite_default_curves.png)."""
+    return f"{out.stem}_curves.png"
 
 
 def is_grid(variant: str) -> bool:

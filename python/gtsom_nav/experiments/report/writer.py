@@ -210,9 +210,9 @@ def bars(
             + ("**met**" if ok else "**not met**")
         )
     open_problems = results.get("open_problems", [])
-    default = {s.maze: s for s in open_problems if s.method.key == open_problems_reference}
+    reference = {s.maze: s for s in open_problems if s.method.key == open_problems_reference}
     for s in open_problems:
-        ref = default.get(s.maze)
+        ref = reference.get(s.maze)
         if s.maze != "cross" or ref is None or s is ref:
             continue
         first, theirs = s.first_goal_median(), ref.first_goal_median()
