@@ -117,6 +117,25 @@ def test_suite_presets_choose_the_columns_and_the_figure_follows_the_table(tmp_p
             suite.main()
 
 
+def test_a_suite_on_tuning_seeds_says_so_and_names_its_probes(tmp_path, monkeypatch):
+    suite = tool("suite")
+    monkeypatch.setattr(suite, "EPISODES", {**suite.EPISODES, "corridor": 2})
+    out = tmp_path / "suite_tuning.md"
+    argv = ["suite.py", "--mazes", "corridor", "--seeds", "1", "--work", str(tmp_path / "w")]
+    presets = ["--presets", "near_inherit,grid", "--workers", "1"]
+    monkeypatch.setattr("sys.argv", [*argv, "--out", str(out), *presets, "--tuning"])
+    assert suite.main() == 0
+    text = out.read_text()
+    assert "--presets near_inherit,grid --tuning`" in text  # the command that made it
+    assert "**Tuning seeds**" in text and "Seeds nobody tuned on" not in text
+    assert suite.PROBES["near_inherit"] in text and suite.PROBES["traces"] not in text
+    run = next((tmp_path / "w" / "corridor" / "near_inherit" / "runs").iterdir())
+    assert "inherit_radius = 0.45" in (run / "config.toml").read_text()
+    monkeypatch.setattr("sys.argv", [*argv, "--out", str(out), *presets])
+    assert suite.main() == 0  # the same runs, held-out wording
+    assert "Seeds nobody tuned on" in out.read_text()
+
+
 def test_every_suite_variant_is_its_preset_with_its_overrides():
     suite = tool("suite")
     for name, (base, overrides) in suite.VARIANTS.items():
