@@ -78,12 +78,17 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
     # then almost never inherits: one step is 0.5 m), and eligibility traces (lambda 0.3,
     # docs/learning.md's pick on the cross).
     "near_inherit": ("default", ["state_space.inherit_radius=0.45"]),
+    # ... and a new state inheriting from its own unit's states only (the same situation), not
+    # the group's (which links situations in a row: a wall ahead and the opening beside it).
+    "own_inherit": ("default", ["state_space.inherit_scope=same_unit"]),
     "traces": ("default", ["q_learning.trace_decay=0.3"]),
 }
 #: What a probe column is, for the file's header.
 PROBES = {
     "near_inherit": "`near_inherit` inherits within 0.45 m instead of 0.6 m.",
     "traces": "`traces` adds eligibility traces (lambda 0.3, docs/learning.md).",
+    "own_inherit": "`own_inherit`: a new state inherits from its unit's own states only "
+    "(`state_space.inherit_scope = same_unit`), not from its group's.",
 }
 #: The columns of the default table.
 PRESETS = ("default", "grid", "grid_inherit")
