@@ -81,6 +81,7 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
     # ... and a new state inheriting from its own unit's states only (the same situation), not
     # the group's (which links situations in a row: a wall ahead and the opening beside it).
     "own_inherit": ("default", ["state_space.inherit_scope=same_unit"]),
+    "own_first_inherit": ("default", ["state_space.inherit_scope=same_unit_first"]),
     "traces": ("default", ["q_learning.trace_decay=0.3"]),
 }
 #: What a probe column is, for the file's header.
@@ -89,6 +90,8 @@ PROBES = {
     "traces": "`traces` adds eligibility traces (lambda 0.3, docs/learning.md).",
     "own_inherit": "`own_inherit`: a new state inherits from its unit's own states only "
     "(`state_space.inherit_scope = same_unit`), not from its group's.",
+    "own_first_inherit": "`own_first_inherit`: from its unit's own states first, else its "
+    "group's (`same_unit_first`).",
 }
 #: The columns of the default table.
 PRESETS = ("default", "grid", "grid_inherit")
