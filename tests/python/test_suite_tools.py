@@ -93,15 +93,21 @@ def test_a_tiny_suite_runs_and_writes_its_table(tmp_path, monkeypatch):
         suite.main()
 
 
-def test_suite_presets_choose_the_columns_and_the_figure_follows_the_table(tmp_path, monkeypatch):
+def tiny_suite(tmp_path, monkeypatch, name: str, presets: str, *extra: str):
+    """tools/suite.py on the corridor, one seed, two episodes: (module, argv, the file)."""
     suite = tool("suite")
     monkeypatch.setattr(suite, "EPISODES", {**suite.EPISODES, "corridor": 2})
-    out = tmp_path / "suite_frontier.md"
     argv = ["suite.py", "--mazes", "corridor", "--seeds", "1", "--work", str(tmp_path / "w")]
-    presets = ["--presets", "frontier,grid_inherit_frontier", "--workers", "1"]
-    monkeypatch.setattr("sys.argv", [*argv, "--out", str(out), *presets])
+    run = [*argv, "--out", str(tmp_path / name), "--presets", presets, "--workers", "1"]
+    monkeypatch.setattr("sys.argv", [*run, *extra])
     assert suite.main() == 0
-    text = out.read_text()
+    return suite, argv, (tmp_path / name).read_text()
+
+
+def test_suite_presets_choose_the_columns_and_the_figure_follows_the_table(tmp_path, monkeypatch):
+    suite, argv, text = tiny_suite(
+        tmp_path, monkeypatch, "suite_frontier.md", "frontier,grid_inherit_frontier"
+    )
     header = "| maze (episodes) | frontier | grid_inherit_frontier | bar: frontier |"
     assert header in text
     assert "(vs grid_inherit_frontier)" in text
@@ -118,22 +124,14 @@ def test_suite_presets_choose_the_columns_and_the_figure_follows_the_table(tmp_p
 
 
 def test_a_suite_on_tuning_seeds_says_so_and_names_its_probes(tmp_path, monkeypatch):
-    suite = tool("suite")
-    monkeypatch.setattr(suite, "EPISODES", {**suite.EPISODES, "corridor": 2})
-    out = tmp_path / "suite_tuning.md"
-    argv = ["suite.py", "--mazes", "corridor", "--seeds", "1", "--work", str(tmp_path / "w")]
-    presets = ["--presets", "near_inherit,grid", "--workers", "1"]
-    monkeypatch.setattr("sys.argv", [*argv, "--out", str(out), *presets, "--tuning"])
-    assert suite.main() == 0
-    text = out.read_text()
+    suite, _, text = tiny_suite(tmp_path, monkeypatch, "tuning.md", "near_inherit,grid", "--tuning")
     assert "--presets near_inherit,grid --tuning`" in text  # the command that made it
     assert "**Tuning seeds**" in text and "Seeds nobody tuned on" not in text
     assert suite.PROBES["near_inherit"] in text and suite.PROBES["traces"] not in text
     run = next((tmp_path / "w" / "corridor" / "near_inherit" / "runs").iterdir())
     assert "inherit_radius = 0.45" in (run / "config.toml").read_text()
-    monkeypatch.setattr("sys.argv", [*argv, "--out", str(out), *presets])
-    assert suite.main() == 0  # the same runs, held-out wording
-    assert "Seeds nobody tuned on" in out.read_text()
+    _, _, text = tiny_suite(tmp_path, monkeypatch, "tuning.md", "near_inherit,grid")
+    assert "Seeds nobody tuned on" in text  # the same runs, held-out wording
 
 
 def test_every_suite_variant_is_its_preset_with_its_overrides():
