@@ -15,7 +15,8 @@ end; the verdict columns apply issue 12's bar to each GTSOM preset against the s
 
 Usage: .venv/bin/python tools/suite.py [--mazes cross,t_maze,...] [--seeds 2000-2019]
 [--work sweeps/suite] [--out docs/results/suite_default.md] [--workers N]
-[--presets default,grid,grid_inherit] (the columns; any of VARIANTS)
+[--presets default,grid,grid_inherit] (the columns; any of VARIANTS) [--tuning] (the seeds
+were looked at: the file says so)
 """
 
 from __future__ import annotations
@@ -78,11 +79,12 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
     # then almost never inherits: one step is 0.5 m), and eligibility traces (lambda 0.3,
     # docs/learning.md's pick on the cross).
     "near_inherit": ("default", ["state_space.inherit_radius=0.45"]),
-    # ... and a new state inheriting from its own unit's states only (the same situation), not
-    # the group's (which links situations in a row: a wall ahead and the opening beside it).
+    "traces": ("default", ["q_learning.trace_decay=0.3"]),
+    # ... and a new state inheriting from its own unit's states (the same situation) only, or
+    # first, instead of the group's (which links situations in a row: a wall ahead and the
+    # opening beside it).
     "own_inherit": ("default", ["state_space.inherit_scope=same_unit"]),
     "own_first_inherit": ("default", ["state_space.inherit_scope=same_unit_first"]),
-    "traces": ("default", ["q_learning.trace_decay=0.3"]),
 }
 #: What a probe column is, for the file's header.
 PROBES = {
