@@ -74,19 +74,17 @@ VARIANTS: dict[str, tuple[str, list[str]]] = {
     "grid_inherit_planning": ("grid_inherit", ext.PLANNING),
     "frontier": ("default", [*ext.FRONTIER_OPTIMISM, *ext.OWN_STATES_FIRST]),
     "grid_inherit_frontier": ("grid_inherit", ext.FRONTIER_OPTIMISM),
-    # Probes of why the default loses on the labyrinth and the office (tuning seeds only,
-    # docs/results.md): inheritance within 0.45 m instead of 0.6 m (under sharing a new state
-    # then almost never inherits: one step is 0.5 m), and eligibility traces (lambda 0.3,
-    # docs/learning.md's pick on the cross).
+    # Probes of why the default loses on the labyrinth and the office (docs/results.md, "The
+    # labyrinth and the office"): PROBES says what each is.
     "near_inherit": ("default", ["state_space.inherit_radius=0.45"]),
     "traces": ("default", ["q_learning.trace_decay=0.3"]),
-    # ... and a new state inheriting from its own unit's states (the same situation) only, or
-    # first, instead of the group's (which links situations in a row: a wall ahead and the
-    # opening beside it).
     "own_inherit": ("default", ["state_space.inherit_scope=same_unit"]),
     "own_first_inherit": ("default", ["state_space.inherit_scope=same_unit_first"]),
 }
-#: What a probe column is, for the file's header.
+#: What a probe column is, for the file's header. Under sharing a new state inheriting within
+#: 0.45 m almost never finds a state to inherit from (one step is 0.5 m); a unit's own states
+#: are the same situation, a group links the situations passed in a row (a wall ahead and the
+#: opening beside it).
 PROBES = {
     "near_inherit": "`near_inherit` inherits within 0.45 m instead of 0.6 m.",
     "traces": "`traces` adds eligibility traces (lambda 0.3, docs/learning.md).",
