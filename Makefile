@@ -7,7 +7,7 @@ PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc)
 BUILD ?= build/cmake-release
 ASAN_BUILD ?= build/cmake-asan
-EXTRAS ?= test
+EXTRAS ?= test,ros2
 # Warnings are errors under CI (CI=true) and wherever WERROR=ON is given.
 WERROR ?= $(if $(CI),ON,OFF)
 

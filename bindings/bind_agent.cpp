@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "bindings.hpp"
@@ -174,6 +175,45 @@ agent also raises while its world or mapper is busy in a call of its own.
            py::arg("start_index"),
            "start an episode at maze.starts[start_index] (IndexError for a bad index)")
       .def("step", guarded(&Agent::step), "one primitive step of the running episode")
+      .def(
+          "begin_episode",
+          [](Agent& a, const RangeScan& scan, const Pose2D& start_pose) {
+            WorldStep first;
+            first.scan = scan;
+            first.true_pose = start_pose;
+            idle(a).begin_episode(first);
+          },
+          py::arg("scan"), py::arg("start_pose"),
+          "start an episode on an observation made outside the agent (a live robot): the scan "
+          "at the start and the start pose the mapper is told; the agent's world is not "
+          "touched. ValueError for a scan of another ray count than world.n_rays")
+      .def("choose_action", guarded(&Agent::choose_action),
+           "the action of the current state (0 left, 1 right, 2 forward), chosen as step() "
+           "chooses it; once per step, then observe() what it did")
+      .def(
+          "observe",
+          [](Agent& a, const RangeScan& scan, const Odometry& odometry, double reward,
+             Outcome outcome, int episode_step, const std::optional<Pose2D>& true_pose) {
+            WorldStep ws;
+            ws.scan = scan;
+            ws.odometry = odometry;
+            ws.reward = reward;
+            ws.outcome = outcome;
+            ws.episode_step = episode_step;
+            if (true_pose) {
+              ws.true_pose = *true_pose;
+            } else {
+              const double nan = std::numeric_limits<double>::quiet_NaN();
+              ws.true_pose = Pose2D{nan, nan, nan};
+            }
+            return idle(a).observe(ws);
+          },
+          py::arg("scan"), py::arg("odometry"), py::arg("reward"), py::arg("outcome"),
+          py::arg("episode_step"), py::arg("true_pose") = py::none(),
+          "what the chosen action did, observed outside the agent: the scan and odometry "
+          "increment after it, the task's reward and outcome (RUNNING, or how the episode "
+          "ends), the episode's step count, and the true pose when known (the mapper's error "
+          "figures). Returns the AgentStep, as step() does")
       .def_property_readonly("in_episode", guarded(&Agent::in_episode))
       .def(
           "run_episode",

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <istream>
+#include <limits>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -94,12 +95,23 @@ struct Agent::Impl {
   // Clustering level on one observation: winner, pose, state (created and given Q-values
   // when new). At an episode start the mapper is told the start pose instead of an update.
   void observe(const WorldStep& ws, bool episode_start) {
+    // A no return (a real scanner's, `valid` 0; the simulator has none) reads as the
+    // reduction reads a sector without a return: 1, nothing seen.
+    const std::vector<std::uint8_t>& valid = ws.scan.valid;
     if (params.gtsom_input.sectors > 0) {
-      reduce_ranges(ws.scan.ranges.data(), static_cast<int>(ws.scan.ranges.size()),
-                    params.gtsom_input.sectors, clip, inputs.data());
+      const double* ranges = ws.scan.ranges.data();
+      if (!valid.empty()) {
+        masked.assign(ws.scan.ranges.begin(), ws.scan.ranges.end());
+        for (std::size_t i = 0; i < masked.size(); ++i)
+          if (valid[i] == 0) masked[i] = std::numeric_limits<double>::quiet_NaN();
+        ranges = masked.data();
+      }
+      reduce_ranges(ranges, static_cast<int>(ws.scan.ranges.size()), params.gtsom_input.sectors,
+                    clip, inputs.data());
     } else {
       const double inv_range = 1.0 / ws.scan.range_max;
-      for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i] = ws.scan.ranges[i] * inv_range;
+      for (std::size_t i = 0; i < inputs.size(); ++i)
+        inputs[i] = valid.empty() || valid[i] != 0 ? ws.scan.ranges[i] * inv_range : 1.0;
     }
     const GtsomStep g = gtsom.step(inputs.data());
     for (UnitId unit : g.removed) {
@@ -107,6 +119,9 @@ struct Agent::Impl {
       if (!moved_priors.empty()) moved_priors.erase(unit);
     }
     bonus = 0.0;
+    // An observation from outside without a ground truth has a NaN true pose: none for the
+    // mapper (no error statistics; the ground_truth mode refuses it).
+    const Pose2D* truth = std::isnan(ws.true_pose.x) ? nullptr : &ws.true_pose;
     if (episode_start) {
       mapper.reset_episode(ws.true_pose, &ws.scan);
     } else if (params.exploration.frontier_bonus > 0.0) {
@@ -114,14 +129,14 @@ struct Agent::Impl {
       const double r = params.exploration.frontier_radius;
       const Pose2D before = mapper.pose();
       const CellCount c0 = mapper.count_cells(before.x, before.y, r);
-      mapper.update(ws.scan, ws.odometry, &ws.true_pose);
+      mapper.update(ws.scan, ws.odometry, truth);
       const CellCount c1 = mapper.count_cells(before.x, before.y, r);
       // Clamped: a cell can (rarely) fall back to exactly 0.5 under hits and misses.
       const double gained = c0.unknown > c1.unknown ? double(c0.unknown - c1.unknown) : 0.0;
       const double res = mapper.params().resolution;
       bonus = params.exploration.frontier_bonus * gained * res * res;
     } else {
-      mapper.update(ws.scan, ws.odometry, &ws.true_pose);
+      mapper.update(ws.scan, ws.odometry, truth);
     }
     winner = g.winner;
     pose = mapper.pose();
@@ -173,6 +188,16 @@ struct Agent::Impl {
     in_episode = false;
   }
 
+  // Observations from outside must have the world's ray count (the network's input size).
+  void check_scan(const RangeScan& scan, const char* where) const {
+    const auto n = static_cast<std::size_t>(params.world.n_rays);
+    if (scan.ranges.size() != n || (!scan.valid.empty() && scan.valid.size() != n)) {
+      throw std::invalid_argument(std::string(where) + ": the scan has " +
+                                  std::to_string(scan.ranges.size()) +
+                                  " rays, the agent's world.n_rays is " + std::to_string(n));
+    }
+  }
+
   AgentParams params;
   World world;
   Gtsom gtsom;
@@ -181,6 +206,7 @@ struct Agent::Impl {
   QLearner learner;
 
   std::vector<double> inputs;  // the network's input (normalised or reduced scan), reused
+  std::vector<double> masked;  // a scan with no returns as NaN, for the reduction, reused
   double clip = 0.0;           // the reduction's clipping distance, metres (sectors > 0)
   StateObservation obs;
   StateQuery query;  // reused every step (its winner_group keeps its capacity)
@@ -188,6 +214,7 @@ struct Agent::Impl {
   Pose2D pose;
   double bonus = 0.0;  // learning-only frontier bonus of the last observation
   bool in_episode = false;
+  int pending_action = -1;  // chosen by choose_action, not yet observed; -1: none
   double episode_reward = 0.0;
   int episode_steps = 0;
   std::int64_t total_steps = 0;
@@ -242,12 +269,45 @@ void Agent::start_episode(const WorldStep& ws) {
 AgentStep Agent::step() {
   Impl& m = *impl_;
   if (!m.in_episode) throw std::logic_error("Agent.step: no episode is running (begin_episode)");
+  const int action = choose_action();
+  return apply(action, m.world.step(static_cast<Action>(action)));
+}
+
+void Agent::begin_episode(const WorldStep& first) {
+  if (impl_->in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
+  impl_->check_scan(first.scan, "Agent.begin_episode");
+  start_episode(first);
+}
+
+int Agent::choose_action() {
+  Impl& m = *impl_;
+  if (!m.in_episode) {
+    throw std::logic_error("Agent.choose_action: no episode is running (begin_episode)");
+  }
+  if (m.pending_action >= 0) {
+    throw std::logic_error("Agent.choose_action: the action chosen last awaits observe()");
+  }
+  // Learning off (greedy evaluation): the greedy action, no reward to the learner, no update.
+  m.pending_action =
+      m.learning ? m.learner.act(m.obs.state) : m.learner.sample_greedy_action(m.obs.state);
+  return m.pending_action;
+}
+
+AgentStep Agent::observe(const WorldStep& ws) {
+  Impl& m = *impl_;
+  if (!m.in_episode || m.pending_action < 0) {
+    throw std::logic_error("Agent.observe: no action awaits its observation (choose_action)");
+  }
+  m.check_scan(ws.scan, "Agent.observe");
+  return apply(m.pending_action, ws);
+}
+
+AgentStep Agent::apply(int action, const WorldStep& ws) {
+  Impl& m = *impl_;
+  m.pending_action = -1;
   AgentStep out;
   out.episode = static_cast<std::int64_t>(m.history.size());
-  // Learning off (greedy evaluation): the greedy action, no reward to the learner, no update.
-  out.action =
-      m.learning ? m.learner.act(m.obs.state) : m.learner.sample_greedy_action(m.obs.state);
-  const WorldStep& ws = m.world.step(static_cast<Action>(out.action));
+  out.action = action;
   m.episode_reward += ws.reward;  // the task's reward only: bonuses are for the learner
   ++m.episode_steps;
   ++m.total_steps;

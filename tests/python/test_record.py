@@ -71,7 +71,7 @@ def test_the_bag_matches_episodes_csv_and_the_trace(runs):
         "/odom",
         "/tf",
         "/ground_truth",
-        "/estimated_pose",
+        "/gtsom_nav/pose",
         "/gtsom/winner",
         "/gtsom/group",
     ):
@@ -81,13 +81,19 @@ def test_the_bag_matches_episodes_csv_and_the_trace(runs):
     assert stamps == sorted(set(stamps))
     trace = rec.agent.trace()
     keep = np.isin(trace["episode"], [e - 1 for e in RECORD])
-    truth = np.array([(m.pose.position.x, m.pose.position.y) for _, m in got["/ground_truth"]])
+    truth = np.array(
+        [(m.pose.pose.position.x, m.pose.pose.position.y) for _, m in got["/ground_truth"]]
+    )
     assert np.array_equal(truth, np.c_[trace["true_x"][keep], trace["true_y"][keep]])
-    est = got["/estimated_pose"]
+    est = [(stamp, m.pose) for stamp, m in got["/gtsom_nav/pose"]]  # with covariance
     assert np.array_equal([m.pose.position.x for _, m in est], trace["est_x"][keep])
     heading = [
         yaw_from_quaternion(*(getattr(m.pose.orientation, k) for k in "xyzw")) for _, m in est
     ]
+    # The covariance: ROS's 6x6 (x, y, z, roll, pitch, yaw), the mapper's 3x3 at x, y, yaw.
+    cov = np.array([m.covariance for _, m in est]).reshape(-1, 6, 6)
+    assert (cov[:, 2, :] == 0).all() and (cov[:, [0, 5], [0, 5]] >= 0).all()
+    assert (cov[:, 0, 0] > 0).any()  # zero at each start (the pose is told), then grows
     assert np.allclose(
         np.remainder(np.array(heading) - trace["est_theta"][keep] + math.pi, 2 * math.pi) - math.pi,
         0,

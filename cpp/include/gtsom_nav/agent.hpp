@@ -152,8 +152,29 @@ class Agent {
   /// begin_episode() at maze().starts()[start_index] instead of a random start (World::reset_at;
   /// std::out_of_range for a bad index).
   void begin_episode(int start_index);
-  /// One primitive step of the running episode. Throws std::logic_error outside an episode.
+  /// One primitive step of the running episode: choose_action(), the world steps, observe().
+  /// Throws std::logic_error outside an episode.
   AgentStep step();
+
+  // ---- observations from outside (a live robot: gtsom_nav.ros) ---------------------------
+  // The same per-step logic as step(), with the world's part done by the caller: the agent's
+  // own world is not touched. A step is choose_action() then observe() of what the action did.
+  /// Start an episode on an observation made elsewhere: `first.scan` (the world's sensor
+  /// layout: world.n_rays rays) and `first.true_pose`, the start pose the mapper is told (as
+  /// begin_episode tells it the world's start). Throws std::logic_error while an episode runs,
+  /// std::invalid_argument for a scan of another ray count.
+  void begin_episode(const WorldStep& first);
+  /// The action of the running episode's current state, chosen as step() chooses it (the
+  /// learner's epsilon-greedy draw, or greedy with learning off); once per step. Throws
+  /// std::logic_error outside an episode or when the last chosen action awaits observe().
+  int choose_action();
+  /// What the chosen action did, observed elsewhere: `ws.scan` and `ws.odometry` after it, the
+  /// task's `ws.reward` and `ws.outcome` (running, or goal / collision / timeout: the episode
+  /// ends), `ws.true_pose` (for the mapper's error figures and its ground_truth mode only; NaN
+  /// when unknown) and `ws.episode_step`. A ray flagged invalid in `scan.valid` (no return)
+  /// feeds the network as a ray that saw nothing. Returns the AgentStep as step() does. Throws std::logic_error without a
+  /// chosen action, std::invalid_argument for a scan of another ray count.
+  AgentStep observe(const WorldStep& ws);
   /// Whether an episode is running.
   bool in_episode() const;
   /// A whole episode (begin_episode, then step until it ends); its record is appended to
@@ -230,6 +251,7 @@ class Agent {
 
  private:
   void start_episode(const WorldStep& ws);
+  AgentStep apply(int action, const WorldStep& ws);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -68,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         hint = (
             "; the run folder holds the last checkpoint (resume with --resume DIR)"
-            if args.command == "run"
+            if args.command == "run" or (args.command == "ros" and args.mode == "learn")
             else ""
         )
         print(f"\n{name}: interrupted{hint}", file=sys.stderr)

@@ -17,6 +17,7 @@ from gtsom_nav.cli.args import (
 from gtsom_nav.cli.logs import add_log_parsers
 from gtsom_nav.experiments.backends import BACKENDS
 from gtsom_nav.experiments.plan import DEFAULT_SEEDS
+from gtsom_nav.ros.cli import add_ros_parsers
 
 __all__ = ["add_demo_parser", "add_sweep_parser", "build_parser"]
 
@@ -42,7 +43,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--record",
         metavar="EPISODES",
         help="write these episodes (1,5,100-110) into a ROS 2 bag (MCAP), record/ in the run "
-        "folder: /scan, /odom, /tf, /tf_static, /ground_truth, /estimated_pose, /gtsom/winner, "
+        "folder: /scan, /odom, /tf, /tf_static, /ground_truth, /gtsom_nav/pose, /gtsom/winner, "
         "/gtsom/group, /map at each one's end (the [ros] extra)",
     )
     run.set_defaults(func=commands.cmd_run)
@@ -138,6 +139,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_demo_parser(sub)
     add_log_parsers(sub)
+    add_ros_parsers(sub)
     return parser
 
 

@@ -14,15 +14,18 @@ strictly increasing across episodes)::
     /tf              odom -> base_link (the same pose) and map -> odom (the mapper's
                      estimate: map -> base_link = map -> odom * odom -> base_link)
     /tf_static       base_link -> laser: zero (the simulated laser is at the robot's centre)
-    /ground_truth    geometry_msgs/PoseStamped, frame map: the simulator's true pose
-    /estimated_pose  geometry_msgs/PoseStamped, frame map: the mapper's estimate
+    /ground_truth    nav_msgs/Odometry map -> base_link: the simulator's true pose
+    /gtsom_nav/pose  geometry_msgs/PoseWithCovarianceStamped, frame map: the mapper's
+                     estimate and its covariance
     /gtsom/winner    std_msgs/Int32: the GTSOM's winning unit id after the observation
     /gtsom/group     std_msgs/Int32: the winner's group, 1-based, as Gtsom.group_labels()
                      numbers them at that moment (groups are renumbered as the network grows)
     /map             nav_msgs/OccupancyGrid, frame map, at each recorded episode's end: the
                      learnt grid (0-100; -1 unknown: probability exactly 0.5)
 
-The map frame is the maze's frame (the simulator's world). Recording steps the agent one
+The map frame is the maze's frame (the simulator's world). /scan, /odom, /ground_truth,
+/gtsom_nav/pose and /map are the topics and types of a live run (``gtsom-nav sim --ros`` and
+``gtsom-nav ros``, :mod:`gtsom_nav.ros`), built by the same code (:mod:`gtsom_nav.io.ros_msgs`). Recording steps the agent one
 primitive step at a time (``Agent.step``) instead of ``run_episode``: the same episode, bit
 for bit (a test compares the runs' episodes.csv and checkpoints).
 """
@@ -36,20 +39,24 @@ from collections.abc import Collection
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 
 from gtsom_nav._core import Outcome
 from gtsom_nav.analysis.gtsom import group_of_units
-from gtsom_nav.io.ros_msgs import LASER_SCAN, ODOMETRY, TF_MESSAGE, Ros2BagWriter
+from gtsom_nav.io.ros_msgs import (
+    LASER_SCAN,
+    OCCUPANCY_GRID,
+    ODOMETRY,
+    POSE_WITH_COVARIANCE_STAMPED,
+    TF_MESSAGE,
+    Ros2BagWriter,
+)
 
 __all__ = ["RECORD_FOLDER", "EpisodeRecorder", "parse_episodes"]
 
 #: The bag's folder in the run folder.
 RECORD_FOLDER = "record"
 START_NS = 1_000_000_000
-POSE_STAMPED = "geometry_msgs/msg/PoseStamped"
 INT32 = "std_msgs/msg/Int32"
-OCCUPANCY_GRID = "nav_msgs/msg/OccupancyGrid"
 
 
 def parse_episodes(spec: str, total: int) -> list[int]:
@@ -106,8 +113,8 @@ class EpisodeRecorder:
             ("/odom", ODOMETRY),
             ("/tf", TF_MESSAGE),
             ("/tf_static", TF_MESSAGE),
-            ("/ground_truth", POSE_STAMPED),
-            ("/estimated_pose", POSE_STAMPED),
+            ("/ground_truth", ODOMETRY),
+            ("/gtsom_nav/pose", POSE_WITH_COVARIANCE_STAMPED),
             ("/gtsom/winner", INT32),
             ("/gtsom/group", INT32),
             ("/map", OCCUPANCY_GRID),
@@ -122,7 +129,14 @@ class EpisodeRecorder:
         self.bag.__exit__(None, None, None)
 
     def _write(
-        self, stamp: int, step: Any, odom: tuple, estimate: tuple, winner: int, group: int
+        self,
+        stamp: int,
+        step: Any,
+        odom: tuple,
+        estimate: tuple,
+        covariance: Any,
+        winner: int,
+        group: int,
     ) -> None:
         b, T = self.bag.build, self.types
         if not self.static_written:
@@ -132,26 +146,7 @@ class EpisodeRecorder:
                 b["tf"]([b["transform"](stamp, "base_link", "laser", 0.0, 0.0, 0.0)]),
             )
             self.static_written = True
-        scan = step.scan
-        ranges = np.asarray(scan.ranges, dtype=np.float64)
-        ranges = np.where(ranges >= scan.range_max, np.inf, ranges).astype(np.float32)
-        n = ranges.size
-        self.bag.write(
-            "/scan",
-            stamp,
-            T[LASER_SCAN](
-                header=b["header"](stamp, "laser"),
-                angle_min=float(scan.angle_min),
-                angle_max=float(scan.angle_min + (n - 1) * scan.angle_increment),
-                angle_increment=float(scan.angle_increment),
-                time_increment=0.0,
-                scan_time=0.0,
-                range_min=0.0,
-                range_max=float(scan.range_max),
-                ranges=ranges,
-                intensities=np.zeros(0, dtype=np.float32),
-            ),
-        )
+        self.bag.write("/scan", stamp, b["range_scan"](stamp, "laser", step.scan))
         self.bag.write("/odom", stamp, b["odometry"](stamp, "odom", "base_link", *odom))
         map_odom = _compose(estimate, _inverse(odom))
         self.bag.write(
@@ -165,31 +160,16 @@ class EpisodeRecorder:
             ),
         )
         truth = tuple(step.true_pose)
-        for topic, pose in (("/ground_truth", truth), ("/estimated_pose", estimate)):
-            self.bag.write(
-                topic,
-                stamp,
-                T[POSE_STAMPED](header=b["header"](stamp, "map"), pose=b["pose"](*pose)),
-            )
+        self.bag.write("/ground_truth", stamp, b["odometry"](stamp, "map", "base_link", *truth))
+        self.bag.write(
+            "/gtsom_nav/pose", stamp, b["pose_with_covariance"](stamp, "map", *estimate, covariance)
+        )
         self.bag.write("/gtsom/winner", stamp, T[INT32](data=int(winner)))
         self.bag.write("/gtsom/group", stamp, T[INT32](data=int(group)))
 
     def _write_map(self, stamp: int, agent: Any) -> None:
-        b, T = self.bag.build, self.types
         grid = agent.mapper.occupancy_grid()
-        p = np.asarray(grid.probability, dtype=np.float64).reshape(grid.height, grid.width)
-        data = np.where(p == 0.5, -1, np.rint(100.0 * p)).astype(np.int8).ravel()
-        stamp_msg = b["header"](stamp, "map").stamp
-        info = T["nav_msgs/msg/MapMetaData"](
-            map_load_time=stamp_msg,
-            resolution=float(grid.resolution),
-            width=grid.width,
-            height=grid.height,
-            origin=b["pose"](float(grid.origin_x), float(grid.origin_y), 0.0),
-        )
-        self.bag.write(
-            "/map", stamp, T[OCCUPANCY_GRID](header=b["header"](stamp, "map"), info=info, data=data)
-        )
+        self.bag.write("/map", stamp, self.bag.build["occupancy_grid"](stamp, "map", grid))
 
     def run_episode(self, agent: Any) -> Any:
         """One episode of ``agent`` (as ``agent.run_episode()`` would run it), written to the
@@ -204,7 +184,7 @@ class EpisodeRecorder:
         step = agent.world.last_step
         start = tuple(step.true_pose)
         odom = start
-        pending = (stamp_of(0), step, odom, tuple(agent.mapper.pose))
+        pending = (stamp_of(0), step, odom, tuple(agent.mapper.pose), agent.mapper.covariance)
         first, k = True, 0
         while True:
             s = agent.step()
@@ -224,6 +204,7 @@ class EpisodeRecorder:
                 step,
                 odom,
                 tuple(s.estimated_pose),
+                agent.mapper.covariance,
                 s.winner,
                 labels.get(int(s.winner), -1) + 1,
             )

@@ -1,7 +1,10 @@
-"""The ROS messages of gtsom-nav's bags, built with ``rosbags`` (the ``ros`` extra, imported on
-first use): the message type names, :func:`ros_messages` (builders for a ROS 1 or ROS 2 type
-store) and :class:`Ros2BagWriter` (a ROS 2 bag, MCAP or sqlite3, written message by message).
-Used by :mod:`gtsom_nav.io.ros_bag` (logs) and ``gtsom-nav run --record``."""
+"""The ROS messages of gtsom-nav, built with ``rosbags`` (the ``ros`` extra, imported on first
+use) for bags or with rclpy's message classes for live topics: the message type names,
+:func:`ros_messages` (builders for a ROS 1 or ROS 2 type store, or rclpy's:
+:mod:`gtsom_nav.ros.messages`) and :class:`Ros2BagWriter` (a ROS 2 bag, MCAP or sqlite3,
+written message by message). Used by :mod:`gtsom_nav.io.ros_bag` (logs), ``gtsom-nav run
+--record``, ``gtsom-nav ros`` and ``gtsom-nav sim --ros``: one builder per message, so that a
+recorded run and a live one carry the same messages."""
 
 from __future__ import annotations
 
@@ -15,7 +18,10 @@ from gtsom_nav.io.scan_log import ScanLog, quaternion_from_yaw
 
 __all__ = [
     "LASER_SCAN",
+    "OCCUPANCY_GRID",
     "ODOMETRY",
+    "POSE_STAMPED",
+    "POSE_WITH_COVARIANCE_STAMPED",
     "STORAGES",
     "TF_MESSAGE",
     "Ros2BagWriter",
@@ -26,6 +32,9 @@ __all__ = [
 LASER_SCAN = "sensor_msgs/msg/LaserScan"
 ODOMETRY = "nav_msgs/msg/Odometry"
 TF_MESSAGE = "tf2_msgs/msg/TFMessage"
+OCCUPANCY_GRID = "nav_msgs/msg/OccupancyGrid"
+POSE_STAMPED = "geometry_msgs/msg/PoseStamped"
+POSE_WITH_COVARIANCE_STAMPED = "geometry_msgs/msg/PoseWithCovarianceStamped"
 #: The storages :func:`write_ros2_bag` writes.
 STORAGES = ("mcap", "sqlite3")
 
@@ -44,10 +53,17 @@ def rosbags_modules() -> Any:
     return rosbags
 
 
-def ros_messages(typestore: Any) -> dict[str, Any]:
-    """Builders of the messages a bag of ours holds, for ``typestore`` (ROS 1 or ROS 2)."""
+def _same(values: np.ndarray) -> Any:
+    return values
+
+
+def ros_messages(typestore: Any, sequence: Any = _same) -> dict[str, Any]:
+    """Builders of the messages a bag of ours holds, for ``typestore`` (ROS 1 or ROS 2; its
+    ``types`` maps a type name to its class). ``sequence`` turns a numpy array into what the
+    classes take for a variable-length array (rosbags: the array itself; rclpy: an
+    ``array.array``)."""
     T = typestore.types
-    ros1 = "seq" in T["std_msgs/msg/Header"].__dataclass_fields__
+    ros1 = "seq" in getattr(T["std_msgs/msg/Header"], "__dataclass_fields__", {})
     Time = T["builtin_interfaces/msg/Time"]
     Vector3, Quaternion = T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Quaternion"]
 
@@ -97,9 +113,62 @@ def ros_messages(typestore: Any) -> dict[str, Any]:
             scan_time=0.0,
             range_min=log.range_min,
             range_max=log.range_max,
-            ranges=ranges.astype(np.float32),  # NaN: no return (REP 117's invalid reading)
-            intensities=np.zeros(0, dtype=np.float32),
+            ranges=sequence(ranges.astype(np.float32)),  # NaN: no return (REP 117's invalid)
+            intensities=sequence(np.zeros(0, dtype=np.float32)),
         )
+
+    def range_scan(stamp_ns: int, frame: str, scan: Any) -> Any:
+        """A RangeScan of the simulator's: a ray with no echo (it reads exactly range_max) is
+        +inf (REP 117: nothing within range)."""
+        values = np.asarray(scan.ranges, dtype=np.float64)
+        values = np.where(values >= scan.range_max, np.inf, values).astype(np.float32)
+        n = values.size
+        return T[LASER_SCAN](
+            header=header(stamp_ns, frame),
+            angle_min=float(scan.angle_min),
+            angle_max=float(scan.angle_min + (n - 1) * scan.angle_increment),
+            angle_increment=float(scan.angle_increment),
+            time_increment=0.0,
+            scan_time=0.0,
+            range_min=0.0,
+            range_max=float(scan.range_max),
+            ranges=sequence(values),
+            intensities=sequence(np.zeros(0, dtype=np.float32)),
+        )
+
+    def pose_stamped(stamp_ns: int, frame: str, x: float, y: float, yaw: float) -> Any:
+        return T[POSE_STAMPED](header=header(stamp_ns, frame), pose=pose(x, y, yaw))
+
+    def pose_with_covariance(
+        stamp_ns: int, frame: str, x: float, y: float, yaw: float, covariance: Any
+    ) -> Any:
+        """``covariance``: the 3x3 (x, y, yaw) covariance, placed into ROS's 6x6 (x, y, z,
+        roll, pitch, yaw)."""
+        c = np.asarray(covariance, dtype=np.float64).reshape(3, 3)
+        full = np.zeros((6, 6))
+        index = (0, 1, 5)
+        for i in range(3):
+            for j in range(3):
+                full[index[i], index[j]] = c[i, j]
+        return T[POSE_WITH_COVARIANCE_STAMPED](
+            header=header(stamp_ns, frame),
+            pose=T["geometry_msgs/msg/PoseWithCovariance"](
+                pose=pose(x, y, yaw), covariance=full.ravel()
+            ),
+        )
+
+    def occupancy_grid(stamp_ns: int, frame: str, grid: Any) -> Any:
+        """A GridMapper's OccupancyGrid: 0-100, -1 unknown (probability exactly 0.5)."""
+        p = np.asarray(grid.probability, dtype=np.float64).reshape(grid.height, grid.width)
+        data = np.where(p == 0.5, -1, np.rint(100.0 * p)).astype(np.int8).ravel()
+        info = T["nav_msgs/msg/MapMetaData"](
+            map_load_time=header(stamp_ns, frame).stamp,
+            resolution=float(grid.resolution),
+            width=grid.width,
+            height=grid.height,
+            origin=pose(float(grid.origin_x), float(grid.origin_y), 0.0),
+        )
+        return T[OCCUPANCY_GRID](header=header(stamp_ns, frame), info=info, data=sequence(data))
 
     return {
         "header": header,
@@ -107,6 +176,10 @@ def ros_messages(typestore: Any) -> dict[str, Any]:
         "transform": transform,
         "odometry": odometry,
         "scan": scan,
+        "range_scan": range_scan,
+        "pose_stamped": pose_stamped,
+        "pose_with_covariance": pose_with_covariance,
+        "occupancy_grid": occupancy_grid,
         "tf": lambda ts: T[TF_MESSAGE](transforms=list(ts)),
     }
 
