@@ -17,7 +17,7 @@ from ros2_support import new_domain
 from sensor_msgs.msg import LaserScan
 
 from conftest import small_config
-from gtsom_nav import ray_layout
+from gtsom_nav._core import ray_layout
 from gtsom_nav.ros.messages import builders
 from gtsom_nav.ros.node import AgentNode
 from gtsom_nav.ros.session import LiveRun
@@ -44,7 +44,7 @@ class Robot:
         self.commands: list[Twist] = []
         self.node.create_subscription(Twist, "/cmd_vel", self.commands.append, 10)
         self.build = builders()
-        self.layout = ray_layout(n_rays, fov)
+        self.angle_min, self.increment = ray_layout(n_rays, fov)
         self.n_rays, self.range_max = n_rays, range_max
 
     def moves(self):
@@ -53,9 +53,9 @@ class Robot:
     def scan(self, stamp, ranges=None, frame="laser"):
         ranges = [1.0] * self.n_rays if ranges is None else ranges
         msg = LaserScan(header=self.build["header"](stamp, frame))
-        msg.angle_min = float(self.layout.angle_min)
-        msg.angle_increment = float(self.layout.angle_increment)
-        msg.angle_max = float(self.layout.angle_min + (len(ranges) - 1) * self.layout.angle_increment)
+        msg.angle_min = float(self.angle_min)
+        msg.angle_increment = float(self.increment)
+        msg.angle_max = float(self.angle_min + (len(ranges) - 1) * self.increment)
         msg.range_min, msg.range_max = 0.0, float(self.range_max)
         msg.ranges = [float(r) for r in ranges]
         self.scan_pub.publish(msg)

@@ -162,8 +162,8 @@ class AgentNode:
         node.declare_parameter("collision_range", float(world.robot_radius))
         node.declare_parameter("sensor_qos", "best_effort")
         self.collision_range = float(node.get_parameter("collision_range").value)
-        layout = ray_layout(world.n_rays, world.fov)
-        self.layout = (float(layout.angle_min), float(layout.angle_increment))
+        angle_min, increment = ray_layout(world.n_rays, world.fov)
+        self.layout = (float(angle_min), float(increment))
         self.maze_goal = (agent.maze.goal.x, agent.maze.goal.y)
         self.goal = self.maze_goal
         self.goal_radius = agent.world.goal_radius
@@ -221,7 +221,11 @@ class AgentNode:
         self.marker_pub = node.create_publisher(MarkerArray, "/gtsom_nav/markers", latched)
         self.episode_pub = node.create_publisher(String, "/gtsom_nav/episode", 10)
         self.reset = node.create_client(Trigger, "/gtsom_nav/reset")
-        node.create_timer(0.02, self._tick)
+        # Polled on the steady clock: with use_sim_time a lockstep simulator's clock stands
+        # still until it gets a command (the tick compares the ROS time itself).
+        from rclpy.clock import Clock, ClockType
+
+        node.create_timer(0.02, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self._log = node.get_logger()
         self._log.info(
             f"{'learning' if run.learning else 'acting'} in {run.out}: episode "
