@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 from ros2_support import finish, gtsom_nav, new_domain, ros_env, stop
 
-from conftest import small_config
+from conftest import GROUND_TRUTH, small_config
 from gtsom_nav.experiments.run import run_experiment
 from gtsom_nav.io.run_folder import read_episodes
 
@@ -27,10 +27,9 @@ def sim_and_node(tmp_path, config_file, node_args, *, seed_args=()):
     return sim, node
 
 
-def test_lockstep_run_over_ros2_equals_the_run_in_one_process(tmp_path):
-    # The default config (scan-to-map localization, range and odometry noise), 12 episodes:
-    # first goals and collisions, a few hundred steps.
-    config = small_config(12, "world.max_steps=60", "run.seed=5")
+def lockstep_run(tmp_path, config):
+    """``config`` run in one process and over ROS 2 (the simulator in lockstep driven by
+    the node); their episodes.csv files."""
     config_file = tmp_path / "config.toml"
     config.save(config_file)
     reference = run_experiment(config, tmp_path / "in_process", figures=False)
@@ -41,13 +40,36 @@ def test_lockstep_run_over_ros2_equals_the_run_in_one_process(tmp_path):
         assert finish(node, timeout=240) == 0, (tmp_path / "node.log").read_text()
     finally:
         stop(sim)
-    expected = (reference.out_dir / "episodes.csv").read_bytes()
-    got = (tmp_path / "ros" / "episodes.csv").read_bytes()
-    assert got == expected
-    assert len(read_episodes(tmp_path / "ros" / "episodes.csv")) == 12
     assert (tmp_path / "ros" / "config.toml").read_bytes() == (
         reference.out_dir / "config.toml"
     ).read_bytes()
+    return reference.out_dir / "episodes.csv", tmp_path / "ros" / "episodes.csv"
+
+
+def test_lockstep_run_over_ros2_equals_the_run_in_one_process(tmp_path):
+    # Localization from the ground truth: what the wire rounds (float32 ranges, poses as
+    # quaternions) cannot reach the map's error figures. 30 episodes, range and odometry
+    # noise on: first goals and collisions, ~1000 steps.
+    config = small_config(30, GROUND_TRUTH, "world.max_steps=80", "run.seed=5")
+    expected, got = lockstep_run(tmp_path, config)
+    assert got.read_bytes() == expected.read_bytes()
+    rows = read_episodes(got)
+    assert len(rows) == 30 and {r["outcome"] for r in rows} >= {"goal", "collision"}
+
+
+def test_lockstep_run_with_scan_matching_equals_the_run_but_for_rounding(tmp_path):
+    # The default config (scan-to-map ICP): a LaserScan carries float32 ranges and /odom
+    # poses, not the world's float64 ranges and increments, so the mapper's estimate (and the
+    # trajectory error, ate) differs in the last digits; every other column is the same.
+    config = small_config(12, "world.max_steps=60", "run.seed=5")
+    expected, got = lockstep_run(tmp_path, config)
+    a, b = read_episodes(expected), read_episodes(got)
+    assert len(a) == len(b) == 12
+    for x, y in zip(a, b):
+        assert {k: v for k, v in x.items() if k != "ate"} == {
+            k: v for k, v in y.items() if k != "ate"
+        }
+        assert y["ate"] == pytest.approx(x["ate"], abs=1e-6)
 
 
 def test_a_checkpoint_trained_on_the_cross_reaches_the_goal_through_ros2(tmp_path):

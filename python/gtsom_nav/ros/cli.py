@@ -72,20 +72,28 @@ def add_ros_parsers(subparsers: Any) -> None:
 
 
 def spin(rclpy: Any, context: Any, nodes: list[Any], done: Any = lambda: False) -> None:
-    """Spin ``nodes`` (ours: each has ``.node``) until ``done()`` or Ctrl-C (KeyboardInterrupt
-    propagates, after the nodes are destroyed)."""
+    """Spin ``nodes`` (ours: each has ``.node``) until ``done()`` or Ctrl-C. A Ctrl-C (SIGINT)
+    is taken between callbacks, never inside one (an episode's row and its checkpoint are
+    written together), then raised as KeyboardInterrupt once the nodes are destroyed."""
+    import signal
+
     from rclpy.executors import SingleThreadedExecutor
 
+    interrupted: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda number, frame: interrupted.append(number))
     executor = SingleThreadedExecutor(context=context)
     for n in nodes:
         executor.add_node(n.node)
     try:
-        while context.ok() and not done():
+        while context.ok() and not done() and not interrupted:
             executor.spin_once(timeout_sec=0.1)
     finally:
+        signal.signal(signal.SIGINT, previous)
         for n in nodes:
             n.destroy()
         executor.shutdown()
+    if interrupted:
+        raise KeyboardInterrupt
 
 
 def _init(rclpy: Any, ros_args: list[str]) -> Any:
