@@ -36,7 +36,7 @@ def ros_env(domain: int) -> dict[str, str]:
 
 def gtsom_nav(args: list[str], env: dict[str, str], log: Path) -> subprocess.Popen:
     """``gtsom-nav ARGS`` as a process, its output into ``log``."""
-    out = open(log, "wb")  # noqa: SIM115 (closed with the process: see stop)
+    out = open(log, "wb")
     proc = subprocess.Popen(
         [sys.executable, "-m", "gtsom_nav", *args], env=env, stdout=out, stderr=subprocess.STDOUT
     )

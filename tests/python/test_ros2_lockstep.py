@@ -5,11 +5,11 @@ trained on the cross reaches the goal through ROS 2 in at least 9 of 10 greedy e
 from __future__ import annotations
 
 import pytest
-from ros2_support import finish, gtsom_nav, new_domain, ros_env, stop
 
 from conftest import GROUND_TRUTH, small_config
 from gtsom_nav.experiments.run import run_experiment
 from gtsom_nav.io.run_folder import read_episodes
+from ros2_support import finish, gtsom_nav, new_domain, ros_env, stop
 
 pytestmark = pytest.mark.slow
 
@@ -34,7 +34,9 @@ def lockstep_run(tmp_path, config):
     config.save(config_file)
     reference = run_experiment(config, tmp_path / "in_process", figures=False)
     sim, node = sim_and_node(
-        tmp_path, config_file, ["learn", "--config", str(config_file), "--out", str(tmp_path / "ros")]
+        tmp_path,
+        config_file,
+        ["learn", "--config", str(config_file), "--out", str(tmp_path / "ros")],
     )
     try:
         assert finish(node, timeout=240) == 0, (tmp_path / "node.log").read_text()

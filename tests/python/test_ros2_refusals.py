@@ -13,7 +13,6 @@ import rclpy  # the [ros2] extra: `make test` installs it (these tests never ski
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rclpy.executors import SingleThreadedExecutor
-from ros2_support import new_domain
 from sensor_msgs.msg import LaserScan
 
 from conftest import small_config
@@ -21,6 +20,7 @@ from gtsom_nav._core import ray_layout
 from gtsom_nav.ros.messages import builders
 from gtsom_nav.ros.node import AgentNode
 from gtsom_nav.ros.session import LiveRun
+from ros2_support import new_domain
 
 NS = 1_000_000_000
 
@@ -118,7 +118,7 @@ def test_bad_messages_are_refused_with_a_reason_and_the_node_goes_on(ros, tmp_pa
             refused = len(node.refusals)
             steps = run.agent.total_steps
             send(now())
-            assert spin_until(executor, lambda: len(node.refusals) > refused), reason
+            assert spin_until(executor, lambda n=refused: len(node.refusals) > n), reason
             assert node.refusals[-1].startswith(topic) and reason in node.refusals[-1]
             assert run.agent.total_steps == steps  # nothing reached the agent
             t = step(0.0)  # and the node goes on

@@ -4,11 +4,11 @@ episodes before the checkpoint stay as they were, and the resumed node runs to t
 from __future__ import annotations
 
 import pytest
-from ros2_support import finish, gtsom_nav, new_domain, ros_env, rows, stop, wait_for
 
 from conftest import small_config
 from gtsom_nav.experiments.run import load_agent
 from gtsom_nav.io.run_folder import read_episodes
+from ros2_support import finish, gtsom_nav, new_domain, ros_env, rows, stop, wait_for
 
 pytestmark = pytest.mark.slow
 
@@ -24,8 +24,17 @@ def test_sigint_leaves_a_folder_that_resumes(tmp_path):
     sim_args = ["sim", "--ros", "--lockstep", "--config", str(config_file)]
     sim = gtsom_nav(sim_args, env, tmp_path / "sim.log")
     node = gtsom_nav(
-        ["ros", "learn", "--config", str(config_file), "--out", str(out),
-         "--ros-args", "-p", "use_sim_time:=true"],
+        [
+            "ros",
+            "learn",
+            "--config",
+            str(config_file),
+            "--out",
+            str(out),
+            "--ros-args",
+            "-p",
+            "use_sim_time:=true",
+        ],
         env,
         tmp_path / "node.log",
     )

@@ -37,8 +37,8 @@ def main() -> int:
     import rclpy
 
     from gtsom_nav import Config
-    from gtsom_nav.ros.cli import spin
     from gtsom_nav.ros.node import AgentNode
+    from gtsom_nav.ros.runtime import spin
     from gtsom_nav.ros.session import LiveRun
 
     os.environ.update(ROS_DOMAIN_ID=str(args.domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
@@ -49,8 +49,16 @@ def main() -> int:
         config_file = Path(tmp) / "config.toml"
         config.save(config_file)
         sim = subprocess.Popen(
-            [sys.executable, "-m", "gtsom_nav", "sim", "--ros", "--lockstep",
-             "--config", str(config_file)],
+            [
+                sys.executable,
+                "-m",
+                "gtsom_nav",
+                "sim",
+                "--ros",
+                "--lockstep",
+                "--config",
+                str(config_file),
+            ],
             env=dict(os.environ),
         )
         context = rclpy.context.Context()
@@ -66,13 +74,19 @@ def main() -> int:
             context.try_shutdown()
             sim.terminate()
             sim.wait()
-    ms = 1e3 * np.array(list(node.latencies)[args.warmup:total])
+    ms = 1e3 * np.array(list(node.latencies)[args.warmup : total])
     n_rays = config.world.n_rays
     print(
         f"{args.preset}: {n_rays} rays, {ms.size} steps ({len(run.rows)} episodes, "
         f"{total / wall:.0f} steps/s over DDS): /scan -> /cmd_vel median {np.median(ms):.2f} ms, "
         f"p90 {np.percentile(ms, 90):.2f} ms, p99 {np.percentile(ms, 99):.2f} ms, "
         f"max {ms.max():.2f} ms"
+    )
+    at = 1e3 * np.array(list(node.agent_times)[args.warmup : total])
+    print(
+        f"of which Agent.observe (the agent's step): median {np.median(at):.2f} ms, "
+        f"p99 {np.percentile(at, 99):.2f} ms; load average {os.getloadavg()[0]:.1f} on "
+        f"{os.cpu_count()} cores"
     )
     ok = np.median(ms) <= 2.0 and np.percentile(ms, 99) <= 10.0
     print("targets (median <= 2 ms, p99 <= 10 ms):", "met" if ok else "NOT met")

@@ -172,8 +172,9 @@ class Agent {
   /// task's `ws.reward` and `ws.outcome` (running, or goal / collision / timeout: the episode
   /// ends), `ws.true_pose` (for the mapper's error figures and its ground_truth mode only; NaN
   /// when unknown) and `ws.episode_step`. A ray flagged invalid in `scan.valid` (no return)
-  /// feeds the network as a ray that saw nothing. Returns the AgentStep as step() does. Throws std::logic_error without a
-  /// chosen action, std::invalid_argument for a scan of another ray count.
+  /// feeds the network as a ray that saw nothing. Returns the AgentStep as step() does. Throws
+  /// std::logic_error without a chosen action, std::invalid_argument for a scan of another ray
+  /// count.
   AgentStep observe(const WorldStep& ws);
   /// Whether an episode is running.
   bool in_episode() const;

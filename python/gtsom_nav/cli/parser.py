@@ -15,9 +15,9 @@ from gtsom_nav.cli.args import (
     positive_int,
 )
 from gtsom_nav.cli.logs import add_log_parsers
+from gtsom_nav.cli.ros import add_ros_parsers
 from gtsom_nav.experiments.backends import BACKENDS
 from gtsom_nav.experiments.plan import DEFAULT_SEEDS
-from gtsom_nav.ros.cli import add_ros_parsers
 
 __all__ = ["add_demo_parser", "add_sweep_parser", "build_parser"]
 

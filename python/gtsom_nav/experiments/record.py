@@ -25,9 +25,11 @@ strictly increasing across episodes)::
 
 The map frame is the maze's frame (the simulator's world). /scan, /odom, /ground_truth,
 /gtsom_nav/pose and /map are the topics and types of a live run (``gtsom-nav sim --ros`` and
-``gtsom-nav ros``, :mod:`gtsom_nav.ros`), built by the same code (:mod:`gtsom_nav.io.ros_msgs`). Recording steps the agent one
-primitive step at a time (``Agent.step``) instead of ``run_episode``: the same episode, bit
-for bit (a test compares the runs' episodes.csv and checkpoints).
+``gtsom-nav ros``, :mod:`gtsom_nav.ros`), built by the same code (:mod:`gtsom_nav.io.ros_msgs`).
+
+Recording steps the agent one primitive step at a time (``Agent.step``) instead of
+``run_episode``: the same episode, bit for bit (a test compares the runs' episodes.csv and
+checkpoints).
 """
 
 from __future__ import annotations
@@ -38,7 +40,6 @@ import re
 from collections.abc import Collection
 from pathlib import Path
 from typing import Any
-
 
 from gtsom_nav._core import Outcome
 from gtsom_nav.analysis.gtsom import group_of_units

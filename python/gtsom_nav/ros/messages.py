@@ -40,7 +40,7 @@ class RclpyTypes:
     """rclpy's message classes by ROS type name (``sensor_msgs/msg/LaserScan``), imported on
     first use: the ``types`` of a type store, as rosbags' type stores have them."""
 
-    class _Types(dict):  # type: ignore[type-arg]
+    class _Types(dict):
         def __missing__(self, name: str) -> Any:
             package, kind, cls = name.split("/")
             value = getattr(importlib.import_module(f"{package}.{kind}"), cls)
@@ -51,7 +51,7 @@ class RclpyTypes:
         self.types = RclpyTypes._Types()
 
 
-def _array(values: np.ndarray) -> array.array:  # type: ignore[type-arg]
+def _array(values: np.ndarray) -> array.array:
     """A numpy array as the ``array.array`` rclpy's sequence fields hold."""
     return array.array(values.dtype.char, values.tobytes())
 
@@ -121,9 +121,11 @@ def read_scan(msg: Any) -> ScanReading:
     each no return flagged (see the module docstring). ValueError for a scan the agent cannot
     use: fewer than 2 rays, non-finite or zero angle_increment, range limits not 0 <= min <
     max."""
-    raw = np.frombuffer(memoryview(msg.ranges).cast("B"), dtype=np.float32) if isinstance(
-        msg.ranges, array.array
-    ) else np.asarray(msg.ranges, dtype=np.float32)
+    raw = (
+        np.frombuffer(memoryview(msg.ranges).cast("B"), dtype=np.float32)
+        if isinstance(msg.ranges, array.array)
+        else np.asarray(msg.ranges, dtype=np.float32)
+    )
     values = raw.astype(np.float64)
     n = values.size
     angle_min, increment = float(msg.angle_min), float(msg.angle_increment)

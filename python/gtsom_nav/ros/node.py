@@ -65,7 +65,7 @@ from gtsom_nav.ros.session import LiveRun
 __all__ = ["AgentNode", "config_parameters"]
 
 NS = 1_000_000_000
-TURN_LEFT, TURN_RIGHT, FORWARD = 0, 1, 2
+FORWARD = 2  # Action.forward
 #: Messages of each stream kept to pair with a scan.
 HISTORY = 64
 
@@ -135,12 +135,23 @@ class AgentNode:
     """The node (built on an rclpy Node made here). ``run`` is the LiveRun (its agent and
     folder); ``context`` an rclpy Context (None: the default one)."""
 
-    def __init__(self, run: LiveRun, *, context: Any = None, name: str = "gtsom_nav",
-                 argv: list[str] | None = None):
+    def __init__(
+        self,
+        run: LiveRun,
+        *,
+        context: Any = None,
+        name: str = "gtsom_nav",
+        argv: list[str] | None = None,
+    ):
+        from rcl_interfaces.msg import ParameterDescriptor
         from rclpy.node import Node
         from rclpy.parameter import Parameter
-        from rcl_interfaces.msg import ParameterDescriptor
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+        from rclpy.qos import (
+            DurabilityPolicy,
+            QoSProfile,
+            ReliabilityPolicy,
+            qos_profile_sensor_data,
+        )
 
         self.run = run
         self.node = Node(name, context=context, cli_args=argv)
@@ -172,6 +183,8 @@ class AgentNode:
         #: Seconds from each scan's callback to its command's publication (perf_counter).
         self.latencies: deque = deque(maxlen=1 << 20)
         self._wins = _Wins()
+        #: Seconds of each Agent.observe call (the agent's share of the latency).
+        self.agent_times: deque = deque(maxlen=1 << 20)
         self._scan_frame: str | None = None
         self._scan_geometry: tuple | None = None
         self._frames: dict[str, tuple[str, str]] = {}
@@ -186,7 +199,7 @@ class AgentNode:
         self._action = -1
         self._action_end = 0
         self._zero_sent = True
-        self._odom_used: tuple | None = None
+        self._odom_used: Any = None  # the /odom pose of the last observation
         self._obs_stamp = 0
         self._steps = 0
         self._reset_future: Any = None
@@ -203,16 +216,23 @@ class AgentNode:
         from visualization_msgs.msg import MarkerArray
 
         self._Twist = Twist
+        # The three actions' commands, made once (Action: 0 left, 1 right, 2 forward).
+        left, right, forward = Twist(), Twist(), Twist()
+        left.angular.z, right.angular.z = self.turn_rate, -self.turn_rate
+        forward.linear.x = float(world.forward_speed)
+        self._commands = (left, right, forward)
         self._String = String
         self._Trigger = Trigger
         reliable = node.get_parameter("sensor_qos").value == "reliable"
         sensor_qos = QoSProfile(depth=HISTORY) if reliable else qos_profile_sensor_data
         if not reliable:
             sensor_qos = QoSProfile(depth=HISTORY, reliability=ReliabilityPolicy.BEST_EFFORT)
-        node.create_subscription(LaserScan, "/scan", self._on_scan, sensor_qos)
+        # The scan last: the executor takes ready messages in this order, so that a scan
+        # finds the odometry of its stamp already in (a robot publishes it first).
         node.create_subscription(OdometryMsg, "/odom", self._on_odom, sensor_qos)
         node.create_subscription(OdometryMsg, "/ground_truth", self._on_truth, sensor_qos)
         node.create_subscription(Range, "/bumper", self._on_bumper, sensor_qos)
+        node.create_subscription(LaserScan, "/scan", self._on_scan, sensor_qos)
         node.create_subscription(PoseStamped, "/goal_pose", self._on_goal, 10)
         self.cmd = node.create_publisher(Twist, "/cmd_vel", 10)
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -220,7 +240,7 @@ class AgentNode:
         self.pose_pub = node.create_publisher(PoseWithCovarianceStamped, "/gtsom_nav/pose", 10)
         self.marker_pub = node.create_publisher(MarkerArray, "/gtsom_nav/markers", latched)
         self.episode_pub = node.create_publisher(String, "/gtsom_nav/episode", 10)
-        self.reset = node.create_client(Trigger, "/gtsom_nav/reset")
+        self.reset: Any = node.create_client(Trigger, "/gtsom_nav/reset")
         # Polled on the steady clock: with use_sim_time a lockstep simulator's clock stands
         # still until it gets a command (the tick compares the ROS time itself).
         from rclpy.clock import Clock, ClockType
@@ -308,7 +328,9 @@ class AgentNode:
         if stamp is None:
             return
         p = msg.pose.pose
-        self._truth.append((stamp, (float(p.position.x), float(p.position.y), yaw_of(p.orientation))))
+        self._truth.append(
+            (stamp, (float(p.position.x), float(p.position.y), yaw_of(p.orientation)))
+        )
         self._try_observation()
 
     def _on_bumper(self, msg: Any) -> None:
@@ -340,7 +362,12 @@ class AgentNode:
         except ValueError as e:
             self._refuse("/scan", str(e))
             return
-        geometry = (reading.ranges.size, reading.angle_min, reading.angle_increment, reading.range_max)
+        geometry = (
+            reading.ranges.size,
+            reading.angle_min,
+            reading.angle_increment,
+            reading.range_max,
+        )
         if self._scan_geometry is None:
             n = self.world.n_rays
             want = (n, *self.layout, float(self.world.range_max))
@@ -390,7 +417,7 @@ class AgentNode:
         odom = self._at(self._odom, stamp)
         if odom is None:
             return
-        truth = self._at(self._truth, stamp) if self._truth else False
+        truth: Any = self._at(self._truth, stamp) if self._truth else False
         if truth is None:
             return
         if self._bumper and self._bumper[-1][0] < stamp:
@@ -406,12 +433,22 @@ class AgentNode:
     def _scan(self, reading: Any) -> RangeScan:
         valid = reading.valid if reading.invalid else None
         return RangeScan(
-            reading.ranges, self.layout[0], self.layout[1], float(self.world.range_max),
+            reading.ranges,
+            self.layout[0],
+            self.layout[1],
+            float(self.world.range_max),
             valid=valid,
         )
 
-    def _observe(self, stamp: int, reading: Any, odom: tuple, truth: tuple | None,
-                 contact: bool, received: float) -> None:
+    def _observe(
+        self,
+        stamp: int,
+        reading: Any,
+        odom: tuple,
+        truth: tuple | None,
+        contact: bool,
+        received: float,
+    ) -> None:
         agent = self.run.agent
         scan = self._scan(reading)
         if self._state == "start_observation":
@@ -440,7 +477,11 @@ class AgentNode:
             else:
                 reward = w.move_reward if self._action == FORWARD else w.turn_reward
             true_pose = Pose2D(*truth) if truth is not None else None
-            step = agent.observe(scan, Odometry(*increment), reward, outcome, self._steps, true_pose)
+            started = time.perf_counter()
+            step = agent.observe(
+                scan, Odometry(*increment), reward, outcome, self._steps, true_pose
+            )
+            self.agent_times.append(time.perf_counter() - started)
             self._wins.add(step.winner, tuple(step.estimated_pose))
             if step.outcome != Outcome.running:
                 self._odom_used = odom
@@ -476,14 +517,9 @@ class AgentNode:
 
     def _act(self, stamp: int, received: float) -> None:
         self._action = self.run.agent.choose_action()
-        now = self.node.get_clock().now().nanoseconds
-        twist = self._Twist()
-        if self._action == FORWARD:
-            twist.linear.x = float(self.world.forward_speed)
-        else:
-            twist.angular.z = self.turn_rate if self._action == TURN_LEFT else -self.turn_rate
-        self.cmd.publish(twist)
+        self.cmd.publish(self._commands[self._action])
         self.latencies.append(time.perf_counter() - received)
+        now = self.node.get_clock().now().nanoseconds
         self._action_end = max(now, stamp) + self.period_ns
         self._not_before = self._action_end - 1
         self._zero_sent = False
@@ -556,8 +592,12 @@ class AgentNode:
         self.pose_pub.publish(
             self.build["pose_with_covariance"](stamp, "map", *tuple(mapper.pose), mapper.covariance)
         )
-        if self.map_pub.get_subscription_count() and (self._steps % 10 == 0 or not agent.in_episode):
-            self.map_pub.publish(self.build["occupancy_grid"](stamp, "map", mapper.occupancy_grid()))
+        if self.map_pub.get_subscription_count() and (
+            self._steps % 10 == 0 or not agent.in_episode
+        ):
+            self.map_pub.publish(
+                self.build["occupancy_grid"](stamp, "map", mapper.occupancy_grid())
+            )
 
     def _publish_markers(self) -> None:
         if not self.marker_pub.get_subscription_count():

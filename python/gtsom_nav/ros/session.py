@@ -89,7 +89,9 @@ class LiveRun:
         return cls(config, agent, folder, learning=True, total=config.run.episodes)
 
     @classmethod
-    def act(cls, run_dir: str | os.PathLike[str], out: str | os.PathLike[str], episodes: int) -> LiveRun:
+    def act(
+        cls, run_dir: str | os.PathLike[str], out: str | os.PathLike[str], episodes: int
+    ) -> LiveRun:
         """``episodes`` greedy episodes of the agent in ``run_dir``'s checkpoint, into ``out``."""
         source = Path(run_dir)
         config = Config.load(source / CONFIG_FILE)

@@ -51,11 +51,11 @@ class SimRobot:
     """The simulator node (built on an rclpy Node made here)."""
 
     def __init__(self, maze: Any, config: Any, seed: int, *, lockstep: bool, context: Any = None):
+        from geometry_msgs.msg import Twist
+        from nav_msgs.msg import Odometry as OdometryMsg
         from rclpy.node import Node
         from rclpy.qos import QoSProfile
         from rosgraph_msgs.msg import Clock
-        from geometry_msgs.msg import Twist
-        from nav_msgs.msg import Odometry as OdometryMsg
         from sensor_msgs.msg import LaserScan, Range
         from std_srvs.srv import Trigger
 
@@ -154,7 +154,9 @@ class SimRobot:
             self.stamp += self.period_ns
             self._publish()
         response.success = True
-        response.message = f"episode {self.world.episodes} at {tuple(round(v, 3) for v in self.odom)}"
+        response.message = (
+            f"episode {self.world.episodes} at {tuple(round(v, 3) for v in self.odom)}"
+        )
         return response
 
     def destroy(self) -> None:

@@ -1,4 +1,5 @@
-"""``gtsom-nav ros learn|act`` and ``gtsom-nav sim --ros``: the parsers and the commands."""
+"""``gtsom-nav ros learn|act`` and ``gtsom-nav sim --ros``: the parsers and the commands
+(:mod:`gtsom_nav.ros` imported when one runs: the CLI starts without the ``ros2`` extra)."""
 
 from __future__ import annotations
 
@@ -9,18 +10,7 @@ from typing import Any
 
 from gtsom_nav.cli.args import add_config_arguments, config_from_args, positive_int
 
-__all__ = ["add_ros_parsers", "require_rclpy", "spin"]
-
-EXTRA_HINT = "pip install 'gtsom-nav[ros2]' (CPython 3.11)"
-
-
-def require_rclpy() -> Any:
-    """The rclpy module, or ImportError naming the extra that installs it."""
-    try:
-        import rclpy
-    except ImportError as e:
-        raise ImportError(f"the ROS 2 node needs rclpy and the message packages: {EXTRA_HINT}") from e
-    return rclpy
+__all__ = ["add_ros_parsers", "cmd_ros", "cmd_sim"]
 
 
 def _ros_args(parser: argparse.ArgumentParser) -> None:
@@ -66,46 +56,16 @@ def add_ros_parsers(subparsers: Any) -> None:
     )
     sim.add_argument("--ros", action="store_true", required=True, help="serve the world over ROS 2")
     sim.add_argument("--lockstep", action="store_true", help="one action per command")
-    add_config_arguments(sim)  # --maze, --seed: the run's (the world's seed is derived as the agent's)
+    add_config_arguments(
+        sim
+    )  # --maze, --seed: the run's (the world's seed is derived as the agent's)
     _ros_args(sim)
     sim.set_defaults(func=cmd_sim)
 
 
-def spin(rclpy: Any, context: Any, nodes: list[Any], done: Any = lambda: False) -> None:
-    """Spin ``nodes`` (ours: each has ``.node``) until ``done()`` or Ctrl-C. A Ctrl-C (SIGINT)
-    is taken between callbacks, never inside one (an episode's row and its checkpoint are
-    written together), then raised as KeyboardInterrupt once the nodes are destroyed."""
-    import signal
-
-    from rclpy.executors import SingleThreadedExecutor
-
-    interrupted: list[int] = []
-    previous = signal.signal(signal.SIGINT, lambda number, frame: interrupted.append(number))
-    executor = SingleThreadedExecutor(context=context)
-    for n in nodes:
-        executor.add_node(n.node)
-    try:
-        while context.ok() and not done() and not interrupted:
-            executor.spin_once(timeout_sec=0.1)
-    finally:
-        signal.signal(signal.SIGINT, previous)
-        for n in nodes:
-            n.destroy()
-        executor.shutdown()
-    if interrupted:
-        raise KeyboardInterrupt
-
-
-def _init(rclpy: Any, ros_args: list[str]) -> Any:
-    from rclpy.signals import SignalHandlerOptions
-
-    context = rclpy.context.Context()
-    args = ["gtsom-nav", "--ros-args", *ros_args] if ros_args else ["gtsom-nav"]
-    rclpy.init(args=args, context=context, signal_handler_options=SignalHandlerOptions.NO)
-    return context
-
-
 def cmd_ros(args: argparse.Namespace) -> int:
+    from gtsom_nav.ros.runtime import init, require_rclpy, spin
+
     rclpy = require_rclpy()
     from gtsom_nav.ros.node import AgentNode
     from gtsom_nav.ros.session import LiveRun
@@ -121,7 +81,7 @@ def cmd_ros(args: argparse.Namespace) -> int:
     else:
         stamp = _dt.datetime.now().strftime("act-%Y%m%d-%H%M%S")
         run = LiveRun.act(args.run_dir, args.out or Path(args.run_dir) / stamp, args.episodes)
-    context = _init(rclpy, args.ros_args)
+    context = init(rclpy, args.ros_args)
     try:
         node = AgentNode(run, context=context)
         spin(rclpy, context, [node], lambda: node.finished)
@@ -133,15 +93,20 @@ def cmd_ros(args: argparse.Namespace) -> int:
 
 
 def cmd_sim(args: argparse.Namespace) -> int:
+    from gtsom_nav.ros.runtime import init, require_rclpy, spin
+
     rclpy = require_rclpy()
     from gtsom_nav.io.mazes import load_maze
     from gtsom_nav.ros.sim import SimRobot
 
     config = config_from_args(args)
-    context = _init(rclpy, args.ros_args)
+    context = init(rclpy, args.ros_args)
     try:
         sim = SimRobot(
-            load_maze(config.run.maze), config, config.run.seed, lockstep=args.lockstep,
+            load_maze(config.run.maze),
+            config,
+            config.run.seed,
+            lockstep=args.lockstep,
             context=context,
         )
         spin(rclpy, context, [sim])
