@@ -6,6 +6,7 @@ test is the robot (it publishes /scan and /odom and listens to /cmd_vel)."""
 from __future__ import annotations
 
 import math
+import threading
 import time
 
 import pytest
@@ -16,7 +17,9 @@ from rclpy.executors import SingleThreadedExecutor
 from sensor_msgs.msg import LaserScan
 
 from conftest import small_config
+from gtsom_nav import Config
 from gtsom_nav._core import ray_layout
+from gtsom_nav.cli import main
 from gtsom_nav.ros.messages import builders
 from gtsom_nav.ros.node import AgentNode
 from gtsom_nav.ros.session import LiveRun
@@ -27,9 +30,11 @@ NS = 1_000_000_000
 
 @pytest.fixture
 def ros(monkeypatch):
+    domain = new_domain()
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    monkeypatch.setenv("ROS_DOMAIN_ID", str(domain))  # for `gtsom-nav ros goal` below
     context = rclpy.context.Context()
-    rclpy.init(context=context, domain_id=new_domain())
+    rclpy.init(context=context, domain_id=domain)
     yield context
     context.try_shutdown()
 
@@ -122,6 +127,11 @@ def test_bad_messages_are_refused_with_a_reason_and_the_node_goes_on(ros, tmp_pa
             assert node.refusals[-1].startswith(topic) and reason in node.refusals[-1]
             assert run.agent.total_steps == steps  # nothing reached the agent
             t = step(0.0)  # and the node goes on
+        # A goal (what RViz's "2D Goal Pose" sends) from `gtsom-nav ros goal`.
+        sent = threading.Thread(target=main, args=(["ros", "goal", "1.5", "-2.0"],))
+        sent.start()
+        assert spin_until(executor, lambda: node.goal == (1.5, -2.0))
+        sent.join()
         # NaN, negative and -inf ranges are no returns: the step is taken, nothing refused.
         refused = len(node.refusals)
         before = len(robot.moves())
@@ -138,3 +148,24 @@ def test_bad_messages_are_refused_with_a_reason_and_the_node_goes_on(ros, tmp_pa
         node.destroy()
         robot.node.destroy_node()
         run.close()
+
+
+def test_config_keys_are_ros_parameters(monkeypatch, tmp_path):
+    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    context = rclpy.context.Context()
+    args = ["gtsom-nav", "--ros-args", "-p", "gtsom.tau:=0.002", "-p", "world.max_steps:=77"]
+    rclpy.init(args=args, context=context, domain_id=new_domain())
+    run = LiveRun.learn(small_config(2), tmp_path / "run")
+    try:
+        node = AgentNode(run, context=context)
+        assert (
+            node.node.get_parameter("q_learning.discount").value == run.config.q_learning.discount
+        )
+        # The given values are the run's: in its config.toml and its agent.
+        saved = Config.load(tmp_path / "run" / "config.toml")
+        assert saved.get("gtsom.tau") == 0.002 and saved.get("world.max_steps") == 77
+        assert run.agent.params.gtsom.tau == 0.002 and run.agent.params.world.max_steps == 77
+        node.destroy()
+    finally:
+        run.close()
+        context.try_shutdown()

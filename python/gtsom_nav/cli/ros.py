@@ -10,7 +10,7 @@ from typing import Any
 
 from gtsom_nav.cli.args import add_config_arguments, config_from_args, positive_int
 
-__all__ = ["add_ros_parsers", "cmd_ros", "cmd_sim"]
+__all__ = ["add_ros_parsers", "cmd_goal", "cmd_ros", "cmd_sim"]
 
 
 def _ros_args(parser: argparse.ArgumentParser) -> None:
@@ -46,6 +46,12 @@ def add_ros_parsers(subparsers: Any) -> None:
     act.add_argument("--out", metavar="DIR", help="their folder (default RUN_DIR/act-<date-time>/)")
     _ros_args(act)
     act.set_defaults(func=cmd_ros)
+    goal = modes.add_parser("goal", help="send a goal (/goal_pose, frame map) to the node")
+    goal.add_argument("x", type=float, help="metres")
+    goal.add_argument("y", type=float, help="metres")
+    goal.add_argument("--wait", type=float, default=10.0, help="seconds to wait for the node (10)")
+    _ros_args(goal)
+    goal.set_defaults(func=cmd_goal)
 
     sim = subparsers.add_parser(
         "sim",
@@ -110,6 +116,39 @@ def cmd_sim(args: argparse.Namespace) -> int:
             context=context,
         )
         spin(rclpy, context, [sim])
+    finally:
+        context.try_shutdown()
+    return 0
+
+
+def cmd_goal(args: argparse.Namespace) -> int:
+    """One /goal_pose, once a subscriber (the node) is there: RViz's "2D Goal Pose" without
+    RViz."""
+    import math
+    import time
+
+    from gtsom_nav.ros.messages import builders
+    from gtsom_nav.ros.runtime import init, require_rclpy
+
+    if not (math.isfinite(args.x) and math.isfinite(args.y)):
+        raise ValueError(f"the goal must be finite, got ({args.x}, {args.y})")
+    rclpy = require_rclpy()
+    from geometry_msgs.msg import PoseStamped
+
+    context = init(rclpy, args.ros_args)
+    try:
+        node = rclpy.create_node("gtsom_nav_goal", context=context)
+        pub = node.create_publisher(PoseStamped, "/goal_pose", 10)
+        end = time.monotonic() + args.wait
+        while pub.get_subscription_count() == 0:
+            if time.monotonic() > end:
+                raise RuntimeError(f"no node subscribes /goal_pose within {args.wait} s")
+            time.sleep(0.05)
+        stamp = node.get_clock().now().nanoseconds
+        pub.publish(builders()["pose_stamped"](stamp, "map", args.x, args.y, 0.0))
+        time.sleep(0.2)  # let it leave before the node goes
+        node.destroy_node()
+        print(f"goal ({args.x}, {args.y}) sent")
     finally:
         context.try_shutdown()
     return 0

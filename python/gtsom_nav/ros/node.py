@@ -145,12 +145,10 @@ class AgentNode:
     ):
         from rcl_interfaces.msg import ParameterDescriptor
         from rclpy.node import Node
-        from rclpy.parameter import Parameter
         from rclpy.qos import (
             DurabilityPolicy,
             QoSProfile,
             ReliabilityPolicy,
-            qos_profile_sensor_data,
         )
 
         self.run = run
@@ -223,10 +221,13 @@ class AgentNode:
         self._commands = (left, right, forward)
         self._String = String
         self._Trigger = Trigger
+        # Best effort (the sensor-data default) takes a reliable publisher too; reliable
+        # would refuse a best-effort lidar driver's.
         reliable = node.get_parameter("sensor_qos").value == "reliable"
-        sensor_qos = QoSProfile(depth=HISTORY) if reliable else qos_profile_sensor_data
-        if not reliable:
-            sensor_qos = QoSProfile(depth=HISTORY, reliability=ReliabilityPolicy.BEST_EFFORT)
+        sensor_qos = QoSProfile(
+            depth=HISTORY,
+            reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        )
         # The scan last: the executor takes ready messages in this order, so that a scan
         # finds the odometry of its stamp already in (a robot publishes it first).
         node.create_subscription(OdometryMsg, "/odom", self._on_odom, sensor_qos)
@@ -251,7 +252,6 @@ class AgentNode:
             f"{'learning' if run.learning else 'acting'} in {run.out}: episode "
             f"{run.done + 1} of {run.total}, {world.n_rays} rays, action {self.period_ns / NS} s"
         )
-        del Parameter
 
     # ---- configuration ----------------------------------------------------------------------
     def _apply_parameters(self, changed: list[tuple[str, Any]]) -> None:
