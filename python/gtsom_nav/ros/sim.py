@@ -17,10 +17,11 @@ Topics (frames: map, odom, base_link, laser; the laser at the robot's centre)::
 
 A command is one of the world's actions (World.step): the robot moves forward_step or turns
 turn_angle, taking T = forward_step / forward_speed seconds of the simulator's time. With
-``lockstep`` the time advances by T per command and the observation after it is published at
-once: exactly one action per command, so that the node's episodes equal ``gtsom-nav run``'s
-with the same config and seed. Without it the clock follows the wall clock, scans come at
-10 Hz, and a command is taken only when the previous action's T has passed.
+``lockstep`` the time (published on /clock: run the node with use_sim_time) starts at 1 s and
+advances by T per command, and the observation after it is published at once: exactly one
+action per command, so that the node's episodes equal ``gtsom-nav run``'s with the same config
+and seed. Without it the time is the system clock, scans come at 10 Hz, and a command is taken
+only when the previous action's T has passed.
 
 The world's generator is seeded as the agent seeds its own world (``component_seed(seed,
 1)``): the same starts and noise as the run in one process.
@@ -74,13 +75,13 @@ class SimRobot:
         self.node.create_service(Trigger, "/gtsom_nav/reset", self._on_reset)
         self._Clock, self._Range = Clock, Range
         self.build = builders()
-        self.stamp = START_NS
+        #: The stamp of the observation last published, ns: lockstep's own time from 1 s on.
+        self.stamp = START_NS if lockstep else self._now_ns()
         self.odom = tuple(self.world.true_pose)
         self.contact = False
         self.steps = 0  #: actions taken
         self._move_end = 0
         self._published_at: float | None = None
-        self._started = time.monotonic()
         self.node.create_timer(0.05 if lockstep else 0.01, self._tick)
 
     # ---- the world's observation -------------------------------------------------------------
@@ -101,7 +102,8 @@ class SimRobot:
         self._published_at = time.monotonic()
 
     def _now_ns(self) -> int:
-        return START_NS + round((time.monotonic() - self._started) * NS)
+        """Real time: the system clock (what a node without use_sim_time reads)."""
+        return int(self.node.get_clock().now().nanoseconds)
 
     def _tick(self) -> None:
         if self.lockstep:
