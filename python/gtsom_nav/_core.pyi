@@ -3138,8 +3138,21 @@ class Agent:
         """
         start an episode at maze.starts[start_index] (IndexError for a bad index)
         """
+    @typing.overload
+    def begin_episode(self, scan: RangeScan, start_pose: Pose2D) -> None:
+        """
+        start an episode on an observation made outside the agent (a live robot): the scan at the start and the start pose the mapper is told; the agent's world is not touched. ValueError for a scan of another ray count than world.n_rays
+        """
+    def choose_action(self) -> int:
+        """
+        the action of the current state (0 left, 1 right, 2 forward), chosen as step() chooses it; once per step, then observe() what it did
+        """
     def clear_trace(self) -> None:
         ...
+    def observe(self, scan: RangeScan, odometry: Odometry, reward: typing.SupportsFloat | typing.SupportsIndex, outcome: Outcome, episode_step: typing.SupportsInt | typing.SupportsIndex, true_pose: Pose2D | None = None) -> AgentStep:
+        """
+        what the chosen action did, observed outside the agent: the scan and odometry increment after it, the task's reward and outcome (RUNNING, or how the episode ends), the episode's step count, and the true pose when known (the mapper's error figures). Returns the AgentStep, as step() does
+        """
     def reseed_world(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
         """
         reseed the world's generator (noise, start draws), between episodes
