@@ -136,9 +136,15 @@ class _Bag:
             ) from None
 
 
+#: The topic a bag's messages of a type are read from when it holds several (REP 105 names).
+STANDARD_TOPICS = {LASER_SCAN: "/scan", ODOMETRY: "/odom"}
+
+
 def _pick_topic(bag: _Bag, wanted: str | None, msgtype: str, option: str) -> str | None:
-    """The topic of ``msgtype``: ``wanted`` (checked), else the only one; None when there is
-    none; ValueError when several could be it."""
+    """The topic of ``msgtype``: ``wanted`` (checked), else the only one, else the one of the
+    standard name among several (``/scan``, ``/odom``: a bag of ``run --record`` has
+    ``/ground_truth`` beside ``/odom``); None when there is none; ValueError when several
+    could be it."""
     topics = bag.topics()
     if wanted is not None:
         if wanted not in topics:
@@ -148,6 +154,9 @@ def _pick_topic(bag: _Bag, wanted: str | None, msgtype: str, option: str) -> str
             raise bag.error(f"topic {wanted} has type {topics[wanted]}, not {msgtype}")
         return wanted
     candidates = sorted(t for t, m in topics.items() if m == msgtype)
+    standard = STANDARD_TOPICS.get(msgtype)
+    if len(candidates) > 1 and standard in candidates:
+        return standard
     if len(candidates) > 1:
         raise bag.error(
             f"{len(candidates)} {msgtype} topics ({', '.join(candidates)}): choose one with "
