@@ -17,7 +17,7 @@ help:
 	@echo "make run          the main job: the paper's experiment (installs what is missing first)"
 	@echo "make test         everything CI runs: lint, typecheck, stubs-check, test-cpp, test-py, test-asan"
 	@echo "make deps         the Debian packages (tools/install-deps.sh)"
-	@echo "make install      the package into ./.venv (non-editable, with the [test] extra)"
+	@echo "make install      the package into ./.venv (non-editable, with the [test] and [ros2] extras)"
 	@echo "make build        the C++ core, tests and benchmarks (CMake, Release) in $(BUILD)"
 	@echo "make test-cpp     ctest on the Release build"
 	@echo "make test-py      pytest on the installed package"
