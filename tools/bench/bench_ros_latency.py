@@ -9,7 +9,7 @@ to the return of the command's publish (``AgentNode.latencies``: the pairing wit
     .venv/bin/python tools/bench/bench_ros_latency.py              # faculty: 181 rays, 20 m
     .venv/bin/python tools/bench/bench_ros_latency.py --preset default --steps 2000
 
-Targets (the issue's): median <= 2 ms and 99th percentile <= 10 ms at 181 rays.
+Targets: median <= 2 ms and 99th percentile <= 10 ms at 181 rays (docs/ros2.md has the figures).
 """
 
 from __future__ import annotations
