@@ -26,6 +26,7 @@ LAYERS = [
     {"plots"},
     {"envs"},
     {"experiments"},
+    {"ros"},  # the ROS 2 node and simulator: over the agent and its run folder
     {"cli"},
     {"__init__", "__main__"},  # the facade, and python -m gtsom_nav
 ]

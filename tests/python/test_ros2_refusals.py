@@ -16,10 +16,13 @@ from nav_msgs.msg import Odometry
 from rclpy.executors import SingleThreadedExecutor
 from sensor_msgs.msg import LaserScan
 
-from conftest import small_config
+from conftest import GROUND_TRUTH, small_config
 from gtsom_nav import Config
 from gtsom_nav._core import ray_layout
+from gtsom_nav.analysis.gtsom import group_of_units
 from gtsom_nav.cli import main
+from gtsom_nav.experiments.run import new_agent
+from gtsom_nav.ros.markers import Wins
 from gtsom_nav.ros.messages import builders
 from gtsom_nav.ros.node import AgentNode
 from gtsom_nav.ros.session import LiveRun
@@ -169,3 +172,26 @@ def test_config_keys_are_ros_parameters(monkeypatch, tmp_path):
     finally:
         run.close()
         context.try_shutdown()
+
+
+def test_the_markers_show_where_each_unit_won_coloured_by_group():
+    config = small_config(3, GROUND_TRUTH)
+    agent = new_agent(config)
+    agent.recording = True
+    agent.run(3)
+    trace = agent.trace()
+    wins = Wins()
+    for unit, x, y in zip(trace["winner"], trace["est_x"], trace["est_y"]):
+        wins.add(int(unit), (x, y, 0.0))
+    (marker,) = wins.markers(agent, 5 * NS, builders()).markers
+    groups = group_of_units(agent.gtsom)
+    kept = [
+        (u, x, y) for u, x, y in zip(trace["winner"], trace["est_x"], trace["est_y"]) if u in groups
+    ]
+    assert marker.header.frame_id == "map" and len(marker.points) == len(kept) > 0
+    # One colour per group, the same for every unit of it.
+    colour = {}
+    by_unit = sorted(kept, key=lambda k: k[0])
+    for (unit, x, y), p, c in zip(by_unit, marker.points, marker.colors):
+        assert (p.x, p.y) == (x, y)
+        assert colour.setdefault(groups[unit], (c.r, c.g, c.b)) == (c.r, c.g, c.b)

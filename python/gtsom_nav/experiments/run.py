@@ -92,6 +92,7 @@ __all__ = [
     "config_fingerprint",
     "load_agent",
     "new_agent",
+    "record_row",
     "run_experiment",
 ]
 
@@ -272,7 +273,8 @@ def _check_regular_files(out: Path, names: tuple[str, ...]) -> None:
             raise FileExistsError(f"{path}: is not a regular file; a run folder's {name} must be")
 
 
-def _record_row(record: Any) -> dict[str, Any]:
+def record_row(record: Any) -> dict[str, Any]:
+    """The episodes.csv row of an EpisodeRecord (episodes numbered from 1)."""
     return episode_row(
         record.episode + 1,
         record.total_reward,
@@ -372,7 +374,7 @@ def run_experiment(
 
         recorder = EpisodeRecorder(out, agent)
     preloading = _preload_figures() if figures else None
-    rows = [_record_row(r) for r in agent.history]
+    rows = [record_row(r) for r in agent.history]
     # episodes.csv as of the checkpoint: the rows a kill left after it (and a torn last line)
     # go, and are run again below. Once per session; each episode then appends its line.
     atomic_write(out / EPISODES_FILE, episodes_csv(rows))
@@ -395,7 +397,7 @@ def run_experiment(
                     episode = recorder.run_episode(agent)
                 else:
                     episode = agent.run_episode()
-                rows.append(_record_row(episode))
+                rows.append(record_row(episode))
                 episodes_file.append(episode_lines(rows[-1:]))
                 done = len(rows)
                 if eval_every > 0 and (done % eval_every == 0 or done == total):

@@ -59,6 +59,7 @@ from typing import Any
 import numpy as np
 
 from gtsom_nav._core import Odometry, Outcome, Pose2D, RangeScan, ray_layout
+from gtsom_nav.ros.markers import Wins
 from gtsom_nav.ros.messages import between, builders, compose, read_scan, stamp_ns, yaw_of
 from gtsom_nav.ros.session import LiveRun
 
@@ -86,49 +87,6 @@ def config_parameters(config: Any) -> dict[str, Any]:
         if value is not None:
             out[key] = value
     return out
-
-
-class _Wins:
-    """Where each GTSOM unit won (the mapper's estimates, the last WINS_KEPT per unit): the
-    markers of the paper's figure 4, a colour per group."""
-
-    WINS_KEPT = 200
-
-    def __init__(self) -> None:
-        self.places: dict[int, deque] = {}
-
-    def add(self, unit: int, pose: tuple) -> None:
-        self.places.setdefault(int(unit), deque(maxlen=self.WINS_KEPT)).append(pose[:2])
-
-    def markers(self, agent: Any, stamp: int, build: dict[str, Any]) -> Any:
-        from geometry_msgs.msg import Point
-        from std_msgs.msg import ColorRGBA
-        from visualization_msgs.msg import Marker, MarkerArray
-
-        from gtsom_nav.analysis.gtsom import group_of_units
-
-        groups = group_of_units(agent.gtsom)
-        live = {u: p for u, p in self.places.items() if u in groups}
-        self.places = {u: self.places[u] for u in live}
-        marker = Marker(header=build["header"](stamp, "map"), ns="gtsom_nav/wins", id=0)
-        marker.type = Marker.POINTS
-        marker.action = Marker.ADD
-        marker.pose.orientation.w = 1.0
-        marker.scale.x = marker.scale.y = 0.05
-        for unit, places in sorted(live.items()):
-            hue = (groups[unit] * 0.618034) % 1.0  # golden-ratio hues: neighbours differ
-            r, g, b = _rgb(hue)
-            for x, y in places:
-                marker.points.append(Point(x=float(x), y=float(y), z=0.0))
-                marker.colors.append(ColorRGBA(r=r, g=g, b=b, a=1.0))
-        return MarkerArray(markers=[marker])
-
-
-def _rgb(hue: float) -> tuple[float, float, float]:
-    import colorsys
-
-    r, g, b = colorsys.hsv_to_rgb(hue, 0.8, 0.9)
-    return (r, g, b)
 
 
 class AgentNode:
@@ -180,7 +138,7 @@ class AgentNode:
         self.refusals: list[str] = []
         #: Seconds from each scan's callback to its command's publication (perf_counter).
         self.latencies: deque = deque(maxlen=1 << 20)
-        self._wins = _Wins()
+        self._wins = Wins()
         #: Seconds of each Agent.observe call (the agent's share of the latency).
         self.agent_times: deque = deque(maxlen=1 << 20)
         self._scan_frame: str | None = None

@@ -21,10 +21,10 @@ from typing import Any
 from gtsom_nav.analysis.runs import summarize
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.run import (
-    _record_row,
     config_fingerprint,
     load_agent,
     new_agent,
+    record_row,
 )
 from gtsom_nav.io.files import LineAppender, atomic_write
 from gtsom_nav.io.run_folder import (
@@ -55,7 +55,7 @@ class LiveRun:
         self.total = total
         self.fingerprint = config_fingerprint(config)
         agent.learning = learning
-        self.rows = [_record_row(r) for r in agent.history] if learning else []
+        self.rows = [record_row(r) for r in agent.history] if learning else []
         # As of the checkpoint: the rows a kill left after it (and a torn line) go.
         atomic_write(out / EPISODES_FILE, episodes_csv(self.rows))
         if learning and not self.rows:
@@ -114,7 +114,7 @@ class LiveRun:
         """The row of the agent's last episode, appended to episodes.csv; when learning, the
         checkpoint after it (after the row: episodes.csv never falls behind it)."""
         record = self.agent.history[-1]
-        row = _record_row(record)
+        row = record_row(record)
         if not self.learning:  # numbered within this act session
             row["episode"] = len(self.agent.history) - self._first
         self.rows.append(row)
