@@ -415,7 +415,14 @@ def agent_calls(a: gn.Agent) -> dict[str, Call]:
     return {
         "begin_episode()": a.begin_episode,
         "begin_episode(start_index)": lambda: a.begin_episode(0),
+        "begin_episode(scan, start_pose)": lambda: a.begin_episode(
+            gn.RangeScan([1.0] * 16), gn.Pose2D(0.0, 0.0, 0.0)
+        ),
         "step": a.step,
+        "choose_action": a.choose_action,
+        "observe": lambda: a.observe(
+            gn.RangeScan([1.0] * 16), gn.Odometry(), -1.0, gn.Outcome.running, 1
+        ),
         "in_episode": lambda: a.in_episode,
         "run_episode": a.run_episode,
         "run": lambda: a.run(1),

@@ -347,8 +347,9 @@ class AgentNode:
             return
         if reading.invalid:
             self._log.debug(f"/scan {stamp}: {reading.invalid} rays without a return")
-        # Kept while a reset is under way too: its observation may come before its response.
-        if self._state in ("observe", "start_observation", "resetting"):
+        # Kept before an episode too: its observation may come before the reset's response
+        # (or, without a reset, before the node is ready).
+        if self._state in ("observe", "start_observation", "resetting", "start"):
             self._pending_scan = (stamp, reading, received)
             self._try_observation()
 
@@ -514,6 +515,17 @@ class AgentNode:
             return
         if not self._cmd_ready():
             return
+        if self._odom_used is None:
+            # Before the first episode, a message of every stream the robot publishes: the
+            # topics are matched one by one, and an observation must not miss the ground
+            # truth or the bumper because its topic matched later than /scan's.
+            for topic, stream in (
+                ("/odom", self._odom),
+                ("/ground_truth", self._truth),
+                ("/bumper", self._bumper),
+            ):
+                if not stream and (topic == "/odom" or self.node.count_publishers(topic) > 0):
+                    return
         if self.reset.service_is_ready():
             self._reset_stamp = max(self.node.get_clock().now().nanoseconds, self._obs_stamp)
             self._reset_future = self.reset.call_async(self._Trigger.Request())
@@ -521,6 +533,7 @@ class AgentNode:
         elif self._odom_used is None:
             self._not_before = -1
             self._state = "start_observation"
+            self._try_observation()
         else:
             self._goal_mark = self._goal_seen
             self._state = "waiting_goal"
