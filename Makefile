@@ -14,10 +14,10 @@ WERROR ?= $(if $(CI),ON,OFF)
 .PHONY: help deps venv install build test test-cpp test-py test-asan fuzz run bench dev-tools format lint typecheck stubs stubs-check clean
 
 help:
-	@echo "make run          the main job: the paper's experiment (installs what is missing first)"
+	@echo "make run          the paper's experiment (installs the runtime when missing; ARGS=... to gtsom-nav run)"
 	@echo "make test         everything CI runs: lint, typecheck, stubs-check, test-cpp, test-py, test-asan"
 	@echo "make deps         the Debian packages (tools/install-deps.sh)"
-	@echo "make install      the package into ./.venv (non-editable, with the [test] extra)"
+	@echo "make install      the package into ./.venv (non-editable, with the [test] extra, for make test)"
 	@echo "make build        the C++ core, tests and benchmarks (CMake, Release) in $(BUILD)"
 	@echo "make test-cpp     ctest on the Release build"
 	@echo "make test-py      pytest on the installed package"
@@ -44,6 +44,17 @@ venv: deps $(PY)
 # Non-editable install; scikit-build-core keeps its build tree in build/python-* between runs.
 install: venv
 	$(PY) -m pip install -q ".[$(EXTRAS)]"
+	@touch $(RUN_STAMP)
+
+# `make run` installs the runtime alone (no test extra: no torch, ray, mypy, hypothesis), and
+# only when a tracked source is newer than its stamp: a second `make run` goes straight to the
+# run. `make install` (the test extra) satisfies it too.
+RUN_STAMP := $(VENV)/.gtsom-nav-runtime
+RUN_SOURCES := $(shell git ls-files CMakeLists.txt pyproject.toml README.md cpp bindings python 2>/dev/null)
+
+$(RUN_STAMP): $(RUN_SOURCES) | venv
+	$(PY) -m pip install -q .
+	@touch $@
 
 build: deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DGTSOM_NAV_WERROR=$(WERROR)
@@ -71,8 +82,9 @@ fuzz: install
 test: lint typecheck stubs-check test-cpp test-py test-asan
 
 # The paper's experiment: cross maze, 150 episodes, into runs/<date-time>/ (figures included).
-run: install
-	$(VENV)/bin/gtsom-nav run
+# ARGS go to `gtsom-nav run`: make run ARGS="--maze t_maze --episodes 50".
+run: deps $(RUN_STAMP)
+	$(VENV)/bin/gtsom-nav run $(ARGS)
 
 bench: build install
 	$(BUILD)/tools/bench/bench_gtsom
@@ -88,12 +100,12 @@ dev-tools: venv
 
 format: dev-tools
 	$(VENV)/bin/clang-format -i $$(git ls-files '*.cpp' '*.hpp')
-	$(VENV)/bin/ruff format python tests tools
+	$(VENV)/bin/ruff format python studies tests tools
 
 lint: dev-tools
 	$(VENV)/bin/clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp')
-	$(VENV)/bin/ruff check python tests tools
-	$(VENV)/bin/ruff format --check python tests tools
+	$(VENV)/bin/ruff check python studies tests tools
+	$(VENV)/bin/ruff format --check python studies tests tools
 
 typecheck: install dev-tools
 	$(VENV)/bin/mypy

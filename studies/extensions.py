@@ -1,6 +1,6 @@
 """The extensions measured on the maze suite and in the change-and-transfer studies (issue 12),
-each a list of config overrides (``Config.apply``), so that ``tools/suite.py``,
-``tools/studies.py`` and a user's own sweep give an extension the same values.
+each a list of config overrides (``Config.apply``), so that ``studies/run_suite.py``,
+``studies/run_transfer.py`` and a user's own sweep give an extension the same values.
 
 Every value was chosen once, on tuning seeds, and never on the held-out seeds 1000-1019 the
 results are reported on (docs/results.md, "The maze suite, change and transfer"):

@@ -30,7 +30,7 @@ from typing import Any
 
 from gtsom_nav._core import Agent
 from gtsom_nav.config import Config
-from gtsom_nav.experiments.outcomes import first_goal, outcome_names
+from studies.outcomes import first_goal, outcome_names
 from gtsom_nav.experiments.run import agent_params
 from gtsom_nav.io.mazes import load_maze
 

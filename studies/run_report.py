@@ -1,13 +1,13 @@
 """Regenerate docs/results.md: every measurement of issue 6 (reproduction, ablation, the
 paper's open problems, baselines), from run folders it writes under runs/report/.
 
-    .venv/bin/python tools/report.py                 # seeds 1000-1019, every study
-    .venv/bin/python tools/report.py --seeds 1000-1004 --out /tmp/results.md   # a quick look
-    .venv/bin/python tools/report.py --rerun-baselines   # the DQN runs too (else: the cache)
+    .venv/bin/python -m studies.run_report                 # seeds 1000-1019, every study
+    .venv/bin/python -m studies.run_report --seeds 1000-1004 --out /tmp/results.md   # a quick look
+    .venv/bin/python -m studies.run_report --rerun-baselines   # the DQN runs too (else: the cache)
 
 Rerunning skips complete runs and resumes half-done ones, so an interrupted report continues.
-The studies of the report are defined here and its prose is docs/results.template.md; the
-machinery (running, measures, statistics, tables, figures) is gtsom_nav.experiments.report,
+The studies of the report are defined here and its prose is studies/report/results.template.md; the
+machinery (running, measures, statistics, tables, figures) is studies.report,
 tested in tests/python/test_report.py.
 """
 
@@ -18,7 +18,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from gtsom_nav.experiments.report import Method, Study, build_report
+from studies.report import Method, Study, build_report
 
 #: The seeds every method is reported on. Nobody tuned on them: the default's choices were
 #: chosen on seeds 0-19, the parameters of the open-problem methods on seeds 100-119.
@@ -39,10 +39,10 @@ PAPER_NETWORK = (
     "keep_last_edge=false",
     "novelty_steps=1",
 )
-#: The DQN runs' cache (gtsom_nav.experiments.report.baseline_cache): under version control,
+#: The DQN runs' cache (studies.report.baseline_cache): under version control,
 #: so that a report regenerates without the 120k-step runs (~4 min of a core each).
 BASELINE_CACHE = Path(__file__).resolve().parent.parent / "docs" / "results" / "baseline_runs"
-#: The report's prose, with the placeholders gtsom_nav.experiments.report.writer fills.
+#: The report's prose, with the placeholders studies.report.writer fills.
 TEMPLATE = Path(__file__).resolve().parent.parent / "docs" / "results.template.md"
 
 
@@ -96,7 +96,7 @@ def default_studies() -> list[Study]:
         "ablation",
         "2. Ablation: each choice of the default switched off in turn",
         "Each row is the default with one choice put back to the paper's value (or, for the "
-        "inheritance scope and radius, to the prototype's choice of docs/design.md §8); the "
+        "inheritance scope and radius, to the prototype's choice of docs/notes.md §8); the "
         "network rows are the readings of docs/design.md §2.3, and the previous default's "
         "network for comparison; `working` is the default with its three extensions (sharing, "
         "the frontier bonus, the margin) off at once, the default until issue 12.",
@@ -180,7 +180,7 @@ def default_studies() -> list[Study]:
                 "inherit_any_unit",
                 "inherit from any unit",
                 overrides=("state_space.inherit_scope=any_unit",),
-                note="not only the winner's group (docs/design.md §8)",
+                note="not only the winner's group (docs/notes.md §8)",
             ),
             Method(
                 "inherit_radius_04",

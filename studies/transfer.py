@@ -19,7 +19,7 @@ Each study is one function of a config and a seed, returning a plain dict (a row
   remain and when the last of them went (with ``state_space.forget_after``), and success
   before and after.
 - :func:`long_run`: the groups of the network over a long run on the cross.
-- ``twin_junctions``: the temporal-memory study (item 6), :mod:`gtsom_nav.experiments.memory`.
+- ``twin_junctions``: the temporal-memory study (item 6), :mod:`studies.memory`.
 
 Seeds: the held-out 1000-1019 in the report (docs/results.md), never the tuning seeds.
 Everything is seeded: the same config and seed give the same row, bit for bit.
@@ -34,8 +34,8 @@ from typing import Any
 from gtsom_nav._core import Agent, Goal, Maze, Pose2D, Segment
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.backends import available_cpus, process_pool_map
-from gtsom_nav.experiments.memory import twin_junctions
-from gtsom_nav.experiments.outcomes import first_goal, outcome_names
+from studies.memory import twin_junctions
+from studies.outcomes import first_goal, outcome_names
 from gtsom_nav.experiments.run import agent_params
 from gtsom_nav.io.mazes import load_maze
 

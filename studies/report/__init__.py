@@ -2,12 +2,12 @@
 
 :func:`build_report` runs each *method* of each *study* over the same seeds as an ordinary
 sweep, then writes a markdown report from a template and the figures
-(:mod:`~gtsom_nav.experiments.report.writer`); the measures and statistics are
-:mod:`~gtsom_nav.experiments.report.measures`. The studies of docs/results.md, and its prose,
-live outside the package: tools/report.py and docs/results.template.md.
+(:mod:`~studies.report.writer`); the measures and statistics are
+:mod:`~studies.report.measures`. The studies of docs/results.md, and its prose,
+live outside the package: studies/run_report.py and studies/report/results.template.md.
 """
 
-from gtsom_nav.experiments.report.measures import (
+from studies.report.measures import (
     GROUP_RANGE,
     Method,
     MethodSummary,
@@ -17,7 +17,7 @@ from gtsom_nav.experiments.report.measures import (
     measure_run,
     typical_seed,
 )
-from gtsom_nav.experiments.report.writer import (
+from studies.report.writer import (
     bars,
     build_report,
     check_template,

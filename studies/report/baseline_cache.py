@@ -1,6 +1,6 @@
 """The report's cache of DQN run folders: the DQN baselines are the report's long runs (a
 120k-step run takes minutes of a core; twenty of them more than the rest of the report), so
-their finished run folders are kept in a folder under version control (tools/report.py's
+their finished run folders are kept in a folder under version control (studies/run_report.py's
 ``--baseline-cache``, docs/results/baseline_runs) and reused by every later report unless
 ``--rerun-baselines`` is given.
 

@@ -1,4 +1,4 @@
-"""The report's figure of a study (:mod:`gtsom_nav.experiments.report` draws one per study)."""
+"""The report's figure of a study (:mod:`studies.report` draws one per study)."""
 
 from __future__ import annotations
 

@@ -33,6 +33,7 @@ from gtsom_nav.analysis.stats import (
 )
 from gtsom_nav.config import Config
 from gtsom_nav.io.run_folder import EPISODES_FILE, EVALUATION_FILE, read_episodes, read_evaluation
+from studies.presets import preset_option, study_config
 
 __all__ = [
     "GROUP_RANGE",
@@ -69,7 +70,7 @@ class Method:
     seeds: str | None = None
 
     def config(self, episodes: int) -> Config:
-        config = Config.preset(self.preset)
+        config = study_config(self.preset)
         for item in self.overrides:
             key, _, value = item.partition("=")
             config.set(key, value)
@@ -84,7 +85,7 @@ class Method:
                 parts += ["--eval-every", "0", "--eval-every-steps"]
                 parts += [str(self.dqn_eval_every_steps)]
             return shlex.join([*parts, "--out", out])
-        parts = ["gtsom-nav", "sweep", "--preset", self.preset, "--maze", maze]
+        parts = ["gtsom-nav", "sweep", *preset_option(self.preset), "--maze", maze]
         parts += ["--episodes", str(episodes), "--seeds", seeds]
         for item in self.overrides:
             parts += ["--set", item]

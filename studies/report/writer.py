@@ -20,7 +20,7 @@ The template is markdown with placeholders, each ``{{name}}`` or ``{{name ARG}}`
     every study: its table, notes, figure, commands (and the reproduction's seeds).
 
 The package's template (``template.md`` beside this module) has no prose about any one
-result; docs/results.md is filled from docs/results.template.md by tools/report.py.
+result; docs/results.md is filled from studies/report/results.template.md by studies/run_report.py.
 """
 
 from __future__ import annotations
@@ -39,8 +39,8 @@ from pathlib import Path
 
 from gtsom_nav.analysis.stats import SUCCESS_WINDOW
 from gtsom_nav.experiments.plan import parse_seeds
-from gtsom_nav.experiments.report.baseline_cache import restore_runs, store_runs
-from gtsom_nav.experiments.report.measures import (
+from studies.report.baseline_cache import restore_runs, store_runs
+from studies.report.measures import (
     GROUP_RANGE,
     Method,
     MethodSummary,
@@ -79,7 +79,7 @@ def run_study(
 ) -> list[MethodSummary]:
     """Run (or resume, or skip when complete) every method of a study; its summaries. DQN
     runs come from ``baseline_cache`` when it holds them
-    (:mod:`~gtsom_nav.experiments.report.baseline_cache`), unless ``rerun_baselines``; the
+    (:mod:`~studies.report.baseline_cache`), unless ``rerun_baselines``; the
     runs made are stored there."""
     summaries: list[MethodSummary] = []
     for method in study.methods:
@@ -536,8 +536,8 @@ def _timing_line(work: Path, studies: Sequence[Study], seeds: str) -> str:
 
 
 def _study_figure(study: Study, summaries: Sequence[MethodSummary], path: Path) -> Path:
-    """The study's figure (:func:`gtsom_nav.plots.report.study_figure`) from its summaries."""
-    from gtsom_nav.plots.report import MethodRuns, StudyPanel, study_figure
+    """The study's figure (:func:`studies.report.figure.study_figure`) from its summaries."""
+    from studies.report.figure import MethodRuns, StudyPanel, study_figure
 
     panels = [
         StudyPanel(

@@ -13,7 +13,7 @@ import gtsom_nav as gn
 from gtsom_nav.config import Config, ConfigError
 from gtsom_nav.config import schema as config_module
 from gtsom_nav.config.config import tomllib  # tomllib, or tomli before Python 3.11
-from gtsom_nav.experiments import extensions as ext
+from studies import extensions as ext
 
 # ---- defaults and presets -----------------------------------------------------------------
 
@@ -107,7 +107,7 @@ def differing(a: Config, b: Config) -> dict[str, tuple[object, object]]:
 
 def test_default_is_working_with_the_extensions_at_the_values_they_were_chosen_at():
     # The default is the working preset with issue 12's three extensions, at the values
-    # gtsom_nav.experiments.extensions names (what the suite and the studies measured them at).
+    # studies.extensions names (what the suite and the studies measured them at).
     default = Config.preset("default")
     working = Config.preset("working")
     assert differing(default, working.copy().apply([*ext.SHARED, *ext.BONUS, *ext.MARGIN])) == {}

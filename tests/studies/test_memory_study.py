@@ -11,7 +11,7 @@ import pytest
 
 import gtsom_nav
 from gtsom_nav import Config, Maze
-from gtsom_nav.experiments import memory
+from studies import memory
 from gtsom_nav.io.mazes import packaged_maze_path
 
 

@@ -1,4 +1,4 @@
-"""gtsom_nav.analysis.places: the cells of poses and the winners and states per place, by hand,
+"""studies.places: the cells of poses and the winners and states per place, by hand,
 and the grid state space's cells agreeing with them."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from gtsom_nav import Config
-from gtsom_nav.analysis import place_aliasing, place_cells
+from studies.places import place_aliasing, place_cells
 from gtsom_nav.experiments.run import new_agent
 
 

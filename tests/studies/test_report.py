@@ -1,4 +1,4 @@
-"""The results report (gtsom_nav.experiments.report, tools/report.py): measures, statistics,
+"""The results report (studies.report, studies/run_report.py): measures, statistics,
 the markdown."""
 
 from __future__ import annotations
@@ -14,8 +14,8 @@ import pytest
 
 import gtsom_nav as gn
 from gtsom_nav import ConfigError
-from gtsom_nav.experiments import report as rp
-from gtsom_nav.experiments.report.baseline_cache import CACHED_FILES, GZIPPED
+from studies import report as rp
+from studies.report.baseline_cache import CACHED_FILES, GZIPPED
 
 
 def runs(*firsts, groups=5, auc=-50.0):
@@ -48,7 +48,7 @@ def test_first_goal_median_counts_never_as_latest():
 
 
 def test_episode_counts_print_with_one_decimal_at_most():
-    from gtsom_nav.experiments.report.writer import _fmt_episode
+    from studies.report.writer import _fmt_episode
 
     assert [_fmt_episode(v) for v in (12.0, 18.5, 30.5125, 2.96, math.inf)] == [
         "12",
@@ -180,9 +180,9 @@ def test_report_numbers_come_from_the_run_folders_and_repeat(tmp_path):
 
 
 def test_docs_results_md_holds_the_templates_fixed_prose_verbatim():
-    """The sections of docs/results.template.md without a placeholder (the faculty, the maze
+    """The sections of studies/report/results.template.md without a placeholder (the faculty, the maze
     suite) are written by hand: docs/results.md must hold each as the template has it, so that
-    tools/report.py regenerating it loses nothing, and the package's own template holds none
+    studies/run_report.py regenerating it loses nothing, and the package's own template holds none
     of them (it has no prose about any one result)."""
     root = Path(__file__).resolve().parents[2]
     template = (root / "docs" / "results.template.md").read_text(encoding="utf-8")
@@ -196,15 +196,10 @@ def test_docs_results_md_holds_the_templates_fixed_prose_verbatim():
 
 
 def test_the_report_of_docs_results_md_is_well_formed():
-    """tools/report.py's studies build their configs, and docs/results.template.md names only
+    """studies/run_report.py's studies build their configs, and studies/report/results.template.md names only
     placeholders build_report fills (the typical runs of methods the first study has)."""
-    import importlib.util
+    from studies import run_report as tool
 
-    root = Path(__file__).resolve().parents[2]
-    spec = importlib.util.spec_from_file_location("report_tool", root / "tools" / "report.py")
-    assert spec is not None and spec.loader is not None
-    tool = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(tool)
     studies = tool.default_studies()
     for study in studies:
         for method in study.methods:

@@ -1,9 +1,9 @@
-"""tools/suite.py and tools/studies.py: the suite's cells and verdicts computed by hand, a tiny
+"""studies/run_suite.py and studies/run_transfer.py: the suite's cells and verdicts computed by hand, a tiny
 suite run end to end (two seeds, one maze), and the studies' censoring."""
 
 from __future__ import annotations
 
-import importlib.util
+import importlib
 from pathlib import Path
 from types import ModuleType
 
@@ -11,18 +11,15 @@ import numpy as np
 import pytest
 
 from gtsom_nav import Config
-from gtsom_nav.experiments import extensions as ext
-from gtsom_nav.plots.suite import read_curves
+from studies import extensions as ext
+from studies.suite_figure import read_curves
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 def tool(name: str) -> ModuleType:
-    spec = importlib.util.spec_from_file_location(f"{name}_tool", ROOT / "tools" / f"{name}.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    """The study script of that name (studies/run_NAME.py)."""
+    return importlib.import_module(f"studies.run_{'transfer' if name == 'studies' else name}")
 
 
 def test_a_suite_cell_censors_never_at_the_budget_and_reports_the_medians():
@@ -94,7 +91,7 @@ def test_a_tiny_suite_runs_and_writes_its_table(tmp_path, monkeypatch):
 
 
 def tiny_suite(tmp_path, monkeypatch, name: str, presets: str, *extra: str):
-    """tools/suite.py on the corridor, one seed, two episodes: (module, argv, the file)."""
+    """studies/run_suite.py on the corridor, one seed, two episodes: (module, argv, the file)."""
     suite = tool("suite")
     monkeypatch.setattr(suite, "EPISODES", {**suite.EPISODES, "corridor": 2})
     argv = ["suite.py", "--mazes", "corridor", "--seeds", "1", "--work", str(tmp_path / "w")]

@@ -8,7 +8,7 @@ import pytest
 
 import gtsom_nav
 from gtsom_nav import Config, Maze
-from gtsom_nav.experiments import outcomes, transfer
+from studies import outcomes, transfer
 from gtsom_nav.experiments.run import agent_params
 
 

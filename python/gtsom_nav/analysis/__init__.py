@@ -1,6 +1,5 @@
 """Numbers from runs: the statistics of sweeps and reports (:mod:`~gtsom_nav.analysis.stats`),
-the summaries of one run's rows (:mod:`~gtsom_nav.analysis.runs`), how many units and
-states one place holds (:mod:`~gtsom_nav.analysis.places`), what a GTSOM network
+the summaries of one run's rows (:mod:`~gtsom_nav.analysis.runs`), what a GTSOM network
 learnt and a recorder of it over a stream (:mod:`~gtsom_nav.analysis.gtsom`), and the input
 streams the GTSOM is judged on (:mod:`~gtsom_nav.analysis.streams`).
 
@@ -23,8 +22,6 @@ _LAZY = {
     "EVAL_AVERAGE_LAST": "constants",
     "SUCCESS_WINDOW": "constants",
     "greedy_rates": "runs",
-    "place_aliasing": "places",
-    "place_cells": "places",
     "summarize": "runs",
     "summarize_evaluation": "runs",
     "bootstrap_band": "stats",
@@ -56,8 +53,6 @@ __all__ = [
     "interquartile_mean",
     "median",
     "moving_average",
-    "place_aliasing",
-    "place_cells",
     "stratified_bootstrap_ci",
     "summarize",
     "summarize_evaluation",

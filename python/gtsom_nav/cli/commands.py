@@ -26,6 +26,7 @@ from gtsom_nav.experiments.backends import RunOutcome
 from gtsom_nav.experiments.plan import PlannedRun, SweepError, parse_grid, parse_seeds
 from gtsom_nav.experiments.run import load_agent, new_agent, run_experiment
 from gtsom_nav.io.mazes import builtin_names, load_maze
+from gtsom_nav.io.progress import Progress, plural
 
 __all__ = [
     "ProgressBar",
@@ -39,30 +40,45 @@ __all__ = [
 
 
 class ProgressBar:
-    """One line on stderr: episodes done, running reward (CURVE_PERIOD-episode mean), success
-    rate over the last SUCCESS_WINDOW episodes."""
+    """Episodes done, running reward (CURVE_PERIOD-episode mean), success rate over the last
+    SUCCESS_WINDOW episodes: one line redrawn on a terminal, a plain line per tenth of the run
+    elsewhere (:class:`~gtsom_nav.io.progress.Progress`)."""
 
-    def __init__(self, stream: IO[str] = sys.stderr, width: int = 30):
+    def __init__(self, stream: IO[str] | None = None, width: int = 30):
         self.stream = stream
         self.width = width
         self.rewards: list[float] = []
         self.goals: list[bool] = []
+        self.bar: Progress | None = None
 
     def __call__(self, done: int, total: int, row: dict[str, Any]) -> None:
+        if self.bar is None:
+            self.bar = Progress("episode", total, stream=self.stream, width=self.width)
         self.rewards.append(float(row["total_reward"]))
         self.goals.append(row["outcome"] == "goal")
-        fill = round(self.width * done / total)
         recent = self.rewards[-CURVE_PERIOD:]
         last = self.goals[-SUCCESS_WINDOW:]
-        self.stream.write(
-            f"\r[{'#' * fill}{'.' * (self.width - fill)}] {done}/{total}  "
+        self.bar.update(
+            done,
             f"reward {row['total_reward']:7.1f} "
             f"(avg{CURVE_PERIOD} {sum(recent) / len(recent):7.1f})  "
-            f"success(last {len(last)}) {sum(last) / len(last):4.0%}"
+            f"success(last {len(last)}) {sum(last) / len(last):4.0%}",
         )
-        if done == total:
-            self.stream.write("\n")
-        self.stream.flush()
+
+
+def run_line(out_dir: Any, s: dict[str, Any]) -> str:
+    """The line ``gtsom-nav run`` ends with, from the run's summary."""
+    first = s["first_goal_episode"]
+    goal = f"first goal at episode {first}" if first is not None else "the goal never reached"
+    window = min(SUCCESS_WINDOW, int(s["episodes"]))
+    return (
+        f"{out_dir}: {plural(s['episodes'], 'episode')} on {s['maze']} (seed {s['seed']}); "
+        f"{goal}; success over the last {plural(window, 'episode')}: "
+        f"{s[f'success_rate_last_{SUCCESS_WINDOW}']:.0%}; "
+        f"{plural(s['final_units'], 'unit')}, {plural(s['final_groups'], 'group')}, "
+        f"{plural(s['final_states'], 'state')}; "
+        f"{s['wall_time_s']:.2f} s ({s['steps_per_second']:.0f} steps/s)"
+    )
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -84,15 +100,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         result = run_experiment(config, out, maze=config.run.maze, progress=progress, record=record)
         if record:
             args.recorded = f"recorded episodes {recorded(record)}: {result.out_dir / 'record'}"
-    s = result.summary
-    first = s["first_goal_episode"]
-    print(
-        f"{result.out_dir}: {s['episodes']} episodes on {s['maze']} (seed {s['seed']}); "
-        f"first goal at episode {first if first is not None else 'never'}; "
-        f"success over the last {SUCCESS_WINDOW}: {s[f'success_rate_last_{SUCCESS_WINDOW}']:.0%}; "
-        f"{s['final_units']} units, {s['final_groups']} groups, {s['final_states']} states; "
-        f"{s['wall_time_s']:.2f} s ({s['steps_per_second']:.0f} steps/s)"
-    )
+    print(run_line(result.out_dir, result.summary))
     print(f"figures: {result.out_dir / 'reward.png'}, groups.png, map.png")
     if getattr(args, "recorded", None):
         print(args.recorded)
@@ -122,8 +130,17 @@ def cmd_render(args: argparse.Namespace) -> int:
     else:
         agent = new_agent(config_from_args(args))
         if args.episodes:
-            agent.run(args.episodes)
-    path = render_episode(agent, args.out, fps=args.fps)
+            training = Progress("training episode", args.episodes)
+            for done in range(1, args.episodes + 1):
+                agent.run(1)
+                training.update(done)
+    frames = Progress("frame", 1)
+
+    def drawn(done: int, total: int) -> None:
+        frames.total = total
+        frames.update(done)
+
+    path = render_episode(agent, args.out, fps=args.fps, progress=drawn)
     print(f"wrote {path}")
     return 0
 
@@ -178,18 +195,38 @@ def cmd_baseline(args: argparse.Namespace) -> int:
         "eval_episodes_per_start": args.eval_episodes_per_start,
     }
     out = args.out or str(Path("runs") / f"dqn-{_dt.datetime.now():%Y%m%d-%H%M%S}")
+    bars = [Progress("dqn step", steps)]
+
+    def stepped(done: int, _total: int) -> None:
+        if done < bars[-1].done:  # the next seed's run began: a fresh bar
+            bars.append(Progress("dqn step", steps))
+        bars[-1].update(done)
+
     if args.seeds is None:
-        summaries = [run_dqn(args.maze, args.seed, steps, out, **common)]
+        summaries = [run_dqn(args.maze, args.seed, steps, out, progress=stepped, **common)]
     else:
+        seeds = parse_seeds(args.seeds)
+
+        def finished(done: int, total: int, s: dict[str, Any]) -> None:
+            print(f"[{done}/{total}] dqn seed {s['seed']}: {s['wall_time_s']:.1f} s", file=sys.stderr)
+
         summaries = run_dqn_seeds(
-            args.maze, parse_seeds(args.seeds), steps, out, workers=args.workers, **common
+            args.maze,
+            seeds,
+            steps,
+            out,
+            workers=args.workers,
+            on_run=finished,
+            **({"progress": stepped} if args.workers == 1 else {}),
+            **common,
         )
     for s in summaries:
         first = s["first_goal_episode"]
         print(
             f"dqn {s['maze']} seed {s['seed']}: {s['steps']} steps, {s['episodes']} episodes; "
-            f"first goal {first if first is not None else 'never'}; success over the last "
-            f"{SUCCESS_WINDOW}: {s.get(f'success_rate_last_{SUCCESS_WINDOW}', math.nan):.0%}; "
+            f"{f'first goal at episode {first}' if first is not None else 'the goal never reached'}"
+            f"; success over the last {plural(min(SUCCESS_WINDOW, s['episodes']), 'episode')}: "
+            f"{s.get(f'success_rate_last_{SUCCESS_WINDOW}', math.nan):.0%}; "
             "greedy success (final): "
             f"{s['greedy_success_final']:.0%}; {s['wall_time_s']:.1f} s"
         )
@@ -229,7 +266,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             print(
                 f"[{done}/{total}] {outcome.name}: success(last {SUCCESS_WINDOW}) "
                 f"{s.get(f'success_rate_last_{SUCCESS_WINDOW}', math.nan):.0%}, first goal "
-                f"{first if first is not None else 'never'} ({outcome.wall_time_s:.1f} s)",
+                f"{first if first is not None else 'never reached'} ({outcome.wall_time_s:.1f} s)",
                 file=err,
             )
         else:
@@ -264,7 +301,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         print(
             f"{row['variant']}: {row['runs']} runs, success(last {SUCCESS_WINDOW}) IQM "
             f"{row[f'{key}_iqm']:.2f} [{row[f'{key}_ci_low']:.2f}, {row[f'{key}_ci_high']:.2f}], "
-            f"first goal median {first if first is not None else 'never'}"
+            f"first goal median {first if first is not None else 'never reached'}"
         )
     print(
         f"{result.out_dir}: {SWEEP_CSV}, {SUMMARY_JSON}, {SUMMARY_CSV}"

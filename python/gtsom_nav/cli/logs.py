@@ -15,6 +15,7 @@ from gtsom_nav.analysis.constants import REPLAY_CLIP as CLIP
 from gtsom_nav.analysis.constants import REPLAY_MAPPERS as MAPPERS
 from gtsom_nav.analysis.constants import REPLAY_SECTORS as SECTORS
 from gtsom_nav.cli.args import folder_path, non_negative_int, positive_float, positive_int
+from gtsom_nav.io.progress import Progress, plural
 
 __all__ = ["ScanProgress", "add_log_parsers", "cmd_convert", "cmd_replay"]
 
@@ -158,21 +159,16 @@ def add_log_parsers(sub: Any) -> None:
 
 
 class ScanProgress:
-    """A progress bar of scans on one line of ``stream``, redrawn at most every 0.1 s."""
+    """Scans replayed: one line redrawn on a terminal, a plain line per tenth elsewhere."""
 
-    def __init__(self, stream: IO[str] = sys.stderr, width: int = 30):
-        self.stream, self.width, self.last = stream, width, -1.0
+    def __init__(self, stream: IO[str] | None = None, width: int = 30):
+        self.stream, self.width = stream, width
+        self.bar: Progress | None = None
 
     def __call__(self, done: int, total: int) -> None:
-        now = time.monotonic()
-        if done < total and now - self.last < 0.1:
-            return
-        self.last = now
-        fill = round(self.width * done / total)
-        self.stream.write(f"\r[{'#' * fill}{'.' * (self.width - fill)}] scan {done}/{total}")
-        if done == total:
-            self.stream.write("\n")
-        self.stream.flush()
+        if self.bar is None:
+            self.bar = Progress("scan", total, stream=self.stream, width=self.width)
+        self.bar.update(done)
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
@@ -194,7 +190,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
     for note in log.notes:
         print(f"gtsom-nav replay: note: {note}", file=sys.stderr)
     out = args.out or Path("runs") / f"replay-{_dt.datetime.now():%Y%m%d-%H%M%S}"
-    quiet = args.quiet or not sys.stderr.isatty()
+    quiet = args.quiet
     started = time.perf_counter()
     result = replay(
         log,
@@ -212,7 +208,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
     net = result.gtsom
     print(
         f"{result.out_dir}: {len(log)} scans of {log.n_rays} rays, mapper {args.mapper}; "
-        f"{net.n_units} units, {len(net.groups())} groups; {wall:.2f} s "
+        f"{plural(net.n_units, 'unit')}, {plural(len(net.groups()), 'group')}; {wall:.2f} s "
         f"({1e3 * wall / len(log):.2f} ms per scan)"
     )
     print(

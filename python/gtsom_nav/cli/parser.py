@@ -47,7 +47,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     run.set_defaults(func=commands.cmd_run)
 
-    render = sub.add_parser("render", help="an animated GIF of one episode")
+    render = sub.add_parser(
+        "render",
+        help="an animated GIF of one episode",
+        description="Draw one greedy-or-learning episode as an animated GIF: the next episode "
+        "of a run folder (--run DIR, from its checkpoint), or of an agent built from the config "
+        "options after --episodes N of training (0: an untrained agent).",
+    )
     add_config_arguments(render)
     render.add_argument(
         "--run",
@@ -133,7 +139,13 @@ def build_parser() -> argparse.ArgumentParser:
     baseline.add_argument("--out", metavar="DIR", help="run folder (default runs/dqn-<date-time>/)")
     baseline.set_defaults(func=commands.cmd_baseline)
 
-    mazes = sub.add_parser("mazes", help="the built-in mazes, a line each")
+    mazes = sub.add_parser(
+        "mazes",
+        help="the built-in mazes, a line each",
+        description="List the built-in mazes, a line each: name, size, walls, starts and goal. "
+        "Any listed name works as --maze NAME, gtsom_nav.load_maze(NAME) and "
+        "gtsom_nav.Maze.builtin(NAME).",
+    )
     mazes.set_defaults(func=commands.cmd_mazes)
 
     add_demo_parser(sub)

@@ -23,11 +23,11 @@ Presets are TOML files in ``gtsom_nav/presets/``; each may start from another wi
 ``preset = "NAME"``:
 
 - ``paper``: the literal reading of docs/design.md §2-6, every value of §3 written out;
-- ``working``: ``paper`` plus the working choices of docs/design.md §8 (a heading in the
+- ``working``: ``paper`` plus the working choices of docs/notes.md §8 (a heading in the
   state's anchor; new states inherit the Q-values of the nearest state within R), the network
   of docs/design.md §2.3 and the unit prior: the default until issue 12;
 - ``default``: ``working`` with states shared within a group, the map's frontier bonus and
-  random actions that skip a known wall (gtsom_nav.experiments.extensions);
+  random actions that skip a known wall (studies.extensions);
 - ``grid``, ``grid_inherit``: ``default`` with the fixed (x, y, heading) grid states, without
   and with the Q inheritance, the planning baselines;
 - ``shared``: ``working`` with states shared within a group;

@@ -205,7 +205,7 @@ def process_pool_map(
         raise
     # Every result is in: the idle workers exit at once. Waited for: a pool left to the
     # interpreter's exit (shutdown without wait) raised "Bad file descriptor" from its wake-up
-    # pipe at exit once several pools had come and gone in one process (tools/studies.py).
+    # pipe at exit once several pools had come and gone in one process.
     pool.shutdown(wait=True)
 
 

@@ -69,7 +69,7 @@ SUITE: tuple[str, ...] = (
 )
 
 #: Packaged mazes made for one study, not in the suite: ``twin_junctions`` (the temporal-memory
-#: study, gtsom_nav.experiments.memory) is meant for sensors cut to 1.5 m.
+#: study) is meant for sensors cut to 1.5 m.
 STUDY_MAZES: tuple[str, ...] = ("twin_junctions",)
 
 

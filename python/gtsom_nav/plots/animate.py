@@ -10,6 +10,7 @@ from __future__ import annotations
 import io
 import math
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -43,11 +44,18 @@ def _grid_image(agent: Agent, height: int):
     return img.resize((max(1, round(img.width * scale)), height), Image.Resampling.NEAREST)
 
 
-def episode_frames(agent: Agent, width: int = 360, max_frames: int = 400) -> list:
-    """Run one episode of ``agent`` step by step; return its frames (PIL images)."""
+def episode_frames(
+    agent: Agent,
+    width: int = 360,
+    max_frames: int = 400,
+    progress: Callable[[int, int], None] | None = None,
+) -> list:
+    """Run one episode of ``agent`` step by step; return its frames (PIL images).
+    ``progress(frames drawn, at most)`` is called after each frame and once at the end."""
     from PIL import Image, ImageDraw
 
-    frames = []
+    frames: list = []
+    limit = min(max_frames, int(getattr(agent.world.params, "max_steps", max_frames)) + 1)
     agent.begin_episode()
     total = 0.0
     info = {"action": -1, "reward": 0.0, "step": 0}
@@ -85,6 +93,8 @@ def episode_frames(agent: Agent, width: int = 360, max_frames: int = 400) -> lis
         )
         ImageDraw.Draw(frame).text((6, world_img.height + 10), text, fill=(0, 0, 0))
         frames.append(frame)
+        if progress is not None:
+            progress(min(len(frames), limit), limit)
         if not agent.in_episode or len(frames) >= max_frames:
             break
         s = agent.step()
@@ -98,13 +108,21 @@ def episode_frames(agent: Agent, width: int = 360, max_frames: int = 400) -> lis
         }
     while agent.in_episode:  # past max_frames: finish the episode without drawing
         agent.step()
+    if progress is not None:
+        progress(limit, limit)
     return frames
 
 
-def render_episode(agent: Agent, out: str | os.PathLike[str], *, fps: int = 8) -> Path:
+def render_episode(
+    agent: Agent,
+    out: str | os.PathLike[str],
+    *,
+    fps: int = 8,
+    progress: Callable[[int, int], None] | None = None,
+) -> Path:
     """Animate the next episode of ``agent`` (it runs it) as a GIF at ``out``, written
-    atomically; returns its path."""
-    frames = episode_frames(agent)
+    atomically; returns its path. ``progress``: as :func:`episode_frames`."""
+    frames = episode_frames(agent, progress=progress)
     buf = io.BytesIO()
     frames[0].save(
         buf,

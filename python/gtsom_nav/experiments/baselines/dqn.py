@@ -110,7 +110,7 @@ _STEP_KEYS = ("learning_starts", "target_update_interval")
 
 _MISSING = (
     "the DQN baseline needs stable-baselines3 and torch, which are not installed: "
-    "pip install 'gtsom-nav[baselines]' (torch pinned to the CPU build, see docs/design.md §9.7)"
+    "pip install 'gtsom-nav[baselines]' (torch pinned to the CPU build, see docs/notes.md §9.7)"
 )
 
 
@@ -247,12 +247,14 @@ def run_dqn(
     eval_every_steps: int = 0,
     eval_episodes_per_start: int = 1,
     hyperparams: dict[str, Any] | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> dict[str, Any]:
     """Train SB3 DQN for ``steps`` environment steps on ``maze`` with ``seed`` into
     ``out_dir`` (episodes.csv, evaluation.csv, summary.json; see the module docstring), and
     return the summary. ``config`` gives ``[world]`` and ``[mapper]`` (default: the default
     preset, the GTSOM agent's). ``eval_every`` training episodes between greedy evaluations
     (0 = only the final one), or ``eval_every_steps`` environment steps instead.
+    ``progress(steps done, steps)`` is called as each training episode ends.
 
     Raises ValueError naming a bad argument, FileExistsError when ``out_dir`` holds a run or
     is a folder gtsom-nav did not write (:func:`~gtsom_nav.io.run_folder.claim_folder`),
@@ -305,6 +307,8 @@ def run_dqn(
         eval_wall[0] += time.perf_counter() - started
 
     def on_episode_end(done: int, steps_done: int) -> None:
+        if progress is not None:
+            progress(min(steps_done, steps), steps)
         if eval_every and done % eval_every == 0:
             evaluate_now(done)
         elif eval_every_steps and steps_done >= next_eval_step[0]:
@@ -317,6 +321,8 @@ def run_dqn(
     model_box.append(model)
     started = time.perf_counter()
     model.learn(total_timesteps=steps)
+    if progress is not None:
+        progress(steps, steps)
     episodes = len(recorder.rows)
     if not eval_rows or eval_rows[-1]["after_episode"] != episodes:
         evaluate_now(episodes)  # the final evaluation, after training
@@ -372,11 +378,14 @@ def run_dqn_seeds(
     out_dir: str | os.PathLike[str],
     *,
     workers: int = 1,
+    on_run: Callable[[int, int, dict[str, Any]], None] | None = None,
     **kwargs: Any,
 ) -> list[dict[str, Any]]:
     """run_dqn for every seed into ``out_dir/dqn__<maze>__seed=NNN/`` (a seed whose folder
     holds a summary.json is read back, not rerun), ``workers`` at once in spawned processes
-    (each run uses one torch thread). Returns the summaries in seed order."""
+    (each run uses one torch thread). Returns the summaries in seed order. ``on_run(runs
+    done, runs to do, summary)`` is called as each run to do finishes; a ``progress``
+    keyword (steps, as :func:`run_dqn`) is honoured with one worker only."""
     if workers < 1:
         raise ValueError(f"workers must be >= 1, got {workers}")
     root = claim_folder(
@@ -394,12 +403,21 @@ def run_dqn_seeds(
             tasks.append(
                 {"maze": maze, "seed": seed, "steps": steps, "out_dir": str(folder), **kwargs}
             )
+    progress = kwargs.pop("progress", None)
+    for task in tasks:
+        task.pop("progress", None)
     if workers == 1 or len(tasks) <= 1:
-        for task in tasks:
-            summaries[task["seed"]] = run_dqn(**task)
+        for done, task in enumerate(tasks, 1):
+            summaries[task["seed"]] = run_dqn(**task, progress=progress)
+            if on_run is not None:
+                on_run(done, len(tasks), summaries[task["seed"]])
     else:
-        for i, summary in process_pool_map(_run_dqn_task, tasks, workers=workers):
+        for done, (i, summary) in enumerate(
+            process_pool_map(_run_dqn_task, tasks, workers=workers), 1
+        ):
             summaries[tasks[i]["seed"]] = summary
+            if on_run is not None:
+                on_run(done, len(tasks), summary)
     return [summaries[s] for s in seeds]
 
 
