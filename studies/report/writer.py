@@ -277,9 +277,14 @@ def _seed_table(summary: MethodSummary) -> list[str]:
     return lines
 
 
+#: The mark before each block of a study's commands (tests/python/test_doc_blocks.py).
+REPORT_COMMANDS_MARK = "<!-- skip: report-commands -->"
+
+
 def _commands(study: Study, seeds: str, work: str, summaries: Sequence[MethodSummary]) -> list[str]:
     steps = {(s.method.key, s.maze): s.steps for s in summaries}
-    lines = ["```sh"]
+    # Long jobs (20 seeds each): the docs' code-block test skips blocks marked so.
+    lines = [REPORT_COMMANDS_MARK, "```sh"]
     for method in study.methods:
         for maze in study.mazes:
             out = f"{work}/{method.key}/{maze}"

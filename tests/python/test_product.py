@@ -115,3 +115,24 @@ def test_gtsom_nav_mazes_lists_what_load_maze_takes():
     assert set(Maze.builtin_names()) <= set(listed)
     for name in listed:
         assert load_maze(name).name == name
+
+
+def test_pre_commit_runs_the_linters_of_make_lint_at_the_pinned_versions():
+    import yaml
+
+    pins = dict(
+        line.split("==")
+        for line in (REPO / "tools" / "dev-requirements.txt").read_text().splitlines()
+        if "==" in line and not line.startswith("#")
+    )
+    config = yaml.safe_load((REPO / ".pre-commit-config.yaml").read_text())
+    hooks = [h for repo in config["repos"] for h in repo["hooks"]]
+    entries = {h["entry"] for h in hooks}
+    makefile = (REPO / "Makefile").read_text()
+    for entry in entries:  # each hook is a command `make lint` runs
+        assert entry in makefile, entry
+    assert {"ruff check", "ruff format --check", "clang-format --dry-run --Werror"} <= entries
+    for hook in hooks:
+        for dep in hook["additional_dependencies"]:
+            name, version = dep.split("==")
+            assert pins[name] == version, dep

@@ -34,6 +34,8 @@ from gtsom_nav.config.fields import (
 from gtsom_nav.config.ranges import range_of, range_text
 from gtsom_nav.config.schema import (
     ALIASES,
+    EXPERIMENTAL,
+    EXPERIMENTAL_TABLE,
     PRESET_PACKAGE,
     TOP_LEVEL_KEYS,
     ConfigError,
@@ -218,6 +220,7 @@ class Config:
             self._table_lines(
                 lines, section.name, self._sections[section.name], header, aliases, comments
             )
+        self._experimental_lines(lines, comments)
         return "\n".join(lines) + "\n"
 
     def save(self, path: str | os.PathLike[str]) -> None:
@@ -240,6 +243,50 @@ class Config:
 
     # ---- internals ------------------------------------------------------------------------
 
+    def _experimental_lines(self, lines: list[str], comments: bool) -> None:
+        """The experimental keys (schema.EXPERIMENTAL), a table per section, after the rest."""
+        by_section: dict[str, list[str]] = {}
+        for key in EXPERIMENTAL:
+            section, name = key.split(".", 1)
+            if section in self._sections:
+                by_section.setdefault(section, []).append(name)
+        if not by_section:
+            return
+        if comments:
+            lines += [
+                "",
+                "# ---- experimental: probes the studies measured that no result keeps in a preset",
+                "# (docs/config.md, \"Experimental\"); set them here or with --set section.key=value.",
+            ]
+        for section, names in by_section.items():
+            params = self._sections[section]
+            fields = {f.name: f for f in fields_of(section, type(params))}
+            lines += ["", f"[{EXPERIMENTAL_TABLE}.{section}]"]
+            for name in names:
+                f = fields[name]
+                value = getattr(params, name)
+                if comments:
+                    note = f"{f.doc or name} Measured: {EXPERIMENTAL[f'{section}.{name}']}."
+                    if f.kind == "enum":
+                        assert f.type is not None
+                        note += f" (one of {', '.join(enum_names(f.type))})"
+                    limits = range_of(f"{section}.{name}") if f.kind in ("int", "float") else None
+                    if limits is not None:
+                        note += " " + f"[range {range_text(limits)}]".replace(" ", "\0")
+                    if value != f.default:
+                        default = f"[built-in default: {to_toml_value(f.default)}]"
+                        note += " " + default.replace(" ", "\0")
+                    wrapped = textwrap.wrap(
+                        note,
+                        width=98,
+                        initial_indent="# ",
+                        subsequent_indent="#   ",
+                        break_long_words=False,
+                        break_on_hyphens=False,
+                    )
+                    lines += [line.replace("\0", " ") for line in wrapped]
+                lines.append(f"{name} = {to_toml_value(value)}")
+
     @staticmethod
     def _table_lines(
         lines: list[str],
@@ -257,6 +304,8 @@ class Config:
         for f in fields:
             if f.kind == "struct":
                 continue
+            if f"{label}.{f.name}" in EXPERIMENTAL:
+                continue  # written in [experimental.SECTION] (_experimental_lines)
             value = getattr(params, f.name)
             if comments:
                 note = f.doc or f.name
@@ -452,6 +501,9 @@ class Config:
         for section_name, table in data.items():
             if section_name in TOP_LEVEL_KEYS:
                 continue
+            if section_name == EXPERIMENTAL_TABLE:
+                touched += self._apply_experimental(table, source=source)
+                continue
             if not isinstance(table, Mapping):
                 if section_name in {s.name for s in schema.SECTIONS}:
                     raise ConfigError("expected a [section] table", key=section_name, path=source)
@@ -472,6 +524,45 @@ class Config:
             touched.append(section_name)
         for section_name in touched:
             self._validate_section(section_name, path=source)
+
+    def _apply_experimental(self, data: Any, *, source: str | None) -> list[str]:
+        """``[experimental.SECTION]`` tables: each key must be one of schema.EXPERIMENTAL.
+        Returns the sections touched."""
+        if not isinstance(data, Mapping):
+            raise ConfigError(
+                "expected [experimental.SECTION] tables", key=EXPERIMENTAL_TABLE, path=source
+            )
+        touched = []
+        for section_name, table in data.items():
+            label = f"{EXPERIMENTAL_TABLE}.{section_name}"
+            if not isinstance(table, Mapping):
+                raise ConfigError("expected a table of keys", key=label, path=source)
+            find_section(section_name, key=label, path=source)
+            for key in table:
+                field = resolve_field(
+                    section_name,
+                    key,
+                    type(self._sections[section_name]),
+                    aliases=ALIASES.get(section_name, {}),
+                    path=source,
+                )
+                if f"{section_name}.{field.name}" not in EXPERIMENTAL:
+                    known = ", ".join(sorted(EXPERIMENTAL))
+                    raise ConfigError(
+                        f"not an experimental key: give it in [{section_name}] (experimental: "
+                        f"{known})",
+                        key=f"{label}.{key}",
+                        path=source,
+                    )
+            self._apply_table(
+                self._sections[section_name],
+                table,
+                names=(section_name,),
+                aliases=ALIASES.get(section_name, {}),
+                source=source,
+            )
+            touched.append(section_name)
+        return touched
 
     def _apply_table(
         self,

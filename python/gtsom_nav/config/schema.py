@@ -15,6 +15,9 @@ from gtsom_nav.config.fields import Field, did_you_mean, fields_of
 
 __all__ = [
     "ALIASES",
+    "EXPERIMENTAL",
+    "EXPERIMENTAL_TABLE",
+    "EXPERIMENTAL_VALUES",
     "PRESET_PACKAGE",
     "SECTIONS",
     "TOP_LEVEL_KEYS",
@@ -159,6 +162,50 @@ ALIASES: dict[str, dict[str, str]] = {
 
 #: Top-level keys of a file (outside every section).
 TOP_LEVEL_KEYS = ("preset",)
+
+#: The probes: keys the studies measured that no result keeps in a preset, each with what was
+#: measured (docs/config.md, "Experimental"). A saved config writes them in
+#: ``[experimental.SECTION]`` tables at its end; a file may give them there or in their own
+#: section, and ``--set section.key=value`` sets them as any key. No library preset sets one
+#: (a test).
+EXPERIMENTAL: dict[str, str] = {
+    "gtsom.edge_aging": "novel_win (edges aged only at novel wins) keeps the cross at 4 groups "
+    "over 1,500 episodes where every_win splits into 11, but costs the streams' settling: in "
+    "no preset (docs/results.md, long runs)",
+    "gtsom.max_units": "a cap on the network's units: the benchmarks hold a size with it",
+    "state_space.forget_after": "states unused this many steps go: a closed-off arm's states "
+    "leave within ~100 episodes (docs/results.md, a door closes); in no preset",
+    "state_space.frontier_optimism": "with same_unit_first, repairs the t-maze and the zigzag "
+    "but loses the largest mazes (docs/results.md, the suite's frontier column); in no preset",
+    "q_learning.max_hold_steps": "a cap on how long one decision is held (docs/planning.md); "
+    "no study measured it",
+    "q_learning.count_bonus": "beta / sqrt(n(s, a)) in each update's return: first goal +3% on "
+    "the cross against a bar of 30% sooner (docs/results.md, the paper's open problems)",
+    "q_learning.planning_steps": "Dyna-Q updates per real one: helps the grids more than the "
+    "GTSOM states (docs/results.md, the suite's planning column); in no preset",
+    "q_learning.planning_bonus": "Dyna-Q+'s exploration bonus over planning: no gain on the "
+    "moved goal (docs/results.md, change and transfer)",
+}
+
+#: Values of kept keys that are probes in the same sense: ``key -> {value: what was measured}``.
+EXPERIMENTAL_VALUES: dict[str, dict[str, str]] = {
+    "gtsom.stimulus": {
+        "winner_and_neighbours": "GWR's stimulus of the winner and its neighbours: benchmarks "
+        "only",
+    },
+    "q_learning.reward_mode": {
+        "semi_markov": "rewards discounted within a held action: benchmarks only",
+    },
+    "state_space.inherit_scope": {
+        "same_unit": "inherit from the winner's own states only: nearly ties the grid on the "
+        "office, loses four mazes the default wins (docs/results.md)",
+        "same_unit_first": "the winner's own states first, then its group's: the suite's "
+        "`own_first_inherit`, 3 of 8 mazes against the default's 6 (docs/results.md)",
+    },
+}
+
+#: The top-level table of a file that holds the experimental keys, by section.
+EXPERIMENTAL_TABLE = "experimental"
 
 PRESET_PACKAGE = "gtsom_nav.config"  # presets/*.toml beside this module
 
