@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any
 
 from studies.presets import study_config
+from studies.progress import sweep_progress
 from studies import extensions as ext
 from gtsom_nav.experiments.sweep import run_sweep
 from gtsom_nav.io.files import atomic_write
@@ -227,6 +228,7 @@ def main() -> int:
                 workers=args.workers,
                 figures=False,
                 checkpoint_every=25,
+                progress=sweep_progress(f"{maze} {preset}"),
             )
             rows.setdefault(maze, {})[preset] = sweep_rows(folder)
             cells.setdefault(maze, {})[preset] = cell(rows[maze][preset], EPISODES[maze])

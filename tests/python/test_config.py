@@ -13,7 +13,6 @@ import gtsom_nav as gn
 from gtsom_nav.config import Config, ConfigError
 from gtsom_nav.config import schema as config_module
 from gtsom_nav.config.config import tomllib  # tomllib, or tomli before Python 3.11
-from studies import extensions as ext
 
 # ---- defaults and presets -----------------------------------------------------------------
 
@@ -105,48 +104,6 @@ def differing(a: Config, b: Config) -> dict[str, tuple[object, object]]:
     return {k: (a.get(k), b.get(k)) for k in a.keys() if a.get(k) != b.get(k)}
 
 
-def test_default_is_working_with_the_extensions_at_the_values_they_were_chosen_at():
-    # The default is the working preset with issue 12's three extensions, at the values
-    # studies.extensions names (what the suite and the studies measured them at).
-    default = Config.preset("default")
-    working = Config.preset("working")
-    assert differing(default, working.copy().apply([*ext.SHARED, *ext.BONUS, *ext.MARGIN])) == {}
-    assert set(differing(default, working)) == {
-        "state_space.share_in_group",
-        "exploration.frontier_bonus",
-        "q_learning.random_action_margin",
-    }
-    assert default.exploration.frontier_bonus == ext.FRONTIER_BONUS
-    assert default.q_learning.random_action_margin == ext.RANDOM_ACTION_MARGIN
-    # The grids start from the default: the same agent with grid cells (no group to share
-    # with), so they are working's grids with the bonus and the margin, key for key.
-    grid_cells = [
-        "state_space.kind=grid",
-        "state_space.cell_size=0.4",
-        "state_space.heading_bins=4",
-        "state_space.inherit_values=false",
-    ]
-    assert (
-        differing(
-            Config.preset("grid"), working.copy().apply([*grid_cells, *ext.BONUS, *ext.MARGIN])
-        )
-        == {}
-    )
-    inherit = ["state_space.inherit_values=true", "state_space.inherit_radius=0.6"]
-    assert (
-        differing(
-            Config.preset("grid_inherit"),
-            working.copy().apply([*grid_cells, *inherit, *ext.BONUS, *ext.MARGIN]),
-        )
-        == {}
-    )
-    # The presets measured before keep their meaning: shared is working with sharing alone,
-    # and faculty starts from working.
-    assert set(differing(Config.preset("shared"), working)) == {"state_space.share_in_group"}
-    assert Config.preset("faculty").exploration.frontier_bonus == 0.0
-    assert not Config.preset("faculty").state_space.share_in_group
-
-
 def test_unknown_preset_is_refused_with_a_hint():
     with pytest.raises(ConfigError, match=r"unknown preset 'papr' \(did you mean 'paper'\?\)"):
         Config.preset("papr")
@@ -188,7 +145,7 @@ def test_printed_config_documents_every_key():
     text = Config().to_toml()
     data = tomllib.loads(text)
     assert data["preset"] == "default"
-    assert set(data) == {"preset", *Config().sections()}
+    assert set(data) == {"preset", "experimental", *Config().sections()}
     assert "# a_T of eq. 6" in text and "[alias a_T]" in text
     assert "[built-in default: false]" in text  # inherit_values differs from the struct
     assert 'anchor = "position_heading"' in text

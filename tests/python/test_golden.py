@@ -1,4 +1,5 @@
-"""Golden run: the paper's experiment with the ``default`` and ``working`` presets (cross maze,
+"""Golden run: the paper's experiment with the ``default`` preset and the studies' ``working``
+preset (studies/presets/working.toml; cross maze,
 150 episodes, seed 0, greedy evaluations on) hashes its episodes.csv and evaluation.csv to
 values pinned here, as Box2D pins a scene. Same-seed-twice tests cannot catch a refactor or a
 build change that alters every run alike; this can. A change *meant* to alter the run re-pins
@@ -13,9 +14,10 @@ import pytest
 
 from gtsom_nav import Config
 from gtsom_nav.experiments.run import run_experiment
+from studies.presets import study_config
 
 #: (episodes.csv, evaluation.csv) SHA-256 per preset. `working` holds the default's values
-#: from before issue 12's extensions joined it: the preset is that default, bit for bit.
+#: from before its three extensions joined it: the preset is that default, bit for bit.
 PINNED = {
     "default": (
         "f87a1c1b0d3904e9158facd615205d2e61f3d28e0e28b5cfa31e89f6bd3eac4a",
@@ -33,7 +35,8 @@ PINNED = {
 
 @pytest.mark.parametrize("preset", sorted(PINNED))
 def test_default_run_of_the_paper_experiment_is_pinned(tmp_path, preset):
-    config = Config.preset(preset)
+    config = study_config(preset)
+    assert (preset == "default") == (config == Config.preset("default"))
     config.set("run.seed", 0)
     run_experiment(config, tmp_path / "run", figures=False)
     episodes = hashlib.sha256((tmp_path / "run" / "episodes.csv").read_bytes()).hexdigest()

@@ -2,7 +2,7 @@
 
 Kept apart from :mod:`~gtsom_nav.analysis.stats` so that the command line can build its parser
 and a run can start its episodes before numpy is imported: numpy then loads on the figure
-thread, overlapped with the episodes (issue 15, the cold start).
+thread, overlapped with the episodes (the cold start).
 """
 
 from __future__ import annotations

@@ -9,7 +9,7 @@ A config has one section per level, each backed by a params struct::
     [state_space]  StateSpaceParams   state identification (docs/design.md §4)
     [q_learning]   QLearnerParams     Q-learning (docs/design.md §5), Q(lambda), the count bonus
     [exploration]  ExplorationParams  learning-only exploration bonuses from the map (frontier)
-    [gtsom_input]  GtsomInputParams   the GTSOM's input: the raw scan or a reduced one (issue 13)
+    [gtsom_input]  GtsomInputParams   the GTSOM's input: the raw scan or a reduced one
     [run]          RunParams          the experiment around the agent: episodes, seed
 
 Defaults live in one place, the structs: a section's keys, types, documentation and built-in
@@ -19,20 +19,22 @@ section whose struct is not bound in this build is listed in :data:`SECTIONS` bu
 it appears by itself once ``_core`` binds the struct of that name. A field that is itself a
 params struct is a sub-table, ``[section.sub]``, and its keys are ``section.sub.field``.
 
-Presets are TOML files in ``gtsom_nav/presets/``; each may start from another with a top-level
-``preset = "NAME"``:
+Presets are TOML files in ``gtsom_nav/config/presets/``, each complete over the structs'
+built-in defaults (none starts from another; docs/config.md lists where each differs):
 
 - ``paper``: the literal reading of docs/design.md §2-6, every value of §3 written out;
-- ``working``: ``paper`` plus the working choices of docs/notes.md §8 (a heading in the
+- ``default``: the paper's plus the working choices of docs/notes.md §8 (a heading in the
   state's anchor; new states inherit the Q-values of the nearest state within R), the network
-  of docs/design.md §2.3 and the unit prior: the default until issue 12;
-- ``default``: ``working`` with states shared within a group, the map's frontier bonus and
-  random actions that skip a known wall (studies.extensions);
+  of docs/design.md §2.3, the unit prior, states shared within a group, the map's frontier
+  bonus and random actions that skip a known wall;
 - ``grid``, ``grid_inherit``: ``default`` with the fixed (x, y, heading) grid states, without
   and with the Q inheritance, the planning baselines;
-- ``shared``: ``working`` with states shared within a group;
-- ``faculty``: ``working`` for the ``faculty`` building: a real scanner's 181 rays over 180
-  degrees to 20 m, the GTSOM fed 16 sectors clipped at 8 m, longer episodes.
+- ``faculty``: the ``faculty`` building with a real scanner's 181 rays over 180 degrees to
+  20 m, the GTSOM fed 16 sectors clipped at 8 m, longer episodes; the default's agent
+  without its three extensions.
+
+The probes no result keeps (:data:`~gtsom_nav.config.schema.EXPERIMENTAL`) are keys like any
+other, written in ``[experimental.SECTION]`` tables at the end of a saved config.
 
 A config file has the same form. The keys it leaves out come from its preset, ``default``
 unless it says otherwise. ``Config.to_toml()`` writes every key, so a saved config repeats a

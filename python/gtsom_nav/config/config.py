@@ -31,6 +31,7 @@ from gtsom_nav.config.fields import (
     struct_to_dict,
     to_toml_value,
 )
+from gtsom_nav.config.experimental import experimental_lines
 from gtsom_nav.config.ranges import range_of, range_text
 from gtsom_nav.config.schema import (
     ALIASES,
@@ -220,7 +221,7 @@ class Config:
             self._table_lines(
                 lines, section.name, self._sections[section.name], header, aliases, comments
             )
-        self._experimental_lines(lines, comments)
+        lines += experimental_lines(self._sections, comments)
         return "\n".join(lines) + "\n"
 
     def save(self, path: str | os.PathLike[str]) -> None:
@@ -242,50 +243,6 @@ class Config:
         return f"Config(preset={self.preset_name!r}, sections={self.sections()})"
 
     # ---- internals ------------------------------------------------------------------------
-
-    def _experimental_lines(self, lines: list[str], comments: bool) -> None:
-        """The experimental keys (schema.EXPERIMENTAL), a table per section, after the rest."""
-        by_section: dict[str, list[str]] = {}
-        for key in EXPERIMENTAL:
-            section, name = key.split(".", 1)
-            if section in self._sections:
-                by_section.setdefault(section, []).append(name)
-        if not by_section:
-            return
-        if comments:
-            lines += [
-                "",
-                "# ---- experimental: probes the studies measured that no result keeps in a preset",
-                "# (docs/config.md, \"Experimental\"); set them here or with --set section.key=value.",
-            ]
-        for section, names in by_section.items():
-            params = self._sections[section]
-            fields = {f.name: f for f in fields_of(section, type(params))}
-            lines += ["", f"[{EXPERIMENTAL_TABLE}.{section}]"]
-            for name in names:
-                f = fields[name]
-                value = getattr(params, name)
-                if comments:
-                    note = f"{f.doc or name} Measured: {EXPERIMENTAL[f'{section}.{name}']}."
-                    if f.kind == "enum":
-                        assert f.type is not None
-                        note += f" (one of {', '.join(enum_names(f.type))})"
-                    limits = range_of(f"{section}.{name}") if f.kind in ("int", "float") else None
-                    if limits is not None:
-                        note += " " + f"[range {range_text(limits)}]".replace(" ", "\0")
-                    if value != f.default:
-                        default = f"[built-in default: {to_toml_value(f.default)}]"
-                        note += " " + default.replace(" ", "\0")
-                    wrapped = textwrap.wrap(
-                        note,
-                        width=98,
-                        initial_indent="# ",
-                        subsequent_indent="#   ",
-                        break_long_words=False,
-                        break_on_hyphens=False,
-                    )
-                    lines += [line.replace("\0", " ") for line in wrapped]
-                lines.append(f"{name} = {to_toml_value(value)}")
 
     @staticmethod
     def _table_lines(

@@ -142,7 +142,7 @@ SECTIONS: tuple[Section, ...] = (
     Section(
         "exploration",
         "ExplorationParams",
-        "learning-only exploration bonuses from the map (issue 6); never in a recorded reward",
+        "learning-only exploration bonuses from the map; never in a recorded reward",
     ),
     Section(
         "gtsom_input",

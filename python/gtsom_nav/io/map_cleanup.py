@@ -1,4 +1,4 @@
-"""Cleaning a real building's map before it becomes a maze (issue 13): numpy only, on the bool
+"""Cleaning a real building's map before it becomes a maze: numpy only, on the bool
 image of the navigable pixels (rows top to bottom), as :func:`~gtsom_nav.io.ros_map.
 maze_from_ros_map` uses it.
 

@@ -5,11 +5,11 @@ mazes (:data:`PACKAGED_MAZES`: files shipped in ``gtsom_nav/data/mazes/``, read 
 suffix under their suite name, not their file's stem):
 
 - ASCII mazes (``.txt``, :meth:`Maze.from_ascii`'s format, 1 m cells like ``labyrinth``):
-  ``four_rooms``, ``zigzag``, ``office``, ``large``, the suite mazes of issue 12;
+  ``four_rooms``, ``zigzag``, ``office``, ``large``, the maze suite's own;
 - ROS map_server maps (``.yaml``, read with :func:`~gtsom_nav.io.ros_map.maze_from_ros_map`,
-  the YAML's own keys saying how): ``faculty``, the Malaga CS faculty building, issue 13.
+  the YAML's own keys saying how): ``faculty``, the Malaga CS faculty building.
 
-:data:`SUITE` names the maze suite the results compare presets on (issue 12), in order.
+:data:`SUITE` names the maze suite the results compare presets on, in order.
 :func:`builtin_names` lists every built-in name; ``gtsom-nav mazes``, ``load_maze`` and the
 env take any of them."""
 
@@ -54,7 +54,7 @@ PACKAGED_MAZES: dict[str, str] = {
 #: one-character corridor is 1 m wide for the 0.15 m robot.
 PACKAGED_ASCII_CELL_SIZE = 1.0
 
-#: The maze suite (issue 12), in the order its tables list it: the C++ built-ins, the
+#: The maze suite, in the order its tables list it: the C++ built-ins, the
 #: packaged ASCII mazes, then the real building. Every name is a built-in name.
 SUITE: tuple[str, ...] = (
     "cross",

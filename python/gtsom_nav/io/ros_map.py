@@ -29,7 +29,7 @@ are None, from two extra YAML keys that map_server ignores::
     starts: [[x, y, theta], ...]     # one or more
     goal: [x, y]                     # or [x, y, radius]
 
-Maps of real buildings (issue 13) take three more keys, each also an argument of
+Maps of real buildings take three more keys, each also an argument of
 :func:`maze_from_ros_map` (an argument that is not None wins over the key)::
 
     unknown_is_wall: true    # unknown pixels are walls (default false: free)

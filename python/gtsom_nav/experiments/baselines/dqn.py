@@ -1,4 +1,4 @@
-"""Baselines on the same task: stable-baselines3 DQN on ``gtsom_nav/Maze-v0`` (issue 6, §3).
+"""Baselines on the same task: stable-baselines3 DQN on ``gtsom_nav/Maze-v0`` (docs/baselines.md).
 
 Needs the ``baselines`` extra (``pip install 'gtsom-nav[baselines]'``: stable-baselines3 and a
 pinned CPU torch). From Python::
