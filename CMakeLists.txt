@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(gtsom_nav VERSION 0.1.0 LANGUAGES CXX)
+project(gtsom_nav VERSION 0.2.0 LANGUAGES CXX)
 
 # ---- options ---------------------------------------------------------------
 option(GTSOM_NAV_BUILD_TESTS "Build the C++ tests (ctest)" ${PROJECT_IS_TOP_LEVEL})

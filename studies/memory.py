@@ -30,9 +30,9 @@ from typing import Any
 
 from gtsom_nav._core import Agent
 from gtsom_nav.config import Config
-from studies.outcomes import first_goal, outcome_names
 from gtsom_nav.experiments.run import agent_params
 from gtsom_nav.io.mazes import load_maze
+from studies.outcomes import first_goal, outcome_names
 
 __all__ = ["CONDITIONS", "J1", "J2", "PRESET", "TWIN_RANGE", "junction_visits", "twin_junctions"]
 

@@ -13,19 +13,17 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import sys
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
-from studies.presets import study_config
 from gtsom_nav.analysis import SUCCESS_WINDOW
-from studies.places import place_aliasing
 from gtsom_nav.experiments.plan import parse_seeds
 from gtsom_nav.experiments.run import new_agent
 from gtsom_nav.io.files import atomic_write
 from gtsom_nav.io.mazes import SUITE
-
+from studies.places import place_aliasing
+from studies.presets import study_config
 from studies.run_suite import EPISODES, VARIANTS
 
 

@@ -43,7 +43,7 @@ PAPER_NETWORK = (
 #: so that a report regenerates without the 120k-step runs (~4 min of a core each).
 BASELINE_CACHE = Path(__file__).resolve().parent.parent / "docs" / "results" / "baseline_runs"
 #: The report's prose, with the placeholders studies.report.writer fills.
-TEMPLATE = Path(__file__).resolve().parent.parent / "docs" / "results.template.md"
+TEMPLATE = Path(__file__).resolve().parent / "report" / "results.template.md"
 
 
 def default_studies() -> list[Study]:

@@ -28,12 +28,12 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from studies.presets import study_config
-from studies.progress import sweep_progress
-from studies import extensions as ext
 from gtsom_nav.experiments.sweep import run_sweep
 from gtsom_nav.io.files import atomic_write
 from gtsom_nav.io.mazes import SUITE
+from studies import extensions as ext
+from studies.presets import study_config
+from studies.progress import sweep_progress
 from studies.suite_figure import SUCCESS_PERIOD, read_curves, suite_figure
 
 #: Episodes per run, by maze: enough for the grid baseline to learn on tuning seeds 0-2
@@ -55,7 +55,8 @@ EPISODES = {
 WORKING_GRID = ["exploration.frontier_bonus=0", "q_learning.random_action_margin=0"]
 #: Every variant a column can show: a preset and overrides (each extension's, and the value it
 #: was chosen at on tuning seeds, never on the suite: studies.extensions, shared
-#: with studies/run_transfer.py). The default (states shared within a group, the map's frontier bonus,
+#: with studies/run_transfer.py). The default (states shared within a group, the map's frontier
+#: bonus,
 #: random actions that skip a known wall) and the two fixed grids, which get the bonus and the
 #: margin too; the `working` preset (the default before those three joined it), `shared`
 #: (working with sharing alone) and working's two grids; and the default and the grids with

@@ -1,4 +1,5 @@
-"""The maze suite's figure (studies/run_suite.py): per maze, every preset's success curve, states and
+"""The maze suite's figure (studies/run_suite.py): per maze, every preset's success curve,
+states and
 groups over the episodes, from the sweep folders' episodes.csv."""
 
 from __future__ import annotations

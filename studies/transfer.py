@@ -34,10 +34,10 @@ from typing import Any
 from gtsom_nav._core import Agent, Goal, Maze, Pose2D, Segment
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.backends import available_cpus, process_pool_map
-from studies.memory import twin_junctions
-from studies.outcomes import first_goal, outcome_names
 from gtsom_nav.experiments.run import agent_params
 from gtsom_nav.io.mazes import load_maze
+from studies.memory import twin_junctions
+from studies.outcomes import first_goal, outcome_names
 
 __all__ = [
     "STUDIES",

@@ -8,6 +8,7 @@ template's text in ``markdown``, figures in ``figure``); the measures and statis
 live outside the package: studies/run_report.py and studies/report/results.template.md.
 """
 
+from studies.report.markdown import check_template, default_template, write_markdown
 from studies.report.measures import (
     GROUP_RANGE,
     Method,
@@ -18,7 +19,6 @@ from studies.report.measures import (
     measure_run,
     typical_seed,
 )
-from studies.report.markdown import check_template, default_template, write_markdown
 from studies.report.running import run_study
 from studies.report.tables import bars
 from studies.report.writer import build_report

@@ -3,38 +3,20 @@ writer's module docstring lists them) filled from the studies' summaries."""
 
 from __future__ import annotations
 
-import dataclasses
 import datetime as _dt
-import json
-import math
-import os
 import re
-import shutil
-import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from importlib import resources
 from pathlib import Path
 
 from gtsom_nav.analysis.stats import SUCCESS_WINDOW
-from gtsom_nav.experiments.plan import parse_seeds
-from studies.report.baseline_cache import restore_runs, store_runs
+from gtsom_nav.io.files import atomic_write
 from studies.report.measures import (
     GROUP_RANGE,
-    Method,
     MethodSummary,
-    RunMeasures,
     Study,
-    dqn_budget,
-    measure_run,
-    typical_seed,
 )
-from gtsom_nav.experiments.run import run_experiment
-from gtsom_nav.experiments.sweep import run_sweep
-from gtsom_nav.io.files import atomic_write
 from studies.report.tables import bars, commands, reference, seed_table, study_table
-
-
-
 
 #: A placeholder of a report template: ``{{name}}`` or ``{{name ARG}}``.
 PLACEHOLDER = re.compile(r"\{\{\s*(\w+)(?:\s+(\S+?))?\s*\}\}")

@@ -4,36 +4,22 @@ cache, and the measures of every run folder."""
 
 from __future__ import annotations
 
-import dataclasses
-import datetime as _dt
-import json
-import math
-import os
-import re
 import shutil
-import time
-from collections.abc import Callable, Mapping, Sequence
-from importlib import resources
+from collections.abc import Callable
 from pathlib import Path
 
-from gtsom_nav.analysis.stats import SUCCESS_WINDOW
 from gtsom_nav.experiments.plan import parse_seeds
+from gtsom_nav.experiments.sweep import run_sweep
+from studies.progress import sweep_progress
 from studies.report.baseline_cache import restore_runs, store_runs
 from studies.report.measures import (
-    GROUP_RANGE,
     Method,
     MethodSummary,
     RunMeasures,
     Study,
     dqn_budget,
     measure_run,
-    typical_seed,
 )
-from gtsom_nav.experiments.run import run_experiment
-from gtsom_nav.experiments.sweep import run_sweep
-from gtsom_nav.io.files import atomic_write
-
-from studies.progress import sweep_progress
 from studies.report.tables import fmt_episode
 
 # ---- running --------------------------------------------------------------------------------

@@ -26,36 +26,24 @@ result; docs/results.md is filled from studies/report/results.template.md by stu
 from __future__ import annotations
 
 import dataclasses
-import datetime as _dt
 import json
-import math
 import os
-import re
 import shutil
 import time
-from collections.abc import Callable, Mapping, Sequence
-from importlib import resources
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from gtsom_nav.analysis.stats import SUCCESS_WINDOW
 from gtsom_nav.experiments.plan import parse_seeds
-from studies.report.baseline_cache import restore_runs, store_runs
+from gtsom_nav.experiments.run import run_experiment
+from studies.report.markdown import check_template, default_template, write_markdown
 from studies.report.measures import (
-    GROUP_RANGE,
     Method,
     MethodSummary,
-    RunMeasures,
     Study,
-    dqn_budget,
-    measure_run,
     typical_seed,
 )
-from gtsom_nav.experiments.run import run_experiment
-from gtsom_nav.experiments.sweep import run_sweep
-from gtsom_nav.io.files import atomic_write
-from studies.report.markdown import check_template, default_template, write_markdown
 from studies.report.running import run_study
-
 
 
 def build_report(
@@ -222,4 +210,3 @@ def typical_run(
         "",
         f"![groups]({fig_dir.name}/typical_{key}_groups.png)",
     ]
-

@@ -109,9 +109,11 @@ def test_a_saved_config_writes_the_probes_in_experimental_tables_and_reads_back_
 
 
 def test_a_probe_in_its_own_section_still_reads_and_a_kept_key_is_refused_as_experimental():
-    old = Config.from_toml('[q_learning]\nplanning_steps = 5\n')
+    old = Config.from_toml("[q_learning]\nplanning_steps = 5\n")
     assert old.get("q_learning.planning_steps") == 5
-    with pytest.raises(ConfigError, match=r"experimental\.q_learning\.epsilon.*not an experimental"):
+    with pytest.raises(
+        ConfigError, match=r"experimental\.q_learning\.epsilon.*not an experimental"
+    ):
         Config.from_toml("[experimental.q_learning]\nepsilon = 0.1\n")
     with pytest.raises(ConfigError, match=r"unknown key"):
         Config.from_toml("[experimental.q_learning]\nno_such = 1\n")

@@ -66,7 +66,13 @@ def blocks(path: Path) -> list[Block]:
         prev = next((lines[k].strip() for k in range(start - 1, -1, -1) if lines[k].strip()), "")
         mark = MARK.match(prev)
         found.append(
-            Block(path, start + 1, lang, "\n".join(lines[start + 1 : j]) + "\n", mark and mark.group(1))
+            Block(
+                path,
+                start + 1,
+                lang,
+                "\n".join(lines[start + 1 : j]) + "\n",
+                mark and mark.group(1),
+            )
         )
         i = j + 1
     return found

@@ -274,7 +274,10 @@ def test_repr_and_len():
 def test_public_names():
     for name in gtsom_nav.__all__:
         assert hasattr(gtsom_nav, name)
-    assert gtsom_nav.__version__ == "0.1.0"
+    # The extension's version (CMake's project version) is the package's (pyproject.toml).
+    from importlib import metadata
+
+    assert gtsom_nav.__version__ == metadata.version("gtsom-nav") == "0.2.0"
 
 
 def test_params_property_is_a_copy():

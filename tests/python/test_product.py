@@ -94,11 +94,8 @@ def test_the_studies_import_the_library():
 
 
 def maze_key(m: Maze) -> tuple:
-    return (
-        [(w.a.x, w.a.y, w.b.x, w.b.y) for w in m.walls],
-        [(s.x, s.y, s.theta) for s in m.starts],
-        (m.goal.x, m.goal.y, m.goal.radius),
-    )
+    """What makes two mazes the same: every wall, start and the goal (Maze.content_hash)."""
+    return (m.content_hash, m.walls_array().tolist())
 
 
 @pytest.mark.parametrize("name", Maze.builtin_names())

@@ -256,13 +256,25 @@ def test_a_broken_rawlog_or_simplemap_is_a_one_line_error_and_leaves_nothing(tmp
     assert not (tmp_path / "m.yaml").exists() and not (tmp_path / "m.pgm").exists()
 
 
-def test_the_progress_bar_draws_scans_and_ends_the_line():
-    stream = io.StringIO()
+def test_the_progress_bar_draws_scans_on_a_terminal_and_plain_lines_in_a_log():
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    stream = Terminal()
     bar = ScanProgress(stream, width=10)
     for done in range(1, 6):
         bar(done, 5)
     text = stream.getvalue()
-    assert text.startswith("\r[##........] scan 1/5") and text.endswith("[##########] scan 5/5\n")
+    assert text.startswith("\rscan [##........] 1/5") and text.endswith(
+        "scan [##########] 5/5\x1b[K\n"
+    )
+    log = io.StringIO()
+    bar = ScanProgress(log, width=10)
+    for done in range(1, 6):
+        bar(done, 5)
+    assert "\r" not in log.getvalue()
+    assert log.getvalue().splitlines() == [f"scan {i}/5" for i in range(1, 6)]
 
 
 def test_cli_replay_takes_gtsom_and_mapper_keys(sim, tmp_path, capsys):

@@ -10,9 +10,10 @@ import numpy as np
 import pytest
 
 import gtsom_nav
-from gtsom_nav import Config, Maze
-from studies import memory
+from gtsom_nav import Maze
 from gtsom_nav.io.mazes import packaged_maze_path
+from studies import memory
+from studies.presets import study_config
 
 
 def readings_at(pose: tuple[float, float, float], range_max: float) -> np.ndarray:
@@ -65,7 +66,7 @@ def test_junction_visits_by_hand():
 
 def test_a_row_is_the_same_for_the_same_seed_and_names_its_columns():
     for overrides in memory.CONDITIONS.values():
-        config = Config.preset(memory.PRESET).set("world.max_steps", 80)
+        config = study_config(memory.PRESET).set("world.max_steps", 80)
         for o in overrides:
             config.override(o)  # every condition's overrides are valid keys
         a = memory.twin_junctions(config, 3, episodes=6)

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from gtsom_nav import Config
-from studies.places import place_aliasing, place_cells
 from gtsom_nav.experiments.run import new_agent
+from studies.places import place_aliasing, place_cells
 
 
 def test_cells_by_hand_position_floors_and_heading_bins_centred_on_zero():

@@ -48,9 +48,9 @@ def test_first_goal_median_counts_never_as_latest():
 
 
 def test_episode_counts_print_with_one_decimal_at_most():
-    from studies.report.writer import _fmt_episode
+    from studies.report.tables import fmt_episode
 
-    assert [_fmt_episode(v) for v in (12.0, 18.5, 30.5125, 2.96, math.inf)] == [
+    assert [fmt_episode(v) for v in (12.0, 18.5, 30.5125, 2.96, math.inf)] == [
         "12",
         "18.5",
         "30.5",
@@ -180,12 +180,13 @@ def test_report_numbers_come_from_the_run_folders_and_repeat(tmp_path):
 
 
 def test_docs_results_md_holds_the_templates_fixed_prose_verbatim():
-    """The sections of studies/report/results.template.md without a placeholder (the faculty, the maze
+    """The sections of studies/report/results.template.md without a placeholder (the faculty,
+    the maze
     suite) are written by hand: docs/results.md must hold each as the template has it, so that
     studies/run_report.py regenerating it loses nothing, and the package's own template holds none
     of them (it has no prose about any one result)."""
     root = Path(__file__).resolve().parents[2]
-    template = (root / "docs" / "results.template.md").read_text(encoding="utf-8")
+    template = (root / "studies" / "report" / "results.template.md").read_text(encoding="utf-8")
     results = (root / "docs" / "results.md").read_text(encoding="utf-8")
     fixed = [s for s in template.split("\n## ")[1:] if "{{" not in s]
     assert len(fixed) >= 2  # the faculty and the maze suite
@@ -196,7 +197,8 @@ def test_docs_results_md_holds_the_templates_fixed_prose_verbatim():
 
 
 def test_the_report_of_docs_results_md_is_well_formed():
-    """studies/run_report.py's studies build their configs, and studies/report/results.template.md names only
+    """studies/run_report.py's studies build their configs, and
+    studies/report/results.template.md names only
     placeholders build_report fills (the typical runs of methods the first study has)."""
     from studies import run_report as tool
 

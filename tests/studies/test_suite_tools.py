@@ -1,4 +1,5 @@
-"""studies/run_suite.py and studies/run_transfer.py: the suite's cells and verdicts computed by hand, a tiny
+"""studies/run_suite.py and studies/run_transfer.py: the suite's cells and verdicts computed by
+hand, a tiny
 suite run end to end (two seeds, one maze), and the studies' censoring."""
 
 from __future__ import annotations
@@ -10,8 +11,8 @@ from types import ModuleType
 import numpy as np
 import pytest
 
-from gtsom_nav import Config
 from studies import extensions as ext
+from studies.presets import study_config
 from studies.suite_figure import read_curves
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -134,19 +135,19 @@ def test_a_suite_on_tuning_seeds_says_so_and_names_its_probes(tmp_path, monkeypa
 def test_every_suite_variant_is_its_preset_with_its_overrides():
     suite = tool("suite")
     for name, (base, overrides) in suite.VARIANTS.items():
-        config = Config.preset(base).apply(overrides)
+        config = study_config(base).apply(overrides)
         for assignment in overrides:  # each takes effect, and none is a no-op on its preset
             key = assignment.split("=")[0]
-            assert config.get(key) == Config.preset(base).override(assignment).get(key)
-            assert config.get(key) != Config.preset(base).get(key), (name, key)
+            assert config.get(key) == study_config(base).override(assignment).get(key)
+            assert config.get(key) != study_config(base).get(key), (name, key)
     # the grids of the working preset are the grids without the default's bonus and margin
     base, overrides = suite.VARIANTS["working_grid_inherit"]
-    working_grid = Config.preset(base).apply(overrides)
+    working_grid = study_config(base).apply(overrides)
     assert working_grid.get("exploration.frontier_bonus") == 0.0
     assert working_grid.get("q_learning.random_action_margin") == 0.0
     assert working_grid.get("state_space.kind").name == "grid"
     assert working_grid.get("state_space.inherit_values")
-    working = Config.preset("working")
+    working = study_config("working")
     assert all(
         working_grid.get(k) == working.get(k)
         for k in working.keys()
@@ -196,10 +197,10 @@ def test_every_study_variant_applies_to_the_default_and_changes_what_it_names():
         **studies.LONG_VARIANTS,
     }
     for name, (base, overrides) in variants.items():
-        config = Config.preset(base).apply(overrides)
+        config = study_config(base).apply(overrides)
         for assignment in overrides:
             key = assignment.split("=")[0]
-            assert config.get(key) != Config.preset(base).get(key), (name, key)
+            assert config.get(key) != study_config(base).get(key), (name, key)
     # the agents named after a preset are that preset, and the suite's columns of the same
     # name the same agents
     suite = tool("suite")
@@ -208,6 +209,6 @@ def test_every_study_variant_applies_to_the_default_and_changes_what_it_names():
         assert suite.VARIANTS[name] == (name, [])
     assert studies.VARIANTS["working + shared"] == ("working", ext.SHARED)
     assert suite.VARIANTS["shared"] == ("shared", [])
-    shared = Config.preset("shared")
-    by_hand = Config.preset("working").apply(ext.SHARED)
+    shared = study_config("shared")
+    by_hand = study_config("working").apply(ext.SHARED)
     assert all(shared.get(k) == by_hand.get(k) for k in shared.keys())

@@ -8,8 +8,8 @@ import pytest
 
 import gtsom_nav
 from gtsom_nav import Config, Maze
-from studies import outcomes, transfer
 from gtsom_nav.experiments.run import agent_params
+from studies import outcomes, transfer
 
 
 def small() -> Config:

@@ -208,7 +208,9 @@ def cmd_baseline(args: argparse.Namespace) -> int:
         seeds = parse_seeds(args.seeds)
 
         def finished(done: int, total: int, s: dict[str, Any]) -> None:
-            print(f"[{done}/{total}] dqn seed {s['seed']}: {s['wall_time_s']:.1f} s", file=sys.stderr)
+            print(
+                f"[{done}/{total}] dqn seed {s['seed']}: {s['wall_time_s']:.1f} s", file=sys.stderr
+            )
 
         summaries = run_dqn_seeds(
             args.maze,

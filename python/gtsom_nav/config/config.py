@@ -19,6 +19,7 @@ else:  # pragma: no cover - exercised on Python < 3.11 only
     import tomli as tomllib
 
 from gtsom_nav.config import schema
+from gtsom_nav.config.experimental import experimental_lines
 from gtsom_nav.config.fields import (
     Field,
     coerce,
@@ -31,7 +32,6 @@ from gtsom_nav.config.fields import (
     struct_to_dict,
     to_toml_value,
 )
-from gtsom_nav.config.experimental import experimental_lines
 from gtsom_nav.config.ranges import range_of, range_text
 from gtsom_nav.config.schema import (
     ALIASES,

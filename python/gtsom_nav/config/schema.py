@@ -190,8 +190,7 @@ EXPERIMENTAL: dict[str, str] = {
 #: Values of kept keys that are probes in the same sense: ``key -> {value: what was measured}``.
 EXPERIMENTAL_VALUES: dict[str, dict[str, str]] = {
     "gtsom.stimulus": {
-        "winner_and_neighbours": "GWR's stimulus of the winner and its neighbours: benchmarks "
-        "only",
+        "winner_and_neighbours": "GWR's stimulus of the winner and its neighbours: benchmarks only",
     },
     "q_learning.reward_mode": {
         "semi_markov": "rewards discounted within a held action: benchmarks only",

@@ -55,7 +55,11 @@ class Progress:
         """The text of one report (no newline, no carriage return)."""
         fill = round(self.width * min(done, self.total) / self.total)
         bar = f"[{'#' * fill}{'.' * (self.width - fill)}]" if self.interactive else ""
-        text = f"{self.label} {bar} {done}/{self.total}" if bar else f"{self.label} {done}/{self.total}"
+        text = (
+            f"{self.label} {bar} {done}/{self.total}"
+            if bar
+            else f"{self.label} {done}/{self.total}"
+        )
         return f"{text}  {note}" if note else text
 
     def update(self, done: int, note: str = "") -> None:
