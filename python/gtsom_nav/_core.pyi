@@ -3391,4 +3391,4 @@ DEFAULT_GOAL_RADIUS: float = 0.3
 DEFAULT_ROBOT_RADIUS: float = 0.15
 MAX_GRID_CELLS: int = 16777216
 NO_STATE: int = -1
-__version__: str = '0.1.0'
+__version__: str = '0.2.0'
