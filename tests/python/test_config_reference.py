@@ -56,6 +56,8 @@ def test_a_preset_is_one_complete_file_and_sets_no_probe(name):
     data = tomllib.loads(text)
     assert "preset" not in data  # no chain: readable alone
     assert Config.from_dict({"preset": None, **data}) == Config.preset(name)
+    written = {f"{s}.{k}" for s, table in data.items() for k in table}
+    assert not (written & set(EXPERIMENTAL)), name  # no probe in a library preset
     diff = differences(name)
     assert not (set(diff) & set(EXPERIMENTAL)), name
     for key, values in EXPERIMENTAL_VALUES.items():
