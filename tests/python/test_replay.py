@@ -182,7 +182,10 @@ def test_cli_replay_of_a_bag_and_its_errors(sim, tmp_path, capsys):
         == 0
     )
     said = capsys.readouterr()
-    assert f"{len(log)} scans of 16 rays" in said.out and said.err == ""  # not a TTY: no bar
+    assert f"{len(log)} scans of 16 rays" in said.out
+    # Not a terminal: plain progress lines, a tenth of the log each, no carriage return.
+    assert "\r" not in said.err and said.err.splitlines()[-1] == f"scan {len(log)}/{len(log)}"
+    assert len(said.err.splitlines()) == 10
     assert len((out / "trajectory.tum").read_text().splitlines()) == len(log)
     assert main(["replay", str(tmp_path / "bag"), "--out", str(out)]) == 2
     assert "already holds a replay" in capsys.readouterr().err
