@@ -182,7 +182,10 @@ def test_cli_replay_of_a_bag_and_its_errors(sim, tmp_path, capsys):
         == 0
     )
     said = capsys.readouterr()
-    assert f"{len(log)} scans of 16 rays" in said.out and said.err == ""  # not a TTY: no bar
+    assert f"{len(log)} scans of 16 rays" in said.out
+    # Not a terminal: plain progress lines, a tenth of the log each, no carriage return.
+    assert "\r" not in said.err and said.err.splitlines()[-1] == f"scan {len(log)}/{len(log)}"
+    assert len(said.err.splitlines()) == 10
     assert len((out / "trajectory.tum").read_text().splitlines()) == len(log)
     assert main(["replay", str(tmp_path / "bag"), "--out", str(out)]) == 2
     assert "already holds a replay" in capsys.readouterr().err
@@ -256,13 +259,25 @@ def test_a_broken_rawlog_or_simplemap_is_a_one_line_error_and_leaves_nothing(tmp
     assert not (tmp_path / "m.yaml").exists() and not (tmp_path / "m.pgm").exists()
 
 
-def test_the_progress_bar_draws_scans_and_ends_the_line():
-    stream = io.StringIO()
+def test_the_progress_bar_draws_scans_on_a_terminal_and_plain_lines_in_a_log():
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    stream = Terminal()
     bar = ScanProgress(stream, width=10)
     for done in range(1, 6):
         bar(done, 5)
     text = stream.getvalue()
-    assert text.startswith("\r[##........] scan 1/5") and text.endswith("[##########] scan 5/5\n")
+    assert text.startswith("\rscan [##........] 1/5") and text.endswith(
+        "scan [##########] 5/5\x1b[K\n"
+    )
+    log = io.StringIO()
+    bar = ScanProgress(log, width=10)
+    for done in range(1, 6):
+        bar(done, 5)
+    assert "\r" not in log.getvalue()
+    assert log.getvalue().splitlines() == [f"scan {i}/5" for i in range(1, 6)]
 
 
 def test_cli_replay_takes_gtsom_and_mapper_keys(sim, tmp_path, capsys):

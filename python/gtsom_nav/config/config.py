@@ -19,6 +19,7 @@ else:  # pragma: no cover - exercised on Python < 3.11 only
     import tomli as tomllib
 
 from gtsom_nav.config import schema
+from gtsom_nav.config.experimental import experimental_lines
 from gtsom_nav.config.fields import (
     Field,
     coerce,
@@ -34,6 +35,8 @@ from gtsom_nav.config.fields import (
 from gtsom_nav.config.ranges import range_of, range_text
 from gtsom_nav.config.schema import (
     ALIASES,
+    EXPERIMENTAL,
+    EXPERIMENTAL_TABLE,
     PRESET_PACKAGE,
     TOP_LEVEL_KEYS,
     ConfigError,
@@ -218,6 +221,7 @@ class Config:
             self._table_lines(
                 lines, section.name, self._sections[section.name], header, aliases, comments
             )
+        lines += experimental_lines(self._sections, comments)
         return "\n".join(lines) + "\n"
 
     def save(self, path: str | os.PathLike[str]) -> None:
@@ -257,6 +261,8 @@ class Config:
         for f in fields:
             if f.kind == "struct":
                 continue
+            if f"{label}.{f.name}" in EXPERIMENTAL:
+                continue  # written in [experimental.SECTION] (_experimental_lines)
             value = getattr(params, f.name)
             if comments:
                 note = f.doc or f.name
@@ -452,6 +458,9 @@ class Config:
         for section_name, table in data.items():
             if section_name in TOP_LEVEL_KEYS:
                 continue
+            if section_name == EXPERIMENTAL_TABLE:
+                touched += self._apply_experimental(table, source=source)
+                continue
             if not isinstance(table, Mapping):
                 if section_name in {s.name for s in schema.SECTIONS}:
                     raise ConfigError("expected a [section] table", key=section_name, path=source)
@@ -472,6 +481,45 @@ class Config:
             touched.append(section_name)
         for section_name in touched:
             self._validate_section(section_name, path=source)
+
+    def _apply_experimental(self, data: Any, *, source: str | None) -> list[str]:
+        """``[experimental.SECTION]`` tables: each key must be one of schema.EXPERIMENTAL.
+        Returns the sections touched."""
+        if not isinstance(data, Mapping):
+            raise ConfigError(
+                "expected [experimental.SECTION] tables", key=EXPERIMENTAL_TABLE, path=source
+            )
+        touched = []
+        for section_name, table in data.items():
+            label = f"{EXPERIMENTAL_TABLE}.{section_name}"
+            if not isinstance(table, Mapping):
+                raise ConfigError("expected a table of keys", key=label, path=source)
+            find_section(section_name, key=label, path=source)
+            for key in table:
+                field = resolve_field(
+                    section_name,
+                    key,
+                    type(self._sections[section_name]),
+                    aliases=ALIASES.get(section_name, {}),
+                    path=source,
+                )
+                if f"{section_name}.{field.name}" not in EXPERIMENTAL:
+                    known = ", ".join(sorted(EXPERIMENTAL))
+                    raise ConfigError(
+                        f"not an experimental key: give it in [{section_name}] (experimental: "
+                        f"{known})",
+                        key=f"{label}.{key}",
+                        path=source,
+                    )
+            self._apply_table(
+                self._sections[section_name],
+                table,
+                names=(section_name,),
+                aliases=ALIASES.get(section_name, {}),
+                source=source,
+            )
+            touched.append(section_name)
+        return touched
 
     def _apply_table(
         self,
