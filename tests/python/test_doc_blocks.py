@@ -31,6 +31,7 @@ SKIPPED = {
     "excerpt": "an excerpt of the agent's loop in pseudocode, not a program",
     "tuning-sweeps": "the tuning sweeps: 20 seeds x 4 values each",
     "baselines-protocol": "the protocol over seeds S = 0..19, 120k DQN steps each",
+    "drive-a-robot": "a live robot (or a simulator) on ROS 2; tests/python/test_ros2_*.py run it",
 }
 RUN = {"python": "python", "py": "python", "bash": "shell", "sh": "shell", "shell": "shell"}
 NOT_CODE = {"text"}
