@@ -146,7 +146,11 @@ def cmd_goal(args: argparse.Namespace) -> int:
             time.sleep(0.05)
         stamp = node.get_clock().now().nanoseconds
         pub.publish(builders()["pose_stamped"](stamp, "map", args.x, args.y, 0.0))
-        time.sleep(0.2)  # let it leave before the node goes
+        from rclpy.duration import Duration
+
+        # Reliable: the node has it once it acknowledged it (a busy machine may take a while).
+        if not pub.wait_for_all_acked(Duration(seconds=args.wait)):
+            raise RuntimeError(f"the node did not take the goal within {args.wait} s")
         node.destroy_node()
         print(f"goal ({args.x}, {args.y}) sent")
     finally:
