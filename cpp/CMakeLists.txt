@@ -20,6 +20,8 @@ add_library(gtsom_nav_core STATIC
   src/grid_mapper/checkpoint.cpp
   src/state_space.cpp
   src/q_learner.cpp
+  src/q_learner_params.cpp
+  src/q_learner_checkpoint.cpp
   src/q_planning.cpp
   src/scan_reduction.cpp
   src/agent.cpp
