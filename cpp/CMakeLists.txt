@@ -19,6 +19,8 @@ add_library(gtsom_nav_core STATIC
   src/grid_mapper/metrics_export.cpp
   src/grid_mapper/checkpoint.cpp
   src/state_space.cpp
+  src/state_space_params.cpp
+  src/state_space_checkpoint.cpp
   src/q_learner.cpp
   src/q_learner_params.cpp
   src/q_learner_checkpoint.cpp
