@@ -9,6 +9,8 @@ add_library(gtsom_nav_core STATIC
   src/maze/builtin.cpp
   src/maze/parse.cpp
   src/world.cpp
+  src/world_params.cpp
+  src/world_checkpoint.cpp
   src/world_batch.cpp
   src/grid_mapper/params.cpp
   src/grid_mapper/grid.cpp

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "detail/angles.hpp"
-#include "detail/binary_io.hpp"
-#include "detail/fields.hpp"
+#include "detail/require.hpp"
+#include "world_state.hpp"
 #include "world_wall_grid.hpp"
 
 namespace gtsom_nav {
@@ -26,7 +26,6 @@ namespace {
 
 using detail::kPi;
 using detail::kTwoPi;
-namespace io = detail::io;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -39,62 +38,6 @@ using detail::wrap_angle;
 using world_detail::WallGrid;
 
 }  // namespace
-
-void WorldParams::validate() const {
-  // The upper bounds keep every derived Box2D quantity (single precision: time step, density,
-  // ray end points) finite and meaningful; none limits a sensible robot.
-  auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-  detail::check(&WorldParams::robot_radius, in(robot_radius, 1e-3, 100.0), "must be ",
-                "in [0.001, 100] (metres)", ", got ", detail::g(robot_radius));
-  detail::check(&WorldParams::robot_mass, in(robot_mass, 1e-6, 1e6), "must be ",
-                "in [1e-6, 1e6] (kg)", ", got ", detail::g(robot_mass));
-  detail::check(&WorldParams::forward_step, in(forward_step, 1e-4, 100.0), "must be ",
-                "in [0.0001, 100] (metres)", ", got ", detail::g(forward_step));
-  detail::check(&WorldParams::turn_angle,
-                std::isfinite(turn_angle) && turn_angle > 0 && turn_angle <= kPi, "must be ",
-                "in (0, pi] (radians)", ", got ", detail::g(turn_angle));
-  detail::check(&WorldParams::forward_speed, in(forward_speed, 1e-3, 1e3), "must be ",
-                "in [0.001, 1000] (m/s)", ", got ", detail::g(forward_speed));
-  detail::check(&WorldParams::substeps, substeps >= 1 && substeps <= 10000, "must be ",
-                "in [1, 10000]", ", got ", detail::g(substeps));
-  detail::check(&WorldParams::substeps, forward_step / substeps <= 2.0, "must be ",
-                "large enough that forward_step / substeps <= 2 m (Box2D's b2_maxTranslation)",
-                ", got ", detail::g(substeps));
-  detail::check(&WorldParams::velocity_iterations,
-                velocity_iterations >= 1 && velocity_iterations <= 1000, "must be ", "in [1, 1000]",
-                ", got ", detail::g(velocity_iterations));
-  detail::check(&WorldParams::position_iterations,
-                position_iterations >= 1 && position_iterations <= 1000, "must be ", "in [1, 1000]",
-                ", got ", detail::g(position_iterations));
-  detail::check(&WorldParams::n_rays, n_rays >= 1 && n_rays <= 4096, "must be ", "in [1, 4096]",
-                ", got ", detail::g(n_rays));
-  detail::check(&WorldParams::fov, std::isfinite(fov) && fov > 0 && fov <= kTwoPi + 1e-9,
-                "must be ", "in (0, 2 pi] (radians)", ", got ", detail::g(fov));
-  detail::check(&WorldParams::range_max, in(range_max, 1e-3, 1e4), "must be ",
-                "in [0.001, 10000] (metres)", ", got ", detail::g(range_max));
-  detail::check(&WorldParams::range_noise_sigma, in(range_noise_sigma, 0.0, 1e4), "must be ",
-                "in [0, 10000] (metres)", ", got ", detail::g(range_noise_sigma));
-  detail::check(&WorldParams::odom_alpha1, in(odom_alpha1, 0.0, 1e6), "must be ", "finite and >= 0",
-                ", got ", detail::g(odom_alpha1));
-  detail::check(&WorldParams::odom_alpha2, in(odom_alpha2, 0.0, 1e6), "must be ", "finite and >= 0",
-                ", got ", detail::g(odom_alpha2));
-  detail::check(&WorldParams::odom_alpha3, in(odom_alpha3, 0.0, 1e6), "must be ", "finite and >= 0",
-                ", got ", detail::g(odom_alpha3));
-  detail::check(&WorldParams::odom_alpha4, in(odom_alpha4, 0.0, 1e6), "must be ", "finite and >= 0",
-                ", got ", detail::g(odom_alpha4));
-  detail::check(&WorldParams::move_reward, std::isfinite(move_reward), "must be ", "finite",
-                ", got ", detail::g(move_reward));
-  detail::check(&WorldParams::turn_reward, std::isfinite(turn_reward), "must be ", "finite",
-                ", got ", detail::g(turn_reward));
-  detail::check(&WorldParams::collision_reward, std::isfinite(collision_reward), "must be ",
-                "finite", ", got ", detail::g(collision_reward));
-  detail::check(&WorldParams::goal_reward, std::isfinite(goal_reward), "must be ", "finite",
-                ", got ", detail::g(goal_reward));
-  detail::check(&WorldParams::goal_radius, in(goal_radius, 0.0, 1e4), "must be ",
-                "in [0, 10000] (metres; 0 = the maze's)", ", got ", detail::g(goal_radius));
-  detail::check(&WorldParams::max_steps, max_steps >= 1, "must be ", ">= 1", ", got ",
-                detail::g(max_steps));
-}
 
 RayLayout ray_layout(int n_rays, double fov) {
   if (n_rays <= 1) return {0.0, 0.0};
@@ -389,80 +332,21 @@ std::int64_t World::episodes() const { return impl_->episodes; }
 const Maze& World::maze() const { return impl_->maze; }
 const WorldParams& World::params() const { return impl_->params; }
 
-namespace {
-constexpr const char* kWorldTag = "WORLD";
-// 2: one frame (tag, version, length, payload, checksum over the whole frame).
-constexpr std::uint32_t kWorldVersion = 2;
+// ---- the checkpointed state (world_checkpoint.cpp writes and reads it) -------------------
 
-}  // namespace
-
-void World::save(std::ostream& os) const {
+World::State World::state() const {
   const Impl& m = *impl_;
-  if (!m.over && m.last.episode_step != 0) {
-    throw std::logic_error(
-        "World.save: only between episodes or at an episode's start (the Box2D state within an "
-        "episode is not part of the checkpoint)");
-  }
-  std::ostringstream out(std::ios::binary);
-  save_payload(m, out);
-  io::write_frame(os, kWorldTag, kWorldVersion, out.str());
-  if (!os) throw std::runtime_error("World.save: write failed");
+  return {m.rng, m.normal, m.episodes, m.over, m.last};
 }
 
-void World::save_payload(const Impl& m, std::ostream& os) {
-  std::ostringstream gen;  // the standard library's exact text form of the engine state
-  gen << m.rng << ' ' << m.normal;
-  io::write_string(os, gen.str());
-  io::write_pod<std::int64_t>(os, m.episodes);
-  io::write_pod<std::uint8_t>(os, m.over);
-  io::write_pose(os, m.last.true_pose);
-  io::write_vector(os, m.last.scan.ranges);
-  io::write_pod(os, m.last.odometry.dx);
-  io::write_pod(os, m.last.odometry.dy);
-  io::write_pod(os, m.last.odometry.dtheta);
-  io::write_pod(os, m.last.reward);
-  io::write_pod<std::int32_t>(os, static_cast<std::int32_t>(m.last.outcome));
-  io::write_pod<std::int32_t>(os, m.last.episode_step);
-}
-
-void World::load_state(std::istream& stream) try {
+void World::set_state(State s) {
   Impl& m = *impl_;
-  std::istringstream is(io::read_frame(stream, kWorldTag, kWorldVersion), std::ios::binary);
-  std::mt19937_64 rng;
-  std::normal_distribution<double> normal{0.0, 1.0};
-  io::read_text_state(is, "WORLD generator", rng, normal);
-  const auto episodes = io::read_pod<std::int64_t>(is, "episodes");
-  const bool over = io::read_bool(is, "over");
-  WorldStep last;
-  last.true_pose = io::read_pose(is, "pose");
-  last.scan = m.last.scan;
-  last.scan.ranges = io::read_vector<double>(is, "scan", 1u << 16);
-  if (last.scan.ranges.size() != m.last.scan.ranges.size()) {
-    throw std::runtime_error("WORLD checkpoint has " + std::to_string(last.scan.ranges.size()) +
-                             " rays; this world has " + std::to_string(m.last.scan.ranges.size()));
-  }
-  last.odometry.dx = io::read_pod<double>(is, "odometry");
-  last.odometry.dy = io::read_pod<double>(is, "odometry");
-  last.odometry.dtheta = io::read_pod<double>(is, "odometry");
-  last.reward = io::read_pod<double>(is, "reward");
-  const auto outcome = io::read_pod<std::int32_t>(is, "outcome");
-  last.episode_step = io::read_pod<std::int32_t>(is, "episode step");
-  if (outcome < 0 || outcome > 3 || last.episode_step < 0 || episodes < 0 ||
-      !(std::abs(last.true_pose.x) <= kMaxCoordinate) ||
-      !(std::abs(last.true_pose.y) <= kMaxCoordinate) || !std::isfinite(last.true_pose.theta)) {
-    throw std::runtime_error("WORLD checkpoint corrupt: episode state");
-  }
-  last.outcome = static_cast<Outcome>(outcome);
-  io::expect_end(is, kWorldTag);
-  // Everything read: now change the world (nothing half-loaded on an error above).
-  m.rng = rng;
-  m.normal = normal;
-  m.episodes = episodes;
-  m.place_robot(last.true_pose);
-  m.over = over;
-  m.last = std::move(last);
-} catch (const std::logic_error& e) {
-  io::corrupt(std::string(kWorldTag) + ": " + e.what());
+  m.rng = s.rng;
+  m.normal = s.normal;
+  m.episodes = s.episodes;
+  m.place_robot(s.last.true_pose);
+  m.over = s.over;
+  m.last = std::move(s.last);
 }
 
 RangeScan World::cast_rays(const Pose2D& pose) const {

@@ -227,7 +227,10 @@ class World {
 
  private:
   struct Impl;
-  static void save_payload(const Impl& m, std::ostream& os);  // the checkpoint's payload
+  struct State;           // what a checkpoint holds (cpp/src/world_state.hpp)
+  State state() const;    // a copy of it
+  void set_state(State s);  // puts it back, the robot where it says
+  static void save_payload(const State& s, std::ostream& os);  // the checkpoint's payload
   std::unique_ptr<Impl> impl_;
 };
 
