@@ -29,6 +29,8 @@ add_library(gtsom_nav_core STATIC
   src/q_planning.cpp
   src/scan_reduction.cpp
   src/agent.cpp
+  src/agent_params.cpp
+  src/agent_checkpoint.cpp
   src/evaluation.cpp
   src/io/rawlog.cpp
   src/io/replay.cpp

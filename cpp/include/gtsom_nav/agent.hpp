@@ -231,6 +231,8 @@ class Agent {
  private:
   void start_episode(const WorldStep& ws);
   struct Impl;
+  struct Parts;         // what a checkpoint holds (cpp/src/agent_parts.hpp)
+  Parts parts() const;  // references into *impl_: save reads them, load fills them
   std::unique_ptr<Impl> impl_;
 };
 
