@@ -2,6 +2,8 @@
 # per job; the GTSOM's checkpoint apart from its dynamics).
 add_library(gtsom_nav_core STATIC
   src/gtsom.cpp
+  src/gtsom_params.cpp
+  src/gtsom_views.cpp
   src/gtsom_checkpoint.cpp
   src/distance_kernel_sse2.cpp
   src/distance_kernel_avx2.cpp

@@ -7,70 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "detail/fields.hpp"
 #include "distance_kernel.hpp"
 
 namespace gtsom_nav {
-namespace {
-
-bool in_unit_interval_open_left(double v) { return v > 0.0 && v <= 1.0; }
-
-}  // namespace
-
-GtsomParams GtsomParams::paper() {
-  GtsomParams p;
-  p.kappa = 1.0;
-  p.max_edge_age = 100;
-  p.stimulus = StimulusMode::all_units;
-  p.removal_habituation = 0.99;
-  p.removal_guard = RemovalGuard::once_habituated;
-  p.keep_last_edge = false;
-  p.novelty_steps = 1;
-  return p;
-}
-
-void GtsomParams::validate() const {
-  // Written so that NaN fails every check.
-  detail::check(&GtsomParams::alpha, alpha >= 0.0 && alpha < 1.0, "must be in [0, 1), got ", alpha);
-  detail::check(&GtsomParams::beta, beta >= 0.0 && beta < 1.0, "must be in [0, 1), got ", beta);
-  detail::check(&GtsomParams::tau, in_unit_interval_open_left(tau), "must be in (0, 1], got ", tau);
-  detail::check(&GtsomParams::kappa, kappa >= 0.0 && std::isfinite(kappa),
-                "must be finite and >= 0, got ", kappa);
-  detail::check(&GtsomParams::gamma, gamma >= 0.0 && std::isfinite(gamma),
-                "must be finite and >= 0, got ", gamma);
-  detail::check(&GtsomParams::activity_threshold, in_unit_interval_open_left(activity_threshold),
-                "must be in (0, 1], got ", activity_threshold);
-  detail::check(&GtsomParams::habituation_threshold,
-                in_unit_interval_open_left(habituation_threshold), "must be in (0, 1], got ",
-                habituation_threshold);
-  detail::check(&GtsomParams::max_edge_age, max_edge_age >= 1, "must be >= 1, got ", max_edge_age);
-  detail::check(&GtsomParams::novelty_steps, novelty_steps >= 1, "must be >= 1, got ",
-                novelty_steps);
-  detail::check(&GtsomParams::neighbour_rate_divisor,
-                neighbour_rate_divisor >= 1.0 && std::isfinite(neighbour_rate_divisor),
-                "must be finite and >= 1, got ", neighbour_rate_divisor);
-  detail::check(&GtsomParams::max_winner_rate, in_unit_interval_open_left(max_winner_rate),
-                "must be in (0, 1], got ", max_winner_rate);
-  detail::check(&GtsomParams::stimulus,
-                stimulus == StimulusMode::all_units ||
-                    stimulus == StimulusMode::winner_and_neighbours ||
-                    stimulus == StimulusMode::winner_only,
-                "is not a StimulusMode");
-  detail::check(&GtsomParams::removal_habituation, in_unit_interval_open_left(removal_habituation),
-                "must be in (0, 1], got ", removal_habituation);
-  detail::check(&GtsomParams::removal_guard,
-                removal_guard == RemovalGuard::none ||
-                    removal_guard == RemovalGuard::once_habituated ||
-                    removal_guard == RemovalGuard::min_age,
-                "is not a RemovalGuard");
-  detail::check(&GtsomParams::removal_min_age, removal_min_age >= 1, "must be >= 1, got ",
-                removal_min_age);
-  detail::check(&GtsomParams::edge_aging,
-                edge_aging == EdgeAging::every_win || edge_aging == EdgeAging::novel_win,
-                "is not an EdgeAging");
-  detail::check(&GtsomParams::max_units, max_units == 0 || max_units >= 2,
-                "must be 0 (no cap) or >= 2, got ", max_units);
-}
 
 Gtsom::Gtsom(int input_dim, GtsomParams params) : input_dim_(input_dim), params_(params) {
   if (input_dim < 1) {
@@ -386,34 +325,6 @@ Gtsom::Edge* Gtsom::find_edge(int a, int b) {
   return nullptr;
 }
 
-int Gtsom::n_edges() const {
-  std::size_t total = 0;
-  for (const auto& list : adj_) total += list.size();
-  return static_cast<int>(total / 2);
-}
-
-Eigen::MatrixXd Gtsom::weights() const { return weights_.topRows(n_units()); }
-
-Eigen::VectorXd Gtsom::habituation() const { return hab_.head(n_units()); }
-
-Gtsom::EdgeList Gtsom::edges() const {
-  std::vector<std::pair<std::pair<UnitId, UnitId>, int>> all;
-  for (int i = 0; i < n_units(); ++i) {
-    for (const Edge& e : adj_[i]) {
-      if (ids_[i] < ids_[e.to]) all.push_back({{ids_[i], ids_[e.to]}, e.age});
-    }
-  }
-  std::sort(all.begin(), all.end());
-  EdgeList out;
-  out.endpoints.reserve(all.size());
-  out.ages.reserve(all.size());
-  for (const auto& [ends, age] : all) {
-    out.endpoints.push_back(ends);
-    out.ages.push_back(age);
-  }
-  return out;
-}
-
 bool Gtsom::has_unit(UnitId id) const {
   return id >= 0 && id < static_cast<UnitId>(index_of_id_.size()) && index_of_id_[id] >= 0;
 }
@@ -421,79 +332,6 @@ bool Gtsom::has_unit(UnitId id) const {
 int Gtsom::index_of(UnitId id) const {
   if (!has_unit(id)) throw std::out_of_range("Gtsom: no unit with id " + std::to_string(id));
   return index_of_id_[id];
-}
-
-Eigen::VectorXd Gtsom::weight(UnitId id) const { return weights_.row(index_of(id)).transpose(); }
-
-std::vector<UnitId> Gtsom::neighbours(UnitId id) const {
-  std::vector<UnitId> out;
-  for (const Edge& e : adj_[index_of(id)]) out.push_back(ids_[e.to]);
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::vector<std::vector<UnitId>> Gtsom::groups() const {
-  const int n = n_units();
-  std::vector<char> seen(n, 0);
-  std::vector<std::vector<UnitId>> out;
-  std::vector<int> stack;
-  for (int start = 0; start < n; ++start) {
-    if (seen[start]) continue;
-    std::vector<UnitId> group;
-    stack.push_back(start);
-    seen[start] = 1;
-    while (!stack.empty()) {
-      const int i = stack.back();
-      stack.pop_back();
-      group.push_back(ids_[i]);
-      for (const Edge& e : adj_[i]) {
-        if (!seen[e.to]) {
-          seen[e.to] = 1;
-          stack.push_back(e.to);
-        }
-      }
-    }
-    std::sort(group.begin(), group.end());
-    out.push_back(std::move(group));
-  }
-  std::sort(out.begin(), out.end(),
-            [](const auto& a, const auto& b) { return a.front() < b.front(); });
-  return out;
-}
-
-void Gtsom::group_of(UnitId id, std::vector<UnitId>& out) const {
-  const int start = index_of(id);
-  out.clear();
-  // Units of a group are few (tens): a linear "seen" test over out beats allocating flags.
-  std::vector<int> stack{start};
-  out.push_back(id);
-  while (!stack.empty()) {
-    const int i = stack.back();
-    stack.pop_back();
-    for (const Edge& e : adj_[i]) {
-      const UnitId other = ids_[e.to];
-      if (std::find(out.begin(), out.end(), other) == out.end()) {
-        out.push_back(other);
-        stack.push_back(e.to);
-      }
-    }
-  }
-  std::sort(out.begin(), out.end());
-}
-
-std::vector<UnitId> Gtsom::group_of(UnitId id) const {
-  std::vector<UnitId> out;
-  group_of(id, out);
-  return out;
-}
-
-std::vector<int> Gtsom::group_labels() const {
-  const auto gs = groups();
-  std::vector<int> labels(n_units(), -1);
-  for (std::size_t g = 0; g < gs.size(); ++g) {
-    for (UnitId id : gs[g]) labels[index_of_id_[id]] = static_cast<int>(g);
-  }
-  return labels;
 }
 
 }  // namespace gtsom_nav
