@@ -35,6 +35,8 @@ add_library(gtsom_nav_core STATIC
   src/agent_checkpoint.cpp
   src/evaluation.cpp
   src/io/rawlog.cpp
+  src/io/rawlog_guard.cpp
+  src/io/rawlog_write.cpp
   src/io/replay.cpp
 )
 # The AVX2 build of the winner-search kernel; chosen at run time only where the CPU has it.

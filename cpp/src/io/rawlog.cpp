@@ -4,12 +4,10 @@
 // objects go into a CRawlog here and a failure names the entry and byte offset.
 #include "gtsom_nav/rawlog.hpp"
 
-#include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CActionCollection.h>
-#include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CRawlog.h>
@@ -18,15 +16,8 @@
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/serialization/CArchive.h>
-#include <poll.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-#include <zlib.h>
 
-#include <cerrno>
 #include <cmath>
-#include <csignal>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -46,9 +37,6 @@ namespace rawlog {
 
 using detail::fail;
 
-// MRPT's TTimeStamp: 100 ns ticks since 1601-01-01 (the Windows FILETIME epoch).
-constexpr std::int64_t kUnixEpochTicks = 116444736000000000LL;
-
 std::int64_t unix_ns(const mrpt::Clock::time_point& t) {
   return (t.time_since_epoch().count() - kUnixEpochTicks) * 100;
 }
@@ -60,144 +48,6 @@ std::string printable(const std::string& text) {
     if (u < 0x20 || u > 0x7e) c = u == '\n' ? ' ' : '?';  // bytes of a corrupt file: ASCII
   }
   return text.size() > 300 ? out + "..." : out;
-}
-
-// The whole file, decompressed when it is gzip (MRPT's rawlogs usually are). `gzip_error`:
-// the compressed stream broke off (CRC or stream error) after the bytes returned.
-std::vector<unsigned char> read_bytes(const std::string& path, bool& gzip_error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, ": cannot open the file");
-  std::vector<unsigned char> raw((std::istreambuf_iterator<char>(in)),
-                                 std::istreambuf_iterator<char>());
-  gzip_error = false;
-  if (raw.size() < 2 || raw[0] != 0x1f || raw[1] != 0x8b) return raw;  // not gzip: as is
-  // zlib directly (MRPT's CFileGZInputStream took a minute on some corrupt streams).
-  z_stream z{};
-  if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK) fail(path, ": zlib failed to initialize");
-  std::vector<unsigned char> out;
-  unsigned char chunk[1 << 16];
-  z.next_in = raw.data();
-  z.avail_in = static_cast<uInt>(raw.size());
-  int rc = Z_OK;
-  while (rc != Z_STREAM_END) {
-    z.next_out = chunk;
-    z.avail_out = sizeof chunk;
-    rc = inflate(&z, Z_NO_FLUSH);
-    out.insert(out.end(), chunk, chunk + (sizeof chunk - z.avail_out));
-    if (rc == Z_STREAM_END && z.avail_in > 0) {  // concatenated gzip members
-      if (inflateReset(&z) != Z_OK) break;
-      rc = Z_OK;
-      continue;
-    }
-    if (rc != Z_OK && rc != Z_STREAM_END) {
-      gzip_error = true;  // a CRC or stream error, or the data ends mid-stream
-      break;
-    }
-    if (rc == Z_OK && z.avail_in == 0 && z.avail_out != 0) {
-      gzip_error = true;  // truncated
-      break;
-    }
-  }
-  inflateEnd(&z);
-  return out;
-}
-
-// MRPT's deserializers trust the sizes they read: a corrupt ray count makes
-// CObservation2DRangeScan allocate gigabytes (the OOM killer ends the process) or, when the
-// allocation fails, write through a null pointer (MRPT's aligned allocator does not throw);
-// a corrupt action count makes CActionCollection allocate for a minute. So `work` runs first
-// in a forked child whose address space is capped: its progress and any exception's message
-// come back through a pipe. The parent runs `work` itself only when the child finished;
-// otherwise it throws the child's message, or, when the child died, names the entry it was
-// reading, and never runs the input that would kill it.
-Guarded run_guarded(const std::function<void(const Report&)>& work, std::size_t input_bytes,
-                    std::uint64_t& entry, std::uint64_t& offset, std::string& message) {
-  entry = offset = 0;
-  message.clear();
-  int fds[2];
-  if (pipe(fds) != 0) return Guarded::finished;  // no pipe: no guard
-  std::uint64_t vm_pages = 0;
-  {
-    std::ifstream statm("/proc/self/statm");
-    statm >> vm_pages;
-  }
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fds[0]);
-    close(fds[1]);
-    return Guarded::finished;
-  }
-  if (pid == 0) {  // the child: parse, report, never return
-    close(fds[0]);
-    const auto page = static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
-    const std::uint64_t budget =
-        vm_pages * page + (std::uint64_t{128} << 20) + 16 * static_cast<std::uint64_t>(input_bytes);
-    const rlimit cap{budget, budget};
-    setrlimit(RLIMIT_AS, &cap);
-    auto send = [&](const void* data, std::size_t n) {
-      const auto* p = static_cast<const char*>(data);
-      while (n > 0) {
-        const ssize_t w = write(fds[1], p, n);
-        if (w <= 0) return;
-        p += w;
-        n -= static_cast<std::size_t>(w);
-      }
-    };
-    const Report report = [&](std::uint64_t i, std::uint64_t off) {
-      const std::uint64_t rec[3] = {1, i, off};
-      send(rec, sizeof rec);
-    };
-    try {
-      work(report);
-    } catch (const std::exception& e) {
-      const std::string what = e.what();
-      const std::uint64_t rec[3] = {2, what.size(), 0};
-      send(rec, sizeof rec);
-      send(what.data(), what.size());
-      _exit(3);
-    } catch (...) {
-      _exit(4);
-    }
-    _exit(0);
-  }
-  close(fds[1]);
-  // A child silent for a minute (stuck on an allocation, or on a lock another thread held
-  // at the fork) is killed: the input counts as one that would have crashed the parse.
-  bool stalled = false;
-  auto receive = [&](void* data, std::size_t n) {
-    auto* p = static_cast<char*>(data);
-    while (n > 0) {
-      pollfd pfd{fds[0], POLLIN, 0};
-      if (poll(&pfd, 1, 60000) == 0) {
-        stalled = true;
-        kill(pid, SIGKILL);
-        return false;
-      }
-      const ssize_t r = read(fds[0], p, n);
-      if (r <= 0) return false;
-      p += r;
-      n -= static_cast<std::size_t>(r);
-    }
-    return true;
-  };
-  std::uint64_t rec[3];
-  while (receive(rec, sizeof rec)) {
-    if (rec[0] == 1) {
-      entry = rec[1];
-      offset = rec[2];
-    } else if (rec[0] == 2 && rec[1] < (std::uint64_t{1} << 20)) {
-      message.resize(rec[1]);
-      if (!receive(message.data(), message.size())) message.clear();
-    }
-  }
-  close(fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (stalled) return Guarded::died;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return Guarded::finished;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 3) return Guarded::threw;
-  return Guarded::died;
 }
 
 namespace {
@@ -444,75 +294,6 @@ RawlogScans read_rawlog_scans(const std::string& path, const std::string& scan_l
   if (out.stamps_ns.empty())
     fail(path, ": no scans labelled '", rawlog::printable(out.scan_label), "'");
   return out;
-}
-
-void write_rawlog(const std::string& path, const std::string& layout,
-                  const std::vector<RangeScan>& scans, const std::vector<std::int64_t>& stamps_ns,
-                  const std::vector<Pose2D>& odometry,
-                  const std::vector<std::uint8_t>& with_odometry, const std::string& label) {
-  using detail::fail;
-  using detail::require;
-  require(layout == "actions" || layout == "observations", "write_rawlog: layout must be ",
-          "'actions' or 'observations', got '", layout, "'");
-  const std::size_t n = scans.size();
-  require(stamps_ns.size() == n && odometry.size() == n &&
-              (with_odometry.empty() || with_odometry.size() == n),
-          "write_rawlog: stamps_ns, odometry and with_odometry need one entry per scan");
-  auto stamp = [](std::int64_t ns) {
-    return mrpt::Clock::time_point(mrpt::Clock::duration(ns / 100 + rawlog::kUnixEpochTicks));
-  };
-  mrpt::io::CFileOutputStream file;
-  if (!file.open(path)) throw std::runtime_error("write_rawlog: cannot write " + path);
-  auto out = mrpt::serialization::archiveFrom(file);
-  for (std::size_t i = 0; i < n; ++i) {
-    const RangeScan& s = scans[i];
-    const std::size_t rays = s.ranges.size();
-    require(rays >= 2, "write_rawlog: scan ", i, " has fewer than 2 rays");
-    const bool odo = with_odometry.empty() || with_odometry[i] != 0;
-    const mrpt::poses::CPose2D pose(odometry[i].x, odometry[i].y, odometry[i].theta);
-    if (layout == "actions" && i > 0 && odo) {
-      const mrpt::poses::CPose2D prev(odometry[i - 1].x, odometry[i - 1].y, odometry[i - 1].theta);
-      mrpt::obs::CActionRobotMovement2D mov;
-      mrpt::obs::CActionRobotMovement2D::TMotionModelOptions opts;
-      mov.computeFromOdometry(pose - prev, opts);
-      mov.timestamp = stamp(stamps_ns[i]);
-      mrpt::obs::CActionCollection acts;
-      acts.insert(mov);
-      out << acts;
-    }
-    if (layout == "observations" && odo) {
-      mrpt::obs::CObservationOdometry o;
-      o.odometry = pose;
-      o.timestamp = stamp(stamps_ns[i]);
-      o.sensorLabel = "ODOMETRY";
-      out << o;
-    }
-    auto scan = mrpt::obs::CObservation2DRangeScan::Create();
-    const double inc = std::abs(s.angle_increment);
-    const double aperture = inc * static_cast<double>(rays - 1);
-    const bool ccw = s.angle_increment > 0.0;
-    const double first = ccw ? s.angle_min : s.angle_min + s.angle_increment * double(rays - 1);
-    scan->resizeScan(rays);
-    scan->aperture = static_cast<float>(aperture);
-    scan->rightToLeft = true;
-    scan->maxRange = static_cast<float>(s.range_max);
-    scan->sensorPose = mrpt::poses::CPose3D(s.sensor_pose.x, s.sensor_pose.y, 0.0,
-                                            s.sensor_pose.theta + first + aperture / 2.0, 0, 0);
-    scan->sensorLabel = label;
-    scan->timestamp = stamp(stamps_ns[i]);
-    for (std::size_t k = 0; k < rays; ++k) {
-      const std::size_t j = ccw ? k : rays - 1 - k;
-      scan->setScanRange(k, static_cast<float>(s.ranges[j]));
-      scan->setScanRangeValidity(k, s.valid.empty() || s.valid[j] != 0);
-    }
-    if (layout == "actions") {
-      mrpt::obs::CSensoryFrame sf;
-      sf.insert(scan);
-      out << sf;
-    } else {
-      out << *scan;
-    }
-  }
 }
 
 OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolution) {

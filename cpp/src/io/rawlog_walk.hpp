@@ -38,6 +38,8 @@ Guarded run_guarded(const std::function<void(const Report&)>& work, std::size_t 
 std::string choose_label(const std::string& path, const mrpt::obs::CRawlog& log,
                          const std::string& wanted);
 
+/// MRPT's TTimeStamp: 100 ns ticks since 1601-01-01 (the Windows FILETIME epoch).
+constexpr std::int64_t kUnixEpochTicks = 116444736000000000LL;
 /// MRPT's TTimeStamp as integer nanoseconds since the Unix epoch.
 std::int64_t unix_ns(const mrpt::Clock::time_point& t);
 
