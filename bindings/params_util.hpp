@@ -11,7 +11,6 @@
 #include <type_traits>
 #include <utility>
 
-#include "detail/fields.hpp"
 #include "field_docs.hpp"
 
 namespace gtsom_nav::bindings {
@@ -42,22 +41,22 @@ py::cpp_function field_setter(T C::* member) {
                           py::arg("value"));
 }
 
-/// Binds every field of P's list (detail/fields.hpp) as a read-write property, in list order,
-/// documented by the field's own header comment (field_docs.hpp, generated from the headers),
-/// except the fields named in `skip` (bound by hand before, e.g. one that also takes a name).
+/// Binds every field of P's list (P::for_each_field, beside P in its header) as a read-write
+/// property, in list order, documented by the field's own header comment (field_docs.hpp,
+/// generated from the headers), except the fields named in `skip` (bound by hand before, e.g.
+/// one that also takes a name).
 template <class P, class... Extra>
 void bind_fields(py::class_<P, Extra...>& cls, std::initializer_list<const char*> skip = {}) {
-  detail::for_each_field<P>([&](const auto& entry) {
-    for (const char* name : skip) {
-      if (std::string(name) == entry.name) return;
+  P::for_each_field([&](const char* name, auto member) {
+    for (const char* skipped : skip) {
+      if (std::string(skipped) == name) return;
     }
-    using T = std::decay_t<decltype(std::declval<P&>().*entry.member)>;
-    const std::string key = std::string(detail::ParamFields<P>::name) + "." + entry.name;
+    using T = std::decay_t<decltype(std::declval<P&>().*member)>;
+    const std::string key = std::string(P::kName) + "." + name;
     const char* doc = field_doc(key.c_str());
     if (doc == nullptr) throw std::logic_error("no header comment for " + key);
-    const auto member = entry.member;
     cls.def_property(
-        entry.name, [member](const P& p) -> T { return p.*member; },
+        name, [member](const P& p) -> T { return p.*member; },
         py::cpp_function([member](P& p, T value) { p.*member = value; }, py::is_method(cls),
                          py::arg("value")),
         doc);

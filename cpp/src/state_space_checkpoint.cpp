@@ -100,7 +100,7 @@ std::unique_ptr<GtsomStateSpace> GtsomStateSpace::load_body(std::istream& is) {
   for (std::uint64_t k = 0; k < n; ++k) {
     const auto id = io::read_pod<StateId>(is, "state id");
     const auto unit = io::read_pod<UnitId>(is, "state unit");
-    const Pose2D anchor = io::read_pose(is, "anchor");
+    const Pose2D anchor = io::read_pose<Pose2D>(is, "anchor");
     const auto last_seen = io::read_pod<std::int64_t>(is, "state last use");
     // Ids ascend, so each unit's list comes back in creation order.
     if (id <= previous || id >= space->next_id_ || unit < 0 || last_seen < 0 ||

@@ -60,7 +60,7 @@ void World::load_state(std::istream& stream) try {
   const auto episodes = io::read_pod<std::int64_t>(is, "episodes");
   const bool over = io::read_bool(is, "over");
   WorldStep last;
-  last.true_pose = io::read_pose(is, "pose");
+  last.true_pose = io::read_pose<Pose2D>(is, "pose");
   last.scan = now.scan;
   last.scan.ranges = io::read_vector<double>(is, "scan", 1u << 16);
   if (last.scan.ranges.size() != now.scan.ranges.size()) {

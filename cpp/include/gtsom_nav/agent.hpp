@@ -63,10 +63,21 @@ struct ExplorationParams {
 
   /// Throws std::invalid_argument naming the first bad field ("ExplorationParams.<field> ...").
   void validate() const;
+
+  /// The struct's name, for messages ("ExplorationParams.<field> must be ...").
+  static constexpr const char* kName = "ExplorationParams";
+  /// Calls f(name, &ExplorationParams::field) for every field, in one order: the checkpoint's layout,
+  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("frontier_bonus", &ExplorationParams::frontier_bonus);
+    f("frontier_radius", &ExplorationParams::frontier_radius);
+  }
 };
 
-/// What the GTSOM is fed (issue 13). The paper's robot feeds the network its raw scan, each
-/// range divided by range_max (sectors = 0, the default: bit for bit as before). A real scanner's
+/// What the GTSOM is fed. The paper's robot feeds the network its raw scan, each
+/// range divided by range_max (sectors = 0, the default). A real scanner's
 /// 181 or 361 rays are reduced instead (scan_reduction.hpp, the same reduction as `gtsom-nav
 /// replay`): `sectors` equal angular sectors, each its shortest valid range clipped at
 /// clip_range and divided by it, a sector with no valid return reading 1.
@@ -82,6 +93,17 @@ struct GtsomInputParams {
   void validate() const;
   /// The network's input size for a sensor of n_rays rays: sectors, or n_rays when 0.
   int input_dim(int n_rays) const { return sectors > 0 ? sectors : n_rays; }
+
+  /// The struct's name, for messages ("GtsomInputParams.<field> must be ...").
+  static constexpr const char* kName = "GtsomInputParams";
+  /// Calls f(name, &GtsomInputParams::field) for every field, in one order: the checkpoint's layout,
+  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("sectors", &GtsomInputParams::sectors);
+    f("clip_range", &GtsomInputParams::clip_range);
+  }
 };
 
 /// Every parameter of every level, and the run's seed.
@@ -114,6 +136,23 @@ struct EpisodeRecord {
   int n_states = 0;                    ///< Markov states at the end
   double ate = 0.0;                    ///< mapper's absolute trajectory error, metres (RMSE)
   double final_position_error = 0.0;   ///< mapper's position error at the last step, metres
+
+  /// The struct's name, for messages and the Python repr.
+  static constexpr const char* kName = "EpisodeRecord";
+  /// Calls f(name, &EpisodeRecord::field) for every field, in order (the Python properties, to_dict
+  /// and repr follow it).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("episode", &EpisodeRecord::episode);
+    f("total_reward", &EpisodeRecord::total_reward);
+    f("steps", &EpisodeRecord::steps);
+    f("outcome", &EpisodeRecord::outcome);
+    f("n_units", &EpisodeRecord::n_units);
+    f("n_groups", &EpisodeRecord::n_groups);
+    f("n_states", &EpisodeRecord::n_states);
+    f("ate", &EpisodeRecord::ate);
+    f("final_position_error", &EpisodeRecord::final_position_error);
+  }
 };
 
 /// What one Agent::step did (and, with action -1, what begin_episode observed).

@@ -46,6 +46,17 @@ struct EvaluationParams {
 
   /// Throws std::invalid_argument naming the first bad field ("EvaluationParams.<field> ...").
   void validate() const;
+
+  /// The struct's name, for messages ("EvaluationParams.<field> must be ...").
+  static constexpr const char* kName = "EvaluationParams";
+  /// Calls f(name, &EvaluationParams::field) for every field, in one order: the checkpoint's layout,
+  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("episodes_per_start", &EvaluationParams::episodes_per_start);
+    f("index", &EvaluationParams::index);
+  }
 };
 
 /// One greedy evaluation episode (a row of evaluation.csv, without after_episode).
@@ -58,6 +69,22 @@ struct EvaluationEpisode {
   int new_states = 0;                  ///< states the copy created (its start included)
   double final_position_error = 0.0;   ///< mapper's position error at the last step, metres
   std::uint64_t noise_seed = 0;        ///< the seed of the copy's world generator
+
+  /// The struct's name, for messages and the Python repr.
+  static constexpr const char* kName = "EvaluationEpisode";
+  /// Calls f(name, &EvaluationEpisode::field) for every field, in order (the Python properties, to_dict
+  /// and repr follow it).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("eval_episode", &EvaluationEpisode::eval_episode);
+    f("start_index", &EvaluationEpisode::start_index);
+    f("total_reward", &EvaluationEpisode::total_reward);
+    f("steps", &EvaluationEpisode::steps);
+    f("outcome", &EvaluationEpisode::outcome);
+    f("new_states", &EvaluationEpisode::new_states);
+    f("final_position_error", &EvaluationEpisode::final_position_error);
+    f("noise_seed", &EvaluationEpisode::noise_seed);
+  }
 };
 
 /// The seed of evaluation episode eval_episode of evaluation `index` of a run: SplitMix64

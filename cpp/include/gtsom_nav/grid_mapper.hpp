@@ -145,6 +145,46 @@ struct GridMapperParams {
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;
+
+  /// The struct's name, for messages ("GridMapperParams.<field> must be ...").
+  static constexpr const char* kName = "GridMapperParams";
+  /// Calls f(name, &GridMapperParams::field) for every field, in one order: the checkpoint's layout,
+  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("mode", &GridMapperParams::mode);
+    f("resolution", &GridMapperParams::resolution);
+    f("initial_half_extent", &GridMapperParams::initial_half_extent);
+    f("max_map_size", &GridMapperParams::max_map_size);
+    f("hit_probability", &GridMapperParams::hit_probability);
+    f("icp_min_goodness", &GridMapperParams::icp_min_goodness);
+    f("icp_max_iterations", &GridMapperParams::icp_max_iterations);
+    f("icp_threshold_dist", &GridMapperParams::icp_threshold_dist);
+    f("icp_threshold_ang", &GridMapperParams::icp_threshold_ang);
+    f("icp_alpha", &GridMapperParams::icp_alpha);
+    f("icp_smallest_threshold_dist", &GridMapperParams::icp_smallest_threshold_dist);
+    f("icp_gate_sigmas", &GridMapperParams::icp_gate_sigmas);
+    f("icp_gate_floor_xy", &GridMapperParams::icp_gate_floor_xy);
+    f("icp_gate_floor_theta", &GridMapperParams::icp_gate_floor_theta);
+    f("icp_heading_retries", &GridMapperParams::icp_heading_retries);
+    f("icp_localization_lin_distance", &GridMapperParams::icp_localization_lin_distance);
+    f("icp_localization_ang_distance", &GridMapperParams::icp_localization_ang_distance);
+    f("icp_insertion_lin_distance", &GridMapperParams::icp_insertion_lin_distance);
+    f("icp_insertion_ang_distance", &GridMapperParams::icp_insertion_ang_distance);
+    f("icp_points_fuse_distance", &GridMapperParams::icp_points_fuse_distance);
+    f("icp_reference_rebuild_interval", &GridMapperParams::icp_reference_rebuild_interval);
+    f("odom_alpha1", &GridMapperParams::odom_alpha1);
+    f("odom_alpha2", &GridMapperParams::odom_alpha2);
+    f("odom_alpha3", &GridMapperParams::odom_alpha3);
+    f("odom_alpha4", &GridMapperParams::odom_alpha4);
+    f("odom_min_std_xy", &GridMapperParams::odom_min_std_xy);
+    f("odom_min_std_theta", &GridMapperParams::odom_min_std_theta);
+    f("mcl_particles", &GridMapperParams::mcl_particles);
+    f("mcl_init_std_xy", &GridMapperParams::mcl_init_std_xy);
+    f("mcl_init_std_theta", &GridMapperParams::mcl_init_std_theta);
+    f("mcl_sigma_hit", &GridMapperParams::mcl_sigma_hit);
+  }
 };
 
 /// The parameters for a real laser scanner on a real robot (docs/design.md, "Real scans"):

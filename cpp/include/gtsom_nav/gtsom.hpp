@@ -120,6 +120,34 @@ struct GtsomParams {
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
+
+  /// The struct's name, for messages ("GtsomParams.<field> must be ...").
+  static constexpr const char* kName = "GtsomParams";
+  /// Calls f(name, &GtsomParams::field) for every field, in one order: the checkpoint's layout,
+  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("alpha", &GtsomParams::alpha);
+    f("beta", &GtsomParams::beta);
+    f("tau", &GtsomParams::tau);
+    f("kappa", &GtsomParams::kappa);
+    f("gamma", &GtsomParams::gamma);
+    f("activity_threshold", &GtsomParams::activity_threshold);
+    f("habituation_threshold", &GtsomParams::habituation_threshold);
+    f("max_edge_age", &GtsomParams::max_edge_age);
+    f("keep_last_edge", &GtsomParams::keep_last_edge);
+    f("novelty_steps", &GtsomParams::novelty_steps);
+    f("neighbour_rate_divisor", &GtsomParams::neighbour_rate_divisor);
+    f("max_winner_rate", &GtsomParams::max_winner_rate);
+    f("stimulus", &GtsomParams::stimulus);
+    f("removal_habituation", &GtsomParams::removal_habituation);
+    f("removal_guard", &GtsomParams::removal_guard);
+    f("removal_min_age", &GtsomParams::removal_min_age);
+    f("temporal_memory", &GtsomParams::temporal_memory);
+    f("max_units", &GtsomParams::max_units);
+    f("edge_aging", &GtsomParams::edge_aging);
+  }
 };
 
 /// What one call of Gtsom::step did.

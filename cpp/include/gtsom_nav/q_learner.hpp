@@ -164,6 +164,27 @@ struct QLearnerParams {
 
   /// Throws std::invalid_argument naming the first bad field ("QLearnerParams.<field> ...").
   void validate() const;
+
+  /// The struct's name, for messages ("QLearnerParams.<field> must be ...").
+  static constexpr const char* kName = "QLearnerParams";
+  /// Calls f(name, &QLearnerParams::field) for every field, in one order: the checkpoint's layout,
+  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("n_actions", &QLearnerParams::n_actions);
+    f("learning_rate", &QLearnerParams::learning_rate);
+    f("discount", &QLearnerParams::discount);
+    f("epsilon", &QLearnerParams::epsilon);
+    f("reward_mode", &QLearnerParams::reward_mode);
+    f("initial_value", &QLearnerParams::initial_value);
+    f("max_hold_steps", &QLearnerParams::max_hold_steps);
+    f("trace_decay", &QLearnerParams::trace_decay);
+    f("count_bonus", &QLearnerParams::count_bonus);
+    f("planning_steps", &QLearnerParams::planning_steps);
+    f("planning_bonus", &QLearnerParams::planning_bonus);
+    f("random_action_margin", &QLearnerParams::random_action_margin);
+  }
 };
 
 /// Adds one constant to [first, last) so that its largest value becomes `best`: the learnt

@@ -137,6 +137,30 @@ struct StateSpaceParams {
 
   /// Throws std::invalid_argument naming the first bad field ("StateSpaceParams.<field> ...").
   void validate() const;
+
+  /// The struct's name, for messages ("StateSpaceParams.<field> must be ...").
+  static constexpr const char* kName = "StateSpaceParams";
+  /// Calls f(name, &StateSpaceParams::field) for every field, in one order: the checkpoint's layout,
+  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("kind", &StateSpaceParams::kind);
+    f("radius", &StateSpaceParams::radius);
+    f("anchor", &StateSpaceParams::anchor);
+    f("heading_tolerance", &StateSpaceParams::heading_tolerance);
+    f("inherit_values", &StateSpaceParams::inherit_values);
+    f("inherit_radius", &StateSpaceParams::inherit_radius);
+    f("inherit_scope", &StateSpaceParams::inherit_scope);
+    f("share_in_group", &StateSpaceParams::share_in_group);
+    f("unit_prior", &StateSpaceParams::unit_prior);
+    f("forget_after", &StateSpaceParams::forget_after);
+    f("frontier_optimism", &StateSpaceParams::frontier_optimism);
+    f("cell_size", &StateSpaceParams::cell_size);
+    f("heading_bins", &StateSpaceParams::heading_bins);
+    f("origin_x", &StateSpaceParams::origin_x);
+    f("origin_y", &StateSpaceParams::origin_y);
+  }
 };
 
 /// What the identifier is asked each step: the clustering level's output.

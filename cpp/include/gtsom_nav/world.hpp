@@ -141,6 +141,37 @@ struct WorldParams {
 
   /// Throws std::invalid_argument naming the first bad field and its value.
   void validate() const;
+
+  /// The struct's name, for messages ("WorldParams.<field> must be ...").
+  static constexpr const char* kName = "WorldParams";
+  /// Calls f(name, &WorldParams::field) for every field, in one order: the checkpoint's layout,
+  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("robot_radius", &WorldParams::robot_radius);
+    f("robot_mass", &WorldParams::robot_mass);
+    f("forward_step", &WorldParams::forward_step);
+    f("turn_angle", &WorldParams::turn_angle);
+    f("forward_speed", &WorldParams::forward_speed);
+    f("substeps", &WorldParams::substeps);
+    f("velocity_iterations", &WorldParams::velocity_iterations);
+    f("position_iterations", &WorldParams::position_iterations);
+    f("n_rays", &WorldParams::n_rays);
+    f("fov", &WorldParams::fov);
+    f("range_max", &WorldParams::range_max);
+    f("range_noise_sigma", &WorldParams::range_noise_sigma);
+    f("odom_alpha1", &WorldParams::odom_alpha1);
+    f("odom_alpha2", &WorldParams::odom_alpha2);
+    f("odom_alpha3", &WorldParams::odom_alpha3);
+    f("odom_alpha4", &WorldParams::odom_alpha4);
+    f("move_reward", &WorldParams::move_reward);
+    f("turn_reward", &WorldParams::turn_reward);
+    f("collision_reward", &WorldParams::collision_reward);
+    f("goal_reward", &WorldParams::goal_reward);
+    f("goal_radius", &WorldParams::goal_radius);
+    f("max_steps", &WorldParams::max_steps);
+  }
 };
 
 /// What one reset or step observed.

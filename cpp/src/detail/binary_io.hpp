@@ -30,8 +30,6 @@
 #include <type_traits>
 #include <vector>
 
-#include "gtsom_nav/types.hpp"
-
 namespace gtsom_nav::detail::io {
 
 [[noreturn]] inline void corrupt(const std::string& what) {
@@ -152,15 +150,18 @@ inline std::string quoted(const std::string& s) {
   return i < s.size() ? out + "..." : out;
 }
 
-/// A pose as three doubles (x, y, theta), exactly.
-inline void write_pose(std::ostream& os, const Pose2D& p) {
+/// A pose (a Pose2D: x, y, theta) as three doubles, exactly.
+template <class Pose>
+void write_pose(std::ostream& os, const Pose& p) {
   write_pod(os, p.x);
   write_pod(os, p.y);
   write_pod(os, p.theta);
 }
 
-inline Pose2D read_pose(std::istream& is, const char* what) {
-  Pose2D p;
+/// Reads what write_pose wrote: read_pose<Pose2D>(is, "anchor").
+template <class Pose>
+Pose read_pose(std::istream& is, const char* what) {
+  Pose p;
   p.x = read_pod<double>(is, what);
   p.y = read_pod<double>(is, what);
   p.theta = read_pod<double>(is, what);
