@@ -42,8 +42,9 @@ $(PY):
 venv: deps $(PY)
 
 # Non-editable install; scikit-build-core keeps its build tree in build/python-* between runs.
+# With the test extra, also the test-only module gtsom_nav._test_hooks (tests/python/native/).
 install: venv
-	$(PY) -m pip install -q ".[$(EXTRAS)]"
+	$(PY) -m pip install -q ".[$(EXTRAS)]" $(if $(findstring test,$(EXTRAS)),-C cmake.define.GTSOM_NAV_BUILD_TEST_HOOKS=ON)
 
 build: deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DGTSOM_NAV_WERROR=$(WERROR)

@@ -25,6 +25,15 @@ pybind11_add_module(_core
   bind_real_data.cpp
 )
 target_include_directories(_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(_core PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)
+target_link_libraries(_core PRIVATE gtsom_nav::core gtsom_nav_warnings)
 target_compile_definitions(_core PRIVATE GTSOM_NAV_VERSION="${PROJECT_VERSION}")
 install(TARGETS _core DESTINATION gtsom_nav)
+
+# The test-only module gtsom_nav._test_hooks (tests/python/native/): only when asked for, as
+# `make install` does for the tests; never in a default build or wheel.
+if(GTSOM_NAV_BUILD_TEST_HOOKS)
+  pybind11_add_module(_test_hooks ${PROJECT_SOURCE_DIR}/tests/python/native/test_hooks.cpp)
+  target_include_directories(_test_hooks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(_test_hooks PRIVATE gtsom_nav::core gtsom_nav_warnings)
+  install(TARGETS _test_hooks DESTINATION gtsom_nav)
+endif()

@@ -7,6 +7,7 @@
 
 #include "bindings.hpp"
 #include "busy_agent.hpp"
+#include "checkpoint_pickle.hpp"
 #include "gtsom_nav/agent.hpp"
 #include "gtsom_nav/scan_reduction.hpp"
 #include "params_util.hpp"
@@ -14,24 +15,6 @@
 namespace py = pybind11;
 
 namespace gtsom_nav::bindings {
-
-namespace {
-
-py::dict record_to_dict(const EpisodeRecord& r) {
-  py::dict d;
-  d["episode"] = r.episode;
-  d["total_reward"] = r.total_reward;
-  d["steps"] = r.steps;
-  d["outcome"] = r.outcome;
-  d["n_units"] = r.n_units;
-  d["n_groups"] = r.n_groups;
-  d["n_states"] = r.n_states;
-  d["ate"] = r.ate;
-  d["final_position_error"] = r.final_position_error;
-  return d;
-}
-
-}  // namespace
 
 void bind_agent(py::module_& m) {
   py::class_<ExplorationParams> exploration(
@@ -110,25 +93,9 @@ void bind_agent(py::module_& m) {
   m.def("component_seed", &component_seed, py::arg("run_seed"), py::arg("component"),
         "The seed of one component's generator, derived from the run seed (SplitMix64).");
 
-  py::class_<EpisodeRecord>(m, "EpisodeRecord", "What one episode did (a row of episodes.csv).")
-      .def_readonly("episode", &EpisodeRecord::episode, "0-based index")
-      .def_readonly("total_reward", &EpisodeRecord::total_reward, "sum of the step rewards")
-      .def_readonly("steps", &EpisodeRecord::steps, "primitive steps taken")
-      .def_readonly("outcome", &EpisodeRecord::outcome, "Outcome.goal, collision or timeout")
-      .def_readonly("n_units", &EpisodeRecord::n_units, "GTSOM units at the end")
-      .def_readonly("n_groups", &EpisodeRecord::n_groups, "GTSOM groups at the end")
-      .def_readonly("n_states", &EpisodeRecord::n_states, "Markov states at the end")
-      .def_readonly("ate", &EpisodeRecord::ate, "absolute trajectory error, metres (RMSE)")
-      .def_readonly("final_position_error", &EpisodeRecord::final_position_error,
-                    "position error at the last step, metres")
-      .def("to_dict", &record_to_dict)
-      .def("__repr__", [](const EpisodeRecord& r) {
-        std::ostringstream os;
-        os << "EpisodeRecord(episode=" << r.episode << ", total_reward=" << r.total_reward
-           << ", steps=" << r.steps << ", outcome=" << static_cast<int>(r.outcome)
-           << ", n_units=" << r.n_units << ", n_states=" << r.n_states << ", ate=" << r.ate << ")";
-        return os.str();
-      });
+  py::class_<EpisodeRecord> record(m, "EpisodeRecord",
+                                   "What one episode did (a row of episodes.csv).");
+  bind_record(record);
 
   py::class_<AgentStep>(m, "AgentStep", "What one Agent.step did.")
       .def_readonly("episode", &AgentStep::episode, "0-based episode index")
@@ -291,32 +258,25 @@ agent also raises while its world or mapper is busy in a call of its own.
                              "the mapper, live (keeps the agent alive); inspect it, do not "
                              "update it")
       .def(
-          "to_bytes",
-          [](const Agent& a, const std::string& tag) {
-            std::ostringstream os(std::ios::binary);
-            idle(a).save(os, tag);
-            return py::bytes(os.str());
-          },
+          "to_bytes", [](const Agent& a, const std::string& tag) { return save_bytes(a, tag); },
           py::arg("tag") = kDefaultCheckpointTag,
           "the whole agent as a versioned checkpoint (between episodes only); `tag` is stored "
           "and must match on load")
       .def_static(
           "from_bytes",
           [](Maze maze, AgentParams params, const py::bytes& data, const std::string& tag) {
-            std::istringstream is(std::string(data), std::ios::binary);
-            return Agent::load(std::move(maze), std::move(params), is, tag);
+            return load_bytes(
+                [&](std::istream& is) {
+                  return Agent::load(std::move(maze), std::move(params), is, tag);
+                },
+                data);
           },
           py::arg("maze"), py::arg("params"), py::arg("data"),
           py::arg("tag") = kDefaultCheckpointTag,
           "an agent from to_bytes() for the same maze and params; RuntimeError on a wrong, "
           "corrupt or mismatched checkpoint")
-      .def_static(
-          "checkpoint_tag",
-          [](const py::bytes& data) {
-            std::istringstream is(std::string(data), std::ios::binary);
-            return Agent::checkpoint_tag(is);
-          },
-          py::arg("data"), "the tag stored in a checkpoint")
+      .def_static("checkpoint_tag", &load_bytes_of<&Agent::checkpoint_tag>, py::arg("data"),
+                  "the tag stored in a checkpoint")
       .def("__repr__", [](const Agent& a) {
         std::ostringstream os;
         os << "Agent(maze=" << idle(a).maze().name() << ", episodes=" << a.history().size()

@@ -114,17 +114,6 @@ OccupancyGrid make_grid(const ArrayLike& probability, double resolution, const A
   return g;
 }
 
-py::bytes save_bytes(const GridMapper& g) {
-  std::ostringstream os(std::ios::binary);
-  idle(g).save(os);
-  return py::bytes(os.str());
-}
-
-GridMapper load_bytes(const py::bytes& data) {
-  std::istringstream is(std::string(data), std::ios::binary);
-  return GridMapper::load(is);
-}
-
 }  // namespace
 
 void bind_grid_mapper(py::module_& m) {
@@ -385,20 +374,20 @@ runs (GIL released), any other call on it from another thread raises RuntimeErro
           "the parameters (a copy)")
       .def_property_readonly("steps", guarded(&GridMapper::steps),
                              "update() calls since construction")
-      .def("to_bytes", &save_bytes,
+      .def("to_bytes", &save_bytes<GridMapper>,
            "An exact checkpoint in the versioned binary format: a mapper from_bytes() of it "
            "continues bit for bit like this one (equal mappers give equal bytes).")
-      .def_static("from_bytes", &load_bytes, py::arg("data"),
+      .def_static("from_bytes", &load_bytes_of<&GridMapper::load>, py::arg("data"),
                   "A mapper from to_bytes(); RuntimeError on a foreign, newer, truncated or "
                   "corrupt buffer")
-      .def("__getstate__", &save_bytes)
+      .def("__getstate__", &save_bytes<GridMapper>)
       .def("__repr__", [](const GridMapper& g) {
         std::ostringstream s;
         s << "GridMapper(mode=" << to_string(idle(g).params().mode) << ", steps=" << g.steps()
           << ", episodes=" << g.episode_records().size() << ", pose=" << repr_pose(g.pose()) << ")";
         return s.str();
       });
-  def_checkpoint_setstate<GridMapper>(m.attr("GridMapper"), &load_bytes);
+  def_checkpoint_setstate<GridMapper>(m.attr("GridMapper"), &load_bytes_of<&GridMapper::load>);
 }
 
 }  // namespace gtsom_nav::bindings

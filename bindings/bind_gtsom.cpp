@@ -25,17 +25,6 @@ py::array_t<std::int64_t> to_array(const std::vector<UnitId>& v) {
   return out;
 }
 
-py::bytes save_bytes(const Gtsom& g) {
-  std::ostringstream os(std::ios::binary);
-  idle(g).save(os);
-  return py::bytes(os.str());
-}
-
-Gtsom load_bytes(const py::bytes& data) {
-  std::istringstream is(std::string(data), std::ios::binary);
-  return Gtsom::load(is);
-}
-
 // Raises ValueError naming the first element the network refuses (NaN, infinite, or beyond
 // Gtsom::kMaxAbsInput), as name[i] for one input or name[row, column] for a batch.
 void require_network_input(const double* data, py::ssize_t n, int input_dim, const char* name,
@@ -238,10 +227,10 @@ step_many() on another thread"); it does not wait.
             return out;
           },
           "index into groups() of every unit, in ids order")
-      .def("to_bytes", &save_bytes, "the whole network in the versioned binary format")
-      .def_static("from_bytes", &load_bytes, py::arg("data"),
+      .def("to_bytes", &save_bytes<Gtsom>, "the whole network in the versioned binary format")
+      .def_static("from_bytes", &load_bytes_of<&Gtsom::load>, py::arg("data"),
                   "a network from to_bytes(); RuntimeError on a wrong or corrupt buffer")
-      .def("__getstate__", &save_bytes)
+      .def("__getstate__", &save_bytes<Gtsom>)
       .def("__repr__", [](const Gtsom& g) {
         std::ostringstream os;
         os << "Gtsom(input_dim=" << idle(g).input_dim() << ", n_units=" << g.n_units()
@@ -249,7 +238,7 @@ step_many() on another thread"); it does not wait.
            << ", steps=" << g.steps() << ")";
         return os.str();
       });
-  def_checkpoint_setstate<Gtsom>(m.attr("Gtsom"), &load_bytes);
+  def_checkpoint_setstate<Gtsom>(m.attr("Gtsom"), &load_bytes_of<&Gtsom::load>);
 }
 
 }  // namespace gtsom_nav::bindings

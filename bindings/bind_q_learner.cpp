@@ -18,17 +18,6 @@ namespace gtsom_nav::bindings {
 
 namespace {
 
-py::bytes save_bytes(const QLearner& q) {
-  std::ostringstream os(std::ios::binary);
-  idle(q).save(os);
-  return py::bytes(os.str());
-}
-
-QLearner load_bytes(const py::bytes& data) {
-  std::istringstream is(std::string(data), std::ios::binary);
-  return QLearner::load(is);
-}
-
 py::array_t<double> to_array(const std::vector<double>& v) {
   py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), out.mutable_data());
@@ -193,17 +182,18 @@ finds it inside a GIL-free call on another thread.
                              "decisions made so far")
       .def_property_readonly("n_explorations", guarded(&QLearner::n_explorations),
                              "decisions that took the random branch")
-      .def("to_bytes", &save_bytes, "the whole learner (generator state included), versioned")
-      .def_static("from_bytes", &load_bytes, py::arg("data"),
+      .def("to_bytes", &save_bytes<QLearner>,
+           "the whole learner (generator state included), versioned")
+      .def_static("from_bytes", &load_bytes_of<&QLearner::load>, py::arg("data"),
                   "a learner from to_bytes(); RuntimeError on a wrong or corrupt buffer")
-      .def("__getstate__", &save_bytes)
+      .def("__getstate__", &save_bytes<QLearner>)
       .def("__repr__", [](const QLearner& q) {
         std::ostringstream os;
         os << "QLearner(n_states=" << idle(q).n_states() << ", n_actions=" << q.params().n_actions
            << ", n_updates=" << q.n_updates() << ", seed=" << q.seed() << ")";
         return os.str();
       });
-  def_checkpoint_setstate<QLearner>(m.attr("QLearner"), &load_bytes);
+  def_checkpoint_setstate<QLearner>(m.attr("QLearner"), &load_bytes_of<&QLearner::load>);
 }
 
 }  // namespace gtsom_nav::bindings

@@ -33,21 +33,10 @@ struct BusyParts<GridStateSpace> {
 
 namespace {
 
-py::bytes save_bytes(const StateSpace& s) {
-  std::ostringstream os(std::ios::binary);
-  idle(s).save(os);
-  return py::bytes(os.str());
-}
-
-std::unique_ptr<StateSpace> load_bytes(const py::bytes& data) {
-  std::istringstream is(std::string(data), std::ios::binary);
-  return load_state_space(is);
-}
-
 /// Loads and checks that the checkpoint holds the expected kind (for pickling one class).
 template <class T>
 std::unique_ptr<T> load_as(const py::bytes& data, const char* name) {
-  std::unique_ptr<StateSpace> any = load_bytes(data);
+  std::unique_ptr<StateSpace> any = load_bytes(&load_state_space, data);
   if (dynamic_cast<T*>(any.get()) == nullptr) {
     throw std::runtime_error(std::string("checkpoint does not hold a ") + name);
   }
@@ -215,8 +204,9 @@ another thread.
       .def_property_readonly(
           "params", [](const StateSpace& s) { return StateSpaceParams(idle(s).params()); },
           "the parameters (a copy)")
-      .def("to_bytes", &save_bytes, "the whole identifier in the versioned binary format")
-      .def_static("from_bytes", &load_bytes, py::arg("data"),
+      .def("to_bytes", &save_bytes<StateSpace>,
+           "the whole identifier in the versioned binary format")
+      .def_static("from_bytes", &load_bytes_of<&load_state_space>, py::arg("data"),
                   "an identifier (of either kind) from to_bytes(); RuntimeError on a wrong or "
                   "corrupt buffer");
 
@@ -234,7 +224,7 @@ anchored at the pose. Different units never share a state.
             return to_array(idle(s).states_of_unit(unit));
           },
           py::arg("unit"), "ids of a unit's states in creation order (empty if none); a copy")
-      .def("__getstate__", &save_bytes)
+      .def("__getstate__", &save_bytes<StateSpace>)
       .def("__repr__", [](const GtsomStateSpace& s) {
         const auto& p = idle(s).params();
         std::ostringstream os;
@@ -260,7 +250,7 @@ numbered in the order first visited. The baseline that tests the planning level 
             return py::make_tuple(c.i, c.j, c.heading);
           },
           py::arg("pose"), "the cell (i, j, heading_bin) of a pose")
-      .def("__getstate__", &save_bytes)
+      .def("__getstate__", &save_bytes<StateSpace>)
       .def("__repr__", [](const GridStateSpace& s) {
         const auto& p = idle(s).params();
         std::ostringstream os;

@@ -9,6 +9,8 @@
 // registry is touched with the GIL held (guards are made before the release and destroyed after
 // the re-acquire), the mutex only makes that independent of the GIL. Success costs one lock and
 // at most a few hash lookups; the message is built only when raising.
+#include <pybind11/pybind11.h>
+
 #include <initializer_list>
 #include <mutex>
 #include <stdexcept>
@@ -39,9 +41,11 @@ struct Registry {
   std::unordered_map<const void*, Entry> busy;
 };
 
-// One registry for the whole module (an inline function's static is shared by every file).
+// One registry for the whole process: kept in pybind11's shared data, so that every extension
+// module built with the same pybind11 (the test-only gtsom_nav._test_hooks) sees the one
+// gtsom_nav._core checks. Looked up once, with the GIL held (every caller holds it).
 inline Registry& registry() {
-  static Registry r;
+  static Registry& r = pybind11::get_or_create_shared_data<Registry>("gtsom_nav.busy_registry");
   return r;
 }
 

@@ -1,16 +1,17 @@
 #pragma once
-// Pickling of the classes whose state is a byte checkpoint (to_bytes / from_bytes): Gtsom,
-// QLearner, GridMapper and the state spaces.
+// The byte checkpoints of the bound classes (to_bytes / from_bytes: save_bytes, load_bytes) and
+// the pickling of those whose state is one (Gtsom, QLearner, GridMapper, the state spaces).
 //
 // py::pickle's __setstate__ is a pybind11 constructor, and pybind11 silently skips a
 // constructor called on an instance that is already constructed: Gtsom().__setstate__(data)
-// returned None and changed nothing, whatever the data (issue 14 item 10). This __setstate__ is
+// would return None and change nothing, whatever the data. This __setstate__ is
 // a plain method instead: on the new, unconstructed instance that unpickling makes it
 // constructs the object (what py::pickle did); on a live one it replaces the object's state.
 // Either way it first loads the bytes whole, so a wrong or corrupt state raises what
 // from_bytes raises (RuntimeError) and leaves the object as it was.
 #include <pybind11/pybind11.h>
 
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -18,6 +19,29 @@
 #include "busy.hpp"
 
 namespace gtsom_nav::bindings {
+
+/// The checkpoint of `object` (object.save(stream, args...)) as bytes, after checking that no
+/// GIL-free call is using it: every bound class's to_bytes and __getstate__.
+template <class T, class... Args>
+pybind11::bytes save_bytes(const T& object, const Args&... args) {
+  std::ostringstream os(std::ios::binary);
+  idle(object).save(os, args...);
+  return pybind11::bytes(os.str());
+}
+
+/// What `load(stream, args...)` reads from the bytes `data` (a T, or a std::unique_ptr to
+/// one): every bound class's from_bytes and __setstate__.
+template <class Load, class... Args>
+auto load_bytes(Load&& load, const pybind11::bytes& data, Args&&... args) {
+  std::istringstream is(std::string(data), std::ios::binary);
+  return load(is, std::forward<Args>(args)...);
+}
+
+/// load_bytes of one load function, as a function of the bytes alone (for .def).
+template <auto Load>
+auto load_bytes_of(const pybind11::bytes& data) {
+  return load_bytes(Load, data);
+}
 
 /// Defines `cls.__setstate__` for class T (bound as pybind11::class_<T, ...>) from `load`
 /// (bytes -> T or std::unique_ptr<T>), beside `.def("__getstate__", save)`. Its function is

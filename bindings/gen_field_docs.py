@@ -8,7 +8,8 @@ import re
 import sys
 
 STRUCTS = {"WorldParams", "GtsomParams", "QLearnerParams", "StateSpaceParams",
-           "GridMapperParams", "ExplorationParams", "EvaluationParams", "GtsomInputParams"}
+           "GridMapperParams", "ExplorationParams", "EvaluationParams", "GtsomInputParams",
+           "EpisodeRecord", "EvaluationEpisode"}
 MEMBER = re.compile(r"^\s*(?:[\w:<>]+\s+)+(\w+)\s*(=[^;]*)?;\s*(///<\s*(.*))?$")
 
 

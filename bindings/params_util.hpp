@@ -63,6 +63,39 @@ void bind_fields(py::class_<P, Extra...>& cls, std::initializer_list<const char*
   });
 }
 
+/// Binds a plain result struct R (EpisodeRecord, EvaluationEpisode) from its field list
+/// (R::for_each_field): a read-only property per field, documented by its header comment,
+/// to_dict() and a __repr__ listing every field (enums by name).
+template <class R>
+void bind_record(py::class_<R>& cls) {
+  R::for_each_field([&](const char* name, auto member) {
+    const std::string key = std::string(R::kName) + "." + name;
+    const char* doc = field_doc(key.c_str());
+    if (doc == nullptr) throw std::logic_error("no header comment for " + key);
+    cls.def_readonly(name, member, doc);
+  });
+  cls.def(
+      "to_dict",
+      [](const R& r) {
+        py::dict d;
+        R::for_each_field([&](const char* name, auto member) { d[name] = r.*member; });
+        return d;
+      },
+      "The fields as a dict (name -> value).");
+  cls.def("__repr__", [](const R& r) {
+    std::string s = std::string(R::kName) + "(";
+    bool first = true;
+    R::for_each_field([&](const char* name, auto member) {
+      using T = std::decay_t<decltype(r.*member)>;
+      const py::object value = py::cast(r.*member);
+      s += std::string(first ? "" : ", ") + name + "=" +
+           std::string(std::is_enum_v<T> ? py::str(value) : py::repr(value));
+      first = false;
+    });
+    return s + ")";
+  });
+}
+
 /// Names of the data fields of a bound params class: its properties, in definition order.
 inline py::list param_fields(const py::handle& cls) {
   py::list names;

@@ -1,4 +1,4 @@
-"""Native objects shared between Python threads (issue 14, item 2).
+"""Native objects shared between Python threads.
 
 While a call runs on another thread with the GIL released, every other call on the same object
 raises RuntimeError naming the class and the busy call; it never races with the C++ loop. Each
@@ -6,8 +6,8 @@ test puts one object into a long GIL-free call on a worker thread, waits until i
 (polling a cheap call, bounded; no fixed sleep), calls every public method and property on it
 from the main thread, then checks that the object still works and that its result is bit for
 bit that of a single-threaded run. QLearner and the state spaces have no GIL-free call of their
-own: they are held busy by ``_core._hold_busy`` (for tests), which marks them as such a call
-would.
+own: they are held busy by ``_test_hooks.hold_busy``, a test-only module (built by ``make
+install``, never shipped) that marks them in _core's busy registry as such a call would.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ import pytest
 
 import gtsom_nav as gn
 from conftest import GROUND_TRUTH, small_config
-from gtsom_nav import _core
+from gtsom_nav import _core, _test_hooks
 from gtsom_nav.experiments.run import agent_params
 
 #: How long to wait for a worker to become busy: a bound against hanging, not a measurement.
@@ -245,7 +245,7 @@ def test_grid_mapper_busy_in_update_raises_then_matches_a_single_thread(tmp_path
 
 def held_busy(obj: Any, message: str) -> tuple[Busy, threading.Event]:
     release = threading.Event()
-    busy = Busy(lambda: _core._hold_busy(obj, release.wait), lambda: len(obj), message)
+    busy = Busy(lambda: _test_hooks.hold_busy(obj, release.wait), lambda: len(obj), message)
     return busy, release
 
 
@@ -299,7 +299,7 @@ def test_q_learner_held_busy_raises_then_is_unchanged():
         **pickling(q),
     }
     covers(calls, gn.QLearner)
-    busy, release = held_busy(q, busy_message("QLearner", "_hold_busy()"))
+    busy, release = held_busy(q, busy_message("QLearner", "hold_busy()"))
     with busy:
         busy.check(calls)
         release.set()
@@ -342,7 +342,7 @@ def test_state_space_held_busy_raises_then_is_unchanged(kind):
     else:
         calls["cell_of"] = lambda: s.cell_of(pose)
     covers(calls, kind)
-    busy, release = held_busy(s, busy_message(kind.__name__, "_hold_busy()"))
+    busy, release = held_busy(s, busy_message(kind.__name__, "hold_busy()"))
     with busy:
         busy.check(calls)
         release.set()
