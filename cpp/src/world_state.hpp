@@ -9,7 +9,7 @@
 namespace gtsom_nav {
 
 struct World::State {
-  std::mt19937_64 rng;                                 // the world's generator
+  std::mt19937_64 rng;                                // the world's generator
   std::normal_distribution<double> normal{0.0, 1.0};  // and its cached normal draw
   std::int64_t episodes = 0;
   bool over = false;

@@ -1783,7 +1783,7 @@ class QLearnerParams:
     @property
     def count_bonus(self) -> float:
         """
-        beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see the file comment). Reward units, in [0, 1e100]; 0 = off.
+        beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see docs/notes/core.md §2). Reward units, in [0, 1e100]; 0 = off.
         """
     @count_bonus.setter
     def count_bonus(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1839,7 +1839,7 @@ class QLearnerParams:
     @property
     def planning_bonus(self) -> float:
         """
-        kappa of Dyna-Q+'s bonus kappa * sqrt(tau) in planning updates (see the file comment). Reward units per sqrt(update), in [0, 1e100]; 0 = off (Dyna-Q).
+        kappa of Dyna-Q+'s bonus kappa * sqrt(tau) in planning updates (docs/notes/core.md §2). Reward units per sqrt(update), in [0, 1e100]; 0 = off (Dyna-Q).
         """
     @planning_bonus.setter
     def planning_bonus(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1847,7 +1847,7 @@ class QLearnerParams:
     @property
     def planning_steps(self) -> int:
         """
-        Dyna-Q planning updates after every real update (see the file comment), in [0, QLearner::kMaxPlanningSteps]; 0 = off (the paper's learner).
+        Dyna-Q planning updates after every real update (docs/notes/core.md §2), in [0, QLearner::kMaxPlanningSteps]; 0 = off (the paper's learner).
         """
     @planning_steps.setter
     def planning_steps(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1871,7 +1871,7 @@ class QLearnerParams:
     @property
     def trace_decay(self) -> float:
         """
-        lambda of Watkins's Q(lambda) (see the file comment), in [0, 1]; config key q_learning.lambda (an alias). 0 = one-step Q-learning, the paper's learner, bit for bit.
+        lambda of Watkins's Q(lambda) (docs/notes/core.md §2), in [0, 1]; config key q_learning.lambda (an alias). 0 = one-step Q-learning, the paper's learner, bit for bit.
         """
     @trace_decay.setter
     def trace_decay(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2998,26 +2998,28 @@ class EpisodeRecord:
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
-        ...
+        """
+        The fields as a dict (name -> value).
+        """
     @property
     def ate(self) -> float:
         """
-        absolute trajectory error, metres (RMSE)
+        mapper's absolute trajectory error, metres (RMSE)
         """
     @property
     def episode(self) -> int:
         """
-        0-based index
+        0-based index since the agent was built
         """
     @property
     def final_position_error(self) -> float:
         """
-        position error at the last step, metres
+        mapper's position error at the last step, metres
         """
     @property
     def n_groups(self) -> int:
         """
-        GTSOM groups at the end
+        GTSOM groups (connected components) at the end
         """
     @property
     def n_states(self) -> int:
@@ -3027,17 +3029,17 @@ class EpisodeRecord:
     @property
     def n_units(self) -> int:
         """
-        GTSOM units at the end
+        GTSOM units at the episode's end
         """
     @property
     def outcome(self) -> Outcome:
         """
-        Outcome.goal, collision or timeout
+        Goal, Collision or Timeout
         """
     @property
     def steps(self) -> int:
         """
-        primitive steps taken
+        primitive steps (actions) taken
         """
     @property
     def total_reward(self) -> float:
@@ -3292,7 +3294,9 @@ class EvaluationEpisode:
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
-        ...
+        """
+        The fields as a dict (name -> value).
+        """
     @property
     def eval_episode(self) -> int:
         """
@@ -3306,7 +3310,7 @@ class EvaluationEpisode:
     @property
     def new_states(self) -> int:
         """
-        states the evaluation copy created
+        states the copy created (its start included)
         """
     @property
     def noise_seed(self) -> int:
@@ -3316,12 +3320,12 @@ class EvaluationEpisode:
     @property
     def outcome(self) -> Outcome:
         """
-        Outcome.goal, collision or timeout
+        Goal, Collision or Timeout
         """
     @property
     def start_index(self) -> int:
         """
-        which start pose
+        which start pose of the maze (Maze::starts)
         """
     @property
     def steps(self) -> int:
@@ -3333,10 +3337,6 @@ class EvaluationEpisode:
         """
         sum of the step rewards
         """
-def _hold_busy(obj: typing.Any, wait: collections.abc.Callable) -> None:
-    """
-    For tests: mark a QLearner or a state space busy, as a GIL-free call would, until wait() returns (e.g. threading.Event().wait, which lets other threads run).
-    """
 def component_seed(run_seed: typing.SupportsInt | typing.SupportsIndex, component: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
     The seed of one component's generator, derived from the run seed (SplitMix64).

@@ -1,28 +1,11 @@
 #pragma once
 /// \file agent.hpp
-/// The whole system of the paper, one step at a time (docs/design.md §1):
-///
-///     World --(RangeScan, Odometry)--> Gtsom (winner) + GridMapper (pose)
-///           --(StateQuery)--> StateSpace --(StateObservation)--> QLearner --> Action
-///
-/// Each level sees the one below only through those small structs. Per primitive step the
-/// Agent: normalises the ranges by range_max (or reduces the scan: GtsomInputParams) and steps
-/// the GTSOM (the removed units take
-/// their states and Q-values with them); updates the mapper with the scan and odometry;
-/// identifies the state from (winner, estimated pose); lets the learner act; steps the world;
-/// hands the reward to the learner. An episode starts with a reset of the world (a random
-/// start), of the network's temporal memory, and of the mapper at the start pose (the robot
-/// knows where it is put down; the map is kept). Goal and collision end an episode as
-/// terminal transitions, the step cap as a time-out (bootstrapped from the state reached).
-///
-/// Exploration bonuses (issue 6; docs/design.md §7, "an incentive to explore unknown areas") are
-/// learning-only: they are added to the reward the learner sees, never to AgentStep::reward or
-/// EpisodeRecord::total_reward, so episodes.csv keeps the task's reward and every method is
-/// compared on the same measure. The count bonus is the learner's (QLearnerParams::count_bonus);
-/// the frontier bonus is here (ExplorationParams), because it needs the mapper's grid.
-///
-/// Randomness: one run seed; each component's generator is seeded from it by a fixed mix
-/// (component_seed), so the same seed gives the same run, bit for bit.
+/// The whole system of the paper, one step at a time (docs/design.md §1): World --(RangeScan,
+/// Odometry)--> Gtsom (winner) + GridMapper (pose) --(StateQuery)--> StateSpace
+/// --(StateObservation)--> QLearner --> Action, each level seeing the one below only through
+/// those small structs. Exploration bonuses are learning-only (never in a recorded reward). One
+/// run seed; each component's generator is seeded from it (component_seed), so the same seed
+/// gives the same run, bit for bit. The step in detail: docs/notes/core.md §6.
 
 #include <cstdint>
 #include <iosfwd>
@@ -66,8 +49,8 @@ struct ExplorationParams {
 
   /// The struct's name, for messages ("ExplorationParams.<field> must be ...").
   static constexpr const char* kName = "ExplorationParams";
-  /// Calls f(name, &ExplorationParams::field) for every field, in one order: the checkpoint's layout,
-  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// Calls f(name, &ExplorationParams::field) for every field, in one order: the checkpoint's
+  /// layout, validate()'s messages and the Python properties follow it (every field listed: checked
   /// at compile time where the list is used).
   template <class F>
   static constexpr void for_each_field(F&& f) {
@@ -96,8 +79,8 @@ struct GtsomInputParams {
 
   /// The struct's name, for messages ("GtsomInputParams.<field> must be ...").
   static constexpr const char* kName = "GtsomInputParams";
-  /// Calls f(name, &GtsomInputParams::field) for every field, in one order: the checkpoint's layout,
-  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// Calls f(name, &GtsomInputParams::field) for every field, in one order: the checkpoint's
+  /// layout, validate()'s messages and the Python properties follow it (every field listed: checked
   /// at compile time where the list is used).
   template <class F>
   static constexpr void for_each_field(F&& f) {

@@ -1,33 +1,9 @@
 #pragma once
 /// \file evaluation.hpp
-/// Greedy evaluation episodes, kept apart from learning (issue 6: "greedy evaluation episodes
-/// kept apart from learning ones").
-///
-/// evaluate(agent, params) runs episodes of the agent's current policy on COPIES of the agent
-/// (an in-memory checkpoint, Agent::save then Agent::load), so the agent itself is never
-/// touched: a run that evaluates every 10 episodes learns bit for bit like one that never does.
-///
-/// Protocol:
-/// - Coverage: every start pose of the maze in turn, params.episodes_per_start rounds
-///   (round r, start s is evaluation episode r * n_starts + s). Deterministic: no start draw.
-/// - Policy: greedy (epsilon 0), QLearner::sample_greedy_action: ties among the best actions
-///   are broken at random by the copy's learner generator (deterministic: every copy starts
-///   from the snapshot's generator state); a fixed lowest-index rule would turn left forever
-///   in states whose values are still all equal. No Q-update, no reward to the learner, no
-///   exploration bonus (Agent::set_learning(false)).
-/// - Independence: each evaluation episode starts from a fresh copy of the same snapshot, so
-///   episodes do not depend on each other or on their order.
-/// - What still adapts: inside a copy the GTSOM and the mapper keep adapting, and new states
-///   get Q-values (inherited or initial) — they must, to identify states. The copy is thrown
-///   away after its episode, so none of it reaches the learning run.
-/// - Noise: the copy's world generator (range and odometry noise) is reseeded with
-///   evaluation_seed(run seed, params.index, evaluation episode): independent of the learning
-///   run's own stream, and the same for every method evaluated at the same index (the DQN
-///   baseline uses the same scheme through MazeEnv). By convention params.index is the number
-///   of learning episodes finished when the evaluation runs (evaluation.csv's after_episode).
-///   The mapper's own generator (particle filter draws, if any) continues from the snapshot.
-/// - Step cap: the world's max_steps, as in learning; a greedy policy that loops ends as a
-///   time-out.
+/// Greedy evaluation episodes, kept apart from learning: evaluate(agent, params) runs the
+/// agent's current greedy policy from every start pose in turn on copies of the agent (an
+/// in-memory checkpoint), so the agent itself is never touched, each copy's world noise
+/// reseeded by evaluation_seed. The protocol and its choices: docs/notes/core.md §7.
 
 #include <cstdint>
 #include <vector>
@@ -49,8 +25,8 @@ struct EvaluationParams {
 
   /// The struct's name, for messages ("EvaluationParams.<field> must be ...").
   static constexpr const char* kName = "EvaluationParams";
-  /// Calls f(name, &EvaluationParams::field) for every field, in one order: the checkpoint's layout,
-  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// Calls f(name, &EvaluationParams::field) for every field, in one order: the checkpoint's
+  /// layout, validate()'s messages and the Python properties follow it (every field listed: checked
   /// at compile time where the list is used).
   template <class F>
   static constexpr void for_each_field(F&& f) {
@@ -72,8 +48,8 @@ struct EvaluationEpisode {
 
   /// The struct's name, for messages and the Python repr.
   static constexpr const char* kName = "EvaluationEpisode";
-  /// Calls f(name, &EvaluationEpisode::field) for every field, in order (the Python properties, to_dict
-  /// and repr follow it).
+  /// Calls f(name, &EvaluationEpisode::field) for every field, in order (the Python properties,
+  /// to_dict and repr follow it).
   template <class F>
   static constexpr void for_each_field(F&& f) {
     f("eval_episode", &EvaluationEpisode::eval_episode);
@@ -92,7 +68,7 @@ struct EvaluationEpisode {
 /// the episode. Fixed forever, so that old evaluations stay reproducible.
 std::uint64_t evaluation_seed(std::uint64_t run_seed, std::int64_t index, int eval_episode);
 
-/// Greedy evaluation of the agent's current policy (see the file comment); the agent is not
+/// Greedy evaluation of the agent's current policy (docs/notes/core.md §7); the agent is not
 /// changed. Only between episodes (std::logic_error otherwise); std::invalid_argument for bad
 /// params. Returns n_starts * episodes_per_start episodes in evaluation order.
 std::vector<EvaluationEpisode> evaluate(const Agent& agent, const EvaluationParams& params = {});

@@ -148,8 +148,8 @@ struct GridMapperParams {
 
   /// The struct's name, for messages ("GridMapperParams.<field> must be ...").
   static constexpr const char* kName = "GridMapperParams";
-  /// Calls f(name, &GridMapperParams::field) for every field, in one order: the checkpoint's layout,
-  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// Calls f(name, &GridMapperParams::field) for every field, in one order: the checkpoint's
+  /// layout, validate()'s messages and the Python properties follow it (every field listed: checked
   /// at compile time where the list is used).
   template <class F>
   static constexpr void for_each_field(F&& f) {

@@ -1,104 +1,12 @@
 #pragma once
 /// \file q_learner.hpp
-/// Tabular Q-learning over a state set that grows and shrinks while it learns (docs/design.md §5).
-///
-/// The learner is driven once per primitive step:
-///
-///     obs = space.identify({winner, pose});    // StateSpace
-///     a = q.act(obs);                          // adds a new state, decides or keeps the action
-///     r = world.step(a);
-///     q.observe_reward(r);
-///     ... on goal or collision: q.end_episode(/*terminal=*/true);
-///
-/// A decision is held while the state stays the same (act returns the same action and no
-/// update happens). When act sees a different state s', the state s the decision was made in is
-/// updated once, over the k primitive steps it lasted:
-///
-///     Q(s, a) += learning_rate * (G + discount^m * max_a' Q(s', a') - Q(s, a))
-///
-/// where, by RewardMode, G is the plain sum of the k rewards and m = 1 (docs/design.md §5 as
-/// written), or G = sum_i discount^i r_i and m = k (semi-Markov / SMDP Q-learning, Bradtke &
-/// Duff 1995: a held action is an option that lasted k steps). A terminal transition (goal,
-/// collision) bootstraps with 0.
-///
-/// Randomness comes from the learner's own std::mt19937_64 with an explicit seed. Draws are
-/// turned into numbers by code here, not by <random>'s distributions (whose output differs
-/// between standard libraries), so a seed gives the same actions on every platform.
-///
-/// Per-state data lives in dense rows (a slot map: state id -> row); removing a state moves the
-/// last row into its place, O(1). Every per-state array (Q-values, eligibility traces, update
-/// counts; n_actions entries per row each) lives in that storage and leaves with its state in
-/// remove_state.
-///
-/// Eligibility traces: Watkins's Q(lambda) (Watkins 1989; Sutton & Barto 1998, sec. 7.6) with
-/// replacing traces, over held decisions (params trace_decay = lambda, config key
-/// q_learning.lambda). At the update of the held decision (s, a), with TD error
-///
-///     delta = G + discount^m * max_a' Q(s', a') - Q(s, a)       (G, m as above)
-///
-/// the trace of (s, a) is set to 1 and those of s's other actions to 0 (replacing traces,
-/// Singh & Sutton 1996), every (x, b) with a live trace moves by learning_rate * delta *
-/// e(x, b), and then every trace decays by discount^m * lambda: the decay of the SMDP
-/// lambda-return, since the next decision's TD error reaches (s, a) discounted by the same
-/// discount^m its bootstrap had. When the next decision is exploratory (its action is not
-/// among the argmax of Q(s', .)) every trace is cut to 0: Watkins's rule, which keeps the
-/// backed-up returns those of the greedy policy, so the learner stays off-policy Q-learning
-/// (the paper's learner). Peng's Q(lambda) would keep the traces but learn a mixture of the
-/// greedy and the epsilon-greedy policy's values, and is not convergent in general; with
-/// epsilon = 0.05 a trace is cut about once every 20 decisions, so Watkins's loses little.
-/// Replacing rather than accumulating: the robot revisits states within an episode (turning in
-/// place, going back and forth), and an accumulating trace above 1 with learning_rate 0.9
-/// would move Q by more than delta (overshoot); a replacing trace is at most 1, so no update
-/// moves a Q-value past its target by more than one-step Q-learning would.
-/// A trace below kTraceCutoff (absolute; traces are in [0, 1]) is dropped, and the rows with a
-/// live trace are kept in a list, so an update costs O(live traces), not O(states): with
-/// discount^m * lambda = 0.95 * 0.9 a trace lives at most ~88 decisions.
-/// Traces are cleared at every episode end (and by reset_episode), and live only within an
-/// episode. trace_decay = 0 takes the one-step code path: the learner of before, bit for bit.
-///
-/// Why the update stays sound when states vanish (the paper's open problem, docs/design.md §7):
-/// - A removed state's Q-values and traces leave together (same row). Its credit simply stops
-///   propagating: for every other state this is exactly as if the removed state's trace had been
-///   cut to 0 at that moment, which Watkins's method does anyway after every exploratory action.
-///   Each update that already happened used TD errors of transitions between states that
-///   existed then; nothing of them needs undoing.
-/// - No other state's Q-value or trace is touched by a removal, so the other states keep valid
-///   truncated lambda-returns.
-/// - The TD errors credited along the traces must come from consecutive decisions (they
-///   telescope into the lambda-return). A removal of the held state drops the pending decision
-///   (its TD error will never exist) and so cuts every trace: the earlier states keep the
-///   returns truncated at the removed state, bootstrapped from its value as it was when they
-///   were updated, which is a valid n-step return.
-/// - A new state starts with zero traces (and zero counts), also when it inherits Q-values.
-///
-/// Count bonus (count_bonus = beta > 0): the update of (s, a) adds beta / sqrt(n(s, a)) to its
-/// return G, where n(s, a) counts the updates of (s, a) so far, this one included (the
-/// MBIE-EB form of Strehl & Littman 2008). Per (state, action), not per state: at a junction
-/// the robot is in a well-known state, and it is the rarely taken action out of it (the
-/// unexplored arm) that should look better; a state count would raise every action alike.
-/// Learning-only: the bonus enters the TD error (and so travels along the traces), never the
-/// rewards anyone records.
-///
-/// Planning (planning_steps = n > 0): Dyna-Q (Sutton 1990; Sutton & Barto 2018, sec. 8.2) over
-/// the held decisions. Every real update of (s, a) also stores its outcome as the model of
-/// (s, a): the return G, the bootstrap factor (discount^m, 0 when terminal) and the next state
-/// s' (the last outcome seen: the world is deterministic up to its noise, and a changed world,
-/// a moved goal or a closed door, overwrites the model at the next visit). After each real
-/// update, n modelled pairs drawn uniformly at random by the learner's generator are updated as
-/// if taken again:
-///
-///     Q(s, a) += learning_rate * (G + bootstrap * max_a' Q(s', a') + bonus - Q(s, a))
-///
-/// (bonus: the count bonus at the pair's current count, not counted as an update; plus, with
-/// planning_bonus = kappa > 0, Dyna-Q+'s kappa * sqrt(tau), tau the real updates made since
-/// this pair's last one, Sutton & Barto 2018, sec. 8.3: a pair not tried for long looks
-/// better and better in planning until the robot tries it again, which is how a trained agent
-/// finds out that its world changed). What the
-/// robot learns at a goal reaches the states it passed on the way there within a few
-/// decisions instead of one per visit, which is what a long maze needs. Models live in the
-/// state's row and leave with it; a model whose s' was removed is dropped when it is drawn
-/// (and that draw is one of the n). Planning updates bypass the traces and the counts.
-/// planning_steps = 0: no model is kept, the learner of before, bit for bit.
+/// Tabular Q-learning over a state set that grows and shrinks while it learns (docs/design.md
+/// §5). A decision is held while the state stays the same and updated once when it changes, by
+/// the plain or the semi-Markov return (RewardMode); options: Watkins's Q(lambda) traces
+/// (trace_decay), a count bonus (count_bonus) and Dyna-Q planning (planning_steps). Removing a
+/// state takes its Q-values, traces and models with it. One seeded std::mt19937_64, turned into
+/// numbers here, so a seed gives the same actions on every platform. The equations, and why the
+/// updates stay sound when states vanish: docs/notes/core.md §2.
 
 #include <cstdint>
 #include <iosfwd>
@@ -143,16 +51,16 @@ struct QLearnerParams {
   /// leave (a turn in a heading-blind state) does not trap the robot until the time-out.
   /// Primitive steps, >= 0; 0 = never (the paper).
   int max_hold_steps = 0;
-  /// lambda of Watkins's Q(lambda) (see the file comment), in [0, 1]; config key
+  /// lambda of Watkins's Q(lambda) (docs/notes/core.md §2), in [0, 1]; config key
   /// q_learning.lambda (an alias). 0 = one-step Q-learning, the paper's learner, bit for bit.
   double trace_decay = 0.0;
   /// beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see
-  /// the file comment). Reward units, in [0, 1e100]; 0 = off.
+  /// docs/notes/core.md §2). Reward units, in [0, 1e100]; 0 = off.
   double count_bonus = 0.0;
-  /// Dyna-Q planning updates after every real update (see the file comment), in
+  /// Dyna-Q planning updates after every real update (docs/notes/core.md §2), in
   /// [0, QLearner::kMaxPlanningSteps]; 0 = off (the paper's learner).
   int planning_steps = 0;
-  /// kappa of Dyna-Q+'s bonus kappa * sqrt(tau) in planning updates (see the file comment).
+  /// kappa of Dyna-Q+'s bonus kappa * sqrt(tau) in planning updates (docs/notes/core.md §2).
   /// Reward units per sqrt(update), in [0, 1e100]; 0 = off (Dyna-Q).
   double planning_bonus = 0.0;
   /// An epsilon-random action is drawn among all actions but those tried in the state (updated
@@ -248,7 +156,7 @@ class QLearner {
   /// The action for the current state. At an episode start (or after the held decision was
   /// dropped) decides epsilon-greedily. In the same state as the held decision: returns the
   /// held action, no update (unless max_hold_steps ended it). In a new state, after at least
-  /// one observe_reward: updates the held decision (see the file comment), then decides.
+  /// one observe_reward: updates the held decision (docs/notes/core.md §2), then decides.
   /// Throws std::out_of_range for a state without Q-values (add it first).
   int act(StateId state);
   /// add_state(obs.state, obs.inherit_from, obs.frontier) when obs.is_new, then act(obs.state).

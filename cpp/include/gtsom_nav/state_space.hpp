@@ -2,17 +2,10 @@
 /// \file state_space.hpp
 /// State identification (docs/design.md §4): turns what the clustering level knows (the GTSOM
 /// winner and the estimated pose) into a discrete Markov state id for the planning level.
-///
-/// Two identifiers behind one interface:
-/// - GtsomStateSpace: every GTSOM unit owns a list of states anchored at locations; the
-///   nearest state of the winner within a radius R is the state, else a new one is created at
-///   the pose. Anchors are (x, y) (the paper) or (x, y, theta) with a heading tolerance (the
-///   working reading, docs/design.md §8). When the network removes a unit its states go too.
-/// - GridStateSpace: a fixed grid of (x, y, heading) cells from the same pose estimate; no
-///   GTSOM involved. The baseline that tests the planning level alone.
-///
-/// State ids are stable int64 values, never reused within one identifier, so that per-state
-/// tables elsewhere (Q-values, traces) can be keyed by them. Nothing here is random.
+/// GtsomStateSpace anchors states at locations per GTSOM unit (the paper); GridStateSpace is a
+/// fixed grid of (x, y, heading) cells, the baseline that tests the planning level alone. State
+/// ids are stable int64 values, never reused; nothing here is random. More: docs/notes/core.md
+/// §3.
 
 #include <cstdint>
 #include <iosfwd>
@@ -140,8 +133,8 @@ struct StateSpaceParams {
 
   /// The struct's name, for messages ("StateSpaceParams.<field> must be ...").
   static constexpr const char* kName = "StateSpaceParams";
-  /// Calls f(name, &StateSpaceParams::field) for every field, in one order: the checkpoint's layout,
-  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// Calls f(name, &StateSpaceParams::field) for every field, in one order: the checkpoint's
+  /// layout, validate()'s messages and the Python properties follow it (every field listed: checked
   /// at compile time where the list is used).
   template <class F>
   static constexpr void for_each_field(F&& f) {

@@ -1,59 +1,14 @@
 #pragma once
 /// \file world.hpp
 /// The execution level (docs/design.md §1, §6): a circular robot among the walls of a Maze,
-/// simulated with Box2D 2.4, with range sensors, noisy odometry and the task's rewards.
-///
-/// Physics. The walls are two-sided b2EdgeShape fixtures on one static body; the robot is a
-/// dynamic circle of radius robot_radius and mass robot_mass, with fixed rotation, no
-/// friction, no restitution and no gravity.
-/// - Forward: the robot is driven at forward_speed along its heading for `substeps` Box2D steps
-///   of dt = forward_step / (forward_speed * substeps) seconds each (the velocity is set before
-///   every step, as a velocity-controlled base would), then stopped. Box2D's continuous
-///   collision keeps it from tunnelling through a wall.
-/// - Turn: a circle turning in place sweeps no new area, so it cannot begin a contact; a turn
-///   changes the heading by exactly ±turn_angle without stepping Box2D. The heading is kept in
-///   double precision outside Box2D (a circle's contacts do not depend on it).
-/// - Collision: a contact between the robot and a wall reported by Box2D
-///   (b2ContactListener::BeginContact) during a forward move: a hit on the way (Box2D's time of
-///   impact stops the robot at the wall), or a move that ends within the 1 cm skin Box2D gives
-///   every edge (kContactSkin). Box2D evaluates contacts at the start of each step, so after the
-///   last sub-step the contact manager's narrow phase is run once more where the move ended.
-///   The move stops at the first contact.
-/// - Goal: the robot's centre within the goal radius of the goal, tested after every Box2D
-///   sub-step of a forward move (the move stops there). A contact reported during that
-///   sub-step wins over the goal; ending within the skin of a wall inside the goal radius is a
-///   goal. Turns never reach the goal (a start within the goal radius is refused).
-///
-/// Sensors. n_rays rays from the robot's centre, each reading the closest wall hit, the ranges bit
-/// for bit those of b2World::RayCast over the wall fixtures (the robot's own skipped): the walls
-/// are tested with Box2D's b2EdgeShape::RayCast, found through a uniform grid of the walls built
-/// once per World, so a ray costs the same in a maze of 10 walls or of 10,000. Ray i points at
-/// angle_min + i * angle_increment from the heading: over a full circle (fov = 2 pi) angle_min =
-/// -pi and angle_increment = 2 pi / n, so with 16 rays ray 8 looks straight ahead, ray 0 straight
-/// back, ray 12 left; over a smaller fov, angle_min = -fov / 2 and angle_increment = fov / (n - 1)
-/// (both ends included). An echo reads the true distance plus N(0, range_noise_sigma²), clamped to
-/// [0, range_max]; a ray that hits nothing reads exactly range_max.
-///
-/// Odometry. The standard odometry motion model (Thrun, Burgard & Fox, Probabilistic Robotics,
-/// table 5.6): the true motion is split into rot1, trans, rot2, each gets zero-mean Gaussian
-/// noise of variance  a1 rot1² + a2 trans²,  a3 trans² + a4 (rot1² + rot2²),  a1 rot2² + a2 trans²
-/// (rotations folded into [0, pi/2] as in ROS amcl, so that moving backwards is not "large
-/// rotation"), and the noisy motion is reported as an increment in the previous robot frame.
-/// A motion shorter than 1e-9 m has rot1 = 0 (a pure turn).
-///
-/// Randomness. Every random draw (start choice, range noise, odometry noise) comes from the
-/// world's std::mt19937_64, seeded by the caller. reset(seed) reseeds, so it returns the world to
-/// the state of a freshly built World(maze, params, seed): the same seed and the same actions
-/// give the same observations, bit for bit (same build: std::normal_distribution is the standard
-/// library's). Every reset replaces the robot's body (no contact or solver state survives an
-/// episode); the walls' static body is built once per World. What Box2D keeps of earlier
-/// episodes (its broad-phase tree, allocators) does not reach the physics: the robot's contacts
-/// are created in the walls' creation order and carry no impulse from before, so an episode
-/// depends on its start, actions and generator state alone (a long-lived World and a new one
-/// loaded from its checkpoint step alike: tests/cpp/test_world.cpp, WorldLarge).
-///
-/// Precision. Box2D computes in single precision: positions and ranges carry float rounding
-/// (~1e-7 relative); mazes must lie within kMaxCoordinate of the origin.
+/// simulated with Box2D 2.4, with range sensors, noisy odometry and the task's rewards. Forward
+/// drives the robot forward_step along its heading in `substeps` Box2D steps and stops at the
+/// first wall contact (collision) or inside the goal radius (goal); a turn changes the heading
+/// by exactly turn_angle. n_rays rays read the closest wall (Box2D's ray casts, through a grid of
+/// the walls) plus Gaussian noise; odometry follows the standard odometry motion model. Every
+/// draw comes from one seeded std::mt19937_64: the same seed and actions give the same
+/// observations, bit for bit. Box2D computes in single precision (mazes within kMaxCoordinate).
+/// The model in full: docs/notes/core.md §4.
 
 #include <cstdint>
 #include <iosfwd>
@@ -112,7 +67,7 @@ struct WorldParams {
   /// Standard deviation of the Gaussian range noise, metres, in [0, 10000].
   double range_noise_sigma = 0.01;
 
-  // ---- odometry noise (standard odometry motion model; variances, see the file comment).
+  // ---- odometry noise (standard odometry motion model, docs/notes/core.md §4; variances).
   // The defaults give ~2% (1 sigma) on distance and on turn angle, and 0.01 rad of heading per
   // 0.5 m move: docs/design.md §8 found ~2% drift learnable and ~5% not.
   /// Rotation noise from rotation, rad² per rad² (>= 0).
@@ -189,7 +144,10 @@ struct RayLayout {
   double angle_min = 0.0;        ///< radians, relative to the heading
   double angle_increment = 0.0;  ///< radians
 };
-/// The ray layout of WorldParams (see the file comment).
+/// The ray layout of WorldParams: ray i points at angle_min + i * angle_increment from the
+/// heading. Over a full circle (fov = 2 pi) angle_min = -pi and angle_increment = 2 pi / n (16
+/// rays: ray 8 straight ahead, ray 0 straight back, ray 12 left); over a smaller fov, angle_min
+/// = -fov / 2 and angle_increment = fov / (n - 1) (both ends included).
 RayLayout ray_layout(int n_rays, double fov);
 
 /// The maze world. Not copyable (it owns a b2World); movable (a moved-from World may only be
@@ -258,8 +216,8 @@ class World {
 
  private:
   struct Impl;
-  struct State;           // what a checkpoint holds (cpp/src/world_state.hpp)
-  State state() const;    // a copy of it
+  struct State;             // what a checkpoint holds (cpp/src/world_state.hpp)
+  State state() const;      // a copy of it
   void set_state(State s);  // puts it back, the robot where it says
   static void save_payload(const State& s, std::ostream& os);  // the checkpoint's payload
   std::unique_ptr<Impl> impl_;

@@ -2,25 +2,9 @@
 /// \file world_batch.hpp
 /// N independent Worlds of one maze, stepped together in one call on a small persistent pool of
 /// threads: the engine of the batched Gymnasium environment (python/gtsom_nav/envs/vector.py).
-///
-/// Autoreset. A world whose episode ended on the previous step() is reset (World::reset(), no
-/// reseed) by the next step() instead of stepping, and its action is ignored: Gymnasium 1.x's
-/// NEXT_STEP autoreset mode (gymnasium.vector.AutoresetMode). That row then reports the reset's
-/// observation with reward 0, running, episode_step 0, as gymnasium.vector.SyncVectorEnv does
-/// with N single environments.
-///
-/// Determinism. Every world owns its generator and its b2World; a step of world i depends on
-/// world i alone, so the rows are the same bit for bit whatever the number of threads and
-/// however the worlds are split between them (tests/cpp/test_world_batch.cpp). World i built in
-/// a batch and a lone World with the same seeds and actions give the same observations.
-///
-/// Threads. The calling thread and num_threads() - 1 persistent workers claim the worlds one at
-/// a time from a shared counter, so a worker that the kernel has not scheduled yet (the machine
-/// is shared) leaves its worlds to the others instead of stalling the step. A worker spins for
-/// ~50 us after a step (the next one usually comes that soon) and then sleeps on a condition
-/// variable, so an idle batch costs no CPU. Box2D's global profiling counters (b2_toiCalls,
-/// b2_gjkCalls, ...) are written by every b2World without synchronisation; nothing reads them,
-/// and every other piece of state a step touches belongs to its world.
+/// A world whose episode ended is reset by the next step() (Gymnasium's NEXT_STEP autoreset);
+/// every row is the same bit for bit whatever the number of threads. Autoreset, determinism
+/// and the pool: docs/notes/core.md §5.
 
 #include <cstdint>
 #include <memory>
@@ -52,7 +36,7 @@ enum class BatchReset : std::uint8_t {
   reseed = 2,  ///< World::reset(seed): reseed, then a new episode
 };
 
-/// N Worlds (see the file comment). Not copyable, movable. A WorldBatch is not thread-safe: one
+/// N Worlds (docs/notes/core.md §5). Not copyable, movable. A WorldBatch is not thread-safe: one
 /// call at a time (the Python binding raises when a second thread calls while one runs).
 class WorldBatch {
  public:
@@ -91,8 +75,8 @@ class WorldBatch {
   /// std::invalid_argument, changing nothing, for a kind outside the enum.
   void reset(const BatchReset* kinds, const std::uint64_t* seeds, const BatchOutput& out);
   /// One step of every world: actions[i] (size() entries, each 0, 1 or 2 as Action) for world
-  /// i, or its autoreset when its episode ended on the previous step (see the file comment).
-  /// Throws std::invalid_argument naming the first bad action, before any world moves.
+  /// i, or its autoreset when its episode ended on the previous step (Gymnasium's NEXT_STEP
+  /// autoreset). Throws std::invalid_argument naming the first bad action, before any world moves.
   void step(const std::int64_t* actions, const BatchOutput& out);
 
  private:
