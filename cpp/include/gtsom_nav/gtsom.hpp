@@ -78,11 +78,8 @@ struct GtsomParams {
   /// I_max: an edge whose age exceeds this many steps is removed. >= 1. (The paper: 100; at
   /// 50 the agent's network falls into the paper's kind of groups, docs/design.md §2.3.)
   int max_edge_age = 50;
-  /// An edge that is its other end's last edge does not age out (the paper: false, GNG's
-  /// pruning, where a unit left without edges goes at once). With true a unit goes only as
-  /// unused (removal_habituation): a unit that wins rarely but regularly, such as one covering
-  /// the temporal memory's transient after a jump, stays instead of being removed and inserted
-  /// again (docs/design.md §2.3).
+  /// An edge that is its other end's last edge does not age out, so a unit goes only as unused
+  /// (removal_habituation; docs/notes/core.md §9). The paper: false (GNG's pruning).
   bool keep_last_edge = true;
   /// Insert (eq. 6) only once the activity has stayed below a_T for this many consecutive
   /// steps. >= 1 (the paper: 1, the first such step). At 2 a lone noise sample past the

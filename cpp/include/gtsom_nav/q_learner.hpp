@@ -46,10 +46,9 @@ struct QLearnerParams {
   /// Q-value of every action of a new state that inherits nothing, |.| <= 1e100
   /// (QLearner::kMaxAbsValue). docs/design.md §5: 0.
   double initial_value = 0.0;
-  /// A decision held this many steps in one state ends as if the state had changed (updated,
-  /// bootstrapping from that same state, and decided anew), so a state that an action cannot
-  /// leave (a turn in a heading-blind state) does not trap the robot until the time-out.
-  /// Primitive steps, >= 0; 0 = never (the paper).
+  /// A decision held this many steps in one state ends as if the state had changed (updated
+  /// from that same state and decided anew; docs/notes/core.md §2). Primitive steps, >= 0;
+  /// 0 = never (the paper).
   int max_hold_steps = 0;
   /// lambda of Watkins's Q(lambda) (docs/notes/core.md §2), in [0, 1]; config key
   /// q_learning.lambda (an alias). 0 = one-step Q-learning, the paper's learner, bit for bit.
@@ -63,11 +62,9 @@ struct QLearnerParams {
   /// kappa of Dyna-Q+'s bonus kappa * sqrt(tau) in planning updates (docs/notes/core.md §2).
   /// Reward units per sqrt(update), in [0, 1e100]; 0 = off (Dyna-Q).
   double planning_bonus = 0.0;
-  /// An epsilon-random action is drawn among all actions but those tried in the state (updated
-  /// there at least once) whose value is more than this margin below the state's best: an
-  /// action known to end in a wall (one collision puts it ~90 below the others) is not tried
-  /// again by chance, an inherited value not yet tried is. Reward units, in [0, 1e100]; 0 = off
-  /// (the paper's uniform draw). docs/design.md §5.2.
+  /// An epsilon-random action skips the actions tried in the state whose value is more than
+  /// this below the state's best (docs/notes/core.md §2). Reward units, in [0, 1e100]; 0 = off
+  /// (the paper's uniform draw).
   double random_action_margin = 0.0;
 
   /// Throws std::invalid_argument naming the first bad field ("QLearnerParams.<field> ...").

@@ -86,34 +86,20 @@ struct StateSpaceParams {
   double inherit_radius = 0.40;
   /// With inherit_values: whose states may be inherited from (see InheritScope).
   InheritScope inherit_scope = InheritScope::any_unit;
-  /// When the winner has no state within R of the pose: take the nearest state of another
-  /// unit of its group within R (and heading_tolerance) instead of making a new one, so that
-  /// alike situations at one place share a state and the state space stays coarse where the
-  /// situation does not change (docs/design.md §4.2). The state stays its creator's (it goes
-  /// when that unit goes). Needs StateQuery::winner_group. Off in the paper (each unit its
-  /// own states).
+  /// When the winner has no state within R of the pose, take the nearest state of another unit
+  /// of its group within R instead of making one (docs/notes/core.md §3). Needs
+  /// StateQuery::winner_group. Off in the paper (each unit its own states).
   bool share_in_group = false;
-  /// After Agent::set_maze moved the agent to a new place, a new GTSOM state that has no
-  /// state to inherit from (inherit_values off, or none within inherit_radius) starts from
-  /// the mean Q-values its unit's states had in the old place, shifted so that the best action
-  /// starts at the learner's initial value: how much worse each action is in a situation
-  /// (forward, facing a wall) then holds where the situation recurs, while the old place's
-  /// value (how far its goal was) does not carry over (docs/design.md §4.1). Changes nothing
-  /// before a move. Off in the paper. Grid states belong to no unit: ignored there.
+  /// After Agent::set_maze moved the agent, a new GTSOM state with nothing to inherit starts
+  /// from its unit's mean Q-values of the old place, best action shifted to the initial value
+  /// (docs/notes/core.md §3). Off in the paper; ignored by grid states.
   bool unit_prior = false;
-  /// A GTSOM state that identify() has not returned for more than this many calls (agent
-  /// steps) is dropped by StateSpace::forget_idle, which the Agent calls at the end of each
-  /// learning episode, with its Q-values: the places the robot no longer reaches (a door
-  /// closed) stop holding states (docs/design.md §4.3). Steps, >= 0; 0 = never (the paper:
-  /// states go only with their unit). Grid states are never forgotten: ignored there.
+  /// A GTSOM state not returned by identify() for more than this many calls is dropped, with
+  /// its Q-values, by forget_idle at an episode's end (docs/notes/core.md §3). Agent steps,
+  /// >= 0; 0 = never (the paper). Ignored by grid states.
   int forget_after = 0;
-  /// With inherit_values: a new state at a frontier (StateObservation::frontier: no state of
-  /// any unit within radius and heading_tolerance of the pose; every new grid cell) starts
-  /// from the inherited Q-values shifted so that the best action is at the learner's initial
-  /// value. What was learnt nearby about the actions (forward, facing a wall, is worse)
-  /// carries over, its cost-to-go does not, so an unexplored place stays as attractive as
-  /// the initial value makes it, and optimism still drives the robot down a long corridor
-  /// (docs/design.md §4.4). A new state at a known place (another unit's) copies as before.
+  /// With inherit_values: a new state at a frontier (StateObservation::frontier) inherits
+  /// Q-values shifted so that the best action is at the initial value (docs/notes/core.md §3).
   /// Off in the paper.
   bool frontier_optimism = false;
 
