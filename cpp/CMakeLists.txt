@@ -1,5 +1,6 @@
-# The C++ core: one .cpp per public header (the mapper and the maze: one folder each, a file
-# per job; the GTSOM's checkpoint apart from its dynamics).
+# The C++ core: one public header per concept and, per concept, a source per job: parameter
+# checks (*_params.cpp), dynamics, checkpoint (*_checkpoint.cpp); the mapper and the maze have
+# one folder each (docs/notes/core.md §1).
 add_library(gtsom_nav_core STATIC
   src/gtsom.cpp
   src/gtsom_params.cpp
@@ -47,8 +48,8 @@ add_library(gtsom_nav::core ALIAS gtsom_nav_core)
 target_include_directories(gtsom_nav_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# The private layer src/detail/ (require, angles, checkpoint framing): for the core's own
-# sources, and for the bindings and tests that check the framing from outside.
+# The private layer src/detail/ (require, angles, checkpoint framing, what the field lists
+# derive): for the core's own sources, and for the tests that check the framing from outside.
 add_library(gtsom_nav_detail INTERFACE)
 target_include_directories(gtsom_nav_detail INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gtsom_nav_core
