@@ -325,7 +325,7 @@ class GtsomParams:
     @property
     def keep_last_edge(self) -> bool:
         """
-        An edge that is its other end's last edge does not age out (the paper: false, GNG's pruning, where a unit left without edges goes at once). With true a unit goes only as unused (removal_habituation): a unit that wins rarely but regularly, such as one covering the temporal memory's transient after a jump, stays instead of being removed and inserted again (docs/design.md §2.3).
+        An edge that is its other end's last edge does not age out, so a unit goes only as unused (removal_habituation; docs/notes/core.md §9). The paper: false (GNG's pruning).
         """
     @keep_last_edge.setter
     def keep_last_edge(self, value: bool) -> None:
@@ -1387,7 +1387,7 @@ class StateSpaceParams:
     @property
     def forget_after(self) -> int:
         """
-        A GTSOM state that identify() has not returned for more than this many calls (agent steps) is dropped by StateSpace::forget_idle, which the Agent calls at the end of each learning episode, with its Q-values: the places the robot no longer reaches (a door closed) stop holding states (docs/design.md §4.3). Steps, >= 0; 0 = never (the paper: states go only with their unit). Grid states are never forgotten: ignored there.
+        A GTSOM state not returned by identify() for more than this many calls is dropped, with its Q-values, by forget_idle at an episode's end (docs/notes/core.md §3). Agent steps, >= 0; 0 = never (the paper). Ignored by grid states.
         """
     @forget_after.setter
     def forget_after(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1395,7 +1395,7 @@ class StateSpaceParams:
     @property
     def frontier_optimism(self) -> bool:
         """
-        With inherit_values: a new state at a frontier (StateObservation::frontier: no state of any unit within radius and heading_tolerance of the pose; every new grid cell) starts from the inherited Q-values shifted so that the best action is at the learner's initial value. What was learnt nearby about the actions (forward, facing a wall, is worse) carries over, its cost-to-go does not, so an unexplored place stays as attractive as the initial value makes it, and optimism still drives the robot down a long corridor (docs/design.md §4.4). A new state at a known place (another unit's) copies as before. Off in the paper.
+        With inherit_values: a new state at a frontier (StateObservation::frontier) inherits Q-values shifted so that the best action is at the initial value (docs/notes/core.md §3). Off in the paper.
         """
     @frontier_optimism.setter
     def frontier_optimism(self, value: bool) -> None:
@@ -1475,7 +1475,7 @@ class StateSpaceParams:
     @property
     def share_in_group(self) -> bool:
         """
-        When the winner has no state within R of the pose: take the nearest state of another unit of its group within R (and heading_tolerance) instead of making a new one, so that alike situations at one place share a state and the state space stays coarse where the situation does not change (docs/design.md §4.2). The state stays its creator's (it goes when that unit goes). Needs StateQuery::winner_group. Off in the paper (each unit its own states).
+        When the winner has no state within R of the pose, take the nearest state of another unit of its group within R instead of making one (docs/notes/core.md §3). Needs StateQuery::winner_group. Off in the paper (each unit its own states).
         """
     @share_in_group.setter
     def share_in_group(self, value: bool) -> None:
@@ -1483,7 +1483,7 @@ class StateSpaceParams:
     @property
     def unit_prior(self) -> bool:
         """
-        After Agent::set_maze moved the agent to a new place, a new GTSOM state that has no state to inherit from (inherit_values off, or none within inherit_radius) starts from the mean Q-values its unit's states had in the old place, shifted so that the best action starts at the learner's initial value: how much worse each action is in a situation (forward, facing a wall) then holds where the situation recurs, while the old place's value (how far its goal was) does not carry over (docs/design.md §4.1). Changes nothing before a move. Off in the paper. Grid states belong to no unit: ignored there.
+        After Agent::set_maze moved the agent, a new GTSOM state with nothing to inherit starts from its unit's mean Q-values of the old place, best action shifted to the initial value (docs/notes/core.md §3). Off in the paper; ignored by grid states.
         """
     @unit_prior.setter
     def unit_prior(self, value: bool) -> None:
@@ -1823,7 +1823,7 @@ class QLearnerParams:
     @property
     def max_hold_steps(self) -> int:
         """
-        A decision held this many steps in one state ends as if the state had changed (updated, bootstrapping from that same state, and decided anew), so a state that an action cannot leave (a turn in a heading-blind state) does not trap the robot until the time-out. Primitive steps, >= 0; 0 = never (the paper).
+        A decision held this many steps in one state ends as if the state had changed (updated from that same state and decided anew; docs/notes/core.md §2). Primitive steps, >= 0; 0 = never (the paper).
         """
     @max_hold_steps.setter
     def max_hold_steps(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1855,7 +1855,7 @@ class QLearnerParams:
     @property
     def random_action_margin(self) -> float:
         """
-        An epsilon-random action is drawn among all actions but those tried in the state (updated there at least once) whose value is more than this margin below the state's best: an action known to end in a wall (one collision puts it ~90 below the others) is not tried again by chance, an inherited value not yet tried is. Reward units, in [0, 1e100]; 0 = off (the paper's uniform draw). docs/design.md §5.2.
+        An epsilon-random action skips the actions tried in the state whose value is more than this below the state's best (docs/notes/core.md §2). Reward units, in [0, 1e100]; 0 = off (the paper's uniform draw).
         """
     @random_action_margin.setter
     def random_action_margin(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
