@@ -68,7 +68,7 @@ void write_rawlog(const std::string& path, const std::string& layout,
 
 /// The (pose, scan) pairs of an MRPT simplemap (.simplemap or .simplemap.gz) inserted into an
 /// MRPT occupancy grid of `resolution` metres, each scan at its pose (through the grid's
-/// aperture/(n-1) spacing work-around, docs/design.md §9.4), no returns inserting nothing and
+/// aperture/(n-1) spacing work-around, docs/notes.md §9.4), no returns inserting nothing and
 /// insertion up to each scan's maxRange. Throws std::invalid_argument naming the file when it
 /// cannot be read, holds no scan, or `resolution` is outside [0.01, 1] m.
 OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolution = 0.05);

@@ -36,14 +36,14 @@ enum class AnchorMode : std::uint8_t {
   /// Position (x, y) only: the paper's reading.
   position = 0,
   /// Position and heading: a state matches when its anchor is within R and its heading within
-  /// heading_tolerance. The working reading of docs/design.md §8 (the same readings facing either
+  /// heading_tolerance. The working reading of docs/notes.md §8 (the same readings facing either
   /// way across a corridor need opposite turns).
   position_heading = 1,
 };
 
 /// Which existing states a new GTSOM state may inherit its Q-values from (with inherit_values).
 enum class InheritScope : std::uint8_t {
-  /// The nearest state of any unit: pure spatial generalisation (docs/design.md §8's prototype).
+  /// The nearest state of any unit: pure spatial generalisation (docs/notes.md §8's prototype).
   /// Near a junction it can copy a value learnt facing a wall into a state facing open space.
   any_unit = 0,
   /// Only states of units in the winner's group (its connected component in the GTSOM graph):
@@ -76,13 +76,13 @@ struct StateSpaceParams {
   /// four headings of the cross maze never share a state.
   double heading_tolerance = 0.7853981633974483;
   /// A new state inherits the Q-values of the nearest existing state (of any unit) within
-  /// inherit_radius (and, with a heading anchor, within heading_tolerance). docs/design.md §8:
+  /// inherit_radius (and, with a heading anchor, within heading_tolerance). docs/notes.md §8:
   /// makes up for the network's instability. Off in the paper. Both kinds: a new grid cell
   /// inherits from the nearest visited cell of its heading bin (GridStateSpace::identify).
   bool inherit_values = false;
   /// With inherit_values: how far an existing state may be from the new state's anchor to be
-  /// inherited from (inclusive; for grid cells, centre to centre). Metres, >= 0. §8 measured
-  /// R and 0.6 m.
+  /// inherited from (inclusive; for grid cells, centre to centre). Metres, >= 0. docs/notes.md §8
+  /// measured R and 0.6 m.
   double inherit_radius = 0.40;
   /// With inherit_values: whose states may be inherited from (see InheritScope).
   InheritScope inherit_scope = InheritScope::any_unit;

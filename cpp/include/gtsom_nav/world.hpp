@@ -41,7 +41,7 @@ struct WorldParams {
   double robot_radius = kDefaultRobotRadius;
   /// Robot mass, kg, in [1e-6, 1e6]. Only matters in contacts: the base is velocity-controlled.
   double robot_mass = 10.0;
-  /// Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/design.md §8.
+  /// Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/notes.md §8.
   double forward_step = 0.50;
   /// Heading change of one turn, radians, in (0, pi]. The paper: 90 degrees.
   double turn_angle = 1.57079632679489661923;
@@ -69,7 +69,7 @@ struct WorldParams {
 
   // ---- odometry noise (standard odometry motion model, docs/notes/core.md §4; variances).
   // The defaults give ~2% (1 sigma) on distance and on turn angle, and 0.01 rad of heading per
-  // 0.5 m move: docs/design.md §8 found ~2% drift learnable and ~5% not.
+  // 0.5 m move: docs/notes.md §8 found ~2% drift learnable and ~5% not.
   /// Rotation noise from rotation, rad² per rad² (>= 0).
   double odom_alpha1 = 0.0004;
   /// Rotation noise from translation, rad² per m² (>= 0).
@@ -82,7 +82,7 @@ struct WorldParams {
   // ---- task (docs/design.md §6). Terminal rewards replace the step's move or turn reward.
   /// Reward of a Forward action that neither collides nor reaches the goal (finite).
   double move_reward = -1.0;
-  /// Reward of a turn (finite). docs/design.md §8: free turns made the agent spin in place.
+  /// Reward of a turn (finite). docs/notes.md §8: free turns made the agent spin in place.
   double turn_reward = -1.0;
   /// Reward of the step that collides (finite).
   double collision_reward = -100.0;

@@ -4,7 +4,7 @@
 //     detail::require(x > 0.0, "GtsomParams.tau must be in (0, 1], got ", x);
 //
 // The message parts are taken by reference and joined only when the check fails: no string
-// is built on the success path (docs/design.md §9.9: building the message first was 37.5% of
+// is built on the success path (docs/notes.md §9.9: building the message first was 37.5% of
 // the agent's time in a per-ray check). Parts: C strings, std::string, integers (decimal),
 // doubles (std::to_string's fixed form) and detail::g(x) (six significant digits, "%g").
 #include <cstdint>
