@@ -1419,7 +1419,7 @@ class StateSpaceParams:
     @property
     def inherit_radius(self) -> float:
         """
-        With inherit_values: how far an existing state may be from the new state's anchor to be inherited from (inclusive; for grid cells, centre to centre). Metres, >= 0. §8 measured R and 0.6 m.
+        With inherit_values: how far an existing state may be from the new state's anchor to be inherited from (inclusive; for grid cells, centre to centre). Metres, >= 0. docs/notes.md §8 measured R and 0.6 m.
         """
     @inherit_radius.setter
     def inherit_radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
