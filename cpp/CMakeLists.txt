@@ -1,7 +1,10 @@
-# The C++ core: one .cpp per public header (the mapper and the maze: one folder each, a file
-# per job; the GTSOM's checkpoint apart from its dynamics).
+# The C++ core: one public header per concept and, per concept, a source per job: parameter
+# checks (*_params.cpp), dynamics, checkpoint (*_checkpoint.cpp); the mapper and the maze have
+# one folder each (docs/notes/core.md §1).
 add_library(gtsom_nav_core STATIC
   src/gtsom.cpp
+  src/gtsom_params.cpp
+  src/gtsom_views.cpp
   src/gtsom_checkpoint.cpp
   src/distance_kernel_sse2.cpp
   src/distance_kernel_avx2.cpp
@@ -9,6 +12,8 @@ add_library(gtsom_nav_core STATIC
   src/maze/builtin.cpp
   src/maze/parse.cpp
   src/world.cpp
+  src/world_params.cpp
+  src/world_checkpoint.cpp
   src/world_batch.cpp
   src/grid_mapper/params.cpp
   src/grid_mapper/grid.cpp
@@ -19,12 +24,20 @@ add_library(gtsom_nav_core STATIC
   src/grid_mapper/metrics_export.cpp
   src/grid_mapper/checkpoint.cpp
   src/state_space.cpp
+  src/state_space_params.cpp
+  src/state_space_checkpoint.cpp
   src/q_learner.cpp
+  src/q_learner_params.cpp
+  src/q_learner_checkpoint.cpp
   src/q_planning.cpp
   src/scan_reduction.cpp
   src/agent.cpp
+  src/agent_params.cpp
+  src/agent_checkpoint.cpp
   src/evaluation.cpp
   src/io/rawlog.cpp
+  src/io/rawlog_guard.cpp
+  src/io/rawlog_write.cpp
   src/io/replay.cpp
 )
 # The AVX2 build of the winner-search kernel; chosen at run time only where the CPU has it.
@@ -35,8 +48,8 @@ add_library(gtsom_nav::core ALIAS gtsom_nav_core)
 target_include_directories(gtsom_nav_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# The private layer src/detail/ (require, angles, checkpoint framing): for the core's own
-# sources, and for the bindings and tests that check the framing from outside.
+# The private layer src/detail/ (require, angles, checkpoint framing, what the field lists
+# derive): for the core's own sources, and for the tests that check the framing from outside.
 add_library(gtsom_nav_detail INTERFACE)
 target_include_directories(gtsom_nav_detail INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gtsom_nav_core

@@ -325,7 +325,7 @@ class GtsomParams:
     @property
     def keep_last_edge(self) -> bool:
         """
-        An edge that is its other end's last edge does not age out (the paper: false, GNG's pruning, where a unit left without edges goes at once). With true a unit goes only as unused (removal_habituation): a unit that wins rarely but regularly, such as one covering the temporal memory's transient after a jump, stays instead of being removed and inserted again (docs/design.md §2.3).
+        An edge that is its other end's last edge does not age out, so a unit goes only as unused (removal_habituation; docs/notes/core.md §9). The paper: false (GNG's pruning).
         """
     @keep_last_edge.setter
     def keep_last_edge(self, value: bool) -> None:
@@ -1387,7 +1387,7 @@ class StateSpaceParams:
     @property
     def forget_after(self) -> int:
         """
-        A GTSOM state that identify() has not returned for more than this many calls (agent steps) is dropped by StateSpace::forget_idle, which the Agent calls at the end of each learning episode, with its Q-values: the places the robot no longer reaches (a door closed) stop holding states (docs/design.md §4.3). Steps, >= 0; 0 = never (the paper: states go only with their unit). Grid states are never forgotten: ignored there.
+        A GTSOM state not returned by identify() for more than this many calls is dropped, with its Q-values, by forget_idle at an episode's end (docs/notes/core.md §3). Agent steps, >= 0; 0 = never (the paper). Ignored by grid states.
         """
     @forget_after.setter
     def forget_after(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1395,7 +1395,7 @@ class StateSpaceParams:
     @property
     def frontier_optimism(self) -> bool:
         """
-        With inherit_values: a new state at a frontier (StateObservation::frontier: no state of any unit within radius and heading_tolerance of the pose; every new grid cell) starts from the inherited Q-values shifted so that the best action is at the learner's initial value. What was learnt nearby about the actions (forward, facing a wall, is worse) carries over, its cost-to-go does not, so an unexplored place stays as attractive as the initial value makes it, and optimism still drives the robot down a long corridor (docs/design.md §4.4). A new state at a known place (another unit's) copies as before. Off in the paper.
+        With inherit_values: a new state at a frontier (StateObservation::frontier) inherits Q-values shifted so that the best action is at the initial value (docs/notes/core.md §3). Off in the paper.
         """
     @frontier_optimism.setter
     def frontier_optimism(self, value: bool) -> None:
@@ -1419,7 +1419,7 @@ class StateSpaceParams:
     @property
     def inherit_radius(self) -> float:
         """
-        With inherit_values: how far an existing state may be from the new state's anchor to be inherited from (inclusive; for grid cells, centre to centre). Metres, >= 0. §8 measured R and 0.6 m.
+        With inherit_values: how far an existing state may be from the new state's anchor to be inherited from (inclusive; for grid cells, centre to centre). Metres, >= 0. docs/notes.md §8 measured R and 0.6 m.
         """
     @inherit_radius.setter
     def inherit_radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1475,7 +1475,7 @@ class StateSpaceParams:
     @property
     def share_in_group(self) -> bool:
         """
-        When the winner has no state within R of the pose: take the nearest state of another unit of its group within R (and heading_tolerance) instead of making a new one, so that alike situations at one place share a state and the state space stays coarse where the situation does not change (docs/design.md §4.2). The state stays its creator's (it goes when that unit goes). Needs StateQuery::winner_group. Off in the paper (each unit its own states).
+        When the winner has no state within R of the pose, take the nearest state of another unit of its group within R instead of making one (docs/notes/core.md §3). Needs StateQuery::winner_group. Off in the paper (each unit its own states).
         """
     @share_in_group.setter
     def share_in_group(self, value: bool) -> None:
@@ -1483,7 +1483,7 @@ class StateSpaceParams:
     @property
     def unit_prior(self) -> bool:
         """
-        After Agent::set_maze moved the agent to a new place, a new GTSOM state that has no state to inherit from (inherit_values off, or none within inherit_radius) starts from the mean Q-values its unit's states had in the old place, shifted so that the best action starts at the learner's initial value: how much worse each action is in a situation (forward, facing a wall) then holds where the situation recurs, while the old place's value (how far its goal was) does not carry over (docs/design.md §4.1). Changes nothing before a move. Off in the paper. Grid states belong to no unit: ignored there.
+        After Agent::set_maze moved the agent, a new GTSOM state with nothing to inherit starts from its unit's mean Q-values of the old place, best action shifted to the initial value (docs/notes/core.md §3). Off in the paper; ignored by grid states.
         """
     @unit_prior.setter
     def unit_prior(self, value: bool) -> None:
@@ -1783,7 +1783,7 @@ class QLearnerParams:
     @property
     def count_bonus(self) -> float:
         """
-        beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see the file comment). Reward units, in [0, 1e100]; 0 = off.
+        beta of the count bonus beta / sqrt(n(s, a)) added to the return of every update (see docs/notes/core.md §2). Reward units, in [0, 1e100]; 0 = off.
         """
     @count_bonus.setter
     def count_bonus(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1823,7 +1823,7 @@ class QLearnerParams:
     @property
     def max_hold_steps(self) -> int:
         """
-        A decision held this many steps in one state ends as if the state had changed (updated, bootstrapping from that same state, and decided anew), so a state that an action cannot leave (a turn in a heading-blind state) does not trap the robot until the time-out. Primitive steps, >= 0; 0 = never (the paper).
+        A decision held this many steps in one state ends as if the state had changed (updated from that same state and decided anew; docs/notes/core.md §2). Primitive steps, >= 0; 0 = never (the paper).
         """
     @max_hold_steps.setter
     def max_hold_steps(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1839,7 +1839,7 @@ class QLearnerParams:
     @property
     def planning_bonus(self) -> float:
         """
-        kappa of Dyna-Q+'s bonus kappa * sqrt(tau) in planning updates (see the file comment). Reward units per sqrt(update), in [0, 1e100]; 0 = off (Dyna-Q).
+        kappa of Dyna-Q+'s bonus kappa * sqrt(tau) in planning updates (docs/notes/core.md §2). Reward units per sqrt(update), in [0, 1e100]; 0 = off (Dyna-Q).
         """
     @planning_bonus.setter
     def planning_bonus(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1847,7 +1847,7 @@ class QLearnerParams:
     @property
     def planning_steps(self) -> int:
         """
-        Dyna-Q planning updates after every real update (see the file comment), in [0, QLearner::kMaxPlanningSteps]; 0 = off (the paper's learner).
+        Dyna-Q planning updates after every real update (docs/notes/core.md §2), in [0, QLearner::kMaxPlanningSteps]; 0 = off (the paper's learner).
         """
     @planning_steps.setter
     def planning_steps(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1855,7 +1855,7 @@ class QLearnerParams:
     @property
     def random_action_margin(self) -> float:
         """
-        An epsilon-random action is drawn among all actions but those tried in the state (updated there at least once) whose value is more than this margin below the state's best: an action known to end in a wall (one collision puts it ~90 below the others) is not tried again by chance, an inherited value not yet tried is. Reward units, in [0, 1e100]; 0 = off (the paper's uniform draw). docs/design.md §5.2.
+        An epsilon-random action skips the actions tried in the state whose value is more than this below the state's best (docs/notes/core.md §2). Reward units, in [0, 1e100]; 0 = off (the paper's uniform draw).
         """
     @random_action_margin.setter
     def random_action_margin(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1871,7 +1871,7 @@ class QLearnerParams:
     @property
     def trace_decay(self) -> float:
         """
-        lambda of Watkins's Q(lambda) (see the file comment), in [0, 1]; config key q_learning.lambda (an alias). 0 = one-step Q-learning, the paper's learner, bit for bit.
+        lambda of Watkins's Q(lambda) (docs/notes/core.md §2), in [0, 1]; config key q_learning.lambda (an alias). 0 = one-step Q-learning, the paper's learner, bit for bit.
         """
     @trace_decay.setter
     def trace_decay(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2998,26 +2998,28 @@ class EpisodeRecord:
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
-        ...
+        """
+        The fields as a dict (name -> value).
+        """
     @property
     def ate(self) -> float:
         """
-        absolute trajectory error, metres (RMSE)
+        mapper's absolute trajectory error, metres (RMSE)
         """
     @property
     def episode(self) -> int:
         """
-        0-based index
+        0-based index since the agent was built
         """
     @property
     def final_position_error(self) -> float:
         """
-        position error at the last step, metres
+        mapper's position error at the last step, metres
         """
     @property
     def n_groups(self) -> int:
         """
-        GTSOM groups at the end
+        GTSOM groups (connected components) at the end
         """
     @property
     def n_states(self) -> int:
@@ -3027,17 +3029,17 @@ class EpisodeRecord:
     @property
     def n_units(self) -> int:
         """
-        GTSOM units at the end
+        GTSOM units at the episode's end
         """
     @property
     def outcome(self) -> Outcome:
         """
-        Outcome.goal, collision or timeout
+        Goal, Collision or Timeout
         """
     @property
     def steps(self) -> int:
         """
-        primitive steps taken
+        primitive steps (actions) taken
         """
     @property
     def total_reward(self) -> float:
@@ -3305,7 +3307,9 @@ class EvaluationEpisode:
     def __repr__(self) -> str:
         ...
     def to_dict(self) -> dict:
-        ...
+        """
+        The fields as a dict (name -> value).
+        """
     @property
     def eval_episode(self) -> int:
         """
@@ -3319,7 +3323,7 @@ class EvaluationEpisode:
     @property
     def new_states(self) -> int:
         """
-        states the evaluation copy created
+        states the copy created (its start included)
         """
     @property
     def noise_seed(self) -> int:
@@ -3329,12 +3333,12 @@ class EvaluationEpisode:
     @property
     def outcome(self) -> Outcome:
         """
-        Outcome.goal, collision or timeout
+        Goal, Collision or Timeout
         """
     @property
     def start_index(self) -> int:
         """
-        which start pose
+        which start pose of the maze (Maze::starts)
         """
     @property
     def steps(self) -> int:
@@ -3346,10 +3350,6 @@ class EvaluationEpisode:
         """
         sum of the step rewards
         """
-def _hold_busy(obj: typing.Any, wait: collections.abc.Callable) -> None:
-    """
-    For tests: mark a QLearner or a state space busy, as a GIL-free call would, until wait() returns (e.g. threading.Event().wait, which lets other threads run).
-    """
 def component_seed(run_seed: typing.SupportsInt | typing.SupportsIndex, component: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
     The seed of one component's generator, derived from the run seed (SplitMix64).

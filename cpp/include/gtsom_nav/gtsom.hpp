@@ -78,11 +78,8 @@ struct GtsomParams {
   /// I_max: an edge whose age exceeds this many steps is removed. >= 1. (The paper: 100; at
   /// 50 the agent's network falls into the paper's kind of groups, docs/design.md §2.3.)
   int max_edge_age = 50;
-  /// An edge that is its other end's last edge does not age out (the paper: false, GNG's
-  /// pruning, where a unit left without edges goes at once). With true a unit goes only as
-  /// unused (removal_habituation): a unit that wins rarely but regularly, such as one covering
-  /// the temporal memory's transient after a jump, stays instead of being removed and inserted
-  /// again (docs/design.md §2.3).
+  /// An edge that is its other end's last edge does not age out, so a unit goes only as unused
+  /// (removal_habituation; docs/notes/core.md §9). The paper: false (GNG's pruning).
   bool keep_last_edge = true;
   /// Insert (eq. 6) only once the activity has stayed below a_T for this many consecutive
   /// steps. >= 1 (the paper: 1, the first such step). At 2 a lone noise sample past the
@@ -120,6 +117,34 @@ struct GtsomParams {
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
+
+  /// The struct's name, for messages ("GtsomParams.<field> must be ...").
+  static constexpr const char* kName = "GtsomParams";
+  /// Calls f(name, &GtsomParams::field) for every field, in one order: the checkpoint's layout,
+  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("alpha", &GtsomParams::alpha);
+    f("beta", &GtsomParams::beta);
+    f("tau", &GtsomParams::tau);
+    f("kappa", &GtsomParams::kappa);
+    f("gamma", &GtsomParams::gamma);
+    f("activity_threshold", &GtsomParams::activity_threshold);
+    f("habituation_threshold", &GtsomParams::habituation_threshold);
+    f("max_edge_age", &GtsomParams::max_edge_age);
+    f("keep_last_edge", &GtsomParams::keep_last_edge);
+    f("novelty_steps", &GtsomParams::novelty_steps);
+    f("neighbour_rate_divisor", &GtsomParams::neighbour_rate_divisor);
+    f("max_winner_rate", &GtsomParams::max_winner_rate);
+    f("stimulus", &GtsomParams::stimulus);
+    f("removal_habituation", &GtsomParams::removal_habituation);
+    f("removal_guard", &GtsomParams::removal_guard);
+    f("removal_min_age", &GtsomParams::removal_min_age);
+    f("temporal_memory", &GtsomParams::temporal_memory);
+    f("max_units", &GtsomParams::max_units);
+    f("edge_aging", &GtsomParams::edge_aging);
+  }
 };
 
 /// What one call of Gtsom::step did.

@@ -2,17 +2,10 @@
 /// \file state_space.hpp
 /// State identification (docs/design.md §4): turns what the clustering level knows (the GTSOM
 /// winner and the estimated pose) into a discrete Markov state id for the planning level.
-///
-/// Two identifiers behind one interface:
-/// - GtsomStateSpace: every GTSOM unit owns a list of states anchored at locations; the
-///   nearest state of the winner within a radius R is the state, else a new one is created at
-///   the pose. Anchors are (x, y) (the paper) or (x, y, theta) with a heading tolerance (the
-///   working reading, docs/design.md §8). When the network removes a unit its states go too.
-/// - GridStateSpace: a fixed grid of (x, y, heading) cells from the same pose estimate; no
-///   GTSOM involved. The baseline that tests the planning level alone.
-///
-/// State ids are stable int64 values, never reused within one identifier, so that per-state
-/// tables elsewhere (Q-values, traces) can be keyed by them. Nothing here is random.
+/// GtsomStateSpace anchors states at locations per GTSOM unit (the paper); GridStateSpace is a
+/// fixed grid of (x, y, heading) cells, the baseline that tests the planning level alone. State
+/// ids are stable int64 values, never reused; nothing here is random. More: docs/notes/core.md
+/// §3.
 
 #include <cstdint>
 #include <iosfwd>
@@ -43,14 +36,14 @@ enum class AnchorMode : std::uint8_t {
   /// Position (x, y) only: the paper's reading.
   position = 0,
   /// Position and heading: a state matches when its anchor is within R and its heading within
-  /// heading_tolerance. The working reading of docs/design.md §8 (the same readings facing either
+  /// heading_tolerance. The working reading of docs/notes.md §8 (the same readings facing either
   /// way across a corridor need opposite turns).
   position_heading = 1,
 };
 
 /// Which existing states a new GTSOM state may inherit its Q-values from (with inherit_values).
 enum class InheritScope : std::uint8_t {
-  /// The nearest state of any unit: pure spatial generalisation (docs/design.md §8's prototype).
+  /// The nearest state of any unit: pure spatial generalisation (docs/notes.md §8's prototype).
   /// Near a junction it can copy a value learnt facing a wall into a state facing open space.
   any_unit = 0,
   /// Only states of units in the winner's group (its connected component in the GTSOM graph):
@@ -83,44 +76,30 @@ struct StateSpaceParams {
   /// four headings of the cross maze never share a state.
   double heading_tolerance = 0.7853981633974483;
   /// A new state inherits the Q-values of the nearest existing state (of any unit) within
-  /// inherit_radius (and, with a heading anchor, within heading_tolerance). docs/design.md §8:
+  /// inherit_radius (and, with a heading anchor, within heading_tolerance). docs/notes.md §8:
   /// makes up for the network's instability. Off in the paper. Both kinds: a new grid cell
   /// inherits from the nearest visited cell of its heading bin (GridStateSpace::identify).
   bool inherit_values = false;
   /// With inherit_values: how far an existing state may be from the new state's anchor to be
-  /// inherited from (inclusive; for grid cells, centre to centre). Metres, >= 0. §8 measured
-  /// R and 0.6 m.
+  /// inherited from (inclusive; for grid cells, centre to centre). Metres, >= 0. docs/notes.md §8
+  /// measured R and 0.6 m.
   double inherit_radius = 0.40;
   /// With inherit_values: whose states may be inherited from (see InheritScope).
   InheritScope inherit_scope = InheritScope::any_unit;
-  /// When the winner has no state within R of the pose: take the nearest state of another
-  /// unit of its group within R (and heading_tolerance) instead of making a new one, so that
-  /// alike situations at one place share a state and the state space stays coarse where the
-  /// situation does not change (docs/design.md §4.2). The state stays its creator's (it goes
-  /// when that unit goes). Needs StateQuery::winner_group. Off in the paper (each unit its
-  /// own states).
+  /// When the winner has no state within R of the pose, take the nearest state of another unit
+  /// of its group within R instead of making one (docs/notes/core.md §3). Needs
+  /// StateQuery::winner_group. Off in the paper (each unit its own states).
   bool share_in_group = false;
-  /// After Agent::set_maze moved the agent to a new place, a new GTSOM state that has no
-  /// state to inherit from (inherit_values off, or none within inherit_radius) starts from
-  /// the mean Q-values its unit's states had in the old place, shifted so that the best action
-  /// starts at the learner's initial value: how much worse each action is in a situation
-  /// (forward, facing a wall) then holds where the situation recurs, while the old place's
-  /// value (how far its goal was) does not carry over (docs/design.md §4.1). Changes nothing
-  /// before a move. Off in the paper. Grid states belong to no unit: ignored there.
+  /// After Agent::set_maze moved the agent, a new GTSOM state with nothing to inherit starts
+  /// from its unit's mean Q-values of the old place, best action shifted to the initial value
+  /// (docs/notes/core.md §3). Off in the paper; ignored by grid states.
   bool unit_prior = false;
-  /// A GTSOM state that identify() has not returned for more than this many calls (agent
-  /// steps) is dropped by StateSpace::forget_idle, which the Agent calls at the end of each
-  /// learning episode, with its Q-values: the places the robot no longer reaches (a door
-  /// closed) stop holding states (docs/design.md §4.3). Steps, >= 0; 0 = never (the paper:
-  /// states go only with their unit). Grid states are never forgotten: ignored there.
+  /// A GTSOM state not returned by identify() for more than this many calls is dropped, with
+  /// its Q-values, by forget_idle at an episode's end (docs/notes/core.md §3). Agent steps,
+  /// >= 0; 0 = never (the paper). Ignored by grid states.
   int forget_after = 0;
-  /// With inherit_values: a new state at a frontier (StateObservation::frontier: no state of
-  /// any unit within radius and heading_tolerance of the pose; every new grid cell) starts
-  /// from the inherited Q-values shifted so that the best action is at the learner's initial
-  /// value. What was learnt nearby about the actions (forward, facing a wall, is worse)
-  /// carries over, its cost-to-go does not, so an unexplored place stays as attractive as
-  /// the initial value makes it, and optimism still drives the robot down a long corridor
-  /// (docs/design.md §4.4). A new state at a known place (another unit's) copies as before.
+  /// With inherit_values: a new state at a frontier (StateObservation::frontier) inherits
+  /// Q-values shifted so that the best action is at the initial value (docs/notes/core.md §3).
   /// Off in the paper.
   bool frontier_optimism = false;
 
@@ -137,6 +116,30 @@ struct StateSpaceParams {
 
   /// Throws std::invalid_argument naming the first bad field ("StateSpaceParams.<field> ...").
   void validate() const;
+
+  /// The struct's name, for messages ("StateSpaceParams.<field> must be ...").
+  static constexpr const char* kName = "StateSpaceParams";
+  /// Calls f(name, &StateSpaceParams::field) for every field, in one order: the checkpoint's
+  /// layout, validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("kind", &StateSpaceParams::kind);
+    f("radius", &StateSpaceParams::radius);
+    f("anchor", &StateSpaceParams::anchor);
+    f("heading_tolerance", &StateSpaceParams::heading_tolerance);
+    f("inherit_values", &StateSpaceParams::inherit_values);
+    f("inherit_radius", &StateSpaceParams::inherit_radius);
+    f("inherit_scope", &StateSpaceParams::inherit_scope);
+    f("share_in_group", &StateSpaceParams::share_in_group);
+    f("unit_prior", &StateSpaceParams::unit_prior);
+    f("forget_after", &StateSpaceParams::forget_after);
+    f("frontier_optimism", &StateSpaceParams::frontier_optimism);
+    f("cell_size", &StateSpaceParams::cell_size);
+    f("heading_bins", &StateSpaceParams::heading_bins);
+    f("origin_x", &StateSpaceParams::origin_x);
+    f("origin_y", &StateSpaceParams::origin_y);
+  }
 };
 
 /// What the identifier is asked each step: the clustering level's output.

@@ -1,59 +1,14 @@
 #pragma once
 /// \file world.hpp
 /// The execution level (docs/design.md §1, §6): a circular robot among the walls of a Maze,
-/// simulated with Box2D 2.4, with range sensors, noisy odometry and the task's rewards.
-///
-/// Physics. The walls are two-sided b2EdgeShape fixtures on one static body; the robot is a
-/// dynamic circle of radius robot_radius and mass robot_mass, with fixed rotation, no
-/// friction, no restitution and no gravity.
-/// - Forward: the robot is driven at forward_speed along its heading for `substeps` Box2D steps
-///   of dt = forward_step / (forward_speed * substeps) seconds each (the velocity is set before
-///   every step, as a velocity-controlled base would), then stopped. Box2D's continuous
-///   collision keeps it from tunnelling through a wall.
-/// - Turn: a circle turning in place sweeps no new area, so it cannot begin a contact; a turn
-///   changes the heading by exactly ±turn_angle without stepping Box2D. The heading is kept in
-///   double precision outside Box2D (a circle's contacts do not depend on it).
-/// - Collision: a contact between the robot and a wall reported by Box2D
-///   (b2ContactListener::BeginContact) during a forward move: a hit on the way (Box2D's time of
-///   impact stops the robot at the wall), or a move that ends within the 1 cm skin Box2D gives
-///   every edge (kContactSkin). Box2D evaluates contacts at the start of each step, so after the
-///   last sub-step the contact manager's narrow phase is run once more where the move ended.
-///   The move stops at the first contact.
-/// - Goal: the robot's centre within the goal radius of the goal, tested after every Box2D
-///   sub-step of a forward move (the move stops there). A contact reported during that
-///   sub-step wins over the goal; ending within the skin of a wall inside the goal radius is a
-///   goal. Turns never reach the goal (a start within the goal radius is refused).
-///
-/// Sensors. n_rays rays from the robot's centre, each reading the closest wall hit, the ranges bit
-/// for bit those of b2World::RayCast over the wall fixtures (the robot's own skipped): the walls
-/// are tested with Box2D's b2EdgeShape::RayCast, found through a uniform grid of the walls built
-/// once per World, so a ray costs the same in a maze of 10 walls or of 10,000. Ray i points at
-/// angle_min + i * angle_increment from the heading: over a full circle (fov = 2 pi) angle_min =
-/// -pi and angle_increment = 2 pi / n, so with 16 rays ray 8 looks straight ahead, ray 0 straight
-/// back, ray 12 left; over a smaller fov, angle_min = -fov / 2 and angle_increment = fov / (n - 1)
-/// (both ends included). An echo reads the true distance plus N(0, range_noise_sigma²), clamped to
-/// [0, range_max]; a ray that hits nothing reads exactly range_max.
-///
-/// Odometry. The standard odometry motion model (Thrun, Burgard & Fox, Probabilistic Robotics,
-/// table 5.6): the true motion is split into rot1, trans, rot2, each gets zero-mean Gaussian
-/// noise of variance  a1 rot1² + a2 trans²,  a3 trans² + a4 (rot1² + rot2²),  a1 rot2² + a2 trans²
-/// (rotations folded into [0, pi/2] as in ROS amcl, so that moving backwards is not "large
-/// rotation"), and the noisy motion is reported as an increment in the previous robot frame.
-/// A motion shorter than 1e-9 m has rot1 = 0 (a pure turn).
-///
-/// Randomness. Every random draw (start choice, range noise, odometry noise) comes from the
-/// world's std::mt19937_64, seeded by the caller. reset(seed) reseeds, so it returns the world to
-/// the state of a freshly built World(maze, params, seed): the same seed and the same actions
-/// give the same observations, bit for bit (same build: std::normal_distribution is the standard
-/// library's). Every reset replaces the robot's body (no contact or solver state survives an
-/// episode); the walls' static body is built once per World. What Box2D keeps of earlier
-/// episodes (its broad-phase tree, allocators) does not reach the physics: the robot's contacts
-/// are created in the walls' creation order and carry no impulse from before, so an episode
-/// depends on its start, actions and generator state alone (a long-lived World and a new one
-/// loaded from its checkpoint step alike: tests/cpp/test_world.cpp, WorldLarge).
-///
-/// Precision. Box2D computes in single precision: positions and ranges carry float rounding
-/// (~1e-7 relative); mazes must lie within kMaxCoordinate of the origin.
+/// simulated with Box2D 2.4, with range sensors, noisy odometry and the task's rewards. Forward
+/// drives the robot forward_step along its heading in `substeps` Box2D steps and stops at the
+/// first wall contact (collision) or inside the goal radius (goal); a turn changes the heading
+/// by exactly turn_angle. n_rays rays read the closest wall (Box2D's ray casts, through a grid of
+/// the walls) plus Gaussian noise; odometry follows the standard odometry motion model. Every
+/// draw comes from one seeded std::mt19937_64: the same seed and actions give the same
+/// observations, bit for bit. Box2D computes in single precision (mazes within kMaxCoordinate).
+/// The model in full: docs/notes/core.md §4.
 
 #include <cstdint>
 #include <iosfwd>
@@ -86,7 +41,7 @@ struct WorldParams {
   double robot_radius = kDefaultRobotRadius;
   /// Robot mass, kg, in [1e-6, 1e6]. Only matters in contacts: the base is velocity-controlled.
   double robot_mass = 10.0;
-  /// Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/design.md §8.
+  /// Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/notes.md §8.
   double forward_step = 0.50;
   /// Heading change of one turn, radians, in (0, pi]. The paper: 90 degrees.
   double turn_angle = 1.57079632679489661923;
@@ -112,9 +67,9 @@ struct WorldParams {
   /// Standard deviation of the Gaussian range noise, metres, in [0, 10000].
   double range_noise_sigma = 0.01;
 
-  // ---- odometry noise (standard odometry motion model; variances, see the file comment).
+  // ---- odometry noise (standard odometry motion model, docs/notes/core.md §4; variances).
   // The defaults give ~2% (1 sigma) on distance and on turn angle, and 0.01 rad of heading per
-  // 0.5 m move: docs/design.md §8 found ~2% drift learnable and ~5% not.
+  // 0.5 m move: docs/notes.md §8 found ~2% drift learnable and ~5% not.
   /// Rotation noise from rotation, rad² per rad² (>= 0).
   double odom_alpha1 = 0.0004;
   /// Rotation noise from translation, rad² per m² (>= 0).
@@ -127,7 +82,7 @@ struct WorldParams {
   // ---- task (docs/design.md §6). Terminal rewards replace the step's move or turn reward.
   /// Reward of a Forward action that neither collides nor reaches the goal (finite).
   double move_reward = -1.0;
-  /// Reward of a turn (finite). docs/design.md §8: free turns made the agent spin in place.
+  /// Reward of a turn (finite). docs/notes.md §8: free turns made the agent spin in place.
   double turn_reward = -1.0;
   /// Reward of the step that collides (finite).
   double collision_reward = -100.0;
@@ -141,6 +96,37 @@ struct WorldParams {
 
   /// Throws std::invalid_argument naming the first bad field and its value.
   void validate() const;
+
+  /// The struct's name, for messages ("WorldParams.<field> must be ...").
+  static constexpr const char* kName = "WorldParams";
+  /// Calls f(name, &WorldParams::field) for every field, in one order: the checkpoint's layout,
+  /// validate()'s messages and the Python properties follow it (every field listed: checked
+  /// at compile time where the list is used).
+  template <class F>
+  static constexpr void for_each_field(F&& f) {
+    f("robot_radius", &WorldParams::robot_radius);
+    f("robot_mass", &WorldParams::robot_mass);
+    f("forward_step", &WorldParams::forward_step);
+    f("turn_angle", &WorldParams::turn_angle);
+    f("forward_speed", &WorldParams::forward_speed);
+    f("substeps", &WorldParams::substeps);
+    f("velocity_iterations", &WorldParams::velocity_iterations);
+    f("position_iterations", &WorldParams::position_iterations);
+    f("n_rays", &WorldParams::n_rays);
+    f("fov", &WorldParams::fov);
+    f("range_max", &WorldParams::range_max);
+    f("range_noise_sigma", &WorldParams::range_noise_sigma);
+    f("odom_alpha1", &WorldParams::odom_alpha1);
+    f("odom_alpha2", &WorldParams::odom_alpha2);
+    f("odom_alpha3", &WorldParams::odom_alpha3);
+    f("odom_alpha4", &WorldParams::odom_alpha4);
+    f("move_reward", &WorldParams::move_reward);
+    f("turn_reward", &WorldParams::turn_reward);
+    f("collision_reward", &WorldParams::collision_reward);
+    f("goal_reward", &WorldParams::goal_reward);
+    f("goal_radius", &WorldParams::goal_radius);
+    f("max_steps", &WorldParams::max_steps);
+  }
 };
 
 /// What one reset or step observed.
@@ -158,7 +144,10 @@ struct RayLayout {
   double angle_min = 0.0;        ///< radians, relative to the heading
   double angle_increment = 0.0;  ///< radians
 };
-/// The ray layout of WorldParams (see the file comment).
+/// The ray layout of WorldParams: ray i points at angle_min + i * angle_increment from the
+/// heading. Over a full circle (fov = 2 pi) angle_min = -pi and angle_increment = 2 pi / n (16
+/// rays: ray 8 straight ahead, ray 0 straight back, ray 12 left); over a smaller fov, angle_min
+/// = -fov / 2 and angle_increment = fov / (n - 1) (both ends included).
 RayLayout ray_layout(int n_rays, double fov);
 
 /// The maze world. Not copyable (it owns a b2World); movable (a moved-from World may only be
@@ -227,7 +216,10 @@ class World {
 
  private:
   struct Impl;
-  static void save_payload(const Impl& m, std::ostream& os);  // the checkpoint's payload
+  struct State;             // what a checkpoint holds (cpp/src/world_state.hpp)
+  State state() const;      // a copy of it
+  void set_state(State s);  // puts it back, the robot where it says
+  static void save_payload(const State& s, std::ostream& os);  // the checkpoint's payload
   std::unique_ptr<Impl> impl_;
 };
 
