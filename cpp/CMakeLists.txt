@@ -13,6 +13,7 @@ add_library(gtsom_nav_core STATIC
   src/grid_mapper/params.cpp
   src/grid_mapper/grid.cpp
   src/grid_mapper/scan_to_map.cpp
+  src/grid_mapper/reference_points.cpp
   src/grid_mapper/icp_slam.cpp
   src/grid_mapper/mcl.cpp
   src/grid_mapper/mapper.cpp

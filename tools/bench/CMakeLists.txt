@@ -15,3 +15,6 @@ target_link_libraries(bench_state_spaces PRIVATE gtsom_nav::core gtsom_nav_detai
 # WorldBatch's thread pool against a std::thread per chunk per step (issue 15, bar 5).
 add_executable(bench_world_batch bench_world_batch.cpp)
 target_link_libraries(bench_world_batch PRIVATE gtsom_nav::core gtsom_nav_warnings Threads::Threads)
+# The agent on a real building, per stage (issue 30): needs a maze from export_maze.py.
+add_executable(bench_building bench_building.cpp)
+target_link_libraries(bench_building PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)

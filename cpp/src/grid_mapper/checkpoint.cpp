@@ -257,6 +257,7 @@ GridMapper GridMapper::load(std::istream& is) {
     switch (params.mode) {
       case LocalizationMode::scan_to_map: {
         read_points(in, m.reference, "reference points");
+        m.reference.reindex();
         const auto n = io::read_pod<std::uint64_t>(in, "cell echoes");
         if (n > payload.size() / 33) io::corrupt("count of cell echoes");
         m.cell_hits.reserve(static_cast<std::size_t>(n));

@@ -84,6 +84,48 @@ class Grid : public mrpt::maps::COccupancyGridMap2D {
   void load_state(std::istream& is, const char* what);
 };
 
+/// scan_to_map's reference: a points map (MRPT's CSimplePointsMap, what CICP matches against)
+/// that finds each scan point's nearest reference point through a grid of buckets instead of
+/// MRPT's k-d tree. MRPT rebuilds its tree over every point whenever a point is added, which
+/// the reference does at almost every step: on a building that rebuild and the tree's search
+/// were nine tenths of a step. Here a point enters its bucket in O(1), and a query visits the
+/// buckets within its correspondence distance, nearest rings first. The answer is the same
+/// nearest point (float distances computed as MRPT's tree does; exact ties may pick another of
+/// the equals), so CICP's iterations, goodness and covariance are MRPT's own.
+/// Add points with add() or after clear()/load only through reindex(): the buckets must hold
+/// every point.
+class ReferencePoints : public mrpt::maps::CSimplePointsMap {
+ public:
+  /// `bucket` is the side of a bucket, metres (> 0).
+  void set_bucket_size(double bucket);
+  void add(float x, float y);
+  void reset();
+  /// Rebuilds the buckets from the points (after a checkpoint's points were read).
+  void reindex();
+  void determineMatching2D(const mrpt::maps::CMetricMap* other,
+                           const mrpt::poses::CPose2D& other_pose,
+                           mrpt::tfest::TMatchingPairList& correspondences,
+                           const mrpt::maps::TMatchingParams& params,
+                           mrpt::maps::TMatchingExtraResults& extra) const override;
+
+ private:
+  void index_point(std::uint32_t i);
+  void grow_to(float x, float y);
+  /// The nearest point to (qx, qy) closer than `limit` metres: its index and float squared
+  /// distance; -1 when none.
+  std::int64_t nearest(float qx, float qy, double limit, float& d2) const;
+
+  double bucket_ = 0.2;
+  double ox_ = 0.0, oy_ = 0.0;  // lower-left corner of bucket (0, 0), metres
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::int32_t> head_;  // per bucket: the last point entered, or -1
+  std::vector<std::int32_t> next_;  // per point: the previous point of its bucket, or -1
+  // The bounding box of the points as MRPT's boundingBox() computes it (maxima start at the
+  // smallest positive float, minima at the largest), kept as points enter.
+  float min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0;
+  mutable std::vector<float> local_x_, local_y_;  // the scan at the pose: scratch space
+};
+
 /// MRPT's particle filter draws from the process-wide generator. Each mapper reseeds it from
 /// its own generator before every filter call, under this lock, so two mappers never see
 /// each other's draws (the results depend only on each mapper's own seed and inputs).
@@ -173,7 +215,7 @@ struct GridMapper::Impl {
   std::unique_ptr<grid_mapper::IcpSlam> icp;
 
   // ScanToMap: the occupied cells of `grid` as points, keyed by global cell coordinates.
-  mrpt::maps::CSimplePointsMap reference;
+  grid_mapper::ReferencePoints reference;
   struct CellHits {
     std::int64_t key = 0;       // cell_key() of the cell
     double sx = 0.0, sy = 0.0;  // sum of echo positions in the cell, metres

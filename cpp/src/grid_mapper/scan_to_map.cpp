@@ -26,6 +26,8 @@ void grid_mapper::set_icp_options(mrpt::slam::CICP& icp, const GridMapperParams&
 void GridMapper::Impl::configure_scan_to_map() {
   set_icp_options(matcher, params);
   reference.insertionOptions.isPlanarMap = true;
+  // Buckets of at least the first correspondence distance: most queries end in the first ring.
+  reference.set_bucket_size(std::max(2.0 * params.resolution, params.icp_threshold_dist));
 }
 
 std::int64_t GridMapper::Impl::cell_key(int cx, int cy) const {
@@ -73,20 +75,18 @@ void GridMapper::Impl::update_reference(const RangeScan& s, const Pose2D& at) {
     ++h.n;
     if (!h.in_reference && cell_occupied(cx, cy)) {
       h.in_reference = true;
-      reference.insertPointFast(static_cast<float>(h.sx / h.n), static_cast<float>(h.sy / h.n),
-                                0.0f);
+      reference.add(static_cast<float>(h.sx / h.n), static_cast<float>(h.sy / h.n));
       added = true;
     }
   }
   // Every so often, rebuild: means move as echoes accumulate, and cells may turn free.
   if (++steps_since_rebuild >= params.icp_reference_rebuild_interval) {
     steps_since_rebuild = 0;
-    reference.clear();
+    reference.reset();
     for (auto& h : cell_hits) {
       const double mx = h.sx / h.n, my = h.sy / h.n;
       h.in_reference = cell_occupied(grid.x2idx(mx), grid.y2idx(my));
-      if (h.in_reference)
-        reference.insertPointFast(static_cast<float>(mx), static_cast<float>(my), 0.0f);
+      if (h.in_reference) reference.add(static_cast<float>(mx), static_cast<float>(my));
     }
     added = true;
   }

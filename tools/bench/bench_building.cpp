@@ -1,0 +1,275 @@
+// The agent on a real building: the `faculty` preset (181 rays over 180 deg to 20 m, 0.1 m
+// cells, the "working" agent) at steps per second, and what each stage of a step costs.
+//
+// Usage: bench_building MAZE_FILE [episodes] [seed] [mode] [every]
+//   MAZE_FILE: written by tools/bench/export_maze.py (the C++ side cannot read a ROS map):
+//     python tools/bench/export_maze.py faculty /tmp/faculty.maze
+//   mode: a mapper mode (default scan_to_map, the preset's); every: print the per-step cost of
+//   every this many episodes (default 10).
+//
+// Two runs of the same agent, same seed:
+//  1. Agent::run, timed whole: the steps/s a user gets (the figure of the bars).
+//  2. The same loop written out here from the Agent's parts (World, Gtsom, GridMapper,
+//     StateSpace, QLearner, in the order of Agent::step), each call timed. It must take the
+//     same steps as run 1 (checked: the benchmark says so, and fails if not), so its stage
+//     costs are the Agent's. The mapper's update is split into map insertion and the rest
+//     (scan matching and its reference) by a second mapper in ground_truth mode fed the same
+//     scans at the true poses: its update is an insertion and nothing else.
+// The params are the `faculty` preset's, written out below: the fields where it differs from
+// the structs' defaults (python: Config.preset("faculty") against Config.builtin()).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gtsom_nav/agent.hpp"
+#include "gtsom_nav/scan_reduction.hpp"
+
+namespace {
+
+using namespace gtsom_nav;
+using Clock = std::chrono::steady_clock;
+
+double read_hex(std::istream& is) {
+  std::string s;
+  is >> s;
+  return std::strtod(s.c_str(), nullptr);
+}
+
+Maze read_maze(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::string key, name, hash;
+  f >> key >> name >> key >> hash;
+  Goal goal;
+  f >> key;
+  goal.x = read_hex(f);
+  goal.y = read_hex(f);
+  goal.radius = read_hex(f);
+  std::size_t n = 0;
+  f >> key >> n;
+  std::vector<Pose2D> starts(n);
+  for (auto& s : starts) {
+    s.x = read_hex(f);
+    s.y = read_hex(f);
+    s.theta = read_hex(f);
+  }
+  f >> key >> n;
+  std::vector<Segment> walls(n);
+  for (auto& w : walls) {
+    w.a.x() = read_hex(f);
+    w.a.y() = read_hex(f);
+    w.b.x() = read_hex(f);
+    w.b.y() = read_hex(f);
+  }
+  if (!f) throw std::runtime_error(path + ": truncated");
+  Maze maze(std::move(walls), std::move(starts), goal, name);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(maze.content_hash()));
+  if (hash != buf) throw std::runtime_error(path + ": content hash differs from the exporter's");
+  return maze;
+}
+
+AgentParams faculty_params(std::uint64_t seed, LocalizationMode mode) {
+  AgentParams p;
+  p.seed = seed;
+  p.world.n_rays = 181;
+  p.world.fov = 3.141592653589793;
+  p.world.range_max = 20.0;
+  p.world.max_steps = 1500;
+  p.mapper.resolution = 0.10;
+  p.mapper.mode = mode;
+  p.state_space.anchor = AnchorMode::position_heading;
+  p.state_space.inherit_values = true;
+  p.state_space.inherit_radius = 0.6;
+  p.state_space.inherit_scope = InheritScope::same_group;
+  p.state_space.unit_prior = true;
+  p.gtsom_input.sectors = 16;
+  p.gtsom_input.clip_range = 8.0;
+  return p;
+}
+
+enum Stage { kAct, kWorld, kGtsom, kMatch, kInsert, kIdentify, kLearn, kStages };
+const char* kStageNames[kStages] = {"action choice",  "world (rays)",    "GTSOM",
+                                    "scan matching",  "map insertion",   "state identification",
+                                    "learning"};
+
+struct Timer {
+  Clock::time_point t = Clock::now();
+  double lap() {
+    const auto now = Clock::now();
+    const double us = std::chrono::duration<double, std::micro>(now - t).count();
+    t = now;
+    return us;
+  }
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(pos);
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_building MAZE_FILE [episodes] [seed] [mode] [every]\n");
+    return 2;
+  }
+  const Maze maze = read_maze(argv[1]);
+  const int episodes = argc > 2 ? std::atoi(argv[2]) : 8;
+  const std::uint64_t seed = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 5;
+  const LocalizationMode mode =
+      argc > 4 ? localization_mode_from_string(argv[4]) : LocalizationMode::scan_to_map;
+  const int every = argc > 5 ? std::max(1, std::atoi(argv[5])) : 10;
+  const AgentParams params = faculty_params(seed, mode);
+
+  // ---- 1. the Agent, timed whole -----------------------------------------------------------
+  std::vector<EpisodeRecord> records;
+  double agent_s = 0.0;
+  std::int64_t agent_steps = 0;
+  {
+    const auto t0 = Clock::now();
+    Agent agent(maze, params);
+    records = agent.run(episodes);
+    agent_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    agent_steps = agent.total_steps();
+  }
+  std::vector<double> ates;
+  int goals = 0;
+  for (const auto& r : records) {
+    if (std::isfinite(r.ate)) ates.push_back(r.ate);
+    goals += r.outcome == Outcome::goal;
+  }
+  std::printf("faculty, mapper %s, seed %llu, %d episodes, %lld steps, %d goals\n",
+              to_string(mode).c_str(), static_cast<unsigned long long>(seed), episodes,
+              static_cast<long long>(agent_steps), goals);
+  std::printf("Agent::run: %.2f s, %.0f steps/s, %.1f us/step (construction included)\n", agent_s,
+              static_cast<double>(agent_steps) / agent_s,
+              1e6 * agent_s / static_cast<double>(agent_steps));
+  std::printf("episode ATE: median %.4f m, 95th percentile %.4f m, max %.4f m\n",
+              quantile(ates, 0.5), quantile(ates, 0.95), quantile(ates, 1.0));
+
+  // ---- 2. the same loop from the parts, each stage timed --------------------------------------
+  World world(maze, params.world, component_seed(seed, 1));
+  Gtsom gtsom(params.gtsom_input.input_dim(params.world.n_rays), params.gtsom);
+  GridMapper mapper(params.mapper, component_seed(seed, 2));
+  GridMapperParams gt_params = params.mapper;
+  gt_params.mode = LocalizationMode::ground_truth;
+  const bool split = mode != LocalizationMode::ground_truth;
+  GridMapper shadow(gt_params, 0);  // insertion only, at the true poses
+  std::unique_ptr<StateSpace> space = make_state_space(params.state_space);
+  QLearner learner(params.q_learning, component_seed(seed, 3));
+  std::vector<double> inputs(static_cast<std::size_t>(params.gtsom_input.input_dim(181)));
+  const double clip = params.gtsom_input.clip_range;
+  const bool want_group = needs_winner_group(params.state_space);
+  StateQuery query;
+  StateObservation obs;
+  double total[kStages] = {};
+  std::int64_t steps = 0;
+  bool same = true;
+
+  // observe(): GTSOM, mapper, state identification (Agent::Impl::observe without the frontier
+  // bonus, which the preset leaves off, and without unit priors, which act only after a move).
+  auto observe = [&](const WorldStep& ws, bool start, double* acc) {
+    Timer t;
+    reduce_ranges(ws.scan.ranges.data(), static_cast<int>(ws.scan.ranges.size()),
+                  params.gtsom_input.sectors, clip, inputs.data());
+    const GtsomStep g = gtsom.step(inputs.data());
+    acc[kGtsom] += t.lap();
+    for (UnitId unit : g.removed) learner.remove_states(space->remove_unit(unit));
+    acc[kIdentify] += t.lap();
+    if (start) {
+      mapper.reset_episode(ws.true_pose, &ws.scan);
+      acc[kMatch] += t.lap();
+      if (split) shadow.reset_episode(ws.true_pose, &ws.scan);
+      acc[kInsert] += t.lap();
+    } else {
+      mapper.update(ws.scan, ws.odometry, &ws.true_pose);
+      acc[kMatch] += t.lap();
+      if (split) shadow.update(ws.scan, ws.odometry, &ws.true_pose);
+      acc[kInsert] += t.lap();
+    }
+    query.winner = g.winner;
+    query.pose = mapper.pose();
+    if (want_group) gtsom.group_of(g.winner, query.winner_group);
+    obs = space->identify(query);
+    if (obs.is_new) learner.add_state(obs.state, obs.inherit_from, obs.frontier);
+    acc[kIdentify] += t.lap();
+  };
+
+  std::printf("\n%8s %7s %9s %8s", "episode", "steps", "us/step", "states");
+  for (int s = 0; s < kStages; ++s) std::printf(" %9.9s", kStageNames[s]);
+  std::printf("\n");
+  const auto t_all = Clock::now();
+  for (int e = 0; e < episodes; ++e) {
+    double acc[kStages] = {};
+    const auto t_ep = Clock::now();
+    {
+      const WorldStep& ws = world.reset();
+      gtsom.reset_memory();
+      learner.reset_episode();
+      observe(ws, true, acc);
+    }
+    int ep_steps = 0;
+    for (;;) {
+      Timer t;
+      const int action = learner.act(obs.state);
+      acc[kAct] += t.lap();
+      const WorldStep& ws = world.step(static_cast<Action>(action));
+      acc[kWorld] += t.lap();
+      ++ep_steps;
+      observe(ws, false, acc);
+      t.lap();
+      learner.observe_reward(ws.reward);
+      if (ws.outcome == Outcome::goal || ws.outcome == Outcome::collision) {
+        learner.end_episode(true);
+      } else if (ws.outcome == Outcome::timeout) {
+        learner.end_episode(false, obs.state);
+      }
+      acc[kLearn] += t.lap();
+      if (ws.outcome != Outcome::running) break;
+    }
+    learner.remove_states(space->forget_idle());
+    const double ep_us = std::chrono::duration<double, std::micro>(Clock::now() - t_ep).count();
+    if (ep_steps != records[static_cast<std::size_t>(e)].steps) same = false;
+    steps += ep_steps;
+    // The shadow's insertion is not part of the agent's step: take it out of the total.
+    const double agent_us = ep_us - acc[kInsert];
+    // The agent's own mapper update holds the insertion too: kMatch is the rest.
+    if (split) acc[kMatch] = std::max(0.0, acc[kMatch] - acc[kInsert]);
+    for (int s = 0; s < kStages; ++s) total[s] += acc[s];
+    if ((e + 1) % every == 0 || e == 0 || e + 1 == episodes) {
+      std::printf("%8d %7d %9.1f %8d", e + 1, ep_steps, agent_us / ep_steps, space->n_states());
+      for (int s = 0; s < kStages; ++s) std::printf(" %9.1f", acc[s] / ep_steps);
+      std::printf("\n");
+    }
+  }
+  const double all_s = std::chrono::duration<double>(Clock::now() - t_all).count();
+  double stage_sum = 0.0;
+  for (double v : total) stage_sum += v;
+  std::printf("\nper step over the run (us), the parts' loop (%lld steps, %s the Agent's):\n",
+              static_cast<long long>(steps), same ? "the same as" : "NOT the same as");
+  for (int s = 0; s < kStages; ++s) {
+    if (!split && s == kInsert) continue;
+    std::printf("  %-22s %9.1f\n", s == kMatch && !split ? "mapper update" : kStageNames[s],
+                total[s] / static_cast<double>(steps));
+  }
+  // After the split the stages add up to the agent's step (the shadow's insertion counted
+  // once, as the agent's own insertion); the wall time holds the shadow's on top.
+  const double shadow_us = split ? total[kInsert] : 0.0;
+  std::printf("  %-22s %9.1f  (wall time less the shadow mapper: %.1f)\n", "step, sum of stages",
+              stage_sum / static_cast<double>(steps),
+              (1e6 * all_s - shadow_us) / static_cast<double>(steps));
+  return same ? 0 : 1;
+}
