@@ -36,6 +36,9 @@ class WallGrid {
     // the margin covers that many times over, so a wall is listed in every cell a hit on it
     // can be computed in.
     margin_ = 0.02 + 1e-6 * extent;
+    // Distance from a ray's line, metres, beyond which a wall's end counts as off the line in
+    // cast()'s side test: over 100 times the float rounding of the coordinates (~6e-8 of them).
+    side_margin_ = 1e-3 + 1e-5 * extent;
     lo_x -= 2 * margin_;
     lo_y -= 2 * margin_;
     hi_x += 2 * margin_;
@@ -95,12 +98,28 @@ class WallGrid {
     input.p2 = p2;
     input.maxFraction = 1.0f;
     bool hit = false;
+    // The ray in the walls' body frame, in double, for the side test below.
+    const double qx = double(p1.x) - xf_.p.x, qy = double(p1.y) - xf_.p.y;
+    const double c = xf_.q.c, s = xf_.q.s;
+    const double lx = c * qx + s * qy, ly = -s * qx + c * qy;  // p1 in the body frame
+    const double ldx = c * dx + s * dy, ldy = -s * dx + c * dy;
+    const double side_margin = side_margin_ * std::sqrt(ldx * ldx + ldy * ldy);
     for (;;) {
       const std::size_t c = std::size_t(iy) * nx_ + ix;
       for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
         const std::uint32_t i = ids_[k];
         if (stamp_[i] == query_) continue;
         stamp_[i] = query_;
+        // Both ends of the wall well to one side of the ray's line: Box2D cannot report a hit
+        // (its intersection lies off the wall by more than its float rounding can carry, at
+        // any angle: both scale with 1 / sin of the angle between wall and ray). Skipping
+        // its call changes no range.
+        const b2Vec2& v1 = edges_[i].m_vertex1;
+        const b2Vec2& v2 = edges_[i].m_vertex2;
+        const double s1 = ldx * (double(v1.y) - ly) - ldy * (double(v1.x) - lx);
+        const double s2 = ldx * (double(v2.y) - ly) - ldy * (double(v2.x) - lx);
+        if ((s1 > side_margin && s2 > side_margin) || (s1 < -side_margin && s2 < -side_margin))
+          continue;
         b2RayCastOutput out;
         // A wall farther than the closest hit so far is rejected inside, as in b2World.
         if (edges_[i].b2EdgeShape::RayCast(&out, input, xf_, 0)) {
@@ -162,7 +181,7 @@ class WallGrid {
 
   std::vector<b2EdgeShape> edges_;
   b2Transform xf_;
-  double x0_ = 0, y0_ = 0, cell_ = 1, margin_ = 0.02;
+  double x0_ = 0, y0_ = 0, cell_ = 1, margin_ = 0.02, side_margin_ = 1e-3;
   int nx_ = 1, ny_ = 1;
   std::vector<std::uint32_t> start_, ids_;  // cell c lists ids_[start_[c] .. start_[c + 1])
   std::vector<std::uint32_t> stamp_;        // query_ when the wall was last tested

@@ -253,9 +253,9 @@ std::string load_error(const std::string& bytes) {
 // u64 checksum.
 constexpr std::size_t kVersionAt = 4 + 11;
 constexpr std::size_t kPayloadAt = kVersionAt + 4 + 8;
-// In the payload: the mode (1 byte), the 29 other parameters (228 bytes), then the length of
+// In the payload: the mode (1 byte), the 30 other parameters (232 bytes), then the length of
 // the generator's state.
-constexpr std::size_t kRngLengthAt = 1 + 228;
+constexpr std::size_t kRngLengthAt = 1 + 232;
 
 // Replaces the payload's bytes at `at` and re-seals the checksum: a stream whose framing is
 // intact but whose contents are not.
@@ -333,19 +333,19 @@ TEST(GridMapperCheckpoint, ForeignStreamsAreRefused) {
 
 TEST(GridMapperCheckpoint, FutureVersionsAreRefused) {
   std::string bytes = small_checkpoint();
-  const std::uint32_t v4 = 4;
-  bytes.replace(kVersionAt, 4, std::string(reinterpret_cast<const char*>(&v4), 4));
+  const std::uint32_t v5 = 5;
+  bytes.replace(kVersionAt, 4, std::string(reinterpret_cast<const char*>(&v5), 4));
   const std::string msg = load_error(bytes);
-  EXPECT_NE(msg.find("format version 4"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("reads version 3 only"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("format version 5"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("reads version 4 only"), std::string::npos) << msg;
 }
 
 TEST(GridMapperCheckpoint, OlderVersionsAreRefused) {
   std::string bytes = small_checkpoint();
-  const std::uint32_t v2 = 2;
-  bytes.replace(kVersionAt, 4, std::string(reinterpret_cast<const char*>(&v2), 4));
+  const std::uint32_t v3 = 3;
+  bytes.replace(kVersionAt, 4, std::string(reinterpret_cast<const char*>(&v3), 4));
   const std::string msg = load_error(bytes);
-  EXPECT_NE(msg.find("format version 2; this build reads version 3 only"), std::string::npos)
+  EXPECT_NE(msg.find("format version 3; this build reads version 4 only"), std::string::npos)
       << msg;
 }
 

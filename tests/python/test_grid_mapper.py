@@ -550,8 +550,8 @@ def test_foreign_checkpoints_raise():
 
 def test_future_version_raises():
     data = bytearray(small_checkpoint())
-    data[VERSION_AT : VERSION_AT + 4] = struct.pack("<I", 4)
-    with pytest.raises(RuntimeError, match=r"format version 4; this build reads version 3 only"):
+    data[VERSION_AT : VERSION_AT + 4] = struct.pack("<I", 5)
+    with pytest.raises(RuntimeError, match=r"format version 5; this build reads version 4 only"):
         GridMapper.from_bytes(bytes(data))
 
 

@@ -1,14 +1,14 @@
 // The agent on a real building: the `faculty` preset (181 rays over 180 deg to 20 m, 0.1 m
 // cells, the "working" agent) at steps per second, and what each stage of a step costs.
 //
-// Usage: bench_building MAZE_FILE [episodes] [seed] [mode] [every]
+// Usage: bench_building MAZE_FILE [episodes] [seed] [mode] [every] [icp_decimation]
 //   MAZE_FILE: written by tools/bench/export_maze.py (the C++ side cannot read a ROS map):
 //     python tools/bench/export_maze.py faculty /tmp/faculty.maze
 //   mode: a mapper mode (default scan_to_map, the preset's); every: print the per-step cost of
 //   every this many episodes (default 10).
 //
 // Two runs of the same agent, same seed:
-//  1. Agent::run, timed whole: the steps/s a user gets (the figure of the bars).
+//  1. Agent::run, timed whole (thread CPU time, and wall time): the steps/s a user gets.
 //  2. The same loop written out here from the Agent's parts (World, Gtsom, GridMapper,
 //     StateSpace, QLearner, in the order of Agent::step), each call timed. It must take the
 //     same steps as run 1 (checked: the benchmark says so, and fails if not), so its stage
@@ -19,6 +19,7 @@
 // the structs' defaults (python: Config.preset("faculty") against Config.builtin()).
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -84,6 +85,7 @@ AgentParams faculty_params(std::uint64_t seed, LocalizationMode mode) {
   p.world.range_max = 20.0;
   p.world.max_steps = 1500;
   p.mapper.resolution = 0.10;
+  p.mapper.icp_decimation = 3;
   p.mapper.mode = mode;
   p.state_space.anchor = AnchorMode::position_heading;
   p.state_space.inherit_values = true;
@@ -100,11 +102,19 @@ const char* kStageNames[kStages] = {"action choice",  "world (rays)",    "GTSOM"
                                     "scan matching",  "map insertion",   "state identification",
                                     "learning"};
 
+// Time on this thread's CPU clock: on a machine shared with other work, wall time counts the
+// waits for a core too (the machine here often runs several times more jobs than cores).
+double cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Timer {
-  Clock::time_point t = Clock::now();
+  double t = cpu_us();
   double lap() {
-    const auto now = Clock::now();
-    const double us = std::chrono::duration<double, std::micro>(now - t).count();
+    const double now = cpu_us();
+    const double us = now - t;
     t = now;
     return us;
   }
@@ -123,7 +133,7 @@ double quantile(std::vector<double> v, double q) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_building MAZE_FILE [episodes] [seed] [mode] [every]\n");
+    std::fprintf(stderr, "usage: bench_building MAZE_FILE [episodes] [seed] [mode] [every] [icp_decimation]\n");
     return 2;
   }
   const Maze maze = read_maze(argv[1]);
@@ -132,16 +142,21 @@ int main(int argc, char** argv) {
   const LocalizationMode mode =
       argc > 4 ? localization_mode_from_string(argv[4]) : LocalizationMode::scan_to_map;
   const int every = argc > 5 ? std::max(1, std::atoi(argv[5])) : 10;
-  const AgentParams params = faculty_params(seed, mode);
+  AgentParams params = faculty_params(seed, mode);
+  if (argc > 6) params.mapper.icp_decimation = static_cast<unsigned>(std::atoi(argv[6]));
 
   // ---- 1. the Agent, timed whole -----------------------------------------------------------
   std::vector<EpisodeRecord> records;
-  double agent_s = 0.0;
+  double agent_s = 0.0, agent_cpu_s = 0.0, build_cpu_s = 0.0;
   std::int64_t agent_steps = 0;
   {
     const auto t0 = Clock::now();
+    const double c0 = cpu_us();
     Agent agent(maze, params);
+    const double c1 = cpu_us();
     records = agent.run(episodes);
+    agent_cpu_s = 1e-6 * (cpu_us() - c1);
+    build_cpu_s = 1e-6 * (c1 - c0);
     agent_s = std::chrono::duration<double>(Clock::now() - t0).count();
     agent_steps = agent.total_steps();
   }
@@ -151,12 +166,15 @@ int main(int argc, char** argv) {
     if (std::isfinite(r.ate)) ates.push_back(r.ate);
     goals += r.outcome == Outcome::goal;
   }
-  std::printf("faculty, mapper %s, seed %llu, %d episodes, %lld steps, %d goals\n",
-              to_string(mode).c_str(), static_cast<unsigned long long>(seed), episodes,
+  std::printf("faculty, mapper %s (icp_decimation %u), seed %llu, %d episodes, %lld steps, %d goals\n",
+              to_string(mode).c_str(), params.mapper.icp_decimation,
+              static_cast<unsigned long long>(seed), episodes,
               static_cast<long long>(agent_steps), goals);
-  std::printf("Agent::run: %.2f s, %.0f steps/s, %.1f us/step (construction included)\n", agent_s,
-              static_cast<double>(agent_steps) / agent_s,
-              1e6 * agent_s / static_cast<double>(agent_steps));
+  std::printf("Agent::run, CPU time: %.0f steps/s, %.1f us/step (the Agent's construction: %.3f s)\n",
+              static_cast<double>(agent_steps) / agent_cpu_s,
+              1e6 * agent_cpu_s / static_cast<double>(agent_steps), build_cpu_s);
+  std::printf("Agent::run, wall time with construction: %.2f s, %.0f steps/s\n", agent_s,
+              static_cast<double>(agent_steps) / agent_s);
   std::printf("episode ATE: median %.4f m, 95th percentile %.4f m, max %.4f m\n",
               quantile(ates, 0.5), quantile(ates, 0.95), quantile(ates, 1.0));
 
@@ -211,10 +229,10 @@ int main(int argc, char** argv) {
   std::printf("\n%8s %7s %9s %8s", "episode", "steps", "us/step", "states");
   for (int s = 0; s < kStages; ++s) std::printf(" %9.9s", kStageNames[s]);
   std::printf("\n");
-  const auto t_all = Clock::now();
+  const double t_all = cpu_us();
   for (int e = 0; e < episodes; ++e) {
     double acc[kStages] = {};
-    const auto t_ep = Clock::now();
+    const double t_ep = cpu_us();
     {
       const WorldStep& ws = world.reset();
       gtsom.reset_memory();
@@ -241,7 +259,7 @@ int main(int argc, char** argv) {
       if (ws.outcome != Outcome::running) break;
     }
     learner.remove_states(space->forget_idle());
-    const double ep_us = std::chrono::duration<double, std::micro>(Clock::now() - t_ep).count();
+    const double ep_us = cpu_us() - t_ep;
     if (ep_steps != records[static_cast<std::size_t>(e)].steps) same = false;
     steps += ep_steps;
     // The shadow's insertion is not part of the agent's step: take it out of the total.
@@ -255,7 +273,7 @@ int main(int argc, char** argv) {
       std::printf("\n");
     }
   }
-  const double all_s = std::chrono::duration<double>(Clock::now() - t_all).count();
+  const double all_s = 1e-6 * (cpu_us() - t_all);
   double stage_sum = 0.0;
   for (double v : total) stage_sum += v;
   std::printf("\nper step over the run (us), the parts' loop (%lld steps, %s the Agent's):\n",
@@ -268,7 +286,7 @@ int main(int argc, char** argv) {
   // After the split the stages add up to the agent's step (the shadow's insertion counted
   // once, as the agent's own insertion); the wall time holds the shadow's on top.
   const double shadow_us = split ? total[kInsert] : 0.0;
-  std::printf("  %-22s %9.1f  (wall time less the shadow mapper: %.1f)\n", "step, sum of stages",
+  std::printf("  %-22s %9.1f  (CPU time less the shadow mapper: %.1f)\n", "step, sum of stages",
               stage_sum / static_cast<double>(steps),
               (1e6 * all_s - shadow_us) / static_cast<double>(steps));
   return same ? 0 : 1;

@@ -81,6 +81,12 @@ struct GridMapperParams {
   double icp_min_goodness = 0.5;
   /// Maximum ICP iterations per match (>= 1).
   unsigned int icp_max_iterations = 40;
+  /// ICP pairs one scan point in this many (MRPT's corresponding_points_decimation; the
+  /// offset turns at each shrinking of the thresholds, so every point takes part over a
+  /// match), in [1, 64]. A match's cost is proportional to the points paired: 1 suits the
+  /// simulator's 16 rays; a scanner of one ray per degree needs far fewer (MRPT's own
+  /// icp-slam_demo_classic.ini pairs one point in 5 of its 361).
+  unsigned int icp_decimation = 1;
   /// Initial correspondence distance, metres; shrunk by icp_alpha down to
   /// icp_smallest_threshold_dist as ICP converges. MRPT's default 0.75 m let scan points in
   /// unmapped parts of a corridor pair with the mapped end of it and drag the pose along.

@@ -110,7 +110,8 @@ constexpr const char* kTag = "GRID_MAPPER";
 // 2: one frame whose checksum covers the whole frame; the parameters in their field list's
 // order; icp_slam's own state instead of CMetricMapBuilderICP's private fields.
 // 3: GridMapperParams.max_map_size.
-constexpr std::uint32_t kVersion = 3;
+// 4: GridMapperParams.icp_decimation.
+constexpr std::uint32_t kVersion = 4;
 }  // namespace
 
 using namespace grid_mapper;

@@ -107,6 +107,7 @@ void GridMapperParams::validate() const {
   non_negative(&P::icp_points_fuse_distance, icp_points_fuse_distance);
   check(&P::icp_reference_rebuild_interval, icp_reference_rebuild_interval >= 1, "must be >= 1");
   check(&P::icp_heading_retries, icp_heading_retries <= 16, "must be <= 16");
+  check(&P::icp_decimation, icp_decimation >= 1 && icp_decimation <= 64, "must be in [1, 64]");
   non_negative(&P::odom_alpha1, odom_alpha1);
   non_negative(&P::odom_alpha2, odom_alpha2);
   non_negative(&P::odom_alpha3, odom_alpha3);

@@ -106,8 +106,17 @@ std::int64_t ReferencePoints::nearest(float qx, float qy, double limit, float& d
   if (fx < -reach || fy < -reach || fx > nx_ + reach || fy > ny_ + reach) return -1;
   const auto cx = static_cast<int>(std::floor(fx)), cy = static_cast<int>(std::floor(fy));
   const int kmax = static_cast<int>(std::ceil(reach));
+  const double edge = bucket_ * std::min(std::min(fx - cx, cx + 1 - fx), std::min(fy - cy, cy + 1 - fy));
+  // A bucket is searched unless the gap between it and the query already exceeds the best
+  // distance found or the limit (a margin for rounding: the distances are floats).
+  const double limit_sq = limit * limit * (1.0 + 1e-6) + 1e-12;
   auto visit = [&](int bx, int by) {
     if (bx < 0 || by < 0 || bx >= nx_ || by >= ny_) return;
+    const double gx = bx < cx ? fx - (bx + 1) : (bx > cx ? bx - fx : 0.0);
+    const double gy = by < cy ? fy - (by + 1) : (by > cy ? by - fy : 0.0);
+    const double gap_sq = (gx * gx + gy * gy) * bucket_ * bucket_;
+    if (gap_sq > limit_sq) return;
+    if (best >= 0 && gap_sq > static_cast<double>(best_d2) * (1.0 + 1e-6) + 1e-12) return;
     for (std::int32_t i = head_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nx_) +
                                 static_cast<std::size_t>(bx)];
          i >= 0; i = next_[static_cast<std::size_t>(i)]) {
@@ -135,9 +144,10 @@ std::int64_t ReferencePoints::nearest(float qx, float qy, double limit, float& d
         }
       }
     }
-    // Points in rings beyond k lie at least k buckets away (a margin for rounding).
-    const double ring = static_cast<double>(k) * bucket_;
-    if (ring > limit) break;
+    // Points in rings beyond k lie at least k buckets plus the query's distance to the edge
+    // of its own bucket away.
+    const double ring = static_cast<double>(k) * bucket_ + edge;
+    if (ring * ring > limit_sq) break;
     if (best >= 0 && ring * ring > static_cast<double>(best_d2) * (1.0 + 1e-6) + 1e-12) break;
   }
   d2 = best_d2;

@@ -18,7 +18,7 @@ void grid_mapper::set_icp_options(mrpt::slam::CICP& icp, const GridMapperParams&
   c.thresholdAng = params.icp_threshold_ang;
   c.ALFA = params.icp_alpha;
   c.smallestThresholdDist = params.icp_smallest_threshold_dist;
-  c.corresponding_points_decimation = 1;  // 16 rays: every point counts
+  c.corresponding_points_decimation = params.icp_decimation;
   icp.setMinLoggingLevel(mrpt::system::LVL_ERROR);
   icp.logging_enable_console_output = false;
 }

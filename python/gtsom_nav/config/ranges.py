@@ -85,6 +85,7 @@ RANGES: dict[str, tuple[Number, Number]] = {
     "mapper.icp_insertion_ang_distance": (0.0, 2 * _PI),  # radians
     "mapper.icp_points_fuse_distance": (0.0, 10_000.0),  # metres
     "mapper.icp_heading_retries": (0, 16),
+    "mapper.icp_decimation": (1, 64),
     "mapper.icp_reference_rebuild_interval": (1, 1_000_000_000),  # steps
     "mapper.odom_alpha1": (0.0, 100.0),  # variance ratios
     "mapper.odom_alpha2": (0.0, 100.0),
