@@ -143,6 +143,78 @@ bool needs_winner_group(const StateSpaceParams& params) {
 GtsomStateSpace::GtsomStateSpace(StateSpaceParams params) : params_(params) {
   params_.validate();
   params_.kind = StateSpaceKind::gtsom;
+  // 1% over the largest radius searched: a state within it of the pose lies in the 3 x 3
+  // cells around the pose's whatever the rounding of x / cell.
+  index_cell_ = 1.01 * std::max(params_.radius, params_.inherit_radius);
+  if (!(index_cell_ > 0.0)) index_cell_ = 1.0;
+}
+
+std::int64_t GtsomStateSpace::cell_of(double x, double y) const {
+  // Clamped to 32 bits a coordinate (past ~10^9 m every pose shares the edge cells: slower,
+  // still exact, as every candidate is checked).
+  auto axis = [this](double v) {
+    const double c = std::floor(v / index_cell_);
+    return static_cast<std::int64_t>(std::clamp(c, -2147483647.0, 2147483647.0));
+  };
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(axis(x)) << 32) ^
+                                   (static_cast<std::uint64_t>(axis(y)) & 0xffffffffULL));
+}
+
+void GtsomStateSpace::index_add(const Placed& s) {
+  const std::int64_t key = cell_of(s.pose.x, s.pose.y);
+  by_cell_[key].push_back(s);
+  by_unit_cell_[s.unit][key].push_back(s);
+}
+
+void GtsomStateSpace::index_remove(StateId id, UnitId unit, const Pose2D& pose) {
+  const std::int64_t key = cell_of(pose.x, pose.y);
+  auto drop = [id](std::vector<Placed>& v) {
+    v.erase(std::remove_if(v.begin(), v.end(), [id](const Placed& s) { return s.id == id; }),
+            v.end());
+  };
+  auto c = by_cell_.find(key);
+  if (c != by_cell_.end()) {
+    drop(c->second);
+    if (c->second.empty()) by_cell_.erase(c);
+  }
+  auto u = by_unit_cell_.find(unit);
+  if (u == by_unit_cell_.end()) return;
+  auto uc = u->second.find(key);
+  if (uc != u->second.end()) {
+    drop(uc->second);
+    if (uc->second.empty()) u->second.erase(uc);
+  }
+  if (u->second.empty()) by_unit_cell_.erase(u);
+}
+
+template <class Keep>
+StateId GtsomStateSpace::nearest(UnitId unit, const Pose2D& p, double radius, Keep&& keep) const {
+  const std::unordered_map<std::int64_t, std::vector<Placed>>* cells = &by_cell_;
+  if (unit >= 0) {
+    auto u = by_unit_cell_.find(unit);
+    if (u == by_unit_cell_.end()) return kNoState;
+    cells = &u->second;
+  }
+  StateId best = kNoState;
+  double best_d2 = 0.0;
+  const double fx = std::floor(p.x / index_cell_), fy = std::floor(p.y / index_cell_);
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const auto it = cells->find(cell_of((fx + dx + 0.5) * index_cell_, (fy + dy + 0.5) * index_cell_));
+      if (it == cells->end()) continue;
+      for (const Placed& s : it->second) {
+        const Anchor a{s.id, s.pose, 0};
+        if (!matches(a, p, radius) || !keep(s.unit)) continue;
+        const double ex = s.pose.x - p.x, ey = s.pose.y - p.y;
+        const double d2 = ex * ex + ey * ey;
+        if (best == kNoState || d2 < best_d2 || (d2 == best_d2 && s.id < best)) {
+          best = s.id;
+          best_d2 = d2;
+        }
+      }
+    }
+  }
+  return best;
 }
 
 bool GtsomStateSpace::matches(const Anchor& a, const Pose2D& p, double radius) const {
@@ -168,62 +240,40 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
         std::to_string(query.winner));
   }
   const Pose2D& p = query.pose;
-  auto squared_distance = [&p](const Anchor& a) {
-    const double dx = a.pose.x - p.x, dy = a.pose.y - p.y;
-    return dx * dx + dy * dy;
+  const auto any = [](UnitId) { return true; };
+  // Marks a state found as used (the forget_after clock); each unit's list ascends by id.
+  auto use = [this](StateId id, UnitId unit) {
+    auto& anchors = states_of_unit_.at(unit);
+    const auto it = std::lower_bound(anchors.begin(), anchors.end(), id,
+                                     [](const Anchor& a, StateId v) { return a.id < v; });
+    it->last_seen = ++calls_;
   };
 
-  // The nearest matching state of the winner; strict < keeps the older one on ties (each
-  // unit's list is in creation order).
-  auto own = states_of_unit_.find(query.winner);
-  if (own != states_of_unit_.end()) {
-    Anchor* best = nullptr;
-    double best_d2 = 0.0;
-    for (Anchor& a : own->second) {
-      if (!matches(a, p, params_.radius)) continue;
-      const double d2 = squared_distance(a);
-      if (best == nullptr || d2 < best_d2) {
-        best = &a;
-        best_d2 = d2;
-      }
-    }
-    if (best != nullptr) {
-      best->last_seen = ++calls_;
-      return {best->id, false, kNoState};
-    }
+  // The nearest matching state of the winner (ties to the older, smaller id).
+  const StateId own = nearest(query.winner, p, params_.radius, any);
+  if (own != kNoState) {
+    use(own, query.winner);
+    return {own, false, kNoState};
   }
+  auto in_group = [&](UnitId unit) {
+    return std::binary_search(query.winner_group.begin(), query.winner_group.end(), unit);
+  };
 
   // Else the nearest matching state of another unit of the group (ties to the older id).
   if (params_.share_in_group) {
-    Anchor* shared = nullptr;
-    double best_d2 = 0.0;
-    for (UnitId unit : query.winner_group) {
-      if (unit == query.winner) continue;
-      auto it = states_of_unit_.find(unit);
-      if (it == states_of_unit_.end()) continue;
-      for (Anchor& a : it->second) {
-        if (!matches(a, p, params_.radius)) continue;
-        const double d2 = squared_distance(a);
-        if (shared == nullptr || d2 < best_d2 || (d2 == best_d2 && a.id < shared->id)) {
-          shared = &a;
-          best_d2 = d2;
-        }
-      }
-    }
-    if (shared != nullptr) {
-      shared->last_seen = ++calls_;
-      return {shared->id, false, kNoState};
+    const StateId shared = nearest(-1, p, params_.radius, [&](UnitId unit) {
+      return unit != query.winner && in_group(unit);
+    });
+    if (shared != kNoState) {
+      use(shared, unit_of_state_.at(shared));
+      return {shared, false, kNoState};
     }
   }
 
   // A new state: first find what it inherits from (before it exists, so never itself). The
-  // states of every unit the scope allows are candidates; ties go to the smaller (older) id,
-  // whatever the map order.
+  // states of every unit the scope allows are candidates; ties go to the smaller (older) id.
   StateObservation obs{next_id_, true, kNoState};
   if (params_.inherit_values) {
-    auto in_group = [&](UnitId unit) {
-      return std::binary_search(query.winner_group.begin(), query.winner_group.end(), unit);
-    };
     auto allowed = [&](UnitId unit) {
       switch (params_.inherit_scope) {
         case InheritScope::any_unit:
@@ -237,40 +287,19 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
       }
       return false;
     };
-    double best_d2 = 0.0;
-    auto consider = [&](const std::vector<Anchor>& anchors) {
-      for (const Anchor& a : anchors) {
-        if (!matches(a, p, params_.inherit_radius)) continue;
-        const double d2 = squared_distance(a);
-        if (obs.inherit_from == kNoState || d2 < best_d2 ||
-            (d2 == best_d2 && a.id < obs.inherit_from)) {
-          obs.inherit_from = a.id;
-          best_d2 = d2;
-        }
-      }
-    };
-    if (params_.inherit_scope == InheritScope::same_unit_first && own != states_of_unit_.end()) {
-      consider(own->second);
+    if (params_.inherit_scope == InheritScope::same_unit_first) {
+      obs.inherit_from = nearest(query.winner, p, params_.inherit_radius, any);
     }
     if (obs.inherit_from == kNoState) {
-      for (const auto& [unit, anchors] : states_of_unit_) {
-        if (allowed(unit)) consider(anchors);
-      }
+      obs.inherit_from = nearest(-1, p, params_.inherit_radius, allowed);
     }
   }
   if (params_.frontier_optimism) {
-    obs.frontier = true;  // unless some unit's state covers the pose
-    for (const auto& entry : states_of_unit_) {
-      const auto& anchors = entry.second;
-      if (std::any_of(anchors.begin(), anchors.end(),
-                      [&](const Anchor& a) { return matches(a, p, params_.radius); })) {
-        obs.frontier = false;
-        break;
-      }
-    }
+    obs.frontier = nearest(-1, p, params_.radius, any) == kNoState;  // no state covers the pose
   }
   states_of_unit_[query.winner].push_back({next_id_, p, ++calls_});
   unit_of_state_.emplace(next_id_, query.winner);
+  index_add({next_id_, query.winner, p});
   ++next_id_;
   return obs;
 }
@@ -283,6 +312,7 @@ std::vector<StateId> GtsomStateSpace::remove_unit(UnitId unit) {
   for (const Anchor& a : it->second) {
     removed.push_back(a.id);
     unit_of_state_.erase(a.id);
+    index_remove(a.id, unit, a.pose);
   }
   states_of_unit_.erase(it);
   return removed;
@@ -295,6 +325,8 @@ std::vector<StateId> GtsomStateSpace::clear() {
   std::sort(removed.begin(), removed.end());
   states_of_unit_.clear();
   unit_of_state_.clear();
+  by_cell_.clear();
+  by_unit_cell_.clear();
   return removed;
 }
 
@@ -308,6 +340,7 @@ std::vector<StateId> GtsomStateSpace::forget_idle() {
       if (!idle(a)) continue;
       removed.push_back(a.id);
       unit_of_state_.erase(a.id);
+      index_remove(a.id, it->first, a.pose);
     }
     anchors.erase(std::remove_if(anchors.begin(), anchors.end(), idle), anchors.end());
     // A unit left without states is dropped from the table, as if it had never won.
@@ -397,6 +430,7 @@ std::unique_ptr<GtsomStateSpace> GtsomStateSpace::load_body(std::istream& is) {
     previous = id;
     space->states_of_unit_[unit].push_back({id, anchor, last_seen});
     space->unit_of_state_.emplace(id, unit);
+    space->index_add({id, unit, anchor});
   }
   return space;
 }

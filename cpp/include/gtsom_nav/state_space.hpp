@@ -265,10 +265,30 @@ class GtsomStateSpace final : public StateSpace {
     std::int64_t last_seen = 0;  // the identify() call that last returned it (calls_)
   };
   bool matches(const Anchor& a, const Pose2D& p, double radius) const;
+  // The spatial index (state_space.cpp): every state under its cell, and under its unit's.
+  struct Placed {
+    StateId id;
+    UnitId unit;
+    Pose2D pose;
+  };
+  std::int64_t cell_of(double x, double y) const;
+  void index_add(const Placed& s);
+  void index_remove(StateId id, UnitId unit, const Pose2D& pose);
+  /// The state closest to p among those of `unit` (-1: of any unit) that match within radius
+  /// and pass `keep`; ties go to the smaller id. kNoState when none.
+  template <class Keep>
+  StateId nearest(UnitId unit, const Pose2D& p, double radius, Keep&& keep) const;
 
   StateSpaceParams params_;
-  // Per unit, its states in creation order (a unit owns a handful: a linear scan is cheapest).
+  // Per unit, its states in creation order (ids ascending).
   std::unordered_map<UnitId, std::vector<Anchor>> states_of_unit_;
+  // The states by cell of index_cell_ metres (at least every radius identify() searches, so a
+  // query reads the 3 x 3 cells around the pose): all of them, and per unit its own. A
+  // building's run makes tens of thousands of states and a unit wins in many places: a scan
+  // of a unit's states, or of all states for a new one, grew with the run.
+  double index_cell_ = 1.0;
+  std::unordered_map<std::int64_t, std::vector<Placed>> by_cell_;
+  std::unordered_map<UnitId, std::unordered_map<std::int64_t, std::vector<Placed>>> by_unit_cell_;
   std::unordered_map<StateId, UnitId> unit_of_state_;
   StateId next_id_ = 0;
   std::int64_t calls_ = 0;  // identify() calls that returned a state (the forget_after clock)
