@@ -697,6 +697,14 @@ class GridMapperParams:
     def icp_alpha(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def icp_decimation(self) -> int:
+        """
+        ICP pairs one scan point in this many (MRPT's corresponding_points_decimation; the offset turns at each shrinking of the thresholds, so every point takes part over a match), in [1, 64]. A match's cost is proportional to the points paired: 1 suits the simulator's 16 rays; a scanner of one ray per degree needs far fewer (MRPT's own icp-slam_demo_classic.ini pairs one point in 5 of its 361).
+        """
+    @icp_decimation.setter
+    def icp_decimation(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def icp_gate_floor_theta(self) -> float:
         """
         ... plus this, radians.

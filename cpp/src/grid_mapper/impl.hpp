@@ -90,8 +90,9 @@ class Grid : public mrpt::maps::COccupancyGridMap2D {
 /// the reference does at almost every step: on a building that rebuild and the tree's search
 /// were nine tenths of a step. Here a point enters its bucket in O(1), and a query visits the
 /// buckets within its correspondence distance, nearest rings first. The answer is the same
-/// nearest point (float distances computed as MRPT's tree does; exact ties may pick another of
-/// the equals), so CICP's iterations, goodness and covariance are MRPT's own.
+/// nearest point (exact ties may pick another of the equals, and a point within float rounding
+/// of the correspondence distance may fall on the other side of it), so CICP's iterations,
+/// goodness and covariance are MRPT's own: the golden runs did not change.
 /// Add points with add() or after clear()/load only through reindex(): the buckets must hold
 /// every point.
 class ReferencePoints : public mrpt::maps::CSimplePointsMap {

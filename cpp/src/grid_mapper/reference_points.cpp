@@ -4,8 +4,11 @@
 // moved to the pose in single precision, each moved point is paired with its nearest
 // reference point when that is closer than the correspondence distance (the linear one plus
 // the angular one times the distance from the pivot), and the ratio and mean squared distance
-// are the same sums. The floating-point order of the moved points and the distances is
-// MRPT 2.5's (SSE packets of four, the rest in double), so that the pairs come out the same.
+// are the same sums. The moved points are computed as MRPT 2.5's source does (SSE packets of
+// four, the rest in double); against Debian's build their squared distances still differ in
+// the last float bits (tests/cpp/test_reference_points.cpp), so a pair can differ only for a
+// point within float rounding of the correspondence distance. CICP's classic algorithm reads
+// the pairs' coordinates and the ratio, not these distances.
 #include <emmintrin.h>
 
 #include <algorithm>
