@@ -23,12 +23,15 @@ PINNED = {
     ),
     "working": (
         "32dadf4916fcf581ac0056ce7ed8236f9bcd90a2cf627eb48ec6de0f06276f06",
-        "77ffde2b4aaec3dd7cd3468c62781dad1eb7728d34652c93dc0986e454ec80eb",
+        "ca5a05780f3aaa4bdd1b59a82f15852fc5e8f391f9deb398c2e9e35e5dd3d510",
     ),
 }
 # Re-pinned when the GTSOM defaults became the winner-only reading, when they kept a unit's
 # last edge and asked two novel steps for an insertion, and when the default took sharing,
-# the frontier bonus and the margin (CHANGELOG, Unreleased).
+# the frontier bonus and the margin (CHANGELOG, Unreleased), and when scan_to_map's reference
+# left MRPT's k-d tree for buckets: the same pairs but for float rounding of the moved scan
+# points, which moved one greedy evaluation's final position error by 7e-7 m (episodes.csv,
+# the learning, unchanged).
 
 
 @pytest.mark.parametrize("preset", sorted(PINNED))
