@@ -157,7 +157,8 @@ struct GridMapperParams {
 /// the defaults with a real robot's odometry noise (odom_alpha1..4 = 0.01) and the ICP
 /// settings of MRPT's own icp-slam_demo_classic.ini for its SICK logs (icp_threshold_dist
 /// 0.3 m, icp_alpha 0.8, icp_threshold_ang 5 deg, icp_max_iterations 80, icp_min_goodness
-/// 0.4; icp_slam: localization every 0.2 m / 5 deg, insertion every 1.2 m / 45 deg). The
+/// 0.4, icp_decimation 5; icp_slam: localization every 0.2 m / 5 deg, insertion every 1.2 m /
+/// 45 deg). The
 /// defaults' noise model is the simulator's; a real robot's odometry drifts far more (on
 /// MRPT's SENA log 9.5 m over a 77 m loop), so scan_to_map's gate refused the corrections it
 /// needed, and the defaults' 0.15 deg angular threshold keeps far points (80 m rays) from

@@ -66,6 +66,10 @@ GridMapperParams real_scanner_params() {
   p.icp_localization_ang_distance = 5.0 * deg;
   p.icp_insertion_lin_distance = 1.2;
   p.icp_insertion_ang_distance = 45.0 * deg;
+  // corresponding_points_decimation = 5: one point in 5 of the 361 paired (on the SENA log
+  // 2.3 ms a scan against 8.8 with every point, and the RMS from MRPT's trajectory 0.111 m
+  // against 0.136 m: docs/performance.md).
+  p.icp_decimation = 5;
   return p;
 }
 
