@@ -200,7 +200,8 @@ StateId GtsomStateSpace::nearest(UnitId unit, const Pose2D& p, double radius, Ke
   const double fx = std::floor(p.x / index_cell_), fy = std::floor(p.y / index_cell_);
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
-      const auto it = cells->find(cell_of((fx + dx + 0.5) * index_cell_, (fy + dy + 0.5) * index_cell_));
+      const auto it =
+          cells->find(cell_of((fx + dx + 0.5) * index_cell_, (fy + dy + 0.5) * index_cell_));
       if (it == cells->end()) continue;
       for (const Placed& s : it->second) {
         const Anchor a{s.id, s.pose, 0};
@@ -261,9 +262,8 @@ StateObservation GtsomStateSpace::identify(const StateQuery& query) {
 
   // Else the nearest matching state of another unit of the group (ties to the older id).
   if (params_.share_in_group) {
-    const StateId shared = nearest(-1, p, params_.radius, [&](UnitId unit) {
-      return unit != query.winner && in_group(unit);
-    });
+    const StateId shared = nearest(
+        -1, p, params_.radius, [&](UnitId unit) { return unit != query.winner && in_group(unit); });
     if (shared != kNoState) {
       use(shared, unit_of_state_.at(shared));
       return {shared, false, kNoState};

@@ -19,10 +19,10 @@
 // the structs' defaults (python: Config.preset("faculty") against Config.builtin()).
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -98,8 +98,8 @@ AgentParams faculty_params(std::uint64_t seed, LocalizationMode mode) {
 }
 
 enum Stage { kAct, kWorld, kGtsom, kMatch, kInsert, kIdentify, kLearn, kStages };
-const char* kStageNames[kStages] = {"action choice",  "world (rays)",    "GTSOM",
-                                    "scan matching",  "map insertion",   "state identification",
+const char* kStageNames[kStages] = {"action choice", "world (rays)",  "GTSOM",
+                                    "scan matching", "map insertion", "state identification",
                                     "learning"};
 
 // Time on this thread's CPU clock: on a machine shared with other work, wall time counts the
@@ -133,7 +133,9 @@ double quantile(std::vector<double> v, double q) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_building MAZE_FILE [episodes] [seed] [mode] [every] [icp_decimation]\n");
+    std::fprintf(
+        stderr,
+        "usage: bench_building MAZE_FILE [episodes] [seed] [mode] [every] [icp_decimation]\n");
     return 2;
   }
   const Maze maze = read_maze(argv[1]);
@@ -166,13 +168,14 @@ int main(int argc, char** argv) {
     if (std::isfinite(r.ate)) ates.push_back(r.ate);
     goals += r.outcome == Outcome::goal;
   }
-  std::printf("faculty, mapper %s (icp_decimation %u), seed %llu, %d episodes, %lld steps, %d goals\n",
-              to_string(mode).c_str(), params.mapper.icp_decimation,
-              static_cast<unsigned long long>(seed), episodes,
-              static_cast<long long>(agent_steps), goals);
-  std::printf("Agent::run, CPU time: %.0f steps/s, %.1f us/step (the Agent's construction: %.3f s)\n",
-              static_cast<double>(agent_steps) / agent_cpu_s,
-              1e6 * agent_cpu_s / static_cast<double>(agent_steps), build_cpu_s);
+  std::printf(
+      "faculty, mapper %s (icp_decimation %u), seed %llu, %d episodes, %lld steps, %d goals\n",
+      to_string(mode).c_str(), params.mapper.icp_decimation, static_cast<unsigned long long>(seed),
+      episodes, static_cast<long long>(agent_steps), goals);
+  std::printf(
+      "Agent::run, CPU time: %.0f steps/s, %.1f us/step (the Agent's construction: %.3f s)\n",
+      static_cast<double>(agent_steps) / agent_cpu_s,
+      1e6 * agent_cpu_s / static_cast<double>(agent_steps), build_cpu_s);
   std::printf("Agent::run, wall time with construction: %.2f s, %.0f steps/s\n", agent_s,
               static_cast<double>(agent_steps) / agent_s);
   std::printf("episode ATE: median %.4f m, 95th percentile %.4f m, max %.4f m\n",

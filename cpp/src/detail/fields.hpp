@@ -114,9 +114,8 @@ struct ParamFields<GridMapperParams> {
       GTSOM_NAV_F(P, icp_localization_lin_distance), GTSOM_NAV_F(P, icp_localization_ang_distance),
       GTSOM_NAV_F(P, icp_insertion_lin_distance), GTSOM_NAV_F(P, icp_insertion_ang_distance),
       GTSOM_NAV_F(P, icp_points_fuse_distance), GTSOM_NAV_F(P, icp_reference_rebuild_interval),
-      GTSOM_NAV_F(P, icp_decimation),
-      GTSOM_NAV_F(P, odom_alpha1), GTSOM_NAV_F(P, odom_alpha2), GTSOM_NAV_F(P, odom_alpha3),
-      GTSOM_NAV_F(P, odom_alpha4), GTSOM_NAV_F(P, odom_min_std_xy),
+      GTSOM_NAV_F(P, icp_decimation), GTSOM_NAV_F(P, odom_alpha1), GTSOM_NAV_F(P, odom_alpha2),
+      GTSOM_NAV_F(P, odom_alpha3), GTSOM_NAV_F(P, odom_alpha4), GTSOM_NAV_F(P, odom_min_std_xy),
       GTSOM_NAV_F(P, odom_min_std_theta), GTSOM_NAV_F(P, mcl_particles),
       GTSOM_NAV_F(P, mcl_init_std_xy), GTSOM_NAV_F(P, mcl_init_std_theta),
       GTSOM_NAV_F(P, mcl_sigma_hit));

@@ -109,7 +109,8 @@ std::int64_t ReferencePoints::nearest(float qx, float qy, double limit, float& d
   if (fx < -reach || fy < -reach || fx > nx_ + reach || fy > ny_ + reach) return -1;
   const auto cx = static_cast<int>(std::floor(fx)), cy = static_cast<int>(std::floor(fy));
   const int kmax = static_cast<int>(std::ceil(reach));
-  const double edge = bucket_ * std::min(std::min(fx - cx, cx + 1 - fx), std::min(fy - cy, cy + 1 - fy));
+  const double edge =
+      bucket_ * std::min(std::min(fx - cx, cx + 1 - fx), std::min(fy - cy, cy + 1 - fy));
   // A bucket is searched unless the gap between it and the query already exceeds the best
   // distance found or the limit (a margin for rounding: the distances are floats).
   const double limit_sq = limit * limit * (1.0 + 1e-6) + 1e-12;
