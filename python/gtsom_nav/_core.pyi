@@ -1249,7 +1249,7 @@ class AnchorMode:
     
       position : Position (x, y) only: the paper's reading.
     
-      position_heading : Position and heading: a state matches when its anchor is within R and its heading within heading_tolerance. The working reading of docs/design.md §8 (the same readings facing either way across a corridor need opposite turns).
+      position_heading : Position and heading: a state matches when its anchor is within R and its heading within heading_tolerance. The working reading of docs/notes.md §8 (the same readings facing either way across a corridor need opposite turns).
     """
     __members__: typing.ClassVar[dict[str, AnchorMode]]
     position: typing.ClassVar[AnchorMode]
@@ -1294,7 +1294,7 @@ class InheritScope:
     
     Members:
     
-      any_unit : The nearest state of any unit: pure spatial generalisation (docs/design.md §8's prototype). Near a junction it can copy a value learnt facing a wall into a state facing open space.
+      any_unit : The nearest state of any unit: pure spatial generalisation (docs/notes.md §8's prototype). Near a junction it can copy a value learnt facing a wall into a state facing open space.
     
       same_group : Only states of units in the winner's group (its connected component in the GTSOM graph): nearby and perceptually alike, so the copied values were learnt in the same kind of situation (the paper's groups put to use).
     
@@ -1443,7 +1443,7 @@ class StateSpaceParams:
     @property
     def inherit_values(self) -> bool:
         """
-        A new state inherits the Q-values of the nearest existing state (of any unit) within inherit_radius (and, with a heading anchor, within heading_tolerance). docs/design.md §8: makes up for the network's instability. Off in the paper. Both kinds: a new grid cell inherits from the nearest visited cell of its heading bin (GridStateSpace::identify).
+        A new state inherits the Q-values of the nearest existing state (of any unit) within inherit_radius (and, with a heading anchor, within heading_tolerance). docs/notes.md §8: makes up for the network's instability. Off in the paper. Both kinds: a new grid cell inherits from the nearest visited cell of its heading bin (GridStateSpace::identify).
         """
     @inherit_values.setter
     def inherit_values(self, value: bool) -> None:
@@ -2467,7 +2467,7 @@ class WorldParams:
     @property
     def forward_step(self) -> float:
         """
-        Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/design.md §8.
+        Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/notes.md §8.
         """
     @forward_step.setter
     def forward_step(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2611,7 +2611,7 @@ class WorldParams:
     @property
     def turn_reward(self) -> float:
         """
-        Reward of a turn (finite). docs/design.md §8: free turns made the agent spin in place.
+        Reward of a turn (finite). docs/notes.md §8: free turns made the agent spin in place.
         """
     @turn_reward.setter
     def turn_reward(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3146,8 +3146,21 @@ class Agent:
         """
         start an episode at maze.starts[start_index] (IndexError for a bad index)
         """
+    @typing.overload
+    def begin_episode(self, scan: RangeScan, start_pose: Pose2D) -> None:
+        """
+        start an episode on an observation made outside the agent (a live robot): the scan at the start and the start pose the mapper is told; the agent's world is not touched. ValueError for a scan of another ray count than world.n_rays
+        """
+    def choose_action(self) -> int:
+        """
+        the action of the current state (0 left, 1 right, 2 forward), chosen as step() chooses it; once per step, then observe() what it did
+        """
     def clear_trace(self) -> None:
         ...
+    def observe(self, scan: RangeScan, odometry: Odometry, reward: typing.SupportsFloat | typing.SupportsIndex, outcome: Outcome, episode_step: typing.SupportsInt | typing.SupportsIndex, true_pose: Pose2D | None = None) -> AgentStep:
+        """
+        what the chosen action did, observed outside the agent: the scan and odometry increment after it, the task's reward and outcome (RUNNING, or how the episode ends), the episode's step count, and the true pose when known (the mapper's error figures). Returns the AgentStep, as step() does
+        """
     def reseed_world(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
         """
         reseed the world's generator (noise, start draws), between episodes
@@ -3399,4 +3412,4 @@ DEFAULT_GOAL_RADIUS: float = 0.3
 DEFAULT_ROBOT_RADIUS: float = 0.15
 MAX_GRID_CELLS: int = 16777216
 NO_STATE: int = -1
-__version__: str = '0.1.0'
+__version__: str = '0.2.0'

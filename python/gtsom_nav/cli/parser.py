@@ -15,6 +15,7 @@ from gtsom_nav.cli.args import (
     positive_int,
 )
 from gtsom_nav.cli.logs import add_log_parsers
+from gtsom_nav.cli.ros import add_ros_parsers
 from gtsom_nav.experiments.backends import BACKENDS
 from gtsom_nav.experiments.plan import DEFAULT_SEEDS
 
@@ -42,12 +43,18 @@ def build_parser() -> argparse.ArgumentParser:
         "--record",
         metavar="EPISODES",
         help="write these episodes (1,5,100-110) into a ROS 2 bag (MCAP), record/ in the run "
-        "folder: /scan, /odom, /tf, /tf_static, /ground_truth, /estimated_pose, /gtsom/winner, "
+        "folder: /scan, /odom, /tf, /tf_static, /ground_truth, /gtsom_nav/pose, /gtsom/winner, "
         "/gtsom/group, /map at each one's end (the [ros] extra)",
     )
     run.set_defaults(func=commands.cmd_run)
 
-    render = sub.add_parser("render", help="an animated GIF of one episode")
+    render = sub.add_parser(
+        "render",
+        help="an animated GIF of one episode",
+        description="Draw one greedy-or-learning episode as an animated GIF: the next episode "
+        "of a run folder (--run DIR, from its checkpoint), or of an agent built from the config "
+        "options after --episodes N of training (0: an untrained agent).",
+    )
     add_config_arguments(render)
     render.add_argument(
         "--run",
@@ -133,11 +140,18 @@ def build_parser() -> argparse.ArgumentParser:
     baseline.add_argument("--out", metavar="DIR", help="run folder (default runs/dqn-<date-time>/)")
     baseline.set_defaults(func=commands.cmd_baseline)
 
-    mazes = sub.add_parser("mazes", help="the built-in mazes, a line each")
+    mazes = sub.add_parser(
+        "mazes",
+        help="the built-in mazes, a line each",
+        description="List the built-in mazes, a line each: name, size, walls, starts and goal. "
+        "Any listed name works as --maze NAME, gtsom_nav.load_maze(NAME) and "
+        "gtsom_nav.Maze.builtin(NAME).",
+    )
     mazes.set_defaults(func=commands.cmd_mazes)
 
     add_demo_parser(sub)
     add_log_parsers(sub)
+    add_ros_parsers(sub)
     return parser
 
 
