@@ -18,6 +18,7 @@ add_library(gtsom_nav_core STATIC
   src/grid_mapper/params.cpp
   src/grid_mapper/grid.cpp
   src/grid_mapper/scan_to_map.cpp
+  src/grid_mapper/reference_points.cpp
   src/grid_mapper/icp_slam.cpp
   src/grid_mapper/mcl.cpp
   src/grid_mapper/mapper.cpp
@@ -26,6 +27,7 @@ add_library(gtsom_nav_core STATIC
   src/state_space.cpp
   src/state_space_params.cpp
   src/state_space_checkpoint.cpp
+  src/state_space_index.cpp
   src/q_learner.cpp
   src/q_learner_params.cpp
   src/q_learner_checkpoint.cpp

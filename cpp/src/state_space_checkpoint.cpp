@@ -110,6 +110,7 @@ std::unique_ptr<GtsomStateSpace> GtsomStateSpace::load_body(std::istream& is) {
     previous = id;
     space->states_of_unit_[unit].push_back({id, anchor, last_seen});
     space->unit_of_state_.emplace(id, unit);
+    space->index_add({id, unit, anchor});
   }
   return space;
 }

@@ -81,6 +81,12 @@ struct GridMapperParams {
   double icp_min_goodness = 0.5;
   /// Maximum ICP iterations per match (>= 1).
   unsigned int icp_max_iterations = 40;
+  /// ICP pairs one scan point in this many (MRPT's corresponding_points_decimation; the
+  /// offset turns at each shrinking of the thresholds, so every point takes part over a
+  /// match), in [1, 64]. A match's cost is proportional to the points paired: 1 suits the
+  /// simulator's 16 rays; a scanner of one ray per degree needs far fewer (MRPT's own
+  /// icp-slam_demo_classic.ini pairs one point in 5 of its 361).
+  unsigned int icp_decimation = 1;
   /// Initial correspondence distance, metres; shrunk by icp_alpha down to
   /// icp_smallest_threshold_dist as ICP converges. MRPT's default 0.75 m let scan points in
   /// unmapped parts of a corridor pair with the mapped end of it and drag the pose along.
@@ -174,6 +180,7 @@ struct GridMapperParams {
     f("icp_insertion_ang_distance", &GridMapperParams::icp_insertion_ang_distance);
     f("icp_points_fuse_distance", &GridMapperParams::icp_points_fuse_distance);
     f("icp_reference_rebuild_interval", &GridMapperParams::icp_reference_rebuild_interval);
+    f("icp_decimation", &GridMapperParams::icp_decimation);
     f("odom_alpha1", &GridMapperParams::odom_alpha1);
     f("odom_alpha2", &GridMapperParams::odom_alpha2);
     f("odom_alpha3", &GridMapperParams::odom_alpha3);
@@ -191,7 +198,8 @@ struct GridMapperParams {
 /// the defaults with a real robot's odometry noise (odom_alpha1..4 = 0.01) and the ICP
 /// settings of MRPT's own icp-slam_demo_classic.ini for its SICK logs (icp_threshold_dist
 /// 0.3 m, icp_alpha 0.8, icp_threshold_ang 5 deg, icp_max_iterations 80, icp_min_goodness
-/// 0.4; icp_slam: localization every 0.2 m / 5 deg, insertion every 1.2 m / 45 deg). The
+/// 0.4, icp_decimation 5; icp_slam: localization every 0.2 m / 5 deg, insertion every 1.2 m /
+/// 45 deg). The
 /// defaults' noise model is the simulator's; a real robot's odometry drifts far more (on
 /// MRPT's SENA log 9.5 m over a 77 m loop), so scan_to_map's gate refused the corrections it
 /// needed, and the defaults' 0.15 deg angular threshold keeps far points (80 m rays) from

@@ -110,7 +110,8 @@ constexpr const char* kTag = "GRID_MAPPER";
 // 2: one frame whose checksum covers the whole frame; the parameters in their field list's
 // order; icp_slam's own state instead of CMetricMapBuilderICP's private fields.
 // 3: GridMapperParams.max_map_size.
-constexpr std::uint32_t kVersion = 3;
+// 4: GridMapperParams.icp_decimation.
+constexpr std::uint32_t kVersion = 4;
 }  // namespace
 
 using namespace grid_mapper;
@@ -257,6 +258,7 @@ GridMapper GridMapper::load(std::istream& is) {
     switch (params.mode) {
       case LocalizationMode::scan_to_map: {
         read_points(in, m.reference, "reference points");
+        m.reference.reindex();
         const auto n = io::read_pod<std::uint64_t>(in, "cell echoes");
         if (n > payload.size() / 33) io::corrupt("count of cell echoes");
         m.cell_hits.reserve(static_cast<std::size_t>(n));

@@ -66,6 +66,10 @@ GridMapperParams real_scanner_params() {
   p.icp_localization_ang_distance = 5.0 * deg;
   p.icp_insertion_lin_distance = 1.2;
   p.icp_insertion_ang_distance = 45.0 * deg;
+  // corresponding_points_decimation = 5: one point in 5 of the 361 paired (on the SENA log
+  // 2.3 ms a scan against 8.8 with every point, and the RMS from MRPT's trajectory 0.111 m
+  // against 0.136 m: docs/performance.md).
+  p.icp_decimation = 5;
   return p;
 }
 
@@ -107,6 +111,7 @@ void GridMapperParams::validate() const {
   non_negative(&P::icp_points_fuse_distance, icp_points_fuse_distance);
   check(&P::icp_reference_rebuild_interval, icp_reference_rebuild_interval >= 1, "must be >= 1");
   check(&P::icp_heading_retries, icp_heading_retries <= 16, "must be <= 16");
+  check(&P::icp_decimation, icp_decimation >= 1 && icp_decimation <= 64, "must be in [1, 64]");
   non_negative(&P::odom_alpha1, odom_alpha1);
   non_negative(&P::odom_alpha2, odom_alpha2);
   non_negative(&P::odom_alpha3, odom_alpha3);
