@@ -105,6 +105,10 @@ KEYS: dict[str, tuple[str, str]] = {
     "mapper.icp_insertion_ang_distance": ("rad", "the icp_slam mode, as MRPT's icp-slam"),
     "mapper.icp_points_fuse_distance": ("m", "the icp_slam mode: bounds its points map"),
     "mapper.icp_reference_rebuild_interval": ("updates", "scan_to_map's reference points map"),
+    "mapper.icp_decimation": (
+        "",
+        "pair one scan point in N: 3 in the faculty preset (docs/performance.md)",
+    ),
     "mapper.odom_alpha1": ("rad²/rad²", "the mapper's motion model (the world's noise)"),
     "mapper.odom_alpha2": ("rad²/m²", "the mapper's motion model (the world's noise)"),
     "mapper.odom_alpha3": ("m²/m²", "the mapper's motion model (the world's noise)"),
