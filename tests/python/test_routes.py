@@ -1,0 +1,213 @@
+"""The fewest actions from a start to the goal (gtsom_nav.analysis.routes): answers known by
+hand on small mazes, and every route found replayed in the World, which must reach the goal
+in exactly that many steps."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import gtsom_nav as gn
+from gtsom_nav.analysis.routes import (
+    FORWARD,
+    TURN_LEFT,
+    TURN_RIGHT,
+    fewest_actions,
+    maze_fewest_actions,
+    summarize_routes,
+    route_ratio,
+)
+
+
+def replay(maze: gn.Maze, start_index: int, actions: tuple[int, ...]) -> tuple[str, int]:
+    """Step the World from a start with the given actions: how the episode ended and after how
+    many steps."""
+    world = gn.World(maze, gn.WorldParams(), seed=0)
+    world.reset_at(start_index)
+    for n, a in enumerate(actions, 1):
+        s = world.step(gn.Action(a))
+        if s.outcome != gn.Outcome.running:
+            return s.outcome.name, n
+    return "running", len(actions)
+
+
+def test_straight_corridor_by_hand() -> None:
+    # A 1 m wide corridor along x, the robot at x = 0.5 facing +x, the goal at x = 3.0 with a
+    # 0.3 m radius: the centre must come to x >= 2.7, in 0.25 m sub-steps of 0.5 m moves: the
+    # 5th move's first sub-step reaches x = 2.75. Five forward moves, no turn.
+    walls = [(0, 0, 4, 0), (4, 0, 4, 1), (4, 1, 0, 1), (0, 1, 0, 0)]
+    (r,) = fewest_actions(
+        walls, [(0.5, 0.5, 0.0)], (3.0, 0.5), 0.3, robot_radius=0.15, forward_step=0.5
+    )
+    assert r.actions == (FORWARD,) * 5
+
+
+def test_facing_away_needs_two_turns_by_hand() -> None:
+    # The same corridor, the robot facing -x one step from the back wall: it must turn round
+    # (two turns) before the five moves; turning left or right first ties, so only the
+    # count and the last five actions are fixed.
+    walls = [(0, 0, 4, 0), (4, 0, 4, 1), (4, 1, 0, 1), (0, 1, 0, 0)]
+    (r,) = fewest_actions(
+        walls, [(0.5, 0.5, math.pi)], (3.0, 0.5), 0.3, robot_radius=0.15, forward_step=0.5
+    )
+    assert r.length == 7
+    assert r.actions[2:] == (FORWARD,) * 5
+    assert r.actions[:2] in ((TURN_LEFT, TURN_LEFT), (TURN_RIGHT, TURN_RIGHT))
+
+
+def test_l_corridor_by_hand() -> None:
+    # An L: east along y in [0, 1] to x = 3, then north along x in [2, 3] to y = 4. Start (0.5,
+    # 0.5) facing east, goal (2.5, 3.5): four moves east to x = 2.5, one left turn, then the
+    # centre must come within 0.3 of y = 3.5 from y = 0.5: y >= 3.2 at the 6th move's second
+    # sub-step (3.5); five moves reach y = 3.0. 4 + 1 + 6 = 11.
+    walls = [
+        (0, 0, 3, 0),
+        (3, 0, 3, 4),
+        (3, 4, 2, 4),
+        (2, 4, 2, 1),
+        (2, 1, 0, 1),
+        (0, 1, 0, 0),
+    ]
+    (r,) = fewest_actions(
+        walls, [(0.5, 0.5, 0.0)], (2.5, 3.5), 0.3, robot_radius=0.15, forward_step=0.5
+    )
+    assert r.actions == (FORWARD,) * 4 + (TURN_LEFT,) + (FORWARD,) * 6
+
+
+def test_walled_in_start_has_no_route() -> None:
+    # A wall across the corridor between the start and the goal.
+    walls = [(0, 0, 4, 0), (4, 0, 4, 1), (4, 1, 0, 1), (0, 1, 0, 0), (2, 0, 2, 1)]
+    (r,) = fewest_actions(
+        walls, [(0.5, 0.5, 0.0)], (3.0, 0.5), 0.3, robot_radius=0.15, forward_step=0.5
+    )
+    assert r.actions is None and r.length is None
+
+
+def test_a_gap_narrower_than_the_robot_is_not_passed() -> None:
+    # A doorway 0.3 m wide (the robot is 0.3 m across plus its skin) blocks; 0.6 m passes.
+    def door(width: float) -> list[tuple[float, float, float, float]]:
+        lo, hi = 0.5 - width / 2, 0.5 + width / 2
+        return [
+            (0, 0, 4, 0),
+            (4, 0, 4, 1),
+            (4, 1, 0, 1),
+            (0, 1, 0, 0),
+            (2, 0, 2, lo),
+            (2, hi, 2, 1),
+        ]
+
+    kw = dict(robot_radius=0.15, forward_step=0.5)
+    assert fewest_actions(door(0.3), [(0.5, 0.5, 0.0)], (3.0, 0.5), 0.3, **kw)[0].length is None
+    assert fewest_actions(door(0.6), [(0.5, 0.5, 0.0)], (3.0, 0.5), 0.3, **kw)[0].length == 5
+
+
+def test_cross_fewest_actions() -> None:
+    # The cross: starts 3.5 m east, west and south of the centre facing it, the goal 3.5 m up
+    # the north arm. From the south: 3.5 m + 3.5 m less the 0.3 m radius = 6.7 m straight: the
+    # 14th move's first sub-step reaches 6.75. From east or west: 7 moves to the centre, a
+    # turn, then the centre must come to y >= 3.2: the 7th move's first sub-step (3.25). 15.
+    maze = gn.load_maze("cross")
+    routes = maze_fewest_actions(maze)
+    lengths = {tuple(np.round([p.x, p.y], 6)): r.length for p, r in zip(maze.starts, routes)}
+    assert lengths[(0.0, -3.5)] == 14
+    assert lengths[(3.5, 0.0)] == 15 and lengths[(-3.5, 0.0)] == 15
+
+
+@pytest.mark.parametrize("name", ["cross", "t_maze", "corridor", "four_rooms", "zigzag"])
+def test_routes_replay_in_the_world(name: str) -> None:
+    # Every route found reaches the goal in the World, at its last action and not before.
+    maze = gn.load_maze(name)
+    for r in maze_fewest_actions(maze):
+        assert r.actions is not None, f"{name}: start {r.start_index} has no route"
+        assert replay(maze, r.start_index, r.actions) == ("goal", len(r.actions))
+
+
+def test_one_move_less_never_reaches_the_goal() -> None:
+    # Optimality against the World itself on the cross: dropping any one action of a shortest
+    # route never reaches the goal in the World (any shorter route would be found by BFS, and
+    # these are its neighbours in length).
+    maze = gn.load_maze("cross")
+    for r in maze_fewest_actions(maze):
+        assert r.actions is not None
+        for k in range(len(r.actions)):
+            shorter = r.actions[:k] + r.actions[k + 1 :]
+            assert replay(maze, r.start_index, shorter)[0] != "goal"
+
+
+def test_route_ratio() -> None:
+    assert route_ratio(30, 15) == 2.0
+    assert route_ratio(15, 15) == 1.0
+    assert route_ratio(10, None) is None
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        (dict(walls=np.zeros((0, 4))), "walls"),
+        (dict(walls=[(0, 0, math.nan, 1)]), "walls"),
+        (dict(starts=[(0.5, 0.5)]), "starts"),
+        (dict(goal=(math.inf, 0.0)), "goal"),
+        (dict(goal_radius=0.0), "goal_radius"),
+        (dict(robot_radius=-1.0), "robot_radius"),
+        (dict(forward_step=math.nan), "forward_step"),
+        (dict(turn_angle=1.0), "divide a full turn"),
+        (dict(turn_angle=4.0), "turn_angle"),
+        (dict(substeps=0), "substeps"),
+        (dict(substeps=True), "substeps"),
+    ],
+)
+def test_bad_arguments_are_refused(kwargs: dict, message: str) -> None:
+    args = dict(
+        walls=[(0, 0, 4, 0), (4, 0, 4, 1), (4, 1, 0, 1), (0, 1, 0, 0)],
+        starts=[(0.5, 0.5, 0.0)],
+        goal=(3.0, 0.5),
+        goal_radius=0.3,
+        robot_radius=0.15,
+        forward_step=0.5,
+    )
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=message):
+        fewest_actions(**args)
+
+
+def test_search_bound_is_refused_with_a_message() -> None:
+    walls = [(0, 0, 40, 0), (40, 0, 40, 40), (40, 40, 0, 40), (0, 40, 0, 0), (20, 0, 20, 40)]
+    with pytest.raises(ValueError, match="max_poses"):
+        fewest_actions(
+            walls,
+            [(0.5, 0.5, 0.0)],
+            (30.0, 30.0),
+            0.3,
+            robot_radius=0.15,
+            forward_step=0.5,
+            max_poses=1000,
+        )
+
+
+def test_summarize_routes_by_hand() -> None:
+    # Two starts, fewest 10 and 20. Learning: goals of 12 (start 0), 40 (start 1) and 10
+    # (start 0) steps, ratios 1.2, 2.0, 1.0; a collision does not count. With a window of 2
+    # only the last two goals: 2.0 and 1.0, median 1.5.
+    episodes = [
+        {"start_index": 0, "steps": 12, "outcome": "goal"},
+        {"start_index": 1, "steps": 5, "outcome": "collision"},
+        {"start_index": 1, "steps": 40, "outcome": "goal"},
+        {"start_index": 0, "steps": 10, "outcome": "goal"},
+    ]
+    evaluations = [
+        {"after_episode": 1, "start_index": 0, "steps": 30, "outcome": "goal"},
+        {"after_episode": 2, "start_index": 0, "steps": 11, "outcome": "goal"},
+        {"after_episode": 2, "start_index": 1, "steps": 22, "outcome": "goal"},
+        {"after_episode": 2, "start_index": 1, "steps": 3, "outcome": "collision"},
+    ]
+    s = summarize_routes(episodes, evaluations, [10, 20])
+    assert s["fewest_actions"] == [10, 20]
+    assert s["route_ratio_last_50"] == pytest.approx(1.2)
+    assert s["greedy_route_ratio_final"] == pytest.approx(1.1)
+    assert summarize_routes(episodes, evaluations, [10, 20], window=2)[
+        "route_ratio_last_2"
+    ] == pytest.approx(1.5)
+    empty = summarize_routes([], [], [10, 20])
+    assert empty["route_ratio_last_50"] is None and empty["greedy_route_ratio_final"] is None
