@@ -202,12 +202,17 @@ def test_summarize_routes_by_hand() -> None:
         {"after_episode": 2, "start_index": 1, "steps": 22, "outcome": "goal"},
         {"after_episode": 2, "start_index": 1, "steps": 3, "outcome": "collision"},
     ]
-    s = summarize_routes(episodes, evaluations, [10, 20])
+    s = summarize_routes(evaluations, [10, 20], episodes=episodes)
     assert s["fewest_actions"] == [10, 20]
     assert s["route_ratio_last_50"] == pytest.approx(1.2)
     assert s["greedy_route_ratio_final"] == pytest.approx(1.1)
-    assert summarize_routes(episodes, evaluations, [10, 20], window=2)[
+    assert summarize_routes(evaluations, [10, 20], episodes=episodes, window=2)[
         "route_ratio_last_2"
     ] == pytest.approx(1.5)
-    empty = summarize_routes([], [], [10, 20])
+    empty = summarize_routes([], [10, 20], episodes=[])
     assert empty["route_ratio_last_50"] is None and empty["greedy_route_ratio_final"] is None
+    # Without learning episodes (they do not record their start) only the greedy ratio.
+    assert set(summarize_routes(evaluations, [10, 20])) == {
+        "fewest_actions",
+        "greedy_route_ratio_final",
+    }

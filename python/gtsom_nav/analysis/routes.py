@@ -325,10 +325,10 @@ def _median(values: list[float]) -> float | None:
 
 
 def summarize_routes(
-    episodes: Sequence[dict[str, Any]],
     evaluations: Sequence[dict[str, Any]],
     fewest: Sequence[int | None],
     *,
+    episodes: Sequence[dict[str, Any]] | None = None,
     window: int = ROUTE_WINDOW,
 ) -> dict[str, Any]:
     """The learnt route's length as a multiple of the fewest actions, from episodes.csv and
@@ -336,8 +336,9 @@ def summarize_routes(
     fewest actions from each start (:func:`fewest_actions`):
 
     - ``fewest_actions``: the fewest actions from each start, in order;
-    - ``route_ratio_last_<window>``: the median, over the last ``window`` learning episodes that
-      reached the goal, of steps / fewest actions from that episode's start (None without one);
+    - ``route_ratio_last_<window>``, given ``episodes``: the median, over the last ``window``
+      learning episodes that reached the goal, of steps / fewest actions from that episode's
+      start (None without one);
     - ``greedy_route_ratio_final``: the same median over the final greedy evaluation's episodes
       that reached the goal (None without evaluations or without a goal in the final one).
     """
@@ -351,11 +352,13 @@ def summarize_routes(
                 out.append(q)
         return out
 
-    goals = [r for r in episodes if r["outcome"] == "goal"][-window:]
     final_eval = evaluations[-1]["after_episode"] if evaluations else None
     final = [r for r in evaluations if r["after_episode"] == final_eval and r["outcome"] == "goal"]
-    return {
+    out: dict[str, Any] = {
         "fewest_actions": list(fewest),
-        f"route_ratio_last_{window}": _median(ratios(goals)),
         "greedy_route_ratio_final": _median(ratios(final)),
     }
+    if episodes is not None:
+        goals = [r for r in episodes if r["outcome"] == "goal"][-window:]
+        out[f"route_ratio_last_{window}"] = _median(ratios(goals))
+    return out
