@@ -7,21 +7,23 @@ PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc)
 BUILD ?= build/cmake-release
 ASAN_BUILD ?= build/cmake-asan
+TSAN_BUILD ?= build/cmake-tsan
 EXTRAS ?= test
 # Warnings are errors under CI (CI=true) and wherever WERROR=ON is given.
 WERROR ?= $(if $(CI),ON,OFF)
 
-.PHONY: help deps venv install build test test-cpp test-py test-asan fuzz run bench dev-tools format lint typecheck stubs stubs-check clean
+.PHONY: help deps venv install build test test-cpp test-py test-asan test-tsan fuzz run bench dev-tools format lint typecheck stubs stubs-check clean
 
 help:
 	@echo "make run          the main job: the paper's experiment (installs what is missing first)"
-	@echo "make test         everything CI runs: lint, typecheck, stubs-check, test-cpp, test-py, test-asan"
+	@echo "make test         everything CI runs: lint, typecheck, stubs-check, test-cpp, test-py, test-asan, test-tsan"
 	@echo "make deps         the Debian packages (tools/install-deps.sh)"
 	@echo "make install      the package into ./.venv (non-editable, with the [test] extra)"
 	@echo "make build        the C++ core, tests and benchmarks (CMake, Release) in $(BUILD)"
 	@echo "make test-cpp     ctest on the Release build"
 	@echo "make test-py      pytest on the installed package"
 	@echo "make test-asan    ctest under AddressSanitizer + UndefinedBehaviorSanitizer"
+	@echo "make test-tsan    the C++ thread tests (WorldBatch's workers) under ThreadSanitizer"
 	@echo "make fuzz         the parsers' fuzz tests with the long hypothesis profile (minutes)"
 	@echo "make lint         ruff check, ruff format --check, clang-format --dry-run"
 	@echo "make typecheck    mypy on the package ([tool.mypy] in pyproject.toml)"
@@ -59,6 +61,20 @@ test-asan: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 
+# ThreadSanitizer over the C++ code that runs threads: WorldBatch's worker pool (its tests,
+# the WorldBatch.* cases of gtsom_nav_tests). The flags go in through CMAKE_*_FLAGS (TSan
+# cannot be combined with GTSOM_NAV_SANITIZE's ASan); only that test executable is built.
+# MRPT, Box2D and the C++ runtime are not instrumented: the cases run touch no MRPT code.
+TSAN_FLAGS := -fsanitize=thread -fno-omit-frame-pointer -g
+test-tsan: deps
+	cmake -S . -B $(TSAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGTSOM_NAV_BUILD_BENCH=OFF \
+	  -DGTSOM_NAV_BUILD_PYTHON=OFF -DGTSOM_NAV_WERROR=$(WERROR) -DCMAKE_CXX_FLAGS="$(TSAN_FLAGS)" \
+	  -DCMAKE_C_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
+	  -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target gtsom_nav_tests
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS) -R 'WorldBatch'
+
 test-py: install
 	$(PY) -m pytest
 
@@ -68,7 +84,7 @@ test-py: install
 fuzz: install
 	HYPOTHESIS_PROFILE=fuzz $(PY) -m pytest -q tests/python/test_fuzz_*.py tests/python/test_config_fuzz.py
 
-test: lint typecheck stubs-check test-cpp test-py test-asan
+test: lint typecheck stubs-check test-cpp test-py test-asan test-tsan
 
 # The paper's experiment: cross maze, 150 episodes, into runs/<date-time>/ (figures included).
 run: install

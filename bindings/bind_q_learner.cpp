@@ -73,8 +73,9 @@ finds it inside a GIL-free call on another thread.
            "Drop a state and its per-state data; False if unknown. A decision held in it is "
            "dropped without an update.")
       .def("remove_states", guarded(&QLearner::remove_states), py::arg("states"),
-           "Drop several states (e.g. StateSpace.remove_unit's result); returns how many "
-           "were present.")
+           "Drop several states (e.g. StateSpace.remove_unit's result); returns how many. "
+           "All or nothing: ValueError for an id listed twice, IndexError for an unknown one, "
+           "and then no state is removed.")
       .def("has_state", guarded(&QLearner::has_state), py::arg("state"))
       .def("__contains__", guarded(&QLearner::has_state), py::arg("state"))
       .def("__len__", guarded(&QLearner::n_states))

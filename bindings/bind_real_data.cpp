@@ -100,6 +100,20 @@ void bind_real_data(py::module_& m) {
       "Use gtsom_nav.io.rawlog.write_rawlog for a ScanLog.");
 
   m.def(
+      "write_simplemap",
+      [](const PathLike& path, const std::vector<RangeScan>& scans, const ArrayLike& poses) {
+        auto o = as_real_array(poses, "poses", 2);
+        if (o.shape(1) != 3) throw py::value_error("poses: expected shape (scans, 3)");
+        std::vector<Pose2D> p(static_cast<std::size_t>(o.shape(0)));
+        for (std::size_t i = 0; i < p.size(); ++i)
+          p[i] = {o.data()[3 * i], o.data()[3 * i + 1], o.data()[3 * i + 2]};
+        write_simplemap(path_str(path), scans, p);
+      },
+      py::arg("path"), py::arg("scans"), py::arg("poses"),
+      "Writes RangeScans at robot poses (scans x 3: x, y, theta) as an MRPT simplemap, for "
+      "tests of simplemap_to_occupancy_grid.");
+
+  m.def(
       "simplemap_to_occupancy_grid",
       [](const PathLike& path, double resolution) {
         const std::string p = path_str(path);

@@ -171,9 +171,23 @@ another thread.
           },
           py::arg("winner"), py::arg("pose"), py::arg("winner_group") = std::vector<UnitId>{},
           "identify(StateQuery(winner, pose, winner_group))")
-      .def("remove_unit", guarded(&StateSpace::remove_unit), py::arg("unit"),
-           "Drop the states a removed GTSOM unit owned; returns their ids (a list), to drop "
-           "their Q-values too. Empty for a unit that owns none, and always for the grid.")
+      .def(
+          "remove_unit",
+          [](StateSpace& s, UnitId unit) {
+            // From Python a unit that owns no state is a caller's mistake (a wrong id): refused,
+            // nothing changed. (The Agent calls the C++ method for every pruned unit, owning
+            // states or not.)
+            if (auto* g = dynamic_cast<GtsomStateSpace*>(&idle(s));
+                g != nullptr && g->states_of_unit(unit).empty())
+              throw py::index_error("GtsomStateSpace.remove_unit: unit " + std::to_string(unit) +
+                                    " owns no state (unknown here, or removed already); nothing "
+                                    "was removed");
+            return idle(s).remove_unit(unit);
+          },
+          py::arg("unit"),
+          "Drop the states a removed GTSOM unit owned; returns their ids (a list), to drop "
+          "their Q-values too. IndexError (nothing changed) for a unit that owns no state; "
+          "always empty for the grid.")
       .def("forget_idle", guarded(&StateSpace::forget_idle),
            "Drop the states identify() has not returned for more than params.forget_after "
            "calls; returns their ids, sorted (the Agent calls it at each episode's end). Empty "

@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 
 #include <sstream>
+#include <limits>
 #include <string>
 
 #include "bindings.hpp"
@@ -68,6 +69,14 @@ py::array_t<std::int64_t, py::array::c_style> int_vector(const py::handle& obj, 
   if (arr.ndim() != 1 || arr.shape(0) != n)
     throw py::value_error(std::string(name) + ": expected shape (" + std::to_string(n) +
                           ",), got " + std::string(py::str(py::tuple(arr.attr("shape")))));
+  if (kind == 'u' && arr.dtype().itemsize() == 8) {
+    // The cast to int64 wraps values above its range (2^64 - 1 became -1 in the message).
+    auto u = py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>::ensure(arr);
+    for (py::ssize_t i = 0; i < n; ++i)
+      if (u.data()[i] > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+        throw py::value_error(std::string(name) + "[" + std::to_string(i) + "]: got " +
+                              std::to_string(u.data()[i]) + ", out of range");
+  }
   return py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(arr);
 }
 

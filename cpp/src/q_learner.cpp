@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_set>
 #include <string>
 
 #include "detail/binary_io.hpp"
@@ -165,6 +166,18 @@ bool QLearner::remove_state(StateId state) {
 }
 
 int QLearner::remove_states(const std::vector<StateId>& states) {
+  // All or nothing: a duplicate or an unknown id is refused before any state goes (a caller
+  // passing the wrong list would otherwise lose some states and never hear of it).
+  std::unordered_set<StateId> seen;
+  seen.reserve(states.size());
+  for (StateId s : states) {
+    if (!seen.insert(s).second)
+      throw std::invalid_argument("QLearner.remove_states: state " + std::to_string(s) +
+                                  " is listed twice; nothing was removed");
+    if (row_of_.count(s) == 0)
+      throw std::out_of_range("QLearner.remove_states: no state " + std::to_string(s) +
+                              "; nothing was removed");
+  }
   int n = 0;
   for (StateId s : states) n += remove_state(s) ? 1 : 0;
   return n;

@@ -96,12 +96,27 @@ def test_ties_are_broken_at_random():
     assert q.greedy_action(0) == 0  # the deterministic query: first maximum
 
 
+@pytest.mark.parametrize(
+    "ids, error", [([0, 0, 99], ValueError), ([0, 99], IndexError), ([3, 1, 3], ValueError)]
+)
+def test_remove_states_refuses_duplicates_and_unknown_ids_and_changes_nothing(ids, error):
+    # Was accepted silently: [0, 0, 99] removed state 0 and said nothing of the rest.
+    q = gn.QLearner(greedy())
+    for s in range(6):
+        q.add_state(s)
+        q.set_q_values(s, [s, 10 + s, 20 + s])
+    before = q.to_bytes()
+    with pytest.raises(error, match="nothing was removed"):
+        q.remove_states(ids)
+    assert q.to_bytes() == before
+
+
 def test_removing_states_removes_their_values_only():
     q = gn.QLearner(greedy())
     for s in range(6):
         q.add_state(s)
         q.set_q_values(s, [s, 10 + s, 20 + s])
-    assert q.remove_states([0, 4, 99]) == 2
+    assert q.remove_states([0, 4]) == 2
     assert q.states().tolist() == [1, 2, 3, 5]
     for s in q.states().tolist():
         assert q.q_values(s).tolist() == [s, 10 + s, 20 + s]

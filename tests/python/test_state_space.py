@@ -77,9 +77,22 @@ def test_removing_a_unit_drops_its_states_and_reports_them():
     b0 = space.identify(q(6, 0.0, 0.0)).state
     assert space.remove_unit(5) == [a0, a1]
     assert a0 not in space and a1 not in space and b0 in space
-    assert space.remove_unit(5) == []
     with pytest.raises(IndexError):
         space.state_info(a0)
+
+
+@pytest.mark.parametrize("unit", [99, 5, -1])
+def test_remove_unit_of_a_unit_owning_no_state_is_refused_and_changes_nothing(unit):
+    # Was accepted silently (an empty list): a wrong unit id went unnoticed. Unit 5's states
+    # are removed first, so it owns none either.
+    space = gn.GtsomStateSpace()
+    space.identify(q(5, 0.0, 0.0))
+    space.remove_unit(5)
+    space.identify(q(6, 0.0, 0.0))
+    before = space.to_bytes()
+    with pytest.raises(IndexError, match=f"unit {unit} owns no state"):
+        space.remove_unit(unit)
+    assert space.to_bytes() == before
     # Ids are never reused.
     assert space.identify(q(5, 0.0, 0.0)).state == 3
     assert space.n_created == 4
@@ -178,7 +191,8 @@ def test_states_follow_the_network_through_unit_removals():
         step = gtsom.step(rng.uniform(0, 1, size=4))
         for unit in step.removed:
             removed_units += 1
-            learner.remove_states(space.remove_unit(unit))
+            if len(space.states_of_unit(unit)):  # a unit that never won owns none
+                learner.remove_states(space.remove_unit(unit))
         obs = space.identify(step.winner, gn.Pose2D(*rng.uniform(-2, 2, size=2)))
         learner.act(obs)
         learner.observe_reward(-1.0)

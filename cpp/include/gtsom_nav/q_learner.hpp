@@ -213,8 +213,9 @@ class QLearner {
   /// decision was made in it, that decision is dropped without an update (there is nothing
   /// left to update) and the next act() decides afresh.
   bool remove_state(StateId state);
-  /// Drop several states (e.g. what StateSpace::remove_unit returned); returns how many
-  /// were present.
+  /// Drop several states (e.g. what StateSpace::remove_unit returned); returns how many.
+  /// All or nothing: an id listed twice (std::invalid_argument) or unknown (std::out_of_range)
+  /// is refused before any state is removed.
   int remove_states(const std::vector<StateId>& states);
   /// Whether a state has Q-values here.
   bool has_state(StateId state) const { return row_of_.count(state) > 0; }

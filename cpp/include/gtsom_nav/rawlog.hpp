@@ -66,11 +66,20 @@ void write_rawlog(const std::string& path, const std::string& layout,
                   const std::vector<std::uint8_t>& with_odometry = {},
                   const std::string& label = "LASER");
 
+/// Writes an MRPT simplemap (plain, not gzip): scan i at robot pose poses[i] (a Gaussian pose
+/// PDF with zero covariance), each scan a CObservation2DRangeScan as write_rawlog writes it.
+/// For tests of the simplemap reader; throws std::invalid_argument on mismatched sizes,
+/// std::runtime_error when the file cannot be written.
+void write_simplemap(const std::string& path, const std::vector<RangeScan>& scans,
+                     const std::vector<Pose2D>& poses);
+
 /// The (pose, scan) pairs of an MRPT simplemap (.simplemap or .simplemap.gz) inserted into an
 /// MRPT occupancy grid of `resolution` metres, each scan at its pose (through the grid's
 /// aperture/(n-1) spacing work-around, docs/design.md §9.4), no returns inserting nothing and
 /// insertion up to each scan's maxRange. Throws std::invalid_argument naming the file when it
-/// cannot be read, holds no scan, or `resolution` is outside [0.01, 1] m.
+/// cannot be read, holds no scan, or `resolution` is outside [0.01, 1] m, and, before any
+/// grid is allocated, naming the pose when the scans' reach would take the map beyond
+/// MAX_GRID_CELLS cells or kMaxCoordinate metres.
 OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolution = 0.05);
 
 /// One pose per scan, and the time each scan took, seconds (steady clock).

@@ -178,7 +178,9 @@ void GridMapper::Impl::adopt_geometry(const RangeScan& s) {
 void GridMapper::Impl::check_reach(const Pose2D& p, double sensor_range, bool fresh,
                                    const char* who, const char* cause) const {
   const double reach = sensor_range + kGrowthSlack;
-  const double h = params.initial_half_extent;
+  // A fresh grid is allocated around `p` and then grows to what the first scan reaches, so
+  // both count: the initial extent alone let a 1 km first scan grow the grid past 8 GB.
+  const double h = fresh ? std::max(params.initial_half_extent, reach) : 0.0;
   const double x0 = fresh ? p.x - h : std::min<double>(grid.getXMin(), p.x - reach);
   const double x1 = fresh ? p.x + h : std::max<double>(grid.getXMax(), p.x + reach);
   const double y0 = fresh ? p.y - h : std::min<double>(grid.getYMin(), p.y - reach);

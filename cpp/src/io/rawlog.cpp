@@ -17,6 +17,7 @@
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DPDF.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/serialization/CArchive.h>
 #include <poll.h>
 #include <sys/resource.h>
@@ -24,6 +25,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -38,6 +40,8 @@
 #include "detail/angles.hpp"
 #include "detail/require.hpp"
 #include "grid_mapper/occupancy_export.hpp"
+#include "gtsom_nav/maze.hpp"
+#include "gtsom_nav/types.hpp"
 #include "io/rawlog_walk.hpp"
 
 namespace gtsom_nav {
@@ -515,6 +519,44 @@ void write_rawlog(const std::string& path, const std::string& layout,
   }
 }
 
+void write_simplemap(const std::string& path, const std::vector<RangeScan>& scans,
+                     const std::vector<Pose2D>& poses) {
+  using detail::require;
+  require(scans.size() == poses.size(), "write_simplemap: scans and poses need one entry each, got ",
+          scans.size(), " and ", poses.size());
+  mrpt::maps::CSimpleMap sm;
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    const RangeScan& s = scans[i];
+    const std::size_t rays = s.ranges.size();
+    require(rays >= 2, "write_simplemap: scan ", i, " has fewer than 2 rays");
+    auto scan = mrpt::obs::CObservation2DRangeScan::Create();
+    const double inc = std::abs(s.angle_increment);
+    const double aperture = inc * static_cast<double>(rays - 1);
+    const bool ccw = s.angle_increment > 0.0;
+    const double first = ccw ? s.angle_min : s.angle_min + s.angle_increment * double(rays - 1);
+    scan->resizeScan(rays);
+    scan->aperture = static_cast<float>(aperture);
+    scan->rightToLeft = true;
+    scan->maxRange = static_cast<float>(s.range_max);
+    scan->sensorPose = mrpt::poses::CPose3D(s.sensor_pose.x, s.sensor_pose.y, 0.0,
+                                            s.sensor_pose.theta + first + aperture / 2.0, 0, 0);
+    for (std::size_t k = 0; k < rays; ++k) {
+      const std::size_t j = ccw ? k : rays - 1 - k;
+      scan->setScanRange(k, static_cast<float>(s.ranges[j]));
+      scan->setScanRangeValidity(k, s.valid.empty() || s.valid[j] != 0);
+    }
+    auto sf = mrpt::obs::CSensoryFrame::Create();
+    sf->insert(scan);
+    auto pdf = mrpt::poses::CPose3DPDFGaussian::Create();
+    pdf->mean = mrpt::poses::CPose3D(poses[i].x, poses[i].y, 0.0, poses[i].theta, 0.0, 0.0);
+    sm.insert(pdf, sf);
+  }
+  mrpt::io::CFileOutputStream file;
+  if (!file.open(path)) throw std::runtime_error("write_simplemap: cannot write " + path);
+  auto out = mrpt::serialization::archiveFrom(file);
+  out << sm;
+}
+
 OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolution) {
   using detail::fail;
   if (!(resolution >= 0.01 && resolution <= 1.0))
@@ -550,7 +592,49 @@ OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolu
   } catch (const std::exception& e) {
     fail(path, ": not an MRPT simplemap (", rawlog::printable(e.what()), ")");
   }
-  mrpt::maps::COccupancyGridMap2D grid(-10.0f, 10.0f, -10.0f, 10.0f,
+  // The grid's extent, bounded before MRPT allocates it: the first allocation's square, and
+  // around every pose the reach of its scans (maxRange, the sensor's offset, and the margin
+  // MRPT adds when it grows the grid). A pose far out (a simplemap moved by 1e7 m) made MRPT
+  // grow a float grid until it crashed, or write a map our reader refuses; refused here at
+  // the first pose that takes the map beyond what a map may hold (MAX_GRID_CELLS cells, and
+  // kMaxCoordinate metres from the origin).
+  constexpr double kInitialHalf = 10.0;
+  constexpr double kGrowMargin = 2.0;  // metres MRPT may add beyond a scan when it resizes
+  double bx0 = -kInitialHalf, bx1 = kInitialHalf, by0 = -kInitialHalf, by1 = kInitialHalf;
+  for (std::size_t i = 0; i < sm.size(); ++i) {
+    mrpt::poses::CPose3DPDF::ConstPtr pdf;
+    mrpt::obs::CSensoryFrame::ConstPtr sf;
+    sm.get(i, pdf, sf);
+    if (!pdf || !sf) continue;
+    const mrpt::poses::CPose3D robot = pdf->getMeanVal();
+    for (const auto& obs : *sf) {
+      if (!obs || !IS_CLASS(*obs, mrpt::obs::CObservation2DRangeScan)) continue;
+      const auto& s = static_cast<const mrpt::obs::CObservation2DRangeScan&>(*obs);
+      const double reach = static_cast<double>(s.maxRange) +
+                           std::hypot(s.sensorPose.x(), s.sensorPose.y()) + kGrowMargin;
+      const double x = robot.x(), y = robot.y();
+      if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(reach)))
+        fail(path, ": pose ", i, ": the pose or its scan's maxRange is not finite");
+      bx0 = std::min(bx0, x - reach);
+      bx1 = std::max(bx1, x + reach);
+      by0 = std::min(by0, y - reach);
+      by1 = std::max(by1, y + reach);
+      const double cells = std::ceil((bx1 - bx0) / resolution) * std::ceil((by1 - by0) / resolution);
+      const double far = std::max({-bx0, bx1, -by0, by1});
+      if (far > kMaxCoordinate || cells > static_cast<double>(kMaxGridCells)) {
+        std::ostringstream why;
+        if (far > kMaxCoordinate)
+          why << "reaches beyond " << kMaxCoordinate << " m of the origin (kMaxCoordinate)";
+        else
+          why << "is more than MAX_GRID_CELLS (" << kMaxGridCells << ") cells of " << resolution
+              << " m";
+        fail(path, ": pose ", i, " at (", x, ", ", y, ") m, with its scan's reach of ", reach,
+             " m, takes the map to x ", bx0, " .. ", bx1, " m, y ", by0, " .. ", by1,
+             " m, which ", why.str(), "; refused before building the map");
+      }
+    }
+  }
+  mrpt::maps::COccupancyGridMap2D grid(-kInitialHalf, kInitialHalf, -kInitialHalf, kInitialHalf,
                                        static_cast<float>(resolution));
   auto& o = grid.insertionOptions;
   o.considerInvalidRangesAsFreeSpace = false;  // a no return is neither wall nor free space

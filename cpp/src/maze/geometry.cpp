@@ -27,12 +27,25 @@ double segment_distance(const Segment& s, double x, double y) {
 
 namespace maze_impl {
 
-std::vector<Segment> outline(const std::vector<std::uint8_t>& occ, int width, int height) {
+std::string too_many_walls(const std::string& source, std::size_t count, bool at_least) {
+  return source + ": the maze has " + (at_least ? "more than " : "") + std::to_string(count) +
+         " walls, more than the " + std::to_string(kMaxWalls) +
+         " a maze may have (each costs the simulator memory; a map of noise, or a scan map "
+         "without cleaning, outlines every speck: set unknown_is_wall / free_opening, or "
+         "coarsen the image)";
+}
+
+std::vector<Segment> outline(const std::vector<std::uint8_t>& occ, int width, int height,
+                             const std::string& source) {
   auto at = [&](int row, int col) {
     return row >= 0 && row < height && col >= 0 && col < width &&
            occ[static_cast<std::size_t>(row) * width + col] != 0;
   };
   std::vector<Segment> out;
+  auto add = [&](const Segment& s) {
+    if (out.size() >= kMaxWalls) throw std::invalid_argument(too_many_walls(source, kMaxWalls, true));
+    out.push_back(s);
+  };
   // Horizontal boundaries: the line above image row j lies at grid y = height - j.
   for (int j = 0; j <= height; ++j) {
     int run = -1;
@@ -41,7 +54,7 @@ std::vector<Segment> outline(const std::vector<std::uint8_t>& occ, int width, in
       if (edge && run < 0) run = c;
       if (!edge && run >= 0) {
         const double y = height - j;
-        out.push_back({{double(run), y}, {double(c), y}});
+        add({{double(run), y}, {double(c), y}});
         run = -1;
       }
     }
@@ -53,7 +66,7 @@ std::vector<Segment> outline(const std::vector<std::uint8_t>& occ, int width, in
       const bool edge = r < height && at(r, i - 1) != at(r, i);
       if (edge && run < 0) run = r;
       if (!edge && run >= 0) {
-        out.push_back({{double(i), double(height - run)}, {double(i), double(height - r)}});
+        add({{double(i), double(height - run)}, {double(i), double(height - r)}});
         run = -1;
       }
     }
@@ -178,6 +191,8 @@ Maze Maze::make_unchecked(std::vector<Segment> walls, std::vector<Pose2D> starts
 void Maze::check_geometry(const std::string& source) const {
   const std::string p = source + ": ";
   if (walls_.empty()) throw std::invalid_argument(p + "the maze has no wall");
+  if (walls_.size() > maze_impl::kMaxWalls)
+    throw std::invalid_argument(maze_impl::too_many_walls(source, walls_.size(), false));
   for (std::size_t i = 0; i < walls_.size(); ++i) {
     const Segment& s = walls_[i];
     if (!(finite(s.a.x()) && finite(s.a.y()) && finite(s.b.x()) && finite(s.b.y())))

@@ -23,9 +23,22 @@ inline std::string point_str(double x, double y) { return "(" + fmt(x) + ", " + 
 
 inline bool finite(double v) { return std::isfinite(v); }
 
+/// The most walls a maze may have. Each wall costs the simulator about 1 KiB (its Box2D edge
+/// fixture, broad-phase proxy and ray-cast grid entries; measured with World() on noise maps:
+/// 32,398 walls 29 MB, 131,074 walls 127 MB), so 2^18 walls bound a World near 0.26 GB. The
+/// largest real map here, faculty (a 100 m building at 5 cm), has 6,486 walls (40 times
+/// fewer); a 4096 x 4096 image of noise has 8.4 million, which crashed the simulator.
+inline constexpr std::size_t kMaxWalls = std::size_t{1} << 18;
+
+/// The message refusing a maze of more than kMaxWalls walls (`count`: how many it has, or a
+/// lower bound when counting stopped at the limit).
+std::string too_many_walls(const std::string& source, std::size_t count, bool at_least);
+
 // Outline of the occupied cells of a width x height grid (row 0 on top), merged into maximal
-// straight runs, in grid coordinates (cells of side 1, lower-left corner at (0, 0)).
-std::vector<Segment> outline(const std::vector<std::uint8_t>& occ, int width, int height);
+// straight runs, in grid coordinates (cells of side 1, lower-left corner at (0, 0)). More
+// than kMaxWalls runs: std::invalid_argument naming `source`, before the rest is built.
+std::vector<Segment> outline(const std::vector<std::uint8_t>& occ, int width, int height,
+                             const std::string& source);
 
 // Result of the navigability check, so that each factory can word its own message.
 struct NavResult {

@@ -170,7 +170,7 @@ Maze Maze::from_ascii(const std::string& text, double cell_size, const std::stri
     starts.push_back({p.x(), p.y(), heading_of(dir)});
   }
   const Eigen::Vector2d gp = centre(goal_row, goal_col);
-  std::vector<Segment> walls = outline(wall, width, height);
+  std::vector<Segment> walls = outline(wall, width, height, src);
   for (Segment& s : walls) {
     s.a *= cell_size;
     s.b *= cell_size;
@@ -279,7 +279,7 @@ Maze Maze::from_occupancy(const std::vector<std::uint8_t>& occupied, int width, 
                                   " is inside a wall (pixel row " + std::to_string(row) +
                                   ", column " + std::to_string(col) + ")");
   }
-  std::vector<Segment> walls = outline(occupied, width, height);
+  std::vector<Segment> walls = outline(occupied, width, height, src);
   if (walls.empty()) throw std::invalid_argument(src + ": the map has no occupied cell");
   for (Segment& w : walls) {
     w.a = to_world(w.a);

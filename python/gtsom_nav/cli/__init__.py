@@ -18,11 +18,16 @@ import traceback
 
 from gtsom_nav.cli.parser import build_parser
 
-__all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_USAGE", "build_parser", "main", "user_error"]
+__all__ = [
+    "EXIT_BROKEN_PIPE",
+    "EXIT_INTERNAL",
+    "EXIT_INTERRUPTED",
+    "EXIT_USAGE", "build_parser", "main", "user_error"]
 
 EXIT_USAGE = 2  #: a user's mistake (argparse's status for a bad option too)
 EXIT_INTERNAL = 1  #: a bug: traceback printed
 EXIT_INTERRUPTED = 130  #: Ctrl-C (128 + SIGINT)
+EXIT_BROKEN_PIPE = 141  #: stdout's reader closed the pipe (128 + SIGPIPE, as a shell reports it)
 
 REPORT_TO = "the gtsom-nav maintainers (the project's issue tracker)"
 
@@ -64,7 +69,17 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     name = f"gtsom-nav {args.command}"
     try:
-        return int(args.func(args))
+        status = int(args.func(args))
+        sys.stdout.flush()  # here, where a closed pipe is caught, not at the interpreter's exit
+        return status
+    except BrokenPipeError:
+        # The reader of our stdout went away (`gtsom-nav mazes | head -2`): stop quietly, as
+        # other command-line tools do; stdout goes to /dev/null so that the interpreter's own
+        # flush at exit does not complain again.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+        return EXIT_BROKEN_PIPE
     except KeyboardInterrupt:
         hint = (
             "; the run folder holds the last checkpoint (resume with --resume DIR)"

@@ -68,9 +68,29 @@ class ProgressBar:
 def cmd_run(args: argparse.Namespace) -> int:
     progress = None if args.quiet else ProgressBar()
     if args.resume:
+        refused = [
+            option
+            for option, given in (
+                ("--config", args.config),
+                ("--preset", args.preset),
+                ("--maze", args.maze),
+                ("--seed", args.seed),
+                ("--set", args.overrides),
+                ("--out", args.out),
+            )
+            if given is not None and given != []
+        ]
         if args.record is not None:
             raise ValueError("--record: not with --resume (record the episodes in a new run)")
-        result = run_experiment(Config(), args.resume, resume=True, progress=progress)
+        if refused:
+            raise ValueError(
+                f"{refused[0]}: not with --resume: a resumed run keeps the config.toml it was "
+                "started with (only --episodes may change, to extend the run or end it sooner);"
+                " start a new run with --out for another configuration"
+            )
+        result = run_experiment(
+            Config(), args.resume, resume=True, progress=progress, episodes=args.episodes
+        )
     else:
         config = config_from_args(args)
         record: list[int] = []

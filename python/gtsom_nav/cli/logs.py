@@ -178,7 +178,7 @@ class ScanProgress:
 def cmd_replay(args: argparse.Namespace) -> int:
     from gtsom_nav.config import Config
     from gtsom_nav.experiments.replay import replay
-    from gtsom_nav.io.logs import read_log
+    from gtsom_nav.io.logs import open_log
 
     keys = [o.partition("=")[0].strip() for o in args.overrides]
     foreign = [k for k in keys if k.split(".")[0] not in ("gtsom", "mapper")]
@@ -190,7 +190,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
         for k in keys
         if k.startswith("mapper.")
     }
-    log = read_log(args.log, **bag_options(args, args.log))
+    log = open_log(args.log, **bag_options(args, args.log))
     for note in log.notes:
         print(f"gtsom-nav replay: note: {note}", file=sys.stderr)
     out = args.out or Path("runs") / f"replay-{_dt.datetime.now():%Y%m%d-%H%M%S}"

@@ -36,7 +36,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_config_arguments(run)
     run.add_argument("--out", metavar="DIR", help="run folder (default runs/<date-time>/)")
-    run.add_argument("--resume", metavar="DIR", help="continue the run in DIR from its checkpoint")
+    run.add_argument(
+        "--resume",
+        metavar="DIR",
+        help="continue the run in DIR from its checkpoint (with --episodes N: extend it to N "
+        "episodes, or end it sooner; other config options are refused)",
+    )
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.add_argument(
         "--record",

@@ -29,10 +29,11 @@ for bit (a test compares the runs' episodes.csv and checkpoints).
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import re
-from collections.abc import Collection
+from collections.abc import Collection, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -42,10 +43,15 @@ from gtsom_nav._core import Outcome
 from gtsom_nav.analysis.gtsom import group_of_units
 from gtsom_nav.io.ros_msgs import LASER_SCAN, ODOMETRY, TF_MESSAGE, Ros2BagWriter
 
-__all__ = ["RECORD_FOLDER", "EpisodeRecorder", "parse_episodes"]
+__all__ = ["PARTIAL_FOLDER", "RECORD_FOLDER", "EpisodeRecorder", "parse_episodes"]
 
 #: The bag's folder in the run folder.
 RECORD_FOLDER = "record"
+#: Where the bag is written (as PARTIAL_FOLDER/RECORD_FOLDER) until every recorded episode is
+#: in it, then moved to RECORD_FOLDER:
+#: a run killed while recording leaves no unreadable record/ behind, and its resume records
+#: the run again (gtsom_nav.experiments.run.run_experiment).
+PARTIAL_FOLDER = ".record.partial"
 START_NS = 1_000_000_000
 POSE_STAMPED = "geometry_msgs/msg/PoseStamped"
 INT32 = "std_msgs/msg/Int32"
@@ -57,7 +63,8 @@ def parse_episodes(spec: str, total: int) -> list[int]:
     for a malformed spec, an empty range, episode 0 or one beyond the run's ``total``."""
     episodes: set[int] = set()
     for part in spec.split(","):
-        m = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", part)
+        # ASCII digits only: \d (and int()) take any script's, so "٣" read as episode 3.
+        m = re.fullmatch(r"\s*([0-9]+)\s*(?:-\s*([0-9]+)\s*)?", part, flags=re.ASCII)
         if m is None:
             raise ValueError(
                 f"--record {spec!r}: {part.strip()!r} is not an episode or a range "
@@ -100,7 +107,8 @@ class EpisodeRecorder:
         self.path = Path(run_dir) / RECORD_FOLDER
         if os.path.lexists(self.path):  # a run folder of ours: an earlier session's bag
             raise FileExistsError(f"{self.path}: exists; record into a new run folder")
-        self.bag = Ros2BagWriter(self.path, "mcap").__enter__()
+        with self._naming_the_file():
+            self.bag = Ros2BagWriter(self.path, "mcap").__enter__()
         for topic, msgtype in (
             ("/scan", LASER_SCAN),
             ("/odom", ODOMETRY),
@@ -118,8 +126,21 @@ class EpisodeRecorder:
         self.static_written = False
         self.types = self.bag.typestore.types
 
+    @contextlib.contextmanager
+    def _naming_the_file(self) -> Iterator[None]:
+        """An OSError of the bag's writer (a full disk: rosbags's message names no file) named
+        with the bag's file."""
+        try:
+            yield
+        except OSError as e:
+            if e.filename is not None:
+                raise
+            file = self.path / f"{self.path.name}.mcap"
+            raise OSError(e.errno, e.strerror or str(e), str(file)) from e
+
     def close(self) -> None:
-        self.bag.__exit__(None, None, None)
+        with self._naming_the_file():
+            self.bag.__exit__(None, None, None)
 
     def _write(
         self, stamp: int, step: Any, odom: tuple, estimate: tuple, winner: int, group: int
@@ -194,6 +215,10 @@ class EpisodeRecorder:
     def run_episode(self, agent: Any) -> Any:
         """One episode of ``agent`` (as ``agent.run_episode()`` would run it), written to the
         bag; returns its EpisodeRecord."""
+        with self._naming_the_file():
+            return self._run_episode(agent)
+
+    def _run_episode(self, agent: Any) -> Any:
         base = agent.total_steps + len(agent.history)  # observation k of it: base + k
 
         def stamp_of(k: int) -> int:

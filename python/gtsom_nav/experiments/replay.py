@@ -54,9 +54,9 @@ from gtsom_nav.analysis.constants import REPLAY_CLIP as CLIP
 from gtsom_nav.analysis.constants import REPLAY_MAPPERS as MAPPERS
 from gtsom_nav.analysis.constants import REPLAY_SECTORS as SECTORS
 from gtsom_nav.analysis.gtsom import group_of_units
-from gtsom_nav.io.files import atomic_write, csv_text
-from gtsom_nav.io.run_folder import claim_folder
-from gtsom_nav.io.scan_log import ScanLog, quaternion_from_yaw
+from gtsom_nav.io.files import atomic_write, atomic_write_chunks, csv_text
+from gtsom_nav.io.run_folder import claim_folder, release_folder
+from gtsom_nav.io.scan_log import ScanLog, ScanStream, quaternion_from_yaw
 
 __all__ = [
     "MAPPERS",
@@ -67,6 +67,7 @@ __all__ = [
     "replay",
     "simulated_log",
     "tum_lines",
+    "tum_stamp",
 ]
 
 #: The columns of situations.csv.
@@ -112,14 +113,21 @@ def _plain(value: Any) -> Any:
     )
 
 
+def tum_stamp(ns: int) -> str:
+    """Integer nanoseconds as seconds with 9 decimals, exactly: ``-4500000000`` is
+    ``-4.500000000`` (the sign and the magnitude apart: divmod of a negative stamp floors,
+    which wrote -5.500000000)."""
+    sec, frac = divmod(abs(ns), 1_000_000_000)
+    return f"{'-' if ns < 0 else ''}{sec}.{frac:09d}"
+
+
 def tum_lines(stamps_ns: np.ndarray, poses: np.ndarray) -> str:
     """TUM trajectory text: ``timestamp x y z qx qy qz qw`` per pose, the stamp in seconds
     with 9 decimals (exact from the integer nanoseconds), z = 0."""
     lines = []
     for ns, (x, y, theta) in zip(stamps_ns.tolist(), poses.tolist()):
         qx, qy, qz, qw = quaternion_from_yaw(theta)
-        sec, frac = divmod(int(ns), 1_000_000_000)
-        lines.append(f"{sec}.{frac:09d} {x!r} {y!r} 0.0 {qx!r} {qy!r} {qz!r} {qw!r}\n")
+        lines.append(f"{tum_stamp(int(ns))} {x!r} {y!r} 0.0 {qx!r} {qy!r} {qz!r} {qw!r}\n")
     return "".join(lines)
 
 
@@ -136,7 +144,7 @@ class ReplayResult:
 
 
 def replay(
-    log: ScanLog,
+    log: ScanLog | ScanStream,
     out_dir: str | os.PathLike[str],
     *,
     mapper: str = "scan_to_map",
@@ -159,43 +167,95 @@ def replay(
         setattr(params, name, value)
     params.validate()
     gtsom_params = gtsom_params if gtsom_params is not None else GtsomParams()
-    inputs = reduce_scans(log, sectors, clip)
-    scans = [log.range_scan(i) for i in range(len(log))]  # any refusal before the folder
+    if not 1 <= sectors <= 4096:
+        raise ValueError(f"sectors must be in [1, 4096], got {sectors}")
+    if not (math.isfinite(clip) and clip > 0.0):
+        raise ValueError(f"clip must be a distance > 0 metres, got {clip}")
+    if isinstance(log, ScanLog):  # held: any refusal of a scan before the folder
+        for i in range(len(log)):
+            log.range_scan(i)
     out = claim_folder(out_dir, "replay")
+    try:
+        return _replay(
+            log, out, mapper, params, gtsom_params, sectors, clip, seed, figures, progress
+        )
+    finally:
+        release_folder(out)
+
+
+#: Scans a replay reads, maps and feeds the network at a time, at most; and the bytes of
+#: float64 ranges such a block may hold (fewer scans of a dense scanner): the ranges in
+#: memory at once (a few copies of a block, ~10 MiB), whatever the log's length.
+REPLAY_BLOCK = 1024
+REPLAY_BLOCK_BYTES = 2 << 20
+
+
+def _replay(
+    log: ScanLog | ScanStream,
+    out: Path,
+    mapper: str,
+    params: GridMapperParams,
+    gtsom_params: GtsomParams,
+    sectors: int,
+    clip: float,
+    seed: int,
+    figures: bool,
+    progress: Progress | None,
+) -> ReplayResult:
     grid_mapper = GridMapper(params, seed=seed)
     increments = log.odometry_increments()
-    poses = np.empty((len(log), 3))
-    grid_mapper.reset_episode(Pose2D(*log.odometry[0]), scans[0])
-    poses[0] = tuple(grid_mapper.pose)
     total = len(log)
-    if progress is not None:
-        progress(1, total)
-    for i in range(1, total):
-        grid_mapper.update(scans[i], Odometry(*increments[i]))
-        poses[i] = tuple(grid_mapper.pose)
-        if progress is not None:
-            progress(i + 1, total)
+    poses = np.empty((total, 3))
+    winners = np.empty(total, dtype=np.int64)
     net = Gtsom(sectors, gtsom_params)
-    winners = np.asarray(net.step_many(inputs), dtype=np.int64)
+    i = 0
+    scans_per_block = max(1, min(REPLAY_BLOCK, REPLAY_BLOCK_BYTES // (8 * log.n_rays)))
+    for block in log.ranges_blocks(scans_per_block):
+        k = block.shape[0]
+        inputs = _reduce_scans(np.ascontiguousarray(block, dtype=np.float64), sectors, float(clip))
+        winners[i : i + k] = np.asarray(net.step_many(inputs), dtype=np.int64)
+        for row in block:
+            scan = log.range_scan_of(row)
+            if i == 0:
+                grid_mapper.reset_episode(Pose2D(*log.odometry[0]), scan)
+            else:
+                grid_mapper.update(scan, Odometry(*increments[i]))
+            poses[i] = tuple(grid_mapper.pose)
+            i += 1
+            if progress is not None:
+                progress(i, total)
     label = group_of_units(net)
     groups = np.array([label.get(int(w), -1) + 1 for w in winners], dtype=np.int64)
 
     grid_mapper.save_ros_map(out / "map.yaml")
-    atomic_write(out / "trajectory.tum", tum_lines(log.stamps_ns, poses))
+    stamps_ns = log.stamps_ns
+    atomic_write_chunks(
+        out / "trajectory.tum",
+        (
+            tum_lines(stamps_ns[a : a + REPLAY_BLOCK], poses[a : a + REPLAY_BLOCK])
+            for a in range(0, total, REPLAY_BLOCK)
+        ),
+    )
     times = log.stamps
-    rows = [
-        {
-            "scan": i,
-            "time_s": f"{times[i]:.9f}",
-            "x": repr(float(poses[i, 0])),
-            "y": repr(float(poses[i, 1])),
-            "theta": repr(float(poses[i, 2])),
-            "winner": int(winners[i]),
-            "group": int(groups[i]),
-        }
-        for i in range(total)
-    ]
-    atomic_write(out / "situations.csv", csv_text(SITUATION_COLUMNS, rows))
+
+    def situation_rows(a: int) -> str:
+        rows = [
+            {
+                "scan": j,
+                "time_s": f"{times[j]:.9f}",
+                "x": repr(float(poses[j, 0])),
+                "y": repr(float(poses[j, 1])),
+                "theta": repr(float(poses[j, 2])),
+                "winner": int(winners[j]),
+                "group": int(groups[j]),
+            }
+            for j in range(a, min(a + REPLAY_BLOCK, total))
+        ]
+        return csv_text(SITUATION_COLUMNS, rows, header=a == 0)
+
+    atomic_write_chunks(
+        out / "situations.csv", (situation_rows(a) for a in range(0, total, REPLAY_BLOCK))
+    )
     summary = {
         "log": log.source,
         "scans": total,

@@ -49,9 +49,11 @@ config); it never starts such a run again from episode 0.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
+import shutil
 import stat
 import threading
 import time
@@ -80,11 +82,14 @@ from gtsom_nav.io.run_folder import (
     evaluation_row,
     read_episodes,
     read_evaluation,
+    release_folder,
 )
 
 __all__ = [
     "CHECKPOINT_EVERY",
+    "EPISODES_BEFORE_FILE",
     "FIGURE_FILES",
+    "RECORD_SPEC_FILE",
     "CheckpointError",
     "Progress",
     "RunResult",
@@ -92,7 +97,9 @@ __all__ = [
     "config_fingerprint",
     "load_agent",
     "new_agent",
+    "read_record_spec",
     "run_experiment",
+    "write_record_spec",
 ]
 
 
@@ -180,14 +187,74 @@ def load_agent(run_dir: str | os.PathLike[str], *, missing_ok: bool = False) -> 
                 "checkpoint, or start a new run with --out"
             )
         return new_agent(config)
+    fingerprint = config_fingerprint(config)
+    before = _episodes_before(run)
+    if before is not None and before != config.run.episodes:
+        # Killed while extending the run (resume with --episodes): config.toml has the new
+        # episode count, the checkpoint may still carry the fingerprint of the old one.
+        old = config.copy()
+        old.set("run.episodes", before)
+        with contextlib.suppress(RuntimeError):
+            if Agent.checkpoint_tag(data) == config_fingerprint(old):
+                fingerprint = config_fingerprint(old)
     try:
-        return Agent.from_bytes(
-            load_maze(config.run.maze), agent_params(config), data, config_fingerprint(config)
-        )
+        return Agent.from_bytes(load_maze(config.run.maze), agent_params(config), data, fingerprint)
     except RuntimeError as e:  # the C++ loader: damaged (checksum), truncated, another config
         raise CheckpointError(
             f"{run / CHECKPOINT_FILE}: refused ({e}); the run cannot continue from it"
         ) from None
+
+
+#: The episodes a run records (``record=``) and whether its bag is whole: written before the
+#: first episode, marked complete once the bag is closed with every one of them in it. A
+#: resume finding it incomplete records the run again (run_experiment).
+RECORD_SPEC_FILE = "record.json"
+
+
+def write_record_spec(run: Path, episodes: Collection[int], *, complete: bool) -> None:
+    """Write ``run``'s record.json (:data:`RECORD_SPEC_FILE`)."""
+    spec = {"episodes": sorted(int(e) for e in episodes), "complete": complete}
+    atomic_write(run / RECORD_SPEC_FILE, json.dumps(spec) + "\n")
+
+
+def read_record_spec(run: Path) -> dict[str, Any] | None:
+    """``run``'s record.json, checked; None without one (a run that records nothing)."""
+    path = run / RECORD_SPEC_FILE
+    if not os.path.lexists(path):
+        return None
+    try:
+        spec = json.loads(path.read_bytes().decode("utf-8"))
+        episodes, complete = spec["episodes"], spec["complete"]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise CheckpointError(f"{path}: not readable ({e}); the run cannot continue") from None
+    if (
+        not isinstance(complete, bool)
+        or not isinstance(episodes, list)
+        or not episodes
+        or not all(isinstance(e, int) and not isinstance(e, bool) and e >= 1 for e in episodes)
+    ):
+        raise CheckpointError(f"{path}: not a list of episodes to record and a completion flag")
+    return {"episodes": episodes, "complete": complete}
+
+
+#: Written (atomically) while a resume changes run.episodes (``episodes=``): the count the
+#: checkpoint was written under, until a checkpoint under the new count replaces it. A kill
+#: between rewriting config.toml and the checkpoint leaves them under two counts; this says
+#: which, so that the resume after it still loads the checkpoint.
+EPISODES_BEFORE_FILE = "episodes-before.json"
+
+
+def _episodes_before(run: Path) -> int | None:
+    path = run / EPISODES_BEFORE_FILE
+    if not path.is_file():
+        return None
+    try:
+        value = json.loads(path.read_text(encoding="utf-8"))["episodes"]
+    except (OSError, ValueError, KeyError, TypeError):
+        raise CheckpointError(f"{path}: not readable; the run cannot continue") from None
+    if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+        raise CheckpointError(f"{path}: not an episode count ({value!r})")
+    return value
 
 
 def _preload_figures() -> threading.Thread:
@@ -322,16 +389,25 @@ def run_experiment(
     figures: bool = True,
     checkpoint_every: int = CHECKPOINT_EVERY,
     record: Collection[int] = (),
+    episodes: int | None = None,
 ) -> RunResult:
     """Run ``config.run.episodes`` episodes of the agent on ``maze`` into ``out_dir``.
 
     With ``resume``, ``out_dir`` must hold a run: its config.toml is the config (the
-    ``config`` argument is ignored) and its checkpoint the starting point. ``progress`` is
-    called after each episode with (episodes done, episodes in all, the episode's row); on a
-    resume, also for the episodes after the checkpoint that are run again. A checkpoint is
-    written every ``checkpoint_every`` episodes. ``record``: the 1-based episodes to write
-    into the ROS 2 bag ``record/`` of the run folder (:mod:`gtsom_nav.experiments.record`;
-    not with ``resume``).
+    ``config`` argument is ignored) and its checkpoint the starting point; ``episodes``, when
+    given, changes the run's length (more episodes extend it, fewer end it sooner, never
+    before the checkpoint's): the run then equals one run of that length from the start.
+    ``progress`` is called after each episode with (episodes done, episodes in all, the
+    episode's row); on a resume, also for the episodes after the checkpoint that are run
+    again. A checkpoint is written every ``checkpoint_every`` episodes. ``record``: the
+    1-based episodes to write into the ROS 2 bag ``record/`` of the run folder
+    (:mod:`gtsom_nav.experiments.record`; not with ``resume``). A resumed run whose recording
+    was cut (killed, out of space) records it again: a bag cannot be appended to, so the run
+    starts again from episode 1 (deterministic: it must reproduce the checkpoint bit for bit,
+    else CheckpointError) and writes the bag anew.
+
+    The run folder is locked while the run writes it (:func:`claim_folder`): a second run
+    into it meanwhile is refused at once.
     """
     out = Path(out_dir)
     if checkpoint_every < 1:
@@ -339,6 +415,11 @@ def run_experiment(
     record = frozenset(record)
     if record and resume:
         raise ValueError("--record: not with --resume (record the episodes in a new run)")
+    if episodes is not None and not resume:
+        raise ValueError("episodes: only with resume (a new run takes run.episodes)")
+    if episodes is not None and (isinstance(episodes, bool) or episodes < 1):
+        raise ValueError(f"--episodes: must be >= 1, got {episodes}")
+    rerecord = False
     if resume:
         config_path = out / CONFIG_FILE
         if not config_path.is_file():
@@ -359,35 +440,103 @@ def run_experiment(
         config.validate()
         agent = new_agent(config)
         claim_folder(out, "run")  # new, empty or marker-only: never over a user's files
-        config.save(out / CONFIG_FILE)
+    try:
+        if resume:
+            spec = read_record_spec(out)
+            if spec is not None and not spec["complete"]:
+                record, rerecord = frozenset(spec["episodes"]), True
+            if episodes is not None:
+                _change_episodes(out, config, agent, episodes, spec)
+        else:
+            config.save(out / CONFIG_FILE)
+        return _run(
+            config, out, agent, maze, resume, progress, figures, checkpoint_every, record, rerecord
+        )
+    finally:
+        release_folder(out)
 
+
+def _change_episodes(
+    out: Path, config: Config, agent: Agent, episodes: int, spec: dict[str, Any] | None
+) -> None:
+    """Resume with ``episodes``: check it, and rewrite config.toml with it (``config`` too)."""
+    done = len(agent.history)
+    if episodes < done:
+        raise ValueError(
+            f"--episodes {episodes}: the run's checkpoint holds {done} episodes already; a "
+            "resume extends a run or ends it sooner, it does not undo episodes"
+        )
+    if spec is not None and max(spec["episodes"]) > episodes:
+        raise ValueError(
+            f"--episodes {episodes}: the run records episode {max(spec['episodes'])} "
+            f"({RECORD_SPEC_FILE}); give at least that many"
+        )
+    before = config.run.episodes
+    if episodes == before:
+        return
+    data = _read_checkpoint(out)
+    if data is not None and Agent.checkpoint_tag(data) != config_fingerprint(config):
+        before = _episodes_before(out) or before  # an earlier change, killed half-way
+    atomic_write(out / EPISODES_BEFORE_FILE, json.dumps({"episodes": before}) + "\n")
+    config.set("run.episodes", episodes)
+    config.validate()
+    config.save(out / CONFIG_FILE)
+
+
+def _run(
+    config: Config,
+    out: Path,
+    agent: Agent,
+    maze: str,
+    resume: bool,
+    progress: Progress | None,
+    figures: bool,
+    checkpoint_every: int,
+    record: frozenset[int],
+    rerecord: bool,
+) -> RunResult:
     total = config.run.episodes
     eval_every = config.run.eval_every
     fingerprint = config_fingerprint(config)
+    checkpoint_episodes = 0
+    checkpoint = None
+    if rerecord:  # start again from episode 1, checking the checkpoint on the way
+        checkpoint = _read_checkpoint(out)
+        checkpoint_episodes = len(agent.history)
+        agent = new_agent(config)
     agent.recording = figures or bool(record)
     if record:
         if max(record) > total or min(record) < 1:
             raise ValueError(f"--record: episodes 1 to {total} only, got {sorted(record)}")
-        from gtsom_nav.experiments.record import EpisodeRecorder
+        from gtsom_nav.experiments.record import PARTIAL_FOLDER, RECORD_FOLDER, EpisodeRecorder
 
-        recorder = EpisodeRecorder(out, agent)
+        if not rerecord:
+            write_record_spec(out, record, complete=False)
+        partial = out / PARTIAL_FOLDER
+        if os.path.lexists(partial):  # a cut recording's: ours (the folder is locked)
+            shutil.rmtree(partial)
+        partial.mkdir()
+        recorder = EpisodeRecorder(partial, agent)
     preloading = _preload_figures() if figures else None
     rows = [_record_row(r) for r in agent.history]
     # episodes.csv as of the checkpoint: the rows a kill left after it (and a torn last line)
     # go, and are run again below. Once per session; each episode then appends its line.
     atomic_write(out / EPISODES_FILE, episodes_csv(rows))
-    if not rows:  # a kill before the first periodic checkpoint resumes from this one
+    if not rows and not rerecord:  # a kill before the first periodic checkpoint resumes here
         atomic_write(out / CHECKPOINT_FILE, agent.to_bytes(fingerprint))
-    # Evaluations after the checkpoint's episodes are redone (deterministically) below.
+    # Evaluations after the checkpoint's episodes are redone (deterministically) below, and so
+    # is a final one of a run whose length a resume changed (episodes=).
     eval_path = out / EVALUATION_FILE
     eval_rows = [
         r
         for r in (read_csv_rows(eval_path) if resume and eval_path.is_file() else [])
         if int(r["after_episode"]) <= len(rows)
+        and (int(r["after_episode"]) % max(eval_every, 1) == 0 or int(r["after_episode"]) == total)
     ]
     started = time.perf_counter()
     steps_before = agent.total_steps
     evaluations = _Evaluations(agent, config)
+    completed = False
     with LineAppender(out / EPISODES_FILE) as episodes_file:
         try:
             while len(rows) < total:
@@ -398,9 +547,17 @@ def run_experiment(
                 rows.append(_record_row(episode))
                 episodes_file.append(episode_lines(rows[-1:]))
                 done = len(rows)
+                if checkpoint is not None and done == checkpoint_episodes:
+                    tag = Agent.checkpoint_tag(checkpoint)
+                    if agent.to_bytes(tag) != checkpoint:
+                        raise CheckpointError(
+                            f"{out / CHECKPOINT_FILE}: running the run again from episode 1 "
+                            f"to record it did not reproduce this checkpoint at episode {done}; "
+                            "the recording cannot be completed (start a new run with --record)"
+                        )
                 if eval_every > 0 and (done % eval_every == 0 or done == total):
                     evaluations.submit(agent, done)
-                if done % checkpoint_every == 0 or done == total:
+                if (done % checkpoint_every == 0 or done == total) and done > checkpoint_episodes:
                     # After the episode's line: episodes.csv never falls behind the
                     # checkpoint. evaluation.csv before it: it may run ahead of the checkpoint
                     # (a resume drops those rows and redoes them), never behind (past agents'
@@ -409,12 +566,24 @@ def run_experiment(
                         eval_rows += evaluations.collect()
                         atomic_write(eval_path, evaluation_csv(eval_rows))
                     atomic_write(out / CHECKPOINT_FILE, agent.to_bytes(fingerprint))
+                    if (out / EPISODES_BEFORE_FILE).exists():
+                        (out / EPISODES_BEFORE_FILE).unlink()
                 if progress is not None:
                     progress(done, total, rows[-1])
+            completed = True
         finally:
             evaluations.close()
             if record:
                 recorder.close()
+    if not rows and (out / EPISODES_BEFORE_FILE).exists():
+        (out / EPISODES_BEFORE_FILE).unlink()  # a run of 0 episodes after the change: none
+    if record and completed:
+        final = out / RECORD_FOLDER
+        if os.path.lexists(final):  # a cut recording's: ours, replaced by the whole one
+            shutil.rmtree(final)
+        os.replace(out / PARTIAL_FOLDER / RECORD_FOLDER, final)
+        (out / PARTIAL_FOLDER).rmdir()
+        write_record_spec(out, record, complete=True)
     wall = time.perf_counter() - started
     typed = read_episodes(out / EPISODES_FILE)
     summary = summarize(typed)

@@ -87,6 +87,7 @@ from gtsom_nav.io.run_folder import (
     folder_kind,
     read_episodes,
     read_evaluation,
+    release_folder,
 )
 
 __all__ = [
@@ -398,6 +399,32 @@ def run_sweep(
         raise SweepError(f"--checkpoint-every: must be >= 1, got {checkpoint_every}")
     out = Path(out_dir).resolve()
     runs = plan_sweep(config, out, mazes=mazes, seeds=seeds, grid=grid)
+    # Locked before anything runs: a second sweep into this folder now is refused at once
+    # (two sweeps at once each failed half their runs).
+    claim_folder(out, "sweep", reuse=True, legacy=_is_legacy_sweep)
+    try:
+        return _run_sweep(
+            config, out, runs, grid, backend, workers, address, figures, run_figures,
+            checkpoint_every, progress, on_plan,
+        )
+    finally:
+        release_folder(out)
+
+
+def _run_sweep(
+    config: Config,
+    out: Path,
+    runs: list[PlannedRun],
+    grid: Sequence[tuple[str, Sequence[Any]]],
+    backend: str | Backend,
+    workers: int | None,
+    address: str | None,
+    figures: bool,
+    run_figures: bool,
+    checkpoint_every: int,
+    progress: SweepProgress | None,
+    on_plan: Callable[[list[PlannedRun], dict[str, str]], None] | None,
+) -> SweepResult:
     status = {run.name: run_status(run) for run in runs}
     if on_plan is not None:
         on_plan(runs, status)
@@ -409,7 +436,6 @@ def run_sweep(
         "seeds": list(dict.fromkeys(r.seed for r in runs)),
         "runs": [r.name for r in runs],
     }
-    claim_folder(out, "sweep", reuse=True, legacy=_is_legacy_sweep)
     atomic_write(out / SPEC_FILE, json.dumps(spec, indent=2) + "\n")
 
     tasks = [

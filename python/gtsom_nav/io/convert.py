@@ -13,13 +13,16 @@ A log goes through :class:`~gtsom_nav.io.scan_log.ScanLog` (so rawlog -> bag and
 are exact: reading OUT gives the log read from IN, bit for bit); a simplemap through MRPT's
 occupancy grid (:func:`gtsom_nav.io.rawlog.simplemap_to_occupancy_grid`,
 :func:`gtsom_nav.io.ros_map.write_ros_map`). An existing OUT is refused unless ``force``, and
-then only a file, or a folder that holds a ROS 2 bag and nothing else, is replaced.
+then only a file, or a folder that holds a ROS 2 bag and nothing else, is replaced: the new
+OUT is written beside it (a hidden ``.OUT.*.tmp``) and then swapped in (Linux's atomic
+exchange of two names), so that a full disk or a kill leaves the old OUT, never nothing.
 """
 
 from __future__ import annotations
 
 import os
 import shutil
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -33,8 +36,9 @@ def _is_simplemap(path: Path) -> bool:
     return path.name.endswith((".simplemap", ".simplemap.gz"))
 
 
-def _clear(out: Path, force: bool) -> None:
-    """Refuse an existing ``out`` without ``force``; with it, remove a file or a bag folder."""
+def _check_replaceable(out: Path, force: bool) -> None:
+    """Refuse an existing ``out`` without ``force``, and with it anything but a file or a bag
+    folder (nothing is removed here: :func:`_replace` does, once the new OUT is written)."""
     if not os.path.lexists(out):
         return
     if not force:
@@ -46,9 +50,47 @@ def _clear(out: Path, force: bool) -> None:
             raise FileExistsError(
                 f"{out}: a folder that is not a ROS 2 bag; --force replaces only files and bags"
             )
-        shutil.rmtree(out)
+
+
+def _remove(path: Path) -> None:
+    if path.is_dir() and not path.is_symlink():
+        shutil.rmtree(path)
     else:
-        out.unlink()
+        path.unlink()
+
+
+_RENAME_EXCHANGE = 2  # linux/fs.h
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Swap ``a`` and ``b`` atomically (Linux renameat2 RENAME_EXCHANGE); False where the
+    system cannot (then nothing changed)."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        renameat2 = libc.renameat2
+    except (OSError, AttributeError):
+        return False
+    at_fdcwd = -100
+    result = renameat2(at_fdcwd, os.fsencode(a), at_fdcwd, os.fsencode(b), _RENAME_EXCHANGE)
+    return result == 0
+
+
+def _replace(new: Path, out: Path) -> None:
+    """Put the written ``new`` (beside ``out``) in ``out``'s place, then remove the old OUT: a
+    failure or a kill at any moment leaves the old OUT or the new one (with the other beside
+    it as a hidden ``.OUT.*.tmp``), never neither."""
+    if not os.path.lexists(out):
+        os.rename(new, out)
+        return
+    if _exchange(new, out):
+        _remove(new)  # the old OUT, now at the temporary name
+        return
+    old = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".old.tmp", dir=out.parent))
+    os.rename(out, old / out.name)
+    os.rename(new, out)
+    shutil.rmtree(old)
 
 
 def convert(
@@ -90,8 +132,16 @@ def convert(
         )
     from gtsom_nav.io.ros_bag import write_ros2_bag
 
+    _check_replaceable(out, force)
     log = read_log(src, **bag_options)
-    _clear(out, force)
-    write_ros2_bag(log, out, storage=storage)
+    # Written beside OUT, then put in its place: a full disk or a kill never costs the old OUT
+    # (it was deleted first, and a half-written OUT then blocked every retry).
+    out.parent.mkdir(parents=True, exist_ok=True)
+    scratch = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent))
+    try:
+        write_ros2_bag(log, scratch / out.name, storage=storage)
+        _replace(scratch / out.name, out)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
     notes = "".join(f"; note: {n}" for n in log.notes)
     return f"{out}: a ROS 2 bag ({storage}) of {len(log)} scans of {log.n_rays} rays{notes}"

@@ -11,7 +11,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["LineAppender", "atomic_write", "csv_text", "read_csv_rows"]
+__all__ = ["LineAppender", "atomic_write", "atomic_write_chunks", "csv_text", "read_csv_rows"]
 
 
 #: The process's umask, read once at import (reading it means setting it: not thread-safe).
@@ -41,6 +41,23 @@ def atomic_write(path: str | os.PathLike[str], data: str | bytes, *, durable: bo
                 if durable:
                     ft.flush()
                     os.fsync(ft.fileno())
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def atomic_write_chunks(path: str | os.PathLike[str], chunks: Iterable[str]) -> None:
+    """:func:`atomic_write` of the text ``chunks`` make, written as they come: a file too long
+    to build as one string (a replay's situations.csv of 10^6 scans) costs a chunk's memory."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    try:
+        os.fchmod(fd, 0o666 & ~_UMASK)
+        with os.fdopen(fd, "w", encoding="utf-8") as ft:
+            for chunk in chunks:
+                ft.write(chunk)
         os.replace(tmp, target)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

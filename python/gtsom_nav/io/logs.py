@@ -9,9 +9,9 @@ import os
 from pathlib import Path
 from typing import Any
 
-from gtsom_nav.io.scan_log import ScanLog
+from gtsom_nav.io.scan_log import ScanLog, ScanStream
 
-__all__ = ["LOG_KINDS", "log_kind", "read_log", "read_rawlog"]
+__all__ = ["LOG_KINDS", "log_kind", "open_log", "read_log", "read_rawlog"]
 
 #: What :func:`log_kind` recognises, and by what.
 LOG_KINDS = {
@@ -55,3 +55,18 @@ def read_log(path: str | os.PathLike[str], **bag_options: Any) -> ScanLog:
     from gtsom_nav.io.ros_bag import read_bag
 
     return read_bag(path, **bag_options)
+
+
+def open_log(path: str | os.PathLike[str], **bag_options: Any) -> ScanLog | ScanStream:
+    """The log at ``path`` for one pass over its scans (a replay): a bag as a
+    :class:`~gtsom_nav.io.scan_log.ScanStream` (its ranges read as they are used, so memory
+    does not grow with the log's length), a rawlog as :func:`read_log` reads it (MRPT's
+    reader holds the file). Same checks and errors as :func:`read_log`."""
+    kind = log_kind(path)
+    if kind != "bag":
+        return read_log(path, **bag_options)
+    if not os.path.exists(path):
+        raise FileNotFoundError(2, "No such file or directory", os.fspath(path))
+    from gtsom_nav.io.ros_bag import stream_bag
+
+    return stream_bag(path, **bag_options)

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import math
 import os
+import stat
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -49,7 +50,7 @@ from gtsom_nav.io.ros_msgs import (
     ros_messages,
     rosbags_modules,
 )
-from gtsom_nav.io.scan_log import ScanLog, yaw_from_quaternion
+from gtsom_nav.io.scan_log import MAX_SCANS, ScanLog, ScanStream, yaw_from_quaternion
 
 __all__ = [
     "LASER_SCAN",
@@ -61,6 +62,7 @@ __all__ = [
     "read_bag",
     "ros_messages",
     "rosbags_modules",
+    "stream_bag",
     "write_ros2_bag",
 ]
 
@@ -84,6 +86,40 @@ class BagError(ValueError):
     the topic and the message index."""
 
 
+def _bag_files(path: Path) -> list[Path]:
+    """The files rosbags opens for the bag at ``path``: the file itself, or a ROS 2 bag
+    folder's metadata.yaml and its storage files."""
+    if not path.is_dir():
+        return [path]
+    return [path / "metadata.yaml"] + sorted(
+        p for p in path.iterdir() if p.suffix in (".mcap", ".db3")
+    )
+
+
+def _check_regular(file: Path) -> None:
+    """Refuse a bag file that is not a regular file: a FIFO blocks its reader forever, a link
+    to /dev/zero reads without end. (A missing metadata.yaml is rosbags's to report.)"""
+    try:
+        mode = file.stat().st_mode  # follows links: what the reader would open
+    except FileNotFoundError:
+        return
+    except OSError as e:
+        raise BagError(f"{file}: cannot read it ({e.strerror or e})") from None
+    if not stat.S_ISREG(mode):
+        kind = (
+            "a FIFO"
+            if stat.S_ISFIFO(mode)
+            else "a device"
+            if stat.S_ISCHR(mode) or stat.S_ISBLK(mode)
+            else "a socket"
+            if stat.S_ISSOCK(mode)
+            else "a folder"
+            if stat.S_ISDIR(mode)
+            else "not a regular file"
+        )
+        raise BagError(f"{file}: is {kind}, not a regular file; a bag must be one")
+
+
 class _Bag:
     """An open bag whose every rosbags failure becomes a ValueError naming the file."""
 
@@ -94,6 +130,14 @@ class _Bag:
         store = rosbags.typesys.get_typestore(rosbags.typesys.Stores.ROS2_HUMBLE)
         if not path.exists():
             raise FileNotFoundError(2, "No such file or directory", str(path))
+        for file in _bag_files(path):
+            _check_regular(file)
+        if path.suffix == ".mcap" or path.is_dir():
+            from gtsom_nav.io.mcap_check import check_mcap_crcs
+
+            for file in _bag_files(path):
+                if file.suffix == ".mcap":
+                    check_mcap_crcs(file)
         try:
             self.reader = rosbags.highlevel.AnyReader([path], default_typestore=store)
             self.reader.open()
@@ -156,13 +200,21 @@ def _pick_topic(bag: _Bag, wanted: str | None, msgtype: str, option: str) -> str
     return candidates[0] if candidates else None
 
 
-def _scans(bag: _Bag, topic: str) -> dict[str, Any]:
+def _scans(bag: _Bag, topic: str, *, with_ranges: bool = True) -> dict[str, Any]:
+    """The scans of ``topic``: stamps, geometry, frame and (``with_ranges``) the (N, R)
+    float32 ranges, counter-clockwise. Without them, memory is a few numbers per scan: the
+    ranges are read again, a scan at a time, by :func:`_ranges_of`."""
+    count = sum(c.msgcount for c in bag.reader.connections if c.topic == topic)
+    if count > MAX_SCANS:  # from the bag's index: refused before a message is read
+        raise bag.error(f"{topic}: {count} scans, more than the {MAX_SCANS} a log may hold")
     stamps: list[int] = []
     rows: list[np.ndarray] = []
     geometry: tuple[float, ...] | None = None
     frame = ""
     for i, time_ns, msg in bag.messages(topic):
         where = f"{topic} message {i}"
+        if i >= MAX_SCANS:
+            raise bag.error(f"{where}: more than the {MAX_SCANS} scans a log may hold")
         ranges = np.asarray(msg.ranges, dtype=np.float32)
         if ranges.size < 2:
             raise bag.error(f"{where}: {ranges.size} rays; a scan needs at least 2")
@@ -194,33 +246,50 @@ def _scans(bag: _Bag, topic: str) -> dict[str, Any]:
                 f"{stamps[-1]} ns (timestamps going backwards)"
             )
         stamps.append(stamp)
-        rows.append(ranges)
+        if with_ranges:
+            rows.append(ranges)
     if geometry is None:
         raise bag.error(f"{topic}: the topic holds no scans")
     angle_min, increment, range_min, range_max, n = geometry
-    ranges = np.vstack(rows)
-    if increment < 0.0:  # clockwise: reverse, so that rays run counter-clockwise
-        ranges = ranges[:, ::-1]
+    reverse = increment < 0.0
+    if reverse:  # clockwise: reverse, so that rays run counter-clockwise
         angle_min, increment = angle_min + (n - 1) * increment, -increment
-    return {
+    out = {
         "stamps": np.array(stamps, dtype=np.int64),
-        "ranges": ranges,
         "angle_min": angle_min,
         "angle_increment": increment,
         "range_min": range_min,
         "range_max": range_max,
         "frame": frame,
+        "reverse": reverse,
+        "n_rays": int(n),
     }
+    if with_ranges:
+        ranges = np.vstack(rows)
+        out["ranges"] = ranges[:, ::-1] if reverse else ranges
+    return out
+
+
+def _ranges_of(bag: _Bag, topic: str, reverse: bool) -> Iterator[np.ndarray]:
+    """The float32 ranges of each scan of ``topic``, counter-clockwise (:func:`_scans` has
+    checked them)."""
+    for _, _, msg in bag.messages(topic):
+        ranges = np.asarray(msg.ranges, dtype=np.float32)
+        yield ranges[::-1] if reverse else ranges
 
 
 def _planar(bag: _Bag, where: str, q: Any) -> float:
+    try:
+        yaw = yaw_from_quaternion(float(q.x), float(q.y), float(q.z), float(q.w))
+    except ValueError as e:
+        raise bag.error(f"{where}: {e}") from None
     tilt = 2.0 * math.asin(min(1.0, math.hypot(float(q.x), float(q.y))))
     if tilt > MAX_TILT:
         raise bag.error(
             f"{where}: the rotation tilts {tilt:.3f} rad out of the plane; "
             "only planar (x, y, yaw) poses are supported"
         )
-    return yaw_from_quaternion(float(q.x), float(q.y), float(q.z), float(q.w))
+    return yaw
 
 
 def _odometry_topic(bag: _Bag, topic: str) -> tuple[np.ndarray, np.ndarray, str, str]:
@@ -391,9 +460,67 @@ def read_bag(
     ``base_frame`` transforms on ``tf_topic`` are the odometry (with one, its own frame ids
     are used). ``max_odom_gap``: seconds; ``skip_gaps``: drop the scans without odometry
     instead of raising."""
+    options = dict(
+        scan_topic=scan_topic,
+        odom_topic=odom_topic,
+        tf_topic=tf_topic,
+        tf_static_topic=tf_static_topic,
+        odom_frame=odom_frame,
+        base_frame=base_frame,
+        max_odom_gap=max_odom_gap,
+        skip_gaps=skip_gaps,
+    )
+    parts, scans = _read_parts(Path(path), with_ranges=True, **options)
+    return ScanLog.from_arrays(
+        str(path), parts.pop("stamps_ns"), scans["ranges"][parts.pop("keep")], **parts
+    )
+
+
+def stream_bag(path: str | os.PathLike[str], **options: Any) -> ScanStream:
+    """The bag at ``path`` as a :class:`~gtsom_nav.io.scan_log.ScanStream`: what
+    :func:`read_bag` reads (same options, same checks, same numbers), but the ranges are not
+    held: :meth:`ScanStream.ranges_blocks` reads them again from the bag, a block of scans at
+    a time. Memory: the stamps and odometry (32 bytes a scan), not the scans."""
+    bag_path = Path(path)
+    parts, scans = _read_parts(bag_path, with_ranges=False, **options)
+    keep = parts.pop("keep")
+    topic, reverse = scans["topic"], scans["reverse"]
+
+    def rows() -> Iterator[np.ndarray]:
+        bag = _Bag(bag_path)
+        try:
+            for k, ranges in enumerate(_ranges_of(bag, topic, reverse)):
+                if k >= keep.size:
+                    raise bag.error(f"{topic}: the bag changed while it was read")
+                if keep[k]:
+                    yield ranges
+        finally:
+            bag.close()
+
+    return ScanStream(
+        str(path), parts.pop("stamps_ns"), rows, n_rays=scans["n_rays"], **parts
+    )
+
+
+def _read_parts(
+    path: Path,
+    *,
+    with_ranges: bool,
+    scan_topic: str | None = None,
+    odom_topic: str | None = None,
+    tf_topic: str = "/tf",
+    tf_static_topic: str = "/tf_static",
+    odom_frame: str = "odom",
+    base_frame: str = "base_link",
+    max_odom_gap: float = MAX_ODOM_GAP,
+    skip_gaps: bool = False,
+) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Everything :func:`read_bag` reads but the ranges (unless ``with_ranges``): the
+    ScanLog.from_arrays keywords plus ``stamps_ns`` and ``keep`` (which scans have odometry),
+    and the scans' dict (:func:`_scans`, with ``topic``)."""
     if not max_odom_gap > 0.0:
         raise ValueError(f"max_odom_gap must be > 0 seconds, got {max_odom_gap}")
-    bag = _Bag(Path(path))
+    bag = _Bag(path)
     try:
         topic = _pick_topic(bag, scan_topic, LASER_SCAN, "scan_topic")
         if topic is None:
@@ -404,7 +531,8 @@ def read_bag(
         for name in (tf_topic, tf_static_topic):
             if name in topics and topics[name] != TF_MESSAGE:
                 raise bag.error(f"topic {name} has type {topics[name]}, not {TF_MESSAGE}")
-        scans = _scans(bag, topic)
+        scans = _scans(bag, topic, with_ranges=with_ranges)
+        scans["topic"] = topic
         if odom is not None:
             odom_stamps, odom_poses, odom_frame, base_frame = _odometry_topic(bag, odom)
             odom_index = np.arange(len(odom_stamps))
@@ -440,19 +568,19 @@ def read_bag(
         )
         if not keep.any():
             raise bag.error(f"{topic}: every scan falls outside the odometry ({source})")
-    return ScanLog.from_arrays(
-        str(path),
-        scans["stamps"][keep],
-        scans["ranges"][keep],
-        angle_min=scans["angle_min"],
-        angle_increment=scans["angle_increment"],
-        range_min=scans["range_min"],
-        range_max=scans["range_max"],
-        odometry=poses[keep],
-        sensor_pose=sensor_pose,
-        frames={"odom": odom_frame, "base": base_frame, "laser": laser},
-        notes=tuple(notes),
-    )
+    parts = {
+        "stamps_ns": scans["stamps"][keep],
+        "keep": keep,
+        "angle_min": scans["angle_min"],
+        "angle_increment": scans["angle_increment"],
+        "range_min": scans["range_min"],
+        "range_max": scans["range_max"],
+        "odometry": poses[keep],
+        "sensor_pose": sensor_pose,
+        "frames": {"odom": odom_frame, "base": base_frame, "laser": laser},
+        "notes": tuple(notes),
+    }
+    return parts, scans
 
 
 # ---- writing ---------------------------------------------------------------------------------

@@ -94,6 +94,7 @@ from gtsom_nav._core import (
 
 __all__ = [
     "MAX_MAP_PIXELS",
+    "MAX_MAP_YAML_BYTES",
     "maze_from_ros_map",
     "read_ros_map",
     "read_ros_map_layers",
@@ -105,6 +106,13 @@ __all__ = [
 #: The largest image (width x height, pixels) the reader accepts: Maze.from_occupancy's limit,
 #: MAX_GRID_CELLS. Larger images are refused with a ValueError naming the file and this limit.
 MAX_MAP_PIXELS: int = MAX_GRID_CELLS
+
+#: The largest map YAML the reader parses, bytes. PyYAML's pure-Python loader takes about
+#: 9 s and 70 MB for 256 KiB of YAML (a long list under an unused key; measured here, on a
+#: shared 2-core machine), 2.2 s for 64 KiB; 4 MB took 47 s and 1.5 GB. A map_server YAML is
+#: a few hundred bytes (faculty.yaml: 313), a few KiB with a long list of starts: 64 KiB is
+#: room for about 1,500 starts, and is read in well under the time the image takes.
+MAX_MAP_YAML_BYTES: int = 64 * 1024
 
 _DEFAULT_OCCUPIED = 0.65
 _DEFAULT_FREE = 0.196
@@ -265,7 +273,14 @@ def read_ros_map_layers(yaml_path: str | os.PathLike) -> dict:
     if not path.is_file():
         raise FileNotFoundError(2, "map YAML file not found", src)
     try:
-        text = path.read_text(encoding="utf-8")
+        with open(path, "rb") as f:
+            raw = f.read(MAX_MAP_YAML_BYTES + 1)
+        if len(raw) > MAX_MAP_YAML_BYTES:
+            raise ValueError(
+                f"{src}: the map YAML is larger than MAX_MAP_YAML_BYTES ({MAX_MAP_YAML_BYTES} "
+                "bytes); a map_server YAML holds a few keys (a few hundred bytes)"
+            )
+        text = raw.decode("utf-8")
     except (OSError, UnicodeDecodeError) as e:
         raise ValueError(f"{src}: cannot read the map YAML: {e}") from None
     try:

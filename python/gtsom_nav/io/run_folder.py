@@ -19,6 +19,7 @@ overwritten.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 from collections.abc import Callable, Sequence
@@ -48,6 +49,7 @@ __all__ = [
     "folder_kind",
     "read_episodes",
     "read_evaluation",
+    "release_folder",
 ]
 
 CONFIG_FILE = "config.toml"
@@ -249,12 +251,86 @@ def claim_folder(
     written before the marker existed) is marked and accepted. Anything else raises
     FileExistsError naming the folder and what it holds: gtsom-nav never writes into a folder
     it did not create.
+
+    The claim is exclusive: the folder is locked (``flock``) for this process until
+    :func:`release_folder` or the process ends, and a second process claiming it meanwhile is
+    refused at once (FileExistsError), so that two runs or sweeps never write into one
+    folder together. With the lock taken, the temporary files a killed process's atomic
+    writes left (``.NAME.*.tmp``) are deleted.
     """
     if kind not in FOLDER_KINDS:
         raise ValueError(f"unknown folder kind {kind!r}; known: {', '.join(FOLDER_KINDS)}")
     folder = Path(path)
     if os.path.lexists(folder) and not folder.is_dir():
         raise FileExistsError(f"{folder}: exists and is not a folder")
+    created = not os.path.lexists(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    fresh_lock = _lock(folder)
+    try:
+        _claim_locked(folder, kind, reuse, legacy)
+    except BaseException:
+        if fresh_lock:
+            release_folder(folder)
+        if created:
+            with contextlib.suppress(OSError):
+                folder.rmdir()
+        raise
+    _remove_leftovers(folder)
+    return folder
+
+
+#: The folders this process holds (claim_folder): resolved path -> the open descriptor of the
+#: folder, locked with flock. The lock lasts until release_folder or the process's end (the
+#: kernel drops it then, however the process ended: a killed run leaves no stale lock).
+_HELD: dict[Path, int] = {}
+
+
+def _lock(folder: Path) -> bool:
+    """Take ``folder``'s exclusive lock for this process, or refuse at once (FileExistsError)
+    when another process holds it. True when taken now, False when this process held it
+    already."""
+    key = folder.resolve()
+    if key in _HELD:
+        return False
+    try:
+        import fcntl
+    except ImportError:  # not POSIX: no lock (the marker's checks remain)
+        return False
+    fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        os.close(fd)
+        raise FileExistsError(
+            f"{folder}: another gtsom-nav process is writing into this folder now (it holds "
+            "the folder's lock); wait for it to end, or choose another folder"
+        ) from None
+    except OSError:
+        os.close(fd)  # a file system without flock: no lock
+        return False
+    _HELD[key] = fd
+    return True
+
+
+def release_folder(path: str | os.PathLike[str]) -> None:
+    """Give up the lock :func:`claim_folder` took on ``path`` (nothing if not held)."""
+    fd = _HELD.pop(Path(path).resolve(), None)
+    if fd is not None:
+        os.close(fd)
+
+
+def _remove_leftovers(folder: Path) -> None:
+    """Delete the temporary files a killed process's atomic writes left in ``folder`` (this
+    process holds its lock: no other writer's file is in flight)."""
+    for p in folder.iterdir():
+        if _is_leftover(p.name) and p.is_file() and not p.is_symlink():
+            with contextlib.suppress(OSError):
+                p.unlink()
+
+
+def _claim_locked(
+    folder: Path, kind: str, reuse: bool, legacy: Callable[[Path], bool] | None
+) -> None:
     held = (
         sorted(
             p.name for p in folder.iterdir() if p.name != MARKER_FILE and not _is_leftover(p.name)
@@ -283,4 +359,3 @@ def claim_folder(
     if marked is None:
         marker = {"kind": kind, "written_by": "gtsom-nav", "format": 1}
         atomic_write(folder / MARKER_FILE, json.dumps(marker, indent=2) + "\n")
-    return folder

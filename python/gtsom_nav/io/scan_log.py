@@ -47,7 +47,14 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["YAW_QUANTUM", "ScanLog", "canonical_yaw", "quaternion_from_yaw", "yaw_from_quaternion"]
+__all__ = [
+    "YAW_QUANTUM",
+    "ScanLog",
+    "ScanStream",
+    "canonical_yaw",
+    "quaternion_from_yaw",
+    "yaw_from_quaternion",
+]
 
 #: At most this many rays per scan (Velodyne-class 2D slices have a few thousand).
 MAX_RAYS = 1 << 16
@@ -63,9 +70,23 @@ def quaternion_from_yaw(yaw: float) -> tuple[float, float, float, float]:
     return (0.0, 0.0, math.sin(half), math.cos(half))
 
 
+#: How far a quaternion's squared norm may be from 1 (tf2's tolerance for a transform: it
+#: refuses one beyond it as denormalized). A zero quaternion is no rotation at all: it read as
+#: yaw 0.
+QUATERNION_NORM_TOLERANCE = 0.01
+
+
 def yaw_from_quaternion(x: float, y: float, z: float, w: float) -> float:
     """The rotation about +z of a quaternion (x, y, z, w), in (-pi, pi] (the standard ZYX
-    reading: the yaw of a quaternion that also tilts is its heading)."""
+    reading: the yaw of a quaternion that also tilts is its heading). ValueError for a
+    quaternion that is not finite or not of unit norm (x² + y² + z² + w² off 1 by more than
+    :data:`QUATERNION_NORM_TOLERANCE`, as tf2 refuses it): the zero quaternion, for one."""
+    norm2 = x * x + y * y + z * z + w * w
+    if not math.isfinite(norm2) or abs(norm2 - 1.0) > QUATERNION_NORM_TOLERANCE:
+        raise ValueError(
+            f"the quaternion ({x!r}, {y!r}, {z!r}, {w!r}) is not a rotation: its squared norm "
+            f"is {norm2!r}, not 1 (within {QUATERNION_NORM_TOLERANCE})"
+        )
     yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
     return math.pi if yaw == -math.pi else yaw
 
@@ -281,20 +302,19 @@ class ScanLog:
         takes it: every NaN (no return) flagged ``valid=False`` with range 0 (ignored; a scan
         without one has no flags, exactly as the simulator's), the scan geometry, and the
         laser's pose on the robot as ``sensor_pose``."""
-        from gtsom_nav._core import Pose2D, RangeScan
-
         if not -len(self) <= i < len(self):
             raise IndexError(f"{self.source}: scan {i} out of range (the log has {len(self)})")
-        ranges = self.ranges[i]
-        invalid = np.isnan(ranges)
-        return RangeScan(
-            np.where(invalid, 0.0, ranges),
-            self.angle_min,
-            self.angle_increment,
-            self.range_max,
-            valid=~invalid if invalid.any() else None,
-            sensor_pose=Pose2D(*self.sensor_pose),
-        )
+        return _range_scan(self, self.ranges[i])
+
+    def ranges_blocks(self, block: int = 1024) -> Any:
+        """(k, n_rays) blocks of :attr:`ranges`, in order (the interface of
+        :class:`ScanStream`, which reads them as it goes)."""
+        for start in range(0, len(self), block):
+            yield self.ranges[start : start + block]
+
+    def range_scan_of(self, ranges: np.ndarray) -> Any:
+        """One row of ranges as the core's RangeScan (as :meth:`range_scan`)."""
+        return _range_scan(self, ranges)
 
     def odometry_increments(self) -> npt.NDArray[np.float64]:
         """(N, 3): the odometry motion since the previous scan, in the robot frame of the
@@ -316,3 +336,145 @@ class ScanLog:
             f"ScanLog({self.source!r}: {len(self)} scans of {self.n_rays} rays over {span:.1f} s, "
             f"range {self.range_min:g}-{self.range_max:g} m)"
         )
+
+
+def _canonical_ranges(block: np.ndarray, range_min: float, range_max: float) -> np.ndarray:
+    """Rows of ranges as :meth:`ScanLog.from_arrays` canonicalises them (float32 values;
+    non-finite and out-of-range readings NaN), float64."""
+    values = np.asarray(block, dtype=np.float64).astype(np.float32).astype(np.float64)
+    with np.errstate(invalid="ignore"):
+        invalid = ~np.isfinite(values) | (values < range_min) | (values > range_max)
+    values[invalid] = np.nan
+    return values
+
+
+class ScanStream:
+    """A laser log whose ranges are read when needed, a block of scans at a time, instead of
+    held (a bag of 10^6 scans of 361 rays is 2.9 GB of float64 ranges): what a replay needs
+    to keep memory bounded by the map and the trajectory, not by the log. It has every field
+    and method of :class:`ScanLog` but ``ranges`` (the stamps and the odometry, 32 bytes a
+    scan, are held), and :meth:`ranges_blocks` instead. The numbers are those ScanLog holds
+    for the same log (the same canonicalisation), checked as ScanLog checks them: the scan
+    geometry, the stamps and the odometry when built, each block's rays as it is read.
+
+    ``rows`` is a callable returning a fresh iterator over the scans' raw ranges (one array of
+    ``n_rays`` per scan, in order): called once per pass over the log."""
+
+    def __init__(
+        self,
+        source: str,
+        stamps_ns: Any,
+        rows: Any,
+        *,
+        n_rays: int,
+        angle_min: float,
+        angle_increment: float,
+        range_min: float,
+        range_max: float,
+        odometry: Any,
+        sensor_pose: tuple[float, float, float] = (0.0, 0.0, 0.0),
+        frames: dict[str, str] | None = None,
+        notes: tuple[str, ...] = (),
+    ):
+        stamps = np.asarray(stamps_ns)
+        odom = np.asarray(odometry, dtype=np.float64)
+        n = int(stamps.shape[0]) if stamps.ndim == 1 else 0
+        # The checks of ScanLog on the per-scan arrays, with two NaN rays standing for each
+        # scan's (16 bytes a scan); the ray count's own checks here; the rays themselves are
+        # canonicalised block by block as they are read.
+        if not 2 <= int(n_rays) <= MAX_RAYS:
+            raise ValueError(f"{source}: {n_rays} rays per scan, outside [2, {MAX_RAYS}]")
+        if _float32(angle_increment) * (int(n_rays) - 1) > 2.0 * math.pi + 1e-6:
+            raise ValueError(
+                f"{source}: {n_rays} rays of {angle_increment} rad span more than a full turn"
+            )
+        head = ScanLog.from_arrays(
+            source,
+            stamps,
+            np.full((n, 2), np.nan),
+            angle_min=angle_min,
+            angle_increment=angle_increment,
+            range_min=range_min,
+            range_max=range_max,
+            odometry=odom,
+            sensor_pose=sensor_pose,
+            frames=frames,
+            notes=notes,
+        )
+        self._head = head
+        self._rows = rows
+        self.source = head.source
+        self.stamps_ns = head.stamps_ns
+        self.odometry = head.odometry
+        self.angle_min = head.angle_min
+        self.angle_increment = head.angle_increment
+        self.range_min = head.range_min
+        self.range_max = head.range_max
+        self.sensor_pose = head.sensor_pose
+        self.frames = head.frames
+        self.notes = head.notes
+        self.n_rays = int(n_rays)
+
+    def __len__(self) -> int:
+        return int(self.stamps_ns.shape[0])
+
+    @property
+    def stamps(self) -> npt.NDArray[np.float64]:
+        """(N,) seconds since the first scan."""
+        return self._head.stamps
+
+    @property
+    def angle_max(self) -> float:
+        return self._head.angle_max
+
+    def odometry_increments(self) -> npt.NDArray[np.float64]:
+        """As :meth:`ScanLog.odometry_increments`."""
+        return self._head.odometry_increments()
+
+    def ranges_blocks(self, block: int = 1024) -> Any:
+        """(k, n_rays) float64 blocks of the ranges, in order, ``block`` scans each (the last
+        fewer), canonical as ScanLog's. ValueError naming the scan when the source gives a
+        scan of another ray count, or more or fewer scans than the log has."""
+        buffer: list[np.ndarray] = []
+        done = 0
+        for raw in self._rows():
+            row = np.asarray(raw)
+            if row.shape != (self.n_rays,):
+                raise ValueError(
+                    f"{self.source}: scan {done + len(buffer)}: {row.size} rays, expected "
+                    f"{self.n_rays}"
+                )
+            buffer.append(row)
+            if len(buffer) == block:
+                yield _canonical_ranges(np.vstack(buffer), self.range_min, self.range_max)
+                done += len(buffer)
+                buffer = []
+        if buffer:
+            yield _canonical_ranges(np.vstack(buffer), self.range_min, self.range_max)
+            done += len(buffer)
+        if done != len(self):
+            raise ValueError(f"{self.source}: {done} scans read, the log has {len(self)}")
+
+    def range_scan_of(self, ranges: np.ndarray) -> Any:
+        """One canonical row of ranges as the core's RangeScan (:meth:`ScanLog.range_scan`)."""
+        return _range_scan(self, ranges)
+
+    def __repr__(self) -> str:
+        return (
+            f"ScanStream({self.source!r}: {len(self)} scans of {self.n_rays} rays over "
+            f"{self.stamps[-1]:.1f} s, range {self.range_min:g}-{self.range_max:g} m)"
+        )
+
+
+def _range_scan(log: Any, ranges: np.ndarray) -> Any:
+    from gtsom_nav._core import Pose2D, RangeScan
+
+    invalid = np.isnan(ranges)
+    return RangeScan(
+        np.where(invalid, 0.0, ranges),
+        log.angle_min,
+        log.angle_increment,
+        log.range_max,
+        valid=~invalid if invalid.any() else None,
+        sensor_pose=Pose2D(*log.sensor_pose),
+    )
