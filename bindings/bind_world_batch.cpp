@@ -1,8 +1,8 @@
 // Python bindings of WorldBatch (world_batch.hpp): N worlds stepped in one call, GIL released.
 #include <pybind11/numpy.h>
 
-#include <sstream>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "bindings.hpp"

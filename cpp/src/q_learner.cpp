@@ -7,8 +7,8 @@
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_set>
 #include <string>
+#include <unordered_set>
 
 #include "detail/binary_io.hpp"
 #include "detail/fields.hpp"

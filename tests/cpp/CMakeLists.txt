@@ -24,7 +24,7 @@ gtest_discover_tests(gtsom_nav_tests DISCOVERY_TIMEOUT 60)
 
 # GridMapper (MRPT): its own executable, so that the GTSOM tests do not wait for it.
 add_executable(gtsom_nav_mapper_tests test_grid_mapper.cpp test_grid_mapper_localization.cpp
-  test_grid_mapper_checkpoint.cpp)
+  test_grid_mapper_checkpoint.cpp test_bounds.cpp)
 target_link_libraries(gtsom_nav_mapper_tests PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings
   GTest::gtest_main)
 gtest_discover_tests(gtsom_nav_mapper_tests DISCOVERY_TIMEOUT 60)

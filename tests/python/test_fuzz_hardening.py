@@ -11,11 +11,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import GROUND_TRUTH, small_config
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import gtsom_nav as gn
+from conftest import GROUND_TRUTH, small_config
 from gtsom_nav import _core
 from gtsom_nav.experiments.record import parse_episodes, recorded
 
@@ -137,7 +137,7 @@ def test_episode_lists_read_back_from_their_description(episodes):
 
 @given(
     st.text(
-        alphabet=st.sampled_from(list("0123456789-, ٣३３")),
+        alphabet=st.sampled_from(list("0123456789-, \u0663\u0969\uff13")),
         min_size=0,
         max_size=12,
     ),

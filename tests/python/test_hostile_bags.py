@@ -19,13 +19,13 @@ import pytest
 
 pytest.importorskip("rosbags")
 
-from gtsom_nav.cli import main  # noqa: E402
-from gtsom_nav.experiments.replay import replay, simulated_log  # noqa: E402
-from gtsom_nav.io import ros_bag  # noqa: E402
-from gtsom_nav.io.convert import convert  # noqa: E402
-from gtsom_nav.io.mcap_check import McapChecksumError, check_mcap_crcs  # noqa: E402
-from gtsom_nav.io.ros_bag import read_bag, stream_bag, write_ros2_bag  # noqa: E402
-from gtsom_nav.io.scan_log import ScanLog  # noqa: E402
+from gtsom_nav.cli import main
+from gtsom_nav.experiments.replay import replay, simulated_log
+from gtsom_nav.io import ros_bag
+from gtsom_nav.io.convert import convert
+from gtsom_nav.io.mcap_check import McapChecksumError, check_mcap_crcs
+from gtsom_nav.io.ros_bag import read_bag, stream_bag, write_ros2_bag
+from gtsom_nav.io.scan_log import ScanLog
 
 
 @pytest.fixture(scope="module")
@@ -203,12 +203,10 @@ def test_a_bag_of_more_scans_than_a_log_may_hold_is_refused_from_its_index(
 
 def replay_peak(tmp_path: Path, n: int, rays: int) -> int:
     bag = write_ros2_bag(long_log(n, rays), tmp_path / f"bag{n}")
+    options = ["--no-figures", "--quiet", "--mapper", "odometry"]
     tracemalloc.start()
     try:
-        status = main(
-            ["replay", str(bag), "--out", str(tmp_path / f"r{n}"), "--no-figures", "--quiet"]
-            + ["--mapper", "odometry"]
-        )
+        status = main(["replay", str(bag), "--out", str(tmp_path / f"r{n}"), *options])
         peak = tracemalloc.get_traced_memory()[1]
     finally:
         tracemalloc.stop()

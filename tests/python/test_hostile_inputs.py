@@ -15,7 +15,7 @@ import pytest
 import gtsom_nav as gn
 from gtsom_nav import _core
 from gtsom_nav.experiments.replay import tum_lines, tum_stamp
-from gtsom_nav.io.ros_map import MAX_MAP_YAML_BYTES, maze_from_ros_map, read_ros_map
+from gtsom_nav.io.ros_map import MAX_MAP_YAML_BYTES, read_ros_map
 from gtsom_nav.io.scan_log import yaw_from_quaternion
 
 
@@ -66,8 +66,7 @@ def test_a_fresh_mapper_still_takes_a_scan_within_max_map_size():
 
 def write_simplemap(path, poses, ray=4.0, range_max=5.0, rays=32):
     scans = [
-        gn.RangeScan(np.full(rays, ray), -np.pi / 2, np.pi / (rays - 1), range_max)
-        for _ in poses
+        gn.RangeScan(np.full(rays, ray), -np.pi / 2, np.pi / (rays - 1), range_max) for _ in poses
     ]
     _core.write_simplemap(str(path), scans, np.asarray(poses, dtype=float))
     return path
@@ -145,7 +144,9 @@ def test_a_noise_map_of_too_many_walls_is_refused_before_the_world_is_built(tmp_
 
 def test_a_maze_given_too_many_walls_directly_is_refused():
     n = (1 << 18) + 1
-    walls = [((float(i % 512), float(i // 512)), (i % 512 + 0.5, float(i // 512))) for i in range(n)]
+    walls = [
+        ((float(i % 512), float(i // 512)), (i % 512 + 0.5, float(i // 512))) for i in range(n)
+    ]
     with pytest.raises(ValueError, match="walls, more than the 262144"):
         gn.Maze(walls, [(0.25, -0.5, 0.0)], (300.0, 300.0), robot_radius=0.0)
 
@@ -171,9 +172,7 @@ def test_a_map_yaml_beyond_the_size_bound_is_refused_before_parsing(tmp_path):
         read_ros_map(tmp_path / "m.yaml")
     (tmp_path / "ok.yaml").write_text(body + "1]\n")
     assert read_ros_map(tmp_path / "ok.yaml").width == 8
-    assert MAX_MAP_YAML_BYTES >= 100 * len(
-        (gn.io.mazes.packaged_maze_path("faculty")).read_bytes()
-    )
+    assert MAX_MAP_YAML_BYTES >= 100 * len((gn.io.mazes.packaged_maze_path("faculty")).read_bytes())
 
 
 # ---- stamps, quaternions ----------------------------------------------------------------------

@@ -14,8 +14,8 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import GROUND_TRUTH, small_config
 
+from conftest import GROUND_TRUTH, small_config
 from gtsom_nav.cli import EXIT_BROKEN_PIPE, main
 from gtsom_nav.experiments.record import parse_episodes
 from gtsom_nav.experiments.run import run_experiment
@@ -112,9 +112,7 @@ def test_resume_with_more_episodes_equals_one_run_of_that_length(tmp_path):
     # --resume r1 --episodes 60 said "30 episodes" and changed nothing.
     settings = (GROUND_TRUTH, "run.eval_every=4", "run.eval_episodes_per_start=1")
     run_experiment(small_config(6, *settings), tmp_path / "short", figures=False)
-    run_experiment(
-        small_config(None), tmp_path / "short", resume=True, figures=False, episodes=10
-    )
+    run_experiment(small_config(None), tmp_path / "short", resume=True, figures=False, episodes=10)
     run_experiment(small_config(10, *settings), tmp_path / "long", figures=False)
     for name in ("episodes.csv", "evaluation.csv", "checkpoint.bin", "config.toml"):
         assert (tmp_path / "short" / name).read_bytes() == (tmp_path / "long" / name).read_bytes()
@@ -133,7 +131,9 @@ def test_a_resume_killed_while_extending_still_loads_its_checkpoint(tmp_path):
     config.save(out / "config.toml")
     run_experiment(small_config(None), out, resume=True, figures=False)
     run_experiment(small_config(7, GROUND_TRUTH), tmp_path / "once", figures=False)
-    assert (out / "checkpoint.bin").read_bytes() == (tmp_path / "once" / "checkpoint.bin").read_bytes()
+    assert (out / "checkpoint.bin").read_bytes() == (
+        tmp_path / "once" / "checkpoint.bin"
+    ).read_bytes()
     assert not (out / "episodes-before.json").exists()
 
 
@@ -183,9 +183,9 @@ def test_a_recording_killed_mid_run_is_recorded_whole_on_resume(tmp_path, whole_
     # SIGKILL after 11 of 60 episodes left record.mcap at 0 bytes; --resume finished the
     # episodes, recorded nothing and said nothing.
     out = tmp_path / "run"
+    options = ["--quiet", "--set", GROUND_TRUTH]
     child = subprocess.Popen(
-        [*CLI, "run", "--episodes", "12", "--record", "1-12", "--out", str(out), "--quiet"]
-        + ["--set", GROUND_TRUTH],
+        [*CLI, "run", "--episodes", "12", "--record", "1-12", "--out", str(out), *options],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
@@ -227,7 +227,10 @@ def test_a_recording_out_of_space_names_the_file_and_resumes_whole(
     assert bag_messages(out / "record") == whole_recording
 
 
-@pytest.mark.parametrize("spec", ["٣", "1,٣", "१-2", "３"])
+@pytest.mark.parametrize(
+    "spec",
+    ["\u0663", "1,\u0663", "\u0967-2", "\uff13"],  # Arabic-Indic, Devanagari, full width
+)
 def test_record_takes_ascii_digits_only(spec):
     # "--record ٣" (an Arabic-Indic three) was accepted as episode 3.
     with pytest.raises(ValueError, match="is not an episode or a range"):

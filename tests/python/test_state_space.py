@@ -79,6 +79,9 @@ def test_removing_a_unit_drops_its_states_and_reports_them():
     assert a0 not in space and a1 not in space and b0 in space
     with pytest.raises(IndexError):
         space.state_info(a0)
+    # Ids are never reused.
+    assert space.identify(q(5, 0.0, 0.0)).state == 3
+    assert space.n_created == 4
 
 
 @pytest.mark.parametrize("unit", [99, 5, -1])
@@ -93,9 +96,6 @@ def test_remove_unit_of_a_unit_owning_no_state_is_refused_and_changes_nothing(un
     with pytest.raises(IndexError, match=f"unit {unit} owns no state"):
         space.remove_unit(unit)
     assert space.to_bytes() == before
-    # Ids are never reused.
-    assert space.identify(q(5, 0.0, 0.0)).state == 3
-    assert space.n_created == 4
 
 
 def test_new_state_names_the_nearest_state_to_inherit_from():

@@ -522,8 +522,9 @@ void write_rawlog(const std::string& path, const std::string& layout,
 void write_simplemap(const std::string& path, const std::vector<RangeScan>& scans,
                      const std::vector<Pose2D>& poses) {
   using detail::require;
-  require(scans.size() == poses.size(), "write_simplemap: scans and poses need one entry each, got ",
-          scans.size(), " and ", poses.size());
+  require(scans.size() == poses.size(),
+          "write_simplemap: scans and poses need one entry each, got ", scans.size(), " and ",
+          poses.size());
   mrpt::maps::CSimpleMap sm;
   for (std::size_t i = 0; i < scans.size(); ++i) {
     const RangeScan& s = scans[i];
@@ -619,7 +620,8 @@ OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolu
       bx1 = std::max(bx1, x + reach);
       by0 = std::min(by0, y - reach);
       by1 = std::max(by1, y + reach);
-      const double cells = std::ceil((bx1 - bx0) / resolution) * std::ceil((by1 - by0) / resolution);
+      const double cells =
+          std::ceil((bx1 - bx0) / resolution) * std::ceil((by1 - by0) / resolution);
       const double far = std::max({-bx0, bx1, -by0, by1});
       if (far > kMaxCoordinate || cells > static_cast<double>(kMaxGridCells)) {
         std::ostringstream why;
@@ -628,9 +630,10 @@ OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolu
         else
           why << "is more than MAX_GRID_CELLS (" << kMaxGridCells << ") cells of " << resolution
               << " m";
-        fail(path, ": pose ", i, " at (", x, ", ", y, ") m, with its scan's reach of ", reach,
-             " m, takes the map to x ", bx0, " .. ", bx1, " m, y ", by0, " .. ", by1,
-             " m, which ", why.str(), "; refused before building the map");
+        using detail::g;
+        fail(path, ": pose ", i, " at (", g(x), ", ", g(y), ") m, with its scan's reach of ",
+             g(reach), " m, takes the map to x ", g(bx0), " .. ", g(bx1), " m, y ", g(by0), " .. ",
+             g(by1), " m, which ", why.str(), "; refused before building the map");
       }
     }
   }

@@ -43,7 +43,8 @@ std::vector<Segment> outline(const std::vector<std::uint8_t>& occ, int width, in
   };
   std::vector<Segment> out;
   auto add = [&](const Segment& s) {
-    if (out.size() >= kMaxWalls) throw std::invalid_argument(too_many_walls(source, kMaxWalls, true));
+    if (out.size() >= kMaxWalls)
+      throw std::invalid_argument(too_many_walls(source, kMaxWalls, true));
     out.push_back(s);
   };
   // Horizontal boundaries: the line above image row j lies at grid y = height - j.

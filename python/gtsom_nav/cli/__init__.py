@@ -22,7 +22,11 @@ __all__ = [
     "EXIT_BROKEN_PIPE",
     "EXIT_INTERNAL",
     "EXIT_INTERRUPTED",
-    "EXIT_USAGE", "build_parser", "main", "user_error"]
+    "EXIT_USAGE",
+    "build_parser",
+    "main",
+    "user_error",
+]
 
 EXIT_USAGE = 2  #: a user's mistake (argparse's status for a bad option too)
 EXIT_INTERNAL = 1  #: a bug: traceback printed

@@ -404,8 +404,18 @@ def run_sweep(
     claim_folder(out, "sweep", reuse=True, legacy=_is_legacy_sweep)
     try:
         return _run_sweep(
-            config, out, runs, grid, backend, workers, address, figures, run_figures,
-            checkpoint_every, progress, on_plan,
+            config,
+            out,
+            runs,
+            grid,
+            backend,
+            workers,
+            address,
+            figures,
+            run_figures,
+            checkpoint_every,
+            progress,
+            on_plan,
         )
     finally:
         release_folder(out)

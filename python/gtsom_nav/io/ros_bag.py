@@ -91,9 +91,8 @@ def _bag_files(path: Path) -> list[Path]:
     folder's metadata.yaml and its storage files."""
     if not path.is_dir():
         return [path]
-    return [path / "metadata.yaml"] + sorted(
-        p for p in path.iterdir() if p.suffix in (".mcap", ".db3")
-    )
+    storage = sorted(p for p in path.iterdir() if p.suffix in (".mcap", ".db3"))
+    return [path / "metadata.yaml", *storage]
 
 
 def _check_regular(file: Path) -> None:
@@ -497,9 +496,7 @@ def stream_bag(path: str | os.PathLike[str], **options: Any) -> ScanStream:
         finally:
             bag.close()
 
-    return ScanStream(
-        str(path), parts.pop("stamps_ns"), rows, n_rays=scans["n_rays"], **parts
-    )
+    return ScanStream(str(path), parts.pop("stamps_ns"), rows, n_rays=scans["n_rays"], **parts)
 
 
 def _read_parts(
