@@ -89,7 +89,7 @@ def reduce_scans(log: ScanLog, sectors: int = SECTORS, clip: float = CLIP) -> np
 DENSE_SCAN_RAYS = 90
 
 
-def mapper_params_for(log: ScanLog, mode: str = "scan_to_map") -> GridMapperParams:
+def mapper_params_for(log: ScanLog | ScanStream, mode: str = "scan_to_map") -> GridMapperParams:
     """GridMapperParams for ``log``'s scanner: for a dense scanner (at least
     :data:`DENSE_SCAN_RAYS` rays, as a SICK's 181 or 361) :meth:`GridMapperParams.real_scanner`
     (a real robot's odometry noise and MRPT's ICP settings for its SICK logs: on MRPT's SENA

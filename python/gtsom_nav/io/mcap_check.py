@@ -40,11 +40,11 @@ def _decompress(compression: str, data: bytes, size: int) -> bytes | None:
         return data
     try:
         if compression == "zstd":
-            import zstandard
+            import zstandard  # type: ignore[import-not-found]
 
             return zstandard.ZstdDecompressor().decompress(data, max_output_size=size)
         if compression == "lz4":
-            import lz4.frame
+            import lz4.frame  # type: ignore[import-untyped]
 
             return lz4.frame.decompress(data)
     except ImportError:

@@ -459,7 +459,7 @@ def read_bag(
     ``base_frame`` transforms on ``tf_topic`` are the odometry (with one, its own frame ids
     are used). ``max_odom_gap``: seconds; ``skip_gaps``: drop the scans without odometry
     instead of raising."""
-    options = dict(
+    options: dict[str, Any] = dict(
         scan_topic=scan_topic,
         odom_topic=odom_topic,
         tf_topic=tf_topic,
