@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EdgeAging', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomInputParams', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'mrpt_icp_slam_trajectory', 'ray_layout', 'read_rawlog_arrays', 'reduce_scans', 'replay_scans', 'simplemap_to_occupancy_grid', 'write_rawlog']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EdgeAging', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomInputParams', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'mrpt_icp_slam_trajectory', 'ray_layout', 'read_rawlog_arrays', 'reduce_scans', 'replay_scans', 'simplemap_to_occupancy_grid', 'write_rawlog', 'write_simplemap']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -1241,7 +1241,7 @@ class AnchorMode:
     
       position : Position (x, y) only: the paper's reading.
     
-      position_heading : Position and heading: a state matches when its anchor is within R and its heading within heading_tolerance. The working reading of docs/notes.md §8 (the same readings facing either way across a corridor need opposite turns).
+      position_heading : Position and heading: a state matches when its anchor is within R and its heading within heading_tolerance. The working reading of docs/design.md §8 (the same readings facing either way across a corridor need opposite turns).
     """
     __members__: typing.ClassVar[dict[str, AnchorMode]]
     position: typing.ClassVar[AnchorMode]
@@ -1286,7 +1286,7 @@ class InheritScope:
     
     Members:
     
-      any_unit : The nearest state of any unit: pure spatial generalisation (docs/notes.md §8's prototype). Near a junction it can copy a value learnt facing a wall into a state facing open space.
+      any_unit : The nearest state of any unit: pure spatial generalisation (docs/design.md §8's prototype). Near a junction it can copy a value learnt facing a wall into a state facing open space.
     
       same_group : Only states of units in the winner's group (its connected component in the GTSOM graph): nearby and perceptually alike, so the copied values were learnt in the same kind of situation (the paper's groups put to use).
     
@@ -1435,7 +1435,7 @@ class StateSpaceParams:
     @property
     def inherit_values(self) -> bool:
         """
-        A new state inherits the Q-values of the nearest existing state (of any unit) within inherit_radius (and, with a heading anchor, within heading_tolerance). docs/notes.md §8: makes up for the network's instability. Off in the paper. Both kinds: a new grid cell inherits from the nearest visited cell of its heading bin (GridStateSpace::identify).
+        A new state inherits the Q-values of the nearest existing state (of any unit) within inherit_radius (and, with a heading anchor, within heading_tolerance). docs/design.md §8: makes up for the network's instability. Off in the paper. Both kinds: a new grid cell inherits from the nearest visited cell of its heading bin (GridStateSpace::identify).
         """
     @inherit_values.setter
     def inherit_values(self, value: bool) -> None:
@@ -1621,7 +1621,7 @@ class StateSpace:
         """
     def remove_unit(self, unit: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
         """
-        Drop the states a removed GTSOM unit owned; returns their ids (a list), to drop their Q-values too. Empty for a unit that owns none, and always for the grid.
+        Drop the states a removed GTSOM unit owned; returns their ids (a list), to drop their Q-values too. IndexError (nothing changed) for a unit that owns no state; always empty for the grid.
         """
     def state_info(self, state: typing.SupportsInt | typing.SupportsIndex) -> StateInfo:
         """
@@ -1956,7 +1956,7 @@ class QLearner:
         """
     def remove_states(self, states: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> int:
         """
-        Drop several states (e.g. StateSpace.remove_unit's result); returns how many were present.
+        Drop several states (e.g. StateSpace.remove_unit's result); returns how many. All or nothing: ValueError for an id listed twice, IndexError for an unknown one, and then no state is removed.
         """
     def reset_episode(self) -> None:
         """
@@ -2459,7 +2459,7 @@ class WorldParams:
     @property
     def forward_step(self) -> float:
         """
-        Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/notes.md §8.
+        Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/design.md §8.
         """
     @forward_step.setter
     def forward_step(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2603,7 +2603,7 @@ class WorldParams:
     @property
     def turn_reward(self) -> float:
         """
-        Reward of a turn (finite). docs/notes.md §8: free turns made the agent spin in place.
+        Reward of a turn (finite). docs/design.md §8: free turns made the agent spin in place.
         """
     @turn_reward.setter
     def turn_reward(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3386,6 +3386,10 @@ def simplemap_to_occupancy_grid(path: str | os.PathLike[str], resolution: typing
 def write_rawlog(path: str | os.PathLike[str], layout: str, scans: collections.abc.Sequence[RangeScan], stamps_ns: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], odometry: numpy.typing.ArrayLike, with_odometry: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = [], label: str = 'LASER') -> None:
     """
     Writes RangeScans as an MRPT rawlog in the 'actions' or 'observations' layout, with their stamps (ns since the Unix epoch) and absolute odometry poses (scans x 3); with_odometry[i] = 0 leaves scan i's odometry entry out. Scans may differ in geometry. Use gtsom_nav.io.rawlog.write_rawlog for a ScanLog.
+    """
+def write_simplemap(path: str | os.PathLike[str], scans: collections.abc.Sequence[RangeScan], poses: numpy.typing.ArrayLike) -> None:
+    """
+    Writes RangeScans at robot poses (scans x 3: x, y, theta) as an MRPT simplemap, for tests of simplemap_to_occupancy_grid.
     """
 DEFAULT_GOAL_RADIUS: float = 0.3
 DEFAULT_ROBOT_RADIUS: float = 0.15
