@@ -40,6 +40,7 @@ add_library(gtsom_nav_core STATIC
   src/io/rawlog.cpp
   src/io/rawlog_guard.cpp
   src/io/rawlog_write.cpp
+  src/io/simplemap.cpp
   src/io/replay.cpp
 )
 # The AVX2 build of the winner-search kernel; chosen at run time only where the CPU has it.

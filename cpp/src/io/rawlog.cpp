@@ -1,4 +1,4 @@
-// MRPT rawlogs and simplemaps as plain data (rawlog.hpp). The file is read whole into memory
+// MRPT rawlogs as plain data (rawlog.hpp; simplemaps: simplemap.cpp). The file is read whole into memory
 // and its objects deserialized one by one: CRawlog::loadFromRawLogFile stops silently at the
 // first object it cannot read (a truncated file would look like a shorter log), so the
 // objects go into a CRawlog here and a failure names the entry and byte offset.
@@ -15,8 +15,11 @@
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DPDF.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -29,6 +32,8 @@
 #include "detail/angles.hpp"
 #include "detail/require.hpp"
 #include "grid_mapper/occupancy_export.hpp"
+#include "gtsom_nav/maze.hpp"
+#include "gtsom_nav/types.hpp"
 #include "io/rawlog_walk.hpp"
 
 namespace gtsom_nav {
@@ -294,78 +299,6 @@ RawlogScans read_rawlog_scans(const std::string& path, const std::string& scan_l
   if (out.stamps_ns.empty())
     fail(path, ": no scans labelled '", rawlog::printable(out.scan_label), "'");
   return out;
-}
-
-OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolution) {
-  using detail::fail;
-  if (!(resolution >= 0.01 && resolution <= 1.0))
-    fail("simplemap_to_occupancy_grid: resolution must be in [0.01, 1] m, got ", resolution);
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) fail(path, ": cannot open the file");
-  }
-  bool gzip_error = false;
-  const std::vector<unsigned char> bytes = rawlog::read_bytes(path, gzip_error);
-  if (gzip_error) fail(path, ": corrupt or truncated gzip data");
-  auto parse = [&](mrpt::maps::CSimpleMap& sm) {
-    mrpt::io::CMemoryStream mem;
-    mem.assignMemoryNotOwn(bytes.data(), bytes.size());
-    auto archive = mrpt::serialization::archiveFrom(mem);
-    archive >> sm;
-  };
-  std::uint64_t entry = 0, offset = 0;
-  std::string message;
-  const rawlog::Guarded g = rawlog::run_guarded(
-      [&](const rawlog::Report&) {
-        mrpt::maps::CSimpleMap sm;
-        parse(sm);
-      },
-      bytes.size(), entry, offset, message);
-  if (g == rawlog::Guarded::threw)
-    fail(path, ": not an MRPT simplemap (", rawlog::printable(message), ")");
-  if (g == rawlog::Guarded::died)
-    fail(path, ": not an MRPT simplemap, or corrupt (MRPT's deserializer would crash on it)");
-  mrpt::maps::CSimpleMap sm;
-  try {
-    parse(sm);
-  } catch (const std::exception& e) {
-    fail(path, ": not an MRPT simplemap (", rawlog::printable(e.what()), ")");
-  }
-  mrpt::maps::COccupancyGridMap2D grid(-10.0f, 10.0f, -10.0f, 10.0f,
-                                       static_cast<float>(resolution));
-  auto& o = grid.insertionOptions;
-  o.considerInvalidRangesAsFreeSpace = false;  // a no return is neither wall nor free space
-  o.wideningBeamsWithDistance = false;
-  o.decimation = 1;
-  std::size_t scans = 0;
-  for (std::size_t i = 0; i < sm.size(); ++i) {
-    mrpt::poses::CPose3DPDF::ConstPtr pdf;
-    mrpt::obs::CSensoryFrame::ConstPtr sf;
-    sm.get(i, pdf, sf);
-    if (!pdf || !sf) continue;
-    const mrpt::poses::CPose3D robot = pdf->getMeanVal();
-    for (const auto& obs : *sf) {
-      if (!obs || !IS_CLASS(*obs, mrpt::obs::CObservation2DRangeScan)) continue;
-      mrpt::obs::CObservation2DRangeScan s =
-          static_cast<const mrpt::obs::CObservation2DRangeScan&>(*obs);
-      const std::size_t n = s.getScanSize();
-      if (n < 2) continue;
-      // The grid spaces rays aperture/n apart, everything else aperture/(n-1): widen the
-      // aperture and turn the sensor by half a ray so that its rays land where they were.
-      const double ap = s.aperture;
-      const double half_ray = ap / (2.0 * static_cast<double>(n - 1));
-      s.aperture = static_cast<float>(ap * static_cast<double>(n) / static_cast<double>(n - 1));
-      const auto& sp = s.sensorPose;
-      s.sensorPose = mrpt::poses::CPose3D(sp.x(), sp.y(), sp.z(),
-                                          sp.yaw() + (s.rightToLeft ? half_ray : -half_ray),
-                                          sp.pitch(), sp.roll());
-      o.maxDistanceInsertion = s.maxRange;
-      grid.insertObservation(s, robot);
-      ++scans;
-    }
-  }
-  if (scans == 0) fail(path, ": the simplemap holds no 2D laser scan");
-  return grid_mapper::to_occupancy_grid(grid);
 }
 
 }  // namespace gtsom_nav

@@ -1,6 +1,7 @@
-// write_rawlog: scans and odometry into an MRPT rawlog, in either of its two layouts (the
-// reading: rawlog.cpp).
+// write_rawlog and write_simplemap: scans and odometry into an MRPT rawlog, in either of its two
+// layouts, and scans at poses into a simplemap (the reading: rawlog.cpp).
 #include <mrpt/io/CFileOutputStream.h>
+#include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -8,6 +9,7 @@
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/poses/CPose3D.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <cmath>
@@ -18,6 +20,32 @@
 #include "io/rawlog_walk.hpp"
 
 namespace gtsom_nav {
+
+namespace {
+
+// Our scan as MRPT's: rays right to left over the aperture, the sensor's yaw at its centre.
+mrpt::obs::CObservation2DRangeScan::Ptr to_mrpt_scan(const RangeScan& s) {
+  const std::size_t rays = s.ranges.size();
+  auto scan = mrpt::obs::CObservation2DRangeScan::Create();
+  const double inc = std::abs(s.angle_increment);
+  const double aperture = inc * static_cast<double>(rays - 1);
+  const bool ccw = s.angle_increment > 0.0;
+  const double first = ccw ? s.angle_min : s.angle_min + s.angle_increment * double(rays - 1);
+  scan->resizeScan(rays);
+  scan->aperture = static_cast<float>(aperture);
+  scan->rightToLeft = true;
+  scan->maxRange = static_cast<float>(s.range_max);
+  scan->sensorPose = mrpt::poses::CPose3D(s.sensor_pose.x, s.sensor_pose.y, 0.0,
+                                          s.sensor_pose.theta + first + aperture / 2.0, 0, 0);
+  for (std::size_t k = 0; k < rays; ++k) {
+    const std::size_t j = ccw ? k : rays - 1 - k;
+    scan->setScanRange(k, static_cast<float>(s.ranges[j]));
+    scan->setScanRangeValidity(k, s.valid.empty() || s.valid[j] != 0);
+  }
+  return scan;
+}
+
+}  // namespace
 
 void write_rawlog(const std::string& path, const std::string& layout,
                   const std::vector<RangeScan>& scans, const std::vector<std::int64_t>& stamps_ns,
@@ -60,24 +88,9 @@ void write_rawlog(const std::string& path, const std::string& layout,
       o.sensorLabel = "ODOMETRY";
       out << o;
     }
-    auto scan = mrpt::obs::CObservation2DRangeScan::Create();
-    const double inc = std::abs(s.angle_increment);
-    const double aperture = inc * static_cast<double>(rays - 1);
-    const bool ccw = s.angle_increment > 0.0;
-    const double first = ccw ? s.angle_min : s.angle_min + s.angle_increment * double(rays - 1);
-    scan->resizeScan(rays);
-    scan->aperture = static_cast<float>(aperture);
-    scan->rightToLeft = true;
-    scan->maxRange = static_cast<float>(s.range_max);
-    scan->sensorPose = mrpt::poses::CPose3D(s.sensor_pose.x, s.sensor_pose.y, 0.0,
-                                            s.sensor_pose.theta + first + aperture / 2.0, 0, 0);
+    auto scan = to_mrpt_scan(s);
     scan->sensorLabel = label;
     scan->timestamp = stamp(stamps_ns[i]);
-    for (std::size_t k = 0; k < rays; ++k) {
-      const std::size_t j = ccw ? k : rays - 1 - k;
-      scan->setScanRange(k, static_cast<float>(s.ranges[j]));
-      scan->setScanRangeValidity(k, s.valid.empty() || s.valid[j] != 0);
-    }
     if (layout == "actions") {
       mrpt::obs::CSensoryFrame sf;
       sf.insert(scan);
@@ -86,6 +99,27 @@ void write_rawlog(const std::string& path, const std::string& layout,
       out << *scan;
     }
   }
+}
+
+void write_simplemap(const std::string& path, const std::vector<RangeScan>& scans,
+                     const std::vector<Pose2D>& poses) {
+  using detail::require;
+  require(scans.size() == poses.size(),
+          "write_simplemap: scans and poses need one entry each, got ", scans.size(), " and ",
+          poses.size());
+  mrpt::maps::CSimpleMap sm;
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    require(scans[i].ranges.size() >= 2, "write_simplemap: scan ", i, " has fewer than 2 rays");
+    auto sf = mrpt::obs::CSensoryFrame::Create();
+    sf->insert(to_mrpt_scan(scans[i]));
+    auto pdf = mrpt::poses::CPose3DPDFGaussian::Create();
+    pdf->mean = mrpt::poses::CPose3D(poses[i].x, poses[i].y, 0.0, poses[i].theta, 0.0, 0.0);
+    sm.insert(pdf, sf);
+  }
+  mrpt::io::CFileOutputStream file;
+  if (!file.open(path)) throw std::runtime_error("write_simplemap: cannot write " + path);
+  auto out = mrpt::serialization::archiveFrom(file);
+  out << sm;
 }
 
 }  // namespace gtsom_nav
