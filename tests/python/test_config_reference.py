@@ -89,6 +89,7 @@ def test_the_presets_are_what_their_files_say_against_the_default():
         "run.maze",
         "run.eval_every",
         "mapper.resolution",
+        "mapper.icp_decimation",
         "state_space.share_in_group",
         "exploration.frontier_bonus",
         "q_learning.random_action_margin",

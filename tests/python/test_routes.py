@@ -16,8 +16,8 @@ from gtsom_nav.analysis.routes import (
     TURN_RIGHT,
     fewest_actions,
     maze_fewest_actions,
-    summarize_routes,
     route_ratio,
+    summarize_routes,
 )
 
 
@@ -109,7 +109,7 @@ def test_cross_fewest_actions() -> None:
     # 14th move's first sub-step reaches 6.75. From east or west: 7 moves to the centre, a
     # turn, then the centre must come to y >= 3.2: the 7th move's first sub-step (3.25). 15.
     maze = gn.load_maze("cross")
-    routes = maze_fewest_actions(maze)
+    routes = maze_fewest_actions(maze, gn.WorldParams())
     lengths = {tuple(np.round([p.x, p.y], 6)): r.length for p, r in zip(maze.starts, routes)}
     assert lengths[(0.0, -3.5)] == 14
     assert lengths[(3.5, 0.0)] == 15 and lengths[(-3.5, 0.0)] == 15
@@ -119,7 +119,7 @@ def test_cross_fewest_actions() -> None:
 def test_routes_replay_in_the_world(name: str) -> None:
     # Every route found reaches the goal in the World, at its last action and not before.
     maze = gn.load_maze(name)
-    for r in maze_fewest_actions(maze):
+    for r in maze_fewest_actions(maze, gn.WorldParams()):
         assert r.actions is not None, f"{name}: start {r.start_index} has no route"
         assert replay(maze, r.start_index, r.actions) == ("goal", len(r.actions))
 
@@ -129,7 +129,7 @@ def test_one_move_less_never_reaches_the_goal() -> None:
     # route never reaches the goal in the World (any shorter route would be found by BFS, and
     # these are its neighbours in length).
     maze = gn.load_maze("cross")
-    for r in maze_fewest_actions(maze):
+    for r in maze_fewest_actions(maze, gn.WorldParams()):
         assert r.actions is not None
         for k in range(len(r.actions)):
             shorter = r.actions[:k] + r.actions[k + 1 :]

@@ -125,6 +125,7 @@ def _segment_distances(path: np.ndarray, w: np.ndarray) -> np.ndarray:
             _point_segment(w[:, 2], w[:, 3], p),
         ]
     )
+
     # Crossing segments are at distance 0: each one's ends lie on opposite sides of the other.
     def side(ax, ay, bx, by, cx, cy):  # type: ignore[no-untyped-def]
         return np.sign((bx - ax) * (cy - ay) - (by - ay) * (cx - ax))
@@ -229,9 +230,7 @@ def fewest_actions(
         routes.append(
             Route(
                 i,
-                _search(
-                    sx, sy, st, turn_angle, n_head, forward, lo, hi, max_poses, f"start {i}"
-                ),
+                _search(sx, sy, st, turn_angle, n_head, forward, lo, hi, max_poses, f"start {i}"),
             )
         )
     return routes
@@ -285,14 +284,11 @@ def _search(sx, sy, st, turn_angle, n_head, forward, lo, hi, max_poses, what):  
     return None
 
 
-def maze_fewest_actions(maze: Any, world_params: Any = None) -> list[Route]:
+def maze_fewest_actions(maze: Any, world_params: Any) -> list[Route]:
     """:func:`fewest_actions` for a :class:`~gtsom_nav.Maze` and the action model of a
-    :class:`~gtsom_nav.WorldParams` (its defaults when None): the goal radius is the params'
-    ``goal_radius``, or the maze's when that is 0, as the world takes it."""
-    if world_params is None:
-        from gtsom_nav import WorldParams  # only here: this module imports no gtsom_nav
-
-        world_params = WorldParams()
+    :class:`~gtsom_nav.WorldParams` (duck-typed: this module imports nothing of gtsom_nav): the
+    goal radius is the params' ``goal_radius``, or the maze's when that is 0, as the world
+    takes it."""
     goal = maze.goal
     goal_radius = world_params.goal_radius if world_params.goal_radius > 0 else goal.radius
     starts = np.array([[p.x, p.y, p.theta] for p in maze.starts])

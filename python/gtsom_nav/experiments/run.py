@@ -58,15 +58,15 @@ import stat
 import threading
 import time
 from collections.abc import Callable, Collection
-from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from gtsom_nav._core import Agent, AgentParams, EvaluationParams, evaluate
+from gtsom_nav._core import Agent, AgentParams
 from gtsom_nav.analysis.routes import maze_fewest_actions, summarize_routes
 from gtsom_nav.analysis.runs import summarize, summarize_evaluation
 from gtsom_nav.config import Config
+from gtsom_nav.experiments.evaluations import Evaluations
 from gtsom_nav.io.files import LineAppender, atomic_write, read_csv_rows
 from gtsom_nav.io.mazes import load_maze
 from gtsom_nav.io.run_folder import (
@@ -80,7 +80,6 @@ from gtsom_nav.io.run_folder import (
     episode_row,
     episodes_csv,
     evaluation_csv,
-    evaluation_row,
     read_episodes,
     read_evaluation,
     release_folder,
@@ -278,60 +277,6 @@ def _preload_figures() -> threading.Thread:
     return thread
 
 
-#: Threads the greedy evaluations of a run share. The evaluations (early ones time out at
-#: max_steps) cost more than the training episodes: with one thread the last ones finish
-#: well after training; two keep both cores busy once training ends.
-EVALUATION_THREADS = max(1, min(2, os.cpu_count() or 1))
-
-
-class _Evaluations:
-    """Greedy evaluations of snapshots of a learning agent on :data:`EVALUATION_THREADS`
-    worker threads (each evaluation is independent of the others: its own snapshot, its own
-    seeds), their rows handed back in order by :meth:`collect`."""
-
-    def __init__(self, agent: Agent, config: Config):
-        self._maze = agent.maze
-        self._params = agent_params(config)
-        self._per_start = config.run.eval_episodes_per_start
-        self._pool: ThreadPoolExecutor | None = None
-        self._pending: list[Future[list[dict[str, Any]]]] = []
-        self._lock = threading.Lock()
-        #: Seconds the evaluations took on the worker (overlapping the episodes).
-        self.wall = 0.0
-
-    def submit(self, agent: Agent, after_episode: int) -> None:
-        """Evaluate ``agent`` as it is now (between episodes), after ``after_episode``."""
-        data = agent.to_bytes()  # the snapshot; the agent runs on meanwhile
-        if self._pool is None:
-            self._pool = ThreadPoolExecutor(
-                EVALUATION_THREADS, thread_name_prefix="gtsom-nav-evaluate"
-            )
-        self._pending.append(self._pool.submit(self._evaluate, data, after_episode))
-
-    def _evaluate(self, data: bytes, after_episode: int) -> list[dict[str, Any]]:
-        started = time.perf_counter()
-        snapshot = Agent.from_bytes(self._maze, self._params, data)
-        params = EvaluationParams(episodes_per_start=self._per_start)
-        params.index = after_episode
-        rows = [_evaluation_row(after_episode, e) for e in evaluate(snapshot, params)]
-        with self._lock:
-            self.wall += time.perf_counter() - started
-        return rows
-
-    def collect(self) -> list[dict[str, Any]]:
-        """The rows of every evaluation submitted since the last call, in order (waits)."""
-        rows = [row for future in self._pending for row in future.result()]
-        self._pending.clear()
-        return rows
-
-    def close(self) -> None:
-        """Drop what has not run (a run stopped by an exception: the running one ends on its
-        own); after a whole run, wait for the idle workers to exit (at once), so that no
-        thread outlives the run (the figures fork only a process without other threads)."""
-        if self._pool is not None:
-            self._pool.shutdown(wait=not self._pending, cancel_futures=True)
-
-
 def _check_regular_files(out: Path, names: tuple[str, ...]) -> None:
     """Each of ``names`` in ``out`` is absent or a regular file (a resume rewrites them; a
     folder or a link loop in their place would fail after the first episode)."""
@@ -352,20 +297,6 @@ def record_row(record: Any) -> dict[str, Any]:
         n_units=record.n_units,
         n_groups=record.n_groups,
         n_states=record.n_states,
-    )
-
-
-def _evaluation_row(after_episode: int, e: Any) -> dict[str, Any]:
-    return evaluation_row(
-        after_episode,
-        e.eval_episode,
-        e.start_index,
-        e.total_reward,
-        e.steps,
-        e.outcome,
-        e.final_position_error,
-        e.noise_seed,
-        new_states=e.new_states,
     )
 
 
@@ -538,7 +469,7 @@ def _run(
     ]
     started = time.perf_counter()
     steps_before = agent.total_steps
-    evaluations = _Evaluations(agent, config)
+    evaluations = Evaluations(agent, agent_params(config), config.run.eval_episodes_per_start)
     completed = False
     with LineAppender(out / EPISODES_FILE) as episodes_file:
         try:

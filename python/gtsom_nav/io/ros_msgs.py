@@ -27,6 +27,7 @@ __all__ = [
     "Ros2BagWriter",
     "ros_messages",
     "rosbags_modules",
+    "write_ros2_bag",
 ]
 
 LASER_SCAN = "sensor_msgs/msg/LaserScan"
@@ -218,3 +219,30 @@ class Ros2BagWriter:
     def write(self, topic: str, stamp_ns: int, message: Any) -> None:
         connection, msgtype = self.connections[topic]
         self.writer.write(connection, stamp_ns, self.typestore.serialize_cdr(message, msgtype))
+
+
+def write_ros2_bag(log: ScanLog, path: str | os.PathLike[str], *, storage: str = "mcap") -> Path:
+    """Write ``log`` as a ROS 2 bag folder at ``path`` (which must not exist): /scan
+    (LaserScan), /odom (Odometry) and /tf (odom -> base) at every scan's stamp, and /tf_static
+    (base -> laser, once, at the first stamp), with the frame ids of ``log.frames``. NaN rays
+    are written as NaN. Returns the folder."""
+    odom, base, laser = log.frames["odom"], log.frames["base"], log.frames["laser"]
+    with Ros2BagWriter(path, storage) as bag:
+        b = bag.build
+        for topic, msgtype in (
+            ("/scan", LASER_SCAN),
+            ("/odom", ODOMETRY),
+            ("/tf", TF_MESSAGE),
+            ("/tf_static", TF_MESSAGE),
+        ):
+            bag.add(topic, msgtype)
+        first = int(log.stamps_ns[0])
+        bag.write(
+            "/tf_static", first, b["tf"]([b["transform"](first, base, laser, *log.sensor_pose)])
+        )
+        for i, stamp in enumerate(log.stamps_ns.tolist()):
+            x, y, yaw = (float(v) for v in log.odometry[i])
+            bag.write("/scan", stamp, b["scan"](stamp, laser, log, log.ranges[i]))
+            bag.write("/odom", stamp, b["odometry"](stamp, odom, base, x, y, yaw))
+            bag.write("/tf", stamp, b["tf"]([b["transform"](stamp, odom, base, x, y, yaw)]))
+    return Path(path)
