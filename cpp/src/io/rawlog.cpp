@@ -1,5 +1,5 @@
-// MRPT rawlogs as plain data (rawlog.hpp; simplemaps: simplemap.cpp). The file is read whole into memory
-// and its objects deserialized one by one: CRawlog::loadFromRawLogFile stops silently at the
+// MRPT rawlogs as plain data (rawlog.hpp; simplemaps: simplemap.cpp). The file is read whole into
+// memory and its objects deserialized one by one: CRawlog::loadFromRawLogFile stops silently at the
 // first object it cannot read (a truncated file would look like a shorter log), so the
 // objects go into a CRawlog here and a failure names the entry and byte offset.
 #include "gtsom_nav/rawlog.hpp"
