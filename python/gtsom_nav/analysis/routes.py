@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -127,7 +127,7 @@ def _segment_distances(path: np.ndarray, w: np.ndarray) -> np.ndarray:
     )
 
     # Crossing segments are at distance 0: each one's ends lie on opposite sides of the other.
-    def side(ax, ay, bx, by, cx, cy):  # type: ignore[no-untyped-def]
+    def side(ax: Any, ay: Any, bx: Any, by: Any, cx: Any, cy: Any) -> Any:
         return np.sign((bx - ax) * (cy - ay) - (by - ay) * (cx - ax))
 
     s1 = side(p[:, 0], p[:, 1], p[:, 2], p[:, 3], w[:, 0], w[:, 1])
@@ -236,7 +236,18 @@ def fewest_actions(
     return routes
 
 
-def _search(sx, sy, st, turn_angle, n_head, forward, lo, hi, max_poses, what):  # type: ignore[no-untyped-def]
+def _search(
+    sx: float,
+    sy: float,
+    st: float,
+    turn_angle: float,
+    n_head: int,
+    forward: Callable[[float, float, float], tuple[str, float, float]],
+    lo: np.ndarray,
+    hi: np.ndarray,
+    max_poses: int,
+    what: str,
+) -> tuple[int, ...] | None:
     """Breadth-first search from one start; the actions of a shortest route, or None."""
     q = POSITION_QUANTUM
 
