@@ -7,7 +7,6 @@ from __future__ import annotations
 import json
 import os
 import sys
-import textwrap
 from collections.abc import Iterable, Mapping
 from importlib import resources
 from pathlib import Path
@@ -19,7 +18,7 @@ else:  # pragma: no cover - exercised on Python < 3.11 only
     import tomli as tomllib
 
 from gtsom_nav.config import schema
-from gtsom_nav.config.experimental import experimental_lines
+from gtsom_nav.config.experimental import experimental_lines, key_comment_lines
 from gtsom_nav.config.fields import (
     Field,
     coerce,
@@ -272,21 +271,7 @@ class Config:
                 # The bracketed notes stay on one line each ("\0": a space not to break at).
                 if f.name in aliases:
                     note += " " + f"[alias {aliases[f.name]}]".replace(" ", "\0")
-                limits = range_of(f"{label}.{f.name}") if f.kind in ("int", "float") else None
-                if limits is not None:
-                    note += " " + f"[range {range_text(limits)}]".replace(" ", "\0")
-                if value != f.default:
-                    default = f"[built-in default: {to_toml_value(f.default)}]"
-                    note += " " + default.replace(" ", "\0")
-                wrapped = textwrap.wrap(
-                    note,
-                    width=98,
-                    initial_indent="# ",
-                    subsequent_indent="#   ",
-                    break_long_words=False,
-                    break_on_hyphens=False,
-                )
-                lines += [line.replace("\0", " ") for line in wrapped]
+                lines += key_comment_lines(note, f"{label}.{f.name}", f, value)
             lines.append(f"{f.name} = {to_toml_value(value)}")
         for f in fields:  # sub-tables after every scalar key of this table
             if f.kind == "struct":

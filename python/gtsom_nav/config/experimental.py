@@ -42,20 +42,27 @@ def experimental_lines(sections: Mapping[str, Any], comments: bool) -> list[str]
                 if f.kind == "enum":
                     assert f.type is not None
                     note += f" (one of {', '.join(enum_names(f.type))})"
-                limits = range_of(f"{section}.{name}") if f.kind in ("int", "float") else None
-                if limits is not None:
-                    note += " " + f"[range {range_text(limits)}]".replace(" ", "\0")
-                if value != f.default:
-                    default = f"[built-in default: {to_toml_value(f.default)}]"
-                    note += " " + default.replace(" ", "\0")
-                wrapped = textwrap.wrap(
-                    note,
-                    width=98,
-                    initial_indent="# ",
-                    subsequent_indent="#   ",
-                    break_long_words=False,
-                    break_on_hyphens=False,
-                )
-                lines += [line.replace("\0", " ") for line in wrapped]
+                lines += key_comment_lines(note, f"{section}.{name}", f, value)
             lines.append(f"{name} = {to_toml_value(value)}")
     return lines
+
+
+def key_comment_lines(note: str, key: str, f: Any, value: Any) -> list[str]:
+    """The comment above ``key`` in a saved config: ``note``, the key's range and its built-in
+    default where the value differs, wrapped at 100 columns (each bracketed note on one line)."""
+    limits = range_of(key) if f.kind in ("int", "float") else None
+    # "\0": a space not to break at, so that each bracketed note stays on one line.
+    if limits is not None:
+        note += " " + f"[range {range_text(limits)}]".replace(" ", "\0")
+    if value != f.default:
+        default = f"[built-in default: {to_toml_value(f.default)}]"
+        note += " " + default.replace(" ", "\0")
+    wrapped = textwrap.wrap(
+        note,
+        width=98,
+        initial_indent="# ",
+        subsequent_indent="#   ",
+        break_long_words=False,
+        break_on_hyphens=False,
+    )
+    return [line.replace("\0", " ") for line in wrapped]
