@@ -1249,7 +1249,7 @@ class AnchorMode:
     
       position : Position (x, y) only: the paper's reading.
     
-      position_heading : Position and heading: a state matches when its anchor is within R and its heading within heading_tolerance. The working reading of docs/design.md §8 (the same readings facing either way across a corridor need opposite turns).
+      position_heading : Position and heading: a state matches when its anchor is within R and its heading within heading_tolerance. The working reading of docs/notes.md §8 (the same readings facing either way across a corridor need opposite turns).
     """
     __members__: typing.ClassVar[dict[str, AnchorMode]]
     position: typing.ClassVar[AnchorMode]
@@ -1294,7 +1294,7 @@ class InheritScope:
     
     Members:
     
-      any_unit : The nearest state of any unit: pure spatial generalisation (docs/design.md §8's prototype). Near a junction it can copy a value learnt facing a wall into a state facing open space.
+      any_unit : The nearest state of any unit: pure spatial generalisation (docs/notes.md §8's prototype). Near a junction it can copy a value learnt facing a wall into a state facing open space.
     
       same_group : Only states of units in the winner's group (its connected component in the GTSOM graph): nearby and perceptually alike, so the copied values were learnt in the same kind of situation (the paper's groups put to use).
     
@@ -1443,7 +1443,7 @@ class StateSpaceParams:
     @property
     def inherit_values(self) -> bool:
         """
-        A new state inherits the Q-values of the nearest existing state (of any unit) within inherit_radius (and, with a heading anchor, within heading_tolerance). docs/design.md §8: makes up for the network's instability. Off in the paper. Both kinds: a new grid cell inherits from the nearest visited cell of its heading bin (GridStateSpace::identify).
+        A new state inherits the Q-values of the nearest existing state (of any unit) within inherit_radius (and, with a heading anchor, within heading_tolerance). docs/notes.md §8: makes up for the network's instability. Off in the paper. Both kinds: a new grid cell inherits from the nearest visited cell of its heading bin (GridStateSpace::identify).
         """
     @inherit_values.setter
     def inherit_values(self, value: bool) -> None:
@@ -2467,7 +2467,7 @@ class WorldParams:
     @property
     def forward_step(self) -> float:
         """
-        Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/design.md §8.
+        Distance of one Forward action, metres, in [0.0001, 100]. A macro-action: docs/notes.md §8.
         """
     @forward_step.setter
     def forward_step(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2611,7 +2611,7 @@ class WorldParams:
     @property
     def turn_reward(self) -> float:
         """
-        Reward of a turn (finite). docs/design.md §8: free turns made the agent spin in place.
+        Reward of a turn (finite). docs/notes.md §8: free turns made the agent spin in place.
         """
     @turn_reward.setter
     def turn_reward(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
