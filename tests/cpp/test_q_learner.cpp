@@ -268,7 +268,12 @@ TEST(QLearner, RemovedStatesTakeTheirValuesAndLeaveTheOthersIntact) {
     q.set_q_values(s, {double(s), 10.0 + s, 20.0 + s});
   }
   EXPECT_TRUE(q.remove_state(3));
-  EXPECT_EQ(q.remove_states({0, 9, 3, 77}), 2);
+  // All or nothing: an unknown id (3 is gone, 77 never was) or one listed twice removes none.
+  EXPECT_THROW(q.remove_states({0, 9, 3}), std::out_of_range);
+  EXPECT_THROW(q.remove_states({0, 9, 77}), std::out_of_range);
+  EXPECT_THROW(q.remove_states({0, 9, 0}), std::invalid_argument);
+  EXPECT_EQ(q.n_states(), 9);
+  EXPECT_EQ(q.remove_states({0, 9}), 2);
   EXPECT_FALSE(q.has_state(3));
   EXPECT_THROW(q.q_values(3), std::out_of_range);
   EXPECT_THROW(q.act(9), std::out_of_range);
