@@ -32,6 +32,7 @@ SKIPPED = {
     "tuning-sweeps": "the tuning sweeps: 20 seeds x 4 values each",
     "baselines-protocol": "the protocol over seeds S = 0..19, 120k DQN steps each",
     "drive-a-robot": "a live robot (or a simulator) on ROS 2; tests/python/test_ros2_*.py run it",
+    "building-benchmark": "make build and a 30-episode benchmark on the real building (minutes)",
 }
 RUN = {"python": "python", "py": "python", "bash": "shell", "sh": "shell", "shell": "shell"}
 NOT_CODE = {"text"}

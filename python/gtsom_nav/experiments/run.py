@@ -63,7 +63,6 @@ from pathlib import Path
 from typing import Any
 
 from gtsom_nav._core import Agent, AgentParams
-from gtsom_nav.analysis.routes import maze_fewest_actions, summarize_routes
 from gtsom_nav.analysis.runs import summarize, summarize_evaluation
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.evaluations import Evaluations
@@ -522,13 +521,8 @@ def _run(
     typed = read_episodes(out / EPISODES_FILE)
     summary = summarize(typed)
     if eval_every > 0:
-        eval_typed = read_evaluation(eval_path)
-        summary.update(summarize_evaluation(eval_typed))
+        summary.update(summarize_evaluation(read_evaluation(eval_path)))
         summary["eval_wall_time_s"] = evaluations.wall
-        # The greedy route against the fewest actions from each start (learning episodes do
-        # not record their start, so only the evaluations give a route's start).
-        fewest = [r.length for r in maze_fewest_actions(agent.maze, agent.params.world)]
-        summary.update(summarize_routes(eval_typed, fewest))
     steps = agent.total_steps - steps_before
     summary.update(
         {
