@@ -102,13 +102,6 @@ Agent Agent::load(Maze maze, AgentParams params, std::istream& stream,
         io::hex(maze.content_hash()) + ")" +
         (same_name ? ": same name, but its walls, starts or goal differ" : ""));
   }
-  // The same maze under another name is refused too: a loaded checkpoint saves back to its
-  // own bytes, and it names the maze it was written for.
-  if (maze_name != maze.name()) {
-    throw std::runtime_error("checkpoint is of maze '" + io::quoted(maze_name) +
-                             "', not of this maze '" + io::quoted(maze.name()) +
-                             "' (the same walls, starts and goal under another name)");
-  }
   const auto seed = io::read_pod<std::uint64_t>(is, "seed");
   if (seed != params.seed) {
     throw std::runtime_error("checkpoint has seed " + std::to_string(seed) + ", not " +

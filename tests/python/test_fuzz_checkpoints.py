@@ -313,11 +313,30 @@ def use_grid_mapper(m: gn.GridMapper) -> None:
     m.to_bytes()
 
 
+def recorded_maze_name(blob: bytes) -> bytes | None:
+    """The maze name an Agent checkpoint records (after the frame header and the tag), or None
+    where the lengths on the way do not fit."""
+    try:
+        pos = 4 + int.from_bytes(blob[:4], "little") + 4 + 8
+        pos += 8 + int.from_bytes(blob[pos : pos + 8], "little")
+        n = int.from_bytes(blob[pos : pos + 8], "little")
+    except ValueError:
+        return None
+    name = blob[pos + 8 : pos + 8 + n]
+    return name if len(name) == n and n < 256 else None
+
+
 class LoadedAgent:
-    """An Agent loaded from a checkpoint tagged "fuzz", saved with the same tag."""
+    """An Agent loaded from a checkpoint tagged "fuzz", saved with the same tag. The maze is
+    the cross under the name the checkpoint records: a checkpoint identifies its maze by the
+    content hash, and the name is the caller's maze's (a renamed maze loads and saves under its
+    own name), so the round trip checks every other byte."""
 
     def __init__(self, blob: bytes):
         maze, params = agent_setup()
+        name = recorded_maze_name(blob)
+        if name:
+            maze = gn.Maze(maze.walls, maze.starts, maze.goal, name=name)
         self.agent = gn.Agent.from_bytes(maze, params, blob, "fuzz")
 
     def to_bytes(self) -> bytes:
