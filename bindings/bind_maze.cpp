@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "bindings.hpp"
@@ -200,9 +201,38 @@ Factories: ``Maze.builtin(name)``, ``Maze.from_ascii(text_or_path)``,
            py::arg("robot_radius") = kDefaultRobotRadius,
            "walls: Segments or an (N, 4) array of x1, y1, x2, y2; starts: Pose2D or (x, y, "
            "theta); goal: Goal or (x, y[, radius]). robot_radius = 0 checks only the geometry.")
-      .def_static("builtin", &Maze::builtin, py::arg("name"),
-                  "A built-in maze: 'corridor', 'cross' (the paper's), 'labyrinth', 't_maze'.")
-      .def_static("builtin_names", &Maze::builtin_names, "Names of the built-in mazes, sorted.")
+      // One list of built-ins for Python: the mazes drawn in C++ and the packaged maze files
+      // (gtsom_nav.io.mazes reads those), so that Maze.builtin, load_maze and `gtsom-nav
+      // mazes` take the same names.
+      .def_static(
+          "builtin",
+          [](const std::string& name) -> Maze {
+            const std::vector<std::string> drawn = Maze::builtin_names();
+            if (std::find(drawn.begin(), drawn.end(), name) != drawn.end())
+              return Maze::builtin(name);
+            const py::module_ mazes = py::module_::import("gtsom_nav.io.mazes");
+            if (mazes.attr("PACKAGED_MAZES").contains(py::str(name)))
+              return mazes.attr("load_packaged_maze")(name).cast<Maze>();
+            std::string known;
+            for (const py::handle n : mazes.attr("builtin_names")())
+              known += (known.empty() ? "" : ", ") + n.cast<std::string>();
+            throw py::value_error("unknown built-in maze '" + name + "'; known: " + known);
+          },
+          py::arg("name"),
+          "A built-in maze by name (``Maze.builtin_names()``): the paper's 'cross', the other "
+          "mazes drawn in code and the packaged maze files ('faculty', the suite's ASCII mazes); "
+          "the same maze as ``gtsom_nav.load_maze(name)``. ValueError for another name.")
+      .def_static(
+          "builtin_names",
+          []() {
+            return py::module_::import("gtsom_nav.io.mazes")
+                .attr("builtin_names")()
+                .cast<std::vector<std::string>>();
+          },
+          "Names of every built-in maze, sorted: those drawn in code and the packaged files (as "
+          "``gtsom-nav mazes`` lists them).")
+      .def_static("_drawn_names", &Maze::builtin_names,
+                  "Names of the mazes drawn in C++ (the packaged files excluded), sorted.")
       .def_static("from_ascii", &from_ascii_any, py::arg("text_or_path"),
                   py::arg("cell_size") = kDefaultCellSize,
                   py::arg("goal_radius") = kDefaultGoalRadius,

@@ -2156,14 +2156,19 @@ class Maze:
     ``Maze.from_ros_map(yaml_path)``, ``Maze.from_occupancy(grid, resolution)``, ``Maze.cross()``.
     """
     @staticmethod
+    def _drawn_names() -> list[str]:
+        """
+        Names of the mazes drawn in C++ (the packaged files excluded), sorted.
+        """
+    @staticmethod
     def builtin(name: str) -> Maze:
         """
-        A built-in maze: 'corridor', 'cross' (the paper's), 'labyrinth', 't_maze'.
+        A built-in maze by name (``Maze.builtin_names()``): the paper's 'cross', the other mazes drawn in code and the packaged maze files ('faculty', the suite's ASCII mazes); the same maze as ``gtsom_nav.load_maze(name)``. ValueError for another name.
         """
     @staticmethod
     def builtin_names() -> list[str]:
         """
-        Names of the built-in mazes, sorted.
+        Names of every built-in maze, sorted: those drawn in code and the packaged files (as ``gtsom-nav mazes`` lists them).
         """
     @staticmethod
     def cross(corridor_width: typing.SupportsFloat | typing.SupportsIndex = 1.0, arm_length: typing.SupportsFloat | typing.SupportsIndex = 4.0, end_offset: typing.SupportsFloat | typing.SupportsIndex = 3.5) -> Maze:

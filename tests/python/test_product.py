@@ -100,7 +100,14 @@ def maze_key(m: Maze) -> tuple:
 
 @pytest.mark.parametrize("name", Maze.builtin_names())
 def test_maze_builtin_and_load_maze_give_the_same_maze(name):
-    assert maze_key(Maze.builtin(name)) == maze_key(load_maze(name))
+    maze = Maze.builtin(name)
+    assert maze.name == name
+    assert maze_key(maze) == maze_key(load_maze(name))
+
+
+def test_maze_builtin_refuses_another_name_listing_every_built_in():
+    with pytest.raises(ValueError, match=r"unknown built-in maze 'facutly'; known: .*faculty"):
+        Maze.builtin("facutly")
 
 
 def test_gtsom_nav_mazes_lists_what_load_maze_takes():
@@ -108,8 +115,8 @@ def test_gtsom_nav_mazes_lists_what_load_maze_takes():
         [sys.executable, "-m", "gtsom_nav", "mazes"], capture_output=True, text=True, check=True
     ).stdout
     listed = [line.split()[0] for line in out.splitlines() if line.strip()]
-    assert listed == builtin_names()
-    assert set(Maze.builtin_names()) <= set(listed)
+    assert listed == builtin_names() == Maze.builtin_names()
+    assert {"cross", "labyrinth", "faculty", "office"} <= set(listed)
     for name in listed:
         assert load_maze(name).name == name
 

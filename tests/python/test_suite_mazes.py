@@ -104,9 +104,9 @@ def test_suite_lists_built_in_names_in_order():
     # Every built-in but the study mazes, once each: the C++ ones first (cross leads), the
     # real building last.
     assert sorted(SUITE + STUDY_MAZES) == builtin_names() and len(set(SUITE)) == len(SUITE)
-    assert SUITE[: len(Maze.builtin_names())] == (
+    assert SUITE[: len(Maze._drawn_names())] == (
         "cross",
-        *sorted(set(Maze.builtin_names()) - {"cross"}, key=SUITE.index),
+        *sorted(set(Maze._drawn_names()) - {"cross"}, key=SUITE.index),
     )
     assert SUITE[-1] == "faculty"
     assert set(SUITE_ASCII) <= set(PACKAGED_MAZES)

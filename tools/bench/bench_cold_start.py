@@ -51,9 +51,10 @@ def timed(key, f):
 
 gtsom_nav.Agent.run_episode = timed("episodes", gtsom_nav.Agent.run_episode)
 gtsom_nav.Agent.to_bytes = timed("checkpoint_bytes", gtsom_nav.Agent.to_bytes)
-run_mod.evaluate = timed("evaluations", run_mod.evaluate)
+from gtsom_nav.experiments import evaluations as evaluations_mod
+evaluations_mod.Evaluations._evaluate = timed("evaluations", evaluations_mod.Evaluations._evaluate)
 run_mod.atomic_write = timed("atomic_writes", run_mod.atomic_write)
-# (Guarded: the code before issue 15, measured with this script too, has neither.)
+# (Guarded: older code, measured with this script too, has neither.)
 if hasattr(files, "LineAppender"):
     files.LineAppender.append = timed("csv_appends", files.LineAppender.append)
 if hasattr(run_mod, "_preload_figures"):
@@ -141,7 +142,7 @@ def main() -> None:
         ("run_experiment, in all", b["run_experiment"]),
         ("  the episode loop (wall)", b["loop_wall"]),
         ("    episodes (C++, Agent.run_episode)", b["episodes"]),
-        ("    greedy evaluations (C++, evaluate; on a thread since issue 15)", b["evaluations"]),
+        ("    greedy evaluations (C++, on a worker thread)", b["evaluations"]),
         ("    persistence: csv appends + checkpoints + atomic writes", persistence),
         ("      of which Agent.to_bytes", b["checkpoint_bytes"]),
         ("      of which csv appends (a line per episode)", b["csv_appends"]),

@@ -1,6 +1,6 @@
 """A maze by name or file: the one lookup of ``run.maze``, ``--maze`` and the env's ``maze``.
 
-Built-in names are the C++ mazes (``Maze.builtin_names()``: drawn in code) and the packaged
+Built-in names are the C++ mazes (``Maze._drawn_names()``: drawn in code) and the packaged
 mazes (:data:`PACKAGED_MAZES`: files shipped in ``gtsom_nav/data/mazes/``, read by their
 suffix under their suite name, not their file's stem):
 
@@ -10,8 +10,8 @@ suffix under their suite name, not their file's stem):
   the YAML's own keys saying how): ``faculty``, the Malaga CS faculty building.
 
 :data:`SUITE` names the maze suite the results compare presets on, in order.
-:func:`builtin_names` lists every built-in name; ``gtsom-nav mazes``, ``load_maze`` and the
-env take any of them."""
+:func:`builtin_names` lists every built-in name (``Maze.builtin_names()`` is the same list);
+``gtsom-nav mazes``, ``load_maze``, ``Maze.builtin`` and the env take any of them."""
 
 from __future__ import annotations
 
@@ -94,7 +94,7 @@ def load_packaged_maze(name: str) -> Maze:
 
 def builtin_names() -> list[str]:
     """Every built-in maze name, sorted: the C++ mazes and the packaged mazes."""
-    return sorted({*Maze.builtin_names(), *PACKAGED_MAZES})
+    return sorted({*Maze._drawn_names(), *PACKAGED_MAZES})
 
 
 #: What names a maze: a Maze, a built-in name, an ASCII maze (text with newlines, or a file),
@@ -104,7 +104,7 @@ MazeSpec = Union[Maze, str, "os.PathLike[str]"]
 
 def load_maze(spec: MazeSpec) -> Maze:
     """A maze from a :class:`Maze` (returned as is), a built-in name (:func:`builtin_names`:
-    ``Maze.builtin_names()`` and the packaged mazes), ASCII maze text (a str with newlines), an
+    the mazes drawn in C++ and the packaged mazes), ASCII maze text (a str with newlines), an
     ASCII maze file (named after its stem) or a ROS map_server YAML (``.yaml``/``.yml``, see
     :func:`~gtsom_nav.io.ros_map.maze_from_ros_map`). Raises ValueError naming the spec,
     TypeError for something else."""
@@ -115,7 +115,7 @@ def load_maze(spec: MazeSpec) -> Maze:
             f"maze: expected a Maze, a built-in name or a path, got {type(spec).__name__}"
         )
     text = os.fspath(spec)
-    if isinstance(spec, str) and text in Maze.builtin_names():
+    if isinstance(spec, str) and text in Maze._drawn_names():
         return Maze.builtin(text)
     if isinstance(spec, str) and text in PACKAGED_MAZES:
         return load_packaged_maze(text)

@@ -494,16 +494,6 @@ class AgentNode:
             self._stop()
         if self._state == "start":
             self._begin()
-        elif self._state == "resetting" and self._reset_future.done():
-            response = self._reset_future.result()
-            if response is None or not response.success:
-                why = response.message if response is not None else "no response"
-                self._log.warning(f"/gtsom_nav/reset failed ({why}); trying again")
-                self._state = "start"
-                return
-            self._not_before = self._reset_stamp
-            self._state = "start_observation"
-            self._try_observation()
         elif self._state == "waiting_goal" and self._goal_seen > self._goal_mark:
             self._not_before = self._obs_stamp
             self._state = "start_observation"
@@ -530,6 +520,9 @@ class AgentNode:
             self._reset_stamp = max(self.node.get_clock().now().nanoseconds, self._obs_stamp)
             self._reset_future = self.reset.call_async(self._Trigger.Request())
             self._state = "resetting"
+            # Taken up as soon as it arrives (the executor runs the callback), not at the next
+            # tick: the episode's first scan waits on it.
+            self._reset_future.add_done_callback(self._on_reset)
         elif self._odom_used is None:
             self._not_before = -1
             self._state = "start_observation"
@@ -538,6 +531,19 @@ class AgentNode:
             self._goal_mark = self._goal_seen
             self._state = "waiting_goal"
             self._log.info("episode over: waiting for a new /goal_pose")
+
+    def _on_reset(self, future: Any) -> None:
+        if self._state != "resetting" or future is not self._reset_future:
+            return
+        response = future.result()
+        if response is None or not response.success:
+            why = response.message if response is not None else "no response"
+            self._log.warning(f"/gtsom_nav/reset failed ({why}); trying again")
+            self._state = "start"
+            return
+        self._not_before = self._reset_stamp
+        self._state = "start_observation"
+        self._try_observation()
 
     def _cmd_ready(self) -> bool:
         """Whether a subscriber has matched /cmd_vel (a command before that would be lost)."""
@@ -555,6 +561,7 @@ class AgentNode:
         if self.run.finished:
             self.finished = True
         self._state = "start"
+        self._begin()  # the next episode's reset now, not at the next tick
 
     # ---- outgoing state ---------------------------------------------------------------------
     def _publish_state(self, stamp: int) -> None:
