@@ -1,5 +1,5 @@
-"""The extensions measured on the maze suite and in the change-and-transfer studies (issue 12),
-each a list of config overrides (``Config.apply``), so that ``studies/run_suite.py``,
+"""The extensions measured on the maze suite and in the change-and-transfer studies, each a
+list of config overrides (``Config.apply``), so that ``studies/run_suite.py``,
 ``studies/run_transfer.py`` and a user's own sweep give an extension the same values.
 
 Every value was chosen once, on tuning seeds, and never on the held-out seeds 1000-1019 the
@@ -13,7 +13,8 @@ results are reported on (docs/results.md, "The maze suite, change and transfer")
   (inherit from the winner's own states first; a grid cell has no unit). Chosen on tuning
   seeds 0-19 of the t-maze and 0-9 of the other small mazes.
 - :data:`BONUS`: the map's frontier bonus, :data:`FRONTIER_BONUS` per m² newly seen
-  (docs/learning.md; issue 6 chose it on the cross's seeds 100-119).
+  (docs/learning.md; chosen on the cross's seeds 100-119 in the study of the paper's open
+  problems, docs/results.md section 3).
 - :data:`MARGIN`: an epsilon-random action skips an action tried in the state and found more
   than :data:`RANDOM_ACTION_MARGIN` below the best (docs/design.md §5.2; half the collision
   penalty; chosen on the t-maze transfer's tuning seeds 0-19).

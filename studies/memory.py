@@ -1,5 +1,5 @@
-"""Temporal memory (issue 12, item 6): a maze where the recent past tells apart two places that
-the current readings cannot, with the pose estimate kept out of the state or in it.
+"""Temporal memory: a maze where the recent past tells apart two places that the current
+readings cannot, with the pose estimate kept out of the state or in it.
 
 The maze is ``twin_junctions`` (packaged, 1 m cells): a corridor east from the start passes
 junction J1, an opening on the right into a dead end (the correct action: forward); 5 m on,

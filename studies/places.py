@@ -1,5 +1,5 @@
 """How many GTSOM units, and states, one place holds: the measure behind the suite's state
-counts (docs/results.md, issue 12).
+counts (docs/results.md, "The maze suite, change and transfer").
 
 A place is a fixed (x, y, heading) cell of the estimated pose, the cells the `grid` preset's
 states are (docs/design.md §4). Over a recorded trace (``Agent.trace()``), each visited cell

@@ -1,5 +1,5 @@
-"""Regenerate docs/results.md: every measurement of issue 6 (reproduction, ablation, the
-paper's open problems, baselines), from run folders it writes under runs/report/.
+"""Regenerate docs/results.md: the reproduction, the ablation, the paper's open problems and
+the baselines, from run folders it writes under runs/report/.
 
     .venv/bin/python -m studies.run_report                 # seeds 1000-1019, every study
     .venv/bin/python -m studies.run_report --seeds 1000-1004 --out /tmp/results.md   # a quick look
@@ -8,7 +8,7 @@ paper's open problems, baselines), from run folders it writes under runs/report/
 Rerunning skips complete runs and resumes half-done ones, so an interrupted report continues.
 The studies of the report are defined here and its prose is studies/report/results.template.md; the
 machinery (running, measures, statistics, tables, figures) is studies.report,
-tested in tests/python/test_report.py.
+tested in tests/studies/test_report.py.
 """
 
 from __future__ import annotations
@@ -51,14 +51,17 @@ def default_studies() -> list[Study]:
     default = Method(
         "default",
         "default",
-        note="the working reading with issue 12's extensions (presets/default.toml)",
+        note=(
+            "the working reading with states shared within a group, the frontier bonus and "
+            "the random-action margin (presets/default.toml)"
+        ),
     )
-    #: The default without issue 12's extensions: the default of the report until then.
+    #: The default without its three extensions: the default of the report before they joined.
     working = Method(
         "working",
         "`working` preset",
         preset="working",
-        note="the default without sharing, the frontier bonus and the margin (until issue 12)",
+        note="the default without sharing, the frontier bonus and the margin (the default before)",
     )
     reproduce = Study(
         "reproduce",
@@ -99,7 +102,7 @@ def default_studies() -> list[Study]:
         "inheritance scope and radius, to the prototype's choice of docs/notes.md §8); the "
         "network rows are the readings of docs/design.md §2.3, and the previous default's "
         "network for comparison; `working` is the default with its three extensions (sharing, "
-        "the frontier bonus, the margin) off at once, the default until issue 12.",
+        "the frontier bonus, the margin) off at once, the default before they joined it.",
         (
             default,
             Method(
@@ -174,7 +177,10 @@ def default_studies() -> list[Study]:
                     "gtsom.max_winner_rate=0.1",
                     "gtsom.max_edge_age=20",
                 ),
-                note="the paper's with e_v capped at 0.1 and I_max = 20 (until issue 11)",
+                note=(
+                    "the paper's with e_v capped at 0.1 and I_max = 20 (until the network's "
+                    "revision, docs/design.md §2.3)"
+                ),
             ),
             Method(
                 "inherit_any_unit",
@@ -207,13 +213,13 @@ def default_studies() -> list[Study]:
         "open_problems",
         "3. The paper's open problems: eligibility traces and exploration",
         "Watkins's Q(λ) and two exploration incentives (docs/learning.md), each on top of the "
-        "`working` preset (the default before issue 12 added the frontier bonus chosen here "
-        "to it, with sharing and the margin). Each method's parameter was chosen from 4 values "
+        "`working` preset (the default before the frontier bonus chosen here joined it, with "
+        "sharing and the margin). Each method's parameter was chosen from 4 values "
         "on seeds 100-119 of the cross maze (the same budget for each; the rule, fixed "
         "beforehand: the lowest median first goal among values whose success interval overlaps "
         "the then default's): λ from "
         "0.3/0.6/0.9 (0.3), the count bonus β from 0.5/1/2/4 (0.5), the frontier bonus from "
-        "1/3/10/30 reward per m² (30). The issue's target: one of them reaches the goal first "
+        "1/3/10/30 reward per m² (30). The target: one of them reaches the goal first "
         "at least 30% sooner (median) on the cross without hurting final success. The "
         "labyrinth (13 x 11 m, several junctions and dead ends) gets "
         f"{LABYRINTH_EPISODES} episodes.",

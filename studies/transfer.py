@@ -1,5 +1,5 @@
-"""Change and transfer (issue 12, item 5): a trained agent in a changed world, next to a fresh
-agent of the same seed in that world.
+"""Change and transfer: a trained agent in a changed world, next to a fresh agent of the same
+seed in that world.
 
 Each study is one function of a config and a seed, returning a plain dict (a row), so that
 :func:`run_study` can spread seeds over processes and every seed is reported:

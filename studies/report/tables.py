@@ -47,9 +47,9 @@ def overlaps(a: tuple[float, float, float], b: tuple[float, float, float]) -> bo
 def bars(
     results: dict[str, list[MethodSummary]], open_problems_reference: str = "default"
 ) -> list[str]:
-    """The issue's bars, each checked against the measured numbers (a line per bar); the open
-    problems' methods against the method keyed ``open_problems_reference`` (the study's
-    reference)."""
+    """The reproduction's bars, each checked against the measured numbers (a line per bar);
+    the open problems' methods against the method keyed ``open_problems_reference`` (the
+    study's reference)."""
     lines = []
     reproduce = results.get("reproduce", [])
     lo, hi = GROUP_RANGE

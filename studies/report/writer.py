@@ -1,7 +1,7 @@
 """Building the results report: run every method of every study over the same seeds as an
 ordinary sweep (:func:`gtsom_nav.experiments.sweep.run_sweep`: one run folder per seed,
 complete runs skipped, half-done ones resumed), then fill a markdown template with the
-tables, the issue's bars and the figures. Every number comes from the run folders, so a reader
+tables, the bars and the figures. Every number comes from the run folders, so a reader
 who reruns it gets the same numbers: each run is a pure function of its config and seed.
 
 The template is markdown with placeholders, each ``{{name}}`` or ``{{name ARG}}``:
@@ -10,7 +10,7 @@ The template is markdown with placeholders, each ``{{name}}`` or ``{{name ARG}}`
 ``{{group_high}}``
     today's date, the run folders' root, the seeds, the measures' constants;
 ``{{bars}}``
-    the issue's bars, each checked against the numbers (a line per bar);
+    the bars, each checked against the numbers (a line per bar);
 ``{{timing}}``
     the DQN runs' own times (from their summaries; the report's wall time is logged);
 ``{{typical}}``, ``{{typical KEY}}``

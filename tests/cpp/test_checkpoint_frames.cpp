@@ -114,7 +114,7 @@ TEST(CheckpointFrames, AgentRefusesEveryFlippedBit) {
       997);
 }
 
-// Issue 14: Agent::load checked the maze by name only, so a maze whose goal moved under the
+// Regression: Agent::load checked the maze by name only, so a maze whose goal moved under the
 // same name was accepted.
 TEST(CheckpointFrames, AgentRefusesAMazeWhoseContentDiffersUnderTheSameName) {
   AgentParams p;

@@ -1,5 +1,6 @@
 // The frontier bonus (agent.hpp ExplorationParams) and the grid's window query behind it
-// (GridMapper::count_cells): learning-only, from the unknown cells near the robot (issue 6).
+// (GridMapper::count_cells): learning-only, from the unknown cells near the robot
+// (docs/learning.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

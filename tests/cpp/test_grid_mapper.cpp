@@ -108,7 +108,7 @@ TEST(GridMapper, BadScansRaiseAndChangeNothing) {
   EXPECT_EQ(m.occupancy_grid().probability, grid_before.probability);
 }
 
-// Issue 14: odometry of 1e6 m after one step segfaulted (the grid tried to grow to 4e7
+// Regression: odometry of 1e6 m after one step segfaulted (the grid tried to grow to 4e7
 // cells a side); a far start pose too. Now both are refused in every mode, naming the field
 // and the limit, and the mapper works on as before.
 TEST(GridMapper, PosesBeyondTheMapsMaximumSizeAreRefused) {
@@ -317,7 +317,7 @@ TEST(GridMapper, EpisodeResetKeepsTheMapAndSetsThePose) {
   EXPECT_TRUE(std::isnan(m.episode_records().back().ate));
 }
 
-// ---- real scans: no returns and the sensor's pose (issue 13; more in test_real_scans.py) ----
+// ---- real scans: no returns and the sensor's pose (more in test_real_scans.py) --------------
 
 TEST(GridMapper, ScansOfNoReturnsInsertNothingInEveryMode) {
   for (const LocalizationMode mode : {LocalizationMode::scan_to_map, LocalizationMode::icp_slam,

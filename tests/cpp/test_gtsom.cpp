@@ -377,7 +377,7 @@ TEST(GtsomCheckpoint, CorruptOrForeignStreamIsRefused) {
   EXPECT_THROW(Gtsom::load(future), std::runtime_error);
 }
 
-// Issue 14: the largest inputs step() takes, mixed with small ones, for thousands of steps,
+// Regression: the largest inputs step() takes, mixed with small ones, for thousands of steps,
 // under the defaults and the literal reading with temporal memory on, leave every stored
 // number finite (1e155 once left 64 NaN weights and an infinite max_distance_seen).
 TEST(GtsomInput, ExtremeFiniteInputsKeepEveryStoredNumberFinite) {

@@ -1,7 +1,7 @@
 // The per-step hot paths allocate nothing once the structures they grow have stopped growing
-// (issue 15: no string, allocation or exception set-up on the success path of a per-step
-// check). This executable replaces the global operator new with a counting one, which is why
-// it is separate from the other tests. Counts, not times: the property holds on any machine.
+// (no string, allocation or exception set-up on the success path of a per-step check). This
+// executable replaces the global operator new with a counting one, which is why it is
+// separate from the other tests. Counts, not times: the property holds on any machine.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -95,7 +95,7 @@ TEST(HotPath, GtsomStepsThatChangeNoStructureAllocateNothing) {
     for (int i = 0; i < 16; ++i) p[i] = uniform(rng);
   Eigen::VectorXd x(16);
   long steady_steps = 0, steady_allocations = 0;
-  for (int t = 0; t < 40000; ++t) {  // the dwell stream of issue 11
+  for (int t = 0; t < 40000; ++t) {  // docs/design.md's dwell stream
     const auto& p = prototypes[static_cast<std::size_t>((t / 50) % 5)];
     for (int i = 0; i < 16; ++i) x[i] = p[i] + noise(rng);
     const int units = net.n_units(), edges = net.n_edges();

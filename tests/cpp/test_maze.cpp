@@ -180,8 +180,8 @@ TEST(Maze, AsciiPaddingBlankLinesAndCarriageReturns) {
   EXPECT_DOUBLE_EQ(a.starts()[0].y, b.starts()[0].y);
 }
 
-// A UTF-8 byte-order mark and lone-CR line ends (issue 14) read as the plain file does, and
-// a line number in an error counts CR-only lines.
+// A UTF-8 byte-order mark and lone-CR line ends (both once refused) read as the plain file
+// does, and a line number in an error counts CR-only lines.
 TEST(Maze, AsciiByteOrderMarkAndCrOnlyLineEnds) {
   const Maze plain = Maze::from_ascii("#####\n#S.G#\n#####\n");
   for (const char* text : {"\xEF\xBB\xBF#####\n#S.G#\n#####\n", "#####\r#S.G#\r#####\r",
@@ -276,7 +276,7 @@ TEST(Maze, ConstructorValidates) {
   expect_error([&] { c.check_navigable(0.6, 0.3); }, {"start 0", "radius 0.6"});
 }
 
-// Issue 14: from_ascii(..., goal_radius=10) in an 8 m maze was accepted, every start inside
+// Regression: from_ascii(..., goal_radius=10) in an 8 m maze was accepted, every start inside
 // the goal.
 TEST(Maze, AStartInsideTheGoalRadiusIsRefused) {
   const Maze c = Maze::builtin("cross");

@@ -1,4 +1,5 @@
-// Watkins's Q(lambda) over a changing state set, and the count bonus (q_learner.hpp, issue 6).
+// Watkins's Q(lambda) over a changing state set, and the count bonus (q_learner.hpp,
+// docs/learning.md).
 // Every expected value is computed by hand in the comments.
 #include <gtest/gtest.h>
 

@@ -356,7 +356,7 @@ TEST(QLearner, EpisodeEndsTerminalTruncatedAndMisuse) {
   (void)b;
 }
 
-// Issue 14: three observe_reward(1e308) made a Q-value inf, and n_actions = 1e9 was taken.
+// Regression: three observe_reward(1e308) made a Q-value inf, and n_actions = 1e9 was taken.
 TEST(QLearner, RefusesMagnitudesThatWouldOverflowAndNamesTheLimit) {
   QLearner q(greedy(1.0, 0.5));
   q.add_state(0);

@@ -403,7 +403,7 @@ TEST(World, CollisionsAgreeWithGeometryOverARandomRun) {
   EXPECT_GT(collisions, 500);
 }
 
-// ---- large mazes (issue 15): the static wall index must not change a bit ---------------------
+// ---- large mazes: the static wall index must not change a bit --------------------------------
 
 namespace {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Large mazes built deterministically from a seed, for the World's tests and bench_world:
-// a perfect maze drawn in ASCII (the 41 m x 41 m maze of issue 15) and a building floor from
+// a perfect maze drawn in ASCII (41 m x 41 m, bench_world's) and a building floor from
 // an occupancy image with ragged walls (thousands of wall segments, as a map of a real
 // building has). Only the generator's raw 64-bit draws are used (no std::*_distribution), so
 // the mazes are the same with every standard library.

@@ -1,4 +1,4 @@
-"""Real buildings as worlds (issue 13, item 4): the map cleaning of ROS maps (unknown as wall,
+"""Real buildings as worlds: the map cleaning of ROS maps (unknown as wall,
 the free-space opening, reachable_only), the packaged ``faculty`` maze and its task, the
 reduced-scan GTSOM input (GtsomInputParams, reduce_scans) and the errors of building YAMLs."""
 

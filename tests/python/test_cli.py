@@ -21,7 +21,7 @@ def test_demo_refuses_a_negative_step_count(capsys):
     assert "must be >= 0" in capsys.readouterr().err
 
 
-# ---- a user's mistake: one line, exit status 2; a bug: a traceback and a plea (issue 14) ----
+# ---- a user's mistake: one line, exit status 2; a bug: a traceback and a plea ---------------
 
 QUICK = ["--set", "mapper.mode=ground_truth", "--episodes", "2", "--quiet"]
 

@@ -88,7 +88,7 @@ def test_presets_paper_default_grid():
         "keep_last_edge",
         "novelty_steps",
     }
-    # The learner is the paper's but for the random-action margin (issue 12's extension).
+    # The learner is the paper's but for the random-action margin (one of the default's extensions).
     changed = {
         k for k, v in default.q_learning.to_dict().items() if paper.q_learning.to_dict()[k] != v
     }
@@ -250,7 +250,7 @@ def test_load_applies_overrides_after_the_file(tmp_path):
         ("nothing.alpha=1", "nothing.alpha", "unknown section"),
         ("gtsom=1", "gtsom", "a key is section.field"),
         ("gtsom.alpha=", "gtsom.alpha", "empty value"),
-        # Too large for the C++ int: the range says what the key takes (issue 14, item 7).
+        # Too large for the C++ int: the range says what the key takes.
         ("q_learning.n_actions=99999999999", "q_learning.n_actions", r"must be in \[1, 1024\]"),
     ],
 )
@@ -429,7 +429,7 @@ def test_a_config_pickles_and_its_sections_build_the_objects():
     assert gn.Gtsom(16, cfg.gtsom).params.activity_threshold == 0.8
 
 
-# ---- ranges (issue 14, item 7) ------------------------------------------------------------
+# ---- ranges -------------------------------------------------------------------------------
 
 
 def test_every_numeric_key_has_a_range_and_every_range_a_key():

@@ -1,6 +1,6 @@
 """gtsom-nav convert and replay of MRPT's own files (Debian's mrpt-common data): the SENA
 rawlog into ROS 2 bags that read back bit for bit and give the mapper the same trajectory bit
-for bit (issue 13), and the faculty simplemap into a ROS map."""
+for bit, and the faculty simplemap into a ROS map."""
 
 from __future__ import annotations
 

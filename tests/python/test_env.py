@@ -160,7 +160,7 @@ def test_render_rgb_array_without_display(monkeypatch):
 
 
 def test_a_closed_env_refuses_to_step_reset_or_render():
-    # Issue 14: step() after close() returned normally.
+    # Regression: step() after close() returned normally.
     env = gymnasium.make("gtsom_nav/Maze-v0", render_mode="rgb_array")
     env.reset(seed=1)
     env.close()
@@ -172,7 +172,7 @@ def test_a_closed_env_refuses_to_step_reset_or_render():
 
 @pytest.mark.parametrize("seed", [2**64, -1, True, np.True_, 1.5, "3"])
 def test_seeds_outside_64_bits_or_not_ints_are_refused(seed):
-    # Issue 14: seed=2**64 wrapped onto seed 0 and seed=True was taken as 1.
+    # Regression: seed=2**64 wrapped onto seed 0 and seed=True was taken as 1.
     env = MazeEnv()
     with pytest.raises(ValueError, match=r"seed must be None or an int in \[0, 2\*\*64\)"):
         env.reset(seed=seed)

@@ -1,7 +1,7 @@
 """Q(lambda), the count bonus and the frontier bonus from Python: parameters (validation,
 kwargs, pickling, config keys and aliases), the learner's traces and counts, and the Agent's
-learning-only bonus (issue 6). The numbers themselves are tested in C++ (test_q_lambda.cpp,
-test_exploration.cpp)."""
+learning-only bonus (docs/learning.md). The numbers themselves are tested in C++
+(test_q_lambda.cpp, test_exploration.cpp)."""
 
 from __future__ import annotations
 
@@ -79,7 +79,7 @@ def test_config_keys_alias_and_fingerprint():
     ):
         assert config_fingerprint(Config().override(override)) != base
     # Defaults: traces and the count bonus off in the default preset; the frontier bonus on
-    # there (issue 12), off in the paper's reading.
+    # there (one of the default's three extensions), off in the paper's reading.
     assert Config().q_learning.trace_decay == 0.0
     assert Config().q_learning.count_bonus == 0.0
     assert Config().exploration.frontier_bonus == 30.0

@@ -428,7 +428,7 @@ SETSTATE_CASES = [
 
 @pytest.mark.parametrize(("cls", "blob"), SETSTATE_CASES, ids=lambda c: getattr(c, "__name__", ""))
 def test_setstate_on_a_live_object_loads_or_raises(cls, blob):
-    """Issue 14 item 10: ``Gtsom().__setstate__(os.urandom(64))`` raised nothing (pybind11
+    """Regression: ``Gtsom().__setstate__(os.urandom(64))`` raised nothing (pybind11
     ignores a second __init__, and py::pickle's __setstate__ is one), nor did a valid state
     change the object."""
     obj = _fresh(cls)

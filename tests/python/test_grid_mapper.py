@@ -20,7 +20,7 @@ from gtsom_nav.io.ros_map import read_ros_map_yaml
 
 @pytest.mark.parametrize("mode", ["scan_to_map", "icp_slam", "odometry"])
 def test_huge_odometry_and_far_starts_are_refused_not_a_crash(mode):
-    # Issue 14: after one step, odometry (1e6, 0, 0) segfaulted the interpreter, 1e10 aborted
+    # Regression: after one step, odometry (1e6, 0, 0) segfaulted the interpreter, 1e10 aborted
     # on MRPT's assert, and reset_episode((1e7, 0, 0)) segfaulted.
     m = GridMapper(GridMapperParams(mode=mode))
     m.reset_episode((0.0, 0.0, 0.0))

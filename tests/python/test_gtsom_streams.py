@@ -1,4 +1,4 @@
-"""The GTSOM's class defaults behave as a growing network (issue 11's bars, docs/design.md
+"""The GTSOM's class defaults behave as a growing network (the bars of docs/design.md
 §2.2), each stream at its judged length on one or two seeds (the network is fast; the
 benchmark tools/bench/bench_gtsom_dynamics.py runs every bar over 10 seeds and prints each):
 it grows to the data, settles, forgets what it stops seeing, finds the clusters' structure,
@@ -70,7 +70,7 @@ def _count_change_over_the_last_100k(params: gn.GtsomParams, seed: int) -> tuple
 
 @pytest.mark.parametrize("seed", [0, 9])
 def test_settles_on_a_stationary_stream(seed):
-    """Issue 11's bar: the count changes by at most 5% over the last 100k of 230k steps."""
+    """The settle bar: the count changes by at most 5% over the last 100k of 230k steps."""
     before, after = _count_change_over_the_last_100k(gn.GtsomParams(), seed)
     assert abs(after - before) <= 0.05 * before
 

@@ -2,8 +2,8 @@
 every module of gtsom_nav, function-level ones included, read with ast. No import cycle between
 modules, no import from a higher layer, no private name (``_x``) imported from another module;
 ``import gtsom_nav`` stays light; no file grows past 600 lines. The C++ tree: no source of the
-core past 400 lines, the private detail/ layer below every public header, no tracker numbers
-in the native code."""
+core past 400 lines, the private detail/ layer below every public header (tracker numbers,
+in every file: test_product.py)."""
 
 from __future__ import annotations
 
@@ -209,16 +209,12 @@ def test_no_file_grows_past_600_lines(folder, patterns):
 CPP_SOURCES = sorted(
     p for pattern in ("*.cpp", "*.hpp") for p in (REPO / "cpp" / "src").rglob(pattern)
 )
-#: An "issue" followed by a number (a tracker reference), in any case: "issue 14", "Issue #6".
-ISSUE_NUMBER = re.compile(r"\bissues?\s*#?\s*\d+", re.IGNORECASE)
 #: An include of a public header: #include "gtsom_nav/..." or <gtsom_nav/...>.
 PUBLIC_INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]gtsom_nav/', re.MULTILINE)
 
 
 def test_the_cpp_checks_see_what_they_look_for():
     assert len(CPP_SOURCES) > 30 and REPO / "cpp/src/detail/fields.hpp" in CPP_SOURCES
-    assert ISSUE_NUMBER.search("fixed in Issue #14.") and ISSUE_NUMBER.search("(issues 6, 12)")
-    assert not ISSUE_NUMBER.search("an issue with 3 walls") and not ISSUE_NUMBER.search("tissue 4")
     assert PUBLIC_INCLUDE.search('#include <cmath>\n#include "gtsom_nav/world.hpp"\n')
     assert PUBLIC_INCLUDE.search("#  include <gtsom_nav/types.hpp>")
     assert not PUBLIC_INCLUDE.search('#include "detail/require.hpp"\n// gtsom_nav/world.hpp')
@@ -244,15 +240,3 @@ def test_the_private_detail_layer_includes_no_public_header():
         if PUBLIC_INCLUDE.search(p.read_text(encoding="utf-8"))
     ]
     assert not upward, upward
-
-
-@pytest.mark.parametrize("folder", ["cpp", "bindings"])
-def test_no_issue_number_in_the_native_code(folder):
-    found = [
-        f"{p.relative_to(REPO)}:{n}: {line.strip()}"
-        for p in sorted((REPO / folder).rglob("*"))
-        if p.is_file() and p.suffix in {".cpp", ".hpp", ".inc", ".txt", ".py", ".h"}
-        for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
-        if ISSUE_NUMBER.search(line)
-    ]
-    assert not found, "\n".join(found)

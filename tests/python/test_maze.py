@@ -109,7 +109,7 @@ def test_ascii_text_and_frame():
     ids=["utf8_bom", "cr_only"],
 )
 def test_ascii_file_with_a_bom_or_cr_line_ends_reads_as_plain(tmp_path, raw):
-    # issue 14: both were refused ("unknown character byte 0xef").
+    # Regression: both were refused ("unknown character byte 0xef").
     plain = Maze.from_ascii(ROOM)
     p = tmp_path / "room.txt"
     p.write_bytes(raw)
@@ -178,7 +178,7 @@ def test_occupancy_array_directly():
 
 
 def test_a_goal_radius_that_holds_a_start_is_refused():
-    # Issue 14: from_ascii(..., goal_radius=10) was accepted in an 8 m maze.
+    # Regression: from_ascii(..., goal_radius=10) was accepted in an 8 m maze.
     text = "#########\n#S     G#\n#########\n"
     with pytest.raises(ValueError, match=r"start 0 .* within the goal radius \(10 m\)"):
         Maze.from_ascii(text, goal_radius=10)
@@ -198,7 +198,7 @@ def test_content_hash_tells_a_moved_goal_from_a_renamed_maze():
 
 
 def test_an_agent_checkpoint_refuses_a_maze_whose_goal_moved_under_the_same_name():
-    # Issue 14: Agent.from_bytes checked the maze by name only.
+    # Regression: Agent.from_bytes checked the maze by name only.
     from gtsom_nav import Agent, AgentParams
 
     params = AgentParams()

@@ -1,10 +1,11 @@
-"""What a user meets: no issue numbers where a reader looks for what a thing is (README.md,
-docs/design.md, the package's sources), no study module in the installed package, nothing in
+"""What a user meets: no issue numbers in any file of the repository (users cannot see the
+tracker: a file says what a thing is), no study module in the installed package, nothing in
 the package importing the studies, one name per built-in maze everywhere."""
 
 from __future__ import annotations
 
 import ast
+import os
 import re
 import subprocess
 import sys
@@ -19,32 +20,130 @@ from gtsom_nav.io.mazes import builtin_names
 
 REPO = Path(__file__).resolve().parents[2]
 PACKAGE = Path(gtsom_nav.__file__).resolve().parent
-#: "issue 12", "issue #12", "Issue 12's", "issues 11/12".
-ISSUE = re.compile(r"\bissues?\s+#?\d+", re.IGNORECASE)
+#: A tracker reference: "issue" or "issues", then a number after spaces, "#" or "-", in any
+#: case. (The self-test below builds its examples at run time, so this file holds none.)
+ISSUE = re.compile(r"\bissues?[\s#-]*\d+", re.IGNORECASE)
 #: The modules that moved to studies/ (and must not come back into the package).
 STUDY_MODULES = {"extensions", "transfer", "memory", "outcomes", "report", "places", "suite"}
 
 
-def issue_mentions(path: Path) -> list[str]:
+#: What the issue-number check reads: text files by suffix, and these by name.
+TEXT_SUFFIXES = {".md", ".py", ".pyi", ".cpp", ".hpp", ".h", ".inc", ".txt", ".toml", ".yaml"}
+TEXT_SUFFIXES |= {".ini", ".cfg", ".sh"}
+TEXT_NAMES = {"Makefile", "CMakeLists.txt"}
+#: Folders a walk of the tree skips: build output, environments, run folders, caches.
+NOT_SOURCES = {"build", "dist", "runs", "sweeps", "node_modules", "__pycache__"}
+
+
+def walk_tree() -> list[Path]:
+    """The repository's files without git: the tree, less hidden folders and build output."""
+    found = []
+    for root, folders, names in os.walk(REPO):
+        folders[:] = [
+            f
+            for f in folders
+            if not f.startswith(".") and f not in NOT_SOURCES and not f.endswith(".egg-info")
+        ]
+        found += [Path(root) / name for name in names]
+    return sorted(found)
+
+
+def repository_files() -> list[Path]:
+    """Every file of the repository: what git tracks (CI runs on a clean checkout, so git is
+    there); without git (an unpacked archive), :func:`walk_tree`."""
+    try:
+        listed = subprocess.run(
+            ["git", "ls-files", "-z"], cwd=REPO, capture_output=True, check=True
+        ).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return walk_tree()
+    return [REPO / name for name in listed.decode("utf-8").split("\0") if name]
+
+
+def text_files() -> list[Path]:
     return [
-        f"{path.relative_to(REPO)}:{n}: {line.strip()}"
-        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
-        if ISSUE.search(line)
+        p
+        for p in repository_files()
+        if (p.suffix in TEXT_SUFFIXES or p.name in TEXT_NAMES) and p.is_file()
     ]
 
 
+#: What starts a wrapped line of a comment or a quote, so that a mention split over two lines
+#: (the word ending one line, its number starting the next) reads as one.
+CONTINUATION = re.compile(r"^\s*(?://+|#+|\*|>)?\s*")
+
+
+def mentions(text: str) -> list[tuple[int, str]]:
+    """(line number, line) of each mention that starts on that line, within the line or running
+    into the next."""
+    lines = text.splitlines()
+    found = []
+    for n, line in enumerate(lines, 1):
+        following = CONTINUATION.sub("", lines[n]) if n < len(lines) else ""
+        joined = f"{line.rstrip()} {following}"
+        if any(m.start() < len(line.rstrip()) for m in ISSUE.finditer(joined)):
+            found.append((n, line.strip()))
+    return found
+
+
+def issue_mentions(path: Path) -> list[str]:
+    data = path.read_bytes()
+    if b"\0" in data:  # binary, whatever its name
+        return []
+    text = data.decode("utf-8", errors="replace")
+    return [f"{path.relative_to(REPO)}:{n}: {line}" for n, line in mentions(text)]
+
+
 def test_the_pattern_finds_what_it_should():
-    for text in ("issue 12", "Issue #6", "issues 11 and 12", "(issue 15)"):
+    n = 12  # the examples are built here, so that the file itself holds no mention
+    for text in (f"issue {n}", f"Issue #{n}", f"issues {n} and 6", f"(issue {n})", f"issue-{n}"):
         assert ISSUE.search(text), text
-    for text in ("an issue with 12 walls", "tissue 5", "issue-free"):
+    for text in (f"fixed in Issue #{n}.", f"(issues {n}, 6)", f"ISSUE{n}", f"issue # {n}"):
+        assert ISSUE.search(text), text
+    for text in ("an issue with 12 walls", "tissue 5", "issue-free", "the issue's bar"):
         assert not ISSUE.search(text), text
+    # Wrapped over two lines, in prose, a C++ or Python comment, a quote: found where it starts.
+    for text in (
+        "meets the\nissue",
+        "// fixed in the\n// issue",
+        "# see\n#   issues",
+        "> the\n> Issue #",
+    ):
+        assert mentions(f"{text}\n{n}'s bar\nmore") == [(2, text.split("\n")[1].strip())], text
+    assert mentions(f"an issue\n\n{n} walls") == []  # a paragraph apart
+    assert mentions(f"one issue\nno {n}") == []
 
 
-def test_no_issue_numbers_in_the_readme_the_design_and_the_package():
-    sources = [REPO / "README.md", REPO / "docs" / "design.md"]
-    sources += sorted((REPO / "python" / "gtsom_nav").rglob("*.py"))
-    sources += sorted((REPO / "python" / "gtsom_nav").rglob("*.toml"))
-    found = [m for path in sources for m in issue_mentions(path)]
+def test_the_issue_check_reads_every_kind_of_source():
+    files = {str(p.relative_to(REPO)) for p in text_files()}
+    for name in ("README.md", "CHANGELOG.md", "Makefile", "CMakeLists.txt", "pyproject.toml"):
+        assert name in files, name
+    for name in (
+        "docs/results/suite.md",
+        "studies/report/results.template.md",
+        "tests/cpp/test_maze.cpp",
+        "cpp/src/detail/fields.hpp",
+        "bindings/busy.hpp",
+        "tools/bench/CMakeLists.txt",
+        "python/gtsom_nav/config/config.py",
+    ):
+        assert name in files, name
+    assert not [f for f in files if f.endswith((".png", ".gz"))]
+
+
+def test_without_git_the_issue_check_walks_the_tree(monkeypatch):
+    tracked = set(text_files())
+
+    def no_git(*args, **kwargs):
+        raise FileNotFoundError("git")
+
+    monkeypatch.setattr(subprocess, "run", no_git)
+    walked = set(text_files())
+    assert tracked <= walked, sorted(str(p) for p in tracked - walked)
+
+
+def test_no_issue_numbers_in_any_file_of_the_repository():
+    found = [m for path in text_files() for m in issue_mentions(path)]
     assert not found, "\n".join(found)
 
 

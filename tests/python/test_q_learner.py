@@ -238,7 +238,7 @@ def test_grid_states_learn_the_corridor():
 
 
 def test_rewards_and_values_beyond_the_limit_are_refused():
-    # Issue 14: three observe_reward(1e308) made a Q-value inf; n_actions=10**9 was taken.
+    # Regression: three observe_reward(1e308) made a Q-value inf; n_actions=10**9 was taken.
     q = gn.QLearner(gn.QLearnerParams(epsilon=0.0), 1)
     q.add_state(0)
     q.act(0)
@@ -290,7 +290,7 @@ def test_a_random_action_skips_an_action_known_to_end_in_a_wall():
         gn.Config().set("q_learning.random_action_margin", float("nan"))
     cfg = gn.Config().override("q_learning.random_action_margin=50")
     assert gn.Config.from_toml(cfg.to_toml()) == cfg
-    # off in the struct and the paper's reading; 50 in the default preset (issue 12)
+    # off in the struct and the paper's reading; 50 in the default preset (docs/design.md §5.2)
     assert gn.QLearnerParams().random_action_margin == 0.0
     assert gn.Config.preset("paper").q_learning.random_action_margin == 0.0
     assert gn.Config().q_learning.random_action_margin == 50.0

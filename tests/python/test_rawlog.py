@@ -1,4 +1,4 @@
-"""MRPT rawlogs and simplemaps (issue 13): the reader on MRPT's real logs (Debian's
+"""MRPT rawlogs and simplemaps: the reader on MRPT's real logs (Debian's
 mrpt-common, tools/install-deps.sh), both layouts through our writer, every refusal naming the
 file and the entry, the simplemap -> occupancy grid -> ROS map path, and our mapper against
 MRPT's ICP-SLAM on the SENA log (a looser bound than the benchmark's 0.30 m bar)."""

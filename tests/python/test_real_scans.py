@@ -1,4 +1,4 @@
-"""Real scans in the core types (issue 13): RangeScan's per-ray validity (a no return is
+"""Real scans in the core types: RangeScan's per-ray validity (a no return is
 neither a wall nor free space) and the sensor's pose on the robot, honoured by every
 GridMapper mode. Scans come from an exact ray caster in the cross maze."""
 

@@ -1,5 +1,5 @@
-"""Folders gtsom-nav writes: the marker, what --out refuses, what --resume refuses (issue 14,
-items 5 and 6). Every refusal leaves the folder's files as they were."""
+"""Folders gtsom-nav writes: the marker, what --out refuses, what --resume refuses. Every
+refusal leaves the folder's files as they were."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The packaged ASCII mazes of the suite (issue 12): four_rooms, zigzag, office, large.
+"""The packaged ASCII mazes of the suite: four_rooms, zigzag, office, large.
 
 Each is checked for the shape it was drawn to have, computed from its text by the helpers
 below (cells, 4-connected regions, doorways), and against the Maze the loader builds, so

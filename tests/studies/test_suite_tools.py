@@ -56,7 +56,7 @@ def test_every_seed_of_a_maze_is_a_row_with_each_columns_run():
     )
 
 
-def test_the_verdict_is_issue_12s_bar():
+def test_the_verdict_is_the_suites_bar():
     suite = tool("suite")
     grid = {"first": 100.0, "success": 0.90, "states": 1000.0}
     assert suite.verdict({"first": 100.0, "success": 0.88, "states": 5000.0}, grid, False) == "met"

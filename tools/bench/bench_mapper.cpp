@@ -1,6 +1,6 @@
-// Mapping report and benchmark (issue 4): drives the robot through the cross maze for 2,000
+// Mapping report and benchmark: drives the robot through the cross maze for 2,000
 // steps per run and prints, for each localization mode, the ATE, the final position error, the
-// map accuracy against the maze's true walls and the time per update, then the issue's bars.
+// map accuracy against the maze's true walls and the time per update, then the mapping bars.
 // Figures only: it asserts nothing (exit status 0).
 //
 //   bench_mapper [--steps 2000] [--seeds 5] [--episode 0] [--alpha-scale 1] [--synthetic]
@@ -327,9 +327,8 @@ int main(int argc, char** argv) {
       "\n(ATE = RMSE of position over the whole run; worst = over the seeds; ep.worst = "
       "the worst single episode; map acc = fraction of observed cells classified "
       "correctly; cpu us = thread CPU time per update, mean; med/p95 us = wall clock; "
-      "corr = fraction of steps a scan match corrected the pose; eps = episodes per run)\n\nBars "
-      "(issue 4), on the mean "
-      "over seeds; the default mode is %s:\n",
+      "corr = fraction of steps a scan match corrected the pose; eps = episodes per run)\n\nBars, "
+      "on the mean over seeds; the default mode is %s:\n",
       to_string(GridMapperParams{}.mode).c_str());
   const Summary& s2m = sums[0];
   const Summary& icp = sums[1];

@@ -1,4 +1,4 @@
-"""Our mapper on real robot logs against MRPT's own ICP-SLAM (issue 13, item 3), in one run.
+"""Our mapper on real robot logs against MRPT's own ICP-SLAM, in one run.
 
 For each log (MRPT's SENA loop, the one the parameters were tuned on, and the held-out
 ``localization_demo.rawlog``, both from Debian's mrpt-common): the trajectory of MRPT's

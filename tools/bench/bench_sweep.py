@@ -10,7 +10,7 @@ summary (not the sweep figures, timed apart).
 
 The two sides alternate ``--repeat`` times. Each pair gives a ratio (sweep / one after another,
 measured back to back, so other load on a shared machine weighs on both alike); the median
-ratio is the result. The issue's bar: at most 0.6 on 2 cores. The load average is printed
+ratio is the result. The bar: at most 0.6 on 2 cores. The load average is printed
 before and after, and the two sides' episodes.csv files are checked to be identical.
 """
 

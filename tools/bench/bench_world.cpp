@@ -1,5 +1,5 @@
-// World steps per second (issue 3: >= 200,000 from C++ with 16 rays in the cross maze; issue 15:
-// a large maze within 1.5x of the cross, a building map of thousands of walls <= 20 us a step).
+// World steps per second (the bars: >= 200,000 from C++ with 16 rays in the cross maze; a
+// large maze within 1.5x of the cross; a building map of thousands of walls <= 20 us a step).
 // Prints figures; asserts nothing.
 //
 //   bench_world [rounds=7] [maze=all] [seconds_per_round=0.3]

@@ -3,7 +3,7 @@
 the Gymnasium env `gtsom_nav/Maze-v0`. The C++ figure is tools/bench/bench_world.cpp.
 With a maze name (`faculty`: the packaged building, 6,486 walls), the same on that maze with
 the world of its preset when there is one (faculty: 181 rays over 180 degrees, 20 m), uniform
-random actions from the maze's starts (issue 13: <= 20 us a step on a real building's map).
+random actions from the maze's starts (the bar: <= 20 us a step on a real building's map).
 Usage: python tools/bench/bench_world.py [steps] [maze]"""
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
-// How to spread one step of N worlds over threads (issue 15, bar 5): WorldBatch's persistent
-// pool (1 thread, 2 threads) against a std::thread started per chunk and per step, in C++ alone
+// How to spread one step of N worlds over threads: WorldBatch's persistent pool (1 thread,
+// 2 threads) against a std::thread started per chunk and per step, in C++ alone
 // (no Python). Cross maze, 16 rays, uniform random actions, NEXT_STEP autoreset as WorldBatch
 // does. Prints env-steps per second (wall time, best of `rounds`); asserts nothing.
 //
