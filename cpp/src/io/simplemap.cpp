@@ -25,6 +25,27 @@
 
 namespace gtsom_nav {
 
+namespace {
+
+// Calls visit(pose index, the robot's pose, scan) for each 2-D laser scan of the simplemap, in
+// order (an entry without a pose or a frame, and other observations, are passed over).
+template <class Visit>
+void for_each_scan(const mrpt::maps::CSimpleMap& sm, Visit&& visit) {
+  for (std::size_t i = 0; i < sm.size(); ++i) {
+    mrpt::poses::CPose3DPDF::ConstPtr pdf;
+    mrpt::obs::CSensoryFrame::ConstPtr sf;
+    sm.get(i, pdf, sf);
+    if (!pdf || !sf) continue;
+    const mrpt::poses::CPose3D robot = pdf->getMeanVal();
+    for (const auto& obs : *sf) {
+      if (!obs || !IS_CLASS(*obs, mrpt::obs::CObservation2DRangeScan)) continue;
+      visit(i, robot, static_cast<const mrpt::obs::CObservation2DRangeScan&>(*obs));
+    }
+  }
+}
+
+}  // namespace
+
 OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolution) {
   using detail::fail;
   if (!(resolution >= 0.01 && resolution <= 1.0))
@@ -69,41 +90,32 @@ OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolu
   constexpr double kInitialHalf = 10.0;
   constexpr double kGrowMargin = 2.0;  // metres MRPT may add beyond a scan when it resizes
   double bx0 = -kInitialHalf, bx1 = kInitialHalf, by0 = -kInitialHalf, by1 = kInitialHalf;
-  for (std::size_t i = 0; i < sm.size(); ++i) {
-    mrpt::poses::CPose3DPDF::ConstPtr pdf;
-    mrpt::obs::CSensoryFrame::ConstPtr sf;
-    sm.get(i, pdf, sf);
-    if (!pdf || !sf) continue;
-    const mrpt::poses::CPose3D robot = pdf->getMeanVal();
-    for (const auto& obs : *sf) {
-      if (!obs || !IS_CLASS(*obs, mrpt::obs::CObservation2DRangeScan)) continue;
-      const auto& s = static_cast<const mrpt::obs::CObservation2DRangeScan&>(*obs);
-      const double reach = static_cast<double>(s.maxRange) +
-                           std::hypot(s.sensorPose.x(), s.sensorPose.y()) + kGrowMargin;
-      const double x = robot.x(), y = robot.y();
-      if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(reach)))
-        fail(path, ": pose ", i, ": the pose or its scan's maxRange is not finite");
-      bx0 = std::min(bx0, x - reach);
-      bx1 = std::max(bx1, x + reach);
-      by0 = std::min(by0, y - reach);
-      by1 = std::max(by1, y + reach);
-      const double cells =
-          std::ceil((bx1 - bx0) / resolution) * std::ceil((by1 - by0) / resolution);
-      const double far = std::max({-bx0, bx1, -by0, by1});
-      if (far > kMaxCoordinate || cells > static_cast<double>(kMaxGridCells)) {
-        std::ostringstream why;
-        if (far > kMaxCoordinate)
-          why << "reaches beyond " << kMaxCoordinate << " m of the origin (kMaxCoordinate)";
-        else
-          why << "is more than MAX_GRID_CELLS (" << kMaxGridCells << ") cells of " << resolution
-              << " m";
-        using detail::g;
-        fail(path, ": pose ", i, " at (", g(x), ", ", g(y), ") m, with its scan's reach of ",
-             g(reach), " m, takes the map to x ", g(bx0), " .. ", g(bx1), " m, y ", g(by0), " .. ",
-             g(by1), " m, which ", why.str(), "; refused before building the map");
-      }
+  for_each_scan(sm, [&](std::size_t i, const mrpt::poses::CPose3D& robot,
+                        const mrpt::obs::CObservation2DRangeScan& s) {
+    const double reach = static_cast<double>(s.maxRange) +
+                         std::hypot(s.sensorPose.x(), s.sensorPose.y()) + kGrowMargin;
+    const double x = robot.x(), y = robot.y();
+    if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(reach)))
+      fail(path, ": pose ", i, ": the pose or its scan's maxRange is not finite");
+    bx0 = std::min(bx0, x - reach);
+    bx1 = std::max(bx1, x + reach);
+    by0 = std::min(by0, y - reach);
+    by1 = std::max(by1, y + reach);
+    const double cells = std::ceil((bx1 - bx0) / resolution) * std::ceil((by1 - by0) / resolution);
+    const double far = std::max({-bx0, bx1, -by0, by1});
+    if (far > kMaxCoordinate || cells > static_cast<double>(kMaxGridCells)) {
+      std::ostringstream why;
+      if (far > kMaxCoordinate)
+        why << "reaches beyond " << kMaxCoordinate << " m of the origin (kMaxCoordinate)";
+      else
+        why << "is more than MAX_GRID_CELLS (" << kMaxGridCells << ") cells of " << resolution
+            << " m";
+      using detail::g;
+      fail(path, ": pose ", i, " at (", g(x), ", ", g(y), ") m, with its scan's reach of ",
+           g(reach), " m, takes the map to x ", g(bx0), " .. ", g(bx1), " m, y ", g(by0), " .. ",
+           g(by1), " m, which ", why.str(), "; refused before building the map");
     }
-  }
+  });
   mrpt::maps::COccupancyGridMap2D grid(-kInitialHalf, kInitialHalf, -kInitialHalf, kInitialHalf,
                                        static_cast<float>(resolution));
   auto& o = grid.insertionOptions;
@@ -111,32 +123,24 @@ OccupancyGrid simplemap_to_occupancy_grid(const std::string& path, double resolu
   o.wideningBeamsWithDistance = false;
   o.decimation = 1;
   std::size_t scans = 0;
-  for (std::size_t i = 0; i < sm.size(); ++i) {
-    mrpt::poses::CPose3DPDF::ConstPtr pdf;
-    mrpt::obs::CSensoryFrame::ConstPtr sf;
-    sm.get(i, pdf, sf);
-    if (!pdf || !sf) continue;
-    const mrpt::poses::CPose3D robot = pdf->getMeanVal();
-    for (const auto& obs : *sf) {
-      if (!obs || !IS_CLASS(*obs, mrpt::obs::CObservation2DRangeScan)) continue;
-      mrpt::obs::CObservation2DRangeScan s =
-          static_cast<const mrpt::obs::CObservation2DRangeScan&>(*obs);
-      const std::size_t n = s.getScanSize();
-      if (n < 2) continue;
-      // The grid spaces rays aperture/n apart, everything else aperture/(n-1): widen the
-      // aperture and turn the sensor by half a ray so that its rays land where they were.
-      const double ap = s.aperture;
-      const double half_ray = ap / (2.0 * static_cast<double>(n - 1));
-      s.aperture = static_cast<float>(ap * static_cast<double>(n) / static_cast<double>(n - 1));
-      const auto& sp = s.sensorPose;
-      s.sensorPose = mrpt::poses::CPose3D(sp.x(), sp.y(), sp.z(),
-                                          sp.yaw() + (s.rightToLeft ? half_ray : -half_ray),
-                                          sp.pitch(), sp.roll());
-      o.maxDistanceInsertion = s.maxRange;
-      grid.insertObservation(s, robot);
-      ++scans;
-    }
-  }
+  for_each_scan(sm, [&](std::size_t, const mrpt::poses::CPose3D& robot,
+                        const mrpt::obs::CObservation2DRangeScan& scan) {
+    mrpt::obs::CObservation2DRangeScan s = scan;  // a copy: its aperture is widened below
+    const std::size_t n = s.getScanSize();
+    if (n < 2) return;
+    // The grid spaces rays aperture/n apart, everything else aperture/(n-1): widen the
+    // aperture and turn the sensor by half a ray so that its rays land where they were.
+    const double ap = s.aperture;
+    const double half_ray = ap / (2.0 * static_cast<double>(n - 1));
+    s.aperture = static_cast<float>(ap * static_cast<double>(n) / static_cast<double>(n - 1));
+    const auto& sp = s.sensorPose;
+    s.sensorPose = mrpt::poses::CPose3D(sp.x(), sp.y(), sp.z(),
+                                        sp.yaw() + (s.rightToLeft ? half_ray : -half_ray),
+                                        sp.pitch(), sp.roll());
+    o.maxDistanceInsertion = s.maxRange;
+    grid.insertObservation(s, robot);
+    ++scans;
+  });
   if (scans == 0) fail(path, ": the simplemap holds no 2D laser scan");
   return grid_mapper::to_occupancy_grid(grid);
 }
