@@ -3,6 +3,7 @@ ROS 2 bag, read back with rosbags and checked against episodes.csv and the agent
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -12,7 +13,7 @@ from rosbags.highlevel import AnyReader
 from conftest import small_config
 from gtsom_nav.cli import main
 from gtsom_nav.experiments.record import parse_episodes, recorded
-from gtsom_nav.experiments.run import run_experiment
+from gtsom_nav.experiments.run import record_row, run_experiment
 from gtsom_nav.io.ros_bag import read_bag
 from gtsom_nav.io.run_folder import read_episodes
 from gtsom_nav.io.scan_log import yaw_from_quaternion
@@ -72,8 +73,8 @@ def test_the_bag_matches_episodes_csv_and_the_trace(runs):
         "/tf",
         "/ground_truth",
         "/gtsom_nav/pose",
-        "/gtsom/winner",
-        "/gtsom/group",
+        "/gtsom_nav/winner",
+        "/gtsom_nav/group",
     ):
         assert len(got[topic]) == n, topic
     assert len(got["/map"]) == len(RECORD) and len(got["/tf_static"]) == 1
@@ -99,8 +100,15 @@ def test_the_bag_matches_episodes_csv_and_the_trace(runs):
         0,
         atol=1e-12,
     )
-    assert [m.data for _, m in got["/gtsom/winner"]] == trace["winner"][keep].tolist()
-    assert all(m.data >= 1 for _, m in got["/gtsom/group"])
+    assert [m.data for _, m in got["/gtsom_nav/winner"]] == trace["winner"][keep].tolist()
+    assert all(m.data >= 1 for _, m in got["/gtsom_nav/group"])
+    # Each recorded episode's end: its episodes.csv row, as the live node publishes it.
+    ends = got["/gtsom_nav/episode"]
+    got_rows = [json.loads(m.data) for _, m in ends]
+    assert got_rows == [record_row(rec.agent.history[e - 1]) for e in RECORD]
+    # (the row's ate is its episodes.csv text, as the live node's JSON has it)
+    assert [{**r, "ate": float(r["ate"])} for r in got_rows] == [rows[e - 1] for e in RECORD]
+    assert [s for s, _ in ends] == [s for s, _ in got["/map"]]
     # Each episode's odometry starts at its true start pose.
     starts = np.flatnonzero(trace["action"][keep] == -1)
     assert len(starts) == len(RECORD)

@@ -48,8 +48,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--record",
         metavar="EPISODES",
         help="write these episodes (1,5,100-110) into a ROS 2 bag (MCAP), record/ in the run "
-        "folder: /scan, /odom, /tf, /tf_static, /ground_truth, /gtsom_nav/pose, /gtsom/winner, "
-        "/gtsom/group, /map at each one's end (the [ros] extra)",
+        "folder: /scan, /odom, /tf, /tf_static, /ground_truth, /gtsom_nav/pose, /gtsom_nav/winner, "
+        "/gtsom_nav/group, /map and /gtsom_nav/episode at each one's end (the [ros] extra)",
     )
     run.set_defaults(func=commands.cmd_run)
 

@@ -17,15 +17,17 @@ strictly increasing across episodes)::
     /ground_truth    nav_msgs/Odometry map -> base_link: the simulator's true pose
     /gtsom_nav/pose  geometry_msgs/PoseWithCovarianceStamped, frame map: the mapper's
                      estimate and its covariance
-    /gtsom/winner    std_msgs/Int32: the GTSOM's winning unit id after the observation
-    /gtsom/group     std_msgs/Int32: the winner's group, 1-based, as Gtsom.group_labels()
+    /gtsom_nav/winner  std_msgs/Int32: the GTSOM's winning unit id after the observation
+    /gtsom_nav/group   std_msgs/Int32: the winner's group, 1-based, as Gtsom.group_labels()
                      numbers them at that moment (groups are renumbered as the network grows)
     /map             nav_msgs/OccupancyGrid, frame map, at each recorded episode's end: the
                      learnt grid (0-100; -1 unknown: probability exactly 0.5)
+    /gtsom_nav/episode  std_msgs/String at each recorded episode's end: its episodes.csv row
+                     as a JSON object
 
-The map frame is the maze's frame (the simulator's world). /scan, /odom, /ground_truth,
-/gtsom_nav/pose and /map are the topics and types of a live run (``gtsom-nav sim --ros`` and
-``gtsom-nav ros``, :mod:`gtsom_nav.ros`), built by the same code (:mod:`gtsom_nav.io.ros_msgs`).
+The map frame is the maze's frame (the simulator's world). Every topic but /tf and /tf_static
+is a topic of a live run with the same type (``gtsom-nav sim --ros`` and ``gtsom-nav ros``,
+:mod:`gtsom_nav.ros`), the messages built by the same code (:mod:`gtsom_nav.io.ros_msgs`).
 
 Recording steps the agent one primitive step at a time (``Agent.step``) instead of
 ``run_episode``: the same episode, bit for bit (a test compares the runs' episodes.csv and
@@ -35,6 +37,7 @@ checkpoints).
 from __future__ import annotations
 
 import contextlib
+import json
 import math
 import os
 import re
@@ -44,6 +47,7 @@ from typing import Any
 
 from gtsom_nav._core import Outcome
 from gtsom_nav.analysis.gtsom import group_of_units
+from gtsom_nav.experiments.run import record_row
 from gtsom_nav.io.ros_msgs import (
     LASER_SCAN,
     OCCUPANCY_GRID,
@@ -53,7 +57,7 @@ from gtsom_nav.io.ros_msgs import (
     Ros2BagWriter,
 )
 
-__all__ = ["PARTIAL_FOLDER", "RECORD_FOLDER", "EpisodeRecorder", "parse_episodes"]
+__all__ = ["PARTIAL_FOLDER", "RECORD_FOLDER", "TOPICS", "EpisodeRecorder", "parse_episodes"]
 
 #: The bag's folder in the run folder.
 RECORD_FOLDER = "record"
@@ -64,6 +68,20 @@ RECORD_FOLDER = "record"
 PARTIAL_FOLDER = ".record.partial"
 START_NS = 1_000_000_000
 INT32 = "std_msgs/msg/Int32"
+STRING = "std_msgs/msg/String"
+#: The bag's topics and their types (the module's docstring says what each holds).
+TOPICS: tuple[tuple[str, str], ...] = (
+    ("/scan", LASER_SCAN),
+    ("/odom", ODOMETRY),
+    ("/tf", TF_MESSAGE),
+    ("/tf_static", TF_MESSAGE),
+    ("/ground_truth", ODOMETRY),
+    ("/gtsom_nav/pose", POSE_WITH_COVARIANCE_STAMPED),
+    ("/gtsom_nav/winner", INT32),
+    ("/gtsom_nav/group", INT32),
+    ("/map", OCCUPANCY_GRID),
+    ("/gtsom_nav/episode", STRING),
+)
 
 
 def parse_episodes(spec: str, total: int) -> list[int]:
@@ -117,17 +135,7 @@ class EpisodeRecorder:
             raise FileExistsError(f"{self.path}: exists; record into a new run folder")
         with self._naming_the_file():
             self.bag = Ros2BagWriter(self.path, "mcap").__enter__()
-        for topic, msgtype in (
-            ("/scan", LASER_SCAN),
-            ("/odom", ODOMETRY),
-            ("/tf", TF_MESSAGE),
-            ("/tf_static", TF_MESSAGE),
-            ("/ground_truth", ODOMETRY),
-            ("/gtsom_nav/pose", POSE_WITH_COVARIANCE_STAMPED),
-            ("/gtsom/winner", INT32),
-            ("/gtsom/group", INT32),
-            ("/map", OCCUPANCY_GRID),
-        ):
+        for topic, msgtype in TOPICS:
             self.bag.add(topic, msgtype)
         params = agent.world.params
         self.period_ns = round(1e9 * params.forward_step / params.forward_speed)
@@ -186,8 +194,8 @@ class EpisodeRecorder:
         self.bag.write(
             "/gtsom_nav/pose", stamp, b["pose_with_covariance"](stamp, "map", *estimate, covariance)
         )
-        self.bag.write("/gtsom/winner", stamp, T[INT32](data=int(winner)))
-        self.bag.write("/gtsom/group", stamp, T[INT32](data=int(group)))
+        self.bag.write("/gtsom_nav/winner", stamp, T[INT32](data=int(winner)))
+        self.bag.write("/gtsom_nav/group", stamp, T[INT32](data=int(group)))
 
     def _write_map(self, stamp: int, agent: Any) -> None:
         grid = agent.mapper.occupancy_grid()
@@ -237,7 +245,10 @@ class EpisodeRecorder:
             if s.outcome != Outcome.running:
                 break
         self._write_map(stamp, agent)
-        return agent.history[-1]
+        record = agent.history[-1]
+        row = json.dumps(record_row(record))
+        self.bag.write("/gtsom_nav/episode", stamp, self.types[STRING](data=row))
+        return record
 
 
 def recorded(episodes: Collection[int]) -> str:

@@ -25,6 +25,7 @@ Topics (REP 103/105 conventions)::
                                                          per group (the paper's figure 4)
          /gtsom_nav/episode   std_msgs/String            a JSON object per episode (its
                                                          episodes.csv row)
+         /gtsom_nav/winner, /gtsom_nav/group   std_msgs/Int32   each step's winning unit, its group
     uses /gtsom_nav/reset     std_srvs/Trigger           the robot's reset, when offered
 
 One step: an observation (a scan, with the newest /odom at or before its stamp, and the
@@ -59,6 +60,7 @@ from typing import Any
 import numpy as np
 
 from gtsom_nav._core import Odometry, Outcome, Pose2D, RangeScan, ray_layout
+from gtsom_nav.analysis.gtsom import group_of_units
 from gtsom_nav.ros.markers import Wins
 from gtsom_nav.ros.messages import between, builders, compose, read_scan, stamp_ns, yaw_of
 from gtsom_nav.ros.session import LiveRun
@@ -167,7 +169,7 @@ class AgentNode:
         from nav_msgs.msg import OccupancyGrid
         from nav_msgs.msg import Odometry as OdometryMsg
         from sensor_msgs.msg import LaserScan, Range
-        from std_msgs.msg import String
+        from std_msgs.msg import Int32, String
         from std_srvs.srv import Trigger
         from visualization_msgs.msg import MarkerArray
 
@@ -199,6 +201,10 @@ class AgentNode:
         self.pose_pub = node.create_publisher(PoseWithCovarianceStamped, "/gtsom_nav/pose", 10)
         self.marker_pub = node.create_publisher(MarkerArray, "/gtsom_nav/markers", latched)
         self.episode_pub = node.create_publisher(String, "/gtsom_nav/episode", 10)
+        # The winner and its group after each observation, as a recorded run has them.
+        self.winner_pub = node.create_publisher(Int32, "/gtsom_nav/winner", 10)
+        self.group_pub = node.create_publisher(Int32, "/gtsom_nav/group", 10)
+        self._Int32 = Int32
         self.reset: Any = node.create_client(Trigger, "/gtsom_nav/reset")
         # Polled on the steady clock: with use_sim_time a lockstep simulator's clock stands
         # still until it gets a command (the tick compares the ROS time itself).
@@ -442,6 +448,7 @@ class AgentNode:
             )
             self.agent_times.append(time.perf_counter() - started)
             self._wins.add(step.winner, tuple(step.estimated_pose))
+            self._publish_winner(int(step.winner))
             if step.outcome != Outcome.running:
                 self._odom_used = odom
                 self._obs_stamp = stamp
@@ -576,6 +583,12 @@ class AgentNode:
             self.map_pub.publish(
                 self.build["occupancy_grid"](stamp, "map", mapper.occupancy_grid())
             )
+
+    def _publish_winner(self, winner: int) -> None:
+        self.winner_pub.publish(self._Int32(data=winner))
+        if self.group_pub.get_subscription_count():  # the labels cost a walk of the graph
+            group = group_of_units(self.run.agent.gtsom).get(winner, -1) + 1
+            self.group_pub.publish(self._Int32(data=group))
 
     def _publish_markers(self) -> None:
         if not self.marker_pub.get_subscription_count():
