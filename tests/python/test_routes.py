@@ -4,12 +4,17 @@ in exactly that many steps."""
 
 from __future__ import annotations
 
+import importlib.util
+import json
 import math
+import statistics
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import gtsom_nav as gn
+from gtsom_nav.analysis.route_lengths import TABLE_FILE, fewest_lengths, tabled_fewest
 from gtsom_nav.analysis.routes import (
     FORWARD,
     TURN_LEFT,
@@ -19,6 +24,18 @@ from gtsom_nav.analysis.routes import (
     route_ratio,
     summarize_routes,
 )
+from gtsom_nav.experiments.run import run_experiment
+from gtsom_nav.io.mazes import builtin_names
+from gtsom_nav.io.run_folder import read_evaluation
+
+
+def _tool(name: str):
+    """A script of tools/ as a module (tools/ is not a package)."""
+    path = Path(__file__).resolve().parents[2] / "tools" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def replay(maze: gn.Maze, start_index: int, actions: tuple[int, ...]) -> tuple[str, int]:
@@ -216,3 +233,42 @@ def test_summarize_routes_by_hand() -> None:
         "fewest_actions",
         "greedy_route_ratio_final",
     }
+
+
+# ---- the kept answers (gtsom_nav/data/fewest_actions.json) -----------------------------------
+
+
+@pytest.mark.slow
+def test_the_kept_answers_are_the_searchs_for_every_built_in_maze() -> None:
+    # tools/make_fewest_actions.py writes the file: the same text again, entry by entry the
+    # lattice search's answer for every built-in maze under the presets' action model.
+    text = TABLE_FILE.read_text(encoding="utf-8")
+    tool = _tool("make_fewest_actions")
+    rows = tool.entries()
+    assert tool.table_text(rows) == text
+    assert {r["maze"] for r in rows} == set(builtin_names())
+    cross = next(r for r in rows if r["maze"] == "cross")
+    assert cross["fewest"] == [15, 15, 14]  # test_cross_fewest_actions
+
+
+def test_a_maze_or_action_model_not_kept_is_searched() -> None:
+    maze, world = gn.Maze.builtin("cross"), gn.WorldParams()
+    assert tabled_fewest(maze, world) == [15, 15, 14]
+    longer = gn.WorldParams(forward_step=0.25)
+    assert tabled_fewest(maze, longer) is None
+    assert fewest_lengths(maze, longer) == [r.length for r in maze_fewest_actions(maze, longer)]
+    moved = gn.Maze(list(maze.walls), list(maze.starts), (0.0, 3.0, 0.3), "cross")
+    assert tabled_fewest(moved, world) is None  # the content hash differs: the goal moved
+
+
+def test_a_runs_summary_gives_its_greedy_route_against_the_fewest(tmp_path) -> None:
+    config = gn.Config.preset("default").set("run.episodes", 20).set("run.eval_every", 10)
+    result = run_experiment(config, tmp_path / "run", figures=False)
+    summary = json.loads((result.out_dir / "summary.json").read_text())
+    assert summary["fewest_actions"] == [15, 15, 14]
+    final = [
+        r for r in read_evaluation(result.out_dir / "evaluation.csv") if r["after_episode"] == 20
+    ]
+    goals = [r["steps"] / [15, 15, 14][r["start_index"]] for r in final if r["outcome"] == "goal"]
+    expected = statistics.median(goals) if goals else None
+    assert summary["greedy_route_ratio_final"] == expected

@@ -30,6 +30,18 @@ from typing import Any
 
 import numpy as np
 
+# A run's routes against these answers (numpy-free, for run summaries): kept here by name too.
+from gtsom_nav.analysis.route_lengths import ROUTE_WINDOW, route_ratio, summarize_routes
+
+__all__ = [
+    "ROUTE_WINDOW",
+    "Route",
+    "fewest_actions",
+    "maze_fewest_actions",
+    "route_ratio",
+    "summarize_routes",
+]
+
 #: Box2D's skin on every edge (b2_polygonRadius = 2 b2_linearSlop), metres: the world's
 #: kContactSkin. A circle within robot_radius + EDGE_SKIN of a wall is in contact.
 EDGE_SKIN = 0.01
@@ -297,7 +309,7 @@ def _search(
 
 def maze_fewest_actions(maze: Any, world_params: Any) -> list[Route]:
     """:func:`fewest_actions` for a :class:`~gtsom_nav.Maze` and the action model of a
-    :class:`~gtsom_nav.WorldParams` (duck-typed: this module imports nothing of gtsom_nav): the
+    :class:`~gtsom_nav.WorldParams` (duck-typed: no gtsom_nav class is imported): the
     goal radius is the params' ``goal_radius``, or the maze's when that is 0, as the world
     takes it."""
     goal = maze.goal
@@ -313,59 +325,3 @@ def maze_fewest_actions(maze: Any, world_params: Any) -> list[Route]:
         turn_angle=world_params.turn_angle,
         substeps=world_params.substeps,
     )
-
-
-def route_ratio(steps: int, fewest: int | None) -> float | None:
-    """A route's length as a multiple of the fewest actions (1.0: a shortest route); None where
-    the fewest is unknown."""
-    if fewest is None or fewest <= 0:
-        return None
-    return steps / fewest
-
-
-#: How many of the last successful episodes the learnt route's ratio is the median of.
-ROUTE_WINDOW = 50
-
-
-def _median(values: list[float]) -> float | None:
-    return float(np.median(values)) if values else None
-
-
-def summarize_routes(
-    evaluations: Sequence[dict[str, Any]],
-    fewest: Sequence[int | None],
-    *,
-    episodes: Sequence[dict[str, Any]] | None = None,
-    window: int = ROUTE_WINDOW,
-) -> dict[str, Any]:
-    """The learnt route's length as a multiple of the fewest actions, from episodes.csv and
-    evaluation.csv rows (typed, each with ``start_index``, ``steps`` and ``outcome``) and the
-    fewest actions from each start (:func:`fewest_actions`):
-
-    - ``fewest_actions``: the fewest actions from each start, in order;
-    - ``route_ratio_last_<window>``, given ``episodes``: the median, over the last ``window``
-      learning episodes that reached the goal, of steps / fewest actions from that episode's
-      start (None without one);
-    - ``greedy_route_ratio_final``: the same median over the final greedy evaluation's episodes
-      that reached the goal (None without evaluations or without a goal in the final one).
-    """
-
-    def ratios(rows: Sequence[dict[str, Any]]) -> list[float]:
-        out = []
-        for r in rows:
-            f = fewest[r["start_index"]] if 0 <= r["start_index"] < len(fewest) else None
-            q = route_ratio(r["steps"], f)
-            if q is not None:
-                out.append(q)
-        return out
-
-    final_eval = evaluations[-1]["after_episode"] if evaluations else None
-    final = [r for r in evaluations if r["after_episode"] == final_eval and r["outcome"] == "goal"]
-    out: dict[str, Any] = {
-        "fewest_actions": list(fewest),
-        "greedy_route_ratio_final": _median(ratios(final)),
-    }
-    if episodes is not None:
-        goals = [r for r in episodes if r["outcome"] == "goal"][-window:]
-        out[f"route_ratio_last_{window}"] = _median(ratios(goals))
-    return out

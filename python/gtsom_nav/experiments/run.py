@@ -63,6 +63,7 @@ from pathlib import Path
 from typing import Any
 
 from gtsom_nav._core import Agent, AgentParams
+from gtsom_nav.analysis.route_lengths import fewest_lengths, summarize_routes
 from gtsom_nav.analysis.runs import summarize, summarize_evaluation
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.evaluations import Evaluations
@@ -521,8 +522,12 @@ def _run(
     typed = read_episodes(out / EPISODES_FILE)
     summary = summarize(typed)
     if eval_every > 0:
-        summary.update(summarize_evaluation(read_evaluation(eval_path)))
+        eval_typed = read_evaluation(eval_path)
+        summary.update(summarize_evaluation(eval_typed))
         summary["eval_wall_time_s"] = evaluations.wall
+        # The greedy route against the fewest actions from each start (the evaluations record
+        # their start; learning episodes do not). Kept for the built-in mazes, else searched.
+        summary.update(summarize_routes(eval_typed, fewest_lengths(agent.maze, agent.params.world)))
     steps = agent.total_steps - steps_before
     summary.update(
         {
