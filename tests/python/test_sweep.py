@@ -552,6 +552,15 @@ def test_summary_has_reward_auc_and_greedy_success_from_evaluation_csv(tmp_path)
     assert row["reward_auc_ci_low"] <= row["reward_auc_iqm"] <= row["reward_auc_ci_high"]
     assert row["greedy_success_final_iqm"] == pytest.approx(interquartile_mean(finals))
     assert row["greedy_success_last_3_mean"] == pytest.approx(np.mean(lasts))
+    # The greedy route: the median of the runs' own ratios (summary.json), over those with one.
+    routes = [
+        json.loads((run.out_dir / "summary.json").read_text())["greedy_route_ratio_final"]
+        for run in result.runs
+    ]
+    given = [r for r in routes if r is not None]
+    assert given and all(r >= 1.0 for r in given)  # no route beats the fewest actions
+    assert row["greedy_route_ratio_median"] == pytest.approx(np.median(given))
+    assert row["runs_with_greedy_route"] == len(given)
     # Without evaluation.csv there are no greedy columns.
     plain = run_sweep(
         small_config(2, GROUND_TRUTH).apply(["run.eval_every=0"]),
@@ -562,4 +571,5 @@ def test_summary_has_reward_auc_and_greedy_success_from_evaluation_csv(tmp_path)
         figures=False,
     )
     assert "greedy_success_final_iqm" not in plain.summary[0]
+    assert "greedy_route_ratio_median" not in plain.summary[0]
     assert "reward_auc_iqm" in plain.summary[0]

@@ -16,7 +16,10 @@ A sweep folder holds::
                              first-goal episode over every run (a run that never reached the
                              goal counting as episodes + 1) with an interval; and, when every
                              run has an evaluation.csv, the greedy success of the final
-                             evaluation and its mean over the last 3 evaluations, likewise
+                             evaluation and its mean over the last 3 evaluations, likewise;
+                             the median greedy route ratio (summary.json's
+                             greedy_route_ratio_final: steps / fewest actions) over the runs
+                             that give one
     learning_curves.png      per variant, the mean over seeds of the 12-episode moving average
                              of the reward, with a 95% bootstrap band across seeds
     first_goal.png           the distribution over seeds of the first episode reaching the goal
@@ -83,6 +86,7 @@ from gtsom_nav.io.run_folder import (
     EPISODE_COLUMNS,
     EPISODES_FILE,
     EVALUATION_FILE,
+    SUMMARY_FILE,
     claim_folder,
     folder_kind,
     read_episodes,
@@ -140,6 +144,9 @@ class _RunData:
     goals: np.ndarray  # 1.0 where the episode reached the goal
     #: Greedy success rate of each evaluation in evaluation.csv, in order; None without one.
     greedy: np.ndarray | None = None
+    #: The run's summary.json greedy_route_ratio_final (the final evaluation's route against
+    #: the fewest actions); None without one.
+    greedy_route: float | None = None
 
     @property
     def reward_auc(self) -> float:
@@ -182,12 +189,15 @@ def _load_run_data(runs: Sequence[PlannedRun]) -> list[_RunData]:
             rates = greedy_rates(read_evaluation(run.out_dir / EVALUATION_FILE))
             if rates:
                 greedy = np.array(list(rates.values()), dtype=float)
+        summary_path = run.out_dir / SUMMARY_FILE
+        summary = json.loads(summary_path.read_text("utf-8")) if summary_path.is_file() else {}
         data.append(
             _RunData(
                 run,
                 np.array([r["total_reward"] for r in rows], dtype=float),
                 np.array([r["outcome"] == "goal" for r in rows], dtype=float),
                 greedy,
+                summary.get("greedy_route_ratio_final"),
             )
         )
     return data
@@ -244,6 +254,10 @@ def _summary_row(
                 f"greedy_success_last_{EVAL_AVERAGE_LAST}", strata, lambda d: d.greedy_last
             )
         )
+    routes = [d.greedy_route for d in members if d.greedy_route is not None]
+    if routes:
+        extra["greedy_route_ratio_median"] = float(np.median(routes))
+        extra["runs_with_greedy_route"] = len(routes)
     return {
         "variant": variant,
         "maze": maze,
