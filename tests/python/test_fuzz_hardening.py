@@ -6,6 +6,7 @@ with a ValueError (or a one-line CLI error): none crashes, hangs or changes a fi
 from __future__ import annotations
 
 import math
+import os
 import shutil
 from pathlib import Path
 
@@ -97,6 +98,7 @@ def test_any_log_written_as_a_bag_reads_back_whole_and_streamed_alike(
 ):
     pytest.importorskip("rosbags")
     from gtsom_nav.io.ros_bag import read_bag, stream_bag, write_ros2_bag
+    from gtsom_nav.io.ros_msgs import MAX_STAMP_NS
     from gtsom_nav.io.scan_log import ScanLog
 
     rng = np.random.default_rng(seed)
@@ -115,6 +117,11 @@ def test_any_log_written_as_a_bag_reads_back_whole_and_streamed_alike(
         odometry=odometry,
     )
     folder = tmp_path_factory.mktemp("bag") / "bag"
+    if int(log.stamps_ns[-1]) > MAX_STAMP_NS:  # past 2038: a ROS 2 stamp's int32 seconds
+        with pytest.raises(ValueError, match=r"scan \d+ .*stamp \d+ ns .*2038"):
+            write_ros2_bag(log, folder, storage=storage)
+        assert not os.path.lexists(folder)  # refused before anything was written
+        return
     write_ros2_bag(log, folder, storage=storage)
     back = read_bag(folder)
     assert np.array_equal(back.ranges, log.ranges, equal_nan=True)

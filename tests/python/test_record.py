@@ -13,9 +13,9 @@ from rosbags.highlevel import AnyReader
 from conftest import small_config
 from gtsom_nav.cli import main
 from gtsom_nav.experiments.record import parse_episodes, recorded
-from gtsom_nav.experiments.run import record_row, run_experiment
+from gtsom_nav.experiments.run import run_experiment
 from gtsom_nav.io.ros_bag import read_bag
-from gtsom_nav.io.run_folder import read_episodes
+from gtsom_nav.io.run_folder import read_episodes, record_row
 from gtsom_nav.io.scan_log import yaw_from_quaternion
 
 RECORD = [2, 4, 5]

@@ -14,15 +14,19 @@ import numpy as np
 import pytest
 
 import gtsom_nav as gn
-from gtsom_nav.analysis.route_lengths import TABLE_FILE, fewest_lengths, tabled_fewest
+from gtsom_nav.analysis.route_lengths import (
+    TABLE_FILE,
+    fewest_lengths,
+    route_ratio,
+    summarize_routes,
+    tabled_fewest,
+)
 from gtsom_nav.analysis.routes import (
     FORWARD,
     TURN_LEFT,
     TURN_RIGHT,
     fewest_actions,
     maze_fewest_actions,
-    route_ratio,
-    summarize_routes,
 )
 from gtsom_nav.experiments.run import run_experiment
 from gtsom_nav.io.mazes import builtin_names

@@ -30,17 +30,7 @@ from typing import Any
 
 import numpy as np
 
-# A run's routes against these answers (numpy-free, for run summaries): kept here by name too.
-from gtsom_nav.analysis.route_lengths import ROUTE_WINDOW, route_ratio, summarize_routes
-
-__all__ = [
-    "ROUTE_WINDOW",
-    "Route",
-    "fewest_actions",
-    "maze_fewest_actions",
-    "route_ratio",
-    "summarize_routes",
-]
+__all__ = ["Route", "fewest_actions", "maze_fewest_actions"]
 
 #: Box2D's skin on every edge (b2_polygonRadius = 2 b2_linearSlop), metres: the world's
 #: kContactSkin. A circle within robot_radius + EDGE_SKIN of a wall is in contact.

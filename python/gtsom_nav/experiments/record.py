@@ -47,7 +47,6 @@ from typing import Any
 
 from gtsom_nav._core import Outcome
 from gtsom_nav.analysis.gtsom import group_of_units
-from gtsom_nav.experiments.run import record_row
 from gtsom_nav.io.ros_msgs import (
     LASER_SCAN,
     OCCUPANCY_GRID,
@@ -56,6 +55,7 @@ from gtsom_nav.io.ros_msgs import (
     TF_MESSAGE,
     Ros2BagWriter,
 )
+from gtsom_nav.io.run_folder import record_row
 
 __all__ = ["PARTIAL_FOLDER", "RECORD_FOLDER", "TOPICS", "EpisodeRecorder", "parse_episodes"]
 

@@ -77,11 +77,11 @@ from gtsom_nav.io.run_folder import (
     SUMMARY_FILE,
     claim_folder,
     episode_lines,
-    episode_row,
     episodes_csv,
     evaluation_csv,
     read_episodes,
     read_evaluation,
+    record_row,
     release_folder,
 )
 
@@ -98,7 +98,6 @@ __all__ = [
     "load_agent",
     "new_agent",
     "read_record_spec",
-    "record_row",
     "run_experiment",
     "write_record_spec",
 ]
@@ -284,20 +283,6 @@ def _check_regular_files(out: Path, names: tuple[str, ...]) -> None:
         path = out / name
         if os.path.lexists(path) and not path.is_file():
             raise FileExistsError(f"{path}: is not a regular file; a run folder's {name} must be")
-
-
-def record_row(record: Any) -> dict[str, Any]:
-    """The episodes.csv row of an EpisodeRecord (episodes numbered from 1)."""
-    return episode_row(
-        record.episode + 1,
-        record.total_reward,
-        record.steps,
-        record.outcome,
-        record.ate,
-        n_units=record.n_units,
-        n_groups=record.n_groups,
-        n_states=record.n_states,
-    )
 
 
 @dataclass

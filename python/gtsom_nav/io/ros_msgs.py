@@ -18,6 +18,7 @@ from gtsom_nav.io.scan_log import ScanLog, quaternion_from_yaw
 
 __all__ = [
     "LASER_SCAN",
+    "MAX_STAMP_NS",
     "OCCUPANCY_GRID",
     "ODOMETRY",
     "POSE_STAMPED",
@@ -25,6 +26,7 @@ __all__ = [
     "STORAGES",
     "TF_MESSAGE",
     "Ros2BagWriter",
+    "check_stamp",
     "ros_messages",
     "rosbags_modules",
     "write_ros2_bag",
@@ -38,6 +40,20 @@ POSE_STAMPED = "geometry_msgs/msg/PoseStamped"
 POSE_WITH_COVARIANCE_STAMPED = "geometry_msgs/msg/PoseWithCovarianceStamped"
 #: The storages :func:`write_ros2_bag` writes.
 STORAGES = ("mcap", "sqlite3")
+#: The latest stamp a ROS 2 message holds, ns: builtin_interfaces/Time has int32 seconds
+#: (2038-01-19 03:14:07 UTC) and nanoseconds below 1e9.
+MAX_STAMP_NS = (2**31 - 1) * 1_000_000_000 + 999_999_999
+
+
+def check_stamp(stamp_ns: int, what: str) -> int:
+    """``stamp_ns`` when a ROS 2 message can hold it (0 to :data:`MAX_STAMP_NS`), else
+    ValueError naming ``what``."""
+    if not 0 <= stamp_ns <= MAX_STAMP_NS:
+        raise ValueError(
+            f"{what}: stamp {stamp_ns} ns is outside what a ROS 2 message's stamp holds "
+            "(builtin_interfaces/Time: int32 seconds from 1970 to 2038-01-19 03:14:07 UTC)"
+        )
+    return stamp_ns
 
 
 def rosbags_modules() -> Any:
@@ -69,6 +85,8 @@ def ros_messages(typestore: Any, sequence: Any = _same) -> dict[str, Any]:
     Vector3, Quaternion = T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Quaternion"]
 
     def header(stamp_ns: int, frame: str) -> Any:
+        if not ros1:
+            check_stamp(stamp_ns, f"a message in frame {frame!r}")
         stamp = Time(sec=stamp_ns // 1_000_000_000, nanosec=stamp_ns % 1_000_000_000)
         if ros1:
             return T["std_msgs/msg/Header"](seq=0, stamp=stamp, frame_id=frame)
@@ -227,6 +245,11 @@ def write_ros2_bag(log: ScanLog, path: str | os.PathLike[str], *, storage: str =
     (base -> laser, once, at the first stamp), with the frame ids of ``log.frames``. NaN rays
     are written as NaN. Returns the folder."""
     odom, base, laser = log.frames["odom"], log.frames["base"], log.frames["laser"]
+    # Every stamp before anything is written: no half-written bag is left behind.
+    stamps = log.stamps_ns
+    if len(stamps) and (int(stamps.min()) < 0 or int(stamps.max()) > MAX_STAMP_NS):
+        bad = int(np.flatnonzero((stamps < 0) | (stamps > MAX_STAMP_NS))[0])
+        check_stamp(int(stamps[bad]), f"{path}: scan {bad} of {log.source}")
     with Ros2BagWriter(path, storage) as bag:
         b = bag.build
         for topic, msgtype in (

@@ -49,6 +49,7 @@ __all__ = [
     "folder_kind",
     "read_episodes",
     "read_evaluation",
+    "record_row",
     "release_folder",
 ]
 
@@ -126,6 +127,20 @@ def episode_row(
         "n_states": n_states,
         "ate": repr(float(ate)),
     }
+
+
+def record_row(record: Any) -> dict[str, Any]:
+    """The episodes.csv row of an EpisodeRecord (episodes numbered from 1)."""
+    return episode_row(
+        record.episode + 1,
+        record.total_reward,
+        record.steps,
+        record.outcome,
+        record.ate,
+        n_units=record.n_units,
+        n_groups=record.n_groups,
+        n_states=record.n_states,
+    )
 
 
 def evaluation_row(

@@ -20,12 +20,7 @@ from typing import Any
 
 from gtsom_nav.analysis.runs import summarize
 from gtsom_nav.config import Config
-from gtsom_nav.experiments.run import (
-    config_fingerprint,
-    load_agent,
-    new_agent,
-    record_row,
-)
+from gtsom_nav.experiments.run import config_fingerprint, load_agent, new_agent
 from gtsom_nav.io.files import LineAppender, atomic_write
 from gtsom_nav.io.run_folder import (
     CHECKPOINT_FILE,
@@ -36,6 +31,7 @@ from gtsom_nav.io.run_folder import (
     episode_lines,
     episodes_csv,
     read_episodes,
+    record_row,
 )
 
 __all__ = ["LiveRun"]
