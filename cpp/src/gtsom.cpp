@@ -269,12 +269,14 @@ int Gtsom::add_unit(const Eigen::Ref<const Eigen::VectorXd>& w) {
   born_.push_back(steps_);
   ids_.push_back(next_id_);
   adj_.emplace_back();
+  groups_valid_ = false;
   index_of_id_.push_back(n);
   ++next_id_;
   return n;
 }
 
 void Gtsom::remove_unit(int index) {
+  groups_valid_ = false;  // storage indices move
   while (!adj_[index].empty()) disconnect(index, adj_[index].back().to);
   index_of_id_[ids_[index]] = -1;
   const int last = n_units() - 1;
@@ -300,6 +302,7 @@ void Gtsom::remove_unit(int index) {
 }
 
 void Gtsom::connect(int a, int b) {
+  groups_valid_ = false;
   adj_[a].push_back({b, 0});
   adj_[b].push_back({a, 0});
 }
@@ -316,6 +319,7 @@ void Gtsom::disconnect(int a, int b) {
   };
   drop(adj_[a], b);
   drop(adj_[b], a);
+  groups_valid_ = false;
 }
 
 Gtsom::Edge* Gtsom::find_edge(int a, int b) {

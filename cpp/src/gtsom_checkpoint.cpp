@@ -124,6 +124,7 @@ Gtsom Gtsom::load(std::istream& stream) try {
     }
   }
   g.adj_ = std::move(adj);
+  g.groups_valid_ = false;  // group_of computes the components of the graph read
   io::expect_end(is, kTag);
   return g;
 } catch (const std::logic_error& e) {

@@ -74,24 +74,39 @@ std::vector<std::vector<UnitId>> Gtsom::groups() const {
   return out;
 }
 
-void Gtsom::group_of(UnitId id, std::vector<UnitId>& out) const {
-  const int start = index_of(id);
-  out.clear();
-  // Units of a group are few (tens): a linear "seen" test over out beats allocating flags.
-  std::vector<int> stack{start};
-  out.push_back(id);
-  while (!stack.empty()) {
-    const int i = stack.back();
-    stack.pop_back();
-    for (const Edge& e : adj_[i]) {
-      const UnitId other = ids_[e.to];
-      if (std::find(out.begin(), out.end(), other) == out.end()) {
-        out.push_back(other);
-        stack.push_back(e.to);
+void Gtsom::compute_groups() const {
+  // One walk over every unit and edge: O(units + edges), once per change of the graph.
+  const int n = n_units();
+  group_of_index_.assign(static_cast<std::size_t>(n), -1);
+  group_members_.clear();
+  std::vector<int> stack;
+  for (int start = 0; start < n; ++start) {
+    if (group_of_index_[start] >= 0) continue;
+    const int label = static_cast<int>(group_members_.size());
+    std::vector<UnitId>& members = group_members_.emplace_back();
+    group_of_index_[start] = label;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      members.push_back(ids_[i]);
+      for (const Edge& e : adj_[i]) {
+        if (group_of_index_[e.to] < 0) {
+          group_of_index_[e.to] = label;
+          stack.push_back(e.to);
+        }
       }
     }
+    std::sort(members.begin(), members.end());
   }
-  std::sort(out.begin(), out.end());
+  groups_valid_ = true;
+}
+
+void Gtsom::group_of(UnitId id, std::vector<UnitId>& out) const {
+  const int index = index_of(id);
+  if (!groups_valid_) compute_groups();
+  const std::vector<UnitId>& members = group_members_[group_of_index_[index]];
+  out.assign(members.begin(), members.end());
 }
 
 std::vector<UnitId> Gtsom::group_of(UnitId id) const {

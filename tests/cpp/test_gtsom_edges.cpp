@@ -2,7 +2,10 @@
 // last-edge exception, and when the winner's edges age (edge_aging), against values by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
 #include <sstream>
+#include <vector>
 
 #include "gtsom_nav/gtsom.hpp"
 #include "gtsom_test_util.hpp"
@@ -126,4 +129,59 @@ TEST(GtsomEquations, NovelWinAgingAgesEdgesOnlyAtNovelWins) {
   ASSERT_EQ(s.removed.size(), 1u);
   EXPECT_EQ(s.removed[0], 1);
   EXPECT_EQ(h.step(vec({4.9})).removed, s.removed);  // the loaded copy ages alike
+}
+
+namespace {
+
+// The component of `id` by a breadth-first walk over edges(): computed here from scratch, not
+// through the network's own component code.
+std::vector<UnitId> component_by_hand(const Gtsom& g, UnitId id) {
+  const auto edges = g.edges();
+  std::vector<UnitId> out{id};
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    for (const auto& [a, b] : edges.endpoints) {
+      const UnitId other = a == out[k] ? b : (b == out[k] ? a : -1);
+      if (other >= 0 && std::find(out.begin(), out.end(), other) == out.end())
+        out.push_back(other);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+// group_of keeps the components between changes of the graph: on a network that inserts,
+// connects, ages out and removes units all the time, it answers after every step as a walk
+// over the current edges does, for the winner and for every unit, and a loaded copy (which
+// starts without the kept components) answers alike.
+TEST(GtsomGroups, GroupOfFollowsEveryChangeOfTheGraph) {
+  GtsomParams p = no_memory();
+  p.max_edge_age = 4;             // edges age out often: groups split, isolated units go
+  p.habituation_threshold = 1.0;  // a far input always makes a unit
+  p.activity_threshold = 0.5;     // far: beyond ln 2 of the winner
+  p.removal_habituation = 1.0;    // units go by isolation only
+  Gtsom g(2, p);
+  std::mt19937_64 rng(20261225);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  int changes = 0;
+  std::size_t groups_before = 0;
+  for (int t = 0; t < 1500; ++t) {
+    const GtsomStep s = g.step(vec({u(rng), u(rng)}));
+    changes += s.inserted >= 0 || !s.removed.empty();
+    ASSERT_EQ(g.group_of(s.winner), component_by_hand(g, s.winner)) << "step " << t;
+    if (t % 50 == 0) {
+      for (UnitId id : g.ids()) ASSERT_EQ(g.group_of(id), component_by_hand(g, id));
+      groups_before = std::max(groups_before, g.groups().size());
+    }
+    if (t == 700) {
+      std::stringstream ss;
+      g.save(ss);
+      Gtsom h = Gtsom::load(ss);
+      for (UnitId id : g.ids()) ASSERT_EQ(h.group_of(id), g.group_of(id));
+      g = std::move(h);
+    }
+  }
+  EXPECT_GT(changes, 50);        // the graph did change, often
+  EXPECT_GT(groups_before, 1u);  // and had several groups at times
 }

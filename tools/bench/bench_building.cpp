@@ -97,10 +97,10 @@ AgentParams faculty_params(std::uint64_t seed, LocalizationMode mode) {
   return p;
 }
 
-enum Stage { kAct, kWorld, kGtsom, kMatch, kInsert, kIdentify, kLearn, kStages };
+enum Stage { kAct, kWorld, kGtsom, kMatch, kInsert, kGroup, kIdentify, kLearn, kStages };
 const char* kStageNames[kStages] = {"action choice", "world (rays)",  "GTSOM",
-                                    "scan matching", "map insertion", "state identification",
-                                    "learning"};
+                                    "scan matching", "map insertion", "winner's group",
+                                    "state identification", "learning"};
 
 // Time on this thread's CPU clock: on a machine shared with other work, wall time counts the
 // waits for a core too (the machine here often runs several times more jobs than cores).
@@ -198,11 +198,24 @@ int main(int argc, char** argv) {
   StateObservation obs;
   double total[kStages] = {};
   std::int64_t steps = 0;
+  // Per episode: the winner's group size and the echoes (rays shorter than range_max), summed.
+  double group_sum = 0.0, range_sum = 0.0;
+  std::int64_t echoes = 0;
+  // Windows of episodes around the first and the last printed one (single episodes are short
+  // and noisy): their steps and CPU time.
+  const int window = std::max(1, std::min(10, episodes / 4));
+  double win_us[2] = {}, win_steps[2] = {}, win_acc[2][kStages] = {};
   bool same = true;
 
   // observe(): GTSOM, mapper, state identification (Agent::Impl::observe without the frontier
   // bonus, which the preset leaves off, and without unit priors, which act only after a move).
   auto observe = [&](const WorldStep& ws, bool start, double* acc) {
+    for (double r : ws.scan.ranges) {
+      if (r < ws.scan.range_max) {
+        range_sum += r;
+        ++echoes;
+      }
+    }
     Timer t;
     reduce_ranges(ws.scan.ranges.data(), static_cast<int>(ws.scan.ranges.size()),
                   params.gtsom_input.sectors, clip, inputs.data());
@@ -223,18 +236,24 @@ int main(int argc, char** argv) {
     }
     query.winner = g.winner;
     query.pose = mapper.pose();
+    acc[kIdentify] += t.lap();
     if (want_group) gtsom.group_of(g.winner, query.winner_group);
+    acc[kGroup] += t.lap();
+    group_sum += static_cast<double>(query.winner_group.size());
     obs = space->identify(query);
     if (obs.is_new) learner.add_state(obs.state, obs.inherit_from, obs.frontier);
     acc[kIdentify] += t.lap();
   };
 
-  std::printf("\n%8s %7s %9s %8s", "episode", "steps", "us/step", "states");
+  std::printf("\n%8s %7s %9s %8s %6s %6s %6s %6s", "episode", "steps", "us/step", "states",
+              "units", "group", "echoes", "range");
   for (int s = 0; s < kStages; ++s) std::printf(" %9.9s", kStageNames[s]);
   std::printf("\n");
   const double t_all = cpu_us();
   for (int e = 0; e < episodes; ++e) {
     double acc[kStages] = {};
+    group_sum = range_sum = 0.0;
+    echoes = 0;
     const double t_ep = cpu_us();
     {
       const WorldStep& ws = world.reset();
@@ -270,8 +289,22 @@ int main(int argc, char** argv) {
     // The agent's own mapper update holds the insertion too: kMatch is the rest.
     if (split) acc[kMatch] = std::max(0.0, acc[kMatch] - acc[kInsert]);
     for (int s = 0; s < kStages; ++s) total[s] += acc[s];
+    // The first window: the `window` episodes ending at the first multiple of `every` (episode
+    // 10 by default: 6-15 would reach past it, so it ends there); the last: the final ones.
+    const int first_end = std::min(every, episodes);
+    for (int w = 0; w < 2; ++w) {
+      const int end = w == 0 ? first_end : episodes;
+      if (e + 1 > end - window && e + 1 <= end) {
+        win_us[w] += agent_us;
+        win_steps[w] += ep_steps;
+        for (int s = 0; s < kStages; ++s) win_acc[w][s] += acc[s];
+      }
+    }
     if ((e + 1) % every == 0 || e == 0 || e + 1 == episodes) {
-      std::printf("%8d %7d %9.1f %8d", e + 1, ep_steps, agent_us / ep_steps, space->n_states());
+      std::printf("%8d %7d %9.1f %8d %6d %6.1f %6.1f %6.2f", e + 1, ep_steps,
+                  agent_us / ep_steps, space->n_states(), gtsom.n_units(),
+                  group_sum / (ep_steps + 1), static_cast<double>(echoes) / (ep_steps + 1),
+                  echoes > 0 ? range_sum / static_cast<double>(echoes) : 0.0);
       for (int s = 0; s < kStages; ++s) std::printf(" %9.1f", acc[s] / ep_steps);
       std::printf("\n");
     }
@@ -292,5 +325,17 @@ int main(int argc, char** argv) {
   std::printf("  %-22s %9.1f  (CPU time less the shadow mapper: %.1f)\n", "step, sum of stages",
               stage_sum / static_cast<double>(steps),
               (1e6 * all_s - shadow_us) / static_cast<double>(steps));
+  const int first_end = std::min(every, episodes);
+  std::printf(
+      "over the run: episodes %d-%d %.1f us/step (%.0f steps), episodes %d-%d %.1f us/step "
+      "(%.0f steps): %.2fx\n",
+      std::max(1, first_end - window + 1), first_end, win_us[0] / win_steps[0], win_steps[0],
+      episodes - window + 1, episodes, win_us[1] / win_steps[1], win_steps[1],
+      (win_us[1] / win_steps[1]) / (win_us[0] / win_steps[0]));
+  for (int s = 0; s < kStages; ++s) {
+    if (!split && s == kInsert) continue;
+    std::printf("  %-22s %9.1f -> %9.1f\n", s == kMatch && !split ? "mapper update" : kStageNames[s],
+                win_acc[0][s] / win_steps[0], win_acc[1][s] / win_steps[1]);
+  }
   return same ? 0 : 1;
 }

@@ -226,6 +226,9 @@ class Gtsom {
   std::vector<std::vector<UnitId>> groups() const;
   /// The group (connected component) of one unit, sorted by id, into out (its capacity is
   /// reused: cheap enough to call every step). Throws std::out_of_range for an unknown id.
+  /// The components are computed once per change of the graph (a unit or an edge added or
+  /// removed; an edge's age is no change) and kept: a call between changes copies one group.
+  /// That cache makes this const method unsafe to call from two threads at once on one network.
   void group_of(UnitId id, std::vector<UnitId>& out) const;
   /// The group of one unit, sorted by id (a new vector).
   std::vector<UnitId> group_of(UnitId id) const;
@@ -283,6 +286,14 @@ class Gtsom {
   Eigen::VectorXd x_scratch_;
   std::vector<int> isolated_scratch_;   // ends of the winner's aged-out edges
   std::vector<UnitId> doomed_scratch_;  // units to remove this step
+
+  // group_of's cache of the connected components, valid until the graph changes (connect,
+  // disconnect, add_unit, remove_unit clear groups_valid_; a loaded network starts without).
+  // Derived from adj_ alone: a checkpoint need not store it.
+  void compute_groups() const;
+  mutable bool groups_valid_ = false;
+  mutable std::vector<int> group_of_index_;                // storage index -> component
+  mutable std::vector<std::vector<UnitId>> group_members_;  // per component, sorted ids
 };
 
 }  // namespace gtsom_nav
