@@ -98,4 +98,59 @@ TEST(ReferencePoints, ResetAndReindexKeepEveryPointFindable) {
   EXPECT_TRUE(pairs.empty());
 }
 
+// Packing (the periodic rebuild, a checkpoint's load) changes where the points lie, not the
+// answers: a reference packed part way, then grown past its buckets, then packed again, pairs
+// every scan point with the same reference point (index, coordinates, float distance) as one
+// that never packed, including among exact duplicates (ties: the smaller index).
+TEST(ReferencePoints, PackedAndRecentPointsAnswerAsUnpacked) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> shift(-0.2, 0.2), turn(-0.05, 0.05), far(-60.0, 60.0);
+  for (int trial = 0; trial < 12; ++trial) {
+    ReferencePoints plain, packed;
+    plain.set_bucket_size(0.2);
+    packed.set_bucket_size(0.2);
+    mrpt::maps::CSimplePointsMap all, scan;
+    ReferencePoints staging;
+    fill(rng, staging, all, scan);
+    const std::size_t n = all.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      float x = 0, y = 0;
+      all.getPoint(i, x, y);
+      if (i % 97 == 5 && i > 0) all.getPoint(i - 1, x, y);  // an exact duplicate: a tie
+      if (trial % 3 == 1 && i == 2 * n / 3) {  // far away: the buckets grow
+        x = static_cast<float>(far(rng));
+        y = static_cast<float>(far(rng));
+      }
+      plain.add(x, y);
+      packed.add(x, y);
+      if (i == n / 3) packed.pack();
+      if (trial % 2 == 0 && i == n / 2) packed.pack();
+    }
+    plain.mark_as_modified();
+    packed.mark_as_modified();
+    for (int pose = 0; pose < 4; ++pose) {
+      const mrpt::poses::CPose2D at(shift(rng), shift(rng), turn(rng));
+      mrpt::maps::TMatchingParams p;
+      p.maxDistForCorrespondence = pose == 3 ? 1.0f : 0.2f;
+      p.maxAngularDistForCorrespondence = 0.02f;
+      p.angularDistPivotPoint = mrpt::math::TPoint3D(at.x(), at.y(), 0);
+      mrpt::tfest::TMatchingPairList a, b;
+      mrpt::maps::TMatchingExtraResults ea, eb;
+      plain.determineMatching2D(&scan, at, a, p, ea);
+      packed.determineMatching2D(&scan, at, b, p, eb);
+      ASSERT_EQ(a.size(), b.size()) << "trial " << trial << " pose " << pose;
+      ASSERT_GT(a.size(), 0u);
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].localIdx, b[i].localIdx);
+        EXPECT_EQ(a[i].globalIdx, b[i].globalIdx);
+        EXPECT_EQ(a[i].global.x, b[i].global.x);
+        EXPECT_EQ(a[i].global.y, b[i].global.y);
+        EXPECT_EQ(a[i].errorSquareAfterTransformation, b[i].errorSquareAfterTransformation);
+      }
+      EXPECT_EQ(ea.correspondencesRatio, eb.correspondencesRatio);
+      EXPECT_EQ(ea.sumSqrDist, eb.sumSqrDist);
+    }
+  }
+}
+
 }  // namespace

@@ -99,10 +99,17 @@ class ReferencePoints : public mrpt::maps::CSimplePointsMap {
  public:
   /// `bucket` is the side of a bucket, metres (> 0).
   void set_bucket_size(double bucket);
+  /// Adds a point to its bucket's list of recent points.
   void add(float x, float y);
   void reset();
-  /// Rebuilds the buckets from the points (after a checkpoint's points were read).
+  /// Rebuilds the buckets from the points, packed (after a checkpoint's points were read).
   void reindex();
+  /// Packs every point (scan_to_map's periodic rebuild, reindex): each bucket's points then lie
+  /// together in memory, the buckets row by row, so a query reads a few short runs instead of
+  /// following a list through points scattered over the whole map. Points added later go to
+  /// their bucket's recent list until the next pack. The answers do not depend on the layout
+  /// (ties go to the smaller index).
+  void pack();
   void determineMatching2D(const mrpt::maps::CMetricMap* other,
                            const mrpt::poses::CPose2D& other_pose,
                            mrpt::tfest::TMatchingPairList& correspondences,
@@ -119,8 +126,16 @@ class ReferencePoints : public mrpt::maps::CSimplePointsMap {
   double bucket_ = 0.2;
   double ox_ = 0.0, oy_ = 0.0;  // lower-left corner of bucket (0, 0), metres
   int nx_ = 0, ny_ = 0;
-  std::vector<std::int32_t> head_;  // per bucket: the last point entered, or -1
+  std::vector<std::int32_t> head_;  // per bucket: the last recent point entered, or -1
   std::vector<std::int32_t> next_;  // per point: the previous point of its bucket, or -1
+  // The packed points (reindex): bucket b's are packed_[start_[b] .. start_[b + 1]); empty
+  // (start_ empty) until the first reindex and after a reset or a growth of the buckets.
+  struct Packed {
+    float x, y;
+    std::int32_t index;  // in the points map
+  };
+  std::vector<std::int32_t> start_;
+  std::vector<Packed> packed_;
   // The bounding box of the points as MRPT's boundingBox() computes it (maxima start at the
   // smallest positive float, minima at the largest), kept as points enter.
   float min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0;

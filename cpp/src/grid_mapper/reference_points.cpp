@@ -32,6 +32,8 @@ void ReferencePoints::reset() {
   clear();
   head_.clear();
   next_.clear();
+  start_.clear();
+  packed_.clear();
   nx_ = ny_ = 0;
 }
 
@@ -43,9 +45,38 @@ void ReferencePoints::add(float x, float y) {
 void ReferencePoints::reindex() {
   head_.clear();
   next_.clear();
+  start_.clear();
+  packed_.clear();
   nx_ = ny_ = 0;
   const std::size_t n = size();
   for (std::size_t i = 0; i < n; ++i) index_point(static_cast<std::uint32_t>(i));
+  pack();
+}
+
+void ReferencePoints::pack() {
+  // A counting sort of every point (packed before or recent) by bucket, by index within one.
+  const std::size_t buckets = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  if (buckets == 0) {  // no points
+    start_.clear();
+    packed_.clear();
+    return;
+  }
+  const std::size_t n = next_.size();
+  auto bucket_of = [this](std::size_t i) {
+    const auto bx = static_cast<std::size_t>(std::floor((m_x[i] - ox_) / bucket_));
+    const auto by = static_cast<std::size_t>(std::floor((m_y[i] - oy_) / bucket_));
+    return by * static_cast<std::size_t>(nx_) + bx;  // index_point grew the buckets to hold it
+  };
+  start_.assign(buckets + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++start_[bucket_of(i) + 1];
+  for (std::size_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
+  packed_.resize(n);
+  std::fill(head_.begin(), head_.end(), -1);  // the recent lists are empty again
+  std::vector<std::int32_t> cursor(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t b = bucket_of(i);
+    packed_[static_cast<std::size_t>(cursor[b]++)] = Packed{m_x[i], m_y[i], static_cast<std::int32_t>(i)};
+  }
 }
 
 void ReferencePoints::grow_to(float x, float y) {
@@ -57,6 +88,8 @@ void ReferencePoints::grow_to(float x, float y) {
     oy_ = std::floor(y / bucket_) * bucket_ - kGrowthBuckets * bucket_;
     nx_ = ny_ = 2 * kGrowthBuckets + 1;
     head_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), -1);
+    start_.clear();  // nothing was packed: there were no buckets
+    packed_.clear();
     return;
   }
   if (bx < 0) lo_x = bx - kGrowthBuckets;
@@ -67,11 +100,16 @@ void ReferencePoints::grow_to(float x, float y) {
   oy_ += lo_y * bucket_;
   nx_ = hi_x - lo_x;
   ny_ = hi_y - lo_y;
-  // Re-thread every point: rare (the extent grows by kGrowthBuckets at least).
+  // Re-thread every point: rare (the extent grows by kGrowthBuckets at least). The packed
+  // points were laid out for the old buckets: pack them again if there were any.
   head_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), -1);
   const std::size_t n = next_.size();
+  const bool packed = !start_.empty();
   next_.clear();
+  start_.clear();
+  packed_.clear();
   for (std::size_t i = 0; i < n; ++i) index_point(static_cast<std::uint32_t>(i));
+  if (packed) pack();
 }
 
 void ReferencePoints::index_point(std::uint32_t i) {
@@ -121,18 +159,25 @@ std::int64_t ReferencePoints::nearest(float qx, float qy, double limit, float& d
     const double gap_sq = (gx * gx + gy * gy) * bucket_ * bucket_;
     if (gap_sq > limit_sq) return;
     if (best >= 0 && gap_sq > static_cast<double>(best_d2) * (1.0 + 1e-6) + 1e-12) return;
-    for (std::int32_t i = head_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nx_) +
-                                static_cast<std::size_t>(bx)];
-         i >= 0; i = next_[static_cast<std::size_t>(i)]) {
-      // As nanoflann's L2_Simple_Adaptor over floats: (0 + dx²) + dy².
-      const float dx = qx - m_x[static_cast<std::size_t>(i)];
-      const float dy = qy - m_y[static_cast<std::size_t>(i)];
+    const std::size_t b =
+        static_cast<std::size_t>(by) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(bx);
+    // As nanoflann's L2_Simple_Adaptor over floats: (0 + dx²) + dy². Ties: the smaller index,
+    // whichever list holds it.
+    auto consider = [&](float px, float py, std::int32_t i) {
+      const float dx = qx - px;
+      const float dy = qy - py;
       const float d = dx * dx + dy * dy;
       if (d < best_d2 || (d == best_d2 && i < best)) {
         best_d2 = d;
         best = i;
       }
+    };
+    if (!start_.empty()) {
+      const Packed* end = packed_.data() + start_[b + 1];
+      for (const Packed* q = packed_.data() + start_[b]; q != end; ++q) consider(q->x, q->y, q->index);
     }
+    for (std::int32_t i = head_[b]; i >= 0; i = next_[static_cast<std::size_t>(i)])
+      consider(m_x[static_cast<std::size_t>(i)], m_y[static_cast<std::size_t>(i)], i);
   };
   for (int k = 0; k <= kmax; ++k) {
     if (k == 0) {

@@ -88,6 +88,7 @@ void GridMapper::Impl::update_reference(const RangeScan& s, const Pose2D& at) {
       h.in_reference = cell_occupied(grid.x2idx(mx), grid.y2idx(my));
       if (h.in_reference) reference.add(static_cast<float>(mx), static_cast<float>(my));
     }
+    reference.pack();  // the buckets' points together in memory
     added = true;
   }
   if (added) reference.mark_as_modified();
