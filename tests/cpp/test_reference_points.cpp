@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <unordered_map>
 
 #include "grid_mapper/impl.hpp"
 
@@ -151,6 +152,44 @@ TEST(ReferencePoints, PackedAndRecentPointsAnswerAsUnpacked) {
       EXPECT_EQ(ea.sumSqrDist, eb.sumSqrDist);
     }
   }
+}
+
+// scan_to_map's cell table answers as a hash map of keys would: the same index for a key seen
+// before, the fresh one for a new key, over cells packed from coordinates on both sides of zero
+// (as GridMapper's cell_key packs them), runs along walls and arbitrary 64-bit keys.
+TEST(CellTable, AnswersAsAHashMapOfKeys) {
+  gtsom_nav::grid_mapper::CellTable table;
+  std::unordered_map<std::int64_t, std::size_t> expected;
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<std::int64_t> coord(-300, 300);
+  auto pack = [](std::int64_t gx, std::int64_t gy) {
+    return static_cast<std::int64_t>((static_cast<std::uint64_t>(gx) << 32) ^
+                                     (static_cast<std::uint64_t>(gy) & 0xffffffffULL));
+  };
+  std::size_t next = 0;
+  auto check = [&](std::int64_t key) {
+    const auto [it, fresh] = expected.try_emplace(key, next);
+    const auto got = table.find_or_insert(key, next);
+    ASSERT_EQ(got.second, fresh) << key;
+    ASSERT_EQ(got.first, it->second) << key;
+    if (fresh) ++next;
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const int kind = i % 3;
+    if (kind == 0) {
+      check(pack(coord(rng), coord(rng)));
+    } else if (kind == 1) {  // a wall: a run of neighbouring cells
+      const std::int64_t x = coord(rng), y = coord(rng);
+      for (int k = 0; k < 12; ++k) check(pack(x + k, y - k / 2));
+    } else {
+      check(static_cast<std::int64_t>(rng()));
+    }
+  }
+  EXPECT_GT(next, 10000u);
+  EXPECT_LT(next, 20000u * 5);  // keys did repeat
+  table.clear();
+  EXPECT_TRUE(table.find_or_insert(pack(0, 0), 7).second);
+  EXPECT_EQ(table.find_or_insert(pack(0, 0), 9).first, 7u);
 }
 
 }  // namespace

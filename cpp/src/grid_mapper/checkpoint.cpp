@@ -270,7 +270,7 @@ GridMapper GridMapper::load(std::istream& is) {
           h.n = io::read_pod<std::uint64_t>(in, "cell echoes");
           h.in_reference = io::read_bool(in, "cell echoes");
           if (h.n == 0) io::corrupt("a cell without echoes");
-          if (!m.cell_index.emplace(h.key, m.cell_hits.size()).second)
+          if (!m.cell_index.find_or_insert(h.key, m.cell_hits.size()).second)
             io::corrupt("duplicate cell");
           m.cell_hits.push_back(h);
         }

@@ -142,6 +142,26 @@ class ReferencePoints : public mrpt::maps::CSimplePointsMap {
   mutable std::vector<float> local_x_, local_y_;  // the scan at the pose: scratch space
 };
 
+/// scan_to_map's cell key (GridMapper::Impl::cell_key) -> index into its cell_hits, by tiles
+/// of 8 x 8 cells: a tile is a hash lookup, the cell within it an array index, and the echoes
+/// of one scan fall in a few tiles along the walls (consecutive rays hit neighbouring cells),
+/// so a step reads a few tiles instead of a hash node per echo scattered over the whole map.
+/// Any int64 key works (a key's two 32-bit halves are the tile's and the cell's coordinates).
+class CellTable {
+ public:
+  /// The index stored for `key`, storing `fresh` first when there is none; second: whether
+  /// it was stored now.
+  std::pair<std::size_t, bool> find_or_insert(std::int64_t key, std::size_t fresh);
+  void clear();
+
+ private:
+  static constexpr int kBits = 3;  // 8 x 8 cells a tile
+  std::unordered_map<std::uint64_t, std::uint32_t> tile_of_;  // tile key -> tile number
+  std::vector<std::int32_t> slots_;  // tile t's cells: slots_[t * 64 ..], index or -1
+  std::uint64_t last_key_ = 0;       // the tile of the previous call (a cache of one)
+  std::int64_t last_tile_ = -1;
+};
+
 /// MRPT's particle filter draws from the process-wide generator. Each mapper reseeds it from
 /// its own generator before every filter call, under this lock, so two mappers never see
 /// each other's draws (the results depend only on each mapper's own seed and inputs).
@@ -240,7 +260,7 @@ struct GridMapper::Impl {
   };
   // In insertion order: the rebuild walks them in an order that a checkpoint can restore.
   std::vector<CellHits> cell_hits;
-  std::unordered_map<std::int64_t, std::size_t> cell_index;  // key -> index in cell_hits
+  grid_mapper::CellTable cell_index;  // key -> index in cell_hits
   mrpt::maps::CSimplePointsMap scan_points;
   mrpt::slam::CICP matcher;
   std::size_t steps_since_rebuild = 0;

@@ -48,10 +48,36 @@ bool GridMapper::Impl::cell_occupied(int cx, int cy) const {
                           static_cast<std::size_t>(cy) * grid.getSizeX()] < 0;  // p(free) < .5
 }
 
+std::pair<std::size_t, bool> grid_mapper::CellTable::find_or_insert(std::int64_t key,
+                                                                      std::size_t fresh) {
+  const auto k = static_cast<std::uint64_t>(key);
+  const std::uint64_t hi = k >> 32, lo = k & 0xffffffffULL;
+  const std::uint64_t tile_key = ((hi >> kBits) << 32) | (lo >> kBits);
+  if (last_tile_ < 0 || tile_key != last_key_) {
+    const auto [it, added] =
+        tile_of_.try_emplace(tile_key, static_cast<std::uint32_t>(slots_.size() >> (2 * kBits)));
+    if (added) slots_.resize(slots_.size() + (std::size_t{1} << (2 * kBits)), -1);
+    last_key_ = tile_key;
+    last_tile_ = it->second;
+  }
+  const std::uint64_t mask = (std::uint64_t{1} << kBits) - 1;
+  std::int32_t& slot = slots_[(static_cast<std::size_t>(last_tile_) << (2 * kBits)) +
+                              static_cast<std::size_t>(((hi & mask) << kBits) | (lo & mask))];
+  if (slot >= 0) return {static_cast<std::size_t>(slot), false};
+  slot = static_cast<std::int32_t>(fresh);
+  return {fresh, true};
+}
+
+void grid_mapper::CellTable::clear() {
+  tile_of_.clear();
+  slots_.clear();
+  last_tile_ = -1;
+}
+
 GridMapper::Impl::CellHits& GridMapper::Impl::hits_of(std::int64_t key) {
-  const auto [it, fresh] = cell_index.try_emplace(key, cell_hits.size());
+  const auto [index, fresh] = cell_index.find_or_insert(key, cell_hits.size());
   if (fresh) cell_hits.push_back(CellHits{key, 0.0, 0.0, 0, false});
-  return cell_hits[it->second];
+  return cell_hits[index];
 }
 
 // The reference holds one point per occupied cell: the mean of the echoes that fell in it
