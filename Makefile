@@ -107,6 +107,7 @@ bench: build install
 	$(BUILD)/tools/bench/bench_gtsom
 	$(BUILD)/tools/bench/bench_agent
 	$(BUILD)/tools/bench/bench_mapper
+	$(BUILD)/tools/bench/bench_replay_mrpt
 	$(PY) tools/bench/bench_gtsom.py
 	$(BUILD)/tools/bench/bench_world
 	$(PY) tools/bench/bench_world.py

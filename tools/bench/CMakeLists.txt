@@ -19,6 +19,6 @@ target_link_libraries(bench_world_batch PRIVATE gtsom_nav::core gtsom_nav_warnin
 add_executable(bench_building bench_building.cpp)
 target_link_libraries(bench_building PRIVATE gtsom_nav::core gtsom_nav_detail gtsom_nav_warnings)
 # A real log (MRPT's SENA loop) replayed by our mapper and by MRPT's CMetricMapBuilderICP in
-# one process: time per scan and our RMS from MRPT's trajectory (issue 30, bar 3).
+# one process: time per scan and our RMS from MRPT's trajectory (the replay-speed bar).
 add_executable(bench_replay_mrpt bench_replay_mrpt.cpp)
 target_link_libraries(bench_replay_mrpt PRIVATE gtsom_nav::core gtsom_nav_warnings mrpt::slam)
