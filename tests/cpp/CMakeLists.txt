@@ -9,6 +9,7 @@ add_executable(gtsom_nav_tests
   test_world_checkpoint.cpp
   test_world_batch.cpp
   test_state_space.cpp
+  test_state_space_index.cpp
   test_q_learner.cpp
   test_q_lambda.cpp
   test_q_planning.cpp
