@@ -22,12 +22,6 @@ std::string num(double v) {
   return s;
 }
 
-/// Smallest absolute difference between two headings, in [0, pi].
-double heading_difference(double a, double b) {
-  double d = std::fmod(std::fabs(a - b), 2.0 * kPi);
-  return d > kPi ? 2.0 * kPi - d : d;
-}
-
 // Finite, and within kMaxCoordinate of the origin (squared distances stay far from overflow).
 void require_finite_pose(const Pose2D& p, const char* who) {
   detail::require(
@@ -61,6 +55,10 @@ GtsomStateSpace::GtsomStateSpace(StateSpaceParams params) : params_(params) {
   // cells around the pose's whatever the rounding of x / cell.
   index_cell_ = 1.01 * std::max(params_.radius, params_.inherit_radius);
   if (!(index_cell_ > 0.0)) index_cell_ = 1.0;
+  // Headings near the axes (90-degree turns) fill every other sector of eight: a search with
+  // tolerance pi/4 reads its own axis' states only.
+  by_heading_ = params_.anchor == AnchorMode::position_heading &&
+                params_.heading_tolerance < 0.5 * kPi;
 }
 
 template <class Keep>
@@ -73,32 +71,40 @@ StateId GtsomStateSpace::nearest(UnitId unit, const Pose2D& p, double radius, Ke
   }
   StateId best = kNoState;
   double best_d2 = 0.0;
+  auto consider = [&](const Placed* from, const Placed* to) {
+    for (const Placed* s = from; s != to; ++s) {
+      const Anchor a{s->id, s->pose, 0};
+      if (!matches(a, p, radius) || !keep(s->unit)) continue;
+      const double ex = s->pose.x - p.x, ey = s->pose.y - p.y;
+      const double d2 = ex * ex + ey * ey;
+      if (best == kNoState || d2 < best_d2 || (d2 == best_d2 && s->id < best)) {
+        best = s->id;
+        best_d2 = d2;
+      }
+    }
+  };
+  // All states' cells are sorted by heading sector: read the sectors that can match only.
+  int sectors[kHeadingSectors + 1];
+  const int n_sectors = unit < 0 ? sectors_near(p.theta, sectors) : -1;
   const double fx = std::floor(p.x / index_cell_), fy = std::floor(p.y / index_cell_);
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       const auto it =
           cells->find(cell_of((fx + dx + 0.5) * index_cell_, (fy + dy + 0.5) * index_cell_));
       if (it == cells->end()) continue;
-      for (const Placed& s : it->second) {
-        const Anchor a{s.id, s.pose, 0};
-        if (!matches(a, p, radius) || !keep(s.unit)) continue;
-        const double ex = s.pose.x - p.x, ey = s.pose.y - p.y;
-        const double d2 = ex * ex + ey * ey;
-        if (best == kNoState || d2 < best_d2 || (d2 == best_d2 && s.id < best)) {
-          best = s.id;
-          best_d2 = d2;
-        }
+      const Placed* first = it->second.data();
+      const Placed* last = first + it->second.size();
+      if (n_sectors < 0) {
+        consider(first, last);
+        continue;
+      }
+      for (int k = 0; k < n_sectors; ++k) {
+        const auto [lo, hi] = sector_range(first, last, sectors[k]);
+        consider(lo, hi);
       }
     }
   }
   return best;
-}
-
-bool GtsomStateSpace::matches(const Anchor& a, const Pose2D& p, double radius) const {
-  const double dx = a.pose.x - p.x, dy = a.pose.y - p.y;
-  if (dx * dx + dy * dy > radius * radius) return false;
-  return params_.anchor == AnchorMode::position ||
-         heading_difference(a.pose.theta, p.theta) <= params_.heading_tolerance;
 }
 
 StateObservation GtsomStateSpace::identify(const StateQuery& query) {

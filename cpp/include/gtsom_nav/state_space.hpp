@@ -11,6 +11,7 @@
 #include <iosfwd>
 #include <memory>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "gtsom_nav/types.hpp"
@@ -273,8 +274,22 @@ class GtsomStateSpace final : public StateSpace {
     StateId id;
     UnitId unit;
     Pose2D pose;
+    int sector = 0;  // heading_sector(pose.theta)
   };
   std::int64_t cell_of(double x, double y) const;
+  /// With a heading anchor of tolerance under pi/2, states are also sorted by one of
+  /// kHeadingSectors sectors of their heading (a heading beyond kSectorHeadingLimit, whose
+  /// rounding the sectors do not bound, in a sector of its own, kHeadingSectors), so a search
+  /// reads only the states of the sectors that can match; else every state is in sector 0.
+  static constexpr int kHeadingSectors = 8;
+  static constexpr double kSectorHeadingLimit = 1000.0;  // radians
+  int heading_sector(double theta) const;
+  /// The sectors a state within heading_tolerance of `theta` can lie in, into out (at most
+  /// kHeadingSectors + 1); returns how many, or -1 for every sector.
+  int sectors_near(double theta, int* out) const;
+  /// The states of `sector` in a cell's list [first, last) (sorted by sector).
+  static std::pair<const Placed*, const Placed*> sector_range(const Placed* first,
+                                                              const Placed* last, int sector);
   void index_add(const Placed& s);
   void index_remove(StateId id, UnitId unit, const Pose2D& pose);
   /// The state closest to p among those of `unit` (-1: of any unit) that match within radius
@@ -290,6 +305,7 @@ class GtsomStateSpace final : public StateSpace {
   // building's run makes tens of thousands of states and a unit wins in many places: a scan
   // of a unit's states, or of all states for a new one, grew with the run.
   double index_cell_ = 1.0;
+  bool by_heading_ = false;  // states sorted by heading sector within a cell (by_cell_ only)
   std::unordered_map<std::int64_t, std::vector<Placed>> by_cell_;
   std::unordered_map<UnitId, std::unordered_map<std::int64_t, std::vector<Placed>>> by_unit_cell_;
   std::unordered_map<StateId, UnitId> unit_of_state_;
