@@ -57,8 +57,8 @@ GtsomStateSpace::GtsomStateSpace(StateSpaceParams params) : params_(params) {
   if (!(index_cell_ > 0.0)) index_cell_ = 1.0;
   // Headings near the axes (90-degree turns) fill every other sector of eight: a search with
   // tolerance pi/4 reads its own axis' states only.
-  by_heading_ = params_.anchor == AnchorMode::position_heading &&
-                params_.heading_tolerance < 0.5 * kPi;
+  by_heading_ =
+      params_.anchor == AnchorMode::position_heading && params_.heading_tolerance < 0.5 * kPi;
 }
 
 template <class Keep>

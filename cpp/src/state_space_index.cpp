@@ -72,7 +72,8 @@ int GtsomStateSpace::sectors_near(double theta, int* out) const {
   const auto lo = static_cast<int>(std::floor((r - tol) / width - 1e-6));
   const auto hi = static_cast<int>(std::floor((r + tol) / width + 1e-6));
   int n = 0;
-  for (int k = lo; k <= hi; ++k) out[n++] = ((k % kHeadingSectors) + kHeadingSectors) % kHeadingSectors;
+  for (int k = lo; k <= hi; ++k)
+    out[n++] = ((k % kHeadingSectors) + kHeadingSectors) % kHeadingSectors;
   out[n++] = kHeadingSectors;  // far headings: always read
   return n;
 }

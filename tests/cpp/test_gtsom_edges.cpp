@@ -141,8 +141,7 @@ std::vector<UnitId> component_by_hand(const Gtsom& g, UnitId id) {
   for (std::size_t k = 0; k < out.size(); ++k) {
     for (const auto& [a, b] : edges.endpoints) {
       const UnitId other = a == out[k] ? b : (b == out[k] ? a : -1);
-      if (other >= 0 && std::find(out.begin(), out.end(), other) == out.end())
-        out.push_back(other);
+      if (other >= 0 && std::find(out.begin(), out.end(), other) == out.end()) out.push_back(other);
     }
   }
   std::sort(out.begin(), out.end());

@@ -118,7 +118,7 @@ TEST(ReferencePoints, PackedAndRecentPointsAnswerAsUnpacked) {
       float x = 0, y = 0;
       all.getPoint(i, x, y);
       if (i % 97 == 5 && i > 0) all.getPoint(i - 1, x, y);  // an exact duplicate: a tie
-      if (trial % 3 == 1 && i == 2 * n / 3) {  // far away: the buckets grow
+      if (trial % 3 == 1 && i == 2 * n / 3) {               // far away: the buckets grow
         x = static_cast<float>(far(rng));
         y = static_cast<float>(far(rng));
       }

@@ -40,8 +40,9 @@ class BruteForce {
         nearest(q.pose, p_.radius, [&](const Stored& s) { return s.unit == q.winner; });
     if (own != kNoState) return {own, false, kNoState};
     if (p_.share_in_group) {
-      const StateId shared = nearest(
-          q.pose, p_.radius, [&](const Stored& s) { return s.unit != q.winner && in_group(s.unit); });
+      const StateId shared = nearest(q.pose, p_.radius, [&](const Stored& s) {
+        return s.unit != q.winner && in_group(s.unit);
+      });
       if (shared != kNoState) return {shared, false, kNoState};
     }
     StateObservation obs{next_, true, kNoState};
@@ -129,7 +130,7 @@ TEST(GtsomStateSpaceIndex, ReturnsWhatABruteForceScanOverEveryStateReturns) {
       double theta = axis(rng) * kPi / 2 + noise(rng);  // near an axis, possibly many turns
       if (k == 0) theta = any(rng);                     // anywhere
       if (k == 1) theta = (axis(rng) % 2 == 0 ? 1 : -1) * (kPi / 4 + noise(rng));  // a diagonal
-      if (k == 2) theta = 1.0e4 + noise(rng);           // far past +-pi
+      if (k == 2) theta = 1.0e4 + noise(rng);                                      // far past +-pi
       // Snapped to a 0.05 m lattice now and then: exact distance ties between states.
       double x = ox + pos(rng), y = pos(rng);
       if (k == 3) {

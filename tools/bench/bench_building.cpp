@@ -98,8 +98,8 @@ AgentParams faculty_params(std::uint64_t seed, LocalizationMode mode) {
 }
 
 enum Stage { kAct, kWorld, kGtsom, kMatch, kInsert, kGroup, kIdentify, kLearn, kStages };
-const char* kStageNames[kStages] = {"action choice", "world (rays)",  "GTSOM",
-                                    "scan matching", "map insertion", "winner's group",
+const char* kStageNames[kStages] = {"action choice",        "world (rays)",  "GTSOM",
+                                    "scan matching",        "map insertion", "winner's group",
                                     "state identification", "learning"};
 
 // Time on this thread's CPU clock: on a machine shared with other work, wall time counts the
@@ -245,8 +245,8 @@ int main(int argc, char** argv) {
     acc[kIdentify] += t.lap();
   };
 
-  std::printf("\n%8s %7s %9s %8s %6s %6s %6s %6s", "episode", "steps", "us/step", "states",
-              "units", "group", "echoes", "range");
+  std::printf("\n%8s %7s %9s %8s %6s %6s %6s %6s", "episode", "steps", "us/step", "states", "units",
+              "group", "echoes", "range");
   for (int s = 0; s < kStages; ++s) std::printf(" %9.9s", kStageNames[s]);
   std::printf("\n");
   const double t_all = cpu_us();
@@ -301,9 +301,9 @@ int main(int argc, char** argv) {
       }
     }
     if ((e + 1) % every == 0 || e == 0 || e + 1 == episodes) {
-      std::printf("%8d %7d %9.1f %8d %6d %6.1f %6.1f %6.2f", e + 1, ep_steps,
-                  agent_us / ep_steps, space->n_states(), gtsom.n_units(),
-                  group_sum / (ep_steps + 1), static_cast<double>(echoes) / (ep_steps + 1),
+      std::printf("%8d %7d %9.1f %8d %6d %6.1f %6.1f %6.2f", e + 1, ep_steps, agent_us / ep_steps,
+                  space->n_states(), gtsom.n_units(), group_sum / (ep_steps + 1),
+                  static_cast<double>(echoes) / (ep_steps + 1),
                   echoes > 0 ? range_sum / static_cast<double>(echoes) : 0.0);
       for (int s = 0; s < kStages; ++s) std::printf(" %9.1f", acc[s] / ep_steps);
       std::printf("\n");
@@ -334,7 +334,8 @@ int main(int argc, char** argv) {
       (win_us[1] / win_steps[1]) / (win_us[0] / win_steps[0]));
   for (int s = 0; s < kStages; ++s) {
     if (!split && s == kInsert) continue;
-    std::printf("  %-22s %9.1f -> %9.1f\n", s == kMatch && !split ? "mapper update" : kStageNames[s],
+    std::printf("  %-22s %9.1f -> %9.1f\n",
+                s == kMatch && !split ? "mapper update" : kStageNames[s],
                 win_acc[0][s] / win_steps[0], win_acc[1][s] / win_steps[1]);
   }
   return same ? 0 : 1;

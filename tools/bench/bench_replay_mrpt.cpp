@@ -52,8 +52,7 @@ double cpu_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 double wall_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 struct Timing {
@@ -203,8 +202,8 @@ int main(int argc, char** argv) {
                 log.scans[0].ranges.size());
     std::vector<double> ours_cpu, ours_wall, mrpt_cpu, mrpt_wall;
     std::vector<Pose2D> ref, ours;
-    std::printf("%6s %14s %14s %14s %14s\n", "repeat", "MRPT cpu ms", "MRPT wall ms",
-                "ours cpu ms", "ours wall ms");
+    std::printf("%6s %14s %14s %14s %14s\n", "repeat", "MRPT cpu ms", "MRPT wall ms", "ours cpu ms",
+                "ours wall ms");
     for (int r = 0; r < repeats; ++r) {
       Timing tm, to;
       ref = run_mrpt(raw, ini, tm);
@@ -235,14 +234,14 @@ int main(int argc, char** argv) {
     const double rms = std::sqrt(sum_sq / static_cast<double>(ours.size()));
     const double f = ours.back().x - ref.back().x, g = ours.back().y - ref.back().y;
     const double m_cpu = median(mrpt_cpu), o_cpu = median(ours_cpu);
-    std::printf("median of %d: MRPT CMetricMapBuilderICP %.3f ms/scan (wall %.3f), ours "
-                "(scan_to_map, real_scanner params) %.3f ms/scan (wall %.3f): ours/MRPT %.2f\n",
-                repeats, m_cpu, median(mrpt_wall), o_cpu, median(ours_wall), o_cpu / m_cpu);
+    std::printf(
+        "median of %d: MRPT CMetricMapBuilderICP %.3f ms/scan (wall %.3f), ours "
+        "(scan_to_map, real_scanner params) %.3f ms/scan (wall %.3f): ours/MRPT %.2f\n",
+        repeats, m_cpu, median(mrpt_wall), o_cpu, median(ours_wall), o_cpu / m_cpu);
     std::printf("ours from MRPT's trajectory: RMS %.4f m, final %.4f m\n", rms, std::hypot(f, g));
     std::printf("bar (ours <= MRPT per scan, CPU time): %s; bar (RMS <= 0.15 m): %s\n",
                 o_cpu <= m_cpu ? "met" : "NOT met", rms <= 0.15 ? "met" : "NOT met");
-    std::printf("the timed loop %s replay_scans' trajectory\n",
-                same ? "gives" : "does NOT give");
+    std::printf("the timed loop %s replay_scans' trajectory\n", same ? "gives" : "does NOT give");
     return same ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_replay_mrpt: %s\n", e.what());

@@ -292,7 +292,7 @@ class Gtsom {
   // Derived from adj_ alone: a checkpoint need not store it.
   void compute_groups() const;
   mutable bool groups_valid_ = false;
-  mutable std::vector<int> group_of_index_;                // storage index -> component
+  mutable std::vector<int> group_of_index_;                 // storage index -> component
   mutable std::vector<std::vector<UnitId>> group_members_;  // per component, sorted ids
 };
 

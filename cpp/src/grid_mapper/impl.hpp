@@ -155,7 +155,7 @@ class CellTable {
   void clear();
 
  private:
-  static constexpr int kBits = 3;  // 8 x 8 cells a tile
+  static constexpr int kBits = 3;                             // 8 x 8 cells a tile
   std::unordered_map<std::uint64_t, std::uint32_t> tile_of_;  // tile key -> tile number
   std::vector<std::int32_t> slots_;  // tile t's cells: slots_[t * 64 ..], index or -1
   std::uint64_t last_key_ = 0;       // the tile of the previous call (a cache of one)

@@ -75,7 +75,8 @@ void ReferencePoints::pack() {
   std::vector<std::int32_t> cursor(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t b = bucket_of(i);
-    packed_[static_cast<std::size_t>(cursor[b]++)] = Packed{m_x[i], m_y[i], static_cast<std::int32_t>(i)};
+    packed_[static_cast<std::size_t>(cursor[b]++)] =
+        Packed{m_x[i], m_y[i], static_cast<std::int32_t>(i)};
   }
 }
 
@@ -174,7 +175,8 @@ std::int64_t ReferencePoints::nearest(float qx, float qy, double limit, float& d
     };
     if (!start_.empty()) {
       const Packed* end = packed_.data() + start_[b + 1];
-      for (const Packed* q = packed_.data() + start_[b]; q != end; ++q) consider(q->x, q->y, q->index);
+      for (const Packed* q = packed_.data() + start_[b]; q != end; ++q)
+        consider(q->x, q->y, q->index);
     }
     for (std::int32_t i = head_[b]; i >= 0; i = next_[static_cast<std::size_t>(i)])
       consider(m_x[static_cast<std::size_t>(i)], m_y[static_cast<std::size_t>(i)], i);

@@ -49,7 +49,7 @@ bool GridMapper::Impl::cell_occupied(int cx, int cy) const {
 }
 
 std::pair<std::size_t, bool> grid_mapper::CellTable::find_or_insert(std::int64_t key,
-                                                                      std::size_t fresh) {
+                                                                    std::size_t fresh) {
   const auto k = static_cast<std::uint64_t>(key);
   const std::uint64_t hi = k >> 32, lo = k & 0xffffffffULL;
   const std::uint64_t tile_key = ((hi >> kBits) << 32) | (lo >> kBits);
