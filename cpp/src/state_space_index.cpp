@@ -55,7 +55,8 @@ int GtsomStateSpace::heading_sector(double theta) const {
   if (!(std::abs(theta) <= kSectorHeadingLimit)) return kHeadingSectors;
   constexpr double two_pi = 2.0 * detail::kPi;
   const double r = theta - two_pi * std::floor(theta / two_pi);  // [0, 2 pi], to rounding
-  int k = static_cast<int>(std::floor(r / (two_pi / kHeadingSectors)));
+  // Sector k is centred on k * 2 pi / kHeadingSectors: the axes are centres, not boundaries.
+  int k = static_cast<int>(std::floor(r / (two_pi / kHeadingSectors) + 0.5));
   k %= kHeadingSectors;
   return k < 0 ? k + kHeadingSectors : k;
 }
@@ -69,8 +70,8 @@ int GtsomStateSpace::sectors_near(double theta, int* out) const {
   constexpr double width = two_pi / kHeadingSectors;
   const double r = theta - two_pi * std::floor(theta / two_pi);
   const double tol = params_.heading_tolerance;
-  const auto lo = static_cast<int>(std::floor((r - tol) / width - 1e-6));
-  const auto hi = static_cast<int>(std::floor((r + tol) / width + 1e-6));
+  const auto lo = static_cast<int>(std::floor((r - tol) / width + 0.5 - 1e-6));
+  const auto hi = static_cast<int>(std::floor((r + tol) / width + 0.5 + 1e-6));
   int n = 0;
   for (int k = lo; k <= hi; ++k)
     out[n++] = ((k % kHeadingSectors) + kHeadingSectors) % kHeadingSectors;
