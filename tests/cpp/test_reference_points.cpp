@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <unordered_map>
 
 #include "grid_mapper/impl.hpp"
 
@@ -96,6 +97,99 @@ TEST(ReferencePoints, ResetAndReindexKeepEveryPointFindable) {
   EXPECT_EQ(ours.size(), 0u);
   ours.determineMatching2D(&scan, mrpt::poses::CPose2D(0, 0, 0), pairs, p, extra);
   EXPECT_TRUE(pairs.empty());
+}
+
+// Packing (the periodic rebuild, a checkpoint's load) changes where the points lie, not the
+// answers: a reference packed part way, then grown past its buckets, then packed again, pairs
+// every scan point with the same reference point (index, coordinates, float distance) as one
+// that never packed, including among exact duplicates (ties: the smaller index).
+TEST(ReferencePoints, PackedAndRecentPointsAnswerAsUnpacked) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> shift(-0.2, 0.2), turn(-0.05, 0.05), far(-60.0, 60.0);
+  for (int trial = 0; trial < 12; ++trial) {
+    ReferencePoints plain, packed;
+    plain.set_bucket_size(0.2);
+    packed.set_bucket_size(0.2);
+    mrpt::maps::CSimplePointsMap all, scan;
+    ReferencePoints staging;
+    fill(rng, staging, all, scan);
+    const std::size_t n = all.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      float x = 0, y = 0;
+      all.getPoint(i, x, y);
+      if (i % 97 == 5 && i > 0) all.getPoint(i - 1, x, y);  // an exact duplicate: a tie
+      if (trial % 3 == 1 && i == 2 * n / 3) {               // far away: the buckets grow
+        x = static_cast<float>(far(rng));
+        y = static_cast<float>(far(rng));
+      }
+      plain.add(x, y);
+      packed.add(x, y);
+      if (i == n / 3) packed.pack();
+      if (trial % 2 == 0 && i == n / 2) packed.pack();
+    }
+    plain.mark_as_modified();
+    packed.mark_as_modified();
+    for (int pose = 0; pose < 4; ++pose) {
+      const mrpt::poses::CPose2D at(shift(rng), shift(rng), turn(rng));
+      mrpt::maps::TMatchingParams p;
+      p.maxDistForCorrespondence = pose == 3 ? 1.0f : 0.2f;
+      p.maxAngularDistForCorrespondence = 0.02f;
+      p.angularDistPivotPoint = mrpt::math::TPoint3D(at.x(), at.y(), 0);
+      mrpt::tfest::TMatchingPairList a, b;
+      mrpt::maps::TMatchingExtraResults ea, eb;
+      plain.determineMatching2D(&scan, at, a, p, ea);
+      packed.determineMatching2D(&scan, at, b, p, eb);
+      ASSERT_EQ(a.size(), b.size()) << "trial " << trial << " pose " << pose;
+      ASSERT_GT(a.size(), 0u);
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].localIdx, b[i].localIdx);
+        EXPECT_EQ(a[i].globalIdx, b[i].globalIdx);
+        EXPECT_EQ(a[i].global.x, b[i].global.x);
+        EXPECT_EQ(a[i].global.y, b[i].global.y);
+        EXPECT_EQ(a[i].errorSquareAfterTransformation, b[i].errorSquareAfterTransformation);
+      }
+      EXPECT_EQ(ea.correspondencesRatio, eb.correspondencesRatio);
+      EXPECT_EQ(ea.sumSqrDist, eb.sumSqrDist);
+    }
+  }
+}
+
+// scan_to_map's cell table answers as a hash map of keys would: the same index for a key seen
+// before, the fresh one for a new key, over cells packed from coordinates on both sides of zero
+// (as GridMapper's cell_key packs them), runs along walls and arbitrary 64-bit keys.
+TEST(CellTable, AnswersAsAHashMapOfKeys) {
+  gtsom_nav::grid_mapper::CellTable table;
+  std::unordered_map<std::int64_t, std::size_t> expected;
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<std::int64_t> coord(-300, 300);
+  auto pack = [](std::int64_t gx, std::int64_t gy) {
+    return static_cast<std::int64_t>((static_cast<std::uint64_t>(gx) << 32) ^
+                                     (static_cast<std::uint64_t>(gy) & 0xffffffffULL));
+  };
+  std::size_t next = 0;
+  auto check = [&](std::int64_t key) {
+    const auto [it, fresh] = expected.try_emplace(key, next);
+    const auto got = table.find_or_insert(key, next);
+    ASSERT_EQ(got.second, fresh) << key;
+    ASSERT_EQ(got.first, it->second) << key;
+    if (fresh) ++next;
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const int kind = i % 3;
+    if (kind == 0) {
+      check(pack(coord(rng), coord(rng)));
+    } else if (kind == 1) {  // a wall: a run of neighbouring cells
+      const std::int64_t x = coord(rng), y = coord(rng);
+      for (int k = 0; k < 12; ++k) check(pack(x + k, y - k / 2));
+    } else {
+      check(static_cast<std::int64_t>(rng()));
+    }
+  }
+  EXPECT_GT(next, 10000u);
+  EXPECT_LT(next, 20000u * 5);  // keys did repeat
+  table.clear();
+  EXPECT_TRUE(table.find_or_insert(pack(0, 0), 7).second);
+  EXPECT_EQ(table.find_or_insert(pack(0, 0), 9).first, 7u);
 }
 
 }  // namespace

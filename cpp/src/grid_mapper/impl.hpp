@@ -99,10 +99,17 @@ class ReferencePoints : public mrpt::maps::CSimplePointsMap {
  public:
   /// `bucket` is the side of a bucket, metres (> 0).
   void set_bucket_size(double bucket);
+  /// Adds a point to its bucket's list of recent points.
   void add(float x, float y);
   void reset();
-  /// Rebuilds the buckets from the points (after a checkpoint's points were read).
+  /// Rebuilds the buckets from the points, packed (after a checkpoint's points were read).
   void reindex();
+  /// Packs every point (scan_to_map's periodic rebuild, reindex): each bucket's points then lie
+  /// together in memory, the buckets row by row, so a query reads a few short runs instead of
+  /// following a list through points scattered over the whole map. Points added later go to
+  /// their bucket's recent list until the next pack. The answers do not depend on the layout
+  /// (ties go to the smaller index).
+  void pack();
   void determineMatching2D(const mrpt::maps::CMetricMap* other,
                            const mrpt::poses::CPose2D& other_pose,
                            mrpt::tfest::TMatchingPairList& correspondences,
@@ -119,12 +126,40 @@ class ReferencePoints : public mrpt::maps::CSimplePointsMap {
   double bucket_ = 0.2;
   double ox_ = 0.0, oy_ = 0.0;  // lower-left corner of bucket (0, 0), metres
   int nx_ = 0, ny_ = 0;
-  std::vector<std::int32_t> head_;  // per bucket: the last point entered, or -1
+  std::vector<std::int32_t> head_;  // per bucket: the last recent point entered, or -1
   std::vector<std::int32_t> next_;  // per point: the previous point of its bucket, or -1
+  // The packed points (reindex): bucket b's are packed_[start_[b] .. start_[b + 1]); empty
+  // (start_ empty) until the first reindex and after a reset or a growth of the buckets.
+  struct Packed {
+    float x, y;
+    std::int32_t index;  // in the points map
+  };
+  std::vector<std::int32_t> start_;
+  std::vector<Packed> packed_;
   // The bounding box of the points as MRPT's boundingBox() computes it (maxima start at the
   // smallest positive float, minima at the largest), kept as points enter.
   float min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0;
   mutable std::vector<float> local_x_, local_y_;  // the scan at the pose: scratch space
+};
+
+/// scan_to_map's cell key (GridMapper::Impl::cell_key) -> index into its cell_hits, by tiles
+/// of 8 x 8 cells: a tile is a hash lookup, the cell within it an array index, and the echoes
+/// of one scan fall in a few tiles along the walls (consecutive rays hit neighbouring cells),
+/// so a step reads a few tiles instead of a hash node per echo scattered over the whole map.
+/// Any int64 key works (a key's two 32-bit halves are the tile's and the cell's coordinates).
+class CellTable {
+ public:
+  /// The index stored for `key`, storing `fresh` first when there is none; second: whether
+  /// it was stored now.
+  std::pair<std::size_t, bool> find_or_insert(std::int64_t key, std::size_t fresh);
+  void clear();
+
+ private:
+  static constexpr int kBits = 3;                             // 8 x 8 cells a tile
+  std::unordered_map<std::uint64_t, std::uint32_t> tile_of_;  // tile key -> tile number
+  std::vector<std::int32_t> slots_;  // tile t's cells: slots_[t * 64 ..], index or -1
+  std::uint64_t last_key_ = 0;       // the tile of the previous call (a cache of one)
+  std::int64_t last_tile_ = -1;
 };
 
 /// MRPT's particle filter draws from the process-wide generator. Each mapper reseeds it from
@@ -225,7 +260,7 @@ struct GridMapper::Impl {
   };
   // In insertion order: the rebuild walks them in an order that a checkpoint can restore.
   std::vector<CellHits> cell_hits;
-  std::unordered_map<std::int64_t, std::size_t> cell_index;  // key -> index in cell_hits
+  grid_mapper::CellTable cell_index;  // key -> index in cell_hits
   mrpt::maps::CSimplePointsMap scan_points;
   mrpt::slam::CICP matcher;
   std::size_t steps_since_rebuild = 0;
