@@ -1,7 +1,5 @@
 """``python -m gtsom_nav``: the ``gtsom-nav`` command line."""
 
-import sys
+from gtsom_nav.cli import console_main
 
-from gtsom_nav.cli import main
-
-sys.exit(main())
+console_main()

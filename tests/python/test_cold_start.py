@@ -7,6 +7,10 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
+
+from gtsom_nav.cli import QUICK_EXIT_COMMANDS, build_parser
+from gtsom_nav.io.run_folder import read_episodes
 
 
 def modules_after(code: str) -> dict:
@@ -79,3 +83,31 @@ def test_the_command_line_and_a_run_without_figures_load_no_numpy(tmp_path):
     )
     assert loaded == []
     assert (out / "summary.json").is_file()
+
+
+def test_the_console_script_ends_at_once_with_every_line_and_file_written(tmp_path):
+    # The quick exit (os._exit after the command) must lose nothing: stdout is a pipe here,
+    # so block-buffered, and the run's last line and files must all be there.
+    script = str(Path(sys.executable).parent / "gtsom-nav")
+    out = tmp_path / "run"
+    done = subprocess.run(
+        [script, "run", "--episodes", "3", "--seed", "2", "--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines()[-1].startswith("figures: ")
+    assert f"{out}: 3 episodes" in done.stdout
+    assert len(read_episodes(out / "episodes.csv")) == 3
+    assert json.loads((out / "summary.json").read_text())["episodes"] == 3
+    for name in ("reward.png", "groups.png", "map.png", "checkpoint.bin"):
+        assert (out / name).stat().st_size > 0, name
+    # A refusal exits at once too, its line on stderr flushed.
+    bad = subprocess.run([script, "run", "--set", "gtsom.nope=1"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "gtsom-nav run: error:" in bad.stderr
+
+
+def test_the_quick_exit_commands_are_commands_and_start_no_pools_or_sessions():
+    names = set(build_parser()._subparsers._group_actions[0].choices)
+    assert QUICK_EXIT_COMMANDS <= names
+    assert not QUICK_EXIT_COMMANDS & {"sweep", "baseline", "ros", "sim"}

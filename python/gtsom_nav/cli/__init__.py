@@ -14,6 +14,7 @@ from __future__ import annotations
 import csv
 import os
 import sys
+import threading
 import traceback
 
 from gtsom_nav.cli.parser import build_parser
@@ -23,7 +24,9 @@ __all__ = [
     "EXIT_INTERNAL",
     "EXIT_INTERRUPTED",
     "EXIT_USAGE",
+    "QUICK_EXIT_COMMANDS",
     "build_parser",
+    "console_main",
     "main",
     "user_error",
 ]
@@ -66,7 +69,51 @@ def _one_line(text: str) -> str:
 BLAS_THREADS = "1"
 
 
-def main(argv: list[str] | None = None) -> int:
+#: The commands whose process ends at once when they return (``os._exit``, after flushing
+#: stdout and stderr): by then every file they wrote is closed and every child waited for,
+#: and the interpreter's own exit would only free matplotlib's and MRPT's objects one by one
+#: (0.13 s of a default run's 1.3 s, tools/bench/bench_cold_start.py; mypy ends the same way).
+#: Not the commands that start processes, thread pools or ROS 2, Ray or torch sessions
+#: (sweep, baseline, ros, sim): their libraries' exit handlers stop those.
+QUICK_EXIT_COMMANDS = frozenset({"run", "mazes", "render", "replay", "convert", "demo"})
+
+
+def console_main() -> None:
+    """The ``gtsom-nav`` console script and ``python -m gtsom_nav``: :func:`main`, then the
+    process's exit (at once for :data:`QUICK_EXIT_COMMANDS`)."""
+    sys.exit(main(quick_exit=True))
+
+
+def _exit_now(status: int) -> None:
+    """End the process with ``status`` without the interpreter's finalization, when no other
+    thread could still be working (a live non-daemon thread: the normal exit, which joins it)."""
+    others = [t for t in threading.enumerate() if t is not threading.main_thread()]
+    if any(t.is_alive() and not t.daemon for t in others):
+        return
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (BrokenPipeError, ValueError):  # a closed reader or stream: the normal exit's job
+        return
+    os._exit(status)
+
+
+def main(argv: list[str] | None = None, *, quick_exit: bool = False) -> int:
+    """Run the command of ``argv`` (sys.argv's by default) and return its exit status;
+    ``quick_exit`` (the console script's) ends the process at once after the commands of
+    :data:`QUICK_EXIT_COMMANDS`."""
+    status = _main(argv)
+    if quick_exit and _command(argv) in QUICK_EXIT_COMMANDS:
+        _exit_now(status)
+    return status
+
+
+def _command(argv: list[str] | None) -> str | None:
+    args = sys.argv[1:] if argv is None else argv
+    return next((a for a in args if not a.startswith("-")), None)
+
+
+def _main(argv: list[str] | None) -> int:
     if "numpy" not in sys.modules:  # read when numpy loads: too late after that
         os.environ.setdefault("OPENBLAS_NUM_THREADS", BLAS_THREADS)
     parser = build_parser()
