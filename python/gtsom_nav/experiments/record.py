@@ -246,8 +246,8 @@ class EpisodeRecorder:
                 break
         self._write_map(stamp, agent)
         record = agent.history[-1]
-        row = json.dumps(record_row(record))
-        self.bag.write("/gtsom_nav/episode", stamp, self.types[STRING](data=row))
+        text = json.dumps(record_row(record))  # the live node's /gtsom_nav/episode message
+        self.bag.write("/gtsom_nav/episode", stamp, self.types[STRING](data=text))
         return record
 
 
