@@ -430,6 +430,7 @@ class AgentNode:
                 return
             agent.begin_episode(scan, Pose2D(*start))
             self._steps = 0
+            winner: int | None = None
         else:
             increment = between(self._odom_used, odom)
             self._steps += 1
@@ -448,17 +449,15 @@ class AgentNode:
             )
             self.agent_times.append(time.perf_counter() - started)
             self._wins.add(step.winner, tuple(step.estimated_pose))
-            self._publish_winner(int(step.winner))
             if step.outcome != Outcome.running:
-                self._odom_used = odom
-                self._obs_stamp = stamp
-                self._publish_state(stamp)
+                self._odom_used, self._obs_stamp = odom, stamp
+                self._publish_state(stamp, int(step.winner))
                 self._end_episode()
                 return
-        self._odom_used = odom
-        self._obs_stamp = stamp
+            winner = int(step.winner)
+        self._odom_used, self._obs_stamp = odom, stamp
         self._act(stamp, received)
-        self._publish_state(stamp)
+        self._publish_state(stamp, winner)  # after the command: not on its latency
 
     def _within_bound(self, pose: tuple) -> bool:
         origin = self._origin or pose
@@ -571,7 +570,12 @@ class AgentNode:
         self._begin()  # the next episode's reset now, not at the next tick
 
     # ---- outgoing state ---------------------------------------------------------------------
-    def _publish_state(self, stamp: int) -> None:
+    def _publish_state(self, stamp: int, winner: int | None) -> None:
+        if winner is not None:  # each step's winner and its group, as a recorded run has them
+            self.winner_pub.publish(self._Int32(data=winner))
+            if self.group_pub.get_subscription_count():  # the labels: a walk of the graph
+                group = group_of_units(self.run.agent.gtsom).get(winner, -1) + 1
+                self.group_pub.publish(self._Int32(data=group))
         agent = self.run.agent
         mapper = agent.mapper
         self.pose_pub.publish(
@@ -583,12 +587,6 @@ class AgentNode:
             self.map_pub.publish(
                 self.build["occupancy_grid"](stamp, "map", mapper.occupancy_grid())
             )
-
-    def _publish_winner(self, winner: int) -> None:
-        self.winner_pub.publish(self._Int32(data=winner))
-        if self.group_pub.get_subscription_count():  # the labels cost a walk of the graph
-            group = group_of_units(self.run.agent.gtsom).get(winner, -1) + 1
-            self.group_pub.publish(self._Int32(data=group))
 
     def _publish_markers(self) -> None:
         if not self.marker_pub.get_subscription_count():
