@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import importlib.util
 import os
+import sys
+from pathlib import Path
+from types import ModuleType
 
 import numpy as np
 from hypothesis import HealthCheck, settings
@@ -24,6 +28,22 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
 )
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+#: The checkout the tests run from (its tools/ and bindings/ scripts are beside them).
+REPO = Path(__file__).resolve().parents[2]
+
+
+def load_script(relative: str) -> ModuleType:
+    """A script of the checkout (``tools/make_faculty_map.py``: not a package) as a module,
+    registered under its stem (dataclasses look their module up in sys.modules)."""
+    path = REPO / relative
+    spec = importlib.util.spec_from_file_location(path.stem, path)
+    assert spec is not None and spec.loader is not None, f"{path}: missing"
+    module = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault(path.stem, module)
+    spec.loader.exec_module(module)
+    return module
+
 
 #: Ground-truth localization: a run of a few episodes takes milliseconds (for the tests where
 #: the mapper is not what is tested).

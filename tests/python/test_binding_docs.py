@@ -4,14 +4,12 @@ headers (bindings/gen_field_docs.py, one source): checked against the headers th
 from __future__ import annotations
 
 import enum
-import importlib.util
-from pathlib import Path
 
 import pytest
 
+from conftest import REPO, load_script
 from gtsom_nav import _core
 
-REPO = Path(__file__).resolve().parents[2]
 HEADERS = sorted((REPO / "cpp" / "include" / "gtsom_nav").glob("*.hpp"))
 GENERATOR = REPO / "bindings" / "gen_field_docs.py"
 
@@ -19,10 +17,7 @@ GENERATOR = REPO / "bindings" / "gen_field_docs.py"
 def header_enum_docs() -> dict[str, str]:
     # The tests run from a checkout: the headers and the generator are beside them.
     assert GENERATOR.is_file() and HEADERS, "cpp/include/gtsom_nav or the generator is missing"
-    spec = importlib.util.spec_from_file_location("gen_field_docs", GENERATOR)
-    assert spec is not None and spec.loader is not None
-    gen = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(gen)
+    gen = load_script("bindings/gen_field_docs.py")
     docs: dict[str, str] = {}
     for h in HEADERS:
         docs.update(gen.enum_docs(h.read_text(encoding="utf-8")))

@@ -4,27 +4,19 @@ alike, and a robot with a real scanner's geometry in the building."""
 
 from __future__ import annotations
 
-import importlib.util
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import gtsom_nav
+from conftest import load_script
 from gtsom_nav.io.mazes import load_maze, packaged_maze_path
 from gtsom_nav.io.ros_map import read_ros_map, write_ros_map
 
-REPO = Path(__file__).resolve().parents[2]
-
 
 def tool():
-    spec = importlib.util.spec_from_file_location(
-        "make_faculty_map", REPO / "tools" / "make_faculty_map.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script("tools/make_faculty_map.py")
 
 
 def test_the_shipped_faculty_map_is_what_the_tool_makes_from_mrpts_simplemap(tmp_path):

@@ -8,28 +8,18 @@ under a capped rate is in test_demo_dynamics.py)."""
 
 from __future__ import annotations
 
-import importlib.util
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 import gtsom_nav as gn
+from conftest import load_script
 from gtsom_nav.analysis.gtsom import quantization_error, units_near
 from gtsom_nav.analysis.streams import scenario
-
-ROOT = Path(__file__).resolve().parents[2]
 
 
 def reference_gwr():
     """tools/reference/gwr.py (a reference, not part of the package)."""
-    spec = importlib.util.spec_from_file_location("gwr", ROOT / "tools" / "reference" / "gwr.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault("gwr", module)  # dataclasses look their module up there
-    spec.loader.exec_module(module)
-    return module
+    return load_script("tools/reference/gwr.py")
 
 
 def fed(params: gn.GtsomParams, *arrays: np.ndarray) -> gn.Gtsom:

@@ -4,16 +4,15 @@ in exactly that many steps."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 import statistics
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import gtsom_nav as gn
+from conftest import load_script
 from gtsom_nav.analysis.route_lengths import (
     TABLE_FILE,
     fewest_lengths,
@@ -31,15 +30,6 @@ from gtsom_nav.analysis.routes import (
 from gtsom_nav.experiments.run import run_experiment
 from gtsom_nav.io.mazes import builtin_names
 from gtsom_nav.io.run_folder import read_evaluation
-
-
-def _tool(name: str):
-    """A script of tools/ as a module (tools/ is not a package)."""
-    path = Path(__file__).resolve().parents[2] / "tools" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def replay(maze: gn.Maze, start_index: int, actions: tuple[int, ...]) -> tuple[str, int]:
@@ -247,7 +237,7 @@ def test_the_kept_answers_are_the_searchs_for_every_built_in_maze() -> None:
     # tools/make_fewest_actions.py writes the file: the same text again, entry by entry the
     # lattice search's answer for every built-in maze under the presets' action model.
     text = TABLE_FILE.read_text(encoding="utf-8")
-    tool = _tool("make_fewest_actions")
+    tool = load_script("tools/make_fewest_actions.py")
     rows = tool.entries()
     assert tool.table_text(rows) == text
     assert {r["maze"] for r in rows} == set(builtin_names())
