@@ -63,7 +63,7 @@ def seed_row(run: PlannedRun) -> dict[str, Any]:
     }
 
 
-def _first_goal(value: int | None) -> str:
+def _or_never(value: int | None) -> str:  # a first goal, or a route length
     return "never" if value is None else str(value)
 
 
@@ -88,11 +88,11 @@ def markdown(rows: list[dict[str, Any]], *, command: str, fewest: list[Any], wal
         "",
         "Fewest actions from each start to the goal (a breadth-first search over the robot's "
         "action lattice, `gtsom_nav.analysis.routes`): "
-        + ", ".join(f"start {r.start_index}: {_first_goal(r.length)}" for r in fewest)
+        + ", ".join(f"start {r.start_index}: {_or_never(r.length)}" for r in fewest)
         + ".",
         "",
         f"Seeds that reached the goal: **{len(reached)} of {len(rows)}**; median first goal "
-        f"**{_first_goal(None if first > budget else round(first))}** (a seed that never did "
+        f"**{_or_never(None if first > budget else round(first))}** (a seed that never did "
         f"counts as {budget + 1}); median success over the last {SUCCESS_WINDOW} episodes "
         f"**{statistics.median(r['success'] for r in rows):.2f}**. {wall}",
         "",
@@ -103,7 +103,7 @@ def markdown(rows: list[dict[str, Any]], *, command: str, fewest: list[Any], wal
     ]
     for r in rows:
         lines.append(
-            f"| {r['seed']} | {r['episodes']} | {_first_goal(r['first_goal'])} | "
+            f"| {r['seed']} | {r['episodes']} | {_or_never(r['first_goal'])} | "
             f"{r['success']:.2f} | {r['collisions']}/{r['timeouts']} | {r['mean_steps']:.0f} | "
             f"{r['units']} | {r['groups']} | {r['states']} | {_num(r['ate_median'], 3)} / "
             f"{_num(r['ate_p95'], 3)} | {r['steps_per_second']:.0f} |"
