@@ -341,6 +341,9 @@ RuntimeError ("World: busy in rollout() on another thread"); it does not wait.
       .def_property_readonly("episode_over", guarded(&World::episode_over))
       .def_property_readonly("episodes", guarded(&World::episodes),
                              "episodes begun since construction or the last reset(seed)")
+      .def_property_readonly("start_index", guarded(&World::start_index),
+                             "the index into maze.starts the current episode began at (the "
+                             "last one's, between episodes): reset()'s draw or reset_at()'s")
       .def_property_readonly("goal_radius", guarded(&World::goal_radius),
                              "the goal radius in force, metres")
       // Copies: through a reference Python could change n_rays under the world's feet.

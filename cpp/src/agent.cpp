@@ -122,6 +122,7 @@ struct Agent::Impl {
   void finish_episode(Outcome outcome) {
     EpisodeRecord rec;
     rec.episode = static_cast<std::int64_t>(history.size());
+    rec.start_index = episode_start;
     rec.total_reward = episode_reward;
     rec.steps = episode_steps;
     rec.outcome = outcome;
@@ -167,6 +168,7 @@ struct Agent::Impl {
   int pending_action = -1;  // chosen by choose_action, not yet observed; -1: none
   double episode_reward = 0.0;
   int episode_steps = 0;
+  int episode_start = -1;  // the world's start index of the running episode; -1: from outside
   std::int64_t total_steps = 0;
   std::vector<EpisodeRecord> history;
   bool recording = false;
@@ -189,11 +191,13 @@ Agent& Agent::operator=(Agent&&) noexcept = default;
 void Agent::begin_episode() {
   if (impl_->in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
   start_episode(impl_->world.reset());
+  impl_->episode_start = impl_->world.start_index();
 }
 
 void Agent::begin_episode(int start_index) {
   if (impl_->in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
   start_episode(impl_->world.reset_at(start_index));
+  impl_->episode_start = start_index;
 }
 
 void Agent::start_episode(const WorldStep& ws) {
@@ -227,6 +231,7 @@ void Agent::begin_episode(const WorldStep& first) {
   if (impl_->in_episode) throw std::logic_error("Agent.begin_episode: an episode is running");
   impl_->check_scan(first.scan, "Agent.begin_episode");
   start_episode(first);
+  impl_->episode_start = -1;
 }
 
 int Agent::choose_action() {

@@ -23,10 +23,12 @@ namespace io = detail::io;
 // 3: the maze's content hash after its name (a maze is identified by its walls, starts and
 // goal, not its name).
 // 4: the units' priors from set_maze(new_place) after the learner.
-constexpr std::uint32_t kAgentVersion = 4;
+// 5: each episode record's start index after its episode index.
+constexpr std::uint32_t kAgentVersion = 5;
 
 void write_record(std::ostream& os, const EpisodeRecord& r) {
   io::write_pod<std::int64_t>(os, r.episode);
+  io::write_pod<std::int32_t>(os, r.start_index);
   io::write_pod(os, r.total_reward);
   io::write_pod<std::int32_t>(os, r.steps);
   io::write_pod<std::int32_t>(os, static_cast<std::int32_t>(r.outcome));
@@ -40,6 +42,12 @@ void write_record(std::ostream& os, const EpisodeRecord& r) {
 EpisodeRecord read_record(std::istream& is) {
   EpisodeRecord r;
   r.episode = io::read_pod<std::int64_t>(is, "episode record");
+  // An index into the starts of the maze the episode ran in (set_maze may have changed it
+  // since), or -1 (begun from outside).
+  r.start_index = io::read_pod<std::int32_t>(is, "episode record");
+  if (r.start_index < -1)
+    throw std::runtime_error("AGENT checkpoint corrupt: start index " +
+                             std::to_string(r.start_index));
   r.total_reward = io::read_pod<double>(is, "episode record");
   r.steps = io::read_pod<std::int32_t>(is, "episode record");
   const auto outcome = io::read_pod<std::int32_t>(is, "episode record");

@@ -65,6 +65,7 @@ struct World::Impl : public b2ContactListener {
   bool contact = false;
   bool over = false;
   std::int64_t episodes = 0;
+  int start_index = 0;  // the index into maze.starts() the current (or last) episode began at
   WorldStep last;
 
   // The walls' ray index (built with the walls, once per World).
@@ -195,12 +196,13 @@ struct World::Impl : public b2ContactListener {
   WorldStep& begin_episode() {
     const auto& starts = maze.starts();
     std::uniform_int_distribution<std::size_t> pick(0, starts.size() - 1);
-    return begin_episode_at(starts[pick(rng)]);
+    return begin_episode_at(static_cast<int>(pick(rng)));
   }
 
-  WorldStep& begin_episode_at(const Pose2D start) {
+  WorldStep& begin_episode_at(int index) {
     // The walls stay; the robot's body is new (place_robot).
-    place_robot(start);
+    start_index = index;
+    place_robot(maze.starts()[static_cast<std::size_t>(index)]);
     ++episodes;
     over = false;
     last.odometry = Odometry{};
@@ -314,7 +316,7 @@ const WorldStep& World::reset_at(int start_index) {
                             std::to_string(starts.size()) + "), got " +
                             std::to_string(start_index));
   }
-  return impl_->begin_episode_at(starts[static_cast<std::size_t>(start_index)]);
+  return impl_->begin_episode_at(start_index);
 }
 
 void World::reseed(std::uint64_t seed) {
@@ -329,6 +331,7 @@ const WorldStep& World::last_step() const { return impl_->last; }
 bool World::episode_over() const { return impl_->over; }
 double World::goal_radius() const { return impl_->goal_radius; }
 std::int64_t World::episodes() const { return impl_->episodes; }
+int World::start_index() const { return impl_->start_index; }
 const Maze& World::maze() const { return impl_->maze; }
 const WorldParams& World::params() const { return impl_->params; }
 
@@ -336,7 +339,7 @@ const WorldParams& World::params() const { return impl_->params; }
 
 World::State World::state() const {
   const Impl& m = *impl_;
-  return {m.rng, m.normal, m.episodes, m.over, m.last};
+  return {m.rng, m.normal, m.episodes, m.start_index, m.over, m.last};
 }
 
 void World::set_state(State s) {
@@ -344,6 +347,7 @@ void World::set_state(State s) {
   m.rng = s.rng;
   m.normal = s.normal;
   m.episodes = s.episodes;
+  m.start_index = s.start_index;
   m.place_robot(s.last.true_pose);
   m.over = s.over;
   m.last = std::move(s.last);

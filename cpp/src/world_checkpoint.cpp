@@ -1,5 +1,6 @@
 // World::save / load_state: the world's checkpoint (the dynamics: world.cpp).
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -20,7 +21,8 @@ namespace io = detail::io;
 namespace {
 constexpr const char* kWorldTag = "WORLD";
 // 2: one frame (tag, version, length, payload, checksum over the whole frame).
-constexpr std::uint32_t kWorldVersion = 2;
+// 3: the start index of the latest episode after the episode counter.
+constexpr std::uint32_t kWorldVersion = 3;
 }  // namespace
 
 void World::save(std::ostream& os) const {
@@ -40,6 +42,7 @@ void World::save_payload(const State& m, std::ostream& os) {
   gen << m.rng << ' ' << m.normal;
   io::write_string(os, gen.str());
   io::write_pod<std::int64_t>(os, m.episodes);
+  io::write_pod<std::int32_t>(os, m.start_index);
   io::write_pod<std::uint8_t>(os, m.over);
   io::write_pose(os, m.last.true_pose);
   io::write_vector(os, m.last.scan.ranges);
@@ -58,6 +61,12 @@ void World::load_state(std::istream& stream) try {
   std::normal_distribution<double> normal{0.0, 1.0};
   io::read_text_state(is, "WORLD generator", rng, normal);
   const auto episodes = io::read_pod<std::int64_t>(is, "episodes");
+  const auto start_index = io::read_pod<std::int32_t>(is, "start index");
+  if (start_index < 0 || static_cast<std::size_t>(start_index) >= maze().starts().size()) {
+    throw std::runtime_error("WORLD checkpoint corrupt: start index " +
+                             std::to_string(start_index) + " of a maze with " +
+                             std::to_string(maze().starts().size()) + " starts");
+  }
   const bool over = io::read_bool(is, "over");
   WorldStep last;
   last.true_pose = io::read_pose<Pose2D>(is, "pose");
@@ -81,7 +90,7 @@ void World::load_state(std::istream& stream) try {
   last.outcome = static_cast<Outcome>(outcome);
   io::expect_end(is, kWorldTag);
   // Everything read: now change the world (nothing half-loaded on an error above).
-  set_state({rng, normal, episodes, over, std::move(last)});
+  set_state({rng, normal, episodes, start_index, over, std::move(last)});
 } catch (const std::logic_error& e) {
   io::corrupt(std::string(kWorldTag) + ": " + e.what());
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 
 #include "gtsom_nav/agent.hpp"
@@ -135,4 +136,52 @@ TEST(Agent, GtsomInputSectorsSetTheNetworkInputAndAreChecked) {
   agent.run(2);
   p.gtsom_input.sectors = 182;
   EXPECT_THROW(Agent(Maze::cross(), p), std::invalid_argument);
+}
+
+// Each record names the start its episode began at: the world's draw (where the trace's
+// episode start stands), the index asked for, or -1 for an episode begun on an observation
+// from outside; a checkpoint keeps them.
+TEST(Agent, EpisodeRecordsNameTheirStart) {
+  AgentParams p = grid_params(4);
+  p.world.max_steps = 30;
+  const Maze maze = Maze::builtin("cross");
+  Agent a(maze, p);
+  a.set_recording(true);
+  const auto records = a.run(12);
+  std::vector<Pose2D> began;
+  for (const AgentStep& s : a.trace())
+    if (s.action == -1) began.push_back(s.true_pose);
+  ASSERT_EQ(began.size(), records.size());
+  int seen_nonzero = 0;
+  for (std::size_t e = 0; e < records.size(); ++e) {
+    const int k = records[e].start_index;
+    ASSERT_GE(k, 0);
+    ASSERT_LT(k, static_cast<int>(maze.starts().size()));
+    EXPECT_NEAR(began[e].x, maze.starts()[static_cast<std::size_t>(k)].x, 1e-6) << e;
+    EXPECT_NEAR(began[e].y, maze.starts()[static_cast<std::size_t>(k)].y, 1e-6) << e;
+    seen_nonzero += k != 0;
+  }
+  EXPECT_GT(seen_nonzero, 0) << "12 episodes all began at start 0";
+  a.set_recording(false);
+  a.begin_episode(1);
+  while (a.in_episode()) a.step();
+  EXPECT_EQ(a.history().back().start_index, 1);
+  // From outside: the world's first observation at start 2, given as a live robot gives it.
+  World elsewhere(maze, p.world, 77);
+  WorldStep first = elsewhere.reset_at(2);
+  a.begin_episode(first);
+  for (int i = 0; i < 5 && a.in_episode(); ++i) {
+    const int action = a.choose_action();
+    WorldStep ws = elsewhere.step(static_cast<Action>(action));
+    if (i == 4 && ws.outcome == Outcome::running) ws.outcome = Outcome::timeout;
+    a.observe(ws);
+  }
+  ASSERT_FALSE(a.in_episode());
+  EXPECT_EQ(a.history().back().start_index, -1);
+  std::stringstream buf;
+  a.save(buf, "t");
+  const Agent b = Agent::load(maze, p, buf, "t");
+  ASSERT_EQ(b.history().size(), a.history().size());
+  for (std::size_t e = 0; e < a.history().size(); ++e)
+    EXPECT_EQ(b.history()[e].start_index, a.history()[e].start_index) << "episode " << e;
 }

@@ -111,6 +111,9 @@ std::uint64_t component_seed(std::uint64_t run_seed, std::uint64_t component);
 /// One row of episodes.csv: what one episode did.
 struct EpisodeRecord {
   std::int64_t episode = 0;            ///< 0-based index since the agent was built
+  /// Index into maze().starts() the episode began at (World::start_index); -1 when it began
+  /// from an observation made elsewhere (begin_episode(const WorldStep&): a live robot).
+  int start_index = -1;
   double total_reward = 0.0;           ///< sum of the step rewards
   int steps = 0;                       ///< primitive steps (actions) taken
   Outcome outcome = Outcome::running;  ///< Goal, Collision or Timeout
@@ -127,6 +130,7 @@ struct EpisodeRecord {
   template <class F>
   static constexpr void for_each_field(F&& f) {
     f("episode", &EpisodeRecord::episode);
+    f("start_index", &EpisodeRecord::start_index);
     f("total_reward", &EpisodeRecord::total_reward);
     f("steps", &EpisodeRecord::steps);
     f("outcome", &EpisodeRecord::outcome);

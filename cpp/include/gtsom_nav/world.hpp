@@ -199,14 +199,17 @@ class World {
   double goal_radius() const;
   /// Episodes begun (resets) since construction or the last reset(seed), counting that one.
   std::int64_t episodes() const;
+  /// The index into maze().starts() the current episode began at (the last one, between
+  /// episodes): the one reset() drew, or reset_at()'s. Reading it draws nothing.
+  int start_index() const;
 
   /// The maze the world was built from.
   const Maze& maze() const;
   /// The (validated) parameters in force.
   const WorldParams& params() const;
 
-  /// Write the world's state (generator, episode counter, latest observation) exactly, in a
-  /// versioned binary format. Only between episodes or at an episode's start: throws
+  /// Write the world's state (generator, episode counter, start index, latest observation)
+  /// exactly, in a versioned binary format. Only between episodes or at an episode's start: throws
   /// std::logic_error mid-episode. The maze and params are not written (the owner has them).
   void save(std::ostream& os) const;
   /// Restore a state written by save() into this world (same maze and params): it then
