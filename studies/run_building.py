@@ -5,10 +5,11 @@ Runs (or continues: complete runs are skipped, half-done ones resumed) the sweep
     gtsom-nav sweep --preset faculty --seeds SEEDS --episodes N --workers W --out SWEEP
 
 and writes a markdown file with a row per seed (first goal, success over the last 50 episodes,
-how the last 50 ended, their mean length, the network and the states at the end, the mapper's
-episode ATE, the run's steps per second), the medians over the seeds, the fewest actions from
-each start to the goal (gtsom_nav.analysis.routes) and the sweep's wall time when this call ran
-every run.
+how the last 50 ended, their mean length, the learnt route against the fewest actions (the
+median over the last 50 successes of steps / fewest actions from their start: summary.json's
+route_ratio_last_50), the network and the states at the end, the mapper's episode ATE, the
+run's steps per second), the medians over the seeds, the fewest actions from each start to the
+goal (gtsom_nav.analysis.routes) and the sweep's wall time when this call ran every run.
 
 Usage: .venv/bin/python -m studies.run_building [--seeds 0-9] [--episodes 300] [--workers 2]
 [--sweep runs/building-faculty-300] [--out docs/results/faculty.md] [--set KEY=VALUE ...]
@@ -25,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from gtsom_nav.analysis import SUCCESS_WINDOW
+from gtsom_nav.analysis.route_lengths import ROUTE_WINDOW
 from gtsom_nav.analysis.routes import maze_fewest_actions
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.plan import PlannedRun, parse_seeds
@@ -53,6 +55,8 @@ def seed_row(run: PlannedRun) -> dict[str, Any]:
         "collisions": sum(e["outcome"] == "collision" for e in last),
         "timeouts": sum(e["outcome"] == "timeout" for e in last),
         "mean_steps": statistics.fmean(e["steps"] for e in last),
+        # None: never reached, or a run folder from before episodes.csv had its start column.
+        "route": summary.get(f"route_ratio_last_{ROUTE_WINDOW}"),
         "units": summary["final_units"],
         "groups": summary["final_groups"],
         "states": summary["final_states"],
@@ -75,6 +79,13 @@ def markdown(rows: list[dict[str, Any]], *, command: str, fewest: list[Any], wal
     """The study's file: the command, the fewest actions, a row per seed and the medians."""
     budget = rows[0]["episodes"]
     reached = [r for r in rows if r["first_goal"] is not None]
+    routes = [r["route"] for r in rows if r["route"] is not None]
+    route = (
+        f"median route / fewest over the last {ROUTE_WINDOW} successes "
+        f"**{statistics.median(routes):.2f}** (of the {len(routes)} seeds that give one)"
+        if routes
+        else f"route / fewest over the last {ROUTE_WINDOW} successes: - (no seed gives one)"
+    )
     # A seed that never reached the goal counts as the budget + 1 in the median.
     first = statistics.median(
         r["first_goal"] if r["first_goal"] is not None else budget + 1 for r in rows
@@ -94,19 +105,21 @@ def markdown(rows: list[dict[str, Any]], *, command: str, fewest: list[Any], wal
         f"Seeds that reached the goal: **{len(reached)} of {len(rows)}**; median first goal "
         f"**{_or_never(None if first > budget else round(first))}** (a seed that never did "
         f"counts as {budget + 1}); median success over the last {SUCCESS_WINDOW} episodes "
-        f"**{statistics.median(r['success'] for r in rows):.2f}**. {wall}",
+        f"**{statistics.median(r['success'] for r in rows):.2f}**; {route}. {wall}",
         "",
         f"| seed | episodes | first goal | success, last {SUCCESS_WINDOW} | last "
-        f"{SUCCESS_WINDOW}: collisions/time-outs | mean steps, last {SUCCESS_WINDOW} | units | "
-        "groups | states | episode ATE median / 95th pct. (m) | steps/s |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        f"{SUCCESS_WINDOW}: collisions/time-outs | mean steps, last {SUCCESS_WINDOW} | route / "
+        f"fewest, last {ROUTE_WINDOW} successes | units | groups | states | episode ATE median / "
+        "95th pct. (m) | steps/s |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for r in rows:
         lines.append(
             f"| {r['seed']} | {r['episodes']} | {_or_never(r['first_goal'])} | "
             f"{r['success']:.2f} | {r['collisions']}/{r['timeouts']} | {r['mean_steps']:.0f} | "
-            f"{r['units']} | {r['groups']} | {r['states']} | {_num(r['ate_median'], 3)} / "
-            f"{_num(r['ate_p95'], 3)} | {r['steps_per_second']:.0f} |"
+            f"{_num(r['route'], 2)} | {r['units']} | {r['groups']} | {r['states']} | "
+            f"{_num(r['ate_median'], 3)} / {_num(r['ate_p95'], 3)} | "
+            f"{r['steps_per_second']:.0f} |"
         )
     return "\n".join(lines) + "\n"
 

@@ -16,6 +16,7 @@ from conftest import load_script
 from gtsom_nav.analysis.route_lengths import (
     TABLE_FILE,
     fewest_lengths,
+    learning_route_ratio,
     route_ratio,
     summarize_routes,
     tabled_fewest,
@@ -29,7 +30,7 @@ from gtsom_nav.analysis.routes import (
 )
 from gtsom_nav.experiments.run import run_experiment
 from gtsom_nav.io.mazes import builtin_names
-from gtsom_nav.io.run_folder import read_evaluation
+from gtsom_nav.io.run_folder import read_episodes, read_evaluation
 
 
 def replay(maze: gn.Maze, start_index: int, actions: tuple[int, ...]) -> tuple[str, int]:
@@ -202,10 +203,10 @@ def test_summarize_routes_by_hand() -> None:
     # (start 0) steps, ratios 1.2, 2.0, 1.0; a collision does not count. With a window of 2
     # only the last two goals: 2.0 and 1.0, median 1.5.
     episodes = [
-        {"start_index": 0, "steps": 12, "outcome": "goal"},
-        {"start_index": 1, "steps": 5, "outcome": "collision"},
-        {"start_index": 1, "steps": 40, "outcome": "goal"},
-        {"start_index": 0, "steps": 10, "outcome": "goal"},
+        {"start": 0, "steps": 12, "outcome": "goal"},
+        {"start": 1, "steps": 5, "outcome": "collision"},
+        {"start": 1, "steps": 40, "outcome": "goal"},
+        {"start": 0, "steps": 10, "outcome": "goal"},
     ]
     evaluations = [
         {"after_episode": 1, "start_index": 0, "steps": 30, "outcome": "goal"},
@@ -216,17 +217,57 @@ def test_summarize_routes_by_hand() -> None:
     s = summarize_routes(evaluations, [10, 20], episodes=episodes)
     assert s["fewest_actions"] == [10, 20]
     assert s["route_ratio_last_50"] == pytest.approx(1.2)
+    assert s["route_ratio_last_50_n"] == 3
     assert s["greedy_route_ratio_final"] == pytest.approx(1.1)
     assert summarize_routes(evaluations, [10, 20], episodes=episodes, window=2)[
         "route_ratio_last_2"
     ] == pytest.approx(1.5)
     empty = summarize_routes([], [10, 20], episodes=[])
     assert empty["route_ratio_last_50"] is None and empty["greedy_route_ratio_final"] is None
-    # Without learning episodes (they do not record their start) only the greedy ratio.
+    assert empty["route_ratio_last_50_n"] == 0
+    # Without learning episodes only the greedy ratio; without evaluations (None: a run
+    # without them) only the learning one.
     assert set(summarize_routes(evaluations, [10, 20])) == {
         "fewest_actions",
         "greedy_route_ratio_final",
     }
+    assert set(summarize_routes(None, [10, 20], episodes=episodes)) == {
+        "fewest_actions",
+        "route_ratio_last_50",
+        "route_ratio_last_50_n",
+    }
+
+
+def goal(steps: int, start: int | None) -> dict[str, object]:
+    return {"start": start, "steps": steps, "outcome": "goal"}
+
+
+def test_learning_route_ratio_by_hand() -> None:
+    # Steps 20, 30, 15 from starts 0, 1, 0; fewest 10 and 15: ratios 2, 2, 1.5, median 2.0.
+    rows = [goal(20, 0), goal(30, 1), goal(15, 0)]
+    assert learning_route_ratio(rows, [10, 15]) == (2.0, 3)
+    # Failures between them change nothing; an even count takes the mean of the middle two.
+    timeout = {"start": 1, "steps": 500, "outcome": "timeout"}
+    crash = {"start": 0, "steps": 3, "outcome": "collision"}
+    assert learning_route_ratio([timeout, *rows, crash, goal(10, 0)], [10, 15]) == (1.75, 4)
+    # The window is of the last successes: 60 goals of 30 steps then 50 of 10, fewest 10.
+    many = [goal(30, 0)] * 60 + [goal(10, 0)] * 50
+    assert learning_route_ratio(many, [10]) == (1.0, 50)
+    assert learning_route_ratio(many, [10], window=51) == (1.0, 51)
+    assert learning_route_ratio(many, [10], window=120) == (3.0, 110)  # median of 60x3, 50x1
+
+
+def test_learning_route_ratio_without_a_known_start_or_success_is_none() -> None:
+    failures = [{"start": 0, "steps": 500, "outcome": "timeout"}] * 5
+    assert learning_route_ratio(failures, [10, 15]) == (None, 0)
+    assert learning_route_ratio([], [10, 15]) == (None, 0)
+    # A file from before the start column (read_episodes gives start None), a live robot's.
+    assert learning_route_ratio([goal(20, None), goal(30, None)], [10, 15]) == (None, 0)
+    # A start whose lattice never reaches the goal (fewest None) has no ratio: left out.
+    assert learning_route_ratio([goal(20, 0), goal(30, 1)], [None, 15]) == (2.0, 1)
+    assert learning_route_ratio([goal(20, 0)], [None, 15]) == (None, 0)
+    # A start index outside the fewest (another maze's) has none either.
+    assert learning_route_ratio([goal(20, 5)], [10, 15]) == (None, 0)
 
 
 # ---- the kept answers (gtsom_nav/data/fewest_actions.json) -----------------------------------
@@ -266,3 +307,22 @@ def test_a_runs_summary_gives_its_greedy_route_against_the_fewest(tmp_path) -> N
     goals = [r["steps"] / [15, 15, 14][r["start_index"]] for r in final if r["outcome"] == "goal"]
     expected = statistics.median(goals) if goals else None
     assert summary["greedy_route_ratio_final"] == expected
+
+
+def test_a_runs_summary_gives_its_learnt_route_against_the_fewest(tmp_path) -> None:
+    # Without evaluations too: the last successes' steps over the fewest from the start each
+    # began at, by hand from episodes.csv, whose start column is the one the world drew.
+    config = gn.Config.preset("default").set("run.episodes", 40).set("run.eval_every", 0)
+    config.set("run.seed", 1)
+    result = run_experiment(config, tmp_path / "run", figures=False)
+    summary = json.loads((result.out_dir / "summary.json").read_text())
+    episodes = read_episodes(result.out_dir / "episodes.csv")
+    assert [r["start"] for r in episodes] == [r.start_index for r in result.agent.history]
+    assert {r["start"] for r in episodes} == {0, 1, 2}
+    goals = [r for r in episodes if r["outcome"] == "goal"][-50:]
+    assert goals, "seed 1 reached no goal in 40 episodes: choose another seed"
+    ratios = [r["steps"] / [15, 15, 14][r["start"]] for r in goals]
+    assert summary["route_ratio_last_50"] == statistics.median(ratios)
+    assert summary["route_ratio_last_50_n"] == len(goals)
+    assert summary["fewest_actions"] == [15, 15, 14]
+    assert "greedy_route_ratio_final" not in summary  # no evaluations

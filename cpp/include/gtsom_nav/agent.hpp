@@ -111,8 +111,9 @@ std::uint64_t component_seed(std::uint64_t run_seed, std::uint64_t component);
 /// One row of episodes.csv: what one episode did.
 struct EpisodeRecord {
   std::int64_t episode = 0;            ///< 0-based index since the agent was built
-  /// Index into maze().starts() the episode began at (World::start_index); -1 when it began
-  /// from an observation made elsewhere (begin_episode(const WorldStep&): a live robot).
+  /// Index into the maze's starts the episode began at (the world's start_index); -1 when it
+  /// began on an observation made elsewhere (begin_episode with a scan and a start pose: a
+  /// live robot's episode, which begins at no start of the maze).
   int start_index = -1;
   double total_reward = 0.0;           ///< sum of the step rewards
   int steps = 0;                       ///< primitive steps (actions) taken

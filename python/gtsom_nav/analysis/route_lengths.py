@@ -24,6 +24,7 @@ __all__ = [
     "TABLE_FILE",
     "action_model",
     "fewest_lengths",
+    "learning_route_ratio",
     "route_ratio",
     "summarize_routes",
     "tabled_fewest",
@@ -93,41 +94,73 @@ def _median(values: list[float]) -> float | None:
     return float(statistics.median(values)) if values else None
 
 
+def _ratios(rows: Sequence[dict[str, Any]], key: str, fewest: Sequence[int | None]) -> list[float]:
+    """steps / fewest actions from each row's start (``row[key]``), for the rows whose start
+    and its fewest actions are known."""
+    out = []
+    for r in rows:
+        start = r.get(key)
+        f = fewest[start] if start is not None and 0 <= start < len(fewest) else None
+        q = route_ratio(r["steps"], f)
+        if q is not None and math.isfinite(q):
+            out.append(q)
+    return out
+
+
+def learning_route_ratio(
+    episodes: Sequence[dict[str, Any]],
+    fewest: Sequence[int | None],
+    *,
+    window: int = ROUTE_WINDOW,
+) -> tuple[float | None, int]:
+    """The learnt route of the learning episodes: the median, over the last ``window`` of
+    ``episodes`` (typed episodes.csv rows, :func:`gtsom_nav.io.run_folder.read_episodes`) that
+    reached the goal, of steps / ``fewest[start]`` (the fewest actions from the start that
+    episode began at), and how many episodes it is the median of.
+
+    An episode among those whose start is not known (None: a live robot's, or a file written
+    before episodes.csv had the column) or whose start's fewest actions are None (the lattice
+    search does not reach the goal from it) has no ratio and is left out of the median and of
+    the count; ``(None, 0)`` when none is left (no episode reached the goal, an old file).
+    The window is of successes, counted before the unknown ones are left out: it stays the
+    last ``window`` successes of the run. By hand: steps 20, 30, 15 from starts 0, 1, 0 with
+    fewest [10, 15] are ratios 2, 2, 1.5, median 2.0 over 3.
+    """
+    goals = [r for r in episodes if r["outcome"] == "goal"][-window:] if window > 0 else []
+    ratios = _ratios(goals, "start", fewest)
+    return _median(ratios), len(ratios)
+
+
 def summarize_routes(
-    evaluations: Sequence[dict[str, Any]],
+    evaluations: Sequence[dict[str, Any]] | None,
     fewest: Sequence[int | None],
     *,
     episodes: Sequence[dict[str, Any]] | None = None,
     window: int = ROUTE_WINDOW,
 ) -> dict[str, Any]:
     """The learnt route's length as a multiple of the fewest actions, from episodes.csv and
-    evaluation.csv rows (typed, each with ``start_index``, ``steps`` and ``outcome``) and the
-    fewest actions from each start (:func:`fewest_lengths`):
+    evaluation.csv rows (typed: evaluation rows with ``start_index``, episode rows with
+    ``start``, both with ``steps`` and ``outcome``) and the fewest actions from each start
+    (:func:`fewest_lengths`):
 
     - ``fewest_actions``: the fewest actions from each start, in order;
-    - ``route_ratio_last_<window>``, given ``episodes``: the median, over the last ``window``
-      learning episodes that reached the goal, of steps / fewest actions from that episode's
-      start (None without one);
-    - ``greedy_route_ratio_final``: the same median over the final greedy evaluation's episodes
-      that reached the goal (None without evaluations or without a goal in the final one).
+    - ``route_ratio_last_<window>`` and ``route_ratio_last_<window>_n``, given ``episodes``:
+      :func:`learning_route_ratio`, the median over the last ``window`` learning episodes that
+      reached the goal of steps / fewest actions from that episode's start (None without one),
+      and how many episodes it is over;
+    - ``greedy_route_ratio_final``, unless ``evaluations`` is None (a run without greedy
+      evaluations): the same median over the final greedy evaluation's episodes that reached
+      the goal (None without evaluation rows or without a goal in the final one).
     """
-
-    def ratios(rows: Sequence[dict[str, Any]]) -> list[float]:
-        out = []
-        for r in rows:
-            f = fewest[r["start_index"]] if 0 <= r["start_index"] < len(fewest) else None
-            q = route_ratio(r["steps"], f)
-            if q is not None and math.isfinite(q):
-                out.append(q)
-        return out
-
-    final_eval = evaluations[-1]["after_episode"] if evaluations else None
-    final = [r for r in evaluations if r["after_episode"] == final_eval and r["outcome"] == "goal"]
-    out: dict[str, Any] = {
-        "fewest_actions": list(fewest),
-        "greedy_route_ratio_final": _median(ratios(final)),
-    }
+    out: dict[str, Any] = {"fewest_actions": list(fewest)}
+    if evaluations is not None:
+        final_eval = evaluations[-1]["after_episode"] if evaluations else None
+        final = [
+            r for r in evaluations if r["after_episode"] == final_eval and r["outcome"] == "goal"
+        ]
+        out["greedy_route_ratio_final"] = _median(_ratios(final, "start_index", fewest))
     if episodes is not None:
-        goals = [r for r in episodes if r["outcome"] == "goal"][-window:]
-        out[f"route_ratio_last_{window}"] = _median(ratios(goals))
+        ratio, n = learning_route_ratio(episodes, fewest, window=window)
+        out[f"route_ratio_last_{window}"] = ratio
+        out[f"route_ratio_last_{window}_n"] = n
     return out

@@ -7,8 +7,9 @@ A run folder holds (file names and columns: :mod:`gtsom_nav.io.run_folder`)::
     evaluation.csv  a row per greedy evaluation episode (see EVALUATION_COLUMNS), every
                     ``run.eval_every`` learning episodes and after the last one; absent when
                     ``run.eval_every = 0``
-    summary.json    first goal, success over the last 50 episodes, final sizes, timing, and
-                    the greedy success rate of the final evaluation
+    summary.json    first goal, success over the last 50 episodes, final sizes, timing, the
+                    learnt route against the fewest actions (route_ratio_last_50: the last 50
+                    successes'), and the final evaluation's greedy success rate and route
     checkpoint.bin  the whole agent at the last episode boundary (Agent.to_bytes)
     reward.png      the paper's figure 3: a dot per episode and the 12-episode moving average
     groups.png      the paper's figure 4: where each GTSOM group wins, and the unit graph
@@ -506,13 +507,17 @@ def _run(
     wall = time.perf_counter() - started
     typed = read_episodes(out / EPISODES_FILE)
     summary = summarize(typed)
+    eval_typed = None
     if eval_every > 0:
         eval_typed = read_evaluation(eval_path)
         summary.update(summarize_evaluation(eval_typed))
         summary["eval_wall_time_s"] = evaluations.wall
-        # The greedy route against the fewest actions from each start (the evaluations record
-        # their start; learning episodes do not). Kept for the built-in mazes, else searched.
-        summary.update(summarize_routes(eval_typed, fewest_lengths(agent.maze, agent.params.world)))
+    # The learnt route against the fewest actions from each start (both the learning episodes
+    # and the evaluations record their start): the last successes' and, with evaluations, the
+    # final greedy one's. The fewest are kept for the built-in mazes, else searched.
+    summary.update(
+        summarize_routes(eval_typed, fewest_lengths(agent.maze, agent.params.world), episodes=typed)
+    )
     steps = agent.total_steps - steps_before
     summary.update(
         {

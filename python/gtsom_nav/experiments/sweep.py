@@ -19,7 +19,9 @@ A sweep folder holds::
                              evaluation and its mean over the last 3 evaluations, likewise;
                              the median greedy route ratio (summary.json's
                              greedy_route_ratio_final: steps / fewest actions) over the runs
-                             that give one
+                             that give one, and the median learnt route ratio
+                             (route_ratio_last_50: the last 50 successful learning episodes')
+                             over the runs that give one
     learning_curves.png      per variant, the mean over seeds of the 12-episode moving average
                              of the reward, with a 95% bootstrap band across seeds
     first_goal.png           the distribution over seeds of the first episode reaching the goal
@@ -57,6 +59,7 @@ from typing import Any
 
 import numpy as np
 
+from gtsom_nav.analysis.route_lengths import ROUTE_WINDOW
 from gtsom_nav.analysis.runs import greedy_rates
 from gtsom_nav.analysis.stats import (
     BOOTSTRAP_REPS,
@@ -127,7 +130,7 @@ def write_sweep_csv(runs: Sequence[PlannedRun], out_dir: str | Path) -> Path:
     settings = _setting_columns(runs)
     values = [
         [run.name, run.variant, run.maze, run.seed, *(v for _, v in run.settings)]
-        + [row[c] for c in EPISODE_COLUMNS]
+        + [row.get(c, "") for c in EPISODE_COLUMNS]  # a run written before a column: empty
         for run in runs
         for row in read_csv_rows(run.out_dir / EPISODES_FILE)
     ]
@@ -147,6 +150,9 @@ class _RunData:
     #: The run's summary.json greedy_route_ratio_final (the final evaluation's route against
     #: the fewest actions); None without one.
     greedy_route: float | None = None
+    #: The run's summary.json route_ratio_last_50 (the last successful learning episodes' route
+    #: against the fewest actions); None without one (no success, or an older run folder).
+    route: float | None = None
 
     @property
     def reward_auc(self) -> float:
@@ -198,6 +204,7 @@ def _load_run_data(runs: Sequence[PlannedRun]) -> list[_RunData]:
                 np.array([r["outcome"] == "goal" for r in rows], dtype=float),
                 greedy,
                 summary.get("greedy_route_ratio_final"),
+                summary.get(f"route_ratio_last_{ROUTE_WINDOW}"),
             )
         )
     return data
@@ -258,6 +265,10 @@ def _summary_row(
     if routes:
         extra["greedy_route_ratio_median"] = float(np.median(routes))
         extra["runs_with_greedy_route"] = len(routes)
+    learnt = [d.route for d in members if d.route is not None]
+    if learnt:
+        extra["route_ratio_median"] = float(np.median(learnt))
+        extra["runs_with_route"] = len(learnt)
     return {
         "variant": variant,
         "maze": maze,

@@ -70,7 +70,10 @@ FOLDER_KINDS = {
     "replay": "a replay of a laser log (gtsom-nav replay)",
 }
 
-#: The columns of episodes.csv. ``episode`` is 1-based, as in the paper's figure 3.
+#: The columns of episodes.csv. ``episode`` is 1-based, as in the paper's figure 3; ``start``
+#: is the 0-based index into the maze's starts the episode began at (empty where none is
+#: known: a live robot's episodes; files written before the column have none, and
+#: :func:`read_episodes` gives None for them).
 EPISODE_COLUMNS = (
     "episode",
     "total_reward",
@@ -80,6 +83,7 @@ EPISODE_COLUMNS = (
     "n_groups",
     "n_states",
     "ate",
+    "start",
 )
 
 #: The columns of evaluation.csv: a row per greedy evaluation episode. ``after_episode``: the
@@ -114,9 +118,12 @@ def episode_row(
     n_units: int = 0,
     n_groups: int = 0,
     n_states: int = 0,
+    start: int | None = None,
 ) -> dict[str, Any]:
     """An episodes.csv row. ``episode`` is 1-based; ``outcome`` an :class:`Outcome`; the
-    ATE is written exactly (``repr``), so that a resumed run's CSV equals an unbroken one's."""
+    ATE is written exactly (``repr``), so that a resumed run's CSV equals an unbroken one's;
+    ``start`` the index of the maze's start the episode began at (None: not known, written
+    empty)."""
     return {
         "episode": episode,
         "total_reward": total_reward,
@@ -126,11 +133,15 @@ def episode_row(
         "n_groups": n_groups,
         "n_states": n_states,
         "ate": repr(float(ate)),
+        "start": start,
     }
 
 
 def record_row(record: Any) -> dict[str, Any]:
-    """The episodes.csv row of an EpisodeRecord (episodes numbered from 1)."""
+    """The episodes.csv row of an EpisodeRecord (episodes numbered from 1). Its start is the
+    record's ``start_index``, or None (written empty) for an episode begun on an observation
+    from outside (``start_index`` -1: a live robot's, or a ROS bag's replayed through the node),
+    which began at no start of the maze that the agent knows."""
     return episode_row(
         record.episode + 1,
         record.total_reward,
@@ -140,6 +151,7 @@ def record_row(record: Any) -> dict[str, Any]:
         n_units=record.n_units,
         n_groups=record.n_groups,
         n_states=record.n_states,
+        start=record.start_index if record.start_index >= 0 else None,
     )
 
 
@@ -189,9 +201,19 @@ def _damaged(path: str | os.PathLike[str], what: str, e: Exception) -> ValueErro
     return ValueError(f"{os.fspath(path)}: not a readable {what} ({why})")
 
 
+def _start(cell: str | None) -> int | None:
+    """An episodes.csv ``start`` cell: None when empty or when the file has no such column."""
+    if cell is None or cell == "":
+        return None
+    if int(cell) < 0:
+        raise ValueError(f"start {cell} is not a start index (>= 0, or empty)")
+    return int(cell)
+
+
 def read_episodes(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
-    """The rows of an episodes.csv, typed (ints, floats, outcome names). ValueError naming
-    the file when a row or column is damaged."""
+    """The rows of an episodes.csv, typed (ints, floats, outcome names; ``start`` an int, or
+    None where the row gives none or the file predates the column). ValueError naming the file
+    when a row or column is damaged."""
     try:
         return [
             {
@@ -203,6 +225,7 @@ def read_episodes(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
                 "n_groups": int(row["n_groups"]),
                 "n_states": int(row["n_states"]),
                 "ate": float(row["ate"]),
+                "start": _start(row.get("start")),
             }
             for row in read_csv_rows(path)
         ]

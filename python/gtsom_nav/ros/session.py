@@ -5,7 +5,10 @@ config.toml, episodes.csv, checkpoint.bin, summary.json; no figures and no greed
 a robot's episodes cannot be run on copies). The checkpoint is written when the run starts and
 after every episode (a live episode costs seconds, the checkpoint milliseconds), so that a
 node killed anywhere resumes (``--resume DIR``) at the last episode that ended: the rows after
-the checkpoint and a torn last line are dropped, as a resumed run drops them.
+the checkpoint and a torn last line are dropped, as a resumed run drops them. A live episode
+begins where the robot stands, at none of the maze's starts: episodes.csv's ``start`` is empty
+(in a ROS bag replayed through the node likewise), and summary.json's ``route_ratio_last_50``
+is None.
 
 ``act``: greedy episodes of a learnt agent (from a run folder's checkpoint) into a folder of
 their own (marker, config.toml, episodes.csv): nothing is learnt, so nothing is checkpointed.
@@ -18,6 +21,7 @@ import os
 from pathlib import Path
 from typing import Any
 
+from gtsom_nav.analysis.route_lengths import ROUTE_WINDOW
 from gtsom_nav.analysis.runs import summarize
 from gtsom_nav.config import Config
 from gtsom_nav.experiments.run import config_fingerprint, load_agent, new_agent
@@ -118,6 +122,10 @@ class LiveRun:
         if self.learning:
             atomic_write(self.out / CHECKPOINT_FILE, self.agent.to_bytes(self.fingerprint))
             summary = summarize(read_episodes(self.out / EPISODES_FILE))
+            # A live episode begins wherever the robot stands, at no start of the maze: its
+            # row's start is empty, so the learnt route has no ratio to the fewest actions.
+            summary.update({f"route_ratio_last_{ROUTE_WINDOW}": None})
+            summary.update({f"route_ratio_last_{ROUTE_WINDOW}_n": 0})
             summary.update({"maze": self.config.run.maze, "seed": self.config.run.seed})
             atomic_write(self.out / SUMMARY_FILE, json.dumps(summary, indent=2) + "\n")
         return row

@@ -13,11 +13,11 @@ A DQN run folder holds the files of a GTSOM run folder, in the same formats:
 
     episodes.csv    a row per finished training episode, EPISODE_COLUMNS; n_units, n_groups
                     and n_states are 0 (DQN has none); ate is the mapper's trajectory error
-                    with ``pose_source="mapper"``, else 0
+                    with ``pose_source="mapper"``, else 0; start the start the world drew
     evaluation.csv  greedy evaluations, EVALUATION_COLUMNS; new_states is 0,
                     final_position_error the mapper's (0 without a mapper)
-    summary.json    summarize() + summarize_evaluation() as for GTSOM runs, plus the
-                    settings, the hyperparameters and timing
+    summary.json    summarize() + summarize_evaluation() + summarize_routes() as for GTSOM
+                    runs, plus the settings, the hyperparameters and timing
     gtsom-nav.json  the marker (kind dqn-run; the folder of several seeds: dqn-seeds)
 
 Protocol, the GTSOM agent's own (experiments/run.py, evaluation.hpp):
@@ -55,6 +55,7 @@ import gymnasium as gym
 import numpy as np
 
 from gtsom_nav._core import GridMapper, evaluation_seed
+from gtsom_nav.analysis.route_lengths import fewest_lengths, summarize_routes
 from gtsom_nav.analysis.runs import summarize, summarize_evaluation
 from gtsom_nav.analysis.stats import SUCCESS_WINDOW, interquartile_mean, stratified_bootstrap_ci
 from gtsom_nav.config import Config
@@ -172,9 +173,9 @@ class _Recorder(gym.Wrapper):
             if base.mapper is not None:
                 stats = base.mapper.episode_records
                 ate = float(stats[-1].ate) if stats else 0.0
-            self.rows.append(
-                episode_row(len(self.rows) + 1, self._reward, self._length, info["outcome"], ate)
-            )
+            row = episode_row(len(self.rows) + 1, self._reward, self._length, info["outcome"], ate)
+            row["start"] = base.world.start_index  # the start the episode's reset drew
+            self.rows.append(row)
             self._on_episode_end(len(self.rows), self.steps)
         return obs, reward, terminated, truncated, info
 
@@ -337,7 +338,10 @@ def run_dqn(
     )
     # The area under the reward curve: mean episode reward over every training episode.
     summary["reward_auc"] = float(np.mean([r["total_reward"] for r in rows])) if rows else None
-    summary.update(summarize_evaluation(read_evaluation(out / EVALUATION_FILE)))
+    eval_typed = read_evaluation(out / EVALUATION_FILE)
+    summary.update(summarize_evaluation(eval_typed))
+    # The routes against the fewest actions, as a GTSOM run's summary gives them.
+    summary.update(summarize_routes(eval_typed, fewest_lengths(built, config.world), episodes=rows))
     summary.update(
         {
             "method": "dqn",
