@@ -20,11 +20,11 @@ from studies.presets import study_config
 #: from before its three extensions joined it: the preset is that default, bit for bit.
 PINNED = {
     "default": (
-        "f87a1c1b0d3904e9158facd615205d2e61f3d28e0e28b5cfa31e89f6bd3eac4a",
+        "99370f3476dce804f373fae6f62daa2361e3319537c4034171b10f053db5cb27",
         "fe49907b18ff60b30aaeb80abe0cccde723cec82e9de102a16745842552ed5b7",
     ),
     "working": (
-        "32dadf4916fcf581ac0056ce7ed8236f9bcd90a2cf627eb48ec6de0f06276f06",
+        "da2f9bacd42070e062654094d62097b9829da069c41c6af80dcbea9e794e5154",
         "ca5a05780f3aaa4bdd1b59a82f15852fc5e8f391f9deb398c2e9e35e5dd3d510",
     ),
 }
@@ -33,7 +33,9 @@ PINNED = {
 # the frontier bonus and the margin (CHANGELOG, Unreleased), and when scan_to_map's reference
 # left MRPT's k-d tree for buckets: the same pairs but for float rounding of the moved scan
 # points, which moved one greedy evaluation's final position error by 7e-7 m (episodes.csv,
-# the learning, unchanged).
+# the learning, unchanged), and when episodes.csv gained its last column, start (the start
+# each episode began at): the file without that column hashes to the values pinned before it
+# (default f87a1c1b..., working 32dadf49...), so the learning is unchanged.
 
 
 @pytest.mark.parametrize("preset", sorted(PINNED))
