@@ -12,7 +12,8 @@ import gtsom_nav as gn
 from conftest import GROUND_TRUTH, small_config
 from gtsom_nav.analysis.route_lengths import learning_route_ratio
 from gtsom_nav.experiments.run import run_experiment
-from gtsom_nav.io.files import csv_text
+from gtsom_nav.experiments.sweep import SWEEP_CSV, run_sweep, summarize_sweep, write_sweep_csv
+from gtsom_nav.io.files import csv_text, read_csv_rows
 from gtsom_nav.io.run_folder import (
     EPISODE_COLUMNS,
     EPISODES_FILE,
@@ -93,3 +94,25 @@ def test_a_live_robots_episode_has_an_empty_start_and_no_route_ratio(tmp_path):
     assert read_episodes(tmp_path / "run" / EPISODES_FILE)[0]["start"] is None
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert summary["route_ratio_last_50"] is None and summary["route_ratio_last_50_n"] == 0
+
+
+def test_a_sweep_of_run_folders_from_before_the_start_column_still_reads(tmp_path):
+    # A run folder written before episodes.csv had its start column (and summary.json its
+    # learnt route): sweep.csv gives it an empty start, and the summary no learnt route.
+    result = run_sweep(
+        small_config(3, GROUND_TRUTH), tmp_path, mazes=["corridor"], seeds="0-1", figures=False
+    )
+    for run in result.runs:
+        rows = read_csv_rows(run.out_dir / EPISODES_FILE)
+        (run.out_dir / EPISODES_FILE).write_text(
+            csv_text(OLD_COLUMNS, [{c: r[c] for c in OLD_COLUMNS} for r in rows])
+        )
+        path = run.out_dir / "summary.json"
+        summary = json.loads(path.read_text())
+        del summary["route_ratio_last_50"], summary["route_ratio_last_50_n"]
+        path.write_text(json.dumps(summary))
+    write_sweep_csv(result.runs, tmp_path)
+    swept = read_csv_rows(tmp_path / SWEEP_CSV)
+    assert len(swept) == 6 and {r["start"] for r in swept} == {""}
+    (row,) = summarize_sweep(result.runs)
+    assert "route_ratio_median" not in row and row["runs"] == 2

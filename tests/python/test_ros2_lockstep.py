@@ -27,6 +27,13 @@ def sim_and_node(tmp_path, config_file, node_args, *, seed_args=()):
     return sim, node
 
 
+def without_starts(text: str) -> str:
+    """An episodes.csv's text with every row's start cell (the last column) empty."""
+    header, *rows = text.splitlines()
+    assert header.endswith(",start")
+    return "\n".join([header, *(r[: r.rindex(",") + 1] for r in rows)]) + "\n"
+
+
 def lockstep_run(tmp_path, config):
     """``config`` run in one process and over ROS 2 (the simulator in lockstep driven by
     the node); their episodes.csv files."""
@@ -54,7 +61,9 @@ def test_lockstep_run_over_ros2_equals_the_run_in_one_process(tmp_path):
     # noise on: first goals and collisions, ~1000 steps.
     config = small_config(30, GROUND_TRUTH, "world.max_steps=80", "run.seed=5")
     expected, got = lockstep_run(tmp_path, config)
-    assert got.read_bytes() == expected.read_bytes()
+    # Byte for byte but the start column: the node's episodes begin on what the robot
+    # observes, at no start it knows, so its start cells are empty.
+    assert got.read_text() == without_starts(expected.read_text())
     rows = read_episodes(got)
     assert len(rows) == 30 and {r["outcome"] for r in rows} >= {"goal", "collision"}
 
@@ -68,8 +77,9 @@ def test_lockstep_run_with_scan_matching_equals_the_run_but_for_rounding(tmp_pat
     a, b = read_episodes(expected), read_episodes(got)
     assert len(a) == len(b) == 12
     for x, y in zip(a, b):
-        assert {k: v for k, v in x.items() if k != "ate"} == {
-            k: v for k, v in y.items() if k != "ate"
+        assert y["start"] is None and x["start"] is not None
+        assert {k: v for k, v in x.items() if k not in ("ate", "start")} == {
+            k: v for k, v in y.items() if k not in ("ate", "start")
         }
         assert y["ate"] == pytest.approx(x["ate"], abs=1e-6)
 

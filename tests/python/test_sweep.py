@@ -585,29 +585,3 @@ def test_summary_has_reward_auc_and_greedy_success_from_evaluation_csv(tmp_path)
     own = json.loads((plain.runs[0].out_dir / "summary.json").read_text())
     assert plain.summary[0].get("route_ratio_median") == own["route_ratio_last_50"]
     assert "reward_auc_iqm" in plain.summary[0]
-
-
-def test_a_sweep_of_run_folders_from_before_the_start_column_still_reads(tmp_path):
-    # A run folder written before episodes.csv had its start column (and summary.json its
-    # learnt route): sweep.csv gives it an empty start, and the summary no learnt route.
-    from gtsom_nav.experiments.sweep import summarize_sweep, write_sweep_csv
-    from gtsom_nav.io.files import csv_text
-
-    result = run_sweep(
-        small_config(3, GROUND_TRUTH), tmp_path, mazes=["corridor"], seeds="0-1", figures=False
-    )
-    for run in result.runs:
-        rows = read_csv(run.out_dir / EPISODES_FILE)
-        old = [c for c in EPISODE_COLUMNS if c != "start"]
-        (run.out_dir / EPISODES_FILE).write_text(
-            csv_text(old, [{c: r[c] for c in old} for r in rows])
-        )
-        path = run.out_dir / "summary.json"
-        summary = json.loads(path.read_text())
-        del summary["route_ratio_last_50"], summary["route_ratio_last_50_n"]
-        path.write_text(json.dumps(summary))
-    write_sweep_csv(result.runs, tmp_path)
-    swept = read_csv(tmp_path / SWEEP_CSV)
-    assert len(swept) == 6 and {r["start"] for r in swept} == {""}
-    (row,) = summarize_sweep(result.runs)
-    assert "route_ratio_median" not in row and row["runs"] == 2
