@@ -2752,6 +2752,11 @@ class World:
         ground-truth pose (Pose2D), for evaluation only
         """
     @property
+    def start_index(self) -> int:
+        """
+        the index into maze.starts the current episode began at (the last one's, between episodes): reset()'s draw or reset_at()'s
+        """
+    @property
     def true_pose(self) -> Pose2D:
         """
         same as pose
@@ -3048,6 +3053,11 @@ class EpisodeRecord:
     def outcome(self) -> Outcome:
         """
         Goal, Collision or Timeout
+        """
+    @property
+    def start_index(self) -> int:
+        """
+        Index into the maze's starts the episode began at (the world's start_index); -1 when it began on an observation made elsewhere (begin_episode with a scan and a start pose: a live robot's episode, which begins at no start of the maze).
         """
     @property
     def steps(self) -> int:
