@@ -116,12 +116,13 @@ TEST(WorldCheckpoint, AStartIndexOutsideTheMazeIsRefused) {
   w.save(buf);
   // The payload: the generator's text (a u64 length, its bytes), the episode counter (i64),
   // then the start index (i32).
-  const std::string bytes = gtsom_nav::testing::reseal(buf.str(), "WORLD", 3, [](std::string& payload) {
-    std::uint64_t len = 0;
-    std::memcpy(&len, payload.data(), sizeof len);
-    const std::int32_t bad = 3;
-    std::memcpy(payload.data() + sizeof len + len + sizeof(std::int64_t), &bad, sizeof bad);
-  });
+  const std::string bytes =
+      gtsom_nav::testing::reseal(buf.str(), "WORLD", 3, [](std::string& payload) {
+        std::uint64_t len = 0;
+        std::memcpy(&len, payload.data(), sizeof len);
+        const std::int32_t bad = 3;
+        std::memcpy(payload.data() + sizeof len + len + sizeof(std::int64_t), &bad, sizeof bad);
+      });
   World b(maze, WorldParams{}, 6);
   std::istringstream is(bytes);
   try {

@@ -111,10 +111,6 @@ std::uint64_t component_seed(std::uint64_t run_seed, std::uint64_t component);
 /// One row of episodes.csv: what one episode did.
 struct EpisodeRecord {
   std::int64_t episode = 0;            ///< 0-based index since the agent was built
-  /// Index into the maze's starts the episode began at (the world's start_index); -1 when it
-  /// began on an observation made elsewhere (begin_episode with a scan and a start pose: a
-  /// live robot's episode, which begins at no start of the maze).
-  int start_index = -1;
   double total_reward = 0.0;           ///< sum of the step rewards
   int steps = 0;                       ///< primitive steps (actions) taken
   Outcome outcome = Outcome::running;  ///< Goal, Collision or Timeout
@@ -123,6 +119,10 @@ struct EpisodeRecord {
   int n_states = 0;                    ///< Markov states at the end
   double ate = 0.0;                    ///< mapper's absolute trajectory error, metres (RMSE)
   double final_position_error = 0.0;   ///< mapper's position error at the last step, metres
+  /// Index into the maze's starts the episode began at (the world's start_index); -1 when it
+  /// began on an observation made elsewhere (begin_episode with a scan and a start pose: a
+  /// live robot's episode, which begins at no start of the maze).
+  int start_index = -1;
 
   /// The struct's name, for messages and the Python repr.
   static constexpr const char* kName = "EpisodeRecord";
@@ -131,7 +131,6 @@ struct EpisodeRecord {
   template <class F>
   static constexpr void for_each_field(F&& f) {
     f("episode", &EpisodeRecord::episode);
-    f("start_index", &EpisodeRecord::start_index);
     f("total_reward", &EpisodeRecord::total_reward);
     f("steps", &EpisodeRecord::steps);
     f("outcome", &EpisodeRecord::outcome);
@@ -140,6 +139,7 @@ struct EpisodeRecord {
     f("n_states", &EpisodeRecord::n_states);
     f("ate", &EpisodeRecord::ate);
     f("final_position_error", &EpisodeRecord::final_position_error);
+    f("start_index", &EpisodeRecord::start_index);
   }
 };
 
