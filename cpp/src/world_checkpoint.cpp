@@ -1,6 +1,5 @@
 // World::save / load_state: the world's checkpoint (the dynamics: world.cpp).
 #include <cmath>
-#include <cstddef>
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -61,11 +60,12 @@ void World::load_state(std::istream& stream) try {
   std::normal_distribution<double> normal{0.0, 1.0};
   io::read_text_state(is, "WORLD generator", rng, normal);
   const auto episodes = io::read_pod<std::int64_t>(is, "episodes");
+  // An index into the starts of the maze the state was saved in: Agent::set_maze moves a
+  // world's state into another maze's world, so it is not checked against this maze's.
   const auto start_index = io::read_pod<std::int32_t>(is, "start index");
-  if (start_index < 0 || static_cast<std::size_t>(start_index) >= maze().starts().size()) {
+  if (start_index < 0) {
     throw std::runtime_error("WORLD checkpoint corrupt: start index " +
-                             std::to_string(start_index) + " of a maze with " +
-                             std::to_string(maze().starts().size()) + " starts");
+                             std::to_string(start_index));
   }
   const bool over = io::read_bool(is, "over");
   WorldStep last;

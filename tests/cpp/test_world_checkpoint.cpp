@@ -109,7 +109,7 @@ TEST(WorldCheckpoint, StartIndexIsWhereTheEpisodeBeganAndSurvivesALoad) {
   EXPECT_EQ(b.start_index(), 2);
 }
 
-TEST(WorldCheckpoint, AStartIndexOutsideTheMazeIsRefused) {
+TEST(WorldCheckpoint, ANegativeStartIndexIsRefused) {
   const Maze maze = Maze::builtin("cross");
   World w(maze, WorldParams{}, 5);
   std::stringstream buf;
@@ -120,15 +120,15 @@ TEST(WorldCheckpoint, AStartIndexOutsideTheMazeIsRefused) {
       gtsom_nav::testing::reseal(buf.str(), "WORLD", 3, [](std::string& payload) {
         std::uint64_t len = 0;
         std::memcpy(&len, payload.data(), sizeof len);
-        const std::int32_t bad = 3;
+        const std::int32_t bad = -1;
         std::memcpy(payload.data() + sizeof len + len + sizeof(std::int64_t), &bad, sizeof bad);
       });
   World b(maze, WorldParams{}, 6);
   std::istringstream is(bytes);
   try {
     b.load_state(is);
-    FAIL() << "a start index of 3 in a maze of 3 starts was accepted";
+    FAIL() << "a start index of -1 was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("start index 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("start index -1"), std::string::npos) << e.what();
   }
 }

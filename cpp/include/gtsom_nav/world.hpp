@@ -200,7 +200,9 @@ class World {
   /// Episodes begun (resets) since construction or the last reset(seed), counting that one.
   std::int64_t episodes() const;
   /// The index into maze().starts() the current episode began at (the last one, between
-  /// episodes): the one reset() drew, or reset_at()'s. Reading it draws nothing.
+  /// episodes): the one reset() drew, or reset_at()'s. Reading it draws nothing. After
+  /// load_state, the saved world's (which Agent::set_maze takes from another maze's world,
+  /// until the next reset).
   int start_index() const;
 
   /// The maze the world was built from.
