@@ -38,7 +38,12 @@ def test_outside_observations_give_the_agents_own_episodes(settings):
     fed = new_agent(config)
     world = World(fed.maze, config.world, component_seed(config.run.seed, WORLD_SEED_TAG))
     drive(fed, world, 15)
-    assert [r.to_dict() for r in fed.history] == [r.to_dict() for r in own.history]
+    # The same episodes, but begun on observations from outside: at no start the agent knows.
+    assert [r.start_index for r in fed.history] == [-1] * 15
+    assert {r.start_index for r in own.history} <= {0, 1, 2}
+    assert [r.to_dict() | {"start_index": -1} for r in own.history] == [
+        r.to_dict() for r in fed.history
+    ]
     assert fed.total_steps == own.total_steps
     # What was learnt too: the Q-table with its generator, the network, the map's estimate.
     assert fed.learner.to_bytes() == own.learner.to_bytes()

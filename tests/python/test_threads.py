@@ -373,6 +373,7 @@ def world_calls(w: gn.World) -> dict[str, Call]:
         "last_step": lambda: w.last_step,
         "episode_over": lambda: w.episode_over,
         "episodes": lambda: w.episodes,
+        "start_index": lambda: w.start_index,
         "goal_radius": lambda: w.goal_radius,
         "maze": lambda: w.maze,
         "params": lambda: w.params,
