@@ -10,6 +10,7 @@ import pytest
 
 import gtsom_nav
 from conftest import GROUND_TRUTH, small_config
+from gtsom_nav.analysis.route_lengths import learning_route_ratio
 from gtsom_nav.cli import main
 from gtsom_nav.envs.maze import MazeEnv
 from gtsom_nav.experiments.baselines import dqn_hyperparams, require_sb3, run_dqn, steps_of_run
@@ -49,6 +50,13 @@ def test_a_seeded_dqn_run_is_reproducible_bit_for_bit(tmp_path):
     ]
     assert (tmp_path / "a" / "summary.json").is_file()
     assert a["method"] == "dqn" and a["greedy_success_final"] is not None
+    # The start each training episode's reset drew, and the routes against the fewest actions.
+    assert {r["start"] for r in rows} <= {0, 1, 2}
+    assert a["fewest_actions"] == [15, 15, 14]
+    assert (a["route_ratio_last_50"], a["route_ratio_last_50_n"]) == learning_route_ratio(
+        rows, [15, 15, 14]
+    )
+    assert "greedy_route_ratio_final" in a
     # Another seed, another run.
     run_dqn("cross", 2, 100, tmp_path / "c", **kwargs)
     assert (
