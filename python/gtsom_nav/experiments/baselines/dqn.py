@@ -173,9 +173,10 @@ class _Recorder(gym.Wrapper):
             if base.mapper is not None:
                 stats = base.mapper.episode_records
                 ate = float(stats[-1].ate) if stats else 0.0
-            row = episode_row(len(self.rows) + 1, self._reward, self._length, info["outcome"], ate)
-            row["start"] = base.world.start_index  # the start the episode's reset drew
-            self.rows.append(row)
+            n, outcome = len(self.rows) + 1, info["outcome"]
+            # start: the one this episode's reset drew (the next reset has not run yet).
+            start = base.world.start_index
+            self.rows.append(episode_row(n, self._reward, self._length, outcome, ate, start=start))
             self._on_episode_end(len(self.rows), self.steps)
         return obs, reward, terminated, truncated, info
 
