@@ -10,6 +10,7 @@
 #include "busy_agent.hpp"
 #include "checkpoint_pickle.hpp"
 #include "gtsom_nav/agent.hpp"
+#include "gtsom_nav/collision_check.hpp"
 #include "gtsom_nav/scan_reduction.hpp"
 #include "params_util.hpp"
 
@@ -65,6 +66,13 @@ void bind_agent(py::module_& m) {
       "clip and divided by it, 1 for a sector without a valid return (scan_reduction.hpp). The "
       "agent's reduction (GtsomInputParams) and replay's. ValueError for sectors outside [1, "
       "4096] or clip not a distance > 0.");
+
+  m.def("forward_blocked", &forward_blocked, py::arg("scan"), py::arg("radius"),
+        py::arg("distance"),
+        "whether a straight forward move of distance metres would bring the robot's disc of "
+        "radius metres into a valid return of scan, the scan taken at the robot's pose "
+        "(ExplorationParams.predict_collisions' test, collision_check.hpp). ValueError for a "
+        "negative or non-finite radius or distance");
 
   py::class_<AgentParams> params(m, "AgentParams",
                                  "Every parameter of every level, and the run's seed. Each "

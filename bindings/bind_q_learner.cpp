@@ -27,6 +27,9 @@ py::array_t<double> to_array(const std::vector<double>& v) {
 }  // namespace
 
 void bind_q_learner(py::module_& m) {
+  bind_enum<PlanningOrder>(
+      m, "PlanningOrder",
+      {{"random", PlanningOrder::random}, {"prioritized", PlanningOrder::prioritized}});
   bind_enum<RewardMode>(m, "RewardMode",
                         {{"sum", RewardMode::sum}, {"semi_markov", RewardMode::semi_markov}});
 
@@ -93,6 +96,12 @@ finds it inside a GIL-free call on another thread.
            "terminal=True (goal, collision): update the held decision with bootstrap 0. "
            "terminal=False (time-out): bootstrap from next_state, or drop it if next_state is "
            "-1. Then clear the held decision.")
+      .def("learn_outcome", guarded(&QLearner::learn_outcome), py::arg("state"), py::arg("action"),
+           py::arg("return_value"),
+           "What an action would give, learnt without taking it: a terminal one-step update of "
+           "(state, action) toward return_value, counted as an update of the pair; a decision "
+           "held in state with this action ends first (the next act decides anew). IndexError "
+           "for an unknown state or action, ValueError for a return not finite or beyond 1e100")
       .def("reset_episode", guarded(&QLearner::reset_episode),
            "Forget the held decision without an update; Q-values stay.")
       .def(

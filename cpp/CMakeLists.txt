@@ -33,6 +33,7 @@ add_library(gtsom_nav_core STATIC
   src/q_learner_checkpoint.cpp
   src/q_planning.cpp
   src/scan_reduction.cpp
+  src/collision_check.cpp
   src/agent.cpp
   src/agent_params.cpp
   src/agent_checkpoint.cpp

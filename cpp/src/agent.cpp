@@ -9,6 +9,7 @@
 #include <string>
 
 #include "agent_parts.hpp"
+#include "gtsom_nav/collision_check.hpp"
 #include "gtsom_nav/scan_reduction.hpp"
 
 namespace gtsom_nav {
@@ -89,6 +90,9 @@ struct Agent::Impl {
       mapper.update(ws.scan, ws.odometry, truth);
     }
     winner = g.winner;
+    forward_blocked_now =
+        params.exploration.predict_collisions &&
+        forward_blocked(ws.scan, params.world.robot_radius, params.world.forward_step);
     pose = mapper.pose();
     query.winner = g.winner;
     query.pose = pose;
@@ -162,7 +166,8 @@ struct Agent::Impl {
   StateQuery query;  // reused every step (its winner_group keeps its capacity)
   UnitId winner = -1;
   Pose2D pose;
-  double bonus = 0.0;  // learning-only frontier bonus of the last observation
+  double bonus = 0.0;                // learning-only frontier bonus of the last observation
+  bool forward_blocked_now = false;  // the last scan shows a forward step blocked (predicted)
   bool in_episode = false;
   int pending_action = -1;  // chosen by choose_action, not yet observed; -1: none
   double episode_reward = 0.0;
@@ -236,6 +241,10 @@ int Agent::choose_action() {
   }
   if (m.pending_action >= 0) {
     throw std::logic_error("Agent.choose_action: the action chosen last awaits observe()");
+  }
+  if (m.learning && m.forward_blocked_now) {  // ExplorationParams::predict_collisions
+    m.learner.learn_outcome(m.obs.state, static_cast<int>(Action::forward),
+                            m.params.world.collision_reward);
   }
   // Learning off (greedy evaluation): the greedy action, no reward to the learner, no update.
   m.pending_action =

@@ -82,6 +82,7 @@ bool QLearner::remove_state(StateId state) {
   }
   active_pos_.pop_back();
   row_of_.erase(state);
+  predecessors_.erase(state);  // its queued pairs are skipped when they come up
   if (state == current_state_) {
     // The pending decision's TD error will never exist, so the TD errors along the traces
     // would no longer be consecutive: cut them (docs/notes/core.md §2).
@@ -201,6 +202,7 @@ void QLearner::update_held(StateId next_state) {
   } else {
     update_along_traces(r, a, params_.learning_rate * (target - q), bootstrap);
   }
+  if (prioritized()) queue_predecessors(current_state_);
   if (planning()) plan();
 }
 

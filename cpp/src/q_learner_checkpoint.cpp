@@ -19,9 +19,9 @@ namespace {
 namespace io = detail::io;
 constexpr const char* kTag = "QLEARNER";
 // 3: one frame (tag, version, length, payload, checksum over the whole frame).
-// 4: planning_steps and the planning model. 5: random_action_margin. Older versions are
-// refused.
-constexpr std::uint32_t kVersion = 5;
+// 4: planning_steps and the planning model. 5: random_action_margin. 6: planning_order and
+// the prioritized sweep's queue. Older versions are refused.
+constexpr std::uint32_t kVersion = 6;
 
 // The most actions a checkpoint may claim.
 constexpr int kMaxLoadedActions = 1 << 16;
@@ -90,6 +90,13 @@ void QLearner::save(std::ostream& stream) const {
     io::write_pod(os, t.updated_at);
   }
   io::write_pod(os, n_planning_updates_);
+  // The sweep's queue in its order (its predecessor lists follow from the models).
+  io::write_pod<std::uint64_t>(os, queue_.size());
+  for (const auto& [neg_priority, s, a] : queue_) {
+    io::write_pod(os, -neg_priority);
+    io::write_pod(os, s);
+    io::write_pod(os, a);
+  }
   io::write_frame(stream, kTag, kVersion, os.str());
   if (!stream) throw std::runtime_error("QLearner.save: write failed");
 }
@@ -160,6 +167,21 @@ QLearner QLearner::load(std::istream& stream) try {
     q.remember(q.row_of_.at(s), static_cast<std::size_t>(a), t);
   }
   q.n_planning_updates_ = io::read_pod<std::int64_t>(is, "planning update count");
+  const auto n_queued = io::read_pod<std::uint64_t>(is, "number of queued pairs");
+  if (n_queued > (q.prioritized() ? n * q.n_actions_ : 0)) {
+    throw std::runtime_error("QLEARNER checkpoint corrupt: number of queued pairs");
+  }
+  for (std::uint64_t k = 0; k < n_queued; ++k) {
+    const auto priority = io::read_pod<double>(is, "queued priority");
+    const auto s = io::read_pod<StateId>(is, "queued state");
+    const auto a = io::read_pod<int>(is, "queued action");
+    const bool ok = priority > kSweepThreshold && priority <= std::numeric_limits<double>::max() &&
+                    s >= 0 && a >= 0 && a < params.n_actions &&
+                    q.queued_.count(s * kMaxActions + a) == 0;
+    if (!ok)
+      throw std::runtime_error("QLEARNER checkpoint corrupt: queued pair " + std::to_string(k));
+    q.queue_pair(s, a, priority);
+  }
   io::expect_end(is, kTag);
   return q;
 } catch (const std::logic_error& e) {

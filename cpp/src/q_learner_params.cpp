@@ -41,6 +41,10 @@ void QLearnerParams::validate() const {
   detail::check(&QLearnerParams::planning_steps,
                 planning_steps >= 0 && planning_steps <= QLearner::kMaxPlanningSteps,
                 "must be in [0, ", QLearner::kMaxPlanningSteps, "] (0: off), got ", planning_steps);
+  detail::check(
+      &QLearnerParams::planning_order,
+      planning_order == PlanningOrder::random || planning_order == PlanningOrder::prioritized,
+      "is not a PlanningOrder");
 }
 
 }  // namespace gtsom_nav

@@ -58,6 +58,7 @@ from gtsom_nav._core import (
     OccupancyGrid,
     Odometry,
     Outcome,
+    PlanningOrder,
     Pose2D,
     QLearner,
     QLearnerParams,
@@ -79,6 +80,7 @@ from gtsom_nav._core import (
     __version__,
     evaluate,
     evaluation_seed,
+    forward_blocked,
     make_state_space,
 )
 from gtsom_nav.config import Config, ConfigError
@@ -148,6 +150,7 @@ __all__ = [
     "OccupancyGrid",
     "Odometry",
     "Outcome",
+    "PlanningOrder",
     "Pose2D",
     "QLearner",
     "QLearnerParams",
@@ -169,6 +172,7 @@ __all__ = [
     "__version__",
     "evaluate",
     "evaluation_seed",
+    "forward_blocked",
     "load_maze",
     "make_state_space",
     "maze_from_ros_map",

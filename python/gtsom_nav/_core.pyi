@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EdgeAging', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomInputParams', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'make_state_space', 'mrpt_icp_slam_trajectory', 'ray_layout', 'read_rawlog_arrays', 'reduce_scans', 'replay_scans', 'simplemap_to_occupancy_grid', 'write_rawlog', 'write_simplemap']
+__all__: list[str] = ['Action', 'Agent', 'AgentParams', 'AgentStep', 'AnchorMode', 'Bounds', 'CellCount', 'DEFAULT_GOAL_RADIUS', 'DEFAULT_ROBOT_RADIUS', 'EdgeAging', 'EpisodeRecord', 'EvaluationEpisode', 'EvaluationParams', 'ExplorationParams', 'Goal', 'GridMapper', 'GridMapperParams', 'GridStateSpace', 'Gtsom', 'GtsomInputParams', 'GtsomParams', 'GtsomStateSpace', 'GtsomStep', 'InheritScope', 'LocalizationMode', 'MAX_GRID_CELLS', 'MapAccuracy', 'MapperEpisodeRecord', 'MapperUpdate', 'Maze', 'NO_STATE', 'OccupancyGrid', 'Odometry', 'Outcome', 'PlanningOrder', 'Pose2D', 'QLearner', 'QLearnerParams', 'RangeScan', 'RemovalGuard', 'RewardMode', 'Segment', 'StateInfo', 'StateObservation', 'StateQuery', 'StateSpace', 'StateSpaceKind', 'StateSpaceParams', 'StimulusMode', 'World', 'WorldBatch', 'WorldParams', 'WorldStep', 'component_seed', 'evaluate', 'evaluation_seed', 'forward_blocked', 'make_state_space', 'mrpt_icp_slam_trajectory', 'ray_layout', 'read_rawlog_arrays', 'reduce_scans', 'replay_scans', 'simplemap_to_occupancy_grid', 'write_rawlog', 'write_simplemap']
 class Pose2D:
     """
     A pose in the plane: x, y in metres, theta in radians.
@@ -1706,6 +1706,53 @@ class GridStateSpace(StateSpace):
         """
         the cell (i, j, heading_bin) of a pose
         """
+class PlanningOrder:
+    """
+    Which modelled pairs Dyna-Q planning replays (planning_steps of them per real update).
+    
+    Members:
+    
+      random : Drawn uniformly at random (Dyna-Q, Sutton 1990).
+    
+      prioritized : The largest expected change first (prioritized sweeping, Moore & Atkeson 1993): a pair is queued when the value of the state its model predicts changed its target by more than QLearner::kSweepThreshold, so one visit to the goal reaches back along every observed transition that leads there, planning_steps updates per real update.
+    """
+    __members__: typing.ClassVar[dict[str, PlanningOrder]]
+    prioritized: typing.ClassVar[PlanningOrder]
+    random: typing.ClassVar[PlanningOrder]
+    @typing.overload
+    def __eq__(self, other: PlanningOrder) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: PlanningOrder) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class RewardMode:
     """
     Which return a held decision is updated with (docs/design.md §5 leaves it open).
@@ -1853,6 +1900,14 @@ class QLearnerParams:
     def planning_bonus(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def planning_order(self) -> PlanningOrder:
+        """
+        Which pairs planning replays (with planning_steps > 0).
+        """
+    @planning_order.setter
+    def planning_order(self, value: PlanningOrder) -> None:
+        ...
+    @property
     def planning_steps(self) -> int:
         """
         Dyna-Q planning updates after every real update (docs/notes/core.md §2), in [0, QLearner::kMaxPlanningSteps]; 0 = off (the paper's learner).
@@ -1942,6 +1997,10 @@ class QLearner:
         """
     def has_state(self, state: typing.SupportsInt | typing.SupportsIndex) -> bool:
         ...
+    def learn_outcome(self, state: typing.SupportsInt | typing.SupportsIndex, action: typing.SupportsInt | typing.SupportsIndex, return_value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        What an action would give, learnt without taking it: a terminal one-step update of (state, action) toward return_value, counted as an update of the pair; a decision held in state with this action ends first (the next act decides anew). IndexError for an unknown state or action, ValueError for a return not finite or beyond 1e100
+        """
     def model(self, state: typing.SupportsInt | typing.SupportsIndex, action: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
         """
         the planning model of (state, action): (return, bootstrap, next_state), the last real outcome of that decision (bootstrap = discount^m, 0 and next_state -1 when terminal), or None when there is none (planning off, never updated, or dropped since its next state was removed); IndexError for an unknown state or action
@@ -2854,6 +2913,14 @@ class ExplorationParams:
     @frontier_radius.setter
     def frontier_radius(self, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def predict_collisions(self) -> bool:
+        """
+        Before each decision, a forward step the scan shows blocked (collision_check.hpp: a return within the disc the step would sweep) is learnt as the collision it would be, without taking it (QLearner::learn_outcome with world.collision_reward): what one place taught about walls, the sensor tells in every other. false = off (the paper: the robot learns a wall by hitting it).
+        """
+    @predict_collisions.setter
+    def predict_collisions(self, value: bool) -> None:
+        ...
 class GtsomInputParams:
     """
     What the GTSOM is fed: the raw scan (sectors = 0, the paper's) or the scan reduced to sectors (reduce_scans).
@@ -3380,6 +3447,10 @@ def evaluate(agent: Agent, params: EvaluationParams = ...) -> list[EvaluationEpi
 def evaluation_seed(run_seed: typing.SupportsInt | typing.SupportsIndex, index: typing.SupportsInt | typing.SupportsIndex, eval_episode: typing.SupportsInt | typing.SupportsIndex) -> int:
     """
     The noise seed of evaluation episode eval_episode of evaluation index of a run (SplitMix64 mixes of the run seed, a fixed tag, the index and the episode).
+    """
+def forward_blocked(scan: RangeScan, radius: typing.SupportsFloat | typing.SupportsIndex, distance: typing.SupportsFloat | typing.SupportsIndex) -> bool:
+    """
+    whether a straight forward move of distance metres would bring the robot's disc of radius metres into a valid return of scan, the scan taken at the robot's pose (ExplorationParams.predict_collisions' test, collision_check.hpp). ValueError for a negative or non-finite radius or distance
     """
 def make_state_space(params: StateSpaceParams) -> StateSpace:
     """

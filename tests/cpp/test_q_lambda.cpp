@@ -441,7 +441,7 @@ TEST(QLambda, OlderCheckpointFormatsAreRefusedWithAClearMessage) {
     FAIL() << "a version-1 checkpoint was loaded";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("QLEARNER checkpoint has format version 1; this build "
-                                         "reads version 5 only"),
+                                         "reads version 6 only"),
               std::string::npos)
         << e.what();
   }
@@ -456,7 +456,7 @@ TEST(QLambda, CorruptTracesAreRefused) {
   // (the parameters hold 0.5, 0.9, 0 and 0.5). Make the trace after it 2 (> 1), and seal the
   // frame again, so that the trace check itself (not the checksum) must refuse it.
   bool found = false;
-  const std::string bytes = testing::reseal(buf.str(), "QLEARNER", 5, [&](std::string& payload) {
+  const std::string bytes = testing::reseal(buf.str(), "QLEARNER", 6, [&](std::string& payload) {
     const double one = 1.0;
     const auto at = payload.find(std::string(reinterpret_cast<const char*>(&one), sizeof one));
     found = at != std::string::npos;  // Q(0, 2) = 1, the last Q-value of the row

@@ -90,9 +90,6 @@ def test_the_presets_are_what_their_files_say_against_the_default():
         "run.eval_every",
         "mapper.resolution",
         "mapper.icp_decimation",
-        "state_space.share_in_group",
-        "exploration.frontier_bonus",
-        "q_learning.random_action_margin",
     }
     # The paper's reading differs from the default in the network, the state space and the
     # default's three extensions, nowhere else.

@@ -550,11 +550,11 @@ def test_a_state_space_whose_params_name_another_kind_is_refused(load, blob, kin
 
 def test_a_flag_byte_other_than_0_or_1_is_refused():
     """QLearner's in_episode (the byte before its three counters and, without planning, the
-    empty model list and the planning count) read as 'not 0': 2 loaded as True and saved back
-    as 1."""
+    empty model list, the planning count and the empty sweep queue) read as 'not 0': 2 loaded
+    as True and saved back as 1."""
     tree = parse_frame(q_learner_blob())
     payload = tree.payload()
-    flag = len(payload) - 3 * 8 - 8 - 8 - 1
+    flag = len(payload) - 3 * 8 - 8 - 8 - 8 - 1
     assert payload[flag] in (0, 1)
     tree.parts = [payload[:flag] + b"\x02" + payload[flag + 1 :]]
     with pytest.raises(RuntimeError, match="in episode is not a boolean"):
@@ -563,11 +563,12 @@ def test_a_flag_byte_other_than_0_or_1_is_refused():
 
 def test_a_planning_model_of_an_unknown_state_or_action_is_refused():
     """The last model's (state, action) in the payload's tail: state i64, action i32, return,
-    bootstrap, next state, update time, then the planning count (i64)."""
+    bootstrap, next state, update time, then the planning count (i64) and the sweep's empty
+    queue (its count, i64)."""
     tree = parse_frame(q_learner_blob(planning_steps=3))
     payload = tree.payload()
     assert gn.QLearner.from_bytes(tree.serialize()).n_modelled == 5
-    at = len(payload) - 8 - (8 + 8 + 8 + 8 + 4 + 8)  # the last model's state id
+    at = len(payload) - 8 - 8 - (8 + 8 + 8 + 8 + 4 + 8)  # the last model's state id
     for offset, value in ((0, (99).to_bytes(8, "little")), (8, (7).to_bytes(4, "little"))):
         tree.parts = [payload[: at + offset] + value + payload[at + offset + len(value) :]]
         with pytest.raises(RuntimeError, match="QLEARNER checkpoint corrupt: model 4"):

@@ -48,11 +48,11 @@ def test_default_is_working_with_the_extensions_at_the_values_they_were_chosen_a
         )
         == {}
     )
-    # The presets measured before keep their meaning: shared is working with sharing alone,
-    # and faculty starts from working.
+    # The presets measured before keep their meaning: shared is working with sharing alone.
     assert set(differing(study_config("shared"), working)) == {"state_space.share_in_group"}
-    assert Config.preset("faculty").exploration.frontier_bonus == 0.0
-    assert not Config.preset("faculty").state_space.share_in_group
+    # The building's agent is the default's: its extensions included.
+    assert Config.preset("faculty").exploration.frontier_bonus == ext.FRONTIER_BONUS
+    assert Config.preset("faculty").state_space.share_in_group
 
 
 def test_the_study_presets_are_files_and_the_library_has_none_of_them():

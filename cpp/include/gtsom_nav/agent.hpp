@@ -43,6 +43,12 @@ struct ExplorationParams {
   double frontier_bonus = 0.0;
   /// Radius of the disc around the robot, metres, in (0, 10].
   double frontier_radius = 1.5;
+  /// Before each decision, a forward step the scan shows blocked (collision_check.hpp: a return
+  /// within the disc the step would sweep) is learnt as the collision it would be, without
+  /// taking it (QLearner::learn_outcome with world.collision_reward): what one place taught
+  /// about walls, the sensor tells in every other. false = off (the paper: the robot learns a
+  /// wall by hitting it).
+  bool predict_collisions = false;
 
   /// Throws std::invalid_argument naming the first bad field ("ExplorationParams.<field> ...").
   void validate() const;
@@ -56,6 +62,7 @@ struct ExplorationParams {
   static constexpr void for_each_field(F&& f) {
     f("frontier_bonus", &ExplorationParams::frontier_bonus);
     f("frontier_radius", &ExplorationParams::frontier_radius);
+    f("predict_collisions", &ExplorationParams::predict_collisions);
   }
 };
 

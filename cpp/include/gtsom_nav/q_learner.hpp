@@ -12,6 +12,8 @@
 #include <iosfwd>
 #include <optional>
 #include <random>
+#include <set>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -28,6 +30,17 @@ enum class RewardMode : std::uint8_t {
   /// G = sum_{i<k} discount^i r_i, bootstrap discount^k: the discounted semi-Markov return of an
   /// option that lasted k steps. Consistent with the per-step discount.
   semi_markov = 1,
+};
+
+/// Which modelled pairs Dyna-Q planning replays (planning_steps of them per real update).
+enum class PlanningOrder : std::uint8_t {
+  /// Drawn uniformly at random (Dyna-Q, Sutton 1990).
+  random = 0,
+  /// The largest expected change first (prioritized sweeping, Moore & Atkeson 1993): a pair
+  /// is queued when the value of the state its model predicts changed its target by more
+  /// than QLearner::kSweepThreshold, so one visit to the goal reaches back along every
+  /// observed transition that leads there, planning_steps updates per real update.
+  prioritized = 1,
 };
 
 /// Parameters of the learner. Defaults are the paper's values (docs/design.md §3).
@@ -66,6 +79,8 @@ struct QLearnerParams {
   /// this below the state's best (docs/notes/core.md §2). Reward units, in [0, 1e100]; 0 = off
   /// (the paper's uniform draw).
   double random_action_margin = 0.0;
+  /// Which pairs planning replays (with planning_steps > 0).
+  PlanningOrder planning_order = PlanningOrder::random;
 
   /// Throws std::invalid_argument naming the first bad field ("QLearnerParams.<field> ...").
   void validate() const;
@@ -89,6 +104,7 @@ struct QLearnerParams {
     f("planning_steps", &QLearnerParams::planning_steps);
     f("planning_bonus", &QLearnerParams::planning_bonus);
     f("random_action_margin", &QLearnerParams::random_action_margin);
+    f("planning_order", &QLearnerParams::planning_order);
   }
 };
 
@@ -124,6 +140,9 @@ class QLearner {
   static constexpr int kMaxActions = 1024;
   /// Largest planning_steps: each costs one draw and one max over n_actions values.
   static constexpr int kMaxPlanningSteps = 100000;
+  /// PlanningOrder::prioritized queues a pair only when its target moved by more than this
+  /// (reward units): a hundredth of the robot's step cost.
+  static constexpr double kSweepThreshold = 0.01;
 
   /// Validates params. seed: the generator's seed (every random draw of the learner).
   explicit QLearner(QLearnerParams params = {}, std::uint64_t seed = kDefaultSeed);
@@ -197,6 +216,16 @@ class QLearner {
   /// Updates made of each action of one state (n_actions counts, a copy; the n of the count
   /// bonus); throws std::out_of_range.
   std::vector<std::int64_t> update_counts(StateId state) const;
+  /// What an action would give, learnt without taking it (a sensor's prediction: a forward
+  /// step the scan shows blocked ends in a collision): a terminal one-step update of
+  /// (state, action) toward return_value, counted as an update of the pair (n(s, a), the
+  /// planning model, then planning as after a real update), applied to the pair alone (no
+  /// traces). A decision held in state with this action ends first, updated as if the state
+  /// had changed; the next act(state) decides anew. Throws std::out_of_range for an unknown
+  /// state or an action outside [0, n_actions) and std::invalid_argument for a return that is
+  /// not finite or beyond kMaxAbsValue, before anything changes.
+  void learn_outcome(StateId state, int action, double return_value);
+
   /// The planning model of one (state, action): its last real outcome, or nullopt when there
   /// is none (never updated, planning off, or dropped since its next state was removed).
   /// Throws std::out_of_range for an unknown state or action.
@@ -249,6 +278,14 @@ class QLearner {
   void remember(int r, std::size_t a, const Transition& t);  // the model of (row r, a)
   void forget_model(StateId state, int r, std::size_t a);    // drop it (if any), O(1)
   void plan();                                               // planning_steps Dyna-Q updates
+  bool prioritized() const {
+    return planning() && params_.planning_order == PlanningOrder::prioritized;
+  }
+  // The target of (row r, a)'s model (bonuses included), or nullopt without a model or when
+  // the state it predicts is gone (the model is then dropped).
+  std::optional<double> model_target(int r, std::size_t a);
+  void queue_pair(StateId state, int action, double priority);  // keeps the larger priority
+  void queue_predecessors(StateId state);  // the pairs whose model predicts state
   void decide(StateId state);
   void clear_held();
   void clear_traces();
@@ -275,6 +312,12 @@ class QLearner {
   std::vector<int> model_pos_;  // index of (row's state, a) in modelled_, or -1: no model
   std::vector<std::pair<StateId, int>> modelled_;  // pairs with a model, in the draw order
   std::int64_t n_planning_updates_ = 0;
+  // Prioritized sweeping: per predicted state, the pairs whose model predicted it (checked
+  // when read: a model may since predict another state), and the queue, largest priority
+  // first, ties by (state, action): (-priority, state, action), with each pair's priority.
+  std::unordered_map<StateId, std::vector<std::pair<StateId, int>>> predecessors_;
+  std::set<std::tuple<double, StateId, int>> queue_;
+  std::unordered_map<std::int64_t, double> queued_;  // state * kMaxActions + action -> priority
 
   // The held decision.
   StateId current_state_ = kNoState;

@@ -188,6 +188,8 @@ _EXPERIMENTAL_UNITS = {
     "q_learning.count_bonus": "reward",
     "q_learning.planning_steps": "",
     "q_learning.planning_bonus": "reward/√update",
+    "q_learning.planning_order": "",
+    "exploration.predict_collisions": "",
 }
 
 _LIBRARY_PRESETS = ("paper", "default", "grid", "grid_inherit", "faculty")
