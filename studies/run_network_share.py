@@ -18,7 +18,7 @@ with a first goal at least 10% sooner; "places suffice" when the ablation wins b
 rule; "tie" otherwise.
 
 Usage: .venv/bin/python -m studies.run_network_share [--mazes cross,...,faculty]
-[--seeds 2000-2009] [--work sweeps/suite] [--out docs/results/network_share.md] [--workers N]
+[--seeds 2000-2009] [--faculty-seeds 0-9] [--work sweeps/suite] [--out docs/results/network_share.md] [--workers N]
 """
 
 from __future__ import annotations
@@ -123,6 +123,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mazes", default=",".join(SUITE))
     ap.add_argument("--seeds", default="2000-2009")
+    # The building study's seeds (studies/run_building.py): its sweep is this one's default.
+    ap.add_argument("--faculty-seeds", default="0-9")
     ap.add_argument("--work", default="sweeps/suite")
     ap.add_argument("--out", default="docs/results/network_share.md")
     ap.add_argument("--workers", type=int, default=None)
@@ -144,7 +146,7 @@ def main() -> int:
                 config,
                 folder,
                 mazes=[maze],
-                seeds=args.seeds,
+                seeds=args.faculty_seeds if maze == "faculty" else args.seeds,
                 workers=args.workers,
                 figures=False,
                 checkpoint_every=25,
@@ -158,6 +160,7 @@ def main() -> int:
         groups[maze] = float(statistics.median(s["final_groups"] for s in summaries))
     command = (
         f".venv/bin/python -m studies.run_network_share --mazes {args.mazes} --seeds {args.seeds}"
+        f" --faculty-seeds {args.faculty_seeds}"
     )
     atomic_write(args.out, markdown(cells, rows, command=command, groups=groups))
     print(f"wrote {args.out}")

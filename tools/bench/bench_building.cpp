@@ -92,15 +92,18 @@ AgentParams faculty_params(std::uint64_t seed, LocalizationMode mode) {
   p.state_space.inherit_radius = 0.6;
   p.state_space.inherit_scope = InheritScope::same_group;
   p.state_space.unit_prior = true;
+  p.state_space.share_in_group = true;
+  p.q_learning.random_action_margin = 50.0;
+  p.exploration.frontier_bonus = 30.0;
   p.gtsom_input.sectors = 16;
   p.gtsom_input.clip_range = 8.0;
   return p;
 }
 
-enum Stage { kAct, kWorld, kGtsom, kMatch, kInsert, kGroup, kIdentify, kLearn, kStages };
-const char* kStageNames[kStages] = {"action choice",        "world (rays)",  "GTSOM",
-                                    "scan matching",        "map insertion", "winner's group",
-                                    "state identification", "learning"};
+enum Stage { kAct, kWorld, kGtsom, kMatch, kInsert, kFrontier, kGroup, kIdentify, kLearn, kStages };
+const char* kStageNames[kStages] = {"action choice",  "world (rays)",         "GTSOM",
+                                    "scan matching",  "map insertion",        "frontier bonus",
+                                    "winner's group", "state identification", "learning"};
 
 // Time on this thread's CPU clock: on a machine shared with other work, wall time counts the
 // waits for a core too (the machine here often runs several times more jobs than cores).
@@ -207,8 +210,9 @@ int main(int argc, char** argv) {
   double win_us[2] = {}, win_steps[2] = {}, win_acc[2][kStages] = {};
   bool same = true;
 
-  // observe(): GTSOM, mapper, state identification (Agent::Impl::observe without the frontier
-  // bonus, which the preset leaves off, and without unit priors, which act only after a move).
+  // observe(): GTSOM, mapper, the frontier bonus, state identification (Agent::Impl::observe
+  // without unit priors, which act only after a move).
+  double bonus = 0.0;
   auto observe = [&](const WorldStep& ws, bool start, double* acc) {
     for (double r : ws.scan.ranges) {
       if (r < ws.scan.range_max) {
@@ -229,8 +233,20 @@ int main(int argc, char** argv) {
       if (split) shadow.reset_episode(ws.true_pose, &ws.scan);
       acc[kInsert] += t.lap();
     } else {
+      const double r = params.exploration.frontier_radius;
+      const Pose2D before = mapper.pose();
+      const bool paid = params.exploration.frontier_bonus > 0.0;
+      const CellCount c0 = paid ? mapper.count_cells(before.x, before.y, r) : CellCount{};
+      acc[kFrontier] += t.lap();
       mapper.update(ws.scan, ws.odometry, &ws.true_pose);
       acc[kMatch] += t.lap();
+      if (paid) {
+        const CellCount c1 = mapper.count_cells(before.x, before.y, r);
+        const double gained = c0.unknown > c1.unknown ? double(c0.unknown - c1.unknown) : 0.0;
+        const double res = mapper.params().resolution;
+        bonus = params.exploration.frontier_bonus * gained * res * res;
+      }
+      acc[kFrontier] += t.lap();
       if (split) shadow.update(ws.scan, ws.odometry, &ws.true_pose);
       acc[kInsert] += t.lap();
     }
@@ -271,7 +287,8 @@ int main(int argc, char** argv) {
       ++ep_steps;
       observe(ws, false, acc);
       t.lap();
-      learner.observe_reward(ws.reward);
+      learner.observe_reward(bonus > 0.0 ? ws.reward + bonus : ws.reward);
+      bonus = 0.0;
       if (ws.outcome == Outcome::goal || ws.outcome == Outcome::collision) {
         learner.end_episode(true);
       } else if (ws.outcome == Outcome::timeout) {
