@@ -57,6 +57,7 @@ bool QLearner::remove_state(StateId state) {
   if (planning()) {   // and its models
     for (std::size_t a = 0; a < n_actions_; ++a) forget_model(state, r, a);
   }
+  if (prioritized()) forget_models_into(state);  // and, for the sweep, those that predict it
   if (r != last) {  // move the last row into the hole: every per-state array moves together
     std::copy_n(row_values(last), n_actions_, row_values(r));
     std::copy_n(row_traces(last), n_actions_, row_traces(r));
@@ -81,8 +82,7 @@ bool QLearner::remove_state(StateId state) {
     model_pos_.resize(model_pos_.size() - n_actions_);
   }
   active_pos_.pop_back();
-  row_of_.erase(state);
-  predecessors_.erase(state);  // its queued pairs are skipped when they come up
+  row_of_.erase(state);  // its queued pairs are skipped when they come up
   if (state == current_state_) {
     // The pending decision's TD error will never exist, so the TD errors along the traces
     // would no longer be consecutive: cut them (docs/notes/core.md §2).

@@ -97,6 +97,23 @@ void QLearner::queue_predecessors(StateId state) {
   preds.resize(kept);
 }
 
+void QLearner::forget_models_into(StateId state) {
+  // Dyna-Q's draws drop such a model when they meet it; the sweep drops them now, so that a
+  // state id seen again later is never predicted by a model from before (a loaded learner,
+  // which rebuilds the lists from the models, would otherwise sweep them and this one not).
+  auto it = predecessors_.find(state);
+  if (it == predecessors_.end()) return;
+  for (const auto& [p, b] : it->second) {
+    auto pr = row_of_.find(p);
+    if (pr == row_of_.end()) continue;
+    const auto k = static_cast<std::size_t>(pr->second) * n_actions_ + static_cast<std::size_t>(b);
+    if (model_pos_[k] >= 0 && models_[k].next_state == state) {
+      forget_model(p, pr->second, static_cast<std::size_t>(b));
+    }
+  }
+  predecessors_.erase(it);
+}
+
 void QLearner::plan() {
   if (prioritized()) {
     for (int i = 0; i < params_.planning_steps && !queue_.empty(); ++i) {

@@ -194,16 +194,17 @@ TEST(QPlanning, OffKeepsNoModel) {
   EXPECT_EQ(q.n_planning_updates(), 0);
 }
 
-TEST(QPlanning, SameSeedSameRunAndSaveLoadContinuesBitForBit) {
-  QLearnerParams p = planning(5, 0.9, 0.95);
-  p.epsilon = 0.25;
-  // A stream of 13 states visited out of order, episodes of 17 steps, and a state removed
-  // every 41 steps (its models leave, and those that predicted it go stale).
+// A stream of 13 states visited out of order, episodes of 17 steps, a state removed every 41
+// steps (its models leave, and those that predicted it go stale, as do its queued pairs and
+// predecessor lists) and an outcome learnt without a step every 7: the same seed gives the
+// same actions, a saved learner continues bit for bit, and planning changes the run.
+void check_seeded_and_resumed(QLearnerParams p) {
   auto drive = [](QLearner& l, int from, int to, std::vector<int>& out) {
     for (int k = from; k < to; ++k) {
       if (k % 41 == 40) l.remove_state((k * 3) % 13);
       const StateId s = (k * 5) % 13;
       if (!l.has_state(s)) l.add_state(s);
+      if (k % 7 == 3) l.learn_outcome(s, k % 3, -5.0);
       out.push_back(l.act(s));
       l.observe_reward(k % 3 == 0 ? 2.0 : -1.0);
       if (k % 17 == 16) l.end_episode(true);
@@ -236,6 +237,47 @@ TEST(QPlanning, SameSeedSameRunAndSaveLoadContinuesBitForBit) {
   drive(twin, 100, 400, d);
   first_twin.insert(first_twin.end(), d.begin(), d.end());
   EXPECT_NE(c, first_twin);
+}
+
+TEST(QPlanning, SameSeedSameRunAndSaveLoadContinuesBitForBit) {
+  QLearnerParams p = planning(5, 0.9, 0.95);
+  p.epsilon = 0.25;
+  check_seeded_and_resumed(p);
+}
+
+TEST(QPlanning, PrioritizedSweepingIsSeededAndResumesBitForBit) {
+  QLearnerParams p = planning(5, 0.9, 0.95);
+  p.epsilon = 0.25;
+  p.planning_order = PlanningOrder::prioritized;
+  check_seeded_and_resumed(p);
+}
+
+TEST(QPlanning, PrioritizedSweepingCarriesTheGoalBackAlongAChainByHand) {
+  // 0 -> 1 -> 2 -> goal, forward (2) greedy everywhere, lr 1, discount 0.9: the real updates
+  // give Q(0,2) = -1, Q(1,2) = -1 (its predecessor swept to -1.9) and Q(2,2) = 10; the sweep
+  // after the last then gives Q(1,2) = -1 + 0.9 * 10 = 8 and Q(0,2) = -1 + 0.9 * 8 = 6.2.
+  QLearnerParams p = planning(10, 1.0, 0.9);
+  p.planning_order = PlanningOrder::prioritized;
+  QLearner q(p);
+  for (StateId s : {0, 1, 2}) {
+    q.add_state(s);
+    q.set_q_values(s, {-1.0, -1.0, 0.0});
+  }
+  for (StateId s : {0, 1, 2}) {
+    ASSERT_EQ(q.act(s), 2);
+    q.observe_reward(s == 2 ? 10.0 : -1.0);
+  }
+  q.end_episode(/*terminal=*/true);
+  EXPECT_DOUBLE_EQ(q.q_values(2)[2], 10.0);
+  EXPECT_DOUBLE_EQ(q.q_values(1)[2], 8.0);
+  EXPECT_NEAR(q.q_values(0)[2], 6.2, 1e-12);
+  EXPECT_EQ(q.n_planning_updates(), 3);
+  // A removed state's queued pairs and predecessor lists are skipped, not read.
+  q.remove_state(1);
+  ASSERT_EQ(q.act(0), 2);
+  q.observe_reward(-1.0);
+  q.end_episode(/*terminal=*/true);
+  EXPECT_DOUBLE_EQ(q.q_values(0)[2], -1.0);
 }
 
 }  // namespace

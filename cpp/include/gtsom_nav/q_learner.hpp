@@ -286,6 +286,7 @@ class QLearner {
   std::optional<double> model_target(int r, std::size_t a);
   void queue_pair(StateId state, int action, double priority);  // keeps the larger priority
   void queue_predecessors(StateId state);  // the pairs whose model predicts state
+  void forget_models_into(StateId state);  // drop the models that predict a removed state
   void decide(StateId state);
   void clear_held();
   void clear_traces();
