@@ -18,7 +18,8 @@ with a first goal at least 10% sooner; "places suffice" when the ablation wins b
 rule; "tie" otherwise.
 
 Usage: .venv/bin/python -m studies.run_network_share [--mazes cross,...,faculty]
-[--seeds 2000-2009] [--faculty-seeds 0-9] [--work sweeps/suite] [--out docs/results/network_share.md] [--workers N]
+[--seeds 2000-2009] [--faculty-seeds 0-9] [--work sweeps/suite]
+[--out docs/results/network_share.md] [--workers N]
 """
 
 from __future__ import annotations
