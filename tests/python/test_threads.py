@@ -274,6 +274,7 @@ def test_q_learner_held_busy_raises_then_is_unchanged():
         "act(state)": lambda: q.act(1),
         "observe_reward": lambda: q.observe_reward(1.0),
         "end_episode": lambda: q.end_episode(True),
+        "learn_outcome": lambda: q.learn_outcome(0, 2, -100.0),
         "reset_episode": q.reset_episode,
         "q_values": lambda: q.q_values(0),
         "set_q_values": lambda: q.set_q_values(0, [1.0, 2.0, 3.0]),
