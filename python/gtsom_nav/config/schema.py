@@ -185,12 +185,12 @@ EXPERIMENTAL: dict[str, str] = {
     "GTSOM states (docs/results.md, the suite's planning column); in no preset",
     "q_learning.planning_bonus": "Dyna-Q+'s exploration bonus over planning: no gain on the "
     "moved goal (docs/results.md, change and transfer)",
-    "q_learning.planning_order": "prioritized sweeping instead of Dyna-Q's random draws: with "
-    "predict_collisions, a longer discount and a lower initial value, the first faculty runs "
-    "that learn the goal (docs/results/faculty.md, tuning seeds); in no preset",
+    "q_learning.planning_order": "prioritized sweeping instead of Dyna-Q's random draws: part "
+    "of the building agent that learns the faculty on held-out seeds (docs/results/"
+    "faculty_building.md); in no preset",
     "exploration.predict_collisions": "a forward step the scan shows blocked is learnt as the "
-    "collision it would be: no collisions on the faculty's tuning seeds (docs/results/"
-    "faculty.md); in no preset",
+    "collision it would be: part of the same building agent (docs/results/faculty_building.md);"
+    " in no preset",
 }
 
 #: Values of kept keys that are probes in the same sense: ``key -> {value: what was measured}``.
