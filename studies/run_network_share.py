@@ -29,12 +29,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from gtsom_nav.experiments.sweep import run_sweep
 from gtsom_nav.io.files import atomic_write
 from gtsom_nav.io.mazes import SUITE
 from studies.presets import study_config
-from studies.progress import sweep_progress
-from studies.run_suite import EPISODES, cell, seed_lines, show, sweep_rows
+from studies.run_suite import EPISODES, seed_lines, show, sweep_cell
 
 #: The network held at two units, everything else the agent's own.
 TWO_UNITS = ["gtsom.max_units=2"]
@@ -142,20 +140,10 @@ def main() -> int:
         for name, overrides in VARIANTS.items():
             folder = variant_folder(work, maze, name)
             config = study_config(base_preset(maze)).apply(overrides)
-            config = config.set("run.episodes", EPISODES[maze])
-            run_sweep(
-                config,
-                folder,
-                mazes=[maze],
-                seeds=args.faculty_seeds if maze == "faculty" else args.seeds,
-                workers=args.workers,
-                figures=False,
-                checkpoint_every=25,
-                progress=sweep_progress(f"{maze} {name}"),
-            )
-            rows.setdefault(maze, {})[name] = sweep_rows(folder)
-            cells.setdefault(maze, {})[name] = cell(rows[maze][name], EPISODES[maze])
-            print(f"{maze} {name}: {show(cells[maze][name], EPISODES[maze])}", flush=True)
+            seeds = args.faculty_seeds if maze == "faculty" else args.seeds
+            row_list, one = sweep_cell(config, folder, maze, seeds, args.workers, name)
+            rows.setdefault(maze, {})[name] = row_list
+            cells.setdefault(maze, {})[name] = one
         runs = sorted((variant_folder(work, maze, "default") / "runs").iterdir())
         summaries = [json.loads((run / "summary.json").read_text()) for run in runs]
         groups[maze] = float(statistics.median(s["final_groups"] for s in summaries))

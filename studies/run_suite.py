@@ -177,6 +177,27 @@ def seed_lines(maze: str, rows_of: dict[str, list[dict[str, Any]]]) -> list[str]
     return [*lines, "", "</details>", ""]
 
 
+def sweep_cell(
+    config: Any, folder: Path, maze: str, seeds: str, workers: int | None, name: str
+) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """One (maze, variant): its sweep at the maze's episode budget, run or continued in folder
+    (complete runs skipped), then its rows and cell (printed)."""
+    run_sweep(
+        config.set("run.episodes", EPISODES[maze]),
+        folder,
+        mazes=[maze],
+        seeds=seeds,
+        workers=workers,
+        figures=False,
+        checkpoint_every=25,
+        progress=sweep_progress(f"{maze} {name}"),
+    )
+    rows = sweep_rows(folder)
+    one = cell(rows, EPISODES[maze])
+    print(f"{maze} {name}: {show(one, EPISODES[maze])}", flush=True)
+    return rows, one
+
+
 def verdict(d: dict[str, Any], g: dict[str, Any], large: bool) -> str:
     """The suite's bar: first goal no later and success no lower (minus 0.02) than the stronger
     grid; on the large mazes also 30% sooner or 30% fewer states at equal success."""
@@ -221,21 +242,11 @@ def main() -> int:
         for preset in presets:
             folder = work / maze / preset
             base, overrides = VARIANTS[preset]
-            config = study_config(base).apply(overrides).set("run.episodes", EPISODES[maze])
-            run_sweep(
-                config,
-                folder,
-                mazes=[maze],
-                seeds=args.seeds,
-                workers=args.workers,
-                figures=False,
-                checkpoint_every=25,
-                progress=sweep_progress(f"{maze} {preset}"),
-            )
-            rows.setdefault(maze, {})[preset] = sweep_rows(folder)
-            cells.setdefault(maze, {})[preset] = cell(rows[maze][preset], EPISODES[maze])
+            config = study_config(base).apply(overrides)
+            row_list, one = sweep_cell(config, folder, maze, args.seeds, args.workers, preset)
+            rows.setdefault(maze, {})[preset] = row_list
+            cells.setdefault(maze, {})[preset] = one
             curves.setdefault(maze, {})[preset] = read_curves(folder)
-            print(f"{maze} {preset}: {show(cells[maze][preset], EPISODES[maze])}", flush=True)
     largest = {"labyrinth", "office", "four_rooms", "large", "faculty"} & set(mazes)
     lines = [
         "# The maze suite",
