@@ -1,5 +1,7 @@
-// QLearner's Dyna-Q planning (q_learner.hpp, planning_steps): the model of each held decision
-// and the replays after each real update. Split from q_learner.cpp to keep files short.
+// QLearner's Dyna-Q planning (q_learner.hpp, planning_steps): the model of each held decision,
+// the replays after each real update (random draws or prioritized sweeping) and the outcomes
+// learnt without a step (learn_outcome), which feed the same model. Split from q_learner.cpp
+// to keep files short.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -79,6 +81,14 @@ void QLearner::queue_pair(StateId state, int action, double priority) {
   queue_.emplace(-priority, state, action);
 }
 
+int QLearner::row_predicting(StateId pred, int action, StateId state) const {
+  auto pr = row_of_.find(pred);
+  if (pr == row_of_.end()) return -1;
+  const auto k =
+      static_cast<std::size_t>(pr->second) * n_actions_ + static_cast<std::size_t>(action);
+  return model_pos_[k] >= 0 && models_[k].next_state == state ? pr->second : -1;
+}
+
 void QLearner::queue_predecessors(StateId state) {
   auto it = predecessors_.find(state);
   if (it == predecessors_.end()) return;
@@ -86,13 +96,11 @@ void QLearner::queue_predecessors(StateId state) {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < preds.size(); ++i) {
     const auto [p, b] = preds[i];
-    auto pr = row_of_.find(p);
-    if (pr == row_of_.end()) continue;  // gone: dropped from the list
-    const auto k = static_cast<std::size_t>(pr->second) * n_actions_ + static_cast<std::size_t>(b);
-    if (model_pos_[k] < 0 || models_[k].next_state != state) continue;  // predicts another now
+    const int r = row_predicting(p, b, state);
+    if (r < 0) continue;  // gone, or predicts another state now: dropped from the list
     preds[kept++] = preds[i];
-    const std::optional<double> target = model_target(pr->second, static_cast<std::size_t>(b));
-    if (target) queue_pair(p, b, std::abs(*target - row_values(pr->second)[b]));
+    const std::optional<double> target = model_target(r, static_cast<std::size_t>(b));
+    if (target) queue_pair(p, b, std::abs(*target - row_values(r)[b]));
   }
   preds.resize(kept);
 }
@@ -104,12 +112,8 @@ void QLearner::forget_models_into(StateId state) {
   auto it = predecessors_.find(state);
   if (it == predecessors_.end()) return;
   for (const auto& [p, b] : it->second) {
-    auto pr = row_of_.find(p);
-    if (pr == row_of_.end()) continue;
-    const auto k = static_cast<std::size_t>(pr->second) * n_actions_ + static_cast<std::size_t>(b);
-    if (model_pos_[k] >= 0 && models_[k].next_state == state) {
-      forget_model(p, pr->second, static_cast<std::size_t>(b));
-    }
+    const int r = row_predicting(p, b, state);
+    if (r >= 0) forget_model(p, r, static_cast<std::size_t>(b));
   }
   predecessors_.erase(it);
 }

@@ -287,6 +287,8 @@ class QLearner {
   void queue_pair(StateId state, int action, double priority);  // keeps the larger priority
   void queue_predecessors(StateId state);  // the pairs whose model predicts state
   void forget_models_into(StateId state);  // drop the models that predict a removed state
+  // The row of pred when its model of action still predicts state, else -1.
+  int row_predicting(StateId pred, int action, StateId state) const;
   void decide(StateId state);
   void clear_held();
   void clear_traces();
